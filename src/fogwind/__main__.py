@@ -1,0 +1,3 @@
+from fogwind.cli import _entry
+
+_entry()

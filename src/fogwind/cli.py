@@ -1,0 +1,118 @@
+"""The one fogwind CLI. Each area registers its commands from its own ``cli`` module.
+
+Errors a user can fix (:class:`fogwind.errors.FogwindError`) print one line and exit
+with their code (2 for bad input); they never show a traceback. Area modules import
+their heavy dependencies (numba, matplotlib) inside the command functions so that
+``fogwind --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+from pathlib import Path
+from typing import Optional
+
+import click
+import typer
+
+from fogwind import __version__
+from fogwind.errors import FogwindError
+
+app = typer.Typer(
+    name="fogwind",
+    help="Automated FOG coil winding: coil design, tension control and the machine's digital twin.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# name -> "module:function"; the function takes (out: Path) and returns a result
+# object with .to_json() and .render_text().
+REPRODUCTIONS = {
+    "chapter4": "fogwind.tension.reproduce:reproduce_chapter4",
+    "section4.3": "fogwind.analysis.reproduce:reproduce_section43",
+}
+
+
+def _load(target: str):
+    module, func = target.split(":")
+    return getattr(importlib.import_module(module), func)
+
+
+@app.command()
+def version(json_output: bool = typer.Option(False, "--json", help="Print {\"version\"}.")):
+    """Print the software version."""
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json({"version": __version__})
+    else:
+        typer.echo(__version__)
+
+
+@app.command()
+def reproduce(
+    name: str = typer.Argument(..., help=f"One of: {', '.join(REPRODUCTIONS)}"),
+    out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/NAME)."),
+    json_output: bool = typer.Option(False, "--json", help="Print the case table as JSON."),
+):
+    """Run one of the thesis's reproductions on the twin and write its report."""
+    if name not in REPRODUCTIONS:
+        raise FogwindError(f"reproduce: unknown name {name!r}; choose one of {', '.join(REPRODUCTIONS)}")
+    out = out or Path("reports") / name
+    result = _load(REPRODUCTIONS[name])(out)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(result.to_json())
+    else:
+        typer.echo(result.render_text())
+
+
+def _register_areas() -> None:
+    for module in (
+        "fogwind.tension.cli",
+        "fogwind.coil.cli",
+        "fogwind.machine.cli",
+        "fogwind.program.cli",
+        "fogwind.analysis.cli",
+    ):
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError as exc:
+            if exc.name == module:
+                continue
+            raise
+        mod.register(app)
+
+
+_register_areas()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point: run the CLI, turning user errors into one line and an exit code."""
+    try:
+        rv = app(args=argv, standalone_mode=False)
+        return int(rv or 0)
+    except FogwindError as exc:
+        click.echo(f"fogwind: error: {exc}", err=True)
+        return exc.exit_code
+    except click.exceptions.Exit as exc:
+        return exc.exit_code
+    except click.exceptions.Abort:
+        click.echo("fogwind: aborted", err=True)
+        return 130
+    except click.ClickException as exc:
+        exc.show()
+        return 2
+    except BrokenPipeError:
+        return 0
+
+
+def _entry() -> None:
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    _entry()

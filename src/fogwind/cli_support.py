@@ -1,0 +1,67 @@
+"""Helpers shared by the CLI modules: JSON output, report folders, plotting backend."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import typer
+
+
+def _default(obj: Any):
+    try:
+        import numpy as np
+    except ImportError:  # pragma: no cover
+        np = None
+    if np is not None:
+        if isinstance(obj, np.integer):
+            return int(obj)
+        if isinstance(obj, np.floating):
+            return _finite(float(obj))
+        if isinstance(obj, np.ndarray):
+            return obj.tolist()
+        if isinstance(obj, np.bool_):
+            return bool(obj)
+    if isinstance(obj, Path):
+        return str(obj)
+    if hasattr(obj, "to_json"):
+        return obj.to_json()
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
+
+
+def _finite(x: float):
+    return x if math.isfinite(x) else None
+
+
+def to_json_text(payload: Any) -> str:
+    """JSON text of a result; NaN/inf become null (strict JSON)."""
+    return json.dumps(_sanitize(payload), default=_default, indent=2)
+
+
+def _sanitize(obj: Any):
+    if isinstance(obj, float):
+        return _finite(obj)
+    if isinstance(obj, dict):
+        return {str(k): _sanitize(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_sanitize(v) for v in obj]
+    return obj
+
+
+def print_json(payload: Any) -> None:
+    typer.echo(to_json_text(payload))
+
+
+def use_agg() -> None:
+    """Select the non-interactive matplotlib backend (no screen on these machines)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+
+
+def ensure_dir(path: str | Path) -> Path:
+    p = Path(path)
+    p.mkdir(parents=True, exist_ok=True)
+    return p

@@ -1,0 +1,73 @@
+"""The one place unit conversions live. SI inside: N, m, s, rad, kg.
+
+"Grams" of tension means gram-force (9.80665e-3 N), as on the thesis's load cells.
+"""
+
+from __future__ import annotations
+
+import math
+
+G0 = 9.80665  # standard gravity, m/s^2
+GF_N = G0 * 1e-3  # one gram-force in newtons
+INCH_M = 0.0254
+DEG_RAD = math.pi / 180.0
+UM_M = 1e-6
+C0 = 299_792_458.0  # speed of light in vacuum, m/s
+EARTH_RATE_DPH = 15.041067  # sidereal Earth rate, deg/h
+
+
+def gf_to_n(grams_force):
+    """Gram-force -> newton."""
+    return grams_force * GF_N
+
+
+def n_to_gf(newtons):
+    """Newton -> gram-force."""
+    return newtons / GF_N
+
+
+def in_to_m(inches):
+    return inches * INCH_M
+
+
+def m_to_in(metres):
+    return metres / INCH_M
+
+
+def deg_to_rad(deg):
+    return deg * DEG_RAD
+
+
+def rad_to_deg(rad):
+    return rad / DEG_RAD
+
+
+def dps_to_rads(dps):
+    """Degrees per second -> rad/s."""
+    return dps * DEG_RAD
+
+
+def rads_to_dps(rads):
+    return rads / DEG_RAD
+
+
+def dph_to_rads(dph):
+    """Degrees per hour -> rad/s."""
+    return dph * DEG_RAD / 3600.0
+
+
+def rads_to_dph(rads):
+    return rads / DEG_RAD * 3600.0
+
+
+def um_to_m(um):
+    return um * UM_M
+
+
+def m_to_um(m):
+    return m / UM_M
+
+
+def g_to_kg(grams_mass):
+    """Gram (mass) -> kilogram."""
+    return grams_mass * 1e-3

@@ -1,0 +1,53 @@
+"""The foundation: CLI entry, error reporting, config loading, units."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from pydantic import Field
+
+from fogwind import units
+from fogwind.config import StrictModel, load_model
+from fogwind.errors import InputError
+
+
+def test_version_json(cli):
+    res = cli("version", "--json")
+    assert res.code == 0
+    assert res.json()["version"]
+
+
+def test_unknown_reproduction_is_one_line_exit_2(cli):
+    res = cli("reproduce", "nonsense")
+    assert res.code == 2
+    assert "unknown name 'nonsense'" in res.err
+    assert "Traceback" not in res.err
+
+
+def test_unit_round_trips():
+    assert units.n_to_gf(units.gf_to_n(6.0)) == pytest.approx(6.0)
+    assert units.gf_to_n(1.0) == pytest.approx(9.80665e-3)
+    assert units.in_to_m(0.81) == pytest.approx(0.020574)
+    assert units.dps_to_rads(180.0) == pytest.approx(math.pi)
+
+
+class _Inner(StrictModel):
+    inertia: float = Field(gt=0)
+
+
+class _Outer(StrictModel):
+    plant: _Inner
+
+
+def test_config_errors_name_file_and_key(tmp_path):
+    p = tmp_path / "s.toml"
+    p.write_text("[plant]\ninertia = -1\n")
+    with pytest.raises(InputError, match=r"s.toml: plant.inertia: .*greater than 0"):
+        load_model(_Outer, p)
+    p.write_text("[plant]\ninertia = 1\nbogus = 2\n")
+    with pytest.raises(InputError, match=r"plant.bogus: unknown key"):
+        load_model(_Outer, p)
+    p.write_text("[plant\n")
+    with pytest.raises(InputError, match=r"TOML syntax error"):
+        load_model(_Outer, p)
