@@ -1,0 +1,265 @@
+"""The active-dancer supply unit: the 5th-order lumped model of thesis Fig. 4.1.
+
+Derived from the lumped-parameter model (the A matrix printed in the thesis text is
+garbled). Fiber path: supply spool -> fiber segment 1 (spring K1) -> under the dancer
+pulley (180 deg wrap) -> fiber segment 2 (spring K2) -> guide wheel on the load cell
+-> product spool (velocity source). The fiber springs stand for bending compliance.
+
+States (SI), thesis order plus the dancer position the first loop's encoder reads::
+
+    x = [P_rs, P_rd, P_ld, X_k1, X_k2, x_d]
+
+Inputs: ``E_s`` supply-motor torque [N m], ``E_d`` dancer-motor force at the pulley
+[N], ``F_p`` fiber velocity taken up by the product spool [m/s], ``brake`` (0/1).
+
+Sign conventions
+----------------
+* ``P_rs = J_s w_s``: ``w_s > 0`` pays fiber out of the supply spool; ``E_s > 0``
+  drives the spool in the payout direction (in steady winding the motor holds back,
+  ``E_s < 0``).
+* ``P_rd = J_d w_d``: ``w_d > 0`` moves fiber from segment 1 towards segment 2.
+* ``P_ld = M_d v_d`` and ``x_d``: positive DOWN, i.e. lengthening the fiber loop;
+  ``x_d = 0`` is the dancer horizontal. ``E_d > 0`` pushes the dancer down (more
+  tension).
+* ``X_k1``, ``X_k2``: stretch of the two segments; tension ``T_i = k_i max(X_ki, 0)``
+  (fiber cannot push: a negative stretch is slack).
+* ``F_p > 0`` winds fiber onto the product spool.
+
+Equations (taut, away from the end stops)::
+
+    dP_rs/dt = E_s + r_s T1 - B_rs w_s                    (spool; brake: w_s held at 0)
+    dP_rd/dt = r_d (T2 - T1) - B_rd w_d                   (dancer pulley)
+    dP_ld/dt = E_d - T1 - T2 - B_ld v_d - F_c + F_stop + F_probe - W   (dancer arm)
+    dX_k1/dt = r_d w_d + v_d - r_s w_s                    (segment 1 stretch rate)
+    dX_k2/dt = F_p + v_d - r_d w_d                        (segment 2 stretch rate)
+    dx_d/dt  = v_d
+
+``F_c`` is the coulomb friction of the dancer motor (stick/slip, see
+:func:`coulomb_friction`), ``F_stop`` the travel end stops, ``F_probe`` the passive
+spring probe at the top of the travel (pushes down on the dancer when it rises above
+``probe_position_m``), ``W`` a residual dancer weight (0 for the counterbalanced arm).
+The load cell reads ``T2``; at rest ``E_d = T1 + T2 = 2 T2`` (half the dancer force).
+
+The right-hand side is a numba-compiled function on plain floats and a parameter
+array (indices ``P_*`` below), so the stepping kernel and the reference solvers share
+exactly one model.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+from pydantic import Field
+
+from fogwind import units
+from fogwind.config import StrictModel, load_model, read_toml, validate
+
+# --- state indices ---------------------------------------------------------------
+S_PRS, S_PRD, S_PLD, S_XK1, S_XK2, S_XD = range(6)
+N_STATES = 6
+STATE_NAMES = ("P_rs", "P_rd", "P_ld", "X_k1", "X_k2", "x_d")
+
+# --- parameter-array indices ---------------------------------------------------------
+(
+    P_JS, P_JD, P_MD, P_BRS, P_BRD, P_BLD, P_RS, P_RD, P_K1, P_K2,
+    P_FC, P_VSTICK, P_XMIN, P_XMAX, P_KSTOP, P_CSTOP,
+    P_XPROBE, P_KPROBE, P_FPROBE, P_WEIGHT,
+) = range(20)
+N_PARAMS = 20
+
+
+class PlantParams(StrictModel):
+    """Physical parameters of one supply unit, SI. Defaults: thesis section 4.1.2.
+
+    The thesis gives ``r_s = 0.81 in``, ``r_d = 0.5 in``, ``L = 1.375 in``; they are
+    stored here in metres. Coulomb friction, travel and spring-probe values are not in
+    the thesis; the defaults are the calibration documented in ``data/supply_unit.toml``.
+    """
+
+    J_s: float = Field(9e-5, gt=0, description="supply spool inertia [kg m^2]")
+    J_d: float = Field(1.6e-6, gt=0, description="dancer pulley inertia [kg m^2]")
+    M_d: float = Field(0.024, gt=0, description="dancer arm effective mass [kg]")
+    B_rs: float = Field(2e-4, ge=0, description="supply spool viscous friction [N m s]")
+    B_rd: float = Field(2e-4, ge=0, description="dancer pulley viscous friction [N m s]")
+    B_ld: float = Field(1e-3, ge=0, description="dancer motor viscous friction [N s/m]")
+    r_s: float = Field(units.in_to_m(0.81), gt=0, description="supply spool radius [m]")
+    r_d: float = Field(units.in_to_m(0.5), gt=0, description="dancer pulley radius [m]")
+    k1: float = Field(12.57, gt=0, description="fiber segment 1 bending stiffness [N/m]")
+    k2: float = Field(12.57, gt=0, description="fiber segment 2 bending stiffness [N/m]")
+    arm_length: float = Field(units.in_to_m(1.375), gt=0, description="dancer arm lever L [m]")
+    coulomb_friction_N: float = Field(0.0, ge=0, description="dancer motor coulomb friction [N]")
+    stick_velocity: float = Field(1e-4, gt=0, description="stick band of the friction model [m/s]")
+    travel_min: float = Field(-8e-3, lt=0, description="upper end stop (dancer up) [m]")
+    travel_max: float = Field(8e-3, gt=0, description="lower end stop (dancer down) [m]")
+    stop_stiffness: float = Field(2000.0, gt=0, description="end-stop contact stiffness [N/m]")
+    stop_damping: float = Field(2.0, ge=0, description="end-stop contact damping [N s/m]")
+    probe_position: float = Field(-6e-3, description="spring-probe contact position (up is negative) [m]")
+    probe_stiffness: float = Field(50.0, ge=0, description="spring-probe stiffness [N/m]")
+    probe_preload_N: float = Field(units.gf_to_n(20.0), ge=0, description="spring-probe preload: the 20 g passive spring [N]")
+    dancer_weight_N: float = Field(0.0, description="residual dancer weight, down positive (0: counterbalanced) [N]")
+
+    def to_array(self) -> np.ndarray:
+        """Parameters as the float64 array the compiled kernels read (``P_*`` indices)."""
+        p = np.empty(N_PARAMS)
+        p[P_JS], p[P_JD], p[P_MD] = self.J_s, self.J_d, self.M_d
+        p[P_BRS], p[P_BRD], p[P_BLD] = self.B_rs, self.B_rd, self.B_ld
+        p[P_RS], p[P_RD], p[P_K1], p[P_K2] = self.r_s, self.r_d, self.k1, self.k2
+        p[P_FC], p[P_VSTICK] = self.coulomb_friction_N, self.stick_velocity
+        p[P_XMIN], p[P_XMAX] = self.travel_min, self.travel_max
+        p[P_KSTOP], p[P_CSTOP] = self.stop_stiffness, self.stop_damping
+        p[P_XPROBE], p[P_KPROBE], p[P_FPROBE] = self.probe_position, self.probe_stiffness, self.probe_preload_N
+        p[P_WEIGHT] = self.dancer_weight_N
+        return p
+
+
+def default_params_path() -> Path:
+    return Path(str(resources.files("fogwind.tension") / "data" / "supply_unit.toml"))
+
+
+def load_plant_params(path: str | Path | None = None) -> PlantParams:
+    """Load a ``[plant]`` table from TOML (default: the shipped thesis calibration)."""
+    path = Path(path) if path is not None else default_params_path()
+    data = read_toml(path)
+    return validate(PlantParams, data.get("plant", {}), f"{path} [plant]")
+
+
+# --- the model ---------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def segment_tension(stretch: float, k: float) -> float:
+    """Tension of a fiber segment [N]: ``k * stretch`` when taut, 0 when slack."""
+    return k * stretch if stretch > 0.0 else 0.0
+
+
+@njit(cache=True, inline="always")
+def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> float:
+    """Coulomb friction force [N] on the dancer (Karnopp stick/slip model).
+
+    Inside the stick band ``|v| <= v_stick`` the friction cancels the applied force up
+    to ``f_c`` (the dancer sticks: no chattering sign function); outside it opposes the
+    motion with magnitude ``f_c``. Returns the force to SUBTRACT from ``f_applied``.
+    """
+    if f_c <= 0.0:
+        return 0.0
+    if abs(v) <= v_stick:
+        if abs(f_applied) <= f_c:
+            return f_applied
+        return f_c if f_applied > 0.0 else -f_c
+    return f_c if v > 0.0 else -f_c
+
+
+@njit(cache=True, inline="always")
+def dancer_contact_force(x: float, v: float, p: np.ndarray) -> float:
+    """End-stop and spring-probe force on the dancer [N], positive down."""
+    f = 0.0
+    if x < p[P_XMIN]:
+        f += p[P_KSTOP] * (p[P_XMIN] - x) - (p[P_CSTOP] * v if v < 0.0 else 0.0)
+    elif x > p[P_XMAX]:
+        f -= p[P_KSTOP] * (x - p[P_XMAX]) + (p[P_CSTOP] * v if v > 0.0 else 0.0)
+    if x < p[P_XPROBE] and p[P_KPROBE] + p[P_FPROBE] > 0.0:
+        f += p[P_FPROBE] + p[P_KPROBE] * (p[P_XPROBE] - x)
+    return f
+
+
+@njit(cache=True)
+def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
+              p: np.ndarray, dx: np.ndarray) -> None:
+    """Time derivative of the state ``x`` (6,) into ``dx`` (6,). See module docstring.
+
+    ``brake`` >= 0.5 holds the supply spool (its momentum derivative is the one that
+    brings it to rest: the brake is ideal and stronger than the motor).
+    """
+    w_s = x[S_PRS] / p[P_JS]
+    w_d = x[S_PRD] / p[P_JD]
+    v_d = x[S_PLD] / p[P_MD]
+    t1 = segment_tension(x[S_XK1], p[P_K1])
+    t2 = segment_tension(x[S_XK2], p[P_K2])
+    if brake >= 0.5:
+        dx[S_PRS] = 0.0
+        w_s = 0.0
+    else:
+        dx[S_PRS] = e_s + p[P_RS] * t1 - p[P_BRS] * w_s
+    dx[S_PRD] = p[P_RD] * (t2 - t1) - p[P_BRD] * w_d
+    f_applied = e_d - t1 - t2 - p[P_BLD] * v_d + dancer_contact_force(x[S_XD], v_d, p) - p[P_WEIGHT]
+    dx[S_PLD] = f_applied - coulomb_friction(v_d, f_applied, p[P_FC], p[P_VSTICK])
+    dx[S_XK1] = p[P_RD] * w_d + v_d - p[P_RS] * w_s
+    dx[S_XK2] = f_p + v_d - p[P_RD] * w_d
+    dx[S_XD] = v_d
+
+
+@njit(cache=True)
+def load_cell_tension(x: np.ndarray, p: np.ndarray) -> float:
+    """True fiber tension at the load cell (segment 2) [N]."""
+    return segment_tension(x[S_XK2], p[P_K2])
+
+
+def rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, p: np.ndarray, brake: float = 0.0) -> np.ndarray:
+    """Convenience (uncompiled call path) wrapper returning ``dx`` as a new array."""
+    dx = np.empty(N_STATES)
+    plant_rhs(np.asarray(x, dtype=float), float(e_s), float(e_d), float(f_p), float(brake), p, dx)
+    return dx
+
+
+def steady_state(params: PlantParams, tension_N: float, fiber_speed: float = 0.0) -> tuple[np.ndarray, float, float]:
+    """Steady winding state at load-cell tension ``tension_N`` and fiber speed [m/s].
+
+    Returns ``(x, E_s, E_d)``: all velocities at their constant values, dancer at
+    ``x_d = 0``, segment 1 tension reduced by the pulley's viscous drag.
+    """
+    w_d = fiber_speed / params.r_d
+    w_s = fiber_speed / params.r_s
+    t2 = tension_N
+    t1 = t2 - params.B_rd * w_d / params.r_d
+    x = np.zeros(N_STATES)
+    x[S_PRS] = params.J_s * w_s
+    x[S_PRD] = params.J_d * w_d
+    x[S_XK1] = t1 / params.k1
+    x[S_XK2] = t2 / params.k2
+    e_s = params.B_rs * w_s - params.r_s * t1
+    e_d = t1 + t2 + params.dancer_weight_N
+    return x, e_s, e_d
+
+
+def linear_matrices(params: PlantParams, with_position: bool = False):
+    """Linearized state space (A, B, C, D) of the taut, friction-free plant.
+
+    Thesis form: states ``[P_rs, P_rd, P_ld, X_k1, X_k2]``, inputs ``[E_s, E_d, F_p]``,
+    outputs ``[T_f, V_d]`` (load-cell tension [N], dancer velocity [m/s], down positive).
+    With ``with_position=True`` the dancer position ``x_d`` is the 6th state and the
+    3rd output. Hand the result to ``control.ss(A, B, C, D)`` for Bode plots and margins.
+    """
+    Js, Jd, Md = params.J_s, params.J_d, params.M_d
+    rs, rd, k1, k2 = params.r_s, params.r_d, params.k1, params.k2
+    A = np.array([
+        [-params.B_rs / Js, 0.0, 0.0, rs * k1, 0.0],
+        [0.0, -params.B_rd / Jd, 0.0, -rd * k1, rd * k2],
+        [0.0, 0.0, -params.B_ld / Md, -k1, -k2],
+        [-rs / Js, rd / Jd, 1.0 / Md, 0.0, 0.0],
+        [0.0, -rd / Jd, 1.0 / Md, 0.0, 0.0],
+    ])
+    B = np.array([
+        [1.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ])
+    C = np.array([
+        [0.0, 0.0, 0.0, 0.0, k2],
+        [0.0, 0.0, 1.0 / Md, 0.0, 0.0],
+    ])
+    D = np.zeros((2, 3))
+    if not with_position:
+        return A, B, C, D
+    A6 = np.zeros((6, 6))
+    A6[:5, :5] = A
+    A6[5, 2] = 1.0 / Md
+    B6 = np.vstack([B, np.zeros((1, 3))])
+    C6 = np.zeros((3, 6))
+    C6[:2, :5] = C
+    C6[2, 5] = 1.0
+    return A6, B6, C6, np.zeros((3, 3))
