@@ -1,0 +1,243 @@
+"""Reference (peer) simulations of the sampled tension loop: scipy and python-control.
+
+These are the yardsticks the compiled kernel is checked and timed against. They
+integrate exactly the plant of :mod:`fogwind.tension.plant` (its numba ``plant_rhs``)
+with general-purpose adaptive solvers, the controller held constant between samples
+(zero-order hold), as a Simulink model with a discrete controller does:
+
+* :func:`simulate_scipy`: one ``scipy.integrate.solve_ivp`` call per sample interval;
+* :func:`simulate_control`: one ``control.input_output_response`` call per sample
+  interval on the python-control :func:`plant_iosys`.
+
+The controller is a callable ``law(k, t, x) -> (E_s, E_d, brake)`` evaluated at each
+sample ``t = k dt`` on the plant state at that instant; it owns its own state (PID
+integrators, noise generator). :func:`command_replay` turns a recorded command
+sequence into such a law, so a reference can be driven with exactly the inputs the
+kernel used. The product-spool fiber speed ``F_p(t)`` [m/s] is a function of time.
+
+Units SI; sign conventions as in :mod:`fogwind.tension.plant`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from fogwind.tension.plant import (
+    N_STATES, S_PLD, S_XD, S_XK1, S_XK2, STATE_NAMES, PlantParams, linear_matrices, plant_rhs,
+)
+
+ControlLaw = Callable[[int, float, np.ndarray], tuple[float, float, float]]
+FiberSpeed = Callable[[float], float]
+
+#: Absolute tolerances per state [P_rs, P_rd, P_ld, X_k1, X_k2, x_d] used by default:
+#: about 1e-8 of each state's typical magnitude in a 6 g, 90 dps wind.
+DEFAULT_ATOL = np.array([1e-13, 1e-15, 1e-14, 1e-12, 1e-12, 1e-12])
+
+PLANT_INPUTS = ("E_s", "E_d", "F_p")
+PLANT_OUTPUTS = ("T_f", "V_d", "x_d")
+
+
+@dataclass
+class ReferenceResult:
+    """Sampled record of a reference run.
+
+    Attributes
+    ----------
+    t : (n+1,) sample times [s], ``t[k] = k dt``.
+    x : (n+1, 6) plant state at the sample times.
+    u : (n, 3) commands ``(E_s [N m], E_d [N], brake)`` held over ``[t[k], t[k+1])``.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+
+    def tension(self, params: PlantParams) -> np.ndarray:
+        """True load-cell (segment 2) tension at the sample times [N]."""
+        return params.k2 * np.maximum(self.x[:, S_XK2], 0.0)
+
+
+def command_replay(commands: np.ndarray) -> ControlLaw:
+    """A control law that replays a recorded ``(n, 2)`` or ``(n, 3)`` command array.
+
+    Columns ``E_s`` [N m], ``E_d`` [N] and optionally ``brake``; row ``k`` is held over
+    sample interval ``k``.
+    """
+    cmd = np.asarray(commands, dtype=float)
+
+    def law(k: int, t: float, x: np.ndarray) -> tuple[float, float, float]:
+        row = cmd[k]
+        return float(row[0]), float(row[1]), float(row[2]) if row.size > 2 else 0.0
+
+    return law
+
+
+def _check_horizon(t_end: float, dt: float) -> int:
+    if not dt > 0:
+        raise ValueError(f"sample period must be positive, got {dt}")
+    n = int(round(t_end / dt))
+    if n < 1 or abs(n * dt - t_end) > 1e-9 * max(1.0, t_end):
+        raise ValueError(f"horizon {t_end} s is not a whole number of samples of {dt} s")
+    return n
+
+
+def simulate_scipy(
+    params: PlantParams,
+    x0: np.ndarray,
+    t_end: float,
+    dt: float,
+    law: ControlLaw,
+    fiber_speed: FiberSpeed,
+    *,
+    method: str = "DOP853",
+    rtol: float = 1e-10,
+    atol: np.ndarray | float = DEFAULT_ATOL,
+    locate_slack: bool = True,
+) -> ReferenceResult:
+    """Sampled closed loop with ``scipy.integrate.solve_ivp`` between samples.
+
+    Parameters
+    ----------
+    params : plant parameters.
+    x0 : (6,) initial state.
+    t_end, dt : horizon and controller sample period [s]; ``t_end`` a multiple of ``dt``.
+    law : controller, called once per sample (see module docstring).
+    fiber_speed : product-spool fiber speed ``F_p(t)`` [m/s].
+    method, rtol, atol : passed to ``solve_ivp``.
+    locate_slack : stop and restart the integrator where a fiber segment goes slack or
+        taut (the tension law has a kink there), so tight tolerances hold across it.
+
+    Returns
+    -------
+    ReferenceResult
+    """
+    from scipy.integrate import solve_ivp
+
+    n = _check_horizon(t_end, dt)
+    p = params.to_array()
+    dx = np.empty(N_STATES)
+
+    def make_rhs(e_s: float, e_d: float, brake: float):
+        def f(t, x):
+            plant_rhs(x, e_s, e_d, fiber_speed(t), brake, p, dx)
+            return dx.copy()
+
+        return f
+
+    def seg1(t, x):
+        return x[S_XK1]
+
+    def seg2(t, x):
+        return x[S_XK2]
+
+    events = [seg1, seg2] if locate_slack else None
+    ts = np.arange(n + 1) * dt
+    xs = np.empty((n + 1, N_STATES))
+    us = np.empty((n, 3))
+    x = np.array(x0, dtype=float)
+    xs[0] = x
+    for k in range(n):
+        e_s, e_d, brake = law(k, ts[k], x)
+        us[k] = e_s, e_d, brake
+        f = make_rhs(e_s, e_d, brake)
+        t0, t1 = ts[k], ts[k + 1]
+        while True:
+            sol = solve_ivp(f, (t0, t1), x, method=method, rtol=rtol, atol=atol, events=events)
+            if not sol.success:
+                raise RuntimeError(f"solve_ivp failed at t = {t0:.6f} s: {sol.message}")
+            x = sol.y[:, -1].copy()
+            if sol.status == 1 and t1 - sol.t[-1] > 1e-12:  # stopped at a kink: restart past it
+                t0 = sol.t[-1]
+                continue
+            break
+        xs[k + 1] = x
+    return ReferenceResult(ts, xs, us)
+
+
+def plant_iosys(params: PlantParams, name: str = "supply_unit"):
+    """The nonlinear plant as a python-control ``NonlinearIOSystem``.
+
+    Inputs ``[E_s, E_d, F_p]`` (brake released), states as in
+    :mod:`fogwind.tension.plant`, outputs ``[T_f, V_d, x_d]`` (load-cell tension [N],
+    dancer velocity [m/s] and position [m], down positive). Built on ``plant_rhs``.
+    """
+    import control
+
+    p = params.to_array()
+
+    def updfcn(t, x, u, _params):
+        dx = np.empty(N_STATES)
+        plant_rhs(np.asarray(x, dtype=float), float(u[0]), float(u[1]), float(u[2]), 0.0, p, dx)
+        return dx
+
+    def outfcn(t, x, u, _params):
+        return np.array([params.k2 * max(x[S_XK2], 0.0), x[S_PLD] / params.M_d, x[S_XD]])
+
+    return control.nlsys(
+        updfcn, outfcn, states=list(STATE_NAMES), inputs=list(PLANT_INPUTS),
+        outputs=list(PLANT_OUTPUTS), name=name,
+    )
+
+
+def linear_iosys(params: PlantParams, name: str = "supply_unit_linear"):
+    """The linearized taut, friction-free plant as a python-control ``StateSpace``.
+
+    Same inputs, states and outputs as :func:`plant_iosys` (from
+    :func:`fogwind.tension.plant.linear_matrices` with the dancer position).
+    """
+    import control
+
+    A, B, C, D = linear_matrices(params, with_position=True)
+    return control.ss(A, B, C, D, states=list(STATE_NAMES), inputs=list(PLANT_INPUTS),
+                      outputs=list(PLANT_OUTPUTS), name=name)
+
+
+def simulate_control(
+    params: PlantParams,
+    x0: np.ndarray,
+    t_end: float,
+    dt: float,
+    law: ControlLaw,
+    fiber_speed: FiberSpeed,
+    *,
+    method: str = "RK45",
+    rtol: float = 1e-8,
+    atol: float = 1e-12,
+    sys=None,
+) -> ReferenceResult:
+    """Sampled closed loop with python-control ``input_output_response`` between samples.
+
+    python-control cannot interconnect a continuous plant with a discrete controller,
+    so, as with scipy, the plant is simulated one sample interval at a time with the
+    commands held; ``F_p`` is given at both ends of the interval (python-control
+    interpolates inputs linearly). The brake is not modelled here (inputs of
+    :func:`plant_iosys`). Parameters as :func:`simulate_scipy`.
+    """
+    import control
+
+    n = _check_horizon(t_end, dt)
+    sys = sys if sys is not None else plant_iosys(params)
+    ts = np.arange(n + 1) * dt
+    xs = np.empty((n + 1, N_STATES))
+    us = np.empty((n, 3))
+    x = np.array(x0, dtype=float)
+    xs[0] = x
+    u = np.empty((3, 2))
+    kwargs = {"method": method, "rtol": rtol, "atol": atol}
+    for k in range(n):
+        e_s, e_d, brake = law(k, ts[k], x)
+        if brake >= 0.5:
+            raise ValueError("simulate_control: the python-control plant has no brake input")
+        us[k] = e_s, e_d, brake
+        u[0, :] = e_s
+        u[1, :] = e_d
+        u[2, 0], u[2, 1] = fiber_speed(ts[k]), fiber_speed(ts[k + 1])
+        resp = control.input_output_response(
+            sys, ts[k:k + 2], u, x, solve_ivp_kwargs=kwargs, return_states=True,
+        )
+        x = np.asarray(resp.states)[:, -1].copy()
+        xs[k + 1] = x
+    return ReferenceResult(ts, xs, us)
