@@ -1,0 +1,230 @@
+"""Many closed-loop scenarios in one call, in parallel across cores (gain tuning).
+
+Each scenario is one call sequence of the compiled stepping kernel
+(:func:`fogwind.tension.kernel.step_closed_loop`) with its own plant parameters,
+controller array and initial state; all scenarios share the per-step inputs (product
+fiber speed, feedforward signal, load-cell noise: common random numbers, so gain sets
+are compared on the same disturbance). Scenarios run in a numba ``prange`` loop; the
+kernel is driven in blocks of ``block_steps`` steps whose rows are folded into
+streaming metrics, so no full record is ever held (memory O(threads x block)).
+
+Metrics (per scenario, from the true load-cell tension ``T`` at every control instant
+from ``metrics_from_s`` on; ``d = T - T_set``):
+
+``mean_g``, ``std_g``
+    mean and standard deviation of ``T`` [gram-force].
+``peak_dev_g``
+    ``max |d|`` [gram-force].
+``settling_time_s``
+    time of the last sample with ``|d|`` above the band (0 if none) [s from t = 0].
+``diverged_at_s``
+    time the kernel reported divergence (unstable gains), NaN if it did not; the other
+    metrics of a diverged scenario are NaN.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit, prange
+
+from fogwind import units
+from fogwind.tension import kernel as kn
+
+METRIC_NAMES = ("mean_g", "std_g", "peak_dev_g", "settling_time_s", "diverged_at_s")
+M_MEAN, M_STD, M_PEAK, M_SETTLE, M_DIVERGED = range(5)
+N_METRICS = 5
+
+#: Scenarios per parallel call: the progress bar advances between calls.
+DEFAULT_CHUNK = 256
+
+
+@njit(cache=True, inline="always")
+def _fold_rows(out, rows, t_set, band, t_from, acc):
+    """Fold kernel output rows into ``acc = [n, sum d, sum d^2, max |d|, t_last_out]``."""
+    for r in range(rows):
+        t = out[r, kn.O_T]
+        if t < t_from:
+            continue
+        d = out[r, kn.O_TTRUE] - t_set
+        acc[0] += 1.0
+        acc[1] += d
+        acc[2] += d * d
+        a = abs(d)
+        if a > acc[3]:
+            acc[3] = a
+        if a > band:
+            acc[4] = t
+
+
+@njit(cache=True)
+def _scenario(x, p, c, flags, f_p, ff, noise, block, t_set, band, t_from, out, acc, res):
+    """Run one scenario in blocks; write its metrics into ``res`` (N_METRICS,)."""
+    n = f_p.shape[0]
+    dt = c[kn.C_DT]
+    for i in range(5):
+        acc[i] = 0.0
+    diverged = np.nan
+    k0 = 0
+    while k0 < n:
+        k1 = min(k0 + block, n)
+        rows, div = kn.step_closed_loop(x, p, c, flags, f_p[k0:k1], ff[k0:k1], noise[k0:k1], out)
+        _fold_rows(out, rows, t_set, band, t_from, acc)
+        if div >= 0:
+            diverged = (k0 + div + 1) * dt
+            break
+        k0 = k1
+    gram = 1.0 / 9.80665e-3
+    if np.isnan(diverged) and acc[0] > 0:
+        mean_d = acc[1] / acc[0]
+        var = acc[2] / acc[0] - mean_d * mean_d
+        res[M_MEAN] = (t_set + mean_d) * gram
+        res[M_STD] = np.sqrt(max(var, 0.0)) * gram
+        res[M_PEAK] = acc[3] * gram
+        res[M_SETTLE] = acc[4]
+    else:
+        res[M_MEAN] = np.nan
+        res[M_STD] = np.nan
+        res[M_PEAK] = np.nan
+        res[M_SETTLE] = np.nan
+    res[M_DIVERGED] = diverged
+
+
+@njit(cache=True, parallel=True)
+def _batch(x0, p, c, flags, f_p, ff, noise, block, t_set, band, t_from, metrics):
+    m = x0.shape[0]
+    for i in prange(m):
+        x = x0[i].copy()
+        decim = max(1, int(c[i, kn.C_DECIM]))
+        out = np.empty((block // decim + 1, kn.N_OUT))
+        acc = np.empty(5)
+        res = np.empty(N_METRICS)
+        _scenario(x, p[i], c[i], flags, f_p, ff, noise, block, t_set, band, t_from, out, acc, res)
+        for j in range(N_METRICS):
+            metrics[i, j] = res[j]
+
+
+@dataclass
+class BatchResult:
+    """Per-scenario metrics of a batch (rows in the order the scenarios were given)."""
+
+    metrics: np.ndarray  # (m, N_METRICS), columns METRIC_NAMES
+    labels: list[dict] = field(default_factory=list)  # per scenario: the values that vary
+    duration_s: float = 0.0
+    wall_s: float = 0.0
+
+    def column(self, name: str) -> np.ndarray:
+        return self.metrics[:, METRIC_NAMES.index(name)]
+
+    @property
+    def n_scenarios(self) -> int:
+        return self.metrics.shape[0]
+
+    @property
+    def n_diverged(self) -> int:
+        return int(np.count_nonzero(~np.isnan(self.column("diverged_at_s"))))
+
+    def best(self, key: str = "std_g") -> int:
+        """Index of the stable scenario with the smallest ``key`` (-1 if none is stable)."""
+        v = self.column(key)
+        ok = ~np.isnan(v)
+        return int(np.flatnonzero(ok)[np.argmin(v[ok])]) if ok.any() else -1
+
+    def to_json(self) -> dict:
+        rows = []
+        for i in range(self.n_scenarios):
+            row = dict(self.labels[i]) if i < len(self.labels) else {}
+            row.update({k: float(self.metrics[i, j]) for j, k in enumerate(METRIC_NAMES)})
+            rows.append(row)
+        b = self.best()
+        return {
+            "n_scenarios": self.n_scenarios,
+            "duration_s": self.duration_s,
+            "wall_s": self.wall_s,
+            "n_diverged": self.n_diverged,
+            "best": rows[b] if b >= 0 else None,
+            "scenarios": rows,
+        }
+
+
+def _rows(a, m: int, width: int, name: str) -> np.ndarray:
+    a = np.asarray(a, dtype=np.float64)
+    if a.ndim == 1:
+        a = np.broadcast_to(a, (m, a.shape[0]))
+    if a.shape != (m, width):
+        raise ValueError(f"{name}: expected shape ({width},) or ({m}, {width}), got {a.shape}")
+    return np.ascontiguousarray(a)
+
+
+def run_batch(
+    x0: np.ndarray,
+    p: np.ndarray,
+    c: np.ndarray,
+    flags: np.ndarray,
+    f_p: np.ndarray,
+    ff: np.ndarray,
+    noise: np.ndarray,
+    *,
+    tension_set_N: float,
+    band_N: float = units.gf_to_n(0.5),
+    metrics_from_s: float = 0.0,
+    block_steps: int = 2000,
+    chunk: int = DEFAULT_CHUNK,
+    progress: bool = False,
+    labels: list[dict] | None = None,
+) -> BatchResult:
+    """Run ``m`` scenarios of ``len(f_p)`` control steps in parallel.
+
+    Parameters
+    ----------
+    x0 : (N_KSTATE,) or (m, N_KSTATE) initial kernel states (:func:`kernel.initial_state`).
+    p : (N_PARAMS,) or (m, N_PARAMS) plant parameter arrays.
+    c : (N_CTRL,) or (m, N_CTRL) controller arrays (:func:`kernel.controller_array`).
+      ``m`` is the largest first dimension among ``x0, p, c``.
+    flags : (N_FLAGS,) settings shared by all scenarios (:func:`kernel.settings_array`).
+    f_p, ff, noise : (n,) shared per-step inputs [m/s], [m/s^2], [N].
+    tension_set_N : set tension the deviations are taken from [N].
+    band_N : settling band half-width [N] (default 0.5 g).
+    metrics_from_s : metrics ignore samples before this time [s].
+    block_steps : kernel steps per call inside a scenario (output buffer size).
+    chunk : scenarios per parallel call (granularity of the progress bar).
+    progress : show a rich progress bar with ETA.
+    labels : per-scenario dicts copied into :meth:`BatchResult.to_json`.
+    """
+    import time
+
+    arrays = [np.asarray(a) for a in (x0, p, c)]
+    m = max(a.shape[0] if a.ndim == 2 else 1 for a in arrays)
+    x0 = _rows(x0, m, kn.N_KSTATE, "x0")
+    p = _rows(p, m, p.shape[-1], "p")
+    c = _rows(c, m, kn.N_CTRL, "c")
+    f_p, ff, noise = (np.ascontiguousarray(a, dtype=np.float64) for a in (f_p, ff, noise))
+    n = f_p.shape[0]
+    if ff.shape != (n,) or noise.shape != (n,):
+        raise ValueError("f_p, ff and noise must have the same length")
+    flags = np.ascontiguousarray(flags, dtype=np.float64)
+    metrics = np.empty((m, N_METRICS))
+    block = max(1, int(block_steps))
+    chunk = max(1, int(chunk))
+    t0 = time.perf_counter()
+
+    def run(a: int, b: int) -> None:
+        _batch(x0[a:b], p[a:b], c[a:b], flags, f_p, ff, noise, block, tension_set_N, band_N,
+               metrics_from_s, metrics[a:b])
+
+    if progress:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+        with Progress(TextColumn("batch"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                      transient=True) as bar:
+            task = bar.add_task("batch", total=m)
+            for a in range(0, m, chunk):
+                b = min(a + chunk, m)
+                run(a, b)
+                bar.update(task, advance=b - a)
+    else:
+        for a in range(0, m, chunk):
+            run(a, min(a + chunk, m))
+    dt = float(c[0, kn.C_DT])
+    return BatchResult(metrics, labels or [], duration_s=n * dt, wall_s=time.perf_counter() - t0)
