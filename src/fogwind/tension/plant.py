@@ -153,7 +153,7 @@ def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> 
 
 
 @njit(cache=True, inline="always")
-def dancer_contact_force(x: float, v: float, p: np.ndarray) -> float:
+def dancer_contact_force(x: float, v: float, p) -> float:
     """End-stop and spring-probe force on the dancer [N], positive down."""
     f = 0.0
     if x < p[P_XMIN]:
@@ -165,13 +165,35 @@ def dancer_contact_force(x: float, v: float, p: np.ndarray) -> float:
     return f
 
 
-@njit(cache=True)
-def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
-              p: np.ndarray, dx: np.ndarray) -> None:
-    """Time derivative of the state ``x`` (6,) into ``dx`` (6,). See module docstring.
+@njit(cache=True, inline="always")
+def dancer_applied_force(x, e_d: float, p) -> float:
+    """Net downward force on the dancer arm before coulomb friction [N] (arrays or tuples)."""
+    v_d = x[S_PLD] / p[P_MD]
+    t1 = segment_tension(x[S_XK1], p[P_K1])
+    t2 = segment_tension(x[S_XK2], p[P_K2])
+    return e_d - t1 - t2 - p[P_BLD] * v_d + dancer_contact_force(x[S_XD], v_d, p) - p[P_WEIGHT]
 
-    ``brake`` >= 0.5 holds the supply spool (its momentum derivative is the one that
-    brings it to rest: the brake is ideal and stronger than the motor).
+
+# --- friction modes of :func:`plant_derivatives` ---------------------------------------
+FRICTION_KARNOPP = 0  # stick band |v| <= v_stick (for variable-step reference solvers)
+FRICTION_SLIP_POS = 1  # sliding down (v > 0): friction f_c up
+FRICTION_SLIP_NEG = -1  # sliding up (v < 0): friction f_c down
+FRICTION_STICK = 2  # stuck: v = 0 held exactly, friction cancels the applied force
+
+
+@njit(cache=True)
+def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, friction_mode: int, p):
+    """Time derivative of the plant state for a given friction mode.
+
+    ``x`` (>= 6 entries) and ``p`` (``P_*`` layout) may be arrays or tuples: the
+    stepping kernel passes tuples, which numba keeps in registers (no reference
+    counting in the hot loop). Returns ``(dP_rs, dP_rd, dP_ld, dX_k1, dX_k2, dx_d,
+    f_fric)``, the last being the coulomb friction force on the dancer [N] (positive =
+    up, i.e. subtracted from the downward applied force). ``friction_mode`` is one of
+    the ``FRICTION_*`` constants: the kernel tracks stick and slip as explicit modes
+    (with event location at the switching instants) so that a stuck dancer has exactly
+    zero velocity; :data:`FRICTION_KARNOPP` is the variant for smooth reference solvers.
+    ``brake`` >= 0.5 holds the supply spool (ideal brake, stronger than the motor).
     """
     w_s = x[S_PRS] / p[P_JS]
     w_d = x[S_PRD] / p[P_JD]
@@ -179,16 +201,46 @@ def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
     t1 = segment_tension(x[S_XK1], p[P_K1])
     t2 = segment_tension(x[S_XK2], p[P_K2])
     if brake >= 0.5:
-        dx[S_PRS] = 0.0
+        d_prs = 0.0
         w_s = 0.0
     else:
-        dx[S_PRS] = e_s + p[P_RS] * t1 - p[P_BRS] * w_s
-    dx[S_PRD] = p[P_RD] * (t2 - t1) - p[P_BRD] * w_d
-    f_applied = e_d - t1 - t2 - p[P_BLD] * v_d + dancer_contact_force(x[S_XD], v_d, p) - p[P_WEIGHT]
-    dx[S_PLD] = f_applied - coulomb_friction(v_d, f_applied, p[P_FC], p[P_VSTICK])
-    dx[S_XK1] = p[P_RD] * w_d + v_d - p[P_RS] * w_s
-    dx[S_XK2] = f_p + v_d - p[P_RD] * w_d
-    dx[S_XD] = v_d
+        d_prs = e_s + p[P_RS] * t1 - p[P_BRS] * w_s
+    d_prd = p[P_RD] * (t2 - t1) - p[P_BRD] * w_d
+    f_applied = dancer_applied_force(x, e_d, p)
+    if p[P_FC] <= 0.0:
+        f_fric = 0.0
+    elif friction_mode == FRICTION_STICK:
+        f_fric = f_applied
+        v_d = 0.0
+    elif friction_mode == FRICTION_SLIP_POS:
+        f_fric = p[P_FC]
+    elif friction_mode == FRICTION_SLIP_NEG:
+        f_fric = -p[P_FC]
+    else:
+        f_fric = coulomb_friction(v_d, f_applied, p[P_FC], p[P_VSTICK])
+    return (d_prs, d_prd, f_applied - f_fric, p[P_RD] * w_d + v_d - p[P_RS] * w_s,
+            f_p + v_d - p[P_RD] * w_d, v_d, f_fric)
+
+
+@njit(cache=True)
+def params_tuple(p: np.ndarray):
+    """The parameter array as a tuple (what the stepping kernel passes around)."""
+    return (p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9],
+            p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19])
+
+
+@njit(cache=True)
+def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
+              p: np.ndarray, dx: np.ndarray) -> None:
+    """Time derivative of the state ``x`` (6,) into ``dx`` (6,). See module docstring.
+
+    Coulomb friction uses the Karnopp stick band (:data:`FRICTION_KARNOPP`).
+    ``brake`` >= 0.5 holds the supply spool (its velocity is taken as zero; the
+    stepping kernel also zeroes its momentum while the brake is on).
+    """
+    d = plant_derivatives(x, e_s, e_d, f_p, brake, FRICTION_KARNOPP, p)
+    for i in range(N_STATES):
+        dx[i] = d[i]
 
 
 @njit(cache=True)
