@@ -13,7 +13,11 @@ The controller is a callable ``law(k, t, x) -> (E_s, E_d, brake)`` evaluated at 
 sample ``t = k dt`` on the plant state at that instant; it owns its own state (PID
 integrators, noise generator). :func:`command_replay` turns a recorded command
 sequence into such a law, so a reference can be driven with exactly the inputs the
-kernel used. The product-spool fiber speed ``F_p(t)`` [m/s] is a function of time.
+kernel used, and :func:`kernel_controller` evaluates the stepping kernel's own
+controller (sensors, loop 1, loop 2, feedforward) at each sample, so a reference run is
+the same closed loop as a kernel run by construction. The product-spool fiber speed
+``F_p`` [m/s] is either a function of time or an array of one value per sample period
+held over it (what the kernel does).
 
 Units SI; sign conventions as in :mod:`fogwind.tension.plant`.
 """
@@ -26,11 +30,12 @@ from typing import Callable
 import numpy as np
 
 from fogwind.tension.plant import (
-    N_STATES, S_PLD, S_XD, S_XK1, S_XK2, STATE_NAMES, PlantParams, linear_matrices, plant_rhs,
+    N_STATES, P_XMAX, P_XMIN, P_XPROBE, S_PLD, S_XD, S_XK1, S_XK2, STATE_NAMES, PlantParams,
+    linear_matrices, plant_rhs,
 )
 
 ControlLaw = Callable[[int, float, np.ndarray], tuple[float, float, float]]
-FiberSpeed = Callable[[float], float]
+FiberSpeed = Callable[[float], float] | np.ndarray
 
 #: Absolute tolerances per state [P_rs, P_rd, P_ld, X_k1, X_k2, x_d] used by default:
 #: about 1e-8 of each state's typical magnitude in a 6 g, 90 dps wind.
@@ -75,6 +80,58 @@ def command_replay(commands: np.ndarray) -> ControlLaw:
     return law
 
 
+def kernel_controller(p: np.ndarray, c: np.ndarray, flags: np.ndarray, x0: np.ndarray,
+                      f_p: np.ndarray, ff: np.ndarray, noise: np.ndarray) -> ControlLaw:
+    """The stepping kernel's controller as a control law for the reference solvers.
+
+    At sample ``k`` the plant part of a private kernel state is overwritten with the
+    reference's state and the kernel is stepped once
+    (:func:`fogwind.tension.kernel.step_closed_loop`): it samples the sensors (noise
+    ``noise[k]``, quantization), updates the PIDs and feedforward (``ff[k]``) and stores
+    the commands it applies, which are returned. The kernel's own plant advance in that
+    step is discarded. Costs one kernel step per sample, negligible next to the solvers.
+
+    Parameters
+    ----------
+    p, c, flags : kernel arrays (plant parameters, controller array, settings).
+    x0 : (N_KSTATE,) initial kernel state (controller memory), copied.
+    f_p, ff, noise : per-step kernel inputs (the same arrays a kernel run gets).
+    """
+    from fogwind.tension import kernel as kn
+
+    xk = np.array(x0, dtype=float)
+    out = np.empty((2, kn.N_OUT))
+    brake = 1.0 if flags[kn.F_BRAKE] >= 0.5 else 0.0
+
+    def law(k: int, t: float, x: np.ndarray) -> tuple[float, float, float]:
+        xk[:N_STATES] = x
+        kn.step_closed_loop(xk, p, c, flags, f_p[k:k + 1], ff[k:k + 1], noise[k:k + 1], out)
+        return float(xk[kn.K_ES]), float(xk[kn.K_ED]), brake
+
+    return law
+
+
+def _speed_on_interval(fiber_speed: FiberSpeed, k: int) -> Callable[[float], float]:
+    if callable(fiber_speed):
+        return fiber_speed
+    v = float(fiber_speed[k])
+    return lambda t: v
+
+
+def _kink_events(p: np.ndarray) -> list:
+    """solve_ivp event functions at the plant's kinks: slack/taut, stops, probe."""
+    levels = ((S_XK1, 0.0), (S_XK2, 0.0), (S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]))
+
+    def make(i: int, level: float):
+        def event(t, x):
+            return x[i] - level
+
+        event.terminal = True
+        return event
+
+    return [make(i, level) for i, level in levels]
+
+
 def _check_horizon(t_end: float, dt: float) -> int:
     if not dt > 0:
         raise ValueError(f"sample period must be positive, got {dt}")
@@ -95,7 +152,7 @@ def simulate_scipy(
     method: str = "DOP853",
     rtol: float = 1e-10,
     atol: np.ndarray | float = DEFAULT_ATOL,
-    locate_slack: bool = True,
+    locate_kinks: bool = True,
 ) -> ReferenceResult:
     """Sampled closed loop with ``scipy.integrate.solve_ivp`` between samples.
 
@@ -105,10 +162,11 @@ def simulate_scipy(
     x0 : (6,) initial state.
     t_end, dt : horizon and controller sample period [s]; ``t_end`` a multiple of ``dt``.
     law : controller, called once per sample (see module docstring).
-    fiber_speed : product-spool fiber speed ``F_p(t)`` [m/s].
+    fiber_speed : product-spool fiber speed [m/s]: ``F_p(t)``, or (n,) held per sample.
     method, rtol, atol : passed to ``solve_ivp``.
-    locate_slack : stop and restart the integrator where a fiber segment goes slack or
-        taut (the tension law has a kink there), so tight tolerances hold across it.
+    locate_kinks : stop and restart the integrator where a fiber segment goes slack or
+        taut and where the dancer meets an end stop or the spring probe (the forces have
+        a kink or a jump there), so tight tolerances hold across them.
 
     Returns
     -------
@@ -120,20 +178,14 @@ def simulate_scipy(
     p = params.to_array()
     dx = np.empty(N_STATES)
 
-    def make_rhs(e_s: float, e_d: float, brake: float):
+    def make_rhs(e_s: float, e_d: float, brake: float, speed):
         def f(t, x):
-            plant_rhs(x, e_s, e_d, fiber_speed(t), brake, p, dx)
+            plant_rhs(x, e_s, e_d, speed(t), brake, p, dx)
             return dx.copy()
 
         return f
 
-    def seg1(t, x):
-        return x[S_XK1]
-
-    def seg2(t, x):
-        return x[S_XK2]
-
-    events = [seg1, seg2] if locate_slack else None
+    kinks = _kink_events(p) if locate_kinks else []
     ts = np.arange(n + 1) * dt
     xs = np.empty((n + 1, N_STATES))
     us = np.empty((n, 3))
@@ -142,14 +194,16 @@ def simulate_scipy(
     for k in range(n):
         e_s, e_d, brake = law(k, ts[k], x)
         us[k] = e_s, e_d, brake
-        f = make_rhs(e_s, e_d, brake)
+        f = make_rhs(e_s, e_d, brake, _speed_on_interval(fiber_speed, k))
         t0, t1 = ts[k], ts[k + 1]
         while True:
+            # a kink the state sits on now is behind us: watch only the others
+            events = [e for e in kinks if abs(e(t0, x)) > 1e-15] or None
             sol = solve_ivp(f, (t0, t1), x, method=method, rtol=rtol, atol=atol, events=events)
             if not sol.success:
                 raise RuntimeError(f"solve_ivp failed at t = {t0:.6f} s: {sol.message}")
             x = sol.y[:, -1].copy()
-            if sol.status == 1 and t1 - sol.t[-1] > 1e-12:  # stopped at a kink: restart past it
+            if sol.status == 1 and t1 - sol.t[-1] > 1e-12 * dt:  # stopped at a kink: restart there
                 t0 = sol.t[-1]
                 continue
             break
@@ -213,7 +267,7 @@ def simulate_control(
     python-control cannot interconnect a continuous plant with a discrete controller,
     so, as with scipy, the plant is simulated one sample interval at a time with the
     commands held; ``F_p`` is given at both ends of the interval (python-control
-    interpolates inputs linearly). The brake is not modelled here (inputs of
+    interpolates inputs linearly; a held array gives the same value at both). The brake is not modelled here (inputs of
     :func:`plant_iosys`). Parameters as :func:`simulate_scipy`.
     """
     import control
@@ -234,7 +288,8 @@ def simulate_control(
         us[k] = e_s, e_d, brake
         u[0, :] = e_s
         u[1, :] = e_d
-        u[2, 0], u[2, 1] = fiber_speed(ts[k]), fiber_speed(ts[k + 1])
+        speed = _speed_on_interval(fiber_speed, k)
+        u[2, 0], u[2, 1] = speed(ts[k]), speed(ts[k + 1])
         resp = control.input_output_response(
             sys, ts[k:k + 2], u, x, solve_ivp_kwargs=kwargs, return_states=True,
         )
