@@ -71,3 +71,42 @@ def m_to_um(m):
 def g_to_kg(grams_mass):
     """Gram (mass) -> kilogram."""
     return grams_mass * 1e-3
+
+
+# --- quantities written with their unit in user files ("6 g", "10 s", "90 dps") ----------
+QUANTITY_UNITS = {
+    "force": {"g": GF_N, "gf": GF_N, "mN": 1e-3, "N": 1.0},
+    "time": {"s": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0},
+    "frequency": {"Hz": 1.0, "kHz": 1e3},
+    "length": {"m": 1.0, "mm": 1e-3, "um": UM_M, "in": INCH_M},
+    "angular_speed": {"dps": DEG_RAD, "rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0},
+}
+
+
+def parse_quantity(value, dimension: str) -> float:
+    """``"6 g"`` -> 0.0588... (SI). A bare number is rejected: the unit is required.
+
+    ``dimension`` is a key of :data:`QUANTITY_UNITS`. Raises ``ValueError`` with a
+    message naming the accepted units (the config layer turns it into one line naming
+    the file and key).
+    """
+    table = QUANTITY_UNITS[dimension]
+    accepted = ", ".join(table)
+    if isinstance(value, bool) or not isinstance(value, str):
+        raise ValueError(f"missing unit: write the {dimension} as a string with a unit, e.g. \"{value} {next(iter(table))}\" (units: {accepted})")
+    text = value.strip()
+    i = len(text)
+    while i > 0 and not (text[i - 1].isdigit() or text[i - 1] == "."):
+        i -= 1
+    number, unit = text[:i].strip(), text[i:].strip()
+    if not unit:
+        raise ValueError(f"missing unit in {value!r} (units: {accepted})")
+    if unit not in table:
+        raise ValueError(f"unknown {dimension} unit {unit!r} in {value!r} (units: {accepted})")
+    try:
+        magnitude = float(number)
+    except ValueError:
+        raise ValueError(f"not a number: {value!r}") from None
+    if not math.isfinite(magnitude):
+        raise ValueError(f"not a finite number: {value!r}")
+    return magnitude * table[unit]

@@ -1,0 +1,296 @@
+"""Scenarios: one supply unit winding under tension control, from a TOML file to a report.
+
+A scenario names a calibration (a shipped file under ``tension/calibration/`` or a
+path) that supplies the plant, gains, profile, noise and sensor settings; the
+scenario's own tables are merged over it key by key. Case switches (``friction``,
+``noise.enabled``, ``profile.slow_zone``, ``feedforward``) select the thesis's cases.
+Quantities at the top level carry their unit (``duration = "10 s"``, ``tension = "6 g"``);
+tables use unit-suffixed keys (``speed_dps``) or SI (the ``[plant]`` table).
+
+This module is the high-level layer over :mod:`fogwind.tension.kernel` (it builds the
+arrays and reads the record back); nothing here is compiled.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+from pydantic import BeforeValidator, Field
+
+from fogwind import units
+from fogwind.config import StrictModel, read_toml, validate
+from fogwind.errors import DivergenceError, InputError
+from fogwind.tension.control import ControllerConfig, fiber_acceleration_from_profile, fiber_acceleration_from_theta_command
+from fogwind.tension.disturbances import LoadCellNoise, SensorModel
+from fogwind.tension.plant import PlantParams
+from fogwind.tension.profiles import SpeedProfile, theta_command
+
+
+def _quantity(dimension: str):
+    return BeforeValidator(lambda v: units.parse_quantity(v, dimension))
+
+
+Force = Annotated[float, _quantity("force")]
+Time = Annotated[float, _quantity("time")]
+Frequency = Annotated[float, _quantity("frequency")]
+
+
+class ThetaAxis(StrictModel):
+    """The product-spool (theta) axis, for the feedforward from its motor command."""
+
+    inertia_kgm2: float = Field(0.02, gt=0, description="theta-axis inertia [kg m^2]")
+    viscous_Nms: float = Field(0.0, ge=0, description="theta-axis viscous friction [N m s]")
+    unbalance_Nm: float = Field(0.0, ge=0, description="ride-clamp unbalance torque amplitude [N m]")
+
+
+class Scenario(StrictModel):
+    """One tension-control simulation (see the module docstring for the file layout)."""
+
+    name: str = Field("scenario", description="case name used in reports")
+    description: str = ""
+    calibration: str = Field("chapter4", description="shipped calibration name or TOML path")
+    duration: Time = Field(10.0, gt=0, description="simulated time, e.g. \"10 s\"")
+    tension: Force = Field(units.gf_to_n(6.0), gt=0, description="set tension, e.g. \"6 g\"")
+    record_rate: Frequency = Field(500.0, gt=0, description="record (DAQ) rate, e.g. \"500 Hz\"")
+    settle_band: Force = Field(units.gf_to_n(0.5), gt=0, description="settling band around the set tension")
+    friction: bool = Field(True, description="dancer-motor coulomb friction on (level in [plant])")
+    feedforward: bool = Field(False, description="disturbance feedforward on loop 1")
+    plant: PlantParams = Field(default_factory=PlantParams)
+    controller: ControllerConfig = Field(default_factory=ControllerConfig)
+    profile: SpeedProfile = Field(default_factory=SpeedProfile)
+    noise: LoadCellNoise = Field(default_factory=LoadCellNoise)
+    sensors: SensorModel = Field(default_factory=SensorModel)
+    theta_axis: ThetaAxis = Field(default_factory=ThetaAxis)
+
+    @property
+    def n_steps(self) -> int:
+        return int(round(self.duration * self.controller.sample_rate_hz))
+
+    @property
+    def decimation(self) -> int:
+        return max(1, int(round(self.controller.sample_rate_hz / self.record_rate)))
+
+    def effective_plant(self) -> PlantParams:
+        return self.plant if self.friction else self.plant.model_copy(update={"coulomb_friction_N": 0.0})
+
+
+# --- finding and loading scenario files ------------------------------------------------------
+
+def _package_dir(sub: str) -> Path:
+    return Path(str(resources.files("fogwind.tension") / sub))
+
+
+def shipped_scenarios() -> list[str]:
+    """Names of the scenarios the package ships (``tension/scenarios/*.toml``)."""
+    return sorted(p.stem for p in _package_dir("scenarios").glob("*.toml"))
+
+
+def calibration_path(name: str, relative_to: Path | None = None) -> Path:
+    """A shipped calibration by name, else a TOML path (relative to the scenario file)."""
+    shipped = _package_dir("calibration") / f"{name}.toml"
+    if shipped.is_file():
+        return shipped
+    path = Path(name)
+    if not path.is_absolute() and relative_to is not None:
+        path = relative_to.parent / path
+    if not path.is_file():
+        raise InputError(f"calibration {name!r}: neither a shipped calibration "
+                         f"({', '.join(shipped_calibrations())}) nor a file")
+    return path
+
+
+def shipped_calibrations() -> list[str]:
+    return sorted(p.stem for p in _package_dir("calibration").glob("*.toml"))
+
+
+def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def scenario_path(name_or_path: str | Path) -> Path:
+    """A shipped scenario by name, else a path to a user TOML file."""
+    shipped = _package_dir("scenarios") / f"{name_or_path}.toml"
+    if isinstance(name_or_path, str) and "/" not in name_or_path and shipped.is_file():
+        return shipped
+    path = Path(name_or_path)
+    if not path.exists():
+        raise InputError(f"{path}: no such scenario file, and not a shipped scenario "
+                         f"(shipped: {', '.join(shipped_scenarios())})")
+    return path
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """Read a scenario, merge it over its calibration and validate it.
+
+    Errors name the scenario file and the dotted key (one line, ``InputError``).
+    """
+    path = scenario_path(name_or_path)
+    data = read_toml(path)
+    cal_name = data.get("calibration", "chapter4")
+    if not isinstance(cal_name, str):
+        raise InputError(f"{path}: calibration: must be a name or a path string (got {cal_name!r})")
+    cal_file = calibration_path(cal_name, path)
+    cal = read_toml(cal_file)
+    data.setdefault("name", path.stem)
+    return validate(Scenario, _merge(cal, data), str(path))
+
+
+# --- running ------------------------------------------------------------------------------------
+
+@dataclass
+class SimulationResult:
+    """The record and metrics of one scenario run (SI arrays, metrics in grams)."""
+
+    scenario: Scenario
+    t: np.ndarray
+    signals: dict[str, np.ndarray]
+    metrics: dict[str, float]
+    diverged_at_s: float | None = None
+    extras: dict[str, Any] = field(default_factory=dict)
+
+    def tension_g(self) -> np.ndarray:
+        return units.n_to_gf(self.signals["tension_N"])
+
+    def to_json(self) -> dict[str, Any]:
+        return {"name": self.scenario.name, "diverged_at_s": self.diverged_at_s, **self.metrics}
+
+
+def tension_metrics(t: np.ndarray, tension_N: np.ndarray, set_N: float, motion_start_s: float,
+                    settle_band_N: float) -> dict[str, float]:
+    """Mean, std (whole record), peak deviation and settling time of a tension record.
+
+    ``settling_time_s``: time from the start of motion until the tension last leaves
+    the band ``set +- settle_band`` (0 if it never leaves it).
+    """
+    g = units.n_to_gf(tension_N)
+    dev = np.abs(tension_N - set_N)
+    outside = np.nonzero((dev > settle_band_N) & (t >= motion_start_s))[0]
+    settle = float(t[outside[-1]] - motion_start_s) if outside.size else 0.0
+    return {
+        "mean_g": float(g.mean()),
+        "std_g": float(g.std()),
+        "peak_deviation_g": float(units.n_to_gf(dev.max())),
+        "settling_time_s": settle,
+    }
+
+
+def feedforward_signal(sc: Scenario, f_p: np.ndarray) -> np.ndarray:
+    """Estimated product-fiber acceleration [m/s^2] from the configured source."""
+    dt = sc.controller.dt
+    if sc.controller.feedforward.source == "profile":
+        return fiber_acceleration_from_profile(f_p, dt)
+    theta, omega = sc.profile.angular_speed(sc.n_steps, dt)
+    u = theta_command(theta, omega, dt, sc.theta_axis.inertia_kgm2, sc.theta_axis.viscous_Nms, sc.theta_axis.unbalance_Nm)
+    return fiber_acceleration_from_theta_command(u, sc.theta_axis.inertia_kgm2, sc.profile.winding_radius_m)
+
+
+def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bool | None = None) -> SimulationResult:
+    """Simulate ``sc`` with the compiled kernel (ACTIVE tension mode from steady rest)."""
+    from fogwind.tension import kernel as K
+
+    plant = sc.effective_plant()
+    p = plant.to_array()
+    dt = sc.controller.dt
+    n = sc.n_steps
+    decim = sc.decimation
+    c = K.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(), daq_range_N=sc.sensors.daq_range_N(),
+                           encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length), decimation=decim)
+    flags = K.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
+    x = K.initial_state(plant, sc.tension, 0.0, gain1=sc.controller.gain1)
+    f_p = sc.profile.fiber_speed(n, dt)
+    ff = feedforward_signal(sc, f_p)
+    noise = sc.noise.samples(n, dt)
+    out = K.output_buffer(n, decim)
+    block = 20_000
+    rows = 0
+    diverged_at = None
+    show = progress if progress is not None else n > 200_000
+    task_iter = range(0, n, block)
+    bar = None
+    if show:
+        from rich.progress import Progress
+
+        bar = Progress(transient=True)
+        bar.start()
+        task = bar.add_task(f"simulating {sc.name}", total=n)
+    try:
+        for k0 in task_iter:
+            k1 = min(n, k0 + block)
+            r, div = K.step_closed_loop(x, p, c, flags, f_p[k0:k1], ff[k0:k1], noise[k0:k1], out[rows:])
+            rows += r
+            if bar is not None:
+                bar.update(task, advance=k1 - k0)
+            if div >= 0:
+                diverged_at = (k0 + div + 1) * dt
+                break
+    finally:
+        if bar is not None:
+            bar.stop()
+    rec = out[:rows]
+    signals = {name: rec[:, i].copy() for i, name in enumerate(K.OUT_NAMES) if name != "t"}
+    t = rec[:, K.O_T].copy()
+    if diverged_at is not None:
+        if raise_on_divergence:
+            raise DivergenceError(f"scenario {sc.name!r}: the loop diverged at t = {diverged_at:.3f} s "
+                                  "(tension, spool speed or dancer travel left its physical range; check the gains)")
+        metrics = {"mean_g": math.nan, "std_g": math.nan, "peak_deviation_g": math.nan, "settling_time_s": math.nan}
+    else:
+        metrics = tension_metrics(t, signals["tension_N"], sc.tension, sc.profile.rest_s, sc.settle_band)
+        metrics["std_measured_g"] = float(units.n_to_gf(signals["tension_meas_N"]).std())
+        metrics["dancer_peak_mm"] = float(np.abs(signals["dancer_pos_m"]).max() * 1e3)
+        metrics["fiber_paid_out_m"] = float(x[K.K_LPAID])
+        metrics["fiber_wound_m"] = float(x[K.K_LWOUND])
+    return SimulationResult(sc, t, signals, metrics, diverged_at)
+
+
+# --- plots ------------------------------------------------------------------------------------------
+
+def plot_result(res: SimulationResult, out_dir: Path, title: str | None = None) -> list[Path]:
+    """Thesis-style figures: tension and dancer position vs time (Figs 4.4-4.8, 4.13-4.15);
+    with friction, also the friction force and the dancer command (Figs 4.9/4.10)."""
+    from fogwind.cli_support import use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    sc = res.scenario
+    title = title or sc.name
+    files = []
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
+    ax1.plot(res.t, units.n_to_gf(res.signals["tension_N"]), lw=0.8, label="tension (plant)")
+    ax1.axhline(units.n_to_gf(sc.tension), color="k", lw=0.5, ls="--")
+    ax1.set_ylabel("tension [g]")
+    ax1.set_title(f"{title}: std {res.metrics['std_g']:.3f} g")
+    ax2.plot(res.t, res.signals["dancer_pos_m"] * 1e3, lw=0.8, color="tab:green")
+    ax2.set_ylabel("dancer position [mm, down +]")
+    ax2.set_xlabel("time [s]")
+    fig.tight_layout()
+    path = out_dir / f"{sc.name}_tension.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    files.append(path)
+    if sc.effective_plant().coulomb_friction_N > 0:
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
+        ax1.plot(res.t, units.n_to_gf(res.signals["friction_N"]), lw=0.6, color="tab:red")
+        ax1.set_ylabel("coulomb friction [gf]")
+        ax1.set_title(f"{title}: friction force and dancer command")
+        ax2.plot(res.t, units.n_to_gf(res.signals["dancer_force_N"]), lw=0.6)
+        ax2.set_ylabel("dancer command [gf]")
+        ax2.set_xlabel("time [s]")
+        fig.tight_layout()
+        path = out_dir / f"{sc.name}_friction.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        files.append(path)
+    return files
