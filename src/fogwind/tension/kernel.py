@@ -93,7 +93,8 @@ N_OUT = 11
 OUT_NAMES = ("t", "tension_meas_N", "tension_N", "tension1_N", "dancer_pos_m", "dancer_vel_mps",
              "spool_speed_radps", "supply_torque_Nm", "dancer_force_N", "friction_N", "fiber_speed_mps")
 
-N_EVENTS = 6  # slack 1, slack 2, upper stop, lower stop, spring probe, stick/slip
+N_EVENTS = 7  # slack 1, slack 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off
+FRICTION_EVENT = 5
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
 
 
@@ -139,12 +140,12 @@ def _events(y, e_d, fmode, q):
     else:
         g5 = fmode * y[K_PLD]  # slip: velocity in the slip direction
     return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
-            y[K_XD] - q[pl.P_XPROBE], g5)
+            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP])
 
 
 @njit(cache=True, inline="always")
 def _crossed(ga, gb, i):
-    if i == 5:  # friction: only a fall to zero (slip velocity, stick margin) counts
+    if i == FRICTION_EVENT:  # friction: only a fall to zero (slip velocity, stick margin) counts
         return (ga > 0.0 and gb <= 0.0) or (ga == 0.0 and gb < 0.0)
     return (ga > 0.0 and gb <= 0.0) or (ga < 0.0 and gb >= 0.0)
 
@@ -186,7 +187,7 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
         if first < 0:
             return y1, fmode
         g0 = ga[first]
-        if first == 5 and g0 == 0.0:
+        if first == FRICTION_EVENT and g0 == 0.0:
             # just broke away but the force falls back at once: it stays stuck
             fmode = pl.FRICTION_STICK
             splits += 1
@@ -209,7 +210,7 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
         y = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
         remaining -= tland
         splits += 1
-        if first == 5:
+        if first == FRICTION_EVENT:
             # slip reached zero velocity, or a stuck dancer's force exceeded the level
             y = _stopped(y)
             fmode = _friction_mode_at_rest(y, e_d, q)
@@ -301,6 +302,8 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         else:
             i2, d2, yp2, init2 = 0.0, 0.0, 0.0, 0.0
             e_d = min(max(bias_d, g2[4]), g2[5])
+        if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > fc:
+            fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
         if step % decim == 0:
             f_fric = _deriv(y, e_s, e_d, f_p[k], brake, fmode, q)[1]
             out[rows, O_T] = step * dt

@@ -37,7 +37,9 @@ Equations (taut, away from the end stops)::
 ``F_c`` is the coulomb friction of the dancer motor (stick/slip, see
 :func:`coulomb_friction`), ``F_stop`` the travel end stops, ``F_probe`` the passive
 spring probe at the top of the travel (pushes down on the dancer when it rises above
-``probe_position_m``), ``W`` a residual dancer weight (0 for the counterbalanced arm).
+``probe_position``; the probe is preloaded against its own stop, so the contact force
+rises continuously at the contact stiffness to the preload, then follows the probe
+spring), ``W`` a residual dancer weight (0 for the counterbalanced arm).
 The load cell reads ``T2``; at rest ``E_d = T1 + T2 = 2 T2`` (half the dancer force).
 
 The right-hand side is a numba-compiled function on plain floats and a parameter
@@ -161,7 +163,14 @@ def dancer_contact_force(x: float, v: float, p) -> float:
     elif x > p[P_XMAX]:
         f -= p[P_KSTOP] * (x - p[P_XMAX]) + (p[P_CSTOP] * v if v > 0.0 else 0.0)
     if x < p[P_XPROBE] and p[P_KPROBE] + p[P_FPROBE] > 0.0:
-        f += p[P_FPROBE] + p[P_KPROBE] * (p[P_XPROBE] - x)
+        # the preloaded probe rests on its own stop: contact builds up at the contact
+        # stiffness until it lifts the probe off (at the preload), then the probe spring
+        pen = p[P_XPROBE] - x
+        pen_lift = p[P_FPROBE] / p[P_KSTOP]
+        if pen <= pen_lift:
+            f += p[P_KSTOP] * pen
+        else:
+            f += p[P_FPROBE] + p[P_KPROBE] * (pen - pen_lift)
     return f
 
 

@@ -1,0 +1,169 @@
+"""The compiled closed-loop kernel: physics invariants, events, blocks, divergence."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from fogwind import units
+from fogwind.tension import control as ctl
+from fogwind.tension import kernel as K
+from fogwind.tension import plant as pl
+from fogwind.tension.profiles import SpeedProfile
+from fogwind.tension.simulate import load_scenario
+
+T_SET = units.gf_to_n(6.0)
+
+
+@pytest.fixture(scope="module")
+def cal():
+    """The chapter-4 calibration (gains, plant) via its slow-zone friction scenario."""
+    return load_scenario("slowzone_friction")
+
+
+def simulate(sc_plant, cfg, f_p, *, flags=None, x=None, decim=1, substeps=None, noise=None, ff=None, **carr):
+    p = sc_plant.to_array()
+    c = K.controller_array(cfg, sc_plant, decimation=decim, substeps=substeps, **carr)
+    flags = K.settings_array(tension_set_N=T_SET) if flags is None else flags
+    x = K.initial_state(sc_plant, T_SET, gain1=cfg.gain1) if x is None else x
+    n = len(f_p)
+    out = K.output_buffer(n, decim)
+    rows, div = K.step_closed_loop(x, p, c, flags, f_p, np.zeros(n) if ff is None else ff,
+                                   np.zeros(n) if noise is None else noise, out)
+    return x, out[:rows], div
+
+
+def test_steady_state_tension_is_half_the_dancer_force_at_rest(cal):
+    plant = cal.plant.model_copy(update={"coulomb_friction_N": 0.0})
+    x0 = K.initial_state(plant, T_SET)
+    x0[K.K_XK2] *= 1.3  # start off the set point; the loops bring it back
+    x, rec, div = simulate(plant, cal.controller, np.zeros(20000), x=x0)
+    assert div == -1
+    last = rec[-1]
+    assert last[K.O_TTRUE] == pytest.approx(T_SET, rel=1e-4)
+    assert last[K.O_TTRUE] == pytest.approx(last[K.O_ED] / 2, rel=1e-4)
+
+
+def test_steady_winding_pulley_drag_splits_the_tensions(cal):
+    plant = cal.plant.model_copy(update={"coulomb_friction_N": 0.0})
+    v = 0.02
+    x0 = K.initial_state(plant, T_SET, fiber_speed=v)
+    x, rec, div = simulate(plant, cal.controller, np.full(5000, v), x=x0)
+    assert div == -1
+    last = rec[-1]
+    drag = plant.B_rd * v / plant.r_d**2
+    assert last[K.O_TTRUE] - last[K.O_T1] == pytest.approx(drag, rel=1e-6)
+    assert last[K.O_ED] == pytest.approx(last[K.O_TTRUE] + last[K.O_T1], rel=1e-6)
+    assert last[K.O_WS] * plant.r_s == pytest.approx(v, rel=1e-6)
+
+
+def test_fiber_is_conserved(cal):
+    """Paid out = wound on + change of the loop's fiber length (2 x_d minus stretch)."""
+    plant = cal.plant
+    f_p = SpeedProfile(slow_zone=True, winding_radius_m=0.0128).fiber_speed(10000, 1e-3)
+    x0 = K.initial_state(plant, T_SET)
+    start = x0.copy()
+    x, rec, div = simulate(plant, cal.controller, f_p, x=x0)
+    assert div == -1
+    paid, wound = x[K.K_LPAID], x[K.K_LWOUND]
+    assert wound == pytest.approx(f_p.sum() * 1e-3, rel=1e-12)
+    loop_change = 2 * (x[K.K_XD] - start[K.K_XD]) - (x[K.K_XK1] + x[K.K_XK2] - start[K.K_XK1] - start[K.K_XK2])
+    assert paid > 0.1
+    assert paid == pytest.approx(wound + loop_change, abs=1e-10)
+
+
+def test_dancer_natural_frequency_matches_the_parameters():
+    plant = pl.PlantParams()
+    cfg = ctl.ControllerConfig()
+    x0 = K.initial_state(plant, T_SET)
+    x0[K.K_PLD] = plant.M_d * 1e-3  # a 1 mm/s kick
+    flags = K.settings_array(loop1=False, loop2=False, brake=True, dancer_bias_N=2 * T_SET)
+    dt = 1e-3
+    x, rec, div = simulate(plant, cfg, np.zeros(4000), x=x0, flags=flags)
+    xd = rec[:, K.O_XD] - rec[:, K.O_XD].mean()
+    up = np.nonzero((xd[:-1] < 0) & (xd[1:] >= 0))[0]
+    frac = -xd[up] / (xd[up + 1] - xd[up])
+    period = np.diff((up + frac) * dt).mean()
+    f_measured = 1.0 / period
+    # the linear model with the spool braked (spool states removed)
+    A = pl.linear_matrices(plant, with_position=True)[0]
+    keep = [1, 2, 3, 4, 5]
+    w_lin = np.abs(np.linalg.eigvals(A[np.ix_(keep, keep)]).imag).max()
+    assert f_measured == pytest.approx(w_lin / (2 * np.pi), rel=2e-3)
+    # and the mass on the two fiber springs, sqrt((k1 + k2) / M_d), within the pulley coupling
+    f_simple = np.sqrt((plant.k1 + plant.k2) / plant.M_d) / (2 * np.pi)
+    assert f_measured == pytest.approx(f_simple, rel=0.03)
+
+
+@given(st.lists(st.integers(1, 700), min_size=1, max_size=6))
+@settings(max_examples=25, deadline=None)
+def test_block_after_block_equals_one_call(blocks):
+    sc = load_scenario("slowzone_friction_noise")
+    plant, cfg = sc.plant, sc.controller
+    n = sum(blocks)
+    f_p = sc.profile.model_copy(update={"rest_s": 0.1}).fiber_speed(n, cfg.dt)
+    noise = sc.noise.samples(n, cfg.dt)
+    ff = ctl.fiber_acceleration_from_profile(f_p, cfg.dt)
+    flags = K.settings_array(tension_set_N=T_SET, feedforward=True)
+    x_one, rec_one, _ = simulate(plant, cfg, f_p, noise=noise, ff=ff, flags=flags, decim=3)
+    x = K.initial_state(plant, T_SET, gain1=cfg.gain1)
+    c = K.controller_array(cfg, plant, decimation=3)
+    rows = []
+    k0 = 0
+    for b in blocks:
+        out = K.output_buffer(b, 3)
+        r, _ = K.step_closed_loop(x, plant.to_array(), c, flags, f_p[k0:k0 + b], ff[k0:k0 + b], noise[k0:k0 + b], out)
+        rows.append(out[:r])
+        k0 += b
+    np.testing.assert_array_equal(np.vstack(rows), rec_one)
+    np.testing.assert_array_equal(x, x_one)
+
+
+def test_stuck_dancer_has_zero_velocity_and_friction_never_exceeds_its_level(cal):
+    sc = load_scenario("slowzone_friction")
+    from fogwind.tension.simulate import run_scenario
+
+    res = run_scenario(sc)
+    v = res.signals["dancer_vel_mps"]
+    f = res.signals["friction_N"]
+    fc = sc.plant.coulomb_friction_N
+    stuck = v == 0.0
+    assert 0.05 < stuck.mean() < 0.95  # it both sticks and slips
+    assert np.all(np.abs(f) <= fc * (1 + 1e-9))
+    assert np.all(np.abs(f[~stuck]) == pytest.approx(fc))
+
+
+def test_slack_segment_and_event_accuracy():
+    """A large mandrel at 90 dps slackens segment 1 (pulley drag); events keep RK4 accurate."""
+    sc = load_scenario("constant")
+    plant = sc.plant.model_copy(update={"coulomb_friction_N": 0.0})
+    f_p = sc.profile.model_copy(update={"winding_radius_m": 0.04}).fiber_speed(4000, 1e-3)
+    _, rec1, d1 = simulate(plant, sc.controller, f_p, substeps=1)
+    _, rec16, d16 = simulate(plant, sc.controller, f_p, substeps=16)
+    assert d1 == d16 == -1
+    t1 = rec16[:, K.O_T1]
+    assert np.any(t1 == 0.0) and np.all(t1 >= 0.0)  # slack episodes, never negative
+    err_g = units.n_to_gf(np.abs(rec1[:, K.O_TTRUE] - rec16[:, K.O_TTRUE])).max()
+    assert err_g < 1e-3
+
+
+def test_unstable_gains_are_reported_as_divergence():
+    plant = pl.PlantParams()
+    cfg = ctl.ControllerConfig(loop2=ctl.PIDGains(kp=60.0, ki=500.0, kd=0.0, out_min=-50, out_max=50))
+    f_p = SpeedProfile().fiber_speed(5000, 1e-3)
+    x, rec, div = simulate(plant, cfg, f_p)
+    assert 0 <= div < 5000
+    assert x[K.K_STEP] == div + 1
+    assert np.all(np.isfinite(rec))
+
+
+def test_loops_off_hold_the_bias_commands():
+    plant = pl.PlantParams()
+    cfg = ctl.ControllerConfig()
+    flags = K.settings_array(loop1=False, loop2=False, brake=True, dancer_bias_N=0.05, supply_bias_Nm=-0.001)
+    x, rec, div = simulate(plant, cfg, np.zeros(100), flags=flags)
+    np.testing.assert_allclose(rec[:, K.O_ED], 0.05)
+    np.testing.assert_allclose(rec[:, K.O_ES], -0.001)
+    np.testing.assert_allclose(rec[:, K.O_WS], 0.0)  # braked spool stays still
