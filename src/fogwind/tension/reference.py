@@ -30,7 +30,7 @@ from typing import Callable
 import numpy as np
 
 from fogwind.tension.plant import (
-    N_STATES, P_XMAX, P_XMIN, P_XPROBE, S_PLD, S_XD, S_XK1, S_XK2, STATE_NAMES, PlantParams,
+    N_STATES, P_FPROBE, P_KSTOP, P_XMAX, P_XMIN, P_XPROBE, S_PLD, S_XD, S_XK1, S_XK2, STATE_NAMES, PlantParams,
     linear_matrices, plant_rhs,
 )
 
@@ -119,8 +119,11 @@ def _speed_on_interval(fiber_speed: FiberSpeed, k: int) -> Callable[[float], flo
 
 
 def _kink_events(p: np.ndarray) -> list:
-    """solve_ivp event functions at the plant's kinks: slack/taut, stops, probe."""
-    levels = ((S_XK1, 0.0), (S_XK2, 0.0), (S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]))
+    """solve_ivp event functions at the plant's kinks: slack/taut, stops, probe contact
+    and probe lift-off (see :func:`fogwind.tension.plant.dancer_contact_force`)."""
+    lift = p[P_XPROBE] - p[P_FPROBE] / p[P_KSTOP]  # the probe lifts off its own stop
+    levels = ((S_XK1, 0.0), (S_XK2, 0.0), (S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]),
+              (S_XD, lift))
 
     def make(i: int, level: float):
         def event(t, x):
