@@ -8,15 +8,16 @@ are compared on the same disturbance). Scenarios run in a numba ``prange`` loop;
 kernel is driven in blocks of ``block_steps`` steps whose rows are folded into
 streaming metrics, so no full record is ever held (memory O(threads x block)).
 
-Metrics (per scenario, from the true load-cell tension ``T`` at every control instant
-from ``metrics_from_s`` on; ``d = T - T_set``):
+Metrics (per scenario), the definitions of :func:`fogwind.tension.simulate.tension_metrics`
+computed on the same record (the kernel's output rows, one every ``c[C_DECIM]`` steps), from
+the true load-cell tension ``T`` with ``d = T - T_set``:
 
 ``mean_g``, ``std_g``
-    mean and standard deviation of ``T`` [gram-force].
-``peak_dev_g``
+    mean and standard deviation of ``T`` over the whole record [gram-force].
+``peak_deviation_g``
     ``max |d|`` [gram-force].
 ``settling_time_s``
-    time of the last sample with ``|d|`` above the band (0 if none) [s from t = 0].
+    time from the start of motion until ``|d|`` last exceeds the band (0 if never) [s].
 ``diverged_at_s``
     time the kernel reported divergence (unstable gains), NaN if it did not; the other
     metrics of a diverged scenario are NaN.
@@ -32,7 +33,7 @@ from numba import njit, prange
 from fogwind import units
 from fogwind.tension import kernel as kn
 
-METRIC_NAMES = ("mean_g", "std_g", "peak_dev_g", "settling_time_s", "diverged_at_s")
+METRIC_NAMES = ("mean_g", "std_g", "peak_deviation_g", "settling_time_s", "diverged_at_s")
 M_MEAN, M_STD, M_PEAK, M_SETTLE, M_DIVERGED = range(5)
 N_METRICS = 5
 
@@ -41,12 +42,9 @@ DEFAULT_CHUNK = 256
 
 
 @njit(cache=True, inline="always")
-def _fold_rows(out, rows, t_set, band, t_from, acc):
+def _fold_rows(out, rows, t_set, band, motion_start, acc):
     """Fold kernel output rows into ``acc = [n, sum d, sum d^2, max |d|, t_last_out]``."""
     for r in range(rows):
-        t = out[r, kn.O_T]
-        if t < t_from:
-            continue
         d = out[r, kn.O_TTRUE] - t_set
         acc[0] += 1.0
         acc[1] += d
@@ -54,45 +52,41 @@ def _fold_rows(out, rows, t_set, band, t_from, acc):
         a = abs(d)
         if a > acc[3]:
             acc[3] = a
-        if a > band:
+        t = out[r, kn.O_T]
+        if a > band and t >= motion_start:
             acc[4] = t
 
 
 @njit(cache=True)
-def _scenario(x, p, c, flags, f_p, ff, noise, block, t_set, band, t_from, out, acc, res):
+def _scenario(x, p, c, flags, f_p, ff, noise, block, t_set, band, motion_start, out, acc, res):
     """Run one scenario in blocks; write its metrics into ``res`` (N_METRICS,)."""
     n = f_p.shape[0]
     dt = c[kn.C_DT]
-    for i in range(5):
-        acc[i] = 0.0
+    acc[:] = 0.0
+    acc[4] = -np.inf
     diverged = np.nan
     k0 = 0
     while k0 < n:
         k1 = min(k0 + block, n)
         rows, div = kn.step_closed_loop(x, p, c, flags, f_p[k0:k1], ff[k0:k1], noise[k0:k1], out)
-        _fold_rows(out, rows, t_set, band, t_from, acc)
+        _fold_rows(out, rows, t_set, band, motion_start, acc)
         if div >= 0:
             diverged = (k0 + div + 1) * dt
             break
         k0 = k1
     gram = 1.0 / 9.80665e-3
+    res[:] = np.nan
     if np.isnan(diverged) and acc[0] > 0:
         mean_d = acc[1] / acc[0]
-        var = acc[2] / acc[0] - mean_d * mean_d
         res[M_MEAN] = (t_set + mean_d) * gram
-        res[M_STD] = np.sqrt(max(var, 0.0)) * gram
+        res[M_STD] = np.sqrt(max(acc[2] / acc[0] - mean_d * mean_d, 0.0)) * gram
         res[M_PEAK] = acc[3] * gram
-        res[M_SETTLE] = acc[4]
-    else:
-        res[M_MEAN] = np.nan
-        res[M_STD] = np.nan
-        res[M_PEAK] = np.nan
-        res[M_SETTLE] = np.nan
+        res[M_SETTLE] = acc[4] - motion_start if acc[4] >= motion_start else 0.0
     res[M_DIVERGED] = diverged
 
 
 @njit(cache=True, parallel=True)
-def _batch(x0, p, c, flags, f_p, ff, noise, block, t_set, band, t_from, metrics):
+def _batch(x0, p, c, flags, f_p, ff, noise, block, t_set, band, motion_start, metrics):
     m = x0.shape[0]
     for i in prange(m):
         x = x0[i].copy()
@@ -100,9 +94,8 @@ def _batch(x0, p, c, flags, f_p, ff, noise, block, t_set, band, t_from, metrics)
         out = np.empty((block // decim + 1, kn.N_OUT))
         acc = np.empty(5)
         res = np.empty(N_METRICS)
-        _scenario(x, p[i], c[i], flags, f_p, ff, noise, block, t_set, band, t_from, out, acc, res)
-        for j in range(N_METRICS):
-            metrics[i, j] = res[j]
+        _scenario(x, p[i], c[i], flags, f_p, ff, noise, block, t_set, band, motion_start, out, acc, res)
+        metrics[i, :] = res
 
 
 @dataclass
@@ -168,7 +161,7 @@ def run_batch(
     *,
     tension_set_N: float,
     band_N: float = units.gf_to_n(0.5),
-    metrics_from_s: float = 0.0,
+    motion_start_s: float = 0.0,
     block_steps: int = 2000,
     chunk: int = DEFAULT_CHUNK,
     progress: bool = False,
@@ -186,7 +179,7 @@ def run_batch(
     f_p, ff, noise : (n,) shared per-step inputs [m/s], [m/s^2], [N].
     tension_set_N : set tension the deviations are taken from [N].
     band_N : settling band half-width [N] (default 0.5 g).
-    metrics_from_s : metrics ignore samples before this time [s].
+    motion_start_s : start of the product-spool motion, origin of the settling time [s].
     block_steps : kernel steps per call inside a scenario (output buffer size).
     chunk : scenarios per parallel call (granularity of the progress bar).
     progress : show a rich progress bar with ETA.
@@ -211,7 +204,7 @@ def run_batch(
 
     def run(a: int, b: int) -> None:
         _batch(x0[a:b], p[a:b], c[a:b], flags, f_p, ff, noise, block, tension_set_N, band_N,
-               metrics_from_s, metrics[a:b])
+               motion_start_s, metrics[a:b])
 
     if progress:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
@@ -228,3 +221,133 @@ def run_batch(
             run(a, min(a + chunk, m))
     dt = float(c[0, kn.C_DT])
     return BatchResult(metrics, labels or [], duration_s=n * dt, wall_s=time.perf_counter() - t0)
+
+
+# --- scenarios and gain grids (plain Python) --------------------------------------------------
+
+#: Dotted keys a grid may vary: they change the plant or the controller, not the shared
+#: per-step inputs (profile, noise, sample rate, feedforward source).
+GRID_KEYS_ALLOWED = ("controller.loop1.", "controller.loop2.", "controller.gain1",
+                     "controller.feedforward.gain", "plant.")
+
+
+@dataclass
+class KernelInputs:
+    """Everything one kernel run of a scenario needs (SI arrays, see kernel docs)."""
+
+    x0: np.ndarray
+    p: np.ndarray
+    c: np.ndarray
+    flags: np.ndarray
+    f_p: np.ndarray
+    ff: np.ndarray
+    noise: np.ndarray
+    tension_N: float
+    band_N: float
+    motion_start_s: float
+
+
+def scenario_arrays(sc, *, shared: KernelInputs | None = None) -> KernelInputs:
+    """Kernel arrays of a :class:`fogwind.tension.simulate.Scenario`, built as
+    :func:`fogwind.tension.simulate.run_scenario` builds them.
+
+    With ``shared`` the per-step inputs (``flags, f_p, ff, noise``) are taken from it and
+    only the plant, controller and initial state are rebuilt (a grid point).
+    """
+    from fogwind.tension.simulate import feedforward_signal
+
+    plant = sc.effective_plant()
+    c = kn.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(),
+                            daq_range_N=sc.sensors.daq_range_N(),
+                            encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length),
+                            decimation=sc.decimation)
+    x0 = kn.initial_state(plant, sc.tension, 0.0, gain1=sc.controller.gain1)
+    if shared is None:
+        n, dt = sc.n_steps, sc.controller.dt
+        f_p = sc.profile.fiber_speed(n, dt)
+        flags = kn.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
+        shared = KernelInputs(x0, plant.to_array(), c, flags, f_p, feedforward_signal(sc, f_p),
+                              sc.noise.samples(n, dt), sc.tension, sc.settle_band, sc.profile.rest_s)
+    return KernelInputs(x0, plant.to_array(), c, shared.flags, shared.f_p, shared.ff, shared.noise,
+                        shared.tension_N, shared.band_N, shared.motion_start_s)
+
+
+def expand_grid(axes: dict[str, list[float]]) -> list[dict[str, float]]:
+    """All combinations of the axis values (floats), the last axis varying fastest."""
+    import itertools
+
+    keys = list(axes)
+    values = [[float(v) for v in axes[k]] for k in keys]
+    return [dict(zip(keys, combo)) for combo in itertools.product(*values)]
+
+
+def _check_axes(axes: dict[str, list[float]], source: str) -> None:
+    from fogwind.errors import InputError
+
+    if not axes:
+        raise InputError(f"{source}: [grid] is empty: give at least one key = [values]")
+    for key, values in axes.items():
+        if not key.startswith(GRID_KEYS_ALLOWED) or key.endswith("."):
+            raise InputError(f"{source}: grid.{key}: only plant and loop-gain keys can vary "
+                             f"(keys starting with {', '.join(GRID_KEYS_ALLOWED)})")
+        if len(values) == 0:
+            raise InputError(f"{source}: grid.{key}: no values")
+
+
+def _with_value(data: dict, dotted: str, value: float, source: str) -> dict:
+    """Copy of the nested dict ``data`` with ``dotted`` set (the key must exist)."""
+    from fogwind.errors import InputError
+
+    head, _, rest = dotted.partition(".")
+    if head not in data:
+        raise InputError(f"{source}: unknown key {head!r}")
+    out = dict(data)
+    if rest:
+        if not isinstance(data[head], dict):
+            raise InputError(f"{source}: {head!r} is not a table")
+        out[head] = _with_value(data[head], rest, value, source)
+    else:
+        out[head] = value
+    return out
+
+
+def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
+    """Validate every grid point of ``axes`` over the scenario ``base``.
+
+    Returns ``(labels, x0, p, c, shared)``: one row of ``x0, p, c`` per grid point and the
+    shared :class:`KernelInputs`. A key that does not exist or a value the plant or
+    controller model rejects raises ``InputError`` naming ``source`` and the key.
+    """
+    from fogwind.config import validate
+    from fogwind.tension.control import ControllerConfig
+    from fogwind.tension.plant import PlantParams
+
+    _check_axes(axes, source)
+    labels = expand_grid(axes)
+    shared = scenario_arrays(base)
+    m = len(labels)
+    x0 = np.empty((m, kn.N_KSTATE))
+    p = np.empty((m, shared.p.shape[0]))
+    c = np.empty((m, kn.N_CTRL))
+    dumps = {"controller": base.controller.model_dump(), "plant": base.plant.model_dump()}
+    models = {"controller": ControllerConfig, "plant": PlantParams}
+    for i, label in enumerate(labels):
+        changed = {}
+        for key, value in label.items():
+            top, rest = key.split(".", 1)
+            changed[top] = _with_value(changed.get(top, dumps[top]), rest, value, f"{source}: grid.{key}")
+        update = {top: validate(models[top], data, f"{source} grid point {label}") for top, data in changed.items()}
+        k = scenario_arrays(base.model_copy(update=update), shared=shared)
+        x0[i], p[i], c[i] = k.x0, k.p, k.c
+    return labels, x0, p, c, shared
+
+
+def run_grid(base, axes: dict[str, list[float]], *, source: str = "grid", progress: bool = False,
+             block_steps: int = 2000) -> BatchResult:
+    """Run the scenario ``base`` (a :class:`~fogwind.tension.simulate.Scenario`) at every
+    grid point of ``axes`` (dotted key -> values); returns the per-point metrics."""
+    labels, x0, p, c, shared = grid_scenarios(base, axes, source)
+    return run_batch(x0, p, c, shared.flags, shared.f_p, shared.ff, shared.noise,
+                     tension_set_N=shared.tension_N, band_N=shared.band_N,
+                     motion_start_s=shared.motion_start_s, block_steps=block_steps,
+                     progress=progress, labels=labels)
