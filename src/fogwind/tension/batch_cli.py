@@ -1,0 +1,154 @@
+"""``fogwind tension batch GRID.toml``: one scenario over a grid of gains, in parallel.
+
+The grid file names a scenario (shipped name or path, relative to the grid file) and the
+values of each dotted key to vary::
+
+    scenario = "slowzone_friction_noise"
+    [grid]
+    "controller.loop1.kp" = [0.4, 0.68, 1.0]
+    "controller.loop2.kp" = { start = 1.0, stop = 4.0, num = 7 }
+
+Every combination is run (the last key varying fastest). Writes ``batch.csv`` (one row
+per grid point), ``batch.json`` and ``batch.png`` (std over the grid) to the report folder.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional, Union
+
+import typer
+from pydantic import Field
+
+from fogwind.config import StrictModel
+
+
+class Linspace(StrictModel):
+    """``num`` evenly spaced values from ``start`` to ``stop`` (both included)."""
+
+    start: float
+    stop: float
+    num: int = Field(..., ge=1, le=100_000)
+
+    def values(self) -> list[float]:
+        import numpy as np
+
+        return [float(v) for v in np.linspace(self.start, self.stop, self.num)]
+
+
+class GridSpec(StrictModel):
+    """A batch: one scenario, a grid of plant/controller values."""
+
+    scenario: str = Field(..., description="shipped scenario name or TOML path (relative to this file)")
+    grid: dict[str, Union[list[float], Linspace]] = Field(..., description="dotted key -> values")
+    block_steps: int = Field(2000, ge=1, description="kernel steps per call inside a scenario")
+
+    def axes(self) -> dict[str, list[float]]:
+        return {k: (v.values() if isinstance(v, Linspace) else [float(x) for x in v]) for k, v in self.grid.items()}
+
+
+def load_grid(path: Path):
+    """Read and validate a grid file; returns ``(spec, scenario)``."""
+    from fogwind.config import read_toml, validate
+    from fogwind.errors import InputError
+    from fogwind.tension.simulate import load_scenario, shipped_scenarios
+
+    if not path.is_file():
+        raise InputError(f"{path}: no such grid file")
+    spec = validate(GridSpec, read_toml(path), str(path))
+    name = spec.scenario
+    if name not in shipped_scenarios():
+        candidate = Path(name)
+        name = str(candidate if candidate.is_absolute() else path.parent / candidate)
+    return spec, load_scenario(name)
+
+
+def write_report(result, axes: dict[str, list[float]], folder: Path, title: str) -> list[Path]:
+    """``batch.csv``, ``batch.json`` and ``batch.png`` (std_g over the grid) in ``folder``."""
+    import csv
+
+    import numpy as np
+
+    from fogwind.cli_support import to_json_text, use_agg
+    from fogwind.tension.batch import METRIC_NAMES
+
+    keys = list(axes)
+    csv_path = folder / "batch.csv"
+    with csv_path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(keys + list(METRIC_NAMES))
+        for label, row in zip(result.labels, result.metrics):
+            w.writerow([label[k] for k in keys] + [f"{v:.6g}" for v in row])
+    json_path = folder / "batch.json"
+    json_path.write_text(to_json_text(result.to_json()) + "\n")
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    std = result.column("std_g")
+    fig, ax = plt.subplots(figsize=(6.5, 4.8))
+    if len(keys) == 2:
+        a, b = (np.asarray(axes[k]) for k in keys)
+        img = ax.pcolormesh(b, a, std.reshape(len(a), len(b)), shading="nearest", cmap="viridis")
+        fig.colorbar(img, ax=ax, label="tension std [g] (blank: diverged)")
+        ax.set_xlabel(keys[1])
+        ax.set_ylabel(keys[0])
+    elif len(keys) == 1:
+        ax.plot(axes[keys[0]], std, "o-", ms=3)
+        ax.set_xlabel(keys[0])
+        ax.set_ylabel("tension std [g]")
+    else:
+        ax.plot(np.sort(std[~np.isnan(std)]), lw=1)
+        ax.set_xlabel("grid points, sorted")
+        ax.set_ylabel("tension std [g]")
+    ax.set_title(f"{title}: {result.n_scenarios} points, {result.n_diverged} diverged")
+    fig.tight_layout()
+    png = folder / "batch.png"
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return [csv_path, json_path, png]
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``fogwind tension batch`` (into an existing ``tension`` group if there is one)."""
+    group = next((g.typer_instance for g in app.registered_groups if g.name == "tension"), None)
+    if group is None:
+        group = typer.Typer(help="Tension-control tools.", no_args_is_help=True)
+        app.add_typer(group, name="tension")
+
+    @group.command("batch")
+    def batch(
+        grid_file: Path = typer.Argument(..., help="Grid TOML: scenario = NAME, \\[grid] dotted keys -> values."),
+        out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/batch/NAME)."),
+        json_output: bool = typer.Option(False, "--json", help="Print the summary and the best points as JSON."),
+        top: int = typer.Option(10, "--top", min=0, help="Grid points listed (best std first)."),
+        progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar with ETA."),
+    ):
+        """Run one scenario at every point of a gain grid, both cores; rank by tension std."""
+        import numpy as np
+
+        from fogwind.cli_support import ensure_dir, print_json
+        from fogwind.tension.batch import run_grid
+
+        spec, sc = load_grid(grid_file)
+        axes = spec.axes()
+        result = run_grid(sc, axes, source=str(grid_file), progress=progress, block_steps=spec.block_steps)
+        folder = ensure_dir(out or Path("reports") / "batch" / grid_file.stem)
+        files = write_report(result, axes, folder, sc.name)
+        order = np.argsort(np.nan_to_num(result.column("std_g"), nan=np.inf), kind="stable")[:top]
+        rows = result.to_json()["scenarios"]
+        payload = {k: v for k, v in result.to_json().items() if k != "scenarios"}
+        payload.update({"scenario": sc.name, "top": [rows[i] for i in order], "report": str(folder),
+                        "files": [str(f) for f in files]})
+        if json_output:
+            print_json(payload)
+            return
+        typer.echo(f"{sc.name}: {result.n_scenarios} grid points x {result.duration_s:g} s in "
+                   f"{result.wall_s:.2f} s wall, {result.n_diverged} diverged")
+        for i in order:
+            row = rows[i]
+            if row["std_g"] is None or np.isnan(row["std_g"]):
+                continue
+            keys = ", ".join(f"{k}={row[k]:.6g}" for k in axes)
+            typer.echo(f"  std {row['std_g']:.4f} g  peak {row['peak_deviation_g']:.3f} g  {keys}")
+        typer.echo(f"report: {folder}")
