@@ -67,15 +67,15 @@ def test_unstable_gains_are_reported_as_divergence_with_the_time():
     assert res.best() == 0
 
 
-def test_results_do_not_depend_on_chunking_or_order():
+def test_results_do_not_depend_on_workers_chunking_blocks_or_order():
     sc = short("slowzone_friction_noise", 2.0)
     labels, x0, p, c, sh = batch.grid_scenarios(sc, {"controller.loop2.kp": [1.0, 2.0, 3.0, 4.0],
                                                      "controller.loop2.ki": [0.5, 1.75, 3.0]})
     args = (sh.flags, sh.f_p, sh.ff, sh.noise)
     kw = {"tension_set_N": sh.tension_N, "band_N": sh.band_N, "motion_start_s": sh.motion_start_s}
-    a = batch.run_batch(x0, p, c, *args, chunk=1, **kw).metrics
-    b = batch.run_batch(x0, p, c, *args, chunk=256, block_steps=777, **kw).metrics
-    rev = batch.run_batch(x0[::-1], p[::-1], c[::-1], *args, **kw).metrics[::-1]
+    a = batch.run_batch(x0, p, c, *args, chunk=1, workers=2, **kw).metrics
+    b = batch.run_batch(x0, p, c, *args, chunk=256, block_steps=777, workers=1, **kw).metrics
+    rev = batch.run_batch(x0[::-1], p[::-1], c[::-1], *args, chunk=5, **kw).metrics[::-1]
     np.testing.assert_array_equal(a, b)
     np.testing.assert_array_equal(a, rev)
     assert len({tuple(r) for r in a}) == len(a)  # the gains do change the result

@@ -4,9 +4,13 @@ Each scenario is one call sequence of the compiled stepping kernel
 (:func:`fogwind.tension.kernel.step_closed_loop`) with its own plant parameters,
 controller array and initial state; all scenarios share the per-step inputs (product
 fiber speed, feedforward signal, load-cell noise: common random numbers, so gain sets
-are compared on the same disturbance). Scenarios run in a numba ``prange`` loop; the
-kernel is driven in blocks of ``block_steps`` steps whose rows are folded into
-streaming metrics, so no full record is ever held (memory O(threads x block)).
+are compared on the same disturbance). Scenarios are shared out in chunks to worker
+processes forked after the kernel is compiled (one per CPU); inside a scenario the
+kernel runs in blocks of ``block_steps`` steps whose rows are folded into streaming
+metrics, so no full record is ever held (memory O(workers x block)). Processes rather
+than a numba ``prange`` loop: a compiled caller of the kernel re-links and re-optimizes
+the whole kernel (measured: 8-11 s more cold compile), the forked workers reuse the
+parent's compiled code.
 
 Metrics (per scenario), the definitions of :func:`fogwind.tension.simulate.tension_metrics`
 computed on the same record (the kernel's output rows, one every ``c[C_DECIM]`` steps), from
@@ -28,7 +32,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from fogwind import units
 from fogwind.tension import kernel as kn
@@ -37,13 +41,18 @@ METRIC_NAMES = ("mean_g", "std_g", "peak_deviation_g", "settling_time_s", "diver
 M_MEAN, M_STD, M_PEAK, M_SETTLE, M_DIVERGED = range(5)
 N_METRICS = 5
 
-#: Scenarios per parallel call: the progress bar advances between calls.
-DEFAULT_CHUNK = 256
+#: Scenarios per work item: the progress bar advances between items.
+DEFAULT_CHUNK = 100
 
 
-@njit(cache=True, inline="always")
-def _fold_rows(out, rows, t_set, band, motion_start, acc):
-    """Fold kernel output rows into ``acc = [n, sum d, sum d^2, max |d|, t_last_out]``."""
+@njit(cache=True)
+def fold_rows(out, rows, t_set, band, motion_start, acc):
+    """Fold kernel output rows into ``acc = [n, sum d, sum d^2, max |d|, t_last_out]``.
+
+    ``d = T - t_set`` for the true load-cell tension ``T = out[:, O_TTRUE]`` [N];
+    ``t_last_out`` is the time of the last row at or after ``motion_start`` with
+    ``|d| > band`` (start it at ``-inf``). Streaming: call once per kernel block.
+    """
     for r in range(rows):
         d = out[r, kn.O_TTRUE] - t_set
         acc[0] += 1.0
@@ -57,45 +66,55 @@ def _fold_rows(out, rows, t_set, band, motion_start, acc):
             acc[4] = t
 
 
-@njit(cache=True)
-def _scenario(x, p, c, flags, f_p, ff, noise, block, t_set, band, motion_start, out, acc, res):
-    """Run one scenario in blocks; write its metrics into ``res`` (N_METRICS,)."""
-    n = f_p.shape[0]
-    dt = c[kn.C_DT]
-    acc[:] = 0.0
-    acc[4] = -np.inf
-    diverged = np.nan
-    k0 = 0
-    while k0 < n:
-        k1 = min(k0 + block, n)
-        rows, div = kn.step_closed_loop(x, p, c, flags, f_p[k0:k1], ff[k0:k1], noise[k0:k1], out)
-        _fold_rows(out, rows, t_set, band, motion_start, acc)
-        if div >= 0:
-            diverged = (k0 + div + 1) * dt
-            break
-        k0 = k1
-    gram = 1.0 / 9.80665e-3
-    res[:] = np.nan
-    if np.isnan(diverged) and acc[0] > 0:
+def new_accumulator() -> np.ndarray:
+    """Empty accumulator for :func:`fold_rows`."""
+    return np.array([0.0, 0.0, 0.0, 0.0, -np.inf])
+
+
+def metrics_from_accumulator(acc: np.ndarray, t_set: float, motion_start: float,
+                             diverged_at: float = np.nan) -> np.ndarray:
+    """The ``METRIC_NAMES`` row from a :func:`fold_rows` accumulator."""
+    res = np.full(N_METRICS, np.nan)
+    res[M_DIVERGED] = diverged_at
+    if np.isnan(diverged_at) and acc[0] > 0:
         mean_d = acc[1] / acc[0]
-        res[M_MEAN] = (t_set + mean_d) * gram
-        res[M_STD] = np.sqrt(max(acc[2] / acc[0] - mean_d * mean_d, 0.0)) * gram
-        res[M_PEAK] = acc[3] * gram
+        res[M_MEAN] = units.n_to_gf(t_set + mean_d)
+        res[M_STD] = units.n_to_gf(np.sqrt(max(acc[2] / acc[0] - mean_d * mean_d, 0.0)))
+        res[M_PEAK] = units.n_to_gf(acc[3])
         res[M_SETTLE] = acc[4] - motion_start if acc[4] >= motion_start else 0.0
-    res[M_DIVERGED] = diverged
+    return res
 
 
-@njit(cache=True, parallel=True)
-def _batch(x0, p, c, flags, f_p, ff, noise, block, t_set, band, motion_start, metrics):
-    m = x0.shape[0]
-    for i in prange(m):
-        x = x0[i].copy()
-        decim = max(1, int(c[i, kn.C_DECIM]))
-        out = np.empty((block // decim + 1, kn.N_OUT))
-        acc = np.empty(5)
-        res = np.empty(N_METRICS)
-        _scenario(x, p[i], c[i], flags, f_p, ff, noise, block, t_set, band, motion_start, out, acc, res)
-        metrics[i, :] = res
+# The arrays of the batch being run: set before the worker processes are forked, so the
+# workers read them (copy-on-write) instead of receiving them through pipes.
+_JOB: dict = {}
+
+
+def _run_range(a: int, b: int) -> tuple[int, np.ndarray]:
+    """Scenarios ``a:b`` of the current job, one after the other; their metrics rows."""
+    j = _JOB
+    n, block = j["f_p"].shape[0], j["block"]
+    metrics = np.empty((b - a, N_METRICS))
+    for i in range(a, b):
+        x = j["x0"][i].copy()
+        p, c = j["p"][i], j["c"][i]
+        out = np.empty((block // max(1, int(c[kn.C_DECIM])) + 1, kn.N_OUT))
+        acc = new_accumulator()
+        diverged = np.nan
+        for k0 in range(0, n, block):
+            k1 = min(k0 + block, n)
+            rows, div = kn.step_closed_loop(x, p, c, j["flags"], j["f_p"][k0:k1], j["ff"][k0:k1],
+                                            j["noise"][k0:k1], out)
+            fold_rows(out, rows, j["t_set"], j["band"], j["motion_start"], acc)
+            if div >= 0:
+                diverged = (k0 + div + 1) * float(c[kn.C_DT])
+                break
+        metrics[i - a] = metrics_from_accumulator(acc, j["t_set"], j["motion_start"], diverged)
+    return a, metrics
+
+
+def _run_chunk(bounds: tuple[int, int]) -> tuple[int, np.ndarray]:
+    return _run_range(*bounds)
 
 
 @dataclass
@@ -162,12 +181,13 @@ def run_batch(
     tension_set_N: float,
     band_N: float = units.gf_to_n(0.5),
     motion_start_s: float = 0.0,
-    block_steps: int = 2000,
+    block_steps: int = 10_000,
     chunk: int = DEFAULT_CHUNK,
+    workers: int | None = None,
     progress: bool = False,
     labels: list[dict] | None = None,
 ) -> BatchResult:
-    """Run ``m`` scenarios of ``len(f_p)`` control steps in parallel.
+    """Run ``m`` scenarios of ``len(f_p)`` control steps, in parallel worker processes.
 
     Parameters
     ----------
@@ -181,45 +201,71 @@ def run_batch(
     band_N : settling band half-width [N] (default 0.5 g).
     motion_start_s : start of the product-spool motion, origin of the settling time [s].
     block_steps : kernel steps per call inside a scenario (output buffer size).
-    chunk : scenarios per parallel call (granularity of the progress bar).
+    chunk : scenarios per work item (granularity of the progress bar).
+    workers : worker processes (default: one per CPU; 1 runs in this process).
     progress : show a rich progress bar with ETA.
     labels : per-scenario dicts copied into :meth:`BatchResult.to_json`.
+
+    Notes
+    -----
+    The kernel is compiled (or loaded from numba's cache) in this process before the
+    workers are forked, so they start without compiling. Results do not depend on
+    ``workers``, ``chunk`` or ``block_steps``.
     """
+    import multiprocessing as mp
+    import os
     import time
 
     arrays = [np.asarray(a) for a in (x0, p, c)]
     m = max(a.shape[0] if a.ndim == 2 else 1 for a in arrays)
-    x0 = _rows(x0, m, kn.N_KSTATE, "x0")
-    p = _rows(p, m, p.shape[-1], "p")
-    c = _rows(c, m, kn.N_CTRL, "c")
-    f_p, ff, noise = (np.ascontiguousarray(a, dtype=np.float64) for a in (f_p, ff, noise))
-    n = f_p.shape[0]
-    if ff.shape != (n,) or noise.shape != (n,):
+    job = {
+        "x0": _rows(x0, m, kn.N_KSTATE, "x0"), "p": _rows(p, m, np.asarray(p).shape[-1], "p"),
+        "c": _rows(c, m, kn.N_CTRL, "c"), "flags": np.ascontiguousarray(flags, dtype=np.float64),
+        "block": max(1, int(block_steps)), "t_set": float(tension_set_N), "band": float(band_N),
+        "motion_start": float(motion_start_s),
+    }
+    for name, a in (("f_p", f_p), ("ff", ff), ("noise", noise)):
+        job[name] = np.ascontiguousarray(a, dtype=np.float64)
+    n = job["f_p"].shape[0]
+    if job["ff"].shape != (n,) or job["noise"].shape != (n,):
         raise ValueError("f_p, ff and noise must have the same length")
-    flags = np.ascontiguousarray(flags, dtype=np.float64)
-    metrics = np.empty((m, N_METRICS))
-    block = max(1, int(block_steps))
     chunk = max(1, int(chunk))
+    bounds = [(a, min(a + chunk, m)) for a in range(0, m, chunk)]
+    workers = max(1, min(workers or os.cpu_count() or 1, len(bounds)))
+    metrics = np.empty((m, N_METRICS))
     t0 = time.perf_counter()
+    _JOB.clear()
+    _JOB.update(job)
+    try:
+        _run_range(0, 1) if m else None  # compile / load the kernel before forking
+        bar = task = None
+        if progress:
+            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    def run(a: int, b: int) -> None:
-        _batch(x0[a:b], p[a:b], c[a:b], flags, f_p, ff, noise, block, tension_set_N, band_N,
-               motion_start_s, metrics[a:b])
-
-    if progress:
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-        with Progress(TextColumn("batch"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
-                      transient=True) as bar:
+            bar = Progress(TextColumn("batch"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                           transient=True)
+            bar.start()
             task = bar.add_task("batch", total=m)
-            for a in range(0, m, chunk):
-                b = min(a + chunk, m)
-                run(a, b)
-                bar.update(task, advance=b - a)
-    else:
-        for a in range(0, m, chunk):
-            run(a, min(a + chunk, m))
-    dt = float(c[0, kn.C_DT])
+        try:
+            if workers == 1:
+                results = map(_run_chunk, bounds)
+                pool = None
+            else:
+                pool = mp.get_context("fork").Pool(workers)
+                results = pool.imap_unordered(_run_chunk, bounds)
+            for a, rows in results:
+                metrics[a:a + len(rows)] = rows
+                if bar is not None:
+                    bar.update(task, advance=len(rows))
+            if pool is not None:
+                pool.close()
+                pool.join()
+        finally:
+            if bar is not None:
+                bar.stop()
+    finally:
+        _JOB.clear()
+    dt = float(job["c"][0, kn.C_DT])
     return BatchResult(metrics, labels or [], duration_s=n * dt, wall_s=time.perf_counter() - t0)
 
 
@@ -343,11 +389,11 @@ def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
 
 
 def run_grid(base, axes: dict[str, list[float]], *, source: str = "grid", progress: bool = False,
-             block_steps: int = 2000) -> BatchResult:
+             block_steps: int = 10_000, workers: int | None = None) -> BatchResult:
     """Run the scenario ``base`` (a :class:`~fogwind.tension.simulate.Scenario`) at every
     grid point of ``axes`` (dotted key -> values); returns the per-point metrics."""
     labels, x0, p, c, shared = grid_scenarios(base, axes, source)
     return run_batch(x0, p, c, shared.flags, shared.f_p, shared.ff, shared.noise,
                      tension_set_N=shared.tension_N, band_N=shared.band_N,
                      motion_start_s=shared.motion_start_s, block_steps=block_steps,
-                     progress=progress, labels=labels)
+                     workers=workers, progress=progress, labels=labels)

@@ -41,7 +41,7 @@ class GridSpec(StrictModel):
 
     scenario: str = Field(..., description="shipped scenario name or TOML path (relative to this file)")
     grid: dict[str, Union[list[float], Linspace]] = Field(..., description="dotted key -> values")
-    block_steps: int = Field(2000, ge=1, description="kernel steps per call inside a scenario")
+    block_steps: int = Field(10_000, ge=1, description="kernel steps per call inside a scenario")
 
     def axes(self) -> dict[str, list[float]]:
         return {k: (v.values() if isinstance(v, Linspace) else [float(x) for x in v]) for k, v in self.grid.items()}
