@@ -1,0 +1,99 @@
+"""Scenarios, `fogwind simulate`, `fogwind reproduce chapter4`, and bad input."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from fogwind.tension.reproduce import THESIS_CASES, TOLERANCE
+from fogwind.tension.simulate import shipped_scenarios
+
+METRIC_KEYS = {"name", "diverged_at_s", "mean_g", "std_g", "peak_deviation_g", "settling_time_s",
+               "std_measured_g", "dancer_peak_mm", "fiber_paid_out_m", "fiber_wound_m", "figures"}
+
+
+def test_every_thesis_case_is_a_shipped_scenario():
+    assert set(THESIS_CASES) <= set(shipped_scenarios())
+
+
+def test_simulate_shipped_scenario_writes_plots_and_metrics(cli, tmp_path):
+    res = cli("simulate", "slowzone_friction_noise", "--out", tmp_path, "--json")
+    assert res.code == 0, res.err
+    data = res.json()
+    assert set(data) == METRIC_KEYS
+    assert data["diverged_at_s"] is None
+    assert 5.5 < data["mean_g"] < 6.5
+    assert data["std_measured_g"] > data["std_g"]  # the measurement carries the noise
+    assert (tmp_path / "slowzone_friction_noise_tension.png").stat().st_size > 10_000
+    assert (tmp_path / "slowzone_friction_noise_friction.png").exists()  # Fig. 4.10 style
+    assert json.loads((tmp_path / "metrics.json").read_text())["std_g"] == data["std_g"]
+
+
+def test_user_scenario_overrides_the_calibration(cli, tmp_path):
+    f = tmp_path / "mine.toml"
+    f.write_text('duration = "3 s"\ntension = "8 g"\nfriction = false\n[profile]\nspeed_dps = 60.0\n')
+    res = cli("simulate", f, "--out", tmp_path / "r", "--json")
+    assert res.code == 0, res.err
+    data = res.json()
+    assert data["name"] == "mine"
+    assert 7.5 < data["mean_g"] < 8.5
+    assert data["fiber_wound_m"] == pytest.approx(0.0128 * 3.14159 / 3 * 1.9, rel=0.1)  # 60 dps for ~1.9 s
+
+
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        ("[plant]\nJ_ss = 1e-4\n", "plant.J_ss: unknown key"),
+        ('tension = 6\n', "tension: Value error, missing unit"),
+        ("[plant]\nJ_s = -9e-5\n", "plant.J_s: Input should be greater than 0"),
+        ("[controller]\nsample_rate_hz = 0\n", "controller.sample_rate_hz: Input should be greater than 0"),
+        ('duration = "10 parsecs"\n', "duration: Value error, unknown time unit"),
+        ("[profile\n", "TOML syntax error"),
+    ],
+)
+def test_bad_scenario_gets_one_line_naming_file_and_key(cli, tmp_path, text, key):
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    res = cli("simulate", f, "--out", tmp_path / "r")
+    assert res.code == 2
+    assert res.out == ""
+    lines = res.err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in res.err
+    assert str(f) in lines[0] and key in lines[0]
+
+
+def test_unknown_scenario_name(cli, tmp_path):
+    res = cli("simulate", "no_such_case", "--out", tmp_path)
+    assert res.code == 2 and "no_such_case" in res.err and "constant" in res.err
+
+
+def test_unstable_gains_reported_as_divergence_with_time(cli, tmp_path):
+    f = tmp_path / "unstable.toml"
+    f.write_text("friction = false\n[controller.loop2]\nkp = 80.0\nki = 500.0\nkd = 0.0\nout_min = -50.0\nout_max = 50.0\n")
+    res = cli("simulate", f, "--out", tmp_path / "r", "--json")
+    assert res.code == 3
+    assert "diverged at t = 0.835 s" in res.err and "nan" not in res.err.lower()
+    assert len(res.err.strip().splitlines()) == 1
+
+
+def test_chapter4_table_matches_the_thesis(cli, tmp_path):
+    res = cli("reproduce", "chapter4", "--out", tmp_path, "--json")
+    assert res.code == 0, res.err
+    data = res.json()
+    cases = {c["name"]: c for c in data["cases"]}
+    assert list(cases) == list(THESIS_CASES)
+    for name, (thesis, _) in THESIS_CASES.items():
+        c = cases[name]
+        assert c["thesis_std_g"] == thesis
+        if thesis is not None:
+            assert abs(c["std_g"] - thesis) <= TOLERANCE * thesis, name
+    std = {n: c["std_g"] for n, c in cases.items()}
+    assert std["constant_noise"] > std["constant"]
+    assert std["slowzone_friction_noise"] < std["slowzone_friction"]
+    assert std["slowzone_feedforward"] < std["slowzone_friction_noise"]
+    assert std["constant_feedforward"] <= std["constant_noise"]
+    assert all(data["orderings"].values())
+    report = (tmp_path / "report.md").read_text()
+    assert "| constant | Fig. 4.4 | 0.14 |" in report
+    assert (tmp_path / "std_thesis_vs_fogwind.png").exists()
