@@ -47,7 +47,7 @@ def format_validation_error(source: str, exc: ValidationError) -> str:
             msg = "unknown key (check the spelling; see the documented keys)"
         elif err["type"] == "missing":
             msg = "required key is missing"
-        elif "input" in err and err["type"] not in ("missing",):
+        elif "input" in err and err["type"] not in ("missing",) and not isinstance(err["input"], dict):
             msg = f"{msg} (got {err['input']!r})"
         parts.append(f"{source}: {loc}: {msg}")
     return "; ".join(parts)

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 from pydantic import Field, model_validator
 
 from fogwind import units
@@ -46,33 +47,9 @@ class SpeedProfile(StrictModel):
         it follows the braking curve ``sqrt(w_slow^2 + 2 a d)`` (``d`` the angle left to
         the zone) so the zone is entered at the slow speed.
         """
-        a = units.deg_to_rad(self.accel_dps2)
-        w_wind = units.dps_to_rads(self.speed_dps)
-        w_slow = units.dps_to_rads(self.slow_speed_dps)
-        start = units.deg_to_rad(self.jog_start_deg) % (2 * math.pi)
-        width = units.deg_to_rad(self.jog_zone_deg)
-        theta = np.zeros(n_steps)
-        omega = np.zeros(n_steps)
-        th, w = 0.0, 0.0
-        dw = a * dt
-        for k in range(n_steps):
-            theta[k], omega[k] = th, w
-            t = k * dt
-            if t < self.rest_s:
-                target = 0.0
-            elif self.slow_zone:
-                rel = (th - start) % (2 * math.pi)  # angle past the zone start
-                if rel <= width:
-                    target = w_slow
-                else:
-                    d = 2 * math.pi - rel  # angle left to the next zone start
-                    target = min(w_wind, math.sqrt(w_slow**2 + 2 * a * max(d - w * dt, 0.0)))
-            else:
-                target = w_wind
-            w_next = min(max(target, w - dw), w + dw)
-            th += 0.5 * (w + w_next) * dt
-            w = w_next
-        return theta, omega
+        return _angular_profile(n_steps, dt, self.rest_s, units.deg_to_rad(self.accel_dps2),
+                                units.dps_to_rads(self.speed_dps), self.slow_zone, units.dps_to_rads(self.slow_speed_dps),
+                                units.deg_to_rad(self.jog_start_deg) % (2 * math.pi), units.deg_to_rad(self.jog_zone_deg))
 
     def fiber_speed(self, n_steps: int, dt: float) -> np.ndarray:
         """Product fiber velocity ``F_p`` [m/s] at the control instants (ZOH per period)."""
@@ -90,3 +67,30 @@ def theta_command(theta: np.ndarray, omega: np.ndarray, dt: float, axis_inertia:
     alpha = np.zeros_like(omega)
     alpha[:-1] = np.diff(omega) / dt
     return axis_inertia * alpha + axis_viscous * omega + unbalance_torque_Nm * np.sin(theta)
+
+
+@njit(cache=True)
+def _angular_profile(n_steps, dt, rest_s, a, w_wind, slow_zone, w_slow, start, width):
+    """Compiled loop of :meth:`SpeedProfile.angular_speed` (angles in rad, speeds in rad/s)."""
+    theta = np.zeros(n_steps)
+    omega = np.zeros(n_steps)
+    th, w = 0.0, 0.0
+    dw = a * dt
+    two_pi = 2.0 * math.pi
+    for k in range(n_steps):
+        theta[k], omega[k] = th, w
+        if k * dt < rest_s:
+            target = 0.0
+        elif slow_zone:
+            rel = (th - start) % two_pi  # angle past the zone start
+            if rel <= width:
+                target = w_slow
+            else:
+                d = two_pi - rel  # angle left to the next zone start
+                target = min(w_wind, math.sqrt(w_slow * w_slow + 2.0 * a * max(d - w * dt, 0.0)))
+        else:
+            target = w_wind
+        w_next = min(max(target, w - dw), w + dw)
+        th += 0.5 * (w + w_next) * dt
+        w = w_next
+    return theta, omega

@@ -35,6 +35,8 @@ def _quantity(dimension: str):
     return BeforeValidator(lambda v: units.parse_quantity(v, dimension))
 
 
+MAX_RECORD_ROWS = 5_000_000  # 440 MB of float64 record at most
+
 Force = Annotated[float, _quantity("force")]
 Time = Annotated[float, _quantity("time")]
 Frequency = Annotated[float, _quantity("frequency")]
@@ -143,7 +145,12 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     cal_file = calibration_path(cal_name, path)
     cal = read_toml(cal_file)
     data.setdefault("name", path.stem)
-    return validate(Scenario, _merge(cal, data), str(path))
+    sc = validate(Scenario, _merge(cal, data), str(path))
+    rows = sc.duration * min(sc.record_rate, sc.controller.sample_rate_hz)
+    if rows > MAX_RECORD_ROWS:
+        raise InputError(f"{path}: record_rate: {rows:.3g} record rows for {sc.duration:g} s; keep duration x "
+                         f"record_rate below {MAX_RECORD_ROWS:.0e} (e.g. record_rate = \"{MAX_RECORD_ROWS / sc.duration:.3g} Hz\")")
+    return sc
 
 
 # --- running ------------------------------------------------------------------------------------
@@ -256,41 +263,40 @@ def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bo
 
 # --- plots ------------------------------------------------------------------------------------------
 
+def _two_panel(path: Path, t: np.ndarray, top: tuple, bottom: tuple, title: str, set_line: float | None = None) -> Path:
+    """Save a two-panel time plot; ``top``/``bottom`` are ``(values, ylabel, color, linewidth)``."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
+    for ax, (values, label, color, lw) in zip(axes, (top, bottom)):
+        ax.plot(t, values, lw=lw, color=color)
+        ax.set_ylabel(label)
+    if set_line is not None:
+        axes[0].axhline(set_line, color="k", lw=0.5, ls="--")
+    axes[0].set_title(title)
+    axes[1].set_xlabel("time [s]")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def plot_result(res: SimulationResult, out_dir: Path, title: str | None = None) -> list[Path]:
     """Thesis-style figures: tension and dancer position vs time (Figs 4.4-4.8, 4.13-4.15);
     with friction, also the friction force and the dancer command (Figs 4.9/4.10)."""
     from fogwind.cli_support import use_agg
 
     use_agg()
-    import matplotlib.pyplot as plt
-
     sc = res.scenario
     title = title or sc.name
-    files = []
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
-    ax1.plot(res.t, units.n_to_gf(res.signals["tension_N"]), lw=0.8, label="tension (plant)")
-    ax1.axhline(units.n_to_gf(sc.tension), color="k", lw=0.5, ls="--")
-    ax1.set_ylabel("tension [g]")
-    ax1.set_title(f"{title}: std {res.metrics['std_g']:.3f} g")
-    ax2.plot(res.t, res.signals["dancer_pos_m"] * 1e3, lw=0.8, color="tab:green")
-    ax2.set_ylabel("dancer position [mm, down +]")
-    ax2.set_xlabel("time [s]")
-    fig.tight_layout()
-    path = out_dir / f"{sc.name}_tension.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    files.append(path)
+    sig = res.signals
+    files = [_two_panel(out_dir / f"{sc.name}_tension.png", res.t,
+                        (units.n_to_gf(sig["tension_N"]), "tension [g]", "tab:blue", 0.8),
+                        (sig["dancer_pos_m"] * 1e3, "dancer position [mm, down +]", "tab:green", 0.8),
+                        f"{title}: std {res.metrics['std_g']:.3f} g", units.n_to_gf(sc.tension))]
     if sc.effective_plant().coulomb_friction_N > 0:
-        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
-        ax1.plot(res.t, units.n_to_gf(res.signals["friction_N"]), lw=0.6, color="tab:red")
-        ax1.set_ylabel("coulomb friction [gf]")
-        ax1.set_title(f"{title}: friction force and dancer command")
-        ax2.plot(res.t, units.n_to_gf(res.signals["dancer_force_N"]), lw=0.6)
-        ax2.set_ylabel("dancer command [gf]")
-        ax2.set_xlabel("time [s]")
-        fig.tight_layout()
-        path = out_dir / f"{sc.name}_friction.png"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        files.append(path)
+        files.append(_two_panel(out_dir / f"{sc.name}_friction.png", res.t,
+                                (units.n_to_gf(sig["friction_N"]), "coulomb friction [gf]", "tab:red", 0.6),
+                                (units.n_to_gf(sig["dancer_force_N"]), "dancer command [gf]", "tab:blue", 0.6),
+                                f"{title}: friction force and dancer command"))
     return files
