@@ -34,6 +34,7 @@ from numba import njit
 from pydantic import Field, model_validator
 
 from fogwind.config import StrictModel
+from fogwind.tension.plant import FAST
 
 # --- PID gain-array layout (7 floats per loop) ----------------------------------------
 G_KP, G_KI, G_KD, G_TF, G_UMIN, G_UMAX, G_TT = range(7)
@@ -43,7 +44,7 @@ PS_I, PS_D, PS_YPREV, PS_INIT = range(4)
 N_PID_STATE = 4
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def pid_step(kp: float, ki: float, kd: float, tf: float, umin: float, umax: float, tt: float,
              integ: float, deriv: float, y_prev: float, setpoint: float, measurement: float,
              offset: float, dt: float):

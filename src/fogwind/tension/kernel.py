@@ -44,6 +44,7 @@ from numba import njit
 
 from fogwind.tension import control as ctl
 from fogwind.tension import plant as pl
+from fogwind.tension.plant import FAST
 
 # --- kernel state layout -------------------------------------------------------------
 K_PRS, K_PRD, K_PLD, K_XK1, K_XK2, K_XD = range(6)  # plant states (plant.S_*)
@@ -98,7 +99,7 @@ FRICTION_EVENT = 5
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _deriv(y, e_s, e_d, f_p, brake, fmode, q):
     """Derivative of the integrated tuple ``y`` (8,) and the friction force."""
     d = pl.plant_derivatives(y, e_s, e_d, f_p, brake, fmode, q)
@@ -106,13 +107,13 @@ def _deriv(y, e_s, e_d, f_p, brake, fmode, q):
     return (d[0], d[1], d[2], d[3], d[4], d[5], paid, f_p), d[6]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _axpy(y, a, k):
     return (y[0] + a * k[0], y[1] + a * k[1], y[2] + a * k[2], y[3] + a * k[3],
             y[4] + a * k[4], y[5] + a * k[5], y[6] + a * k[6], y[7] + a * k[7])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _rk4(y, h, e_s, e_d, f_p, brake, fmode, q):
     """One classic Runge-Kutta step of length ``h`` (inputs held)."""
     k1 = _deriv(y, e_s, e_d, f_p, brake, fmode, q)[0]
@@ -130,7 +131,7 @@ def _rk4(y, h, e_s, e_d, f_p, brake, fmode, q):
             y[7] + s * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7]))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _events(y, e_d, fmode, q):
     """Event functions: a sign change inside a step marks a kink to land on."""
     if q[pl.P_FC] <= 0.0:
@@ -143,14 +144,14 @@ def _events(y, e_d, fmode, q):
             y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _crossed(ga, gb, i):
     if i == FRICTION_EVENT:  # friction: only a fall to zero (slip velocity, stick margin) counts
         return (ga > 0.0 and gb <= 0.0) or (ga == 0.0 and gb < 0.0)
     return (ga > 0.0 and gb <= 0.0) or (ga < 0.0 and gb >= 0.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _friction_mode_at_rest(y, e_d, q):
     """Stick if the applied force is within the friction level, else slip its way."""
     fa = pl.dancer_applied_force(y, e_d, q)
@@ -159,12 +160,12 @@ def _friction_mode_at_rest(y, e_d, q):
     return pl.FRICTION_SLIP_POS if fa > 0.0 else pl.FRICTION_SLIP_NEG
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _stopped(y):
     return (y[0], y[1], 0.0, y[3], y[4], y[5], y[6], y[7])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
     """Advance ``y`` by ``h_total`` with event splitting; returns ``(y, friction_mode)``."""
     remaining = h_total
@@ -220,14 +221,14 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
     return y, fmode
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _quantize(v, lsb):
     if lsb > 0.0:
         return lsb * np.floor(v / lsb + 0.5)
     return v
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     """Advance the closed loop ``len(f_p)`` control periods. See the module docstring.
 

@@ -54,6 +54,8 @@ from pathlib import Path
 
 import numpy as np
 from numba import njit
+
+FAST = {"arcp", "contract", "nsz"}  # reciprocal and FMA contraction; NaN/inf checks stay valid
 from pydantic import Field
 
 from fogwind import units
@@ -131,13 +133,13 @@ def load_plant_params(path: str | Path | None = None) -> PlantParams:
 # --- the model ---------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def segment_tension(stretch: float, k: float) -> float:
     """Tension of a fiber segment [N]: ``k * stretch`` when taut, 0 when slack."""
     return k * stretch if stretch > 0.0 else 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> float:
     """Coulomb friction force [N] on the dancer (Karnopp stick/slip model).
 
@@ -154,7 +156,7 @@ def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> 
     return f_c if v > 0.0 else -f_c
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def dancer_contact_force(x: float, v: float, p) -> float:
     """End-stop and spring-probe force on the dancer [N], positive down."""
     f = 0.0
@@ -174,7 +176,7 @@ def dancer_contact_force(x: float, v: float, p) -> float:
     return f
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def dancer_applied_force(x, e_d: float, p) -> float:
     """Net downward force on the dancer arm before coulomb friction [N] (arrays or tuples)."""
     v_d = x[S_PLD] / p[P_MD]
@@ -190,7 +192,7 @@ FRICTION_SLIP_NEG = -1  # sliding up (v < 0): friction f_c down
 FRICTION_STICK = 2  # stuck: v = 0 held exactly, friction cancels the applied force
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, friction_mode: int, p):
     """Time derivative of the plant state for a given friction mode.
 
@@ -231,14 +233,14 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
             f_p + v_d - p[P_RD] * w_d, v_d, f_fric)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def params_tuple(p: np.ndarray):
     """The parameter array as a tuple (what the stepping kernel passes around)."""
     return (p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9],
             p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
               p: np.ndarray, dx: np.ndarray) -> None:
     """Time derivative of the state ``x`` (6,) into ``dx`` (6,). See module docstring.
@@ -252,7 +254,7 @@ def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
         dx[i] = d[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def load_cell_tension(x: np.ndarray, p: np.ndarray) -> float:
     """True fiber tension at the load cell (segment 2) [N]."""
     return segment_tension(x[S_XK2], p[P_K2])
