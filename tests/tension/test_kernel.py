@@ -167,3 +167,38 @@ def test_loops_off_hold_the_bias_commands():
     np.testing.assert_allclose(rec[:, K.O_ED], 0.05)
     np.testing.assert_allclose(rec[:, K.O_ES], -0.001)
     np.testing.assert_allclose(rec[:, K.O_WS], 0.0)  # braked spool stays still
+
+
+def test_tension_states_driven_block_after_block(cal):
+    """Thesis 3.4 states as flag changes between kernel calls: OFF -> PASSIVE -> ACTIVE.
+
+    ACTIVE lowers the dancer from the spring probe to horizontal by ramping loop 1's set
+    point (a step from the probe would slacken the fiber), with loop 2 engaged.
+    """
+    plant, cfg = cal.plant.model_copy(update={"coulomb_friction_N": 0.0}), cal.controller
+    p = plant.to_array()
+    c = K.controller_array(cfg, plant, decimation=10)
+    x = K.initial_state(plant, T_SET, gain1=cfg.gain1)
+
+    def block(flags, n):
+        zeros = np.zeros(n)
+        out = K.output_buffer(n, 10)
+        rows, div = K.step_closed_loop(x, p, c, flags, zeros, zeros, zeros, out)
+        assert div == -1
+        return out[:rows]
+
+    off = block(K.settings_array(loop1=False, loop2=False, brake=True, dancer_bias_N=2 * T_SET), 3000)
+    assert np.all(off[:, K.O_WS] == 0.0)
+    assert off[-1, K.O_TTRUE] == pytest.approx(T_SET, rel=0.02)  # the bias keeps the tension
+    pull = units.gf_to_n(20.0) * plant.r_s  # supply pulls back with 20 g at the spool rim
+    passive = block(K.settings_array(loop1=False, loop2=False, dancer_bias_N=units.gf_to_n(2.0), supply_bias_Nm=-pull), 3000)
+    assert passive[-1, K.O_XD] < plant.probe_position  # dancer up against the spring probe
+    assert passive[-1, K.O_T1] == pytest.approx(units.gf_to_n(20.0), rel=0.02)
+    x_probe = x[K.K_XD]
+    hold = -T_SET * plant.r_s  # known holding torque as the supply bias
+    for i in range(40):  # 2 s ramp of the dancer set point to horizontal
+        block(K.settings_array(tension_set_N=T_SET, supply_bias_Nm=hold, dancer_set_m=x_probe * (1 - (i + 1) / 40)), 50)
+    active = block(K.settings_array(tension_set_N=T_SET, supply_bias_Nm=hold), 15000)
+    assert abs(active[-1, K.O_XD]) < 5e-5  # servo brought the dancer back to horizontal
+    assert active[-1, K.O_TTRUE] == pytest.approx(T_SET, rel=0.01)
+    assert x[K.K_STEP] == 3000 + 3000 + 2000 + 15000
