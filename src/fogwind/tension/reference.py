@@ -189,16 +189,9 @@ def simulate_scipy(
         return f
 
     kinks = _kink_events(p) if locate_kinks else []
-    ts = np.arange(n + 1) * dt
-    xs = np.empty((n + 1, N_STATES))
-    us = np.empty((n, 3))
-    x = np.array(x0, dtype=float)
-    xs[0] = x
-    for k in range(n):
-        e_s, e_d, brake = law(k, ts[k], x)
-        us[k] = e_s, e_d, brake
+
+    def advance(k: int, t0: float, t1: float, x: np.ndarray, e_s: float, e_d: float, brake: float) -> np.ndarray:
         f = make_rhs(e_s, e_d, brake, _speed_on_interval(fiber_speed, k))
-        t0, t1 = ts[k], ts[k + 1]
         while True:
             # a kink the state sits on now is behind us: watch only the others
             events = [e for e in kinks if abs(e(t0, x)) > 1e-15] or None
@@ -209,8 +202,21 @@ def simulate_scipy(
             if sol.status == 1 and t1 - sol.t[-1] > 1e-12 * dt:  # stopped at a kink: restart there
                 t0 = sol.t[-1]
                 continue
-            break
-        xs[k + 1] = x
+            return x
+
+    return _sampled_loop(x0, n, dt, law, advance)
+
+
+def _sampled_loop(x0: np.ndarray, n: int, dt: float, law: ControlLaw, advance) -> ReferenceResult:
+    """Zero-order-hold loop: at each sample ask ``law`` for the commands, then
+    ``advance(k, t_k, t_k+1, x, E_s, E_d, brake)`` the plant over the sample period."""
+    ts = np.arange(n + 1) * dt
+    xs = np.empty((n + 1, N_STATES))
+    us = np.empty((n, 3))
+    xs[0] = np.asarray(x0, dtype=float)
+    for k in range(n):
+        us[k] = law(k, ts[k], xs[k])
+        xs[k + 1] = advance(k, ts[k], ts[k + 1], xs[k].copy(), *us[k])
     return ReferenceResult(ts, xs, us)
 
 
@@ -270,32 +276,25 @@ def simulate_control(
     python-control cannot interconnect a continuous plant with a discrete controller,
     so, as with scipy, the plant is simulated one sample interval at a time with the
     commands held; ``F_p`` is given at both ends of the interval (python-control
-    interpolates inputs linearly; a held array gives the same value at both). The brake is not modelled here (inputs of
-    :func:`plant_iosys`). Parameters as :func:`simulate_scipy`.
+    interpolates inputs linearly; a held array gives the same value at both). The brake
+    is not modelled here (inputs of :func:`plant_iosys`). Parameters as
+    :func:`simulate_scipy`.
     """
     import control
 
     n = _check_horizon(t_end, dt)
     sys = sys if sys is not None else plant_iosys(params)
-    ts = np.arange(n + 1) * dt
-    xs = np.empty((n + 1, N_STATES))
-    us = np.empty((n, 3))
-    x = np.array(x0, dtype=float)
-    xs[0] = x
     u = np.empty((3, 2))
     kwargs = {"method": method, "rtol": rtol, "atol": atol}
-    for k in range(n):
-        e_s, e_d, brake = law(k, ts[k], x)
+
+    def advance(k: int, t0: float, t1: float, x: np.ndarray, e_s: float, e_d: float, brake: float) -> np.ndarray:
         if brake >= 0.5:
             raise ValueError("simulate_control: the python-control plant has no brake input")
-        us[k] = e_s, e_d, brake
+        speed = _speed_on_interval(fiber_speed, k)
         u[0, :] = e_s
         u[1, :] = e_d
-        speed = _speed_on_interval(fiber_speed, k)
-        u[2, 0], u[2, 1] = speed(ts[k]), speed(ts[k + 1])
-        resp = control.input_output_response(
-            sys, ts[k:k + 2], u, x, solve_ivp_kwargs=kwargs, return_states=True,
-        )
-        x = np.asarray(resp.states)[:, -1].copy()
-        xs[k + 1] = x
-    return ReferenceResult(ts, xs, us)
+        u[2, 0], u[2, 1] = speed(t0), speed(t1)
+        resp = control.input_output_response(sys, [t0, t1], u, x, solve_ivp_kwargs=kwargs, return_states=True)
+        return np.asarray(resp.states)[:, -1].copy()
+
+    return _sampled_loop(x0, n, dt, law, advance)
