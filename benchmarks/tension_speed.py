@@ -40,12 +40,12 @@ TARGET_PEER_RATIO = 100.0
 TARGET_BATCH_S = 20.0
 
 
-def _median_wall(fn, repeats: int) -> tuple[float, list[float]]:
+def _median_wall(fn, repeats: int, clock=time.perf_counter) -> tuple[float, list[float]]:
     walls = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        walls.append(time.perf_counter() - t0)
+        walls.append(clock() - t0)
     return float(np.median(walls)), walls
 
 
@@ -68,12 +68,16 @@ def measure_kernel(horizon_s: float, repeats: int) -> dict:
             raise RuntimeError(f"{SCENARIO} diverged in the benchmark")
 
     wall, walls = _median_wall(run, repeats)
+    cpu, _ = _median_wall(run, repeats, clock=time.process_time)
     return {
         "scenario": SCENARIO, "horizon_s": horizon_s, "control_rate_hz": 1.0 / float(k.c[kn.C_DT]),
         "friction_N": float(k.p[10]), "noise": bool(np.any(k.noise)), "repeats": repeats,
         "median_wall_s": wall, "walls_s": walls, "ns_per_step": wall / n * 1e9,
         "realtime_factor": horizon_s / wall, "input_generation_s": inputs_s,
-        "note": "kernel only, inputs (profile, noise) precomputed; one core",
+        "median_cpu_s": cpu, "cpu_realtime_factor": horizon_s / cpu,
+        "note": "kernel only, inputs (profile, noise) precomputed; one core. realtime_factor from wall "
+                "time; cpu_realtime_factor from this process's CPU time (excludes time the OS gave to "
+                "other processes on a shared machine)",
     }
 
 
@@ -303,7 +307,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     k, mem = kernel, memory
     print(f"kernel  {k['scenario']}: {k['horizon_s']:g} s simulated, median {k['median_wall_s'] * 1e3:.1f} ms "
-          f"of {k['repeats']} -> {rtf:,.0f}x real time ({k['ns_per_step']:.0f} ns/step), target {TARGET_RTF:,.0f}x")
+          f"of {k['repeats']} -> {rtf:,.0f}x real time ({k['ns_per_step']:.0f} ns/step; "
+          f"{k['cpu_realtime_factor']:,.0f}x on CPU time), target {TARGET_RTF:,.0f}x")
     for name, v in peers.items():
         print(f"peer    {name}: {v['realtime_factor']:.3g}x real time ({v['note']}); "
               f"kernel is {rtf / v['realtime_factor']:,.0f}x faster; max |dT| vs kernel {v['max_tension_diff_vs_kernel_g']:.3g} g")
