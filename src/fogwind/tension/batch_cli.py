@@ -89,12 +89,20 @@ def write_report(result, axes: dict[str, list[float]], folder: Path, title: str)
     fig, ax = plt.subplots(figsize=(6.5, 4.8))
     if len(keys) == 2:
         a, b = (np.asarray(axes[k]) for k in keys)
-        img = ax.pcolormesh(b, a, std.reshape(len(a), len(b)), shading="nearest", cmap="viridis")
-        fig.colorbar(img, ax=ax, label="tension std [g] (blank: diverged)")
+        from matplotlib.colors import LogNorm
+
+        finite = std[np.isfinite(std) & (std > 0)]
+        norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size else None
+        img = ax.pcolormesh(b, a, std.reshape(len(a), len(b)), shading="nearest", cmap="viridis", norm=norm)
+        fig.colorbar(img, ax=ax, label="tension std [g], log scale (blank: diverged)")
+        best = result.best()
+        if best >= 0:
+            ax.plot(result.labels[best][keys[1]], result.labels[best][keys[0]], "r*", ms=12, label="lowest std")
+            ax.legend(loc="upper left", fontsize=8)
         ax.set_xlabel(keys[1])
         ax.set_ylabel(keys[0])
     elif len(keys) == 1:
-        ax.plot(axes[keys[0]], std, "o-", ms=3)
+        ax.semilogy(axes[keys[0]], std, "o-", ms=3)
         ax.set_xlabel(keys[0])
         ax.set_ylabel("tension std [g]")
     else:
