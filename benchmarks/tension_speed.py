@@ -150,8 +150,13 @@ def child_batch(n_side: int) -> None:
     axes = {"controller.loop1.kp": list(np.linspace(0.3, 1.2, n_side)),
             "controller.loop2.kp": list(np.linspace(0.5, 8.0, n_side))}
     res = run_grid(sc, axes)
+    import resource
+
+    cpu = sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
+                                                  resource.getrusage(resource.RUSAGE_CHILDREN)))
     print(json.dumps({"n_scenarios": res.n_scenarios, "duration_s": res.duration_s, "batch_wall_s": res.wall_s,
-                      "in_process_s": time.perf_counter() - t_start, "n_diverged": res.n_diverged}))
+                      "in_process_s": time.perf_counter() - t_start, "n_diverged": res.n_diverged,
+                      "cpu_s": cpu}))
 
 
 def child_longrun(hours: float, block_s: float) -> None:
@@ -241,9 +246,10 @@ def measure_batch(n_side: int) -> dict:
         "grid": f"{n_side} x {n_side}: controller.loop1.kp 0.3..1.2 x controller.loop2.kp 0.5..8",
         "wall_s_cold": cold_wall, "wall_s_warm": warm_wall,
         "batch_call_s_cold": cold["batch_wall_s"], "batch_call_s_warm": warm["batch_wall_s"],
-        "n_diverged": cold["n_diverged"],
+        "n_diverged": cold["n_diverged"], "cpu_s_cold": cold["cpu_s"], "cpu_s_warm": warm["cpu_s"],
         "note": "wall from process start to exit (imports, scenario/grid build, numba compile); "
-                "cold = empty numba cache, warm = cache filled by the cold run",
+                "cold = empty numba cache, warm = cache filled by the cold run; cpu_s = CPU seconds of "
+                "the process and its worker processes (compile + run), for comparison on a loaded machine",
     }
 
 
@@ -313,7 +319,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"peer    {name}: {v['realtime_factor']:.3g}x real time ({v['note']}); "
               f"kernel is {rtf / v['realtime_factor']:,.0f}x faster; max |dT| vs kernel {v['max_tension_diff_vs_kernel_g']:.3g} g")
     print(f"batch   {batch['n_scenarios']} x {batch['duration_s']:g} s: {batch['wall_s_cold']:.1f} s cold "
-          f"(compile included), {batch['wall_s_warm']:.1f} s warm; target < {TARGET_BATCH_S:g} s")
+          f"(compile included), {batch['wall_s_warm']:.1f} s warm; CPU {batch['cpu_s_cold']:.1f} s / "
+          f"{batch['cpu_s_warm']:.1f} s over all processes; target < {TARGET_BATCH_S:g} s wall")
     print(f"load    1-min load average {load_start:.2f} at start, {report['machine']['load_average_1min']:.2f} "
           f"at end on {os.cpu_count()} CPUs (shared machine: figures are lower bounds when load > 0)")
     print(f"memory  {mem['simulated_s'] / 3600:g} h wind streamed in {mem['block_s']:g} s blocks: {mem['wall_s']:.2f} s "
