@@ -202,3 +202,30 @@ def test_tension_states_driven_block_after_block(cal):
     assert abs(active[-1, K.O_XD]) < 5e-5  # servo brought the dancer back to horizontal
     assert active[-1, K.O_TTRUE] == pytest.approx(T_SET, rel=0.01)
     assert x[K.K_STEP] == 3000 + 3000 + 2000 + 15000
+
+
+def test_kernel_matches_solve_ivp_open_loop_with_slack():
+    """Commands held, no friction: the kernel's RK4 + events vs scipy at tight tolerance."""
+    from scipy.integrate import solve_ivp
+
+    plant = pl.PlantParams()
+    p = plant.to_array()
+    cfg = ctl.ControllerConfig()
+    n = 1500
+    dt = cfg.dt
+    t = np.arange(n) * dt
+    f_p = 0.03 * np.sin(2 * np.pi * 1.5 * t) ** 2 + 0.02 * (t > 0.5)  # tugs that slacken segment 1
+    flags = K.settings_array(loop1=False, loop2=False, dancer_bias_N=2 * T_SET, supply_bias_Nm=0.3 * T_SET * plant.r_s)
+    x0 = K.initial_state(plant, T_SET)
+    _, rec, div = simulate(plant, cfg, f_p, x=x0.copy(), flags=flags)
+    assert div == -1
+    y = x0[:pl.N_STATES].copy()
+    ref = np.empty(n)
+    e_s, e_d = 0.3 * T_SET * plant.r_s, 2 * T_SET
+    for k in range(n):
+        ref[k] = pl.load_cell_tension(y, p)
+        sol = solve_ivp(lambda _t, s: pl.rhs(s, e_s, e_d, f_p[k], p), (0.0, dt), y, method="DOP853", rtol=1e-11, atol=1e-14)
+        y = sol.y[:, -1]
+    assert np.any(rec[:, K.O_T1] == 0.0)  # slack episodes happened
+    err_g = units.n_to_gf(np.abs(rec[:, K.O_TTRUE] - ref)).max()
+    assert err_g < 1e-4

@@ -73,7 +73,11 @@ def test_unstable_gains_reported_as_divergence_with_time(cli, tmp_path):
     f.write_text("friction = false\n[controller.loop2]\nkp = 80.0\nki = 500.0\nkd = 0.0\nout_min = -50.0\nout_max = 50.0\n")
     res = cli("simulate", f, "--out", tmp_path / "r", "--json")
     assert res.code == 3
-    assert "diverged at t = 0.835 s" in res.err and "nan" not in res.err.lower()
+    from fogwind.tension.simulate import load_scenario, run_scenario
+
+    at = run_scenario(load_scenario(f), raise_on_divergence=False).diverged_at_s
+    assert 1.0 < at < 10.0  # after the start of motion, inside the record
+    assert f"diverged at t = {at:.3f} s" in res.err and "nan" not in res.err.lower()
     assert len(res.err.strip().splitlines()) == 1
 
 

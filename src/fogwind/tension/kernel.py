@@ -28,13 +28,14 @@ this block of the step after which the state left its physical range (non-finite
 tension above ``C_T_LIMIT``, spool faster than ``C_WS_LIMIT``, dancer beyond its end
 stops by ``C_X_LIMIT``). The kernel then stops; ``x`` holds the diverged state.
 
-Integration: classic RK4 with ``c[C_NSUB]`` substeps per control period, commands and
-``F_p`` held (zero-order hold). Steps are split at events so no kink is stepped over:
+Integration: classic RK4 with ``c[C_NSUB]`` substeps per control period
+(``CONTACT_SUBSTEPS`` times more while the stiff end-stop or probe contact is engaged),
+commands and ``F_p`` held (zero-order hold). Steps are split at events so no kink is stepped over:
 a fiber segment going slack or taut, end-stop and spring-probe contact, and the
-coulomb-friction stick/slip switches (explicit modes: a stuck dancer has exactly zero
+coulomb-friction stick/slip switches, the end-stop contact force falling to zero (explicit modes: a stuck dancer has exactly zero
 velocity; it breaks away when the applied force exceeds the friction level and sticks
 when its velocity reaches zero with the applied force within it). The event instant
-is found by regula falsi on the RK4 interpolant of the event function.
+is found by Illinois regula falsi on RK4 steps from the substep start.
 """
 
 from __future__ import annotations
@@ -94,9 +95,14 @@ N_OUT = 11
 OUT_NAMES = ("t", "tension_meas_N", "tension_N", "tension1_N", "dancer_pos_m", "dancer_vel_mps",
              "spool_speed_radps", "supply_torque_Nm", "dancer_force_N", "friction_N", "fiber_speed_mps")
 
-N_EVENTS = 7  # slack 1, slack 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off
+# slack 1, slack 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off, stop release
+N_EVENTS = 8
 FRICTION_EVENT = 5
+RELEASE_EVENT = 7
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
+CONTACT_SUBSTEPS = 4  # finer RK4 steps while an end stop or the probe is engaged
+_ROOT_ITERATIONS = 30  # Illinois iterations locating one event
+_ROOT_TOL = 1e-10  # event time tolerance, fraction of the substep
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -140,15 +146,24 @@ def _events(y, e_d, fmode, q):
         g5 = q[pl.P_FC] - abs(pl.dancer_applied_force(y, e_d, q))
     else:
         g5 = fmode * y[K_PLD]  # slip: velocity in the slip direction
+    # end-stop release: the clipped spring-damper force reaching zero inside a stop
+    v = y[K_PLD] / q[pl.P_MD]
+    if y[K_XD] > q[pl.P_XMAX]:
+        g7 = q[pl.P_KSTOP] + q[pl.P_CSTOP] * v
+    elif y[K_XD] < q[pl.P_XMIN]:
+        g7 = q[pl.P_KSTOP] - q[pl.P_CSTOP] * v
+    else:
+        g7 = 1.0
     return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
-            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP])
+            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _crossed(ga, gb, i):
-    if i == FRICTION_EVENT:  # friction: only a fall to zero (slip velocity, stick margin) counts
+    if i == FRICTION_EVENT or i == RELEASE_EVENT:  # only a fall to zero counts
         return (ga > 0.0 and gb <= 0.0) or (ga == 0.0 and gb < 0.0)
-    return (ga > 0.0 and gb <= 0.0) or (ga < 0.0 and gb >= 0.0)
+    # strictly past zero: the contact laws switch on strict inequalities (x > x_max ...)
+    return (ga > 0.0 and gb < 0.0) or (ga < 0.0 and gb > 0.0)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -194,21 +209,33 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
             splits += 1
             ga = _events(y, e_d, fmode, q)
             continue
-        # regula falsi on [0, remaining] for the earliest event function
+        # Illinois regula falsi on [0, remaining] for the earliest event function
         lo, glo = 0.0, g0
         hi, ghi = remaining, gb[first]
         tland = theta * remaining
-        for _ in range(3):
+        side = 0
+        for _ in range(_ROOT_ITERATIONS):
             gm = _events(_rk4(y, tland, e_s, e_d, f_p, brake, fmode, q), e_d, fmode, q)[first]
             if _crossed(g0, gm, first):
                 hi, ghi = tland, gm
+                if side == 1:
+                    glo *= 0.5
+                side = 1
             else:
                 lo, glo = tland, gm
-            if hi - lo < 1e-12 * h_total or glo == ghi:
+                if side == -1:
+                    ghi *= 0.5
+                side = -1
+            if hi - lo < _ROOT_TOL * h_total or glo == ghi:
                 break
             tland = lo + glo / (glo - ghi) * (hi - lo)
-        tland = max(hi, 1e-15 * h_total)  # land just past the kink: the event has happened
-        y = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
+        tland = max(hi, 1e-15 * h_total)  # end just past the kink: the event has happened
+        if first == FRICTION_EVENT or lo <= 0.0:
+            y = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
+        else:
+            # integrate up to the kink on its near side (no RK4 stage sees the other side),
+            # then cross it with a step of at most the root tolerance
+            y = _rk4(_rk4(y, lo, e_s, e_d, f_p, brake, fmode, q), tland - lo, e_s, e_d, f_p, brake, fmode, q)
         remaining -= tland
         splits += 1
         if first == FRICTION_EVENT:
@@ -246,7 +273,6 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     q = pl.params_tuple(p)
     dt = c[C_DT]
     nsub = max(1, int(c[C_NSUB]))
-    h = dt / nsub
     decim = max(1, int(c[C_DECIM]))
     g1 = (c[C_L1 + ctl.G_KP], c[C_L1 + ctl.G_KI], c[C_L1 + ctl.G_KD], c[C_L1 + ctl.G_TF],
           c[C_L1 + ctl.G_UMIN], c[C_L1 + ctl.G_UMAX], c[C_L1 + ctl.G_TT])
@@ -262,6 +288,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     t_set, x_set = flags[F_TSET], flags[F_XSET]
     bias_s, bias_d = flags[F_BIAS_S], flags[F_BIAS_D]
     fc = q[pl.P_FC]
+    probe_on = q[pl.P_KPROBE] + q[pl.P_FPROBE] > 0.0
     y = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7])
     fmode = int(x[K_FMODE])
     i1, d1, yp1, init1 = x[K_PID1 + ctl.PS_I], x[K_PID1 + ctl.PS_D], x[K_PID1 + ctl.PS_YPREV], x[K_PID1 + ctl.PS_INIT]
@@ -319,9 +346,17 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             out[rows, O_FFRIC] = f_fric
             out[rows, O_FP] = f_p[k]
             rows += 1
-        # plant over one control period
-        for _ in range(nsub):
-            y, fmode = _advance(y, h, e_s, e_d, f_p[k], brake, fmode, q)
+        # plant over one control period; the stiff stop/probe contact (about 300 rad/s)
+        # gets CONTACT_SUBSTEPS times finer steps while it is, or may become, engaged
+        x_next = y[K_XD] + y[K_PLD] / q[pl.P_MD] * dt
+        if (max(y[K_XD], x_next) > q[pl.P_XMAX] or min(y[K_XD], x_next) < q[pl.P_XMIN]
+                or (probe_on and min(y[K_XD], x_next) < q[pl.P_XPROBE])):
+            m = nsub * CONTACT_SUBSTEPS
+        else:
+            m = nsub
+        hm = dt / m
+        for _ in range(m):
+            y, fmode = _advance(y, hm, e_s, e_d, f_p[k], brake, fmode, q)
         step += 1
         # divergence detection
         bad = False

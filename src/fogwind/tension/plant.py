@@ -99,7 +99,7 @@ class PlantParams(StrictModel):
     travel_min: float = Field(-8e-3, lt=0, description="upper end stop (dancer up) [m]")
     travel_max: float = Field(8e-3, gt=0, description="lower end stop (dancer down) [m]")
     stop_stiffness: float = Field(2000.0, gt=0, description="end-stop contact stiffness [N/m]")
-    stop_damping: float = Field(2.0, ge=0, description="end-stop contact damping [N s/m]")
+    stop_damping: float = Field(4000.0, ge=0, description="end-stop Hunt-Crossley damping: force = pen (k + c dpen/dt) [N s/m^2]")
     probe_position: float = Field(-6e-3, description="spring-probe contact position (up is negative) [m]")
     probe_stiffness: float = Field(50.0, ge=0, description="spring-probe stiffness [N/m]")
     probe_preload_N: float = Field(units.gf_to_n(20.0), ge=0, description="spring-probe preload: the 20 g passive spring [N]")
@@ -158,12 +158,20 @@ def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def dancer_contact_force(x: float, v: float, p) -> float:
-    """End-stop and spring-probe force on the dancer [N], positive down."""
+    """End-stop and spring-probe force on the dancer [N], positive down.
+
+    End stops: Hunt-Crossley contact, ``pen * (stop_stiffness + stop_damping * dpen/dt)``,
+    clipped at zero (a stop pushes, never pulls). The force is continuous in position and
+    velocity (no jump on impact), so the fixed-step integrator only meets kinks, which
+    the kernel locates as events.
+    """
     f = 0.0
     if x < p[P_XMIN]:
-        f += p[P_KSTOP] * (p[P_XMIN] - x) - (p[P_CSTOP] * v if v < 0.0 else 0.0)
+        pen = p[P_XMIN] - x
+        f += max(pen * (p[P_KSTOP] - p[P_CSTOP] * v), 0.0)
     elif x > p[P_XMAX]:
-        f -= p[P_KSTOP] * (x - p[P_XMAX]) + (p[P_CSTOP] * v if v > 0.0 else 0.0)
+        pen = x - p[P_XMAX]
+        f -= max(pen * (p[P_KSTOP] + p[P_CSTOP] * v), 0.0)
     if x < p[P_XPROBE] and p[P_KPROBE] + p[P_FPROBE] > 0.0:
         # the preloaded probe rests on its own stop: contact builds up at the contact
         # stiffness until it lifts the probe off (at the preload), then the probe spring
