@@ -40,12 +40,41 @@ is found by Illinois regula falsi on RK4 steps from the substep start.
 
 from __future__ import annotations
 
+import hashlib
+from pathlib import Path
+
 import numpy as np
 from numba import njit
 
 from fogwind.tension import control as ctl
 from fogwind.tension import plant as pl
 from fogwind.tension.plant import FAST
+
+def _invalidate_stale_cache() -> None:
+    """Drop this module's numba cache when the inlined physics changed.
+
+    numba keys a cached function on its own source file only; the kernel inlines code
+    from ``plant.py`` and ``control.py``, so a change there alone would leave a stale
+    compiled kernel. A hash of the three sources is kept beside the cache.
+    """
+    here = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for name in ("plant.py", "control.py", "kernel.py"):
+        digest.update((here / name).read_bytes())
+    cache = here / "__pycache__"
+    stamp = cache / "kernel.deps.sha256"
+    try:
+        if stamp.is_file() and stamp.read_text() == digest.hexdigest():
+            return
+        for f in list(cache.glob("kernel.*.nbi")) + list(cache.glob("kernel.*.nbc")):
+            f.unlink()
+        cache.mkdir(exist_ok=True)
+        stamp.write_text(digest.hexdigest())
+    except OSError:  # read-only install: numba then caches elsewhere or not at all
+        pass
+
+
+_invalidate_stale_cache()
 
 # --- kernel state layout -------------------------------------------------------------
 K_PRS, K_PRD, K_PLD, K_XK1, K_XK2, K_XD = range(6)  # plant states (plant.S_*)
