@@ -101,3 +101,29 @@ def test_chapter4_table_matches_the_thesis(cli, tmp_path):
     report = (tmp_path / "report.md").read_text()
     assert "| constant | Fig. 4.4 | 0.14 |" in report
     assert (tmp_path / "std_thesis_vs_fogwind.png").exists()
+
+
+def test_theta_command_feedforward_equals_profile_feedforward_without_unbalance():
+    from fogwind.tension.simulate import load_scenario, run_scenario
+
+    base = load_scenario("slowzone_feedforward")
+    theta = load_scenario("slowzone_theta_feedforward")
+    clean = theta.model_copy(update={"theta_axis": theta.theta_axis.model_copy(update={"unbalance_Nm": 0.0})})
+    a = run_scenario(base).signals["tension_N"]
+    b = run_scenario(clean).signals["tension_N"]
+    assert abs(a - b).max() < 1e-9  # u / J * R is exactly the profile's fiber acceleration
+    # an unbalanced theta axis leaks into the estimate: the feedforward torque then differs
+    c = run_scenario(theta).signals["supply_torque_Nm"]
+    assert abs(c - run_scenario(clean).signals["supply_torque_Nm"]).max() > 1e-5
+
+
+@pytest.mark.parametrize("rate", [500.0, 2000.0])
+def test_sample_rate_is_configurable(rate):
+    from fogwind.tension.simulate import load_scenario, run_scenario
+
+    sc = load_scenario("constant")
+    ref = run_scenario(sc).metrics["std_g"]
+    other = sc.model_copy(update={"controller": sc.controller.model_copy(update={"sample_rate_hz": rate})})
+    res = run_scenario(other)
+    assert res.t[1] - res.t[0] == pytest.approx(1.0 / min(rate, 500.0))
+    assert res.metrics["std_g"] == pytest.approx(ref, rel=0.2)  # same loop, other discretization

@@ -24,6 +24,22 @@ THESIS_CASES: dict[str, tuple[float | None, str]] = {
     "slowzone_feedforward": (0.24, "Fig. 4.15"),
     "constant_feedforward": (None, "Fig. 4.13 vs 4.14 (\"slight improvement\")"),
 }
+# what the thesis says about each case (sections 4.1.3, 4.2.3), shown beside our figure
+THESIS_NOTES: dict[str, str] = {
+    "constant": "Only fluctuation at the start: the supply spool cannot accelerate in time, fiber "
+                "pulls up on the dancer and the tension rises slightly; std 0.14 g.",
+    "constant_noise": "Noise in the tension feedback makes the dancer position fluctuate and with it "
+                      "the tension; std rises from 0.14 to 0.19 g.",
+    "slowzone_friction": "Coulomb friction holds the dancer until the applied force exceeds it; slower "
+                         "response, std 0.46 g. Friction appears as square waves while the dancer "
+                         "moves (Fig. 4.9).",
+    "slowzone_friction_noise": "Adding noise improves the response (dither): std falls from 0.46 to "
+                               "0.32 g; the friction square waves fluctuate faster (Fig. 4.10).",
+    "slowzone_feedforward": "Feedforward of the product-spool acceleration reduces the slow-zone "
+                            "std from 0.32 g (PID) to 0.24 g; not dramatic, friction and noise remain.",
+    "constant_feedforward": "At constant speed feedforward gives only a slight improvement over PID "
+                            "(Fig. 4.13 vs 4.14): the accelerations are infrequent.",
+}
 TOLERANCE = 0.25
 ROBUSTNESS_SEEDS = (1, 2, 3, 4, 5)
 
@@ -171,7 +187,13 @@ def _markdown(res: Chapter4Result, calibration: Path) -> str:
               "|---|" + "---|" * len(ROBUSTNESS_SEEDS)]
     for name, vals in res.robustness.items():
         lines.append(f"| {name} | " + " | ".join(f"{v:.3f}" for v in vals) + " |")
-    lines += ["", "## Figures", "", f"![std comparison]({res.figures[0].name})", ""]
-    for f in res.figures[1:]:
-        lines += [f"![{f.stem}]({f.name})", ""]
+    lines += ["", "## Cases: the thesis's description beside fogwind's figures", "",
+              f"![std comparison]({res.figures[0].name})", ""]
+    for c in res.cases:
+        lines += [f"### {c['name']} ({c['thesis_figure']})", "",
+                  f"Thesis: {THESIS_NOTES[c['name']]}", "",
+                  f"fogwind: std {c['std_g']:.3f} g, peak deviation {c['peak_deviation_g']:.3f} g.", ""]
+        for f in res.figures[1:]:
+            if f.stem in (f"{c['name']}_tension", f"{c['name']}_friction"):
+                lines += [f"![{f.stem}]({f.name})", ""]
     return "\n".join(lines) + "\n"
