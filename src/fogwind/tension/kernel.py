@@ -131,7 +131,7 @@ RELEASE_EVENT = 7
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
 CONTACT_SUBSTEPS = 4  # finer RK4 steps while an end stop or the probe is engaged
 _ROOT_ITERATIONS = 30  # Illinois iterations locating one event
-_ROOT_TOL = 1e-10  # event time tolerance, fraction of the substep
+_ROOT_TOL = 1e-7  # event time tolerance, fraction of the substep
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -326,6 +326,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     rows = 0
     diverged = -1
     step = int(x[K_STEP])
+    phase = step % decim  # steps since the last record row (no division in the loop)
     for k in range(n):
         if brake > 0.0:
             y = (0.0, y[1], y[2], y[3], y[4], y[5], y[6], y[7])  # the ideal brake holds the spool
@@ -361,7 +362,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             e_d = min(max(bias_d, g2[4]), g2[5])
         if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > fc:
             fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
-        if step % decim == 0:
+        if phase == 0:
             f_fric = _deriv(y, e_s, e_d, f_p[k], brake, fmode, q)[1]
             out[rows, O_T] = step * dt
             out[rows, O_TMEAS] = t_meas
@@ -375,6 +376,9 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             out[rows, O_FFRIC] = f_fric
             out[rows, O_FP] = f_p[k]
             rows += 1
+        phase += 1
+        if phase == decim:
+            phase = 0
         # plant over one control period; the stiff stop/probe contact (about 300 rad/s)
         # gets CONTACT_SUBSTEPS times finer steps while it is, or may become, engaged
         x_next = y[K_XD] + y[K_PLD] / q[pl.P_MD] * dt
