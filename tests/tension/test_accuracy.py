@@ -121,15 +121,19 @@ def test_closed_loop_matches_scipy_with_the_kernel_controller():
     np.testing.assert_allclose(ref.u[:, 1], out[:n - 1, kn.O_ED], atol=1e-6)
 
 
-@pytest.mark.xfail(strict=False, reason="kernel: 0.0087 g off at the spring probe (stiff contact "
-                   "and the lift-off kink are stepped over at 1 ms), above the 1e-3 g tolerance")
-def test_open_loop_probe_contact_matches_scipy():
-    """As the slack test, with the dancer rising onto the spring probe (a force jump)."""
+@pytest.mark.parametrize("low_N, contact", [(0.04, "probe"), (0.0, "lower stop")])
+def test_open_loop_contact_matches_scipy(low_N, contact):
+    """As the slack test, with the dancer rising onto the spring probe (preloaded, stiff
+    contact then lift-off) or, with no dancer force, swinging down onto its end stop."""
     params = pl.load_plant_params()
     n_blocks, per = 20, 100
     f_p = np.zeros(n_blocks * per)
-    x0, rec = kernel_open_loop(params, toggling_commands(params, 0.04, n_blocks), per, f_p)
-    assert rec[:, kn.O_XD].min() < params.probe_position  # the probe was reached
+    x0, rec = kernel_open_loop(params, toggling_commands(params, low_N, n_blocks), per, f_p)
+    xd = rec[:, kn.O_XD]
+    if contact == "probe":
+        assert xd.min() < params.probe_position - params.probe_preload_N / params.stop_stiffness  # lifted
+    else:
+        assert xd.max() > params.travel_max
     err = replay_error_g(params, x0, rec, f_p)
     assert err.max() < TOL_G, err.max()
 

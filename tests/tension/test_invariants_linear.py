@@ -67,7 +67,12 @@ def test_poles_match_the_mechanical_derivation(scale_js, scale_jd, scale_md, k1,
     poles = reference.linear_iosys(p).poles()
     expected = lagrangian_poles(p)
     scale = np.max(np.abs(expected))
-    np.testing.assert_allclose(_sorted(poles), _sorted(expected), atol=1e-7 * scale)
+    # the rigid mode (spool paying out into a growing loop) gives poles at the origin; undamped
+    # they form a Jordan block whose computed values scatter by ~sqrt(eps): compare them by count
+    zero = 1e-5 * scale
+    assert np.count_nonzero(np.abs(poles) < zero) == np.count_nonzero(np.abs(expected) < zero)
+    np.testing.assert_allclose(_sorted(poles[np.abs(poles) >= zero]), _sorted(expected[np.abs(expected) >= zero]),
+                               atol=1e-7 * scale)
     # the plant is passive: no pole in the right half plane
     assert np.all(poles.real <= 1e-9 * scale)
 
