@@ -77,6 +77,7 @@ def test_poles_match_the_mechanical_derivation(scale_js, scale_jd, scale_md, k1,
     assert np.all(poles.real <= 1e-9 * scale)
 
 
+@pytest.mark.filterwarnings("ignore:invalid value encountered in divide:RuntimeWarning")  # damp(): pole at 0
 @settings(max_examples=25, deadline=None)
 @given(m_d=st.floats(0.005, 0.1), k=st.floats(2.0, 50.0), b_ld=st.floats(0.0, 0.01))
 def test_dancer_natural_frequency_is_sqrt_2k_over_m(m_d, k, b_ld):
