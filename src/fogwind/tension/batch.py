@@ -238,31 +238,33 @@ def run_batch(
     _JOB.update(job)
     try:
         _run_range(0, 1) if m else None  # compile / load the kernel before forking
+        # fork before the progress bar starts its refresh thread (no threads across fork)
+        pool = mp.get_context("fork").Pool(workers) if workers > 1 else None
         bar = task = None
-        if progress:
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-            bar = Progress(TextColumn("batch"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
-                           transient=True)
-            bar.start()
-            task = bar.add_task("batch", total=m)
         try:
-            if workers == 1:
-                results = map(_run_chunk, bounds)
-                pool = None
-            else:
-                pool = mp.get_context("fork").Pool(workers)
-                results = pool.imap_unordered(_run_chunk, bounds)
+            results = pool.imap_unordered(_run_chunk, bounds) if pool is not None else map(_run_chunk, bounds)
+            if progress:
+                from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+                bar = Progress(TextColumn("batch"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                               transient=True)
+                bar.start()
+                task = bar.add_task("batch", total=m)
             for a, rows in results:
                 metrics[a:a + len(rows)] = rows
                 if bar is not None:
                     bar.update(task, advance=len(rows))
             if pool is not None:
                 pool.close()
-                pool.join()
+        except BaseException:
+            if pool is not None:
+                pool.terminate()  # Ctrl-C or a failure: stop the workers at once
+            raise
         finally:
             if bar is not None:
                 bar.stop()
+            if pool is not None:
+                pool.join()
     finally:
         _JOB.clear()
     dt = float(job["c"][0, kn.C_DT])
