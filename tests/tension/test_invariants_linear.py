@@ -142,3 +142,20 @@ def test_bode_peaks_at_the_dancer_resonance():
     mag, phase, omega = control.frequency_response(sys[1, 1], w)  # E_d -> V_d
     w_peak = omega[int(np.argmax(np.squeeze(mag)))]
     assert w_peak == pytest.approx(np.sqrt((p.k1 + p.k2) / p.M_d), rel=3e-3)
+
+
+def test_nonlinear_iosys_is_plant_rhs_and_linearizes_to_the_linear_model(params):
+    """python-control's NonlinearIOSystem of the plant: its dynamics are plant_rhs, and
+    control.linearize at a steady winding state reproduces linear_iosys."""
+    from fogwind.tension.plant import rhs
+
+    sys = reference.plant_iosys(params)
+    x0, e_s, e_d = steady_state(params, units.gf_to_n(6.0), fiber_speed=0.02)
+    u0 = np.array([e_s, e_d, 0.02])
+    np.testing.assert_array_equal(sys.dynamics(0.0, x0, u0), rhs(x0, e_s, e_d, 0.02, params.to_array()))
+    y = sys.output(0.0, x0, u0)
+    assert y[0] == pytest.approx(units.gf_to_n(6.0)) and y[1] == 0.0 and y[2] == 0.0
+    lin = control.linearize(sys, x0, u0, eps=1e-9)
+    ref = reference.linear_iosys(params)
+    for got, want in ((lin.A, ref.A), (lin.B, ref.B), (lin.C, ref.C), (lin.D, ref.D)):
+        np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-6 * np.abs(want).max())
