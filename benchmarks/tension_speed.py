@@ -260,6 +260,31 @@ def measure_memory(hours: float, block_s: float) -> dict:
     return res
 
 
+def plot_report(report: dict, path: str) -> None:
+    """Real-time factors on a log scale: kernel (wall and CPU time), peers, target."""
+    from fogwind.cli_support import use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    names = ["fogwind kernel\n(wall)", "fogwind kernel\n(CPU time)"] + list(report["peers"])
+    values = [report["realtime_factor"], report["kernel"]["cpu_realtime_factor"]] + [
+        v["realtime_factor"] for v in report["peers"].values()]
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.bar(names, values, color=["tab:blue", "tab:cyan"] + ["tab:gray"] * len(report["peers"]))
+    ax.axhline(TARGET_RTF, color="tab:red", ls="--", lw=1, label=f"target {TARGET_RTF:,.0f}x")
+    ax.set_yscale("log")
+    ax.set_ylabel("real-time factor (simulated s per wall s)")
+    ax.set_title(f"{SCENARIO}: same closed loop, 1 kHz; load avg "
+                 f"{report['machine']['load_average_1min_at_start']:.1f}")
+    for i, v in enumerate(values):
+        ax.text(i, v, f"{v:,.0f}x" if v >= 100 else f"{v:.3g}x", ha="center", va="bottom", fontsize=8)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def machine() -> dict:
     import numba
 
@@ -273,6 +298,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     ap.add_argument("--quick", action="store_true", help="small sizes (smoke test, not the figures)")
+    ap.add_argument("--plot", metavar="PNG", help="also write a bar chart of the real-time factors")
     ap.add_argument("--child-batch", type=int, help=argparse.SUPPRESS)
     ap.add_argument("--child-longrun", nargs=2, type=float, help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
@@ -308,6 +334,8 @@ def main(argv: list[str] | None = None) -> int:
         "quick": quick,
         "machine": dict(machine(), load_average_1min_at_start=load_start),
     }
+    if a.plot:
+        plot_report(report, a.plot)
     if a.json:
         print(json.dumps(report, indent=2))
         return 0
