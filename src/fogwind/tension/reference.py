@@ -5,9 +5,10 @@ integrate exactly the plant of :mod:`fogwind.tension.plant` (its numba ``plant_r
 with general-purpose adaptive solvers, the controller held constant between samples
 (zero-order hold), as a Simulink model with a discrete controller does:
 
-* :func:`simulate_scipy`: one ``scipy.integrate.solve_ivp`` call per sample interval;
-* :func:`simulate_control`: one ``control.input_output_response`` call per sample
-  interval on the python-control :func:`plant_iosys`.
+* :func:`simulate` with ``solver="scipy"`` (:data:`simulate_scipy`): one
+  ``scipy.integrate.solve_ivp`` call per sample interval;
+* ``solver="python-control"`` (:data:`simulate_control`): one
+  ``control.input_output_response`` call per sample interval on :func:`plant_iosys`.
 
 The controller is a callable ``law(k, t, x) -> (E_s, E_d, brake)`` evaluated at each
 sample ``t = k dt`` on the plant state at that instant; it owns its own state (PID
@@ -24,6 +25,7 @@ Units SI; sign conventions as in :mod:`fogwind.tension.plant`.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Callable
 
@@ -144,7 +146,15 @@ def _check_horizon(t_end: float, dt: float) -> int:
     return n
 
 
-def simulate_scipy(
+#: Solver settings per peer when not given: scipy tight (the accuracy reference),
+#: python-control at its RK45 with a tight relative tolerance.
+SOLVER_DEFAULTS = {
+    "scipy": {"method": "DOP853", "rtol": 1e-10, "atol": DEFAULT_ATOL},
+    "python-control": {"method": "RK45", "rtol": 1e-8, "atol": 1e-12},
+}
+
+
+def simulate(
     params: PlantParams,
     x0: np.ndarray,
     t_end: float,
@@ -152,12 +162,13 @@ def simulate_scipy(
     law: ControlLaw,
     fiber_speed: FiberSpeed,
     *,
-    method: str = "DOP853",
-    rtol: float = 1e-10,
-    atol: np.ndarray | float = DEFAULT_ATOL,
+    solver: str = "scipy",
+    method: str | None = None,
+    rtol: float | None = None,
+    atol: np.ndarray | float | None = None,
     locate_kinks: bool = True,
 ) -> ReferenceResult:
-    """Sampled closed loop with ``scipy.integrate.solve_ivp`` between samples.
+    """The sampled closed loop integrated by a peer solver between samples (commands held).
 
     Parameters
     ----------
@@ -166,36 +177,56 @@ def simulate_scipy(
     t_end, dt : horizon and controller sample period [s]; ``t_end`` a multiple of ``dt``.
     law : controller, called once per sample (see module docstring).
     fiber_speed : product-spool fiber speed [m/s]: ``F_p(t)``, or (n,) held per sample.
-    method, rtol, atol : passed to ``solve_ivp``.
-    locate_kinks : stop and restart the integrator where a fiber segment goes slack or
-        taut and where the dancer meets an end stop or the spring probe (the forces have
-        a kink or a jump there), so tight tolerances hold across them.
+    solver : ``"scipy"`` (``solve_ivp`` per sample period) or ``"python-control"``
+        (``input_output_response`` of :func:`plant_iosys` per sample period; python-control
+        cannot interconnect a continuous plant with a discrete controller; it interpolates
+        ``F_p`` linearly between the period's ends; no brake input).
+    method, rtol, atol : solver settings (defaults :data:`SOLVER_DEFAULTS`).
+    locate_kinks : scipy only: stop and restart the integrator where a fiber segment goes
+        slack or taut and where the dancer meets an end stop, the spring probe or its
+        lift-off (the forces have a kink there), so tight tolerances hold across them.
 
     Returns
     -------
     ReferenceResult
     """
+    if solver not in SOLVER_DEFAULTS:
+        raise ValueError(f"solver must be one of {', '.join(SOLVER_DEFAULTS)}, got {solver!r}")
+    opts = dict(SOLVER_DEFAULTS[solver])
+    opts.update({k: v for k, v in (("method", method), ("rtol", rtol), ("atol", atol)) if v is not None})
+    n = _check_horizon(t_end, dt)
+    if solver == "scipy":
+        advance = _scipy_advance(params, fiber_speed, dt, opts, locate_kinks)
+    else:
+        advance = _control_advance(params, fiber_speed, opts)
+    return _sampled_loop(x0, n, dt, law, advance)
+
+
+simulate_scipy = functools.partial(simulate, solver="scipy")
+simulate_scipy.__doc__ = "``simulate(..., solver='scipy')``: solve_ivp between samples."
+simulate_control = functools.partial(simulate, solver="python-control")
+simulate_control.__doc__ = "``simulate(..., solver='python-control')``: input_output_response between samples."
+
+
+def _scipy_advance(params: PlantParams, fiber_speed: FiberSpeed, dt: float, opts: dict, locate_kinks: bool):
+    """``advance(k, t0, t1, x, E_s, E_d, brake)`` with ``solve_ivp`` (see :func:`simulate`)."""
     from scipy.integrate import solve_ivp
 
-    n = _check_horizon(t_end, dt)
     p = params.to_array()
     dx = np.empty(N_STATES)
-
-    def make_rhs(e_s: float, e_d: float, brake: float, speed):
-        def f(t, x):
-            plant_rhs(x, e_s, e_d, speed(t), brake, p, dx)
-            return dx.copy()
-
-        return f
-
     kinks = _kink_events(p) if locate_kinks else []
 
     def advance(k: int, t0: float, t1: float, x: np.ndarray, e_s: float, e_d: float, brake: float) -> np.ndarray:
-        f = make_rhs(e_s, e_d, brake, _speed_on_interval(fiber_speed, k))
+        speed = _speed_on_interval(fiber_speed, k)
+
+        def f(t, y):
+            plant_rhs(y, e_s, e_d, speed(t), brake, p, dx)
+            return dx.copy()
+
         while True:
             # a kink the state sits on now is behind us: watch only the others
             events = [e for e in kinks if abs(e(t0, x)) > 1e-15] or None
-            sol = solve_ivp(f, (t0, t1), x, method=method, rtol=rtol, atol=atol, events=events)
+            sol = solve_ivp(f, (t0, t1), x, events=events, **opts)
             if not sol.success:
                 raise RuntimeError(f"solve_ivp failed at t = {t0:.6f} s: {sol.message}")
             x = sol.y[:, -1].copy()
@@ -204,7 +235,27 @@ def simulate_scipy(
                 continue
             return x
 
-    return _sampled_loop(x0, n, dt, law, advance)
+    return advance
+
+
+def _control_advance(params: PlantParams, fiber_speed: FiberSpeed, opts: dict):
+    """``advance(k, t0, t1, x, E_s, E_d, brake)`` with ``input_output_response``."""
+    import control
+
+    sys = plant_iosys(params)
+    u = np.empty((3, 2))
+
+    def advance(k: int, t0: float, t1: float, x: np.ndarray, e_s: float, e_d: float, brake: float) -> np.ndarray:
+        if brake >= 0.5:
+            raise ValueError("the python-control plant has no brake input")
+        speed = _speed_on_interval(fiber_speed, k)
+        u[0, :] = e_s
+        u[1, :] = e_d
+        u[2, 0], u[2, 1] = speed(t0), speed(t1)
+        resp = control.input_output_response(sys, [t0, t1], u, x, solve_ivp_kwargs=opts, return_states=True)
+        return np.asarray(resp.states)[:, -1].copy()
+
+    return advance
 
 
 def _sampled_loop(x0: np.ndarray, n: int, dt: float, law: ControlLaw, advance) -> ReferenceResult:
@@ -256,45 +307,3 @@ def linear_iosys(params: PlantParams, name: str = "supply_unit_linear"):
     A, B, C, D = linear_matrices(params, with_position=True)
     return control.ss(A, B, C, D, states=list(STATE_NAMES), inputs=list(PLANT_INPUTS),
                       outputs=list(PLANT_OUTPUTS), name=name)
-
-
-def simulate_control(
-    params: PlantParams,
-    x0: np.ndarray,
-    t_end: float,
-    dt: float,
-    law: ControlLaw,
-    fiber_speed: FiberSpeed,
-    *,
-    method: str = "RK45",
-    rtol: float = 1e-8,
-    atol: float = 1e-12,
-    sys=None,
-) -> ReferenceResult:
-    """Sampled closed loop with python-control ``input_output_response`` between samples.
-
-    python-control cannot interconnect a continuous plant with a discrete controller,
-    so, as with scipy, the plant is simulated one sample interval at a time with the
-    commands held; ``F_p`` is given at both ends of the interval (python-control
-    interpolates inputs linearly; a held array gives the same value at both). The brake
-    is not modelled here (inputs of :func:`plant_iosys`). Parameters as
-    :func:`simulate_scipy`.
-    """
-    import control
-
-    n = _check_horizon(t_end, dt)
-    sys = sys if sys is not None else plant_iosys(params)
-    u = np.empty((3, 2))
-    kwargs = {"method": method, "rtol": rtol, "atol": atol}
-
-    def advance(k: int, t0: float, t1: float, x: np.ndarray, e_s: float, e_d: float, brake: float) -> np.ndarray:
-        if brake >= 0.5:
-            raise ValueError("simulate_control: the python-control plant has no brake input")
-        speed = _speed_on_interval(fiber_speed, k)
-        u[0, :] = e_s
-        u[1, :] = e_d
-        u[2, 0], u[2, 1] = speed(t0), speed(t1)
-        resp = control.input_output_response(sys, [t0, t1], u, x, solve_ivp_kwargs=kwargs, return_states=True)
-        return np.asarray(resp.states)[:, -1].copy()
-
-    return _sampled_loop(x0, n, dt, law, advance)
