@@ -30,12 +30,13 @@ stops by ``C_X_LIMIT``). The kernel then stops; ``x`` holds the diverged state.
 
 Integration: classic RK4 with ``c[C_NSUB]`` substeps per control period
 (``CONTACT_SUBSTEPS`` times more while the stiff end-stop or probe contact is engaged),
-commands and ``F_p`` held (zero-order hold). Steps are split at events so no kink is stepped over:
-a fiber segment going slack or taut, end-stop and spring-probe contact, and the
-coulomb-friction stick/slip switches, the end-stop contact force falling to zero (explicit modes: a stuck dancer has exactly zero
-velocity; it breaks away when the applied force exceeds the friction level and sticks
-when its velocity reaches zero with the applied force within it). The event instant
-is found by Illinois regula falsi on RK4 steps from the substep start.
+commands and ``F_p`` held (zero-order hold). Substeps are split at events so that no
+kink or switch is stepped over: a fiber segment going slack or taut, end-stop and
+spring-probe contact and release, probe lift-off, and the coulomb-friction stick/slip
+switches. Friction is an explicit mode: a stuck dancer has exactly zero velocity; it
+breaks away when the applied force exceeds the friction level and sticks when its
+velocity reaches zero with the applied force within it. Event instants are found by
+Illinois regula falsi on RK4 steps from the substep start.
 """
 
 from __future__ import annotations
@@ -49,6 +50,7 @@ from numba import njit
 from fogwind.tension import control as ctl
 from fogwind.tension import plant as pl
 from fogwind.tension.plant import FAST
+
 
 def _invalidate_stale_cache() -> None:
     """Drop this module's numba cache when the inlined physics changed.
@@ -132,6 +134,8 @@ _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped o
 CONTACT_SUBSTEPS = 4  # finer RK4 steps while an end stop or the probe is engaged
 _ROOT_ITERATIONS = 30  # Illinois iterations locating one event
 _ROOT_TOL = 1e-7  # event time tolerance, fraction of the substep
+# stick/slip switches: landing 1e-4 of a substep off leaves a velocity of ~1e-7 m/s to zero
+_ROOT_TOL_FRICTION = 1e-4
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -148,8 +152,7 @@ def _axpy(y, a, k):
             y[4] + a * k[4], y[5] + a * k[5], y[6] + a * k[6], y[7] + a * k[7])
 
 
-@njit(cache=True, error_model="numpy", fastmath=FAST)
-def _rk4(y, h, e_s, e_d, f_p, brake, fmode, q):
+def _rk4_step(y, h, e_s, e_d, f_p, brake, fmode, q):
     """One classic Runge-Kutta step of length ``h`` (inputs held)."""
     k1 = _deriv(y, e_s, e_d, f_p, brake, fmode, q)[0]
     k2 = _deriv(_axpy(y, 0.5 * h, k1), e_s, e_d, f_p, brake, fmode, q)[0]
@@ -164,6 +167,13 @@ def _rk4(y, h, e_s, e_d, f_p, brake, fmode, q):
             y[5] + s * (k1[5] + 2.0 * k2[5] + 2.0 * k3[5] + k4[5]),
             y[6] + s * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6]),
             y[7] + s * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7]))
+
+
+# The common path (the trial step of every substep) is inlined into the kernel; the
+# event-refinement paths call the compiled function (inlining every call site would
+# quadruple the compile time for no speed).
+_rk4_inline = njit(inline="always", error_model="numpy", fastmath=FAST)(_rk4_step)
+_rk4 = njit(cache=True, error_model="numpy", fastmath=FAST)(_rk4_step)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -205,30 +215,66 @@ def _friction_mode_at_rest(y, e_d, q):
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _friction_force(y, e_d, fmode, q):
+    """Coulomb friction on the dancer in the current mode [N], positive up."""
+    fc = q[pl.P_FC]
+    if fc <= 0.0:
+        return 0.0
+    if fmode == pl.FRICTION_STICK:
+        return pl.dancer_applied_force(y, e_d, q)
+    if fmode == pl.FRICTION_SLIP_POS:
+        return fc
+    if fmode == pl.FRICTION_SLIP_NEG:
+        return -fc
+    return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, q), fc, q[pl.P_VSTICK])
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _stopped(y):
     return (y[0], y[1], 0.0, y[3], y[4], y[5], y[6], y[7])
 
 
-@njit(cache=True, error_model="numpy", fastmath=FAST)
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _first_event(ga, gb):
+    """Index of the earliest event function crossing between ``ga`` and ``gb`` (-1: none)
+    and its linear-interpolation fraction of the step."""
+    first = -1
+    theta = 2.0
+    for i in range(N_EVENTS):
+        if _crossed(ga[i], gb[i], i):
+            th = ga[i] / (ga[i] - gb[i])
+            if th < theta:
+                theta = th
+                first = i
+    return first, theta
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
-    """Advance ``y`` by ``h_total`` with event splitting; returns ``(y, friction_mode)``."""
-    remaining = h_total
-    splits = 0
+    """Advance ``y`` by ``h_total``; returns ``(y, friction_mode)``.
+
+    The common case (no event inside the substep) is inlined into the kernel; a
+    substep with an event goes to :func:`_advance_split`.
+    """
     if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > q[pl.P_FC]:
         fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
+    ga = _events(y, e_d, fmode, q)
+    y1 = _rk4_inline(y, h_total, e_s, e_d, f_p, brake, fmode, q)
+    if _first_event(ga, _events(y1, e_d, fmode, q))[0] < 0:
+        return y1, fmode
+    return _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q)
+
+
+@njit(cache=True, error_model="numpy", fastmath=FAST)
+def _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q):
+    """Advance ``y`` by ``h_total``, splitting the substep at each event it contains."""
+    remaining = h_total
+    splits = 0
     ga = _events(y, e_d, fmode, q)
     while remaining > 0.0:
         y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
         gb = _events(y1, e_d, fmode, q)
-        first = -1
-        theta = 2.0
-        if splits < _MAX_SPLITS:
-            for i in range(N_EVENTS):
-                if _crossed(ga[i], gb[i], i):
-                    th = ga[i] / (ga[i] - gb[i])
-                    if th < theta:
-                        theta = th
-                        first = i
+        first, theta = _first_event(ga, gb) if splits < _MAX_SPLITS else (-1, 2.0)
         if first < 0:
             return y1, fmode
         g0 = ga[first]
@@ -243,6 +289,7 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
         hi, ghi = remaining, gb[first]
         tland = theta * remaining
         side = 0
+        tol = (_ROOT_TOL_FRICTION if first == FRICTION_EVENT else _ROOT_TOL) * h_total
         for _ in range(_ROOT_ITERATIONS):
             gm = _events(_rk4(y, tland, e_s, e_d, f_p, brake, fmode, q), e_d, fmode, q)[first]
             if _crossed(g0, gm, first):
@@ -255,7 +302,7 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
                 if side == -1:
                     ghi *= 0.5
                 side = -1
-            if hi - lo < _ROOT_TOL * h_total or glo == ghi:
+            if hi - lo < tol or glo == ghi:
                 break
             tland = lo + glo / (glo - ghi) * (hi - lo)
         tland = max(hi, 1e-15 * h_total)  # end just past the kink: the event has happened
@@ -363,7 +410,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > fc:
             fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
         if phase == 0:
-            f_fric = _deriv(y, e_s, e_d, f_p[k], brake, fmode, q)[1]
+            f_fric = _friction_force(y, e_d, fmode, q)
             out[rows, O_T] = step * dt
             out[rows, O_TMEAS] = t_meas
             out[rows, O_TTRUE] = t_true
@@ -392,10 +439,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             y, fmode = _advance(y, hm, e_s, e_d, f_p[k], brake, fmode, q)
         step += 1
         # divergence detection
-        bad = False
-        for i in range(N_INTEGRATED):
-            if not np.isfinite(y[i]):
-                bad = True
+        bad = not np.isfinite(y[0] + y[1] + y[2] + y[3] + y[4] + y[5] + y[6] + y[7])  # NaN/inf propagate
         if not bad:
             if (pl.segment_tension(y[K_XK1], q[pl.P_K1]) > t_limit
                     or pl.segment_tension(y[K_XK2], q[pl.P_K2]) > t_limit
