@@ -151,3 +151,17 @@ def test_cli_batch_bad_input_is_one_line_exit_2(batch_cli, tmp_path, body, needl
     assert res.code == 2
     lines = res.err.strip().splitlines()
     assert len(lines) == 1 and needle in lines[0] and "Traceback" not in res.err
+
+
+def test_broadcast_inputs_do_not_trigger_a_second_kernel_compile():
+    """run_batch copies read-only/broadcast inputs so the kernel keeps one signature."""
+    from fogwind.tension import kernel as kn
+
+    k = batch.scenario_arrays(short("constant", 0.2))
+    ro = [np.broadcast_to(a, a.shape) for a in (k.x0, k.p, k.c, k.flags, k.f_p, k.ff, k.noise)]
+    assert not ro[1].flags.writeable
+    kn.step_closed_loop(k.x0.copy(), k.p, k.c, k.flags, k.f_p, k.ff, k.noise, kn.output_buffer(len(k.f_p), 1))
+    before = len(kn.step_closed_loop.signatures)  # the writable-array signature exists now
+    res = batch.run_batch(*ro, tension_set_N=k.tension_N, workers=1)
+    assert res.n_scenarios == 1 and np.isfinite(res.metrics[0, batch.M_STD])
+    assert len(kn.step_closed_loop.signatures) == before

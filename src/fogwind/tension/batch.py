@@ -160,13 +160,19 @@ class BatchResult:
         }
 
 
+def _own(a) -> np.ndarray:
+    """A writable C-contiguous float64 copy. The kernel is compiled for writable arrays:
+    a read-only one (e.g. a broadcast view) would make numba compile it all over again."""
+    return np.array(a, dtype=np.float64, order="C", copy=True)
+
+
 def _rows(a, m: int, width: int, name: str) -> np.ndarray:
     a = np.asarray(a, dtype=np.float64)
     if a.ndim == 1:
         a = np.broadcast_to(a, (m, a.shape[0]))
     if a.shape != (m, width):
         raise ValueError(f"{name}: expected shape ({width},) or ({m}, {width}), got {a.shape}")
-    return np.ascontiguousarray(a)
+    return _own(a)
 
 
 def run_batch(
@@ -220,12 +226,12 @@ def run_batch(
     m = max(a.shape[0] if a.ndim == 2 else 1 for a in arrays)
     job = {
         "x0": _rows(x0, m, kn.N_KSTATE, "x0"), "p": _rows(p, m, np.asarray(p).shape[-1], "p"),
-        "c": _rows(c, m, kn.N_CTRL, "c"), "flags": np.ascontiguousarray(flags, dtype=np.float64),
+        "c": _rows(c, m, kn.N_CTRL, "c"), "flags": _own(flags),
         "block": max(1, int(block_steps)), "t_set": float(tension_set_N), "band": float(band_N),
         "motion_start": float(motion_start_s),
     }
     for name, a in (("f_p", f_p), ("ff", ff), ("noise", noise)):
-        job[name] = np.ascontiguousarray(a, dtype=np.float64)
+        job[name] = _own(a)
     n = job["f_p"].shape[0]
     if job["ff"].shape != (n,) or job["noise"].shape != (n,):
         raise ValueError("f_p, ff and noise must have the same length")
