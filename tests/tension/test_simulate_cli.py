@@ -98,6 +98,12 @@ def test_chapter4_table_matches_the_thesis(cli, tmp_path):
     assert std["slowzone_feedforward"] < std["slowzone_friction_noise"]
     assert std["constant_feedforward"] <= std["constant_noise"]
     assert all(data["orderings"].values())
+    # not luck of one noise realisation: every robustness seed keeps the orderings and the tolerance
+    assert data["orderings_hold_for_all_seeds"]
+    by_seed = data["robustness_std_g_by_seed"]
+    for name, (thesis, _) in THESIS_CASES.items():
+        if thesis is not None:
+            assert all(abs(v - thesis) <= TOLERANCE * thesis for v in by_seed[name]), name
     report = (tmp_path / "report.md").read_text()
     assert "| constant | Fig. 4.4 | 0.14 |" in report
     assert (tmp_path / "std_thesis_vs_fogwind.png").exists()

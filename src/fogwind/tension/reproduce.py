@@ -71,8 +71,16 @@ class Chapter4Result:
             "all_within_tolerance": all(c["within_tolerance"] is not False for c in self.cases),
             "tolerance": TOLERANCE,
             "robustness_std_g_by_seed": {"seeds": list(ROBUSTNESS_SEEDS), **self.robustness},
+            "orderings_hold_for_all_seeds": self.orderings_all_seeds(),
             "report": str(self.report),
         }
+
+    def orderings_all_seeds(self) -> bool:
+        """True when the four orderings hold for every robustness seed."""
+        for i in range(len(ROBUSTNESS_SEEDS)):
+            if not all(orderings({name: vals[i] for name, vals in self.robustness.items()}).values()):
+                return False
+        return True
 
     def render_text(self) -> str:
         lines = ["chapter 4 tension simulations (thesis vs fogwind, std of tension over 10 s)",
@@ -83,6 +91,7 @@ class Chapter4Result:
             lines.append(f"{c['name']:<26}{th:>11}{c['std_g']:>13.3f}  {ok}")
         for name, ok in self.orderings.items():
             lines.append(f"{'holds' if ok else 'FAILS'}: {name}")
+        lines.append(f"orderings hold for noise seeds {list(ROBUSTNESS_SEEDS)}: {'yes' if self.orderings_all_seeds() else 'NO'}")
         lines.append(f"report: {self.report}")
         return "\n".join(lines)
 
@@ -187,6 +196,7 @@ def _markdown(res: Chapter4Result, calibration: Path) -> str:
               "|---|" + "---|" * len(ROBUSTNESS_SEEDS)]
     for name, vals in res.robustness.items():
         lines.append(f"| {name} | " + " | ".join(f"{v:.3f}" for v in vals) + " |")
+    lines += ["", f"The four orderings hold for every seed: {'yes' if res.orderings_all_seeds() else '**no**'}."]
     lines += ["", "## Cases: the thesis's description beside fogwind's figures", "",
               f"![std comparison]({res.figures[0].name})", ""]
     for c in res.cases:
