@@ -250,19 +250,22 @@ def _first_event(ga, gb):
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
-    """Advance ``y`` by ``h_total``; returns ``(y, friction_mode)``.
+def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
+    """Advance ``y`` by ``h_total``; returns ``(y, friction_mode, events at the new y)``.
 
-    The common case (no event inside the substep) is inlined into the kernel; a
-    substep with an event goes to :func:`_advance_split`.
+    ``ga`` are the event functions at ``y`` for the current command. The common case
+    (no event inside the substep) is inlined into the kernel; a substep with an event
+    goes to :func:`_advance_split`.
     """
     if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > q[pl.P_FC]:
         fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
-    ga = _events(y, e_d, fmode, q)
+        ga = _events(y, e_d, fmode, q)
     y1 = _rk4_inline(y, h_total, e_s, e_d, f_p, brake, fmode, q)
-    if _first_event(ga, _events(y1, e_d, fmode, q))[0] < 0:
-        return y1, fmode
-    return _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q)
+    gb = _events(y1, e_d, fmode, q)
+    if _first_event(ga, gb)[0] < 0:
+        return y1, fmode, gb
+    y1, fmode = _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q)
+    return y1, fmode, _events(y1, e_d, fmode, q)
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
@@ -435,8 +438,10 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         else:
             m = nsub
         hm = dt / m
+        if k == 0 or fmode == pl.FRICTION_STICK or brake > 0.0:
+            ga = _events(y, e_d, fmode, q)  # the stick margin depends on the new command
         for _ in range(m):
-            y, fmode = _advance(y, hm, e_s, e_d, f_p[k], brake, fmode, q)
+            y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
         step += 1
         # divergence detection
         bad = not np.isfinite(y[0] + y[1] + y[2] + y[3] + y[4] + y[5] + y[6] + y[7])  # NaN/inf propagate
