@@ -197,6 +197,11 @@ def _markdown(res: Chapter4Result, calibration: Path) -> str:
     for name, vals in res.robustness.items():
         lines.append(f"| {name} | " + " | ".join(f"{v:.3f}" for v in vals) + " |")
     lines += ["", f"The four orderings hold for every seed: {'yes' if res.orderings_all_seeds() else '**no**'}."]
+    lines += ["", "## Known difference", "",
+              "The thesis reports that with noise the dancer command (Fig. 4.10) is smoother than "
+              "without it. In fogwind the dither acts through loop 2's filtered derivative, which "
+              "passes the load-cell noise to the dancer command, so the command is noisier with "
+              "noise while the friction force switches at high frequency as in Fig. 4.10.", ""]
     lines += ["", "## Cases: the thesis's description beside fogwind's figures", "",
               f"![std comparison]({res.figures[0].name})", ""]
     for c in res.cases:

@@ -273,7 +273,7 @@ def _two_panel(path: Path, t: np.ndarray, top: tuple, bottom: tuple, title: str,
         ax.set_ylabel(label)
     if set_line is not None:
         axes[0].axhline(set_line, color="k", lw=0.5, ls="--")
-    axes[0].set_title(title)
+    axes[0].set_title(title, fontsize=10)
     axes[1].set_xlabel("time [s]")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
