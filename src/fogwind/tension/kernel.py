@@ -264,19 +264,20 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     gb = _events(y1, e_d, fmode, q)
     if _first_event(ga, gb)[0] < 0:
         return y1, fmode, gb
-    y1, fmode = _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q)
+    y1, fmode = _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q)
     return y1, fmode, _events(y1, e_d, fmode, q)
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
-def _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q):
-    """Advance ``y`` by ``h_total``, splitting the substep at each event it contains."""
+def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
+    """Advance ``y`` by ``h_total``, splitting the substep at each event it contains.
+
+    ``ga``: events at ``y``; ``y1``, ``gb``: the trial step over the whole substep and its
+    events (already computed by :func:`_advance`). Returns ``(y, friction_mode)``.
+    """
     remaining = h_total
     splits = 0
-    ga = _events(y, e_d, fmode, q)
-    while remaining > 0.0:
-        y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
-        gb = _events(y1, e_d, fmode, q)
+    while True:
         first, theta = _first_event(ga, gb) if splits < _MAX_SPLITS else (-1, 2.0)
         if first < 0:
             return y1, fmode
@@ -286,17 +287,20 @@ def _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q):
             fmode = pl.FRICTION_STICK
             splits += 1
             ga = _events(y, e_d, fmode, q)
+            y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
+            gb = _events(y1, e_d, fmode, q)
             continue
         # Illinois regula falsi on [0, remaining] for the earliest event function
         lo, glo = 0.0, g0
-        hi, ghi = remaining, gb[first]
+        hi, ghi, yhi = remaining, gb[first], y1
         tland = theta * remaining
         side = 0
         tol = (_ROOT_TOL_FRICTION if first == FRICTION_EVENT else _ROOT_TOL) * h_total
         for _ in range(_ROOT_ITERATIONS):
-            gm = _events(_rk4(y, tland, e_s, e_d, f_p, brake, fmode, q), e_d, fmode, q)[first]
+            ym = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
+            gm = _events(ym, e_d, fmode, q)[first]
             if _crossed(g0, gm, first):
-                hi, ghi = tland, gm
+                hi, ghi, yhi = tland, gm, ym
                 if side == 1:
                     glo *= 0.5
                 side = 1
@@ -310,7 +314,7 @@ def _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q):
             tland = lo + glo / (glo - ghi) * (hi - lo)
         tland = max(hi, 1e-15 * h_total)  # end just past the kink: the event has happened
         if first == FRICTION_EVENT or lo <= 0.0:
-            y = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
+            y = yhi if hi > 0.0 else _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
         else:
             # integrate up to the kink on its near side (no RK4 stage sees the other side),
             # then cross it with a step of at most the root tolerance
@@ -323,8 +327,9 @@ def _advance_split(y, h_total, e_s, e_d, f_p, brake, fmode, q):
             fmode = _friction_mode_at_rest(y, e_d, q)
         ga = _events(y, e_d, fmode, q)
         if remaining < 1e-12 * h_total:
-            break
-    return y, fmode
+            return y, fmode
+        y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
+        gb = _events(y1, e_d, fmode, q)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
