@@ -71,3 +71,24 @@ def m_to_um(m):
 def g_to_kg(grams_mass):
     """Gram (mass) -> kilogram."""
     return grams_mass * 1e-3
+
+
+MM_M = 1e-3
+NM_M = 1e-9
+
+
+def mm_to_m(mm):
+    return mm * MM_M
+
+
+def m_to_mm(m):
+    return m / MM_M
+
+
+def nm_to_m(nm):
+    return nm * NM_M
+
+
+def k_per_min_to_k_per_s(k_per_min):
+    """Temperature rate K/min -> K/s."""
+    return k_per_min / 60.0

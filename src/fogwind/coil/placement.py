@@ -1,0 +1,436 @@
+"""Where each turn really lands: the per-turn placement model and the pitch strategies.
+
+The guide wheel sends a turn to an axial position ``x_guide``; the fiber lands on the
+surface below it:
+
+- on a flat surface (the mandrel, or any layer of a helical coil) the turn rolls
+  against the previous turn of its layer. Sent closer than contact by more than
+  ``climb_tolerance`` d0 it **climbs** onto that turn; sent farther than contact by more
+  than ``gap_tolerance`` d0 it lands there and leaves a **gap**.
+- on an orthocyclic layer it rolls into the nearest *site* of the layer below: a groove
+  between two turns, or a pocket between a flange and the end turn. Its exact (x, r)
+  follow from touching both supports (2-D circles). A site already taken means the
+  turn **climbs**; sites passed over stay empty (**gap**: the next layer falls into
+  it); a groove or pocket wider than the fiber can bridge makes the turn **fall**.
+- a turn driven into a flange beyond ``climb_tolerance`` d0 is **wedged**.
+
+Turns above the first layer are held by their groove: same-layer neighbours of
+different diameters are assumed to share the groove wall through the compliant
+coating (no pushing). Climbed and wedged turns ride on top and do not support the
+next layer.
+
+Strategies give ``x_guide`` for the next turn, or None to turn around at the flange:
+
+- :class:`FixedPitch`: nominal pitch d0 from the nominal start, the plan's turn count.
+- :class:`AdaptivePitch`: measures with a camera (Gaussian noise). On flat layers it
+  measures the last turn's edge and the incoming fiber and places the next turn
+  against it, spreading the space it predicts at the flange over the remaining turns
+  and turning around when no turn fits (edge correction). On orthocyclic layers it
+  measures the next free groove (the space beside the last turn) and places the turn
+  there, turning around when no free site is left before the flange.
+
+``CoilBuild.max_overlap_m`` reports the largest overlap of two same-layer neighbours
+the groove assumption had to accept (a fat turn beside a fat turn over thin ones).
+
+Step-wise use (the machine twin)::
+
+    build = CoilBuild(geom)
+    build.start_layer(index, direction)
+    x = strategy.guide(build, turn_in_layer, diameter_m)   # None: turn around
+    landing = build.place(x, diameter_m)
+    gaps_x = build.finish_layer()
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fogwind.coil.geometry import CoilGeometry
+from fogwind.coil.plan import HALF_SIGN, WindPlan
+from fogwind.coil.profile import DiameterProfile
+
+DEFECT_KINDS = ("climb", "gap", "fall", "wedge")
+POCKET_OPEN = 0.25  # a flange pocket exists when its support leaves this much room (x d0)
+POCKET_FALL = 0.85  # ... and the turn falls when the support is this far off (x contact distance)
+
+
+@dataclass(frozen=True)
+class Landing:
+    """Where a turn came to rest.
+
+    ``kind`` is ``"seated"`` or one of :data:`DEFECT_KINDS`; ``site`` the index of the
+    site on the layer below (-1 on a flat surface); ``gaps_x`` the axial positions of
+    sites the turn passed over (left empty).
+    """
+
+    x_m: float
+    r_m: float
+    kind: str
+    site: int = -1
+    gaps_x: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class Defect:
+    """A deviation from the pattern: layer, turn number in the layer (1-based), kind, where."""
+
+    layer: int
+    turn: int
+    kind: str
+    x_m: float
+    s_m: float
+
+    def to_json(self) -> dict:
+        return dict(self.__dict__)
+
+
+class CoilBuild:
+    """The coil as it grows, layer by layer; coordinates ``x`` from flange 0, m.
+
+    Parameters
+    ----------
+    geom : CoilGeometry
+        Mandrel, nominal diameter d0 and winding type.
+    gap_tolerance, climb_tolerance : float
+        Largest harmless gap and overlap, fractions of d0.
+    """
+
+    def __init__(self, geom: CoilGeometry, gap_tolerance: float = 0.5, climb_tolerance: float = 0.2):
+        self.geom = geom
+        self.d0 = geom.fiber_diameter_m
+        self.width = geom.width_m
+        self.gap_tol = gap_tolerance * self.d0
+        self.climb_tol = climb_tolerance * self.d0
+        self._below: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # x, r, d of supports
+        self.layer = 0
+        self.direction = "+x"
+        #: largest overlap of two neighbouring turns of one layer so far (the coating takes it), m
+        self.max_overlap_m = 0.0
+
+    # --- layer bookkeeping ---------------------------------------------------------------
+    def start_layer(self, index: int, direction: str) -> None:
+        """Begin layer ``index`` traversing ``direction`` (``"+x"`` or ``"-x"``)."""
+        self.layer = index
+        self.direction = direction
+        self._prev: tuple[float, float, float] | None = None  # u, r, d of the last turn lying in the layer
+        self._lying: list[tuple[float, float, float]] = []
+        self.flat = self._below is None or not self.geom.orthocyclic
+        if self._below is None:
+            self._base_r = self.geom.inner_radius_m
+        else:
+            x, r, d = self._below
+            self._base_r = float(np.max(r + d / 2.0))
+        if not self.flat:
+            self._build_sites()
+        self._next_free = 0
+
+    def _u(self, x: float) -> float:
+        """Layer coordinate: distance from the flange where this layer starts."""
+        return x if self.direction == "+x" else self.width - x
+
+    def _x(self, u: float) -> float:
+        return u if self.direction == "+x" else self.width - u
+
+    def x_of(self, u: float) -> float:
+        """Axial position of layer coordinate ``u`` (distance from the starting flange)."""
+        return self._x(u)
+
+    def _build_sites(self) -> None:
+        x, r, d = self._below
+        u = np.array([self._u(v) for v in x])
+        order = np.argsort(u)
+        su, sr, sd = u[order], r[order], d[order]
+        d0, w = self.d0, self.width
+        sites: list[tuple[float, int, int, int]] = []  # (u, type 0 groove / 1 start pocket / 2 end pocket, left, right)
+        if su[0] - d0 / 2.0 > POCKET_OPEN * d0:
+            sites.append((d0 / 2.0, 1, -1, 0))
+        for i in range(su.size - 1):
+            sites.append((0.5 * (su[i] + su[i + 1]), 0, i, i + 1))
+        if w - d0 / 2.0 - su[-1] > POCKET_OPEN * d0:
+            sites.append((w - d0 / 2.0, 2, su.size - 1, -1))
+        self._sites = sites
+        self._site_u = [s[0] for s in sites]
+        self._support = (su, sr, sd)
+
+    def free_sites(self) -> int:
+        """Sites of this layer not yet taken or passed over (orthocyclic layers)."""
+        return 0 if self.flat else len(self._sites) - self._next_free
+
+    def next_site_u(self) -> float | None:
+        """Layer coordinate of the next free site (None if none is left or the layer is flat)."""
+        if self.flat or self._next_free >= len(self._sites):
+            return None
+        return self._site_u[self._next_free]
+
+    def leading_edge_u(self) -> float:
+        """Leading edge of the last turn lying in this layer, from the starting flange (0 if none), m."""
+        return 0.0 if self._prev is None else self._prev[0] + self._prev[2] / 2.0
+
+    def leading_edge_x(self) -> float:
+        return self._x(self.leading_edge_u())
+
+    # --- landing -------------------------------------------------------------------------
+    def place(self, x_guide: float, diameter: float) -> Landing:
+        """Land a turn of ``diameter`` (m) sent by the guide to ``x_guide`` (m)."""
+        u_g = self._u(x_guide)
+        if u_g + diameter / 2.0 > self.width + self.climb_tol or u_g - diameter / 2.0 < -self.climb_tol:
+            return self._wedge(u_g, diameter)
+        landing = self._place_flat(u_g, diameter) if self.flat else self._place_site(u_g, diameter)
+        return landing
+
+    def _on_top(self, diameter: float, kind: str, u: float | None = None) -> Landing:
+        if self._prev is None:
+            u_top = diameter / 2.0 if u is None else u
+            r_top = self._base_r + diameter / 2.0 + math.sqrt(3) / 2 * diameter
+        else:
+            pu, pr, pd = self._prev
+            u_top, r_top = pu, pr + (pd + diameter) / 2.0
+        return Landing(self._x(u_top), r_top, kind)
+
+    def _wedge(self, u_g: float, diameter: float) -> Landing:
+        u = min(max(u_g, diameter / 2.0), self.width - diameter / 2.0)
+        return self._on_top(diameter, "wedge", u)
+
+    def _lie(self, u: float, r: float, diameter: float, kind: str, site: int = -1, gaps=()) -> Landing:
+        if self._prev is not None:
+            pu, pr, pd = self._prev
+            overlap = (pd + diameter) / 2.0 - math.hypot(u - pu, r - pr)
+            self.max_overlap_m = max(self.max_overlap_m, overlap)
+        self._prev = (u, r, diameter)
+        self._lying.append((self._x(u), r, diameter))
+        return Landing(self._x(u), r, kind, site, gaps)
+
+    def _place_flat(self, u_g: float, d: float) -> Landing:
+        if self._prev is None:
+            u_c = d / 2.0
+        else:
+            pu, pr, pd = self._prev
+            u_c = pu + (pd + d) / 2.0
+        r = self._base_r + d / 2.0
+        if self._prev is not None and u_g < u_c - self.climb_tol:
+            return self._on_top(d, "climb")
+        if u_g > u_c + self.gap_tol:
+            return self._lie(u_g, r, d, "gap")
+        u = max(u_g, u_c)
+        if u + d / 2.0 > self.width:  # pressed against the far flange, within tolerance
+            if u_c + d / 2.0 > self.width + self.climb_tol:
+                return self._on_top(d, "wedge")
+            u = self.width - d / 2.0
+        return self._lie(u, r, d, "seated")
+
+    def _place_site(self, u_g: float, d: float) -> Landing:
+        k = bisect.bisect_left(self._site_u, u_g)
+        if k == len(self._site_u) or (k > 0 and u_g - self._site_u[k - 1] < self._site_u[k] - u_g):
+            k -= 1
+        if k < self._next_free:
+            return self._on_top(d, "climb")
+        gaps = tuple(self._x(self._site_u[j]) for j in range(self._next_free, k))
+        self._next_free = k + 1
+        u, r, fell = self._seat(self._sites[k], d)
+        kind = "fall" if fell else ("gap" if gaps else "seated")
+        return self._lie(u, r, d, kind, k, gaps)
+
+    def _seat(self, site, d: float) -> tuple[float, float, bool]:
+        """Rest position (u, r) of a turn of diameter ``d`` in ``site``; True if it falls in."""
+        _, kind, i, j = site
+        su, sr, sd = self._support
+        if kind == 0:
+            ul, rl, rad_l = su[i], sr[i], (d + sd[i]) / 2.0
+            ur, rr, rad_r = su[j], sr[j], (d + sd[j]) / 2.0
+            du, dr = ur - ul, rr - rl
+            dist = math.hypot(du, dr)
+            wide = (su[j] - su[i]) - (sd[i] + sd[j]) / 2.0 > self.gap_tol
+            if dist >= rad_l + rad_r:
+                return 0.5 * (ul + ur), max(rl, rr), True
+            a = (rad_l**2 - rad_r**2 + dist**2) / (2.0 * dist)
+            h = math.sqrt(max(rad_l**2 - a * a, 0.0))
+            u = ul + a * du / dist - h * dr / dist
+            r = rl + a * dr / dist + h * du / dist
+            return u, r, wide
+        s = j if kind == 1 else i
+        u = d / 2.0 if kind == 1 else self.width - d / 2.0
+        contact = (d + sd[s]) / 2.0
+        delta = abs(su[s] - u)
+        r = sr[s] + math.sqrt(max(contact**2 - delta**2, 0.0))
+        return u, r, delta > POCKET_FALL * contact
+
+    def finish_layer(self) -> list[float]:
+        """End the layer; returns the x of sites left empty (gaps at the flange end)."""
+        gaps = [] if self.flat else [self._x(self._site_u[j]) for j in range(self._next_free, len(self._sites))]
+        if self._lying:
+            arr = np.array(self._lying)
+            self._below = (arr[:, 0], arr[:, 1], arr[:, 2])
+        return gaps
+
+
+# --- strategies ------------------------------------------------------------------------------
+class FixedPitch:
+    """Nominal pitch from the nominal start of the layer; the plan's turn count."""
+
+    name = "fixed"
+
+    def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
+        d0 = build.d0
+        start = d0 if (not build.flat and build.layer % 2 == 0) else d0 / 2.0
+        return build.x_of(start + turn * d0)
+
+
+class AdaptivePitch:
+    """Camera-measured edge and diameter, turn placed against the last turn, edge correction.
+
+    Parameters
+    ----------
+    noise_m : float
+        1-sigma error of each camera measurement (edge and diameter), m.
+    rng : numpy.random.Generator
+    """
+
+    name = "adaptive"
+
+    def __init__(self, noise_m: float, rng: np.random.Generator):
+        self.noise = noise_m
+        self.rng = rng
+
+    def _measure(self, value: float) -> float:
+        return value + (self.rng.normal(0.0, self.noise) if self.noise > 0 else 0.0)
+
+    def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
+        d_meas = self._measure(diameter)
+        edge = self._measure(build.leading_edge_u()) - 3.0 * self.noise  # aim into contact: it rolls back
+        if build.flat:
+            room = build.width - edge
+            if room < d_meas - 0.5 * build.climb_tol:
+                return None  # edge correction: no room for another turn, turn around
+            fits = max(int(room // d_meas), 1)
+            spare = max(room - fits * d_meas, 0.0)
+            spread = min(spare / fits, 0.5 * build.gap_tol)
+            return build.x_of(min(edge + d_meas / 2.0 + spread, build.width - d_meas / 2.0))
+        site = build.next_site_u()
+        if site is None:
+            return None  # the camera sees no free site before the flange: turn around
+        return build.x_of(self._measure(site))
+
+
+# --- batch winding -----------------------------------------------------------------------------
+@dataclass
+class PlacementResult:
+    """Every placed turn and the defects, for one strategy."""
+
+    strategy: str
+    layer: np.ndarray
+    x_m: np.ndarray
+    r_m: np.ndarray
+    s_m: np.ndarray
+    diameter_m: np.ndarray
+    kind: np.ndarray  # str per turn
+    defects: list[Defect]
+    layer_turns: list[int]
+    plan_layer_turns: list[int]
+    fiber_used_m: dict[str, float]
+    settings: dict = field(default_factory=dict)
+
+    @property
+    def defect_count(self) -> int:
+        return len(self.defects)
+
+    def defects_by_kind(self) -> dict[str, int]:
+        counts = {k: 0 for k in DEFECT_KINDS}
+        for d in self.defects:
+            counts[d.kind] += 1
+        return counts
+
+    def to_json(self, max_defects: int = 200) -> dict:
+        return {
+            "strategy": self.strategy,
+            **self.settings,
+            "turns": int(self.x_m.size),
+            "plan_turns": int(sum(self.plan_layer_turns)),
+            "defects_total": self.defect_count,
+            "defects_by_kind": self.defects_by_kind(),
+            "defects": [d.to_json() for d in self.defects[:max_defects]],
+            "layer_turns": self.layer_turns,
+            "plan_layer_turns": self.plan_layer_turns,
+            "fiber_used_m": self.fiber_used_m,
+            "diameter_min_um": float(self.diameter_m.min() * 1e6) if self.diameter_m.size else None,
+            "diameter_max_um": float(self.diameter_m.max() * 1e6) if self.diameter_m.size else None,
+        }
+
+
+def make_strategy(name: str, spec, seed_offset: int = 1):
+    """Strategy ``"fixed"`` or ``"adaptive"`` with the spec's camera noise and seed."""
+    if name == "fixed":
+        return FixedPitch()
+    if name == "adaptive":
+        rng = np.random.default_rng(spec.placement.seed + seed_offset)
+        return AdaptivePitch(spec.placement.camera_noise_um * 1e-6, rng)
+    raise ValueError(f"unknown strategy {name!r}; use fixed or adaptive")
+
+
+def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None) -> PlacementResult:
+    """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's)."""
+    geom = CoilGeometry.from_spec(spec)
+    profile = profile or DiameterProfile.from_spec(spec)
+    strat = make_strategy(strategy, spec)
+    build = CoilBuild(geom, spec.placement.gap_tolerance, spec.placement.climb_tolerance)
+    length = plan.fiber_length_m
+    single = plan.single_ended
+    origin = plan.layers[0].s_start_m if single else 0.0
+    sign = {"A": 1.0} if single else HALF_SIGN
+    run = {"A": 0.0, "B": 0.0}
+    last_r = {"A": plan.layers[0].radius_m, "B": plan.layers[0].radius_m}
+    z_grid, d_grid = profile.z_m, profile.diameter_m
+    jog = geom.jog_zone_rad if geom.orthocyclic else 0.0
+    d0 = geom.fiber_diameter_m
+    cols: list[tuple] = []
+    defects: list[Defect] = []
+    layer_turns = []
+    max_turns = 4 * geom.turns_per_layer_max + 4
+    for seg in plan.layers:
+        h = seg.half
+        build.start_layer(seg.index, seg.direction)
+        run[h] += seg.radius_m - last_r[h]
+        last_r[h] = seg.radius_m
+        ell_est = 2.0 * math.pi * seg.radius_m
+        k = 0
+        while k < max_turns:
+            if strat.name == "fixed" and k >= seg.turns:
+                break
+            s_est = origin + sign[h] * (run[h] + 0.5 * ell_est)
+            d = float(np.interp(s_est + length / 2.0, z_grid, d_grid))
+            x_g = strat.guide(build, k, d)
+            if x_g is None:
+                break
+            land = build.place(x_g, d)
+            arc = land.r_m * jog
+            ell = 2.0 * math.pi * land.r_m + (math.hypot(arc, d0) - arc if jog else 0.0)
+            s_mid = origin + sign[h] * (run[h] + 0.5 * ell)
+            run[h] += ell
+            ell_est = ell
+            k += 1
+            cols.append((seg.index, land.x_m, land.r_m, s_mid, d, land.kind))
+            if land.kind != "seated":
+                defects.append(Defect(seg.index, k, land.kind, land.x_m, s_mid))
+            for gx in land.gaps_x:
+                if land.kind != "gap":
+                    defects.append(Defect(seg.index, k, "gap", gx, s_mid))
+        for gx in build.finish_layer():
+            defects.append(Defect(seg.index, k + 1, "gap", gx, origin + sign[h] * run[h]))
+        layer_turns.append(k)
+    layer, x, r, s, dia, kind = (np.array(c) for c in zip(*cols))
+    return PlacementResult(
+        strategy,
+        layer.astype(np.int64), x.astype(float), r.astype(float), s.astype(float), dia.astype(float), kind,
+        defects, layer_turns, [seg.turns for seg in plan.layers],
+        {h: v for h, v in run.items() if v > 0 or not single},
+        {
+            "diameter_tolerance_pct": float((profile.diameter_m.max() / profile.nominal_m - 1) * 100) if profile.diameter_m.size else 0.0,
+            "correlation_length_m": spec.placement.correlation_length_m,
+            "seed": spec.placement.seed,
+            "camera_noise_um": spec.placement.camera_noise_um,
+            "max_neighbour_overlap_um": build.max_overlap_m * 1e6,
+        },
+    )

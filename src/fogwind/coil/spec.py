@@ -1,0 +1,181 @@
+"""CoilSpec: what a process engineer writes in a coil TOML file.
+
+Keys carry their unit (``diameter_um``, ``width_mm``...). Loading validates every
+value; an error names the file, the dotted key and what to change. SI conversions
+are properties (``fiber_diameter_m`` ...), through :mod:`fogwind.units`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal, Optional
+
+from pydantic import Field, PrivateAttr, field_validator
+
+from fogwind import units
+from fogwind.coil.patterns import Pattern, parse_pattern
+from fogwind.config import StrictModel, read_toml, validate
+from fogwind.errors import InputError
+
+
+class FiberSpec(StrictModel):
+    """The optical fiber (coated)."""
+
+    diameter_um: float = Field(gt=0, le=2000, description="nominal coated diameter, um")
+    diameter_tolerance_pct: float = Field(
+        10.0, ge=0, le=30, description="+- variation of the diameter along the fiber, % of nominal"
+    )
+    length_m: float = Field(gt=0, description="total fiber length, m")
+    wavelength_nm: float = Field(1550.0, gt=0, description="source wavelength in vacuum, nm")
+    effective_index: float = Field(1.46, gt=1, lt=3, description="effective group index n")
+    dn_dT_per_K: float = Field(1.0e-5, description="thermo-optic coefficient dn/dT, 1/K")
+    expansion_per_K: float = Field(5.5e-7, description="thermal expansion coefficient alpha, 1/K")
+    attenuation_db_per_km: float = Field(0.5, ge=0, description="fiber loss, dB/km")
+    lead_length_m: float = Field(1.0, ge=0, description="minimum free lead at each fiber end, m")
+
+
+class MandrelSpec(StrictModel):
+    """The product spool (mandrel) the coil is wound on."""
+
+    inner_diameter_mm: float = Field(gt=0, description="diameter of the winding surface, mm")
+    width_mm: float = Field(gt=0, description="winding width between the flanges, mm")
+    flange_height_mm: float = Field(gt=0, description="flange height above the winding surface, mm")
+
+
+class WindingSpec(StrictModel):
+    """Pattern and winding parameters."""
+
+    pattern: str = Field("quadrupole", description="pattern name or layer string such as ABBA")
+    type: Literal["orthocyclic", "helical"] = "orthocyclic"
+    jog_zone_deg: float = Field(25.0, ge=15, le=40, description="orthocyclic jog zone angle, deg")
+    tension_g: float = Field(6.0, gt=0, le=100, description="winding tension, gram-force")
+    layers: Optional[int] = Field(None, gt=0, description="layer count; default: as many as the fiber fills")
+    half_a_rotation: Literal["ccw", "cw"] = Field(
+        "ccw", description="product-spool rotation sense while spool A pays out (B uses the other)"
+    )
+
+    @field_validator("pattern")
+    @classmethod
+    def _known_pattern(cls, value: str) -> str:
+        parse_pattern(value)
+        return value
+
+
+class PlacementSpec(StrictModel):
+    """Fiber placement model: diameter profile, camera, landing tolerances."""
+
+    strategy: Literal["adaptive", "fixed"] = "adaptive"
+    correlation_length_m: float = Field(5.0, gt=0, description="correlation length of the diameter profile, m")
+    seed: int = Field(1, ge=0, description="seed of the diameter profile and camera noise")
+    camera_noise_um: float = Field(1.0, ge=0, description="1-sigma error of the measured fiber edge, um")
+    gap_tolerance: float = Field(0.5, gt=0, lt=1, description="largest gap between neighbours the next layer bridges, fraction of the diameter")
+    climb_tolerance: float = Field(0.2, gt=0, lt=1, description="largest overlap that still rolls into place, fraction")
+
+
+class CoilSpec(StrictModel):
+    """A coil: fiber, mandrel, winding pattern and placement parameters."""
+
+    name: str = "coil"
+    fiber: FiberSpec
+    mandrel: MandrelSpec
+    winding: WindingSpec = WindingSpec()
+    placement: PlacementSpec = PlacementSpec()
+    _source: str = PrivateAttr("<spec>")
+
+    # --- SI views -------------------------------------------------------------------
+    @property
+    def source(self) -> str:
+        """File the spec came from (used in error messages)."""
+        return self._source
+
+    @property
+    def fiber_diameter_m(self) -> float:
+        return units.um_to_m(self.fiber.diameter_um)
+
+    @property
+    def wavelength_m(self) -> float:
+        return units.nm_to_m(self.fiber.wavelength_nm)
+
+    @property
+    def inner_radius_m(self) -> float:
+        return units.mm_to_m(self.mandrel.inner_diameter_mm) / 2.0
+
+    @property
+    def width_m(self) -> float:
+        return units.mm_to_m(self.mandrel.width_mm)
+
+    @property
+    def flange_height_m(self) -> float:
+        return units.mm_to_m(self.mandrel.flange_height_mm)
+
+    @property
+    def jog_zone_rad(self) -> float:
+        return units.deg_to_rad(self.winding.jog_zone_deg)
+
+    @property
+    def pattern(self) -> Pattern:
+        return parse_pattern(self.winding.pattern)
+
+    @property
+    def winding_type(self) -> str:
+        """Winding type: fixed by a single-ended pattern, else ``winding.type``."""
+        return self.pattern.winding_type or self.winding.type
+
+    def error(self, key: str, message: str) -> InputError:
+        """An InputError naming this spec's file and ``key``."""
+        return InputError(f"{self.source}: {key}: {message}")
+
+    def with_pattern(self, pattern: str | None, keep_layers: bool = False) -> "CoilSpec":
+        """A copy with ``winding.pattern`` replaced (validated); ``layers`` dropped unless kept."""
+        if pattern is None:
+            return self
+        try:
+            parse_pattern(pattern)
+        except ValueError as exc:
+            raise InputError(f"--pattern: {exc}") from None
+        winding = self.winding.model_copy(update={"pattern": pattern, "layers": self.winding.layers if keep_layers else None})
+        spec = self.model_copy(update={"winding": winding})
+        spec._source = self._source
+        return spec
+
+    def with_placement(self, **changes) -> "CoilSpec":
+        """A copy with placement parameters replaced."""
+        spec = self.model_copy(update={"placement": self.placement.model_copy(update=changes)})
+        spec._source = self._source
+        return spec
+
+
+def check_spec(spec: CoilSpec) -> None:
+    """Cross-key checks pydantic cannot express per field; raise InputError naming the key."""
+    d_mm = spec.fiber.diameter_um * 1e-3
+    if spec.mandrel.width_mm < 2 * d_mm:
+        raise spec.error(
+            "mandrel.width_mm",
+            f"{spec.mandrel.width_mm:g} mm is smaller than two fibers (2 x {spec.fiber.diameter_um:g} um = "
+            f"{2 * d_mm:g} mm); widen mandrel.width_mm to at least {2 * d_mm:g} mm or use a thinner fiber",
+        )
+    if spec.mandrel.flange_height_mm < d_mm:
+        raise spec.error(
+            "mandrel.flange_height_mm",
+            f"{spec.mandrel.flange_height_mm:g} mm does not hold one layer of {spec.fiber.diameter_um:g} um fiber; "
+            f"raise it to at least {d_mm:g} mm",
+        )
+    if 2 * spec.fiber.lead_length_m >= spec.fiber.length_m:
+        raise spec.error(
+            "fiber.lead_length_m",
+            f"two leads of {spec.fiber.lead_length_m:g} m use up the whole fiber ({spec.fiber.length_m:g} m); "
+            "shorten fiber.lead_length_m",
+        )
+
+
+def spec_from_dict(data: dict, source: str = "<spec>") -> CoilSpec:
+    """Validate a parsed TOML table as a CoilSpec (errors name ``source`` and the key)."""
+    spec = validate(CoilSpec, data, source)
+    spec._source = source
+    check_spec(spec)
+    return spec
+
+
+def load_spec(path: str | Path) -> CoilSpec:
+    """Read and validate a coil TOML file."""
+    return spec_from_dict(read_toml(path), str(path))
