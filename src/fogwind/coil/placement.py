@@ -13,24 +13,28 @@ surface below it:
   turn **climbs**; sites passed over stay empty (**gap**: the next layer falls into
   it); a groove or pocket wider than the fiber can bridge makes the turn **fall**.
 - a turn driven into a flange beyond ``climb_tolerance`` d0 is **wedged**.
+- a half whose fiber runs out (its share less the minimum lead) before a layer is
+  full leaves the rest of the layer **short** (batch winding only).
 
-Turns above the first layer are held by their groove: same-layer neighbours of
-different diameters are assumed to share the groove wall through the compliant
-coating (no pushing). Climbed and wedged turns ride on top and do not support the
-next layer.
+A turn seats at the centre of its groove (x) at the height where it rests on the
+higher of its two supports (r). If it then overlaps the previous turn of its layer by
+more than ``climb_tolerance`` d0 (fat fiber beside fat fiber over thin) it cannot stay
+in the groove and **climbs**; a smaller overlap is taken by the coating, as on a flat
+layer. Climbed and wedged turns ride on top and do not support the next layer.
 
 Strategies give ``x_guide`` for the next turn, or None to turn around at the flange:
 
 - :class:`FixedPitch`: nominal pitch d0 from the nominal start, the plan's turn count.
 - :class:`AdaptivePitch`: measures with a camera (Gaussian noise). On flat layers it
   measures the last turn's edge and the incoming fiber and places the next turn
-  against it, spreading the space it predicts at the flange over the remaining turns
+  against it (never closer to flange 0 than the nominal pitch, so thin fiber keeps the
+  nominal lattice with harmless small gaps), spreading the space it predicts at the flange over the remaining turns
   and turning around when no turn fits (edge correction). On orthocyclic layers it
   measures the next free groove (the space beside the last turn) and places the turn
   there, turning around when no free site is left before the flange.
 
 ``CoilBuild.max_overlap_m`` reports the largest overlap of two same-layer neighbours
-the groove assumption had to accept (a fat turn beside a fat turn over thin ones).
+that the coating took (at most ``climb_tolerance`` d0 by construction).
 
 Step-wise use (the machine twin)::
 
@@ -53,7 +57,7 @@ from fogwind.coil.geometry import CoilGeometry
 from fogwind.coil.plan import HALF_SIGN, WindPlan
 from fogwind.coil.profile import DiameterProfile
 
-DEFECT_KINDS = ("climb", "gap", "fall", "wedge")
+DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
 POCKET_OPEN = 0.25  # a flange pocket exists when its support leaves this much room (x d0)
 POCKET_FALL = 0.85  # ... and the turn falls when the support is this far off (x contact distance)
 
@@ -231,6 +235,10 @@ class CoilBuild:
         gaps = tuple(self._x(self._site_u[j]) for j in range(self._next_free, k))
         self._next_free = k + 1
         u, r, fell = self._seat(self._sites[k], d)
+        if self._prev is not None and not fell:
+            pu, pr, pd = self._prev
+            if (pd + d) / 2.0 - math.hypot(u - pu, r - pr) > self.climb_tol:
+                return self._on_top(d, "climb")  # too fat for the groove beside its neighbour
         kind = "fall" if fell else ("gap" if gaps else "seated")
         return self._lie(u, r, d, kind, k, gaps)
 
@@ -239,17 +247,16 @@ class CoilBuild:
         _, kind, i, j = site
         su, sr, sd = self._support
         if kind == 0:
-            ul, rl, rad_l = su[i], sr[i], (d + sd[i]) / 2.0
-            ur, rr, rad_r = su[j], sr[j], (d + sd[j]) / 2.0
-            du, dr = ur - ul, rr - rl
-            dist = math.hypot(du, dr)
+            u = 0.5 * (su[i] + su[j])
+            r = -math.inf
+            for k in (i, j):
+                contact = (d + sd[k]) / 2.0
+                du = abs(u - su[k])
+                if du < contact:
+                    r = max(r, sr[k] + math.sqrt(contact**2 - du**2))
             wide = (su[j] - su[i]) - (sd[i] + sd[j]) / 2.0 > self.gap_tol
-            if dist >= rad_l + rad_r:
-                return 0.5 * (ul + ur), max(rl, rr), True
-            a = (rad_l**2 - rad_r**2 + dist**2) / (2.0 * dist)
-            h = math.sqrt(max(rad_l**2 - a * a, 0.0))
-            u = ul + a * du / dist - h * dr / dist
-            r = rl + a * dr / dist + h * du / dist
+            if r == -math.inf:
+                return u, max(sr[i], sr[j]), True
             return u, r, wide
         s = j if kind == 1 else i
         u = d / 2.0 if kind == 1 else self.width - d / 2.0
@@ -303,12 +310,14 @@ class AdaptivePitch:
         edge = self._measure(build.leading_edge_u()) - 3.0 * self.noise  # aim into contact: it rolls back
         if build.flat:
             room = build.width - edge
-            if room < d_meas - 0.5 * build.climb_tol:
+            squeeze = 0.5 * build.climb_tol
+            if room < d_meas - squeeze:
                 return None  # edge correction: no room for another turn, turn around
-            fits = max(int(room // d_meas), 1)
-            spare = max(room - fits * d_meas, 0.0)
-            spread = min(spare / fits, 0.5 * build.gap_tol)
-            return build.x_of(min(edge + d_meas / 2.0 + spread, build.width - d_meas / 2.0))
+            fits = max(int((room + squeeze) // d_meas), 1)
+            spread = min(max(room - fits * d_meas, 0.0) / fits, 0.5 * build.gap_tol)
+            nominal = build.d0 / 2.0 + turn * build.d0  # thin fiber keeps the nominal lattice
+            u = max(edge + d_meas / 2.0 + spread, nominal)
+            return build.x_of(min(u, build.width - d_meas / 2.0))
         site = build.next_site_u()
         if site is None:
             return None  # the camera sees no free site before the flange: turn around
@@ -389,6 +398,8 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
     defects: list[Defect] = []
     layer_turns = []
     max_turns = 4 * geom.turns_per_layer_max + 4
+    lead = spec.fiber.lead_length_m
+    budget = length - 2 * lead if single else length / 2.0 - lead
     for seg in plan.layers:
         h = seg.half
         build.start_layer(seg.index, seg.direction)
@@ -403,6 +414,9 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
             d = float(np.interp(s_est + length / 2.0, z_grid, d_grid))
             x_g = strat.guide(build, k, d)
             if x_g is None:
+                break
+            if run[h] + ell_est > budget:
+                defects.append(Defect(seg.index, k + 1, "short", x_g, origin + sign[h] * run[h]))
                 break
             land = build.place(x_g, d)
             arc = land.r_m * jog

@@ -73,3 +73,93 @@ def evaluate(spec, plan, name: str, field: Field, amplitude_k_per_s: float) -> S
     dph = units.rads_to_dph(rate)
     asym = abs(integral) / (plan.fiber_length_m * amplitude_k_per_s) if amplitude_k_per_s else math.nan
     return ShupeResult(name, dph, asym, optics.grade(dph))
+
+
+COMPARE_PATTERNS = ("dipole", "quadrupole", "octupole", "reverse-octupole")
+
+
+@dataclass
+class PatternThermal:
+    """Shupe results of one pattern on the coil (or the refusal if it cannot be planned)."""
+
+    pattern: str
+    layers: int | None
+    mean_diameter_m: float | None
+    results: dict[str, ShupeResult]
+    error: str | None = None
+
+    def to_json(self) -> dict:
+        out = {"pattern": self.pattern, "layers": self.layers, "mean_diameter_m": self.mean_diameter_m,
+               "results": {k: v.to_json() for k, v in self.results.items()}}
+        if self.error:
+            out["error"] = self.error
+        return out
+
+
+@dataclass
+class ThermalReport:
+    """Shupe rate error per field for the spec's pattern and, optionally, the others."""
+
+    rate_k_per_min: float
+    fields: list[str]
+    patterns: list[PatternThermal]
+
+    def to_json(self) -> dict:
+        return {"rate_k_per_min": self.rate_k_per_min, "fields": self.fields,
+                "patterns": [p.to_json() for p in self.patterns]}
+
+    def render_text(self) -> str:
+        head = f"Shupe rate error, deg/h, per {self.rate_k_per_min:g} K/min field (asymmetric length in m)"
+        width = max(len(f) for f in self.fields) + 24
+        lines = [head, "pattern".ljust(18) + "".join(f.ljust(width) for f in self.fields)]
+        for p in self.patterns:
+            if p.error:
+                lines.append(p.pattern.ljust(18) + f"refused: {p.error}")
+                continue
+            cells = [f"{p.results[f].rate_error_dph:+.3e} ({p.results[f].asymmetric_length_m:.3g})".ljust(width)
+                     for f in self.fields]
+            lines.append(f"{p.pattern} [{p.layers}]".ljust(18) + "".join(cells))
+        return "\n".join(lines)
+
+
+def pattern_thermal(spec, fields: dict[str, object], amplitude_k_per_s: float) -> PatternThermal:
+    """Plan ``spec`` and evaluate every field; a refused plan is recorded, not raised.
+
+    ``fields`` maps a name to a builtin field name or to ``(lambda extent: field)``.
+    """
+    from fogwind.coil.fields import WindingExtent, builtin_field
+    from fogwind.coil.plan import build_plan
+    from fogwind.errors import InputError
+
+    name = spec.winding.pattern
+    try:
+        plan = build_plan(spec)
+    except InputError as exc:
+        return PatternThermal(name, None, None, {}, str(exc))
+    extent = WindingExtent.of_plan(plan, spec.fiber_diameter_m, spec.width_m)
+    results = {}
+    for label, maker in fields.items():
+        if isinstance(maker, str):
+            field, amplitude = builtin_field(maker, extent, amplitude_k_per_s), amplitude_k_per_s
+        else:  # a user field is absolute (K/s); its amplitude is its largest rate on the turns
+            field = maker(extent)
+            amplitude = float(np.max(np.abs(field(plan.turns.r_m, plan.turns.x_m))))
+        results[label] = evaluate(spec, plan, label, field, amplitude)
+    return PatternThermal(name, len(plan.layers), plan.mean_diameter_m, results)
+
+
+def thermal_report(spec, compare: bool = False, rate_k_per_min: float = 1.0, user_fields: dict | None = None) -> ThermalReport:
+    """Rate errors of the spec's pattern (and, with ``compare``, of the single-ended coil and
+    the symmetric patterns on the same mandrel and fiber) under the built-in fields and
+    ``user_fields`` (name -> ``extent -> field``)."""
+    from fogwind.coil.fields import BUILTIN_FIELDS
+
+    amplitude = units.k_per_min_to_k_per_s(rate_k_per_min)
+    fields: dict[str, object] = {f: f for f in BUILTIN_FIELDS}
+    fields.update(user_fields or {})
+    entries = [pattern_thermal(spec, fields, amplitude)]
+    if compare:
+        for pat in (spec.winding.type, *COMPARE_PATTERNS):
+            if pat != spec.winding.pattern:
+                entries.append(pattern_thermal(spec.with_pattern(pat), fields, amplitude))
+    return ThermalReport(rate_k_per_min, list(fields), entries)

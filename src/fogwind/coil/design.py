@@ -1,0 +1,97 @@
+"""Everything about a coil before a metre of fiber is spent: geometry, plan, optics, loss.
+
+:func:`design` gathers the geometry, the wind plan's fiber accounting, the Sagnac
+figures and the placement verdict (both strategies) into one :class:`CoilDesign`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fogwind import optics
+from fogwind.coil.geometry import CoilGeometry
+from fogwind.coil.placement import PlacementResult, wind
+from fogwind.coil.plan import WindPlan, build_plan
+
+
+@dataclass
+class CoilDesign:
+    """A designed coil: spec, geometry, plan, and the placement of both strategies."""
+
+    spec: object
+    geometry: CoilGeometry
+    plan: WindPlan
+    placements: dict[str, PlacementResult]
+
+    def to_json(self) -> dict:
+        s, g, p = self.spec, self.geometry, self.plan
+        n = len(p.layers)
+        layer_fiber = [abs(seg.s_end_m - seg.s_start_m) for seg in p.layers]
+        wound = float(np.sum(p.turns.length_m))
+        scale = optics.scale_factor(p.fiber_length_m, p.mean_diameter_m, s.wavelength_m)
+        return {
+            "name": s.name,
+            "pattern": s.pattern.name,
+            "layer_string": p.layer_string,
+            "winding_type": g.winding_type,
+            "fiber_diameter_um": s.fiber.diameter_um,
+            "fiber_length_m": p.fiber_length_m,
+            "turns_per_layer": sorted({seg.turns for seg in p.layers}, reverse=True),
+            "layers": n,
+            "max_layers": g.max_layers,
+            "turns_total": p.total_turns,
+            "layer_pitch_um": g.layer_pitch_m * 1e6,
+            "winding_height_mm": g.winding_height(n) * 1e3,
+            "flange_height_mm": s.mandrel.flange_height_mm,
+            "flange_margin_um": g.flange_margin_m * 1e6,
+            "fiber_per_layer_m": layer_fiber,
+            "wound_length_m": wound,
+            "transitions_m": p.fiber_length_m - wound - sum(p.leads_m().values()),
+            "leads_m": p.leads_m(),
+            "mean_diameter_m": p.mean_diameter_m,
+            "sensing_area_m2": p.sensing_area_m2,
+            "fill_factor": g.fill_factor(n),
+            "scale_factor_s": scale,
+            "earth_rate_phase_rad": optics.earth_rate_phase(p.fiber_length_m, p.mean_diameter_m, s.wavelength_m),
+            "loss_db": s.fiber.attenuation_db_per_km * p.fiber_length_m / 1e3,
+            "configurations": sorted({seg.configuration for seg in p.layers}),
+            "swaps": len(p.swaps),
+            "crossovers": len(p.crossovers),
+            "tension_g": s.winding.tension_g,
+            "jog_zone_deg": s.winding.jog_zone_deg,
+            "placement": {
+                name: {
+                    "defects_total": r.defect_count,
+                    "defects_by_kind": r.defects_by_kind(),
+                    "max_neighbour_overlap_um": r.settings["max_neighbour_overlap_um"],
+                }
+                for name, r in self.placements.items()
+            },
+        }
+
+    def render_text(self) -> str:
+        j = self.to_json()
+        leads = ", ".join(f"{k} {v:.2f} m" for k, v in j["leads_m"].items())
+        place = "; ".join(f"{k}: {v['defects_total']} defects" for k, v in j["placement"].items())
+        return "\n".join(
+            [
+                f"{j['name']}: {j['pattern']} ({j['winding_type']}), {j['fiber_length_m']:g} m of {j['fiber_diameter_um']:g} um fiber",
+                f"  layers {j['layers']} of at most {j['max_layers']}, turns per layer {j['turns_per_layer']}, "
+                f"{j['turns_total']} turns, winding height {j['winding_height_mm']:.3f} mm, fill {j['fill_factor']:.4f}",
+                f"  wound {j['wound_length_m']:.2f} m, leads: {leads}",
+                f"  mean diameter {j['mean_diameter_m'] * 1e3:.3f} mm, sensing area N A {j['sensing_area_m2']:.3f} m^2",
+                f"  scale factor {j['scale_factor_s']:.4f} s, Earth-rate phase {j['earth_rate_phase_rad']:.3e} rad, "
+                f"loss {j['loss_db']:.2f} dB",
+                f"  configurations {', '.join(j['configurations'])}; {j['swaps']} supply-unit swaps, {j['crossovers']} flange crossovers",
+                f"  placement with +-{self.spec.fiber.diameter_tolerance_pct:g} % diameter variation: {place}",
+            ]
+        )
+
+
+def design(spec) -> CoilDesign:
+    """Design ``spec``: its plan and the placement of both strategies."""
+    plan = build_plan(spec)
+    placements = {name: wind(spec, plan, name) for name in ("adaptive", "fixed")}
+    return CoilDesign(spec, CoilGeometry.from_spec(spec), plan, placements)
