@@ -79,7 +79,7 @@ def parse_pattern(text: str) -> Pattern:
     letters = text.strip().replace(" ", "").upper()
     if not letters:
         raise ValueError(f"empty pattern; use one of {', '.join(PATTERN_NAMES)} or a layer string such as ABBA")
-    if not letters.isalpha() or len(letters) < 2:
+    if not letters.isalpha() or len(letters) < 2 or 2 * sum(ch in "AB" for ch in letters) < len(letters):
         raise ValueError(
             f"unknown pattern {text!r}; use one of {', '.join(PATTERN_NAMES)} or a layer string of A and B such as ABBA"
         )

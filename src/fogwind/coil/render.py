@@ -140,7 +140,7 @@ def render_cross_section(
         handles = [Patch(facecolor=SHADE["A"], edgecolor="k", label="seated A"),
                    Patch(facecolor=SHADE["B"], edgecolor="k", label="seated B")]
         handles += [Patch(facecolor=c, edgecolor="k", label=k) for k, c in DEFECT_COLOUR.items()]
-        ax.legend(handles=handles, loc="upper right", fontsize=7, ncol=3)
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.12), fontsize=7, ncol=6)
     # mandrel surface and flanges
     ax.add_patch(Rectangle((x_lo, y_lo), x_hi - x_lo, -y_lo, color="#c8b48c", zorder=0))
     for fx in (0.0, spec.width_m * 1e3):
