@@ -313,7 +313,7 @@ class AdaptivePitch:
             squeeze = 0.5 * build.climb_tol
             if room < d_meas - squeeze:
                 return None  # edge correction: no room for another turn, turn around
-            fits = max(int((room + squeeze) // d_meas), 1)
+            fits = max(int(round(room / d_meas)), 1)  # turns still to come (rounded: robust to noise)
             spread = min(max(room - fits * d_meas, 0.0) / fits, 0.5 * build.gap_tol)
             nominal = build.d0 / 2.0 + turn * build.d0  # thin fiber keeps the nominal lattice
             u = max(edge + d_meas / 2.0 + spread, nominal)

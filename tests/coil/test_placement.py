@@ -1,0 +1,160 @@
+"""Placement model: landing rules, zero defects without variation, the adaptive target."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from fogwind.coil.geometry import CoilGeometry
+from fogwind.coil.placement import AdaptivePitch, CoilBuild, FixedPitch, wind
+from fogwind.coil.plan import build_plan
+from fogwind.coil.profile import DiameterProfile
+from fogwind.coil.spec import load_spec
+
+from coilspecs import STRATEGIC, TACTICAL, small_spec
+
+D = 200e-6
+
+
+def build(n=10, margin=0.1):
+    geom = CoilGeometry(D, 0.015, (n + margin) * D, 5e-3, "orthocyclic")
+    return CoilBuild(geom, gap_tolerance=0.5, climb_tolerance=0.2)
+
+
+def test_flat_layer_rules_seated_climb_gap_wedge():
+    b = build()
+    b.start_layer(1, "+x")
+    first = b.place(D / 2, D)
+    assert first.kind == "seated" and first.x_m == pytest.approx(D / 2) and first.r_m == pytest.approx(0.015 + D / 2)
+    # sent 0.1 d too close: rolls back into contact
+    assert b.place(1.4 * D, D).x_m == pytest.approx(1.5 * D)
+    # sent 0.3 d into the previous turn: climbs onto it, does not lie in the layer
+    climb = b.place(2.2 * D, D)
+    assert climb.kind == "climb" and climb.r_m > first.r_m
+    assert b.leading_edge_x() == pytest.approx(2 * D)
+    # sent 0.7 d beyond contact: a gap the next layer falls into
+    gap = b.place(3.2 * D, D)
+    assert gap.kind == "gap" and gap.x_m == pytest.approx(3.2 * D)
+    # driven into the far flange
+    assert b.place(10.5 * D, D).kind == "wedge"
+
+
+def test_groove_sites_climb_and_skipped_site():
+    b = build()
+    b.start_layer(1, "+x")
+    for k in range(10):
+        b.place((k + 0.5) * D, D)
+    assert b.finish_layer() == []
+    b.start_layer(2, "-x")  # back from the far flange
+    assert b.free_sites() == 9  # grooves between 10 turns; both pockets closed (margin 0.1 d)
+    seat = b.place(9 * D, D)
+    assert seat.kind == "seated" and seat.x_m == pytest.approx(9 * D)
+    assert seat.r_m == pytest.approx(0.015 + D / 2 + math.sqrt(3) / 2 * D)
+    assert b.place(8.9 * D, D).kind == "climb"  # nearest groove is the taken one
+    skipped = b.place(7 * D, D)  # passes over the groove at 8 d
+    assert skipped.kind == "gap" and skipped.gaps_x == (pytest.approx(8 * D),)
+    left = b.finish_layer()
+    assert len(left) == 6  # grooves 6 d .. 1 d never filled
+
+
+def test_wide_groove_makes_the_next_turn_fall():
+    b = build()
+    b.start_layer(1, "+x")
+    b.place(0.5 * D, D)
+    b.place(2.4 * D, D)  # gap of 0.9 d
+    b.finish_layer()
+    b.start_layer(2, "-x")
+    assert b.place(1.45 * D, D).kind == "fall"
+
+
+def test_adaptive_turns_around_by_edge_correction():
+    b = build(n=10, margin=0.1)
+    strat = AdaptivePitch(0.0, np.random.default_rng(0))
+    b.start_layer(1, "+x")
+    turns = 0
+    while (x := strat.guide(b, turns, 0.95 * D)) is not None:
+        assert b.place(x, 0.95 * D).kind == "seated"
+        turns += 1
+    assert turns == 10  # thin fiber keeps the nominal lattice (10 turns, small gaps)
+    b.finish_layer()
+    b.start_layer(2, "-x")
+    n2 = 0
+    while (x := strat.guide(b, n2, 1.05 * D)) is not None:
+        assert b.place(x, 1.05 * D).kind == "seated"
+        n2 += 1
+    assert n2 == 9
+
+
+def test_profile_is_bounded_seeded_and_correlated():
+    p1 = DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=3)
+    p2 = DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=3)
+    np.testing.assert_array_equal(p1.diameter_m, p2.diameter_m)
+    u = p1.diameter_m / 165e-6 - 1
+    assert u.max() <= 0.1 + 1e-12 and u.min() >= -0.1 - 1e-12
+    assert u.max() > 0.09 and u.min() < -0.09  # reaches the bounds now and then
+    step = p1.z_m[1] - p1.z_m[0]
+    lag = int(round(5.0 / step))
+    g = u - u.mean()
+    rho = np.dot(g[:-lag], g[lag:]) / np.dot(g, g)
+    assert 0.2 < rho < 0.55  # exp(-1) = 0.37 at one correlation length (clipping lowers it a bit)
+    assert not np.array_equal(p1.diameter_m, DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=4).diameter_m)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    n=st.integers(3, 30),
+    margin=st.floats(0.0, 0.24),
+    pattern=st.sampled_from(["quadrupole", "dipole", "orthocyclic", "helical"]),
+    noise=st.floats(0.0, 2.0),
+)
+def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise):
+    spec = small_spec(
+        mandrel__width_mm=(n + margin) * 0.2, mandrel__flange_height_mm=20.0,
+        fiber__length_m=8.0 * n * 0.1, winding__pattern=pattern,
+        placement__camera_noise_um=noise,
+    )
+    try:
+        plan = build_plan(spec)
+    except Exception:  # too short for one period on narrow coils: nothing to wind
+        return
+    for strategy in ("adaptive", "fixed"):
+        result = wind(spec, plan, strategy, DiameterProfile.constant(spec.fiber.length_m, spec.fiber_diameter_m))
+        assert result.defect_count == 0, (strategy, result.defects[:3])
+        assert result.layer_turns == result.plan_layer_turns
+        np.testing.assert_allclose(result.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
+
+
+@pytest.fixture(scope="module")
+def example_runs():
+    spec = load_spec(STRATEGIC)
+    plan = build_plan(spec)
+    return spec, plan, {s: wind(spec, plan, s) for s in ("adaptive", "fixed")}
+
+
+def test_target_example_adaptive_zero_defects_fixed_not(example_runs):
+    spec, plan, runs = example_runs
+    assert spec.fiber.diameter_tolerance_pct == 10.0
+    d = runs["adaptive"].diameter_m / spec.fiber_diameter_m - 1
+    assert d.max() > 0.08 and d.min() < -0.08  # the fiber really varies by about +-10 %
+    assert runs["adaptive"].defect_count == 0
+    assert runs["fixed"].defect_count > 10
+    assert runs["fixed"].defects_by_kind()["climb"] > 0
+    assert runs["adaptive"].settings["max_neighbour_overlap_um"] <= 0.2 * spec.fiber.diameter_um + 1e-9
+
+
+def test_defects_are_located(example_runs):
+    spec, plan, runs = example_runs
+    for d in runs["fixed"].defects:
+        assert 1 <= d.layer <= len(plan.layers)
+        assert d.turn >= 1
+        assert 0.0 <= d.x_m <= spec.width_m
+        assert abs(d.s_m) < spec.fiber.length_m / 2
+
+
+def test_adaptive_holds_for_other_seeds_and_the_tactical_coil():
+    for path, seed in ((STRATEGIC, 7), (TACTICAL, 2)):
+        spec = load_spec(path).with_placement(seed=seed)
+        plan = build_plan(spec)
+        assert wind(spec, plan, "adaptive").defect_count == 0
