@@ -102,7 +102,7 @@ def render_cross_section(
         keep &= (layer >= window.layers[0]) & (layer <= window.layers[1])
     if window.turns:
         lo, hi = (window.turns[0] - 1) * d0, window.turns[1] * d0
-        keep &= (x >= lo) & (x <= hi)
+        keep &= (x >= lo) & (x < hi)
     if not keep.any():
         raise InputError("--layers/--turns: the window contains no turns")
     idx = np.flatnonzero(keep)

@@ -122,8 +122,8 @@ class ThermalReport:
         return "\n".join(lines)
 
 
-def pattern_thermal(spec, fields: dict[str, object], amplitude_k_per_s: float) -> PatternThermal:
-    """Plan ``spec`` and evaluate every field; a refused plan is recorded, not raised.
+def pattern_thermal(spec, fields: dict[str, object], amplitude_k_per_s: float, refusals_raise: bool = True) -> PatternThermal:
+    """Plan ``spec`` and evaluate every field; a refused plan raises, or is recorded.
 
     ``fields`` maps a name to a builtin field name or to ``(lambda extent: field)``.
     """
@@ -135,6 +135,8 @@ def pattern_thermal(spec, fields: dict[str, object], amplitude_k_per_s: float) -
     try:
         plan = build_plan(spec)
     except InputError as exc:
+        if refusals_raise:
+            raise
         return PatternThermal(name, None, None, {}, str(exc))
     extent = WindingExtent.of_plan(plan, spec.fiber_diameter_m, spec.width_m)
     results = {}
@@ -161,5 +163,5 @@ def thermal_report(spec, compare: bool = False, rate_k_per_min: float = 1.0, use
     if compare:
         for pat in (spec.winding.type, *COMPARE_PATTERNS):
             if pat != spec.winding.pattern:
-                entries.append(pattern_thermal(spec.with_pattern(pat), fields, amplitude))
+                entries.append(pattern_thermal(spec.with_pattern(pat), fields, amplitude, refusals_raise=False))
     return ThermalReport(rate_k_per_min, list(fields), entries)
