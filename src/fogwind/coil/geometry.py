@@ -4,7 +4,9 @@ Coordinates: ``x`` along the coil axis from the inner face of flange 0 (m), ``r`
 radius of a turn's fiber centre (m). Layers are numbered from 1 at the mandrel.
 
 Orthocyclic (REFERENCE.md): layers alternate N and N-1 turns, N = floor(W/d), the
-odd layers at x = d/2 + i d, the even ones nested in the grooves at x = d + i d;
+odd layers at x = d/2 + i d, the even ones nested in the grooves at x = d + i d. If
+the width left beside N turns, W - N d, is at least POCKET_OPEN d, the even layers
+also take a turn in the pocket at the far flange (x = W - d/2): N turns every layer;
 layer pitch sqrt(3)/2 d; a turn runs perpendicular to the axis and steps one
 diameter inside the jog zone. Helical: N turns per layer, each turn advancing one
 diameter along a helix, layers crossing the one below (no nesting), layer pitch d.
@@ -18,6 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 SQRT3_2 = math.sqrt(3.0) / 2.0
+#: A flange pocket (between the flange and the end turn below) takes a turn when the end
+#: turn leaves at least this much room, in fiber diameters (see coil.placement).
+POCKET_OPEN = 0.25
 ORTHOCYCLIC_FILL_LIMIT = math.pi / math.sqrt(12.0)  # 0.9069
 
 
@@ -73,6 +78,11 @@ class CoilGeometry:
         return self.width_m - self.turns_per_layer_max * self.fiber_diameter_m
 
     @property
+    def even_layer_pocket(self) -> bool:
+        """True if the flange margin lets even orthocyclic layers take an Nth turn at x = W - d/2."""
+        return self.orthocyclic and self.flange_margin_m >= POCKET_OPEN * self.fiber_diameter_m - 1e-12
+
+    @property
     def layer_pitch_m(self) -> float:
         """Radial distance between layers: sqrt(3)/2 d (orthocyclic) or d (helical)."""
         return SQRT3_2 * self.fiber_diameter_m if self.orthocyclic else self.fiber_diameter_m
@@ -92,10 +102,10 @@ class CoilGeometry:
         return self.inner_radius_m + self.fiber_diameter_m / 2.0 + (layer - 1) * self.layer_pitch_m
 
     def layer_turns(self, layer) -> np.ndarray:
-        """Turns in ``layer``: N, N-1 alternating (orthocyclic) or N (helical)."""
+        """Turns in ``layer``: N, N-1 alternating (orthocyclic) or N (helical, or wide margin)."""
         layer = np.asarray(layer)
         n = self.turns_per_layer_max
-        if self.orthocyclic:
+        if self.orthocyclic and not self.even_layer_pocket:
             return np.where(layer % 2 == 1, n, n - 1)
         return np.full(layer.shape, n)
 
@@ -116,8 +126,10 @@ class CoilGeometry:
         """Axial centres of the turns of ``layer`` in increasing x, m."""
         d = self.fiber_diameter_m
         n = int(self.layer_turns(layer))
-        first = d if (self.orthocyclic and layer % 2 == 0) else d / 2.0
-        return first + d * np.arange(n)
+        if self.orthocyclic and layer % 2 == 0:
+            x = d + d * np.arange(self.turns_per_layer_max - 1)
+            return np.append(x, self.width_m - d / 2.0) if self.even_layer_pocket else x
+        return d / 2.0 + d * np.arange(n)
 
     def layer_length(self, layer) -> np.ndarray:
         """Fiber in ``layer`` (its turns, no transitions), m."""

@@ -53,12 +53,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fogwind.coil.geometry import CoilGeometry
+from fogwind.coil.geometry import POCKET_OPEN, CoilGeometry
 from fogwind.coil.plan import HALF_SIGN, WindPlan
 from fogwind.coil.profile import DiameterProfile
 
 DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
-POCKET_OPEN = 0.25  # a flange pocket exists when its support leaves this much room (x d0)
 POCKET_FALL = 0.85  # ... and the turn falls when the support is this far off (x contact distance)
 
 
@@ -282,8 +281,11 @@ class FixedPitch:
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
         d0 = build.d0
-        start = d0 if (not build.flat and build.layer % 2 == 0) else d0 / 2.0
-        return build.x_of(start + turn * d0)
+        if build.flat or build.layer % 2:
+            return build.x_of(d0 / 2.0 + turn * d0)
+        nominal = build.geom.turn_positions(build.layer)  # even layer, incl. a far-flange pocket
+        u = nominal if build.direction == "+x" else (build.width - nominal)[::-1]
+        return build.x_of(float(u[min(turn, u.size - 1)]) if turn < u.size else d0 + turn * d0)
 
 
 class AdaptivePitch:
@@ -298,26 +300,29 @@ class AdaptivePitch:
 
     name = "adaptive"
 
-    def __init__(self, noise_m: float, rng: np.random.Generator):
+    def __init__(self, noise_m: float, rng: np.random.Generator, smoothing: int = 5):
         self.noise = noise_m
         self.rng = rng
+        self.smoothing = smoothing
+        self._recent: list[float] = []
 
     def _measure(self, value: float) -> float:
         return value + (self.rng.normal(0.0, self.noise) if self.noise > 0 else 0.0)
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
-        d_meas = self._measure(diameter)
+        self._recent = (self._recent + [self._measure(diameter)])[-self.smoothing:]
+        d_est = sum(self._recent) / len(self._recent)  # running mean: the camera's diameter estimate
         edge = self._measure(build.leading_edge_u()) - 3.0 * self.noise  # aim into contact: it rolls back
         if build.flat:
             room = build.width - edge
             squeeze = 0.5 * build.climb_tol
-            if room < d_meas - squeeze:
+            if room < d_est - squeeze:
                 return None  # edge correction: no room for another turn, turn around
-            fits = max(int(round(room / d_meas)), 1)  # turns still to come (rounded: robust to noise)
-            spread = min(max(room - fits * d_meas, 0.0) / fits, 0.5 * build.gap_tol)
+            fits = max(int((room + squeeze) // d_est), 1)  # turns still to come, this one included
+            spread = min(max(room - fits * d_est, 0.0) / fits, 0.5 * build.gap_tol)
             nominal = build.d0 / 2.0 + turn * build.d0  # thin fiber keeps the nominal lattice
-            u = max(edge + d_meas / 2.0 + spread, nominal)
-            return build.x_of(min(u, build.width - d_meas / 2.0))
+            u = max(edge + d_est / 2.0 + spread, nominal)
+            return build.x_of(min(u, build.width - d_est / 2.0))
         site = build.next_site_u()
         if site is None:
             return None  # the camera sees no free site before the flange: turn around

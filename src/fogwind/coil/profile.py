@@ -32,17 +32,22 @@ class DiameterProfile:
         seed: int,
         step_m: float | None = None,
     ) -> "DiameterProfile":
-        """Random profile; ``tolerance`` as a fraction (0.1 = +-10 %)."""
-        from scipy.signal import lfilter
+        """Random profile; ``tolerance`` as a fraction (0.1 = +-10 %).
 
+        The Gaussian process is sampled exactly by circulant embedding (FFT) of its
+        exponential covariance, which is positive definite on the doubled circle.
+        """
         step = step_m or min(0.05, correlation_length_m / 10.0)
         n = int(math.ceil(length_m / step)) + 1
         z = np.linspace(0.0, length_m, n)
+        lags = np.arange(n) * (z[1] - z[0])
+        cov = np.exp(-lags / correlation_length_m)
+        row = np.concatenate((cov, cov[-2:0:-1]))
+        eig = np.clip(np.fft.fft(row).real, 0.0, None)
         rng = np.random.default_rng(seed)
-        phi = math.exp(-(z[1] - z[0]) / correlation_length_m)
-        noise = rng.standard_normal(n)
-        g, _ = lfilter([math.sqrt(1.0 - phi * phi)], [1.0, -phi], noise[1:], zi=[phi * noise[0]])
-        g = np.concatenate(([noise[0]], g))
+        m = row.size
+        white = rng.standard_normal(m) + 1j * rng.standard_normal(m)
+        g = np.fft.fft(np.sqrt(eig / m) * white).real[:n]
         u = np.clip(0.5 * g, -1.0, 1.0)
         return cls(z, nominal_m * (1.0 + tolerance * u), nominal_m)
 
