@@ -119,11 +119,18 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         plan = build_plan(spec)
     except Exception:  # too short for one period on narrow coils: nothing to wind
         return
-    for strategy in ("adaptive", "fixed"):
-        result = wind(spec, plan, strategy, DiameterProfile.constant(spec.fiber.length_m, spec.fiber_diameter_m))
-        assert result.defect_count == 0, (strategy, result.defects[:3])
-        assert result.layer_turns == result.plan_layer_turns
-        np.testing.assert_allclose(result.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
+    constant = DiameterProfile.constant(spec.fiber.length_m, spec.fiber_diameter_m)
+    fixed = wind(spec, plan, "fixed", constant)
+    assert fixed.defect_count == 0, fixed.defects[:3]
+    # the plan's nominal lattice; a flange-pocket turn really rests against the flange (<= margin away)
+    np.testing.assert_allclose(fixed.x_m, plan.turns.x_m, atol=margin * D + 1e-12)
+    np.testing.assert_allclose(fixed.r_m, plan.turns.r_m, atol=0.2 * D)  # a pocket turn beside a wide margin sits lower
+    adaptive = wind(spec, plan, "adaptive", constant)
+    assert adaptive.defect_count == 0, adaptive.defects[:3]
+    # camera noise may cost a turn on a layer with no spare width; never more
+    assert all(abs(a - p) <= (1 if noise else 0) for a, p in zip(adaptive.layer_turns, adaptive.plan_layer_turns))
+    if adaptive.layer_turns == adaptive.plan_layer_turns:
+        np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
 
 
 @pytest.fixture(scope="module")

@@ -109,18 +109,20 @@ class CoilGeometry:
             return np.where(layer % 2 == 1, n, n - 1)
         return np.full(layer.shape, n)
 
-    def turn_length(self, radius) -> np.ndarray:
-        """Fiber length of one turn at ``radius``, m.
+    def turn_length(self, radius):
+        """Fiber length of one turn at ``radius`` (float or array), m.
 
         Orthocyclic: the circle plus the extra length of the one-diameter step over the
-        jog-zone arc. Helical: one helix turn of pitch d.
+        jog-zone arc. Helical: one helix turn of pitch d. A float radius is computed with
+        ``math`` (fast in per-turn loops), an array with numpy.
         """
-        r = np.asarray(radius, dtype=float)
+        xp = math if np.ndim(radius) == 0 else np
+        r = float(radius) if xp is math else np.asarray(radius, dtype=float)
         d = self.fiber_diameter_m
         if self.orthocyclic:
             arc = r * self.jog_zone_rad
-            return 2.0 * np.pi * r + (np.hypot(arc, d) - arc)
-        return np.hypot(2.0 * np.pi * r, d)
+            return 2.0 * xp.pi * r + (xp.hypot(arc, d) - arc)
+        return xp.hypot(2.0 * xp.pi * r, d)
 
     def turn_positions(self, layer: int) -> np.ndarray:
         """Axial centres of the turns of ``layer`` in increasing x, m."""

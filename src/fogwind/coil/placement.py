@@ -54,7 +54,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind.coil.geometry import POCKET_OPEN, CoilGeometry
-from fogwind.coil.plan import HALF_SIGN, WindPlan
+from fogwind.coil.plan import WindPlan, fiber_coordinates
 from fogwind.coil.profile import DiameterProfile
 
 DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
@@ -392,13 +392,10 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
     build = CoilBuild(geom, spec.placement.gap_tolerance, spec.placement.climb_tolerance)
     length = plan.fiber_length_m
     single = plan.single_ended
-    origin = plan.layers[0].s_start_m if single else 0.0
-    sign = {"A": 1.0} if single else HALF_SIGN
+    origin, sign = fiber_coordinates(single, length, plan.layers[0].s_start_m + length / 2.0 if single else 0.0)
     run = {"A": 0.0, "B": 0.0}
     last_r = {"A": plan.layers[0].radius_m, "B": plan.layers[0].radius_m}
     z_grid, d_grid = profile.z_m, profile.diameter_m
-    jog = geom.jog_zone_rad if geom.orthocyclic else 0.0
-    d0 = geom.fiber_diameter_m
     cols: list[tuple] = []
     defects: list[Defect] = []
     layer_turns = []
@@ -424,8 +421,7 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
                 defects.append(Defect(seg.index, k + 1, "short", x_g, origin + sign[h] * run[h]))
                 break
             land = build.place(x_g, d)
-            arc = land.r_m * jog
-            ell = 2.0 * math.pi * land.r_m + (math.hypot(arc, d0) - arc if jog else 0.0)
+            ell = geom.turn_length(float(land.r_m))
             s_mid = origin + sign[h] * (run[h] + 0.5 * ell)
             run[h] += ell
             ell_est = ell

@@ -403,15 +403,19 @@ def build_plan(spec) -> WindPlan:
     return lay_out(spec, geom, pattern.layer_string(layers))
 
 
+def fiber_coordinates(single_ended: bool, fiber_length_m: float, lead_m: float) -> tuple[float, dict[str, float]]:
+    """Origin and per-half sign of s: s = origin + sign[half] * (fiber wound by that half so far)."""
+    if single_ended:
+        return -fiber_length_m / 2.0 + lead_m, {"A": 1.0}
+    return 0.0, dict(HALF_SIGN)
+
+
 def lay_out(spec, geom: CoilGeometry, layer_string: str) -> WindPlan:
     """Layer segments and turn arrays of ``layer_string`` (no fiber checks)."""
     single = "B" not in layer_string
     length = spec.fiber.length_m
     rot = {"A": spec.winding.half_a_rotation, "B": OTHER_SENSE[spec.winding.half_a_rotation]}
-    if single:
-        origin, sign = -length / 2.0 + spec.fiber.lead_length_m, {"A": 1.0}
-    else:
-        origin, sign = 0.0, HALF_SIGN
+    origin, sign = fiber_coordinates(single, length, spec.fiber.lead_length_m)
     use = fiber_use(geom, layer_string)
     at_flange0 = {h: True for h in HALVES}
     running = {h: 0.0 for h in HALVES}
