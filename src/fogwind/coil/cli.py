@@ -78,6 +78,7 @@ def thermal(
     compare: bool = typer.Option(False, "--compare", help="Also the single-ended coil, dipole, quadrupole, octupole, reverse octupole."),
     rate: float = typer.Option(1.0, "--rate", help="Field amplitude, K/min (results scale linearly)."),
     field: List[str] = typer.Option([], "--field", help="Extra field dT/dt(r, x) in K/s as an expression in r, x, r_in, r_out, W (m)."),
+    plot: Optional[Path] = typer.Option(None, "--plot", help="Also write a bar chart (.png/.svg) of the rate errors."),
     json_output: bool = typer.Option(False, "--json", help="Print the rate errors as JSON."),
 ):
     """Shupe rate error (deg/h) per unit temperature-rate field, turn by turn."""
@@ -91,7 +92,12 @@ def thermal(
     for i, expr in enumerate(field, start=1):
         expression_field(expr, _dummy_extent(), f"--field {i}")  # validate before any work
         user[f"user{i}"] = lambda ext, e=expr, i=i: expression_field(e, ext, f"--field {i}")
+    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
+        raise InputError(f"--plot: {plot}: use a .png or .svg file name")
     report = thermal_report(_spec(spec, pattern), compare=compare, rate_k_per_min=rate, user_fields=user)
+    if plot is not None:
+        plot.parent.mkdir(parents=True, exist_ok=True)
+        report.plot(plot)
     _emit(report.to_json(), json_output, report.render_text())
 
 

@@ -50,6 +50,7 @@ class CoilDesign:
             "wound_length_m": wound,
             "transitions_m": p.fiber_length_m - wound - sum(p.leads_m().values()),
             "leads_m": p.leads_m(),
+            "lead_exits": self.lead_exits(),
             "mean_diameter_m": p.mean_diameter_m,
             "sensing_area_m2": p.sensing_area_m2,
             "fill_factor": g.fill_factor(n),
@@ -71,9 +72,22 @@ class CoilDesign:
             },
         }
 
+    def lead_exits(self) -> dict[str, dict]:
+        """Where each fiber end leaves the coil: the last layer of its half and that layer's end flange."""
+        p = self.plan
+        if p.single_ended:
+            first, last = p.layers[0], p.layers[-1]
+            return {"end1_inner": {"layer": first.index, "flange": first.start_flange},
+                    "end2_outer": {"layer": last.index, "flange": last.end_flange}}
+        out = {}
+        for seg in p.layers:
+            out[seg.half] = {"layer": seg.index, "flange": seg.end_flange}
+        return out
+
     def render_text(self) -> str:
         j = self.to_json()
-        leads = ", ".join(f"{k} {v:.2f} m" for k, v in j["leads_m"].items())
+        leads = ", ".join(f"{k} {v:.2f} m (leaves layer {j['lead_exits'][k]['layer']} at {j['lead_exits'][k]['flange']})"
+                          for k, v in j["leads_m"].items())
         place = "; ".join(f"{k}: {v['defects_total']} defects" for k, v in j["placement"].items())
         return "\n".join(
             [

@@ -16,8 +16,9 @@ surface below it:
 - a half whose fiber runs out (its share less the minimum lead) before a layer is
   full leaves the rest of the layer **short** (batch winding only).
 
-A turn seats at the centre of its groove (x) at the height where it rests on the
-higher of its two supports (r). If it then overlaps the previous turn of its layer by
+A turn seats in its groove at the height where it touches both supports (r, exact
+2-D contact); its x is kept at the groove centre, so the lattice stays regular (the
+exact contact point differs by a few percent of d when the supports differ). If it then overlaps the previous turn of its layer by
 more than ``climb_tolerance`` d0 (fat fiber beside fat fiber over thin) it cannot stay
 in the groove and **climbs**; a smaller overlap is taken by the coating, as on a flat
 layer. Climbed and wedged turns ride on top and do not support the next layer.
@@ -246,17 +247,17 @@ class CoilBuild:
         _, kind, i, j = site
         su, sr, sd = self._support
         if kind == 0:
-            u = 0.5 * (su[i] + su[j])
-            r = -math.inf
-            for k in (i, j):
-                contact = (d + sd[k]) / 2.0
-                du = abs(u - su[k])
-                if du < contact:
-                    r = max(r, sr[k] + math.sqrt(contact**2 - du**2))
-            wide = (su[j] - su[i]) - (sd[i] + sd[j]) / 2.0 > self.gap_tol
-            if r == -math.inf:
-                return u, max(sr[i], sr[j]), True
-            return u, r, wide
+            ul, rl, rad_l = su[i], sr[i], (d + sd[i]) / 2.0
+            ur, rr, rad_r = su[j], sr[j], (d + sd[j]) / 2.0
+            du, dr = ur - ul, rr - rl
+            dist = math.hypot(du, dr)
+            wide = (ur - ul) - (sd[i] + sd[j]) / 2.0 > self.gap_tol
+            if dist >= rad_l + rad_r:
+                return 0.5 * (ul + ur), max(rl, rr), True
+            a = (rad_l**2 - rad_r**2 + dist**2) / (2.0 * dist)
+            h = math.sqrt(max(rad_l**2 - a * a, 0.0))
+            r = rl + a * dr / dist + h * du / dist  # resting on both supports
+            return 0.5 * (ul + ur), r, wide  # x kept at the groove centre: the lattice stays regular
         s = j if kind == 1 else i
         u = d / 2.0 if kind == 1 else self.width - d / 2.0
         contact = (d + sd[s]) / 2.0

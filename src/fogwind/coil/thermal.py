@@ -108,6 +108,32 @@ class ThermalReport:
         return {"rate_k_per_min": self.rate_k_per_min, "fields": self.fields,
                 "patterns": [p.to_json() for p in self.patterns]}
 
+    def plot(self, path) -> None:
+        """Bar chart of |rate error| (deg/h, log scale) per pattern and field."""
+        from fogwind.cli_support import use_agg
+
+        use_agg()
+        import matplotlib.pyplot as plt
+
+        ok = [p for p in self.patterns if not p.error]
+        fig, ax = plt.subplots(figsize=(9, 4.5))
+        width = 0.8 / len(self.fields)
+        for i, field in enumerate(self.fields):
+            values = [max(abs(p.results[field].rate_error_dph), 1e-12) for p in ok]
+            ax.bar(np.arange(len(ok)) + i * width, values, width, label=field)
+        for limit, name in ((0.01, "strategic"), (0.1, "navigation"), (1.0, "tactical")):
+            ax.axhline(limit, color="grey", linestyle=":", linewidth=0.8)
+            ax.text(len(ok) - 0.4, limit, name, fontsize=7, va="bottom", ha="right", color="grey")
+        ax.set_xticks(np.arange(len(ok)) + 0.4 - width / 2)
+        ax.set_xticklabels([f"{p.pattern}\n[{p.layers} layers]" for p in ok], fontsize=8)
+        ax.set_yscale("log")
+        ax.set_ylabel(f"|Shupe rate error| (deg/h) per {self.rate_k_per_min:g} K/min")
+        ax.legend(fontsize=8)
+        ax.set_title("Thermal sensitivity by winding pattern (same mandrel and fiber)")
+        fig.tight_layout()
+        fig.savefig(path, dpi=150)
+        plt.close(fig)
+
     def render_text(self) -> str:
         head = f"Shupe rate error, deg/h, per {self.rate_k_per_min:g} K/min field (asymmetric length in m)"
         width = max(len(f) for f in self.fields) + 24
