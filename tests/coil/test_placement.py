@@ -124,8 +124,8 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
     assert fixed.defect_count == 0, fixed.defects[:3]
     # the plan's nominal lattice; a flange-pocket turn really rests against the flange (<= margin away)
     np.testing.assert_allclose(fixed.x_m, plan.turns.x_m, atol=margin * D + 1e-12)
-    if margin < 0.1:  # beside a wider margin the flange-pocket turns (and those above) sit lower
-        np.testing.assert_allclose(fixed.r_m, plan.turns.r_m, atol=0.1 * D)
+    if margin == 0:  # with a margin the flange-pocket turns (and those above them) sit a little lower
+        np.testing.assert_allclose(fixed.r_m, plan.turns.r_m, rtol=1e-9)
     adaptive = wind(spec, plan, "adaptive", constant)
     assert adaptive.defect_count == 0, adaptive.defects[:3]
     # camera noise may cost a turn on a layer with no spare width; never more
