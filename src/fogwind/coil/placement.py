@@ -443,7 +443,6 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
         defects, layer_turns, [seg.turns for seg in plan.layers],
         {h: v for h, v in run.items() if v > 0 or not single},
         {
-            "diameter_tolerance_pct": float((profile.diameter_m.max() / profile.nominal_m - 1) * 100) if profile.diameter_m.size else 0.0,
             "correlation_length_m": spec.placement.correlation_length_m,
             "seed": spec.placement.seed,
             "camera_noise_um": spec.placement.camera_noise_um,
