@@ -125,3 +125,26 @@ def test_examples_are_valid_toml_with_the_documented_keys():
         data = tomllib.loads(path.read_text())
         assert {"fiber", "mandrel", "winding"} <= set(data)
     assert json.dumps(small_spec_dict())
+
+
+def test_thermal_plot_and_design_lead_exits(cli, tmp_path):
+    out = tmp_path / "thermal.png"
+    assert cli("coil", "thermal", TACTICAL, "--compare", "--plot", out).code == 0
+    assert out.read_bytes()[:4] == b"\x89PNG"
+    assert "--plot" in cli("coil", "thermal", TACTICAL, "--plot", tmp_path / "x.txt").err
+    d = cli("coil", "design", STRATEGIC, "--json").json()
+    # the quadrupole's last layers are 31 (B) and 32 (A), both ending at flange 0
+    assert d["lead_exits"] == {"A": {"layer": 32, "flange": "x=0"}, "B": {"layer": 31, "flange": "x=0"}}
+    single = cli("coil", "design", TACTICAL, "--json", "--pattern", "orthocyclic").json()
+    assert single["leads_m"]["end1_inner"] == pytest.approx(0.5)
+    assert set(single["lead_exits"]) == {"end1_inner", "end2_outer"}
+
+
+def test_place_options(cli):
+    d = cli("coil", "place", TACTICAL, "--json", "--strategy", "fixed", "--seed", "4", "--correlation-length", "20").json()
+    assert set(d["results"]) == {"fixed"}
+    r = d["results"]["fixed"]
+    assert r["seed"] == 4 and r["correlation_length_m"] == 20
+    assert r["defects_total"] == sum(r["defects_by_kind"].values())
+    assert cli("coil", "place", TACTICAL, "--variation", "40").code == 2
+    assert cli("coil", "place", TACTICAL, "--correlation-length", "0").code == 2
