@@ -349,13 +349,11 @@ def choose_layer_count(spec, geom: CoilGeometry, pattern: Pattern) -> int:
                 f"{k_cap * period} layers or raise the flange height",
             )
         if not fits(k):
+            fix = f"lengthen fiber.length_m or use winding.layers = {k_fiber * period}" if k_fiber else "lengthen fiber.length_m"
             raise spec.error(
                 "fiber.length_m",
                 f"{spec.fiber.length_m:g} m is too short for winding.layers = {explicit} ({name}): it needs "
-                f"{_fiber_needed(use, explicit, spec, single):.1f} m with the leads; lengthen fiber.length_m or use "
-                f"winding.layers = {k_fiber * period}" if k_fiber else
-                f"{spec.fiber.length_m:g} m is too short for winding.layers = {explicit} ({name}): it needs "
-                f"{_fiber_needed(use, explicit, spec, single):.1f} m with the leads; lengthen fiber.length_m",
+                f"{_fiber_needed(use, explicit, spec, single):.1f} m with the leads; {fix}",
             )
     else:
         if k_cap == 0:
@@ -429,14 +427,14 @@ def lay_out(spec, geom: CoilGeometry, layer_string: str) -> WindPlan:
             x = x[::-1]
         at_flange0[half] = not at_flange0[half]
         ell = float(geom.turn_length(r))
-        running[half] += use.climb_m[j]
+        running[half] += float(use.climb_m[j])
         u0 = running[half]
         u_mid = u0 + ell * (np.arange(x.size) + 0.5)
         running[half] = u0 + ell * x.size
         s_sign = sign[half]
         segs.append(
             LayerSegment(index, half, CONFIGURATIONS[(half, rot[half])], direction, int(x.size), r,
-                         origin + s_sign * u0, origin + s_sign * running[half])
+                         float(origin + s_sign * u0), float(origin + s_sign * running[half]))
         )
         parts.append((np.full(x.size, index), x, np.full(x.size, r), origin + s_sign * u_mid, np.full(x.size, ell)))
     turns = TurnArrays(*(np.concatenate(p) for p in zip(*parts)))
