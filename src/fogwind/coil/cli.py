@@ -25,6 +25,31 @@ def _spec(path: Path, pattern: Optional[str]):
     return load_spec(path).with_pattern(pattern, keep_layers=False) if pattern else load_spec(path)
 
 
+class _layer_progress:
+    """A rich progress bar with ETA over layers, on a terminal only (never mixed into --json)."""
+
+    def __init__(self, total: int, enabled: bool = True):
+        import sys
+
+        self.total = total
+        self.enabled = enabled and sys.stderr.isatty()
+
+    def __enter__(self):
+        if not self.enabled:
+            return lambda: None
+        from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+        self._progress = Progress(TextColumn("placing layers"), BarColumn(), TimeRemainingColumn(), transient=True)
+        self._progress.start()
+        task = self._progress.add_task("place", total=self.total)
+        return lambda: self._progress.advance(task)
+
+    def __exit__(self, *exc):
+        if self.enabled:
+            self._progress.stop()
+        return False
+
+
 def _emit(payload, json_output: bool, text: str) -> None:
     from fogwind.cli_support import print_json
 
@@ -138,7 +163,10 @@ def place(
     p = build_plan(s)
     tol = None if variation is None else variation / 100.0
     profile = DiameterProfile.from_spec(s, tolerance=tol)
-    results = {n: wind(s, p, n, profile) for n in names}
+    results = {}
+    with _layer_progress(len(p.layers) * len(names), enabled=not json_output) as advance:
+        for n in names:
+            results[n] = wind(s, p, n, profile, progress=lambda done, total: advance())
     payload = {"variation_pct": s.fiber.diameter_tolerance_pct if variation is None else variation,
                "results": {n: r.to_json() for n, r in results.items()}}
     lines = [f"+-{payload['variation_pct']:g} % diameter variation, correlation length {s.placement.correlation_length_m:g} m, seed {s.placement.seed}"]

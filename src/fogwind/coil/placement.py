@@ -385,8 +385,12 @@ def make_strategy(name: str, spec, seed_offset: int = 1):
     raise ValueError(f"unknown strategy {name!r}; use fixed or adaptive")
 
 
-def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None) -> PlacementResult:
-    """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's)."""
+def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
+         progress=None) -> PlacementResult:
+    """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's).
+
+    ``progress``, if given, is called as ``progress(layers_done, layers_total)`` after each layer.
+    """
     geom = CoilGeometry.from_spec(spec)
     profile = profile or DiameterProfile.from_spec(spec)
     strat = make_strategy(strategy, spec)
@@ -436,6 +440,8 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
         for gx in build.finish_layer():
             defects.append(Defect(seg.index, k + 1, "gap", gx, origin + sign[h] * run[h]))
         layer_turns.append(k)
+        if progress is not None:
+            progress(len(layer_turns), len(plan.layers))
     layer, x, r, s, dia, kind = (np.array(c) for c in zip(*cols))
     return PlacementResult(
         strategy,
