@@ -100,12 +100,19 @@ def test_schema_is_exact_and_round_trips(strategic_plan):
     assert all(tuple(layer) == LAYER_KEYS for layer in data["layers"])
     assert all(set(t) == {"layer", "x_m", "r_m", "s_m"} for t in data["turns"])
     back = WindPlan.from_json(data)
-    assert back.layers == strategic_plan.layers
+    assert back.layers == strategic_plan.layers  # x_start_m/x_end_m come back from the turns
+    assert strategic_plan.layers[2].x_start_m > strategic_plan.layers[2].x_end_m  # layer 3 runs -x
     for name in ("layer", "x_m", "r_m", "s_m", "length_m"):
         np.testing.assert_allclose(getattr(back.turns, name), getattr(strategic_plan.turns, name), rtol=1e-12)
     assert back.to_json(turns=True) == data
     assert back.crossovers == strategic_plan.crossovers and back.swaps == strategic_plan.swaps
     assert set(strategic_plan.to_json()) == {"fiber_length_m", "layers"}
+
+
+def test_without_turns_the_axial_ends_are_unknown(strategic_plan):
+    back = WindPlan.from_json(strategic_plan.to_json())
+    assert math.isnan(back.layers[0].x_start_m)
+    assert [l.to_json() for l in back.layers] == [l.to_json() for l in strategic_plan.layers]
 
 
 def test_from_json_names_missing_keys():

@@ -26,7 +26,7 @@ Swaps and crossovers are derived from the layers, so they survive the round trip
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -47,7 +47,9 @@ class LayerSegment:
     """One layer as the machine winds it.
 
     ``s_start_m``/``s_end_m`` bound the fiber of the layer's turns in winding order
-    (the climb from the half's previous layer lies just before ``s_start_m``).
+    (the climb from the half's previous layer lies just before ``s_start_m``);
+    ``x_start_m``/``x_end_m`` are the axial centres of its first and last turn (not in
+    the JSON schema: read back from the turns, NaN without them).
     """
 
     index: int
@@ -58,6 +60,8 @@ class LayerSegment:
     radius_m: float
     s_start_m: float
     s_end_m: float
+    x_start_m: float = math.nan
+    x_end_m: float = math.nan
 
     @property
     def start_flange(self) -> str:
@@ -190,11 +194,6 @@ class WindPlan:
             start += seg.turns
         return out
 
-    def layer_x_range(self, index: int) -> tuple[float, float]:
-        """Axial centre of the first and last turn of layer ``index`` in winding order, m."""
-        sl = self.layer_slices()[index]
-        return float(self.turns.x_m[sl.start]), float(self.turns.x_m[sl.stop - 1])
-
     @property
     def mean_diameter_m(self) -> float:
         """Length-weighted mean turn diameter D = 2 sum(l r) / sum(l) (Sagnac: L D = 4 N A)."""
@@ -249,6 +248,12 @@ class WindPlan:
             )
             if len(plan.turns) != plan.total_turns:
                 raise InputError(f"{source}: turns: {len(plan.turns)} turns listed but the layers add up to {plan.total_turns}")
+            slices = plan.layer_slices()
+            plan.layers = [
+                replace(seg, x_start_m=float(plan.turns.x_m[slices[seg.index].start]),
+                        x_end_m=float(plan.turns.x_m[slices[seg.index].stop - 1]))
+                for seg in layers
+            ]
         return plan
 
 
@@ -434,7 +439,8 @@ def lay_out(spec, geom: CoilGeometry, layer_string: str) -> WindPlan:
         s_sign = sign[half]
         segs.append(
             LayerSegment(index, half, CONFIGURATIONS[(half, rot[half])], direction, int(x.size), r,
-                         float(origin + s_sign * u0), float(origin + s_sign * running[half]))
+                         float(origin + s_sign * u0), float(origin + s_sign * running[half]),
+                         float(x[0]), float(x[-1]))
         )
         parts.append((np.full(x.size, index), x, np.full(x.size, r), origin + s_sign * u_mid, np.full(x.size, ell)))
     turns = TurnArrays(*(np.concatenate(p) for p in zip(*parts)))
