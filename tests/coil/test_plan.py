@@ -115,9 +115,19 @@ def test_without_turns_the_axial_ends_are_unknown(strategic_plan):
     assert [l.to_json() for l in back.layers] == [l.to_json() for l in strategic_plan.layers]
 
 
-def test_from_json_names_missing_keys():
+def test_from_json_names_missing_keys(strategic_plan):
     with pytest.raises(InputError, match=r"layers\[0\]: missing key\(s\) turns"):
         WindPlan.from_json({"fiber_length_m": 1.0, "layers": [{k: 1 for k in LAYER_KEYS if k != "turns"}]})
+    data = strategic_plan.to_json(turns=True)
+    with pytest.raises(InputError, match="missing key 'fiber_length_m'"):
+        WindPlan.from_json({"layers": data["layers"]})
+    broken = {**data, "turns": [{**data["turns"][0], "layer": 99}] + data["turns"][1:]}
+    with pytest.raises(InputError, match="layer 99 is not in layers"):
+        WindPlan.from_json(broken)
+    with pytest.raises(InputError, match="3183 turns listed"):
+        WindPlan.from_json({**data, "turns": data["turns"][1:]})
+    with pytest.raises(InputError, match="missing key 'x_m'"):
+        WindPlan.from_json({**data, "turns": [{"layer": 1}]})
 
 
 def test_refusals_name_the_key_and_the_fix():

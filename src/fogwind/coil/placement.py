@@ -276,17 +276,18 @@ class CoilBuild:
 
 # --- strategies ------------------------------------------------------------------------------
 class FixedPitch:
-    """Nominal pitch from the nominal start of the layer; the plan's turn count."""
+    """The plan's nominal turn positions (pitch d0) in winding order, and its turn count."""
 
     name = "fixed"
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
-        d0 = build.d0
-        if build.flat or build.layer % 2:
-            return build.x_of(d0 / 2.0 + turn * d0)
-        nominal = build.geom.turn_positions(build.layer)  # even layer, incl. a far-flange pocket
-        u = nominal if build.direction == "+x" else (build.width - nominal)[::-1]
-        return build.x_of(float(u[min(turn, u.size - 1)]) if turn < u.size else d0 + turn * d0)
+        x = build.geom.turn_positions(build.layer)
+        if build.direction == "-x":
+            x = x[::-1]
+        if turn < x.size:
+            return float(x[turn])
+        step = build.d0 if build.direction == "+x" else -build.d0  # beyond the plan: keep the pitch
+        return float(x[-1] + (turn - x.size + 1) * step)
 
 
 class AdaptivePitch:

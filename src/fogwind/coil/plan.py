@@ -220,40 +220,50 @@ class WindPlan:
     def from_json(cls, data: dict, source: str = "<plan>") -> "WindPlan":
         """Read a plan printed by :meth:`to_json`; bad structure is an InputError naming the key."""
         try:
-            fiber_length = float(data["fiber_length_m"])
-            layers = []
-            for i, item in enumerate(data["layers"]):
-                missing = [k for k in LAYER_KEYS if k not in item]
-                if missing:
-                    raise InputError(f"{source}: layers[{i}]: missing key(s) {', '.join(missing)}")
-                layers.append(
-                    LayerSegment(
-                        int(item["index"]), str(item["half"]), str(item["configuration"]), str(item["direction"]),
-                        int(item["turns"]), float(item["radius_m"]), float(item["s_start_m"]), float(item["s_end_m"]),
-                    )
-                )
+            return cls._from_json(data, source)
         except KeyError as exc:
-            raise InputError(f"{source}: missing key {exc.args[0]!r}") from None
-        plan = cls(fiber_length, layers)
-        if "turns" in data:
-            rows = data["turns"]
-            layer = np.array([int(t["layer"]) for t in rows], dtype=np.int64)
-            lengths = {seg.index: seg.turn_length_m for seg in layers}
-            plan.turns = TurnArrays(
-                layer,
-                np.array([float(t["x_m"]) for t in rows]),
-                np.array([float(t["r_m"]) for t in rows]),
-                np.array([float(t["s_m"]) for t in rows]),
-                np.array([lengths[int(l)] for l in layer], dtype=float),
+            raise InputError(f"{source}: missing key {exc.args[0]!r} (plan schema: README, section coil)") from None
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"{source}: not a wind plan: {exc}") from None
+
+    @classmethod
+    def _from_json(cls, data: dict, source: str) -> "WindPlan":
+        fiber_length = float(data["fiber_length_m"])
+        layers = []
+        for i, item in enumerate(data["layers"]):
+            missing = [k for k in LAYER_KEYS if k not in item]
+            if missing:
+                raise InputError(f"{source}: layers[{i}]: missing key(s) {', '.join(missing)}")
+            layers.append(
+                LayerSegment(
+                    int(item["index"]), str(item["half"]), str(item["configuration"]), str(item["direction"]),
+                    int(item["turns"]), float(item["radius_m"]), float(item["s_start_m"]), float(item["s_end_m"]),
+                )
             )
-            if len(plan.turns) != plan.total_turns:
-                raise InputError(f"{source}: turns: {len(plan.turns)} turns listed but the layers add up to {plan.total_turns}")
-            slices = plan.layer_slices()
-            plan.layers = [
-                replace(seg, x_start_m=float(plan.turns.x_m[slices[seg.index].start]),
-                        x_end_m=float(plan.turns.x_m[slices[seg.index].stop - 1]))
-                for seg in layers
-            ]
+        plan = cls(fiber_length, layers)
+        if "turns" not in data:
+            return plan
+        rows = data["turns"]
+        lengths = {seg.index: seg.turn_length_m for seg in layers}
+        layer = np.array([int(t["layer"]) for t in rows], dtype=np.int64)
+        unknown = sorted(set(layer.tolist()) - set(lengths))
+        if unknown:
+            raise InputError(f"{source}: turns: layer {unknown[0]} is not in layers")
+        plan.turns = TurnArrays(
+            layer,
+            np.array([float(t["x_m"]) for t in rows]),
+            np.array([float(t["r_m"]) for t in rows]),
+            np.array([float(t["s_m"]) for t in rows]),
+            np.array([lengths[int(l)] for l in layer], dtype=float),
+        )
+        if len(plan.turns) != plan.total_turns:
+            raise InputError(f"{source}: turns: {len(plan.turns)} turns listed but the layers add up to {plan.total_turns}")
+        slices = plan.layer_slices()
+        plan.layers = [
+            replace(seg, x_start_m=float(plan.turns.x_m[slices[seg.index].start]),
+                    x_end_m=float(plan.turns.x_m[slices[seg.index].stop - 1]))
+            for seg in layers
+        ]
         return plan
 
 
@@ -262,7 +272,6 @@ class WindPlan:
 class FiberUse:
     """Fiber use of each half after each layer of a layer string (climbs included), m."""
 
-    layer_string: str
     climb_m: np.ndarray  # per layer
     layer_fiber_m: np.ndarray  # per layer
     cumulative_m: dict[str, np.ndarray]  # per half: use after each layer
@@ -290,7 +299,7 @@ def fiber_use(geom: CoilGeometry, layer_string: str) -> FiberUse:
         running[h] += climb[j] + layer_fiber[j]
         for hh in halves:
             cumulative[hh][j] = running[hh]
-    return FiberUse(layer_string, climb, layer_fiber, cumulative)
+    return FiberUse(climb, layer_fiber, cumulative)
 
 
 def _budget(spec, single_ended: bool) -> float:
