@@ -65,3 +65,12 @@ def test_fill_factor_hand_computed_and_limit():
     assert big.fill_factor(2000) < ORTHOCYCLIC_FILL_LIMIT
     helical = CoilGeometry(D, R0, 1000 * D, 1.0, "helical")
     assert helical.fill_factor(1000) == pytest.approx(math.pi / 4, rel=1e-3)
+
+
+def test_wide_margin_gives_the_even_layers_a_pocket_turn():
+    g = ortho(width=20.45 * D)  # margin 0.45 d >= 0.35 d
+    assert g.even_layer_pocket
+    assert list(g.layer_turns([1, 2, 3])) == [20, 20, 20]
+    x2 = g.turn_positions(2)
+    assert x2[-1] == pytest.approx(20.45 * D - D / 2) and x2[-2] == pytest.approx(19 * D)
+    assert not ortho(width=20.3 * D).even_layer_pocket

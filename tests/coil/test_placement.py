@@ -105,7 +105,7 @@ def test_profile_is_bounded_seeded_and_correlated():
 @settings(max_examples=40, deadline=None)
 @given(
     n=st.integers(3, 30),
-    margin=st.floats(0.0, 0.24),
+    margin=st.floats(0.0, 0.8),
     pattern=st.sampled_from(["quadrupole", "dipole", "orthocyclic", "helical"]),
     noise=st.floats(0.0, 2.0),
 )
@@ -128,8 +128,10 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         np.testing.assert_allclose(fixed.r_m, plan.turns.r_m, rtol=1e-9)
     adaptive = wind(spec, plan, "adaptive", constant)
     assert adaptive.defect_count == 0, adaptive.defects[:3]
-    # camera noise may cost a turn on a layer with no spare width; never more
-    assert all(abs(a - p) <= (1 if noise else 0) for a, p in zip(adaptive.layer_turns, adaptive.plan_layer_turns))
+    # camera noise may cost a turn on a layer with no spare width; never more. Beyond
+    # 0.75 d of margin adaptive pitch spreads the margin instead of leaving a pocket.
+    if margin < 0.7:
+        assert all(abs(a - p) <= (1 if noise else 0) for a, p in zip(adaptive.layer_turns, adaptive.plan_layer_turns))
     if adaptive.layer_turns == adaptive.plan_layer_turns:
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
 

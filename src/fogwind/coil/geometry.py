@@ -21,8 +21,11 @@ import numpy as np
 
 SQRT3_2 = math.sqrt(3.0) / 2.0
 #: A flange pocket (between the flange and the end turn below) takes a turn when the end
-#: turn leaves at least this much room, in fiber diameters (see coil.placement).
-POCKET_OPEN = 0.25
+#: turn leaves at least this much room, in fiber diameters (see coil.placement): with
+#: less, a turn against the flange would overlap its neighbour in the last groove; with
+#: more and no pocket turn, the next layer's end turn would sit too low (it falls when
+#: its support is more than 0.85 of the contact distance off: 0.5 + 0.35).
+POCKET_OPEN = 0.35
 ORTHOCYCLIC_FILL_LIMIT = math.pi / math.sqrt(12.0)  # 0.9069
 
 
@@ -124,14 +127,23 @@ class CoilGeometry:
             return 2.0 * xp.pi * r + (xp.hypot(arc, d) - arc)
         return xp.hypot(2.0 * xp.pi * r, d)
 
-    def turn_positions(self, layer: int) -> np.ndarray:
-        """Axial centres of the turns of ``layer`` in increasing x, m."""
+    def turn_positions(self, layer: int, direction: str = "+x") -> np.ndarray:
+        """Axial centres of the turns of ``layer`` in winding order for ``direction``, m.
+
+        Orthocyclic layers sit on the lattice set by layer 1 whichever way they are wound;
+        a helical layer packs from the flange it starts at.
+        """
         d = self.fiber_diameter_m
         n = int(self.layer_turns(layer))
         if self.orthocyclic and layer % 2 == 0:
             x = d + d * np.arange(self.turns_per_layer_max - 1)
-            return np.append(x, self.width_m - d / 2.0) if self.even_layer_pocket else x
-        return d / 2.0 + d * np.arange(n)
+            if self.even_layer_pocket:
+                x = np.append(x, self.width_m - d / 2.0)
+        else:
+            x = d / 2.0 + d * np.arange(n)
+        if direction == "+x":
+            return x
+        return self.width_m - x if not self.orthocyclic else x[::-1]
 
     def layer_length(self, layer) -> np.ndarray:
         """Fiber in ``layer`` (its turns, no transitions), m."""

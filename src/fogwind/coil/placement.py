@@ -29,7 +29,9 @@ Strategies give ``x_guide`` for the next turn, or None to turn around at the fla
 - :class:`AdaptivePitch`: measures with a camera (Gaussian noise). On flat layers it
   measures the last turn's edge and the incoming fiber and places the next turn
   against it (never closer to flange 0 than the nominal pitch, so thin fiber keeps the
-  nominal lattice with harmless small gaps), spreading the space it predicts at the flange over the remaining turns
+  nominal lattice with harmless small gaps), spreading the space it predicts at the
+  flange over the remaining turns (unless that space makes a good pocket for the next
+  layer),
   and turning around when no turn fits (edge correction). On orthocyclic layers it
   measures the next free groove (the space beside the last turn) and places the turn
   there, turning around when no free site is left before the flange.
@@ -59,7 +61,10 @@ from fogwind.coil.plan import WindPlan, fiber_coordinates
 from fogwind.coil.profile import DiameterProfile
 
 DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
-POCKET_FALL = 0.85  # ... and the turn falls when the support is this far off (x contact distance)
+POCKET_FALL = 0.85  # a pocket turn falls when its support is this far off (x contact distance)
+POCKET_SPARE = 0.75  # adaptive pitch leaves up to this much width (x d0) at the flange for a pocket
+POCKET_MARGIN = 0.05  # ... and at least this much more than POCKET_OPEN, so noise cannot close it
+SPREAD_MAX = 0.5  # largest extra spacing adaptive pitch adds between turns (x gap tolerance)
 
 
 @dataclass(frozen=True)
@@ -150,11 +155,12 @@ class CoilBuild:
         su, sr, sd = u[order], r[order], d[order]
         d0, w = self.d0, self.width
         sites: list[tuple[float, int, int, int]] = []  # (u, type 0 groove / 1 start pocket / 2 end pocket, left, right)
-        if su[0] - d0 / 2.0 > POCKET_OPEN * d0:
+        open_room = POCKET_OPEN * d0 - 1e-12  # same rule as CoilGeometry.even_layer_pocket
+        if su[0] - d0 / 2.0 >= open_room:
             sites.append((d0 / 2.0, 1, -1, 0))
         for i in range(su.size - 1):
             sites.append((0.5 * (su[i] + su[i + 1]), 0, i, i + 1))
-        if w - d0 / 2.0 - su[-1] > POCKET_OPEN * d0:
+        if w - d0 / 2.0 - su[-1] >= open_room:
             sites.append((w - d0 / 2.0, 2, su.size - 1, -1))
         self._sites = sites
         self._site_u = [s[0] for s in sites]
@@ -281,9 +287,7 @@ class FixedPitch:
     name = "fixed"
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
-        x = build.geom.turn_positions(build.layer)
-        if build.direction == "-x":
-            x = x[::-1]
+        x = build.geom.turn_positions(build.layer, build.direction)
         if turn < x.size:
             return float(x[turn])
         step = build.d0 if build.direction == "+x" else -build.d0  # beyond the plan: keep the pitch
@@ -320,10 +324,16 @@ class AdaptivePitch:
             squeeze = 0.5 * build.climb_tol
             if room < d_est - squeeze:
                 return None  # edge correction: no room for another turn, turn around
-            fits = max(int((room + squeeze) // d_est), 1)  # turns still to come, this one included
-            spread = min(max(room - fits * d_est, 0.0) / fits, 0.5 * build.gap_tol)
-            nominal = build.d0 / 2.0 + turn * build.d0  # thin fiber keeps the nominal lattice
-            u = max(edge + d_est / 2.0 + spread, nominal)
+            d0 = build.d0
+            u0 = max(edge + d_est / 2.0, d0 / 2.0 + turn * d0)  # against the last turn, never short of nominal
+            fits = max(int((build.width - (u0 - d_est / 2.0) + squeeze) // d_est), 1)  # this one included
+            last = max(u0 + (fits - 1) * d_est, d0 / 2.0 + (turn + fits - 1) * d0)  # centre of the last turn
+            spare = build.width - last - d_est / 2.0  # width the last turn would leave at the flange
+            pocket = build.width - d0 / 2.0 - last  # the next layer's flange pocket (CoilBuild's rule)
+            if (POCKET_OPEN + POCKET_MARGIN) * d0 <= pocket <= POCKET_SPARE * d0:
+                spare = 0.0  # leave it: the next layer seats a turn in that pocket
+            spread = min(max(spare, 0.0) / fits, SPREAD_MAX * build.gap_tol)
+            u = max(u0, min(u0 + spread, edge + d_est / 2.0 + SPREAD_MAX * build.gap_tol))  # never a gap
             return build.x_of(min(u, build.width - d_est / 2.0))
         site = build.next_site_u()
         if site is None:

@@ -435,10 +435,8 @@ def lay_out(spec, geom: CoilGeometry, layer_string: str) -> WindPlan:
     for j, half in enumerate(layer_string):
         index = j + 1
         r = float(geom.layer_radius(index))
-        x = geom.turn_positions(index)
         direction = "+x" if at_flange0[half] else "-x"
-        if direction == "-x":
-            x = x[::-1]
+        x = geom.turn_positions(index, direction)
         at_flange0[half] = not at_flange0[half]
         ell = float(geom.turn_length(r))
         running[half] += float(use.climb_m[j])
