@@ -168,3 +168,15 @@ def test_adaptive_holds_for_other_seeds_and_the_tactical_coil():
         spec = load_spec(path).with_placement(seed=seed)
         plan = build_plan(spec)
         assert wind(spec, plan, "adaptive").defect_count == 0
+
+
+def test_step_wise_fixed_pitch_follows_the_plan():
+    spec = small_spec()
+    plan = build_plan(spec)
+    geom = CoilGeometry.from_spec(spec)
+    b, strat = CoilBuild(geom), FixedPitch()
+    for seg, sl in zip(plan.layers[:4], plan.layer_slices().values()):
+        b.start_layer(seg.index, seg.direction)
+        xs = [b.place(strat.guide(b, k, geom.fiber_diameter_m), geom.fiber_diameter_m).x_m for k in range(seg.turns)]
+        np.testing.assert_allclose(xs, plan.turns.x_m[sl], atol=spec.width_m - 20 * geom.fiber_diameter_m + 1e-12)
+        assert b.finish_layer() == []
