@@ -73,14 +73,43 @@ def g_to_kg(grams_mass):
     return grams_mass * 1e-3
 
 
+def mm_to_m(mm):
+    """Millimetre -> metre."""
+    return mm * 1e-3
+
+
+def m_to_mm(m):
+    """Metre -> millimetre."""
+    return m * 1e3
+
+
 # --- quantities written with their unit in user files ("6 g", "10 s", "90 dps") ----------
 QUANTITY_UNITS = {
     "force": {"g": GF_N, "gf": GF_N, "mN": 1e-3, "N": 1.0},
     "time": {"s": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0},
     "frequency": {"Hz": 1.0, "kHz": 1e3},
     "length": {"m": 1.0, "mm": 1e-3, "um": UM_M, "in": INCH_M},
-    "angular_speed": {"dps": DEG_RAD, "rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0},
+    "angular_speed": {"dps": DEG_RAD, "rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0, "deg/s": DEG_RAD},
+    "angle": {"deg": DEG_RAD, "rad": 1.0, "rev": 2.0 * math.pi},
+    "angular_acceleration": {"deg/s2": DEG_RAD, "dps/s": DEG_RAD, "rad/s2": 1.0},
+    "linear_speed": {"mm/s": 1e-3, "m/s": 1.0},
 }
+
+
+def to_si(value: float, symbol: str) -> float:
+    """``value`` written in unit ``symbol`` (any unit of QUANTITY_UNITS) -> SI."""
+    for table in QUANTITY_UNITS.values():
+        if symbol in table:
+            return value * table[symbol]
+    raise KeyError(symbol)
+
+
+def dimension_of(symbol: str) -> str | None:
+    """The dimension (key of QUANTITY_UNITS) of a unit symbol, or None if unknown."""
+    for dim, table in QUANTITY_UNITS.items():
+        if symbol in table:
+            return dim
+    return None
 
 
 def parse_quantity(value, dimension: str) -> float:
@@ -110,3 +139,16 @@ def parse_quantity(value, dimension: str) -> float:
     if not math.isfinite(magnitude):
         raise ValueError(f"not a finite number: {value!r}")
     return magnitude * table[unit]
+
+
+MM_M = 1e-3
+NM_M = 1e-9
+
+
+def nm_to_m(nm):
+    return nm * NM_M
+
+
+def k_per_min_to_k_per_s(k_per_min):
+    """Temperature rate K/min -> K/s."""
+    return k_per_min / 60.0
