@@ -1,0 +1,155 @@
+"""Tension records as a stream of chunks, whatever file they come from.
+
+A record is a sequence of samples at a nominal rate, with one or more tension
+channels (gram-force) and, for run folders, auxiliary columns (shaft angle, layer,
+turn, tension states). Readers yield :class:`Chunk` objects in time order so that
+records far larger than memory can be analysed in one pass.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterator, Protocol
+
+import numpy as np
+
+
+@dataclass
+class Chunk:
+    """Consecutive samples of a record.
+
+    Attributes
+    ----------
+    start : int
+        Index of the first sample within the record.
+    t_s : ndarray
+        Sample times in s (from the file's time column, or ``index / rate``).
+    channels : dict
+        Channel name -> tension in gf (float64; NaN where the file had no value).
+    saturated : dict
+        Channel name -> bool mask of samples at the ADC's end of range (raw counts only).
+    excluded : dict
+        Channel name -> bool mask of samples that are valid data but not under
+        tension control (a run folder's unit not ACTIVE); left out of statistics.
+    aux : dict
+        Other columns by name (``shaft_deg``, ``layer``, ``turn``, ``state_a`` ...).
+    """
+
+    start: int
+    t_s: np.ndarray
+    channels: dict[str, np.ndarray]
+    saturated: dict[str, np.ndarray] = field(default_factory=dict)
+    excluded: dict[str, np.ndarray] = field(default_factory=dict)
+    aux: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return int(self.t_s.size)
+
+    def usable(self, name: str) -> np.ndarray:
+        """Mask of samples of channel ``name`` that enter statistics."""
+        x = self.channels[name]
+        ok = np.isfinite(x)
+        if name in self.saturated:
+            ok &= ~self.saturated[name]
+        if name in self.excluded:
+            ok &= ~self.excluded[name]
+        return ok
+
+
+@dataclass
+class RecordInfo:
+    """What a record is: where from, its nominal rate, channels, and reader notes."""
+
+    source: str
+    kind: str  # "run" or "csv"
+    sample_rate_hz: float
+    channels: list[str]
+    has_time_column: bool
+    aux: list[str] = field(default_factory=list)
+    set_point_g: float | None = None
+    notes: list[str] = field(default_factory=list)
+    parameters: dict = field(default_factory=dict)
+
+    def to_json(self) -> dict:
+        return {
+            "source": self.source,
+            "kind": self.kind,
+            "sample_rate_hz": self.sample_rate_hz,
+            "channels": list(self.channels),
+            "has_time_column": self.has_time_column,
+            "aux_columns": list(self.aux),
+            "set_point_g": self.set_point_g,
+            "notes": list(self.notes),
+        }
+
+
+class Record(Protocol):
+    """A readable tension record."""
+
+    info: RecordInfo
+
+    def chunks(self) -> Iterator[Chunk]:  # pragma: no cover - protocol
+        ...
+
+
+def open_record(path: str | Path, **options) -> Record:
+    """Open a run folder or a DAQ CSV export (see :func:`fogwind.analysis.daq_csv.DaqCsvRecord`)."""
+    from fogwind.errors import InputError
+    from fogwind.runlog import is_run_folder
+
+    p = Path(path)
+    if is_run_folder(p):
+        from fogwind.analysis.run_record import RunRecord
+
+        return RunRecord(p, set_point_g=options.get("set_point_g"))
+    if p.is_dir():
+        raise InputError(f"{p}: a directory without run.json is not a fogwind run folder")
+    if not p.exists():
+        raise InputError(f"{p}: file not found")
+    from fogwind.analysis.daq_csv import DaqCsvRecord
+
+    return DaqCsvRecord(p, **options)
+
+
+def prefetch(iterator: Iterator, depth: int = 2) -> Iterator:
+    """Run ``iterator`` in a background thread, ``depth`` items ahead of the consumer.
+
+    Parsing (pyarrow, which releases the GIL) then overlaps the analysis of the
+    previous chunk. Exceptions of the producer are re-raised in the consumer.
+    """
+    import queue
+    import threading
+
+    q: queue.Queue = queue.Queue(maxsize=depth)
+    done = object()
+    stop = threading.Event()
+
+    def produce() -> None:
+        try:
+            for item in iterator:
+                if stop.is_set():
+                    return
+                q.put((True, item))
+        except BaseException as exc:  # noqa: BLE001 - handed to the consumer
+            q.put((False, exc))
+            return
+        q.put((True, done))
+
+    thread = threading.Thread(target=produce, daemon=True)
+    thread.start()
+    try:
+        while True:
+            ok, item = q.get()
+            if not ok:
+                raise item
+            if item is done:
+                return
+            yield item
+    finally:
+        stop.set()
+        while thread.is_alive():
+            try:
+                q.get_nowait()
+            except queue.Empty:
+                thread.join(0.01)

@@ -1,0 +1,55 @@
+"""A fogwind run folder as a tension record: both units' load cells plus the machine columns."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+
+from fogwind.analysis.records import Chunk, RecordInfo, prefetch
+from fogwind.runlog import RunReader, TENSION_STATES
+
+ACTIVE = TENSION_STATES.index("ACTIVE")
+AUX = ("shaft_deg", "layer", "turn", "state_a", "state_b")
+UNIT_CHANNELS = {"tension_a_g": "state_a", "tension_b_g": "state_b"}
+
+
+class RunRecord:
+    """Signals of a run folder as chunks (one per Parquet part or tail batch).
+
+    A unit's tension enters statistics only while that unit is ACTIVE (winding under
+    load-cell control, thesis 3.4); other samples are ``excluded``, not errors. The set
+    point is run.json's ``parameters.tension_g`` (or ``set_point_g``) unless given.
+    A truncated folder is read up to where it ends; :attr:`info.notes` says so.
+    """
+
+    def __init__(self, folder: str | Path, set_point_g: float | None = None) -> None:
+        self.reader = RunReader(folder)
+        params = self.reader.parameters
+        sp = set_point_g if set_point_g is not None else params.get("tension_g", params.get("set_point_g"))
+        self.info = RecordInfo(
+            source=str(folder),
+            kind="run",
+            sample_rate_hz=self.reader.sample_rate_hz,
+            channels=list(UNIT_CHANNELS),
+            has_time_column=True,
+            aux=list(AUX),
+            set_point_g=float(sp) if sp is not None else None,
+            notes=self.reader.notes,  # the reader appends to it while reading
+            parameters=params,
+        )
+
+    def estimated_samples(self) -> int:
+        """Rows in the complete parts (the tail, if any, adds less than a part)."""
+        return sum(self.reader.part_rows())
+
+    def chunks(self) -> Iterator[Chunk]:
+        start = 0
+        for block in prefetch(self.reader.iter_blocks()):
+            n = block["t_s"].size
+            channels = {c: block[c].astype(np.float64) for c in UNIT_CHANNELS}
+            excluded = {c: block[s] != ACTIVE for c, s in UNIT_CHANNELS.items()}
+            aux = {c: block[c] for c in AUX}
+            yield Chunk(start=start, t_s=block["t_s"], channels=channels, excluded=excluded, aux=aux)
+            start += n
