@@ -29,7 +29,7 @@ def analyze_in_memory(x: np.ndarray, rate_hz: float, set_point: float, *, block_
     f, p = welch(x, fs=rate_hz, nperseg=min(nperseg, x.size), detrend="constant")
     runs, samples = excursion_runs(x, set_point, band)
     aruns, asamples = excursion_runs(avg, set_point, band)
-    q = np.percentile(x, [1, 5, 50, 95, 99])
+    q = np.percentile(x, [1, 5, 50, 95, 99], method="inverted_cdf")  # an order statistic, as streamed
     return {
         "n": int(x.size),
         "mean_g": float(x.mean()),
