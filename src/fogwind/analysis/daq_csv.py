@@ -98,7 +98,7 @@ class DaqCsvRecord:
         adc_bits: int = 16,
         signed_counts: bool | None = None,
         set_point_g: float | None = None,
-        block_size: int = 16 << 20,
+        block_size: int = 1 << 20,
     ) -> None:
         self.path = Path(path)
         if not self.path.is_file():
@@ -205,13 +205,13 @@ class DaqCsvRecord:
     def _channel_name(self, column: str) -> str:
         return column if not self.counts else column + "->g"
 
-    def _reader(self):
+    def _reader(self, block_size: int | None = None):
         import pyarrow as pa
         import pyarrow.csv as pc
 
         return pc.open_csv(
             self.path,
-            read_options=pc.ReadOptions(skip_rows=self._skip, block_size=self.block_size),
+            read_options=pc.ReadOptions(skip_rows=self._skip, block_size=block_size or self.block_size),
             convert_options=pc.ConvertOptions(
                 include_columns=self._used, column_types={c: pa.float64() for c in self._used}
             ),
@@ -221,7 +221,7 @@ class DaqCsvRecord:
         import pyarrow as pa
 
         try:
-            reader = self._reader()
+            reader = self._reader(block_size=1 << 16)
             return reader.read_next_batch()
         except StopIteration:
             return pa.table({c: pa.array([], pa.float64()) for c in self._used})

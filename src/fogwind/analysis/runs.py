@@ -62,6 +62,8 @@ class RunCollector:
         if n == 0:
             return
         mask = np.asarray(mask, dtype=bool)
+        if self._open is None and not mask.any():
+            return
         self.samples += int(np.count_nonzero(mask))
         edges = np.diff(np.concatenate(([0], mask.view(np.int8), [0])))
         s = np.flatnonzero(edges == 1)

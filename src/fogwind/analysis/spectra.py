@@ -160,6 +160,7 @@ class WelchAccumulator:
         self.nperseg = int(nperseg)
         self.step = max(1, int(round(self.nperseg * (1 - overlap))))
         self.window = get_window("hann", self.nperseg)
+        self._wdc = np.fft.rfft(self.window)  # spectrum of the window: removes each segment's mean
         self.scale = 1.0 / (self.rate * np.sum(self.window**2))
         self.psd_sum = np.zeros(self.nperseg // 2 + 1)
         self.segments = 0
@@ -181,17 +182,23 @@ class WelchAccumulator:
             return
         nseg = (n - self.nperseg) // self.step + 1
         segs = sliding_window_view(xs, self.nperseg)[:: self.step][:nseg]
-        cu = np.concatenate(([0], np.cumsum(us)))
-        cb = np.concatenate(([0], np.cumsum(bs)))
-        s = np.arange(nseg) * self.step
-        # an unusable sample anywhere in the segment, or a break after its first sample
-        good = (cu[s + self.nperseg] - cu[s] + cb[s + self.nperseg] - cb[s + 1]) == 0
+        if us.any() or bs.any():
+            cu = np.concatenate(([0], np.cumsum(us)))
+            cb = np.concatenate(([0], np.cumsum(bs)))
+            s = np.arange(nseg) * self.step
+            # an unusable sample anywhere in the segment, or a break after its first sample
+            good = (cu[s + self.nperseg] - cu[s] + cb[s + self.nperseg] - cb[s + 1]) == 0
+            segs = segs[good]
+        else:
+            good = np.ones(nseg, dtype=bool)
         self.skipped += int(nseg - good.sum())
-        if good.any():
-            g = segs[good]
-            g = g - g.mean(axis=1, keepdims=True)
-            self.psd_sum += (np.abs(np.fft.rfft(g * self.window, axis=1)) ** 2).sum(axis=0)
-            self.segments += int(good.sum())
+        if segs.shape[0]:
+            from scipy import fft as sfft
+
+            spec = sfft.rfft(segs * self.window, axis=1, workers=-1)
+            spec -= segs.mean(axis=1, keepdims=True) * self._wdc  # = rfft(window * (seg - mean))
+            self.psd_sum += (spec.real**2 + spec.imag**2).sum(axis=0)
+            self.segments += int(segs.shape[0])
         keep = nseg * self.step
         self._x, self._unusable, self._breaks = xs[keep:], us[keep:], bs[keep:]
 
@@ -213,7 +220,7 @@ class WelchAccumulator:
         """Peaks of the PSD, reported as amplitude (gf) of an equivalent sine: sqrt(2 P df_enbw)."""
         if self.segments == 0:
             return []
-        from scipy.stats import chi2
+        from scipy.special import gammainccinv
 
         p = self.psd()
         df = self.rate / self.nperseg
@@ -221,7 +228,8 @@ class WelchAccumulator:
         # spectrum (Rayleigh: exp(-factor^2 ln 2)), for an average of K segments (chi^2, 2K dof)
         dof = 2 * self.segments
         p_fa = np.exp(-(factor**2) * np.log(2.0))
-        floor = noise_threshold(p, float(chi2.isf(p_fa, dof) / chi2.median(dof)))
+        # chi^2 quantiles: isf(q, k) = 2 gammainccinv(k/2, q)
+        floor = noise_threshold(p, float(gammainccinv(dof / 2, p_fa) / gammainccinv(dof / 2, 0.5)))
         found = find_peaks(self.freq_hz, p, min_separation_hz=2 * df, min_freq_hz=1.5 * df,
                            threshold=floor, max_peaks=max_peaks)
         enbw = self.rate * np.sum(self.window**2) / np.sum(self.window) ** 2
