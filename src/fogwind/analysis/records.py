@@ -153,3 +153,20 @@ def prefetch(iterator: Iterator, depth: int = 2) -> Iterator:
                 q.get_nowait()
             except queue.Empty:
                 thread.join(0.01)
+
+
+class ArrayRecord:
+    """A record held in memory (a twin's run, a test signal), served as one chunk."""
+
+    def __init__(self, t_s: np.ndarray, channels: dict[str, np.ndarray], *, sample_rate_hz: float,
+                 source: str = "<array>", set_point_g: float | None = None,
+                 aux: dict[str, np.ndarray] | None = None, parameters: dict | None = None) -> None:
+        self._t = np.asarray(t_s, dtype=np.float64)
+        self._channels = {k: np.asarray(v, dtype=np.float64) for k, v in channels.items()}
+        self._aux = dict(aux or {})
+        self.info = RecordInfo(source=source, kind="array", sample_rate_hz=float(sample_rate_hz),
+                               channels=list(self._channels), has_time_column=True, aux=list(self._aux),
+                               set_point_g=set_point_g, parameters=dict(parameters or {}))
+
+    def chunks(self) -> Iterator[Chunk]:
+        yield Chunk(start=0, t_s=self._t, channels=self._channels, aux=self._aux)

@@ -1,15 +1,109 @@
-"""The twin's sensors: the shipped calibration (``sensors.toml``) and what it defines."""
+"""The twin's sensors and the section-4.3 machine disturbances, as per-step input arrays.
+
+The calibration is the shipped ``sensors.toml`` (see its header for what is the thesis's
+and what is fitted). This module turns it into the arrays the tension kernel takes
+(:func:`fogwind.tension.kernel.step_closed_loop`), all at the control rate:
+
+* :func:`load_cell_noise` - additive load-cell noise [N]: broadband + the 17.03 Hz and
+  59.62 Hz lines at rest; more broadband and more 59.62 Hz with the shaft spinning
+  (scaled by speed); a ring-down at 17.03 Hz at each jog of the supply unit; and with
+  fiber attached, main-shaft vibration (narrowband around 59.62 Hz) reaching the load
+  cell through the fiber (scaled by speed);
+* :func:`theta_axis` - the product-spool axis executing the speed profile under a PD
+  position servo against the ride-clamp unbalance ``U sin(theta + phi)``: the actual
+  shaft motion (so the fiber speed the supply unit sees) and the motor command (what
+  the thesis's analog feedforward used, thesis 4.3.3).
+
+Sign conventions: shaft angle and speed positive in the winding sense; noise adds to
+the measured tension.
+"""
 
 from __future__ import annotations
 
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any
 
+import numpy as np
+from numba import njit
+from pydantic import Field
+
+from fogwind import units
 from fogwind.analysis.spectra import SpectralLine
+from fogwind.config import StrictModel, validate
 
 CALIBRATION_FILE = "sensors.toml"
+
+
+class Daq(StrictModel):
+    sample_rate_hz: float = Field(500.0, gt=0)
+    record_s: float = Field(10.0, gt=0)
+    block_s: float = Field(0.05, gt=0)
+
+
+class Experiment(StrictModel):
+    set_point_g: float = Field(6.0, gt=0)
+    speed_dps: float = Field(90.0, gt=0)
+    slow_speed_dps: float = Field(60.0, gt=0)
+    accel_dps2: float = Field(480.0, gt=0)
+    start_s: float = Field(0.6, ge=0)
+    jog_start_deg: float = 200.0
+    jog_zone_deg: float = Field(22.0, gt=0, lt=360)
+
+
+class LoadCell(StrictModel):
+    broadband_std_g: float = Field(..., ge=0)
+    tone_17_g: float = Field(..., ge=0)
+    tone_59_g: float = Field(..., ge=0)
+    freq_17_hz: float = Field(17.03, gt=0)
+    freq_59_hz: float = Field(59.62, gt=0)
+    seed: int = Field(43, ge=0)
+
+
+class Spinning(StrictModel):
+    broadband_std_g: float = Field(..., ge=0)
+    resonance_g: float = Field(..., ge=0)
+    reference_speed_dps: float = Field(90.0, gt=0)
+
+
+class Jog(StrictModel):
+    peak_g: float = Field(..., ge=0)
+    freq_hz: float = Field(17.03, gt=0)
+    decay_s: float = Field(0.08, gt=0)
+    duration_s: float = Field(0.3, gt=0)
+
+
+class Winding(StrictModel):
+    vibration_std_g: float = Field(..., ge=0)
+    resonance_q: float = Field(8.0, gt=0)
+    reference_speed_dps: float = Field(90.0, gt=0)
+
+
+class ThetaAxisModel(StrictModel):
+    inertia_kgm2: float = Field(0.02, gt=0)
+    viscous_Nms: float = Field(0.0, ge=0)
+    unbalance_Nm: float = Field(0.0, ge=0)
+    unbalance_phase_deg: float = 0.0
+    servo_bandwidth_hz: float = Field(8.0, gt=0)
+    feedforward_gain: float = Field(1.0, ge=0)
+
+
+class Line(StrictModel):
+    freq_hz: float = Field(..., gt=0)
+    label: str
+
+
+class SensorCalibration(StrictModel):
+    """The whole of ``sensors.toml``."""
+
+    daq: Daq = Field(default_factory=Daq)
+    experiment: Experiment = Field(default_factory=Experiment)
+    load_cell: LoadCell
+    spinning: Spinning
+    jog: Jog
+    winding: Winding
+    theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
+    spectral_lines: list[Line] = Field(default_factory=list)
 
 
 def calibration_path() -> Path:
@@ -17,12 +111,113 @@ def calibration_path() -> Path:
 
 
 @lru_cache(maxsize=1)
-def _raw_calibration() -> dict[str, Any]:
+def load_calibration() -> SensorCalibration:
+    """The shipped calibration, validated (errors name the file and key)."""
     from fogwind.config import read_toml
 
-    return read_toml(calibration_path())
+    path = calibration_path()
+    return validate(SensorCalibration, read_toml(path), str(path))
 
 
 def spectral_lines() -> list[SpectralLine]:
     """The machine's known spectral lines, for labelling peaks."""
-    return [SpectralLine(float(d["freq_hz"]), str(d["label"])) for d in _raw_calibration()["spectral_lines"]]
+    return [SpectralLine(ln.freq_hz, ln.label) for ln in load_calibration().spectral_lines]
+
+
+# --- load-cell noise --------------------------------------------------------------------
+
+def _narrowband(rng, n: int, f0: float, q: float, fs: float) -> np.ndarray:
+    """Unit-std Gaussian noise through a 2nd-order resonance at ``f0`` with quality ``q``."""
+    from scipy import signal
+
+    b, a = signal.iirpeak(f0, q, fs=fs)
+    x = signal.lfilter(b, a, rng.standard_normal(n + 2000))[2000:]  # drop the filter's start
+    return x / x.std()
+
+
+def jog_times(theta_rad: np.ndarray, dt: float, jog_start_deg: float) -> np.ndarray:
+    """Times [s] at which the shaft orientation crosses ``jog_start_deg`` going forward."""
+    k = np.floor((theta_rad - np.deg2rad(jog_start_deg)) / (2 * np.pi))
+    return np.flatnonzero(np.diff(k) > 0).astype(float) * dt + dt
+
+
+def load_cell_noise(cal: SensorCalibration, omega_rads: np.ndarray, theta_rad: np.ndarray, dt: float, *,
+                    spinning: bool, jogging: bool, fiber: bool, seed_offset: int = 0) -> np.ndarray:
+    """Additive load-cell noise [N] per control step (see the module notes).
+
+    Parameters
+    ----------
+    omega_rads, theta_rad : ndarray
+        Shaft speed [rad/s] and unwrapped angle [rad] per step.
+    dt : float
+        Control period [s].
+    spinning, jogging, fiber : bool
+        Which sources act: shaft vibration (scaled by |speed|), the supply unit's jog
+        at each pass of the jog-zone start, fiber-transmitted shaft vibration.
+    """
+    lc = cal.load_cell
+    n = omega_rads.size
+    fs = 1.0 / dt
+    t = np.arange(n) * dt
+    rng = np.random.default_rng(lc.seed + seed_offset)
+    g = lc.broadband_std_g * rng.standard_normal(n)
+    g += lc.tone_17_g * np.sin(2 * np.pi * lc.freq_17_hz * t + rng.uniform(0, 2 * np.pi))
+    g += lc.tone_59_g * np.sin(2 * np.pi * lc.freq_59_hz * t + rng.uniform(0, 2 * np.pi))
+    if spinning:
+        s = np.abs(omega_rads) / units.dps_to_rads(cal.spinning.reference_speed_dps)
+        g += s * cal.spinning.broadband_std_g * rng.standard_normal(n)
+        g += s * cal.spinning.resonance_g * np.sin(2 * np.pi * lc.freq_59_hz * t + rng.uniform(0, 2 * np.pi))
+    if fiber:
+        s = np.abs(omega_rads) / units.dps_to_rads(cal.winding.reference_speed_dps)
+        g += s * cal.winding.vibration_std_g * _narrowband(rng, n, lc.freq_59_hz, cal.winding.resonance_q, fs)
+    if jogging:
+        j = cal.jog
+        for t0 in jog_times(theta_rad, dt, cal.experiment.jog_start_deg):
+            k0 = int(round(t0 / dt))
+            k1 = min(n, k0 + int(round(j.duration_s / dt)))
+            tau = t[k0:k1] - t[k0]
+            g[k0:k1] += j.peak_g * np.exp(-tau / j.decay_s) * np.sin(2 * np.pi * j.freq_hz * tau + rng.uniform(0, 2 * np.pi))
+    return units.gf_to_n(g)
+
+
+# --- theta axis -----------------------------------------------------------------------------
+
+@njit(cache=True)
+def _theta_servo(theta_ref, omega_ref, dt, J, B, U, phi, kp, kd):  # pragma: no cover - compiled
+    n = theta_ref.size
+    th = np.empty(n)
+    om = np.empty(n)
+    u = np.empty(n)
+    x, v = theta_ref[0], omega_ref[0]
+    for k in range(n):
+        th[k] = x
+        om[k] = v
+        a_ref = (omega_ref[k + 1] - omega_ref[k]) / dt if k + 1 < n else 0.0
+        cmd = J * a_ref + B * omega_ref[k] + kp * (theta_ref[k] - x) + kd * (omega_ref[k] - v)
+        u[k] = cmd
+        acc = (cmd - B * v - U * np.sin(x + phi)) / J
+        v += acc * dt  # semi-implicit Euler: stable for bandwidths far below 1/dt
+        x += v * dt
+    return th, om, u
+
+
+def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndarray,
+               dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The product-spool axis following a profile against the ride-clamp unbalance.
+
+    PD position servo (bandwidth ``servo_bandwidth_hz``, critically damped) plus the
+    model feedforward ``J alpha_ref + B omega_ref``; the load torque is
+    ``U sin(theta + phi)``.
+
+    Returns
+    -------
+    theta [rad], omega [rad/s], command [N m] per step. The command carries the
+    unbalance the servo fights: ``command / J`` is the acceleration estimate the
+    thesis's analog feedforward used (thesis 4.3.3).
+    """
+    ax = cal.theta_axis
+    wn = 2 * np.pi * ax.servo_bandwidth_hz
+    kp = ax.inertia_kgm2 * wn**2
+    kd = 2.0 * ax.inertia_kgm2 * wn
+    return _theta_servo(np.asarray(theta_ref, float), np.asarray(omega_ref, float), float(dt), ax.inertia_kgm2,
+                        ax.viscous_Nms, ax.unbalance_Nm, np.deg2rad(ax.unbalance_phase_deg), kp, kd)

@@ -1,0 +1,100 @@
+"""How the fitted values of ``sensors.toml`` were found: a seeded random search.
+
+``python -m fogwind.analysis.calibrate43 [--evals N] [--seed S]`` varies the section-4.3
+disturbance parameters the thesis does not give (fiber-transmitted shaft vibration
+level and resonance Q, ride-clamp unbalance, theta servo bandwidth, feedforward
+potentiometer gain), runs the four winding cases on the twin and minimises the squared
+log-error to the thesis's five winding figures, with a penalty for every thesis
+conclusion that does not hold. The supply-unit plant and gains stay the tension area's.
+It prints the best parameters and their figures; the shipped values are these, rounded.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+import numpy as np
+
+from fogwind.analysis.averaging import block_means
+
+SPACE = {  # (section, key): (low, high, log-uniform)
+    ("winding", "vibration_std_g"): (0.05, 2.5, True),
+    ("winding", "resonance_q"): (1.0, 30.0, True),
+    ("theta_axis", "unbalance_Nm"): (0.001, 0.3, True),
+    ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
+    ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
+}
+
+
+def figures(cal, seeds=(0,)) -> dict[str, tuple[float, float]]:
+    """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds."""
+    from fogwind.analysis.experiments43 import WIND_CASES, run_case
+
+    m = int(round(cal.daq.block_s * cal.daq.sample_rate_hz))
+    out = {}
+    for name in WIND_CASES:
+        vals = []
+        for s in seeds:
+            r = run_case(name, cal, seed_offset=s)
+            if r.notes:
+                return {}
+            vals.append((float(r.tension_g.std()), float(block_means(r.tension_g, m).std())))
+        out[name] = tuple(float(np.mean(v)) for v in zip(*vals))
+    return out
+
+
+def objective(f: dict) -> float:
+    from fogwind.analysis.reproduce import THESIS, conclusions
+
+    if not f:
+        return math.inf
+    err = 0.0
+    for name, (raw, avg) in f.items():
+        t_raw, t_avg = THESIS[name]
+        if t_raw is not None:
+            err += math.log(raw / t_raw) ** 2
+        if t_avg is not None:
+            err += math.log(avg / t_avg) ** 2
+    err += sum(0.05 for c in conclusions(f) if not c["holds"])
+    return err
+
+
+def search(evals: int, seed: int):
+    from fogwind.analysis.sensors import load_calibration
+
+    rng = np.random.default_rng(seed)
+    base = load_calibration()
+    best = (objective(figures(base)), base)
+    for _ in range(evals):
+        cal = best[1].model_copy(deep=True)
+        for (sec, key), (lo, hi, log) in SPACE.items():
+            part = getattr(cal, sec)
+            if rng.random() < 0.5:  # mutate about half the parameters around the best
+                cur = getattr(part, key)
+                if log:
+                    v = math.exp(np.clip(math.log(cur) + rng.normal(0, 0.4), math.log(lo), math.log(hi)))
+                else:
+                    v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
+                setattr(part, key, v)
+        score = objective(figures(cal))
+        if score < best[0]:
+            best = (score, cal)
+    return best
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--evals", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args()
+    score, cal = search(args.evals, args.seed)
+    print(f"objective {score:.4f}")
+    for (sec, key) in SPACE:
+        print(f"{sec}.{key} = {getattr(getattr(cal, sec), key):.4g}")
+    for name, (raw, avg) in figures(cal).items():
+        print(f"{name:14s} raw {raw:.3f} g  avg {avg:.3f} g")
+
+
+if __name__ == "__main__":
+    main()
