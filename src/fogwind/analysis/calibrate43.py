@@ -21,9 +21,12 @@ from fogwind.analysis.averaging import block_means
 SPACE = {  # (section, key): (low, high, log-uniform)
     ("winding", "vibration_std_g"): (0.05, 2.5, True),
     ("winding", "resonance_q"): (1.0, 30.0, True),
-    ("theta_axis", "unbalance_Nm"): (0.001, 0.3, True),
+    ("theta_axis", "unbalance_Nm"): (0.001, 2.0, True),
     ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
     ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
+    ("machine_loop2", "kp"): (0.2, 10.0, True),
+    ("machine_loop2", "ki"): (0.5, 100.0, True),
+    ("machine_loop2", "kd"): (1e-4, 0.5, True),
 }
 
 

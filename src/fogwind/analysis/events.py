@@ -60,7 +60,7 @@ def robust_std(x: np.ndarray) -> float:
 def find_events(t: np.ndarray, mean: np.ndarray, std: np.ndarray, set_point: float, *,
                 shaft_deg: np.ndarray | None = None, burst_factor: float = 3.0,
                 transient_factor: float = 4.0, min_transient_g: float = 0.2,
-                accel_threshold_dps2: float = 30.0, window_s: float = 0.4) -> list[TensionEvent]:
+                accel_threshold_dps2: float = 30.0, window_s: float = 0.3) -> list[TensionEvent]:
     """Events of one channel from its block series (see the module notes).
 
     Parameters
@@ -89,26 +89,29 @@ def find_events(t: np.ndarray, mean: np.ndarray, std: np.ndarray, set_point: flo
         k = a + int(np.nanargmax(np.abs(dev[a : b + 1])))
         events.append(TensionEvent(float(t[k]), "transient", "disturbance", float(dev[k]),
                                    float(t[b] - t[a] + dtb), "none"))
-    speed = accel = None
+    transients = [e.t_s for e in events if e.kind == "transient"]
+    events = [e for e in events if e.kind == "transient"
+              or not any(abs(e.t_s - tt) <= e.duration_s + 2 * dtb for tt in transients)]
+    speed = None
     if shaft_deg is not None and shaft_deg.size == t.size:
         speed = np.gradient(shaft_deg, t)
-        accel = np.gradient(speed, t)
-    w = max(1, int(round(window_s / dtb)))
+    back = max(1, int(round(window_s / dtb)))
+    ahead = max(1, back // 4)
     for ev in events:
         k = int(np.clip(np.searchsorted(t, ev.t_s), 0, t.size - 1))
         if speed is not None:
-            lo, hi = max(0, k - 2 * w), min(t.size, k + w + 1)
+            lo, hi = max(0, k - back), min(t.size - 1, k + ahead)
             ev.shaft_orientation_deg = float(shaft_deg[k] % 360.0)
             ev.shaft_speed_dps = float(speed[k])
             ev.matched_by = "shaft"
-            seg = accel[lo:hi]
-            j = int(np.argmax(np.abs(seg)))
-            if abs(seg[j]) > accel_threshold_dps2:
-                before = float(speed[lo])
-                if seg[j] > 0:
-                    ev.label = "start-up" if abs(before) < 1.0 else "slow-zone exit"
+            # the tension answers a speed change with a lag: look mostly backwards
+            change = float(speed[hi] - speed[lo])
+            span = float(t[hi] - t[lo]) or dtb
+            if abs(change) / span > accel_threshold_dps2:
+                if change > 0:
+                    ev.label = "start-up" if abs(float(speed[lo])) < 1.0 else "slow-zone exit"
                 else:
-                    ev.label = "stop" if abs(float(speed[hi - 1])) < 1.0 else "slow-zone entry"
+                    ev.label = "stop" if abs(float(speed[hi])) < 1.0 else "slow-zone entry"
             elif ev.kind == "burst" and abs(ev.shaft_speed_dps) > 1.0:
                 ev.label = "jog crossing"
         elif ev.kind == "transient":

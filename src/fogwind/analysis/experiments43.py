@@ -52,6 +52,16 @@ def _chapter4_scenario():
     return load_scenario("slowzone_friction_noise")  # chapter-4 plant (with friction), gains, sensors
 
 
+def machine_scenario(cal: SensorCalibration):
+    """The chapter-4 supply unit with the machine's tension-loop gains of the calibration
+    (``[machine_loop2]``; its derivative filter and output limits stay chapter 4's)."""
+    sc = _chapter4_scenario()
+    if cal.machine_loop2 is not None:
+        g = cal.machine_loop2
+        sc.controller.loop2 = sc.controller.loop2.model_copy(update={"kp": g.kp, "ki": g.ki, "kd": g.kd})
+    return sc
+
+
 def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: int = 0) -> CaseRecord:
     """Run one case (see the module table) and return its 500 Hz record."""
     from fogwind.tension import kernel as K
@@ -61,7 +71,7 @@ def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: in
     if name not in CASES:
         raise ValueError(f"unknown case {name!r}; cases: {', '.join(CASES)}")
     cal = cal or load_calibration()
-    sc = _chapter4_scenario()
+    sc = machine_scenario(cal)
     dt = sc.controller.dt
     n = int(round(cal.daq.record_s / dt))
     decim = max(1, int(round(1.0 / (dt * cal.daq.sample_rate_hz))))

@@ -28,17 +28,26 @@ TOLERANCE = 0.25
 PEAK_TOLERANCE_HZ = 0.05
 
 
+#: a conclusion "a < b" holds only if a is below b by more than this fraction of b
+#: (differences of a percent are within what another noise seed changes)
+MARGIN = 0.03
+
+
+def _less(a: float, b: float) -> bool:
+    return a < b * (1.0 - MARGIN)
+
+
 def conclusions(fig: dict[str, tuple[float, float]]) -> list[dict]:
     """The thesis's conclusions on (raw, avg) std per winding case, each with ``holds``."""
     pc, ps, fc, fs = (fig[k] for k in ("pid_constant", "pid_slowzone", "ff_constant", "ff_slowzone"))
-    return [
-        {"text": "feedforward lowers the raw std at constant speed (1.24 vs 1.53 g)", "holds": fc[0] < pc[0]},
-        {"text": "feedforward raises the averaged std at constant speed (0.45 vs 0.37 g, unbalance sinusoid)",
-         "holds": fc[1] > pc[1]},
-        {"text": "in the slow zone feedforward beats PID on the raw std", "holds": fs[0] < ps[0]},
-        {"text": "in the slow zone feedforward beats PID on the averaged std", "holds": fs[1] < ps[1]},
-        {"text": "the slow zone raises PID's averaged std (0.49 vs 0.37 g)", "holds": ps[1] > pc[1]},
+    items = [
+        ("feedforward lowers the raw std at constant speed (thesis 1.24 vs 1.53 g)", fc[0], pc[0]),
+        ("feedforward raises the averaged std at constant speed (thesis 0.45 vs 0.37 g)", pc[1], fc[1]),
+        ("in the slow zone feedforward beats PID on the raw std", fs[0], ps[0]),
+        ("in the slow zone feedforward beats PID on the averaged std", fs[1], ps[1]),
+        ("the slow zone raises PID's averaged std (thesis 0.49 vs 0.37 g)", pc[1], ps[1]),
     ]
+    return [{"text": f"{text}: {a:.3f} < {b:.3f} g", "holds": _less(a, b)} for text, a, b in items]
 
 
 def _within(value: float, target: float | None) -> bool | None:

@@ -88,6 +88,14 @@ class ThetaAxisModel(StrictModel):
     feedforward_gain: float = Field(1.0, ge=0)
 
 
+class MachineLoop2(StrictModel):
+    """The machine's tension loop (load cell -> dancer force) in the 4.3 experiments."""
+
+    kp: float = Field(..., ge=0)
+    ki: float = Field(..., ge=0)
+    kd: float = Field(..., ge=0)
+
+
 class Line(StrictModel):
     freq_hz: float = Field(..., gt=0)
     label: str
@@ -103,6 +111,7 @@ class SensorCalibration(StrictModel):
     jog: Jog
     winding: Winding
     theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
+    machine_loop2: MachineLoop2 | None = None
     spectral_lines: list[Line] = Field(default_factory=list)
 
 
