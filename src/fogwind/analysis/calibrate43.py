@@ -30,7 +30,11 @@ SPACE = {  # (section, key): (low, high, log-uniform)
 }
 
 
-def figures(cal, seeds=(0,)) -> dict[str, tuple[float, float]]:
+PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
+SEEDS = (0, 1)  # noise realisations averaged, so the fit is not one seed's luck
+
+
+def figures(cal, seeds=SEEDS) -> dict[str, tuple[float, float]]:
     """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds."""
     from fogwind.analysis.experiments43 import WIND_CASES, run_case
 
@@ -59,7 +63,7 @@ def objective(f: dict) -> float:
             err += math.log(raw / t_raw) ** 2
         if t_avg is not None:
             err += math.log(avg / t_avg) ** 2
-    err += sum(0.05 for c in conclusions(f) if not c["holds"])
+    err += sum(PENALTY for c in conclusions(f) if not c["holds"])
     return err
 
 

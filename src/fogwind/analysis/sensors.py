@@ -171,11 +171,12 @@ def load_cell_noise(cal: SensorCalibration, omega_rads: np.ndarray, theta_rad: n
     rng = np.random.default_rng(lc.seed + seed_offset)
     g = lc.broadband_std_g * rng.standard_normal(n)
     g += lc.tone_17_g * np.sin(2 * np.pi * lc.freq_17_hz * t + rng.uniform(0, 2 * np.pi))
-    g += lc.tone_59_g * np.sin(2 * np.pi * lc.freq_59_hz * t + rng.uniform(0, 2 * np.pi))
+    amp59 = np.full(n, lc.tone_59_g)  # one physical line: the main-shaft resonance, louder when spinning
     if spinning:
         s = np.abs(omega_rads) / units.dps_to_rads(cal.spinning.reference_speed_dps)
         g += s * cal.spinning.broadband_std_g * rng.standard_normal(n)
-        g += s * cal.spinning.resonance_g * np.sin(2 * np.pi * lc.freq_59_hz * t + rng.uniform(0, 2 * np.pi))
+        amp59 = amp59 + s * cal.spinning.resonance_g
+    g += amp59 * np.sin(2 * np.pi * lc.freq_59_hz * t + rng.uniform(0, 2 * np.pi))
     if fiber:
         s = np.abs(omega_rads) / units.dps_to_rads(cal.winding.reference_speed_dps)
         g += s * cal.winding.vibration_std_g * _narrowband(rng, n, lc.freq_59_hz, cal.winding.resonance_q, fs)
