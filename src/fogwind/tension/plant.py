@@ -37,7 +37,9 @@ Equations (taut, away from the end stops)::
 ``F_c`` is the coulomb friction of the dancer motor (stick/slip, see
 :func:`coulomb_friction`), ``F_stop`` the travel end stops, ``F_probe`` the passive
 spring probe at the top of the travel (pushes down on the dancer when it rises above
-``probe_position_m``), ``W`` a residual dancer weight (0 for the counterbalanced arm).
+``probe_position``; the probe is preloaded against its own stop, so the contact force
+rises continuously at the contact stiffness to the preload, then follows the probe
+spring), ``W`` a residual dancer weight (0 for the counterbalanced arm).
 The load cell reads ``T2``; at rest ``E_d = T1 + T2 = 2 T2`` (half the dancer force).
 
 The right-hand side is a numba-compiled function on plain floats and a parameter
@@ -52,6 +54,8 @@ from pathlib import Path
 
 import numpy as np
 from numba import njit
+
+FAST = {"arcp", "contract", "nsz"}  # reciprocal and FMA contraction; NaN/inf checks stay valid
 from pydantic import Field
 
 from fogwind import units
@@ -95,7 +99,7 @@ class PlantParams(StrictModel):
     travel_min: float = Field(-8e-3, lt=0, description="upper end stop (dancer up) [m]")
     travel_max: float = Field(8e-3, gt=0, description="lower end stop (dancer down) [m]")
     stop_stiffness: float = Field(2000.0, gt=0, description="end-stop contact stiffness [N/m]")
-    stop_damping: float = Field(2.0, ge=0, description="end-stop contact damping [N s/m]")
+    stop_damping: float = Field(4000.0, ge=0, description="end-stop Hunt-Crossley damping: force = pen (k + c dpen/dt) [N s/m^2]")
     probe_position: float = Field(-6e-3, description="spring-probe contact position (up is negative) [m]")
     probe_stiffness: float = Field(50.0, ge=0, description="spring-probe stiffness [N/m]")
     probe_preload_N: float = Field(units.gf_to_n(20.0), ge=0, description="spring-probe preload: the 20 g passive spring [N]")
@@ -129,13 +133,13 @@ def load_plant_params(path: str | Path | None = None) -> PlantParams:
 # --- the model ---------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def segment_tension(stretch: float, k: float) -> float:
     """Tension of a fiber segment [N]: ``k * stretch`` when taut, 0 when slack."""
     return k * stretch if stretch > 0.0 else 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> float:
     """Coulomb friction force [N] on the dancer (Karnopp stick/slip model).
 
@@ -152,20 +156,35 @@ def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> 
     return f_c if v > 0.0 else -f_c
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def dancer_contact_force(x: float, v: float, p) -> float:
-    """End-stop and spring-probe force on the dancer [N], positive down."""
+    """End-stop and spring-probe force on the dancer [N], positive down.
+
+    End stops: Hunt-Crossley contact, ``pen * (stop_stiffness + stop_damping * dpen/dt)``,
+    clipped at zero (a stop pushes, never pulls). The force is continuous in position and
+    velocity (no jump on impact), so the fixed-step integrator only meets kinks, which
+    the kernel locates as events.
+    """
     f = 0.0
     if x < p[P_XMIN]:
-        f += p[P_KSTOP] * (p[P_XMIN] - x) - (p[P_CSTOP] * v if v < 0.0 else 0.0)
+        pen = p[P_XMIN] - x
+        f += max(pen * (p[P_KSTOP] - p[P_CSTOP] * v), 0.0)
     elif x > p[P_XMAX]:
-        f -= p[P_KSTOP] * (x - p[P_XMAX]) + (p[P_CSTOP] * v if v > 0.0 else 0.0)
+        pen = x - p[P_XMAX]
+        f -= max(pen * (p[P_KSTOP] + p[P_CSTOP] * v), 0.0)
     if x < p[P_XPROBE] and p[P_KPROBE] + p[P_FPROBE] > 0.0:
-        f += p[P_FPROBE] + p[P_KPROBE] * (p[P_XPROBE] - x)
+        # the preloaded probe rests on its own stop: contact builds up at the contact
+        # stiffness until it lifts the probe off (at the preload), then the probe spring
+        pen = p[P_XPROBE] - x
+        pen_lift = p[P_FPROBE] / p[P_KSTOP]
+        if pen <= pen_lift:
+            f += p[P_KSTOP] * pen
+        else:
+            f += p[P_FPROBE] + p[P_KPROBE] * (pen - pen_lift)
     return f
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def dancer_applied_force(x, e_d: float, p) -> float:
     """Net downward force on the dancer arm before coulomb friction [N] (arrays or tuples)."""
     v_d = x[S_PLD] / p[P_MD]
@@ -181,7 +200,7 @@ FRICTION_SLIP_NEG = -1  # sliding up (v < 0): friction f_c down
 FRICTION_STICK = 2  # stuck: v = 0 held exactly, friction cancels the applied force
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, friction_mode: int, p):
     """Time derivative of the plant state for a given friction mode.
 
@@ -222,14 +241,14 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
             f_p + v_d - p[P_RD] * w_d, v_d, f_fric)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def params_tuple(p: np.ndarray):
     """The parameter array as a tuple (what the stepping kernel passes around)."""
     return (p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9],
             p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
               p: np.ndarray, dx: np.ndarray) -> None:
     """Time derivative of the state ``x`` (6,) into ``dx`` (6,). See module docstring.
@@ -243,7 +262,7 @@ def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
         dx[i] = d[i]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def load_cell_tension(x: np.ndarray, p: np.ndarray) -> float:
     """True fiber tension at the load cell (segment 2) [N]."""
     return segment_tension(x[S_XK2], p[P_K2])
