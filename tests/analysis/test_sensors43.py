@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from fogwind import units
-from fogwind.analysis.sensors import SensorCalibration, jog_times, load_calibration, load_cell_noise, theta_axis
+from fogwind.analysis.sensors import SensorCalibration, jog_times, load_calibration, load_cell_noise
+from fogwind.analysis.theta_axis import theta_axis
 from fogwind.analysis.spectra import amplitude_spectrum
 from fogwind.config import validate
 from fogwind.errors import InputError

@@ -16,7 +16,7 @@ import numpy as np
 from fogwind.analysis.averaging import Blocker, BlockSeries, block_size
 from fogwind.analysis.events import TensionEvent, find_events
 from fogwind.analysis.quality import ChannelQuality, TimingMonitor
-from fogwind.analysis.records import Chunk, Record, RecordInfo
+from fogwind.analysis.records import Record, RecordInfo
 from fogwind.analysis.runs import RunCollector
 from fogwind.analysis.spectra import AmplitudeSpectrum, SpectralLine, WelchAccumulator, amplitude_spectrum, label_peaks
 from fogwind.analysis.statistics import GroupedStats, StreamingStats

@@ -24,6 +24,9 @@ SPACE = {  # (section, key): (low, high, log-uniform)
     ("theta_axis", "unbalance_Nm"): (0.001, 2.0, True),
     ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
     ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
+    ("machine_loop1", "kp"): (0.05, 5.0, True),
+    ("machine_loop1", "ki"): (0.1, 50.0, True),
+    ("machine_loop1", "kd"): (1e-3, 0.3, True),
     ("machine_loop2", "kp"): (0.2, 10.0, True),
     ("machine_loop2", "ki"): (0.5, 100.0, True),
     ("machine_loop2", "kd"): (1e-4, 0.5, True),
@@ -31,11 +34,12 @@ SPACE = {  # (section, key): (low, high, log-uniform)
 
 
 PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
-SEEDS = (0, 1)  # noise realisations averaged, so the fit is not one seed's luck
+SEEDS = (0, 1, 2, 3, 4)  # noise realisations: averaged, and each must stay within tolerance
 
 
-def figures(cal, seeds=SEEDS) -> dict[str, tuple[float, float]]:
-    """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds."""
+def figures(cal, seeds=SEEDS, per_seed: list | None = None) -> dict[str, tuple[float, float]]:
+    """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds
+    (``per_seed``, if given, receives each seed's figures)."""
     from fogwind.analysis.experiments43 import WIND_CASES, run_case
 
     m = int(round(cal.daq.block_s * cal.daq.sample_rate_hz))
@@ -48,10 +52,24 @@ def figures(cal, seeds=SEEDS) -> dict[str, tuple[float, float]]:
                 return {}
             vals.append((float(r.tension_g.std()), float(block_means(r.tension_g, m).std())))
         out[name] = tuple(float(np.mean(v)) for v in zip(*vals))
+        if per_seed is not None:
+            per_seed.append((name, vals))
     return out
 
 
-def objective(f: dict) -> float:
+def outside_tolerance(per_seed: list) -> int:
+    """How many single-seed figures miss the thesis's by more than the tolerance."""
+    from fogwind.analysis.reproduce import THESIS, TOLERANCE
+
+    bad = 0
+    for name, vals in per_seed:
+        for raw, avg in vals:
+            for ours, target in zip((raw, avg), THESIS[name]):
+                bad += target is not None and abs(ours / target - 1) > TOLERANCE
+    return bad
+
+
+def objective(f: dict, per_seed: list | None = None) -> float:
     from fogwind.analysis.reproduce import THESIS, conclusions
 
     if not f:
@@ -64,6 +82,8 @@ def objective(f: dict) -> float:
         if t_avg is not None:
             err += math.log(avg / t_avg) ** 2
     err += sum(PENALTY for c in conclusions(f) if not c["holds"])
+    if per_seed is not None:
+        err += 0.1 * outside_tolerance(per_seed)
     return err
 
 
@@ -72,7 +92,11 @@ def search(evals: int, seed: int):
 
     rng = np.random.default_rng(seed)
     base = load_calibration()
-    best = (objective(figures(base)), base)
+    def score_of(cal):
+        ps: list = []
+        return objective(figures(cal, per_seed=ps), ps)
+
+    best = (score_of(base), base)
     for _ in range(evals):
         cal = best[1].model_copy(deep=True)
         for (sec, key), (lo, hi, log) in SPACE.items():
@@ -84,7 +108,7 @@ def search(evals: int, seed: int):
                 else:
                     v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
                 setattr(part, key, v)
-        score = objective(figures(cal))
+        score = score_of(cal)
         if score < best[0]:
             best = (score, cal)
     return best

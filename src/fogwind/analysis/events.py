@@ -9,10 +9,11 @@ Found on the 50 ms blocks:
   ``max(transient_factor x robust std of the block means, min_transient_g)``: the
   low-frequency tension swing of a speed change (thesis Fig. 4.20, 3 s and 7 s).
 
-With the shaft angle the events are matched to the machine: the shaft speed and
-acceleration around the event say start-up, slow-zone entry (deceleration) or exit
-(acceleration); a burst at constant speed is a jog crossing, and the shaft orientation
-(angle mod 360) at each event is reported. Without it, a transient is labelled by its
+With the shaft angle the events are matched to the machine: the change of shaft speed
+over ``window_s`` before the event (the tension answers with a lag) says start-up,
+slow-zone entry (deceleration) or exit (acceleration); a burst at constant speed is a
+jog crossing, and the shaft orientation (angle mod 360) at each event is reported. A
+burst inside a transient (its steep flank) is dropped. Without it, a transient is labelled by its
 sign (the tension drops when the product spool decelerates and rises when it
 accelerates) and marked ``matched_by: "sign"``.
 """

@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind import units
-from fogwind.analysis.sensors import SensorCalibration, load_calibration, load_cell_noise, theta_axis
+from fogwind.analysis.sensors import SensorCalibration, load_calibration, load_cell_noise
+from fogwind.analysis.theta_axis import theta_axis
 
 NOISE_CASES = ("noise_rest", "noise_spinning", "noise_jog")
 WIND_CASES = ("pid_constant", "pid_slowzone", "ff_constant", "ff_slowzone")
@@ -53,12 +54,14 @@ def _chapter4_scenario():
 
 
 def machine_scenario(cal: SensorCalibration):
-    """The chapter-4 supply unit with the machine's tension-loop gains of the calibration
-    (``[machine_loop2]``; its derivative filter and output limits stay chapter 4's)."""
+    """The chapter-4 supply unit with the machine's loop gains of the calibration
+    (``[machine_loop1]``, ``[machine_loop2]``; derivative filters and limits stay chapter 4's)."""
     sc = _chapter4_scenario()
-    if cal.machine_loop2 is not None:
-        g = cal.machine_loop2
-        sc.controller.loop2 = sc.controller.loop2.model_copy(update={"kp": g.kp, "ki": g.ki, "kd": g.kd})
+    for name in ("loop1", "loop2"):
+        g = getattr(cal, f"machine_{name}")
+        if g is not None:
+            loop = getattr(sc.controller, name).model_copy(update={"kp": g.kp, "ki": g.ki, "kd": g.kd})
+            setattr(sc.controller, name, loop)
     return sc
 
 

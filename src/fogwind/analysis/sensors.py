@@ -9,10 +9,8 @@ and what is fitted). This module turns it into the arrays the tension kernel tak
   (scaled by speed); a ring-down at 17.03 Hz at each jog of the supply unit; and with
   fiber attached, main-shaft vibration (narrowband around 59.62 Hz) reaching the load
   cell through the fiber (scaled by speed);
-* :func:`theta_axis` - the product-spool axis executing the speed profile under a PD
-  position servo against the ride-clamp unbalance ``U sin(theta + phi)``: the actual
-  shaft motion (so the fiber speed the supply unit sees) and the motor command (what
-  the thesis's analog feedforward used, thesis 4.3.3).
+* :func:`fogwind.analysis.theta_axis.theta_axis` - the product-spool axis under its
+  servo against the ride-clamp unbalance (own module: it is compiled).
 
 Sign conventions: shaft angle and speed positive in the winding sense; noise adds to
 the measured tension.
@@ -25,7 +23,6 @@ from importlib import resources
 from pathlib import Path
 
 import numpy as np
-from numba import njit
 from pydantic import Field
 
 from fogwind import units
@@ -88,8 +85,9 @@ class ThetaAxisModel(StrictModel):
     feedforward_gain: float = Field(1.0, ge=0)
 
 
-class MachineLoop2(StrictModel):
-    """The machine's tension loop (load cell -> dancer force) in the 4.3 experiments."""
+class MachineLoop(StrictModel):
+    """Gains of one of the machine's supply-unit loops in the 4.3 experiments (units: see
+    :class:`fogwind.tension.control.ControllerConfig`); limits and filter stay chapter 4's."""
 
     kp: float = Field(..., ge=0)
     ki: float = Field(..., ge=0)
@@ -111,7 +109,8 @@ class SensorCalibration(StrictModel):
     jog: Jog
     winding: Winding
     theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
-    machine_loop2: MachineLoop2 | None = None
+    machine_loop1: MachineLoop | None = None
+    machine_loop2: MachineLoop | None = None
     spectral_lines: list[Line] = Field(default_factory=list)
 
 
@@ -188,46 +187,3 @@ def load_cell_noise(cal: SensorCalibration, omega_rads: np.ndarray, theta_rad: n
             tau = t[k0:k1] - t[k0]
             g[k0:k1] += j.peak_g * np.exp(-tau / j.decay_s) * np.sin(2 * np.pi * j.freq_hz * tau + rng.uniform(0, 2 * np.pi))
     return units.gf_to_n(g)
-
-
-# --- theta axis -----------------------------------------------------------------------------
-
-@njit(cache=True)
-def _theta_servo(theta_ref, omega_ref, dt, J, B, U, phi, kp, kd):  # pragma: no cover - compiled
-    n = theta_ref.size
-    th = np.empty(n)
-    om = np.empty(n)
-    u = np.empty(n)
-    x, v = theta_ref[0], omega_ref[0]
-    for k in range(n):
-        th[k] = x
-        om[k] = v
-        a_ref = (omega_ref[k + 1] - omega_ref[k]) / dt if k + 1 < n else 0.0
-        cmd = J * a_ref + B * omega_ref[k] + kp * (theta_ref[k] - x) + kd * (omega_ref[k] - v)
-        u[k] = cmd
-        acc = (cmd - B * v - U * np.sin(x + phi)) / J
-        v += acc * dt  # semi-implicit Euler: stable for bandwidths far below 1/dt
-        x += v * dt
-    return th, om, u
-
-
-def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndarray,
-               dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The product-spool axis following a profile against the ride-clamp unbalance.
-
-    PD position servo (bandwidth ``servo_bandwidth_hz``, critically damped) plus the
-    model feedforward ``J alpha_ref + B omega_ref``; the load torque is
-    ``U sin(theta + phi)``.
-
-    Returns
-    -------
-    theta [rad], omega [rad/s], command [N m] per step. The command carries the
-    unbalance the servo fights: ``command / J`` is the acceleration estimate the
-    thesis's analog feedforward used (thesis 4.3.3).
-    """
-    ax = cal.theta_axis
-    wn = 2 * np.pi * ax.servo_bandwidth_hz
-    kp = ax.inertia_kgm2 * wn**2
-    kd = 2.0 * ax.inertia_kgm2 * wn
-    return _theta_servo(np.asarray(theta_ref, float), np.asarray(omega_ref, float), float(dt), ax.inertia_kgm2,
-                        ax.viscous_Nms, ax.unbalance_Nm, np.deg2rad(ax.unbalance_phase_deg), kp, kd)
