@@ -42,15 +42,13 @@ def test_lines_jogs_and_quiet_spinning(table):
 
 
 # A conclusion counts as reproduced only if it holds (by the reproduce margin) for at
-# least 4 of 5 noise seeds, not by one seed's luck. The twin does not reproduce them
-# (see the README): these are strict xfails, so a recalibration that makes one hold
-# turns its xfail into a failure and this list must be updated.
+# least 4 of 5 noise seeds, not by one seed's luck. Those the twin does not reproduce
+# (see the README) are strict xfails, so a recalibration that makes one hold turns its
+# xfail into a failure and this list must be updated.
 KNOWN_NOT_REPRODUCED = {
-    0: "feedforward cannot lower the >20 Hz content that dominates the raw std",
-    1: "the unbalance sinusoid through the feedforward is rejected by loop 1 (< 3 % on the average)",
-    2: "slow-zone transients are small against the vibration in the raw std",
-    3: "feedforward and PID differ by < 3 % in the slow zone",
-    4: "the 60 dps slow zone adds < 5 % to PID's averaged std (thesis: +32 %)",
+    0: "feedforward cannot lower the >20 Hz shaft vibration that dominates the raw std",
+    2: "same: the raw std is the vibration, which no spool motion changes",
+    3: "the unbalance sinusoid the feedforward injects outweighs what it removes at the slow zone",
 }
 
 
