@@ -22,6 +22,14 @@ from fogwind.analysis.spectra import AmplitudeSpectrum, SpectralLine, WelchAccum
 from fogwind.analysis.statistics import GroupedStats, StreamingStats
 
 PHASES = ("stopped", "winding", "jog zone", "acceleration")
+MAX_EVENTS_JSON = 200  # events listed in JSON (all are counted in event_counts)
+
+
+def _count_labels(events: list[TensionEvent]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for e in events:
+        counts[e.label] = counts.get(e.label, 0) + 1
+    return counts
 
 
 @dataclass
@@ -79,7 +87,8 @@ class ChannelAnalysis:
             "averaged": {**self.averaged, "blocks_valid": self.blocks_valid, "blocks_invalid": self.blocks_invalid},
             "excursions": {"raw": self.excursions_raw, "averaged": self.excursions_averaged},
             "spectrum": {"welch": self.welch, "hires": self.hires},
-            "events": [e.to_json() for e in self.events],
+            "events": [e.to_json() for e in self.events[:MAX_EVENTS_JSON]],
+            "event_counts": _count_labels(self.events),
             "per_layer": {str(k): v for k, v in self.per_layer.items()},
             "per_phase": self.per_phase,
         }
