@@ -154,3 +154,39 @@ def test_not_a_run_folder(tmp_path):
     (tmp_path / "run.json").write_text("{nope")
     with pytest.raises(InputError, match="not valid JSON"):
         RunReader(tmp_path)
+
+
+@pytest.mark.parametrize("after", [None, 3.0, 1.5, 0.5])
+def test_resume_after_a_kill_continues_the_same_folder(tmp_path, after):
+    run = tmp_path / "r"
+    w = RunWriter(run, parameters={"tension_g": 6}, part_rows=1000, flush_rows=100)
+    w.append(**block(0.0, 2550))  # parts 0, 1 and a tail of 500 flushed rows (50 pending: lost)
+    w.event("checkpoint", 3.0, layer=1)
+    w._tail_file.flush()
+    with (run / "events.jsonl").open("a") as fh:
+        fh.write('{"t_s": 5.0, "kind": "fa')  # torn by the kill
+    w2 = RunWriter.resume(run, after_t_s=after, part_rows=1000, flush_rows=100)
+    kept = w2.rows_written
+    expected_kept = 2500 if after is None else int(after * 500) + 1
+    assert kept == expected_kept
+    t_next = (kept) / 500
+    w2.event("resumed", t_next)
+    w2.append(**block(t_next, 700))
+    w2.close("completed")
+    r = RunReader(run)
+    assert r.notes == []
+    t = r.read_signals()["t_s"]
+    assert t.size == kept + 700
+    np.testing.assert_allclose(np.diff(t), 1 / 500, rtol=1e-6)
+    assert [e["kind"] for e in r.events()] == ["checkpoint", "resumed"]
+    assert r.meta["resumes"][0]["after_t_s"] == after and r.outcome["rows"] == kept + 700
+
+
+def test_resume_a_closed_run(tmp_path):
+    run = tmp_path / "r"
+    with RunWriter(run, part_rows=1000) as w:
+        w.append(**block(0.0, 1200))
+    with RunWriter.resume(run, part_rows=1000) as w2:
+        w2.append(**block(1200 / 500, 300))
+    t = RunReader(run).read_signals()["t_s"]
+    assert t.size == 1500 and np.all(np.diff(t) > 0)

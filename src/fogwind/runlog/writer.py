@@ -20,6 +20,7 @@ from __future__ import annotations
 import datetime as _dt
 import json
 import os
+import re
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -93,14 +94,11 @@ class RunWriter:
             raise ValueError(f"sample_rate_hz must be > 0 (got {sample_rate_hz})")
         if not 0 < flush_rows <= part_rows:
             raise ValueError("need 0 < flush_rows <= part_rows")
-        self.folder = Path(folder)
-        if self.folder.exists() and any(self.folder.iterdir()):
-            raise FileExistsError(f"{self.folder}: run folder exists and is not empty")
-        (self.folder / schema.SIGNALS_DIR).mkdir(parents=True, exist_ok=True)
-        self.flush_rows = int(flush_rows)
-        self.part_rows = int(part_rows)
-        self.fsync_signals = fsync_signals
-        self._meta: dict[str, Any] = {
+        folder = Path(folder)
+        if folder.exists() and any(folder.iterdir()):
+            raise FileExistsError(f"{folder}: run folder exists and is not empty")
+        (folder / schema.SIGNALS_DIR).mkdir(parents=True, exist_ok=True)
+        meta: dict[str, Any] = {
             "format": schema.FORMAT_NAME,
             "format_version": schema.FORMAT_VERSION,
             "software_version": __version__,
@@ -113,10 +111,19 @@ class RunWriter:
             "parameters": dict(parameters or {}),
             "outcome": None,
         }
+        self._setup(folder, meta, flush_rows, part_rows, fsync_signals)
+
+    def _setup(self, folder: Path, meta: dict[str, Any], flush_rows: int, part_rows: int,
+               fsync_signals: bool, part_index: int = 0, rows_total: int = 0) -> None:
+        self.folder = folder
+        self.flush_rows = int(flush_rows)
+        self.part_rows = int(part_rows)
+        self.fsync_signals = fsync_signals
+        self._meta = meta
         write_json_atomic(self.folder / schema.RUN_JSON, self._meta)
         self._events = (self.folder / schema.EVENTS_JSONL).open("a", encoding="utf-8")
-        self._part_index = 0
-        self._rows_total = 0
+        self._part_index = part_index
+        self._rows_total = rows_total
         self._pending: list[dict[str, np.ndarray]] = []  # not yet in the tail
         self._pending_rows = 0
         self._tail_batches: list[Any] = []  # record batches of the current part
@@ -129,6 +136,60 @@ class RunWriter:
 
         self._pa = pa
         self._schema = schema.arrow_schema()
+
+    @classmethod
+    def resume(cls, folder: str | Path, *, after_t_s: float | None = None, flush_rows: int = schema.FLUSH_ROWS,
+               part_rows: int = schema.PART_ROWS, fsync_signals: bool = False) -> "RunWriter":
+        """Reopen a run folder (closed, or left by a killed writer) to append to it.
+
+        Every readable signal row is kept (a cut tail up to its last whole batch), except
+        rows after ``after_t_s`` when given (e.g. the last checkpoint: the run continues
+        from there, so time keeps increasing). The rows of the last, partial part are
+        moved back into the tail; a torn last event line is dropped; every earlier event
+        is kept. run.json gets ``outcome: null`` again and a ``resumes`` entry.
+        """
+        import pyarrow.parquet as pq
+
+        from fogwind.runlog.reader import RunReader
+
+        folder = Path(folder)
+        reader = RunReader(folder)
+        meta = dict(reader.meta)
+        sig = folder / schema.SIGNALS_DIR
+        kept_parts, rows_total, carry = 0, 0, []
+        cut = np.inf if after_t_s is None else float(after_t_s)
+        parts = reader.part_rows()
+        for idx, table in enumerate(reader.iter_tables()):
+            t = table.column("t_s").to_numpy()
+            is_whole_part = idx < len(parts) and not carry and t.size and t[-1] <= cut
+            if is_whole_part:
+                kept_parts += 1
+                rows_total += t.size
+            else:
+                carry.append(table.slice(0, int(np.searchsorted(t, cut, side="right"))))
+        for p in list(sig.iterdir()):  # everything after the kept parts is rewritten
+            m = re.match(r"^(part|tail)-(\d{6})\.(parquet|arrows)(\.tmp)?$", p.name)
+            if m and (int(m.group(2)) >= kept_parts or m.group(4)):
+                p.unlink()
+        events = folder / schema.EVENTS_JSONL
+        if events.is_file():
+            text = events.read_text(encoding="utf-8", errors="replace")
+            if text and not text.endswith("\n"):
+                events.write_text(text[: text.rfind("\n") + 1], encoding="utf-8")
+        meta["outcome"] = None
+        meta.setdefault("resumes", []).append({"resumed_utc": _utc_now(), "after_t_s": after_t_s,
+                                               "rows_kept": rows_total + sum(c.num_rows for c in carry)})
+        self = cls.__new__(cls)
+        self._setup(folder, meta, flush_rows, part_rows, fsync_signals, part_index=kept_parts, rows_total=rows_total)
+        last = None
+        if kept_parts:
+            last = float(pq.read_table(sig / schema.PART_PATTERN.format(index=kept_parts - 1),
+                                       columns=["t_s"]).column("t_s")[-1].as_py())
+        self._last_t = last
+        for table in carry:
+            if table.num_rows:
+                self.append(**{c: table.column(c).to_numpy() for c in schema.SIGNAL_COLUMNS})
+        return self
 
     # ---- signals -------------------------------------------------------------------
     def append(self, **columns: Any) -> None:
