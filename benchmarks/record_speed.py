@@ -136,6 +136,7 @@ def main() -> None:
             "result": runs[0]["result"],
         }
     payload = {
+        "load_average_1min": os.getloadavg()[0],  # other work on the machine slows every mode
         "hours": args.hours,
         "samples_per_channel": int(args.hours * 3600 * FS),
         "csv_mb": os.path.getsize(csv_path) / 1e6,
@@ -154,6 +155,7 @@ def main() -> None:
         print(f"  {mode:15s} {f['median_s']:7.2f} s   peak RSS {f['peak_rss_mb']:7.0f} MB   "
               f"(samples {r['samples']:,}, raw std {r['raw_std_g']:.4f} g, avg std {r['avg_std_g']:.4f} g, "
               f"excursions {r['excursions_raw']})")
+    print(f"  load average (1 min) at the end: {payload['load_average_1min']:.1f} on {os.cpu_count()} cores")
     print(f"  targets: streaming < 5 s, < 500 MB. RunWriter: {payload['writer']['rows_per_s']:,.0f} rows/s "
           f"({writer['seconds']:.1f} s for the whole record)")
 
