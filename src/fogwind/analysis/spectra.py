@@ -63,18 +63,37 @@ def find_peaks(freq: np.ndarray, spec: np.ndarray, *, min_separation_hz: float, 
                threshold: float, max_peaks: int) -> list[Peak]:
     """Local maxima of ``spec`` above ``threshold``, at least ``min_separation_hz`` apart,
     refined by log-parabolic interpolation; the ``max_peaks`` highest, by frequency."""
-    from scipy.signal import find_peaks as _fp
-
     df = float(freq[1] - freq[0])
     dist = max(1, int(round(min_separation_hz / df)))
-    idx, _ = _fp(spec, height=threshold, distance=dist)
-    idx = idx[freq[idx] >= min_freq_hz]
-    idx = idx[np.argsort(-spec[idx])][:max_peaks]
+    thr = np.broadcast_to(threshold, spec.shape)
+    inner = np.arange(1, spec.size - 1)
+    cand = inner[(spec[1:-1] > spec[:-2]) & (spec[1:-1] >= spec[2:]) & (spec[1:-1] > thr[1:-1])
+                 & (freq[1:-1] >= min_freq_hz)]
+    taken: list[int] = []
+    for k in cand[np.argsort(-spec[cand])]:  # highest first; drop lower maxima within `dist`
+        if all(abs(int(k) - j) >= dist for j in taken):
+            taken.append(int(k))
+            if len(taken) == max_peaks:
+                break
+    idx = np.array(taken, dtype=np.int64)
     peaks = []
     for k in idx:
         delta, height = _parabolic_log(spec, int(k))
         peaks.append(Peak(float(freq[k] + delta * df), height))
     return sorted(peaks, key=lambda p: p.freq_hz)
+
+
+def chi2_quantile(dof: int, q: float) -> float:
+    """Quantile ``q`` of the chi-squared distribution: exact for 2 degrees of freedom,
+    Wilson-Hilferty otherwise (high by at most ~8 % at the far tail for 4 dof, less for
+    more: it only sets how conservative the peak threshold is)."""
+    if dof == 2:
+        return -2.0 * np.log1p(-q)
+    from statistics import NormalDist
+
+    z = NormalDist().inv_cdf(q)
+    h = 2.0 / (9.0 * dof)
+    return float(dof * max(1.0 - h + z * np.sqrt(h), 0.0) ** 3)
 
 
 def noise_threshold(spec: np.ndarray, factor: float, stride: int = 1, window_bins: int = 31) -> np.ndarray:
@@ -85,12 +104,12 @@ def noise_threshold(spec: np.ndarray, factor: float, stride: int = 1, window_bin
     running median keeps the side lobes of broad features (a step, a drift) from
     counting as tones.
     """
-    from scipy.ndimage import median_filter
-
     raw = spec[::stride]
     if raw.size < 3:
         return np.full(spec.size, np.inf)
-    local = median_filter(raw, size=min(window_bins, raw.size | 1), mode="nearest")
+    half = min(window_bins, raw.size | 1) // 2
+    padded = np.pad(raw, half, mode="edge")
+    local = np.median(sliding_window_view(padded, 2 * half + 1), axis=1)
     floor = np.maximum(local, np.median(raw[1:]))
     return factor * np.interp(np.arange(spec.size) / stride, np.arange(raw.size), floor)
 
@@ -154,12 +173,11 @@ class WelchAccumulator:
     """
 
     def __init__(self, rate_hz: float, nperseg: int, overlap: float = 0.5) -> None:
-        from scipy.signal import get_window
-
         self.rate = float(rate_hz)
         self.nperseg = int(nperseg)
         self.step = max(1, int(round(self.nperseg * (1 - overlap))))
-        self.window = get_window("hann", self.nperseg)
+        # periodic Hann, as scipy.signal.get_window("hann", n) (the Welch default)
+        self.window = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(self.nperseg) / self.nperseg)
         self._wdc = np.fft.rfft(self.window)  # spectrum of the window: removes each segment's mean
         self.scale = 1.0 / (self.rate * np.sum(self.window**2))
         self.psd_sum = np.zeros(self.nperseg // 2 + 1)
@@ -220,16 +238,13 @@ class WelchAccumulator:
         """Peaks of the PSD, reported as amplitude (gf) of an equivalent sine: sqrt(2 P df_enbw)."""
         if self.segments == 0:
             return []
-        from scipy.special import gammainccinv
-
         p = self.psd()
         df = self.rate / self.nperseg
         # same false-alarm probability per bin as `factor` x median on one amplitude
         # spectrum (Rayleigh: exp(-factor^2 ln 2)), for an average of K segments (chi^2, 2K dof)
         dof = 2 * self.segments
         p_fa = np.exp(-(factor**2) * np.log(2.0))
-        # chi^2 quantiles: isf(q, k) = 2 gammainccinv(k/2, q)
-        floor = noise_threshold(p, float(gammainccinv(dof / 2, p_fa) / gammainccinv(dof / 2, 0.5)))
+        floor = noise_threshold(p, chi2_quantile(dof, 1.0 - p_fa) / chi2_quantile(dof, 0.5))
         found = find_peaks(self.freq_hz, p, min_separation_hz=2 * df, min_freq_hz=1.5 * df,
                            threshold=floor, max_peaks=max_peaks)
         enbw = self.rate * np.sum(self.window**2) / np.sum(self.window) ** 2
