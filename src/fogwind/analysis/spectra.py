@@ -211,9 +211,7 @@ class WelchAccumulator:
             good = np.ones(nseg, dtype=bool)
         self.skipped += int(nseg - good.sum())
         if segs.shape[0]:
-            from scipy import fft as sfft
-
-            spec = sfft.rfft(segs * self.window, axis=1, workers=-1)
+            spec = np.fft.rfft(segs * self.window, axis=1)
             spec -= segs.mean(axis=1, keepdims=True) * self._wdc  # = rfft(window * (seg - mean))
             self.psd_sum += (spec.real**2 + spec.imag**2).sum(axis=0)
             self.segments += int(segs.shape[0])
