@@ -138,3 +138,27 @@ def test_two_channels_and_rate_without_time_column(write_csv):
     assert [c.name for c in a.channels] == ["tension_a_g", "tension_b_g"]
     assert a.channels[1].raw["mean_g"] == pytest.approx(xb.mean())
     assert a.duration_s == pytest.approx(2.0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(values=st.lists(st.floats(-50, 50, allow_nan=False), min_size=1, max_size=400),
+       cuts=st.lists(st.integers(0, 400), max_size=8))
+def test_streaming_stats_and_blocks_do_not_depend_on_chunking(values, cuts):
+    from fogwind.analysis.averaging import BlockSeries, Blocker
+    from fogwind.analysis.statistics import StreamingStats
+
+    x = np.array(values)
+    bounds = sorted({0, x.size, *[c for c in cuts if c < x.size]})
+    stats, blk, series = StreamingStats(), Blocker(7), BlockSeries()
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        stats.update(x[a:b])
+        part = blk.push({"t": np.arange(a, b) * 0.002, "x": x[a:b], "ok": np.ones(b - a, bool), "br": np.zeros(b - a, bool)})
+        series.update(part["t"], part["x"], part["ok"], part["br"])
+    assert stats.n == x.size
+    assert stats.mean == pytest.approx(x.mean(), abs=1e-9)
+    assert stats.std == pytest.approx(x.std(), abs=1e-7)
+    assert abs(stats.percentile(50) - np.percentile(x, 50, method="inverted_cdf")) <= stats.res
+    _, mean, _, valid = series.arrays()
+    nb = x.size // 7
+    np.testing.assert_allclose(mean, x[: nb * 7].reshape(nb, 7).mean(axis=1), atol=1e-9)
+    assert valid.all()
