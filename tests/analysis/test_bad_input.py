@@ -119,3 +119,16 @@ def test_run_folder_with_no_signals_at_all(cli, tmp_path):
     run = tmp_path / "run"
     RunWriter(run)
     _one_line_error(cli("report", run, "--no-html"), str(run), "no samples", "no outcome")
+
+
+def test_row_with_missing_column(cli, tmp_path):
+    p = tmp_path / "x.csv"
+    p.write_text("t_s,tension_g\n0,6\n0.002,6.1\n0.004\n0.006,6\n")
+    _one_line_error(cli("report", p, "--no-html"), f"{p}:4", "expected 2 columns, found 1")
+
+
+def test_bad_option_values(cli, tmp_path):
+    p = tmp_path / "x.csv"
+    p.write_text("t_s,tension_g\n0,6\n0.002,6.1\n")
+    _one_line_error(cli("report", p, "--band", "0", "--no-html"), "--band")
+    _one_line_error(cli("report", p, "--column", "nope", "--no-html"), str(p), "no column 'nope'")

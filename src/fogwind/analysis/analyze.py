@@ -259,7 +259,7 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
             continue
         t = np.asarray(chunk.t_s, dtype=np.float64)
         if set_point is None:
-            finite = np.concatenate([v[np.isfinite(v)] for v in chunk.channels.values()])
+            finite = np.concatenate([v[chunk.usable(k)] for k, v in chunk.channels.items()])
             if finite.size == 0:
                 continue
             set_point = round(float(np.median(finite)), 2)

@@ -101,6 +101,7 @@ def _analyse(rec, cal):
 
 def reproduce_section43(out: Path, *, cal=None, write_report: bool = True) -> Section43Result:
     """Run every case, compare with the thesis, write ``out/report.html`` (and ``.json``)."""
+    from rich.console import Console
     from rich.progress import Progress
 
     from fogwind.analysis.experiments43 import CASES, run_case
@@ -108,7 +109,7 @@ def reproduce_section43(out: Path, *, cal=None, write_report: bool = True) -> Se
 
     cal = cal or load_calibration()
     analyses = {}
-    with Progress(transient=True) as bar:
+    with Progress(console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task("section 4.3 cases", total=len(CASES))
         for name in CASES:
             analyses[name] = (_analyse(run_case(name, cal), cal), name)
