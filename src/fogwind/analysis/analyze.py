@@ -280,11 +280,13 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
             ch.exc.update(usable & (np.abs(dev) > opts.band_g), t, chunk.start, np.where(usable, dev, 0.0))
             ch.welch.update(x, usable, breaks)
             ch.collect_hires(x, usable, breaks, t)
-            if ch.plot_len < ch.plot_n:
-                k = min(n, ch.plot_n - ch.plot_len)
-                ch.plot_t.append(t[:k])
-                ch.plot_x.append(np.where(usable[:k], x[:k], np.nan))
-                ch.plot_len += k
+            if ch.plot_len < ch.plot_n:  # raw samples for figures, from the channel's first usable one
+                i0 = 0 if ch.plot_len else (int(np.argmax(usable)) if usable.any() else n)
+                k = min(n - i0, ch.plot_n - ch.plot_len)
+                if k > 0:
+                    ch.plot_t.append(t[i0 : i0 + k])
+                    ch.plot_x.append(np.where(usable[i0 : i0 + k], x[i0 : i0 + k], np.nan))
+                    ch.plot_len += k
             if "layer" in chunk.aux:
                 ch.layer.update(chunk.aux["layer"][usable], xu)
         if "layer" in chunk.aux:

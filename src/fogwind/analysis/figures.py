@@ -27,7 +27,8 @@ def two_panel(ch: ChannelAnalysis, set_point: float, band: float, title: str, wi
     if window_s is not None:
         t_end = min(t_end, (t[0] if t.size else 0.0) + window_s)
     ax1.plot(t, x, lw=0.5, color="tab:blue")
-    sel = ch.block_t <= t_end + 1e-9
+    t_start = t[0] if t.size else 0.0
+    sel = (ch.block_t >= t_start - 1e-9) & (ch.block_t <= t_end + 1e-9)
     ax2.plot(ch.block_t[sel], ch.block_mean[sel], lw=1.0, color="tab:green", marker=".", ms=2)
     for ax in (ax1, ax2):
         ax.axhline(set_point, color="k", lw=0.6)
