@@ -1,12 +1,15 @@
 """How the fitted values of ``sensors.toml`` were found: a seeded random search.
 
-``python -m fogwind.analysis.calibrate43 [--evals N] [--seed S]`` varies the section-4.3
-disturbance parameters the thesis does not give (fiber-transmitted shaft vibration
-level and resonance Q, ride-clamp unbalance, theta servo bandwidth, feedforward
-potentiometer gain), runs the four winding cases on the twin and minimises the squared
-log-error to the thesis's five winding figures, with a penalty for every thesis
-conclusion that does not hold. The supply-unit plant and gains stay the tension area's.
-It prints the best parameters and their figures; the shipped values are these, rounded.
+``python -m fogwind.analysis.calibrate43 [--evals N] [--seed S]`` mutates, around the best
+point so far, the section-4.3 parameters the thesis does not give (:data:`SPACE`: the
+fiber-transmitted shaft vibration level and resonance Q, the ride-clamp unbalance, the
+theta servo bandwidth, the feedforward potentiometer gain, the machine's loop gains),
+runs the four winding cases on the twin for each of :data:`SEEDS` and minimises the
+squared log-error of the seed-mean figures to the thesis's five winding figures, plus
+:data:`PENALTY` per thesis conclusion that does not hold and 0.1 per single-seed figure
+outside the +-25 % tolerance. The supply-unit plant, friction, limits and filters stay
+the tension area's. It prints the best parameters and their figures; the shipped values
+are these rounded to 3 digits (``--evals 400 --seed 7``).
 """
 
 from __future__ import annotations
