@@ -1,0 +1,134 @@
+"""How the fitted values of ``sensors.toml`` were found: a seeded random search.
+
+``python -m fogwind.analysis.calibrate43 [--evals N] [--seed S]`` mutates, around the best
+point so far, the section-4.3 parameters the thesis does not give (:data:`SPACE`: the
+fiber-transmitted shaft vibration level and resonance Q, the ride-clamp unbalance, the
+theta servo bandwidth, the feedforward potentiometer gain, the machine's loop gains),
+runs the four winding cases on the twin for each of :data:`SEEDS` and minimises the
+squared log-error of the seed-mean figures to the thesis's five winding figures, plus
+:data:`PENALTY` per thesis conclusion that does not hold and 0.1 per single-seed figure
+outside the +-25 % tolerance. The supply-unit plant, friction, limits and filters stay
+the tension area's. It prints the best parameters and their figures; the shipped values
+are these rounded to 3 digits (``--evals 400 --seed 7``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+import numpy as np
+
+from fogwind.analysis.averaging import block_means
+
+SPACE = {  # (section, key): (low, high, log-uniform)
+    ("winding", "vibration_std_g"): (0.05, 2.5, True),
+    ("winding", "resonance_q"): (1.0, 30.0, True),
+    ("theta_axis", "unbalance_Nm"): (0.001, 2.0, True),
+    ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
+    ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
+    ("machine_loop1", "kp"): (0.05, 5.0, True),
+    ("machine_loop1", "ki"): (0.1, 50.0, True),
+    ("machine_loop1", "kd"): (1e-3, 0.3, True),
+    ("machine_loop2", "kp"): (0.2, 10.0, True),
+    ("machine_loop2", "ki"): (0.5, 100.0, True),
+    ("machine_loop2", "kd"): (1e-4, 0.5, True),
+}
+
+
+PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
+SEEDS = (0, 1, 2, 3, 4)  # noise realisations: averaged, and each must stay within tolerance
+
+
+def figures(cal, seeds=SEEDS, per_seed: list | None = None) -> dict[str, tuple[float, float]]:
+    """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds
+    (``per_seed``, if given, receives each seed's figures)."""
+    from fogwind.analysis.experiments43 import WIND_CASES, run_case
+
+    m = int(round(cal.daq.block_s * cal.daq.sample_rate_hz))
+    out = {}
+    for name in WIND_CASES:
+        vals = []
+        for s in seeds:
+            r = run_case(name, cal, seed_offset=s)
+            if r.notes:
+                return {}
+            vals.append((float(r.tension_g.std()), float(block_means(r.tension_g, m).std())))
+        out[name] = tuple(float(np.mean(v)) for v in zip(*vals))
+        if per_seed is not None:
+            per_seed.append((name, vals))
+    return out
+
+
+def outside_tolerance(per_seed: list) -> int:
+    """How many single-seed figures miss the thesis's by more than the tolerance."""
+    from fogwind.analysis.reproduce import THESIS, TOLERANCE
+
+    bad = 0
+    for name, vals in per_seed:
+        for raw, avg in vals:
+            for ours, target in zip((raw, avg), THESIS[name]):
+                bad += target is not None and abs(ours / target - 1) > TOLERANCE
+    return bad
+
+
+def objective(f: dict, per_seed: list | None = None) -> float:
+    from fogwind.analysis.reproduce import THESIS, conclusions
+
+    if not f:
+        return math.inf
+    err = 0.0
+    for name, (raw, avg) in f.items():
+        t_raw, t_avg = THESIS[name]
+        if t_raw is not None:
+            err += math.log(raw / t_raw) ** 2
+        if t_avg is not None:
+            err += math.log(avg / t_avg) ** 2
+    err += sum(PENALTY for c in conclusions(f) if not c["holds"])
+    if per_seed is not None:
+        err += 0.1 * outside_tolerance(per_seed)
+    return err
+
+
+def search(evals: int, seed: int):
+    from fogwind.analysis.sensors import load_calibration
+
+    rng = np.random.default_rng(seed)
+    base = load_calibration()
+    def score_of(cal):
+        ps: list = []
+        return objective(figures(cal, per_seed=ps), ps)
+
+    best = (score_of(base), base)
+    for _ in range(evals):
+        cal = best[1].model_copy(deep=True)
+        for (sec, key), (lo, hi, log) in SPACE.items():
+            part = getattr(cal, sec)
+            if rng.random() < 0.5:  # mutate about half the parameters around the best
+                cur = getattr(part, key)
+                if log:
+                    v = math.exp(np.clip(math.log(cur) + rng.normal(0, 0.4), math.log(lo), math.log(hi)))
+                else:
+                    v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
+                setattr(part, key, v)
+        score = score_of(cal)
+        if score < best[0]:
+            best = (score, cal)
+    return best
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--evals", type=int, default=300)
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args()
+    score, cal = search(args.evals, args.seed)
+    print(f"objective {score:.4f}")
+    for (sec, key) in SPACE:
+        print(f"{sec}.{key} = {getattr(getattr(cal, sec), key):.4g}")
+    for name, (raw, avg) in figures(cal).items():
+        print(f"{name:14s} raw {raw:.3f} g  avg {avg:.3f} g")
+
+
+if __name__ == "__main__":
+    main()

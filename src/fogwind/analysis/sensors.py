@@ -1,0 +1,189 @@
+"""The twin's sensors and the section-4.3 machine disturbances, as per-step input arrays.
+
+The calibration is the shipped ``sensors.toml`` (see its header for what is the thesis's
+and what is fitted). This module turns it into the arrays the tension kernel takes
+(:func:`fogwind.tension.kernel.step_closed_loop`), all at the control rate:
+
+* :func:`load_cell_noise` - additive load-cell noise [N]: broadband + the 17.03 Hz and
+  59.62 Hz lines at rest; more broadband and more 59.62 Hz with the shaft spinning
+  (scaled by speed); a ring-down at 17.03 Hz at each jog of the supply unit; and with
+  fiber attached, main-shaft vibration (narrowband around 59.62 Hz) reaching the load
+  cell through the fiber (scaled by speed);
+* :func:`fogwind.analysis.theta_axis.theta_axis` - the product-spool axis under its
+  servo against the ride-clamp unbalance (own module: it is compiled).
+
+Sign conventions: shaft angle and speed positive in the winding sense; noise adds to
+the measured tension.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+from pydantic import Field
+
+from fogwind import units
+from fogwind.analysis.spectra import SpectralLine
+from fogwind.config import StrictModel, validate
+
+CALIBRATION_FILE = "sensors.toml"
+
+
+class Daq(StrictModel):
+    sample_rate_hz: float = Field(500.0, gt=0)
+    record_s: float = Field(10.0, gt=0)
+    block_s: float = Field(0.05, gt=0)
+
+
+class Experiment(StrictModel):
+    set_point_g: float = Field(6.0, gt=0)
+    speed_dps: float = Field(90.0, gt=0)
+    slow_speed_dps: float = Field(60.0, gt=0)
+    accel_dps2: float = Field(480.0, gt=0)
+    start_s: float = Field(0.6, ge=0)
+    jog_start_deg: float = 200.0
+    jog_zone_deg: float = Field(22.0, gt=0, lt=360)
+
+
+class LoadCell(StrictModel):
+    broadband_std_g: float = Field(..., ge=0)
+    tone_17_g: float = Field(..., ge=0)
+    tone_59_g: float = Field(..., ge=0)
+    freq_17_hz: float = Field(17.03, gt=0)
+    freq_59_hz: float = Field(59.62, gt=0)
+    seed: int = Field(43, ge=0)
+
+
+class Spinning(StrictModel):
+    broadband_std_g: float = Field(..., ge=0)
+    resonance_g: float = Field(..., ge=0)
+    reference_speed_dps: float = Field(90.0, gt=0)
+
+
+class Jog(StrictModel):
+    peak_g: float = Field(..., ge=0)
+    freq_hz: float = Field(17.03, gt=0)
+    decay_s: float = Field(0.08, gt=0)
+    duration_s: float = Field(0.3, gt=0)
+
+
+class Winding(StrictModel):
+    vibration_std_g: float = Field(..., ge=0)
+    resonance_q: float = Field(8.0, gt=0)
+    reference_speed_dps: float = Field(90.0, gt=0)
+
+
+class ThetaAxisModel(StrictModel):
+    inertia_kgm2: float = Field(0.02, gt=0)
+    viscous_Nms: float = Field(0.0, ge=0)
+    unbalance_Nm: float = Field(0.0, ge=0)
+    unbalance_phase_deg: float = 0.0
+    servo_bandwidth_hz: float = Field(8.0, gt=0)
+    feedforward_gain: float = Field(1.0, ge=0)
+
+
+class MachineLoop(StrictModel):
+    """Gains of one of the machine's supply-unit loops in the 4.3 experiments (units: see
+    :class:`fogwind.tension.control.ControllerConfig`); limits and filter stay chapter 4's."""
+
+    kp: float = Field(..., ge=0)
+    ki: float = Field(..., ge=0)
+    kd: float = Field(..., ge=0)
+
+
+class Line(StrictModel):
+    freq_hz: float = Field(..., gt=0)
+    label: str
+
+
+class SensorCalibration(StrictModel):
+    """The whole of ``sensors.toml``."""
+
+    daq: Daq = Field(default_factory=Daq)
+    experiment: Experiment = Field(default_factory=Experiment)
+    load_cell: LoadCell
+    spinning: Spinning
+    jog: Jog
+    winding: Winding
+    theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
+    machine_loop1: MachineLoop | None = None
+    machine_loop2: MachineLoop | None = None
+    spectral_lines: list[Line] = Field(default_factory=list)
+
+
+def calibration_path() -> Path:
+    return Path(str(resources.files("fogwind.analysis").joinpath(CALIBRATION_FILE)))
+
+
+@lru_cache(maxsize=1)
+def load_calibration() -> SensorCalibration:
+    """The shipped calibration, validated (errors name the file and key)."""
+    from fogwind.config import read_toml
+
+    path = calibration_path()
+    return validate(SensorCalibration, read_toml(path), str(path))
+
+
+def spectral_lines() -> list[SpectralLine]:
+    """The machine's known spectral lines, for labelling peaks."""
+    return [SpectralLine(ln.freq_hz, ln.label) for ln in load_calibration().spectral_lines]
+
+
+# --- load-cell noise --------------------------------------------------------------------
+
+def _narrowband(rng, n: int, f0: float, q: float, fs: float) -> np.ndarray:
+    """Unit-std Gaussian noise through a 2nd-order resonance at ``f0`` with quality ``q``."""
+    from scipy import signal
+
+    b, a = signal.iirpeak(f0, q, fs=fs)
+    x = signal.lfilter(b, a, rng.standard_normal(n + 2000))[2000:]  # drop the filter's start
+    return x / x.std()
+
+
+def jog_times(theta_rad: np.ndarray, dt: float, jog_start_deg: float) -> np.ndarray:
+    """Times [s] at which the shaft orientation crosses ``jog_start_deg`` going forward."""
+    k = np.floor((theta_rad - np.deg2rad(jog_start_deg)) / (2 * np.pi))
+    return np.flatnonzero(np.diff(k) > 0).astype(float) * dt + dt
+
+
+def load_cell_noise(cal: SensorCalibration, omega_rads: np.ndarray, theta_rad: np.ndarray, dt: float, *,
+                    spinning: bool, jogging: bool, fiber: bool, seed_offset: int = 0) -> np.ndarray:
+    """Additive load-cell noise [N] per control step (see the module notes).
+
+    Parameters
+    ----------
+    omega_rads, theta_rad : ndarray
+        Shaft speed [rad/s] and unwrapped angle [rad] per step.
+    dt : float
+        Control period [s].
+    spinning, jogging, fiber : bool
+        Which sources act: shaft vibration (scaled by |speed|), the supply unit's jog
+        at each pass of the jog-zone start, fiber-transmitted shaft vibration.
+    """
+    lc = cal.load_cell
+    n = omega_rads.size
+    fs = 1.0 / dt
+    t = np.arange(n) * dt
+    rng = np.random.default_rng(lc.seed + seed_offset)
+    g = lc.broadband_std_g * rng.standard_normal(n)
+    g += lc.tone_17_g * np.sin(2 * np.pi * lc.freq_17_hz * t + rng.uniform(0, 2 * np.pi))
+    amp59 = np.full(n, lc.tone_59_g)  # one physical line: the main-shaft resonance, louder when spinning
+    if spinning:
+        s = np.abs(omega_rads) / units.dps_to_rads(cal.spinning.reference_speed_dps)
+        g += s * cal.spinning.broadband_std_g * rng.standard_normal(n)
+        amp59 = amp59 + s * cal.spinning.resonance_g
+    g += amp59 * np.sin(2 * np.pi * lc.freq_59_hz * t + rng.uniform(0, 2 * np.pi))
+    if fiber:
+        s = np.abs(omega_rads) / units.dps_to_rads(cal.winding.reference_speed_dps)
+        g += s * cal.winding.vibration_std_g * _narrowband(rng, n, lc.freq_59_hz, cal.winding.resonance_q, fs)
+    if jogging:
+        j = cal.jog
+        for t0 in jog_times(theta_rad, dt, cal.experiment.jog_start_deg):
+            k0 = int(round(t0 / dt))
+            k1 = min(n, k0 + int(round(j.duration_s / dt)))
+            tau = t[k0:k1] - t[k0]
+            g[k0:k1] += j.peak_g * np.exp(-tau / j.decay_s) * np.sin(2 * np.pi * j.freq_hz * tau + rng.uniform(0, 2 * np.pi))
+    return units.gf_to_n(g)
