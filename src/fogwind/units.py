@@ -71,3 +71,13 @@ def m_to_um(m):
 def g_to_kg(grams_mass):
     """Gram (mass) -> kilogram."""
     return grams_mass * 1e-3
+
+
+def mm_to_m(mm):
+    """Millimetre -> metre."""
+    return mm * 1e-3
+
+
+def m_to_mm(m):
+    """Metre -> millimetre."""
+    return m * 1e3

@@ -1,0 +1,193 @@
+"""Machine parameters: validated models of ``data/machine.toml``.
+
+Keys carry their user-facing unit (mm, deg, dps, g, s); properties give SI values.
+:func:`load_machine_params` reads the shipped file or a user's copy; a bad key or
+value is one :class:`~fogwind.errors.InputError` line naming the file and key.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from fogwind import units
+from fogwind.config import StrictModel, load_model
+
+AXIS_NAMES = ("x", "y", "z", "a", "b")
+UNIT_NAMES = ("A", "B")
+
+
+class AxisParams(StrictModel):
+    """One positioning axis. Linear: mm, mm/s, mm/s^2. Rotary: deg, dps, dps^2."""
+
+    kind: Literal["linear", "rotary"]
+    travel_min: float
+    travel_max: float
+    max_speed: float = Field(gt=0)
+    max_accel: float = Field(gt=0)
+    home: float
+    encoder: Literal["linear", "rotary"] = "linear"
+    backlash_um: float = Field(0.0, ge=0)
+
+    @model_validator(mode="after")
+    def _check_travel(self):
+        if not self.travel_min < self.travel_max:
+            raise ValueError(f"travel_min ({self.travel_min}) must be below travel_max ({self.travel_max})")
+        if not self.travel_min <= self.home <= self.travel_max:
+            raise ValueError(f"home ({self.home}) must lie within the travel")
+        return self
+
+    @property
+    def scale(self) -> float:
+        """User unit -> SI factor (mm -> m, deg -> rad)."""
+        return units.mm_to_m(1.0) if self.kind == "linear" else units.deg_to_rad(1.0)
+
+
+class ShaftParams(StrictModel):
+    max_speed_dps: float = Field(gt=0)
+    max_accel_dps2: float = Field(gt=0)
+    hub_radius_mm: float = Field(gt=0)
+    flange_radius_mm: float = Field(gt=0)
+    spool_half_width_mm: float = Field(gt=0)
+
+
+class RideClampParams(StrictModel):
+    lead_pitch_mm: float = Field(gt=0)
+    motor_speed_rpm: float = Field(gt=0)
+    stroke_mm: float = Field(gt=0)
+    force_margin: float = Field(ge=1)
+    center_x_mm: tuple[float, float]
+    half_width_mm: float = Field(gt=0)
+    hub_radius_mm: float = Field(gt=0)
+    dock_offset_mm: float = Field(ge=0)
+    pcb_min_mm: float = Field(gt=0)
+    pcb_max_mm: float = Field(gt=0)
+
+    @property
+    def stroke_time_s(self) -> float:
+        """Time the lead screw takes to close (or open) the clamp [s]."""
+        return self.stroke_mm / (self.lead_pitch_mm * self.motor_speed_rpm / 60.0)
+
+
+class UnitGeometry(StrictModel):
+    half_length_mm: float = Field(gt=0)
+    depth_mm: float = Field(gt=0)
+    half_height_mm: float = Field(gt=0)
+    head_depth_mm: float = Field(gt=0)
+    active_gap_mm: float = Field(gt=0)
+
+
+class UnitCalibration(StrictModel):
+    """What belongs to one physical supply unit (and to its control channel)."""
+
+    load_cell_offset_g: float
+    load_cell_tempco_g_per_K: float
+    loop1_kp: float = Field(ge=0)
+    loop1_ki: float = Field(ge=0)
+    loop1_kd: float = Field(ge=0)
+    loop2_kp: float = Field(ge=0)
+    loop2_ki: float = Field(ge=0)
+    loop2_kd: float = Field(ge=0)
+    off_dancer_bias_g: float = Field(gt=0)
+    passive_tension_g: float = Field(gt=0)
+    ride_spring_tension_g: float = Field(gt=0)
+    dancer_motor_gain_g_per_cmd: float = Field(gt=0)
+    dancer_motor_cogging_g: float = Field(ge=0)
+    dancer_friction_g: float = Field(ge=0)
+
+    def gains(self) -> dict[str, float]:
+        return {k: getattr(self, k) for k in ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")}
+
+    def load_cell_offset_at(self, temp_c: float, ref_c: float) -> float:
+        """Offset of this unit's load cell at ``temp_c`` [g] (what its compensation removes)."""
+        return self.load_cell_offset_g + self.load_cell_tempco_g_per_K * (temp_c - ref_c)
+
+
+class TensionParams(StrictModel):
+    set_tension_g: float = Field(gt=0)
+    ride_tension_g: float = Field(gt=0)
+    min_tension_g: float = Field(gt=0)
+    max_tension_g: float = Field(gt=0)
+    settle_s: float = Field(gt=0)
+    time_constant_s: float = Field(gt=0)
+    control_period_s: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _check_band(self):
+        if not self.min_tension_g < self.set_tension_g < self.max_tension_g:
+            raise ValueError("need min_tension_g < set_tension_g < max_tension_g")
+        return self
+
+
+class RideLoadCellParams(StrictModel):
+    m_g: float
+    c_g_per_dps2: float
+    k_g_per_dps: float
+    ripple_g: float = Field(ge=0)
+    ripple_g_per_dps: float = Field(ge=0)
+    noise_std_g: float = Field(ge=0)
+    sample_rate_hz: float = Field(gt=0)
+
+
+class RideCalibrationParams(StrictModel):
+    commands: list[float] = Field(min_length=2)
+    trials: int = Field(ge=2)
+    set_points_g: list[float] = Field(min_length=2)
+    repeat_set_point_g: float = Field(gt=0)
+    average_s: float = Field(gt=0)
+    seed: int = 0
+
+
+class WiringParams(StrictModel):
+    dio_flash_s: float = Field(gt=0)
+    z_slip_mm: float = Field(ge=0)
+    discharge_s: float = Field(gt=0)
+    ambient_temp_c: float
+    reference_temp_c: float
+
+
+class FaultParams(StrictModel):
+    detect_nan_s: float = Field(ge=0)
+    detect_saturation_s: float = Field(ge=0)
+    detect_stuck_s: float = Field(ge=0)
+    detect_fiber_break_s: float = Field(ge=0)
+    detect_end_stop_s: float = Field(ge=0)
+    detect_detection_lost_s: float = Field(ge=0)
+    detect_drive_fault_s: float = Field(ge=0)
+    detect_estop_s: float = Field(ge=0)
+    brake_engage_s: float = Field(ge=0)
+    load_cell_full_scale_g: float = Field(gt=0)
+
+
+class MachineParams(StrictModel):
+    axes: dict[Literal["x", "y", "z", "a", "b"], AxisParams]
+    shaft: ShaftParams
+    ride_clamp: RideClampParams
+    supply_unit: UnitGeometry
+    units: dict[Literal["A", "B"], UnitCalibration]
+    tension: TensionParams
+    ride_load_cell: RideLoadCellParams
+    ride_calibration: RideCalibrationParams
+    wiring: WiringParams
+    faults: FaultParams
+
+    @model_validator(mode="after")
+    def _complete(self):
+        missing = [a for a in AXIS_NAMES if a not in self.axes]
+        if missing:
+            raise ValueError(f"axes: missing {', '.join(missing)}")
+        if set(self.units) != set(UNIT_NAMES):
+            raise ValueError("units: need exactly A and B")
+        return self
+
+
+def default_machine_path() -> Path:
+    return Path(str(resources.files("fogwind.machine") / "data" / "machine.toml"))
+
+
+def load_machine_params(path: str | Path | None = None) -> MachineParams:
+    """Load machine parameters (default: the shipped ``data/machine.toml``)."""
+    return load_model(MachineParams, Path(path) if path is not None else default_machine_path())
