@@ -40,6 +40,7 @@ PROBE_PRELOAD_N = units.gf_to_n(20.0)
 PROBE_STIFFNESS_N_M = 50.0
 FIBER_STIFFNESS_N_M = 12.57
 SUPPLY_RADIUS_M = units.in_to_m(0.81)
+RIDE_PROBE_MARGIN_N = units.gf_to_n(2.0)
 
 
 @dataclass(frozen=True)
@@ -92,8 +93,12 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         loops = replace(servo, loop2=True, dancer_bias_N=0.0, feedforward=feedforward)
         return [Phase(servo, settle), Phase(loops, None)]
     if state == S.RIDE:
-        pull = -g(cal.ride_spring_tension_g) * SUPPLY_RADIUS_M
-        up = UnitSettings(brake=False, supply_bias_Nm=pull, dancer_bias_N=off_bias)
+        t_ride = g(cal.ride_spring_tension_g)
+        pull = -t_ride * SUPPLY_RADIUS_M
+        # the dancer motor carries what the spring does not, so the dancer rests just on
+        # the spring probe (RIDE_PROBE_MARGIN_N of probe compression) inside its travel
+        bias = max(off_bias, 2.0 * t_ride - PROBE_PRELOAD_N - RIDE_PROBE_MARGIN_N)
+        up = UnitSettings(brake=False, supply_bias_Nm=pull, dancer_bias_N=bias)
         return [Phase(up, settle), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_PREP:
         lower = UnitSettings(loop1=True, brake=False, dancer_bias_N=2.0 * ride_set)
@@ -127,6 +132,8 @@ class TensionModel(Protocol):
 
     def break_fiber(self) -> None: ...
 
+    def repair_fiber(self, tension_N: float) -> None: ...
+
     def snapshot(self) -> dict: ...
 
     def restore(self, snap: dict) -> None: ...
@@ -134,13 +141,20 @@ class TensionModel(Protocol):
 
 @njit(cache=True)
 def _equilibrium_tension(x_d, brake, loop1, loop2, bias_s, bias_d, t_set):
-    """Static tension [N] and whether the dancer is held at ``x_d`` by the loop length."""
-    if loop2 > 0.5:
-        return t_set
-    if brake < 0.5 and loop1 < 0.5:
-        pull = -bias_s / SUPPLY_RADIUS_M
-        return pull if pull > 0.0 else 0.0
-    f = bias_d
+    """Static tension [N] at dancer position ``x_d`` for the given settings.
+
+    Brake off, supply servo off: the spool's bias torque sets the tension. Brake on
+    (spool held, loop length fixed): half the dancer force (motor bias, or twice the
+    set tension while loop 2 holds it) plus the spring probe above ``PROBE_POSITION_M``
+    and the fiber itself stretching once the dancer is against its top stop.
+    """
+    if brake < 0.5:
+        if loop2 > 0.5:
+            return t_set
+        if loop1 < 0.5:
+            pull = -bias_s / SUPPLY_RADIUS_M
+            return pull if pull > 0.0 else 0.0
+    f = 2.0 * t_set if loop2 > 0.5 else bias_d
     if x_d < PROBE_POSITION_M:
         f += PROBE_PRELOAD_N + PROBE_STIFFNESS_N_M * (PROBE_POSITION_M - x_d)
     t = 0.5 * f
@@ -161,8 +175,8 @@ def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s,
     t_max = -1e300
     rows = 0
     for i in range(fiber_speed.shape[0]):
-        if brake > 0.5 and loop1 < 0.5:
-            # fixed loop length: fiber taken by the product spool lifts the dancer
+        if brake > 0.5:
+            # spool held, fixed loop length: fiber taken by the product spool lifts the dancer
             x -= 0.5 * fiber_speed[i] * dt
         else:
             x += (x_target - x) * a
@@ -226,6 +240,11 @@ class EquilibriumTension:
 
     def break_fiber(self) -> None:
         self.state[2] = 1.0
+
+    def repair_fiber(self, tension_N: float) -> None:
+        """After a splice: fiber whole again at ``tension_N`` (no-op when not broken)."""
+        if self.state[2] > 0.5:
+            self.state[:] = (tension_N, 0.0, 0.0)
 
     def snapshot(self) -> dict:
         return {"model": "equilibrium", "state": self.state.tolist()}

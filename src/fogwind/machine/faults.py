@@ -1,0 +1,114 @@
+"""Faults a real winder meets, and the monitors that detect them.
+
+Kinds (``FAULT_KINDS``), their target, and how the twin detects them:
+
+=====================  =======  ==========================================================
+fiber_break            unit     tension collapses; the slack monitor (measured tension
+                                below ``min_tension_g`` for ``detect_fiber_break_s``)
+load_cell_stuck        unit     reading freezes; no change for ``detect_stuck_s``
+load_cell_nan          unit     reading NaN; first NaN sample
+load_cell_saturation   unit     reading at full scale; first saturated sample
+dancer_end_stop        unit     the supply spool jams, the dancer is pulled to its top stop;
+                                dancer encoder within 0.2 mm of a travel limit
+detection_lost         unit     the clamp's detection input opens while clamped;
+                                ``detect_detection_lost_s`` after it opens
+axis_drive_fault       axis     drive reports a fault; ``detect_drive_fault_s`` after
+emergency_stop         -        the e-stop input; ``detect_estop_s`` after
+=====================  =======  ==========================================================
+
+The reaction is the same for every kind (:func:`safe_state_bound`): the shaft is
+decelerated to rest at its maximum deceleration (a controlled stop), the axes stop at
+theirs, both units go to OFF with their dancer bias (brakes on), and the positioning
+system stays still. Its time is reported with the bound it must stay within.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from fogwind.machine.params import FaultParams
+from fogwind.machine.refusals import Refusal
+
+FAULT_KINDS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
+               "dancer_end_stop", "detection_lost", "axis_drive_fault", "emergency_stop")
+UNIT_FAULTS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
+               "dancer_end_stop", "detection_lost")
+END_STOP_MARGIN_M = 2e-4
+
+
+@dataclass
+class Fault:
+    """An injected fault: ``kind`` at machine time ``at_s`` on ``target`` (unit or axis)."""
+
+    kind: str
+    at_s: float
+    target: str | None = None
+    applied: bool = False
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "at_s": self.at_s, "target": self.target}
+
+
+def parse_fault(spec: str) -> tuple[str, float, str | None]:
+    """``KIND@TIME`` or ``KIND:TARGET@TIME`` (time in s) -> (kind, time_s, target)."""
+    head, sep, time_text = spec.partition("@")
+    kind, _, target = head.partition(":")
+    if kind not in FAULT_KINDS:
+        raise Refusal(f"fault {spec!r}", f"unknown kind {kind!r}; choose one of {', '.join(FAULT_KINDS)}")
+    try:
+        at = float(time_text) if sep else 0.0
+    except ValueError:
+        raise Refusal(f"fault {spec!r}", f"time {time_text!r} is not a number of seconds") from None
+    if not math.isfinite(at) or at < 0:
+        raise Refusal(f"fault {spec!r}", "time must be a finite number of seconds >= 0")
+    return kind, at, (target or None)
+
+
+def detection_latency(kind: str, p: FaultParams) -> float:
+    """Monitor latency for each kind [s] (signal-detected kinds: the debounce time).
+
+    ``over_tension`` is not injectable: it is what the slack monitor's twin sees when
+    the tension exceeds ``max_tension_g``.
+    """
+    return {
+        "fiber_break": p.detect_fiber_break_s,
+        "over_tension": p.detect_fiber_break_s,
+        "load_cell_stuck": p.detect_stuck_s,
+        "load_cell_nan": p.detect_nan_s,
+        "load_cell_saturation": p.detect_saturation_s,
+        "dancer_end_stop": p.detect_end_stop_s,
+        "detection_lost": p.detect_detection_lost_s,
+        "axis_drive_fault": p.detect_drive_fault_s,
+        "emergency_stop": p.detect_estop_s,
+    }[kind]
+
+
+def safe_state_bound(kind: str, p: FaultParams, shaft_stop_max_s: float, axes_stop_max_s: float,
+                     sample_s: float) -> float:
+    """Upper bound on onset-to-safe-state time for ``kind`` [s].
+
+    The kind's detection latency + two monitor samples (the signal rate resolution) +
+    the slowest controlled stop (shaft or axes from full speed) + brake engagement.
+    Onset is the injection for input faults and the first sample of the monitored
+    condition for signal faults (slack, frozen reading, dancer at its stop, ...).
+    """
+    return detection_latency(kind, p) + 2.0 * sample_s + max(shaft_stop_max_s, axes_stop_max_s) + p.brake_engage_s
+
+
+def first_run(mask: np.ndarray, length: int, carried: int = 0) -> tuple[int, int]:
+    """First index at which ``mask`` has been True for ``length`` samples in a row.
+
+    ``carried`` is the run length already True before this block. Returns
+    ``(index or -1, run length at the block end)``.
+    """
+    if not mask.any():
+        return -1, 0
+    run = carried
+    for i, m in enumerate(mask):
+        run = run + 1 if m else 0
+        if run >= max(length, 1):
+            return i, run
+    return -1, run

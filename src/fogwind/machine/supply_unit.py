@@ -1,0 +1,134 @@
+"""A supply unit: its tension-control state, its tension dynamics and its load cell.
+
+Where the unit is (carried by the positioning system, clamped on the shaft) and how it
+is wired are the twin's business; the unit knows its own calibration (load-cell
+thermal compensation, tuned gains, dancer motor), its current state and settings,
+the ride calibration fitted for it, and any load-cell fault injected on it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from fogwind import units
+from fogwind.machine.params import MachineParams, UnitCalibration
+from fogwind.machine.ride import compensation_eq5, guide_wheel_load_g
+from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G, RideFit
+from fogwind.machine.tension_link import Phase, UnitSettings, make_tension_model, state_phases
+from fogwind.machine.tension_states import TensionState, check_transition
+
+LOAD_CELL_FAULTS = ("stuck", "nan", "saturation")
+
+
+class SupplyUnit:
+    """One supply unit, ``"A"`` or ``"B"``.
+
+    Attributes
+    ----------
+    state : TensionState
+        Current tension-control state (starts in OFF).
+    settings : UnitSettings
+        The controller settings in force now (the hold phase of ``state``, or an entry phase).
+    coupled : bool
+        Held by the positioning-system coupler.
+    clamp : int or None
+        Ride clamp (1, 2) holding it.
+    """
+
+    def __init__(self, name: str, params: MachineParams, rng: np.random.Generator):
+        self.name = name
+        self.params = params
+        self.cal: UnitCalibration = params.units[name]
+        self.rng = rng
+        self.state = TensionState.OFF
+        self.set_tension_g = params.tension.set_tension_g
+        self.ride_tension_g = params.tension.ride_tension_g
+        self.feedforward = False
+        self.gain_overrides: dict[str, float] = {}
+        self.ride_fit: RideFit | None = None
+        off_bias_t = units.gf_to_n(self.cal.off_dancer_bias_g) / 2.0
+        self.model = make_tension_model(params.tension, off_bias_t)
+        self.settings = self.phases(TensionState.OFF, self.cal)[-1].settings
+        self.coupled = False
+        self.clamp: int | None = None
+        self.load_cell_fault: str | None = None
+        self.stuck_value_g = 0.0
+        self.jammed = False           # supply spool jammed (the dancer_end_stop fault)
+
+    # --- state machine -----------------------------------------------------------------
+    def phases(self, state: TensionState, channel_cal: UnitCalibration) -> list[Phase]:
+        """Entry and hold phases of ``state`` run through the channel calibration ``channel_cal``."""
+        ride_g = None
+        if state == TensionState.RIDE_ACTIVE:
+            ride_g = self.open_loop_tension_g(channel_cal)
+        return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
+                            ride_command_g=ride_g, feedforward=self.feedforward)
+
+    def check(self, new: TensionState) -> None:
+        check_transition(self.name, self.state, new)
+
+    def open_loop_tension_g(self, channel_cal: UnitCalibration) -> float:
+        """True resting tension the RIDE_ACTIVE open-loop command produces [g].
+
+        The command comes from the ride calibration fit (uncalibrated: the nominal
+        gain of the channel's unit); the dancer motor that executes it is this unit's.
+        """
+        from fogwind.machine.dancer_motor import resting_tension_g
+
+        if self.ride_fit is not None:
+            cmd = self.ride_fit.command_for(self.ride_tension_g)
+        else:
+            cmd = self.ride_tension_g / channel_cal.dancer_motor_gain_g_per_cmd
+        return resting_tension_g(self.cal, cmd, self.rng)
+
+    # --- load cell ---------------------------------------------------------------------
+    def measured_g(self, true_g: np.ndarray, channel_cal: UnitCalibration, theta: np.ndarray | None = None,
+                   w_dps: np.ndarray | None = None) -> np.ndarray:
+        """Load-cell tension as the controller on ``channel_cal``'s channel reads it [g].
+
+        Raw reading = true tension + this unit's thermal offset (+ guide-wheel load when
+        rotating) + noise; the channel subtracts ITS compensation (and eq. 5 in ride).
+        """
+        w = self.params.wiring
+        n = true_g.shape[0]
+        raw = true_g + self.cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
+        raw = raw + self.rng.normal(0.0, LOAD_CELL_NOISE_G, n)
+        meas = raw - channel_cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
+        if theta is not None and w_dps is not None:
+            rp = self.params.ride_load_cell
+            meas = meas + guide_wheel_load_g(theta, w_dps, rp) - compensation_eq5(theta, w_dps, rp)
+        return self.apply_load_cell_fault(meas)
+
+    def apply_load_cell_fault(self, meas: np.ndarray) -> np.ndarray:
+        fs = self.params.faults.load_cell_full_scale_g
+        if self.load_cell_fault == "nan":
+            return np.full_like(meas, math.nan)
+        if self.load_cell_fault == "saturation":
+            return np.full_like(meas, fs)
+        if self.load_cell_fault == "stuck":
+            return np.full_like(meas, self.stuck_value_g)
+        return np.clip(meas, -fs, fs)
+
+    # --- checkpoint ------------------------------------------------------------------------
+    def snapshot(self) -> dict:
+        return {
+            "state": self.state.value, "settings": self.settings.as_kwargs(), "coupled": self.coupled,
+            "clamp": self.clamp, "set_tension_g": self.set_tension_g, "ride_tension_g": self.ride_tension_g,
+            "feedforward": self.feedforward, "gain_overrides": dict(self.gain_overrides),
+            "ride_fit": None if self.ride_fit is None else self.ride_fit.to_json(),
+            "model": self.model.snapshot(),
+        }
+
+    def restore(self, snap: dict) -> None:
+        self.state = TensionState(snap["state"])
+        self.settings = UnitSettings(**snap["settings"])
+        self.coupled, self.clamp = snap["coupled"], snap["clamp"]
+        self.set_tension_g, self.ride_tension_g = snap["set_tension_g"], snap["ride_tension_g"]
+        self.feedforward = snap["feedforward"]
+        self.gain_overrides = dict(snap["gain_overrides"])
+        rf = snap["ride_fit"]
+        self.ride_fit = None if rf is None else RideFit(rf["gain_g_per_cmd"], rf["offset_g"], rf["rms_g"])
+        self.model.restore(snap["model"])
+        self.load_cell_fault = None
