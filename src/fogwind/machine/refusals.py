@@ -38,7 +38,7 @@ class FaultStop(FogwindError):
     Attributes
     ----------
     report : dict
-        The fault report (kind, time_s, detected_s, safe_s, time_to_safe_s, bound_s, ...).
+        The fault report (kind, onset_s, detected_s, safe_s, time_to_safe_s, bound_s, ...).
     """
 
     exit_code = 4
@@ -46,6 +46,6 @@ class FaultStop(FogwindError):
     def __init__(self, report: dict):
         self.report = report
         super().__init__(
-            f"fault {report['kind']} at t={report['time_s']:.3f} s: safe state after "
+            f"fault {report['kind']} at t={report['onset_s']:.3f} s: safe state after "
             f"{report['time_to_safe_s']:.3f} s (bound {report['bound_s']:.3f} s)"
         )

@@ -37,7 +37,7 @@ class SupplyUnit:
         Ride clamp (1, 2) holding it.
     """
 
-    def __init__(self, name: str, params: MachineParams, rng: np.random.Generator):
+    def __init__(self, name: str, params: MachineParams, rng: np.random.Generator, model: str = "kernel"):
         self.name = name
         self.params = params
         self.cal: UnitCalibration = params.units[name]
@@ -49,7 +49,7 @@ class SupplyUnit:
         self.gain_overrides: dict[str, float] = {}
         self.ride_fit: RideFit | None = None
         off_bias_t = units.gf_to_n(self.cal.off_dancer_bias_g) / 2.0
-        self.model = make_tension_model(params.tension, off_bias_t)
+        self.model = make_tension_model(params.tension, off_bias_t, kind=model, seed=int(rng.integers(1 << 31)))
         self.settings = self.phases(TensionState.OFF, self.cal)[-1].settings
         self.coupled = False
         self.clamp: int | None = None
@@ -65,6 +65,13 @@ class SupplyUnit:
             ride_g = self.open_loop_tension_g(channel_cal)
         return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
                             ride_command_g=ride_g, feedforward=self.feedforward)
+
+    def configure_channel(self, channel_cal: UnitCalibration) -> None:
+        """Run the loops with ``channel_cal``'s gains (plus overrides) and thermal compensation."""
+        w = self.params.wiring
+        err_g = (self.cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
+                 - channel_cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c))
+        self.model.configure({**channel_cal.gains(), **self.gain_overrides}, units.gf_to_n(err_g))
 
     def check(self, new: TensionState) -> None:
         check_transition(self.name, self.state, new)

@@ -13,8 +13,8 @@ given the product-fiber velocity at each period. Two implementations:
   the brake on: half the dancer force, plus the spring probe and end stops when fiber
   is drawn against the brake), approached with a first-order time constant. Fast,
   used for dry runs and whenever the compiled kernel is not installed.
-* the tension kernel of :mod:`fogwind.tension.kernel`, when present
-  (:func:`make_tension_model` picks it).
+* :class:`KernelTension`: the compiled closed loop of :mod:`fogwind.tension.kernel`
+  (the default; :func:`make_tension_model`).
 """
 
 from __future__ import annotations
@@ -27,6 +27,7 @@ from numba import njit
 
 from fogwind import units
 from fogwind.machine.params import TensionParams, UnitCalibration
+from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G
 from fogwind.machine.tension_states import TensionState
 
 S = TensionState
@@ -89,9 +90,9 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         return [Phase(UnitSettings(brake=False, supply_bias_Nm=pull, dancer_bias_N=off_bias), None)]
     if state == S.ACTIVE:
         t_set = g(set_tension_g if set_tension_g is not None else tension.set_tension_g)
-        servo = UnitSettings(loop1=True, brake=False, dancer_bias_N=2.0 * t_set, tension_set_N=t_set)
-        loops = replace(servo, loop2=True, dancer_bias_N=0.0, feedforward=feedforward)
-        return [Phase(servo, settle), Phase(loops, None)]
+        lower = _balanced_lowering(t_set)
+        loops = UnitSettings(loop1=True, loop2=True, brake=False, tension_set_N=t_set, feedforward=feedforward)
+        return [Phase(lower, settle), Phase(loops, None)]
     if state == S.RIDE:
         t_ride = g(cal.ride_spring_tension_g)
         pull = -t_ride * SUPPLY_RADIUS_M
@@ -101,11 +102,19 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         up = UnitSettings(brake=False, supply_bias_Nm=pull, dancer_bias_N=bias)
         return [Phase(up, settle), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_PREP:
-        lower = UnitSettings(loop1=True, brake=False, dancer_bias_N=2.0 * ride_set)
-        return [Phase(lower, settle), Phase(replace(lower, loop1=False, brake=True), None)]
+        lower = _balanced_lowering(ride_set)
+        return [Phase(lower, settle), Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_ACTIVE:
         return [Phase(UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set), None)]
     raise ValueError(state)  # pragma: no cover
+
+
+def _balanced_lowering(tension_N: float) -> UnitSettings:
+    """Brake off, loops off: the spool pulls back with ``tension_N`` and the dancer motor
+    pushes with twice that, so the dancer leaves the spring probe and comes to rest
+    near horizontal at ``tension_N`` (no servo transient: the kernel's loops started
+    from the probe ring into the end stops)."""
+    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=2.0 * tension_N)
 
 
 @dataclass
@@ -133,6 +142,8 @@ class TensionModel(Protocol):
     def break_fiber(self) -> None: ...
 
     def repair_fiber(self, tension_N: float) -> None: ...
+
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None: ...
 
     def snapshot(self) -> dict: ...
 
@@ -207,6 +218,7 @@ class EquilibriumTension:
         self.dt = tension.control_period_s
         self.tau = tension.time_constant_s
         self.state = np.array([tension_N, dancer_m, 0.0])
+        self.comp_error_N = 0.0
 
     def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
         fs = np.ascontiguousarray(fiber_speed, dtype=float)
@@ -221,15 +233,18 @@ class EquilibriumTension:
             return Block(t, t, t, float(self.state[1]), trace[:0], dtrace[:0])
         t_min, t_max, rows = _equilibrium_block(
             self.state, fs, self.dt, self.tau, float(s.brake), float(s.loop1), float(s.loop2),
-            s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N, x_target, max(decimation, 1), trace, dtrace)
+            s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N - self.comp_error_N, x_target, max(decimation, 1), trace, dtrace)
         return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows])
 
     def _dancer_target(self, s: UnitSettings) -> float:
         if s.loop1:
             return s.dancer_set_m
-        if not s.brake:  # spool pulls the dancer up against the spring probe
-            return PROBE_POSITION_M - max(0.0, (-2.0 * s.supply_bias_Nm / SUPPLY_RADIUS_M - s.dancer_bias_N
-                                                 - PROBE_PRELOAD_N) / PROBE_STIFFNESS_N_M)
+        if not s.brake:
+            net_up = -2.0 * s.supply_bias_Nm / SUPPLY_RADIUS_M - s.dancer_bias_N
+            if net_up <= 1e-9:       # balanced: the dancer settles at horizontal
+                return 0.0
+            # the spool pulls the dancer up against the spring probe
+            return PROBE_POSITION_M - max(0.0, (net_up - PROBE_PRELOAD_N) / PROBE_STIFFNESS_N_M)
         return float(self.state[1])
 
     def tension_N(self) -> float:
@@ -240,6 +255,10 @@ class EquilibriumTension:
 
     def break_fiber(self) -> None:
         self.state[2] = 1.0
+
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
+        """Gains do not enter the equilibrium; a compensation error shifts what loop 2 holds."""
+        self.comp_error_N = float(comp_error_N)
 
     def repair_fiber(self, tension_N: float) -> None:
         """After a splice: fiber whole again at ``tension_N`` (no-op when not broken)."""
@@ -253,6 +272,132 @@ class EquilibriumTension:
         self.state = np.array(snap["state"], dtype=float)
 
 
-def make_tension_model(tension: TensionParams, tension_N: float, dancer_m: float = 0.0) -> TensionModel:
-    """The tension model the twin uses for one unit (equilibrium until the kernel lands)."""
-    return EquilibriumTension(tension, tension_N, dancer_m)
+class KernelTension:
+    """One unit's closed loop on the compiled tension kernel (:mod:`fogwind.tension.kernel`).
+
+    Plant and controller structure: the chapter-4 calibration of the tension area
+    (``tension/calibration/chapter4.toml``: plant friction, PID filters and limits,
+    Gain 1, sample rate); loop gains: the channel's own (:meth:`configure`). Load-cell
+    noise: white, ``LOAD_CELL_NOISE_G`` std (thesis 4.3.1, at rest), plus the constant
+    thermal-compensation error of a wrong channel. Divergence raises
+    :class:`~fogwind.errors.DivergenceError` naming the machine time.
+    """
+
+    def __init__(self, tension_N: float, seed: int = 0, dancer_m: float = 0.0):
+        from fogwind.tension import kernel as K
+
+        self.K = K
+        self.plant, self.base = chapter4_calibration()
+        self.p_nominal = self.plant.to_array()
+        self.p = self.p_nominal.copy()
+        self.dt = self.base.dt
+        self.rng = np.random.default_rng(seed)
+        self.x = K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
+        self.x[K.K_XD] = dancer_m
+        self.broken = False
+        self.comp_error_N = 0.0
+        self._gains: dict[str, float] | None = None
+        self._c = None
+        self._c_decim = 0
+        self.configure({})
+
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
+        """Loop gains (``loop1_kp`` ... ``loop2_kd``) and the load-cell compensation error [N]."""
+        self.comp_error_N = float(comp_error_N)
+        if gains == self._gains and self._c is not None:
+            return
+        self._gains = dict(gains)
+        l1 = self.base.loop1.model_copy(update={k.removeprefix("loop1_"): v for k, v in gains.items() if k.startswith("loop1_")})
+        l2 = self.base.loop2.model_copy(update={k.removeprefix("loop2_"): v for k, v in gains.items() if k.startswith("loop2_")})
+        self.cfg = self.base.model_copy(update={"loop1": l1, "loop2": l2})
+        self._c = None
+
+    def _controller(self, decimation: int) -> np.ndarray:
+        if self._c is None or self._c_decim != decimation:
+            self._c = self.K.controller_array(self.cfg, self.plant, tension_limit_N=2.0, decimation=decimation)
+            self._c_decim = decimation
+        return self._c
+
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
+        from fogwind.errors import DivergenceError
+        from fogwind.tension.control import fiber_acceleration_from_profile
+
+        K = self.K
+        fs = np.ascontiguousarray(fiber_speed, dtype=float)
+        n = fs.shape[0]
+        if n == 0:
+            t = self.tension_N()
+            return Block(t, t, t, self.dancer_m(), np.zeros(0), np.zeros(0))
+        flags = K.settings_array(**settings.as_kwargs())
+        ff = fiber_acceleration_from_profile(fs, self.dt) if settings.feedforward else np.zeros(n)
+        noise = self.rng.normal(self.comp_error_N, units.gf_to_n(LOAD_CELL_NOISE_G), n)
+        c = self._controller(decimation)
+        out = K.output_buffer(n, decimation)
+        step0 = self.x[K.K_STEP]
+        rows, diverged = K.step_closed_loop(self.x, self.p, c, flags, fs, ff, noise, out)
+        if diverged >= 0:
+            raise DivergenceError(f"tension kernel diverged at step {int(step0) + diverged + 1} "
+                                  "(tension, spool speed or dancer travel out of range; check the gains)")
+        # rows are sampled before each step; min/max also see the state after the last step
+        trace = out[:rows, K.O_TTRUE]
+        dtrace = out[:rows, K.O_XD]
+        t_end = self.tension_N()
+        lo = min(float(trace.min()), t_end) if rows else t_end
+        hi = max(float(trace.max()), t_end) if rows else t_end
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace)
+
+    def tension_N(self) -> float:
+        k2 = self.p[self.K.pl.P_K2]
+        xk2 = self.x[self.K.K_XK2]
+        return float(k2 * xk2) if xk2 > 0 else 0.0
+
+    def dancer_m(self) -> float:
+        return float(self.x[self.K.K_XD])
+
+    def break_fiber(self) -> None:
+        """The fiber parts at the load cell: segment 2 carries nothing from now on."""
+        self.broken = True
+        self.p[self.K.pl.P_K2] = 0.0
+
+    def repair_fiber(self, tension_N: float) -> None:
+        if self.broken:
+            self.broken = False
+            self.p = self.p_nominal.copy()
+            step = self.x[self.K.K_STEP]
+            self.x = self.K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
+            self.x[self.K.K_STEP] = step
+
+    def snapshot(self) -> dict:
+        return {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
+
+    def restore(self, snap: dict) -> None:
+        self.x = np.array(snap["state"], dtype=float)
+        self.broken = bool(snap.get("broken", False))
+        self.p = self.p_nominal.copy()
+        if self.broken:
+            self.p[self.K.pl.P_K2] = 0.0
+
+
+def chapter4_calibration():
+    """(PlantParams, ControllerConfig) of the tension area's chapter-4 calibration."""
+    from fogwind.config import read_toml, validate
+    from fogwind.tension.control import ControllerConfig
+    from fogwind.tension.plant import PlantParams, load_plant_params
+    from fogwind.tension.simulate import calibration_path
+
+    path = calibration_path("chapter4")
+    data = read_toml(path)
+    base = load_plant_params().model_dump()
+    plant = validate(PlantParams, {**base, **data.get("plant", {})}, f"{path} [plant]")
+    cfg = validate(ControllerConfig, data.get("controller", {}), f"{path} [controller]")
+    return plant, cfg
+
+
+def make_tension_model(tension: TensionParams, tension_N: float, dancer_m: float = 0.0, *,
+                       kind: str = "kernel", seed: int = 0) -> TensionModel:
+    """The tension model of one unit: ``"kernel"`` (default) or ``"equilibrium"``."""
+    if kind == "kernel":
+        return KernelTension(tension_N, seed=seed, dancer_m=dancer_m)
+    if kind == "equilibrium":
+        return EquilibriumTension(tension, tension_N, dancer_m)
+    raise ValueError(f"unknown tension model {kind!r} (kernel, equilibrium)")

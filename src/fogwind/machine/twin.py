@@ -42,7 +42,7 @@ POSE_TOL_M = 0.5e-3
 POSE_TOL_RAD = units.deg_to_rad(0.2)
 ARC_STEP_RAD = units.deg_to_rad(15.0)
 SHAFT_X_HALF = 0.2       # main shaft rod extent along x [m]
-SHAFT_ROD_RADIUS = 0.012
+SHAFT_ROD_RADIUS = 0.006
 
 
 @dataclass
@@ -74,7 +74,7 @@ class Twin:
     """
 
     def __init__(self, params: MachineParams | None = None, sink: EventSink | None = None,
-                 signal_sink: Callable[[dict], None] | None = None, seed: int = 0):
+                 signal_sink: Callable[[dict], None] | None = None, seed: int = 0, tension_model: str = "kernel"):
         self.p = params or load_machine_params()
         self.sink = sink if sink is not None else ListSink()
         self.signal_sink = signal_sink
@@ -88,7 +88,8 @@ class Twin:
         self.shaft = Shaft(self.p.shaft)
         self.clamps = {1: RideClamp(1, self.p.ride_clamp), 2: RideClamp(2, self.p.ride_clamp)}
         self.wiring = Wiring(self.p.wiring)
-        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i)) for i, n in enumerate(UNIT_NAMES)}
+        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), tension_model)
+                      for i, n in enumerate(UNIT_NAMES)}
         g = self.p.supply_unit
         self.shape = UnitShape(units.mm_to_m(g.half_length_mm), units.mm_to_m(g.depth_mm),
                                units.mm_to_m(g.half_height_mm), units.mm_to_m(g.head_depth_mm))
@@ -879,8 +880,11 @@ class Twin:
         return any(not f.applied and f.at_s <= self.time_s + 1e-12 for f in self.faults)
 
     def _run_block(self, w: np.ndarray) -> dict:
-        return {name: u.model.advance(self._settings_of(u), self._fiber_speed(name, w), self.decim)
-                for name, u in self.units.items()}
+        out = {}
+        for name, u in self.units.items():
+            u.configure_channel(self._channel_cal(name))
+            out[name] = u.model.advance(self._settings_of(u), self._fiber_speed(name, w), self.decim)
+        return out
 
     def _measured(self, name: str, true_g: np.ndarray, theta: np.ndarray, w_dps: np.ndarray) -> np.ndarray:
         u = self.units[name]
@@ -896,14 +900,15 @@ class Twin:
             r[0] = min(r[0], units.n_to_gf(b.tension_min_N))
             r[1] = max(r[1], units.n_to_gf(b.tension_max_N))
         if self.signal_sink is not None and m:
-            idx = np.arange(0, m, self.decim)
+            L = min([len(range(0, m, self.decim))] + [b.trace_N.shape[0] for b in blocks.values()])
+            idx = np.arange(0, m, self.decim)[:L]
             sig = {"t_s": self.time_s + idx * self.dt, "theta_rad": ang[idx],
                    "shaft_dps": units.rads_to_dps(w[idx])}
             for name, b in blocks.items():
-                tg = units.n_to_gf(b.trace_N[:idx.shape[0]])
+                tg = units.n_to_gf(b.trace_N[:L])
                 sig[f"tension_{name}_g"] = tg
                 sig[f"load_cell_{name}_g"] = self._measured(name, tg, ang[idx], units.rads_to_dps(w[idx]))
-                sig[f"dancer_{name}_mm"] = units.m_to_mm(b.dancer_trace_m[:idx.shape[0]])
+                sig[f"dancer_{name}_mm"] = units.m_to_mm(b.dancer_trace_m[:L])
             self.signal_sink(sig)
         if m:
             self.shaft.angle = float(ang[-1])
@@ -926,10 +931,10 @@ class Twin:
         for t_det, kind, target, onset in self._pending_detect:
             if t_det < self.time_s + m * self.dt:
                 consider(int(math.ceil((t_det - self.time_s) / self.dt - 1e-9)), kind, target, onset)
-        idx = np.arange(0, m, self.decim)
+        L = min([len(range(0, m, self.decim))] + [b.trace_N.shape[0] for b in blocks.values()])
+        idx = np.arange(0, m, self.decim)[:L]
         for name, b in blocks.items():
-            u = self.units[name]
-            tg = units.n_to_gf(b.trace_N[:idx.shape[0]])
+            tg = units.n_to_gf(b.trace_N[:L])
             meas = self._measured(name, tg, ang[idx], units.rads_to_dps(w[idx]))
             checks = [
                 ("load_cell_nan", np.isnan(meas), fp.detect_nan_s),
@@ -937,8 +942,8 @@ class Twin:
                 ("load_cell_stuck", np.concatenate([[False], np.diff(meas) == 0.0]), fp.detect_stuck_s),
                 ("fiber_break", meas < tp.min_tension_g, fp.detect_fiber_break_s),
                 ("over_tension", meas > tp.max_tension_g, fp.detect_fiber_break_s),
-                ("dancer_end_stop", (b.dancer_trace_m[:idx.shape[0]] <= TRAVEL_MIN_M + fl.END_STOP_MARGIN_M)
-                 | (b.dancer_trace_m[:idx.shape[0]] >= TRAVEL_MAX_M - fl.END_STOP_MARGIN_M), fp.detect_end_stop_s),
+                ("dancer_end_stop", (b.dancer_trace_m[:L] <= TRAVEL_MIN_M + fl.END_STOP_MARGIN_M)
+                 | (b.dancer_trace_m[:L] >= TRAVEL_MAX_M - fl.END_STOP_MARGIN_M), fp.detect_end_stop_s),
             ]
             for kind, mask, latency in checks:
                 key = (name, kind)
@@ -995,13 +1000,13 @@ class Twin:
         sh_max = self.shaft.max_speed / self.shaft.max_accel
         ax_max = max(ax.max_speed / ax.max_accel for ax in self.axes.axes.values())
         bound = fl.safe_state_bound(kind, self.p.faults, sh_max, ax_max, self.dt * self.decim)
-        report = {"kind": kind, "target": target, "action": label, "time_s": onset, "detected_s": t_detect,
+        report = {"kind": kind, "target": target, "action": label, "onset_s": onset, "detected_s": t_detect,
                   "safe_s": t_safe, "time_to_safe_s": t_safe - onset, "bound_s": bound,
                   "within_bound": t_safe - onset <= bound + 1e-9,
                   "theta_deg": units.rad_to_deg(self.shaft.angle)}
         self.fault = report
         self._emit("fault", **{("fault" if k == "kind" else k): v for k, v in report.items()})
-        self._emit("safe_state", kind=kind, shaft_dps=0.0, units={n: "OFF" for n in self.units},
+        self._emit("safe_state", fault=kind, shaft_dps=0.0, units={n: "OFF" for n in self.units},
                    brakes_on=all(u.settings.brake for u in self.units.values()))
         raise FaultStop(report)
 
