@@ -1,0 +1,53 @@
+"""``fogwind calibrate ride``: the open-loop ride calibration of thesis 3.5."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+calibrate_app = typer.Typer(help="Machine calibrations on the digital twin.", no_args_is_help=True)
+
+
+@calibrate_app.command("ride")
+def calibrate_ride_cmd(
+    unit: str = typer.Option("A", "--unit", help="Supply unit to calibrate: A or B."),
+    channel: Optional[str] = typer.Option(None, "--channel", help="Control channel it is wired to (default: its own)."),
+    machine: Optional[Path] = typer.Option(None, "--machine", help="Machine parameter TOML (default: the shipped one)."),
+    seed: Optional[int] = typer.Option(None, "--seed", help="Noise seed (default: ride_calibration.seed)."),
+    plot: Optional[Path] = typer.Option(None, "--plot", help="Write the repeatability/accuracy/residual figure (PNG)."),
+    json_output: bool = typer.Option(False, "--json", help="Print the report as JSON."),
+):
+    """Fit dancer-motor command against load-cell tension (unit stationary), then report
+    open-loop repeatability and accuracy over set points 1 g apart, and the ride
+    load-cell residuals after eq. 4 and eq. 5."""
+    from fogwind.errors import InputError
+    from fogwind.machine.params import UNIT_NAMES, load_machine_params
+    from fogwind.machine.ride_calibration import calibrate_ride
+
+    for name, value in (("--unit", unit), ("--channel", channel)):
+        if value is not None and value not in UNIT_NAMES:
+            raise InputError(f"calibrate ride: {name} must be A or B (got {value!r})")
+    params = load_machine_params(machine)
+    report = calibrate_ride(params, unit, channel, seed=seed)
+    if plot is not None:
+        from fogwind.machine.plots import plot_ride_calibration
+
+        plot_ride_calibration(report, params, plot)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        payload = report.to_json()
+        if plot is not None:
+            payload["plot"] = str(plot)
+        print_json(payload)
+    else:
+        typer.echo(report.render_text())
+        if plot is not None:
+            typer.echo(f"  figure: {plot}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``fogwind calibrate ...`` to the root CLI."""
+    app.add_typer(calibrate_app, name="calibrate")
