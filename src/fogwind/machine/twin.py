@@ -311,7 +311,12 @@ class Twin:
         self._move_si(action, goal)
 
     def _move_si(self, action: str, goal: dict[str, float]) -> None:
-        start = self.axes.pose()
+        plan = self._plan_move(action, self.axes.pose(), goal)
+        if plan is not None:
+            self._execute_move(action, *plan)
+
+    def _plan_move(self, action: str, start: dict[str, float], goal: dict[str, float]):
+        """Check a move from ``start``; returns ``(start, end, moving)`` or None (no motion)."""
         moving = [n for n, v in goal.items() if abs(v - start[n]) > 0.0]
         for n in moving:
             reason = self.axes[n].not_ready_reason()
@@ -321,11 +326,14 @@ class Twin:
             if reason:
                 self._refuse(action, reason)
         if not moving:
-            return
+            return None
         self._refuse_if_coupled_and_clamped(action)
         end = dict(start)
         end.update(goal)
         self._check_motion(action, start, end)
+        return start, end, moving
+
+    def _execute_move(self, action: str, start: dict[str, float], end: dict[str, float], moving: list[str]) -> None:
         prof, deltas = self.axes.profile(end)
         motion = _Motion("move", start, deltas, prof)
         self._advance(self._shaft_hold(prof.t_total), label=action, motion=motion)
@@ -348,8 +356,14 @@ class Twin:
         if pose not in targets:
             self._refuse(action, "unknown pose (active, dock1, dock2, home)")
         self._require_ready(action)
-        for leg in self._legs(targets[pose]()):
-            self._move_si(action, leg)
+        plans, pose_now = [], self.axes.pose()
+        for leg in self._legs(targets[pose]()):   # check every leg before the first moves
+            plan = self._plan_move(action, pose_now, leg)
+            if plan is not None:
+                plans.append(plan)
+                pose_now = plan[1]
+        for plan in plans:
+            self._execute_move(action, *plan)
 
     def _legs(self, goal: dict[str, float]) -> list[dict[str, float]]:
         cur = self.axes.pose()
@@ -402,9 +416,9 @@ class Twin:
                 self._refuse(action, f"unit {name} rides on the turning shaft; {new.value} releases its brake")
         if new == S.ACTIVE and not (u.coupled and u.clamp is None):
             self._refuse(action, f"unit {name} is not on the positioning system in the payout position")
-        if new == S.RIDE and not u.coupled:
+        if new == S.RIDE and u.state in (S.ACTIVE, S.PASSIVE) and not u.coupled:
             self._refuse(action, f"unit {name} is not held by the payout coupler (RIDE is set before it lets go)")
-        if new in RIDE_SIDE:
+        if new in RIDE_SIDE or (new == S.RIDE and u.state in RIDE_SIDE and not u.coupled):
             if u.clamp is None:
                 self._refuse(action, f"unit {name} is not clamped on a ride clamp")
             if not self.detected(u.clamp):
