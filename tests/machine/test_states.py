@@ -129,7 +129,8 @@ def test_ride_prep_lowers_dancer_and_ride_active_holds_open_loop(ready, params):
     _goto_ride_side(ready)
     b = ready.units["B"]
     ready.set_tension_state("B", "RIDE_PREP")
-    assert b.settings.brake and abs(b.model.dancer_m()) < 2e-3
+    # off the spring probe, near horizontal (coulomb friction holds it within a few mm)
+    assert b.settings.brake and abs(b.model.dancer_m()) < 4e-3 and b.model.dancer_m() > PROBE_POSITION_M + 2e-3
     ready.set_tension_state("B", "RIDE_ACTIVE")
     assert b.settings.brake and not b.settings.loop2 and b.settings.dancer_bias_N > 0
     t = units.n_to_gf(b.model.tension_N())

@@ -86,27 +86,31 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
     if state == S.OFF:
         return [Phase(UnitSettings(brake=True, dancer_bias_N=off_bias), None)]
     if state == S.PASSIVE:
-        pull = -g(cal.passive_tension_g) * SUPPLY_RADIUS_M
-        return [Phase(UnitSettings(brake=False, supply_bias_Nm=pull, dancer_bias_N=off_bias), None)]
+        passive = _probe_pull(g(cal.passive_tension_g), off_bias)
+        return [Phase(passive, settle), Phase(passive, None)]
     if state == S.ACTIVE:
         t_set = g(set_tension_g if set_tension_g is not None else tension.set_tension_g)
         lower = _balanced_lowering(t_set)
         loops = UnitSettings(loop1=True, loop2=True, brake=False, tension_set_N=t_set, feedforward=feedforward)
         return [Phase(lower, settle), Phase(loops, None)]
     if state == S.RIDE:
-        t_ride = g(cal.ride_spring_tension_g)
-        pull = -t_ride * SUPPLY_RADIUS_M
-        # the dancer motor carries what the spring does not, so the dancer rests just on
-        # the spring probe (RIDE_PROBE_MARGIN_N of probe compression) inside its travel
-        bias = max(off_bias, 2.0 * t_ride - PROBE_PRELOAD_N - RIDE_PROBE_MARGIN_N)
-        up = UnitSettings(brake=False, supply_bias_Nm=pull, dancer_bias_N=bias)
+        up = _probe_pull(g(cal.ride_spring_tension_g), off_bias)
         return [Phase(up, settle), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_PREP:
         lower = _balanced_lowering(ride_set)
         return [Phase(lower, settle), Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_ACTIVE:
-        return [Phase(UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set), None)]
+        hold = UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set)
+        return [Phase(hold, settle), Phase(hold, None)]
     raise ValueError(state)  # pragma: no cover
+
+
+def _probe_pull(tension_N: float, off_bias_N: float) -> UnitSettings:
+    """Brake off, loops off: the spool pulls back with ``tension_N``; the dancer motor
+    carries what the spring probe does not, so the dancer rests just on the probe
+    (``RIDE_PROBE_MARGIN_N`` of probe compression), inside its travel."""
+    bias = max(off_bias_N, 2.0 * tension_N - PROBE_PRELOAD_N - RIDE_PROBE_MARGIN_N)
+    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=bias)
 
 
 def _balanced_lowering(tension_N: float) -> UnitSettings:
