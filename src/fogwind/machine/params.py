@@ -127,7 +127,7 @@ class RideLoadCellParams(StrictModel):
     c_g_per_dps2: float
     k_g_per_dps: float
     ripple_g: float = Field(ge=0)
-    ripple_g_per_dps: float = Field(ge=0)
+    ripple_exponent: float = Field(gt=0)
     noise_std_g: float = Field(ge=0)
     sample_rate_hz: float = Field(gt=0)
 

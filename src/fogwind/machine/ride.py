@@ -7,7 +7,7 @@ twin's reading, in gram-force, added to the true fiber tension::
     m (cos theta - 1) + c w^2 + k w cos(theta + pi/4) + r(w) sin(2 theta + 0.6) + noise
 
 with ``theta`` the unit's orientation (0 upright) [rad], ``w`` its rotation rate [dps],
-``r(w) = ripple_g + ripple_g_per_dps |w|`` the part no compensation term models
+``r(w) = ripple_g (|w| / 100 dps)^ripple_exponent`` the part no compensation term models
 (wheel eccentricity and misalignment) and white noise of ``noise_std_g``. Eq. 4
 removes the first two terms, eq. 5 also the third. The ripple and noise constants are
 the twin's calibration, set so the residuals match Fig. 3.5 / 3.6.
@@ -27,7 +27,7 @@ def guide_wheel_load_g(theta, w_dps, p: RideLoadCellParams, rng: np.random.Gener
     w = np.asarray(w_dps, dtype=float)
     load = (p.m_g * (np.cos(theta) - 1.0) + p.c_g_per_dps2 * w**2
             + p.k_g_per_dps * w * np.cos(theta + np.pi / 4)
-            + (p.ripple_g + p.ripple_g_per_dps * np.abs(w)) * np.sin(2.0 * theta + 0.6))
+            + p.ripple_g * (np.abs(w) / 100.0) ** p.ripple_exponent * np.sin(2.0 * theta + 0.6))
     if rng is not None and p.noise_std_g > 0:
         load = load + rng.normal(0.0, p.noise_std_g, size=np.shape(load))
     return load
