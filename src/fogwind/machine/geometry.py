@@ -81,12 +81,40 @@ def _obb_overlap(c1, R1, e1, c2, R2, e2, tol):
         for j in range(3):
             j1 = (j + 1) % 3
             j2 = (j + 2) % 3
+            norm2 = 1.0 - Rm[i, j] * Rm[i, j]   # |A_i x B_j|^2
+            if norm2 < 1e-12:                   # parallel edges: no new axis
+                continue
             ra = e1[i1] * AR[i2, j] + e1[i2] * AR[i1, j]
             rb = e2[j1] * AR[i, j2] + e2[j2] * AR[i, j1]
             tl = abs(t0[i2] * Rm[i1, j] - t0[i1] * Rm[i2, j])
-            if tl > ra + rb - tol:
+            if tl > ra + rb - tol * np.sqrt(norm2):
                 return False
     return True
+
+
+@njit(cache=True)
+def first_hit(P, RS, local_c, halves, oc, oR, oh, tol):
+    """First (sample, part, obstacle) that overlaps, or (-1, -1, -1).
+
+    Sample ``i`` places the carried parts (centers ``local_c`` in the coupler frame,
+    half extents ``halves``) at position ``P[i]`` with rotation ``RS[i]``; obstacles are
+    world boxes (centers ``oc``, rotations ``oR``, half extents ``oh``). Kept in this
+    module with :func:`_obb_overlap` so numba's cache sees both (it does not track
+    changes in functions imported from other modules).
+    """
+    n = P.shape[0]
+    k = local_c.shape[0]
+    m = oc.shape[0]
+    c = np.empty(3)
+    for i in range(n):
+        R = RS[i]
+        for j in range(k):
+            for r in range(3):
+                c[r] = P[i, r] + R[r, 0] * local_c[j, 0] + R[r, 1] * local_c[j, 1] + R[r, 2] * local_c[j, 2]
+            for l in range(m):
+                if _obb_overlap(c, R, halves[j], oc[l], oR[l], oh[l], tol):
+                    return i, j, l
+    return -1, -1, -1
 
 
 def obb_overlap(b1: Box, b2: Box, tol: float = TOUCH_TOL_M) -> bool:

@@ -13,10 +13,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from fogwind import units
-from fogwind.machine.geometry import TOUCH_TOL_M, Box, _obb_overlap, aligned, rot_x, rot_z
+from fogwind.machine.geometry import TOUCH_TOL_M, Box, aligned, first_hit, rot_x, rot_z
 
 MAX_STEP_M = 1e-3
 MAX_STEP_RAD = units.deg_to_rad(0.25)
@@ -46,24 +45,6 @@ def n_samples(start: dict[str, float], end: dict[str, float]) -> int:
     return max(2, int(math.ceil(max(dl / MAX_STEP_M, dr / MAX_STEP_RAD))) + 1)
 
 
-@njit(cache=True)
-def _first_hit(P, RS, local_c, halves, oc, oR, oh, tol):
-    """First (sample, part, obstacle) that overlaps, or (-1, -1, -1)."""
-    n = P.shape[0]
-    k = local_c.shape[0]
-    m = oc.shape[0]
-    c = np.empty(3)
-    for i in range(n):
-        R = RS[i]
-        for j in range(k):
-            for r in range(3):
-                c[r] = P[i, r] + R[r, 0] * local_c[j, 0] + R[r, 1] * local_c[j, 1] + R[r, 2] * local_c[j, 2]
-            for l in range(m):
-                if _obb_overlap(c, R, halves[j], oc[l], oR[l], oh[l], tol):
-                    return i, j, l
-    return -1, -1, -1
-
-
 def check_path(start: dict[str, float], end: dict[str, float], parts: list[Box],
                obstacles: list[Box]) -> Interference | None:
     """Check the joint-space line ``start -> end`` (SI poses) for interference.
@@ -84,7 +65,7 @@ def check_path(start: dict[str, float], end: dict[str, float], parts: list[Box],
     oc = np.stack([o.center for o in obstacles])
     oR = np.stack([o.R for o in obstacles])
     oh = np.stack([o.half for o in obstacles])
-    i, j, l = _first_hit(P, RS, local_c, halves, oc, oR, oh, TOUCH_TOL_M)
+    i, j, l = first_hit(P, RS, local_c, halves, oc, oR, oh, TOUCH_TOL_M)
     if i < 0:
         return None
     pose = {k: float(q[k][i]) for k in keys}
