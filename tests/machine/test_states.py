@@ -121,7 +121,7 @@ def test_state_behaviour_matches_thesis(ready, params):
     assert a.model.dancer_m() <= PROBE_POSITION_M + 1e-4
     # OFF: brake on, the dancer motor keeps a small bias (never disabled)
     tw.set_tension_state("A", "OFF")
-    assert a.settings.brake and a.settings.dancer_bias_N == pytest.approx(units.gf_to_n(a.cal.off_dancer_bias_g))
+    assert a.settings.brake and a.settings.dancer_bias_N >= units.gf_to_n(a.cal.off_dancer_bias_g)
     assert units.n_to_gf(a.model.tension_N()) > params.tension.min_tension_g
 
 

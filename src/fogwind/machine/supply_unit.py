@@ -50,6 +50,7 @@ class SupplyUnit:
         self.ride_fit: RideFit | None = None
         off_bias_t = units.gf_to_n(self.cal.off_dancer_bias_g) / 2.0
         self.model = make_tension_model(params.tension, off_bias_t, kind=model, seed=int(rng.integers(1 << 31)))
+        self.settings = UnitSettings()
         self.settings = self.phases(TensionState.OFF, self.cal)[-1].settings
         self.coupled = False
         self.clamp: int | None = None
@@ -64,7 +65,8 @@ class SupplyUnit:
         if state == TensionState.RIDE_ACTIVE:
             ride_g = self.open_loop_tension_g(channel_cal)
         return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
-                            ride_command_g=ride_g, feedforward=self.feedforward)
+                            ride_command_g=ride_g, feedforward=self.feedforward,
+                            held_bias_N=self.settings.dancer_bias_N)
 
     def configure_channel(self, channel_cal: UnitCalibration) -> None:
         """Run the loops with ``channel_cal``'s gains (plus overrides) and thermal compensation."""

@@ -71,20 +71,22 @@ class Phase:
 
 def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams,
                  *, set_tension_g: float | None = None, ride_command_g: float | None = None,
-                 feedforward: bool = False) -> list[Phase]:
+                 feedforward: bool = False, held_bias_N: float = 0.0) -> list[Phase]:
     """Kernel settings that realise ``state`` with the calibration ``cal`` of a channel.
 
     ``cal`` is the calibration of the CONTROL CHANNEL the unit is wired to (its own on a
     correct wiring; the other unit's when wired wrongly). ``ride_command_g`` is the
     calibrated open-loop dancer tension command of RIDE_ACTIVE (default: the ride set
-    tension).
+    tension). ``held_bias_N`` is the dancer bias in force before the change: OFF keeps
+    it if it is above the small OFF bias (dropping it with the brake on would let the
+    spring probe pull the dancer into its top stop).
     """
     g = units.gf_to_n
     off_bias = g(cal.off_dancer_bias_g)
     ride_set = g(ride_command_g if ride_command_g is not None else tension.ride_tension_g)
     settle = tension.settle_s
     if state == S.OFF:
-        return [Phase(UnitSettings(brake=True, dancer_bias_N=off_bias), None)]
+        return [Phase(UnitSettings(brake=True, dancer_bias_N=max(off_bias, held_bias_N)), None)]
     if state == S.PASSIVE:
         passive = _probe_pull(g(cal.passive_tension_g), off_bias)
         return [Phase(passive, settle), Phase(passive, None)]
@@ -181,10 +183,13 @@ def _equilibrium_tension(x_d, brake, loop1, loop2, bias_s, bias_d, t_set):
 @njit(cache=True)
 def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s, bias_d, t_set,
                        x_target, decim, trace, dtrace):
-    """Advance ``state = [tension_N, x_d, broken]``; returns (min, max, rows)."""
+    """Advance ``state = [tension_N, x_d, broken, step]``; returns (min, max, rows).
+
+    Rows are recorded at global step multiples of ``decim`` (as the kernel does)."""
     t = state[0]
     x = state[1]
     broken = state[2] > 0.5
+    step0 = int(state[3])
     a = dt / (tau + dt)
     t_min = 1e300
     t_max = -1e300
@@ -203,25 +208,26 @@ def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s,
             t_min = t
         if t > t_max:
             t_max = t
-        if i % decim == 0:
+        if (step0 + i) % decim == 0:
             trace[rows] = t
             dtrace[rows] = x
             rows += 1
     state[0] = t
     state[1] = x
+    state[3] = step0 + fiber_speed.shape[0]
     return t_min, t_max, rows
 
 
 class EquilibriumTension:
     """Quasi-static tension model of one unit (see module docstring).
 
-    State: ``[tension_N, dancer_position_m, fiber_broken]``.
+    State: ``[tension_N, dancer_position_m, fiber_broken, step]``.
     """
 
     def __init__(self, tension: TensionParams, tension_N: float, dancer_m: float = 0.0):
         self.dt = tension.control_period_s
         self.tau = tension.time_constant_s
-        self.state = np.array([tension_N, dancer_m, 0.0])
+        self.state = np.array([tension_N, dancer_m, 0.0, 0.0])
         self.comp_error_N = 0.0
 
     def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
@@ -267,13 +273,15 @@ class EquilibriumTension:
     def repair_fiber(self, tension_N: float) -> None:
         """After a splice: fiber whole again at ``tension_N`` (no-op when not broken)."""
         if self.state[2] > 0.5:
-            self.state[:] = (tension_N, 0.0, 0.0)
+            self.state[:3] = (tension_N, 0.0, 0.0)
 
     def snapshot(self) -> dict:
         return {"model": "equilibrium", "state": self.state.tolist()}
 
     def restore(self, snap: dict) -> None:
+        step = self.state[3]
         self.state = np.array(snap["state"], dtype=float)
+        self.state[3] = step
 
 
 class KernelTension:
@@ -375,7 +383,10 @@ class KernelTension:
         return {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
 
     def restore(self, snap: dict) -> None:
+        """Back to a snapshot's physical state; the step counter keeps running (time goes on)."""
+        step = self.x[self.K.K_STEP]
         self.x = np.array(snap["state"], dtype=float)
+        self.x[self.K.K_STEP] = step
         self.broken = bool(snap.get("broken", False))
         self.p = self.p_nominal.copy()
         if self.broken:

@@ -80,6 +80,7 @@ class Twin:
         self.signal_sink = signal_sink
         self.rng = np.random.default_rng(seed)
         self.time_s = 0.0
+        self.step = 0                           # control periods since the twin started
         self.dt = self.p.tension.control_period_s
         self.decim = max(1, int(round(1.0 / (SIGNAL_RATE_HZ * self.dt))))
         self.axes = PositioningSystem(self.p.axes)
@@ -914,8 +915,9 @@ class Twin:
             r[0] = min(r[0], units.n_to_gf(b.tension_min_N))
             r[1] = max(r[1], units.n_to_gf(b.tension_max_N))
         if self.signal_sink is not None and m:
-            L = min([len(range(0, m, self.decim))] + [b.trace_N.shape[0] for b in blocks.values()])
-            idx = np.arange(0, m, self.decim)[:L]
+            idx = self._signal_index(m)
+            L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
+            idx = idx[:L]
             sig = {"t_s": self.time_s + idx * self.dt, "theta_rad": ang[idx],
                    "shaft_dps": units.rads_to_dps(w[idx])}
             for name, b in blocks.items():
@@ -927,6 +929,11 @@ class Twin:
         if m:
             self.shaft.angle = float(ang[-1])
         self.time_s += m * self.dt
+        self.step += m
+
+    def _signal_index(self, m: int) -> np.ndarray:
+        """Indices in a block of ``m`` periods of the 500 Hz samples (global step multiples)."""
+        return np.arange((-self.step) % self.decim, m, self.decim)
 
     def _monitor(self, blocks: dict, w: np.ndarray, m: int):
         """Earliest detection in this block: (sample index, kind, target, onset time) or None."""
@@ -945,8 +952,9 @@ class Twin:
         for t_det, kind, target, onset in self._pending_detect:
             if t_det < self.time_s + m * self.dt:
                 consider(int(math.ceil((t_det - self.time_s) / self.dt - 1e-9)), kind, target, onset)
-        L = min([len(range(0, m, self.decim))] + [b.trace_N.shape[0] for b in blocks.values()])
-        idx = np.arange(0, m, self.decim)[:L]
+        idx = self._signal_index(m)
+        L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
+        idx = idx[:L]
         for name, b in blocks.items():
             tg = units.n_to_gf(b.trace_N[:L])
             meas = self._measured(name, tg, ang[idx], units.rads_to_dps(w[idx]))
@@ -1014,7 +1022,9 @@ class Twin:
         sh_max = self.shaft.max_speed / self.shaft.max_accel
         ax_max = max(ax.max_speed / ax.max_accel for ax in self.axes.axes.values())
         bound = fl.safe_state_bound(kind, self.p.faults, sh_max, ax_max, self.dt * self.decim)
-        report = {"kind": kind, "target": target, "action": label, "onset_s": onset, "detected_s": t_detect,
+        injected = [f.at_s for f in self.faults if f.applied and f.kind == kind]
+        report = {"kind": kind, "target": target, "action": label,
+                  "injected_s": injected[-1] if injected else None, "onset_s": onset, "detected_s": t_detect,
                   "safe_s": t_safe, "time_to_safe_s": t_safe - onset, "bound_s": bound,
                   "within_bound": t_safe - onset <= bound + 1e-9,
                   "theta_deg": units.rad_to_deg(self.shaft.angle)}

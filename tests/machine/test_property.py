@@ -1,0 +1,90 @@
+"""Property tests over random action sequences: whatever the operator does, the fiber is
+never slack and never over the maximum, and a refused action changes nothing."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from fogwind.machine.refusals import FaultStop, Refusal
+from fogwind.machine.tension_states import TensionState
+
+STATES = [s.value for s in TensionState]
+unit = st.sampled_from(["A", "B"])
+action = st.one_of(
+    st.tuples(st.just("state"), unit, st.sampled_from(STATES)),
+    st.tuples(st.just("wind"), st.floats(0.2, 3.0), st.floats(20.0, 200.0)),
+    st.tuples(st.just("spin"), st.floats(10.0, 200.0)),
+    st.tuples(st.just("stop")),
+    st.tuples(st.just("dwell"), st.floats(0.0, 2.0)),
+    st.tuples(st.just("goto"), st.sampled_from(["active", "dock1", "dock2"])),
+    st.tuples(st.sampled_from(["clamp", "unclamp", "couple", "decouple"]), unit),
+    st.tuples(st.just("tension"), unit, st.floats(1.0, 20.0)),
+    st.tuples(st.just("relays"), st.booleans()),
+    st.tuples(st.just("build"), st.floats(0.0, 8.0)),
+)
+
+
+def _do(tw, act):
+    kind = act[0]
+    if kind == "state":
+        tw.set_tension_state(act[1], act[2])
+    elif kind == "wind":
+        tw.wind(act[1], act[2])
+    elif kind == "spin":
+        tw.spin(act[1])
+    elif kind == "stop":
+        tw.stop_shaft()
+    elif kind == "dwell":
+        tw.dwell(act[1])
+    elif kind == "goto":
+        tw.goto(act[1])
+    elif kind == "tension":
+        tw.set_tension(act[1], act[2])
+    elif kind == "relays":
+        tw.set_ride_relays(act[1])
+    elif kind == "build":
+        tw.set_coil_build(act[1])
+    else:
+        getattr(tw, kind)(act[1])
+
+
+# a script that makes swaps likely: the sequence of a real swap, mixed into random actions
+SWAP = [("state", "A", "RIDE"), ("goto", "dock1"), ("clamp", "A"), ("decouple", "A"),
+        ("state", "A", "RIDE_PREP"), ("state", "A", "RIDE_ACTIVE"), ("goto", "dock2"), ("couple", "B"),
+        ("unclamp", "B"), ("goto", "active"), ("state", "B", "PASSIVE"), ("state", "B", "ACTIVE"),
+        ("wind", 1.0, 90.0)]
+
+
+@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(actions=st.lists(action, min_size=1, max_size=10), mix=st.lists(st.booleans(), min_size=13, max_size=13))
+def test_fiber_in_band_and_refusals_change_nothing(params, snapshot_of, actions, mix):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from conftest import make_ready
+
+    tw = make_ready(params)
+    script = []
+    it = iter(actions)
+    for step, use_random in zip(SWAP, mix):
+        if use_random:
+            script.extend([a for a in [next(it, None)] if a is not None])
+        script.append(step)
+    script.extend(it)
+    lo, hi = params.tension.min_tension_g, params.tension.max_tension_g
+    for act in script:
+        before = snapshot_of(tw)
+        try:
+            _do(tw, act)
+        except Refusal:
+            assert snapshot_of(tw) == before, act
+        except FaultStop as exc:
+            rep = exc.report
+            assert rep["within_bound"], rep
+            assert tw.shaft.speed == 0.0 and all(u.state is TensionState.OFF for u in tw.units.values())
+            tw.clear_faults()
+        bad = [r for r in tw.tension_record if not (lo < r["min_g"] and r["max_g"] < hi)]
+        assert not bad, (act, bad)

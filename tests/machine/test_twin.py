@@ -1,0 +1,112 @@
+"""The twin as a whole: Backend protocol, a full swap cycle, events, signals, checkpoints."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from fogwind.machine.backend import Backend
+from fogwind.machine.events import ListSink
+from fogwind.machine.twin import Twin
+
+
+def test_twin_implements_the_backend_protocol(params):
+    tw = Twin(params)
+    assert isinstance(tw, Backend)
+    import inspect
+
+    for name, member in inspect.getmembers(Backend, inspect.isfunction):
+        if not name.startswith("_"):
+            assert callable(getattr(tw, name)), name
+
+
+def test_quadrupole_swap_cycle(ready, params, do_swap):
+    """Layer A, swap, layers B, swap, layer A: tension in band throughout, every event logged."""
+    tw = ready
+    sig = []
+    tw.signal_sink = sig.append
+    tw.wind(3.0, 90, pitch_mm=0.2)
+    do_swap(tw, "A", 1, "B", 2)
+    assert tw.active_unit() == "B" and tw.riding_units() == ["A"]
+    assert tw.units["A"].state.value == "RIDE_ACTIVE"
+    tw.wind(2.0, 90, pitch_mm=-0.2)
+    do_swap(tw, "B", 2, "A", 1)
+    assert tw.active_unit() == "A" and tw.riding_units() == ["B"]
+    tw.wind(1.0, 90)
+    lo, hi = params.tension.min_tension_g, params.tension.max_tension_g
+    assert all(lo < r["min_g"] <= r["max_g"] < hi for r in tw.tension_record)
+    kinds = tw.sink.kinds()
+    for k in ("dio_flash", "home", "move", "tension_state", "clamp", "decouple", "couple", "unclamp", "wind"):
+        assert k in kinds, k
+    assert "refusal" not in kinds and "fault" not in kinds
+    times = [e["time_s"] for e in tw.sink.events]
+    assert times == sorted(times)
+    # 500 Hz signals, both units, contiguous in time
+    t = np.concatenate([s["t_s"] for s in sig])
+    assert np.allclose(np.diff(t), 0.002, atol=1e-9)
+    for key in ("tension_A_g", "tension_B_g", "load_cell_A_g", "load_cell_B_g", "dancer_A_mm", "dancer_B_mm",
+                "theta_rad", "shaft_dps"):
+        assert sum(s[key].shape[0] for s in sig) == t.shape[0]
+    wound = np.concatenate([s["shaft_dps"] for s in sig])
+    assert np.sum(wound) * 0.002 / 360.0 == pytest.approx(6.0, abs=0.01)
+
+
+def test_checkpoint_round_trip_is_json_and_exact(ready):
+    cp = ready.checkpoint("after layer 0")
+    text = json.dumps(cp)
+    ready.wind(2, 90)
+    ready.restore(json.loads(text))
+    cp2 = ready.checkpoint("again")
+    cp2["label"], cp2["time_s"] = cp["label"], cp["time_s"]
+    assert cp2 == json.loads(text)
+
+
+def test_events_go_to_any_sink(params):
+    class Counter:
+        def __init__(self):
+            self.n = 0
+
+        def emit(self, event):
+            assert {"time_s", "kind"} <= set(event)
+            json.dumps(event)
+            self.n += 1
+
+    c = Counter()
+    tw = Twin(params, sink=c)
+    tw.power_on(previous_cleanup=True)
+    tw.home()
+    assert c.n >= 2
+    assert isinstance(Twin(params).sink, ListSink)
+
+
+def test_equilibrium_model_runs_the_same_swap(params, do_swap):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from conftest import make_ready
+
+    tw = make_ready(params, model="equilibrium")
+    tw.wind(2.0, 90)
+    do_swap(tw, "A", 1, "B", 2)
+    tw.wind(1.0, 90)
+    assert tw.units["B"].model.snapshot()["model"] == "equilibrium"
+    assert tw.status()["units"]["B"]["tension_g"] == pytest.approx(params.tension.set_tension_g, abs=0.1)
+
+
+def test_backlash_option_shows_as_placement_error(params):
+    p = params.model_copy(deep=True)
+    p.axes["x"] = p.axes["x"].model_copy(update={"encoder": "rotary"})
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from conftest import make_ready
+
+    tw = make_ready(p)
+    tw.wind(2, 90, pitch_mm=0.2)
+    tw.wind(2, 90, pitch_mm=-0.2)       # reversal at the flange
+    err = tw.sink.of_kind("wind")[-1]["x_placement_error_um"]
+    assert abs(err) == pytest.approx(0.5 * p.axes["x"].backlash_um)
