@@ -60,7 +60,13 @@ def test_checkpoint_round_trip_is_json_and_exact(ready):
     ready.restore(json.loads(text))
     cp2 = ready.checkpoint("again")
     cp2["label"], cp2["time_s"] = cp["label"], cp["time_s"]
-    assert cp2 == json.loads(text)
+    from fogwind.tension.kernel import K_STEP
+
+    expected = json.loads(text)
+    for n in ("A", "B"):     # the kernel's step counter keeps running: time goes on
+        assert cp2["units"][n]["model"]["state"][K_STEP] > expected["units"][n]["model"]["state"][K_STEP]
+        cp2["units"][n]["model"]["state"][K_STEP] = expected["units"][n]["model"]["state"][K_STEP]
+    assert cp2 == expected
 
 
 def test_events_go_to_any_sink(params):
