@@ -19,7 +19,7 @@ given the product-fiber velocity at each period. Two implementations:
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import dataclass, fields, replace
 from typing import Protocol
 
 import numpy as np
@@ -58,7 +58,7 @@ class UnitSettings:
     dancer_set_m: float = 0.0
 
     def as_kwargs(self) -> dict:
-        return asdict(self)
+        return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
 @dataclass(frozen=True)
@@ -311,6 +311,7 @@ class KernelTension:
         self._gains: dict[str, float] | None = None
         self._c = None
         self._c_decim = 0
+        self._flags: dict[UnitSettings, np.ndarray] = {}
         self.configure({})
 
     def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
@@ -340,7 +341,9 @@ class KernelTension:
         if n == 0:
             t = self.tension_N()
             return Block(t, t, t, self.dancer_m(), np.zeros(0), np.zeros(0))
-        flags = K.settings_array(**settings.as_kwargs())
+        flags = self._flags.get(settings)
+        if flags is None:
+            flags = self._flags[settings] = K.settings_array(**settings.as_kwargs())
         ff = fiber_acceleration_from_profile(fs, self.dt) if settings.feedforward else np.zeros(n)
         noise = self.rng.normal(self.comp_error_N, units.gf_to_n(LOAD_CELL_NOISE_G), n)
         c = self._controller(decimation)

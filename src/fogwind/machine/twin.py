@@ -36,7 +36,7 @@ from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState, pars
 from fogwind.machine.wiring import Wiring, ring_of_clamp
 
 S = TensionState
-CHUNK_S = 0.1            # monitor block length [s]
+CHUNK_S = 0.5            # monitor block length [s] (a detection rolls back to its exact sample)
 SIGNAL_RATE_HZ = 500.0   # decimated signal rate (thesis DAQ)
 POSE_TOL_M = 0.5e-3
 POSE_TOL_RAD = units.deg_to_rad(0.2)

@@ -1,0 +1,124 @@
+"""Machine-layer speed: one simulated hour of winding on the twin, both units live.
+
+Unit B pays out in ACTIVE (both loops on the compiled tension kernel), unit A rides on
+clamp 1 in RIDE_ACTIVE (the kernel keeps running it, the load cell reads the rotating
+guide wheel); 900 turns at 90 dps in layers of 90 turns with the x traverse. Peers
+measured in the same run:
+
+* ``kernel_only``: the tension kernel alone stepping the same two units for the same
+  number of control periods in the same 100 ms blocks (the floor the machine adds to);
+* ``twin_equilibrium``: the same hour on the twin with the equilibrium tension model.
+
+Target (issue 4): the hour in under 15 s. Prints medians over ``--repeat`` runs.
+
+    .venv/bin/python benchmarks/machine_speed.py [--repeat 3] [--json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+
+import numpy as np
+
+HOUR_TURNS = 900          # 1 h at 90 dps
+LAYER_TURNS = 90
+
+
+def _ready_twin(model: str):
+    from fogwind.machine.params import load_machine_params
+    from fogwind.machine.twin import Twin
+
+    tw = Twin(load_machine_params(), tension_model=model)
+    tw.power_on(previous_cleanup=True)
+    tw.home()
+    tw.goto("active")
+    tw.set_tension_state("A", "PASSIVE")
+    tw.set_tension_state("A", "ACTIVE")
+    # swap once so that B pays out and A rides in RIDE_ACTIVE
+    tw.set_tension_state("A", "RIDE")
+    tw.goto("dock1")
+    tw.clamp("A")
+    tw.decouple("A")
+    tw.set_tension_state("A", "RIDE_PREP")
+    tw.set_tension_state("A", "RIDE_ACTIVE")
+    tw.goto("dock2")
+    tw.couple("B")
+    tw.unclamp("B")
+    tw.goto("active")
+    tw.set_tension_state("B", "PASSIVE")
+    tw.set_tension_state("B", "ACTIVE")
+    return tw
+
+
+def wind_hour(model: str) -> dict:
+    tw = _ready_twin(model)
+    t_sim0 = tw.time_s
+    w0 = time.perf_counter()
+    for k in range(HOUR_TURNS // LAYER_TURNS):
+        tw.wind(LAYER_TURNS, 90.0, pitch_mm=0.2 if k % 2 == 0 else -0.2)
+    wall = time.perf_counter() - w0
+    lo = min(r["min_g"] for r in tw.tension_record if r["action"].startswith("wind"))
+    hi = max(r["max_g"] for r in tw.tension_record if r["action"].startswith("wind"))
+    return {"wall_s": wall, "simulated_s": tw.time_s - t_sim0, "steps": tw.step, "tension_min_g": lo, "tension_max_g": hi}
+
+
+def kernel_only(n_steps: int) -> float:
+    from fogwind import units
+    from fogwind.machine.tension_link import chapter4_calibration
+    from fogwind.tension import kernel as K
+
+    plant, cfg = chapter4_calibration()
+    p = plant.to_array()
+    c = K.controller_array(cfg, plant, decimation=2)
+    T = units.gf_to_n(6.0)
+    xs = [K.initial_state(plant, T, gain1=cfg.gain1) for _ in range(2)]
+    flags = [K.settings_array(tension_set_N=T), K.settings_array(loop1=False, loop2=False, brake=True, dancer_bias_N=2 * T)]
+    fp = [np.full(100, 0.0128 * np.radians(90.0)), np.zeros(100)]
+    rng = np.random.default_rng(0)
+    out = K.output_buffer(100, 2)
+    w0 = time.perf_counter()
+    for _ in range(n_steps // 100):
+        for x, f, v in zip(xs, flags, fp):
+            K.step_closed_loop(x, p, c, f, v, np.zeros(100), rng.normal(0.0, 7e-4, 100), out)
+    return time.perf_counter() - w0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--json", action="store_true", help="print the figures as JSON")
+    args = ap.parse_args(argv)
+    wind_hour("kernel")          # warm-up: numba compile / cache load
+    runs = [wind_hour("kernel") for _ in range(args.repeat)]
+    eq = [wind_hour("equilibrium") for _ in range(args.repeat)]
+    steps = runs[0]["steps"]
+    kern = [kernel_only(3_600_000) for _ in range(args.repeat)]
+    res = {
+        "simulated_hour_wall_s": statistics.median(r["wall_s"] for r in runs),
+        "simulated_s": runs[0]["simulated_s"],
+        "target_s": 15.0,
+        "tension_min_g": min(r["tension_min_g"] for r in runs),
+        "tension_max_g": max(r["tension_max_g"] for r in runs),
+        "peers": {
+            "kernel_only_2_units_1h_wall_s": statistics.median(kern),
+            "twin_equilibrium_1h_wall_s": statistics.median(r["wall_s"] for r in eq),
+        },
+        "repeat": args.repeat,
+        "total_steps_of_the_twin": steps,
+    }
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print(f"one simulated hour ({res['simulated_s']:.0f} s of winding, A riding, B active) on the twin: "
+              f"{res['simulated_hour_wall_s']:.2f} s wall (median of {args.repeat}; target < 15 s)")
+        print(f"  tension during winding: {res['tension_min_g']:.2f} .. {res['tension_max_g']:.2f} g")
+        print(f"  peer: tension kernel alone, 2 units x 1 h: {res['peers']['kernel_only_2_units_1h_wall_s']:.2f} s")
+        print(f"  peer: twin with the equilibrium model: {res['peers']['twin_equilibrium_1h_wall_s']:.2f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
