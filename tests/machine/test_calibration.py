@@ -53,3 +53,16 @@ def test_cli_text_and_bad_input(cli, tmp_path):
     assert res.code == 2 and str(bad) in res.err and "Traceback" not in res.err
     res = cli("calibrate", "ride", "--unit", "C")
     assert res.code == 2 and "--unit must be A or B" in res.err
+
+
+def test_kernel_plant_calibration_is_bounded_by_the_dancer_friction(params):
+    """On the tension kernel the braked dancer sticks within its coulomb band: a resting
+    tension within +-F_c/2 of half the motor force, so no open-loop error exceeds F_c."""
+    from fogwind import units
+    from fogwind.machine.tension_link import chapter4_calibration
+
+    plant, _ = chapter4_calibration()
+    rep = calibrate_ride(params, "A", seed=0, with_residuals=False, plant="kernel")
+    assert rep.plant == "kernel"
+    assert rep.accuracy_g <= units.n_to_gf(plant.coulomb_friction_N)
+    assert all(params.tension.min_tension_g < v for v in rep.accuracy_values_g)

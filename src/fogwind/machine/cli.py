@@ -16,6 +16,8 @@ def calibrate_ride_cmd(
     channel: Optional[str] = typer.Option(None, "--channel", help="Control channel it is wired to (default: its own)."),
     machine: Optional[Path] = typer.Option(None, "--machine", help="Machine parameter TOML (default: the shipped one)."),
     seed: Optional[int] = typer.Option(None, "--seed", help="Noise seed (default: ride_calibration.seed)."),
+    plant: str = typer.Option("static", "--plant", help="static (stationary dancer-motor model) or kernel "
+                                                        "(the trials on the compiled tension kernel)."),
     plot: Optional[Path] = typer.Option(None, "--plot", help="Write the repeatability/accuracy/residual figure (PNG)."),
     json_output: bool = typer.Option(False, "--json", help="Print the report as JSON."),
 ):
@@ -29,8 +31,10 @@ def calibrate_ride_cmd(
     for name, value in (("--unit", unit), ("--channel", channel)):
         if value is not None and value not in UNIT_NAMES:
             raise InputError(f"calibrate ride: {name} must be A or B (got {value!r})")
+    if plant not in ("static", "kernel"):
+        raise InputError(f"calibrate ride: --plant must be static or kernel (got {plant!r})")
     params = load_machine_params(machine)
-    report = calibrate_ride(params, unit, channel, seed=seed)
+    report = calibrate_ride(params, unit, channel, seed=seed, plant=plant)
     if plot is not None:
         from fogwind.machine.plots import plot_ride_calibration
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fogwind import units
 from fogwind.machine.dancer_motor import resting_tension_g
 from fogwind.machine.params import MachineParams, UnitCalibration
 
@@ -50,6 +51,7 @@ class RideCalibrationReport:
     set_points_g: list[float]
     accuracy_values_g: list[float]
     residuals: list[dict] = field(default_factory=list)
+    plant: str = "static"
 
     @property
     def repeatability_g(self) -> float:
@@ -66,6 +68,7 @@ class RideCalibrationReport:
         return {
             "unit": self.unit,
             "channel": self.channel,
+            "plant": self.plant,
             "fit": self.fit.to_json(),
             "repeatability": {"set_point_g": self.repeat_set_point_g, "values_g": self.repeat_values_g,
                               "plus_minus_g": self.repeatability_g,
@@ -78,7 +81,7 @@ class RideCalibrationReport:
         }
 
     def render_text(self) -> str:
-        lines = [f"ride calibration of unit {self.unit} (channel {self.channel})",
+        lines = [f"ride calibration of unit {self.unit} (channel {self.channel}, {self.plant} plant)",
                  f"  fit: tension = {self.fit.gain_g_per_cmd:.4f} g/cmd * command + {self.fit.offset_g:+.4f} g"
                  f" (rms {self.fit.rms_g:.3f} g)",
                  f"  repeatability at {self.repeat_set_point_g:g} g over {len(self.repeat_values_g)} trials: "
@@ -112,6 +115,45 @@ class StationaryRideUnit:
         return true, true + self.comp_error_g + noise
 
 
+class KernelRideUnit(StationaryRideUnit):
+    """The same trials run through the compiled tension kernel (``--plant kernel``).
+
+    The unit is first brought to RIDE_PREP (balanced lowering, then the brake); each
+    trial drops the dancer motor to its OFF bias for 1 s (the thesis switched it off;
+    fully off would slacken the counterbalanced dancer's fiber), applies the force the
+    dancer motor makes for ``command`` (:func:`~fogwind.machine.dancer_motor.ideal_tension_g`,
+    times two at the pulley), waits 1.5 s and averages the load cell over ``average_s``.
+    The kernel's own coulomb friction decides where the dancer sticks.
+    """
+
+    def __init__(self, cal, channel_cal, temp_c, ref_c, rng, samples, sample_rate_hz):
+        super().__init__(cal, channel_cal, temp_c, ref_c, rng, samples)
+        from fogwind.machine.tension_link import KernelTension, UnitSettings, _balanced_lowering
+
+        self.UnitSettings = UnitSettings
+        self.model = KernelTension(units.gf_to_n(6.0), seed=int(rng.integers(1 << 31)))
+        self.model.configure(channel_cal.gains(), units.gf_to_n(self.comp_error_g))
+        self.n_avg = int(round(samples / sample_rate_hz / self.model.dt))
+        lower = _balanced_lowering(units.gf_to_n(6.0))
+        self._hold(lower, 2.0)
+        self._hold(UnitSettings(brake=True, dancer_bias_N=lower.dancer_bias_N), 0.5)
+
+    def _hold(self, settings, seconds: float):
+        n = int(round(seconds / self.model.dt))
+        return self.model.advance(settings, np.zeros(n), 1)
+
+    def trial(self, command: float) -> tuple[float, float]:
+        from fogwind.machine.dancer_motor import ideal_tension_g
+
+        self._hold(self.UnitSettings(brake=True, dancer_bias_N=units.gf_to_n(self.cal.off_dancer_bias_g)), 1.0)
+        hold = self.UnitSettings(brake=True, dancer_bias_N=2.0 * units.gf_to_n(ideal_tension_g(self.cal, command)))
+        self._hold(hold, 1.5)
+        blk = self.model.advance(hold, np.zeros(self.n_avg), 1)
+        true = float(units.n_to_gf(np.mean(blk.trace_N)))
+        noise = self.rng.normal(0.0, LOAD_CELL_NOISE_G, self.samples).mean()
+        return true, true + self.comp_error_g + noise
+
+
 def fit_line(commands, tensions_g) -> RideFit:
     c = np.asarray(commands, float)
     t = np.asarray(tensions_g, float)
@@ -121,11 +163,15 @@ def fit_line(commands, tensions_g) -> RideFit:
 
 
 def calibrate_ride(params: MachineParams, unit: str, channel: str | None = None, *,
-                   seed: int | None = None, with_residuals: bool = True) -> RideCalibrationReport:
+                   seed: int | None = None, with_residuals: bool = True,
+                   plant: str = "static") -> RideCalibrationReport:
     """Run the open-loop ride calibration of ``unit`` wired to ``channel`` (default: its own).
 
-    Accuracy is judged on the TRUE tension the open-loop command produces (what the
-    fiber feels); the fit itself only ever sees the load-cell reading.
+    ``plant``: ``"static"`` (the stationary dancer-motor model of
+    :mod:`~fogwind.machine.dancer_motor`) or ``"kernel"`` (the trials on the compiled
+    tension kernel, with its chapter-4 coulomb friction). Accuracy is judged on the
+    TRUE tension the open-loop command produces (what the fiber feels); the fit itself
+    only ever sees the load-cell reading.
     """
     from fogwind.machine.ride import residual_study
 
@@ -133,12 +179,18 @@ def calibrate_ride(params: MachineParams, unit: str, channel: str | None = None,
     rc = params.ride_calibration
     rng = np.random.default_rng(rc.seed if seed is None else seed)
     samples = max(1, int(rc.average_s * params.ride_load_cell.sample_rate_hz))
-    su = StationaryRideUnit(params.units[unit], params.units[channel], params.wiring.ambient_temp_c,
-                            params.wiring.reference_temp_c, rng, samples)
+    args = (params.units[unit], params.units[channel], params.wiring.ambient_temp_c,
+            params.wiring.reference_temp_c, rng, samples)
+    if plant == "static":
+        su = StationaryRideUnit(*args)
+    elif plant == "kernel":
+        su = KernelRideUnit(*args, params.ride_load_cell.sample_rate_hz)
+    else:
+        raise ValueError(f"unknown plant {plant!r} (static, kernel)")
     readings = [su.trial(c)[1] for c in rc.commands]
     fit = fit_line(rc.commands, readings)
     repeat = [su.trial(fit.command_for(rc.repeat_set_point_g))[0] for _ in range(rc.trials)]
     accuracy = [su.trial(fit.command_for(t))[0] for t in rc.set_points_g]
     residuals = residual_study(params.ride_load_cell, seed=rc.seed) if with_residuals else []
     return RideCalibrationReport(unit, channel, fit, rc.repeat_set_point_g, repeat, list(rc.set_points_g),
-                                 accuracy, residuals)
+                                 accuracy, residuals, plant)
