@@ -38,7 +38,7 @@ def test_cli_json_keys(cli, tmp_path):
     res = cli("calibrate", "ride", "--unit", "B", "--json", "--plot", png)
     assert res.code == 0, res.err
     data = res.json()
-    assert set(data) == {"unit", "channel", "fit", "repeatability", "accuracy", "residuals", "plot"}
+    assert set(data) == {"unit", "channel", "plant", "fit", "repeatability", "accuracy", "residuals", "plot"}
     assert data["repeatability"]["plus_minus_g"] <= 0.1 and data["accuracy"]["max_abs_error_g"] <= 0.4
     assert {r["speed_dps"] for r in data["residuals"]} == {60.0, 270.0}
     assert png.stat().st_size > 10_000
