@@ -28,28 +28,13 @@ LAYER_TURNS = 90
 
 
 def _ready_twin(model: str):
+    from fogwind.machine import sequences
     from fogwind.machine.params import load_machine_params
     from fogwind.machine.twin import Twin
 
     tw = Twin(load_machine_params(), tension_model=model)
-    tw.power_on(previous_cleanup=True)
-    tw.home()
-    tw.goto("active")
-    tw.set_tension_state("A", "PASSIVE")
-    tw.set_tension_state("A", "ACTIVE")
-    # swap once so that B pays out and A rides in RIDE_ACTIVE
-    tw.set_tension_state("A", "RIDE")
-    tw.goto("dock1")
-    tw.clamp("A")
-    tw.decouple("A")
-    tw.set_tension_state("A", "RIDE_PREP")
-    tw.set_tension_state("A", "RIDE_ACTIVE")
-    tw.goto("dock2")
-    tw.couple("B")
-    tw.unclamp("B")
-    tw.goto("active")
-    tw.set_tension_state("B", "PASSIVE")
-    tw.set_tension_state("B", "ACTIVE")
+    sequences.prepare(tw, "A")
+    sequences.swap(tw, "A", 1, "B", 2)    # B pays out, A rides in RIDE_ACTIVE
     return tw
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from fogwind.machine import sequences
 from fogwind.machine.params import load_machine_params
 from fogwind.machine.twin import Twin
 
@@ -16,30 +17,13 @@ def params():
 def make_ready(params, model: str = "kernel", seed: int = 0) -> Twin:
     """Powered (clean start), homed, unit A at the payout pose in ACTIVE, B on clamp 2 in OFF."""
     tw = Twin(params, seed=seed, tension_model=model)
-    tw.power_on(previous_cleanup=True)
-    tw.home()
-    tw.goto("active")
-    tw.set_tension_state("A", "PASSIVE")
-    tw.set_tension_state("A", "ACTIVE")
+    sequences.prepare(tw)
     return tw
 
 
 def swap(tw: Twin, out: str, out_clamp: int, inn: str, in_clamp: int) -> None:
     """The supply-unit swap (thesis 1.4.2, 2.2): ``out`` goes to ride, ``inn`` becomes active."""
-    tw.set_tension_state(out, "RIDE")
-    tw.goto(f"dock{out_clamp}")
-    tw.clamp(out)
-    tw.decouple(out)
-    tw.set_tension_state(out, "RIDE_PREP")
-    tw.set_tension_state(out, "RIDE_ACTIVE")
-    tw.goto(f"dock{in_clamp}")
-    tw.couple(inn)
-    if tw.units[inn].state.value in ("RIDE_PREP", "RIDE_ACTIVE"):
-        tw.set_tension_state(inn, "RIDE")
-    tw.unclamp(inn)
-    tw.goto("active")
-    tw.set_tension_state(inn, "PASSIVE")
-    tw.set_tension_state(inn, "ACTIVE")
+    sequences.swap(tw, out, out_clamp, inn, in_clamp)
 
 
 def frozen(tw: Twin) -> dict:
@@ -66,3 +50,9 @@ def snapshot_of():
 @pytest.fixture
 def do_swap():
     return swap
+
+
+@pytest.fixture
+def park():
+    """``park(twin, unit, clamp, ride_active=False)``: the carried unit onto a ride clamp."""
+    return sequences.park

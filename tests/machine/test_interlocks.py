@@ -84,10 +84,8 @@ def test_clamping_an_undetected_unit_is_refused(ready, snapshot_of):
     assert snapshot_of(ready) == before and not ready.clamps[1].closed
 
 
-def test_coupling_an_undetected_unit_is_refused(ready, snapshot_of):
-    _at_dock1(ready)
-    ready.clamp("A")
-    ready.decouple("A")
+def test_coupling_an_undetected_unit_is_refused(ready, snapshot_of, park):
+    park(ready, "A", 1, ride_active=False)
     ready.goto("dock2")
     ready.wiring.jumper_ok["B"] = False
     before = snapshot_of(ready)
@@ -131,8 +129,7 @@ def test_winding_without_the_active_unit_in_active_is_refused(ready, snapshot_of
 
 def test_decouple_before_ride_and_unclamp_without_coupler_are_refused(ready, snapshot_of):
     tw = ready
-    tw.set_tension_state("A", "RIDE")
-    tw.goto("dock1")
+    _at_dock1(tw)
     tw.clamp("A")
     tw.set_tension_state("A", "PASSIVE")
     before = snapshot_of(tw)

@@ -52,10 +52,9 @@ def _band_ok(tw, params):
 
 def _goto_ride_side(tw):
     """B (on clamp 2) coupled and brought to RIDE, then released: ready for RIDE_PREP."""
-    tw.set_tension_state("A", "RIDE")
-    tw.goto("dock1")
-    tw.clamp("A")
-    tw.decouple("A")
+    from fogwind.machine.sequences import park
+
+    park(tw, "A", 1, ride_active=False)
     tw.goto("dock2")
     tw.couple("B")
     tw.set_tension_state("B", "PASSIVE")

@@ -62,12 +62,9 @@ def test_winding_on_the_wrong_channel_is_refused(ready, snapshot_of):
     assert snapshot_of(ready) == before
 
 
-def test_ride_prep_on_the_wrong_channel_is_refused(ready, snapshot_of):
+def test_ride_prep_on_the_wrong_channel_is_refused(ready, snapshot_of, park):
     tw = ready
-    tw.set_tension_state("A", "RIDE")
-    tw.goto("dock1")
-    tw.clamp("A")
-    tw.decouple("A")
+    park(tw, "A", 1, ride_active=False)
     tw.set_ride_relays(True)             # ring 1 -> channel B
     before = snapshot_of(tw)
     with pytest.raises(Refusal, match="unit A is on channel B: wrong load-cell compensation and gains"):
@@ -78,12 +75,9 @@ def test_ride_prep_on_the_wrong_channel_is_refused(ready, snapshot_of):
     assert tw.units["A"].state.value == "RIDE_PREP"
 
 
-def test_relays_refused_under_active_ride_control(ready):
+def test_relays_refused_under_active_ride_control(ready, park):
     tw = ready
-    tw.set_tension_state("A", "RIDE")
-    tw.goto("dock1")
-    tw.clamp("A")
-    tw.decouple("A")
+    park(tw, "A", 1, ride_active=False)
     tw.set_tension_state("A", "RIDE_PREP")
     with pytest.raises(Refusal, match="ride relays on: unit A is in RIDE_PREP"):
         tw.set_ride_relays(True)

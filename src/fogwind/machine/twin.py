@@ -433,13 +433,16 @@ class Twin:
         u = self.units[unit]
         u.settings = u.phases(u.state, self._channel_cal(unit))[-1].settings
 
+    def _check_tension_value(self, action: str, tension_g: float) -> None:
+        t = self.p.tension
+        if not (math.isfinite(tension_g) and t.min_tension_g < tension_g < t.max_tension_g):
+            self._refuse(action, f"tension must lie in ({t.min_tension_g:g}, {t.max_tension_g:g}) g")
+
     def set_tension(self, unit: str, tension_g: float) -> None:
         """Set tension for ACTIVE [g]; within (min_tension_g, max_tension_g)."""
         action = f"set tension {unit} {tension_g:g} g"
         u = self._unit(action, unit)
-        t = self.p.tension
-        if not (math.isfinite(tension_g) and t.min_tension_g < tension_g < t.max_tension_g):
-            self._refuse(action, f"tension must lie in ({t.min_tension_g:g}, {t.max_tension_g:g}) g")
+        self._check_tension_value(action, tension_g)
         u.set_tension_g = float(tension_g)
         if u.state == S.ACTIVE:
             self._settings_update(unit)
@@ -449,9 +452,7 @@ class Twin:
         """Open-loop RIDE_ACTIVE tension [g] (applied at the next RIDE_ACTIVE entry)."""
         action = f"set ride tension {unit} {tension_g:g} g"
         u = self._unit(action, unit)
-        t = self.p.tension
-        if not (math.isfinite(tension_g) and t.min_tension_g < tension_g < t.max_tension_g):
-            self._refuse(action, f"tension must lie in ({t.min_tension_g:g}, {t.max_tension_g:g}) g")
+        self._check_tension_value(action, tension_g)
         u.ride_tension_g = float(tension_g)
         self._emit("parameter", unit=unit, ride_tension_g=float(tension_g))
 
@@ -476,6 +477,14 @@ class Twin:
         self._emit("parameter", unit=unit, feedforward=bool(on))
 
     # ================================================================ clamps and coupling
+    def _swap_step(self, action: str, unit: str) -> SupplyUnit:
+        """Common checks of clamp, unclamp and couple: known unit, machine ready, shaft at rest."""
+        u = self._unit(action, unit)
+        self._require_ready(action)
+        if self.shaft.turning:
+            self._refuse(action, "the main shaft is turning (swaps only at rest)")
+        return u
+
     def _clamp_here(self) -> int | None:
         for i in self.clamps:
             if self._at_pose(self.dock_pose(i)):
@@ -485,10 +494,7 @@ class Twin:
     def clamp(self, unit: str) -> None:
         """Close the ride clamp at which the carried ``unit`` is docked."""
         action = f"clamp {unit}"
-        u = self._unit(action, unit)
-        self._require_ready(action)
-        if self.shaft.turning:
-            self._refuse(action, "the main shaft is turning (swaps only at rest)")
+        u = self._swap_step(action, unit)
         if u.clamp is not None:
             self._refuse(action, f"unit {unit} is already clamped on clamp {u.clamp}")
         if not u.coupled:
@@ -511,10 +517,7 @@ class Twin:
     def unclamp(self, unit: str) -> None:
         """Open ``unit``'s ride clamp; the coupler must hold it."""
         action = f"unclamp {unit}"
-        u = self._unit(action, unit)
-        self._require_ready(action)
-        if self.shaft.turning:
-            self._refuse(action, "the main shaft is turning (swaps only at rest)")
+        u = self._swap_step(action, unit)
         if u.clamp is None:
             self._refuse(action, f"unit {unit} is not clamped")
         if not u.coupled:
@@ -530,10 +533,7 @@ class Twin:
     def couple(self, unit: str) -> None:
         """Couple the positioning system (mechanically and electrically) to a clamped unit."""
         action = f"couple {unit}"
-        u = self._unit(action, unit)
-        self._require_ready(action)
-        if self.shaft.turning:
-            self._refuse(action, "the main shaft is turning (swaps only at rest)")
+        u = self._swap_step(action, unit)
         if u.coupled:
             self._refuse(action, f"unit {unit} is already coupled")
         if self.carried_unit() is not None:
