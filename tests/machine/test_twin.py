@@ -116,3 +116,25 @@ def test_backlash_option_shows_as_placement_error(params):
     tw.wind(2, 90, pitch_mm=-0.2)       # reversal at the flange
     err = tw.sink.of_kind("wind")[-1]["x_placement_error_um"]
     assert abs(err) == pytest.approx(0.5 * p.axes["x"].backlash_um)
+
+
+def test_disabling_a_drive_loses_its_homing(ready):
+    ready.set_drive("y", False)
+    ready.set_drive("y", True)
+    with pytest.raises(Exception, match="axis y not homed"):
+        ready.move({"y": 150})
+    ready.home(["y"])
+    ready.move({"y": 150})
+    assert ready.sink.of_kind("drive")[0]["homed"] is False
+
+
+def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, park):
+    park(ready, "A", 1, ride_active=False)
+    ready.set_tension_state("A", "RIDE_PREP")
+    out = ready.calibrate_ride("A")
+    assert out["channel"] == "A" and out["fit"]["gain_g_per_cmd"] > 0
+    assert ready.units["A"].ride_fit is not None
+    ready.set_tension_state("A", "RIDE_ACTIVE")
+    t = ready.status()["units"]["A"]["tension_g"]
+    # the kernel's dancer friction (3.8 gf) decides where inside +-1.9 g it sticks
+    assert abs(t - params.tension.ride_tension_g) < 2.0

@@ -79,18 +79,20 @@ class SupplyUnit:
         check_transition(self.name, self.state, new)
 
     def open_loop_tension_g(self, channel_cal: UnitCalibration) -> float:
-        """True resting tension the RIDE_ACTIVE open-loop command produces [g].
+        """Tension-equivalent of the dancer force the RIDE_ACTIVE open-loop command makes [g].
 
-        The command comes from the ride calibration fit (uncalibrated: the nominal
-        gain of the channel's unit); the dancer motor that executes it is this unit's.
+        The command comes from the ride calibration fit (uncalibrated: the nominal gain
+        of the channel's unit); the dancer motor that executes it is this unit's
+        (gain and cogging, :func:`~fogwind.machine.dancer_motor.ideal_tension_g`). Where
+        the dancer then sticks is the tension model's business (the kernel's friction).
         """
-        from fogwind.machine.dancer_motor import resting_tension_g
+        from fogwind.machine.dancer_motor import ideal_tension_g
 
         if self.ride_fit is not None:
             cmd = self.ride_fit.command_for(self.ride_tension_g)
         else:
             cmd = self.ride_tension_g / channel_cal.dancer_motor_gain_g_per_cmd
-        return resting_tension_g(self.cal, cmd, self.rng)
+        return ideal_tension_g(self.cal, cmd)
 
     # --- load cell ---------------------------------------------------------------------
     def measured_g(self, true_g: np.ndarray, channel_cal: UnitCalibration, theta: np.ndarray | None = None,

@@ -563,6 +563,19 @@ class Twin:
         u.coupled = False
         self._emit("decouple", unit=unit, clamp=u.clamp)
 
+    def set_drive(self, axis: str, enabled: bool) -> None:
+        """Enable or disable an axis drive; disabling loses its homing."""
+        action = f"drive {axis} {'on' if enabled else 'off'}"
+        if axis not in self.axes.axes:
+            self._refuse(action, f"unknown axis {axis!r} (x, y, z, a, b)")
+        if not enabled and self.shaft.turning and axis == "x" and self.active_unit() is not None:
+            self._refuse(action, "the x axis traverses while the shaft winds (stop the shaft first)")
+        if enabled:
+            self.axes[axis].enable()
+        else:
+            self.axes[axis].disable()
+        self._emit("drive", axis=axis, enabled=bool(enabled), homed=self.axes[axis].homed)
+
     def set_ride_relays(self, swapped: bool) -> None:
         """Energise (or release) both ride-switching relay modules together."""
         action = f"ride relays {'on' if swapped else 'off'}"
