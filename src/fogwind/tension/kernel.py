@@ -28,22 +28,53 @@ this block of the step after which the state left its physical range (non-finite
 tension above ``C_T_LIMIT``, spool faster than ``C_WS_LIMIT``, dancer beyond its end
 stops by ``C_X_LIMIT``). The kernel then stops; ``x`` holds the diverged state.
 
-Integration: classic RK4 with ``c[C_NSUB]`` substeps per control period, commands and
-``F_p`` held (zero-order hold). Steps are split at events so no kink is stepped over:
+Integration: classic RK4 with ``c[C_NSUB]`` substeps per control period
+(``CONTACT_SUBSTEPS`` times more while the stiff end-stop or probe contact is engaged),
+commands and ``F_p`` held (zero-order hold). Steps are split at events so no kink is stepped over:
 a fiber segment going slack or taut, end-stop and spring-probe contact, and the
-coulomb-friction stick/slip switches (explicit modes: a stuck dancer has exactly zero
+coulomb-friction stick/slip switches, the end-stop contact force falling to zero (explicit modes: a stuck dancer has exactly zero
 velocity; it breaks away when the applied force exceeds the friction level and sticks
 when its velocity reaches zero with the applied force within it). The event instant
-is found by regula falsi on the RK4 interpolant of the event function.
+is found by Illinois regula falsi on RK4 steps from the substep start.
 """
 
 from __future__ import annotations
+
+import hashlib
+from pathlib import Path
 
 import numpy as np
 from numba import njit
 
 from fogwind.tension import control as ctl
 from fogwind.tension import plant as pl
+from fogwind.tension.plant import FAST
+
+def _invalidate_stale_cache() -> None:
+    """Drop this module's numba cache when the inlined physics changed.
+
+    numba keys a cached function on its own source file only; the kernel inlines code
+    from ``plant.py`` and ``control.py``, so a change there alone would leave a stale
+    compiled kernel. A hash of the three sources is kept beside the cache.
+    """
+    here = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for name in ("plant.py", "control.py", "kernel.py"):
+        digest.update((here / name).read_bytes())
+    cache = here / "__pycache__"
+    stamp = cache / "kernel.deps.sha256"
+    try:
+        if stamp.is_file() and stamp.read_text() == digest.hexdigest():
+            return
+        for f in list(cache.glob("kernel.*.nbi")) + list(cache.glob("kernel.*.nbc")):
+            f.unlink()
+        cache.mkdir(exist_ok=True)
+        stamp.write_text(digest.hexdigest())
+    except OSError:  # read-only install: numba then caches elsewhere or not at all
+        pass
+
+
+_invalidate_stale_cache()
 
 # --- kernel state layout -------------------------------------------------------------
 K_PRS, K_PRD, K_PLD, K_XK1, K_XK2, K_XD = range(6)  # plant states (plant.S_*)
@@ -93,11 +124,17 @@ N_OUT = 11
 OUT_NAMES = ("t", "tension_meas_N", "tension_N", "tension1_N", "dancer_pos_m", "dancer_vel_mps",
              "spool_speed_radps", "supply_torque_Nm", "dancer_force_N", "friction_N", "fiber_speed_mps")
 
-N_EVENTS = 6  # slack 1, slack 2, upper stop, lower stop, spring probe, stick/slip
+# slack 1, slack 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off, stop release
+N_EVENTS = 8
+FRICTION_EVENT = 5
+RELEASE_EVENT = 7
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
+CONTACT_SUBSTEPS = 4  # finer RK4 steps while an end stop or the probe is engaged
+_ROOT_ITERATIONS = 30  # Illinois iterations locating one event
+_ROOT_TOL = 1e-7  # event time tolerance, fraction of the substep
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _deriv(y, e_s, e_d, f_p, brake, fmode, q):
     """Derivative of the integrated tuple ``y`` (8,) and the friction force."""
     d = pl.plant_derivatives(y, e_s, e_d, f_p, brake, fmode, q)
@@ -105,13 +142,13 @@ def _deriv(y, e_s, e_d, f_p, brake, fmode, q):
     return (d[0], d[1], d[2], d[3], d[4], d[5], paid, f_p), d[6]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _axpy(y, a, k):
     return (y[0] + a * k[0], y[1] + a * k[1], y[2] + a * k[2], y[3] + a * k[3],
             y[4] + a * k[4], y[5] + a * k[5], y[6] + a * k[6], y[7] + a * k[7])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _rk4(y, h, e_s, e_d, f_p, brake, fmode, q):
     """One classic Runge-Kutta step of length ``h`` (inputs held)."""
     k1 = _deriv(y, e_s, e_d, f_p, brake, fmode, q)[0]
@@ -129,7 +166,7 @@ def _rk4(y, h, e_s, e_d, f_p, brake, fmode, q):
             y[7] + s * (k1[7] + 2.0 * k2[7] + 2.0 * k3[7] + k4[7]))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _events(y, e_d, fmode, q):
     """Event functions: a sign change inside a step marks a kink to land on."""
     if q[pl.P_FC] <= 0.0:
@@ -138,18 +175,27 @@ def _events(y, e_d, fmode, q):
         g5 = q[pl.P_FC] - abs(pl.dancer_applied_force(y, e_d, q))
     else:
         g5 = fmode * y[K_PLD]  # slip: velocity in the slip direction
+    # end-stop release: the clipped spring-damper force reaching zero inside a stop
+    v = y[K_PLD] / q[pl.P_MD]
+    if y[K_XD] > q[pl.P_XMAX]:
+        g7 = q[pl.P_KSTOP] + q[pl.P_CSTOP] * v
+    elif y[K_XD] < q[pl.P_XMIN]:
+        g7 = q[pl.P_KSTOP] - q[pl.P_CSTOP] * v
+    else:
+        g7 = 1.0
     return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
-            y[K_XD] - q[pl.P_XPROBE], g5)
+            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _crossed(ga, gb, i):
-    if i == 5:  # friction: only a fall to zero (slip velocity, stick margin) counts
+    if i == FRICTION_EVENT or i == RELEASE_EVENT:  # only a fall to zero counts
         return (ga > 0.0 and gb <= 0.0) or (ga == 0.0 and gb < 0.0)
-    return (ga > 0.0 and gb <= 0.0) or (ga < 0.0 and gb >= 0.0)
+    # strictly past zero: the contact laws switch on strict inequalities (x > x_max ...)
+    return (ga > 0.0 and gb < 0.0) or (ga < 0.0 and gb > 0.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _friction_mode_at_rest(y, e_d, q):
     """Stick if the applied force is within the friction level, else slip its way."""
     fa = pl.dancer_applied_force(y, e_d, q)
@@ -158,12 +204,12 @@ def _friction_mode_at_rest(y, e_d, q):
     return pl.FRICTION_SLIP_POS if fa > 0.0 else pl.FRICTION_SLIP_NEG
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _stopped(y):
     return (y[0], y[1], 0.0, y[3], y[4], y[5], y[6], y[7])
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
     """Advance ``y`` by ``h_total`` with event splitting; returns ``(y, friction_mode)``."""
     remaining = h_total
@@ -186,30 +232,42 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
         if first < 0:
             return y1, fmode
         g0 = ga[first]
-        if first == 5 and g0 == 0.0:
+        if first == FRICTION_EVENT and g0 == 0.0:
             # just broke away but the force falls back at once: it stays stuck
             fmode = pl.FRICTION_STICK
             splits += 1
             ga = _events(y, e_d, fmode, q)
             continue
-        # regula falsi on [0, remaining] for the earliest event function
+        # Illinois regula falsi on [0, remaining] for the earliest event function
         lo, glo = 0.0, g0
         hi, ghi = remaining, gb[first]
         tland = theta * remaining
-        for _ in range(3):
+        side = 0
+        for _ in range(_ROOT_ITERATIONS):
             gm = _events(_rk4(y, tland, e_s, e_d, f_p, brake, fmode, q), e_d, fmode, q)[first]
             if _crossed(g0, gm, first):
                 hi, ghi = tland, gm
+                if side == 1:
+                    glo *= 0.5
+                side = 1
             else:
                 lo, glo = tland, gm
-            if hi - lo < 1e-12 * h_total or glo == ghi:
+                if side == -1:
+                    ghi *= 0.5
+                side = -1
+            if hi - lo < _ROOT_TOL * h_total or glo == ghi:
                 break
             tland = lo + glo / (glo - ghi) * (hi - lo)
-        tland = max(hi, 1e-15 * h_total)  # land just past the kink: the event has happened
-        y = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
+        tland = max(hi, 1e-15 * h_total)  # end just past the kink: the event has happened
+        if first == FRICTION_EVENT or lo <= 0.0:
+            y = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
+        else:
+            # integrate up to the kink on its near side (no RK4 stage sees the other side),
+            # then cross it with a step of at most the root tolerance
+            y = _rk4(_rk4(y, lo, e_s, e_d, f_p, brake, fmode, q), tland - lo, e_s, e_d, f_p, brake, fmode, q)
         remaining -= tland
         splits += 1
-        if first == 5:
+        if first == FRICTION_EVENT:
             # slip reached zero velocity, or a stuck dancer's force exceeded the level
             y = _stopped(y)
             fmode = _friction_mode_at_rest(y, e_d, q)
@@ -219,14 +277,14 @@ def _advance(y, h_total, e_s, e_d, f_p, brake, fmode, q):
     return y, fmode
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _quantize(v, lsb):
     if lsb > 0.0:
         return lsb * np.floor(v / lsb + 0.5)
     return v
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     """Advance the closed loop ``len(f_p)`` control periods. See the module docstring.
 
@@ -244,7 +302,6 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     q = pl.params_tuple(p)
     dt = c[C_DT]
     nsub = max(1, int(c[C_NSUB]))
-    h = dt / nsub
     decim = max(1, int(c[C_DECIM]))
     g1 = (c[C_L1 + ctl.G_KP], c[C_L1 + ctl.G_KI], c[C_L1 + ctl.G_KD], c[C_L1 + ctl.G_TF],
           c[C_L1 + ctl.G_UMIN], c[C_L1 + ctl.G_UMAX], c[C_L1 + ctl.G_TT])
@@ -260,6 +317,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     t_set, x_set = flags[F_TSET], flags[F_XSET]
     bias_s, bias_d = flags[F_BIAS_S], flags[F_BIAS_D]
     fc = q[pl.P_FC]
+    probe_on = q[pl.P_KPROBE] + q[pl.P_FPROBE] > 0.0
     y = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7])
     fmode = int(x[K_FMODE])
     i1, d1, yp1, init1 = x[K_PID1 + ctl.PS_I], x[K_PID1 + ctl.PS_D], x[K_PID1 + ctl.PS_YPREV], x[K_PID1 + ctl.PS_INIT]
@@ -268,6 +326,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     rows = 0
     diverged = -1
     step = int(x[K_STEP])
+    phase = step % decim  # steps since the last record row (no division in the loop)
     for k in range(n):
         if brake > 0.0:
             y = (0.0, y[1], y[2], y[3], y[4], y[5], y[6], y[7])  # the ideal brake holds the spool
@@ -301,7 +360,9 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         else:
             i2, d2, yp2, init2 = 0.0, 0.0, 0.0, 0.0
             e_d = min(max(bias_d, g2[4]), g2[5])
-        if step % decim == 0:
+        if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > fc:
+            fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
+        if phase == 0:
             f_fric = _deriv(y, e_s, e_d, f_p[k], brake, fmode, q)[1]
             out[rows, O_T] = step * dt
             out[rows, O_TMEAS] = t_meas
@@ -315,9 +376,20 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             out[rows, O_FFRIC] = f_fric
             out[rows, O_FP] = f_p[k]
             rows += 1
-        # plant over one control period
-        for _ in range(nsub):
-            y, fmode = _advance(y, h, e_s, e_d, f_p[k], brake, fmode, q)
+        phase += 1
+        if phase == decim:
+            phase = 0
+        # plant over one control period; the stiff stop/probe contact (about 300 rad/s)
+        # gets CONTACT_SUBSTEPS times finer steps while it is, or may become, engaged
+        x_next = y[K_XD] + y[K_PLD] / q[pl.P_MD] * dt
+        if (max(y[K_XD], x_next) > q[pl.P_XMAX] or min(y[K_XD], x_next) < q[pl.P_XMIN]
+                or (probe_on and min(y[K_XD], x_next) < q[pl.P_XPROBE])):
+            m = nsub * CONTACT_SUBSTEPS
+        else:
+            m = nsub
+        hm = dt / m
+        for _ in range(m):
+            y, fmode = _advance(y, hm, e_s, e_d, f_p[k], brake, fmode, q)
         step += 1
         # divergence detection
         bad = False
