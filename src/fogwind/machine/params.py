@@ -47,6 +47,8 @@ class AxisParams(StrictModel):
 
 
 class ShaftParams(StrictModel):
+    """Main shaft limits and the product spool (mandrel hub and flanges) [dps, mm]."""
+
     max_speed_dps: float = Field(gt=0)
     max_accel_dps2: float = Field(gt=0)
     hub_radius_mm: float = Field(gt=0)
@@ -55,10 +57,11 @@ class ShaftParams(StrictModel):
 
 
 class RideClampParams(StrictModel):
+    """Ride clamps: lead-screw drive, where they sit on the shaft, the PCB contact range [mm]."""
+
     lead_pitch_mm: float = Field(gt=0)
     motor_speed_rpm: float = Field(gt=0)
     stroke_mm: float = Field(gt=0)
-    force_margin: float = Field(ge=1)
     center_x_mm: tuple[float, float]
     half_width_mm: float = Field(gt=0)
     hub_radius_mm: float = Field(gt=0)
@@ -73,6 +76,8 @@ class RideClampParams(StrictModel):
 
 
 class UnitGeometry(StrictModel):
+    """Box dimensions of a supply unit and the coupler [mm] (see :mod:`fogwind.machine.geometry`)."""
+
     half_length_mm: float = Field(gt=0)
     depth_mm: float = Field(gt=0)
     half_height_mm: float = Field(gt=0)
