@@ -39,9 +39,10 @@ def _speed_profile(total, v_fast, v_slow, z_start, z_end, accel, dt, theta0):
             if z_start <= a_abs < z_end:
                 target = v_slow
             else:
-                d_zone = (z_start - a_abs) % two_pi
+                # look one step ahead so the speed is down to v_slow at the zone entry
+                d_zone = (z_start - a_abs) % two_pi - v * dt
                 if theta + d_zone < total:
-                    vb = math.sqrt(v_slow * v_slow + 2.0 * accel * d_zone)
+                    vb = math.sqrt(v_slow * v_slow + 2.0 * accel * max(d_zone, 0.0))
                     if vb < target:
                         target = vb
         v_end = math.sqrt(2.0 * accel * max(total - theta, 0.0))
