@@ -164,3 +164,15 @@ def test_every_refusal_is_logged_as_an_event(ready):
         ready.wind(0, 90)
     ev = ready.sink.events[-1]
     assert ev["kind"] == "refusal" and ev["action"].startswith("wind 0 turns") and "turns must be" in ev["reason"]
+
+
+def test_too_fast_for_the_dancer_pulley_drag_is_refused(ready, snapshot_of):
+    """Segment 1 (spool -> dancer) loses B_rd F_p / r_d^2 to the pulley drag: at 6 g the
+    limit on the 12.8 mm hub is about 195 dps."""
+    before = snapshot_of(ready)
+    with pytest.raises(Refusal, match=r"spool-side fiber would go slack .* wind slower than 19\d dps"):
+        ready.wind(1, 250)
+    assert snapshot_of(ready) == before
+    ready.set_tension("A", 10.0)      # more tension, more headroom
+    ready.wind(0.5, 250)
+    assert min(r["segment1_min_g"] for r in ready.tension_record if r["action"].startswith("wind")) > 0.5

@@ -86,5 +86,6 @@ def test_fiber_in_band_and_refusals_change_nothing(params, snapshot_of, actions,
             assert rep["within_bound"], rep
             assert tw.shaft.speed == 0.0 and all(u.state is TensionState.OFF for u in tw.units.values())
             tw.clear_faults()
-        bad = [r for r in tw.tension_record if not (lo < r["min_g"] and r["max_g"] < hi)]
+        bad = [r for r in tw.tension_record
+               if not (lo < r["min_g"] and r["max_g"] < hi and lo < r["segment1_min_g"])]
         assert not bad, (act, bad)

@@ -19,6 +19,7 @@ given the product-fiber velocity at each period. Two implementations:
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, fields, replace
 from typing import Protocol
 
@@ -42,6 +43,10 @@ PROBE_STIFFNESS_N_M = 50.0
 FIBER_STIFFNESS_N_M = 12.57
 SUPPLY_RADIUS_M = units.in_to_m(0.81)
 RIDE_PROBE_MARGIN_N = units.gf_to_n(2.0)
+#: ``dancer_set_m`` marker: ramp the loop-1 set point from where the dancer is to 0
+#: over the phase (the servo lowers the dancer; no step for loop 1 to kick the spool)
+SERVO_RAMP = float("nan")
+SERVO_RAMP_STEPS = 20
 
 
 @dataclass(frozen=True)
@@ -93,8 +98,12 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
     if state == S.ACTIVE:
         t_set = g(set_tension_g if set_tension_g is not None else tension.set_tension_g)
         lower = _balanced_lowering(t_set)
-        loops = UnitSettings(loop1=True, loop2=True, brake=False, tension_set_N=t_set, feedforward=feedforward)
-        return [Phase(lower, settle), Phase(loops, None)]
+        # the spool keeps the holding torque as a bias, so loop 1 starts from the right
+        # command instead of winding its integrator up (segment 1 would go slack)
+        loops = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
+                             tension_set_N=t_set, feedforward=feedforward)
+        ramp = replace(loops, dancer_set_m=SERVO_RAMP)
+        return [Phase(lower, settle), Phase(ramp, settle), Phase(loops, None)]
     if state == S.RIDE:
         up = _probe_pull(g(cal.ride_spring_tension_g), off_bias)
         return [Phase(up, settle), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
@@ -123,6 +132,17 @@ def _balanced_lowering(tension_N: float) -> UnitSettings:
     return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=2.0 * tension_N)
 
 
+def servo_ramp(phase: Phase, dancer_now_m: float) -> list[Phase]:
+    """Expand a :data:`SERVO_RAMP` phase into steps taking the set point from
+    ``dancer_now_m`` to horizontal; other phases are returned as they are."""
+    s = phase.settings
+    if not np.isnan(s.dancer_set_m):
+        return [phase]
+    dt = (phase.duration_s or 0.0) / SERVO_RAMP_STEPS
+    return [Phase(replace(s, dancer_set_m=dancer_now_m * (1.0 - k / SERVO_RAMP_STEPS)), dt)
+            for k in range(1, SERVO_RAMP_STEPS + 1)]
+
+
 @dataclass
 class Block:
     """What a block of control periods produced (SI)."""
@@ -133,7 +153,7 @@ class Block:
     dancer_last_m: float
     trace_N: np.ndarray          # decimated true tension
     dancer_trace_m: np.ndarray   # decimated dancer position
-    diverged_step: int = -1
+    segment1_min_N: float = float("inf")   # lowest tension of the spool-to-dancer segment
 
 
 class TensionModel(Protocol):
@@ -244,7 +264,7 @@ class EquilibriumTension:
         t_min, t_max, rows = _equilibrium_block(
             self.state, fs, self.dt, self.tau, float(s.brake), float(s.loop1), float(s.loop2),
             s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N - self.comp_error_N, x_target, max(decimation, 1), trace, dtrace)
-        return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows])
+        return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows], t_min)
 
     def _dancer_target(self, s: UnitSettings) -> float:
         if s.loop1:
@@ -359,7 +379,8 @@ class KernelTension:
         t_end = self.tension_N()
         lo = min(float(trace.min()), t_end) if rows else t_end
         hi = max(float(trace.max()), t_end) if rows else t_end
-        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace)
+        t1 = float(out[:rows, K.O_T1].min()) if rows else lo
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1)
 
     def tension_N(self) -> float:
         k2 = self.p[self.K.pl.P_K2]
@@ -396,8 +417,10 @@ class KernelTension:
             self.p[self.K.pl.P_K2] = 0.0
 
 
+@functools.lru_cache(maxsize=1)
 def chapter4_calibration():
-    """(PlantParams, ControllerConfig) of the tension area's chapter-4 calibration."""
+    """(PlantParams, ControllerConfig) of the tension area's chapter-4 calibration (cached;
+    do not mutate the returned objects)."""
     from fogwind.config import read_toml, validate
     from fogwind.tension.control import ControllerConfig
     from fogwind.tension.plant import PlantParams, load_plant_params

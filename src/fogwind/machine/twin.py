@@ -31,7 +31,7 @@ from fogwind.machine.params import AXIS_NAMES, UNIT_NAMES, MachineParams, load_m
 from fogwind.machine.refusals import FaultStop, Refusal
 from fogwind.machine.ride_clamp import RideClamp
 from fogwind.machine.supply_unit import SupplyUnit
-from fogwind.machine.tension_link import PROBE_POSITION_M, TRAVEL_MAX_M, TRAVEL_MIN_M, UnitSettings
+from fogwind.machine.tension_link import TRAVEL_MAX_M, TRAVEL_MIN_M, UnitSettings, servo_ramp
 from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState, parse_state
 from fogwind.machine.wiring import Wiring, ring_of_clamp
 
@@ -400,9 +400,10 @@ class Twin:
         self._check_state_preconditions(action, unit, u, new)
         old = u.state
         phases = u.phases(new, self._channel_cal(unit))
-        for ph in phases[:-1]:
-            u.settings = ph.settings
-            self._advance(self._shaft_hold(ph.duration_s), label=action)
+        for phase in phases[:-1]:
+            for ph in servo_ramp(phase, u.model.dancer_m()):
+                u.settings = ph.settings
+                self._advance(self._shaft_hold(ph.duration_s), label=action)
         u.settings = phases[-1].settings
         u.state = new
         self._emit("tension_state", unit=unit, old=old.value, new=new.value,
@@ -632,6 +633,22 @@ class Twin:
                 self._refuse(action, f"riding unit {n} not detected at clamp {u.clamp}")
         return active
 
+    def _check_pulley_drag(self, action: str, speed_dps: float) -> None:
+        """The dancer pulley's viscous drag takes ``B_rd F_p / r_d^2`` of the tension from the
+        spool-side segment; refuse a speed at which that segment would go slack."""
+        from fogwind.machine.tension_link import chapter4_calibration
+
+        plant, _ = chapter4_calibration()
+        u = self.units[self.active_unit()]
+        f_p = self.shaft.coil_radius * units.dps_to_rads(speed_dps)
+        t1 = u.set_tension_g - units.n_to_gf(plant.B_rd * f_p / plant.r_d**2)
+        if t1 <= self.p.tension.min_tension_g:
+            v_max = (units.gf_to_n(u.set_tension_g - self.p.tension.min_tension_g) * plant.r_d**2 / plant.B_rd
+                     / self.shaft.coil_radius)
+            self._refuse(action, f"the spool-side fiber would go slack ({t1:.1f} g: dancer-pulley drag at "
+                                 f"{units.m_to_mm(f_p):.0f} mm/s); at {u.set_tension_g:g} g wind slower than "
+                                 f"{units.rads_to_dps(v_max):.0f} dps")
+
     def wind(self, turns: float, speed_dps: float, accel_dps2: float | None = None, pitch_mm: float = 0.0,
              slow_zone: tuple[float, float, float] | None = None) -> None:
         """Wind ``turns`` (rest to rest) at ``speed_dps``; x traverses ``pitch_mm`` per turn.
@@ -664,6 +681,7 @@ class Twin:
             if not (0 <= z0 < z1 <= 360 and 0 < vs <= speed_dps):
                 self._refuse(action, "slow zone must be (start_deg < end_deg within 0..360, 0 < speed <= wind speed)")
             zone = (units.deg_to_rad(z0), units.deg_to_rad(z1), units.dps_to_rads(vs))
+        self._check_pulley_drag(action, speed_dps)
         start = self.axes.pose()
         end = dict(start, x=start["x"] + dx)
         self.shaft.speed = units.dps_to_rads(speed_dps)  # check against the turning shaft's swept volumes
@@ -688,6 +706,7 @@ class Twin:
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
         self._winding_interlocks(action)
+        self._check_pulley_drag(action, speed_dps)
         w1 = units.dps_to_rads(speed_dps)
         n = _n(abs(w1 - self.shaft.speed) / accel, self.dt)
         omega = np.linspace(self.shaft.speed, w1, n + 1)[1:]
@@ -868,7 +887,7 @@ class Twin:
         motion = motion or _Motion()
         n = omega.shape[0]
         chunk = max(self.decim, int(round(CHUNK_S / self.dt)) // self.decim * self.decim)
-        record = {name: [math.inf, -math.inf, u.state.value] for name, u in self.units.items()}
+        record = {name: [math.inf, -math.inf, u.state.value, math.inf] for name, u in self.units.items()}
         pos = 0
         angle0 = self.shaft.angle
         cum = 0.0
@@ -927,6 +946,7 @@ class Twin:
             r = record[name]
             r[0] = min(r[0], units.n_to_gf(b.tension_min_N))
             r[1] = max(r[1], units.n_to_gf(b.tension_max_N))
+            r[3] = min(r[3], units.n_to_gf(b.segment1_min_N))
         if self.signal_sink is not None and m:
             idx = self._signal_index(m)
             L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
@@ -1051,14 +1071,14 @@ class Twin:
         if omega.shape[0] == 0:
             return
         blocks = self._run_block(omega)
-        self._commit(blocks, omega, {n: [0.0, 0.0, ""] for n in self.units})
+        self._commit(blocks, omega, {n: [0.0, 0.0, "", 0.0] for n in self.units})
 
     def _record(self, label: str, record: dict) -> None:
-        for name, (lo, hi, state) in record.items():
+        for name, (lo, hi, state, lo1) in record.items():
             if math.isfinite(lo):
                 self.tension_record.append({"action": label, "unit": name, "state": state,
                                             "state_after": self.units[name].state.value,
-                                            "min_g": lo, "max_g": hi})
+                                            "min_g": lo, "max_g": hi, "segment1_min_g": lo1})
 
 
 def _wrap(angle: float) -> float:
