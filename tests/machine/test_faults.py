@@ -55,7 +55,7 @@ def test_fault_during_winding_reaches_the_safe_state(ready, params, kind):
         tw.move({"y": 150})
     # the fiber never went over the maximum before the safe state (a break is slack by definition)
     hi = max(r["max_g"] for r in tw.tension_record) if tw.tension_record else 0.0
-    assert hi < params.tension.max_tension_g + 5.0
+    assert hi < params.tension.max_tension_g
     # resume: clear, restore the checkpoint, home what lost homing, wind again
     tw.clear_faults()
     tw.restore(cp)

@@ -173,7 +173,7 @@ class TensionModel(Protocol):
 
     def snapshot(self) -> dict: ...
 
-    def restore(self, snap: dict) -> None: ...
+    def restore(self, snap: dict, keep_clock: bool = True) -> None: ...
 
 
 @njit(cache=True)
@@ -298,10 +298,11 @@ class EquilibriumTension:
     def snapshot(self) -> dict:
         return {"model": "equilibrium", "state": self.state.tolist()}
 
-    def restore(self, snap: dict) -> None:
+    def restore(self, snap: dict, keep_clock: bool = True) -> None:
         step = self.state[3]
         self.state = np.array(snap["state"], dtype=float)
-        self.state[3] = step
+        if keep_clock:
+            self.state[3] = step
 
 
 class KernelTension:
@@ -406,11 +407,13 @@ class KernelTension:
     def snapshot(self) -> dict:
         return {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
 
-    def restore(self, snap: dict) -> None:
-        """Back to a snapshot's physical state; the step counter keeps running (time goes on)."""
+    def restore(self, snap: dict, keep_clock: bool = True) -> None:
+        """Back to a snapshot's physical state. ``keep_clock``: the step counter keeps
+        running (resuming from a checkpoint: time goes on); False: an exact rewind."""
         step = self.x[self.K.K_STEP]
         self.x = np.array(snap["state"], dtype=float)
-        self.x[self.K.K_STEP] = step
+        if keep_clock:
+            self.x[self.K.K_STEP] = step
         self.broken = bool(snap.get("broken", False))
         self.p = self.p_nominal.copy()
         if self.broken:

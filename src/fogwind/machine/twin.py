@@ -889,7 +889,6 @@ class Twin:
         chunk = max(self.decim, int(round(CHUNK_S / self.dt)) // self.decim * self.decim)
         record = {name: [math.inf, -math.inf, u.state.value, math.inf] for name, u in self.units.items()}
         pos = 0
-        angle0 = self.shaft.angle
         cum = 0.0
         while pos < n or (pos == n and self._due_now()):
             for f in self.faults:
@@ -909,13 +908,14 @@ class Twin:
             if hit is not None:
                 k, kind, target, onset = hit
                 for name, u in self.units.items():
-                    u.model.restore(snaps[name])
+                    u.model.restore(snaps[name], keep_clock=False)
                 self._monitor_runs = runs
                 if k > 0:
                     blocks = self._run_block(w[:k])
                     self._commit(blocks, w[:k], record)
                     cum += float(np.sum(w[:k])) * self.dt
                 w_now = float(w[k - 1]) if k > 0 else (float(w[0]) if m else 0.0)
+                self._record(label, record)
                 self._react(kind, target, onset, w_now, motion, pos + k, cum, label)
                 return
             self._commit(blocks, w, record)
@@ -1044,10 +1044,12 @@ class Twin:
                 if d != 0.0:
                     self.axes[n].set_commanded(motion.start[n] + d * s_stop)
         self.fault = {"kind": kind}   # monitors off while stopping
-        self._run_stop(stop)
+        stop_record = {n: [math.inf, -math.inf, "OFF", math.inf] for n in self.units}
+        self._run_stop(stop, stop_record)
         self.shaft.speed = 0.0
         rest = max(axes_stop - stop.shape[0] * self.dt, 0.0) + self.p.faults.brake_engage_s
-        self._run_stop(np.zeros(_n(rest, self.dt)))
+        self._run_stop(np.zeros(_n(rest, self.dt)), stop_record)
+        self._record(f"{label} (stop after {kind})", stop_record)
         if kind == "emergency_stop":
             for ax in self.axes.axes.values():
                 ax.disable()
@@ -1067,11 +1069,11 @@ class Twin:
                    brakes_on=all(u.settings.brake for u in self.units.values()))
         raise FaultStop(report)
 
-    def _run_stop(self, omega: np.ndarray) -> None:
+    def _run_stop(self, omega: np.ndarray, record: dict) -> None:
         if omega.shape[0] == 0:
             return
         blocks = self._run_block(omega)
-        self._commit(blocks, omega, {n: [0.0, 0.0, "", 0.0] for n in self.units})
+        self._commit(blocks, omega, record)
 
     def _record(self, label: str, record: dict) -> None:
         for name, (lo, hi, state, lo1) in record.items():
