@@ -168,9 +168,9 @@ def test_every_refusal_is_logged_as_an_event(ready):
 
 def test_too_fast_for_the_dancer_pulley_drag_is_refused(ready, snapshot_of):
     """Segment 1 (spool -> dancer) loses B_rd F_p / r_d^2 to the pulley drag: at 6 g the
-    limit on the 12.8 mm hub is about 195 dps."""
+    limit on the 12.8 mm hub (1 g margin above slack) is about 160 dps."""
     before = snapshot_of(ready)
-    with pytest.raises(Refusal, match=r"spool-side fiber would go slack .* wind slower than 19\d dps"):
+    with pytest.raises(Refusal, match=r"spool-side fiber would be left with .* under its 1.5 g floor; at 6 g wind slower than 1[56]\d dps"):
         ready.wind(1, 250)
     assert snapshot_of(ready) == before
     ready.set_tension("A", 10.0)      # more tension, more headroom

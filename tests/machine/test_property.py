@@ -89,3 +89,38 @@ def test_fiber_in_band_and_refusals_change_nothing(params, snapshot_of, actions,
         bad = [r for r in tw.tension_record
                if not (lo < r["min_g"] and r["max_g"] < hi and lo < r["segment1_min_g"])]
         assert not bad, (act, bad)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(moves=st.lists(st.fixed_dictionaries({
+    "x": st.floats(-150, 150), "y": st.floats(-260, 260), "z": st.floats(-260, 260),
+    "a": st.floats(-200, 200)}), min_size=1, max_size=6))
+def test_accepted_moves_never_interfere_on_a_5x_finer_path(params, snapshot_of, moves):
+    """Independent check of the swept-path interlock: every move the machine executes is
+    re-checked at five times the sampling density; refused moves change nothing."""
+    import numpy as np
+
+    from fogwind.machine.geometry import obb_overlap
+    from fogwind.machine.twin import Twin
+
+    tw = Twin(params, tension_model="equilibrium")
+    tw.power_on(previous_cleanup=True)
+    tw.home()
+    for mv in moves:
+        start = tw.axes.pose()
+        before = snapshot_of(tw)
+        try:
+            tw.move(mv)
+        except Refusal:
+            assert snapshot_of(tw) == before
+            continue
+        end = tw.axes.pose()
+        parts = tw._carried_parts()
+        obstacles = tw.obstacles()
+        from fogwind.machine.interlocks import n_samples
+
+        for s in np.linspace(0.0, 1.0, 5 * n_samples(start, end)):
+            pose = {k: start[k] + (end[k] - start[k]) * s for k in start}
+            world = tw.shape.boxes(pose, with_unit=tw.carried_unit() is not None)
+            assert not any(obb_overlap(p, o) for p in world for o in obstacles), (mv, s)
+        assert len(world) == len(parts)

@@ -114,6 +114,8 @@ class UnitCalibration(StrictModel):
 class TensionParams(StrictModel):
     set_tension_g: float = Field(gt=0)
     ride_tension_g: float = Field(gt=0)
+    set_tension_min_g: float = Field(gt=0)
+    set_tension_max_g: float = Field(gt=0)
     min_tension_g: float = Field(gt=0)
     max_tension_g: float = Field(gt=0)
     settle_s: float = Field(gt=0)
@@ -122,8 +124,10 @@ class TensionParams(StrictModel):
 
     @model_validator(mode="after")
     def _check_band(self):
-        if not self.min_tension_g < self.set_tension_g < self.max_tension_g:
-            raise ValueError("need min_tension_g < set_tension_g < max_tension_g")
+        if not (self.min_tension_g < self.set_tension_min_g <= self.set_tension_g <= self.set_tension_max_g
+                < self.max_tension_g and self.set_tension_min_g <= self.ride_tension_g <= self.set_tension_max_g):
+            raise ValueError("need min_tension_g < set_tension_min_g <= set_tension_g, ride_tension_g "
+                             "<= set_tension_max_g < max_tension_g")
         return self
 
 

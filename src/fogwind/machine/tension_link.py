@@ -68,10 +68,15 @@ class UnitSettings:
 
 @dataclass(frozen=True)
 class Phase:
-    """Settings held for ``duration_s`` (``None``: until the next state change)."""
+    """Settings held for ``duration_s`` (``None``: until the next state change).
+
+    ``ramp``: move the two bias values linearly from the settings in force to these
+    over the phase (no step for the spool or the dancer to overshoot on).
+    """
 
     settings: UnitSettings
     duration_s: float | None
+    ramp: bool = False
 
 
 def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams,
@@ -94,7 +99,7 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         return [Phase(UnitSettings(brake=True, dancer_bias_N=max(off_bias, held_bias_N)), None)]
     if state == S.PASSIVE:
         passive = _probe_pull(g(cal.passive_tension_g), off_bias)
-        return [Phase(passive, settle), Phase(passive, None)]
+        return [Phase(passive, settle, ramp=True), Phase(passive, None)]
     if state == S.ACTIVE:
         t_set = g(set_tension_g if set_tension_g is not None else tension.set_tension_g)
         lower = _balanced_lowering(t_set)
@@ -103,13 +108,18 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         loops = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
                              tension_set_N=t_set, feedforward=feedforward)
         ramp = replace(loops, dancer_set_m=SERVO_RAMP)
-        return [Phase(lower, settle), Phase(ramp, settle), Phase(loops, None)]
+        return [Phase(lower, settle, ramp=True), Phase(ramp, settle), Phase(loops, None)]
     if state == S.RIDE:
         up = _probe_pull(g(cal.ride_spring_tension_g), off_bias)
-        return [Phase(up, settle), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
+        return [Phase(up, settle, ramp=True), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_PREP:
         lower = _balanced_lowering(ride_set)
-        return [Phase(lower, settle), Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
+        # both loops (as in ACTIVE, at the ride tension) bring the dancer to horizontal;
+        # loop 1 alone rings on this plant
+        servo = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
+                             tension_set_N=ride_set, dancer_set_m=SERVO_RAMP)
+        return [Phase(lower, settle, ramp=True), Phase(servo, settle),
+                Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_ACTIVE:
         hold = UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set)
         return [Phase(hold, settle), Phase(hold, None)]
@@ -132,15 +142,26 @@ def _balanced_lowering(tension_N: float) -> UnitSettings:
     return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=2.0 * tension_N)
 
 
-def servo_ramp(phase: Phase, dancer_now_m: float) -> list[Phase]:
-    """Expand a :data:`SERVO_RAMP` phase into steps taking the set point from
-    ``dancer_now_m`` to horizontal; other phases are returned as they are."""
+def expand_phase(phase: Phase, hold: tuple[float, float], dancer_now_m: float) -> list[Phase]:
+    """The steps the twin runs for ``phase``.
+
+    A ramped phase becomes :data:`SERVO_RAMP_STEPS` steps with the biases interpolated
+    from ``hold`` = (supply torque [N m], dancer force [N]) that hold the unit where it
+    is (:meth:`TensionModel.holding_commands`); a :data:`SERVO_RAMP` set point becomes
+    steps taking loop 1's set point from ``dancer_now_m`` to horizontal; anything else
+    is returned as it is.
+    """
     s = phase.settings
-    if not np.isnan(s.dancer_set_m):
-        return [phase]
-    dt = (phase.duration_s or 0.0) / SERVO_RAMP_STEPS
-    return [Phase(replace(s, dancer_set_m=dancer_now_m * (1.0 - k / SERVO_RAMP_STEPS)), dt)
-            for k in range(1, SERVO_RAMP_STEPS + 1)]
+    n = SERVO_RAMP_STEPS
+    dt = (phase.duration_s or 0.0) / n
+    if phase.ramp:
+        e_s, e_d = hold
+        return [Phase(replace(s, supply_bias_Nm=e_s + (s.supply_bias_Nm - e_s) * k / n,
+                              dancer_bias_N=e_d + (s.dancer_bias_N - e_d) * k / n), dt)
+                for k in range(1, n + 1)]
+    if np.isnan(s.dancer_set_m):
+        return [Phase(replace(s, dancer_set_m=dancer_now_m * (1.0 - k / n)), dt) for k in range(1, n + 1)]
+    return [phase]
 
 
 @dataclass
@@ -166,6 +187,8 @@ class TensionModel(Protocol):
     def dancer_m(self) -> float: ...
 
     def break_fiber(self) -> None: ...
+
+    def holding_commands(self, braked: bool) -> tuple[float, float]: ...
 
     def repair_fiber(self, tension_N: float) -> None: ...
 
@@ -286,6 +309,11 @@ class EquilibriumTension:
     def break_fiber(self) -> None:
         self.state[2] = 1.0
 
+    def holding_commands(self, braked: bool) -> tuple[float, float]:
+        """(supply torque [N m], dancer force [N]) that hold the present tension."""
+        t = float(self.state[0])
+        return -t * SUPPLY_RADIUS_M, 2.0 * t
+
     def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
         """Gains do not enter the equilibrium; a compensation error shifts what loop 2 holds."""
         self.comp_error_N = float(comp_error_N)
@@ -305,13 +333,39 @@ class EquilibriumTension:
             self.state[3] = step
 
 
+NOISE_BANDWIDTH_HZ = 20.0   # as the chapter-4 calibration's load-cell noise
+
+
+class BandLimitedNoise:
+    """Load-cell noise [N]: white noise through a 2nd-order Butterworth low-pass at
+    ``bandwidth_hz``, scaled to ``std_N``; the filter state carries over from block to
+    block (no transient at block edges). Loop 2's derivative term would turn white
+    1 kHz noise into dancer-force kicks of a few tenths of a newton."""
+
+    def __init__(self, std_N: float, bandwidth_hz: float, dt: float, seed: int):
+        from scipy import signal
+
+        self.rng = np.random.default_rng(seed)
+        self.sos = signal.butter(2, bandwidth_hz * 2.0 * dt, output="sos")
+        probe = signal.sosfilt(self.sos, np.random.default_rng(0).standard_normal(200_000))[1000:]
+        self.scale = std_N / probe.std()
+        self.zi = np.zeros((self.sos.shape[0], 2))
+
+    def samples(self, n: int) -> np.ndarray:
+        from scipy import signal
+
+        y, self.zi = signal.sosfilt(self.sos, self.rng.standard_normal(n), zi=self.zi)
+        return y * self.scale
+
+
 class KernelTension:
     """One unit's closed loop on the compiled tension kernel (:mod:`fogwind.tension.kernel`).
 
     Plant and controller structure: the chapter-4 calibration of the tension area
     (``tension/calibration/chapter4.toml``: plant friction, PID filters and limits,
     Gain 1, sample rate); loop gains: the channel's own (:meth:`configure`). Load-cell
-    noise: white, ``LOAD_CELL_NOISE_G`` std (thesis 4.3.1, at rest), plus the constant
+    noise: ``LOAD_CELL_NOISE_G`` std (thesis 4.3.1, at rest), band-limited to
+    ``NOISE_BANDWIDTH_HZ`` (:class:`BandLimitedNoise`), plus the constant
     thermal-compensation error of a wrong channel. Divergence raises
     :class:`~fogwind.errors.DivergenceError` naming the machine time.
     """
@@ -324,7 +378,7 @@ class KernelTension:
         self.p_nominal = self.plant.to_array()
         self.p = self.p_nominal.copy()
         self.dt = self.base.dt
-        self.rng = np.random.default_rng(seed)
+        self.noise = BandLimitedNoise(units.gf_to_n(LOAD_CELL_NOISE_G), NOISE_BANDWIDTH_HZ, self.dt, seed)
         self.x = K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
         self.x[K.K_XD] = dancer_m
         self.broken = False
@@ -366,7 +420,7 @@ class KernelTension:
         if flags is None:
             flags = self._flags[settings] = K.settings_array(**settings.as_kwargs())
         ff = fiber_acceleration_from_profile(fs, self.dt) if settings.feedforward else np.zeros(n)
-        noise = self.rng.normal(self.comp_error_N, units.gf_to_n(LOAD_CELL_NOISE_G), n)
+        noise = self.noise.samples(n) + self.comp_error_N
         c = self._controller(decimation)
         out = K.output_buffer(n, decimation)
         step0 = self.x[K.K_STEP]
@@ -382,6 +436,15 @@ class KernelTension:
         hi = max(float(trace.max()), t_end) if rows else t_end
         t1 = float(out[:rows, K.O_T1].min()) if rows else lo
         return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1)
+
+    def holding_commands(self, braked: bool) -> tuple[float, float]:
+        """(supply torque [N m], dancer force [N]) that balance the unit as it is: the
+        spool torque that holds segment 1 and the dancer force that carries both
+        segments (the last commands themselves carry the loops' transients)."""
+        K = self.K
+        t1 = max(float(self.p[K.pl.P_K1] * self.x[K.K_XK1]), 0.0)
+        t2 = self.tension_N()
+        return -t1 * self.plant.r_s, t1 + t2
 
     def tension_N(self) -> float:
         k2 = self.p[self.K.pl.P_K2]

@@ -31,13 +31,15 @@ from fogwind.machine.params import AXIS_NAMES, UNIT_NAMES, MachineParams, load_m
 from fogwind.machine.refusals import FaultStop, Refusal
 from fogwind.machine.ride_clamp import RideClamp
 from fogwind.machine.supply_unit import SupplyUnit
-from fogwind.machine.tension_link import TRAVEL_MAX_M, TRAVEL_MIN_M, UnitSettings, servo_ramp
+from fogwind.machine.tension_link import TRAVEL_MAX_M, TRAVEL_MIN_M, UnitSettings, expand_phase
 from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState, parse_state
 from fogwind.machine.wiring import Wiring, ring_of_clamp
 
 S = TensionState
 CHUNK_S = 0.5            # monitor block length [s] (a detection rolls back to its exact sample)
 SIGNAL_RATE_HZ = 500.0   # decimated signal rate (thesis DAQ)
+PULLEY_DRAG_MARGIN_G = 1.0  # steady spool-side tension kept this far above min_tension_g
+MOVE_RESOLUTION = 1e-9  # [m or rad]: smaller commanded changes are no move (encoder resolution)
 POSE_TOL_M = 0.5e-3
 POSE_TOL_RAD = units.deg_to_rad(0.2)
 ARC_STEP_RAD = units.deg_to_rad(15.0)
@@ -318,7 +320,7 @@ class Twin:
 
     def _plan_move(self, action: str, start: dict[str, float], goal: dict[str, float]):
         """Check a move from ``start``; returns ``(start, end, moving)`` or None (no motion)."""
-        moving = [n for n, v in goal.items() if abs(v - start[n]) > 0.0]
+        moving = [n for n, v in goal.items() if abs(v - start[n]) > MOVE_RESOLUTION]
         for n in moving:
             reason = self.axes[n].not_ready_reason()
             if reason:
@@ -330,7 +332,7 @@ class Twin:
             return None
         self._refuse_if_coupled_and_clamped(action)
         end = dict(start)
-        end.update(goal)
+        end.update({n: goal[n] for n in moving})
         self._check_motion(action, start, end)
         return start, end, moving
 
@@ -401,7 +403,8 @@ class Twin:
         old = u.state
         phases = u.phases(new, self._channel_cal(unit))
         for phase in phases[:-1]:
-            for ph in servo_ramp(phase, u.model.dancer_m()):
+            hold = u.model.holding_commands(u.settings.brake)
+            for ph in expand_phase(phase, hold, u.model.dancer_m()):
                 u.settings = ph.settings
                 self._advance(self._shaft_hold(ph.duration_s), label=action)
         u.settings = phases[-1].settings
@@ -436,11 +439,11 @@ class Twin:
 
     def _check_tension_value(self, action: str, tension_g: float) -> None:
         t = self.p.tension
-        if not (math.isfinite(tension_g) and t.min_tension_g < tension_g < t.max_tension_g):
-            self._refuse(action, f"tension must lie in ({t.min_tension_g:g}, {t.max_tension_g:g}) g")
+        if not (math.isfinite(tension_g) and t.set_tension_min_g <= tension_g <= t.set_tension_max_g):
+            self._refuse(action, f"tension must lie in [{t.set_tension_min_g:g}, {t.set_tension_max_g:g}] g")
 
     def set_tension(self, unit: str, tension_g: float) -> None:
-        """Set tension for ACTIVE [g]; within (min_tension_g, max_tension_g)."""
+        """Set tension for ACTIVE [g]; within [set_tension_min_g, set_tension_max_g]."""
         action = f"set tension {unit} {tension_g:g} g"
         u = self._unit(action, unit)
         self._check_tension_value(action, tension_g)
@@ -581,6 +584,8 @@ class Twin:
         """Energise (or release) both ride-switching relay modules together."""
         action = f"ride relays {'on' if swapped else 'off'}"
         self._require_ready(action)
+        if self.shaft.turning:
+            self._refuse(action, "the main shaft is turning (the units' control channels would switch mid-wind)")
         for n, u in self.units.items():
             if u.state in RIDE_SIDE:
                 self._refuse(action, f"unit {n} is in {u.state.value} on its channel (set RIDE first)")
@@ -635,19 +640,20 @@ class Twin:
 
     def _check_pulley_drag(self, action: str, speed_dps: float) -> None:
         """The dancer pulley's viscous drag takes ``B_rd F_p / r_d^2`` of the tension from the
-        spool-side segment; refuse a speed at which that segment would go slack."""
+        spool-side segment; refuse a speed at which that segment's steady tension would
+        come within ``PULLEY_DRAG_MARGIN_G`` of slack (the loops' ripple needs the room)."""
         from fogwind.machine.tension_link import chapter4_calibration
 
         plant, _ = chapter4_calibration()
         u = self.units[self.active_unit()]
         f_p = self.shaft.coil_radius * units.dps_to_rads(speed_dps)
         t1 = u.set_tension_g - units.n_to_gf(plant.B_rd * f_p / plant.r_d**2)
-        if t1 <= self.p.tension.min_tension_g:
-            v_max = (units.gf_to_n(u.set_tension_g - self.p.tension.min_tension_g) * plant.r_d**2 / plant.B_rd
-                     / self.shaft.coil_radius)
-            self._refuse(action, f"the spool-side fiber would go slack ({t1:.1f} g: dancer-pulley drag at "
-                                 f"{units.m_to_mm(f_p):.0f} mm/s); at {u.set_tension_g:g} g wind slower than "
-                                 f"{units.rads_to_dps(v_max):.0f} dps")
+        floor = self.p.tension.min_tension_g + PULLEY_DRAG_MARGIN_G
+        if t1 < floor:
+            v_max = units.gf_to_n(u.set_tension_g - floor) * plant.r_d**2 / plant.B_rd / self.shaft.coil_radius
+            self._refuse(action, f"the spool-side fiber would be left with {t1:.1f} g (dancer-pulley drag at "
+                                 f"{units.m_to_mm(f_p):.0f} mm/s), under its {floor:g} g floor; at "
+                                 f"{u.set_tension_g:g} g wind slower than {units.rads_to_dps(v_max):.0f} dps")
 
     def wind(self, turns: float, speed_dps: float, accel_dps2: float | None = None, pitch_mm: float = 0.0,
              slow_zone: tuple[float, float, float] | None = None) -> None:
@@ -726,6 +732,8 @@ class Twin:
         """Radial thickness of the fiber wound so far [mm] (the interpreter knows the layers)."""
         if not (math.isfinite(build_mm) and build_mm >= 0):
             self._refuse(f"coil build {build_mm:g} mm", "must be a number >= 0")
+        if self.shaft.turning:
+            self._refuse(f"coil build {build_mm:g} mm", "the main shaft is turning (the build changes between layers)")
         self.shaft.coil_build = units.mm_to_m(build_mm)
         self._emit("coil_build", build_mm=float(build_mm))
 
@@ -1018,14 +1026,13 @@ class Twin:
         for f in self.faults:
             if f.applied and f.kind == kind:
                 onset = min(onset, f.at_s) if kind in ("detection_lost", "axis_drive_fault", "emergency_stop") else onset
-        # units OFF with their bias (brakes on)
-        for name, u in self.units.items():
-            old = u.state
-            u.state = S.OFF
-            u.settings = u.phases(S.OFF, self._channel_cal(name))[-1].settings
-            if old != S.OFF:
-                self._emit("tension_state", unit=name, old=old.value, new="OFF", forced_by=kind,
-                           tension_g=units.n_to_gf(u.model.tension_N()))
+        # while the shaft decelerates, a unit whose brake is off holds its present tension
+        # open loop (spool and dancer biases that balance it; no load cell needed); braking
+        # it at once would let the fiber drawn during the stop slacken the spool side
+        for u in self.units.values():
+            if not u.settings.brake:
+                e_s, e_d = u.model.holding_commands(False)
+                u.settings = UnitSettings(brake=False, supply_bias_Nm=e_s, dancer_bias_N=e_d)
         # controlled stop of the shaft; the axes stop with it (wind) or at their own decel (move)
         stop = self._stop_profile(w0)
         axes_stop = 0.0
@@ -1048,6 +1055,14 @@ class Twin:
         self._run_stop(stop, stop_record)
         self.shaft.speed = 0.0
         rest = max(axes_stop - stop.shape[0] * self.dt, 0.0) + self.p.faults.brake_engage_s
+        # at rest: units OFF with their bias (brakes on)
+        for name, u in self.units.items():
+            old = u.state
+            u.state = S.OFF
+            u.settings = u.phases(S.OFF, self._channel_cal(name))[-1].settings
+            if old != S.OFF:
+                self._emit("tension_state", unit=name, old=old.value, new="OFF", forced_by=kind,
+                           tension_g=units.n_to_gf(u.model.tension_N()))
         self._run_stop(np.zeros(_n(rest, self.dt)), stop_record)
         self._record(f"{label} (stop after {kind})", stop_record)
         if kind == "emergency_stop":
