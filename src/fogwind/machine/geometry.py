@@ -24,6 +24,7 @@ import numpy as np
 from numba import njit
 
 TOUCH_TOL_M = 1e-6
+COUPLING_GAP_M = 2e-3   # coupler face to the unit's back (the coupling pins bridge it)
 
 
 @dataclass(frozen=True)
@@ -138,8 +139,9 @@ class UnitShape:
         """World boxes of the coupler (and the unit, if carried) at ``pose``."""
         p = np.array([pose["x"], pose["y"], pose["z"]])
         R = rot_x(pose["a"]) @ rot_z(pose["b"])
-        out = [self._box(f"coupler{tag}", p, R, (0.0, self.head_depth * 0.5, 0.0),
-                         (0.5 * self.half_length, 0.5 * self.head_depth, 0.5 * self.half_height))]
+        gap = COUPLING_GAP_M   # the coupler's face stands off the unit's back by its pins
+        out = [self._box(f"coupler{tag}", p, R, (0.0, gap + 0.5 * (self.head_depth - gap), 0.0),
+                         (0.5 * self.half_length, 0.5 * (self.head_depth - gap), 0.5 * self.half_height))]
         if with_unit:
             body = self.depth - self.wheel_depth
             out.append(self._box(f"unit{tag}", p, R, (0.0, -0.5 * body, 0.0),

@@ -1,10 +1,12 @@
 """Swept-path interference checks (pure functions on poses and boxes).
 
-A move is a straight line in joint space. :func:`check_path` samples it finely enough
-that no part can pass through another between samples (translation steps <= 1 mm,
-rotation steps <= 0.25 deg, smaller than the thinnest part pair) and tests every
-sample's carried boxes against every obstacle with the exact oriented-box test. The
-result names the first interfering pair and where along the path it happens.
+A move is a straight line in joint space. :func:`check_path` samples it (translation
+steps <= 1 mm, rotation steps <= 0.25 deg) and tests every sample's carried boxes
+against every obstacle with the exact oriented-box test, with a clearance of the
+distance a part can travel between two samples (half a step, plus the corner reach
+times half a rotation step: about 0.8 mm). So no contact between samples can be
+missed; the price is that a move must keep that clearance from everything. The result
+names the first interfering pair and where along the path it happens.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fogwind import units
-from fogwind.machine.geometry import TOUCH_TOL_M, Box, aligned, first_hit, rot_x, rot_z
+from fogwind.machine.geometry import Box, aligned, first_hit, rot_x, rot_z
 
 MAX_STEP_M = 1e-3
 MAX_STEP_RAD = units.deg_to_rad(0.25)
@@ -65,7 +67,12 @@ def check_path(start: dict[str, float], end: dict[str, float], parts: list[Box],
     oc = np.stack([o.center for o in obstacles])
     oR = np.stack([o.R for o in obstacles])
     oh = np.stack([o.half for o in obstacles])
-    i, j, l = first_hit(P, RS, local_c, halves, oc, oR, oh, TOUCH_TOL_M)
+    # between two samples a part moves at most half a step from the nearer one (corner
+    # reach times half the rotation step for the rotary axes): test with that clearance,
+    # so a graze between samples cannot slip through
+    reach = max(float(np.linalg.norm(np.abs(c) + h)) for c, h in zip(local_c, halves))
+    clearance = 0.5 * MAX_STEP_M + 0.5 * MAX_STEP_RAD * reach
+    i, j, l = first_hit(P, RS, local_c, halves, oc, oR, oh, -clearance)
     if i < 0:
         return None
     pose = {k: float(q[k][i]) for k in keys}
