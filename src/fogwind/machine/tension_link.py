@@ -1,0 +1,510 @@
+"""The one place where machine states meet the tension dynamics.
+
+:func:`state_phases` maps a tension-control state (thesis 3.4) to the controller
+settings of the tension kernel, as a list of phases: an entry phase (dancer travel,
+brake release) and the hold phase the state stays in. :class:`UnitSettings` has the
+same fields as the keyword arguments of the kernel's ``settings_array``.
+
+A :class:`TensionModel` advances one unit's tension by a block of control periods
+given the product-fiber velocity at each period. Two implementations:
+
+* :class:`EquilibriumTension` (this module): each setting's static equilibrium
+  (loop 2 on: the set tension; supply bias: the tension it pulls; dancer bias with
+  the brake on: half the dancer force, plus the spring probe and end stops when fiber
+  is drawn against the brake), approached with a first-order time constant. Fast,
+  used for dry runs and whenever the compiled kernel is not installed.
+* :class:`KernelTension`: the compiled closed loop of :mod:`fogwind.tension.kernel`
+  (the default; :func:`make_tension_model`).
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, fields, replace
+from typing import Protocol
+
+import numpy as np
+from numba import njit
+
+from fogwind import units
+from fogwind.machine.params import TensionParams, UnitCalibration
+from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G
+from fogwind.machine.tension_states import TensionState
+
+S = TensionState
+
+# Dancer geometry of the twin (positions down-positive, 0 = horizontal) used by the
+# equilibrium model; the kernel carries its own (tension/data/supply_unit.toml).
+PROBE_POSITION_M = -6e-3
+TRAVEL_MIN_M = -8e-3
+TRAVEL_MAX_M = 8e-3
+PROBE_PRELOAD_N = units.gf_to_n(20.0)
+PROBE_STIFFNESS_N_M = 50.0
+FIBER_STIFFNESS_N_M = 12.57
+SUPPLY_RADIUS_M = units.in_to_m(0.81)
+RIDE_PROBE_MARGIN_N = units.gf_to_n(2.0)
+#: ``dancer_set_m`` marker: ramp the loop-1 set point from where the dancer is to 0
+#: over the phase (the servo lowers the dancer; no step for loop 1 to kick the spool)
+SERVO_RAMP = float("nan")
+SERVO_RAMP_STEPS = 20
+
+
+@dataclass(frozen=True)
+class UnitSettings:
+    """Controller settings of one supply unit (the kernel's ``flags``), SI."""
+
+    loop1: bool = False
+    loop2: bool = False
+    brake: bool = True
+    supply_bias_Nm: float = 0.0
+    dancer_bias_N: float = 0.0
+    tension_set_N: float = 0.0
+    feedforward: bool = False
+    dancer_set_m: float = 0.0
+
+    def as_kwargs(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class Phase:
+    """Settings held for ``duration_s`` (``None``: until the next state change).
+
+    ``ramp``: move the two bias values linearly from the settings in force to these
+    over the phase (no step for the spool or the dancer to overshoot on).
+    """
+
+    settings: UnitSettings
+    duration_s: float | None
+    ramp: bool = False
+
+
+def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams,
+                 *, set_tension_g: float | None = None, ride_command_g: float | None = None,
+                 feedforward: bool = False, held_bias_N: float = 0.0) -> list[Phase]:
+    """Kernel settings that realise ``state`` with the calibration ``cal`` of a channel.
+
+    ``cal`` is the calibration of the CONTROL CHANNEL the unit is wired to (its own on a
+    correct wiring; the other unit's when wired wrongly). ``ride_command_g`` is the
+    calibrated open-loop dancer tension command of RIDE_ACTIVE (default: the ride set
+    tension). ``held_bias_N`` is the dancer bias in force before the change: OFF keeps
+    it if it is above the small OFF bias (dropping it with the brake on would let the
+    spring probe pull the dancer into its top stop).
+    """
+    g = units.gf_to_n
+    off_bias = g(cal.off_dancer_bias_g)
+    ride_set = g(ride_command_g if ride_command_g is not None else tension.ride_tension_g)
+    settle = tension.settle_s
+    if state == S.OFF:
+        return [Phase(UnitSettings(brake=True, dancer_bias_N=max(off_bias, held_bias_N)), None)]
+    if state == S.PASSIVE:
+        passive = _probe_pull(g(cal.passive_tension_g), off_bias)
+        return [Phase(passive, settle, ramp=True), Phase(passive, None)]
+    if state == S.ACTIVE:
+        t_set = g(set_tension_g if set_tension_g is not None else tension.set_tension_g)
+        lower = _balanced_lowering(t_set)
+        # the spool keeps the holding torque as a bias, so loop 1 starts from the right
+        # command instead of winding its integrator up (segment 1 would go slack)
+        loops = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
+                             tension_set_N=t_set, feedforward=feedforward)
+        ramp = replace(loops, dancer_set_m=SERVO_RAMP)
+        return [Phase(lower, settle, ramp=True), Phase(ramp, settle), Phase(loops, None)]
+    if state == S.RIDE:
+        up = _probe_pull(g(cal.ride_spring_tension_g), off_bias)
+        return [Phase(up, settle, ramp=True), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
+    if state == S.RIDE_PREP:
+        lower = _balanced_lowering(ride_set)
+        # both loops (as in ACTIVE, at the ride tension) bring the dancer to horizontal;
+        # loop 1 alone rings on this plant
+        servo = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
+                             tension_set_N=ride_set, dancer_set_m=SERVO_RAMP)
+        return [Phase(lower, settle, ramp=True), Phase(servo, settle),
+                Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
+    if state == S.RIDE_ACTIVE:
+        hold = UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set)
+        return [Phase(hold, settle), Phase(hold, None)]
+    raise ValueError(state)  # pragma: no cover
+
+
+def _probe_pull(tension_N: float, off_bias_N: float) -> UnitSettings:
+    """Brake off, loops off: the spool pulls back with ``tension_N``; the dancer motor
+    carries what the spring probe does not, so the dancer rests just on the probe
+    (``RIDE_PROBE_MARGIN_N`` of probe compression), inside its travel."""
+    bias = max(off_bias_N, 2.0 * tension_N - PROBE_PRELOAD_N - RIDE_PROBE_MARGIN_N)
+    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=bias)
+
+
+def _balanced_lowering(tension_N: float) -> UnitSettings:
+    """Brake off, loops off: the spool pulls back with ``tension_N`` and the dancer motor
+    pushes with twice that, so the dancer leaves the spring probe and comes to rest
+    near horizontal at ``tension_N`` (no servo transient: the kernel's loops started
+    from the probe ring into the end stops)."""
+    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=2.0 * tension_N)
+
+
+def expand_phase(phase: Phase, hold: tuple[float, float], dancer_now_m: float) -> list[Phase]:
+    """The steps the twin runs for ``phase``.
+
+    A ramped phase becomes :data:`SERVO_RAMP_STEPS` steps with the biases interpolated
+    from ``hold`` = (supply torque [N m], dancer force [N]) that hold the unit where it
+    is (:meth:`TensionModel.holding_commands`); a :data:`SERVO_RAMP` set point becomes
+    steps taking loop 1's set point from ``dancer_now_m`` to horizontal; anything else
+    is returned as it is.
+    """
+    s = phase.settings
+    n = SERVO_RAMP_STEPS
+    dt = (phase.duration_s or 0.0) / n
+    if phase.ramp:
+        e_s, e_d = hold
+        return [Phase(replace(s, supply_bias_Nm=e_s + (s.supply_bias_Nm - e_s) * k / n,
+                              dancer_bias_N=e_d + (s.dancer_bias_N - e_d) * k / n), dt)
+                for k in range(1, n + 1)]
+    if np.isnan(s.dancer_set_m):
+        return [Phase(replace(s, dancer_set_m=dancer_now_m * (1.0 - k / n)), dt) for k in range(1, n + 1)]
+    return [phase]
+
+
+@dataclass
+class Block:
+    """What a block of control periods produced (SI)."""
+
+    tension_min_N: float
+    tension_max_N: float
+    tension_last_N: float
+    dancer_last_m: float
+    trace_N: np.ndarray          # decimated true tension
+    dancer_trace_m: np.ndarray   # decimated dancer position
+    segment1_min_N: float = float("inf")   # lowest tension of the spool-to-dancer segment
+
+
+class TensionModel(Protocol):
+    """Advances one unit's tension dynamics in blocks."""
+
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int) -> Block: ...
+
+    def tension_N(self) -> float: ...
+
+    def dancer_m(self) -> float: ...
+
+    def break_fiber(self) -> None: ...
+
+    def holding_commands(self, braked: bool) -> tuple[float, float]: ...
+
+    def repair_fiber(self, tension_N: float) -> None: ...
+
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None: ...
+
+    def snapshot(self) -> dict: ...
+
+    def restore(self, snap: dict, keep_clock: bool = True) -> None: ...
+
+
+@njit(cache=True)
+def _equilibrium_tension(x_d, brake, loop1, loop2, bias_s, bias_d, t_set):
+    """Static tension [N] at dancer position ``x_d`` for the given settings.
+
+    Brake off, supply servo off: the spool's bias torque sets the tension. Brake on
+    (spool held, loop length fixed): half the dancer force (motor bias, or twice the
+    set tension while loop 2 holds it) plus the spring probe above ``PROBE_POSITION_M``
+    and the fiber itself stretching once the dancer is against its top stop.
+    """
+    if brake < 0.5:
+        if loop2 > 0.5:
+            return t_set
+        if loop1 < 0.5:
+            pull = -bias_s / SUPPLY_RADIUS_M
+            return pull if pull > 0.0 else 0.0
+    f = 2.0 * t_set if loop2 > 0.5 else bias_d
+    if x_d < PROBE_POSITION_M:
+        f += PROBE_PRELOAD_N + PROBE_STIFFNESS_N_M * (PROBE_POSITION_M - x_d)
+    t = 0.5 * f
+    if x_d < TRAVEL_MIN_M:  # against the top stop: the fiber itself stretches
+        t += FIBER_STIFFNESS_N_M * 2.0 * (TRAVEL_MIN_M - x_d)
+    return t
+
+
+@njit(cache=True)
+def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s, bias_d, t_set,
+                       x_target, decim, trace, dtrace):
+    """Advance ``state = [tension_N, x_d, broken, step]``; returns (min, max, rows).
+
+    Rows are recorded at global step multiples of ``decim`` (as the kernel does)."""
+    t = state[0]
+    x = state[1]
+    broken = state[2] > 0.5
+    step0 = int(state[3])
+    a = dt / (tau + dt)
+    t_min = 1e300
+    t_max = -1e300
+    rows = 0
+    for i in range(fiber_speed.shape[0]):
+        if brake > 0.5:
+            # spool held, fixed loop length: fiber taken by the product spool lifts the dancer
+            x -= 0.5 * fiber_speed[i] * dt
+        else:
+            x += (x_target - x) * a
+        teq = 0.0 if broken else _equilibrium_tension(x, brake, loop1, loop2, bias_s, bias_d, t_set)
+        t += (teq - t) * a
+        if broken:
+            t = 0.0
+        if t < t_min:
+            t_min = t
+        if t > t_max:
+            t_max = t
+        if (step0 + i) % decim == 0:
+            trace[rows] = t
+            dtrace[rows] = x
+            rows += 1
+    state[0] = t
+    state[1] = x
+    state[3] = step0 + fiber_speed.shape[0]
+    return t_min, t_max, rows
+
+
+class EquilibriumTension:
+    """Quasi-static tension model of one unit (see module docstring).
+
+    State: ``[tension_N, dancer_position_m, fiber_broken, step]``.
+    """
+
+    def __init__(self, tension: TensionParams, tension_N: float, dancer_m: float = 0.0):
+        self.dt = tension.control_period_s
+        self.tau = tension.time_constant_s
+        self.state = np.array([tension_N, dancer_m, 0.0, 0.0])
+        self.comp_error_N = 0.0
+
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
+        fs = np.ascontiguousarray(fiber_speed, dtype=float)
+        n = fs.shape[0]
+        rows_max = n // max(decimation, 1) + 1
+        trace = np.empty(rows_max)
+        dtrace = np.empty(rows_max)
+        s = settings
+        x_target = self._dancer_target(s)
+        if n == 0:
+            t = float(self.state[0])
+            return Block(t, t, t, float(self.state[1]), trace[:0], dtrace[:0])
+        t_min, t_max, rows = _equilibrium_block(
+            self.state, fs, self.dt, self.tau, float(s.brake), float(s.loop1), float(s.loop2),
+            s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N - self.comp_error_N, x_target, max(decimation, 1), trace, dtrace)
+        return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows], t_min)
+
+    def _dancer_target(self, s: UnitSettings) -> float:
+        if s.loop1:
+            return s.dancer_set_m
+        if not s.brake:
+            net_up = -2.0 * s.supply_bias_Nm / SUPPLY_RADIUS_M - s.dancer_bias_N
+            if net_up <= 1e-9:       # balanced: the dancer settles at horizontal
+                return 0.0
+            # the spool pulls the dancer up against the spring probe
+            return PROBE_POSITION_M - max(0.0, (net_up - PROBE_PRELOAD_N) / PROBE_STIFFNESS_N_M)
+        return float(self.state[1])
+
+    def tension_N(self) -> float:
+        return float(self.state[0])
+
+    def dancer_m(self) -> float:
+        return float(self.state[1])
+
+    def break_fiber(self) -> None:
+        self.state[2] = 1.0
+
+    def holding_commands(self, braked: bool) -> tuple[float, float]:
+        """(supply torque [N m], dancer force [N]) that hold the present tension."""
+        t = float(self.state[0])
+        return -t * SUPPLY_RADIUS_M, 2.0 * t
+
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
+        """Gains do not enter the equilibrium; a compensation error shifts what loop 2 holds."""
+        self.comp_error_N = float(comp_error_N)
+
+    def repair_fiber(self, tension_N: float) -> None:
+        """After a splice: fiber whole again at ``tension_N`` (no-op when not broken)."""
+        if self.state[2] > 0.5:
+            self.state[:3] = (tension_N, 0.0, 0.0)
+
+    def snapshot(self) -> dict:
+        return {"model": "equilibrium", "state": self.state.tolist()}
+
+    def restore(self, snap: dict, keep_clock: bool = True) -> None:
+        step = self.state[3]
+        self.state = np.array(snap["state"], dtype=float)
+        if keep_clock:
+            self.state[3] = step
+
+
+NOISE_BANDWIDTH_HZ = 20.0   # as the chapter-4 calibration's load-cell noise
+
+
+class BandLimitedNoise:
+    """Load-cell noise [N]: white noise through a 2nd-order Butterworth low-pass at
+    ``bandwidth_hz``, scaled to ``std_N``; the filter state carries over from block to
+    block (no transient at block edges). Loop 2's derivative term would turn white
+    1 kHz noise into dancer-force kicks of a few tenths of a newton."""
+
+    def __init__(self, std_N: float, bandwidth_hz: float, dt: float, seed: int):
+        from scipy import signal
+
+        self.rng = np.random.default_rng(seed)
+        self.sos = signal.butter(2, bandwidth_hz * 2.0 * dt, output="sos")
+        probe = signal.sosfilt(self.sos, np.random.default_rng(0).standard_normal(200_000))[1000:]
+        self.scale = std_N / probe.std()
+        self.zi = np.zeros((self.sos.shape[0], 2))
+
+    def samples(self, n: int) -> np.ndarray:
+        from scipy import signal
+
+        y, self.zi = signal.sosfilt(self.sos, self.rng.standard_normal(n), zi=self.zi)
+        return y * self.scale
+
+
+class KernelTension:
+    """One unit's closed loop on the compiled tension kernel (:mod:`fogwind.tension.kernel`).
+
+    Plant and controller structure: the chapter-4 calibration of the tension area
+    (``tension/calibration/chapter4.toml``: plant friction, PID filters and limits,
+    Gain 1, sample rate); loop gains: the channel's own (:meth:`configure`). Load-cell
+    noise: ``LOAD_CELL_NOISE_G`` std (thesis 4.3.1, at rest), band-limited to
+    ``NOISE_BANDWIDTH_HZ`` (:class:`BandLimitedNoise`), plus the constant
+    thermal-compensation error of a wrong channel. Divergence raises
+    :class:`~fogwind.errors.DivergenceError` naming the machine time.
+    """
+
+    def __init__(self, tension_N: float, seed: int = 0, dancer_m: float = 0.0):
+        from fogwind.tension import kernel as K
+
+        self.K = K
+        self.plant, self.base = chapter4_calibration()
+        self.p_nominal = self.plant.to_array()
+        self.p = self.p_nominal.copy()
+        self.dt = self.base.dt
+        self.noise = BandLimitedNoise(units.gf_to_n(LOAD_CELL_NOISE_G), NOISE_BANDWIDTH_HZ, self.dt, seed)
+        self.x = K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
+        self.x[K.K_XD] = dancer_m
+        self.broken = False
+        self.comp_error_N = 0.0
+        self._gains: dict[str, float] | None = None
+        self._c = None
+        self._c_decim = 0
+        self._flags: dict[UnitSettings, np.ndarray] = {}
+        self.configure({})
+
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
+        """Loop gains (``loop1_kp`` ... ``loop2_kd``) and the load-cell compensation error [N]."""
+        self.comp_error_N = float(comp_error_N)
+        if gains == self._gains and self._c is not None:
+            return
+        self._gains = dict(gains)
+        l1 = self.base.loop1.model_copy(update={k.removeprefix("loop1_"): v for k, v in gains.items() if k.startswith("loop1_")})
+        l2 = self.base.loop2.model_copy(update={k.removeprefix("loop2_"): v for k, v in gains.items() if k.startswith("loop2_")})
+        self.cfg = self.base.model_copy(update={"loop1": l1, "loop2": l2})
+        self._c = None
+
+    def _controller(self, decimation: int) -> np.ndarray:
+        if self._c is None or self._c_decim != decimation:
+            self._c = self.K.controller_array(self.cfg, self.plant, tension_limit_N=2.0, decimation=decimation)
+            self._c_decim = decimation
+        return self._c
+
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
+        from fogwind.errors import DivergenceError
+        from fogwind.tension.control import fiber_acceleration_from_profile
+
+        K = self.K
+        fs = np.ascontiguousarray(fiber_speed, dtype=float)
+        n = fs.shape[0]
+        if n == 0:
+            t = self.tension_N()
+            return Block(t, t, t, self.dancer_m(), np.zeros(0), np.zeros(0))
+        flags = self._flags.get(settings)
+        if flags is None:
+            flags = self._flags[settings] = K.settings_array(**settings.as_kwargs())
+        ff = fiber_acceleration_from_profile(fs, self.dt) if settings.feedforward else np.zeros(n)
+        noise = self.noise.samples(n) + self.comp_error_N
+        c = self._controller(decimation)
+        out = K.output_buffer(n, decimation)
+        step0 = self.x[K.K_STEP]
+        rows, diverged = K.step_closed_loop(self.x, self.p, c, flags, fs, ff, noise, out)
+        if diverged >= 0:
+            raise DivergenceError(f"tension kernel diverged at step {int(step0) + diverged + 1} "
+                                  "(tension, spool speed or dancer travel out of range; check the gains)")
+        # rows are sampled before each step; min/max also see the state after the last step
+        trace = out[:rows, K.O_TTRUE]
+        dtrace = out[:rows, K.O_XD]
+        t_end = self.tension_N()
+        lo = min(float(trace.min()), t_end) if rows else t_end
+        hi = max(float(trace.max()), t_end) if rows else t_end
+        t1 = float(out[:rows, K.O_T1].min()) if rows else lo
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1)
+
+    def holding_commands(self, braked: bool) -> tuple[float, float]:
+        """(supply torque [N m], dancer force [N]) that balance the unit as it is: the
+        spool torque that holds segment 1 and the dancer force that carries both
+        segments (the last commands themselves carry the loops' transients)."""
+        K = self.K
+        t1 = max(float(self.p[K.pl.P_K1] * self.x[K.K_XK1]), 0.0)
+        t2 = self.tension_N()
+        return -t1 * self.plant.r_s, t1 + t2
+
+    def tension_N(self) -> float:
+        k2 = self.p[self.K.pl.P_K2]
+        xk2 = self.x[self.K.K_XK2]
+        return float(k2 * xk2) if xk2 > 0 else 0.0
+
+    def dancer_m(self) -> float:
+        return float(self.x[self.K.K_XD])
+
+    def break_fiber(self) -> None:
+        """The fiber parts at the load cell: segment 2 carries nothing from now on."""
+        self.broken = True
+        self.p[self.K.pl.P_K2] = 0.0
+
+    def repair_fiber(self, tension_N: float) -> None:
+        if self.broken:
+            self.broken = False
+            self.p = self.p_nominal.copy()
+            step = self.x[self.K.K_STEP]
+            self.x = self.K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
+            self.x[self.K.K_STEP] = step
+
+    def snapshot(self) -> dict:
+        return {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
+
+    def restore(self, snap: dict, keep_clock: bool = True) -> None:
+        """Back to a snapshot's physical state. ``keep_clock``: the step counter keeps
+        running (resuming from a checkpoint: time goes on); False: an exact rewind."""
+        step = self.x[self.K.K_STEP]
+        self.x = np.array(snap["state"], dtype=float)
+        if keep_clock:
+            self.x[self.K.K_STEP] = step
+        self.broken = bool(snap.get("broken", False))
+        self.p = self.p_nominal.copy()
+        if self.broken:
+            self.p[self.K.pl.P_K2] = 0.0
+
+
+@functools.lru_cache(maxsize=1)
+def chapter4_calibration():
+    """(PlantParams, ControllerConfig) of the tension area's chapter-4 calibration (cached;
+    do not mutate the returned objects)."""
+    from fogwind.config import read_toml, validate
+    from fogwind.tension.control import ControllerConfig
+    from fogwind.tension.plant import PlantParams, load_plant_params
+    from fogwind.tension.simulate import calibration_path
+
+    path = calibration_path("chapter4")
+    data = read_toml(path)
+    base = load_plant_params().model_dump()
+    plant = validate(PlantParams, {**base, **data.get("plant", {})}, f"{path} [plant]")
+    cfg = validate(ControllerConfig, data.get("controller", {}), f"{path} [controller]")
+    return plant, cfg
+
+
+def make_tension_model(tension: TensionParams, tension_N: float, dancer_m: float = 0.0, *,
+                       kind: str = "kernel", seed: int = 0) -> TensionModel:
+    """The tension model of one unit: ``"kernel"`` (default) or ``"equilibrium"``."""
+    if kind == "kernel":
+        return KernelTension(tension_N, seed=seed, dancer_m=dancer_m)
+    if kind == "equilibrium":
+        return EquilibriumTension(tension, tension_N, dancer_m)
+    raise ValueError(f"unknown tension model {kind!r} (kernel, equilibrium)")
