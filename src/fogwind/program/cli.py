@@ -1,0 +1,291 @@
+"""CLI of the command language: ``fogwind commands | check | program | wind``.
+
+Exit codes: 0 done; 2 the program (or a file, a key) has errors, or the machine
+refused a command; 4 a fault stopped the run; 130 the operator aborted.
+"""
+
+from __future__ import annotations
+
+import json
+import signal
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from fogwind.errors import InputError
+
+EXIT_BAD_PROGRAM = 2
+EXIT_FAULT = 4
+EXIT_ABORTED = 130
+
+
+def _print_diagnostics(diagnostics) -> None:
+    for d in diagnostics:
+        typer.echo(str(d), err=True)
+
+
+def _fail_if_errors(diagnostics, json_output: bool, payload: dict) -> None:
+    if not diagnostics:
+        return
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(payload)
+    _print_diagnostics(diagnostics)
+    raise typer.Exit(EXIT_BAD_PROGRAM)
+
+
+def _dry_run(checked, backend_name: str):
+    """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
+    from fogwind.program.backends import open_backend
+    from fogwind.program.interpreter import Interpreter
+
+    backend = open_backend(backend_name, dry_run=True)
+    return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
+
+
+def _choose_backend(requested: Optional[str]) -> Optional[str]:
+    from fogwind.program.backends import BACKENDS, twin_available
+
+    if requested is None:
+        return "twin" if twin_available() else None
+    if requested not in BACKENDS:
+        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)}")
+    return requested
+
+
+def commands(
+    name: Optional[str] = typer.Argument(None, help="Show one command (or standard sublist) in detail."),
+    json_output: bool = typer.Option(False, "--json", help="Print {commands: [...], sublists: [...]}."),
+):
+    """List every program command with its parameters, units, ranges and help, and the standard sublists."""
+    from fogwind.program.checker import standard_library
+    from fogwind.program.commands import REGISTRY
+
+    subs = standard_library()
+    sublists = [{"name": s.name, "params": [p.name for p in s.params], "help": s.doc,
+                 "file": s.pos.file} for s in subs.values()]
+    if name is not None and name not in REGISTRY and name not in subs:
+        raise InputError(f"commands: no command or standard sublist named {name!r}")
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        cmds = [c.to_json() for c in REGISTRY.values() if name in (None, c.name)]
+        print_json({"commands": cmds, "sublists": [s for s in sublists if name in (None, s["name"])]})
+        return
+    for kind in ("execution", "parameter", "program"):
+        specs = [c for c in REGISTRY.values() if c.kind == kind and name in (None, c.name)]
+        if not specs:
+            continue
+        typer.echo(f"{kind} commands:")
+        for spec in specs:
+            typer.echo(f"  {spec.name:<12} {spec.help}")
+            for p in spec.params:
+                opt = "" if p.required else " (optional)"
+                typer.echo(f"      {p.name}=<{p.describe()}>{opt}  {p.help}")
+    shown = [s for s in sublists if name in (None, s["name"])]
+    if shown:
+        typer.echo("standard sublists (call NAME key=value ...):")
+        for s in shown:
+            typer.echo(f"  {s['name']}({', '.join(s['params'])})  {s['help']}")
+
+
+def check(
+    program: Path = typer.Argument(..., help="The .wind program to check."),
+    backend: Optional[str] = typer.Option(None, "--backend", help="Dry-run machine: twin (default when present) or record."),
+    no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Static check only."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors}."),
+):
+    """Check a whole program before any motion: syntax, units, ranges, references, then a dry run.
+
+    Every error is printed as ``file:line:col: message``; exit code 2 if there is any.
+    """
+    from fogwind.program.checker import check_program
+
+    checked = check_program(program)
+    payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
+               "errors": [d.to_json() for d in checked.diagnostics]}
+    _fail_if_errors(checked.diagnostics, json_output, payload)
+    name = None if no_dry_run else _choose_backend(backend)
+    refusals = _dry_run(checked, name) if name else []
+    payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
+    _fail_if_errors(refusals, json_output, payload)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(payload)
+        return
+    dry = {None: "dry run skipped (no machine twin in this build)", "record": "dry run on the call recorder",
+           "twin": "dry run on the twin: no refusals"}[name]
+    typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
+
+
+def program(
+    spec: Path = typer.Argument(..., help="Coil spec (.toml) or a wind plan (.json from `fogwind coil plan --json`)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Write the program here (default: print it)."),
+    pattern: Optional[str] = typer.Option(None, "--pattern", help="Override the spec's pattern."),
+    speed: Optional[float] = typer.Option(None, "--speed", help="Winding speed, dps (default 90)."),
+    slow_speed: Optional[float] = typer.Option(None, "--slow-speed", help="Slow-zone speed, dps (default 30)."),
+    tension: Optional[float] = typer.Option(None, "--tension", help="Tension set point, g (default: the spec's)."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, layers, swaps, commands, text}."),
+):
+    """Compile a wind plan into a readable, editable program: layer by layer, swaps through the standard sublist."""
+    from fogwind.program.checker import check_text
+    from fogwind.program.compile import compile_plan, parameters_from_spec
+
+    plan, coil_spec, title = _load_plan(spec, pattern)
+    params = parameters_from_spec(coil_spec, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension)
+    text = compile_plan(plan, params, title=title, source=str(spec))
+    checked = check_text(text, str(out or "<compiled>"))
+    if not checked.ok:  # a compiled program must check; anything else is refused, not written
+        _print_diagnostics(checked.diagnostics)
+        raise typer.Exit(EXIT_BAD_PROGRAM)
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text)
+    swaps = sum(1 for a, b in zip(plan.layers, plan.layers[1:]) if a.half != b.half)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json({"program": str(out) if out else None, "layers": len(plan.layers), "swaps": swaps,
+                    "commands": len(checked.steps), "text": text})
+    elif out is None:
+        typer.echo(text, nl=False)
+    else:
+        typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
+
+
+def _load_plan(path: Path, pattern: Optional[str]):
+    """(plan, coil spec or None, title) from a coil spec TOML or a plan JSON."""
+    try:
+        from fogwind.coil.plan import WindPlan, build_plan
+        from fogwind.coil.spec import load_spec
+    except ImportError:
+        raise InputError("program: the coil planner (fogwind.coil) is not in this build") from None
+    if path.suffix == ".json":
+        try:
+            data = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise InputError(f"{path}: file not found") from None
+        except json.JSONDecodeError as exc:
+            raise InputError(f"{path}:{exc.lineno}:{exc.colno}: JSON syntax error: {exc.msg}") from None
+        if pattern:
+            raise InputError("program: --pattern needs a coil spec (.toml), not a plan")
+        return WindPlan.from_json(data, str(path)), None, path.stem
+    spec = load_spec(path)
+    if pattern:
+        spec = spec.with_pattern(pattern)
+    return build_plan(spec), spec, getattr(spec, "name", path.stem)
+
+
+def wind(
+    program: Path = typer.Argument(..., help="The .wind program to run."),
+    backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present) or record."),
+    single: bool = typer.Option(False, "--single", help="Single-command mode: confirm each command at the terminal."),
+    run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
+    events: Optional[Path] = typer.Option(None, "--events", help="Append every event as a JSON line to this file."),
+    unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, ...}."),
+):
+    """Check a program (statically and by a dry run), then run it on the machine."""
+    from fogwind.program.checker import check_program
+    from fogwind.program.backends import open_backend
+    from fogwind.program.interpreter import Interpreter, RunControl, RunTo
+    from fogwind.program.terminal import TerminalOperator
+
+    name = _choose_backend(backend)
+    if name is None:
+        raise InputError("wind: the machine twin is not in this build; use --backend record")
+    target = RunTo.parse(run_to) if run_to else None
+    checked = check_program(program)
+    base = {"program": str(program), "backend": name}
+    _fail_if_errors(checked.diagnostics, json_output,
+                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics]})
+    refusals = _dry_run(checked, name)
+    _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid", "errors": [d.to_json() for d in refusals]})
+    interactive = not unattended and sys.stdin.isatty()
+    if single and not interactive:
+        raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
+    control = RunControl()
+    sinks = []
+    log = open(events, "a", encoding="utf-8") if events else None
+    if log:
+        sinks.append(lambda e: (log.write(json.dumps(e) + "\n"), log.flush()))
+    progress = None if single or json_output else _Progress(checked.steps)
+    if progress:
+        sinks.append(progress.on_event)
+
+    def emit(event: dict) -> None:
+        for sink in sinks:
+            sink(event)
+
+    previous = signal.getsignal(signal.SIGINT)
+    if interactive:
+        signal.signal(signal.SIGINT, lambda *_: control.request_pause())
+    try:
+        machine = open_backend(name)
+        interp = Interpreter(checked, machine, mode="single" if single else "automatic",
+                             operator=TerminalOperator() if interactive else None,
+                             events=emit, run_to=target, control=control)
+        if progress:
+            with progress:
+                result = interp.run()
+        else:
+            result = interp.run()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if log:
+            log.close()
+    payload = {**base, **result.to_json(), "machine_time_s": float(machine.now())}
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(payload)
+    else:
+        typer.echo(f"{program}: {result.outcome}, {result.completed}/{result.total} commands, "
+                   f"machine time {payload['machine_time_s']:.1f} s")
+    _print_diagnostics(result.diagnostics)
+    code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
+            "aborted": EXIT_ABORTED}[result.outcome]
+    if code:
+        raise typer.Exit(code)
+
+
+class _Progress:
+    """A rich progress bar over the program's turns: layer, turn count, ETA."""
+
+    def __init__(self, steps):
+        from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+        self.turns = {s.seq: (s.params["turns"], s.params["index"]) for s in steps if s.name == "layer"}
+        self.total = sum(t for t, _ in self.turns.values()) or 1
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(),
+                            TextColumn("{task.completed:.0f}/{task.total:.0f} turns"), TimeRemainingColumn(),
+                            transient=False)
+        self.task = self.bar.add_task("winding", total=self.total)
+        self.pending: int | None = None
+
+    def __enter__(self):
+        self.bar.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        return self.bar.__exit__(*exc)
+
+    def on_event(self, event: dict) -> None:
+        if self.pending is not None and event["event"] in ("command", "run_end"):
+            self.bar.advance(self.task, self.turns[self.pending][0])
+            self.pending = None
+        if event["event"] == "command" and event["seq"] in self.turns:
+            self.pending = event["seq"]
+            self.bar.update(self.task, description=f"layer {self.turns[event['seq']][1]}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add the program commands to the root CLI."""
+    app.command("commands")(commands)
+    app.command("check")(check)
+    app.command("program")(program)
+    app.command("wind")(wind)
