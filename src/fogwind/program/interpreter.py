@@ -25,7 +25,7 @@ from typing import Any, Callable, Literal, Protocol
 
 from fogwind.errors import FogwindError
 from fogwind.program.backend_calls import MachineFault
-from fogwind.program.checker import CheckedProgram, Step
+from fogwind.program.checker import STDLIB_PREFIX, CheckedProgram, Step
 from fogwind.program.nodes import Diagnostic
 
 Mode = Literal["automatic", "single"]
@@ -100,7 +100,16 @@ class RunResult:
 
 
 def refusal_diagnostic(step: Step, exc: Exception, kind: str = "refused") -> Diagnostic:
-    """``file:line:col: command: refused: reason`` (with the call site for sublist steps)."""
+    """``file:line:col: command: refused: reason``.
+
+    A step of a standard sublist is reported at the operator's own line that called
+    it (the library is not theirs to edit), naming the library line; a step of the
+    operator's own block is reported where it is written, naming the call site.
+    """
+    if step.pos.file.startswith(STDLIB_PREFIX):
+        sites = [p for p in step.stack if not p.file.startswith(STDLIB_PREFIX)]
+        if sites:
+            return Diagnostic(sites[-1], f"{step.name}: {kind}: {exc} (at {step.pos})")
     via = f" (via {', '.join(str(p) for p in step.stack)})" if step.stack else ""
     return Diagnostic(step.pos, f"{step.name}: {kind}: {exc}{via}")
 

@@ -181,26 +181,32 @@ def parse_text(text: str, file: str = "<program>") -> ProgramFile:
                 isinstance(exc, UnexpectedToken) and exc.token.type == "$END")
             if at_eof:
                 sub_line = _unclosed_sub(work)
-                if sub_line is not None:
+                if sub_line is not None and sub_line <= len(lines):
                     col = len(work[sub_line - 1]) - len(work[sub_line - 1].lstrip()) + 1
-                    program.errors.append(Diagnostic(Pos(file, sub_line, col), "block has no 'end'"))
-                    work[sub_line - 1] = ""
-                    work = work + ["end"]
-                    # the appended 'end' closes it; parse the rest again for further errors
-                    if len(program.errors) < MAX_SYNTAX_ERRORS:
+                    diag = Diagnostic(Pos(file, sub_line, col), "block has no 'end'")
+                    if diag not in program.errors and len(program.errors) < MAX_SYNTAX_ERRORS:
+                        program.errors.append(diag)
+                        work = work + ["end"]  # close it and parse on for further errors
                         continue
                 else:
                     program.errors.append(Diagnostic(Pos(file, max(len(lines), 1), 1), _describe(exc)))
                 return program
             line = min(max(exc.line, 1), len(work))
-            program.errors.append(Diagnostic(Pos(file, line, max(exc.column, 1)), _describe(exc)))
-            if len(program.errors) >= MAX_SYNTAX_ERRORS or not work[line - 1].strip():
+            if line > len(lines) or not work[line - 1].strip():
                 return program
-            stripped = work[line - 1].split("#", 1)[0].split()
-            # a blanked 'end' would leave its block open: keep the block closed
-            work[line - 1] = "end" if stripped[:1] == ["end"] else ""
-            if stripped[:1] == ["sub"]:
+            if work[line - 1] not in ("end", "sub _broken_%d()" % line):
+                program.errors.append(Diagnostic(Pos(file, line, max(exc.column, 1)), _describe(exc)))
+            if len(program.errors) >= MAX_SYNTAX_ERRORS:
+                return program
+            first = work[line - 1].split("#", 1)[0].split("(", 1)[0].split()[:1]
+            # blank the line; but a blanked 'end' or 'sub' header would unbalance the blocks,
+            # so those are replaced by a bare one first (and blanked if that fails too)
+            if first == ["end"] and work[line - 1] != "end":
+                work[line - 1] = "end"
+            elif first == ["sub"] and work[line - 1] != "sub _broken_%d()" % line:
                 work[line - 1] = "sub _broken_%d()" % line
+            else:
+                work[line - 1] = ""
     statements = _ToNodes(file, lines).transform(tree)
     for st in statements:
         if isinstance(st, SubDef):

@@ -52,9 +52,10 @@ class RecordingBackend:
         self._speed = value
 
 
-def _recording(name: str):
-    def method(self, **kwargs):
-        self._record(name, kwargs)
+def _recording(name: str, signature: inspect.Signature):
+    def method(self, *args, **kwargs):
+        bound = signature.bind(self, *args, **kwargs)
+        self._record(name, {k: v for k, v in bound.arguments.items() if k != "self"})
 
     method.__name__ = name
     method.__doc__ = f"Record a call of Backend.{name}."
@@ -63,4 +64,4 @@ def _recording(name: str):
 
 for _name, _member in inspect.getmembers(Backend, inspect.isfunction):
     if not _name.startswith("_") and not hasattr(RecordingBackend, _name):
-        setattr(RecordingBackend, _name, _recording(_name))
+        setattr(RecordingBackend, _name, _recording(_name, inspect.signature(_member)))
