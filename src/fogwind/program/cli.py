@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import signal
 import sys
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 from typing import Optional
 
@@ -227,7 +228,8 @@ def wind(
     try:
         machine = open_backend(name)
         interp = Interpreter(checked, machine, mode="single" if single else "automatic",
-                             operator=TerminalOperator() if interactive else None,
+                             operator=TerminalOperator(hold=progress.held if progress else nullcontext)
+                             if interactive else None,
                              events=emit, run_to=target, control=control)
         if progress:
             with progress:
@@ -273,6 +275,15 @@ class _Progress:
 
     def __exit__(self, *exc):
         return self.bar.__exit__(*exc)
+
+    @contextmanager
+    def held(self):
+        """Stop the live display while the operator answers at the terminal."""
+        self.bar.stop()
+        try:
+            yield
+        finally:
+            self.bar.start()
 
     def on_event(self, event: dict) -> None:
         if self.pending is not None and event["event"] in ("command", "run_end"):

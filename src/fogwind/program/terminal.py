@@ -8,7 +8,8 @@ automatically up to LINE (``FILE:LINE`` for a line in a sublist file); ``a`` abo
 
 from __future__ import annotations
 
-from typing import Callable
+from contextlib import nullcontext
+from typing import Callable, ContextManager
 
 from fogwind.program.checker import Step
 
@@ -19,13 +20,23 @@ _CHOICES = {"s": "step", "step": "step", "c": "continue", "continue": "continue"
 
 
 class TerminalOperator:
-    """Reads answers with ``read`` (default :func:`input`) and writes with ``write``."""
+    """Reads answers with ``read`` (default :func:`input`) and writes with ``write``.
 
-    def __init__(self, read: Callable[[str], str] = input, write: Callable[[str], None] = print):
+    ``hold`` is a context manager factory wrapped around each question (the CLI uses
+    it to stop its live progress bar while the operator answers).
+    """
+
+    def __init__(self, read: Callable[[str], str] = input, write: Callable[[str], None] = print,
+                 hold: Callable[[], ContextManager] = nullcontext):
         self.read = read
         self.write = write
+        self.hold = hold
 
     def ask(self, step: Step, reason: str, default: str) -> str:
+        with self.hold():
+            return self._ask(step, reason, default)
+
+    def _ask(self, step: Step, reason: str, default: str) -> str:
         via = f"  (via {', '.join(str(p) for p in step.stack)})" if step.stack else ""
         self.write(f"[{reason}] {step.pos}: {step.text}{via}")
         key = {"step": "s", "continue": "c"}.get(default, "s")
@@ -46,4 +57,5 @@ class TerminalOperator:
             self.write(HELP)
 
     def tell(self, text: str) -> None:
-        self.write(f"message: {text}")
+        with self.hold():
+            self.write(f"message: {text}")
