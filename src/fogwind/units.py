@@ -71,33 +71,3 @@ def m_to_um(m):
 def g_to_kg(grams_mass):
     """Gram (mass) -> kilogram."""
     return grams_mass * 1e-3
-
-
-# Unit symbols a user may write after a number (program files, CLI values), by
-# dimension: symbol -> factor to SI. Used by fogwind.program to read quantities such
-# as ``6 g``, ``90 dps`` or ``12.5 mm``.
-QUANTITY_UNITS: dict[str, dict[str, float]] = {
-    "length": {"m": 1.0, "mm": 1e-3, "um": UM_M, "in": INCH_M},
-    "angle": {"rad": 1.0, "deg": DEG_RAD, "rev": 2.0 * math.pi},
-    "angular_speed": {"rad/s": 1.0, "dps": DEG_RAD, "deg/s": DEG_RAD, "rpm": 2.0 * math.pi / 60.0},
-    "angular_acceleration": {"rad/s2": 1.0, "deg/s2": DEG_RAD, "dps/s": DEG_RAD},
-    "linear_speed": {"m/s": 1.0, "mm/s": 1e-3},
-    "force": {"N": 1.0, "mN": 1e-3, "g": GF_N, "gf": GF_N},
-    "time": {"s": 1.0, "ms": 1e-3, "min": 60.0, "h": 3600.0},
-}
-
-
-def to_si(value: float, symbol: str) -> float:
-    """Convert ``value`` written in unit ``symbol`` (any of QUANTITY_UNITS) to SI."""
-    for table in QUANTITY_UNITS.values():
-        if symbol in table:
-            return value * table[symbol]
-    raise KeyError(symbol)
-
-
-def dimension_of(symbol: str) -> str | None:
-    """The dimension name of a unit symbol, or None if it is not known."""
-    for dim, table in QUANTITY_UNITS.items():
-        if symbol in table:
-            return dim
-    return None
