@@ -1,0 +1,100 @@
+"""Compiling a wind plan into a program: readable, checks clean, and winds the plan exactly."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+from fogwind.errors import InputError
+from fogwind.program.checker import check_program, check_text
+from fogwind.program.compile import WindingParameters, compile_plan, layer_commands
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE_SPEC = ROOT / "examples" / "strategic_quadrupole.toml"
+EXAMPLE_PROGRAM = ROOT / "examples" / "strategic_quadrupole.wind"
+
+
+def _layer(index, half, config, direction, turns, r, s0, s1):
+    return SimpleNamespace(index=index, half=half, configuration=config, direction=direction, turns=turns,
+                           radius_m=r, s_start_m=s0, s_end_m=s1)
+
+
+def _dipole():
+    return SimpleNamespace(fiber_length_m=2.0, layers=[
+        _layer(1, "A", "a", "+x", 3, 0.05, 0.0, -0.94), _layer(2, "B", "d", "+x", 3, 0.05, 0.0, 0.94),
+        _layer(3, "A", "a", "-x", 2, 0.0501, -0.94, -1.0)])
+
+
+def test_layers_swaps_and_parameters_in_order():
+    text = compile_plan(_dipole(), WindingParameters(speed_dps=60, tension_g=4.5))
+    lines = [l for l in text.splitlines() if l and not l.startswith("#")]
+    assert lines[:6] == ["speed 60 dps", "slow_speed 30 dps", "accel 480 deg/s2", "jog_zone 25 deg",
+                         "set_tension A 4.5 g", "set_tension B 4.5 g"]
+    body = [l.split()[0] if not l.startswith("call") else l for l in lines[6:]]
+    assert body == ["call start active=A riding=B", "layer", "checkpoint", "call swap from=A to=B", "layer",
+                    "checkpoint", "call swap from=B to=A", "layer", "checkpoint", "call finish active=A riding=B"]
+    checked = check_text(text, "d.wind")
+    assert checked.ok, checked.diagnostics
+    layers = layer_commands(checked.steps)
+    assert [(l["index"], l["unit"], l["direction"], l["turns"]) for l in layers] == [
+        (1, "A", 1, 3), (2, "B", 1, 3), (3, "A", -1, 2)]
+    assert layers[2]["radius"] == pytest.approx(0.0501) and layers[1]["s_end"] == pytest.approx(0.94)
+
+
+def test_bad_plans_are_refused_with_a_reason():
+    with pytest.raises(InputError, match="no layers"):
+        compile_plan(SimpleNamespace(fiber_length_m=1.0, layers=[]))
+    with pytest.raises(InputError, match="layer 1: half 'C'"):
+        compile_plan(SimpleNamespace(fiber_length_m=1.0, layers=[_layer(1, "C", "a", "+x", 1, 0.05, 0, -1)]))
+    with pytest.raises(InputError, match="direction 'up'"):
+        compile_plan(SimpleNamespace(fiber_length_m=1.0, layers=[_layer(1, "A", "a", "up", 1, 0.05, 0, -1)]))
+
+
+coil_plan = pytest.importorskip("fogwind.coil.plan")
+coil_spec = pytest.importorskip("fogwind.coil.spec")
+
+
+def test_example_quadrupole_round_trips_to_0p1_um():
+    plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
+    checked = check_text(compile_plan(plan), "q.wind")
+    assert checked.ok, checked.diagnostics[:3]
+    layers = layer_commands(checked.steps)
+    assert len(layers) == len(plan.layers)
+    for seg, cmd in zip(plan.layers, layers):
+        assert (cmd["index"], cmd["unit"], cmd["configuration"], cmd["turns"]) == (
+            seg.index, seg.half, seg.configuration, seg.turns)
+        assert cmd["direction"] == (1 if seg.direction == "+x" else -1)
+        for key in ("radius", "s_start", "s_end"):
+            assert cmd[key] == pytest.approx(getattr(seg, key + "_m"), abs=1e-7)
+    swaps = [s for s in checked.steps if s.name == "couple"]
+    assert len(swaps) == len(plan.swaps)
+
+
+def test_shipped_example_program_is_the_compiled_plan():
+    plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
+    shipped = check_program(EXAMPLE_PROGRAM)
+    assert shipped.ok
+    fresh = check_text(compile_plan(plan), "q.wind")
+    assert layer_commands(shipped.steps) == layer_commands(fresh.steps), (
+        "examples/strategic_quadrupole.wind is stale: regenerate it with "
+        "`fogwind program examples/strategic_quadrupole.toml --out examples/strategic_quadrupole.wind`")
+
+
+def test_program_cli(cli, tmp_path):
+    out = tmp_path / "q.wind"
+    res = cli("program", EXAMPLE_SPEC, "--out", out, "--json", "--tension", "5")
+    assert res.code == 0, res.err
+    data = res.json()
+    assert data["program"] == str(out) and data["layers"] == 32 and data["swaps"] == 16
+    assert "set_tension A 5 g" in out.read_text() and data["text"] == out.read_text()
+    plan_json = tmp_path / "plan.json"  # the schema of `fogwind coil plan --json`
+    plan_json.write_text(json.dumps(coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC)).to_json()))
+    res = cli("program", plan_json)
+    assert res.code == 0 and res.out.count("\nlayer index=") == 32
+    bad = tmp_path / "bad.json"
+    bad.write_text("{\"fiber_length_m\": 1, \"layers\": [{}]}")
+    res = cli("program", bad)
+    assert res.code == 2 and "layers[0]: missing key" in res.err
