@@ -36,11 +36,11 @@ class Backend(Protocol):
 
     # execution ---------------------------------------------------------------
     def home(self, axes: str | None) -> None:
-        """Home ``axes``: 'all' (None means all), one of x, y, z, a, b, or 'theta'."""
+        """Home ``axes``: 'all' (None means all) or one of x, y, z, a, b."""
 
     def move(self, x: float | None, y: float | None, z: float | None, a: float | None,
-             b: float | None, speed: float | None) -> None:
-        """Absolute move of the named axes (x, y, z in m; a, b in rad); speed limit in m/s."""
+             b: float | None) -> None:
+        """Absolute move of the named axes (x, y, z in m; a, b in rad)."""
 
     def position(self, unit: str, pose: str) -> None:
         """Move the positioning system to unit 'A'/'B' at pose 'payout' or 'ride'."""
@@ -49,14 +49,14 @@ class Backend(Protocol):
         """Wind ``turns`` with the active unit, traversing +1/-1 along x at ``pitch`` m per turn."""
 
     def wind_layer(self, index: int, unit: str, configuration: str, direction: int, turns: int,
-                   radius: float, s_start: float, s_end: float) -> None:
-        """Wind one plan layer (radius, s_start, s_end in m; s from the fiber midpoint)."""
+                   radius: float, s_start: float, s_end: float, pitch: float | None) -> None:
+        """Wind one plan layer (radius, s_start, s_end, pitch in m; s from the fiber midpoint)."""
 
     def set_tension_state(self, unit: str, state: str) -> None:
         """Tension-control state: OFF, PASSIVE, ACTIVE, RIDE, RIDE_PREP, RIDE_ACTIVE."""
 
     def clamp(self, unit: str, ride: int | None) -> None:
-        """Close ride clamp ``ride`` (1, 2; None = the unit's own) on ``unit``."""
+        """Close the ride clamp ``unit`` is docked at (``ride``: 1 or 2 expected; None: any)."""
 
     def unclamp(self, unit: str) -> None:
         """Open the ride clamp holding ``unit``."""

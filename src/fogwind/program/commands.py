@@ -22,12 +22,11 @@ CommandKind = Literal["execution", "parameter", "program"]
 
 UNITS = ("A", "B")
 TENSION_STATES = ("OFF", "PASSIVE", "ACTIVE", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
-FAULT_KINDS = (
-    "fiber_break", "loadcell_stuck", "loadcell_nan", "loadcell_saturated",
-    "dancer_end_stop", "detection_lost", "drive_fault", "estop",
-)
-UNIT_FAULTS = ("loadcell_stuck", "loadcell_nan", "loadcell_saturated", "dancer_end_stop", "detection_lost")
-AXES = ("x", "y", "z", "a", "b", "theta")
+# the fault kinds of fogwind.machine.faults (unit faults, then the others)
+UNIT_FAULTS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
+               "dancer_end_stop", "detection_lost")
+FAULT_KINDS = UNIT_FAULTS + ("axis_drive_fault", "emergency_stop")
+AXES = ("x", "y", "z", "a", "b")
 ON_OFF = {"on": True, "off": False}
 
 
@@ -207,17 +206,17 @@ def _move_needs_an_axis(p: dict[str, Any]) -> str | None:
 
 
 def _fault_target(p: dict[str, Any]) -> str | None:
-    if p["kind"] in UNIT_FAULTS and p.get("unit") is None:
-        return f"kind={p['kind']} needs unit=A or unit=B"
-    if p["kind"] == "drive_fault" and p.get("axis") is None:
-        return f"kind=drive_fault needs axis=<{'|'.join(AXES)}>"
+    if p.get("unit") is not None and p["kind"] not in UNIT_FAULTS:
+        return f"kind={p['kind']} is not a unit fault; drop unit="
+    if p.get("axis") is not None and p["kind"] != "axis_drive_fault":
+        return f"kind={p['kind']} is not an axis fault; axis= goes with axis_drive_fault"
     return None
 
 
 # --- execution commands -------------------------------------------------------------
 
 register(CommandSpec("home", "execution",
-    "Home axes (all, one linear or rotary axis, or the main shaft theta). No axis moves before it is homed.",
+    "Home the positioning-system axes (all, or one). No axis moves before it is homed.",
     (ParamSpec("axes", "choice", "which axes to home", choices={a: a for a in ("all",) + AXES}, required=False),),
     "home"))
 register(CommandSpec("move", "execution",
@@ -226,9 +225,7 @@ register(CommandSpec("move", "execution",
      _length("y", "y stage target", -500.0, 500.0, required=False),
      _length("z", "z stage target", -500.0, 500.0, required=False),
      _angle("a", "rotary stage a target", -360.0, 360.0, required=False),
-     _angle("b", "rotary stage b target", -360.0, 360.0, required=False),
-     ParamSpec("speed", "quantity", "linear speed limit (default: the axis maximum)", "linear_speed", "mm/s",
-               0.1, 200.0, required=False)),
+     _angle("b", "rotary stage b target", -360.0, 360.0, required=False)),
     "move", check=_move_needs_an_axis))
 register(CommandSpec("position", "execution",
     "Carry (or reach) a supply unit with the positioning system to a pose: payout (guide wheel at the "
@@ -239,7 +236,7 @@ register(CommandSpec("wind", "execution",
     "Wind turns with the active unit at the winding speed, slowing in the jog zone; the shaft stops after.",
     (ParamSpec("turns", "number", "turns to wind", minimum=0.01, maximum=100000.0),
      _direction("traverse direction along the axis, +1 or -1"),
-     _length("pitch", "axial advance per turn (default: the fiber diameter)", 0.001, 2.0, required=False)),
+     _length("pitch", "axial advance per turn (default: none, x stays)", 0.001, 2.0, required=False)),
     "wind_turns"))
 register(CommandSpec("layer", "execution",
     "Wind one layer of the wind plan: its turns from s_start to s_end along the fiber, in its "
@@ -252,7 +249,9 @@ register(CommandSpec("layer", "execution",
      ParamSpec("turns", "integer", "turns in the layer", minimum=1, maximum=100000),
      _length("radius", "layer radius (fiber centre)", 1.0, 1000.0),
      _length("s_start", "fiber position at the layer start, from the midpoint (A negative)", -1e7, 1e7, "m"),
-     _length("s_end", "fiber position at the layer end, from the midpoint", -1e7, 1e7, "m")),
+     _length("s_end", "fiber position at the layer end, from the midpoint", -1e7, 1e7, "m"),
+     _length("pitch", "axial advance per turn (the plan's turn spacing; default: none, x stays)", 0.001, 2.0,
+             required=False)),
     "wind_layer"))
 register(CommandSpec("tension", "execution",
     "Set a supply unit's tension-control state (thesis 3.4); transitions out of order are refused.",
@@ -260,7 +259,7 @@ register(CommandSpec("tension", "execution",
     "set_tension_state"))
 register(CommandSpec("clamp", "execution",
     "Close a ride clamp on a supply unit beside the main shaft; the unit must be detected.",
-    (_unit(), ParamSpec("ride", "integer", "ride clamp 1 or 2 (default: the unit's own, A->1, B->2)",
+    (_unit(), ParamSpec("ride", "integer", "ride clamp 1 or 2 (default: the one the unit is docked at)",
                         minimum=1, maximum=2, required=False)),
     "clamp"))
 register(CommandSpec("unclamp", "execution", "Open the ride clamp holding a supply unit.", (_unit(),), "unclamp"))
@@ -283,8 +282,9 @@ register(CommandSpec("checkpoint", "execution",
 register(CommandSpec("fault", "execution",
     "Inject a fault on the twin (testing): the machine must reach its safe state.",
     (ParamSpec("kind", "choice", "fault kind", choices={k: k for k in FAULT_KINDS}),
-     _unit("unit for unit faults", required=False),
-     ParamSpec("axis", "choice", "axis for drive_fault", choices={a: a for a in AXES}, required=False)),
+     _unit("unit of a unit fault (default: the paying unit; detection_lost: the riding one)", required=False),
+     ParamSpec("axis", "choice", "axis of axis_drive_fault (default x)", choices={a: a for a in AXES},
+               required=False)),
     "inject_fault", check=_fault_target))
 
 # --- parameter commands -------------------------------------------------------------
