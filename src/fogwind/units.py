@@ -73,6 +73,16 @@ def g_to_kg(grams_mass):
     return grams_mass * 1e-3
 
 
+def mm_to_m(mm):
+    """Millimetre -> metre."""
+    return mm * 1e-3
+
+
+def m_to_mm(m):
+    """Metre -> millimetre."""
+    return m * 1e3
+
+
 # --- quantities written with their unit in user files ("6 g", "10 s", "90 dps") ----------
 QUANTITY_UNITS = {
     "force": {"g": GF_N, "gf": GF_N, "mN": 1e-3, "N": 1.0},
