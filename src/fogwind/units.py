@@ -145,14 +145,6 @@ MM_M = 1e-3
 NM_M = 1e-9
 
 
-def mm_to_m(mm):
-    return mm * MM_M
-
-
-def m_to_mm(m):
-    return m / MM_M
-
-
 def nm_to_m(nm):
     return nm * NM_M
 

@@ -24,7 +24,7 @@ def twin_available() -> bool:
 
 
 def open_backend(name: str, *, dry_run: bool = False) -> Any:
-    """A fresh backend by name; ``dry_run`` asks the twin for its fast, logging-free mode."""
+    """A fresh backend by name. The twin has no reduced mode yet, so a dry run is a full twin run."""
     if name == "record":
         from fogwind.program.recorder import RecordingBackend
 
@@ -34,6 +34,7 @@ def open_backend(name: str, *, dry_run: bool = False) -> Any:
             raise InputError("--backend twin: the machine twin (fogwind.machine.twin.Twin) is not in this "
                              "build; use --backend record")
         from fogwind.machine.twin import Twin
+        from fogwind.program.machine_link import MachineLink
 
-        return Twin(dry_run=dry_run)
+        return MachineLink(Twin())
     raise InputError(f"--backend {name!r}: choose one of {', '.join(BACKENDS)}")

@@ -49,12 +49,25 @@ def direction_sign(direction: Any, where: str) -> int:
     raise InputError(f"{where}: direction {direction!r}: expected +x or -x")
 
 
-def layer_line(layer: Any) -> str:
-    """The ``layer`` command of one plan layer (radius in mm to 0.1 um, s in m to 0.1 um)."""
+def layer_line(layer: Any, pitch_m: float | None = None) -> str:
+    """The ``layer`` command of one plan layer (lengths to 0.1 um: radius and pitch in mm, s in m)."""
     sign = direction_sign(layer.direction, f"layer {layer.index}")
+    pitch = f" pitch={_num(pitch_m * 1e3, 4)} mm" if pitch_m else ""
     return (f"layer index={layer.index} unit={layer.half} configuration={layer.configuration} "
             f"direction={sign:+d} turns={layer.turns} radius={_num(layer.radius_m * 1e3, 4)} mm "
-            f"s_start={_num(layer.s_start_m, 7)} m s_end={_num(layer.s_end_m, 7)} m")
+            f"s_start={_num(layer.s_start_m, 7)} m s_end={_num(layer.s_end_m, 7)} m{pitch}")
+
+
+def layer_pitch(plan: Any, layer: Any) -> float | None:
+    """Axial turn spacing of a layer from the plan's turn positions (None if the plan has none), m."""
+    x_range = getattr(plan, "layer_x_range", None)
+    if x_range is None or layer.turns < 2:
+        return None
+    try:
+        x0, x1 = x_range(layer.index)
+    except (KeyError, IndexError):
+        return None
+    return abs(x1 - x0) / (layer.turns - 1) or None
 
 
 def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, title: str = "",
@@ -103,7 +116,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             active = layer.half
         add(f"# layer {layer.index}: half {layer.half}, configuration {layer.configuration}, "
             f"{layer.turns} turns at r = {_num(layer.radius_m * 1e3, 3)} mm")
-        add(layer_line(layer))
+        add(layer_line(layer, layer_pitch(plan, layer)))
         add(f'checkpoint "layer {layer.index}"')
     add("")
     add(f"call finish active={active} riding={'B' if active == 'A' else 'A'}")

@@ -1,0 +1,195 @@
+"""The program's calls on the machine twin: :mod:`backend_calls` -> ``fogwind.machine`` Backend.
+
+The interpreter speaks SI and program terms (``position A ride``, ``layer ...``);
+the machine's :class:`fogwind.machine.backend.Backend` speaks user units and its own
+poses (``goto dock1``, ``wind(turns, speed_dps, ...)``). This link translates, keeps
+the winding parameters the parameter commands set (the machine's ``wind`` takes them
+per call), tells the machine the coil build as layers are wound (the ride clamps'
+height follows it), keeps the last checkpoint's machine snapshot, and turns the
+machine's :class:`~fogwind.machine.refusals.FaultStop` into :class:`MachineFault`.
+Refusals pass through unchanged (they are :class:`fogwind.errors.FogwindError`).
+"""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+from typing import Any
+
+from fogwind import units
+from fogwind.program.backend_calls import MachineFault, MachineRefusal
+
+OWN_CLAMP = {"A": 1, "B": 2}
+BRAKED_STATES = ("OFF", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
+DEFAULT_LAYER_PITCH_MM = 0.15  # radial build of a layer before a second layer shows it
+
+
+class MachineLink:
+    """Implements :class:`fogwind.program.backend_calls.Backend` on a ``fogwind.machine`` Backend.
+
+    Parameters
+    ----------
+    machine
+        A ``fogwind.machine.backend.Backend`` (the :class:`~fogwind.machine.twin.Twin`).
+    power_on
+        Initialise the machine (its DIO start-up) before the first command.
+    """
+
+    def __init__(self, machine: Any, power_on: bool = True):
+        from fogwind.machine.refusals import FaultStop
+
+        self.machine = machine
+        self._fault_type = FaultStop
+        self.speed_dps = 90.0
+        self.slow_speed_dps = 30.0
+        self.accel_dps2: float | None = None
+        self.jog_zone_deg = 25.0
+        self.first_radius_m: float | None = None
+        self.last_radius_m: float | None = None
+        self.snapshot: dict | None = None
+        self.last_fault: dict | None = None
+        if power_on:
+            with self._faults():
+                machine.power_on()
+
+    @contextmanager
+    def _faults(self):
+        try:
+            yield
+        except self._fault_type as exc:
+            self.last_fault = exc.report
+            raise MachineFault(str(exc)) from None
+
+    def _status(self, unit: str) -> dict:
+        return self.machine.status()["units"][unit]
+
+    def now(self) -> float:
+        return float(self.machine.time_s)
+
+    # positioning -----------------------------------------------------------------
+    def home(self, axes: str | None) -> None:
+        with self._faults():
+            self.machine.home(None if axes in (None, "all") else [axes])
+
+    def move(self, x, y, z, a, b) -> None:
+        targets = {n: units.m_to_mm(v) for n, v in (("x", x), ("y", y), ("z", z)) if v is not None}
+        targets.update({n: units.rad_to_deg(v) for n, v in (("a", a), ("b", b)) if v is not None})
+        with self._faults():
+            self.machine.move(targets)
+
+    def position(self, unit: str, pose: str) -> None:
+        """payout: the coupler (carrying ``unit``) to the active pose; ride: to ``unit``'s ride clamp."""
+        st = self._status(unit)
+        if pose == "payout":
+            if not st["coupled"]:
+                raise MachineRefusal(f"position {unit} payout: unit {unit} is not on the positioning system")
+            target = "active"
+        else:
+            target = f"dock{st['clamp'] or OWN_CLAMP[unit]}"
+        with self._faults():
+            self.machine.goto(target)
+
+    # supply units, clamps, wiring -----------------------------------------------------
+    def set_tension_state(self, unit: str, state: str) -> None:
+        with self._faults():
+            self.machine.set_tension_state(unit, state)
+
+    def clamp(self, unit: str, ride: int | None) -> None:
+        if ride is not None:
+            docks = self.machine.poses()
+            here = self.machine.status()["axes"]
+            at = [i for i in (1, 2) if all(abs(here[n]["position"] - v) < 0.5 for n, v in docks[f"dock{i}"].items())]
+            if at and at[0] != ride:
+                raise MachineRefusal(f"clamp {unit} ride={ride}: unit {unit} is docked at clamp {at[0]}")
+        with self._faults():
+            self.machine.clamp(unit)
+
+    def unclamp(self, unit: str) -> None:
+        with self._faults():
+            self.machine.unclamp(unit)
+
+    def couple(self, unit: str) -> None:
+        with self._faults():
+            self.machine.couple(unit)
+
+    def decouple(self, unit: str) -> None:
+        with self._faults():
+            self.machine.decouple(unit)
+
+    def set_brake(self, unit: str, engaged: bool) -> None:
+        """The brake follows the tension state on this machine: accept what holds, refuse the rest."""
+        state = self._status(unit)["state"]
+        if (state in BRAKED_STATES) != engaged:
+            how = "OFF or RIDE" if engaged else "PASSIVE or ACTIVE"
+            raise MachineRefusal(f"brake {unit} {'on' if engaged else 'off'}: the brake follows the tension "
+                                 f"state (unit {unit} is {state}); set tension {unit} {how}")
+
+    def switch_relays(self, switched: bool) -> None:
+        with self._faults():
+            self.machine.set_ride_relays(switched)
+
+    # main shaft ---------------------------------------------------------------------------
+    def _wind(self, turns: float, pitch_mm: float) -> None:
+        zone = (0.0, self.jog_zone_deg, self.slow_speed_dps) if self.slow_speed_dps < self.speed_dps else None
+        with self._faults():
+            self.machine.wind(turns, self.speed_dps, self.accel_dps2, pitch_mm, zone)
+
+    def wind_turns(self, turns: float, direction: int, pitch: float | None) -> None:
+        self._wind(turns, direction * units.m_to_mm(pitch or 0.0))
+
+    def wind_layer(self, index: int, unit: str, configuration: str, direction: int, turns: int,
+                   radius: float, s_start: float, s_end: float, pitch: float | None) -> None:
+        """Wind the layer with ``unit`` paying out; the coil build follows the layer radii."""
+        st = self._status(unit)
+        if not st["coupled"] or st["clamp"] is not None:
+            raise MachineRefusal(f"layer {index}: unit {unit} must pay out but is not on the positioning "
+                                 f"system in the payout position (swap first)")
+        if self.first_radius_m is None:
+            self.first_radius_m = radius
+        layer_pitch = (radius - self.last_radius_m) if self.last_radius_m not in (None, radius) else None
+        with self._faults():
+            self.machine.set_coil_build(max(0.0, units.m_to_mm(radius - self.first_radius_m)))
+        self._wind(turns, direction * units.m_to_mm(pitch or 0.0))
+        built = units.m_to_mm(radius - self.first_radius_m) + (
+            units.m_to_mm(layer_pitch) if layer_pitch else DEFAULT_LAYER_PITCH_MM)
+        self.last_radius_m = radius
+        with self._faults():
+            self.machine.set_coil_build(max(0.0, built))
+
+    def dwell(self, time: float) -> None:
+        with self._faults():
+            self.machine.dwell(time)
+
+    def checkpoint(self, label: str) -> None:
+        self.snapshot = self.machine.checkpoint(label)
+
+    def inject_fault(self, kind: str, unit: str | None, axis: str | None) -> None:
+        """Schedule the fault now; it strikes while the machine next advances."""
+        self.machine.inject_fault(kind, None, unit or axis)
+
+    # parameters ---------------------------------------------------------------------------
+    def set_winding_speed(self, value: float) -> None:
+        self.speed_dps = units.rads_to_dps(value)
+
+    def set_slow_zone_speed(self, value: float) -> None:
+        self.slow_speed_dps = units.rads_to_dps(value)
+
+    def set_acceleration(self, value: float) -> None:
+        self.accel_dps2 = units.rads_to_dps(value)
+
+    def set_jog_zone(self, angle: float) -> None:
+        self.jog_zone_deg = units.rad_to_deg(angle)
+
+    def set_tension_setpoint(self, unit: str, value: float) -> None:
+        self.machine.set_tension(unit, units.n_to_gf(value))
+
+    def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
+        gains = {f"loop2_{k}": v for k, v in (("kp", kp), ("ki", ki), ("kd", kd)) if v is not None}
+        self.machine.set_gains(unit, gains)
+
+    # run control ---------------------------------------------------------------------------
+    def safe_stop(self, reason: str) -> None:
+        """Stop the shaft under control and drop both units to OFF (brakes on, bias kept)."""
+        with self._faults():
+            self.machine.stop_shaft()
+            for unit in ("A", "B"):
+                self.machine.set_tension_state(unit, "OFF")
