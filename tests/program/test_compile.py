@@ -69,8 +69,10 @@ def test_example_quadrupole_round_trips_to_0p1_um():
         assert cmd["direction"] == (1 if seg.direction == "+x" else -1)
         for key in ("radius", "s_start", "s_end"):
             assert cmd[key] == pytest.approx(getattr(seg, key + "_m"), abs=1e-7)
-    swaps = [s for s in checked.steps if s.name == "couple"]
-    assert len(swaps) == len(plan.swaps)
+        x0, x1 = plan.layer_x_range(seg.index)
+        assert cmd["pitch"] * (seg.turns - 1) == pytest.approx(abs(x1 - x0), abs=1e-7 * seg.turns)
+    swap_calls = {s.stack[0] for s in checked.steps if s.pos.file.endswith("swap.wind")}
+    assert len(swap_calls) == len(plan.swaps)
 
 
 def test_shipped_example_program_is_the_compiled_plan():
