@@ -53,7 +53,7 @@ def test_values_reach_si_through_block_arguments():
 def test_bad_argument_reported_once_at_the_call():
     checked = check_text("call swap from=A to=C\n", "p.wind")
     assert [str(d) for d in checked.diagnostics] == [
-        "p.wind:1:21: argument to is C, must be one of A, B (used as position unit at fogwind:lib/swap.wind:14:5)"]
+        "p.wind:1:21: argument to is C, must be one of A, B (used as position unit at fogwind:lib/swap.wind:25:5)"]
     assert checked.steps == []
 
 

@@ -34,7 +34,7 @@ def test_layers_swaps_and_parameters_in_order():
     assert lines[:6] == ["speed 60 dps", "slow_speed 30 dps", "accel 480 deg/s2", "jog_zone 25 deg",
                          "set_tension A 4.5 g", "set_tension B 4.5 g"]
     body = [l.split()[0] if not l.startswith("call") else l for l in lines[6:]]
-    assert body == ["call start active=A riding=B", "layer", "checkpoint", "call swap from=A to=B", "layer",
+    assert body == ["call start active=A", "layer", "checkpoint", "call first_swap from=A to=B", "layer",
                     "checkpoint", "call swap from=B to=A", "layer", "checkpoint", "call finish active=A riding=B"]
     checked = check_text(text, "d.wind")
     assert checked.ok, checked.diagnostics

@@ -74,7 +74,7 @@ def command_program(draw):
         lines.append(" ".join([spec.name] + args))
         if draw(st.integers(0, 6)) == 0:
             lines.append(draw(st.sampled_from(["call swap from=A to=B", "call swap B A",
-                                               "call start active=A riding=B", "call finish A B"])))
+                                               "call start active=A", "call finish A B"])))
     return "\n".join(lines) + "\n"
 
 

@@ -188,7 +188,7 @@ class _Checker:
             elif problem:
                 # one report per bad argument, however often the block uses it
                 self.error(value.pos, f"argument {ref} {problem} (used as {spec.name} {param.name} at {cmd.pos})",
-                           key=(value.pos, ref))
+                           key=(value.pos, "argument"))
                 ok = False
             values[param.name] = si
         for param in spec.params:

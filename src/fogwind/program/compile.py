@@ -100,20 +100,17 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     for unit in ("A", "B"):
         add(f"set_tension {unit} {_num(params.tension_g, 3)} g")
     add("")
-    riding = other if other in halves else None
-    if riding:
-        add(f"# {first} pays out from the midpoint, {other} rides on the main shaft")
-        add(f"call start active={first} riding={other}")
-    else:
-        add(f"# single-ended: {first} pays out, the other unit rides")
-        add(f"call start active={first} riding={other}")
+    add(f"# {first} pays out from the midpoint; {other} waits on its ride clamp (OFF, brake on)")
+    add(f"call start active={first}")
     active = first
+    swapped = False
     for layer in layers:
         add("")
         if layer.half != active:
+            block = "swap" if swapped else "first_swap"
             add(f"# swap: {layer.half} pays out, {active} rides")
-            add(f"call swap from={active} to={layer.half}")
-            active = layer.half
+            add(f"call {block} from={active} to={layer.half}")
+            active, swapped = layer.half, True
         add(f"# layer {layer.index}: half {layer.half}, configuration {layer.configuration}, "
             f"{layer.turns} turns at r = {_num(layer.radius_m * 1e3, 3)} mm")
         add(layer_line(layer, layer_pitch(plan, layer)))

@@ -1,0 +1,112 @@
+"""Programs on the machine twin: a small symmetric coil end to end, refusals, faults.
+
+These run the standard sublists (start, swap, finish) against the twin's own
+interlocks and tension-state rules, so a sublist the machine would refuse fails here.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import pytest
+
+twin_module = pytest.importorskip("fogwind.machine.twin")
+
+from fogwind.program.checker import check_text  # noqa: E402
+from fogwind.program.compile import compile_plan  # noqa: E402
+from fogwind.program.interpreter import Interpreter  # noqa: E402
+from fogwind.program.machine_link import MachineLink  # noqa: E402
+
+PITCH_M = 165e-6
+
+
+class _Plan(SimpleNamespace):
+    def layer_x_range(self, index):
+        layer = self.layers[index - 1]
+        span = (layer.turns - 1) * PITCH_M
+        return (0.0, span) if layer.direction == "+x" else (span, 0.0)
+
+
+def small_quadrupole(turns=12):
+    """ABBA: 4 layers of a few turns (plan schema of fogwind.coil)."""
+    layers, s = [], {"A": 0.0, "B": 0.0}
+    dirs = {"A": "+x", "B": "+x"}
+    for i, half in enumerate("ABBA", start=1):
+        sign = -1 if half == "A" else 1
+        r = 0.0476 + (i - 1) * 143e-6
+        length = turns * 2 * 3.14159 * r
+        layers.append(SimpleNamespace(index=i, half=half, configuration="a" if half == "A" else "d",
+                                      direction=dirs[half], turns=turns, radius_m=r,
+                                      s_start_m=s[half], s_end_m=s[half] + sign * length))
+        s[half] += sign * length
+        dirs[half] = "-x" if dirs[half] == "+x" else "+x"
+    return _Plan(fiber_length_m=2.0, layers=layers)
+
+
+def _run(text, **kw):
+    checked = check_text(text, "t.wind")
+    assert checked.ok, [str(d) for d in checked.diagnostics]
+    twin = twin_module.Twin()
+    link = MachineLink(twin)
+    events: list[dict] = []
+    result = Interpreter(checked, link, events=events.append, **kw).run()
+    return result, twin, link, events
+
+
+def test_small_quadrupole_winds_end_to_end_with_tension_kept():
+    result, twin, link, _ = _run(compile_plan(small_quadrupole()))
+    assert result.outcome == "completed", [str(d) for d in result.diagnostics]
+    assert result.completed == result.total
+    kinds = [e["kind"] for e in twin.sink.events]
+    assert kinds.count("wind") == 4  # ABBA: two swaps, each parks one unit and fetches the other
+    assert kinds.count("clamp") == kinds.count("unclamp") == 2
+    status = twin.status()
+    assert {u["state"] for u in status["units"].values()} == {"OFF"}
+    assert status["shaft"]["speed_dps"] == 0.0
+    # the fiber never went slack nor over the configured maximum, in any action of the run
+    p = twin.p.tension
+    winding = [r for r in twin.tension_record if r["action"].startswith("wind")]
+    assert winding and all(r["min_g"] > p.min_tension_g and r["max_g"] < p.max_tension_g for r in winding)
+    # 4 layers of 12 turns at 90 dps, plus swaps: machine time well above the winding time alone
+    assert link.now() > 4 * 12 * 4.0
+
+
+def test_twin_refusal_names_the_line_and_nothing_moves():
+    program = ("home\n"
+               "layer index=1 unit=A configuration=a direction=+1 turns=5 radius=47.6 mm s_start=0 m "
+               "s_end=-1.5 m pitch=0.165 mm\n")
+    checked = check_text(program, "r.wind")
+    twin = twin_module.Twin()
+    link = MachineLink(twin)
+    Interpreter(check_text("home\n", "h.wind"), link).run()
+    before = twin.status()
+    result = Interpreter(checked, link).run()
+    after = twin.status()
+    assert result.outcome == "refused"
+    (diag,) = result.diagnostics
+    assert str(diag).startswith("r.wind:2:1: layer: refused: wind 5 turns at 90 dps: active unit A is in OFF")
+    assert after["axes"] == before["axes"] and after["shaft"]["theta_deg"] == before["shaft"]["theta_deg"]
+
+
+def test_refusal_inside_the_standard_swap_is_reported_at_the_call():
+    # swapping before the run started: B is riding in OFF, so the swap's RIDE for A comes first and
+    # is refused (A is OFF: OFF -> RIDE is not a transition)
+    result, *_ = _run("home\ncall swap from=A to=B\n")
+    assert result.outcome == "refused"
+    assert str(result.diagnostics[0]).startswith("t.wind:2:1: tension: refused: tension A RIDE: transition OFF -> RIDE")
+    assert "(at fogwind:lib/swap.wind:" in str(result.diagnostics[0])
+
+
+def test_fault_from_a_program_line_reaches_the_safe_state():
+    text = compile_plan(small_quadrupole(turns=6))
+    lines = text.splitlines()
+    at = lines.index('checkpoint "layer 1"') + 1
+    lines.insert(at, "fault fiber_break")
+    result, twin, link, events = _run("\n".join(lines) + "\n")
+    assert result.outcome == "fault" and result.last_checkpoint is not None
+    (diag,) = result.diagnostics
+    assert "fault: fault fiber_break" in diag.message
+    report = link.last_fault
+    assert report["time_to_safe_s"] <= report["bound_s"]
+    assert {u["state"] for u in twin.status()["units"].values()} == {"OFF"}
+    assert link.snapshot["label"] == "layer 1"
