@@ -36,5 +36,5 @@ def open_backend(name: str, *, dry_run: bool = False) -> Any:
         from fogwind.machine.twin import Twin
         from fogwind.program.machine_link import MachineLink
 
-        return MachineLink(Twin())
+        return MachineLink(Twin(tension_model="equilibrium" if dry_run else "kernel"))
     raise InputError(f"--backend {name!r}: choose one of {', '.join(BACKENDS)}")

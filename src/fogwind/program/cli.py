@@ -10,6 +10,7 @@ import json
 import signal
 import sys
 from contextlib import contextmanager, nullcontext
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Optional
 
@@ -182,72 +183,78 @@ def _load_plan(path: Path, pattern: Optional[str]):
 
 
 def wind(
-    program: Path = typer.Argument(..., help="The .wind program to run."),
+    program: Optional[Path] = typer.Argument(None, help="The .wind program to run (not with --resume)."),
     backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present) or record."),
     single: bool = typer.Option(False, "--single", help="Single-command mode: confirm each command at the terminal."),
     run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
-    events: Optional[Path] = typer.Option(None, "--events", help="Append every event as a JSON line to this file."),
+    fault: list[str] = typer.Option([], "--fault", help="Inject a fault on the twin: KIND@TIME or KIND:TARGET@TIME (s)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Run folder (default runs/NAME-UTC); twin only."),
+    resume: Optional[Path] = typer.Option(None, "--resume", help="Go on with a faulted or killed run from its last checkpoint."),
+    events: Optional[Path] = typer.Option(None, "--events", help="Append every program event as a JSON line to this file."),
+    no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
-    json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, ...}."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
 ):
-    """Check a program (statically and by a dry run), then run it on the machine."""
+    """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
     from fogwind.program.checker import check_program
-    from fogwind.program.backends import open_backend
-    from fogwind.program.interpreter import Interpreter, RunControl, RunTo
+    from fogwind.program.interpreter import RunControl, RunTo
+    from fogwind.program.run import Session, execute, next_run_folder, parse_faults, resume_point
     from fogwind.program.terminal import TerminalOperator
 
     name = _choose_backend(backend)
     if name is None:
         raise InputError("wind: the machine twin is not in this build; use --backend record")
+    if (program is None) == (resume is None):
+        raise InputError("wind: give a PROGRAM, or --resume RUN (not both)")
     target = RunTo.parse(run_to) if run_to else None
-    checked = check_program(program)
-    base = {"program": str(program), "backend": name}
+    point = resume_point(resume) if resume else None
+    checked = point.checked() if point else check_program(program)
+    label = str(program) if program else point.program_path
+    base = {"program": label, "backend": name}
     _fail_if_errors(checked.diagnostics, json_output,
                     {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics]})
-    refusals = _dry_run(checked, name)
-    _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid", "errors": [d.to_json() for d in refusals]})
+    faults = parse_faults(fault) if fault else []
+    if not no_dry_run and point is None:
+        refusals = _dry_run(checked, name)
+        _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid",
+                                                "errors": [d.to_json() for d in refusals]})
     interactive = not unattended and sys.stdin.isatty()
     if single and not interactive:
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
+    folder = None
+    if name == "twin":
+        folder = out or (next_run_folder(resume) if resume else
+                         Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}")
     control = RunControl()
-    sinks = []
+    progress = None if single or json_output else _Progress(checked.steps, point.seq + 1 if point else 0)
     log = open(events, "a", encoding="utf-8") if events else None
+    sinks = []
     if log:
         sinks.append(lambda e: (log.write(json.dumps(e) + "\n"), log.flush()))
-    progress = None if single or json_output else _Progress(checked.steps)
     if progress:
         sinks.append(progress.on_event)
-
-    def emit(event: dict) -> None:
-        for sink in sinks:
-            sink(event)
-
+    operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
+    session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks)
     previous = signal.getsignal(signal.SIGINT)
     if interactive:
         signal.signal(signal.SIGINT, lambda *_: control.request_pause())
     try:
-        machine = open_backend(name)
-        interp = Interpreter(checked, machine, mode="single" if single else "automatic",
-                             operator=TerminalOperator(hold=progress.held if progress else nullcontext)
-                             if interactive else None,
-                             events=emit, run_to=target, control=control)
-        if progress:
-            with progress:
-                result = interp.run()
-        else:
-            result = interp.run()
+        with progress or nullcontext():
+            result, machine = execute(checked, session, point)
     finally:
         signal.signal(signal.SIGINT, previous)
         if log:
             log.close()
-    payload = {**base, **result.to_json(), "machine_time_s": float(machine.now())}
+    payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
+               "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None}
     if json_output:
         from fogwind.cli_support import print_json
 
         print_json(payload)
     else:
-        typer.echo(f"{program}: {result.outcome}, {result.completed}/{result.total} commands, "
-                   f"machine time {payload['machine_time_s']:.1f} s")
+        where = f"; run folder {folder}" if folder else ""
+        typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
+                   f"machine time {payload['machine_time_s']:.1f} s{where}")
     _print_diagnostics(result.diagnostics)
     code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
             "aborted": EXIT_ABORTED}[result.outcome]
@@ -258,10 +265,10 @@ def wind(
 class _Progress:
     """A rich progress bar over the program's turns: layer, turn count, ETA."""
 
-    def __init__(self, steps):
+    def __init__(self, steps, start_at: int = 0):
         from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
-        self.turns = {s.seq: (s.params["turns"], s.params["index"]) for s in steps if s.name == "layer"}
+        self.turns = {s.seq: (s.params["turns"], s.params["index"]) for s in steps[start_at:] if s.name == "layer"}
         self.total = sum(t for t, _ in self.turns.values()) or 1
         self.bar = Progress(TextColumn("{task.description}"), BarColumn(),
                             TextColumn("{task.completed:.0f}/{task.total:.0f} turns"), TimeRemainingColumn(),

@@ -267,6 +267,7 @@ class Interpreter:
             result.completed = step.seq + 1
             if step.name == "checkpoint":
                 result.last_checkpoint = step.seq
+                self._emit("checkpoint", seq=step.seq, label=step.params["label"])
         else:
             if result.diagnostics:
                 result.outcome = "refused"

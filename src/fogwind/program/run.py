@@ -1,0 +1,140 @@
+"""Running a checked program on a machine: the session behind ``fogwind wind``.
+
+:func:`execute` builds the backend (the twin, writing a run folder, or the call
+recorder), schedules ``--fault KIND@TIME`` faults, runs the interpreter and closes
+the run folder with the outcome. :func:`resume_point` reads a run folder back: the
+last checkpoint a faulted (or killed) run completed, with the machine snapshot
+taken there, so :func:`execute` can restore the twin and go on from the next command.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+from fogwind.errors import InputError
+from fogwind.program.checker import CheckedProgram, check_text
+from fogwind.program.interpreter import Interpreter, Operator, RunControl, RunResult, RunTo
+
+
+@dataclass
+class ResumePoint:
+    """Where a run goes on: the next command after checkpoint ``label`` (``seq``), and the machine there."""
+
+    run: str
+    program_path: str
+    program_text: str
+    seq: int
+    label: str
+    snapshot: dict
+
+    def checked(self) -> CheckedProgram:
+        """The program as the run stored it (same positions), checked again."""
+        checked = check_text(self.program_text, self.program_path)
+        if not checked.ok:
+            raise InputError(f"{self.run}: the stored program no longer checks: {checked.diagnostics[0]}")
+        return checked
+
+
+@dataclass
+class Session:
+    """How to run: backend, mode, operator, faults, run folder, extra event sinks."""
+
+    backend: str = "twin"
+    mode: str = "automatic"
+    operator: Operator | None = None
+    control: RunControl = field(default_factory=RunControl)
+    run_to: RunTo | None = None
+    faults: list[tuple[str, float, str | None]] = field(default_factory=list)
+    out: Path | None = None
+    sinks: list[Callable[[dict], None]] = field(default_factory=list)
+    seed: int = 0
+
+
+def parse_faults(specs: list[str]) -> list[tuple[str, float, str | None]]:
+    """``KIND@TIME`` / ``KIND:TARGET@TIME`` options -> (kind, time_s, target); bad ones are InputErrors."""
+    from fogwind.machine.faults import parse_fault
+
+    out = []
+    for spec in specs:
+        try:
+            out.append(parse_fault(spec))
+        except Exception as exc:  # the machine's Refusal: one line naming the option
+            raise InputError(f"--fault {spec!r}: {exc}") from None
+    return out
+
+
+def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | None = None) -> tuple[RunResult, Any]:
+    """Run ``checked`` as ``session`` says; returns the result and the backend used."""
+    recorder = None
+    if session.backend == "twin":
+        from fogwind.machine.events import ListSink
+        from fogwind.machine.twin import Twin
+        from fogwind.program.machine_link import MachineLink
+        from fogwind.program.run_folder import RunRecorder
+
+        if session.out is not None:
+            resumed = {"run": resume.run, "checkpoint": resume.label, "seq": resume.seq} if resume else None
+            recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
+                                   "faults": [list(f) for f in session.faults]}, resumed_from=resumed)
+        twin = Twin(sink=recorder or ListSink(), signal_sink=recorder.signals if recorder else None,
+                    seed=session.seed)
+        backend = MachineLink(twin, power_on=resume is None)
+        if resume is not None:
+            twin.restore(resume.snapshot)
+        if recorder:
+            recorder.link = backend
+            if resume is not None:  # the layer the signals belong to, until the next layer starts
+                recorder.layer = max([int(st.params["index"]) for st in checked.steps[:resume.seq + 1]
+                                      if st.name == "layer"] or [0])
+        for kind, at, target in session.faults:
+            twin.inject_fault(kind, at, target)
+    else:
+        from fogwind.program.backends import open_backend
+
+        if session.faults:
+            raise InputError("--fault needs the twin backend")
+        backend = open_backend(session.backend)
+    sinks = ([recorder.program_event] if recorder else []) + session.sinks
+
+    def emit(event: dict) -> None:
+        for sink in sinks:
+            sink(event)
+
+    interp = Interpreter(checked, backend, mode=session.mode, operator=session.operator, events=emit,
+                         run_to=session.run_to, control=session.control,
+                         start_at=resume.seq + 1 if resume else 0)
+    result = None
+    try:
+        result = interp.run()
+    finally:
+        if recorder:
+            recorder.close(result or RunResult("aborted", 0, len(checked.steps)))
+    return result, backend
+
+
+def resume_point(run: Path) -> ResumePoint:
+    """The last completed checkpoint of a run folder (a faulted or killed run), to go on from."""
+    from fogwind.runlog import RunReader, is_run_folder
+
+    if not is_run_folder(run):
+        raise InputError(f"--resume {run}: not a run folder (no run.json)")
+    meta = json.loads((run / "run.json").read_text())
+    program = meta.get("program") or {}
+    checkpoints = [e for e in RunReader(run).events() if e.get("kind") == "program.checkpoint"
+                   and e.get("snapshot")]
+    if not checkpoints:
+        raise InputError(f"--resume {run}: the run reached no checkpoint; start it again")
+    last = checkpoints[-1]
+    return ResumePoint(str(run), program.get("path", "<program>"), program.get("text", ""), int(last["seq"]),
+                       str(last["label"]), last["snapshot"])
+
+
+def next_run_folder(base: Path) -> Path:
+    """``RUN+resume1``, ``RUN+resume2``, ...: the first that does not exist."""
+    k = 1
+    while (base.parent / f"{base.name}+resume{k}").exists():
+        k += 1
+    return base.parent / f"{base.name}+resume{k}"
