@@ -10,7 +10,9 @@ the run writer flushes signals every second and fsyncs every event):
 - the machine's 500 Hz signals, with the layer and turn being wound and both units'
   tension states added.
 
-The twin reports no supply-spool speed: those two columns are NaN.
+The twin reports no supply-spool speed: those two columns are NaN. Signals are
+handed to the writer a second (500 rows) at a time, so a killed run loses at most
+the last second or two of signals and none of its events.
 """
 
 from __future__ import annotations
@@ -23,8 +25,10 @@ from typing import Any
 import numpy as np
 
 from fogwind.program.checker import CheckedProgram
+from fogwind.runlog.schema import TENSION_STATES
 
-STATE_CODES = {s: i for i, s in enumerate(("OFF", "PASSIVE", "ACTIVE", "RIDE", "RIDE_PREP", "RIDE_ACTIVE"))}
+STATE_CODES = {s: i for i, s in enumerate(TENSION_STATES)}
+FLUSH_ROWS = 500  # signals handed to the writer per second of machine time (it flushes each to disk)
 
 
 def program_record(checked: CheckedProgram) -> dict:
@@ -61,7 +65,8 @@ class RunRecorder:
         self.winding_layer = False
         self.layer_start_deg: float | None = None
         self.states = {"A": "OFF", "B": "OFF"}
-        self._last_theta: float | None = None
+        self._pending: list[dict[str, np.ndarray]] = []
+        self._pending_rows = 0
 
     # interpreter events ---------------------------------------------------------------
     def program_event(self, event: dict) -> None:
@@ -86,27 +91,40 @@ class RunRecorder:
 
     # signals ------------------------------------------------------------------------------
     def signals(self, sig: dict) -> None:
-        theta = np.asarray(sig["theta_rad"], dtype=float)
-        if self._last_theta is not None:
-            theta = np.unwrap(np.concatenate(([self._last_theta], theta)))[1:]
-        self._last_theta = float(theta[-1]) if theta.size else self._last_theta
-        shaft_deg = np.degrees(theta)
-        turning = np.abs(np.asarray(sig["shaft_dps"], dtype=float)) > 1e-9
-        if self.winding_layer and self.layer_start_deg is None and turning.any():
-            self.layer_start_deg = float(shaft_deg[np.argmax(turning)])
-        if self.winding_layer and self.layer_start_deg is not None:
-            turn = np.floor((shaft_deg - self.layer_start_deg) / 360.0).astype(np.int64) + 1
-            turn = np.maximum(turn, 1)
-        else:
-            turn = 0
-        nan = np.full(theta.shape, math.nan, dtype=np.float32)
-        self.writer.append(
-            t_s=sig["t_s"], tension_a_g=sig["load_cell_A_g"], tension_b_g=sig["load_cell_B_g"],
-            dancer_a_m=np.asarray(sig["dancer_A_mm"]) * 1e-3, dancer_b_m=np.asarray(sig["dancer_B_mm"]) * 1e-3,
-            spool_a_rads=nan, spool_b_rads=nan, shaft_deg=shaft_deg, layer=self.layer, turn=turn,
-            state_a=STATE_CODES[self.states["A"]], state_b=STATE_CODES[self.states["B"]])
+        """One block of the machine's 500 Hz signals; handed to the writer a second at a time."""
+        shaft_deg = np.degrees(np.asarray(sig["theta_rad"], dtype=float))  # the twin's angle is unwrapped
+        n = shaft_deg.shape[0]
+        if n == 0:
+            return
+        turn: Any = 0
+        if self.winding_layer:
+            if self.layer_start_deg is None:
+                turning = np.abs(np.asarray(sig["shaft_dps"], dtype=float)) > 1e-9
+                if turning.any():
+                    self.layer_start_deg = float(shaft_deg[np.argmax(turning)])
+            if self.layer_start_deg is not None:
+                turn = np.maximum(np.floor((shaft_deg - self.layer_start_deg) / 360.0).astype(np.int32) + 1, 1)
+        self._pending.append({
+            "t_s": np.asarray(sig["t_s"], dtype=float), "tension_a_g": sig["load_cell_A_g"],
+            "tension_b_g": sig["load_cell_B_g"], "dancer_a_m": np.asarray(sig["dancer_A_mm"]) * 1e-3,
+            "dancer_b_m": np.asarray(sig["dancer_B_mm"]) * 1e-3, "shaft_deg": shaft_deg,
+            "layer": np.full(n, self.layer, dtype=np.int32), "turn": np.broadcast_to(np.asarray(turn, np.int32), (n,)),
+            "state_a": np.full(n, STATE_CODES[self.states["A"]], dtype=np.int8),
+            "state_b": np.full(n, STATE_CODES[self.states["B"]], dtype=np.int8)})
+        self._pending_rows += n
+        if self._pending_rows >= FLUSH_ROWS:
+            self._flush()
+
+    def _flush(self) -> None:
+        if not self._pending:
+            return
+        cols = {k: np.concatenate([b[k] for b in self._pending]) for k in self._pending[0]}
+        nan = np.full(self._pending_rows, math.nan, dtype=np.float32)
+        self.writer.append(spool_a_rads=nan, spool_b_rads=nan, **cols)
+        self._pending, self._pending_rows = [], 0
 
     def close(self, result) -> None:
+        self._flush()
         self.writer.close(result.outcome, "; ".join(str(d) for d in result.diagnostics),
                           completed=result.completed, total=result.total, last_checkpoint=result.last_checkpoint)
 
