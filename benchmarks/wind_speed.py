@@ -1,9 +1,9 @@
 """Wind the example 1 km quadrupole on the twin, run folder included; print the wall time.
 
 Figures (medians over --repeat runs): the full wind with its run folder (signals at
-500 Hz, every event), the dry run `fogwind check` does (twin with the equilibrium
-tension model, no run folder), and the static check alone, all on the same program
-in the same process. Target (issue 5): the whole coil in under 60 s, logging included.
+500 Hz, every event); its peers on the same program in the same process: the same
+wind without a run folder, the dry run `fogwind check` does (twin with the
+equilibrium tension model, no run folder), and the static check alone. Target (issue 5): the whole coil in under 60 s, logging included.
 
     python benchmarks/wind_speed.py [--repeat N] [--json]
 """
@@ -37,7 +37,8 @@ def main() -> int:
     from fogwind.program.run import Session, execute
 
     text = compile_plan(build_plan(load_spec(SPEC)))
-    times: dict[str, list[float]] = {"static_check_s": [], "dry_run_s": [], "wind_with_run_folder_s": []}
+    times: dict[str, list[float]] = {"static_check_s": [], "dry_run_s": [], "wind_no_run_folder_s": [],
+                                     "wind_with_run_folder_s": []}
     machine_s = rows = 0.0
     for _ in range(args.repeat):
         t0 = time.perf_counter()
@@ -48,6 +49,10 @@ def main() -> int:
         dry = Interpreter(checked, open_backend("twin", dry_run=True), continue_on_refusal=True).run()
         times["dry_run_s"].append(time.perf_counter() - t0)
         assert dry.outcome == "completed", dry.diagnostics[:1]
+        t0 = time.perf_counter()
+        bare, _ = execute(checked, Session("twin"))
+        times["wind_no_run_folder_s"].append(time.perf_counter() - t0)
+        assert bare.outcome == "completed", bare.diagnostics[:1]
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()
             result, machine = execute(checked, Session("twin", out=Path(tmp) / "run"))
@@ -68,7 +73,8 @@ def main() -> int:
               f"{machine_s / 3600:.2f} h of machine time, {rows} signal rows")
         print(f"  wind on the twin + run folder: {out['wind_with_run_folder_s']:.1f} s (target < 60 s), "
               f"{out['speedup_vs_machine']:.0f}x real time")
-        print(f"  peers: dry run {out['dry_run_s']:.1f} s, static check {out['static_check_s'] * 1e3:.0f} ms "
+        print(f"  peers: the same wind without run folder {out['wind_no_run_folder_s']:.1f} s, "
+              f"dry run {out['dry_run_s']:.1f} s, static check {out['static_check_s'] * 1e3:.0f} ms "
               f"(medians of {args.repeat})")
     return 0
 
