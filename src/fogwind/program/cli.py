@@ -7,6 +7,7 @@ refused a command; 4 a fault stopped the run; 130 the operator aborted.
 from __future__ import annotations
 
 import json
+import math
 import signal
 import sys
 from contextlib import contextmanager, nullcontext
@@ -234,7 +235,8 @@ def wind(
     if progress:
         sinks.append(progress.on_event)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
-    session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks)
+    session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
+                      [progress.on_signals] if progress and name == "twin" else [])
     previous = signal.getsignal(signal.SIGINT)
     if interactive:
         signal.signal(signal.SIGINT, lambda *_: control.request_pause())
@@ -263,7 +265,11 @@ def wind(
 
 
 class _Progress:
-    """A rich progress bar over the program's turns: layer, turn count, ETA."""
+    """A rich progress bar over the program's turns: layer, turn, ETA.
+
+    Program events move it layer by layer; on the twin its signals move it turn by
+    turn within a layer.
+    """
 
     def __init__(self, steps, start_at: int = 0):
         from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
@@ -274,7 +280,10 @@ class _Progress:
                             TextColumn("{task.completed:.0f}/{task.total:.0f} turns"), TimeRemainingColumn(),
                             transient=False)
         self.task = self.bar.add_task("winding", total=self.total)
-        self.pending: int | None = None
+        self.layer: int | None = None   # seq of the layer being wound
+        self.done = 0.0                 # turns of finished layers
+        self.in_layer = 0.0             # turns of the current layer so far
+        self._theta: float | None = None
 
     def __enter__(self):
         self.bar.__enter__()
@@ -292,13 +301,32 @@ class _Progress:
         finally:
             self.bar.start()
 
+    def _show(self) -> None:
+        turns, index = self.turns[self.layer] if self.layer is not None else (0, None)
+        turn = min(int(self.in_layer) + 1, turns)
+        desc = f"layer {index}, turn {turn}/{turns}" if index is not None else "winding"
+        self.bar.update(self.task, completed=self.done + self.in_layer, description=desc)
+
     def on_event(self, event: dict) -> None:
-        if self.pending is not None and event["event"] in ("command", "run_end"):
-            self.bar.advance(self.task, self.turns[self.pending][0])
-            self.pending = None
+        if self.layer is not None and event["event"] in ("command", "run_end"):
+            if event["event"] == "run_end" and event["outcome"] != "completed":
+                return
+            self.done += self.turns[self.layer][0]
+            self.layer, self.in_layer = None, 0.0
         if event["event"] == "command" and event["seq"] in self.turns:
-            self.pending = event["seq"]
-            self.bar.update(self.task, description=f"layer {self.turns[event['seq']][1]}")
+            self.layer, self.in_layer, self._theta = event["seq"], 0.0, None
+        self._show()
+
+    def on_signals(self, block: dict) -> None:
+        theta = block["theta_rad"]
+        if self.layer is None or len(theta) == 0:
+            self._theta = None
+            return
+        start = self._theta if self._theta is not None else float(theta[0])
+        self.in_layer = min(self.in_layer + abs(float(theta[-1]) - start) / (2 * math.pi),
+                            self.turns[self.layer][0])
+        self._theta = float(theta[-1])
+        self._show()
 
 
 def register(app: typer.Typer) -> None:

@@ -50,6 +50,7 @@ class Session:
     faults: list[tuple[str, float, str | None]] = field(default_factory=list)
     out: Path | None = None
     sinks: list[Callable[[dict], None]] = field(default_factory=list)
+    signal_sinks: list[Callable[[dict], None]] = field(default_factory=list)
     seed: int = 0
 
 
@@ -79,8 +80,13 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
             resumed = {"run": resume.run, "checkpoint": resume.label, "seq": resume.seq} if resume else None
             recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
                                    "faults": [list(f) for f in session.faults]}, resumed_from=resumed)
-        twin = Twin(sink=recorder or ListSink(), signal_sink=recorder.signals if recorder else None,
-                    seed=session.seed)
+        signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
+
+        def signals(block: dict) -> None:
+            for sink in signal_sinks:
+                sink(block)
+
+        twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed)
         backend = MachineLink(twin, power_on=resume is None)
         if resume is not None:
             twin.restore(resume.snapshot)
