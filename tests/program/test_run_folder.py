@@ -48,6 +48,12 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert sig["turn"].max() == 8
     assert abs(sig["t_s"][-1] - data["machine_time_s"]) < 0.01
     assert (sig["tension_a_g"][sig["state_a"] == 2] > 1.0).all()  # A in ACTIVE: load cell sees tension
+    # the summary: each layer's paying unit, near the 6 g set point, also in summary.json
+    by_layer = data["tension_by_layer"]
+    assert [(r["layer"], r["unit"]) for r in by_layer] == [(1, "A"), (2, "B"), (3, "B"), (4, "A")]
+    assert all(abs(r["mean_g"] - 6.0) < 1.0 and r["min_g"] > 0.5 for r in by_layer)
+    summary = json.loads(Path("run/summary.json").read_text())
+    assert [s["to"] for s in summary["states"] if s["unit"] == "A"][:2] == ["PASSIVE", "ACTIVE"]
     kinds = [e["kind"] for e in _events("run")]
     assert kinds.count("program.command") == data["total"]
     assert kinds.count("program.checkpoint") == 5 and "tension_state" in kinds and "clamp" in kinds

@@ -248,7 +248,13 @@ def wind(
         if log:
             log.close()
     payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
-               "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None}
+               "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
+               "tension_by_layer": None}
+    if folder:
+        from fogwind.program.summary import paying_rows, write_summary
+
+        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
+                                       for r in paying_rows(write_summary(folder))]
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -257,6 +263,9 @@ def wind(
         where = f"; run folder {folder}" if folder else ""
         typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
                    f"machine time {payload['machine_time_s']:.1f} s{where}")
+        for r in payload["tension_by_layer"] or []:
+            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
+                       f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
     _print_diagnostics(result.diagnostics)
     code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
             "aborted": EXIT_ABORTED}[result.outcome]

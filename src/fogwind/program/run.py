@@ -92,6 +92,7 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
             twin.restore(resume.snapshot)
         if recorder:
             recorder.link = backend
+            recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
             if resume is not None:  # the layer the signals belong to, until the next layer starts
                 recorder.layer = max([int(st.params["index"]) for st in checked.steps[:resume.seq + 1]
                                       if st.name == "layer"] or [0])

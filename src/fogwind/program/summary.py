@@ -1,0 +1,76 @@
+"""The summary of a wind: tension statistics per layer and per unit, and the state timeline.
+
+Read from a run folder, streaming its signal parts: for each layer and supply unit,
+the load-cell tension of every tension-control state the unit was in during that
+layer (n, mean, std, min, max in gram-force), and from the events every state
+transition in time order. Written as ``summary.json`` in the run folder.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from fogwind.runlog.schema import TENSION_STATES
+
+N_STATES = len(TENSION_STATES)
+
+
+MAX_LAYERS = 10_000  # the registry's layer index range
+SIZE = (MAX_LAYERS + 1) * N_STATES
+
+
+def _new_accumulator() -> dict:
+    return {"n": np.zeros(SIZE), "s": np.zeros(SIZE), "ss": np.zeros(SIZE),
+            "lo": np.full(SIZE, np.inf), "hi": np.full(SIZE, -np.inf)}
+
+
+def _accumulate(acc: dict, layer: np.ndarray, state: np.ndarray, tension: np.ndarray) -> None:
+    """Add a block of rows to the per-(layer, state) sums of one unit."""
+    ok = np.isfinite(tension)
+    key = layer[ok].astype(np.int64) * N_STATES + state[ok].astype(np.int64)
+    x = tension[ok].astype(np.float64)
+    acc["n"] += np.bincount(key, minlength=SIZE)
+    acc["s"] += np.bincount(key, x, minlength=SIZE)
+    acc["ss"] += np.bincount(key, x * x, minlength=SIZE)
+    np.minimum.at(acc["lo"], key, x)
+    np.maximum.at(acc["hi"], key, x)
+
+
+def summarize(run: str | Path) -> dict:
+    """``{"layers": [{"layer", "unit", "state", "n", "mean_g", "std_g", "min_g", "max_g"}], "states": [...]}``."""
+    from fogwind.runlog import RunReader
+
+    reader = RunReader(run)
+    acc = {"A": _new_accumulator(), "B": _new_accumulator()}
+    columns = ["layer", "state_a", "state_b", "tension_a_g", "tension_b_g"]
+    for block in reader.iter_blocks(columns):
+        _accumulate(acc["A"], block["layer"], block["state_a"], block["tension_a_g"])
+        _accumulate(acc["B"], block["layer"], block["state_b"], block["tension_b_g"])
+    rows = []
+    for unit, a in acc.items():
+        for k in np.flatnonzero(a["n"]).tolist():
+            n = int(a["n"][k])
+            mean = float(a["s"][k] / n)
+            var = max(float(a["ss"][k] / n) - mean * mean, 0.0)
+            rows.append({"layer": k // N_STATES, "unit": unit, "state": TENSION_STATES[k % N_STATES], "n": n,
+                         "mean_g": mean, "std_g": var ** 0.5, "min_g": float(a["lo"][k]),
+                         "max_g": float(a["hi"][k])})
+    rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"])))
+    states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
+              for e in reader.events() if e.get("kind") == "tension_state"]
+    return {"run": str(run), "layers": rows, "states": states}
+
+
+def write_summary(run: str | Path) -> dict:
+    """Summarize a run folder and write ``summary.json`` into it."""
+    summary = summarize(run)
+    (Path(run) / "summary.json").write_text(json.dumps(summary, indent=1))
+    return summary
+
+
+def paying_rows(summary: dict) -> list[dict]:
+    """The rows of each layer's paying unit (state ACTIVE), layer by layer."""
+    return [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["layer"] > 0]
