@@ -159,3 +159,13 @@ def test_resume_from_a_checkpoint_runs_the_rest_only():
     result = Interpreter(checked, backend, start_at=5).run()
     assert result.outcome == "completed" and result.completed == 9
     assert [c["call"] for c in backend.calls] == ["dwell", "wind_layer", "checkpoint"]
+
+
+def test_dry_run_skips_fault_commands_and_reports_every_refusal():
+    checked = check_text("fault fiber_break\nposition A payout\nhome\nposition A payout\nclamp A\n", "d.wind")
+    backend = FakeMachine()
+    result = Interpreter(checked, backend, continue_on_refusal=True).run()
+    assert [str(d) for d in result.diagnostics] == [
+        "d.wind:2:1: position: refused: position before homing; home the axes first",
+        "d.wind:5:1: clamp: refused: clamp A: unit A is not detected at its ride clamp"]
+    assert "inject_fault" not in [c["call"] for c in backend.calls]

@@ -134,7 +134,8 @@ class Interpreter:
         Run automatically up to this line, then ask the operator (or stop).
     continue_on_refusal
         Dry run: record a refusal and go on with the next step (the machine moved
-        nothing, so its state is still consistent).
+        nothing, so its state is still consistent); ``fault`` commands are skipped
+        (a fault is a test of the machine's safe state, not an interlock to find).
     start_at
         Index of the first step to run (resume after a checkpoint).
     """
@@ -242,6 +243,10 @@ class Interpreter:
                 break
             self._emit("command", seq=step.seq, command=step.name, where=str(step.pos),
                        via=[str(p) for p in step.stack], params=step.params)
+            if self.continue_on_refusal and step.name == "fault":
+                self._emit("skipped", seq=step.seq, reason="dry run: faults are not injected")
+                result.completed = step.seq + 1
+                continue
             if step.spec.backend_method is None:
                 if self._program_command(step) == "abort":
                     result.outcome, result.stopped_at = "aborted", step.seq
