@@ -11,6 +11,7 @@ equilibrium tension model, no run folder), and the static check alone. Target (i
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import tempfile
@@ -65,7 +66,8 @@ def main() -> int:
     out = {k: statistics.median(v) for k, v in times.items()}
     out.update(machine_time_s=machine_s, signal_rows=int(rows), commands=len(checked.steps),
                layers=sum(1 for s in checked.steps if s.name == "layer"), repeat=args.repeat,
-               target_s=60.0, speedup_vs_machine=machine_s / out["wind_with_run_folder_s"])
+               target_s=60.0, speedup_vs_machine=machine_s / out["wind_with_run_folder_s"],
+               load_average_1min=os.getloadavg()[0], cpus=os.cpu_count())
     if args.json:
         print(to_json_text(out))
     else:
@@ -73,6 +75,7 @@ def main() -> int:
               f"{machine_s / 3600:.2f} h of machine time, {rows} signal rows")
         print(f"  wind on the twin + run folder: {out['wind_with_run_folder_s']:.1f} s (target < 60 s), "
               f"{out['speedup_vs_machine']:.0f}x real time")
+        print(f"  (load average {out['load_average_1min']:.1f} on {out['cpus']} CPUs: other work slows every figure)")
         print(f"  peers: the same wind without run folder {out['wind_no_run_folder_s']:.1f} s, "
               f"dry run {out['dry_run_s']:.1f} s, static check {out['static_check_s'] * 1e3:.0f} ms "
               f"(medians of {args.repeat})")
