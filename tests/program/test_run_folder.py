@@ -110,3 +110,18 @@ def test_resume_after_sigkill(small, tmp_path):
     assert res.returncode == 0, res.stderr
     out = json.loads(res.stdout)
     assert out["outcome"] == "completed" and out["completed"] == out["total"]
+
+
+def test_check_finds_interlocks_in_its_dry_run_on_the_twin(cli, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("bad.wind").write_text("home\ncall swap from=A to=B\ndwell 1 s\n")
+    res = cli("check", "bad.wind", "--json")
+    data = res.json()
+    assert res.code == 2 and data["dry_run"] == "twin" and data["ok"] is False
+    first = data["errors"][0]
+    assert (first["file"], first["line"], first["col"]) == ("bad.wind", 2, 1)
+    assert first["message"].startswith("tension: refused: tension A RIDE: transition OFF -> RIDE is not allowed")
+    assert "(at fogwind:lib/swap.wind:" in first["message"]
+    # wind runs the same dry run first: nothing is wound, no run folder is made
+    res = cli("wind", "bad.wind", "--out", "run")
+    assert res.code == 2 and "bad.wind:2:1: tension: refused" in res.err and not Path("run").exists()
