@@ -85,6 +85,21 @@ def _spawn(*args, cwd):
 PROMPT = r"\(Enter=[sc]\) > "
 
 
+def _answer(child, *answers):
+    """Wait for each prompt and answer it."""
+    for answer in answers:
+        child.expect(PROMPT)
+        child.sendline(answer)
+
+
+def _finish(child, summary: str) -> int:
+    """Wait for the last line and the end; the exit status."""
+    child.expect(summary)
+    child.expect(pexpect.EOF)
+    child.close()
+    return child.exitstatus
+
+
 def test_single_mode_through_a_terminal(demo, tmp_path):
     child = _spawn("wind", demo, "--backend", "record", "--single", cwd=tmp_path)
     child.expect(r"\[single\] demo.wind:2:1: home")
@@ -100,24 +115,14 @@ def test_single_mode_through_a_terminal(demo, tmp_path):
     child.expect(PROMPT)
     child.sendline("")
     child.expect(r"\[reached line 7\] demo.wind:7:1: checkpoint")
-    child.expect(PROMPT)
-    child.sendline("c")
-    child.expect("demo.wind: completed, 6/6 commands")
-    child.expect(pexpect.EOF)
-    child.close()
-    assert child.exitstatus == 0
+    _answer(child, "c")
+    assert _finish(child, "demo.wind: completed, 6/6 commands") == 0
 
 
 def test_single_mode_abort_exits_130(demo, tmp_path):
     child = _spawn("wind", demo, "--backend", "record", "--single", cwd=tmp_path)
-    child.expect(PROMPT)
-    child.sendline("s")
-    child.expect(PROMPT)
-    child.sendline("a")
-    child.expect("demo.wind: aborted, 1/6 commands")
-    child.expect(pexpect.EOF)
-    child.close()
-    assert child.exitstatus == 130
+    _answer(child, "s", "a")
+    assert _finish(child, "demo.wind: aborted, 1/6 commands") == 130
 
 
 def test_ctrl_c_pauses_an_automatic_run(demo, tmp_path):
@@ -127,9 +132,5 @@ def test_ctrl_c_pauses_an_automatic_run(demo, tmp_path):
     child.sendintr()  # Ctrl-C: a pause request, handled before the next command
     child.sendline("c")
     child.expect(r"\[paused\] demo.wind:7:1: checkpoint")
-    child.expect(PROMPT)
-    child.sendline("")  # Enter = continue
-    child.expect("demo.wind: completed, 6/6 commands")
-    child.expect(pexpect.EOF)
-    child.close()
-    assert child.exitstatus == 0
+    _answer(child, "")  # Enter = continue
+    assert _finish(child, "demo.wind: completed, 6/6 commands") == 0
