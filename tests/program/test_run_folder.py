@@ -10,6 +10,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 pytest.importorskip("fogwind.machine.twin")
@@ -125,3 +126,17 @@ def test_check_finds_interlocks_in_its_dry_run_on_the_twin(cli, tmp_path, monkey
     # wind runs the same dry run first: nothing is wound, no run folder is made
     res = cli("wind", "bad.wind", "--out", "run")
     assert res.code == 2 and "bad.wind:2:1: tension: refused" in res.err and not Path("run").exists()
+
+
+def test_recorder_holds_less_than_a_second_of_signals(tmp_path):
+    from fogwind.program.checker import check_text
+    from fogwind.program.run_folder import RunRecorder
+
+    rec = RunRecorder(tmp_path / "run", check_text("home\n", "h.wind"))
+    for k in range(200):  # 20 s of 0.1 s blocks at 500 Hz
+        t = (k * 50 + np.arange(50)) / 500.0
+        rec.signals({"t_s": t, "theta_rad": t * 0.0, "shaft_dps": t * 0.0, "load_cell_A_g": t * 0 + 6.0,
+                     "load_cell_B_g": t * 0 + 20.0, "dancer_A_mm": t * 0.0, "dancer_B_mm": t * 0.0})
+        unflushed = rec._pending_rows + rec.writer.rows_written % 500
+        assert unflushed < 500 + 50
+    assert rec.writer.rows_written + rec._pending_rows == 200 * 50

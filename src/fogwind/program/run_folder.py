@@ -11,8 +11,8 @@ the run writer flushes signals every second and fsyncs every event):
   tension states added.
 
 The twin reports no supply-spool speed: those two columns are NaN. Signals are
-handed to the writer a second (500 rows) at a time, so a killed run loses at most
-the last second or two of signals and none of its events.
+handed to the writer whenever it can flush a full second (500 rows) to disk, so a
+killed run loses at most about the last second of signals and none of its events.
 """
 
 from __future__ import annotations
@@ -25,10 +25,9 @@ from typing import Any
 import numpy as np
 
 from fogwind.program.checker import CheckedProgram
-from fogwind.runlog.schema import TENSION_STATES
+from fogwind.runlog.schema import FLUSH_ROWS, TENSION_STATES
 
 STATE_CODES = {s: i for i, s in enumerate(TENSION_STATES)}
-FLUSH_ROWS = 500  # signals handed to the writer per second of machine time (it flushes each to disk)
 
 
 def program_record(checked: CheckedProgram) -> dict:
@@ -112,7 +111,9 @@ class RunRecorder:
             "state_a": np.full(n, STATE_CODES[self.states["A"]], dtype=np.int8),
             "state_b": np.full(n, STATE_CODES[self.states["B"]], dtype=np.int8)})
         self._pending_rows += n
-        if self._pending_rows >= FLUSH_ROWS:
+        # hand rows over as soon as the writer can flush a full second to disk: at any time
+        # less than a second (plus one block) of signals is held in memory
+        if self.writer.rows_written % FLUSH_ROWS + self._pending_rows >= FLUSH_ROWS:
             self._flush()
 
     def _flush(self) -> None:
