@@ -2,8 +2,9 @@
 
 Read from a run folder, streaming its signal parts: for each layer and supply unit,
 the load-cell tension of every tension-control state the unit was in during that
-layer (n, mean, std, min, max in gram-force), and from the events every state
-transition in time order. Written as ``summary.json`` in the run folder.
+layer, split into winding (turns counting) and the rest (swaps, transitions: a
+state is reported when its transition completes) (n, mean, std, min, max in
+gram-force); and from the events every state transition in time order. Written as ``summary.json`` in the run folder.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ N_STATES = len(TENSION_STATES)
 
 
 MAX_LAYERS = 10_000  # the registry's layer index range
-SIZE = (MAX_LAYERS + 1) * N_STATES
+SIZE = (MAX_LAYERS + 1) * N_STATES * 2  # key: (layer, state, winding or not)
 
 
 def _new_accumulator() -> dict:
@@ -27,10 +28,11 @@ def _new_accumulator() -> dict:
             "lo": np.full(SIZE, np.inf), "hi": np.full(SIZE, -np.inf)}
 
 
-def _accumulate(acc: dict, layer: np.ndarray, state: np.ndarray, tension: np.ndarray) -> None:
-    """Add a block of rows to the per-(layer, state) sums of one unit."""
+def _accumulate(acc: dict, layer: np.ndarray, state: np.ndarray, turn: np.ndarray, tension: np.ndarray) -> None:
+    """Add a block of rows to the per-(layer, state, winding) sums of one unit."""
     ok = np.isfinite(tension)
-    key = layer[ok].astype(np.int64) * N_STATES + state[ok].astype(np.int64)
+    key = ((layer[ok].astype(np.int64) * N_STATES + state[ok].astype(np.int64)) * 2
+           + (turn[ok] > 0).astype(np.int64))
     x = tension[ok].astype(np.float64)
     acc["n"] += np.bincount(key, minlength=SIZE)
     acc["s"] += np.bincount(key, x, minlength=SIZE)
@@ -45,20 +47,21 @@ def summarize(run: str | Path) -> dict:
 
     reader = RunReader(run)
     acc = {"A": _new_accumulator(), "B": _new_accumulator()}
-    columns = ["layer", "state_a", "state_b", "tension_a_g", "tension_b_g"]
+    columns = ["layer", "turn", "state_a", "state_b", "tension_a_g", "tension_b_g"]
     for block in reader.iter_blocks(columns):
-        _accumulate(acc["A"], block["layer"], block["state_a"], block["tension_a_g"])
-        _accumulate(acc["B"], block["layer"], block["state_b"], block["tension_b_g"])
+        _accumulate(acc["A"], block["layer"], block["state_a"], block["turn"], block["tension_a_g"])
+        _accumulate(acc["B"], block["layer"], block["state_b"], block["turn"], block["tension_b_g"])
     rows = []
     for unit, a in acc.items():
         for k in np.flatnonzero(a["n"]).tolist():
             n = int(a["n"][k])
             mean = float(a["s"][k] / n)
             var = max(float(a["ss"][k] / n) - mean * mean, 0.0)
-            rows.append({"layer": k // N_STATES, "unit": unit, "state": TENSION_STATES[k % N_STATES], "n": n,
+            rows.append({"layer": k // (2 * N_STATES), "unit": unit, "state": TENSION_STATES[(k // 2) % N_STATES],
+                         "winding": bool(k % 2), "n": n,
                          "mean_g": mean, "std_g": var ** 0.5, "min_g": float(a["lo"][k]),
                          "max_g": float(a["hi"][k])})
-    rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"])))
+    rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"]), r["winding"]))
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in reader.events() if e.get("kind") == "tension_state"]
     return {"run": str(run), "layers": rows, "states": states}
@@ -72,5 +75,5 @@ def write_summary(run: str | Path) -> dict:
 
 
 def paying_rows(summary: dict) -> list[dict]:
-    """The rows of each layer's paying unit (state ACTIVE), layer by layer."""
-    return [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["layer"] > 0]
+    """Each layer's paying unit while it winds the layer (ACTIVE, turns counting), layer by layer."""
+    return [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["winding"] and r["layer"] > 0]
