@@ -1,0 +1,346 @@
+"""CLI of the command language: ``fogwind commands | check | program | wind``.
+
+Exit codes: 0 done; 2 the program (or a file, a key) has errors, or the machine
+refused a command; 4 a fault stopped the run; 130 the operator aborted.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import signal
+import sys
+from contextlib import contextmanager, nullcontext
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from fogwind.errors import InputError
+
+EXIT_BAD_PROGRAM = 2
+EXIT_FAULT = 4
+EXIT_ABORTED = 130
+
+
+def _print_diagnostics(diagnostics) -> None:
+    for d in diagnostics:
+        typer.echo(str(d), err=True)
+
+
+def _fail_if_errors(diagnostics, json_output: bool, payload: dict) -> None:
+    if not diagnostics:
+        return
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(payload)
+    _print_diagnostics(diagnostics)
+    raise typer.Exit(EXIT_BAD_PROGRAM)
+
+
+def _dry_run(checked, backend_name: str):
+    """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
+    from fogwind.program.backends import open_backend
+    from fogwind.program.interpreter import Interpreter
+
+    backend = open_backend(backend_name, dry_run=True)
+    return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
+
+
+def _choose_backend(requested: Optional[str]) -> Optional[str]:
+    from fogwind.program.backends import BACKENDS, twin_available
+
+    if requested is None:
+        return "twin" if twin_available() else None
+    if requested not in BACKENDS:
+        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)}")
+    return requested
+
+
+def commands(
+    name: Optional[str] = typer.Argument(None, help="Show one command (or standard sublist) in detail."),
+    json_output: bool = typer.Option(False, "--json", help="Print {commands: [...], sublists: [...]}."),
+):
+    """List every program command with its parameters, units, ranges and help, and the standard sublists."""
+    from fogwind.program.checker import standard_library
+    from fogwind.program.commands import REGISTRY
+
+    subs = standard_library()
+    sublists = [{"name": s.name, "params": [p.name for p in s.params], "help": s.doc,
+                 "file": s.pos.file} for s in subs.values()]
+    if name is not None and name not in REGISTRY and name not in subs:
+        raise InputError(f"commands: no command or standard sublist named {name!r}")
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        cmds = [c.to_json() for c in REGISTRY.values() if name in (None, c.name)]
+        print_json({"commands": cmds, "sublists": [s for s in sublists if name in (None, s["name"])]})
+        return
+    for kind in ("execution", "parameter", "program"):
+        specs = [c for c in REGISTRY.values() if c.kind == kind and name in (None, c.name)]
+        if not specs:
+            continue
+        typer.echo(f"{kind} commands:")
+        for spec in specs:
+            typer.echo(f"  {spec.name:<12} {spec.help}")
+            for p in spec.params:
+                opt = "" if p.required else " (optional)"
+                typer.echo(f"      {p.name}=<{p.describe()}>{opt}  {p.help}")
+    shown = [s for s in sublists if name in (None, s["name"])]
+    if shown:
+        typer.echo("standard sublists (call NAME key=value ...):")
+        for s in shown:
+            typer.echo(f"  {s['name']}({', '.join(s['params'])})  {s['help']}")
+
+
+def check(
+    program: Path = typer.Argument(..., help="The .wind program to check."),
+    backend: Optional[str] = typer.Option(None, "--backend", help="Dry-run machine: twin (default when present) or record."),
+    no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Static check only."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors}."),
+):
+    """Check a whole program before any motion: syntax, units, ranges, references, then a dry run.
+
+    Every error is printed as ``file:line:col: message``; exit code 2 if there is any.
+    """
+    from fogwind.program.checker import check_program
+
+    checked = check_program(program)
+    payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
+               "errors": [d.to_json() for d in checked.diagnostics]}
+    _fail_if_errors(checked.diagnostics, json_output, payload)
+    name = None if no_dry_run else _choose_backend(backend)
+    refusals = _dry_run(checked, name) if name else []
+    payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
+    _fail_if_errors(refusals, json_output, payload)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(payload)
+        return
+    dry = {None: "dry run skipped (no machine twin in this build)", "record": "dry run on the call recorder",
+           "twin": "dry run on the twin: no refusals"}[name]
+    typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
+
+
+def program(
+    spec: Path = typer.Argument(..., help="Coil spec (.toml) or a wind plan (.json from `fogwind coil plan --json`)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Write the program here (default: print it)."),
+    pattern: Optional[str] = typer.Option(None, "--pattern", help="Override the spec's pattern."),
+    speed: Optional[float] = typer.Option(None, "--speed", help="Winding speed, dps (default 90)."),
+    slow_speed: Optional[float] = typer.Option(None, "--slow-speed", help="Slow-zone speed, dps (default 30)."),
+    tension: Optional[float] = typer.Option(None, "--tension", help="Tension set point, g (default: the spec's)."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, layers, swaps, commands, text}."),
+):
+    """Compile a wind plan into a readable, editable program: layer by layer, swaps through the standard sublist."""
+    from fogwind.program.checker import check_text
+    from fogwind.program.compile import compile_plan, parameters_from_spec
+
+    plan, coil_spec, title = _load_plan(spec, pattern)
+    params = parameters_from_spec(coil_spec, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension)
+    text = compile_plan(plan, params, title=title, source=str(spec))
+    checked = check_text(text, str(out or "<compiled>"))
+    if not checked.ok:  # a compiled program must check; anything else is refused, not written
+        _print_diagnostics(checked.diagnostics)
+        raise typer.Exit(EXIT_BAD_PROGRAM)
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text)
+    swaps = sum(1 for a, b in zip(plan.layers, plan.layers[1:]) if a.half != b.half)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json({"program": str(out) if out else None, "layers": len(plan.layers), "swaps": swaps,
+                    "commands": len(checked.steps), "text": text})
+    elif out is None:
+        typer.echo(text, nl=False)
+    else:
+        typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
+
+
+def _load_plan(path: Path, pattern: Optional[str]):
+    """(plan, coil spec or None, title) from a coil spec TOML or a plan JSON."""
+    try:
+        from fogwind.coil.plan import WindPlan, build_plan
+        from fogwind.coil.spec import load_spec
+    except ImportError:
+        raise InputError("program: the coil planner (fogwind.coil) is not in this build") from None
+    if path.suffix == ".json":
+        try:
+            data = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise InputError(f"{path}: file not found") from None
+        except json.JSONDecodeError as exc:
+            raise InputError(f"{path}:{exc.lineno}:{exc.colno}: JSON syntax error: {exc.msg}") from None
+        if pattern:
+            raise InputError("program: --pattern needs a coil spec (.toml), not a plan")
+        return WindPlan.from_json(data, str(path)), None, path.stem
+    spec = load_spec(path)
+    if pattern:
+        spec = spec.with_pattern(pattern)
+    return build_plan(spec), spec, getattr(spec, "name", path.stem)
+
+
+def wind(
+    program: Optional[Path] = typer.Argument(None, help="The .wind program to run (not with --resume)."),
+    backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present) or record."),
+    single: bool = typer.Option(False, "--single", help="Single-command mode: confirm each command at the terminal."),
+    run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
+    fault: list[str] = typer.Option([], "--fault", help="Inject a fault on the twin: KIND@TIME or KIND:TARGET@TIME (s)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Run folder (default runs/NAME-UTC); twin only."),
+    resume: Optional[Path] = typer.Option(None, "--resume", help="Go on with a faulted or killed run from its last checkpoint."),
+    events: Optional[Path] = typer.Option(None, "--events", help="Append every program event as a JSON line to this file."),
+    no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
+    unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
+):
+    """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
+    from fogwind.program.checker import check_program
+    from fogwind.program.interpreter import RunControl, RunTo
+    from fogwind.program.run import Session, execute, next_run_folder, parse_faults, resume_point
+    from fogwind.program.terminal import TerminalOperator
+
+    name = _choose_backend(backend)
+    if name is None:
+        raise InputError("wind: the machine twin is not in this build; use --backend record")
+    if (program is None) == (resume is None):
+        raise InputError("wind: give a PROGRAM, or --resume RUN (not both)")
+    target = RunTo.parse(run_to) if run_to else None
+    point = resume_point(resume) if resume else None
+    checked = point.checked() if point else check_program(program)
+    label = str(program) if program else point.program_path
+    base = {"program": label, "backend": name}
+    _fail_if_errors(checked.diagnostics, json_output,
+                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics]})
+    faults = parse_faults(fault) if fault else []
+    if not no_dry_run and point is None:
+        refusals = _dry_run(checked, name)
+        _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid",
+                                                "errors": [d.to_json() for d in refusals]})
+    interactive = not unattended and sys.stdin.isatty()
+    if single and not interactive:
+        raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
+    folder = None
+    if name == "twin":
+        folder = out or (next_run_folder(resume) if resume else
+                         Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}")
+    control = RunControl()
+    progress = None if single or json_output else _Progress(checked.steps, point.seq + 1 if point else 0)
+    log = open(events, "a", encoding="utf-8") if events else None
+    sinks = []
+    if log:
+        sinks.append(lambda e: (log.write(json.dumps(e) + "\n"), log.flush()))
+    if progress:
+        sinks.append(progress.on_event)
+    operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
+    session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
+                      [progress.on_signals] if progress and name == "twin" else [])
+    previous = signal.getsignal(signal.SIGINT)
+    if interactive:
+        signal.signal(signal.SIGINT, lambda *_: control.request_pause())
+    try:
+        with progress or nullcontext():
+            result, machine = execute(checked, session, point)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if log:
+            log.close()
+    payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
+               "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
+               "tension_by_layer": None}
+    if folder:
+        from fogwind.program.summary import paying_rows, write_summary
+
+        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
+                                       for r in paying_rows(write_summary(folder))]
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json(payload)
+    else:
+        where = f"; run folder {folder}" if folder else ""
+        typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
+                   f"machine time {payload['machine_time_s']:.1f} s{where}")
+        for r in payload["tension_by_layer"] or []:
+            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
+                       f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+    _print_diagnostics(result.diagnostics)
+    code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
+            "aborted": EXIT_ABORTED}[result.outcome]
+    if code:
+        raise typer.Exit(code)
+
+
+class _Progress:
+    """A rich progress bar over the program's turns: layer, turn, ETA.
+
+    Program events move it layer by layer; on the twin its signals move it turn by
+    turn within a layer.
+    """
+
+    def __init__(self, steps, start_at: int = 0):
+        from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+        self.turns = {s.seq: (s.params["turns"], s.params["index"]) for s in steps[start_at:] if s.name == "layer"}
+        self.total = sum(t for t, _ in self.turns.values()) or 1
+        self.bar = Progress(TextColumn("{task.description}"), BarColumn(),
+                            TextColumn("{task.completed:.0f}/{task.total:.0f} turns"), TimeRemainingColumn(),
+                            transient=False)
+        self.task = self.bar.add_task("winding", total=self.total)
+        self.layer: int | None = None   # seq of the layer being wound
+        self.done = 0.0                 # turns of finished layers
+        self.in_layer = 0.0             # turns of the current layer so far
+        self._theta: float | None = None
+
+    def __enter__(self):
+        self.bar.__enter__()
+        return self
+
+    def __exit__(self, *exc):
+        return self.bar.__exit__(*exc)
+
+    @contextmanager
+    def held(self):
+        """Stop the live display while the operator answers at the terminal."""
+        self.bar.stop()
+        try:
+            yield
+        finally:
+            self.bar.start()
+
+    def _show(self) -> None:
+        turns, index = self.turns[self.layer] if self.layer is not None else (0, None)
+        turn = min(int(self.in_layer) + 1, turns)
+        desc = f"layer {index}, turn {turn}/{turns}" if index is not None else "winding"
+        self.bar.update(self.task, completed=self.done + self.in_layer, description=desc)
+
+    def on_event(self, event: dict) -> None:
+        if self.layer is not None and event["event"] in ("command", "run_end"):
+            if event["event"] == "run_end" and event["outcome"] != "completed":
+                return
+            self.done += self.turns[self.layer][0]
+            self.layer, self.in_layer = None, 0.0
+        if event["event"] == "command" and event["seq"] in self.turns:
+            self.layer, self.in_layer, self._theta = event["seq"], 0.0, None
+        self._show()
+
+    def on_signals(self, block: dict) -> None:
+        theta = block["theta_rad"]
+        if self.layer is None or len(theta) == 0:
+            self._theta = None
+            return
+        start = self._theta if self._theta is not None else float(theta[0])
+        self.in_layer = min(self.in_layer + abs(float(theta[-1]) - start) / (2 * math.pi),
+                            self.turns[self.layer][0])
+        self._theta = float(theta[-1])
+        self._show()
+
+
+def register(app: typer.Typer) -> None:
+    """Add the program commands to the root CLI."""
+    app.command("commands")(commands)
+    app.command("check")(check)
+    app.command("program")(program)
+    app.command("wind")(wind)
