@@ -73,6 +73,7 @@ def reproduce(
 def _register_areas() -> None:
     for module in (
         "fogwind.tension.cli",
+        "fogwind.tension.batch_cli",
         "fogwind.coil.cli",
         "fogwind.machine.cli",
         "fogwind.program.cli",

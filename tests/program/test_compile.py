@@ -69,7 +69,7 @@ def test_example_quadrupole_round_trips_to_0p1_um():
         assert cmd["direction"] == (1 if seg.direction == "+x" else -1)
         for key in ("radius", "s_start", "s_end"):
             assert cmd[key] == pytest.approx(getattr(seg, key + "_m"), abs=1e-7)
-        x0, x1 = plan.layer_x_range(seg.index)
+        x0, x1 = seg.x_start_m, seg.x_end_m
         assert cmd["pitch"] * (seg.turns - 1) == pytest.approx(abs(x1 - x0), abs=1e-7 * seg.turns)
     swap_calls = {s.stack[0] for s in checked.steps if s.pos.file.endswith("swap.wind")}
     assert len(swap_calls) == len(plan.swaps)

@@ -20,13 +20,6 @@ from fogwind.program.machine_link import MachineLink  # noqa: E402
 PITCH_M = 165e-6
 
 
-class _Plan(SimpleNamespace):
-    def layer_x_range(self, index):
-        layer = self.layers[index - 1]
-        span = (layer.turns - 1) * PITCH_M
-        return (0.0, span) if layer.direction == "+x" else (span, 0.0)
-
-
 def small_quadrupole(turns=12):
     """ABBA: 4 layers of a few turns (plan schema of fogwind.coil)."""
     layers, s = [], {"A": 0.0, "B": 0.0}
@@ -35,12 +28,15 @@ def small_quadrupole(turns=12):
         sign = -1 if half == "A" else 1
         r = 0.0476 + (i - 1) * 143e-6
         length = turns * 2 * 3.14159 * r
+        span = (turns - 1) * PITCH_M
         layers.append(SimpleNamespace(index=i, half=half, configuration="a" if half == "A" else "d",
                                       direction=dirs[half], turns=turns, radius_m=r,
-                                      s_start_m=s[half], s_end_m=s[half] + sign * length))
+                                      s_start_m=s[half], s_end_m=s[half] + sign * length,
+                                      x_start_m=0.0 if dirs[half] == "+x" else span,
+                                      x_end_m=span if dirs[half] == "+x" else 0.0))
         s[half] += sign * length
         dirs[half] = "-x" if dirs[half] == "+x" else "+x"
-    return _Plan(fiber_length_m=2.0, layers=layers)
+    return SimpleNamespace(fiber_length_m=2.0, layers=layers)
 
 
 def _run(text, **kw):

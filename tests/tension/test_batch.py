@@ -105,14 +105,7 @@ def test_bad_grid_keys_and_values_are_input_errors(key, values, needle):
 
 @pytest.fixture
 def batch_cli(cli):
-    """The ``tension batch`` command on the root app (registered here until the lead hooks
-    ``fogwind.tension.batch_cli`` into ``fogwind.cli._register_areas``)."""
-    from fogwind import cli as root
-    from fogwind.tension import batch_cli as bc
-
-    groups = [g for g in root.app.registered_groups if g.name == "tension"]
-    if not any(cmd.name == "batch" for g in groups for cmd in g.typer_instance.registered_commands):
-        bc.register(root.app)
+    """The ``tension batch`` command, registered on the root CLI by ``fogwind.cli``."""
     return cli
 
 

@@ -15,6 +15,8 @@ schema of ``fogwind coil plan --json``, e.g. :class:`fogwind.coil.plan.WindPlan`
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass
 from typing import Any, Iterable
 
@@ -58,14 +60,11 @@ def layer_line(layer: Any, pitch_m: float | None = None) -> str:
             f"s_start={_num(layer.s_start_m, 7)} m s_end={_num(layer.s_end_m, 7)} m{pitch}")
 
 
-def layer_pitch(plan: Any, layer: Any) -> float | None:
-    """Axial turn spacing of a layer from the plan's turn positions (None if the plan has none), m."""
-    x_range = getattr(plan, "layer_x_range", None)
-    if x_range is None or layer.turns < 2:
-        return None
-    try:
-        x0, x1 = x_range(layer.index)
-    except (KeyError, IndexError):
+def layer_pitch(layer: Any) -> float | None:
+    """Axial turn spacing of a layer from its first and last turn centres (None if unknown), m."""
+    x0 = getattr(layer, "x_start_m", math.nan)
+    x1 = getattr(layer, "x_end_m", math.nan)
+    if layer.turns < 2 or not (math.isfinite(x0) and math.isfinite(x1)):
         return None
     return abs(x1 - x0) / (layer.turns - 1) or None
 
@@ -113,7 +112,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             active, swapped = layer.half, True
         add(f"# layer {layer.index}: half {layer.half}, configuration {layer.configuration}, "
             f"{layer.turns} turns at r = {_num(layer.radius_m * 1e3, 3)} mm")
-        add(layer_line(layer, layer_pitch(plan, layer)))
+        add(layer_line(layer, layer_pitch(layer)))
         add(f'checkpoint "layer {layer.index}"')
     add("")
     add(f"call finish active={active} riding={'B' if active == 'A' else 'A'}")
