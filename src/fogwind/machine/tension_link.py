@@ -175,6 +175,7 @@ class Block:
     trace_N: np.ndarray          # decimated true tension
     dancer_trace_m: np.ndarray   # decimated dancer position
     segment1_min_N: float = float("inf")   # lowest tension of the spool-to-dancer segment
+    spool_trace_rads: np.ndarray | None = None   # decimated supply-spool speed (payout positive)
 
 
 class TensionModel(Protocol):
@@ -283,11 +284,16 @@ class EquilibriumTension:
         x_target = self._dancer_target(s)
         if n == 0:
             t = float(self.state[0])
-            return Block(t, t, t, float(self.state[1]), trace[:0], dtrace[:0])
+            return Block(t, t, t, float(self.state[1]), trace[:0], dtrace[:0], spool_trace_rads=trace[:0])
+        step0 = int(self.state[3])
         t_min, t_max, rows = _equilibrium_block(
             self.state, fs, self.dt, self.tau, float(s.brake), float(s.loop1), float(s.loop2),
             s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N - self.comp_error_N, x_target, max(decimation, 1), trace, dtrace)
-        return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows], t_min)
+        # the spool pays out what the product spool takes unless it is braked (quasi-static)
+        first = (-step0) % max(decimation, 1)
+        spool = np.zeros(rows) if s.brake else fs[first::max(decimation, 1)][:rows] / SUPPLY_RADIUS_M
+        return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows], t_min,
+                     spool)
 
     def _dancer_target(self, s: UnitSettings) -> float:
         if s.loop1:
@@ -334,6 +340,7 @@ class EquilibriumTension:
 
 
 NOISE_BANDWIDTH_HZ = 20.0   # as the chapter-4 calibration's load-cell noise
+NOISE_BATCH = 65_536        # noise samples filtered per call (about a minute at 1 kHz)
 
 
 class BandLimitedNoise:
@@ -350,12 +357,25 @@ class BandLimitedNoise:
         probe = signal.sosfilt(self.sos, np.random.default_rng(0).standard_normal(200_000))[1000:]
         self.scale = std_N / probe.std()
         self.zi = np.zeros((self.sos.shape[0], 2))
+        self._buf = np.zeros(0)
+        self._pos = 0
 
     def samples(self, n: int) -> np.ndarray:
-        from scipy import signal
+        """The next ``n`` samples [N]. Made :data:`NOISE_BATCH` at a time (one filter call per
+        batch, not per block); the sequence does not depend on how it is asked for."""
+        out = np.empty(n)
+        done = 0
+        while done < n:
+            if self._pos >= self._buf.shape[0]:
+                from scipy import signal
 
-        y, self.zi = signal.sosfilt(self.sos, self.rng.standard_normal(n), zi=self.zi)
-        return y * self.scale
+                y, self.zi = signal.sosfilt(self.sos, self.rng.standard_normal(NOISE_BATCH), zi=self.zi)
+                self._buf, self._pos = y * self.scale, 0
+            k = min(n - done, self._buf.shape[0] - self._pos)
+            out[done:done + k] = self._buf[self._pos:self._pos + k]
+            done += k
+            self._pos += k
+        return out
 
 
 class KernelTension:
@@ -415,7 +435,7 @@ class KernelTension:
         n = fs.shape[0]
         if n == 0:
             t = self.tension_N()
-            return Block(t, t, t, self.dancer_m(), np.zeros(0), np.zeros(0))
+            return Block(t, t, t, self.dancer_m(), np.zeros(0), np.zeros(0), spool_trace_rads=np.zeros(0))
         flags = self._flags.get(settings)
         if flags is None:
             flags = self._flags[settings] = K.settings_array(**settings.as_kwargs())
@@ -435,7 +455,7 @@ class KernelTension:
         lo = min(float(trace.min()), t_end) if rows else t_end
         hi = max(float(trace.max()), t_end) if rows else t_end
         t1 = float(out[:rows, K.O_T1].min()) if rows else lo
-        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1)
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS])
 
     def holding_commands(self, braked: bool) -> tuple[float, float]:
         """(supply torque [N m], dancer force [N]) that balance the unit as it is: the

@@ -36,7 +36,7 @@ from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState, pars
 from fogwind.machine.wiring import Wiring, ring_of_clamp
 
 S = TensionState
-CHUNK_S = 0.5            # monitor block length [s] (a detection rolls back to its exact sample)
+CHUNK_S = 1.0            # default monitor block length [s] (a detection rolls back to its exact sample)
 SIGNAL_RATE_HZ = 500.0   # decimated signal rate (thesis DAQ)
 PULLEY_DRAG_MARGIN_G = 1.0  # steady spool-side tension kept this far above min_tension_g
 MOVE_RESOLUTION = 1e-9  # [m or rad]: smaller commanded changes are no move (encoder resolution)
@@ -73,10 +73,17 @@ class Twin:
         ``load_cell_B_g`` (as the controller reads them), ``dancer_A_mm``, ``dancer_B_mm``.
     seed : int
         Seed of the noise generators.
+    tension_model : str
+        ``"kernel"`` (default) or ``"equilibrium"`` (quasi-static, for dry runs).
+    block_s : float
+        Length of the blocks the twin advances in between monitor checks [s] (a
+        detection rolls back to its exact sample, so results do not depend on it;
+        longer blocks cost less per simulated second, a fault's rollback more).
     """
 
     def __init__(self, params: MachineParams | None = None, sink: EventSink | None = None,
-                 signal_sink: Callable[[dict], None] | None = None, seed: int = 0, tension_model: str = "kernel"):
+                 signal_sink: Callable[[dict], None] | None = None, seed: int = 0, tension_model: str = "kernel",
+                 block_s: float = CHUNK_S):
         self.p = params or load_machine_params()
         self.sink = sink if sink is not None else ListSink()
         self.signal_sink = signal_sink
@@ -85,6 +92,7 @@ class Twin:
         self.step = 0                           # control periods since the twin started
         self.dt = self.p.tension.control_period_s
         self.decim = max(1, int(round(1.0 / (SIGNAL_RATE_HZ * self.dt))))
+        self.block_s = float(block_s)
         self.axes = PositioningSystem(self.p.axes)
         from fogwind.machine.shaft import Shaft
 
@@ -894,7 +902,7 @@ class Twin:
         """
         motion = motion or _Motion()
         n = omega.shape[0]
-        chunk = max(self.decim, int(round(CHUNK_S / self.dt)) // self.decim * self.decim)
+        chunk = max(self.decim, int(round(self.block_s / self.dt)) // self.decim * self.decim)
         record = {name: [math.inf, -math.inf, u.state.value, math.inf] for name, u in self.units.items()}
         pos = 0
         cum = 0.0
@@ -912,7 +920,9 @@ class Twin:
             snaps = {name: u.model.snapshot() for name, u in self.units.items()}
             runs = dict(self._monitor_runs)
             blocks = self._run_block(w)
-            hit = self._monitor(blocks, w, m) if (monitors and self.powered and self.fault is None) else None
+            readings = self._readings(blocks, w)
+            hit = (self._monitor(blocks, w, m, readings) if (monitors and self.powered and self.fault is None)
+                   else None)
             if hit is not None:
                 k, kind, target, onset = hit
                 for name, u in self.units.items():
@@ -926,7 +936,7 @@ class Twin:
                 self._record(label, record)
                 self._react(kind, target, onset, w_now, motion, pos + k, cum, label)
                 return
-            self._commit(blocks, w, record)
+            self._commit(blocks, w, record, readings)
             cum += float(np.sum(w)) * self.dt
             pos += m
         self._record(label, record)
@@ -947,28 +957,45 @@ class Twin:
         return u.measured_g(true_g, self._channel_cal(name), theta - math.pi / 2 if rotating else None,
                             w_dps if rotating else None)
 
-    def _commit(self, blocks: dict, w: np.ndarray, record: dict) -> None:
-        m = w.shape[0]
+    def _readings(self, blocks: dict, w: np.ndarray) -> dict:
+        """The 500 Hz samples of a block as the sensors give them: ``idx`` (control periods
+        into the block), ``theta`` and ``w_dps`` there, and per unit the true tension
+        ``true_g`` and the load cell ``load_cell_g`` (noise drawn once: the monitors and
+        the signals see the same reading)."""
         ang = self.shaft.angle + np.cumsum(w) * self.dt
+        idx = self._signal_index(w.shape[0])
+        L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
+        idx = idx[:L]
+        theta, w_dps = ang[idx], units.rads_to_dps(w[idx])
+        out = {"idx": idx, "theta": theta, "w_dps": w_dps, "end_angle": float(ang[-1]) if w.shape[0] else None}
+        for name, b in blocks.items():
+            tg = units.n_to_gf(b.trace_N[:L])
+            out[name] = {"true_g": tg, "load_cell_g": self._measured(name, tg, theta, w_dps)}
+        return out
+
+    def _commit(self, blocks: dict, w: np.ndarray, record: dict, readings: dict | None = None) -> None:
+        m = w.shape[0]
         for name, b in blocks.items():
             r = record[name]
             r[0] = min(r[0], units.n_to_gf(b.tension_min_N))
             r[1] = max(r[1], units.n_to_gf(b.tension_max_N))
             r[3] = min(r[3], units.n_to_gf(b.segment1_min_N))
-        if self.signal_sink is not None and m:
-            idx = self._signal_index(m)
-            L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
-            idx = idx[:L]
-            sig = {"t_s": self.time_s + idx * self.dt, "theta_rad": ang[idx],
-                   "shaft_dps": units.rads_to_dps(w[idx])}
+        if m == 0:
+            return
+        if self.signal_sink is not None:
+            rd = readings = readings if readings is not None else self._readings(blocks, w)
+            idx = rd["idx"]
+            L = idx.shape[0]
+            sig = {"t_s": self.time_s + idx * self.dt, "theta_rad": rd["theta"], "shaft_dps": rd["w_dps"]}
             for name, b in blocks.items():
-                tg = units.n_to_gf(b.trace_N[:L])
-                sig[f"tension_{name}_g"] = tg
-                sig[f"load_cell_{name}_g"] = self._measured(name, tg, ang[idx], units.rads_to_dps(w[idx]))
+                sig[f"tension_{name}_g"] = rd[name]["true_g"]
+                sig[f"load_cell_{name}_g"] = rd[name]["load_cell_g"]
                 sig[f"dancer_{name}_mm"] = units.m_to_mm(b.dancer_trace_m[:L])
+                spool = b.spool_trace_rads
+                sig[f"spool_{name}_rads"] = spool[:L] if spool is not None else np.full(L, math.nan)
             self.signal_sink(sig)
-        if m:
-            self.shaft.angle = float(ang[-1])
+        self.shaft.angle = (float(readings["end_angle"]) if readings is not None
+                            else float(self.shaft.angle + np.cumsum(w)[-1] * self.dt))
         self.time_s += m * self.dt
         self.step += m
 
@@ -976,13 +1003,12 @@ class Twin:
         """Indices in a block of ``m`` periods of the 500 Hz samples (global step multiples)."""
         return np.arange((-self.step) % self.decim, m, self.decim)
 
-    def _monitor(self, blocks: dict, w: np.ndarray, m: int):
+    def _monitor(self, blocks: dict, w: np.ndarray, m: int, readings: dict):
         """Earliest detection in this block: (sample index, kind, target, onset time) or None."""
         fp = self.p.faults
         tp = self.p.tension
         best = None
         sample_dt = self.dt * self.decim
-        ang = self.shaft.angle + np.cumsum(w) * self.dt
 
         def consider(k, kind, target, onset):
             nonlocal best
@@ -993,12 +1019,9 @@ class Twin:
         for t_det, kind, target, onset in self._pending_detect:
             if t_det < self.time_s + m * self.dt:
                 consider(int(math.ceil((t_det - self.time_s) / self.dt - 1e-9)), kind, target, onset)
-        idx = self._signal_index(m)
-        L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
-        idx = idx[:L]
+        L = readings["idx"].shape[0]
         for name, b in blocks.items():
-            tg = units.n_to_gf(b.trace_N[:L])
-            meas = self._measured(name, tg, ang[idx], units.rads_to_dps(w[idx]))
+            meas = readings[name]["load_cell_g"]
             checks = [
                 ("load_cell_nan", np.isnan(meas), fp.detect_nan_s),
                 ("load_cell_saturation", np.abs(meas) >= fp.load_cell_full_scale_g, fp.detect_saturation_s),

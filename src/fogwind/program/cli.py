@@ -190,7 +190,7 @@ def wind(
     run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
     fault: list[str] = typer.Option([], "--fault", help="Inject a fault on the twin: KIND@TIME or KIND:TARGET@TIME (s)."),
     out: Optional[Path] = typer.Option(None, "--out", help="Run folder (default runs/NAME-UTC); twin only."),
-    resume: Optional[Path] = typer.Option(None, "--resume", help="Go on with a faulted or killed run from its last checkpoint."),
+    resume: Optional[Path] = typer.Option(None, "--resume", help="Go on with a faulted or killed run from its last checkpoint, in its folder."),
     events: Optional[Path] = typer.Option(None, "--events", help="Append every program event as a JSON line to this file."),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
@@ -199,7 +199,7 @@ def wind(
     """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
     from fogwind.program.checker import check_program
     from fogwind.program.interpreter import RunControl, RunTo
-    from fogwind.program.run import Session, execute, next_run_folder, parse_faults, resume_point
+    from fogwind.program.run import Session, execute, parse_faults, resume_point
     from fogwind.program.terminal import TerminalOperator
 
     name = _choose_backend(backend)
@@ -207,6 +207,8 @@ def wind(
         raise InputError("wind: the machine twin is not in this build; use --backend record")
     if (program is None) == (resume is None):
         raise InputError("wind: give a PROGRAM, or --resume RUN (not both)")
+    if resume is not None and out is not None:
+        raise InputError("wind --resume: the run goes on in its own folder; --out is not used with it")
     target = RunTo.parse(run_to) if run_to else None
     point = resume_point(resume) if resume else None
     checked = point.checked() if point else check_program(program)
@@ -224,8 +226,7 @@ def wind(
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
     folder = None
     if name == "twin":
-        folder = out or (next_run_folder(resume) if resume else
-                         Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}")
+        folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
     control = RunControl()
     progress = None if single or json_output else _Progress(checked.steps, point.seq + 1 if point else 0)
     log = open(events, "a", encoding="utf-8") if events else None

@@ -4,7 +4,8 @@
 recorder), schedules ``--fault KIND@TIME`` faults, runs the interpreter and closes
 the run folder with the outcome. :func:`resume_point` reads a run folder back: the
 last checkpoint a faulted (or killed) run completed, with the machine snapshot
-taken there, so :func:`execute` can restore the twin and go on from the next command.
+taken there, so :func:`execute` can restore the twin and go on from the next command,
+writing on in the same run folder (:meth:`RunRecorder.resume`).
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ class ResumePoint:
     seq: int
     label: str
     snapshot: dict
+    t_s: float = 0.0   # machine time of the checkpoint
 
     def checked(self) -> CheckedProgram:
         """The program as the run stored it (same positions), checked again."""
@@ -76,10 +78,12 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         from fogwind.program.machine_link import MachineLink
         from fogwind.program.run_folder import RunRecorder
 
-        if session.out is not None:
-            resumed = {"run": resume.run, "checkpoint": resume.label, "seq": resume.seq} if resume else None
+        if session.out is not None and resume is not None:
+            recorder = RunRecorder.resume(session.out, checked, checkpoint_t_s=resume.t_s, label=resume.label,
+                                          seq=resume.seq, faults=session.faults)
+        elif session.out is not None:
             recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
-                                   "faults": [list(f) for f in session.faults]}, resumed_from=resumed)
+                                   "faults": [list(f) for f in session.faults]})
         signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
 
         def signals(block: dict) -> None:
@@ -93,9 +97,6 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         if recorder:
             recorder.link = backend
             recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
-            if resume is not None:  # the layer the signals belong to, until the next layer starts
-                recorder.layer = max([int(st.params["index"]) for st in checked.steps[:resume.seq + 1]
-                                      if st.name == "layer"] or [0])
         for kind, at, target in session.faults:
             twin.inject_fault(kind, at, target)
     else:
@@ -128,20 +129,14 @@ def resume_point(run: Path) -> ResumePoint:
 
     if not is_run_folder(run):
         raise InputError(f"--resume {run}: not a run folder (no run.json)")
-    meta = json.loads((run / "run.json").read_text())
-    program = meta.get("program") or {}
-    checkpoints = [e for e in RunReader(run).events() if e.get("kind") == "program.checkpoint"
-                   and e.get("snapshot")]
+    reader = RunReader(run)
+    outcome = reader.meta.get("outcome") or {}
+    if outcome.get("status") == "completed":
+        raise InputError(f"--resume {run}: the run completed; there is nothing to resume")
+    program = reader.meta.get("program") or {}
+    checkpoints = [e for e in reader.events() if e.get("kind") == "program.checkpoint" and e.get("snapshot")]
     if not checkpoints:
         raise InputError(f"--resume {run}: the run reached no checkpoint; start it again")
     last = checkpoints[-1]
     return ResumePoint(str(run), program.get("path", "<program>"), program.get("text", ""), int(last["seq"]),
-                       str(last["label"]), last["snapshot"])
-
-
-def next_run_folder(base: Path) -> Path:
-    """``RUN+resume1``, ``RUN+resume2``, ...: the first that does not exist."""
-    k = 1
-    while (base.parent / f"{base.name}+resume{k}").exists():
-        k += 1
-    return base.parent / f"{base.name}+resume{k}"
+                       str(last["label"]), last["snapshot"], float(last["snapshot"].get("time_s", last["t_s"])))

@@ -10,9 +10,12 @@ the run writer flushes signals every second and fsyncs every event):
 - the machine's 500 Hz signals, with the layer and turn being wound and both units'
   tension states added.
 
-The twin reports no supply-spool speed: those two columns are NaN. Signals are
-handed to the writer whenever it can flush a full second (500 rows) to disk, so a
-killed run loses at most about the last second of signals and none of its events.
+Every block of signals goes straight to the writer, which flushes each full second
+(500 rows) to disk, so a killed run loses at most the last second of signals and
+none of its events; at a checkpoint every pending row is flushed before the
+checkpoint event is written, so a run resumed from it has its signals complete up to
+that point. :meth:`RunRecorder.resume` reopens a run folder to go on with it from a
+checkpoint (signals after it are dropped; a ``program.resume`` event marks the break).
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from fogwind.program.checker import CheckedProgram
-from fogwind.runlog.schema import FLUSH_ROWS, TENSION_STATES
+from fogwind.runlog.schema import TENSION_STATES
 
 STATE_CODES = {s: i for i, s in enumerate(TENSION_STATES)}
 
@@ -51,21 +54,42 @@ class RunRecorder:
     """Writes one run folder; hand :meth:`program_event`, :meth:`emit` and :meth:`signals` to the run."""
 
     def __init__(self, folder: str | Path, checked: CheckedProgram, *, parameters: dict | None = None,
-                 resumed_from: dict | None = None):
+                 writer: Any = None):
         from fogwind.runlog import RunWriter
 
         self.link: Any = None  # the MachineLink, set once it exists (for checkpoint snapshots)
         params = {"program": program_parameters(checked), **(parameters or {})}
-        if resumed_from:
-            params["resumed_from"] = resumed_from
-        self.writer = RunWriter(folder, program=program_record(checked), parameters=params)
+        self.writer = writer or RunWriter(folder, program=program_record(checked), parameters=params)
         self.folder = Path(folder)
         self.layer = 0
         self.winding_layer = False
         self.layer_start_deg: float | None = None
         self.states = {"A": "OFF", "B": "OFF"}
-        self._pending: list[dict[str, np.ndarray]] = []
-        self._pending_rows = 0
+
+    @classmethod
+    def resume(cls, folder: str | Path, checked: CheckedProgram, *, checkpoint_t_s: float, label: str, seq: int,
+               faults: list | None = None) -> "RunRecorder":
+        """Reopen ``folder`` to go on from checkpoint ``label`` (step ``seq``, machine time
+        ``checkpoint_t_s``): signal rows after the checkpoint are dropped (the resumed
+        machine starts again from there, so the log stays continuous), every event is
+        kept, and a ``program.resume`` event (at the checkpoint's time) marks the break:
+        events before it and later than its ``t_s`` belong to the abandoned stretch."""
+        from fogwind.runlog import RunReader, RunWriter
+
+        reader = RunReader(folder)
+        before = reader.meta.get("outcome") or {"status": "killed", "message": "the run was killed (no outcome)"}
+        abandoned = [e for e in reader.events() if e.get("t_s", 0.0) > checkpoint_t_s]
+        # rows at or after the checkpoint time are the abandoned stretch's: the machine restarts there
+        cut = float(np.nextafter(checkpoint_t_s, -np.inf))
+        writer = RunWriter.resume(folder, after_t_s=cut, info={"checkpoint": label, "seq": seq,
+                                                               "previous_outcome": before.get("status")})
+        self = cls(folder, checked, writer=writer)
+        self.writer.event("program.resume", checkpoint_t_s, checkpoint=label, seq=seq,
+                          previous_outcome=before.get("status"), previous_message=before.get("message", ""),
+                          abandoned_until_t_s=max([e["t_s"] for e in abandoned], default=checkpoint_t_s),
+                          abandoned_events=len(abandoned), faults=[list(f) for f in faults or []])
+        self.layer = max([int(st.params["index"]) for st in checked.steps[:seq + 1] if st.name == "layer"] or [0])
+        return self
 
     # interpreter events ---------------------------------------------------------------
     def program_event(self, event: dict) -> None:
@@ -77,6 +101,7 @@ class RunRecorder:
                 self.layer_start_deg = None
         elif event["event"] == "checkpoint":  # completed: keep the machine snapshot a resume restores
             data["snapshot"] = getattr(self.link, "snapshot", None)
+            self.writer.flush()  # the signals up to the checkpoint are on disk before it is
         self.writer.event("program." + event["event"], event["t"], **data)
 
     # machine events (EventSink) ---------------------------------------------------------
@@ -90,7 +115,7 @@ class RunRecorder:
 
     # signals ------------------------------------------------------------------------------
     def signals(self, sig: dict) -> None:
-        """One block of the machine's 500 Hz signals; handed to the writer a second at a time."""
+        """One block of the machine's 500 Hz signals, with layer, turn and states added."""
         shaft_deg = np.degrees(np.asarray(sig["theta_rad"], dtype=float))  # the twin's angle is unwrapped
         n = shaft_deg.shape[0]
         if n == 0:
@@ -103,29 +128,15 @@ class RunRecorder:
                     self.layer_start_deg = float(shaft_deg[np.argmax(turning)])
             if self.layer_start_deg is not None:
                 turn = np.maximum(np.floor((shaft_deg - self.layer_start_deg) / 360.0).astype(np.int32) + 1, 1)
-        self._pending.append({
-            "t_s": np.asarray(sig["t_s"], dtype=float), "tension_a_g": sig["load_cell_A_g"],
-            "tension_b_g": sig["load_cell_B_g"], "dancer_a_m": np.asarray(sig["dancer_A_mm"]) * 1e-3,
-            "dancer_b_m": np.asarray(sig["dancer_B_mm"]) * 1e-3, "shaft_deg": shaft_deg,
-            "layer": np.full(n, self.layer, dtype=np.int32), "turn": np.broadcast_to(np.asarray(turn, np.int32), (n,)),
-            "state_a": np.full(n, STATE_CODES[self.states["A"]], dtype=np.int8),
-            "state_b": np.full(n, STATE_CODES[self.states["B"]], dtype=np.int8)})
-        self._pending_rows += n
-        # hand rows over as soon as the writer can flush a full second to disk: at any time
-        # less than a second (plus one block) of signals is held in memory
-        if self.writer.rows_written % FLUSH_ROWS + self._pending_rows >= FLUSH_ROWS:
-            self._flush()
-
-    def _flush(self) -> None:
-        if not self._pending:
-            return
-        cols = {k: np.concatenate([b[k] for b in self._pending]) for k in self._pending[0]}
-        nan = np.full(self._pending_rows, math.nan, dtype=np.float32)
-        self.writer.append(spool_a_rads=nan, spool_b_rads=nan, **cols)
-        self._pending, self._pending_rows = [], 0
+        nan = math.nan
+        self.writer.append(
+            t_s=sig["t_s"], tension_a_g=sig["load_cell_A_g"], tension_b_g=sig["load_cell_B_g"],
+            dancer_a_m=np.asarray(sig["dancer_A_mm"]) * 1e-3, dancer_b_m=np.asarray(sig["dancer_B_mm"]) * 1e-3,
+            spool_a_rads=sig.get("spool_A_rads", nan), spool_b_rads=sig.get("spool_B_rads", nan),
+            shaft_deg=shaft_deg, layer=self.layer, turn=turn,
+            state_a=STATE_CODES[self.states["A"]], state_b=STATE_CODES[self.states["B"]])
 
     def close(self, result) -> None:
-        self._flush()
         self.writer.close(result.outcome, "; ".join(str(d) for d in result.diagnostics),
                           completed=result.completed, total=result.total, last_checkpoint=result.last_checkpoint)
 

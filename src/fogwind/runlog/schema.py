@@ -54,6 +54,9 @@ SIGNAL_COLUMNS: dict[str, tuple[str, str, str]] = {
 }
 
 TENSION_COLUMNS = ("tension_a_g", "tension_b_g")
+#: columns Parquet dictionary-encodes (few distinct values); noisy float columns are
+#: written plain: dictionary encoding them costs 8x the write time and more space
+DICTIONARY_COLUMNS = ("layer", "turn", "state_a", "state_b")
 
 
 def arrow_schema():

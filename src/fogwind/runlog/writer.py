@@ -139,14 +139,16 @@ class RunWriter:
 
     @classmethod
     def resume(cls, folder: str | Path, *, after_t_s: float | None = None, flush_rows: int = schema.FLUSH_ROWS,
-               part_rows: int = schema.PART_ROWS, fsync_signals: bool = False) -> "RunWriter":
+               part_rows: int = schema.PART_ROWS, fsync_signals: bool = False,
+               info: Mapping[str, Any] | None = None) -> "RunWriter":
         """Reopen a run folder (closed, or left by a killed writer) to append to it.
 
         Every readable signal row is kept (a cut tail up to its last whole batch), except
         rows after ``after_t_s`` when given (e.g. the last checkpoint: the run continues
         from there, so time keeps increasing). The rows of the last, partial part are
         moved back into the tail; a torn last event line is dropped; every earlier event
-        is kept. run.json gets ``outcome: null`` again and a ``resumes`` entry.
+        is kept. run.json gets ``outcome: null`` again and a ``resumes`` entry (with
+        ``info`` merged in: what the caller wants said about the resume).
         """
         import pyarrow.parquet as pq
 
@@ -178,7 +180,8 @@ class RunWriter:
                 events.write_text(text[: text.rfind("\n") + 1], encoding="utf-8")
         meta["outcome"] = None
         meta.setdefault("resumes", []).append({"resumed_utc": _utc_now(), "after_t_s": after_t_s,
-                                               "rows_kept": rows_total + sum(c.num_rows for c in carry)})
+                                               "rows_kept": rows_total + sum(c.num_rows for c in carry),
+                                               **dict(info or {})})
         self = cls.__new__(cls)
         self._setup(folder, meta, flush_rows, part_rows, fsync_signals, part_index=kept_parts, rows_total=rows_total)
         last = None
@@ -264,7 +267,7 @@ class RunWriter:
         sig = self.folder / schema.SIGNALS_DIR
         final = sig / schema.PART_PATTERN.format(index=self._part_index)
         tmp = final.with_name(final.name + ".tmp")
-        pq.write_table(table, tmp)
+        pq.write_table(table, tmp, use_dictionary=list(schema.DICTIONARY_COLUMNS))
         os.replace(tmp, final)
         self._tail_stream.close()
         self._tail_file.close()
@@ -273,6 +276,14 @@ class RunWriter:
         self._tail_batches = []
         self._tail_rows = 0
         self._part_index += 1
+
+    def flush(self) -> None:
+        """Write every pending row to the tail now (a short batch): after this returns, a
+        kill loses no row appended so far. Use it before recording an event that says
+        the signals up to it are complete (a checkpoint)."""
+        self._check_open()
+        while self._pending_rows:
+            self._flush_rows(min(self._pending_rows, self.part_rows - self._tail_rows))
 
     # ---- events --------------------------------------------------------------------
     def event(self, kind: str, t_s: float, **data: Any) -> None:
