@@ -140,7 +140,8 @@ def program(
 
     plan, coil_spec, title = _load_plan(spec, pattern)
     params = parameters_from_spec(coil_spec, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension)
-    text = compile_plan(plan, params, title=title, source=str(spec))
+    text = compile_plan(plan, params, title=title, source=str(spec),
+                        spec_path=str(spec) if coil_spec is not None else "")
     checked = check_text(text, str(out or "<compiled>"))
     if not checked.ok:  # a compiled program must check; anything else is refused, not written
         _print_diagnostics(checked.diagnostics)
@@ -190,6 +191,8 @@ def wind(
     run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
     fault: list[str] = typer.Option([], "--fault", help="Inject a fault on the twin: KIND@TIME or KIND:TARGET@TIME (s)."),
     out: Optional[Path] = typer.Option(None, "--out", help="Run folder (default runs/NAME-UTC); twin only."),
+    spec: Optional[Path] = typer.Option(None, "--spec", help="Coil spec (.toml) of the program, for the placement "
+                                        "defects and cross-section (default: the program's '# coil spec:' line)."),
     resume: Optional[Path] = typer.Option(None, "--resume", help="Go on with a faulted or killed run from its last checkpoint, in its folder."),
     events: Optional[Path] = typer.Option(None, "--events", help="Append every program event as a JSON line to this file."),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
@@ -217,6 +220,14 @@ def wind(
     _fail_if_errors(checked.diagnostics, json_output,
                     {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics]})
     faults = parse_faults(fault) if fault else []
+    spec_rec = None
+    if point is None and name == "twin":
+        from fogwind.program.coil_report import spec_from_program, spec_record
+
+        spec_path = spec or spec_from_program(checked.files[checked.path].lines, Path(label))
+        spec_rec = spec_record(spec_path) if spec_path else None
+    elif spec is not None:
+        raise InputError("wind --spec: not with --resume (the run folder keeps its spec) or --backend record")
     if not no_dry_run and point is None:
         refusals = _dry_run(checked, name)
         _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid",
@@ -237,7 +248,7 @@ def wind(
         sinks.append(progress.on_event)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
-                      [progress.on_signals] if progress and name == "twin" else [])
+                      [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
     previous = signal.getsignal(signal.SIGINT)
     if interactive:
         signal.signal(signal.SIGINT, lambda *_: control.request_pause())
@@ -250,12 +261,14 @@ def wind(
             log.close()
     payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
                "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
-               "tension_by_layer": None}
+               "tension_by_layer": None, "breaks": None, "coil": None}
     if folder:
         from fogwind.program.summary import paying_rows, write_summary
 
+        summary = write_summary(folder)
         payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
-                                       for r in paying_rows(write_summary(folder))]
+                                       for r in paying_rows(summary)]
+        payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -267,6 +280,17 @@ def wind(
         for r in payload["tension_by_layer"] or []:
             typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
                        f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+        for b in payload["breaks"] or []:
+            typer.echo(f"  break: {b['previous_outcome']} ({b['message'] or 'no message'}); "
+                       f"went on from checkpoint {b['checkpoint']!r} at t={b['t_s']:.1f} s")
+        coil = payload["coil"]
+        if coil and coil["defects_total"] is not None:
+            kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items() if v) or "none"
+            typer.echo(f"  coil ({coil['strategy']} pitch, placement model): {coil['turns']} turns in "
+                       f"{len(coil['layers_wound'])} layers, {coil['defects_total']} defects ({kinds}); "
+                       f"cross-section {Path(folder) / coil['cross_section']}")
+        elif coil:
+            typer.echo(f"  coil: {coil['note']}")
     _print_diagnostics(result.diagnostics)
     code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
             "aborted": EXIT_ABORTED}[result.outcome]

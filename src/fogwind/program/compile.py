@@ -70,8 +70,12 @@ def layer_pitch(layer: Any) -> float | None:
 
 
 def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, title: str = "",
-                 source: str = "") -> str:
-    """The ``.wind`` program of ``plan``; refuses a plan without layers or with a bad half."""
+                 source: str = "", spec_path: str = "") -> str:
+    """The ``.wind`` program of ``plan``; refuses a plan without layers or with a bad half.
+
+    ``spec_path``: the coil spec the plan came from, written as a ``# coil spec: PATH``
+    header line (``fogwind wind`` reads it for the placement model of the wound coil).
+    """
     layers: list[Any] = list(plan.layers)
     if not layers:
         raise InputError(f"{source or 'plan'}: the plan has no layers; nothing to wind")
@@ -90,6 +94,8 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     add("# every command. A layer: its index, the paying unit (the plan's half), the machine")
     add("# configuration (thesis Fig. 2.1), traverse direction, turns, radius, and the fiber range")
     add("# from the midpoint (half A negative, half B positive).")
+    if spec_path:
+        add(f"# coil spec: {spec_path}")
     add("")
     add("# winding parameters")
     add(f"speed {_num(params.speed_dps, 3)} dps")

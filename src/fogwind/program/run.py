@@ -54,6 +54,7 @@ class Session:
     sinks: list[Callable[[dict], None]] = field(default_factory=list)
     signal_sinks: list[Callable[[dict], None]] = field(default_factory=list)
     seed: int = 0
+    spec: dict | None = None   # the coil spec record (path, TOML text) for run.json
 
 
 def parse_faults(specs: list[str]) -> list[tuple[str, float, str | None]]:
@@ -83,7 +84,7 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
                                           seq=resume.seq, faults=session.faults)
         elif session.out is not None:
             recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
-                                   "faults": [list(f) for f in session.faults]})
+                                   "faults": [list(f) for f in session.faults]}, spec=session.spec)
         signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
 
         def signals(block: dict) -> None:

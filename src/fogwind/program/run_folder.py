@@ -54,12 +54,12 @@ class RunRecorder:
     """Writes one run folder; hand :meth:`program_event`, :meth:`emit` and :meth:`signals` to the run."""
 
     def __init__(self, folder: str | Path, checked: CheckedProgram, *, parameters: dict | None = None,
-                 writer: Any = None):
+                 writer: Any = None, spec: dict | None = None):
         from fogwind.runlog import RunWriter
 
         self.link: Any = None  # the MachineLink, set once it exists (for checkpoint snapshots)
         params = {"program": program_parameters(checked), **(parameters or {})}
-        self.writer = writer or RunWriter(folder, program=program_record(checked), parameters=params)
+        self.writer = writer or RunWriter(folder, spec=spec, program=program_record(checked), parameters=params)
         self.folder = Path(folder)
         self.layer = 0
         self.winding_layer = False

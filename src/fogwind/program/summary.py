@@ -1,10 +1,14 @@
-"""The summary of a wind: tension statistics per layer and per unit, and the state timeline.
+"""The summary of a wind: tension per layer and unit, state timeline, breaks, the wound coil.
 
 Read from a run folder, streaming its signal parts: for each layer and supply unit,
 the load-cell tension of every tension-control state the unit was in during that
 layer, split into winding (turns counting) and the rest (swaps, transitions: a
 state is reported when its transition completes) (n, mean, std, min, max in
-gram-force); and from the events every state transition in time order. Written as ``summary.json`` in the run folder.
+gram-force); from the events, on the run's continuous timeline (:func:`timeline`:
+a resumed run's abandoned stretch left out), every state transition in time order
+and every break (fault or kill, and the checkpoint the run went on from); and the
+placement defects and cross-section of the layers wound (:mod:`.coil_report`).
+Written as ``summary.json`` (and ``cross_section.png``) in the run folder.
 """
 
 from __future__ import annotations
@@ -41,8 +45,41 @@ def _accumulate(acc: dict, layer: np.ndarray, state: np.ndarray, turn: np.ndarra
     np.maximum.at(acc["hi"], key, x)
 
 
-def summarize(run: str | Path) -> dict:
-    """``{"layers": [{"layer", "unit", "state", "n", "mean_g", "std_g", "min_g", "max_g"}], "states": [...]}``."""
+def timeline(events: list[dict]) -> list[dict]:
+    """The events of the run as the machine went through them, in order.
+
+    A ``program.resume`` event (written when ``fogwind wind --resume`` goes on from a
+    checkpoint) drops the events after that checkpoint's ``program.checkpoint`` event
+    (the stretch between the checkpoint and the fault or kill, which the resumed run
+    winds again) and is kept itself.
+    """
+    out: list[dict] = []
+    for e in events:
+        if e.get("kind") == "program.resume":
+            marks = [i for i, x in enumerate(out) if x.get("kind") == "program.checkpoint" and x.get("seq") == e["seq"]]
+            if marks:
+                del out[marks[-1] + 1:]
+        out.append(e)
+    return out
+
+
+def breaks(events: list[dict]) -> list[dict]:
+    """Every break of the run: ``{"t_s" (the checkpoint it went on from), "checkpoint", "seq",
+    "previous_outcome" (fault, refused, aborted, killed, ...), "message", "abandoned_until_t_s"}``."""
+    return [{"t_s": e["t_s"], "checkpoint": e["checkpoint"], "seq": e["seq"],
+             "previous_outcome": e.get("previous_outcome"), "message": e.get("previous_message", ""),
+             "abandoned_until_t_s": e.get("abandoned_until_t_s")}
+            for e in events if e.get("kind") == "program.resume"]
+
+
+def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
+    """``{"run", "layers": [...], "states": [...], "breaks": [...], "coil": {...}}`` of a run folder.
+
+    ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
+    "max_g"}``; ``coil``: :func:`fogwind.program.coil_report.coil_report` (its
+    cross-section drawn into ``coil_folder`` when given).
+    """
+    from fogwind.program.coil_report import coil_report
     from fogwind.runlog import RunReader
 
     reader = RunReader(run)
@@ -62,14 +99,16 @@ def summarize(run: str | Path) -> dict:
                          "mean_g": mean, "std_g": var ** 0.5, "min_g": float(a["lo"][k]),
                          "max_g": float(a["hi"][k])})
     rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"]), r["winding"]))
+    events = timeline(reader.events())
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
-              for e in reader.events() if e.get("kind") == "tension_state"]
-    return {"run": str(run), "layers": rows, "states": states}
+              for e in events if e.get("kind") == "tension_state"]
+    return {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
+            "coil": coil_report(reader.meta.get("spec"), events, coil_folder)}
 
 
 def write_summary(run: str | Path) -> dict:
-    """Summarize a run folder and write ``summary.json`` into it."""
-    summary = summarize(run)
+    """Summarize a run folder and write ``summary.json`` (and the cross-section) into it."""
+    summary = summarize(run, coil_folder=run)
     (Path(run) / "summary.json").write_text(json.dumps(summary, indent=1))
     return summary
 
