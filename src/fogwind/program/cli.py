@@ -287,8 +287,8 @@ def wind(
         if coil and coil["defects_total"] is not None:
             kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items() if v) or "none"
             typer.echo(f"  coil ({coil['strategy']} pitch, placement model): {coil['turns']} turns in "
-                       f"{len(coil['layers_wound'])} layers, {coil['defects_total']} defects ({kinds}); "
-                       f"cross-section {Path(folder) / coil['cross_section']}")
+                       f"{len(coil['layers_wound'])} layers, {coil['defects_total']} defects ({kinds})"
+                       + (f"; cross-section {Path(folder) / coil['cross_section']}" if coil["cross_section"] else ""))
         elif coil:
             typer.echo(f"  coil: {coil['note']}")
     _print_diagnostics(result.diagnostics)

@@ -122,8 +122,10 @@ def coil_report(spec: dict | None, events: list[dict], folder: str | Path | None
     layers = [seg for seg in plan.layers if seg.index in wound]
     out = {**empty, "spec": spec.get("path"), "strategy": coil.placement.strategy}
     if not layers:
+        from fogwind.coil.placement import DEFECT_KINDS
+
         return {**out, "turns": 0, "plan_turns": 0, "defects_total": 0, "defects": [],
-                "note": "no layer was completed"}
+                "defects_by_kind": {k: 0 for k in DEFECT_KINDS}, "note": "no layer was completed"}
     wound_plan = replace(plan, layers=layers)
     result = wind(coil, wound_plan, strategy=coil.placement.strategy)
     data = result.to_json(max_defects=MAX_DEFECTS_LISTED)
