@@ -1,9 +1,17 @@
-"""Wind the example 1 km quadrupole on the twin, run folder included; print the wall time.
+"""Wind the example 1 km quadrupole on the twin, run folder included; print wall and CPU time.
 
-Figures (medians over --repeat runs): the full wind with its run folder (signals at
-500 Hz, every event); its peers on the same program in the same process: the same
-wind without a run folder, the dry run `fogwind check` does (twin with the
-equilibrium tension model, no run folder), and the static check alone. Target (issue 5): the whole coil in under 60 s, logging included.
+Figures (medians over --repeat runs, wall seconds with the CPU seconds beside them):
+
+- ``command``: the whole ``fogwind wind examples/strategic_quadrupole.wind --out DIR``
+  as a user runs it (a fresh process: start-up, static check, dry run, the wind with
+  its run folder, summary with placement model and cross-section) - the figure the
+  target (issue 5: under 60 s, logging included) is about;
+- its parts, in this process on the same program: the wind with its run folder, the
+  same wind without one, the dry run (twin on the equilibrium tension model), the
+  static check, and the summary (tension statistics, placement, cross-section).
+
+The load average and CPU count are printed with them: the 2-core machine is shared,
+and other work slows every wall figure (the CPU figures less so).
 
     python benchmarks/wind_speed.py [--repeat N] [--json]
 """
@@ -12,14 +20,39 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-SPEC = ROOT / "examples" / "strategic_quadrupole.toml"
+PROGRAM = ROOT / "examples" / "strategic_quadrupole.wind"
+
+
+def _timed(fn):
+    """(result, wall s, cpu s) of ``fn()`` in this process."""
+    w0, c0 = time.perf_counter(), time.process_time()
+    out = fn()
+    return out, time.perf_counter() - w0, time.process_time() - c0
+
+
+def _command(out: Path) -> tuple[float, float, dict]:
+    """Wall and CPU seconds (of the child) of the whole ``fogwind wind`` command; its --json."""
+    import json
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    w0 = time.perf_counter()
+    res = subprocess.run([sys.executable, "-m", "fogwind", "wind", str(PROGRAM), "--out", str(out), "--json"],
+                         capture_output=True, text=True, cwd=ROOT)
+    wall = time.perf_counter() - w0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if res.returncode != 0:
+        raise SystemExit(f"fogwind wind failed ({res.returncode}): {res.stderr.strip()[-500:]}")
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, json.loads(res.stdout)
 
 
 def main() -> int:
@@ -29,56 +62,69 @@ def main() -> int:
     args = ap.parse_args()
 
     from fogwind.cli_support import to_json_text
-    from fogwind.coil.plan import build_plan
-    from fogwind.coil.spec import load_spec
     from fogwind.program.backends import open_backend
-    from fogwind.program.checker import check_text
-    from fogwind.program.compile import compile_plan
+    from fogwind.program.checker import check_program
+    from fogwind.program.coil_report import spec_from_program, spec_record
     from fogwind.program.interpreter import Interpreter
     from fogwind.program.run import Session, execute
+    from fogwind.program.summary import write_summary
+    from fogwind.runlog import RunReader
 
-    text = compile_plan(build_plan(load_spec(SPEC)))
-    times: dict[str, list[float]] = {"static_check_s": [], "dry_run_s": [], "wind_no_run_folder_s": [],
-                                     "wind_with_run_folder_s": []}
+    os.chdir(ROOT)  # the program's '# coil spec:' line is relative to the checkout
+    names = ("command", "wind_with_run_folder", "wind_no_run_folder", "dry_run", "static_check", "summary")
+    wall: dict[str, list[float]] = {k: [] for k in names}
+    cpu: dict[str, list[float]] = {k: [] for k in names}
     machine_s = rows = 0.0
+    defects = None
     for _ in range(args.repeat):
-        t0 = time.perf_counter()
-        checked = check_text(text, "strategic_quadrupole.wind")
-        times["static_check_s"].append(time.perf_counter() - t0)
+        with tempfile.TemporaryDirectory() as tmp:
+            w, c, report = _command(Path(tmp) / "cmd")
+            wall["command"].append(w)
+            cpu["command"].append(c)
+            defects = report["coil"]["defects_total"]
+        checked, w, c = _timed(lambda: check_program(PROGRAM))
+        wall["static_check"].append(w)
+        cpu["static_check"].append(c)
         assert checked.ok
-        t0 = time.perf_counter()
-        dry = Interpreter(checked, open_backend("twin", dry_run=True), continue_on_refusal=True).run()
-        times["dry_run_s"].append(time.perf_counter() - t0)
+        spec = spec_record(spec_from_program(checked.files[checked.path].lines, PROGRAM))
+        dry, w, c = _timed(lambda: Interpreter(checked, open_backend("twin", dry_run=True),
+                                               continue_on_refusal=True).run())
+        wall["dry_run"].append(w)
+        cpu["dry_run"].append(c)
         assert dry.outcome == "completed", dry.diagnostics[:1]
-        t0 = time.perf_counter()
-        bare, _ = execute(checked, Session("twin"))
-        times["wind_no_run_folder_s"].append(time.perf_counter() - t0)
+        (bare, _), w, c = _timed(lambda: execute(checked, Session("twin")))
+        wall["wind_no_run_folder"].append(w)
+        cpu["wind_no_run_folder"].append(c)
         assert bare.outcome == "completed", bare.diagnostics[:1]
         with tempfile.TemporaryDirectory() as tmp:
-            t0 = time.perf_counter()
-            result, machine = execute(checked, Session("twin", out=Path(tmp) / "run"))
-            times["wind_with_run_folder_s"].append(time.perf_counter() - t0)
+            folder = Path(tmp) / "run"
+            (result, machine), w, c = _timed(lambda: execute(checked, Session("twin", out=folder, spec=spec)))
+            wall["wind_with_run_folder"].append(w)
+            cpu["wind_with_run_folder"].append(c)
             assert result.outcome == "completed", result.diagnostics[:1]
-            from fogwind.runlog import RunReader
-
-            rows = len(RunReader(Path(tmp) / "run").read_signals(["t_s"])["t_s"])
+            _, w, c = _timed(lambda: write_summary(folder))
+            wall["summary"].append(w)
+            cpu["summary"].append(c)
+            rows = len(RunReader(folder).read_signals(["t_s"])["t_s"])
         machine_s = machine.now()
-    out = {k: statistics.median(v) for k, v in times.items()}
+    out = {f"{k}_s": statistics.median(v) for k, v in wall.items()}
+    out.update({f"{k}_cpu_s": statistics.median(v) for k, v in cpu.items()})
     out.update(machine_time_s=machine_s, signal_rows=int(rows), commands=len(checked.steps),
-               layers=sum(1 for s in checked.steps if s.name == "layer"), repeat=args.repeat,
-               target_s=60.0, speedup_vs_machine=machine_s / out["wind_with_run_folder_s"],
+               layers=sum(1 for s in checked.steps if s.name == "layer"), defects=defects, repeat=args.repeat,
+               target_s=60.0, speedup_vs_machine=machine_s / out["command_s"],
                load_average_1min=os.getloadavg()[0], cpus=os.cpu_count())
     if args.json:
         print(to_json_text(out))
-    else:
-        print(f"1 km quadrupole: {out['layers']} layers, {out['commands']} commands, "
-              f"{machine_s / 3600:.2f} h of machine time, {rows} signal rows")
-        print(f"  wind on the twin + run folder: {out['wind_with_run_folder_s']:.1f} s (target < 60 s), "
-              f"{out['speedup_vs_machine']:.0f}x real time")
-        print(f"  (load average {out['load_average_1min']:.1f} on {out['cpus']} CPUs: other work slows every figure)")
-        print(f"  peers: the same wind without run folder {out['wind_no_run_folder_s']:.1f} s, "
-              f"dry run {out['dry_run_s']:.1f} s, static check {out['static_check_s'] * 1e3:.0f} ms "
-              f"(medians of {args.repeat})")
+        return 0
+    print(f"1 km quadrupole: {out['layers']} layers, {out['commands']} commands, "
+          f"{machine_s / 3600:.2f} h of machine time, {rows} signal rows, {defects} placement defects")
+    print(f"  fogwind wind (whole command: check, dry run, wind, run folder, summary): {out['command_s']:.1f} s "
+          f"(CPU {out['command_cpu_s']:.1f} s; target < 60 s), {out['speedup_vs_machine']:.0f}x real time")
+    print(f"  parts: wind + run folder {out['wind_with_run_folder_s']:.1f} s (CPU {out['wind_with_run_folder_cpu_s']:.1f}), "
+          f"without run folder {out['wind_no_run_folder_s']:.1f} s (CPU {out['wind_no_run_folder_cpu_s']:.1f}), "
+          f"dry run {out['dry_run_s']:.1f} s, summary {out['summary_s']:.1f} s, "
+          f"static check {out['static_check_s'] * 1e3:.0f} ms (medians of {args.repeat})")
+    print(f"  load average {out['load_average_1min']:.1f} on {out['cpus']} CPUs (other work slows every wall figure)")
     return 0
 
 

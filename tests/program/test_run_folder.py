@@ -87,6 +87,9 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert coil["layers_wound"] == [1, 2, 3, 4] and coil["turns"] == coil["plan_turns"] == 30
     assert coil["defects_total"] == 0 and coil["defects"] == []
     assert Path("run", coil["cross_section"]).stat().st_size > 10_000
+    report = Path(data["report"]).read_text()
+    assert data["report"] == "run/report.html" and "0 defects" in report and "cross_section.png" in report
+    assert Path("run/tension_by_layer.png").stat().st_size > 10_000
     kinds = [e["kind"] for e in _events("run")]
     assert kinds.count("program.command") == data["total"]
     assert kinds.count("program.checkpoint") == 5 and "tension_state" in kinds and "clamp" in kinds

@@ -261,7 +261,7 @@ def wind(
             log.close()
     payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
                "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
-               "tension_by_layer": None, "breaks": None, "coil": None}
+               "tension_by_layer": None, "breaks": None, "coil": None, "report": None}
     if folder:
         from fogwind.program.summary import paying_rows, write_summary
 
@@ -269,6 +269,9 @@ def wind(
         payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
                                        for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
+        from fogwind.program.wind_report import write_wind_report
+
+        payload["report"] = str(write_wind_report(folder, summary))
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -291,6 +294,8 @@ def wind(
                        + (f"; cross-section {Path(folder) / coil['cross_section']}" if coil["cross_section"] else ""))
         elif coil:
             typer.echo(f"  coil: {coil['note']}")
+        if payload["report"]:
+            typer.echo(f"  report: {payload['report']}")
     _print_diagnostics(result.diagnostics)
     code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
             "aborted": EXIT_ABORTED}[result.outcome]

@@ -1,0 +1,108 @@
+"""The report of a wind, written into its run folder: ``report.html`` and ``tension_by_layer.png``.
+
+Made from ``summary.json`` (:mod:`.summary`): the outcome, each layer's paying unit
+while it winds the layer (load-cell tension mean, std, min, max in gram-force,
+plotted layer by layer), the breaks (faults, kills) and the checkpoint each resume
+went on from, the tension-state timeline (transitions per unit and state), and the
+wound coil on the placement model (defects by kind, the first defects, the
+cross-section ``cross_section.png``).
+"""
+
+from __future__ import annotations
+
+import html
+import json
+from collections import Counter
+from pathlib import Path
+
+from fogwind.program.summary import paying_rows
+
+REPORT_FILE = "report.html"
+TENSION_PLOT = "tension_by_layer.png"
+
+
+def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None = None) -> None:
+    """Mean +- std (bar) and min..max (line) of each layer's paying unit while winding [g]."""
+    from fogwind.cli_support import use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(10, 4))
+    for unit, colour in (("A", "tab:blue"), ("B", "tab:orange")):
+        sel = [r for r in rows if r["unit"] == unit]
+        if not sel:
+            continue
+        x = [r["layer"] for r in sel]
+        ax.vlines(x, [r["min_g"] for r in sel], [r["max_g"] for r in sel], colors=colour, alpha=0.4)
+        ax.errorbar(x, [r["mean_g"] for r in sel], yerr=[r["std_g"] for r in sel], fmt="o", color=colour,
+                    capsize=3, label=f"unit {unit} pays out: mean +- std (line: min..max)")
+    if set_point_g is not None:
+        ax.axhline(set_point_g, color="k", linewidth=0.8, linestyle="--", label=f"set point {set_point_g:g} g")
+    ax.set_xlabel("layer")
+    ax.set_ylabel("load-cell tension while winding (g)")
+    ax.set_title("tension of each layer's paying unit (500 Hz load cell)")
+    ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def _table(head: list[str], rows: list[list]) -> str:
+    cells = "".join(f"<th>{html.escape(h)}</th>" for h in head)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in rows)
+    return f"<table><tr>{cells}</tr>{body}</table>"
+
+
+def write_wind_report(folder: str | Path, summary: dict) -> Path:
+    """Write ``report.html`` (and the tension plot) into the run folder; returns the report path."""
+    folder = Path(folder)
+    meta = json.loads((folder / "run.json").read_text())
+    outcome = meta.get("outcome") or {}
+    paying = paying_rows(summary)
+    set_point = None
+    sets = (meta.get("parameters", {}).get("program", {}) or {}).get("set_tension_A")
+    if sets and "value" in sets:
+        from fogwind import units
+
+        set_point = units.n_to_gf(sets["value"])
+    parts = [f"<h1>Wind of {html.escape(str((meta.get('program') or {}).get('path')))}</h1>",
+             f"<p>Outcome: <b>{html.escape(str(outcome.get('status')))}</b> "
+             f"({outcome.get('completed')}/{outcome.get('total')} commands), machine time "
+             f"{(outcome.get('t_end_s') or 0.0) / 3600:.2f} h, {outcome.get('rows')} signal rows at "
+             f"{meta.get('sample_rate_hz'):g} Hz; fogwind {html.escape(str(meta.get('software_version')))}.</p>"]
+    if paying:
+        plot_tension_by_layer(paying, folder / TENSION_PLOT, set_point)
+        parts.append(f'<h2>Tension while winding</h2><img src="{TENSION_PLOT}" width="900">')
+        parts.append(_table(["layer", "unit", "mean g", "std g", "min g", "max g", "samples"],
+                            [[r["layer"], r["unit"], f"{r['mean_g']:.3f}", f"{r['std_g']:.3f}", f"{r['min_g']:.2f}",
+                              f"{r['max_g']:.2f}", r["n"]] for r in paying]))
+    parts.append("<h2>Breaks</h2>")
+    parts.append(_table(["went on at t (s)", "from checkpoint", "previous outcome", "message"],
+                        [[f"{b['t_s']:.3f}", b["checkpoint"], b["previous_outcome"], b["message"]]
+                         for b in summary["breaks"]]) if summary["breaks"] else "<p>none</p>")
+    counts = Counter((s["unit"], s["to"]) for s in summary["states"])
+    parts.append("<h2>Tension-state transitions</h2>")
+    parts.append(_table(["unit", "to state", "times"], [[u, st, n] for (u, st), n in sorted(counts.items())]))
+    coil = summary["coil"]
+    parts.append("<h2>The wound coil (placement model)</h2>")
+    if coil.get("defects_total") is None:
+        parts.append(f"<p>{html.escape(str(coil.get('note')))}</p>")
+    else:
+        kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items())
+        parts.append(f"<p>Spec {html.escape(str(coil['spec']))}, {coil['strategy']} pitch: {coil['turns']} turns "
+                     f"(plan {coil['plan_turns']}) in layers {coil['layers_wound'][:1]}..{coil['layers_wound'][-1:]}"
+                     f"; <b>{coil['defects_total']} defects</b> ({kinds}); largest neighbour overlap "
+                     f"{coil['max_neighbour_overlap_um']:.2f} um.</p>")
+        if coil["defects"]:
+            parts.append(_table(["layer", "turn", "kind", "x (mm)", "s (m)"],
+                                [[d["layer"], d["turn"], d["kind"], f"{d['x_m'] * 1e3:.3f}", f"{d['s_m']:.3f}"]
+                                 for d in coil["defects"][:50]]))
+        if coil.get("cross_section"):
+            parts.append(f'<img src="{coil["cross_section"]}" width="1000">')
+    style = "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}" \
+            "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>"
+    path = folder / REPORT_FILE
+    path.write_text(f"<!doctype html><html><head><meta charset='utf-8'><title>fogwind wind</title>{style}</head>"
+                    f"<body>{''.join(parts)}</body></html>\n", encoding="utf-8")
+    return path
