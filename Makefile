@@ -12,9 +12,16 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet -e ".[test]"
 	touch $(STAMP)
 
-## run: set up and run the main job on the digital twin, writing its report
+## run: set up, then plan, compile and wind the example 1 km quadrupole on the twin and write its report
+SPEC := examples/strategic_quadrupole.toml
+RUN_DIR := reports/quadrupole
 run: $(STAMP)
-	$(BIN)/fogwind reproduce chapter4 --out reports/chapter4
+	rm -rf $(RUN_DIR) && mkdir -p $(RUN_DIR)
+	$(BIN)/fogwind coil plan $(SPEC) --json > $(RUN_DIR)/plan.json
+	$(BIN)/fogwind program $(SPEC) --out $(RUN_DIR)/strategic_quadrupole.wind
+	$(BIN)/fogwind wind $(RUN_DIR)/strategic_quadrupole.wind --out $(RUN_DIR)/run
+	$(BIN)/fogwind report $(RUN_DIR)/run --out $(RUN_DIR)/tension
+	@echo "report: $(RUN_DIR)/run/report.html (wind), $(RUN_DIR)/tension (tension analysis)"
 
 ## test: set up and run the whole test suite
 test: $(STAMP)
