@@ -106,3 +106,23 @@ def test_fault_from_a_program_line_reaches_the_safe_state():
     assert report["time_to_safe_s"] <= report["bound_s"]
     assert {u["state"] for u in twin.status()["units"].values()} == {"OFF"}
     assert link.snapshot["label"] == "layer 1"
+
+
+def test_a_restored_twin_keeps_the_500_hz_sample_grid():
+    """Restored in a fresh twin (a resumed run), the signals go on on the same 2 ms grid,
+    even from a checkpoint taken an odd number of 1 ms control periods in."""
+    import numpy as np
+
+    first, second = [], []
+    twin = twin_module.Twin(tension_model="equilibrium", signal_sink=lambda s: first.append(s["t_s"]))
+    twin.power_on()
+    twin.dwell(0.011)
+    link = MachineLink(twin, power_on=False)
+    link.checkpoint("odd")
+    snap = link.snapshot
+    assert snap["step"] % 2 == 1
+    twin.dwell(0.01)
+    fresh = twin_module.Twin(tension_model="equilibrium", signal_sink=lambda s: second.append(s["t_s"]))
+    fresh.restore(snap)
+    fresh.dwell(0.01)
+    np.testing.assert_allclose(np.concatenate(second), np.concatenate(first)[-len(np.concatenate(second)):])

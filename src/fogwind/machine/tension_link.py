@@ -199,6 +199,8 @@ class TensionModel(Protocol):
 
     def restore(self, snap: dict, keep_clock: bool = True) -> None: ...
 
+    def set_clock(self, step: int) -> None: ...
+
 
 @njit(cache=True)
 def _equilibrium_tension(x_d, brake, loop1, loop2, bias_s, bias_d, t_set):
@@ -337,6 +339,10 @@ class EquilibriumTension:
         self.state = np.array(snap["state"], dtype=float)
         if keep_clock:
             self.state[3] = step
+
+    def set_clock(self, step: int) -> None:
+        """Set the control-period counter (which periods are sampled at 500 Hz)."""
+        self.state[3] = float(step)
 
 
 NOISE_BANDWIDTH_HZ = 20.0   # as the chapter-4 calibration's load-cell noise
@@ -501,6 +507,10 @@ class KernelTension:
         self.p = self.p_nominal.copy()
         if self.broken:
             self.p[self.K.pl.P_K2] = 0.0
+
+    def set_clock(self, step: int) -> None:
+        """Set the kernel's step counter (which periods are sampled at 500 Hz)."""
+        self.x[self.K.K_STEP] = float(step)
 
 
 @functools.lru_cache(maxsize=1)

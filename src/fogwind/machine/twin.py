@@ -845,7 +845,12 @@ class Twin:
         return copy.deepcopy(snap)
 
     def restore(self, snapshot: Mapping[str, Any]) -> None:
-        """Put the machine back into a checkpointed state (shaft at rest, faults cleared)."""
+        """Put the machine back into a checkpointed state (shaft at rest, faults cleared).
+
+        A snapshot may carry ``step`` (:attr:`step` when it was taken; the program's
+        machine link adds it): a twin restored at the snapshot's time (a resumed run in a
+        fresh twin) then samples its 500 Hz signals on the same grid as before.
+        """
         s = copy.deepcopy(dict(snapshot))
         self.time_s = max(self.time_s, s["time_s"])
         self.powered = s["powered"]
@@ -857,9 +862,12 @@ class Twin:
         for i, c in s["clamps"].items():
             cl = self.clamps[int(i)]
             cl.closed, cl.unit, cl.height = c["closed"], c["unit"], c["height"]
+        if "step" in s and s["time_s"] >= self.time_s - 1e-12:
+            self.step = int(s["step"])  # the 500 Hz sample grid goes on where it was
         for n, us in s["units"].items():
             self.units[n].restore(us)
             self.units[n].jammed = False
+            self.units[n].model.set_clock(self.step)
         self.wiring.board.coils.update(s["relays"])
         self.wiring.board.powered, self.wiring.board.charged = s["board"]["powered"], s["board"]["charged"]
         self.wiring.jumper_ok = {n: True for n in UNIT_NAMES}

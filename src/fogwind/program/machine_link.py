@@ -160,7 +160,11 @@ class MachineLink:
             self.machine.dwell(time)
 
     def checkpoint(self, label: str) -> None:
+        """Keep the machine's snapshot, with its control-period counter (a resumed twin
+        then goes on on the same 500 Hz sample grid)."""
         self.snapshot = self.machine.checkpoint(label)
+        if hasattr(self.machine, "step"):
+            self.snapshot["step"] = int(self.machine.step)
 
     def inject_fault(self, kind: str, unit: str | None, axis: str | None) -> None:
         """Schedule the fault now; it strikes while the machine next advances."""

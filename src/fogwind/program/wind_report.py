@@ -86,12 +86,13 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
     parts.append(_table(["unit", "to state", "times"], [[u, st, n] for (u, st), n in sorted(counts.items())]))
     coil = summary["coil"]
     parts.append("<h2>The wound coil (placement model)</h2>")
-    if coil.get("defects_total") is None:
+    wound = coil.get("layers_wound") or []
+    if coil.get("defects_total") is None or not wound:
         parts.append(f"<p>{html.escape(str(coil.get('note')))}</p>")
     else:
         kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items())
         parts.append(f"<p>Spec {html.escape(str(coil['spec']))}, {coil['strategy']} pitch: {coil['turns']} turns "
-                     f"(plan {coil['plan_turns']}) in layers {coil['layers_wound'][:1]}..{coil['layers_wound'][-1:]}"
+                     f"(plan {coil['plan_turns']}) in {len(wound)} layers ({wound[0]}..{wound[-1]})"
                      f"; <b>{coil['defects_total']} defects</b> ({kinds}); largest neighbour overlap "
                      f"{coil['max_neighbour_overlap_um']:.2f} um.</p>")
         if coil["defects"]:
