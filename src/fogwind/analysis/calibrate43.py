@@ -3,7 +3,8 @@
 ``python -m fogwind.analysis.calibrate43 [--evals N] [--seed S]`` mutates, around the best
 point so far, the section-4.3 parameters the thesis does not give (:data:`SPACE`: the
 fiber-transmitted shaft vibration level and resonance Q, the ride-clamp unbalance, the
-theta servo bandwidth, the feedforward potentiometer gain, the machine's loop gains),
+theta servo bandwidth, the feedforward potentiometer gain, and the machine's loop gains,
+which are then written to ``machine/data/machine.toml`` for the experiments' unit),
 runs the four winding cases on the twin for each of :data:`SEEDS` and minimises the
 squared log-error of the seed-mean figures to the thesis's five winding figures, plus
 :data:`PENALTY` per thesis conclusion that does not hold and 0.1 per single-seed figure
@@ -27,12 +28,12 @@ SPACE = {  # (section, key): (low, high, log-uniform)
     ("theta_axis", "unbalance_Nm"): (0.001, 2.0, True),
     ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
     ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
-    ("machine_loop1", "kp"): (0.05, 5.0, True),
-    ("machine_loop1", "ki"): (0.1, 50.0, True),
-    ("machine_loop1", "kd"): (1e-3, 0.3, True),
-    ("machine_loop2", "kp"): (0.2, 10.0, True),
-    ("machine_loop2", "ki"): (0.5, 100.0, True),
-    ("machine_loop2", "kd"): (1e-4, 0.5, True),
+    ("gains", "loop1_kp"): (0.05, 5.0, True),
+    ("gains", "loop1_ki"): (0.1, 50.0, True),
+    ("gains", "loop1_kd"): (1e-3, 0.3, True),
+    ("gains", "loop2_kp"): (0.2, 10.0, True),
+    ("gains", "loop2_ki"): (0.5, 100.0, True),
+    ("gains", "loop2_kd"): (1e-4, 0.5, True),
 }
 
 
@@ -40,9 +41,11 @@ PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce ma
 SEEDS = (0, 1, 2, 3, 4)  # noise realisations: averaged, and each must stay within tolerance
 
 
-def figures(cal, seeds=SEEDS, per_seed: list | None = None) -> dict[str, tuple[float, float]]:
+def figures(cal, seeds=SEEDS, per_seed: list | None = None,
+            gains: dict[str, float] | None = None) -> dict[str, tuple[float, float]]:
     """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds
-    (``per_seed``, if given, receives each seed's figures)."""
+    (``per_seed``, if given, receives each seed's figures; ``gains``: loop gains instead
+    of the machine's, keys of :data:`fogwind.analysis.experiments43.GAIN_KEYS`)."""
     from fogwind.analysis.experiments43 import WIND_CASES, run_case
 
     m = int(round(cal.daq.block_s * cal.daq.sample_rate_hz))
@@ -50,7 +53,7 @@ def figures(cal, seeds=SEEDS, per_seed: list | None = None) -> dict[str, tuple[f
     for name in WIND_CASES:
         vals = []
         for s in seeds:
-            r = run_case(name, cal, seed_offset=s)
+            r = run_case(name, cal, seed_offset=s, gains=gains)
             if r.notes:
                 return {}
             vals.append((float(r.tension_g.std()), float(block_means(r.tension_g, m).std())))
@@ -90,30 +93,47 @@ def objective(f: dict, per_seed: list | None = None) -> float:
     return err
 
 
+def _get(point, sec: str, key: str) -> float:
+    cal, gains = point
+    return gains[key] if sec == "gains" else getattr(getattr(cal, sec), key)
+
+
+def _set(point, sec: str, key: str, value: float) -> None:
+    cal, gains = point
+    if sec == "gains":
+        gains[key] = value
+    else:
+        setattr(getattr(cal, sec), key, value)
+
+
 def search(evals: int, seed: int):
+    """Random search from the shipped calibration and the machine's gains; returns
+    ``(score, (calibration, gains))``."""
+    from fogwind.analysis.experiments43 import machine_gains
     from fogwind.analysis.sensors import load_calibration
 
     rng = np.random.default_rng(seed)
     base = load_calibration()
-    def score_of(cal):
-        ps: list = []
-        return objective(figures(cal, per_seed=ps), ps)
 
-    best = (score_of(base), base)
+    def score_of(point):
+        ps: list = []
+        return objective(figures(point[0], per_seed=ps, gains=point[1]), ps)
+
+    start = (base, machine_gains(base))
+    best = (score_of(start), start)
     for _ in range(evals):
-        cal = best[1].model_copy(deep=True)
+        point = (best[1][0].model_copy(deep=True), dict(best[1][1]))
         for (sec, key), (lo, hi, log) in SPACE.items():
-            part = getattr(cal, sec)
             if rng.random() < 0.5:  # mutate about half the parameters around the best
-                cur = getattr(part, key)
+                cur = _get(point, sec, key)
                 if log:
                     v = math.exp(np.clip(math.log(cur) + rng.normal(0, 0.4), math.log(lo), math.log(hi)))
                 else:
                     v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
-                setattr(part, key, v)
-        score = score_of(cal)
+                _set(point, sec, key, v)
+        score = score_of(point)
         if score < best[0]:
-            best = (score, cal)
+            best = (score, point)
     return best
 
 
@@ -122,11 +142,12 @@ def main() -> None:
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
-    score, cal = search(args.evals, args.seed)
+    score, point = search(args.evals, args.seed)
     print(f"objective {score:.4f}")
     for (sec, key) in SPACE:
-        print(f"{sec}.{key} = {getattr(getattr(cal, sec), key):.4g}")
-    for name, (raw, avg) in figures(cal).items():
+        where = "machine.toml [units.<unit>]" if sec == "gains" else f"sensors.toml [{sec}]"
+        print(f"{where} {key} = {_get(point, sec, key):.4g}")
+    for name, (raw, avg) in figures(point[0], gains=point[1]).items():
         print(f"{name:14s} raw {raw:.3f} g  avg {avg:.3f} g")
 
 

@@ -12,8 +12,9 @@ ff_constant     constant speed, PID + feedforward from the theta motor command (
 ff_slowzone     slow zone, PID + that feedforward (Fig. 4.23)
 ==============  ====================================================================
 
-The supply unit is the tension area's chapter-4 twin (plant, gains, DAQ and encoder
-quantization, unchanged); this module builds its per-step inputs from the calibration
+The supply unit is the tension area's chapter-4 twin (plant, DAQ and encoder
+quantization, unchanged) with the machine twin's tuned loop gains of the unit the
+experiments ran on (``machine/data/machine.toml``: one set of gains); this module builds its per-step inputs from the calibration
 of :mod:`fogwind.analysis.sensors`: the fiber speed from the theta axis's actual motion,
 the feedforward signal from the theta motor command, the load-cell noise. The record
 is the measured (load-cell) tension, as the thesis's DAQ recorded it.
@@ -53,20 +54,37 @@ def _chapter4_scenario():
     return load_scenario("slowzone_friction_noise")  # chapter-4 plant (with friction), gains, sensors
 
 
-def machine_scenario(cal: SensorCalibration):
-    """The chapter-4 supply unit with the machine's loop gains of the calibration
-    (``[machine_loop1]``, ``[machine_loop2]``; derivative filters and limits stay chapter 4's)."""
+GAIN_KEYS = ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")
+
+
+def machine_gains(cal: SensorCalibration) -> dict[str, float]:
+    """The machine twin's tuned loop gains of the experiments' supply unit
+    (``machine/data/machine.toml``, ``[units.<unit>]``; keys :data:`GAIN_KEYS`)."""
+    from fogwind.errors import InputError
+    from fogwind.machine.params import load_machine_params
+
+    units_ = load_machine_params().units
+    if cal.experiment.unit not in units_:
+        raise InputError(f"sensors.toml: experiment.unit: no unit {cal.experiment.unit!r} in machine.toml "
+                         f"(units: {', '.join(sorted(units_))})")
+    return units_[cal.experiment.unit].gains()
+
+
+def machine_scenario(cal: SensorCalibration, gains: dict[str, float] | None = None):
+    """The chapter-4 supply unit with the machine's loop gains (:func:`machine_gains`, or
+    ``gains`` with the same keys); derivative filters and limits stay chapter 4's."""
     sc = _chapter4_scenario()
+    g = machine_gains(cal) if gains is None else gains
     for name in ("loop1", "loop2"):
-        g = getattr(cal, f"machine_{name}")
-        if g is not None:
-            loop = getattr(sc.controller, name).model_copy(update={"kp": g.kp, "ki": g.ki, "kd": g.kd})
-            setattr(sc.controller, name, loop)
+        update = {k: g[f"{name}_{k}"] for k in ("kp", "ki", "kd")}
+        setattr(sc.controller, name, getattr(sc.controller, name).model_copy(update=update))
     return sc
 
 
-def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: int = 0) -> CaseRecord:
-    """Run one case (see the module table) and return its 500 Hz record."""
+def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: int = 0,
+             gains: dict[str, float] | None = None) -> CaseRecord:
+    """Run one case (see the module table) and return its 500 Hz record (``gains``:
+    loop gains instead of the machine's, keys :data:`GAIN_KEYS`; for the calibration)."""
     from fogwind.tension import kernel as K
     from fogwind.tension.control import fiber_acceleration_from_theta_command
     from fogwind.tension.profiles import SpeedProfile
@@ -74,7 +92,7 @@ def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: in
     if name not in CASES:
         raise ValueError(f"unknown case {name!r}; cases: {', '.join(CASES)}")
     cal = cal or load_calibration()
-    sc = machine_scenario(cal)
+    sc = machine_scenario(cal, gains)
     dt = sc.controller.dt
     n = int(round(cal.daq.record_s / dt))
     decim = max(1, int(round(1.0 / (dt * cal.daq.sample_rate_hz))))

@@ -46,6 +46,7 @@ class Experiment(StrictModel):
     start_s: float = Field(0.6, ge=0)
     jog_start_deg: float = 200.0
     jog_zone_deg: float = Field(22.0, gt=0, lt=360)
+    unit: str = Field("A", description="supply unit of machine.toml whose tuned loop gains the experiments use")
 
 
 class LoadCell(StrictModel):
@@ -85,15 +86,6 @@ class ThetaAxisModel(StrictModel):
     feedforward_gain: float = Field(1.0, ge=0)
 
 
-class MachineLoop(StrictModel):
-    """Gains of one of the machine's supply-unit loops in the 4.3 experiments (units: see
-    :class:`fogwind.tension.control.ControllerConfig`); limits and filter stay chapter 4's."""
-
-    kp: float = Field(..., ge=0)
-    ki: float = Field(..., ge=0)
-    kd: float = Field(..., ge=0)
-
-
 class Line(StrictModel):
     freq_hz: float = Field(..., gt=0)
     label: str
@@ -109,8 +101,6 @@ class SensorCalibration(StrictModel):
     jog: Jog
     winding: Winding
     theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
-    machine_loop1: MachineLoop | None = None
-    machine_loop2: MachineLoop | None = None
     spectral_lines: list[Line] = Field(default_factory=list)
 
 
