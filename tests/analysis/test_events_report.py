@@ -3,6 +3,9 @@ per-phase statistics and the HTML report of a run folder."""
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -59,10 +62,11 @@ def test_quiet_record_has_no_events():
     assert find_events(t, 6 + 0.02 * rng.standard_normal(t.size), 0.1 + 0.005 * rng.standard_normal(t.size), 6.0) == []
 
 
-def _wind_run(folder):
+def _wind_run(folder, spec=None):
     """Two layers, unit A active in layer 1 and unit B in layer 2, a RIDE gap between."""
     active, ride = TENSION_STATES.index("ACTIVE"), TENSION_STATES.index("RIDE")
-    with RunWriter(folder, parameters={"tension_g": 6.0, "jog_zone_deg": [150.0, 172.0]}, part_rows=2000) as w:
+    with RunWriter(folder, spec=spec, parameters={"tension_g": 6.0, "jog_zone_deg": [150.0, 172.0]},
+                   part_rows=2000) as w:
         for layer, (ta, tb, mean) in enumerate([(active, ride, 6.1), (ride, active, 5.8)], start=1):
             t = (layer - 1) * 10 + np.arange(int(10 * FS)) / FS
             rng = np.random.default_rng(layer)
@@ -103,3 +107,41 @@ def test_report_command_writes_html_with_figures_and_json(cli, tmp_path):
     assert "Per layer" in page and "State timeline" in page
     assert d["channels"][0]["per_layer"]["1"]["n"] == 5000
     assert (tmp_path / "rep" / "report.json").is_file()
+    assert d["cross_section"] is None and "Cross-section" not in page  # no coil spec in run.json
+
+
+def _spec_table():
+    from fogwind.config import read_toml
+
+    return read_toml(Path(__file__).resolve().parents[2] / "examples" / "tactical_quadrupole.toml")
+
+
+def test_report_draws_the_cross_section_of_the_layers_wound(cli, tmp_path):
+    from fogwind.coil.plan import build_plan
+    from fogwind.coil.spec import spec_from_dict
+
+    spec = _spec_table()
+    plan = build_plan(spec_from_dict(spec))
+    _wind_run(tmp_path / "run", spec=spec)
+    res = cli("report", tmp_path / "run", "--out", tmp_path / "rep", "--json")
+    assert res.code == 0, res.err
+    cs = res.json()["cross_section"]
+    assert cs["layers_planned"] == len(plan.layers) > 2
+    assert cs["layers_drawn"] == 2  # the record reached layer 2
+    assert cs["turns_drawn"] == int((plan.turns.layer <= 2).sum())
+    assert Path(cs["file"]).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    page = (tmp_path / "rep" / "report.html").read_text()
+    assert "Cross-section" in page and "layers 1-2 of" in page
+    assert json.loads((tmp_path / "rep" / "report.json").read_text())["cross_section"]["layers_drawn"] == 2
+
+
+def test_invalid_spec_is_reported_and_the_tension_report_still_written(cli, tmp_path):
+    spec = _spec_table()
+    spec["fiber"]["diameter_um"] = -1.0
+    _wind_run(tmp_path / "run", spec=spec)
+    res = cli("report", tmp_path / "run", "--out", tmp_path / "rep", "--json")
+    assert res.code == 0, res.err
+    d = res.json()
+    assert "fiber.diameter_um" in d["cross_section"]["error"]
+    assert d["channels"][0]["raw"]["n"] == 5000
+    assert "no cross-section" in (tmp_path / "rep" / "report.html").read_text()

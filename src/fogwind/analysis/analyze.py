@@ -107,6 +107,7 @@ class RecordAnalysis:
     state_timeline: list[dict] = field(default_factory=list)
     layers: list[dict] = field(default_factory=list)
     logged_events: dict[str, int] = field(default_factory=dict)
+    cross_section: dict | None = None  # set by report.write_report for a run folder with a coil spec
 
     @property
     def truncated(self) -> bool:
@@ -130,6 +131,7 @@ class RecordAnalysis:
             "state_timeline": self.state_timeline,
             "layers": self.layers,
             "logged_events": self.logged_events,
+            "cross_section": self.cross_section,
         }
 
 

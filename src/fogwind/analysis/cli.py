@@ -63,6 +63,7 @@ def report(
         out = out or Path("reports") / (source.name or "record").replace(".csv", "")
         page = write_report(analysis, out)
         payload["report_html"] = str(page)
+        payload["cross_section"] = analysis.cross_section
     if json_output:
         from fogwind.cli_support import print_json
 

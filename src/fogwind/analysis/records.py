@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator, Protocol
+from typing import Any, Iterator, Protocol
 
 import numpy as np
 
@@ -70,6 +70,7 @@ class RecordInfo:
     set_point_g: float | None = None
     notes: list[str] = field(default_factory=list)
     parameters: dict = field(default_factory=dict)
+    spec: Any = None  # run folders: run.json's coil spec (None if absent)
 
     def to_json(self) -> dict:
         return {

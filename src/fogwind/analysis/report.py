@@ -87,15 +87,38 @@ def render_html(a: RecordAnalysis, title: str | None = None) -> str:
     if a.state_timeline:
         parts.append("<h2>State timeline</h2>")
         parts.append(f"<img src='data:image/png;base64,{F.to_png_base64(F.state_timeline(a))}'>")
+    cs = a.cross_section
+    if cs is not None:
+        parts.append("<h2>Cross-section</h2>")
+        if "error" in cs:
+            parts.append(f"<div class='warn'>no cross-section: {html.escape(cs['error'])}</div>")
+        else:
+            parts.append(f"<p>{html.escape(cs['coil'])} ({html.escape(cs['pattern'])}): layers 1-{cs['layers_drawn']} of "
+                         f"{cs['layers_planned']} planned, {cs['turns_drawn']} turns, as planned.</p>"
+                         f"<img src='data:image/png;base64,{_file_base64(cs['file'])}'>")
     if a.logged_events:
         parts.append("<h2>Logged events</h2>" + _table([[k, v] for k, v in sorted(a.logged_events.items())], ["kind", "count"]))
     parts.append("</body></html>")
     return "\n".join(parts)
 
 
+def _file_base64(path: str) -> str:
+    import base64
+
+    return base64.b64encode(Path(path).read_bytes()).decode("ascii")
+
+
 def write_report(a: RecordAnalysis, out: str | Path, title: str | None = None) -> Path:
-    """Write ``report.html`` and ``report.json`` into ``out``; return the HTML path."""
+    """Write ``report.html`` and ``report.json`` into ``out``; return the HTML path.
+
+    A run folder with a coil spec in run.json also gets ``out/cross_section.png``
+    (:mod:`fogwind.analysis.cross_section`), recorded in ``a.cross_section``.
+    """
     out = ensure_dir(out)
+    if a.info.kind == "run":
+        from fogwind.analysis.cross_section import draw_run_cross_section
+
+        a.cross_section = draw_run_cross_section(a.info.spec, [d["layer"] for d in a.layers], out)
     page = out / "report.html"
     page.write_text(render_html(a, title), encoding="utf-8")
     (out / "report.json").write_text(to_json_text(a.to_json()), encoding="utf-8")

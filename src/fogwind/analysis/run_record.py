@@ -38,6 +38,7 @@ class RunRecord:
             set_point_g=float(sp) if sp is not None else None,
             notes=self.reader.notes,  # the reader appends to it while reading
             parameters=params,
+            spec=self.reader.meta.get("spec"),
         )
 
     def estimated_samples(self) -> int:
