@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from fogwind.analysis.reproduce import THESIS, TOLERANCE
@@ -46,10 +48,27 @@ def test_lines_jogs_and_quiet_spinning(table):
 # (see the README) are strict xfails, so a recalibration that makes one hold turns its
 # xfail into a failure and this list must be updated.
 KNOWN_NOT_REPRODUCED = {
-    0: "feedforward cannot lower the >20 Hz shaft vibration that dominates the raw std",
-    2: "same: the raw std is the vibration, which no spool motion changes",
-    3: "the unbalance sinusoid the feedforward injects outweighs what it removes at the slow zone",
+    0: "the raw std is >20 Hz content the supply unit cannot follow (test_supply_unit_cannot_follow_the_shaft_"
+       "vibration): no feedforward through the supply spool lowers it",
+    2: "same: the slow zone changes the averaged std, not the >20 Hz content that dominates the raw std",
 }
+
+
+def test_supply_unit_cannot_follow_the_shaft_vibration():
+    """Why conclusions 0 and 2 stay xfails. A fiber-speed (F_p) disturbance at the
+    main-shaft resonance is not what makes the 1.5 g of raw tension: with the thesis's
+    fiber stiffness (12.57 N/m) it would need the product fiber to move back and forth
+    at more than 10x the winding speed; and even the ideal feedforward (the exact fiber
+    acceleration, more than the theta command can carry) does not reduce it there. Only
+    near the pulley mode (about 16 Hz) can the supply side follow, in part."""
+    from fogwind.analysis.fiber_response import fiber_speed_response
+
+    rows = {r["freq_hz"]: r for r in fiber_speed_response((16.0, 59.62))}
+    winding_mmps = 1e3 * math.radians(90.0) * 0.0127  # 19.9 mm/s at 90 dps on the 1 in mandrel
+    shaft = rows[59.62]
+    assert shaft["speed_for_1g_mmps"] > 10 * winding_mmps
+    assert shaft["ff_over_pid"] > 0.9  # the feedforward does not cancel it
+    assert rows[16.0]["ff_over_pid"] < 0.85  # but near the pulley mode it does, in part
 
 
 @pytest.fixture(scope="module")

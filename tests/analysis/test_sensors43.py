@@ -75,8 +75,9 @@ def test_theta_axis_command_carries_the_unbalance_the_servo_fights():
     U, J, B = cal.theta_axis.unbalance_Nm, cal.theta_axis.inertia_kgm2, cal.theta_axis.viscous_Nms
     th, w, u = theta_axis(cal, th_ref, w_ref, DT)
     steady = slice(10_000, n)
-    # command = B w + U sin(theta): the servo supplies the unbalance torque
-    resid = u[steady] - B * w_ref[steady] - U * np.sin(th[steady])
+    # command = B w + U sin(theta + phi): the servo supplies the unbalance torque
+    phi = np.deg2rad(cal.theta_axis.unbalance_phase_deg)
+    resid = u[steady] - B * w_ref[steady] - U * np.sin(th[steady] + phi)
     assert np.abs(resid).max() < 0.1 * U
     assert np.abs(th[steady] - th_ref[steady]).max() < 0.05  # tracks within 3 deg
     cal.theta_axis.unbalance_Nm = 0.0

@@ -7,10 +7,13 @@ theta servo bandwidth, the feedforward potentiometer gain, and the machine's loo
 which are then written to ``machine/data/machine.toml`` for the experiments' unit),
 runs the four winding cases on the twin for each of :data:`SEEDS` and minimises the
 squared log-error of the seed-mean figures to the thesis's five winding figures, plus
-:data:`PENALTY` per thesis conclusion that does not hold and 0.1 per single-seed figure
-outside the +-25 % tolerance. The supply-unit plant, friction, limits and filters stay
+:data:`PENALTY` per thesis conclusion that does not hold, :data:`SEED_PENALTY` per
+conclusion and seed that does not, and 0.1 per single-seed figure outside the +-25 %
+tolerance. The supply-unit plant, friction, limits and filters stay
 the tension area's. It prints the best parameters and their figures; the shipped values
-are these rounded to 3 digits (``--evals 400 --seed 7``).
+are these rounded to 3 digits (``--evals 150 --seed 7``, started from the round-1 values
+with the unbalance at 0.7 N m, its phase at 180 deg and the feedforward gain at 1.2, the
+region a phase scan showed both averaged-std conclusions holding in).
 """
 
 from __future__ import annotations
@@ -22,22 +25,24 @@ import numpy as np
 
 from fogwind.analysis.averaging import block_means
 
-SPACE = {  # (section, key): (low, high, log-uniform)
-    ("winding", "vibration_std_g"): (0.05, 2.5, True),
-    ("winding", "resonance_q"): (1.0, 30.0, True),
-    ("theta_axis", "unbalance_Nm"): (0.001, 2.0, True),
-    ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
-    ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
-    ("gains", "loop1_kp"): (0.05, 5.0, True),
-    ("gains", "loop1_ki"): (0.1, 50.0, True),
-    ("gains", "loop1_kd"): (1e-3, 0.3, True),
-    ("gains", "loop2_kp"): (0.2, 10.0, True),
-    ("gains", "loop2_ki"): (0.5, 100.0, True),
-    ("gains", "loop2_kd"): (1e-4, 0.5, True),
+SPACE = {  # (section, key): (low, high, how it is mutated: "log", "lin" or "wrap" (an angle))
+    ("winding", "vibration_std_g"): (0.05, 2.5, "log"),
+    ("winding", "resonance_q"): (1.0, 30.0, "log"),
+    ("theta_axis", "unbalance_Nm"): (0.001, 2.0, "log"),
+    ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, "log"),
+    ("theta_axis", "feedforward_gain"): (0.3, 1.5, "lin"),
+    ("theta_axis", "unbalance_phase_deg"): (0.0, 360.0, "wrap"),
+    ("gains", "loop1_kp"): (0.05, 5.0, "log"),
+    ("gains", "loop1_ki"): (0.1, 50.0, "log"),
+    ("gains", "loop1_kd"): (1e-3, 0.3, "log"),
+    ("gains", "loop2_kp"): (0.2, 10.0, "log"),
+    ("gains", "loop2_ki"): (0.5, 100.0, "log"),
+    ("gains", "loop2_kd"): (1e-4, 0.5, "log"),
 }
 
 
 PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
+SEED_PENALTY = 0.05  # per conclusion and single seed that does not hold (the tests want 4 of 5)
 SEEDS = (0, 1, 2, 3, 4)  # noise realisations: averaged, and each must stay within tolerance
 
 
@@ -90,7 +95,14 @@ def objective(f: dict, per_seed: list | None = None) -> float:
     err += sum(PENALTY for c in conclusions(f) if not c["holds"])
     if per_seed is not None:
         err += 0.1 * outside_tolerance(per_seed)
+        err += SEED_PENALTY * sum(not c["holds"] for fs in seed_figures(per_seed) for c in conclusions(fs))
     return err
+
+
+def seed_figures(per_seed: list) -> list[dict[str, tuple[float, float]]]:
+    """The figures of each noise seed separately (from ``figures(per_seed=...)``)."""
+    n = len(per_seed[0][1]) if per_seed else 0
+    return [{name: vals[i] for name, vals in per_seed} for i in range(n)]
 
 
 def _get(point, sec: str, key: str) -> float:
@@ -123,11 +135,13 @@ def search(evals: int, seed: int):
     best = (score_of(start), start)
     for _ in range(evals):
         point = (best[1][0].model_copy(deep=True), dict(best[1][1]))
-        for (sec, key), (lo, hi, log) in SPACE.items():
+        for (sec, key), (lo, hi, how) in SPACE.items():
             if rng.random() < 0.5:  # mutate about half the parameters around the best
                 cur = _get(point, sec, key)
-                if log:
+                if how == "log":
                     v = math.exp(np.clip(math.log(cur) + rng.normal(0, 0.4), math.log(lo), math.log(hi)))
+                elif how == "wrap":
+                    v = float(lo + (cur - lo + rng.normal(0, 0.15 * (hi - lo))) % (hi - lo))
                 else:
                     v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
                 _set(point, sec, key, v)

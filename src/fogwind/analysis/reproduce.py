@@ -61,6 +61,7 @@ class Section43Result:
     conclusions: list[dict]
     report: Path | None = None
     extra_cases: list[dict] = field(default_factory=list)
+    fiber_speed_response: list[dict] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -70,6 +71,7 @@ class Section43Result:
     def to_json(self) -> dict:
         return {"cases": self.cases, "extra_cases": self.extra_cases, "checks": self.checks,
                 "conclusions": self.conclusions, "all_hold": self.ok,
+                "fiber_speed_response": self.fiber_speed_response,
                 "report_html": None if self.report is None else str(self.report)}
 
     def render_text(self) -> str:
@@ -139,7 +141,10 @@ def reproduce_section43(out: Path, *, cal=None, write_report: bool = True) -> Se
     spin = analyses["noise_spinning"][0].channels[0]
     checks.append({"text": "noise spinning: no excursion beyond +-1 g without the jog",
                    "holds": spin.excursions_raw["count"] == 0})
-    result = Section43Result(rows, checks, conclusions(figs), extra_cases=extra)
+    from fogwind.analysis.fiber_response import fiber_speed_response
+
+    result = Section43Result(rows, checks, conclusions(figs), extra_cases=extra,
+                             fiber_speed_response=fiber_speed_response(cal=cal))
     if write_report:
         result.report = _write_report(out, analyses, result, cal)
     return result
@@ -160,6 +165,14 @@ def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
              "run on the twin with the calibration <code>src/fogwind/analysis/sensors.toml</code>. "
              "Thesis figures beside fogwind's; target within ±25 %.</p>",
              "<pre>" + html.escape(result.render_text()) + "</pre>"]
+    parts.append("<h2>What the supply unit can follow</h2><p>Tension amplitude per fiber-speed amplitude "
+                 "(a disturbance of the product fiber's speed), PID alone and with the ideal feedforward (the exact "
+                 "fiber acceleration); coulomb friction off, no noise. <code>fogwind.analysis.fiber_response</code>.</p>"
+                 "<table><tr><th>Hz</th><th>PID g per mm/s</th><th>ideal FF g per mm/s</th><th>FF / PID</th>"
+                 "<th>fiber speed for 1 g, mm/s</th></tr>"
+                 + "".join(f"<tr><td>{r['freq_hz']:g}</td><td>{r['pid_g_per_mmps']:.4f}</td><td>{r['ff_g_per_mmps']:.4f}"
+                           f"</td><td>{r['ff_over_pid']:.2f}</td><td>{r['speed_for_1g_mmps']:.0f}</td></tr>"
+                           for r in result.fiber_speed_response) + "</table>")
     for name, (a, _) in analyses.items():
         ch = a.channels[0]
         t_raw, t_avg = THESIS.get(name, (None, None))
