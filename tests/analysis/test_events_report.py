@@ -113,15 +113,20 @@ def test_report_command_writes_html_with_figures_and_json(cli, tmp_path):
 def _spec_table():
     from fogwind.config import read_toml
 
-    return read_toml(Path(__file__).resolve().parents[2] / "examples" / "tactical_quadrupole.toml")
+    return read_toml(EXAMPLE)
 
 
-def test_report_draws_the_cross_section_of_the_layers_wound(cli, tmp_path):
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "tactical_quadrupole.toml"
+
+
+@pytest.mark.parametrize("as_text", [True, False], ids=["path+toml (fogwind wind --spec)", "table"])
+def test_report_draws_the_cross_section_of_the_layers_wound(cli, tmp_path, as_text):
     from fogwind.coil.plan import build_plan
     from fogwind.coil.spec import spec_from_dict
 
-    spec = _spec_table()
-    plan = build_plan(spec_from_dict(spec))
+    table = _spec_table()
+    plan = build_plan(spec_from_dict(table))
+    spec = {"path": str(EXAMPLE), "toml": EXAMPLE.read_text()} if as_text else table
     _wind_run(tmp_path / "run", spec=spec)
     res = cli("report", tmp_path / "run", "--out", tmp_path / "rep", "--json")
     assert res.code == 0, res.err
@@ -145,3 +150,10 @@ def test_invalid_spec_is_reported_and_the_tension_report_still_written(cli, tmp_
     assert "fiber.diameter_um" in d["cross_section"]["error"]
     assert d["channels"][0]["raw"]["n"] == 5000
     assert "no cross-section" in (tmp_path / "rep" / "report.html").read_text()
+
+
+def test_spec_toml_text_that_does_not_parse_is_reported(cli, tmp_path):
+    _wind_run(tmp_path / "run", spec={"path": "coil.toml", "toml": "[fiber\nlength_m = 1"})
+    res = cli("report", tmp_path / "run", "--out", tmp_path / "rep", "--json")
+    assert res.code == 0, res.err
+    assert res.json()["cross_section"]["error"].startswith("run.json: spec (coil.toml): ")

@@ -1,7 +1,8 @@
 """The final cross-section of a run folder's coil (thesis Fig. 1.7), for its report.
 
-A run folder whose ``run.json`` carries the coil spec (``spec``: the coil TOML's tables
-as a JSON object, what ``fogwind.coil.spec.spec_from_dict`` takes) gets its planned
+A run folder whose ``run.json`` carries the coil spec (``spec``: ``{"path", "toml"}`` with
+the coil TOML's text, as ``fogwind wind --spec`` records it, or the TOML's tables as a
+JSON object) gets its planned
 cross-section drawn by :func:`fogwind.coil.render.render_cross_section`, limited to the
 layers the record reached (the ``layer`` column): what is on the mandrel when the run
 ended. A spec that does not validate is reported, not raised: the tension analysis of
@@ -41,8 +42,17 @@ def draw_run_cross_section(spec_data: Any, layers_reached: list[int], out_dir: P
 
     if not isinstance(spec_data, dict):
         return {"error": f"run.json: spec is a {type(spec_data).__name__}, not a coil spec table"}
+    source = "run.json: spec"
+    if isinstance(spec_data.get("toml"), str):
+        import tomllib
+
+        source = f"run.json: spec ({spec_data.get('path', 'toml text')})"
+        try:
+            spec_data = tomllib.loads(spec_data["toml"])
+        except tomllib.TOMLDecodeError as exc:
+            return {"error": f"{source}: {exc}"}
     try:
-        spec = spec_from_dict(spec_data, "run.json: spec")
+        spec = spec_from_dict(spec_data, source)
         plan = build_plan(spec)
     except FogwindError as exc:
         return {"error": str(exc)}
