@@ -71,6 +71,17 @@ def test_supply_unit_cannot_follow_the_shaft_vibration():
     assert rows[16.0]["ff_over_pid"] < 0.85  # but near the pulley mode it does, in part
 
 
+def test_a_stiff_fiber_path_would_let_the_feedforward_reach_the_shaft_vibration():
+    """The what-if of the README: with a tight fiber's stiffness instead of the thesis's
+    bending-stiffness lump, a small shaft motion makes grams and the supply side follows."""
+    from fogwind.analysis.fiber_response import fiber_speed_response
+
+    (soft,) = fiber_speed_response((59.62,))
+    (stiff,) = fiber_speed_response((59.62,), fiber_stiffness_Npm=2000.0)
+    assert stiff["speed_for_1g_mmps"] < soft["speed_for_1g_mmps"] / 10
+    assert stiff["ff_over_pid"] < 0.5
+
+
 @pytest.fixture(scope="module")
 def seeded_conclusions():
     from fogwind.analysis.calibrate43 import figures

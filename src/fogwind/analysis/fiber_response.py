@@ -24,8 +24,12 @@ MEASURE_S = 4.0  # Hann-windowed: a lightly damped mode elsewhere does not leak 
 
 
 def fiber_speed_response(freqs_hz=FREQS_HZ, cal=None, *, amplitude_mps: float = 1e-3,
-                         gains: dict[str, float] | None = None) -> list[dict]:
+                         gains: dict[str, float] | None = None,
+                         fiber_stiffness_Npm: float | None = None) -> list[dict]:
     """Tension amplitude per fiber-speed amplitude at each frequency, PID and ideal FF.
+
+    ``fiber_stiffness_Npm`` replaces both segments' stiffness (a what-if; default: the
+    plant's, the thesis's 12.57 N/m).
 
     Returns one ``{"freq_hz", "pid_g_per_mmps", "ff_g_per_mmps", "ff_over_pid",
     "speed_for_1g_mmps"}`` per frequency (the last: the fiber-speed amplitude that makes
@@ -37,7 +41,10 @@ def fiber_speed_response(freqs_hz=FREQS_HZ, cal=None, *, amplitude_mps: float = 
 
     cal = cal or load_calibration()
     sc = machine_scenario(cal, gains)
-    plant = sc.plant.model_copy(update={"coulomb_friction_N": 0.0})
+    update = {"coulomb_friction_N": 0.0}
+    if fiber_stiffness_Npm is not None:
+        update.update(k1=fiber_stiffness_Npm, k2=fiber_stiffness_Npm)
+    plant = sc.plant.model_copy(update=update)
     c = K.controller_array(sc.controller, plant, decimation=1)
     dt = sc.controller.dt
     n0, n1 = int(round(WINDING_SETTLE_S / dt)), int(round((WINDING_SETTLE_S + MEASURE_S) / dt))
@@ -55,8 +62,12 @@ def fiber_speed_response(freqs_hz=FREQS_HZ, cal=None, *, amplitude_mps: float = 
         for ff_on in (False, True):
             x = K.initial_state(plant, set_n, v0, gain1=sc.controller.gain1)
             out = K.output_buffer(n1, 1)
-            got, _ = K.step_closed_loop(x, plant.to_array(), c, K.settings_array(tension_set_N=set_n, feedforward=ff_on),
+            got, diverged = K.step_closed_loop(x, plant.to_array(), c, K.settings_array(tension_set_N=set_n, feedforward=ff_on),
                                         f_p, accel, np.zeros(n1), out)
+            if diverged >= 0:
+                from fogwind.errors import DivergenceError
+
+                raise DivergenceError(f"fiber-speed response at {f:g} Hz: the loop diverged at t = {(diverged + 1) * dt:.3f} s")
             tension = units.n_to_gf(out[n0:got, K.O_TTRUE])
             phasor = 2 * np.sum((tension - tension.mean()) * hann * np.exp(-1j * w * t[n0:got])) / hann.sum()
             amp.append(float(abs(phasor)) / (amplitude_mps * 1e3))
