@@ -3,13 +3,17 @@
 ``python -m fogwind.analysis.calibrate43 [--evals N] [--seed S]`` mutates, around the best
 point so far, the section-4.3 parameters the thesis does not give (:data:`SPACE`: the
 fiber-transmitted shaft vibration level and resonance Q, the ride-clamp unbalance, the
-theta servo bandwidth, the feedforward potentiometer gain, the machine's loop gains),
+theta servo bandwidth, the feedforward potentiometer gain, and the machine's loop gains,
+which are then written to ``machine/data/machine.toml`` for the experiments' unit),
 runs the four winding cases on the twin for each of :data:`SEEDS` and minimises the
 squared log-error of the seed-mean figures to the thesis's five winding figures, plus
-:data:`PENALTY` per thesis conclusion that does not hold and 0.1 per single-seed figure
-outside the +-25 % tolerance. The supply-unit plant, friction, limits and filters stay
+:data:`PENALTY` per thesis conclusion that does not hold, :data:`SEED_PENALTY` per
+conclusion and seed that does not, and 0.1 per single-seed figure outside the +-25 %
+tolerance. The supply-unit plant, friction, limits and filters stay
 the tension area's. It prints the best parameters and their figures; the shipped values
-are these rounded to 3 digits (``--evals 400 --seed 7``).
+are these rounded to 3 digits (``--evals 150 --seed 7``, started from the round-1 values
+with the unbalance at 0.7 N m, its phase at 180 deg and the feedforward gain at 1.2, the
+region a phase scan showed both averaged-std conclusions holding in).
 """
 
 from __future__ import annotations
@@ -21,28 +25,32 @@ import numpy as np
 
 from fogwind.analysis.averaging import block_means
 
-SPACE = {  # (section, key): (low, high, log-uniform)
-    ("winding", "vibration_std_g"): (0.05, 2.5, True),
-    ("winding", "resonance_q"): (1.0, 30.0, True),
-    ("theta_axis", "unbalance_Nm"): (0.001, 2.0, True),
-    ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, True),
-    ("theta_axis", "feedforward_gain"): (0.3, 1.5, False),
-    ("machine_loop1", "kp"): (0.05, 5.0, True),
-    ("machine_loop1", "ki"): (0.1, 50.0, True),
-    ("machine_loop1", "kd"): (1e-3, 0.3, True),
-    ("machine_loop2", "kp"): (0.2, 10.0, True),
-    ("machine_loop2", "ki"): (0.5, 100.0, True),
-    ("machine_loop2", "kd"): (1e-4, 0.5, True),
+SPACE = {  # (section, key): (low, high, how it is mutated: "log", "lin" or "wrap" (an angle))
+    ("winding", "vibration_std_g"): (0.05, 2.5, "log"),
+    ("winding", "resonance_q"): (1.0, 30.0, "log"),
+    ("theta_axis", "unbalance_Nm"): (0.001, 2.0, "log"),
+    ("theta_axis", "servo_bandwidth_hz"): (1.0, 30.0, "log"),
+    ("theta_axis", "feedforward_gain"): (0.3, 1.5, "lin"),
+    ("theta_axis", "unbalance_phase_deg"): (0.0, 360.0, "wrap"),
+    ("gains", "loop1_kp"): (0.05, 5.0, "log"),
+    ("gains", "loop1_ki"): (0.1, 50.0, "log"),
+    ("gains", "loop1_kd"): (1e-3, 0.3, "log"),
+    ("gains", "loop2_kp"): (0.2, 10.0, "log"),
+    ("gains", "loop2_ki"): (0.5, 100.0, "log"),
+    ("gains", "loop2_kd"): (1e-4, 0.5, "log"),
 }
 
 
 PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
+SEED_PENALTY = 0.05  # per conclusion and single seed that does not hold (the tests want 4 of 5)
 SEEDS = (0, 1, 2, 3, 4)  # noise realisations: averaged, and each must stay within tolerance
 
 
-def figures(cal, seeds=SEEDS, per_seed: list | None = None) -> dict[str, tuple[float, float]]:
+def figures(cal, seeds=SEEDS, per_seed: list | None = None,
+            gains: dict[str, float] | None = None) -> dict[str, tuple[float, float]]:
     """(raw std, 50 ms averaged std) in g of the four winding cases, mean over seeds
-    (``per_seed``, if given, receives each seed's figures)."""
+    (``per_seed``, if given, receives each seed's figures; ``gains``: loop gains instead
+    of the machine's, keys of :data:`fogwind.analysis.experiments43.GAIN_KEYS`)."""
     from fogwind.analysis.experiments43 import WIND_CASES, run_case
 
     m = int(round(cal.daq.block_s * cal.daq.sample_rate_hz))
@@ -50,7 +58,7 @@ def figures(cal, seeds=SEEDS, per_seed: list | None = None) -> dict[str, tuple[f
     for name in WIND_CASES:
         vals = []
         for s in seeds:
-            r = run_case(name, cal, seed_offset=s)
+            r = run_case(name, cal, seed_offset=s, gains=gains)
             if r.notes:
                 return {}
             vals.append((float(r.tension_g.std()), float(block_means(r.tension_g, m).std())))
@@ -87,33 +95,59 @@ def objective(f: dict, per_seed: list | None = None) -> float:
     err += sum(PENALTY for c in conclusions(f) if not c["holds"])
     if per_seed is not None:
         err += 0.1 * outside_tolerance(per_seed)
+        err += SEED_PENALTY * sum(not c["holds"] for fs in seed_figures(per_seed) for c in conclusions(fs))
     return err
 
 
+def seed_figures(per_seed: list) -> list[dict[str, tuple[float, float]]]:
+    """The figures of each noise seed separately (from ``figures(per_seed=...)``)."""
+    n = len(per_seed[0][1]) if per_seed else 0
+    return [{name: vals[i] for name, vals in per_seed} for i in range(n)]
+
+
+def _get(point, sec: str, key: str) -> float:
+    cal, gains = point
+    return gains[key] if sec == "gains" else getattr(getattr(cal, sec), key)
+
+
+def _set(point, sec: str, key: str, value: float) -> None:
+    cal, gains = point
+    if sec == "gains":
+        gains[key] = value
+    else:
+        setattr(getattr(cal, sec), key, value)
+
+
 def search(evals: int, seed: int):
+    """Random search from the shipped calibration and the machine's gains; returns
+    ``(score, (calibration, gains))``."""
+    from fogwind.analysis.experiments43 import machine_gains
     from fogwind.analysis.sensors import load_calibration
 
     rng = np.random.default_rng(seed)
     base = load_calibration()
-    def score_of(cal):
-        ps: list = []
-        return objective(figures(cal, per_seed=ps), ps)
 
-    best = (score_of(base), base)
+    def score_of(point):
+        ps: list = []
+        return objective(figures(point[0], per_seed=ps, gains=point[1]), ps)
+
+    start = (base, machine_gains(base))
+    best = (score_of(start), start)
     for _ in range(evals):
-        cal = best[1].model_copy(deep=True)
-        for (sec, key), (lo, hi, log) in SPACE.items():
-            part = getattr(cal, sec)
+        point = (best[1][0].model_copy(deep=True), dict(best[1][1]))
+        for (sec, key), (lo, hi, how) in SPACE.items():
             if rng.random() < 0.5:  # mutate about half the parameters around the best
-                cur = getattr(part, key)
-                if log:
+                cur = _get(point, sec, key)
+                if how == "log":
                     v = math.exp(np.clip(math.log(cur) + rng.normal(0, 0.4), math.log(lo), math.log(hi)))
+                elif how == "wrap":
+                    v = float(lo + (cur - lo + rng.normal(0, 0.15 * (hi - lo))) % (hi - lo))
                 else:
                     v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
-                setattr(part, key, v)
-        score = score_of(cal)
+                _set(point, sec, key, v)
+        score = score_of(point)
         if score < best[0]:
-            best = (score, cal)
+            best = (score, point)
     return best
 
 
@@ -122,11 +156,12 @@ def main() -> None:
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
-    score, cal = search(args.evals, args.seed)
+    score, point = search(args.evals, args.seed)
     print(f"objective {score:.4f}")
     for (sec, key) in SPACE:
-        print(f"{sec}.{key} = {getattr(getattr(cal, sec), key):.4g}")
-    for name, (raw, avg) in figures(cal).items():
+        where = "machine.toml [units.<unit>]" if sec == "gains" else f"sensors.toml [{sec}]"
+        print(f"{where} {key} = {_get(point, sec, key):.4g}")
+    for name, (raw, avg) in figures(point[0], gains=point[1]).items():
         print(f"{name:14s} raw {raw:.3f} g  avg {avg:.3f} g")
 
 
