@@ -101,7 +101,6 @@ class UnitCalibration(StrictModel):
     ride_spring_tension_g: float = Field(gt=0)
     dancer_motor_gain_g_per_cmd: float = Field(gt=0)
     dancer_motor_cogging_g: float = Field(ge=0)
-    dancer_friction_g: float = Field(ge=0)
 
     def gains(self) -> dict[str, float]:
         return {k: getattr(self, k) for k in ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")}
@@ -146,6 +145,12 @@ class RideCalibrationParams(StrictModel):
     trials: int = Field(ge=2)
     set_points_g: list[float] = Field(min_length=2)
     repeat_set_point_g: float = Field(gt=0)
+    approach: Literal["ramp", "step"] = "ramp"
+    approach_from_g: float = Field(gt=0)
+    approach_s: float = Field(gt=0)
+    approach_steps: int = Field(ge=1)
+    approach_pre_s: float = Field(gt=0)
+    settle_s: float = Field(ge=0)
     average_s: float = Field(gt=0)
     seed: int = 0
 

@@ -1,14 +1,22 @@
 """Open-loop ride tension control: calibrate the dancer motor against the load cell.
 
-Thesis 3.5: with the unit stationary, sweep dancer-motor commands (motor switched off
-before each trial), read the compensated load cell, fit tension against command; in
-RIDE_ACTIVE apply the command the fit gives for the wanted tension. The thesis's
-figures: repeatability +-0.1 g (trials at one set point), accuracy +-0.4 g over set
-points 1 g apart.
+Thesis 3.5: with the unit stationary and braked, apply dancer-motor commands, read the
+load cell, fit tension against command; in RIDE_ACTIVE apply the command the fit gives
+for the wanted tension. The thesis's figures: repeatability +-0.1 g (trials at one set
+point), accuracy +-0.4 g over set points 1 g apart.
+
+The trials run on the twin's own tension physics (:class:`RidePlant`: the compiled
+kernel by default, with the chapter-4 dancer coulomb friction of 3.5 gf), from the
+RIDE_PREP state the machine calibrates in. Every trial applies its command by the
+approach of :mod:`~fogwind.machine.ride_approach` (the same one RIDE_ACTIVE uses), so
+the braked dancer ends at the same edge of its stick band each time and the fitted
+offset carries that friction offset. The dancer motor executing a command is the
+unit's own (:func:`~fogwind.machine.dancer_motor.ideal_tension_g`: gain and cogging).
 
 The load cell is read through the channel the unit is wired to, so a unit on the
 wrong channel is calibrated with the other unit's thermal compensation (and the test
-of that case shows the accuracy it costs).
+of that case shows the accuracy it costs). Repeatability and accuracy are judged on
+the TRUE tension (what the fiber feels); the fit only ever sees the load-cell reading.
 """
 
 from __future__ import annotations
@@ -18,8 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind import units
-from fogwind.machine.dancer_motor import resting_tension_g
-from fogwind.machine.params import MachineParams, UnitCalibration
+from fogwind.machine.params import MachineParams
 
 THESIS_REPEATABILITY_G = 0.1
 THESIS_ACCURACY_G = 0.4
@@ -41,8 +48,17 @@ class RideFit:
         return {"gain_g_per_cmd": self.gain_g_per_cmd, "offset_g": self.offset_g, "rms_g": self.rms_g}
 
 
+PLANTS = ("kernel", "equilibrium")
+
+
 @dataclass
 class RideCalibrationReport:
+    """Fit, trials and (optionally) the ride load-cell residual study of one calibration.
+
+    ``*_values_g``: true resting tension of each trial; ``*_load_cell_g``: the averaged
+    load-cell reading of the same trial (through the unit's channel) [g].
+    """
+
     unit: str
     channel: str
     fit: RideFit
@@ -51,7 +67,11 @@ class RideCalibrationReport:
     set_points_g: list[float]
     accuracy_values_g: list[float]
     residuals: list[dict] = field(default_factory=list)
-    plant: str = "static"
+    plant: str = "kernel"
+    approach: str = "ramp"
+    repeat_load_cell_g: list[float] = field(default_factory=list)
+    accuracy_load_cell_g: list[float] = field(default_factory=list)
+    duration_s: float = 0.0
 
     @property
     def repeatability_g(self) -> float:
@@ -69,19 +89,24 @@ class RideCalibrationReport:
             "unit": self.unit,
             "channel": self.channel,
             "plant": self.plant,
+            "approach": self.approach,
+            "duration_s": self.duration_s,
             "fit": self.fit.to_json(),
             "repeatability": {"set_point_g": self.repeat_set_point_g, "values_g": self.repeat_values_g,
+                              "load_cell_g": self.repeat_load_cell_g,
                               "plus_minus_g": self.repeatability_g,
                               "std_g": float(np.std(self.repeat_values_g)),
                               "thesis_plus_minus_g": THESIS_REPEATABILITY_G},
             "accuracy": {"set_points_g": self.set_points_g, "measured_g": self.accuracy_values_g,
+                         "load_cell_g": self.accuracy_load_cell_g,
                          "errors_g": [m - s for m, s in zip(self.accuracy_values_g, self.set_points_g)],
                          "max_abs_error_g": self.accuracy_g, "thesis_plus_minus_g": THESIS_ACCURACY_G},
             "residuals": self.residuals,
         }
 
     def render_text(self) -> str:
-        lines = [f"ride calibration of unit {self.unit} (channel {self.channel}, {self.plant} plant)",
+        lines = [f"ride calibration of unit {self.unit} (channel {self.channel}, {self.plant} plant, "
+                 f"{self.approach} approach, {self.duration_s:.0f} s)",
                  f"  fit: tension = {self.fit.gain_g_per_cmd:.4f} g/cmd * command + {self.fit.offset_g:+.4f} g"
                  f" (rms {self.fit.rms_g:.3f} g)",
                  f"  repeatability at {self.repeat_set_point_g:g} g over {len(self.repeat_values_g)} trials: "
@@ -94,67 +119,74 @@ class RideCalibrationReport:
         return "\n".join(lines)
 
 
-class StationaryRideUnit:
-    """A braked, stationary unit in the ride clamp as the calibration sees it.
+class RidePlant:
+    """A stationary unit in the ride clamp, on the twin's tension physics.
 
-    ``cal`` is the unit's own physics; ``channel_cal`` the calibration of the channel it
-    is wired to (its thermal compensation is the one applied to the reading).
+    ``plant``: the tension model (``"kernel"``: the compiled kernel with the chapter-4
+    dancer friction, as the twin runs by default; ``"equilibrium"``: the twin's
+    friction-free dry-run model). ``cal`` is the unit's own physics (its dancer motor,
+    its load-cell offset), ``channel_cal`` the calibration of the channel it is wired to
+    (gains, and the thermal compensation applied to the reading). The unit starts as
+    the twin leaves it in RIDE (on the 20 g spring probe, braked) and is brought to
+    RIDE_PREP by the twin's own phases.
     """
 
-    def __init__(self, cal: UnitCalibration, channel_cal: UnitCalibration, temp_c: float, ref_c: float,
-                 rng: np.random.Generator, samples: int):
-        self.cal, self.channel_cal = cal, channel_cal
+    def __init__(self, params: MachineParams, unit: str, channel: str, rng: np.random.Generator,
+                 plant: str = "kernel"):
+        from fogwind.machine.tension_link import make_tension_model, state_phases
+        from fogwind.machine.tension_states import TensionState
+
+        if plant not in PLANTS:
+            raise ValueError(f"unknown plant {plant!r} ({', '.join(PLANTS)})")
+        self.params = params
+        self.cal, self.channel_cal = params.units[unit], params.units[channel]
+        self.rc = params.ride_calibration
         self.rng = rng
-        self.samples = samples
-        self.comp_error_g = cal.load_cell_offset_at(temp_c, ref_c) - channel_cal.load_cell_offset_at(temp_c, ref_c)
+        w = params.wiring
+        self.comp_error_g = (self.cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
+                             - self.channel_cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c))
+        t = params.tension
+        self.model = make_tension_model(t, units.gf_to_n(self.cal.ride_spring_tension_g), kind=plant,
+                                        seed=int(rng.integers(1 << 31)))
+        self.model.configure(self.channel_cal.gains(), units.gf_to_n(self.comp_error_g))
+        self.elapsed_s = 0.0
+        self.settings = None
+        for state in (TensionState.RIDE, TensionState.RIDE_PREP):
+            self.run(state_phases(state, self.channel_cal, t))
 
-    def trial(self, command: float) -> tuple[float, float]:
-        """Motor off, then on at ``command``: (true resting tension, averaged reading) [g]."""
-        true = resting_tension_g(self.cal, command, self.rng)
-        noise = self.rng.normal(0.0, LOAD_CELL_NOISE_G, self.samples).mean()
-        return true, true + self.comp_error_g + noise
-
-
-class KernelRideUnit(StationaryRideUnit):
-    """The same trials run through the compiled tension kernel (``--plant kernel``).
-
-    The unit is first brought to RIDE_PREP (balanced lowering, then the brake); each
-    trial drops the dancer motor to its OFF bias for 1 s (the thesis switched it off;
-    fully off would slacken the counterbalanced dancer's fiber), applies the force the
-    dancer motor makes for ``command`` (:func:`~fogwind.machine.dancer_motor.ideal_tension_g`,
-    times two at the pulley), waits 1.5 s and averages the load cell over ``average_s``.
-    The kernel's own coulomb friction decides where the dancer sticks.
-    """
-
-    def __init__(self, cal, channel_cal, temp_c, ref_c, rng, samples, sample_rate_hz):
-        super().__init__(cal, channel_cal, temp_c, ref_c, rng, samples)
-        from fogwind.machine.tension_link import KernelTension, UnitSettings, _balanced_lowering
-
-        self.UnitSettings = UnitSettings
-        self.model = KernelTension(units.gf_to_n(6.0), seed=int(rng.integers(1 << 31)))
-        self.model.configure(channel_cal.gains(), units.gf_to_n(self.comp_error_g))
-        self.n_avg = int(round(samples / sample_rate_hz / self.model.dt))
-        lower = _balanced_lowering(units.gf_to_n(6.0))
-        self._hold(lower, 2.0)
-        self._hold(UnitSettings(brake=True, dancer_bias_N=lower.dancer_bias_N), 0.5)
-
-    def _hold(self, settings, seconds: float):
+    def _hold(self, settings, seconds: float, decimation: int = 1):
         n = int(round(seconds / self.model.dt))
-        return self.model.advance(settings, np.zeros(n), 1)
+        self.elapsed_s += n * self.model.dt
+        return self.model.advance(settings, np.zeros(n), decimation)
+
+    def run(self, phases) -> None:
+        """Run every phase but the last (as the twin does), then stay in the last one."""
+        from fogwind.machine.tension_link import expand_phase
+
+        for phase in phases[:-1]:
+            hold = self.model.holding_commands(True if self.settings is None else self.settings.brake)
+            for ph in expand_phase(phase, hold, self.model.dancer_m()):
+                self.settings = ph.settings
+                self._hold(ph.settings, ph.duration_s)
+        self.settings = phases[-1].settings
 
     def trial(self, command: float) -> tuple[float, float]:
+        """Apply ``command`` by the configured approach; (true resting tension, averaged
+        load-cell reading) [g] over ``average_s`` after ``settle_s``."""
         from fogwind.machine.dancer_motor import ideal_tension_g
+        from fogwind.machine.ride_approach import ride_active_phases
 
-        self._hold(self.UnitSettings(brake=True, dancer_bias_N=units.gf_to_n(self.cal.off_dancer_bias_g)), 1.0)
-        hold = self.UnitSettings(brake=True, dancer_bias_N=2.0 * units.gf_to_n(ideal_tension_g(self.cal, command)))
-        self._hold(hold, 1.5)
-        blk = self.model.advance(hold, np.zeros(self.n_avg), 1)
-        true = float(units.n_to_gf(np.mean(blk.trace_N)))
-        noise = self.rng.normal(0.0, LOAD_CELL_NOISE_G, self.samples).mean()
-        return true, true + self.comp_error_g + noise
+        self.run(ride_active_phases(ideal_tension_g(self.cal, command), self.rc,
+                                    self.channel_cal.off_dancer_bias_g / 2.0))
+        self._hold(self.settings, self.rc.settle_s)
+        blk = self._hold(self.settings, self.rc.average_s, decimation=2)   # 500 Hz, as the DAQ
+        true = units.n_to_gf(blk.trace_N)
+        reading = true + self.comp_error_g + self.rng.normal(0.0, LOAD_CELL_NOISE_G, true.shape[0])
+        return float(np.mean(true)), float(np.mean(reading))
 
 
 def fit_line(commands, tensions_g) -> RideFit:
+    """Least-squares line ``tension = gain * command + offset`` [g]."""
     c = np.asarray(commands, float)
     t = np.asarray(tensions_g, float)
     gain, offset = np.polyfit(c, t, 1)
@@ -164,33 +196,28 @@ def fit_line(commands, tensions_g) -> RideFit:
 
 def calibrate_ride(params: MachineParams, unit: str, channel: str | None = None, *,
                    seed: int | None = None, with_residuals: bool = True,
-                   plant: str = "static") -> RideCalibrationReport:
+                   plant: str = "kernel", approach: str | None = None) -> RideCalibrationReport:
     """Run the open-loop ride calibration of ``unit`` wired to ``channel`` (default: its own).
 
-    ``plant``: ``"static"`` (the stationary dancer-motor model of
-    :mod:`~fogwind.machine.dancer_motor`) or ``"kernel"`` (the trials on the compiled
-    tension kernel, with its chapter-4 coulomb friction). Accuracy is judged on the
-    TRUE tension the open-loop command produces (what the fiber feels); the fit itself
-    only ever sees the load-cell reading.
+    Sweep ``[ride_calibration] commands`` and fit the load cell; then ``trials`` trials
+    at ``repeat_set_point_g`` (repeatability) and one per ``set_points_g`` (accuracy),
+    each with the command the fit gives. ``plant``: see :class:`RidePlant`;
+    ``approach``: overrides ``[ride_calibration] approach`` (``"ramp"``, ``"step"``).
     """
     from fogwind.machine.ride import residual_study
 
     channel = channel or unit
+    if approach is not None:
+        params = params.model_copy(update={"ride_calibration": params.ride_calibration.model_copy(
+            update={"approach": approach})})
     rc = params.ride_calibration
     rng = np.random.default_rng(rc.seed if seed is None else seed)
-    samples = max(1, int(rc.average_s * params.ride_load_cell.sample_rate_hz))
-    args = (params.units[unit], params.units[channel], params.wiring.ambient_temp_c,
-            params.wiring.reference_temp_c, rng, samples)
-    if plant == "static":
-        su = StationaryRideUnit(*args)
-    elif plant == "kernel":
-        su = KernelRideUnit(*args, params.ride_load_cell.sample_rate_hz)
-    else:
-        raise ValueError(f"unknown plant {plant!r} (static, kernel)")
+    su = RidePlant(params, unit, channel, rng, plant)
     readings = [su.trial(c)[1] for c in rc.commands]
     fit = fit_line(rc.commands, readings)
-    repeat = [su.trial(fit.command_for(rc.repeat_set_point_g))[0] for _ in range(rc.trials)]
-    accuracy = [su.trial(fit.command_for(t))[0] for t in rc.set_points_g]
+    repeat = [su.trial(fit.command_for(rc.repeat_set_point_g)) for _ in range(rc.trials)]
+    accuracy = [su.trial(fit.command_for(t)) for t in rc.set_points_g]
     residuals = residual_study(params.ride_load_cell, seed=rc.seed) if with_residuals else []
-    return RideCalibrationReport(unit, channel, fit, rc.repeat_set_point_g, repeat, list(rc.set_points_g),
-                                 accuracy, residuals, plant)
+    return RideCalibrationReport(unit, channel, fit, rc.repeat_set_point_g, [r[0] for r in repeat],
+                                 list(rc.set_points_g), [a[0] for a in accuracy], residuals, plant, rc.approach,
+                                 [r[1] for r in repeat], [a[1] for a in accuracy], su.elapsed_s)

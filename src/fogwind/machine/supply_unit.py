@@ -66,7 +66,7 @@ class SupplyUnit:
             ride_g = self.open_loop_tension_g(channel_cal)
         return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
                             ride_command_g=ride_g, feedforward=self.feedforward,
-                            held_bias_N=self.settings.dancer_bias_N)
+                            held_bias_N=self.settings.dancer_bias_N, ride_approach=self.params.ride_calibration)
 
     def configure_channel(self, channel_cal: UnitCalibration) -> None:
         """Run the loops with ``channel_cal``'s gains (plus overrides) and thermal compensation."""

@@ -81,7 +81,7 @@ class Phase:
 
 def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams,
                  *, set_tension_g: float | None = None, ride_command_g: float | None = None,
-                 feedforward: bool = False, held_bias_N: float = 0.0) -> list[Phase]:
+                 feedforward: bool = False, held_bias_N: float = 0.0, ride_approach=None) -> list[Phase]:
     """Kernel settings that realise ``state`` with the calibration ``cal`` of a channel.
 
     ``cal`` is the calibration of the CONTROL CHANNEL the unit is wired to (its own on a
@@ -89,7 +89,9 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
     calibrated open-loop dancer tension command of RIDE_ACTIVE (default: the ride set
     tension). ``held_bias_N`` is the dancer bias in force before the change: OFF keeps
     it if it is above the small OFF bias (dropping it with the brake on would let the
-    spring probe pull the dancer into its top stop).
+    spring probe pull the dancer into its top stop). ``ride_approach``: the
+    ``[ride_calibration]`` parameters, how RIDE_ACTIVE applies its command
+    (:func:`~fogwind.machine.ride_approach.ride_active_phases`; None: a plain step).
     """
     g = units.gf_to_n
     off_bias = g(cal.off_dancer_bias_g)
@@ -121,6 +123,10 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         return [Phase(lower, settle, ramp=True), Phase(servo, settle),
                 Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_ACTIVE:
+        if ride_approach is not None:
+            from fogwind.machine.ride_approach import ride_active_phases
+
+            return ride_active_phases(units.n_to_gf(ride_set), ride_approach, cal.off_dancer_bias_g / 2.0)
         hold = UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set)
         return [Phase(hold, settle), Phase(hold, None)]
     raise ValueError(state)  # pragma: no cover

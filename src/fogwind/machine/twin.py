@@ -604,11 +604,9 @@ class Twin:
         if u.state != S.RIDE_PREP:
             self._refuse(action, f"unit {unit} is in {u.state.value}; the calibration starts from RIDE_PREP")
         rep = calibrate_ride(self.p, unit, self.channel_of(unit), seed=int(self.rng.integers(1 << 31)),
-                             with_residuals=False)
+                             with_residuals=False, plant=u.model.snapshot()["model"])   # the unit's own physics
         u.ride_fit = rep.fit
-        rc = self.p.ride_calibration
-        trials = len(rc.commands) + rc.trials + len(rc.set_points_g)
-        self._advance(np.zeros(_n(trials * (rc.average_s + self.p.tension.settle_s), self.dt)), label=action)
+        self._advance(np.zeros(_n(rep.duration_s, self.dt)), label=action)
         out = rep.to_json()
         self._emit("ride_calibration", unit=unit, fit=out["fit"],
                    repeatability_g=rep.repeatability_g, accuracy_g=rep.accuracy_g)
