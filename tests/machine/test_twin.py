@@ -128,13 +128,36 @@ def test_disabling_a_drive_loses_its_homing(ready):
     assert ready.sink.of_kind("drive")[0]["homed"] is False
 
 
-def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, park):
-    park(ready, "A", 1, ride_active=False)
+def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, do_swap):
+    """Calibrated in RIDE_PREP on the unit's own physics (the kernel, with its dancer
+    friction), RIDE_ACTIVE enters by the same approach and holds each asked tension
+    to the thesis's +-0.4 g, stationary and riding on the spinning shaft."""
+    do_swap(ready, "A", 1, "B", 2)           # B pays out, A rides on clamp 1
+    ready.set_tension_state("A", "RIDE")
     ready.set_tension_state("A", "RIDE_PREP")
+    t0 = ready.time_s
     out = ready.calibrate_ride("A")
-    assert out["channel"] == "A" and out["fit"]["gain_g_per_cmd"] > 0
+    assert out["channel"] == "A" and out["plant"] == "kernel" and out["fit"]["gain_g_per_cmd"] > 0
+    assert ready.time_s - t0 == pytest.approx(out["duration_s"], abs=0.01)   # the machine time it took
     assert ready.units["A"].ride_fit is not None
-    ready.set_tension_state("A", "RIDE_ACTIVE")
-    t = ready.status()["units"]["A"]["tension_g"]
-    # the kernel's dancer friction (3.8 gf) decides where inside +-1.9 g it sticks
-    assert abs(t - params.tension.ride_tension_g) < 2.0
+    for ride_g in (4.5, 6.0, 9.0):
+        ready.set_ride_tension("A", ride_g)      # before RIDE_PREP, which lowers the dancer at it
+        ready.set_tension_state("A", "RIDE")
+        ready.set_tension_state("A", "RIDE_PREP")
+        ready.set_tension_state("A", "RIDE_ACTIVE")
+        assert abs(ready.status()["units"]["A"]["tension_g"] - ride_g) <= 0.4
+    sig = []
+    ready.signal_sink = sig.append
+    ready.spin(60)
+    ready.dwell(3.0)
+    ready.stop_shaft()
+    true_a = np.concatenate([s["tension_A_g"] for s in sig])
+    assert np.abs(true_a - 9.0).max() <= 0.4
+
+
+def test_uncalibrated_ride_active_carries_the_friction_offset(ready, params, park):
+    """Without a calibration the nominal command leaves the dancer's friction offset
+    (about +F_c / 2 = 1.75 g on the kernel) in the held tension."""
+    park(ready, "A", 1)
+    assert ready.units["A"].ride_fit is None
+    assert ready.status()["units"]["A"]["tension_g"] - params.tension.ride_tension_g > 1.0

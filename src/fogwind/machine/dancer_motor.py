@@ -1,19 +1,17 @@
-"""The dancer motor of a stationary, braked supply unit: command -> resting tension.
+"""The dancer motor of a supply unit: open-loop command -> force, as tension.
 
-With the brake on and the counterbalanced dancer free, the fiber tension at rest is
-half the dancer-motor force. The twin's motor is not ideal: its tension per command
-unit is ``dancer_motor_gain_g_per_cmd``, it has a cogging ripple of
-``dancer_motor_cogging_g`` (period 1.3 command units) that a linear calibration cannot
-follow, and coulomb friction: coming from rest with the motor just switched on (as in
-the thesis's trials) the dancer sticks somewhere in the band
-``[ideal - dancer_friction_g, ideal]``, a different place each trial.
+The ride calibration commands the dancer motor in command units. The twin's motor is
+not ideal: its tension per command unit is ``dancer_motor_gain_g_per_cmd`` and it has a
+command-dependent ripple of ``dancer_motor_cogging_g`` (period 1.3 command units) that a
+linear calibration cannot follow. Both are the twin's constants (not thesis values),
+different per unit. The value returned is the tension-equivalent of the motor force
+(force / 2: the dancer pulley carries both fiber segments); where the braked dancer
+then comes to rest, coulomb friction included, is the tension model's business.
 """
 
 from __future__ import annotations
 
 import math
-
-import numpy as np
 
 from fogwind.machine.params import UnitCalibration
 
@@ -21,11 +19,6 @@ COGGING_PERIOD_CMD = 1.3
 
 
 def ideal_tension_g(cal: UnitCalibration, command: float) -> float:
-    """Friction-free resting tension for ``command`` [g]."""
+    """Tension-equivalent of the dancer-motor force for ``command`` [g] (friction-free rest)."""
     return (cal.dancer_motor_gain_g_per_cmd * command
             + cal.dancer_motor_cogging_g * math.sin(2.0 * math.pi * command / COGGING_PERIOD_CMD))
-
-
-def resting_tension_g(cal: UnitCalibration, command: float, rng: np.random.Generator) -> float:
-    """Tension one trial ends at after the motor is switched on with ``command`` [g]."""
-    return ideal_tension_g(cal, command) - cal.dancer_friction_g * float(rng.uniform(0.0, 1.0))

@@ -145,6 +145,7 @@ class RideCalibrationParams(StrictModel):
     trials: int = Field(ge=2)
     set_points_g: list[float] = Field(min_length=2)
     repeat_set_point_g: float = Field(gt=0)
+    prep_tension_g: float = Field(gt=0)
     approach: Literal["ramp", "step"] = "ramp"
     approach_from_g: float = Field(gt=0)
     approach_s: float = Field(gt=0)

@@ -9,7 +9,7 @@ lets the dancer overshoot and stick at a place that changes with the step size, 
 calibration fitted on steps cannot be inverted to better than the band.
 
 A real machine's answer is to approach every set point the same way. Here: the
-command is first raised ``from_g`` (tension) ABOVE the target, held, then brought
+command is first ramped up to ``from_g`` (tension) ABOVE the target, then brought
 down to the target along a decelerating ramp ``target + from_g (1 - s)^2`` in
 ``steps`` stairs over ``duration_s``. The dancer breaks away on the way down (``from_g``
 must exceed the band width ``F_c`` in tension) and creeps at the friction edge, so it
@@ -30,12 +30,12 @@ from fogwind.machine.tension_link import Phase, UnitSettings
 APPROACH_KINDS = ("ramp", "step")
 
 
-def approach_phases(target_g: float, *, kind: str = "ramp", from_g: float = 5.0, duration_s: float = 3.0,
+def approach_phases(target_g: float, *, kind: str = "ramp", from_g: float = 4.0, duration_s: float = 3.0,
                     steps: int = 30, pre_s: float = 0.5, start_g: float | None = None) -> list[Phase]:
     """Braked phases that bring the dancer-motor command to the tension ``target_g`` [g].
 
-    ``kind="ramp"``: hold ``target_g + from_g`` for ``pre_s``, then the decelerating
-    ramp down to ``target_g`` (``steps`` stairs over ``duration_s``). ``kind="step"``:
+    ``kind="ramp"``: ramp up (from where the unit is) to ``target_g + from_g`` over
+    ``pre_s``, then the decelerating ramp down to ``target_g`` (``steps`` stairs over ``duration_s``). ``kind="step"``:
     the motor dropped to ``start_g`` (the OFF bias, as tension) for ``pre_s``, then the
     command stepped to ``target_g`` and held ``duration_s``. The last phase holds the
     target indefinitely (``duration_s=None``).
@@ -48,7 +48,8 @@ def approach_phases(target_g: float, *, kind: str = "ramp", from_g: float = 5.0,
         return [hold(low, pre_s), hold(target_g, duration_s), hold(target_g, None)]
     if kind != "ramp":
         raise ValueError(f"unknown approach {kind!r} ({', '.join(APPROACH_KINDS)})")
-    phases = [hold(target_g + from_g, pre_s)]
+    top = hold(target_g + from_g, pre_s)
+    phases = [Phase(top.settings, pre_s, ramp=True)]   # a ramp up, not a step: no overshoot into the stop
     for k in range(1, steps + 1):
         s = k / steps
         phases.append(hold(target_g + from_g * (1.0 - s) ** 2, duration_s / steps))

@@ -128,7 +128,7 @@ class RidePlant:
     its load-cell offset), ``channel_cal`` the calibration of the channel it is wired to
     (gains, and the thermal compensation applied to the reading). The unit starts as
     the twin leaves it in RIDE (on the 20 g spring probe, braked) and is brought to
-    RIDE_PREP by the twin's own phases.
+    RIDE_PREP by the twin's own phases, at ``[ride_calibration] prep_tension_g``.
     """
 
     def __init__(self, params: MachineParams, unit: str, channel: str, rng: np.random.Generator,
@@ -150,14 +150,21 @@ class RidePlant:
                                         seed=int(rng.integers(1 << 31)))
         self.model.configure(self.channel_cal.gains(), units.gf_to_n(self.comp_error_g))
         self.elapsed_s = 0.0
+        self.dancer_extent_m = 0.0   # largest |dancer position| in the trials [m] (off the end stops)
         self.settings = None
-        for state in (TensionState.RIDE, TensionState.RIDE_PREP):
-            self.run(state_phases(state, self.channel_cal, t))
+        self.run(state_phases(TensionState.RIDE, self.channel_cal, t))
+        # RIDE_PREP at prep_tension_g fixes the braked loop length with the dancer
+        # horizontal there: the trials' dancer travel is centred on the swept range
+        self.run(state_phases(TensionState.RIDE_PREP, self.channel_cal, t, ride_command_g=self.rc.prep_tension_g))
+        self.dancer_extent_m = 0.0
 
     def _hold(self, settings, seconds: float, decimation: int = 1):
         n = int(round(seconds / self.model.dt))
         self.elapsed_s += n * self.model.dt
-        return self.model.advance(settings, np.zeros(n), decimation)
+        blk = self.model.advance(settings, np.zeros(n), decimation)
+        if blk.dancer_trace_m.shape[0]:
+            self.dancer_extent_m = max(self.dancer_extent_m, float(np.abs(blk.dancer_trace_m).max()))
+        return blk
 
     def run(self, phases) -> None:
         """Run every phase but the last (as the twin does), then stay in the last one."""

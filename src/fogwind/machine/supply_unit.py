@@ -62,6 +62,8 @@ class SupplyUnit:
     def phases(self, state: TensionState, channel_cal: UnitCalibration) -> list[Phase]:
         """Entry and hold phases of ``state`` run through the channel calibration ``channel_cal``."""
         ride_g = None
+        if state == TensionState.RIDE_PREP:      # the dancer horizontal at the ride tension: the
+            ride_g = self.ride_tension_g         # braked dancer's travel is centred on it
         if state == TensionState.RIDE_ACTIVE:
             ride_g = self.open_loop_tension_g(channel_cal)
         return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
