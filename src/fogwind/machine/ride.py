@@ -4,13 +4,24 @@ While a unit rides on the shaft the guide-wheel assembly sitting on the load cel
 adds its weight component and its centripetal load to the reading (Fig. 3.4). The
 twin's reading, in gram-force, added to the true fiber tension::
 
-    m (cos theta - 1) + c w^2 + k w cos(theta + pi/4) + r(w) sin(2 theta + 0.6) + noise
+    m (cos theta - 1) + c w^2 + k w cos(theta + pi/4)      (modelled: thesis eq. 5 terms)
+    + r(w) sin(2 theta + 0.6) + noise                     (calibrated: what eq. 5 leaves)
 
-with ``theta`` the unit's orientation (0 upright) [rad], ``w`` its rotation rate [dps],
-``r(w) = ripple_g (|w| / 100 dps)^ripple_exponent`` the part no compensation term models
-(wheel eccentricity and misalignment) and white noise of ``noise_std_g``. Eq. 4
-removes the first two terms, eq. 5 also the third. The ripple and noise constants are
-the twin's calibration, set so the residuals match Fig. 3.5 / 3.6.
+with ``theta`` the unit's orientation (0 upright) [rad], ``w`` its rotation rate [dps].
+
+What is modelled and what is calibrated
+---------------------------------------
+* ``m = 30.6 g``, ``c = 6.57e-5 g/dps^2``, ``k = 0.007 g/dps``: the thesis's constants,
+  used both in the twin's load and in the compensation. So eq. 4 removes the first
+  two terms exactly and eq. 5 all three (``tests/machine/test_ride.py`` proves it to
+  float precision, and that eq. 5's residual variance is eq. 4's minus exactly the
+  variance of the k-term, ``(k w)^2 / 2``, whatever the rest is).
+* ``r(w) = ripple_g (|w| / 100 dps)^ripple_exponent`` (wheel eccentricity,
+  misalignment; zero at rest) and white noise of ``noise_std_g``: NOT from the thesis.
+  ``ripple_g`` and ``ripple_exponent`` were chosen so the eq. 4 residual peaks come out
+  near Fig. 3.5's +-2.5 g at 60 dps and +-5 g at 270 dps. Those two figures are
+  therefore calibration targets, not predictions; the eq. 5 peaks (which the thesis
+  only calls "less") follow from the model once that calibration is made.
 """
 
 from __future__ import annotations
