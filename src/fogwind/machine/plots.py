@@ -32,6 +32,8 @@ def plot_ride_calibration(report, params: MachineParams, path: Path) -> Path:
     sp = np.asarray(report.set_points_g)
     ax[1].plot(sp, report.accuracy_values_g, "o", label="open loop")
     ax[1].plot(sp, sp, "k-", lw=0.8, label="desired")
+    for s in (-0.4, 0.4):
+        ax[1].plot(sp, sp + s, "r--", lw=0.8, label="thesis +-0.4 g" if s > 0 else None)
     ax[1].set(xlabel="desired tension [g]", ylabel="tension [g]", title=f"accuracy max error {report.accuracy_g:.3f} g")
     ax[1].legend()
     rp = params.ride_load_cell
@@ -44,6 +46,8 @@ def plot_ride_calibration(report, params: MachineParams, path: Path) -> Path:
         ax[2].plot(units.rad_to_deg(th) % 360, reading - compensation_eq5(th, w, rp), ",", label=f"eq. 5, {w:g} dps")
     ax[2].set(xlabel="orientation [deg]", ylabel="residual [g]", title="ride load cell, no fiber")
     ax[2].legend(markerscale=20, fontsize=7)
+    fig.suptitle(f"ride calibration, unit {report.unit} (channel {report.channel}, {report.plant} plant, "
+                 f"{report.approach} approach)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
