@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from fogwind.machine import sequences
@@ -56,3 +57,21 @@ def do_swap():
 def park():
     """``park(twin, unit, clamp, ride_active=False)``: the carried unit onto a ride clamp."""
     return sequences.park
+
+
+def spin_record(tw: Twin, speed_dps: float, seconds: float) -> dict:
+    """Spin the shaft at ``speed_dps``, dwell ``seconds``, stop; the 500 Hz signals
+    (``signal_sink`` keys) of all that, concatenated."""
+    sig = []
+    tw.signal_sink = sig.append
+    tw.spin(speed_dps)
+    tw.dwell(seconds)
+    tw.stop_shaft()
+    tw.signal_sink = None
+    return {k: np.concatenate([s[k] for s in sig]) for k in sig[0]}
+
+
+@pytest.fixture
+def spin_signals():
+    """``spin_signals(twin, speed_dps, seconds)``: see :func:`spin_record`."""
+    return spin_record

@@ -41,19 +41,12 @@ def test_residuals_like_the_thesis(params):
     assert fast["eq4_peak_g"] - fast["eq5_peak_g"] > slow["eq4_peak_g"] - slow["eq5_peak_g"]
 
 
-def test_riding_unit_reading_is_compensated_on_the_twin(ready):
+def test_riding_unit_reading_is_compensated_on_the_twin(ready, spin_signals):
     """While the shaft spins, the riding unit's load cell reads the true tension plus the
     eq. 5 residual; the orientation term (61 g swing) is gone."""
-    sig = []
-    ready.signal_sink = sig.append
-    ready.spin(60)
-    ready.dwell(6.0)
-    ready.stop_shaft()
-    true_b = np.concatenate([s["tension_B_g"] for s in sig])
-    read_b = np.concatenate([s["load_cell_B_g"] for s in sig])
-    w = np.concatenate([s["shaft_dps"] for s in sig])
-    steady = w > 59.9
-    err = read_b[steady] - true_b[steady]
+    sig = spin_signals(ready, 60, 6.0)
+    steady = sig["shaft_dps"] > 59.9
+    err = sig["load_cell_B_g"][steady] - sig["tension_B_g"][steady]
     assert np.abs(err).max() < 3.0 and np.abs(err).max() > 0.5
 
 

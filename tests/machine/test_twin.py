@@ -128,7 +128,7 @@ def test_disabling_a_drive_loses_its_homing(ready):
     assert ready.sink.of_kind("drive")[0]["homed"] is False
 
 
-def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, do_swap):
+def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, do_swap, spin_signals):
     """Calibrated in RIDE_PREP on the unit's own physics (the kernel, with its dancer
     friction), RIDE_ACTIVE enters by the same approach and holds each asked tension
     to the thesis's +-0.4 g, stationary and riding on the spinning shaft."""
@@ -146,13 +146,8 @@ def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, do_swap):
         ready.set_tension_state("A", "RIDE_PREP")
         ready.set_tension_state("A", "RIDE_ACTIVE")
         assert abs(ready.status()["units"]["A"]["tension_g"] - ride_g) <= 0.4
-    sig = []
-    ready.signal_sink = sig.append
-    ready.spin(60)
-    ready.dwell(3.0)
-    ready.stop_shaft()
-    true_a = np.concatenate([s["tension_A_g"] for s in sig])
-    assert np.abs(true_a - 9.0).max() <= 0.4
+    sig = spin_signals(ready, 60, 3.0)
+    assert np.abs(sig["tension_A_g"] - 9.0).max() <= 0.4
 
 
 def test_uncalibrated_ride_active_carries_the_friction_offset(ready, params, park):

@@ -30,7 +30,7 @@ from fogwind.machine.tension_link import Phase, UnitSettings
 APPROACH_KINDS = ("ramp", "step")
 
 
-def approach_phases(target_g: float, *, kind: str = "ramp", from_g: float = 4.0, duration_s: float = 3.0,
+def approach_phases(target_g: float, *, kind: str = "ramp", from_g: float = 4.0, duration_s: float = 1.5,
                     steps: int = 30, pre_s: float = 0.5, start_g: float | None = None) -> list[Phase]:
     """Braked phases that bring the dancer-motor command to the tension ``target_g`` [g].
 
