@@ -140,7 +140,7 @@ def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, do_swap, 
     assert out["channel"] == "A" and out["plant"] == "kernel" and out["fit"]["gain_g_per_cmd"] > 0
     assert ready.time_s - t0 == pytest.approx(out["duration_s"], abs=0.01)   # the machine time it took
     assert ready.units["A"].ride_fit is not None
-    for ride_g in (4.5, 6.0, 9.0):
+    for ride_g in (4.0, 14.0, 20.0, 9.0):
         ready.set_ride_tension("A", ride_g)      # before RIDE_PREP, which lowers the dancer at it
         ready.set_tension_state("A", "RIDE")
         ready.set_tension_state("A", "RIDE_PREP")
