@@ -136,3 +136,9 @@ def test_cli_text_and_bad_input(cli, tmp_path):
     assert res.code == 2 and "--plant must be kernel or equilibrium" in res.err
     res = cli("calibrate", "ride", "--approach", "dither")
     assert res.code == 2 and "--approach must be ramp or step" in res.err
+    from fogwind.machine.params import default_machine_path
+
+    toml = tmp_path / "dither.toml"
+    toml.write_text(default_machine_path().read_text().replace('approach = "ramp"', 'approach = "dither"'))
+    res = cli("calibrate", "ride", "--machine", toml)
+    assert res.code == 2 and "ride_calibration.approach" in res.err and "Traceback" not in res.err
