@@ -62,11 +62,13 @@ class SupplyUnit:
     def phases(self, state: TensionState, channel_cal: UnitCalibration) -> list[Phase]:
         """Entry and hold phases of ``state`` run through the channel calibration ``channel_cal``."""
         ride_g = None
+        if state == TensionState.RIDE_PREP:      # the dancer horizontal at the ride tension: the
+            ride_g = self.ride_tension_g         # braked dancer's travel is centred on it
         if state == TensionState.RIDE_ACTIVE:
             ride_g = self.open_loop_tension_g(channel_cal)
         return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
                             ride_command_g=ride_g, feedforward=self.feedforward,
-                            held_bias_N=self.settings.dancer_bias_N)
+                            held_bias_N=self.settings.dancer_bias_N, ride_approach=self.params.ride_calibration)
 
     def configure_channel(self, channel_cal: UnitCalibration) -> None:
         """Run the loops with ``channel_cal``'s gains (plus overrides) and thermal compensation."""
