@@ -124,3 +124,24 @@ def test_accepted_moves_never_interfere_on_a_5x_finer_path(params, snapshot_of, 
             world = tw.shape.boxes(pose, with_unit=tw.carried_unit() is not None)
             assert not any(obb_overlap(p, o) for p in world for o in obstacles), (mv, s)
         assert len(world) == len(parts)
+
+
+def test_lowering_set_tension_while_winding_fast_is_refused(params, snapshot_of):
+    """Found by the property test above: a 6 -> 4 g set-point step while winding at 71 dps
+    rang the spool-side segment down to 0.4 g; the machine refuses a set-tension change
+    while the active unit pays out on a turning shaft, and nothing changes."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from conftest import make_ready
+
+    tw = make_ready(params)
+    tw.spin(71.0)
+    active = tw.active_unit()
+    before = snapshot_of(tw)
+    with pytest.raises(Refusal, match="shaft is turning and unit"):
+        tw.set_tension(active, 4.0)
+    assert snapshot_of(tw) == before
+    tw.stop_shaft()
+    tw.set_tension(active, 4.0)  # at rest the same value is fine

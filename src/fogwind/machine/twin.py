@@ -455,6 +455,10 @@ class Twin:
         action = f"set tension {unit} {tension_g:g} g"
         u = self._unit(action, unit)
         self._check_tension_value(action, tension_g)
+        if self.shaft.turning and self.active_unit() == unit and tension_g != u.set_tension_g:
+            # a set-point step while winding rings through the spool-side segment (a 6 -> 4 g
+            # step at 71 dps dipped it to 0.4 g): change it at rest
+            self._refuse(action, f"the shaft is turning and unit {unit} pays out (stop_shaft first, then set the tension)")
         u.set_tension_g = float(tension_g)
         if u.state == S.ACTIVE:
             self._settings_update(unit)
@@ -652,14 +656,15 @@ class Twin:
 
         plant, _ = chapter4_calibration()
         u = self.units[self.active_unit()]
+        set_g = u.set_tension_g
         f_p = self.shaft.coil_radius * units.dps_to_rads(speed_dps)
-        t1 = u.set_tension_g - units.n_to_gf(plant.B_rd * f_p / plant.r_d**2)
+        t1 = set_g - units.n_to_gf(plant.B_rd * f_p / plant.r_d**2)
         floor = self.p.tension.min_tension_g + PULLEY_DRAG_MARGIN_G
         if t1 < floor:
-            v_max = units.gf_to_n(u.set_tension_g - floor) * plant.r_d**2 / plant.B_rd / self.shaft.coil_radius
+            v_max = units.gf_to_n(set_g - floor) * plant.r_d**2 / plant.B_rd / self.shaft.coil_radius
             self._refuse(action, f"the spool-side fiber would be left with {t1:.1f} g (dancer-pulley drag at "
                                  f"{units.m_to_mm(f_p):.0f} mm/s), under its {floor:g} g floor; at "
-                                 f"{u.set_tension_g:g} g wind slower than {units.rads_to_dps(v_max):.0f} dps")
+                                 f"{set_g:g} g wind slower than {units.rads_to_dps(v_max):.0f} dps")
 
     def wind(self, turns: float, speed_dps: float, accel_dps2: float | None = None, pitch_mm: float = 0.0,
              slow_zone: tuple[float, float, float] | None = None) -> None:
