@@ -72,6 +72,10 @@ def pid_step(kp: float, ki: float, kd: float, tf: float, umin: float, umax: floa
     """
     e = setpoint - measurement
     d = (tf * deriv - kd * (measurement - y_prev)) / (tf + dt)
+    if abs(d) < 1e-200:
+        # a decaying filter state (quantized measurement at rest) would otherwise sink
+        # into subnormal floats, which cost ~100 cycles per operation on x86
+        d = 0.0
     v = offset + kp * e + integ + d
     u = v
     if u > umax:

@@ -107,7 +107,14 @@ C_T_LIMIT = 21  # divergence: tension above this [N]
 C_WS_LIMIT = 22  # divergence: supply spool faster than this [rad/s]
 C_X_LIMIT = 23  # divergence: dancer beyond its end stops by more than this [m]
 C_DECIM = 24  # output decimation: one row every this many steps
-N_CTRL = 25
+# exact affine step of the plant where it is linear (see affine_step_tables): the step
+# length and the plant parameters the tables were built for, then the two tables
+C_AFF_H = 25  # step length of the tables [s] (0: no tables)
+C_AFF_P = 26  # the N_AFF_PARAMS linear-plant parameters the tables were built from
+N_AFF_PARAMS = 10  # P_JS .. P_K2 (plant.P_* indices 0-9)
+C_AFF = C_AFF_P + N_AFF_PARAMS  # tables: [mode (free/slip, stick)][row 8][8 state + 4 input]
+N_AFF_COLS = 12
+N_CTRL = C_AFF + 2 * 8 * N_AFF_COLS
 
 # --- settings (flags) layout --------------------------------------------------------------
 F_LOOP1 = 0  # 1: loop 1 (dancer position -> supply torque) on
@@ -136,6 +143,9 @@ _ROOT_ITERATIONS = 30  # Illinois iterations locating one event
 _ROOT_TOL = 1e-7  # event time tolerance, fraction of the substep
 # stick/slip switches: landing 1e-4 of a substep off leaves a velocity of ~1e-7 m/s to zero
 _ROOT_TOL_FRICTION = 1e-4
+# stick/slip switches located on the RK4 step's cubic Hermite interpolant to this fraction
+# of the substep (its O(h^4) interpolation error is far below it)
+_HERMITE_TOL = 1e-6
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -269,6 +279,46 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
+def _hermite_root(y0, y1, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
+    """Fraction of the step ``h`` (from ``y0`` to ``y1``) just past the first fall of the
+    friction event function to zero, located on the step's cubic Hermite interpolant.
+
+    ``g0 > 0 >= g1`` are the event values at the step ends. Illinois iteration on the
+    interpolant to ``_HERMITE_TOL`` of the step; returns the upper bracket end.
+    """
+    f0 = _deriv(y0, e_s, e_d, f_p, brake, fmode, q)[0]
+    f1 = _deriv(y1, e_s, e_d, f_p, brake, fmode, q)[0]
+    lo, glo, hi, ghi = 0.0, g0, 1.0, g1
+    side = 0
+    for _ in range(_ROOT_ITERATIONS):
+        if hi - lo < _HERMITE_TOL or glo == ghi:
+            break
+        th = lo + glo / (glo - ghi) * (hi - lo)
+        t2 = th * th
+        t3 = t2 * th
+        a0 = 2.0 * t3 - 3.0 * t2 + 1.0
+        a1 = 1.0 - a0
+        b0 = (t3 - 2.0 * t2 + th) * h
+        b1 = (t3 - t2) * h
+        ym = (a0 * y0[0] + a1 * y1[0] + b0 * f0[0] + b1 * f1[0], a0 * y0[1] + a1 * y1[1] + b0 * f0[1] + b1 * f1[1],
+              a0 * y0[2] + a1 * y1[2] + b0 * f0[2] + b1 * f1[2], a0 * y0[3] + a1 * y1[3] + b0 * f0[3] + b1 * f1[3],
+              a0 * y0[4] + a1 * y1[4] + b0 * f0[4] + b1 * f1[4], a0 * y0[5] + a1 * y1[5] + b0 * f0[5] + b1 * f1[5],
+              a0 * y0[6] + a1 * y1[6] + b0 * f0[6] + b1 * f1[6], a0 * y0[7] + a1 * y1[7] + b0 * f0[7] + b1 * f1[7])
+        gm = _events(ym, e_d, fmode, q)[FRICTION_EVENT]
+        if _crossed(g0, gm, FRICTION_EVENT):
+            hi, ghi = th, gm
+            if side == 1:
+                glo *= 0.5
+            side = 1
+        else:
+            lo, glo = th, gm
+            if side == -1:
+                ghi *= 0.5
+            side = -1
+    return hi
+
+
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
     """Advance ``y`` by ``h_total``, splitting the substep at each event it contains.
 
@@ -296,7 +346,20 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
         tland = theta * remaining
         side = 0
         tol = (_ROOT_TOL_FRICTION if first == FRICTION_EVENT else _ROOT_TOL) * h_total
-        for _ in range(_ROOT_ITERATIONS):
+        if first == FRICTION_EVENT:
+            # locate the stick/slip switch on the cubic Hermite interpolant of the trial
+            # step (no RK4 re-integration per iterate); accept it if one RK4 step to just
+            # past the root confirms the crossing, else fall back to the RK4 iteration
+            th = _hermite_root(y, y1, ga[first], gb[first], remaining, e_s, e_d, f_p, brake, fmode, q)
+            t_try = th * remaining
+            y_try = _rk4(y, t_try, e_s, e_d, f_p, brake, fmode, q)
+            g_try = _events(y_try, e_d, fmode, q)[first]
+            if _crossed(g0, g_try, first):
+                hi, ghi, yhi = t_try, g_try, y_try
+                if th < 1.0:
+                    lo = max(0.0, t_try - _HERMITE_TOL * h_total)
+                tland = hi
+        for _ in range(_ROOT_ITERATIONS if hi > lo + tol else 0):
             ym = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
             gm = _events(ym, e_d, fmode, q)[first]
             if _crossed(g0, gm, first):
@@ -330,6 +393,34 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             return y, fmode
         y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
         gb = _events(y1, e_d, fmode, q)
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _affine_row(c, base, y, u0, u1, u2, u3):
+    return (c[base] * y[0] + c[base + 1] * y[1] + c[base + 2] * y[2] + c[base + 3] * y[3]
+            + c[base + 4] * y[4] + c[base + 5] * y[5] + c[base + 6] * y[6] + c[base + 7] * y[7]
+            + c[base + 8] * u0 + c[base + 9] * u1 + c[base + 10] * u2 + c[base + 11] * u3)
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _affine_step(c, mode, y, u0, u1, u2, u3):
+    """``Phi y + Gamma u`` with the tables of ``mode`` (0: free or slipping, 1: stuck)."""
+    b = C_AFF + mode * 8 * N_AFF_COLS
+    return (_affine_row(c, b, y, u0, u1, u2, u3), _affine_row(c, b + N_AFF_COLS, y, u0, u1, u2, u3),
+            _affine_row(c, b + 2 * N_AFF_COLS, y, u0, u1, u2, u3), _affine_row(c, b + 3 * N_AFF_COLS, y, u0, u1, u2, u3),
+            _affine_row(c, b + 4 * N_AFF_COLS, y, u0, u1, u2, u3), _affine_row(c, b + 5 * N_AFF_COLS, y, u0, u1, u2, u3),
+            _affine_row(c, b + 6 * N_AFF_COLS, y, u0, u1, u2, u3), _affine_row(c, b + 7 * N_AFF_COLS, y, u0, u1, u2, u3))
+
+
+@njit(cache=True, error_model="numpy", fastmath=FAST)
+def _affine_tables_valid(c, p):
+    """The tables in ``c`` were built for this plant and this step length."""
+    if not c[C_AFF_H] > 0.0 or c[C_NSUB] != 1.0 or c[C_AFF_H] != c[C_DT]:
+        return False
+    for i in range(N_AFF_PARAMS):
+        if c[C_AFF_P + i] != p[i]:
+            return False
+    return True
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -373,6 +464,12 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     bias_s, bias_d = flags[F_BIAS_S], flags[F_BIAS_D]
     fc = q[pl.P_FC]
     probe_on = q[pl.P_KPROBE] + q[pl.P_FPROBE] > 0.0
+    # exact affine step: both segments taut, dancer strictly inside its free travel (no
+    # stop, no probe contact), brake off, one plant step per period, friction mode known
+    affine = _affine_tables_valid(c, p) and brake == 0.0
+    x_lo = max(q[pl.P_XMIN], q[pl.P_XPROBE]) if probe_on else q[pl.P_XMIN]
+    x_hi = q[pl.P_XMAX]
+    ga_stale = True
     y = (x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7])
     fmode = int(x[K_FMODE])
     i1, d1, yp1, init1 = x[K_PID1 + ctl.PS_I], x[K_PID1 + ctl.PS_D], x[K_PID1 + ctl.PS_YPREV], x[K_PID1 + ctl.PS_INIT]
@@ -442,11 +539,28 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             m = nsub * CONTACT_SUBSTEPS
         else:
             m = nsub
-        hm = dt / m
-        if k == 0 or fmode == pl.FRICTION_STICK or brake > 0.0:
-            ga = _events(y, e_d, fmode, q)  # the stick margin depends on the new command
-        for _ in range(m):
-            y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
+        done = False
+        if (affine and m == 1 and y[K_XK1] > 0.0 and y[K_XK2] > 0.0 and y[K_XD] > x_lo and y[K_XD] < x_hi
+                and (fc <= 0.0 or fmode != pl.FRICTION_KARNOPP)):
+            stuck = fc > 0.0 and fmode == pl.FRICTION_STICK
+            u3 = -q[pl.P_WEIGHT] - (fmode * fc if (fc > 0.0 and not stuck) else 0.0)
+            yn = _affine_step(c, 1 if stuck else 0, y, e_s, e_d, f_p[k], u3)
+            done = yn[K_XK1] > 0.0 and yn[K_XK2] > 0.0 and yn[K_XD] > x_lo and yn[K_XD] < x_hi
+            if done and fc > 0.0:  # no stick/slip switch inside the step
+                if stuck:
+                    done = abs(pl.dancer_applied_force(yn, e_d, q)) <= fc
+                else:
+                    done = fmode * yn[K_PLD] > 0.0
+            if done:
+                y = yn
+                ga_stale = True
+        if not done:
+            hm = dt / m
+            if ga_stale or fmode == pl.FRICTION_STICK or brake > 0.0:
+                ga = _events(y, e_d, fmode, q)  # the stick margin depends on the new command
+            for _ in range(m):
+                y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
+            ga_stale = False
         step += 1
         # divergence detection
         bad = not np.isfinite(y[0] + y[1] + y[2] + y[3] + y[4] + y[5] + y[6] + y[7])  # NaN/inf propagate
@@ -498,7 +612,45 @@ def controller_array(cfg: "ctl.ControllerConfig", params: "pl.PlantParams", *, s
     c[C_WS_LIMIT] = spool_speed_limit_radps
     c[C_X_LIMIT] = overtravel_limit_m
     c[C_DECIM] = decimation
+    if substeps == 1:
+        c[C_AFF_H] = cfg.dt
+        c[C_AFF_P:C_AFF_P + N_AFF_PARAMS] = params.to_array()[:N_AFF_PARAMS]
+        c[C_AFF:] = affine_step_tables(params, cfg.dt).ravel()
     return c
+
+
+def affine_step_tables(params: "pl.PlantParams", h: float) -> np.ndarray:
+    """Exact step of the plant where it is affine, for held inputs: ``(2, 8, 12)``.
+
+    Where both fiber segments are taut, the dancer is in its free travel and the friction
+    mode does not change, the integrated state ``y = [plant x (6), fiber paid out, fiber
+    wound on]`` obeys ``y' = A y + B u`` with ``u = [E_s, E_d, F_p, F_const]`` (``F_const``:
+    the constant dancer force, ``-W - s F_c`` while slipping in direction ``s``). Table
+    ``[mode]`` is ``[Phi | Gamma]`` with ``Phi = expm(A h)``, ``Gamma = int_0^h expm(A t) dt B``
+    (mode 0: free or slipping; mode 1: stuck, the dancer-arm momentum held at zero).
+    """
+    from scipy.linalg import expm
+
+    a6, b6, _, _ = pl.linear_matrices(params, with_position=True)
+    tables = np.zeros((2, 8, N_AFF_COLS))
+    for mode in (0, 1):
+        a = np.zeros((8, 8))
+        a[:6, :6] = a6
+        a[K_LPAID, K_PRS] = params.r_s / params.J_s
+        b = np.zeros((8, 4))
+        b[:6, :3] = b6
+        b[K_PLD, 3] = 1.0
+        b[K_LWOUND, 2] = 1.0
+        if mode == 1:
+            a[:, K_PLD] = 0.0
+            a[K_PLD, :] = 0.0
+            b[K_PLD, :] = 0.0
+        m = np.zeros((12, 12))
+        m[:8, :8] = a
+        m[:8, 8:] = b
+        e = expm(m * h)
+        tables[mode] = e[:8, :]
+    return tables
 
 
 def settings_array(*, loop1: bool = True, loop2: bool = True, brake: bool = False, supply_bias_Nm: float = 0.0,
