@@ -186,8 +186,7 @@ _rk4_inline = njit(inline="always", error_model="numpy", fastmath=FAST)(_rk4_ste
 _rk4 = njit(cache=True, error_model="numpy", fastmath=FAST)(_rk4_step)
 
 
-@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def _events(y, e_d, fmode, q):
+def _event_functions(y, e_d, fmode, q):
     """Event functions: a sign change inside a step marks a kink to land on."""
     if q[pl.P_FC] <= 0.0:
         g5 = 1.0
@@ -205,6 +204,11 @@ def _events(y, e_d, fmode, q):
         g7 = 1.0
     return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
             y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7)
+
+
+# inlined on the common path, called (compiled once) on the rare event paths
+_events = njit(inline="always", error_model="numpy", fastmath=FAST)(_event_functions)
+_events_call = njit(cache=True, error_model="numpy", fastmath=FAST)(_event_functions)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -259,7 +263,7 @@ def _first_event(ga, gb):
     return first, theta
 
 
-@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+@njit(cache=True, error_model="numpy", fastmath=FAST)
 def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     """Advance ``y`` by ``h_total``; returns ``(y, friction_mode, events at the new y)``.
 
@@ -270,7 +274,7 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > q[pl.P_FC]:
         fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
         ga = _events(y, e_d, fmode, q)
-    y1 = _rk4_inline(y, h_total, e_s, e_d, f_p, brake, fmode, q)
+    y1 = _rk4(y, h_total, e_s, e_d, f_p, brake, fmode, q)
     gb = _events(y1, e_d, fmode, q)
     if _first_event(ga, gb)[0] < 0:
         return y1, fmode, gb
@@ -304,7 +308,7 @@ def _hermite_root(y0, y1, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
               a0 * y0[2] + a1 * y1[2] + b0 * f0[2] + b1 * f1[2], a0 * y0[3] + a1 * y1[3] + b0 * f0[3] + b1 * f1[3],
               a0 * y0[4] + a1 * y1[4] + b0 * f0[4] + b1 * f1[4], a0 * y0[5] + a1 * y1[5] + b0 * f0[5] + b1 * f1[5],
               a0 * y0[6] + a1 * y1[6] + b0 * f0[6] + b1 * f1[6], a0 * y0[7] + a1 * y1[7] + b0 * f0[7] + b1 * f1[7])
-        gm = _events(ym, e_d, fmode, q)[FRICTION_EVENT]
+        gm = _events_call(ym, e_d, fmode, q)[FRICTION_EVENT]
         if _crossed(g0, gm, FRICTION_EVENT):
             hi, ghi = th, gm
             if side == 1:
@@ -336,9 +340,9 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             # just broke away but the force falls back at once: it stays stuck
             fmode = pl.FRICTION_STICK
             splits += 1
-            ga = _events(y, e_d, fmode, q)
+            ga = _events_call(y, e_d, fmode, q)
             y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
-            gb = _events(y1, e_d, fmode, q)
+            gb = _events_call(y1, e_d, fmode, q)
             continue
         # Illinois regula falsi on [0, remaining] for the earliest event function
         lo, glo = 0.0, g0
@@ -353,7 +357,7 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             th = _hermite_root(y, y1, ga[first], gb[first], remaining, e_s, e_d, f_p, brake, fmode, q)
             t_try = th * remaining
             y_try = _rk4(y, t_try, e_s, e_d, f_p, brake, fmode, q)
-            g_try = _events(y_try, e_d, fmode, q)[first]
+            g_try = _events_call(y_try, e_d, fmode, q)[first]
             if _crossed(g0, g_try, first):
                 hi, ghi, yhi = t_try, g_try, y_try
                 if th < 1.0:
@@ -361,7 +365,7 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
                 tland = hi
         for _ in range(_ROOT_ITERATIONS if hi > lo + tol else 0):
             ym = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
-            gm = _events(ym, e_d, fmode, q)[first]
+            gm = _events_call(ym, e_d, fmode, q)[first]
             if _crossed(g0, gm, first):
                 hi, ghi, yhi = tland, gm, ym
                 if side == 1:
@@ -388,11 +392,11 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             # slip reached zero velocity, or a stuck dancer's force exceeded the level
             y = _stopped(y)
             fmode = _friction_mode_at_rest(y, e_d, q)
-        ga = _events(y, e_d, fmode, q)
+        ga = _events_call(y, e_d, fmode, q)
         if remaining < 1e-12 * h_total:
             return y, fmode
         y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
-        gb = _events(y1, e_d, fmode, q)
+        gb = _events_call(y1, e_d, fmode, q)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -557,7 +561,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         if not done:
             hm = dt / m
             if ga_stale or fmode == pl.FRICTION_STICK or brake > 0.0:
-                ga = _events(y, e_d, fmode, q)  # the stick margin depends on the new command
+                ga = _events_call(y, e_d, fmode, q)  # the stick margin depends on the new command
             for _ in range(m):
                 y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
             ga_stale = False
