@@ -399,6 +399,32 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
         gb = _events_call(y1, e_d, fmode, q)
 
 
+@njit(cache=True, error_model="numpy", fastmath=FAST)
+def _affine_friction_split(y, yn, g0, g1, h, e_s, e_d, f_p, fmode, q):
+    """Advance ``y`` by ``h`` when the exact affine step ``y -> yn`` crosses a stick/slip
+    switch (friction event ``g0 > 0 >= g1``) and nothing else.
+
+    The switch is located on the step's cubic Hermite interpolant and landed on with one
+    RK4 step; the rest of the step goes through :func:`_advance` in the new mode.
+    Returns ``(y, friction_mode, ok)``; ``ok`` is False (nothing advanced) when the RK4
+    landing does not confirm the crossing (the caller then takes the general path).
+    """
+    if g0 <= 0.0:
+        return y, fmode, False
+    th = _hermite_root(y, yn, g0, g1, h, e_s, e_d, f_p, 0.0, fmode, q)
+    t_land = th * h
+    y_land = _rk4(y, t_land, e_s, e_d, f_p, 0.0, fmode, q)
+    if _crossed(g0, _events_call(y_land, e_d, fmode, q)[FRICTION_EVENT], FRICTION_EVENT):
+        y_land = _stopped(y_land)
+        fmode = _friction_mode_at_rest(y_land, e_d, q)
+        remaining = h - t_land
+        if remaining > 1e-12 * h:
+            ga = _events_call(y_land, e_d, fmode, q)
+            y_land, fmode, _ = _advance(y_land, ga, remaining, e_s, e_d, f_p, 0.0, fmode, q)
+        return y_land, fmode, True
+    return y, fmode, False
+
+
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _affine_row(c, base, y, u0, u1, u2, u3):
     return (c[base] * y[0] + c[base + 1] * y[1] + c[base + 2] * y[2] + c[base + 3] * y[3]
@@ -551,10 +577,12 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             yn = _affine_step(c, 1 if stuck else 0, y, e_s, e_d, f_p[k], u3)
             done = yn[K_XK1] > 0.0 and yn[K_XK2] > 0.0 and yn[K_XD] > x_lo and yn[K_XD] < x_hi
             if done and fc > 0.0:  # no stick/slip switch inside the step
-                if stuck:
-                    done = abs(pl.dancer_applied_force(yn, e_d, q)) <= fc
-                else:
-                    done = fmode * yn[K_PLD] > 0.0
+                g_end = fc - abs(pl.dancer_applied_force(yn, e_d, q)) if stuck else fmode * yn[K_PLD]
+                if g_end <= 0.0:
+                    # a stick/slip switch inside an otherwise linear step: locate it on the
+                    # exact step (no trial RK4), then RK4 with events for the rest
+                    g_start = fc - abs(pl.dancer_applied_force(y, e_d, q)) if stuck else fmode * y[K_PLD]
+                    yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, f_p[k], fmode, q)
             if done:
                 y = yn
                 ga_stale = True
