@@ -13,7 +13,7 @@ All figures come from this one run on this machine:
 * batch: 10,000 ten-second scenarios (100 x 100 grid of loop gains) in a fresh process,
   wall time from process start (imports and numba compilation included) with an empty
   numba cache (cold) and again with the cache filled (warm).
-* memory: a simulated 4-hour constant-speed wind (friction and noise on) in a fresh
+* memory: a simulated 4-hour wind of the same slow-zone scenario (friction and noise on) in a fresh
   process, streamed in blocks: per block the inputs are generated, the kernel runs, the
   tension is folded into running metrics and kept only as 50 ms averages; peak RSS and
   peak traced allocations are reported.
@@ -51,12 +51,12 @@ def _median_wall(fn, repeats: int, clock=time.perf_counter) -> tuple[float, list
 
 def measure_kernel(horizon_s: float, repeats: int) -> dict:
     from fogwind.tension import kernel as kn
-    from fogwind.tension.batch import scenario_arrays
+    from fogwind.tension.simulate import kernel_inputs
     from fogwind.tension.simulate import load_scenario
 
     sc = load_scenario(SCENARIO).model_copy(update={"duration": horizon_s})
     t0 = time.perf_counter()
-    k = scenario_arrays(sc)
+    k = kernel_inputs(sc)
     inputs_s = time.perf_counter() - t0
     n = len(k.f_p)
     out = kn.output_buffer(n, int(k.c[kn.C_DECIM]))
@@ -86,12 +86,12 @@ def measure_peers(t_start: float, window_s: float, repeats: int, which: tuple[st
     from fogwind import units
     from fogwind.tension import kernel as kn
     from fogwind.tension import reference
-    from fogwind.tension.batch import scenario_arrays
+    from fogwind.tension.simulate import kernel_inputs
     from fogwind.tension.plant import N_STATES
     from fogwind.tension.simulate import load_scenario
 
     sc = load_scenario(SCENARIO).model_copy(update={"duration": t_start + window_s})
-    k = scenario_arrays(sc)
+    k = kernel_inputs(sc)
     plant = sc.effective_plant()
     dt = float(k.c[kn.C_DT])
     k0, m = int(round(t_start / dt)), int(round(window_s / dt))
@@ -168,16 +168,17 @@ def child_longrun(hours: float, block_s: float) -> None:
 
     from fogwind import units
     from fogwind.tension import kernel as kn
-    from fogwind.tension.batch import N_METRICS, fold_rows, new_accumulator, scenario_arrays
+    from fogwind.tension.batch import N_METRICS, fold_rows, new_accumulator
+    from fogwind.tension.simulate import kernel_inputs
     from fogwind.tension.simulate import load_scenario
 
-    sc = load_scenario("constant_noise").model_copy(update={"friction": True, "duration": block_s})
-    first = scenario_arrays(sc)  # block 0: rest, acceleration, then constant speed
+    from fogwind.tension.control import fiber_acceleration_from_profile
+
+    sc = load_scenario(SCENARIO).model_copy(update={"duration": block_s})
+    assert sc.controller.feedforward.source == "profile"
+    first = kernel_inputs(sc)  # plant, controller, settings and initial state
     dt = float(first.c[kn.C_DT])
     nb = int(round(block_s / dt))
-    speed = sc.profile.fiber_speed(2 * nb, dt)
-    assert np.all(speed[nb:] == speed[-1]), "profile not constant after the first block"
-    v_wind = float(speed[-1])
     decim = int(first.c[kn.C_DECIM])
     out = kn.output_buffer(nb, decim)
     kn.step_closed_loop(first.x0.copy(), first.p, first.c, first.flags, first.f_p[:10], first.ff[:10],
@@ -192,14 +193,15 @@ def child_longrun(hours: float, block_s: float) -> None:
     averages = np.empty(n_blocks * (nb // (decim * avg_rows)) + 1)
     n_avg = 0
     gen_s = 0.0
+    state = (0.0, 0.0)  # the slow-zone profile, resumed block by block from its own sample
     for b in range(n_blocks):
         g0 = time.perf_counter()
-        if b == 0:
-            f_p, ff, noise = first.f_p, first.ff, first.noise
-        else:
-            f_p = np.full(nb, v_wind)
-            ff = np.zeros(nb)
-            noise = sc.noise.model_copy(update={"seed": sc.noise.seed + b}).samples(nb, dt)
+        theta, omega = sc.profile.angular_speed(nb + 1, dt, start_step=b * nb, start=state)
+        state = (theta[nb], omega[nb])
+        speed = omega * sc.profile.winding_radius_m
+        f_p = speed[:nb]
+        ff = fiber_acceleration_from_profile(speed, dt)[:nb]  # the last one looks into the next block
+        noise = first.noise if b == 0 else sc.noise.model_copy(update={"seed": sc.noise.seed + b}).samples(nb, dt)
         gen_s += time.perf_counter() - g0
         rows, div = kn.step_closed_loop(x, first.p, first.c, first.flags, f_p, ff, noise, out)
         if div >= 0:
@@ -256,7 +258,8 @@ def measure_batch(n_side: int) -> dict:
 def measure_memory(hours: float, block_s: float) -> dict:
     res, wall = _child(["--child-longrun", str(hours), str(block_s)])
     res["process_wall_s"] = wall
-    res["scenario"] = "constant_noise with friction (constant wind speed), streamed"
+    res["scenario"] = (f"{SCENARIO} (slow zone every revolution, friction, noise), streamed: the profile "
+                       "resumed block by block (bitwise equal to one long profile), noise reseeded per block")
     return res
 
 

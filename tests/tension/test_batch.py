@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from fogwind.errors import DivergenceError, InputError
 from fogwind.tension import batch
-from fogwind.tension.simulate import load_scenario, run_scenario
+from fogwind.tension.simulate import kernel_inputs, load_scenario, run_scenario
 
 
 def short(name: str, seconds: float = 3.0):
@@ -150,7 +150,7 @@ def test_broadcast_inputs_do_not_trigger_a_second_kernel_compile():
     """run_batch copies read-only/broadcast inputs so the kernel keeps one signature."""
     from fogwind.tension import kernel as kn
 
-    k = batch.scenario_arrays(short("constant", 0.2))
+    k = kernel_inputs(short("constant", 0.2))
     ro = [np.broadcast_to(a, a.shape) for a in (k.x0, k.p, k.c, k.flags, k.f_p, k.ff, k.noise)]
     assert not ro[1].flags.writeable
     kn.step_closed_loop(k.x0.copy(), k.p, k.c, k.flags, k.f_p, k.ff, k.noise, kn.output_buffer(len(k.f_p), 1))

@@ -75,3 +75,22 @@ def test_quantization_steps():
     assert s.daq_lsb_N() == pytest.approx(2 * units.gf_to_n(100.0) / 65536)
     assert s.encoder_lsb_m(0.034925) == pytest.approx(2 * np.pi * 0.034925 / 8000)
     assert SensorModel(daq_bits=0, encoder_counts_per_rev=0).daq_lsb_N() == 0.0
+
+
+@pytest.mark.parametrize("block", [1, 997, 4000])
+def test_slow_zone_profile_resumes_block_by_block_exactly(block):
+    """Blocks resumed from their own last sample reproduce the one-shot profile bitwise."""
+    prof = SpeedProfile(slow_zone=True, jog_zone_deg=29.0, winding_radius_m=0.0127)
+    n = 12_000
+    theta, omega = prof.angular_speed(n, DT)
+    parts_t, parts_w = [], []
+    k0, state = 0, (0.0, 0.0)
+    while k0 < n:
+        m = min(block, n - k0)
+        th, w = prof.angular_speed(m + 1, DT, start_step=k0, start=state)
+        parts_t.append(th[:m])
+        parts_w.append(w[:m])
+        k0, state = k0 + m, (th[m], w[m])
+    assert np.array_equal(np.concatenate(parts_t), theta)
+    assert np.array_equal(np.concatenate(parts_w), omega)
+    assert omega.max() > 1.5 and omega[-3000:].min() < 0.6  # it did wind and slow down

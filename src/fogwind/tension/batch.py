@@ -36,6 +36,7 @@ from numba import njit
 
 from fogwind import units
 from fogwind.tension import kernel as kn
+from fogwind.tension.simulate import KernelInputs, kernel_inputs
 
 METRIC_NAMES = ("mean_g", "std_g", "peak_deviation_g", "settling_time_s", "diverged_at_s")
 M_MEAN, M_STD, M_PEAK, M_SETTLE, M_DIVERGED = range(5)
@@ -285,47 +286,6 @@ GRID_KEYS_ALLOWED = ("controller.loop1.", "controller.loop2.", "controller.gain1
                      "controller.feedforward.gain", "plant.")
 
 
-@dataclass
-class KernelInputs:
-    """Everything one kernel run of a scenario needs (SI arrays, see kernel docs)."""
-
-    x0: np.ndarray
-    p: np.ndarray
-    c: np.ndarray
-    flags: np.ndarray
-    f_p: np.ndarray
-    ff: np.ndarray
-    noise: np.ndarray
-    tension_N: float
-    band_N: float
-    motion_start_s: float
-
-
-def scenario_arrays(sc, *, shared: KernelInputs | None = None) -> KernelInputs:
-    """Kernel arrays of a :class:`fogwind.tension.simulate.Scenario`, built as
-    :func:`fogwind.tension.simulate.run_scenario` builds them.
-
-    With ``shared`` the per-step inputs (``flags, f_p, ff, noise``) are taken from it and
-    only the plant, controller and initial state are rebuilt (a grid point).
-    """
-    from fogwind.tension.simulate import feedforward_signal
-
-    plant = sc.effective_plant()
-    c = kn.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(),
-                            daq_range_N=sc.sensors.daq_range_N(),
-                            encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length),
-                            decimation=sc.decimation)
-    x0 = kn.initial_state(plant, sc.tension, 0.0, gain1=sc.controller.gain1)
-    if shared is None:
-        n, dt = sc.n_steps, sc.controller.dt
-        f_p = sc.profile.fiber_speed(n, dt)
-        flags = kn.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
-        shared = KernelInputs(x0, plant.to_array(), c, flags, f_p, feedforward_signal(sc, f_p),
-                              sc.noise.samples(n, dt), sc.tension, sc.settle_band, sc.profile.rest_s)
-    return KernelInputs(x0, plant.to_array(), c, shared.flags, shared.f_p, shared.ff, shared.noise,
-                        shared.tension_N, shared.band_N, shared.motion_start_s)
-
-
 def expand_grid(axes: dict[str, list[float]]) -> list[dict[str, float]]:
     """All combinations of the axis values (floats), the last axis varying fastest."""
     import itertools
@@ -378,7 +338,7 @@ def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
 
     _check_axes(axes, source)
     labels = expand_grid(axes)
-    shared = scenario_arrays(base)
+    shared = kernel_inputs(base)
     m = len(labels)
     x0 = np.empty((m, kn.N_KSTATE))
     p = np.empty((m, shared.p.shape[0]))
@@ -391,7 +351,7 @@ def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
             top, rest = key.split(".", 1)
             changed[top] = _with_value(changed.get(top, dumps[top]), rest, value, f"{source}: grid.{key}")
         update = {top: validate(models[top], data, f"{source} grid point {label}") for top, data in changed.items()}
-        k = scenario_arrays(base.model_copy(update=update), shared=shared)
+        k = kernel_inputs(base.model_copy(update=update), shared=shared)
         x0[i], p[i], c[i] = k.x0, k.p, k.c
     return labels, x0, p, c, shared
 

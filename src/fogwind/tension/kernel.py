@@ -647,8 +647,16 @@ def controller_array(cfg: "ctl.ControllerConfig", params: "pl.PlantParams", *, s
     if substeps == 1:
         c[C_AFF_H] = cfg.dt
         c[C_AFF_P:C_AFF_P + N_AFF_PARAMS] = params.to_array()[:N_AFF_PARAMS]
-        c[C_AFF:] = affine_step_tables(params, cfg.dt).ravel()
+        key = (cfg.dt, *c[C_AFF_P:C_AFF_P + N_AFF_PARAMS])
+        if key not in _TABLE_CACHE:  # a gain grid shares one plant: one expm for all points
+            if len(_TABLE_CACHE) > 256:
+                _TABLE_CACHE.clear()
+            _TABLE_CACHE[key] = affine_step_tables(params, cfg.dt).ravel()
+        c[C_AFF:] = _TABLE_CACHE[key]
     return c
+
+
+_TABLE_CACHE: dict[tuple, np.ndarray] = {}
 
 
 def affine_step_tables(params: "pl.PlantParams", h: float) -> np.ndarray:

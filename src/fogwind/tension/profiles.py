@@ -40,16 +40,23 @@ class SpeedProfile(StrictModel):
             raise ValueError(f"slow_speed_dps ({self.slow_speed_dps}) must not exceed speed_dps ({self.speed_dps})")
         return self
 
-    def angular_speed(self, n_steps: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    def angular_speed(self, n_steps: int, dt: float, *, start_step: int = 0,
+                      start: tuple[float, float] = (0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
         """``(theta [rad], omega [rad/s])`` at the ``n_steps`` control instants ``k dt``.
 
         The speed command is rate limited to the acceleration limit; before a jog zone
         it follows the braking curve ``sqrt(w_slow^2 + 2 a d)`` (``d`` the angle left to
         the zone) so the zone is entered at the slow speed.
+
+        Resumable block by block: the profile's state at an instant is its own sample, so
+        ``start_step=k0, start=(theta[k0], omega[k0])`` continues a run at step ``k0``
+        with exactly the samples the one-shot run has there (generate one sample more per
+        block and resume from it).
         """
         return _angular_profile(n_steps, dt, self.rest_s, units.deg_to_rad(self.accel_dps2),
                                 units.dps_to_rads(self.speed_dps), self.slow_zone, units.dps_to_rads(self.slow_speed_dps),
-                                units.deg_to_rad(self.jog_start_deg) % (2 * math.pi), units.deg_to_rad(self.jog_zone_deg))
+                                units.deg_to_rad(self.jog_start_deg) % (2 * math.pi), units.deg_to_rad(self.jog_zone_deg),
+                                start_step, float(start[0]), float(start[1]))
 
     def fiber_speed(self, n_steps: int, dt: float) -> np.ndarray:
         """Product fiber velocity ``F_p`` [m/s] at the control instants (ZOH per period)."""
@@ -70,15 +77,17 @@ def theta_command(theta: np.ndarray, omega: np.ndarray, dt: float, axis_inertia:
 
 
 @njit(cache=True)
-def _angular_profile(n_steps, dt, rest_s, a, w_wind, slow_zone, w_slow, start, width):
-    """Compiled loop of :meth:`SpeedProfile.angular_speed` (angles in rad, speeds in rad/s)."""
+def _angular_profile(n_steps, dt, rest_s, a, w_wind, slow_zone, w_slow, start, width, k0, th0, w0):
+    """Compiled loop of :meth:`SpeedProfile.angular_speed` (angles in rad, speeds in rad/s),
+    from step ``k0`` at angle ``th0`` and speed ``w0``."""
     theta = np.zeros(n_steps)
     omega = np.zeros(n_steps)
-    th, w = 0.0, 0.0
+    th, w = th0, w0
     dw = a * dt
     two_pi = 2.0 * math.pi
-    for k in range(n_steps):
-        theta[k], omega[k] = th, w
+    for i in range(n_steps):
+        k = k0 + i
+        theta[i], omega[i] = th, w
         if k * dt < rest_s:
             target = 0.0
         elif slow_zone:

@@ -202,23 +202,58 @@ def feedforward_signal(sc: Scenario, f_p: np.ndarray) -> np.ndarray:
     return fiber_acceleration_from_theta_command(u, sc.theta_axis.inertia_kgm2, sc.profile.winding_radius_m)
 
 
+@dataclass
+class KernelInputs:
+    """Everything one kernel run of a scenario needs (float64 SI arrays, see
+    :mod:`fogwind.tension.kernel`): initial state ``x0``, plant ``p``, controller ``c``,
+    settings ``flags``, per-step inputs ``f_p, ff, noise``, and for the metrics the set
+    tension, the settling band [N] and the motion start [s]."""
+
+    x0: np.ndarray
+    p: np.ndarray
+    c: np.ndarray
+    flags: np.ndarray
+    f_p: np.ndarray
+    ff: np.ndarray
+    noise: np.ndarray
+    tension_N: float
+    band_N: float
+    motion_start_s: float
+
+
+def kernel_inputs(sc: Scenario, *, shared: KernelInputs | None = None) -> KernelInputs:
+    """The kernel arrays of ``sc`` (ACTIVE tension mode from steady rest).
+
+    The one place a scenario becomes kernel arrays (:func:`run_scenario` and the batch
+    runner both use it). With ``shared`` the per-step inputs and settings (``flags, f_p,
+    ff, noise``) are taken from it and only the plant, controller and initial state are
+    built (a grid point of the same scenario).
+    """
+    from fogwind.tension import kernel as K
+
+    plant = sc.effective_plant()
+    c = K.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(), daq_range_N=sc.sensors.daq_range_N(),
+                           encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length), decimation=sc.decimation)
+    x0 = K.initial_state(plant, sc.tension, 0.0, gain1=sc.controller.gain1)
+    if shared is not None:
+        return KernelInputs(x0, plant.to_array(), c, shared.flags, shared.f_p, shared.ff, shared.noise,
+                            shared.tension_N, shared.band_N, shared.motion_start_s)
+    n, dt = sc.n_steps, sc.controller.dt
+    f_p = sc.profile.fiber_speed(n, dt)
+    flags = K.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
+    return KernelInputs(x0, plant.to_array(), c, flags, f_p, feedforward_signal(sc, f_p), sc.noise.samples(n, dt),
+                        sc.tension, sc.settle_band, sc.profile.rest_s)
+
+
 def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bool | None = None) -> SimulationResult:
     """Simulate ``sc`` with the compiled kernel (ACTIVE tension mode from steady rest)."""
     from fogwind.tension import kernel as K
 
-    plant = sc.effective_plant()
-    p = plant.to_array()
+    k = kernel_inputs(sc)
+    x, p, c, flags, f_p, ff, noise = k.x0, k.p, k.c, k.flags, k.f_p, k.ff, k.noise
     dt = sc.controller.dt
     n = sc.n_steps
-    decim = sc.decimation
-    c = K.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(), daq_range_N=sc.sensors.daq_range_N(),
-                           encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length), decimation=decim)
-    flags = K.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
-    x = K.initial_state(plant, sc.tension, 0.0, gain1=sc.controller.gain1)
-    f_p = sc.profile.fiber_speed(n, dt)
-    ff = feedforward_signal(sc, f_p)
-    noise = sc.noise.samples(n, dt)
-    out = K.output_buffer(n, decim)
+    out = K.output_buffer(n, sc.decimation)
     block = 20_000
     rows = 0
     diverged_at = None
