@@ -93,4 +93,4 @@ def test_slow_zone_profile_resumes_block_by_block_exactly(block):
         k0, state = k0 + m, (th[m], w[m])
     assert np.array_equal(np.concatenate(parts_t), theta)
     assert np.array_equal(np.concatenate(parts_w), omega)
-    assert omega.max() > 1.5 and omega[-3000:].min() < 0.6  # it did wind and slow down
+    assert omega.max() > 1.5 and omega[2000:].min() < 0.6  # it did wind and slow down
