@@ -219,8 +219,7 @@ def _crossed(ga, gb, i):
     return (ga > 0.0 and gb < 0.0) or (ga < 0.0 and gb > 0.0)
 
 
-@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def _friction_mode_at_rest(y, e_d, q):
+def _friction_mode_at_rest_py(y, e_d, q):
     """Stick if the applied force is within the friction level, else slip its way."""
     fa = pl.dancer_applied_force(y, e_d, q)
     if abs(fa) <= q[pl.P_FC]:
@@ -241,6 +240,10 @@ def _friction_force(y, e_d, fmode, q):
     if fmode == pl.FRICTION_SLIP_NEG:
         return -fc
     return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, q), fc, q[pl.P_VSTICK])
+
+
+_friction_mode_at_rest = njit(inline="always", error_model="numpy", fastmath=FAST)(_friction_mode_at_rest_py)
+_friction_mode_at_rest_call = njit(cache=True, error_model="numpy", fastmath=FAST)(_friction_mode_at_rest_py)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -273,13 +276,13 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     """
     if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > q[pl.P_FC]:
         fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
-        ga = _events(y, e_d, fmode, q)
+        ga = _events_call(y, e_d, fmode, q)
     y1 = _rk4(y, h_total, e_s, e_d, f_p, brake, fmode, q)
-    gb = _events(y1, e_d, fmode, q)
+    gb = _events_call(y1, e_d, fmode, q)
     if _first_event(ga, gb)[0] < 0:
         return y1, fmode, gb
     y1, fmode = _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q)
-    return y1, fmode, _events(y1, e_d, fmode, q)
+    return y1, fmode, _events_call(y1, e_d, fmode, q)
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
@@ -426,6 +429,14 @@ def _affine_friction_split(y, yn, g0, g1, h, e_s, e_d, f_p, fmode, q):
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _free_applied_force(y, e_d, q):
+    """:func:`plant.dancer_applied_force` where both segments are taut and the dancer is
+    clear of the stops and the probe (the affine region)."""
+    return (e_d - q[pl.P_K1] * y[K_XK1] - q[pl.P_K2] * y[K_XK2] - q[pl.P_BLD] * (y[K_PLD] / q[pl.P_MD])
+            - q[pl.P_WEIGHT])
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _affine_row(c, base, y, u0, u1, u2, u3):
     return (c[base] * y[0] + c[base + 1] * y[1] + c[base + 2] * y[2] + c[base + 3] * y[3]
             + c[base + 4] * y[4] + c[base + 5] * y[5] + c[base + 6] * y[6] + c[base + 7] * y[7]
@@ -514,7 +525,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             y = (0.0, y[1], y[2], y[3], y[4], y[5], y[6], y[7])  # the ideal brake holds the spool
         if fc > 0.0 and fmode == pl.FRICTION_KARNOPP:
             if y[K_PLD] == 0.0:
-                fmode = _friction_mode_at_rest(y, e_d, q)
+                fmode = _friction_mode_at_rest_call(y, e_d, q)
             else:
                 fmode = pl.FRICTION_SLIP_POS if y[K_PLD] > 0.0 else pl.FRICTION_SLIP_NEG
         # sensors at the sampling instant
@@ -542,8 +553,10 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         else:
             i2, d2, yp2, init2 = 0.0, 0.0, 0.0, 0.0
             e_d = min(max(bias_d, g2[4]), g2[5])
-        if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > fc:
-            fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
+        if fmode == pl.FRICTION_STICK:
+            f_app = pl.dancer_applied_force(y, e_d, q)
+            if abs(f_app) > fc:  # the new command breaks it away
+                fmode = pl.FRICTION_SLIP_POS if f_app > 0.0 else pl.FRICTION_SLIP_NEG
         if phase == 0:
             f_fric = _friction_force(y, e_d, fmode, q)
             out[rows, O_T] = step * dt
@@ -577,11 +590,11 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             yn = _affine_step(c, 1 if stuck else 0, y, e_s, e_d, f_p[k], u3)
             done = yn[K_XK1] > 0.0 and yn[K_XK2] > 0.0 and yn[K_XD] > x_lo and yn[K_XD] < x_hi
             if done and fc > 0.0:  # no stick/slip switch inside the step
-                g_end = fc - abs(pl.dancer_applied_force(yn, e_d, q)) if stuck else fmode * yn[K_PLD]
+                g_end = fc - abs(_free_applied_force(yn, e_d, q)) if stuck else fmode * yn[K_PLD]
                 if g_end <= 0.0:
                     # a stick/slip switch inside an otherwise linear step: locate it on the
                     # exact step (no trial RK4), then RK4 with events for the rest
-                    g_start = fc - abs(pl.dancer_applied_force(y, e_d, q)) if stuck else fmode * y[K_PLD]
+                    g_start = fc - abs(_free_applied_force(y, e_d, q)) if stuck else fmode * y[K_PLD]
                     yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, f_p[k], fmode, q)
             if done:
                 y = yn
