@@ -4,7 +4,8 @@ All figures come from this one run on this machine:
 
 * kernel: the full closed loop of the shipped ``slowzone_friction_noise`` scenario (1 kHz
   control, coulomb friction, load-cell noise, 16-bit DAQ and encoder quantization, slow
-  zone) over a long horizon; median wall time of several repeats, inputs precomputed.
+  zone) over a 1-hour horizon; median wall and CPU time of 7 repeats after a warm-up run,
+  inputs precomputed.
 * peers: the SAME loop (the kernel's own controller evaluated at every sample by
   ``reference.kernel_controller``, commands held between samples) integrated by scipy
   ``solve_ivp`` and by python-control ``input_output_response``, one call per sample
@@ -67,14 +68,15 @@ def measure_kernel(horizon_s: float, repeats: int) -> dict:
         if div >= 0:
             raise RuntimeError(f"{SCENARIO} diverged in the benchmark")
 
+    run()  # warm-up: first touch of the record buffer's pages
     wall, walls = _median_wall(run, repeats)
-    cpu, _ = _median_wall(run, repeats, clock=time.process_time)
+    cpu, cpus = _median_wall(run, repeats, clock=time.process_time)
     return {
         "scenario": SCENARIO, "horizon_s": horizon_s, "control_rate_hz": 1.0 / float(k.c[kn.C_DT]),
         "friction_N": float(k.p[10]), "noise": bool(np.any(k.noise)), "repeats": repeats,
         "median_wall_s": wall, "walls_s": walls, "ns_per_step": wall / n * 1e9,
         "realtime_factor": horizon_s / wall, "input_generation_s": inputs_s,
-        "median_cpu_s": cpu, "cpu_realtime_factor": horizon_s / cpu,
+        "median_cpu_s": cpu, "cpus_s": cpus, "cpu_realtime_factor": horizon_s / cpu, "cpu_ns_per_step": cpu / n * 1e9,
         "note": "kernel only, inputs (profile, noise) precomputed; one core. realtime_factor from wall "
                 "time; cpu_realtime_factor from this process's CPU time (excludes time the OS gave to "
                 "other processes on a shared machine)",
@@ -161,7 +163,6 @@ def child_batch(n_side: int) -> None:
 
 def child_longrun(hours: float, block_s: float) -> None:
     """Child: a streamed long wind; prints wall, metrics and memory as JSON."""
-    import resource
     import tracemalloc
 
     import psutil
@@ -223,10 +224,25 @@ def child_longrun(hours: float, block_s: float) -> None:
         "averages_50ms": n_avg, "averaged_std_g": float(units.n_to_gf(averages[:n_avg]).std()),
         "peak_traced_MB": traced_peak / 1e6,
         "rss_before_run_MB": rss_before / 1e6,
-        "peak_rss_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3,
+        "peak_rss_MB": _peak_rss_bytes() / 1e6,
         "full_record_would_be_MB": simulated / (decim * dt) * kn.N_OUT * 8 / 1e6,
         "fiber_wound_m": float(x[kn.K_LWOUND]), "metrics_kept": N_METRICS,
     }))
+
+
+def _peak_rss_bytes() -> float:
+    """This process's peak resident set (``VmHWM``; ``ru_maxrss`` would carry the parent's
+    peak over the fork + exec that started this child)."""
+    import resource
+
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return float(line.split()[1]) * 1024.0
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024.0
 
 
 def _child(args: list[str], env_extra: dict | None = None) -> tuple[dict, float]:
@@ -314,7 +330,7 @@ def main(argv: list[str] | None = None) -> int:
 
     quick = a.quick
     load_start = os.getloadavg()[0]
-    kernel = measure_kernel(20.0 if quick else 600.0, 3 if quick else 7)
+    kernel = measure_kernel(20.0 if quick else 3600.0, 3 if quick else 7)
     peers = measure_peers(3.0, 0.2 if quick else 1.0, 1 if quick else 3, ("scipy", "python-control"))
     kernel_window_std = peers.pop("_kernel_window_std_g")
     batch = measure_batch(10 if quick else 100)
