@@ -285,6 +285,20 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     return y1, fmode, _events_call(y1, e_d, fmode, q)
 
 
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _illinois(crossed, t, g, lo, glo, hi, ghi, side):
+    """One Illinois (modified regula falsi) update of the root bracket ``[lo, hi]`` with
+    the iterate ``t`` (event value ``g``, ``crossed``: the event lies before it).
+    Returns ``(lo, glo, hi, ghi, side)``; ``side`` is the end moved last (+1 hi, -1 lo)."""
+    if crossed:
+        if side == 1:
+            glo *= 0.5
+        return lo, glo, t, g, 1
+    if side == -1:
+        ghi *= 0.5
+    return t, g, hi, ghi, -1
+
+
 @njit(cache=True, error_model="numpy", fastmath=FAST)
 def _hermite_root(y0, y1, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
     """Fraction of the step ``h`` (from ``y0`` to ``y1``) just past the first fall of the
@@ -312,16 +326,7 @@ def _hermite_root(y0, y1, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
               a0 * y0[4] + a1 * y1[4] + b0 * f0[4] + b1 * f1[4], a0 * y0[5] + a1 * y1[5] + b0 * f0[5] + b1 * f1[5],
               a0 * y0[6] + a1 * y1[6] + b0 * f0[6] + b1 * f1[6], a0 * y0[7] + a1 * y1[7] + b0 * f0[7] + b1 * f1[7])
         gm = _events_call(ym, e_d, fmode, q)[FRICTION_EVENT]
-        if _crossed(g0, gm, FRICTION_EVENT):
-            hi, ghi = th, gm
-            if side == 1:
-                glo *= 0.5
-            side = 1
-        else:
-            lo, glo = th, gm
-            if side == -1:
-                ghi *= 0.5
-            side = -1
+        lo, glo, hi, ghi, side = _illinois(_crossed(g0, gm, FRICTION_EVENT), th, gm, lo, glo, hi, ghi, side)
     return hi
 
 
@@ -369,16 +374,10 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
         for _ in range(_ROOT_ITERATIONS if hi > lo + tol else 0):
             ym = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
             gm = _events_call(ym, e_d, fmode, q)[first]
-            if _crossed(g0, gm, first):
-                hi, ghi, yhi = tland, gm, ym
-                if side == 1:
-                    glo *= 0.5
-                side = 1
-            else:
-                lo, glo = tland, gm
-                if side == -1:
-                    ghi *= 0.5
-                side = -1
+            crossed = _crossed(g0, gm, first)
+            if crossed:
+                yhi = ym
+            lo, glo, hi, ghi, side = _illinois(crossed, tland, gm, lo, glo, hi, ghi, side)
             if hi - lo < tol or glo == ghi:
                 break
             tland = lo + glo / (glo - ghi) * (hi - lo)
