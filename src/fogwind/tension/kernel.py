@@ -14,7 +14,8 @@ Arrays (index constants below; all SI: N, m, s, rad)
 ``c``  (N_CTRL,) controller configuration: loop gains (``control.G_*`` blocks at
        ``C_L1`` and ``C_L2``), Gain 1, feedforward torque per acceleration, control
        period, plant substeps, DAQ/encoder quantization, divergence limits, output
-       decimation.
+       decimation, and the exact-step tables (``C_AFF*``, see below) with the plant
+       parameters and step length they were built for.
 ``flags`` (N_FLAGS,) settings the machine may change between blocks: loop 1 on, loop 2
        on, brake, supply bias torque, dancer bias force, set tension, feedforward on,
        dancer set point.
@@ -37,6 +38,15 @@ switches. Friction is an explicit mode: a stuck dancer has exactly zero velocity
 breaks away when the applied force exceeds the friction level and sticks when its
 velocity reaches zero with the applied force within it. Event instants are found by
 Illinois regula falsi on RK4 steps from the substep start.
+
+Exact step: where the plant is affine (both segments taut, dancer clear of the end stops
+and the probe, brake off, one substep per period, friction mode fixed) a period is the
+exact ``y+ = Phi y + Gamma u`` with the tables of :func:`affine_step_tables` (stored in
+``c`` by :func:`controller_array`; used only if ``c`` holds them for the same plant
+parameters and step, else everything goes through RK4). If the end state leaves the
+region the step is redone with RK4 and events; a stick/slip switch inside the step is
+located on the step's cubic Hermite interpolant (also for RK4 trial steps) and landed on
+with one RK4 step.
 """
 
 from __future__ import annotations
