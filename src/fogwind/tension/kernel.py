@@ -229,7 +229,8 @@ def _crossed(ga, gb, i):
     return (ga > 0.0 and gb < 0.0) or (ga < 0.0 and gb > 0.0)
 
 
-def _friction_mode_at_rest_py(y, e_d, q):
+@njit(cache=True, error_model="numpy", fastmath=FAST)
+def _friction_mode_at_rest(y, e_d, q):
     """Stick if the applied force is within the friction level, else slip its way."""
     fa = pl.dancer_applied_force(y, e_d, q)
     if abs(fa) <= q[pl.P_FC]:
@@ -252,8 +253,6 @@ def _friction_force(y, e_d, fmode, q):
     return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, q), fc, q[pl.P_VSTICK])
 
 
-_friction_mode_at_rest = njit(inline="always", error_model="numpy", fastmath=FAST)(_friction_mode_at_rest_py)
-_friction_mode_at_rest_call = njit(cache=True, error_model="numpy", fastmath=FAST)(_friction_mode_at_rest_py)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -534,7 +533,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             y = (0.0, y[1], y[2], y[3], y[4], y[5], y[6], y[7])  # the ideal brake holds the spool
         if fc > 0.0 and fmode == pl.FRICTION_KARNOPP:
             if y[K_PLD] == 0.0:
-                fmode = _friction_mode_at_rest_call(y, e_d, q)
+                fmode = _friction_mode_at_rest(y, e_d, q)
             else:
                 fmode = pl.FRICTION_SLIP_POS if y[K_PLD] > 0.0 else pl.FRICTION_SLIP_NEG
         # sensors at the sampling instant
