@@ -23,7 +23,8 @@ def test_profile_respects_rest_and_acceleration_limit(accel, speed, slow, jog, s
     a = np.diff(omega) / DT
     assert np.all(np.abs(a) <= units.deg_to_rad(accel) * (1 + 1e-9))
     assert omega.max() <= units.dps_to_rads(speed) * (1 + 1e-12)
-    assert omega.max() == pytest.approx(units.dps_to_rads(speed))
+    if not slow_zone:  # with a slow zone a low acceleration may never leave room to reach full speed
+        assert omega.max() == pytest.approx(units.dps_to_rads(speed))
 
 
 def test_slow_zone_once_per_revolution_at_slow_speed_inside_the_jog_zone():
