@@ -4,7 +4,7 @@
 point so far, the section-4.3 parameters the thesis does not give (:data:`SPACE`: the
 fiber-transmitted shaft vibration level and resonance Q, the ride-clamp unbalance, the
 theta servo bandwidth, the feedforward potentiometer gain, and the machine's loop gains,
-which are then written to ``machine/data/machine.toml`` for the experiments' unit),
+which are then written to ``sensors.toml`` ``[experiment.gains]``),
 runs the four winding cases on the twin for each of :data:`SEEDS` and minimises the
 squared log-error of the seed-mean figures to the thesis's five winding figures, plus
 :data:`PENALTY` per thesis conclusion that does not hold, :data:`SEED_PENALTY` per
@@ -159,7 +159,7 @@ def main() -> None:
     score, point = search(args.evals, args.seed)
     print(f"objective {score:.4f}")
     for (sec, key) in SPACE:
-        where = "machine.toml [units.<unit>]" if sec == "gains" else f"sensors.toml [{sec}]"
+        where = "sensors.toml [experiment.gains]" if sec == "gains" else f"sensors.toml [{sec}]"
         print(f"{where} {key} = {_get(point, sec, key):.4g}")
     for name, (raw, avg) in figures(point[0], gains=point[1]).items():
         print(f"{name:14s} raw {raw:.3f} g  avg {avg:.3f} g")

@@ -58,11 +58,19 @@ GAIN_KEYS = ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_
 
 
 def machine_gains(cal: SensorCalibration) -> dict[str, float]:
-    """The machine twin's tuned loop gains of the experiments' supply unit
-    (``machine/data/machine.toml``, ``[units.<unit>]``; keys :data:`GAIN_KEYS`)."""
+    """The experiments' loop gains: ``[experiment.gains]`` of the calibration when given,
+    else the machine twin's tuned gains of the experiments' supply unit
+    (``machine/data/machine.toml``, ``[units.<unit>]``); keys :data:`GAIN_KEYS`."""
     from fogwind.errors import InputError
     from fogwind.machine.params import load_machine_params
 
+    if cal.experiment.gains is not None:
+        missing = sorted(set(GAIN_KEYS) - set(cal.experiment.gains))
+        extra = sorted(set(cal.experiment.gains) - set(GAIN_KEYS))
+        if missing or extra:
+            raise InputError(f"sensors.toml: experiment.gains: needs exactly {', '.join(GAIN_KEYS)}"
+                             f" (missing: {', '.join(missing) or '-'}; unknown: {', '.join(extra) or '-'})")
+        return dict(cal.experiment.gains)
     units_ = load_machine_params().units
     if cal.experiment.unit not in units_:
         raise InputError(f"sensors.toml: experiment.unit: no unit {cal.experiment.unit!r} in machine.toml "

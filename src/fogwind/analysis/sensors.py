@@ -46,7 +46,9 @@ class Experiment(StrictModel):
     start_s: float = Field(0.6, ge=0)
     jog_start_deg: float = 200.0
     jog_zone_deg: float = Field(22.0, gt=0, lt=360)
-    unit: str = Field("A", description="supply unit of machine.toml whose tuned loop gains the experiments use")
+    unit: str = Field("A", description="supply unit of machine.toml that ran the experiments")
+    gains: dict[str, float] | None = Field(
+        None, description="the experiments' loop gains (keys loop1_kp .. loop2_kd); None: the unit's machine.toml gains")
 
 
 class LoadCell(StrictModel):
