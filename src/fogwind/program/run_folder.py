@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from fogwind import units
 from fogwind.program.checker import CheckedProgram
 from fogwind.runlog.schema import TENSION_STATES
 
@@ -131,7 +132,7 @@ class RunRecorder:
         nan = math.nan
         self.writer.append(
             t_s=sig["t_s"], tension_a_g=sig["load_cell_A_g"], tension_b_g=sig["load_cell_B_g"],
-            dancer_a_m=np.asarray(sig["dancer_A_mm"]) * 1e-3, dancer_b_m=np.asarray(sig["dancer_B_mm"]) * 1e-3,
+            dancer_a_m=units.mm_to_m(np.asarray(sig["dancer_A_mm"])), dancer_b_m=units.mm_to_m(np.asarray(sig["dancer_B_mm"])),
             spool_a_rads=sig.get("spool_A_rads", nan), spool_b_rads=sig.get("spool_B_rads", nan),
             shaft_deg=shaft_deg, layer=self.layer, turn=turn,
             state_a=STATE_CODES[self.states["A"]], state_b=STATE_CODES[self.states["B"]])
