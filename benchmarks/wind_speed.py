@@ -64,7 +64,7 @@ def main() -> int:
     from fogwind.cli_support import to_json_text
     from fogwind.program.backends import open_backend
     from fogwind.program.checker import check_program
-    from fogwind.program.coil_report import spec_from_program, spec_record
+    from fogwind.program.wound_coil import spec_from_program, spec_record
     from fogwind.program.interpreter import Interpreter
     from fogwind.program.run import Session, execute
     from fogwind.program.summary import write_summary

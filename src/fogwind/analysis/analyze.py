@@ -107,7 +107,7 @@ class RecordAnalysis:
     state_timeline: list[dict] = field(default_factory=list)
     layers: list[dict] = field(default_factory=list)
     logged_events: dict[str, int] = field(default_factory=dict)
-    cross_section: dict | None = None  # set by report.write_report for a run folder with a coil spec
+    cross_section: dict | None = None  # set by report.write_report for a run folder (program.wound_coil)
 
     @property
     def truncated(self) -> bool:

@@ -79,6 +79,12 @@ def report(
         typer.echo(f"{ch.name}: n={r['n']} mean={r['mean_g']:.3f} g raw std={r['std_g']:.3f} g "
                    f"avg std={a['std_g']:.3f} g excursions raw={ch.excursions_raw['count']} "
                    f"avg={ch.excursions_averaged['count']} peaks: {peaks or '-'}")
+    if analysis.cross_section is not None:
+        from fogwind.program.wound_coil import describe
+
+        cs = analysis.cross_section
+        typer.echo(f"coil {describe(cs)}" + (f"; cross-section {Path(out) / cs['cross_section']}"
+                                             if cs["cross_section"] else ""))
     if not no_html:
         typer.echo(f"report: {payload['report_html']}")
 

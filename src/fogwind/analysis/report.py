@@ -6,19 +6,7 @@ import html
 from pathlib import Path
 
 from fogwind.analysis.analyze import RecordAnalysis
-from fogwind.cli_support import ensure_dir, to_json_text
-
-
-def _table(rows: list[list], header: list[str]) -> str:
-    head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
-    body = "".join("<tr>" + "".join(f"<td>{_fmt(c)}</td>" for c in r) + "</tr>" for r in rows)
-    return f"<table><tr>{head}</tr>{body}</table>"
-
-
-def _fmt(v) -> str:
-    if isinstance(v, float):
-        return f"{v:.4g}"
-    return html.escape(str(v))
+from fogwind.cli_support import ensure_dir, html_table, to_json_text
 
 
 CSS = """body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}
@@ -26,8 +14,8 @@ table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}td,th{border:1px s
 .warn{background:#fff3cd;padding:0.5em;border:1px solid #e0c060}img{max-width:100%}"""
 
 
-def render_html(a: RecordAnalysis, title: str | None = None) -> str:
-    """The report page of one analysis."""
+def render_html(a: RecordAnalysis, title: str | None = None, cross_section_png: Path | None = None) -> str:
+    """The report page of one analysis (``cross_section_png``: the wound coil's drawing, embedded)."""
     from fogwind.analysis import figures as F
 
     title = title or f"Tension record {a.info.source}"
@@ -56,9 +44,9 @@ def render_html(a: RecordAnalysis, title: str | None = None) -> str:
         rows.append([ch.name, r["n"], r["mean_g"], r["std_g"], r["percentiles_g"]["p1"], r["percentiles_g"]["p99"],
                      v["std_g"], ch.excursions_raw["count"], ch.excursions_raw["duration_s"],
                      ch.excursions_averaged["count"]])
-    parts.append("<h2>Statistics</h2>" + _table(rows, ["channel", "samples", "mean g", "std g (raw)", "p1 g", "p99 g",
-                                                        "std g (50 ms avg)", "excursions raw", "outside s",
-                                                        "excursions avg"]))
+    parts.append("<h2>Statistics</h2>" + html_table(["channel", "samples", "mean g", "std g (raw)", "p1 g", "p99 g",
+                                                            "std g (50 ms avg)", "excursions raw", "outside s",
+                                                            "excursions avg"], rows))
     for ch in a.channels:
         if ch.raw["n"] == 0:
             continue
@@ -68,41 +56,37 @@ def render_html(a: RecordAnalysis, title: str | None = None) -> str:
             parts.append(f"<img src='data:image/png;base64,{F.to_png_base64(F.whole_record(ch, a.set_point_g, a.options.band_g, ch.name))}'>")
         parts.append(f"<img src='data:image/png;base64,{F.to_png_base64(F.spectra(ch, ch.name))}'>")
         if ch.hires:
-            parts.append("<h3>Spectral peaks</h3>" + _table(
-                [[p["freq_hz"], p["amplitude_g"], p["label"]] for p in ch.hires["peaks"]], ["Hz", "amplitude g", "label"]))
+            parts.append("<h3>Spectral peaks</h3>" + html_table(
+                ["Hz", "amplitude g", "label"], [[p["freq_hz"], p["amplitude_g"], p["label"]] for p in ch.hires["peaks"]]))
         if ch.events:
-            parts.append("<h3>Events</h3>" + _table(
+            parts.append("<h3>Events</h3>" + html_table(
+                ["t s", "kind", "label", "peak g", "duration s", "matched by", "shaft deg (mod 360)"],
                 [[e.t_s, e.kind, e.label, e.peak_g, e.duration_s, e.matched_by,
-                  "" if e.shaft_orientation_deg is None else e.shaft_orientation_deg] for e in ch.events[:50]],
-                ["t s", "kind", "label", "peak g", "duration s", "matched by", "shaft deg (mod 360)"]))
+                  "" if e.shaft_orientation_deg is None else e.shaft_orientation_deg] for e in ch.events[:50]]))
         if ch.per_phase:
-            parts.append("<h3>Per phase</h3>" + _table(
-                [[k, v["n"], v["mean_g"], v["std_g"]] for k, v in ch.per_phase.items()], ["phase", "samples", "mean g", "std g"]))
+            parts.append("<h3>Per phase</h3>" + html_table(
+                ["phase", "samples", "mean g", "std g"], [[k, v["n"], v["mean_g"], v["std_g"]] for k, v in ch.per_phase.items()]))
     if any(ch.per_layer for ch in a.channels):
         parts.append("<h2>Per layer</h2>")
         parts.append(f"<img src='data:image/png;base64,{F.to_png_base64(F.per_layer(a))}'>")
         rows = [[ch.name, k, v["n"], v["mean_g"], v["std_g"], v["min_g"], v["max_g"]]
                 for ch in a.channels for k, v in ch.per_layer.items()]
-        parts.append(_table(rows, ["unit", "layer", "samples", "mean g", "std g", "min g", "max g"]))
+        parts.append(html_table(["unit", "layer", "samples", "mean g", "std g", "min g", "max g"], rows))
     if a.state_timeline:
         parts.append("<h2>State timeline</h2>")
         parts.append(f"<img src='data:image/png;base64,{F.to_png_base64(F.state_timeline(a))}'>")
-    cs = a.cross_section
-    if cs is not None:
-        parts.append("<h2>Cross-section</h2>")
-        if "error" in cs:
-            parts.append(f"<div class='warn'>no cross-section: {html.escape(cs['error'])}</div>")
-        else:
-            parts.append(f"<p>{html.escape(cs['coil'])} ({html.escape(cs['pattern'])}): layers 1-{cs['layers_drawn']} of "
-                         f"{cs['layers_planned']} planned, {cs['turns_drawn']} turns, as planned.</p>"
-                         f"<img src='data:image/png;base64,{_file_base64(cs['file'])}'>")
+    if a.cross_section is not None:
+        from fogwind.program.wound_coil import to_html
+
+        parts.append(to_html(a.cross_section, cross_section_png and
+                             f"data:image/png;base64,{_file_base64(cross_section_png)}"))
     if a.logged_events:
-        parts.append("<h2>Logged events</h2>" + _table([[k, v] for k, v in sorted(a.logged_events.items())], ["kind", "count"]))
+        parts.append("<h2>Logged events</h2>" + html_table(["kind", "count"], [[k, v] for k, v in sorted(a.logged_events.items())]))
     parts.append("</body></html>")
     return "\n".join(parts)
 
 
-def _file_base64(path: str) -> str:
+def _file_base64(path: str | Path) -> str:
     import base64
 
     return base64.b64encode(Path(path).read_bytes()).decode("ascii")
@@ -111,15 +95,19 @@ def _file_base64(path: str) -> str:
 def write_report(a: RecordAnalysis, out: str | Path, title: str | None = None) -> Path:
     """Write ``report.html`` and ``report.json`` into ``out``; return the HTML path.
 
-    A run folder with a coil spec in run.json also gets ``out/cross_section.png``
-    (:mod:`fogwind.analysis.cross_section`), recorded in ``a.cross_section``.
+    A run folder also gets the coil it wound (:func:`fogwind.program.wound_coil.of_run_folder`,
+    the same as ``fogwind wind`` reports), recorded in ``a.cross_section``, its drawing in
+    ``out/cross_section.png`` when its run.json has the coil spec and a layer was completed.
     """
     out = ensure_dir(out)
+    png = None
     if a.info.kind == "run":
-        from fogwind.analysis.cross_section import draw_run_cross_section
+        from fogwind.program.wound_coil import of_run_folder
+        from fogwind.runlog import RunReader
 
-        a.cross_section = draw_run_cross_section(a.info.spec, [d["layer"] for d in a.layers], out)
+        a.cross_section = of_run_folder(RunReader(a.info.source), out, notes=a.info.notes)
+        png = out / a.cross_section["cross_section"] if a.cross_section["cross_section"] else None
     page = out / "report.html"
-    page.write_text(render_html(a, title), encoding="utf-8")
+    page.write_text(render_html(a, title, png), encoding="utf-8")
     (out / "report.json").write_text(to_json_text(a.to_json()), encoding="utf-8")
     return page

@@ -64,11 +64,13 @@ def render_cross_section(
     numbering: str = "none",
     window: Window = Window(),
     placement=None,
+    subtitle: str | None = None,
 ) -> dict:
     """Draw the cross-section into each of ``outputs``; returns what was drawn.
 
     ``placement`` (a PlacementResult) is required for ``colour="defects"``; the turns are
-    then drawn where the placement model put them, at their real diameter.
+    then drawn where the placement model put them, at their real diameter. ``subtitle``,
+    if given, is a second title line (such as what of the plan is drawn).
     """
     from fogwind.cli_support import use_agg
 
@@ -160,7 +162,8 @@ def render_cross_section(
     ax.set_xlabel("x along the axis from flange 0 (mm)")
     ax.set_ylabel("height above the mandrel (mm)")
     label = {"half": "halves A (light) / B (dark)", "shupe": "Shupe weight", "defects": f"placement ({placement.strategy if placement else ''})"}[colour]
-    ax.set_title(f"{spec.name}: {plan.layer_string[:16]}{'...' if len(plan.layer_string) > 16 else ''} - {label}")
+    title = f"{spec.name}: {plan.layer_string[:16]}{'...' if len(plan.layer_string) > 16 else ''} - {label}"
+    ax.set_title(title + (f"\n{subtitle}" if subtitle else ""))
     fig.tight_layout()
     written = []
     for out in outputs:

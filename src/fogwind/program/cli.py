@@ -222,7 +222,7 @@ def wind(
     faults = parse_faults(fault) if fault else []
     spec_rec = None
     if point is None and name == "twin":
-        from fogwind.program.coil_report import spec_from_program, spec_record
+        from fogwind.program.wound_coil import spec_from_program, spec_record
 
         spec_path = spec or spec_from_program(checked.files[checked.path].lines, Path(label))
         spec_rec = spec_record(spec_path) if spec_path else None
@@ -287,13 +287,11 @@ def wind(
             typer.echo(f"  break: {b['previous_outcome']} ({b['message'] or 'no message'}); "
                        f"went on from checkpoint {b['checkpoint']!r} at t={b['t_s']:.1f} s")
         coil = payload["coil"]
-        if coil and coil["defects_total"] is not None:
-            kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items() if v) or "none"
-            typer.echo(f"  coil ({coil['strategy']} pitch, placement model): {coil['turns']} turns in "
-                       f"{len(coil['layers_wound'])} layers, {coil['defects_total']} defects ({kinds})"
+        if coil:
+            from fogwind.program.wound_coil import describe
+
+            typer.echo(f"  coil {describe(coil)}"
                        + (f"; cross-section {Path(folder) / coil['cross_section']}" if coil["cross_section"] else ""))
-        elif coil:
-            typer.echo(f"  coil: {coil['note']}")
         if payload["report"]:
             typer.echo(f"  report: {payload['report']}")
     _print_diagnostics(result.diagnostics)

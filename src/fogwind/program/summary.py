@@ -7,7 +7,7 @@ state is reported when its transition completes) (n, mean, std, min, max in
 gram-force); from the events, on the run's continuous timeline (:func:`timeline`:
 a resumed run's abandoned stretch left out), every state transition in time order
 and every break (fault or kill, and the checkpoint the run went on from); and the
-placement defects and cross-section of the layers wound (:mod:`.coil_report`).
+placement defects and cross-section of the layers wound (:mod:`.wound_coil`).
 Written as ``summary.json`` (and ``cross_section.png``) in the run folder.
 """
 
@@ -76,10 +76,10 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     """``{"run", "layers": [...], "states": [...], "breaks": [...], "coil": {...}}`` of a run folder.
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
-    "max_g"}``; ``coil``: :func:`fogwind.program.coil_report.coil_report` (its
+    "max_g"}``; ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
     cross-section drawn into ``coil_folder`` when given).
     """
-    from fogwind.program.coil_report import coil_report
+    from fogwind.program.wound_coil import of_run_folder
     from fogwind.runlog import RunReader
 
     reader = RunReader(run)
@@ -103,7 +103,7 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in events if e.get("kind") == "tension_state"]
     return {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
-            "coil": coil_report(reader.meta.get("spec"), events, coil_folder)}
+            "coil": of_run_folder(reader, coil_folder)}
 
 
 def write_summary(run: str | Path) -> dict:

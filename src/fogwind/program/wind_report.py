@@ -4,8 +4,8 @@ Made from ``summary.json`` (:mod:`.summary`): the outcome, each layer's paying u
 while it winds the layer (load-cell tension mean, std, min, max in gram-force,
 plotted layer by layer), the breaks (faults, kills) and the checkpoint each resume
 went on from, the tension-state timeline (transitions per unit and state), and the
-wound coil on the placement model (defects by kind, the first defects, the
-cross-section ``cross_section.png``).
+wound coil on the placement model (:func:`fogwind.program.wound_coil.to_html`: defects
+by kind, the first defects, the cross-section ``cross_section.png``).
 """
 
 from __future__ import annotations
@@ -15,7 +15,9 @@ import json
 from collections import Counter
 from pathlib import Path
 
+from fogwind.cli_support import html_table
 from fogwind.program.summary import paying_rows
+from fogwind.program.wound_coil import to_html as coil_html
 
 REPORT_FILE = "report.html"
 TENSION_PLOT = "tension_by_layer.png"
@@ -48,12 +50,6 @@ def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None
     plt.close(fig)
 
 
-def _table(head: list[str], rows: list[list]) -> str:
-    cells = "".join(f"<th>{html.escape(h)}</th>" for h in head)
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>" for r in rows)
-    return f"<table><tr>{cells}</tr>{body}</table>"
-
-
 def write_wind_report(folder: str | Path, summary: dict) -> Path:
     """Write ``report.html`` (and the tension plot) into the run folder; returns the report path."""
     folder = Path(folder)
@@ -74,33 +70,18 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
     if paying:
         plot_tension_by_layer(paying, folder / TENSION_PLOT, set_point)
         parts.append(f'<h2>Tension while winding</h2><img src="{TENSION_PLOT}" width="900">')
-        parts.append(_table(["layer", "unit", "mean g", "std g", "min g", "max g", "samples"],
+        parts.append(html_table(["layer", "unit", "mean g", "std g", "min g", "max g", "samples"],
                             [[r["layer"], r["unit"], f"{r['mean_g']:.3f}", f"{r['std_g']:.3f}", f"{r['min_g']:.2f}",
                               f"{r['max_g']:.2f}", r["n"]] for r in paying]))
     parts.append("<h2>Breaks</h2>")
-    parts.append(_table(["went on at t (s)", "from checkpoint", "previous outcome", "message"],
+    parts.append(html_table(["went on at t (s)", "from checkpoint", "previous outcome", "message"],
                         [[f"{b['t_s']:.3f}", b["checkpoint"], b["previous_outcome"], b["message"]]
                          for b in summary["breaks"]]) if summary["breaks"] else "<p>none</p>")
     counts = Counter((s["unit"], s["to"]) for s in summary["states"])
     parts.append("<h2>Tension-state transitions</h2>")
-    parts.append(_table(["unit", "to state", "times"], [[u, st, n] for (u, st), n in sorted(counts.items())]))
+    parts.append(html_table(["unit", "to state", "times"], [[u, st, n] for (u, st), n in sorted(counts.items())]))
     coil = summary["coil"]
-    parts.append("<h2>The wound coil (placement model)</h2>")
-    wound = coil.get("layers_wound") or []
-    if coil.get("defects_total") is None or not wound:
-        parts.append(f"<p>{html.escape(str(coil.get('note')))}</p>")
-    else:
-        kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items())
-        parts.append(f"<p>Spec {html.escape(str(coil['spec']))}, {coil['strategy']} pitch: {coil['turns']} turns "
-                     f"(plan {coil['plan_turns']}) in {len(wound)} layers ({wound[0]}..{wound[-1]})"
-                     f"; <b>{coil['defects_total']} defects</b> ({kinds}); largest neighbour overlap "
-                     f"{coil['max_neighbour_overlap_um']:.2f} um.</p>")
-        if coil["defects"]:
-            parts.append(_table(["layer", "turn", "kind", "x (mm)", "s (m)"],
-                                [[d["layer"], d["turn"], d["kind"], f"{d['x_m'] * 1e3:.3f}", f"{d['s_m']:.3f}"]
-                                 for d in coil["defects"][:50]]))
-        if coil.get("cross_section"):
-            parts.append(f'<img src="{coil["cross_section"]}" width="1000">')
+    parts.append(coil_html(coil, coil.get("cross_section")))
     style = "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}" \
             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>"
     path = folder / REPORT_FILE

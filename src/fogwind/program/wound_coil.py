@@ -1,0 +1,285 @@
+"""The coil a run wound: its placement, defects and cross-section, from the run folder alone.
+
+The one place that answers "what is on the mandrel after this run", for ``fogwind
+wind`` (its ``summary.json``, report and ``coil`` JSON key) and ``fogwind report RUN``
+(its ``cross_section`` JSON key and page): both call :func:`of_run_folder` and get
+the same dict.
+
+A run folder knows which layers were wound (from its events, on the run's continuous
+timeline: a ``layer`` command that the interpreter moved on from) and, when the wind
+was given its coil spec, the spec itself (``run.json`` ``spec``: ``{"path", "toml"}``
+as :func:`spec_record` writes it, or the spec's TOML tables as a JSON object). From
+these, :func:`wound_coil` winds the placement model (:mod:`fogwind.coil.placement`:
+the spec's pitch strategy, fiber diameter profile and seed) over exactly the completed
+layers of the spec's plan and draws them, defects marked (:mod:`fogwind.coil.render`).
+
+A layer the run started but did not complete (a fault, a refusal, an abort, or the
+end of a truncated folder) is not drawn: the result names it (``layer_in_progress``)
+and says so in ``note``. The twin does not model where each turn lands; the placement
+model does, from the same plan the program was compiled from. A program whose layers
+(index, unit, turns) differ from the spec's plan, or a spec that does not validate,
+gets no placement: ``note`` (or ``error``) says why. Nothing here raises on a bad
+spec record: the tension record of the run stays readable.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any, Iterable
+
+from fogwind.errors import FogwindError
+
+SPEC_COMMENT = re.compile(r"^#\s*coil spec:\s*(\S.*?)\s*$")
+CROSS_SECTION_FILE = "cross_section.png"
+MAX_DEFECTS_LISTED = 200
+ENDS_LAYER = ("program.command", "program.checkpoint")
+BREAKS_LAYER = ("program.fault", "program.refused", "program.abort")
+
+
+def spec_record(path: str | Path) -> dict:
+    """What run.json keeps of a coil spec: its path and TOML text (read errors are InputErrors)."""
+    from fogwind.coil.spec import load_spec
+    from fogwind.errors import InputError
+
+    path = Path(path)
+    load_spec(path)  # refuse a bad spec before anything moves
+    try:
+        return {"path": str(path), "toml": path.read_text(encoding="utf-8")}
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read the coil spec ({exc.strerror})") from None
+
+
+def spec_from_record(record: Any):
+    """The CoilSpec of a run.json ``spec`` (``{"path", "toml"}`` or a table); FogwindError if it is none."""
+    import tomllib
+
+    from fogwind.coil.spec import spec_from_dict
+    from fogwind.errors import InputError
+
+    if not isinstance(record, dict):
+        raise InputError(f"run.json: spec is a {type(record).__name__}, not a coil spec table")
+    if not isinstance(record.get("toml"), str):
+        return spec_from_dict(record, "run.json: spec")
+    source = f"run.json: spec ({record.get('path', 'toml text')})"
+    try:
+        table = tomllib.loads(record["toml"])
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{source}: {exc}") from None
+    return spec_from_dict(table, source)
+
+
+def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
+    """The ``# coil spec: PATH`` line of a compiled program's header, resolved (None if absent or missing).
+
+    PATH is tried as written (relative to the working directory) and beside the program.
+    """
+    for line in lines:
+        if line.strip() and not line.lstrip().startswith("#"):
+            break
+        m = SPEC_COMMENT.match(line.strip())
+        if m:
+            raw = Path(m.group(1))
+            for cand in (raw, program.parent / raw.name):
+                if cand.is_file():
+                    return cand
+            return None
+    return None
+
+
+def layer_progress(events: Iterable[dict]) -> tuple[list[int], int | None]:
+    """(layers completed in order, the layer started but not completed or None), from a timeline.
+
+    A ``layer`` command is complete once the interpreter moved on (the next command,
+    a checkpoint, or the end of a completed run); a fault, refusal or abort at it
+    leaves it incomplete (and no longer in progress), the end of the log (a killed
+    run) leaves it in progress.
+    """
+    done: list[int] = []
+    pending: int | None = None
+    for e in events:
+        kind = e.get("kind", "")
+        if kind in BREAKS_LAYER:
+            pending = None
+        elif kind in ENDS_LAYER or (kind == "program.run_end" and e.get("outcome") == "completed"):
+            if pending is not None:
+                done.append(pending)
+                pending = None
+            if kind == "program.command" and e.get("command") == "layer":
+                pending = int(e["params"]["index"])
+    return done, pending
+
+
+def wound_layers(events: Iterable[dict]) -> list[int]:
+    """Indices of the layers a run completed, in order (see :func:`layer_progress`)."""
+    return layer_progress(events)[0]
+
+
+def interrupted_layer(events: list[dict]) -> int | None:
+    """The layer the run was winding when it broke off: in progress at the log's end, or struck by a
+    fault, refusal or abort (None if every layer command started was completed)."""
+    done, pending = layer_progress(events)
+    if pending is not None:
+        return pending
+    started = [int(e["params"]["index"]) for e in events
+               if e.get("kind") == "program.command" and e.get("command") == "layer"]
+    return started[-1] if started and (not done or started[-1] != done[-1]) else None
+
+
+def program_layers(events: Iterable[dict]) -> dict[int, dict]:
+    """Layer index -> the SI parameters of its ``layer`` command (the last one given)."""
+    return {int(e["params"]["index"]): e["params"] for e in events
+            if e.get("kind") == "program.command" and e.get("command") == "layer"}
+
+
+def _empty(layers_wound: list[int], in_progress: int | None, spec_path: str | None) -> dict[str, Any]:
+    return {"spec": spec_path, "coil": None, "pattern": None, "strategy": None, "layers_planned": None,
+            "layers_wound": layers_wound, "layer_in_progress": in_progress, "complete": False,
+            "turns": None, "plan_turns": None, "defects_total": None, "defects_by_kind": None, "defects": None,
+            "max_neighbour_overlap_um": None, "cross_section": None, "note": None, "error": None}
+
+
+def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
+               truncated_because: Iterable[str] = ()) -> dict[str, Any]:
+    """Placement, defects and (with ``out_dir``) the cross-section PNG of the layers a run completed.
+
+    Parameters
+    ----------
+    spec : dict or None
+        run.json's ``spec`` (``{"path", "toml"}`` or the spec's tables).
+    events : list of dict
+        The run's events on its continuous timeline (:func:`fogwind.program.summary.timeline`).
+    out_dir : path, optional
+        Draw ``out_dir/cross_section.png`` (only when at least one layer was completed).
+    truncated_because : iterable of str
+        Why the run folder ends early (the reader's notes); named in ``note``.
+
+    Returns
+    -------
+    dict
+        ``{"spec", "coil", "pattern", "strategy", "layers_planned", "layers_wound",
+        "layer_in_progress", "complete", "turns", "plan_turns", "defects_total",
+        "defects_by_kind", "defects", "max_neighbour_overlap_um", "cross_section",
+        "note", "error"}``. ``turns`` and ``plan_turns`` count the drawn (completed)
+        layers; ``cross_section`` is the PNG's file name in ``out_dir`` (None if not
+        drawn); ``complete`` is True when every planned layer was wound; ``note`` says
+        what is missing and why (None when the whole coil was wound); ``error`` is the
+        reason a spec record is not a valid coil spec.
+    """
+    from dataclasses import replace
+
+    layers_done, _ = layer_progress(events)
+    in_progress = interrupted_layer(events)
+    spec_path = spec.get("path") if isinstance(spec, dict) and isinstance(spec.get("toml"), str) else None
+    out = _empty(layers_done, in_progress, spec_path)
+    if spec is None:
+        return {**out, "note": "no coil spec given (fogwind wind --spec SPEC): no placement model"}
+    from fogwind.coil.placement import DEFECT_KINDS, wind
+    from fogwind.coil.plan import build_plan
+
+    try:
+        coil = spec_from_record(spec)
+        plan = build_plan(coil)
+    except FogwindError as exc:
+        return {**out, "error": str(exc), "note": "the run's coil spec is not valid: no placement model"}
+    out.update(coil=coil.name, pattern=coil.winding.pattern, strategy=coil.placement.strategy,
+               layers_planned=len(plan.layers))
+    by_index = {seg.index: seg for seg in plan.layers}
+    for index, p in program_layers(events).items():
+        seg = by_index.get(index)
+        if seg is None or seg.half != p["unit"] or seg.turns != int(p["turns"]):
+            return {**out, "note": f"layer {index} of the program does not match the spec's plan "
+                                   f"(unit, turns): no placement model"}
+    wound = set(layers_done)
+    layers = [seg for seg in plan.layers if seg.index in wound]
+    out["complete"] = len(layers) == len(plan.layers)
+    out["note"] = _missing_note(layers_done, in_progress, len(plan.layers), list(truncated_because))
+    if not layers:
+        return {**out, "turns": 0, "plan_turns": 0, "defects_total": 0, "defects": [],
+                "defects_by_kind": {k: 0 for k in DEFECT_KINDS}}
+    wound_plan = replace(plan, layers=layers)
+    result = wind(coil, wound_plan, strategy=coil.placement.strategy)
+    data = result.to_json(max_defects=MAX_DEFECTS_LISTED)
+    out.update({k: data[k] for k in ("turns", "plan_turns", "defects_total", "defects_by_kind", "defects",
+                                     "max_neighbour_overlap_um")})
+    if out_dir is not None:
+        from fogwind.coil.render import render_cross_section
+
+        subtitle = None if out["complete"] else f"layers wound: {_ranges(layers_done)} of {len(plan.layers)}"
+        render_cross_section(coil, wound_plan, [Path(out_dir) / CROSS_SECTION_FILE], colour="defects",
+                             placement=result, subtitle=subtitle)
+        out["cross_section"] = CROSS_SECTION_FILE
+    return out
+
+
+def _ranges(layers: list[int]) -> str:
+    """``[1, 2, 3, 5]`` -> ``"1-3, 5"``."""
+    runs: list[list[int]] = []
+    for k in layers:
+        if runs and k == runs[-1][1] + 1:
+            runs[-1][1] = k
+        else:
+            runs.append([k, k])
+    return ", ".join(f"{a}" if a == b else f"{a}-{b}" for a, b in runs) or "none"
+
+
+def _missing_note(done: list[int], in_progress: int | None, planned: int, truncated: list[str]) -> str | None:
+    """What of the plan is not drawn, and why (None when every planned layer was wound)."""
+    if len(set(done)) == planned and not truncated:
+        return None
+    parts = []
+    if truncated:
+        parts.append("run folder truncated (" + "; ".join(truncated) + ")")
+    if not done:
+        parts.append("no layer was completed: nothing drawn")
+    elif len(set(done)) == planned:
+        parts.append(f"all {planned} planned layers were completed and are drawn")
+    else:
+        parts.append(f"drawn only the {len(done)} of {planned} planned layers the run completed ({_ranges(done)})")
+    if in_progress is not None:
+        parts.append(f"layer {in_progress} was started but not completed: not drawn")
+    return "; ".join(parts)
+
+
+def of_run_folder(reader, out_dir: str | Path | None = None, notes: Iterable[str] = ()) -> dict[str, Any]:
+    """:func:`wound_coil` of an open run folder (a :class:`fogwind.runlog.RunReader`).
+
+    ``notes``: more reasons the folder ends early, found by whoever streamed its signals
+    (added to the reader's own).
+    """
+    from fogwind.program.summary import timeline
+
+    events = timeline(reader.events())
+    truncated = list(dict.fromkeys([*reader.notes, *notes]))
+    return wound_coil(reader.meta.get("spec"), events, out_dir, truncated)
+
+
+def describe(coil: dict[str, Any]) -> str:
+    """One line for a terminal or a report page: turns, layers, defects (or why there is no placement)."""
+    if coil.get("defects_total") is None:
+        return f"no placement: {coil.get('error') or coil.get('note')}"
+    kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items() if v) or "none"
+    line = (f"{coil['coil']} ({coil['pattern']}, {coil['strategy']} pitch, placement model): {coil['turns']} turns "
+            f"(plan {coil['plan_turns']}) in {len(coil['layers_wound'])} of {coil['layers_planned']} layers, "
+            f"{coil['defects_total']} defects ({kinds})")
+    return line + (f"; {coil['note']}" if coil.get("note") else "")
+
+
+def to_html(coil: dict[str, Any], image_src: str | None) -> str:
+    """The wound-coil section of a report page: :func:`describe`, the first defects, the cross-section.
+
+    ``image_src``: the ``src`` of the cross-section image (a file name or a data URI), None for none.
+    """
+    import html
+
+    from fogwind.cli_support import html_table
+
+    parts = ["<h2>Cross-section: the wound coil (placement model)</h2>",
+             f"<p>{html.escape(describe(coil))}</p>"]
+    if coil.get("defects"):
+        parts.append(html_table(["layer", "turn", "kind", "x (mm)", "s (m)"],
+                                [[d["layer"], d["turn"], d["kind"], f"{d['x_m'] * 1e3:.3f}", f"{d['s_m']:.3f}"]
+                                 for d in coil["defects"][:50]]))
+    if image_src:
+        parts.append(f'<img src="{image_src}" width="1000">')
+    return "".join(parts)
