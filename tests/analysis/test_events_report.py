@@ -62,13 +62,20 @@ def test_quiet_record_has_no_events():
     assert find_events(t, 6 + 0.02 * rng.standard_normal(t.size), 0.1 + 0.005 * rng.standard_normal(t.size), 6.0) == []
 
 
-def _wind_run(folder, spec=None):
-    """Two layers, unit A active in layer 1 and unit B in layer 2, a RIDE gap between."""
+def _wind_run(folder, spec=None, layer_commands=()):
+    """Two layers, unit A active in layer 1 and unit B in layer 2, a RIDE gap between.
+
+    ``layer_commands``: the interpreter's ``layer`` command parameters of each layer
+    (``{"index", "unit", "turns"}``), logged as ``program.command`` events at its start.
+    """
     active, ride = TENSION_STATES.index("ACTIVE"), TENSION_STATES.index("RIDE")
     with RunWriter(folder, spec=spec, parameters={"tension_g": 6.0, "jog_zone_deg": [150.0, 172.0]},
                    part_rows=2000) as w:
         for layer, (ta, tb, mean) in enumerate([(active, ride, 6.1), (ride, active, 5.8)], start=1):
             t = (layer - 1) * 10 + np.arange(int(10 * FS)) / FS
+            if layer <= len(layer_commands):
+                w.event("program.command", float(t[0]), seq=layer - 1, command="layer",
+                        params=layer_commands[layer - 1])
             rng = np.random.default_rng(layer)
             x = mean + 0.1 * rng.standard_normal(t.size)
             other = np.zeros(t.size)
@@ -76,6 +83,8 @@ def _wind_run(folder, spec=None):
                      dancer_a_m=0.0, dancer_b_m=0.0, spool_a_rads=1.0, spool_b_rads=1.0, shaft_deg=90.0 * t,
                      layer=layer, turn=(90.0 * t // 360).astype(int) + 1, state_a=ta, state_b=tb)
             w.event("layer_done", float(t[-1]), layer=layer)
+        if layer_commands:
+            w.event("program.run_end", 20.0, outcome="completed")
 
 
 def test_run_folder_statistics_per_layer_unit_and_phase(tmp_path):
@@ -107,7 +116,10 @@ def test_report_command_writes_html_with_figures_and_json(cli, tmp_path):
     assert "Per layer" in page and "State timeline" in page
     assert d["channels"][0]["per_layer"]["1"]["n"] == 5000
     assert (tmp_path / "rep" / "report.json").is_file()
-    assert d["cross_section"] is None and "Cross-section" not in page  # no coil spec in run.json
+    cs = d["cross_section"]  # no coil spec in run.json: no placement, and the page says why
+    assert cs["defects_total"] is None and cs["cross_section"] is None and "--spec" in cs["note"]
+    assert "no placement: no coil spec given" in page
+    assert not (tmp_path / "rep" / "cross_section.png").exists()
 
 
 def _spec_table():
@@ -121,23 +133,31 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "tactical_quadrupol
 
 @pytest.mark.parametrize("as_text", [True, False], ids=["path+toml (fogwind wind --spec)", "table"])
 def test_report_draws_the_cross_section_of_the_layers_wound(cli, tmp_path, as_text):
+    from dataclasses import replace
+
+    from fogwind.coil.placement import wind
     from fogwind.coil.plan import build_plan
     from fogwind.coil.spec import spec_from_dict
 
     table = _spec_table()
-    plan = build_plan(spec_from_dict(table))
+    coil = spec_from_dict(table)
+    plan = build_plan(coil)
     spec = {"path": str(EXAMPLE), "toml": EXAMPLE.read_text()} if as_text else table
-    _wind_run(tmp_path / "run", spec=spec)
+    commands = [{"index": seg.index, "unit": seg.half, "turns": seg.turns} for seg in plan.layers[:2]]
+    _wind_run(tmp_path / "run", spec=spec, layer_commands=commands)
     res = cli("report", tmp_path / "run", "--out", tmp_path / "rep", "--json")
     assert res.code == 0, res.err
     cs = res.json()["cross_section"]
     assert cs["layers_planned"] == len(plan.layers) > 2
-    assert cs["layers_drawn"] == 2  # the record reached layer 2
-    assert cs["turns_drawn"] == int((plan.turns.layer <= 2).sum())
-    assert Path(cs["file"]).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert cs["layers_wound"] == [1, 2] and not cs["complete"]  # the run completed layers 1 and 2 only
+    assert cs["plan_turns"] == plan.layers[0].turns + plan.layers[1].turns
+    expected = wind(coil, replace(plan, layers=plan.layers[:2]), strategy=coil.placement.strategy)
+    assert cs["turns"] == expected.x_m.size and cs["defects_total"] == expected.defect_count
+    assert f"drawn only the 2 of {len(plan.layers)} planned layers" in cs["note"]
+    assert (tmp_path / "rep" / cs["cross_section"]).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     page = (tmp_path / "rep" / "report.html").read_text()
-    assert "Cross-section" in page and "layers 1-2 of" in page
-    assert json.loads((tmp_path / "rep" / "report.json").read_text())["cross_section"]["layers_drawn"] == 2
+    assert "Cross-section" in page and f"in 2 of {len(plan.layers)} layers" in page
+    assert json.loads((tmp_path / "rep" / "report.json").read_text())["cross_section"] == cs
 
 
 def test_invalid_spec_is_reported_and_the_tension_report_still_written(cli, tmp_path):
@@ -147,9 +167,9 @@ def test_invalid_spec_is_reported_and_the_tension_report_still_written(cli, tmp_
     res = cli("report", tmp_path / "run", "--out", tmp_path / "rep", "--json")
     assert res.code == 0, res.err
     d = res.json()
-    assert "fiber.diameter_um" in d["cross_section"]["error"]
+    assert "fiber.diameter_um" in d["cross_section"]["error"] and d["cross_section"]["cross_section"] is None
     assert d["channels"][0]["raw"]["n"] == 5000
-    assert "no cross-section" in (tmp_path / "rep" / "report.html").read_text()
+    assert "no placement: " in (tmp_path / "rep" / "report.html").read_text()
 
 
 def test_spec_toml_text_that_does_not_parse_is_reported(cli, tmp_path):

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from fogwind.program.coil_report import coil_report, spec_from_program, wound_layers
+from fogwind.program.wound_coil import interrupted_layer, spec_from_program, wound_coil, wound_layers
 from fogwind.program.summary import breaks, timeline
 
 
@@ -47,14 +47,21 @@ def test_wound_layers_counts_completed_layers_only():
     assert wound_layers([_layer(0, 0.0, 1), {"t_s": 1.0, "kind": "program.refused", "seq": 0}]) == []
 
 
-def test_coil_report_without_spec_or_with_a_foreign_program_says_why():
-    report = coil_report(None, FAULTED_AND_RESUMED)
+def test_interrupted_layer_is_the_one_a_break_or_the_end_of_the_log_struck():
+    assert interrupted_layer(timeline(FAULTED_AND_RESUMED)) is None   # resumed and completed
+    assert interrupted_layer(FAULTED_AND_RESUMED[:5]) == 2            # the fault struck layer 2
+    assert interrupted_layer(FAULTED_AND_RESUMED[:3]) == 2            # killed while winding layer 2
+    assert interrupted_layer(FAULTED_AND_RESUMED[:2]) is None         # killed between layers
+
+
+def test_wound_coil_without_spec_or_with_a_foreign_program_says_why():
+    report = wound_coil(None, FAULTED_AND_RESUMED)
     assert report["defects_total"] is None and "--spec" in report["note"]
     from pathlib import Path
 
     spec = {"path": "small.toml", "toml": (Path(__file__).parent / "data" / "small_quadrupole.toml").read_text()}
     foreign = [_cmd(0, 0.0, "layer", index=1, unit="B", turns=8)]
-    report = coil_report(spec, foreign)
+    report = wound_coil(spec, foreign)
     assert report["defects_total"] is None and "does not match" in report["note"]
 
 

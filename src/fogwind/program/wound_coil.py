@@ -14,7 +14,7 @@ the spec's pitch strategy, fiber diameter profile and seed) over exactly the com
 layers of the spec's plan and draws them, defects marked (:mod:`fogwind.coil.render`).
 
 A layer the run started but did not complete (a fault, a refusal, an abort, or the
-end of a truncated folder) is not drawn: the result names it (``layer_in_progress``)
+end of a truncated folder) is not drawn: the result names it (``layer_interrupted``)
 and says so in ``note``. The twin does not model where each turn lands; the placement
 model does, from the same plan the program was compiled from. A program whose layers
 (index, unit, turns) differ from the spec's plan, or a spec that does not validate,
@@ -132,9 +132,9 @@ def program_layers(events: Iterable[dict]) -> dict[int, dict]:
             if e.get("kind") == "program.command" and e.get("command") == "layer"}
 
 
-def _empty(layers_wound: list[int], in_progress: int | None, spec_path: str | None) -> dict[str, Any]:
+def _empty(layers_wound: list[int], interrupted: int | None, spec_path: str | None) -> dict[str, Any]:
     return {"spec": spec_path, "coil": None, "pattern": None, "strategy": None, "layers_planned": None,
-            "layers_wound": layers_wound, "layer_in_progress": in_progress, "complete": False,
+            "layers_wound": layers_wound, "layer_interrupted": interrupted, "complete": False,
             "turns": None, "plan_turns": None, "defects_total": None, "defects_by_kind": None, "defects": None,
             "max_neighbour_overlap_um": None, "cross_section": None, "note": None, "error": None}
 
@@ -158,7 +158,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     -------
     dict
         ``{"spec", "coil", "pattern", "strategy", "layers_planned", "layers_wound",
-        "layer_in_progress", "complete", "turns", "plan_turns", "defects_total",
+        "layer_interrupted", "complete", "turns", "plan_turns", "defects_total",
         "defects_by_kind", "defects", "max_neighbour_overlap_um", "cross_section",
         "note", "error"}``. ``turns`` and ``plan_turns`` count the drawn (completed)
         layers; ``cross_section`` is the PNG's file name in ``out_dir`` (None if not
@@ -169,9 +169,9 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     from dataclasses import replace
 
     layers_done, _ = layer_progress(events)
-    in_progress = interrupted_layer(events)
+    interrupted = interrupted_layer(events)
     spec_path = spec.get("path") if isinstance(spec, dict) and isinstance(spec.get("toml"), str) else None
-    out = _empty(layers_done, in_progress, spec_path)
+    out = _empty(layers_done, interrupted, spec_path)
     if spec is None:
         return {**out, "note": "no coil spec given (fogwind wind --spec SPEC): no placement model"}
     from fogwind.coil.placement import DEFECT_KINDS, wind
@@ -193,7 +193,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     wound = set(layers_done)
     layers = [seg for seg in plan.layers if seg.index in wound]
     out["complete"] = len(layers) == len(plan.layers)
-    out["note"] = _missing_note(layers_done, in_progress, len(plan.layers), list(truncated_because))
+    out["note"] = _missing_note(layers_done, interrupted, len(plan.layers), list(truncated_because))
     if not layers:
         return {**out, "turns": 0, "plan_turns": 0, "defects_total": 0, "defects": [],
                 "defects_by_kind": {k: 0 for k in DEFECT_KINDS}}
@@ -223,7 +223,7 @@ def _ranges(layers: list[int]) -> str:
     return ", ".join(f"{a}" if a == b else f"{a}-{b}" for a, b in runs) or "none"
 
 
-def _missing_note(done: list[int], in_progress: int | None, planned: int, truncated: list[str]) -> str | None:
+def _missing_note(done: list[int], interrupted: int | None, planned: int, truncated: list[str]) -> str | None:
     """What of the plan is not drawn, and why (None when every planned layer was wound)."""
     if len(set(done)) == planned and not truncated:
         return None
@@ -236,8 +236,8 @@ def _missing_note(done: list[int], in_progress: int | None, planned: int, trunca
         parts.append(f"all {planned} planned layers were completed and are drawn")
     else:
         parts.append(f"drawn only the {len(done)} of {planned} planned layers the run completed ({_ranges(done)})")
-    if in_progress is not None:
-        parts.append(f"layer {in_progress} was started but not completed: not drawn")
+    if interrupted is not None:
+        parts.append(f"layer {interrupted} was started but not completed: not drawn")
     return "; ".join(parts)
 
 
