@@ -132,3 +132,53 @@ def test_bad_option_values(cli, tmp_path):
     p.write_text("t_s,tension_g\n0,6\n0.002,6.1\n")
     _one_line_error(cli("report", p, "--band", "0", "--no-html"), "--band")
     _one_line_error(cli("report", p, "--column", "nope", "--no-html"), str(p), "no column 'nope'")
+
+
+def _closed_run(folder, parts=3):
+    """A cleanly closed run folder of ``parts`` Parquet parts (1000 rows each)."""
+    with RunWriter(folder, parameters={"tension_g": 6.0}, part_rows=1000) as w:
+        n = 1000 * parts
+        t = np.arange(n) / 500
+        w.append(t_s=t, tension_a_g=6.0 + 0.01 * np.sin(t), tension_b_g=0.0, dancer_a_m=0.0, dancer_b_m=0.0,
+                 spool_a_rads=1.0, spool_b_rads=0.0, shaft_deg=90 * t, layer=1, turn=1, state_a=2, state_b=3)
+    return sorted((folder / "signals").glob("part-*.parquet"))
+
+
+@pytest.mark.parametrize("html", [False, True], ids=["--no-html", "with the report (and the wound coil)"])
+@pytest.mark.parametrize("which", [0, 1], ids=["first part", "a middle part"])
+def test_corrupt_parquet_part_is_one_line_naming_it(cli, tmp_path, which, html):
+    run = tmp_path / "run"
+    part = _closed_run(run)[which]
+    part.write_bytes(part.read_bytes()[:300])  # parts are written whole: no crash leaves this
+    res = cli("report", run, "--out", tmp_path / "rep", *([] if html else ["--no-html"]))
+    _one_line_error(res, str(part), "not a readable Parquet part", "damaged")
+    assert not (tmp_path / "rep" / "report.html").exists()
+
+
+def test_missing_or_foreign_parquet_part_is_one_line_naming_it(cli, tmp_path):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    run = tmp_path / "run"
+    parts = _closed_run(run)
+    parts[1].unlink()
+    _one_line_error(cli("report", run), str(run / "signals"), "part 000001 is missing", "damaged")
+    pq.write_table(pa.table({"t_s": [0.0, 0.002]}), parts[1])
+    _one_line_error(cli("report", run), str(parts[1]), "no column tension_a_g", "damaged")
+
+
+def test_empty_signals_dir_is_one_line(cli, tmp_path):
+    run = tmp_path / "run"
+    for part in _closed_run(run):
+        part.unlink()
+    assert (run / "signals").is_dir() and not any((run / "signals").iterdir())
+    _one_line_error(cli("report", run, "--out", tmp_path / "rep"), str(run), "no samples")
+
+
+def test_layer_event_without_its_parameters_is_one_line(cli, tmp_path):
+    run = tmp_path / "run"
+    _closed_run(run, parts=1)
+    with (run / "events.jsonl").open("a") as fh:
+        fh.write('{"t_s": 1.0, "kind": "program.command", "seq": 4, "command": "layer"}\n')
+    _one_line_error(cli("report", run, "--out", tmp_path / "rep"), str(run / "events.jsonl"), "seq 4",
+                    "lacks params index, unit, turns")

@@ -135,6 +135,7 @@ def test_truncated_tail_and_torn_event_are_read_up_to_the_cut(tmp_path):
     assert [e["kind"] for e in r.events()] == ["a"]
     text = " ".join(r.notes)
     assert "no outcome" in text and "truncated after" in text and "torn last event" in text
+    assert r.damage == []  # what a kill leaves is truncation, not damage
 
 
 def test_unreadable_part_ends_signals_there(tmp_path):
@@ -146,6 +147,7 @@ def test_unreadable_part_ends_signals_there(tmp_path):
     r = RunReader(run)
     assert r.read_signals()["t_s"].size == 500
     assert any("part-000001" in n and "unreadable" in n for n in r.notes)
+    assert len(r.damage) == 1 and "part-000001" in r.damage[0]  # no crash leaves a part like this
 
 
 def test_not_a_run_folder(tmp_path):

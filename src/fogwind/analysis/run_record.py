@@ -21,7 +21,11 @@ class RunRecord:
     A unit's tension enters statistics only while that unit is ACTIVE (winding under
     load-cell control, thesis 3.4); other samples are ``excluded``, not errors. The set
     point is run.json's ``parameters.tension_g`` (or ``set_point_g``) unless given.
-    A truncated folder is read up to where it ends; :attr:`info.notes` says so.
+    A truncated folder (a kill cuts the tail and the last event line) is read up to
+    where it ends; :attr:`info.notes` says so. A damaged one (a Parquet part missing or
+    unreadable: parts are written whole, so no crash explains it) is an InputError
+    naming the part, on opening or when the stream reaches it: a report of the rows
+    before it would describe a shorter run than the one recorded.
     """
 
     def __init__(self, folder: str | Path, set_point_g: float | None = None) -> None:
@@ -40,6 +44,14 @@ class RunRecord:
             parameters=params,
             spec=self.reader.meta.get("spec"),
         )
+        self._refuse_damage()
+
+    def _refuse_damage(self) -> None:
+        from fogwind.errors import InputError
+
+        if self.reader.damage:
+            raise InputError(f"{self.reader.damage[0]}: the run folder is damaged "
+                             "(parts are written whole; a crash cuts only the tail)")
 
     def estimated_samples(self) -> int:
         """Rows in the complete parts (the tail, if any, adds less than a part)."""
@@ -54,3 +66,4 @@ class RunRecord:
             aux = {c: block[c] for c in AUX}
             yield Chunk(start=start, t_s=block["t_s"], channels=channels, excluded=excluded, aux=aux)
             start += n
+        self._refuse_damage()

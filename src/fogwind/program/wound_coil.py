@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any, Iterable
 
 from fogwind.errors import FogwindError
+from fogwind.runlog.schema import EVENTS_JSONL
 
 SPEC_COMMENT = re.compile(r"^#\s*coil spec:\s*(\S.*?)\s*$")
 CROSS_SECTION_FILE = "cross_section.png"
@@ -105,9 +106,25 @@ def layer_progress(events: Iterable[dict]) -> tuple[list[int], int | None]:
             if pending is not None:
                 done.append(pending)
                 pending = None
-            if kind == "program.command" and e.get("command") == "layer":
-                pending = int(e["params"]["index"])
+            if _is_layer(e):
+                pending = _layer_params(e)["index"]
     return done, pending
+
+
+def _is_layer(event: dict) -> bool:
+    return event.get("kind") == "program.command" and event.get("command") == "layer"
+
+
+def _layer_params(event: dict, source: str = "events.jsonl") -> dict:
+    """``{"index", "unit", "turns"}`` of a ``layer`` command event; InputError (naming ``source``) if it lacks them."""
+    from fogwind.errors import InputError
+
+    p = event.get("params")
+    try:
+        return {"index": int(p["index"]), "unit": str(p["unit"]), "turns": int(p["turns"])}
+    except (TypeError, KeyError, ValueError):
+        raise InputError(f"{source}: the layer command at t={event.get('t_s')} s (seq {event.get('seq')}) "
+                         "lacks params index, unit, turns") from None
 
 
 def wound_layers(events: Iterable[dict]) -> list[int]:
@@ -121,15 +138,14 @@ def interrupted_layer(events: list[dict]) -> int | None:
     done, pending = layer_progress(events)
     if pending is not None:
         return pending
-    started = [int(e["params"]["index"]) for e in events
-               if e.get("kind") == "program.command" and e.get("command") == "layer"]
+    started = [_layer_params(e)["index"] for e in events if _is_layer(e)]
     return started[-1] if started and (not done or started[-1] != done[-1]) else None
 
 
 def program_layers(events: Iterable[dict]) -> dict[int, dict]:
-    """Layer index -> the SI parameters of its ``layer`` command (the last one given)."""
-    return {int(e["params"]["index"]): e["params"] for e in events
-            if e.get("kind") == "program.command" and e.get("command") == "layer"}
+    """Layer index -> ``{"index", "unit", "turns"}`` of its ``layer`` command (the last one given)."""
+    given = [_layer_params(e) for e in events if _is_layer(e)]
+    return {p["index"]: p for p in given}
 
 
 def _empty(layers_wound: list[int], interrupted: int | None, spec_path: str | None) -> dict[str, Any]:
@@ -187,7 +203,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     by_index = {seg.index: seg for seg in plan.layers}
     for index, p in program_layers(events).items():
         seg = by_index.get(index)
-        if seg is None or seg.half != p["unit"] or seg.turns != int(p["turns"]):
+        if seg is None or seg.half != p["unit"] or seg.turns != p["turns"]:
             return {**out, "note": f"layer {index} of the program does not match the spec's plan "
                                    f"(unit, turns): no placement model"}
     wound = set(layers_done)
@@ -250,6 +266,9 @@ def of_run_folder(reader, out_dir: str | Path | None = None, notes: Iterable[str
     from fogwind.program.summary import timeline
 
     events = timeline(reader.events())
+    for e in events:
+        if _is_layer(e):
+            _layer_params(e, str(reader.folder / EVENTS_JSONL))
     truncated = list(dict.fromkeys([*reader.notes, *notes]))
     return wound_coil(reader.meta.get("spec"), events, out_dir, truncated)
 

@@ -32,11 +32,16 @@ class RunReader:
     notes : list of str
         What is incomplete: no outcome (killed writer), a truncated tail or part,
         a missing part, a torn last event line. Empty for a cleanly closed run.
+    damage : list of str
+        The notes that a crash cannot explain: a Parquet part missing from the
+        sequence or unreadable (parts are written whole, by rename; only the tail is
+        cut by a kill). Readers that must not report on part of a run refuse these.
     """
 
     def __init__(self, folder: str | Path) -> None:
         self.folder = Path(folder)
         self.notes: list[str] = []
+        self.damage: list[str] = []
         self._parts: list[Path] = []
         self._tail: Path | None = None
         run_json = self.folder / schema.RUN_JSON
@@ -88,7 +93,8 @@ class RunReader:
         expected = 0
         for idx in sorted(parts):
             if idx != expected:
-                self.notes.append(f"{sig}: part {expected:06d} is missing; signals end at part {expected - 1:06d}")
+                self._note(f"{sig}: part {expected:06d} is missing; signals end at part {expected - 1:06d}",
+                           damage=f"{sig}: part {expected:06d} is missing")
                 break
             self._parts.append(parts[idx])
             expected += 1
@@ -111,7 +117,10 @@ class RunReader:
             try:
                 table = pq.read_table(part, columns=cols)
             except (pa.ArrowInvalid, OSError) as exc:
-                self._note(f"{part}: unreadable part ({exc}); signals end before it")
+                self._note(f"{part}: unreadable part ({exc}); signals end before it",
+                           damage=f"{part}: not a readable Parquet part ({str(exc).splitlines()[0]})")
+                return
+            if self._lacks_columns(part, table, cols):
                 return
             yield table
         if self._tail is None:
@@ -122,9 +131,19 @@ class RunReader:
                 for batch in stream:
                     rows += batch.num_rows
                     table = pa.Table.from_batches([batch])
+                    if self._lacks_columns(self._tail, table, cols):
+                        return
                     yield table.select(cols) if cols is not None else table
         except (pa.ArrowInvalid, OSError) as exc:
             self._note(f"{self._tail}: truncated after {rows} rows ({exc}); signals end there")
+
+    def _lacks_columns(self, path: Path, table: Any, cols: list[str] | None) -> bool:
+        """True (and noted as damage) when ``table`` lacks a signal column asked for (all: None)."""
+        missing = [c for c in (cols or schema.SIGNAL_COLUMNS) if c not in table.column_names]
+        if missing:
+            self._note(f"{path}: no column {', '.join(missing)}; signals end before it",
+                       damage=f"{path}: not a fogwind signal file (no column {', '.join(missing)})")
+        return bool(missing)
 
     def iter_blocks(self, columns: Sequence[str] | None = None) -> Iterator[dict[str, np.ndarray]]:
         """Like :meth:`iter_tables`, as dicts of numpy arrays."""
@@ -181,6 +200,9 @@ class RunReader:
         names = self.meta.get("tension_states") or schema.TENSION_STATES
         return names[int(code)] if 0 <= int(code) < len(names) else f"state{int(code)}"
 
-    def _note(self, text: str) -> None:
+    def _note(self, text: str, damage: str | None = None) -> None:
+        """Add ``text`` to :attr:`notes` (once); ``damage``, if given, to :attr:`damage`."""
         if text not in self.notes:
             self.notes.append(text)
+        if damage is not None and damage not in self.damage:
+            self.damage.append(damage)
