@@ -87,27 +87,44 @@ def _package_dir(sub: str) -> Path:
     return Path(str(resources.files("fogwind.tension") / sub))
 
 
-def shipped_scenarios() -> list[str]:
-    """Names of the scenarios the package ships (``tension/scenarios/*.toml``)."""
-    return sorted(p.stem for p in _package_dir("scenarios").glob("*.toml"))
+def _shipped(kind: str) -> list[str]:
+    """Names of the ``kind`` files the package ships (``tension/<kind>/*.toml``)."""
+    return sorted(p.stem for p in _package_dir(kind).glob("*.toml"))
 
 
-def calibration_path(name: str, relative_to: Path | None = None) -> Path:
-    """A shipped calibration by name, else a TOML path (relative to the scenario file)."""
-    shipped = _package_dir("calibration") / f"{name}.toml"
-    if shipped.is_file():
+def _shipped_or_file(kind: str, what: str, name: str | Path, relative_to: Path | None = None) -> Path:
+    """A shipped ``kind`` file by name (a string without ``/``), else a TOML path; a relative
+    path is taken beside ``relative_to`` when given. InputError names the path and lists the shipped."""
+    shipped = _package_dir(kind) / f"{name}.toml"
+    if isinstance(name, str) and "/" not in name and shipped.is_file():
         return shipped
     path = Path(name)
     if not path.is_absolute() and relative_to is not None:
         path = relative_to.parent / path
-    if not path.is_file():
-        raise InputError(f"calibration {name!r}: neither a shipped calibration "
-                         f"({', '.join(shipped_calibrations())}) nor a file")
+    if not path.exists():
+        raise InputError(f"{path}: no such {what} file, and not a shipped {what} "
+                         f"(shipped: {', '.join(_shipped(kind))})")
     return path
 
 
+def shipped_scenarios() -> list[str]:
+    """Names of the scenarios the package ships (``tension/scenarios/*.toml``)."""
+    return _shipped("scenarios")
+
+
 def shipped_calibrations() -> list[str]:
-    return sorted(p.stem for p in _package_dir("calibration").glob("*.toml"))
+    """Names of the calibrations the package ships (``tension/calibration/*.toml``)."""
+    return _shipped("calibration")
+
+
+def scenario_path(name_or_path: str | Path) -> Path:
+    """A shipped scenario by name, else a path to a user TOML file."""
+    return _shipped_or_file("scenarios", "scenario", name_or_path)
+
+
+def calibration_path(name: str, relative_to: Path | None = None) -> Path:
+    """A shipped calibration by name, else a TOML path (relative to the scenario file)."""
+    return _shipped_or_file("calibration", "calibration", name, relative_to)
 
 
 def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
@@ -118,18 +135,6 @@ def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
         else:
             merged[key] = value
     return merged
-
-
-def scenario_path(name_or_path: str | Path) -> Path:
-    """A shipped scenario by name, else a path to a user TOML file."""
-    shipped = _package_dir("scenarios") / f"{name_or_path}.toml"
-    if isinstance(name_or_path, str) and "/" not in name_or_path and shipped.is_file():
-        return shipped
-    path = Path(name_or_path)
-    if not path.exists():
-        raise InputError(f"{path}: no such scenario file, and not a shipped scenario "
-                         f"(shipped: {', '.join(shipped_scenarios())})")
-    return path
 
 
 def load_scenario(name_or_path: str | Path) -> Scenario:
