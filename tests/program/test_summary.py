@@ -49,9 +49,11 @@ def test_wound_layers_counts_completed_layers_only():
 
 def test_interrupted_layer_is_the_one_a_break_or_the_end_of_the_log_struck():
     assert interrupted_layer(timeline(FAULTED_AND_RESUMED)) is None   # resumed and completed
+    assert interrupted_layer(FAULTED_AND_RESUMED) is None             # ... also on the raw log: wound again
     assert interrupted_layer(FAULTED_AND_RESUMED[:5]) == 2            # the fault struck layer 2
     assert interrupted_layer(FAULTED_AND_RESUMED[:3]) == 2            # killed while winding layer 2
     assert interrupted_layer(FAULTED_AND_RESUMED[:2]) is None         # killed between layers
+    assert interrupted_layer([_layer(0, 0.0, 1), {"t_s": 1.0, "kind": "program.refused", "seq": 0}]) == 1
 
 
 def test_wound_coil_without_spec_or_with_a_foreign_program_says_why():

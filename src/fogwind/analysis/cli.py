@@ -83,7 +83,7 @@ def report(
         from fogwind.program.wound_coil import describe
 
         cs = analysis.cross_section
-        typer.echo(f"coil {describe(cs)}" + (f"; cross-section {Path(out) / cs['cross_section']}"
+        typer.echo(f"coil: {describe(cs)}" + (f"; cross-section {Path(out) / cs['cross_section']}"
                                              if cs["cross_section"] else ""))
     if not no_html:
         typer.echo(f"report: {payload['report_html']}")

@@ -290,7 +290,7 @@ def wind(
         if coil:
             from fogwind.program.wound_coil import describe
 
-            typer.echo(f"  coil {describe(coil)}"
+            typer.echo(f"  coil: {describe(coil)}"
                        + (f"; cross-section {Path(folder) / coil['cross_section']}" if coil["cross_section"] else ""))
         if payload["report"]:
             typer.echo(f"  report: {payload['report']}")

@@ -89,26 +89,28 @@ def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
 
 
 def layer_progress(events: Iterable[dict]) -> tuple[list[int], int | None]:
-    """(layers completed in order, the layer started but not completed or None), from a timeline.
+    """(layers completed in order, the layer the run broke off in or None), from a timeline.
 
     A ``layer`` command is complete once the interpreter moved on (the next command,
-    a checkpoint, or the end of a completed run); a fault, refusal or abort at it
-    leaves it incomplete (and no longer in progress), the end of the log (a killed
-    run) leaves it in progress.
+    a checkpoint, or the end of a completed run). It is where the run broke off when a
+    fault, refusal or abort struck it, or when the log ends while it is being wound (a
+    killed run), unless a later layer was completed after that.
     """
     done: list[int] = []
     pending: int | None = None
+    struck: int | None = None
     for e in events:
         kind = e.get("kind", "")
         if kind in BREAKS_LAYER:
+            struck = pending if pending is not None else struck
             pending = None
         elif kind in ENDS_LAYER or (kind == "program.run_end" and e.get("outcome") == "completed"):
             if pending is not None:
                 done.append(pending)
-                pending = None
+                pending = struck = None
             if _is_layer(e):
                 pending = _layer_params(e)["index"]
-    return done, pending
+    return done, pending if pending is not None else struck
 
 
 def _is_layer(event: dict) -> bool:
@@ -133,13 +135,8 @@ def wound_layers(events: Iterable[dict]) -> list[int]:
 
 
 def interrupted_layer(events: list[dict]) -> int | None:
-    """The layer the run was winding when it broke off: in progress at the log's end, or struck by a
-    fault, refusal or abort (None if every layer command started was completed)."""
-    done, pending = layer_progress(events)
-    if pending is not None:
-        return pending
-    started = [_layer_params(e)["index"] for e in events if _is_layer(e)]
-    return started[-1] if started and (not done or started[-1] != done[-1]) else None
+    """The layer the run broke off in (see :func:`layer_progress`), None if none."""
+    return layer_progress(events)[1]
 
 
 def program_layers(events: Iterable[dict]) -> dict[int, dict]:
@@ -184,8 +181,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     """
     from dataclasses import replace
 
-    layers_done, _ = layer_progress(events)
-    interrupted = interrupted_layer(events)
+    layers_done, interrupted = layer_progress(events)
     spec_path = spec.get("path") if isinstance(spec, dict) and isinstance(spec.get("toml"), str) else None
     out = _empty(layers_done, interrupted, spec_path)
     if spec is None:
