@@ -41,6 +41,27 @@ SPACE = {  # (section, key): (low, high, how it is mutated: "log", "lin" or "wra
 }
 
 
+#: mechanism A's parameters (the what-if ``whatif_stiff_fiber.toml``), searched only when
+#: the starting calibration has the section; ranges are the physically plausible ones
+#: (fiber: a tight glass fiber's E A / L is ~2000 N/m, in series with the guide wheel
+#: and load-cell compliance; motor share of the axis inertia; shaft torsion 40-200 Hz)
+SPACE_MECHANISM_A = {
+    ("fiber_path", "stiffness_Npm"): (200.0, 3000.0, "log"),
+    ("shaft_mode", "motor_inertia_kgm2"): (0.004, 0.015, "log"),
+    ("shaft_mode", "mode_hz"): (40.0, 200.0, "log"),
+    ("shaft_mode", "damping_ratio"): (0.01, 0.3, "log"),
+    ("shaft_mode", "torque_std_Nm"): (0.01, 3.0, "log"),
+    ("shaft_mode", "excitation_q"): (1.0, 30.0, "log"),
+}
+
+
+def search_space(cal) -> dict:
+    """:data:`SPACE`, plus :data:`SPACE_MECHANISM_A` for the sections ``cal`` has."""
+    space = dict(SPACE)
+    space.update({k: v for k, v in SPACE_MECHANISM_A.items() if getattr(cal, k[0]) is not None})
+    return space
+
+
 PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
 SEED_PENALTY = 0.05  # per conclusion and single seed that does not hold (the tests want 4 of 5)
 SEEDS = (0, 1, 2, 3, 4)  # noise realisations: averaged, and each must stay within tolerance
@@ -118,14 +139,16 @@ def _set(point, sec: str, key: str, value: float) -> None:
         setattr(getattr(cal, sec), key, value)
 
 
-def search(evals: int, seed: int):
-    """Random search from the shipped calibration and the machine's gains; returns
-    ``(score, (calibration, gains))``."""
+def search(evals: int, seed: int, whatif: str | None = None, progress=None):
+    """Random search from the shipped calibration (or the what-if ``whatif``, see
+    :func:`fogwind.analysis.sensors.load_whatif`) and its gains; returns
+    ``(score, (calibration, gains))``. ``progress(i, best_score)`` is called per evaluation."""
     from fogwind.analysis.experiments43 import machine_gains
-    from fogwind.analysis.sensors import load_calibration
+    from fogwind.analysis.sensors import load_calibration, load_whatif
 
     rng = np.random.default_rng(seed)
-    base = load_calibration()
+    base = load_whatif(whatif) if whatif else load_calibration()
+    space = search_space(base)
 
     def score_of(point):
         ps: list = []
@@ -133,9 +156,9 @@ def search(evals: int, seed: int):
 
     start = (base, machine_gains(base))
     best = (score_of(start), start)
-    for _ in range(evals):
+    for i in range(evals):
         point = (best[1][0].model_copy(deep=True), dict(best[1][1]))
-        for (sec, key), (lo, hi, how) in SPACE.items():
+        for (sec, key), (lo, hi, how) in space.items():
             if rng.random() < 0.5:  # mutate about half the parameters around the best
                 cur = _get(point, sec, key)
                 if how == "log":
@@ -148,6 +171,8 @@ def search(evals: int, seed: int):
         score = score_of(point)
         if score < best[0]:
             best = (score, point)
+        if progress is not None:
+            progress(i, best[0])
     return best
 
 
@@ -155,10 +180,16 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--whatif", default=None, help="start from this what-if overlay (stiff_fiber: mechanism A)")
     args = ap.parse_args()
-    score, point = search(args.evals, args.seed)
+    from rich.progress import Progress
+
+    with Progress() as bar:
+        task = bar.add_task("calibrate43", total=args.evals)
+        score, point = search(args.evals, args.seed, args.whatif,
+                              progress=lambda i, b: bar.update(task, completed=i + 1, description=f"best {b:.3f}"))
     print(f"objective {score:.4f}")
-    for (sec, key) in SPACE:
+    for (sec, key) in search_space(point[0]):
         where = "sensors.toml [experiment.gains]" if sec == "gains" else f"sensors.toml [{sec}]"
         print(f"{where} {key} = {_get(point, sec, key):.4g}")
     for name, (raw, avg) in figures(point[0], gains=point[1]).items():

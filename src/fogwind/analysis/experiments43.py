@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind import units
-from fogwind.analysis.sensors import SensorCalibration, load_calibration, load_cell_noise
+from fogwind.analysis.sensors import SensorCalibration, load_calibration, load_cell_noise, shaft_torque
 from fogwind.analysis.theta_axis import theta_axis
 
 NOISE_CASES = ("noise_rest", "noise_spinning", "noise_jog")
@@ -89,6 +89,16 @@ def machine_scenario(cal: SensorCalibration, gains: dict[str, float] | None = No
     return sc
 
 
+def section43_plant(cal: SensorCalibration, sc):
+    """The supply unit's plant of the experiments: chapter 4's, with the fiber path's
+    stiffness of ``[fiber_path]`` when the calibration has one (mechanism A)."""
+    plant = sc.effective_plant()
+    if cal.fiber_path is not None:
+        k = cal.fiber_path.stiffness_Npm
+        plant = plant.model_copy(update={"k1": k, "k2": k})
+    return plant
+
+
 def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: int = 0,
              gains: dict[str, float] | None = None) -> CaseRecord:
     """Run one case (see the module table) and return its 500 Hz record (``gains``:
@@ -123,13 +133,13 @@ def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: in
                         slow_speed_dps=ex.slow_speed_dps, jog_start_deg=ex.jog_start_deg, jog_zone_deg=ex.jog_zone_deg,
                         winding_radius_m=sc.profile.winding_radius_m)
     th_ref, om_ref = prof.angular_speed(n, dt)
-    theta, omega, command = theta_axis(cal, th_ref, om_ref, dt)
+    theta, omega, command = theta_axis(cal, th_ref, om_ref, dt, shaft_torque(cal, om_ref, dt, seed_offset=seed_offset))
     radius = prof.winding_radius_m
     f_p = omega * radius
     ff = cal.theta_axis.feedforward_gain * fiber_acceleration_from_theta_command(
         command, cal.theta_axis.inertia_kgm2, radius)
     noise = load_cell_noise(cal, omega, theta, dt, spinning=True, jogging=True, fiber=True, seed_offset=seed_offset)
-    plant = sc.effective_plant()
+    plant = section43_plant(cal, sc)
     c = K.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(), daq_range_N=sc.sensors.daq_range_N(),
                            encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length), decimation=decim)
     set_n = units.gf_to_n(ex.set_point_g)

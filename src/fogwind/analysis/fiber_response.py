@@ -29,7 +29,7 @@ def fiber_speed_response(freqs_hz=FREQS_HZ, cal=None, *, amplitude_mps: float = 
     """Tension amplitude per fiber-speed amplitude at each frequency, PID and ideal FF.
 
     ``fiber_stiffness_Npm`` replaces both segments' stiffness (a what-if; default: the
-    plant's, the thesis's 12.57 N/m).
+    calibration's ``[fiber_path]`` if it has one, else the plant's, the thesis's 12.57 N/m).
 
     Returns one ``{"freq_hz", "pid_g_per_mmps", "ff_g_per_mmps", "ff_over_pid",
     "speed_for_1g_mmps"}`` per frequency (the last: the fiber-speed amplitude that makes
@@ -42,6 +42,8 @@ def fiber_speed_response(freqs_hz=FREQS_HZ, cal=None, *, amplitude_mps: float = 
     cal = cal or load_calibration()
     sc = machine_scenario(cal, gains)
     update = {"coulomb_friction_N": 0.0}
+    if fiber_stiffness_Npm is None and cal.fiber_path is not None:
+        fiber_stiffness_Npm = cal.fiber_path.stiffness_Npm
     if fiber_stiffness_Npm is not None:
         update.update(k1=fiber_stiffness_Npm, k2=fiber_stiffness_Npm)
     plant = sc.plant.model_copy(update=update)

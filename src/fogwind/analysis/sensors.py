@@ -88,6 +88,39 @@ class ThetaAxisModel(StrictModel):
     feedforward_gain: float = Field(1.0, ge=0)
 
 
+class FiberPath(StrictModel):
+    """Mechanism A (what-if): the fiber path's small-signal stiffness at winding tension.
+
+    The thesis's 12.57 N/m is a bending-stiffness lump (chapter-4 SIMULINK model); a tight
+    glass fiber is axially stiff (E A / L: 73 GPa, 125 um, 0.4 m: about 2200 N/m). Replaces
+    both segments' stiffness of the section-4.3 supply unit (absent: the chapter-4 value).
+    """
+
+    stiffness_Npm: float = Field(..., gt=0, description="both segments' stiffness at winding tension [N/m]")
+
+
+class ShaftMode(StrictModel):
+    """Mechanism A (what-if): the theta axis as motor + main shaft + mandrel (two inertias).
+
+    The motor (inertia ``motor_inertia_kgm2``, the encoder and the PD servo) drives the
+    mandrel side (``theta_axis.inertia_kgm2`` minus it) through the main shaft's
+    torsional spring; ``mode_hz`` is the shaft's torsional frequency with the motor free
+    (sets the spring), ``damping_ratio`` its structural damping. The spinning shaft
+    excites it with a narrowband torque on the mandrel side around ``excitation_hz``
+    (quality ``excitation_q``), std ``torque_std_Nm`` at ``reference_speed_dps``, in
+    proportion to speed. The mandrel surface motion is the product fiber's speed F_p.
+    """
+
+    motor_inertia_kgm2: float = Field(..., gt=0)
+    mode_hz: float = Field(..., gt=0)
+    damping_ratio: float = Field(0.05, ge=0)
+    torque_std_Nm: float = Field(..., ge=0)
+    excitation_hz: float = Field(59.62, gt=0)
+    excitation_q: float = Field(5.0, gt=0)
+    reference_speed_dps: float = Field(90.0, gt=0)
+    seed: int = Field(1043, ge=0, description="its own noise stream (the load-cell noise stays the same)")
+
+
 class Line(StrictModel):
     freq_hz: float = Field(..., gt=0)
     label: str
@@ -103,6 +136,8 @@ class SensorCalibration(StrictModel):
     jog: Jog
     winding: Winding
     theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
+    fiber_path: FiberPath | None = None
+    shaft_mode: ShaftMode | None = None
     spectral_lines: list[Line] = Field(default_factory=list)
 
 
@@ -119,6 +154,31 @@ def load_calibration() -> SensorCalibration:
     return validate(SensorCalibration, read_toml(path), str(path))
 
 
+WHATIF_FILES = {"stiff_fiber": "whatif_stiff_fiber.toml"}
+
+
+def load_whatif(name: str = "stiff_fiber") -> SensorCalibration:
+    """The shipped calibration with a what-if overlay merged in (tables replace or add
+    keys; ``whatif_stiff_fiber.toml``: mechanism A, see its header)."""
+    from fogwind.config import read_toml
+
+    if name not in WHATIF_FILES:
+        raise ValueError(f"unknown what-if {name!r}; known: {', '.join(WHATIF_FILES)}")
+    base = load_calibration().model_dump()
+    path = Path(str(resources.files("fogwind.analysis").joinpath(WHATIF_FILES[name])))
+    overlay = read_toml(path)
+    _merge(base, overlay)
+    return validate(SensorCalibration, base, str(path))
+
+
+def _merge(base: dict, overlay: dict) -> None:
+    for key, value in overlay.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _merge(base[key], value)
+        else:
+            base[key] = value
+
+
 def spectral_lines() -> list[SpectralLine]:
     """The machine's known spectral lines, for labelling peaks."""
     return [SpectralLine(ln.freq_hz, ln.label) for ln in load_calibration().spectral_lines]
@@ -133,6 +193,17 @@ def _narrowband(rng, n: int, f0: float, q: float, fs: float) -> np.ndarray:
     b, a = signal.iirpeak(f0, q, fs=fs)
     x = signal.lfilter(b, a, rng.standard_normal(n + 2000))[2000:]  # drop the filter's start
     return x / x.std()
+
+
+def shaft_torque(cal: SensorCalibration, omega_rads: np.ndarray, dt: float, *, seed_offset: int = 0) -> np.ndarray | None:
+    """Mechanism A: the spinning shaft's narrowband torque on the mandrel side [N m] per
+    step (``[shaft_mode]``; None when the calibration has no shaft mode)."""
+    sm = cal.shaft_mode
+    if sm is None:
+        return None
+    rng = np.random.default_rng(sm.seed + seed_offset)
+    s = np.abs(omega_rads) / units.dps_to_rads(sm.reference_speed_dps)
+    return sm.torque_std_Nm * s * _narrowband(rng, omega_rads.size, sm.excitation_hz, sm.excitation_q, 1.0 / dt)
 
 
 def jog_times(theta_rad: np.ndarray, dt: float, jog_start_deg: float) -> np.ndarray:

@@ -1,6 +1,11 @@
 """The product-spool (theta) axis of the section-4.3 experiments: a PD position servo
 executing the speed profile against the ride-clamp unbalance ``U sin(theta + phi)``.
 
+Rigid by default. With ``[shaft_mode]`` in the calibration (mechanism A, a what-if) it
+is two inertias: the motor (encoder, servo) and the mandrel side, coupled by the main
+shaft's torsional spring and damper; the unbalance and the spinning shaft's torque
+excitation act on the mandrel side, and the returned motion is the mandrel's.
+
 It gives the actual shaft motion (so the fiber speed the supply unit sees) and the
 motor command, which is what the thesis's analog feedforward used (thesis 4.3.3: the
 command "is proportional to the acceleration of the product spool" - plus whatever the
@@ -35,13 +40,49 @@ def _theta_servo(theta_ref, omega_ref, dt, J, B, U, phi, kp, kd):  # pragma: no 
     return th, om, u
 
 
+#: integration substeps per control period of the two-inertia axis (its torsional mode
+#: up to ~200 Hz stays far inside the semi-implicit Euler step's accuracy)
+TWO_MASS_SUBSTEPS = 20
+
+
+@njit(cache=True)
+def _theta_servo_two_mass(theta_ref, omega_ref, dt, J, Jm, kt, ct, B, U, phi, kp, kd, torque,
+                          nsub):  # pragma: no cover - compiled
+    n = theta_ref.size
+    Jl = J - Jm
+    th = np.empty(n)
+    om = np.empty(n)
+    u = np.empty(n)
+    xm, vm, xl, vl = theta_ref[0], omega_ref[0], theta_ref[0], omega_ref[0]
+    h = dt / nsub
+    for k in range(n):
+        th[k] = xl
+        om[k] = vl
+        a_ref = (omega_ref[k + 1] - omega_ref[k]) / dt if k + 1 < n else 0.0
+        cmd = J * a_ref + B * omega_ref[k] + kp * (theta_ref[k] - xm) + kd * (omega_ref[k] - vm)
+        u[k] = cmd  # held over the period (the servo samples at the control rate)
+        for _ in range(nsub):
+            shaft = kt * (xm - xl) + ct * (vm - vl)
+            vm += (cmd - B * vm - shaft) / Jm * h
+            vl += (shaft - U * np.sin(xl + phi) + torque[k]) / Jl * h
+            xm += vm * h
+            xl += vl * h
+    return th, om, u
+
+
+def shaft_stiffness(J: float, Jm: float, mode_hz: float) -> float:
+    """Torsional stiffness [N m/rad] giving the two-inertia shaft the free frequency ``mode_hz``."""
+    return (2 * np.pi * mode_hz) ** 2 * Jm * (J - Jm) / J
+
+
 def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndarray,
-               dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+               dt: float, torque: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The product-spool axis following a profile against the ride-clamp unbalance.
 
     PD position servo (bandwidth ``servo_bandwidth_hz``, critically damped) plus the
     model feedforward ``J alpha_ref + B omega_ref``; the load torque is
-    ``U sin(theta + phi)``.
+    ``U sin(theta + phi)``; ``torque`` [N m] per step is an extra load torque (mechanism
+    A's shaft excitation, on the mandrel side of a ``[shaft_mode]`` axis).
 
     Returns
     -------
@@ -53,5 +94,20 @@ def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndar
     wn = 2 * np.pi * ax.servo_bandwidth_hz
     kp = ax.inertia_kgm2 * wn**2
     kd = 2.0 * ax.inertia_kgm2 * wn
+    sm = cal.shaft_mode
+    if sm is not None:
+        from fogwind.errors import InputError
+
+        J, Jm = ax.inertia_kgm2, sm.motor_inertia_kgm2
+        if not Jm < J:
+            raise InputError(f"sensors.toml: shaft_mode.motor_inertia_kgm2: {Jm} must be below theta_axis.inertia_kgm2 {J}")
+        kt = shaft_stiffness(J, Jm, sm.mode_hz)
+        ct = 2.0 * sm.damping_ratio * np.sqrt(kt * Jm * (J - Jm) / J)
+        tq = np.zeros(len(theta_ref)) if torque is None else np.asarray(torque, float)
+        return _theta_servo_two_mass(np.asarray(theta_ref, float), np.asarray(omega_ref, float), float(dt), J, Jm, kt,
+                                     ct, ax.viscous_Nms, ax.unbalance_Nm, np.deg2rad(ax.unbalance_phase_deg), kp, kd, tq,
+                                     TWO_MASS_SUBSTEPS)
+    if torque is not None:
+        raise ValueError("an extra shaft torque needs a [shaft_mode] axis")
     return _theta_servo(np.asarray(theta_ref, float), np.asarray(omega_ref, float), float(dt), ax.inertia_kgm2,
                         ax.viscous_Nms, ax.unbalance_Nm, np.deg2rad(ax.unbalance_phase_deg), kp, kd)

@@ -1,0 +1,131 @@
+"""Mechanism A (a what-if): a stiff fiber path and a two-inertia theta axis.
+
+``whatif_stiff_fiber.toml`` over ``sensors.toml``: the supply unit's fiber segments at
+a tight glass fiber's axial stiffness, the theta axis as motor + main shaft + mandrel
+with the spinning shaft's torque excitation on the mandrel side. These tests prove the
+mechanism's pieces; whether it reproduces the thesis's conclusions is the README's
+what-if table (it does not, see there).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fogwind import units
+from fogwind.analysis.sensors import load_calibration, load_whatif, shaft_torque
+from fogwind.analysis.theta_axis import shaft_stiffness, theta_axis
+
+DT = 1e-3
+
+
+def _band_amplitude(x, fs, lo, hi):
+    x = x - x.mean()
+    f = np.fft.rfftfreq(x.size, 1.0 / fs)
+    p = np.abs(np.fft.rfft(x)) ** 2
+    return np.sqrt(2.0 * p[(f >= lo) & (f < hi)].sum()) / x.size
+
+
+def test_default_calibration_has_no_mechanism_a():
+    cal = load_calibration()
+    assert cal.fiber_path is None and cal.shaft_mode is None
+    w = load_whatif()
+    assert w.fiber_path.stiffness_Npm > 100 * 12.57 / 2  # a tight fiber, not the bending lump
+    assert w.shaft_mode is not None
+
+
+def test_two_mass_axis_with_a_stiff_shaft_is_the_rigid_axis():
+    """A very stiff shaft makes the two-inertia axis follow the rigid one (same servo,
+    same unbalance); the shaft's free frequency is what the stiffness was built for."""
+    rigid = load_calibration()
+    two = load_whatif().model_copy(deep=True)
+    two.theta_axis = rigid.theta_axis.model_copy()
+    two.shaft_mode.mode_hz = 2000.0
+    n = 20_000
+    w_ref = np.full(n, units.dps_to_rads(90.0))
+    th_ref = w_ref * np.arange(n) * DT
+    th0, w0, u0 = theta_axis(rigid, th_ref, w_ref, DT)
+    th1, w1, u1 = theta_axis(two, th_ref, w_ref, DT)
+    np.testing.assert_allclose(th1, th0, atol=2e-5)
+    np.testing.assert_allclose(u1, u0, atol=0.02 * rigid.theta_axis.unbalance_Nm)
+    J, Jm = 0.02, 0.005
+    k = shaft_stiffness(J, Jm, 100.0)
+    assert np.sqrt(k * J / (Jm * (J - Jm))) / (2 * np.pi) == pytest.approx(100.0)
+
+
+def test_shaft_excitation_moves_the_mandrel_and_the_command_carries_it():
+    """The spinning shaft's torque excitation makes the mandrel surface vibrate at the
+    main-shaft resonance (micrometres), and the servo's command carries that vibration."""
+    cal = load_whatif().model_copy(deep=True)
+    cal.theta_axis.unbalance_Nm = 0.0
+    n = 10_000
+    w_ref = np.full(n, units.dps_to_rads(90.0))
+    th_ref = w_ref * np.arange(n) * DT
+    tq = shaft_torque(cal, w_ref, DT)
+    assert tq.std() == pytest.approx(cal.shaft_mode.torque_std_Nm, rel=0.01)
+    _, w, u = theta_axis(cal, th_ref, w_ref, DT, tq)
+    r = 0.0127
+    surface_um = np.cumsum((w - w_ref) * r) * DT * 1e6
+    surface_um -= np.convolve(surface_um, np.ones(101) / 101, "same")
+    vib = _band_amplitude(surface_um[1000:-1000], 1 / DT, 55, 65)
+    assert 1.0 < vib < 100.0  # micrometres at the mandrel surface
+    assert _band_amplitude(u, 1 / DT, 55, 65) > 0.1 * _band_amplitude(tq, 1 / DT, 55, 65)
+    _, w0, u0 = theta_axis(cal, th_ref, w_ref, DT, np.zeros(n))
+    assert _band_amplitude(u0, 1 / DT, 55, 65) < 1e-6
+
+
+def _true59(name, cal):
+    from fogwind.analysis.experiments43 import run_case
+
+    r = run_case(name, cal)
+    assert not r.notes
+    return _band_amplitude(r.true_tension_g[500:], 500.0, 50.0, 70.0)
+
+
+def test_feedforward_cancels_part_of_the_true_tension_line_only_with_a_stiff_fiber():
+    """The mechanism: with the stiff fiber path, feedforward from the theta command
+    cancels part of the TRUE tension at the main-shaft resonance; with the thesis's soft
+    springs the same shaft vibration makes almost no tension and FF changes nothing."""
+    stiff = load_whatif()
+    pid_stiff, ff_stiff = _true59("pid_constant", stiff), _true59("ff_constant", stiff)
+    assert ff_stiff < 0.8 * pid_stiff
+    soft = stiff.model_copy(deep=True)
+    soft.fiber_path = None
+    pid_soft, ff_soft = _true59("pid_constant", soft), _true59("ff_constant", soft)
+    assert pid_soft < 0.1 * pid_stiff  # the soft springs turn the vibration into almost no tension
+    assert abs(pid_soft - ff_soft) < 0.1 * (pid_stiff - ff_stiff)  # so FF has nothing to cancel
+
+
+def test_stiff_fiber_loop_matches_scipy():
+    """The kernel with the stiff segments (the what-if's stiffness) and the section-4.3
+    loop gains, driven by a fiber speed vibrating at 59.62 Hz with the feedforward on,
+    against scipy DOP853 on the same sampled controller: within 0.01 g (no friction:
+    the reference uses the smooth variant)."""
+    from fogwind.analysis.experiments43 import machine_scenario, section43_plant
+    from fogwind.tension import kernel as kn
+    from fogwind.tension import plant as pl
+    from fogwind.tension import reference
+
+    cal = load_whatif()
+    sc = machine_scenario(cal)
+    params = section43_plant(cal, sc).model_copy(update={"coulomb_friction_N": 0.0})
+    p = params.to_array()
+    c = kn.controller_array(sc.controller, params, decimation=1)
+    n = 1500
+    t = np.arange(n) * DT
+    f_p = 0.02 + 0.005 * np.sin(2 * np.pi * 59.62 * t) * np.clip(t / 0.2, 0, 1)
+    ff = np.gradient(f_p, DT)
+    noise = np.zeros(n)
+    set_n = units.gf_to_n(6.0)
+    flags = kn.settings_array(tension_set_N=set_n, feedforward=True)
+    x0 = kn.initial_state(params, set_n, 0.02, gain1=sc.controller.gain1)
+    x = x0.copy()
+    out = kn.output_buffer(n, 1)
+    rows, div = kn.step_closed_loop(x, p, c, flags, f_p, ff, noise, out)
+    assert div < 0 and rows == n
+    tension_g = units.n_to_gf(out[:n, kn.O_TTRUE])
+    assert tension_g[500:].std() > 0.05  # the vibration makes tension: the check has teeth
+    law = reference.kernel_controller(p, c, flags, x0, f_p, ff, noise)
+    ref = reference.simulate_scipy(params, x0[:pl.N_STATES], (n - 1) * DT, DT, law, f_p[:n - 1])
+    err = np.abs(units.n_to_gf(ref.tension(params)) - tension_g)
+    assert err.max() < 0.01, err.max()
