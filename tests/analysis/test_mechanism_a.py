@@ -1,10 +1,9 @@
-"""Mechanism A (a what-if): a stiff fiber path and a two-inertia theta axis.
+"""Mechanism A of the section-4.3 calibration: a stiff fiber path and a two-inertia theta axis.
 
-``whatif_stiff_fiber.toml`` over ``sensors.toml``: the supply unit's fiber segments at
-a tight glass fiber's axial stiffness, the theta axis as motor + main shaft + mandrel
-with the spinning shaft's torque excitation on the mandrel side. These tests prove the
-mechanism's pieces; whether it reproduces the thesis's conclusions is the README's
-what-if table (it does not, see there).
+``sensors.toml`` ``[fiber_path]``: the supply unit's fiber segments at a tight glass
+fiber's axial stiffness; ``[shaft_mode]``: the theta axis as motor + main shaft +
+mandrel with the spinning shaft's torque excitation on the mandrel side. These tests
+prove the mechanism's pieces (the conclusions themselves: test_section43.py).
 """
 
 from __future__ import annotations
@@ -13,7 +12,7 @@ import numpy as np
 import pytest
 
 from fogwind import units
-from fogwind.analysis.sensors import load_calibration, load_whatif, shaft_torque
+from fogwind.analysis.sensors import load_calibration, shaft_torque
 from fogwind.analysis.theta_axis import shaft_stiffness, theta_axis
 
 DT = 1e-3
@@ -26,20 +25,29 @@ def _band_amplitude(x, fs, lo, hi):
     return np.sqrt(2.0 * p[(f >= lo) & (f < hi)].sum()) / x.size
 
 
-def test_default_calibration_has_no_mechanism_a():
+def rigid_calibration():
+    """The calibration without mechanism A's shaft mode (rigid theta axis)."""
+    return load_calibration().model_copy(update={"shaft_mode": None})
+
+
+def test_only_the_section43_twin_has_the_stiff_fiber_path():
+    """The chapter-4 reproduction (the thesis's SIMULINK model) keeps 12.57 N/m; the
+    section-4.3 supply unit gets the calibration's tight-fiber stiffness."""
+    from fogwind.analysis.experiments43 import _chapter4_scenario, machine_scenario, section43_plant
+
     cal = load_calibration()
-    assert cal.fiber_path is None and cal.shaft_mode is None
-    w = load_whatif()
-    assert w.fiber_path.stiffness_Npm > 100 * 12.57 / 2  # a tight fiber, not the bending lump
-    assert w.shaft_mode is not None
+    ch4 = _chapter4_scenario().effective_plant()
+    assert (ch4.k1, ch4.k2) == (12.57, 12.57)
+    p = section43_plant(cal, machine_scenario(cal))
+    assert p.k1 == p.k2 == cal.fiber_path.stiffness_Npm > 1000.0
+    assert p.model_copy(update={"k1": 12.57, "k2": 12.57}) == ch4  # nothing else changed
 
 
 def test_two_mass_axis_with_a_stiff_shaft_is_the_rigid_axis():
     """A very stiff shaft makes the two-inertia axis follow the rigid one (same servo,
     same unbalance); the shaft's free frequency is what the stiffness was built for."""
-    rigid = load_calibration()
-    two = load_whatif().model_copy(deep=True)
-    two.theta_axis = rigid.theta_axis.model_copy()
+    rigid = rigid_calibration()
+    two = load_calibration().model_copy(deep=True)
     two.shaft_mode.mode_hz = 2000.0
     n = 20_000
     w_ref = np.full(n, units.dps_to_rads(90.0))
@@ -56,7 +64,7 @@ def test_two_mass_axis_with_a_stiff_shaft_is_the_rigid_axis():
 def test_shaft_excitation_moves_the_mandrel_and_the_command_carries_it():
     """The spinning shaft's torque excitation makes the mandrel surface vibrate at the
     main-shaft resonance (micrometres), and the servo's command carries that vibration."""
-    cal = load_whatif().model_copy(deep=True)
+    cal = load_calibration().model_copy(deep=True)
     cal.theta_axis.unbalance_Nm = 0.0
     n = 10_000
     w_ref = np.full(n, units.dps_to_rads(90.0))
@@ -74,10 +82,16 @@ def test_shaft_excitation_moves_the_mandrel_and_the_command_carries_it():
     assert _band_amplitude(u0, 1 / DT, 55, 65) < 1e-6
 
 
-def _true59(name, cal):
+#: the loop gains fitted for the thesis's soft springs (the calibration before mechanism A);
+#: the stiff-path gains are not stable on the soft plant
+SOFT_FIBER_GAINS = {"loop1_kp": 0.629, "loop1_ki": 3.27, "loop1_kd": 0.0825,
+                    "loop2_kp": 0.609, "loop2_ki": 0.586, "loop2_kd": 0.00883}
+
+
+def _true59(name, cal, gains=None):
     from fogwind.analysis.experiments43 import run_case
 
-    r = run_case(name, cal)
+    r = run_case(name, cal, gains=gains)
     assert not r.notes
     return _band_amplitude(r.true_tension_g[500:], 500.0, 50.0, 70.0)
 
@@ -85,13 +99,14 @@ def _true59(name, cal):
 def test_feedforward_cancels_part_of_the_true_tension_line_only_with_a_stiff_fiber():
     """The mechanism: with the stiff fiber path, feedforward from the theta command
     cancels part of the TRUE tension at the main-shaft resonance; with the thesis's soft
-    springs the same shaft vibration makes almost no tension and FF changes nothing."""
-    stiff = load_whatif()
+    springs (and the gains fitted for them) the same shaft vibration makes almost no
+    tension and FF changes nothing."""
+    stiff = load_calibration()
     pid_stiff, ff_stiff = _true59("pid_constant", stiff), _true59("ff_constant", stiff)
     assert ff_stiff < 0.8 * pid_stiff
     soft = stiff.model_copy(deep=True)
     soft.fiber_path = None
-    pid_soft, ff_soft = _true59("pid_constant", soft), _true59("ff_constant", soft)
+    pid_soft, ff_soft = _true59("pid_constant", soft, SOFT_FIBER_GAINS), _true59("ff_constant", soft, SOFT_FIBER_GAINS)
     assert pid_soft < 0.1 * pid_stiff  # the soft springs turn the vibration into almost no tension
     assert abs(pid_soft - ff_soft) < 0.1 * (pid_stiff - ff_stiff)  # so FF has nothing to cancel
 
@@ -106,7 +121,7 @@ def test_stiff_fiber_loop_matches_scipy():
     from fogwind.tension import plant as pl
     from fogwind.tension import reference
 
-    cal = load_whatif()
+    cal = load_calibration()
     sc = machine_scenario(cal)
     params = section43_plant(cal, sc).model_copy(update={"coulomb_friction_N": 0.0})
     p = params.to_array()

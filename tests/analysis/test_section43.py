@@ -43,45 +43,29 @@ def test_lines_jogs_and_quiet_spinning(table):
         assert check["holds"], check["text"]
 
 
-# A conclusion counts as reproduced only if it holds (by the reproduce margin) for at
-# least 4 of 5 noise seeds, not by one seed's luck. Those the twin does not reproduce
-# (see the README) are strict xfails, so a recalibration that makes one hold turns its
-# xfail into a failure and this list must be updated.
-KNOWN_NOT_REPRODUCED = {
-    0: "the raw std is >20 Hz content the supply unit cannot follow (test_supply_unit_cannot_follow_the_shaft_"
-       "vibration): no feedforward through the supply spool lowers it",
-    2: "same: the slow zone changes the averaged std, not the >20 Hz content that dominates the raw std",
-}
+WINDING_MMPS = 1e3 * math.radians(90.0) * 0.0127  # 19.9 mm/s at 90 dps on the 1 in mandrel
 
 
-def test_supply_unit_cannot_follow_the_shaft_vibration():
-    """Why conclusions 0 and 2 stay xfails. A fiber-speed (F_p) disturbance at the
-    main-shaft resonance is not what makes the 1.5 g of raw tension: with the thesis's
-    fiber stiffness (12.57 N/m) it would need the product fiber to move back and forth
-    at more than 10x the winding speed; and even the ideal feedforward (the exact fiber
-    acceleration, more than the theta command can carry) does not reduce it there. Only
-    near the pulley mode (about 16 Hz) can the supply side follow, in part."""
+def test_only_a_stiff_fiber_path_lets_the_feedforward_reach_the_shaft_vibration():
+    """Why the calibration has mechanism A's stiff fiber path. With the thesis's soft
+    springs (12.57 N/m, a bending-stiffness lump) 1 g at the main-shaft resonance would
+    need the product fiber to swing at more than 10x the winding speed, and even the ideal
+    feedforward (the exact fiber acceleration) leaves all of it; with the calibration's
+    tight-fiber stiffness a few mm/s make 1 g and the ideal feedforward removes most."""
     from fogwind.analysis.fiber_response import fiber_speed_response
+    from fogwind.analysis.sensors import load_calibration
 
-    rows = {r["freq_hz"]: r for r in fiber_speed_response((16.0, 59.62))}
-    winding_mmps = 1e3 * math.radians(90.0) * 0.0127  # 19.9 mm/s at 90 dps on the 1 in mandrel
-    shaft = rows[59.62]
-    assert shaft["speed_for_1g_mmps"] > 10 * winding_mmps
-    assert shaft["ff_over_pid"] > 0.9  # the feedforward does not cancel it
-    assert rows[16.0]["ff_over_pid"] < 0.85  # but near the pulley mode it does, in part
-
-
-def test_a_stiff_fiber_path_would_let_the_feedforward_reach_the_shaft_vibration():
-    """The what-if of the README: with a tight fiber's stiffness instead of the thesis's
-    bending-stiffness lump, a small shaft motion makes grams and the supply side follows."""
-    from fogwind.analysis.fiber_response import fiber_speed_response
-
-    (soft,) = fiber_speed_response((59.62,))
-    (stiff,) = fiber_speed_response((59.62,), fiber_stiffness_Npm=2000.0)
+    (soft,) = fiber_speed_response((59.62,), fiber_stiffness_Npm=12.57)
+    (stiff,) = fiber_speed_response((59.62,))
+    assert load_calibration().fiber_path.stiffness_Npm > 1000.0
+    assert soft["speed_for_1g_mmps"] > 10 * WINDING_MMPS
+    assert soft["ff_over_pid"] > 0.9
     assert stiff["speed_for_1g_mmps"] < soft["speed_for_1g_mmps"] / 10
     assert stiff["ff_over_pid"] < 0.5
 
 
+# A conclusion counts as reproduced only if it holds (by the reproduce margin) for at
+# least 4 of 5 noise seeds, not by one seed's luck.
 @pytest.fixture(scope="module")
 def seeded_conclusions():
     from fogwind.analysis.calibrate43 import figures
@@ -93,9 +77,7 @@ def seeded_conclusions():
 
 
 @pytest.mark.parametrize("index", range(5))
-def test_thesis_conclusion_holds_for_most_seeds(seeded_conclusions, index, request):
-    if index in KNOWN_NOT_REPRODUCED:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=KNOWN_NOT_REPRODUCED[index]))
+def test_thesis_conclusion_holds_for_most_seeds(seeded_conclusions, index):
     held = sum(run[index]["holds"] for run in seeded_conclusions)
     assert held >= 4, seeded_conclusions[0][index]["text"]
 

@@ -68,7 +68,8 @@ def test_fiber_vibration_is_narrowband_at_the_shaft_resonance():
 
 
 def test_theta_axis_command_carries_the_unbalance_the_servo_fights():
-    cal = load_calibration().model_copy(deep=True)
+    """The rigid axis (no [shaft_mode]; the two-inertia one: test_mechanism_a.py)."""
+    cal = load_calibration().model_copy(deep=True, update={"shaft_mode": None})
     n = 40_000
     w_ref = np.full(n, units.dps_to_rads(90.0))
     th_ref = w_ref * np.arange(n) * DT

@@ -41,13 +41,13 @@ SPACE = {  # (section, key): (low, high, how it is mutated: "log", "lin" or "wra
 }
 
 
-#: mechanism A's parameters (the what-if ``whatif_stiff_fiber.toml``), searched only when
-#: the starting calibration has the section; ranges are the physically plausible ones
+#: mechanism A's parameters (``[fiber_path]``, ``[shaft_mode]``), searched when the
+#: calibration has the section; ranges are the physically plausible ones
 #: (fiber: a tight glass fiber's E A / L is ~2000 N/m, in series with the guide wheel
 #: and load-cell compliance; motor share of the axis inertia; shaft torsion 40-200 Hz)
 SPACE_MECHANISM_A = {
     ("fiber_path", "stiffness_Npm"): (200.0, 3000.0, "log"),
-    ("shaft_mode", "motor_inertia_kgm2"): (0.004, 0.015, "log"),
+    ("shaft_mode", "motor_inertia_kgm2"): (0.003, 0.015, "log"),
     ("shaft_mode", "mode_hz"): (40.0, 200.0, "log"),
     ("shaft_mode", "damping_ratio"): (0.01, 0.3, "log"),
     ("shaft_mode", "torque_std_Nm"): (0.01, 3.0, "log"),
@@ -139,15 +139,14 @@ def _set(point, sec: str, key: str, value: float) -> None:
         setattr(getattr(cal, sec), key, value)
 
 
-def search(evals: int, seed: int, whatif: str | None = None, progress=None):
-    """Random search from the shipped calibration (or the what-if ``whatif``, see
-    :func:`fogwind.analysis.sensors.load_whatif`) and its gains; returns
+def search(evals: int, seed: int, progress=None):
+    """Random search from the shipped calibration and its gains; returns
     ``(score, (calibration, gains))``. ``progress(i, best_score)`` is called per evaluation."""
     from fogwind.analysis.experiments43 import machine_gains
-    from fogwind.analysis.sensors import load_calibration, load_whatif
+    from fogwind.analysis.sensors import load_calibration
 
     rng = np.random.default_rng(seed)
-    base = load_whatif(whatif) if whatif else load_calibration()
+    base = load_calibration()
     space = search_space(base)
 
     def score_of(point):
@@ -180,13 +179,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--whatif", default=None, help="start from this what-if overlay (stiff_fiber: mechanism A)")
     args = ap.parse_args()
     from rich.progress import Progress
 
     with Progress() as bar:
         task = bar.add_task("calibrate43", total=args.evals)
-        score, point = search(args.evals, args.seed, args.whatif,
+        score, point = search(args.evals, args.seed,
                               progress=lambda i, b: bar.update(task, completed=i + 1, description=f"best {b:.3f}"))
     print(f"objective {score:.4f}")
     for (sec, key) in search_space(point[0]):

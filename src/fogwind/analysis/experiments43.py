@@ -45,6 +45,7 @@ class CaseRecord:
     shaft_deg: np.ndarray
     set_point_g: float
     true_tension_g: np.ndarray | None = None  # the plant's tension (twin only)
+    supply_torque_Nm: np.ndarray | None = None  # the supply motor's torque (twin only)
     notes: list[str] = field(default_factory=list)
 
 
@@ -150,4 +151,4 @@ def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: in
     notes = [] if diverged < 0 else [f"the loop diverged at t = {(diverged + 1) * dt:.3f} s"]
     rec = out[:rows]
     return CaseRecord(name, rec[:, K.O_T], units.n_to_gf(rec[:, K.O_TMEAS]), np.rad2deg(theta[::decim][:rows]),
-                      ex.set_point_g, units.n_to_gf(rec[:, K.O_TTRUE]), notes)
+                      ex.set_point_g, units.n_to_gf(rec[:, K.O_TTRUE]), rec[:, K.O_ES].copy(), notes)

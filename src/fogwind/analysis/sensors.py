@@ -89,7 +89,7 @@ class ThetaAxisModel(StrictModel):
 
 
 class FiberPath(StrictModel):
-    """Mechanism A (what-if): the fiber path's small-signal stiffness at winding tension.
+    """Mechanism A: the fiber path's small-signal stiffness at winding tension.
 
     The thesis's 12.57 N/m is a bending-stiffness lump (chapter-4 SIMULINK model); a tight
     glass fiber is axially stiff (E A / L: 73 GPa, 125 um, 0.4 m: about 2200 N/m). Replaces
@@ -100,7 +100,7 @@ class FiberPath(StrictModel):
 
 
 class ShaftMode(StrictModel):
-    """Mechanism A (what-if): the theta axis as motor + main shaft + mandrel (two inertias).
+    """Mechanism A: the theta axis as motor + main shaft + mandrel (two inertias).
 
     The motor (inertia ``motor_inertia_kgm2``, the encoder and the PD servo) drives the
     mandrel side (``theta_axis.inertia_kgm2`` minus it) through the main shaft's
@@ -152,31 +152,6 @@ def load_calibration() -> SensorCalibration:
 
     path = calibration_path()
     return validate(SensorCalibration, read_toml(path), str(path))
-
-
-WHATIF_FILES = {"stiff_fiber": "whatif_stiff_fiber.toml"}
-
-
-def load_whatif(name: str = "stiff_fiber") -> SensorCalibration:
-    """The shipped calibration with a what-if overlay merged in (tables replace or add
-    keys; ``whatif_stiff_fiber.toml``: mechanism A, see its header)."""
-    from fogwind.config import read_toml
-
-    if name not in WHATIF_FILES:
-        raise ValueError(f"unknown what-if {name!r}; known: {', '.join(WHATIF_FILES)}")
-    base = load_calibration().model_dump()
-    path = Path(str(resources.files("fogwind.analysis").joinpath(WHATIF_FILES[name])))
-    overlay = read_toml(path)
-    _merge(base, overlay)
-    return validate(SensorCalibration, base, str(path))
-
-
-def _merge(base: dict, overlay: dict) -> None:
-    for key, value in overlay.items():
-        if isinstance(value, dict) and isinstance(base.get(key), dict):
-            _merge(base[key], value)
-        else:
-            base[key] = value
 
 
 def spectral_lines() -> list[SpectralLine]:

@@ -1,7 +1,7 @@
 """The product-spool (theta) axis of the section-4.3 experiments: a PD position servo
 executing the speed profile against the ride-clamp unbalance ``U sin(theta + phi)``.
 
-Rigid by default. With ``[shaft_mode]`` in the calibration (mechanism A, a what-if) it
+Rigid without ``[shaft_mode]``; with it (mechanism A, the shipped calibration) it
 is two inertias: the motor (encoder, servo) and the mandrel side, coupled by the main
 shaft's torsional spring and damper; the unbalance and the spinning shaft's torque
 excitation act on the mandrel side, and the returned motion is the mandrel's.
