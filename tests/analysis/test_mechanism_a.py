@@ -144,3 +144,17 @@ def test_stiff_fiber_loop_matches_scipy():
     ref = reference.simulate_scipy(params, x0[:pl.N_STATES], (n - 1) * DT, DT, law, f_p[:n - 1])
     err = np.abs(units.n_to_gf(ref.tension(params)) - tension_g)
     assert err.max() < 0.01, err.max()
+
+
+def test_what_mechanism_a_asks_of_the_machine_is_within_its_limits():
+    """The report's plausibility numbers: micrometres of shaft vibration, the supply
+    motor's torque well inside its limit, no slack fiber, and FF taking a real part off
+    the true-tension line (the measured fraction the conclusions rest on)."""
+    from fogwind.analysis.mechanism_a import plausibility
+
+    p = plausibility(load_calibration())
+    assert 1.0 < p["mandrel_vibration_um_rms"] < 50.0
+    assert p["supply_torque_max_Nm"] < 0.5 * p["supply_torque_limit_Nm"]
+    assert p["min_true_tension_g"] > 0.0
+    assert p["ff_over_pid_line"] < 0.8
+    assert p["true_line_pid_g_rms"] > 0.5  # the line is a real part of the 1.5 g raw std

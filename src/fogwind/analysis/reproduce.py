@@ -62,6 +62,7 @@ class Section43Result:
     report: Path | None = None
     extra_cases: list[dict] = field(default_factory=list)
     fiber_speed_response: list[dict] = field(default_factory=list)
+    mechanism_a: dict | None = None  # what the stiff-fiber mechanism asks of the machine
 
     @property
     def ok(self) -> bool:
@@ -71,7 +72,7 @@ class Section43Result:
     def to_json(self) -> dict:
         return {"cases": self.cases, "extra_cases": self.extra_cases, "checks": self.checks,
                 "conclusions": self.conclusions, "all_hold": self.ok,
-                "fiber_speed_response": self.fiber_speed_response,
+                "fiber_speed_response": self.fiber_speed_response, "mechanism_a": self.mechanism_a,
                 "report_html": None if self.report is None else str(self.report)}
 
     def render_text(self) -> str:
@@ -143,8 +144,11 @@ def reproduce_section43(out: Path, *, cal=None, write_report: bool = True) -> Se
                    "holds": spin.excursions_raw["count"] == 0})
     from fogwind.analysis.fiber_response import fiber_speed_response
 
+    from fogwind.analysis.mechanism_a import plausibility
+
     result = Section43Result(rows, checks, conclusions(figs), extra_cases=extra,
-                             fiber_speed_response=fiber_speed_response(cal=cal))
+                             fiber_speed_response=fiber_speed_response(cal=cal),
+                             mechanism_a=plausibility(cal) if cal.shaft_mode is not None else None)
     if write_report:
         result.report = _write_report(out, analyses, result, cal)
     return result
@@ -173,6 +177,11 @@ def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
                  + "".join(f"<tr><td>{r['freq_hz']:g}</td><td>{r['pid_g_per_mmps']:.4f}</td><td>{r['ff_g_per_mmps']:.4f}"
                            f"</td><td>{r['ff_over_pid']:.2f}</td><td>{r['speed_for_1g_mmps']:.0f}</td></tr>"
                            for r in result.fiber_speed_response) + "</table>")
+    if result.mechanism_a:
+        parts.append("<h2>Mechanism A: what the stiff fiber path asks of the machine</h2><p>Constant speed, 90 dps; "
+                     "line = 50-70 Hz content; <code>fogwind.analysis.mechanism_a</code>.</p><table>"
+                     + "".join(f"<tr><td>{html.escape(k)}</td><td>{v:.4g}</td></tr>" for k, v in result.mechanism_a.items())
+                     + "</table>")
     for name, (a, _) in analyses.items():
         ch = a.channels[0]
         t_raw, t_avg = THESIS.get(name, (None, None))
