@@ -154,11 +154,8 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description="mechanism A: plausibility, per-seed conclusions, robustness scan")
     ap.add_argument("--robustness", action="store_true", help="also scan each fitted parameter alone (minutes)")
-    ap.add_argument("--soft-fiber", action="store_true", help="the thesis's 12.57 N/m fiber springs instead (what-if)")
     args = ap.parse_args()
     cal = load_calibration()
-    if args.soft_fiber:
-        cal = cal.model_copy(update={"fiber_path": None})
     out = {"plausibility": plausibility(cal), "seeds": seed_table(cal)}
     if args.robustness:
         from fogwind.analysis.calibrate43 import search_space
