@@ -16,8 +16,11 @@ The supply unit is the tension area's chapter-4 twin (plant, DAQ and encoder
 quantization, unchanged) with the machine twin's tuned loop gains of the unit the
 experiments ran on (``machine/data/machine.toml``: one set of gains); this module builds its per-step inputs from the calibration
 of :mod:`fogwind.analysis.sensors`: the fiber speed from the theta axis's actual motion,
-the feedforward signal from the theta motor command, the load-cell noise. The record
-is the measured (load-cell) tension, as the thesis's DAQ recorded it.
+the feedforward signal from the theta motor command, the load-cell noise. With mechanism
+A in the calibration (``[fiber_path]``, ``[shaft_mode]``, see
+:mod:`fogwind.analysis.mechanism_a`) the plant's fiber segments get the stiff path's
+stiffness and the theta axis carries the shaft's vibration into F_p and the command. The
+record is the measured (load-cell) tension, as the thesis's DAQ recorded it.
 """
 
 from __future__ import annotations

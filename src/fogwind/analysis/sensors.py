@@ -9,6 +9,8 @@ and what is fitted). This module turns it into the arrays the tension kernel tak
   (scaled by speed); a ring-down at 17.03 Hz at each jog of the supply unit; and with
   fiber attached, main-shaft vibration (narrowband around 59.62 Hz) reaching the load
   cell through the fiber (scaled by speed);
+* :func:`shaft_torque` - mechanism A's spinning-shaft torque excitation [N m] on the
+  mandrel side of the theta axis (``[shaft_mode]``), narrowband around 59.62 Hz;
 * :func:`fogwind.analysis.theta_axis.theta_axis` - the product-spool axis under its
   servo against the ride-clamp unbalance (own module: it is compiled).
 
