@@ -148,6 +148,7 @@ def main() -> None:
     import argparse
     import json
 
+    from rich.console import Console
     from rich.progress import Progress
 
     from fogwind.analysis.sensors import load_calibration
@@ -162,7 +163,7 @@ def main() -> None:
 
         n = sum(len(SCAN_PHASE_OFFSETS_DEG) if k[1] == "unbalance_phase_deg" else len(SCAN_FACTORS)
                 for k in search_space(cal))
-        with Progress() as bar:
+        with Progress(console=Console(stderr=True)) as bar:  # stdout is the JSON
             task = bar.add_task("robustness scan", total=n)
             out["robustness"] = robustness(cal, progress=lambda: bar.advance(task))
     print(json.dumps(out, indent=1))
