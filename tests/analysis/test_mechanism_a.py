@@ -114,7 +114,7 @@ def test_feedforward_cancels_part_of_the_true_tension_line_only_with_a_stiff_fib
 def test_stiff_fiber_loop_matches_scipy():
     """The kernel with the stiff segments (the what-if's stiffness) and the section-4.3
     loop gains, driven by a fiber speed vibrating at 59.62 Hz with the feedforward on,
-    against scipy DOP853 on the same sampled controller: within 0.01 g (no friction:
+    against scipy DOP853 on the same sampled controller: within 0.001 g (no friction:
     the reference uses the smooth variant)."""
     from fogwind.analysis.experiments43 import machine_scenario, section43_plant
     from fogwind.tension import kernel as kn
@@ -143,7 +143,7 @@ def test_stiff_fiber_loop_matches_scipy():
     law = reference.kernel_controller(p, c, flags, x0, f_p, ff, noise)
     ref = reference.simulate_scipy(params, x0[:pl.N_STATES], (n - 1) * DT, DT, law, f_p[:n - 1])
     err = np.abs(units.n_to_gf(ref.tension(params)) - tension_g)
-    assert err.max() < 0.01, err.max()
+    assert err.max() < 1e-3, err.max()
 
 
 def test_what_mechanism_a_asks_of_the_machine_is_within_its_limits():
