@@ -16,8 +16,11 @@ The supply unit is the tension area's chapter-4 twin (plant, DAQ and encoder
 quantization, unchanged) with the machine twin's tuned loop gains of the unit the
 experiments ran on (``machine/data/machine.toml``: one set of gains); this module builds its per-step inputs from the calibration
 of :mod:`fogwind.analysis.sensors`: the fiber speed from the theta axis's actual motion,
-the feedforward signal from the theta motor command, the load-cell noise. The record
-is the measured (load-cell) tension, as the thesis's DAQ recorded it.
+the feedforward signal from the theta motor command, the load-cell noise. With mechanism
+A in the calibration (``[fiber_path]``, ``[shaft_mode]``, see
+:mod:`fogwind.analysis.mechanism_a`) the plant's fiber segments get the stiff path's
+stiffness and the theta axis carries the shaft's vibration into F_p and the command. The
+record is the measured (load-cell) tension, as the thesis's DAQ recorded it.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind import units
-from fogwind.analysis.sensors import SensorCalibration, load_calibration, load_cell_noise
+from fogwind.analysis.sensors import SensorCalibration, load_calibration, load_cell_noise, shaft_torque
 from fogwind.analysis.theta_axis import theta_axis
 
 NOISE_CASES = ("noise_rest", "noise_spinning", "noise_jog")
@@ -45,6 +48,7 @@ class CaseRecord:
     shaft_deg: np.ndarray
     set_point_g: float
     true_tension_g: np.ndarray | None = None  # the plant's tension (twin only)
+    supply_torque_Nm: np.ndarray | None = None  # the supply motor's torque (twin only)
     notes: list[str] = field(default_factory=list)
 
 
@@ -89,6 +93,16 @@ def machine_scenario(cal: SensorCalibration, gains: dict[str, float] | None = No
     return sc
 
 
+def section43_plant(cal: SensorCalibration, sc):
+    """The supply unit's plant of the experiments: chapter 4's, with the fiber path's
+    stiffness of ``[fiber_path]`` when the calibration has one (mechanism A)."""
+    plant = sc.effective_plant()
+    if cal.fiber_path is not None:
+        k = cal.fiber_path.stiffness_Npm
+        plant = plant.model_copy(update={"k1": k, "k2": k})
+    return plant
+
+
 def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: int = 0,
              gains: dict[str, float] | None = None) -> CaseRecord:
     """Run one case (see the module table) and return its 500 Hz record (``gains``:
@@ -123,13 +137,13 @@ def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: in
                         slow_speed_dps=ex.slow_speed_dps, jog_start_deg=ex.jog_start_deg, jog_zone_deg=ex.jog_zone_deg,
                         winding_radius_m=sc.profile.winding_radius_m)
     th_ref, om_ref = prof.angular_speed(n, dt)
-    theta, omega, command = theta_axis(cal, th_ref, om_ref, dt)
+    theta, omega, command = theta_axis(cal, th_ref, om_ref, dt, shaft_torque(cal, om_ref, dt, seed_offset=seed_offset))
     radius = prof.winding_radius_m
     f_p = omega * radius
     ff = cal.theta_axis.feedforward_gain * fiber_acceleration_from_theta_command(
         command, cal.theta_axis.inertia_kgm2, radius)
     noise = load_cell_noise(cal, omega, theta, dt, spinning=True, jogging=True, fiber=True, seed_offset=seed_offset)
-    plant = sc.effective_plant()
+    plant = section43_plant(cal, sc)
     c = K.controller_array(sc.controller, plant, daq_lsb_N=sc.sensors.daq_lsb_N(), daq_range_N=sc.sensors.daq_range_N(),
                            encoder_lsb_m=sc.sensors.encoder_lsb_m(plant.arm_length), decimation=decim)
     set_n = units.gf_to_n(ex.set_point_g)
@@ -140,4 +154,4 @@ def run_case(name: str, cal: SensorCalibration | None = None, *, seed_offset: in
     notes = [] if diverged < 0 else [f"the loop diverged at t = {(diverged + 1) * dt:.3f} s"]
     rec = out[:rows]
     return CaseRecord(name, rec[:, K.O_T], units.n_to_gf(rec[:, K.O_TMEAS]), np.rad2deg(theta[::decim][:rows]),
-                      ex.set_point_g, units.n_to_gf(rec[:, K.O_TTRUE]), notes)
+                      ex.set_point_g, units.n_to_gf(rec[:, K.O_TTRUE]), rec[:, K.O_ES].copy(), notes)

@@ -9,6 +9,8 @@ and what is fitted). This module turns it into the arrays the tension kernel tak
   (scaled by speed); a ring-down at 17.03 Hz at each jog of the supply unit; and with
   fiber attached, main-shaft vibration (narrowband around 59.62 Hz) reaching the load
   cell through the fiber (scaled by speed);
+* :func:`shaft_torque` - mechanism A's spinning-shaft torque excitation [N m] on the
+  mandrel side of the theta axis (``[shaft_mode]``), narrowband around 59.62 Hz;
 * :func:`fogwind.analysis.theta_axis.theta_axis` - the product-spool axis under its
   servo against the ride-clamp unbalance (own module: it is compiled).
 
@@ -88,6 +90,39 @@ class ThetaAxisModel(StrictModel):
     feedforward_gain: float = Field(1.0, ge=0)
 
 
+class FiberPath(StrictModel):
+    """Mechanism A: the fiber path's small-signal stiffness at winding tension.
+
+    The thesis's 12.57 N/m is a bending-stiffness lump (chapter-4 SIMULINK model); a tight
+    glass fiber is axially stiff (E A / L: 73 GPa, 125 um, 0.4 m: about 2200 N/m). Replaces
+    both segments' stiffness of the section-4.3 supply unit (absent: the chapter-4 value).
+    """
+
+    stiffness_Npm: float = Field(..., gt=0, description="both segments' stiffness at winding tension [N/m]")
+
+
+class ShaftMode(StrictModel):
+    """Mechanism A: the theta axis as motor + main shaft + mandrel (two inertias).
+
+    The motor (inertia ``motor_inertia_kgm2``, the encoder and the PD servo) drives the
+    mandrel side (``theta_axis.inertia_kgm2`` minus it) through the main shaft's
+    torsional spring; ``mode_hz`` is the shaft's torsional frequency with the motor free
+    (sets the spring), ``damping_ratio`` its structural damping. The spinning shaft
+    excites it with a narrowband torque on the mandrel side around ``excitation_hz``
+    (quality ``excitation_q``), std ``torque_std_Nm`` at ``reference_speed_dps``, in
+    proportion to speed. The mandrel surface motion is the product fiber's speed F_p.
+    """
+
+    motor_inertia_kgm2: float = Field(..., gt=0)
+    mode_hz: float = Field(..., gt=0)
+    damping_ratio: float = Field(0.05, ge=0)
+    torque_std_Nm: float = Field(..., ge=0)
+    excitation_hz: float = Field(59.62, gt=0)
+    excitation_q: float = Field(5.0, gt=0)
+    reference_speed_dps: float = Field(90.0, gt=0)
+    seed: int = Field(1043, ge=0, description="its own noise stream (the load-cell noise stays the same)")
+
+
 class Line(StrictModel):
     freq_hz: float = Field(..., gt=0)
     label: str
@@ -103,6 +138,8 @@ class SensorCalibration(StrictModel):
     jog: Jog
     winding: Winding
     theta_axis: ThetaAxisModel = Field(default_factory=ThetaAxisModel)
+    fiber_path: FiberPath | None = None
+    shaft_mode: ShaftMode | None = None
     spectral_lines: list[Line] = Field(default_factory=list)
 
 
@@ -133,6 +170,17 @@ def _narrowband(rng, n: int, f0: float, q: float, fs: float) -> np.ndarray:
     b, a = signal.iirpeak(f0, q, fs=fs)
     x = signal.lfilter(b, a, rng.standard_normal(n + 2000))[2000:]  # drop the filter's start
     return x / x.std()
+
+
+def shaft_torque(cal: SensorCalibration, omega_rads: np.ndarray, dt: float, *, seed_offset: int = 0) -> np.ndarray | None:
+    """Mechanism A: the spinning shaft's narrowband torque on the mandrel side [N m] per
+    step (``[shaft_mode]``; None when the calibration has no shaft mode)."""
+    sm = cal.shaft_mode
+    if sm is None:
+        return None
+    rng = np.random.default_rng(sm.seed + seed_offset)
+    s = np.abs(omega_rads) / units.dps_to_rads(sm.reference_speed_dps)
+    return sm.torque_std_Nm * s * _narrowband(rng, omega_rads.size, sm.excitation_hz, sm.excitation_q, 1.0 / dt)
 
 
 def jog_times(theta_rad: np.ndarray, dt: float, jog_start_deg: float) -> np.ndarray:
