@@ -151,10 +151,10 @@ def test_clamping_height_grows_with_the_coil_and_must_reach_the_pcb(ready, snaps
                                                   + params.supply_unit.depth_mm) * 1e-3)
     tw.set_tension_state("A", "RIDE")
     tw.move({"y": 200})
-    tw.set_coil_build(30.0)          # the unit would clamp above the PCB's copper lines
+    tw.set_coil_build(50.0)          # the unit would clamp above the PCB's copper lines
     tw.goto("dock1")
     before = snapshot_of(tw)
-    with pytest.raises(Refusal, match=r"clamping height 47.8 mm outside the PCB contact range \[15, 45\] mm"):
+    with pytest.raises(Refusal, match=r"clamping height 67.8 mm outside the PCB contact range \[15, 65\] mm"):
         tw.clamp("A")
     assert snapshot_of(tw) == before
 
@@ -168,9 +168,10 @@ def test_every_refusal_is_logged_as_an_event(ready):
 
 def test_too_fast_for_the_dancer_pulley_drag_is_refused(ready, snapshot_of):
     """Segment 1 (spool -> dancer) loses B_rd F_p / r_d^2 to the pulley drag: at 6 g the
-    limit on the 12.8 mm hub (1 g margin above slack) is about 160 dps."""
+    limit on the 12.8 mm hub (steady spool side 1.5 g above slack) is 141.6 dps."""
     before = snapshot_of(ready)
-    with pytest.raises(Refusal, match=r"spool-side fiber would be left with .* under its 1.5 g floor; at 6 g wind slower than 1[56]\d dps"):
+    with pytest.raises(Refusal, match=r"spool-side fiber would be left with .* on the 12.8 mm coil radius\), under its "
+                                      r"2 g floor; at 6 g wind at most 141.6 dps$"):
         ready.wind(1, 250)
     assert snapshot_of(ready) == before
     ready.set_tension("A", 10.0)      # more tension, more headroom

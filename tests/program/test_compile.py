@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -100,3 +101,47 @@ def test_program_cli(cli, tmp_path):
     bad.write_text("{\"fiber_length_m\": 1, \"layers\": [{}]}")
     res = cli("program", bad)
     assert res.code == 2 and "layers[0]: missing key" in res.err
+
+
+def test_compiled_program_mounts_the_coils_spool_at_a_speed_the_tension_holds(cli, tmp_path):
+    """The spec's mandrel becomes the program's ``spool``; the speed is the thesis's 90 dps
+    where the pulley-drag limit allows it, else the limit at the outer layer (rounded down),
+    and a requested speed above the limit is refused naming the option."""
+    pytest.importorskip("fogwind.machine.pulley_drag")
+    from fogwind.machine import pulley_drag
+    from fogwind.machine.params import load_machine_params
+
+    plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
+    outer = max(plan.layers, key=lambda l: l.radius_m)
+    limit = pulley_drag.max_wind_speed_dps(outer.radius_m, 6.0, load_machine_params().tension)
+    assert 34.0 < limit < 35.0
+    out = tmp_path / "q.wind"
+    assert cli("program", EXAMPLE_SPEC, "--out", out).code == 0
+    lines = out.read_text().splitlines()
+    assert "spool radius=47.5 mm flange=5.5 mm" in lines and "speed 34 dps" in lines
+    assert lines.index("spool radius=47.5 mm flange=5.5 mm") < lines.index("call start active=A")
+    assert any(l.startswith("# speed: 34 dps") and f"layer {outer.index}" in l for l in lines)
+    res = cli("program", EXAMPLE_SPEC, "--speed", "90")
+    assert res.code == 2 and res.err.strip().startswith("fogwind: error: --speed 90 dps: above 34 dps")
+    assert "wind at 34 dps or less" in res.err
+    res = cli("program", EXAMPLE_SPEC, "--speed", "30")          # slower than the limit: as asked
+    assert res.code == 0 and "speed 30 dps" in res.out.splitlines() and "# speed:" not in res.out
+    res = cli("program", EXAMPLE_SPEC, "--tension", "10")        # more tension, more room
+    assert res.code == 0 and f"speed {math.floor(limit * 8.0 / 4.0)} dps" in res.out.splitlines()
+    # a plan without its spec: the spool at the innermost layer's radius, the machine's flange
+    plan_json = tmp_path / "plan.json"
+    plan_json.write_text(json.dumps(plan.to_json()))
+    res = cli("program", plan_json)
+    assert res.code == 0 and f"spool radius={plan.layers[0].radius_m * 1e3:.4f} mm" in res.out.splitlines()
+
+
+def test_a_small_coil_keeps_the_thesis_speed(cli, tmp_path):
+    """Where the radius allows it (a 12 mm mandrel: limit about 135 dps) the program winds at 90 dps."""
+    text = EXAMPLE_SPEC.read_text().replace("inner_diameter_mm = 95.0", "inner_diameter_mm = 24.0").replace(
+        "length_m = 1000.0", "length_m = 40.0")
+    spec = tmp_path / "tiny.toml"
+    spec.write_text(text)
+    res = cli("program", spec)
+    assert res.code == 0, res.err
+    lines = res.out.splitlines()
+    assert "spool radius=12 mm flange=5.5 mm" in lines and "speed 90 dps" in lines and "# speed:" not in res.out

@@ -53,7 +53,8 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert data["outcome"] == "completed" and data["run"] == "run"
     meta = json.loads(Path("run/run.json").read_text())
     assert meta["outcome"]["status"] == "completed" and meta["program"]["path"] == small
-    assert meta["parameters"]["program"]["speed"]["value"] == pytest.approx(90 * 3.141592653589793 / 180)
+    # the compiled speed: 37 dps, the pulley-drag limit at the small coil's outer layer (r = 48.0 mm)
+    assert meta["parameters"]["program"]["speed"]["value"] == pytest.approx(37 * 3.141592653589793 / 180)
     reader = RunReader("run")
     sig = reader.read_signals()
     assert reader.sample_rate_hz == 500.0
@@ -63,15 +64,17 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     _assert_continuous("run")
     assert (sig["tension_a_g"][sig["state_a"] == 2] > 1.0).all()  # A in ACTIVE: load cell sees tension
     # supply-spool speeds: the paying spool gives the fiber the product spool takes
-    # (the twin's coil radius, its hub on layer 1, x shaft rate / supply-spool radius
-    # 0.81 in, on average over the layer); a braked (riding or OFF) spool stands still
+    # (the coil radius: on layer 1 the hub of the program's spool, the small coil's 47.5 mm
+    # mandrel, x shaft rate / supply-spool radius 0.81 in, on average over the layer); a
+    # braked (riding or OFF) spool stands still
     from fogwind.machine.tension_link import SUPPLY_RADIUS_M
-    from fogwind.machine.twin import Twin
 
+    assert "spool radius=47.5 mm flange=3 mm" in Path(small).read_text().splitlines()
     assert np.isfinite(sig["spool_a_rads"]).all() and np.isfinite(sig["spool_b_rads"]).all()
     layer1 = (sig["layer"] == 1) & (sig["turn"] > 0)
     shaft_rads = np.diff(np.radians(sig["shaft_deg"][layer1])).sum() / (layer1.sum() * SAMPLE_S)
-    expected = Twin().shaft.hub_radius * shaft_rads / SUPPLY_RADIUS_M
+    assert shaft_rads == pytest.approx(np.radians(37), rel=0.1)
+    expected = 0.0475 * shaft_rads / SUPPLY_RADIUS_M
     assert sig["spool_a_rads"][layer1].mean() == pytest.approx(expected, rel=0.05)
     assert np.abs(sig["spool_b_rads"][layer1]).max() < 1e-9  # B rides, braked, while A winds layer 1
     # the summary: each layer's paying unit, near the 6 g set point, also in summary.json
@@ -139,6 +142,9 @@ def test_resume_after_every_fault_kind(cli, small, kind):
     meta = json.loads(Path("run/run.json").read_text())
     assert meta["outcome"]["status"] == "completed"
     assert [(r["checkpoint"], r["previous_outcome"]) for r in meta["resumes"]] == [(checkpoint["label"], "fault")]
+    # the resumed run winds on at the program's speed on its spool (the checkpoint keeps both)
+    winds = [e for e in raw if e["kind"] == "wind"]
+    assert len(winds) >= 4 and {e["speed_dps"] for e in winds} == {37.0}
     sig = RunReader("run").read_signals(["layer", "turn"])
     for layer, turns in zip((1, 2, 3, 4), (8, 7, 8, 7)):
         assert sig["turn"][sig["layer"] == layer].max() == turns

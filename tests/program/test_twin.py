@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from types import SimpleNamespace
 
+import numpy as np
 import pytest
 
 twin_module = pytest.importorskip("fogwind.machine.twin")
@@ -126,3 +127,63 @@ def test_a_restored_twin_keeps_the_500_hz_sample_grid():
     fresh.restore(snap)
     fresh.dwell(0.01)
     np.testing.assert_allclose(np.concatenate(second), np.concatenate(first)[-len(np.concatenate(second)):])
+
+
+def _fiber_speeds(twin):
+    """Spy on the fiber speed [m/s] the twin hands the paying unit's tension model while the
+    shaft turns: (coil build [m], shaft rates, fiber speeds)."""
+    seen = []
+    real = twin._fiber_speed
+
+    def spy(name, omega):
+        out = real(name, omega)
+        if name == twin.active_unit() and omega.size and omega.max() > 0:
+            seen.append((twin.shaft.coil_build, np.array(omega), np.array(out)))
+        return out
+
+    twin._fiber_speed = spy
+    return seen
+
+
+def test_the_programs_spool_reaches_the_twin_and_sets_the_fiber_speed():
+    """``spool`` mounts the coil's mandrel: fiber speed = omega (hub + build) at the coil's
+    radius on every layer (build = layer radius - first layer radius)."""
+    from fogwind.program.compile import Spool, WindingParameters
+
+    plan = small_quadrupole(turns=2)
+    text = compile_plan(plan, WindingParameters(speed_dps=35), spool=Spool(0.0475, 0.003))
+    assert "spool radius=47.5 mm flange=3 mm" in text.splitlines()
+    checked = check_text(text, "t.wind")
+    twin = twin_module.Twin(tension_model="equilibrium")
+    seen = _fiber_speeds(twin)
+    result = Interpreter(checked, MachineLink(twin)).run()
+    assert result.outcome == "completed", [str(d) for d in result.diagnostics]
+    assert twin.shaft.hub_radius == pytest.approx(0.0475)
+    assert [e["hub_radius_mm"] for e in twin.sink.events if e["kind"] == "spool"] == [pytest.approx(47.5)]
+    builds = sorted({round(b, 9) for b, _, _ in seen})
+    assert builds == pytest.approx([l.radius_m - plan.layers[0].radius_m for l in plan.layers], abs=1e-9)
+    for build, omega, fiber in seen:
+        np.testing.assert_allclose(fiber, omega * (0.0475 + build))
+    assert max(o.max() for _, o, _ in seen) == pytest.approx(np.radians(35))
+
+
+def test_a_program_without_a_spool_winds_on_the_machine_default():
+    result, twin, link, _ = _run("home\ncall start active=A\nwind turns=0.5 direction=+1\n"
+                                 "call finish active=A riding=B\n")
+    assert result.outcome == "completed", [str(d) for d in result.diagnostics]
+    assert twin.shaft.hub_radius == pytest.approx(twin.p.shaft.hub_radius_mm * 1e-3) == pytest.approx(0.0128)
+    assert not [e for e in twin.sink.events if e["kind"] == "spool"]
+
+
+def test_too_fast_for_the_coils_radius_is_refused_at_the_layer_line():
+    from fogwind.program.compile import Spool, WindingParameters
+
+    text = compile_plan(small_quadrupole(turns=2), WindingParameters(speed_dps=60), spool=Spool(0.0475, 0.003))
+    line = text.splitlines().index(next(l for l in text.splitlines() if l.startswith("layer index=1"))) + 1
+    result, twin, _, _ = _run(text)
+    assert result.outcome == "refused"
+    (diag,) = result.diagnostics
+    assert str(diag).startswith(f"t.wind:{line}:1: layer: refused: wind 2 turns at 60 dps: the spool-side fiber "
+                                "would be left with")
+    assert str(diag).endswith("on the 47.5 mm coil radius), under its 2 g floor; at 6 g wind at most 38.1 dps")
+    assert twin.shaft.angle == 0.0   # nothing turned

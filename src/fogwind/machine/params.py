@@ -47,7 +47,11 @@ class AxisParams(StrictModel):
 
 
 class ShaftParams(StrictModel):
-    """Main shaft limits and the product spool (mandrel hub and flanges) [dps, mm]."""
+    """Main shaft limits and the default product spool (mandrel hub and flanges) [dps, mm].
+
+    The spool is the default only: a program that winds a coil mounts its own
+    (:meth:`fogwind.machine.twin.Twin.load_spool`, the program's ``spool`` command).
+    """
 
     max_speed_dps: float = Field(gt=0)
     max_accel_dps2: float = Field(gt=0)
@@ -117,6 +121,7 @@ class TensionParams(StrictModel):
     set_tension_max_g: float = Field(gt=0)
     min_tension_g: float = Field(gt=0)
     max_tension_g: float = Field(gt=0)
+    pulley_drag_margin_g: float = Field(1.5, ge=0)  # spool side kept this far above min_tension_g (pulley_drag.py)
     settle_s: float = Field(gt=0)
     time_constant_s: float = Field(gt=0)
     control_period_s: float = Field(gt=0)

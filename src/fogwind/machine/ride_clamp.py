@@ -53,6 +53,10 @@ class RideClamp:
         self.closed, self.unit, self.height = True, unit, self.dock_height(coil_radius)
         return self.stroke_time_s
 
+    def reseat(self, coil_radius: float) -> None:
+        """The held unit at the clamping height of a newly mounted spool's coil radius [m]."""
+        self.height = self.dock_height(coil_radius)
+
     def open(self) -> float:
         self.closed, self.unit = False, None
         return self.stroke_time_s

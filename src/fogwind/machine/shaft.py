@@ -79,6 +79,10 @@ class Shaft:
         Current rate [rad/s]; 0 at rest (all actions end at rest).
     coil_build : float
         Radial thickness of the fiber wound so far [m]; the clamping height grows with it.
+    hub_radius, flange_radius, half_width : float
+        The product spool on the shaft [m]: winding-surface radius, flange radius and
+        half the distance between the flanges. The machine file's spool until a coil's
+        own is mounted (:meth:`mount`).
     """
 
     def __init__(self, params: ShaftParams):
@@ -92,6 +96,15 @@ class Shaft:
         self.speed = 0.0
         self.coil_build = 0.0
         self.stopped_by_brake = True
+
+    def mount(self, hub_radius: float, flange_radius: float) -> None:
+        """Put a product spool with this hub and flange radius [m] on the shaft (empty: no build)."""
+        self.hub_radius, self.flange_radius = float(hub_radius), float(flange_radius)
+        self.coil_build = 0.0
+
+    def spool(self) -> dict[str, float]:
+        """The mounted spool [m] (checkpoints keep it)."""
+        return {"hub_radius": self.hub_radius, "flange_radius": self.flange_radius, "half_width": self.half_width}
 
     @property
     def coil_radius(self) -> float:

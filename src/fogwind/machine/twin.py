@@ -38,7 +38,6 @@ from fogwind.machine.wiring import Wiring, ring_of_clamp
 S = TensionState
 CHUNK_S = 1.0            # default monitor block length [s] (a detection rolls back to its exact sample)
 SIGNAL_RATE_HZ = 500.0   # decimated signal rate (thesis DAQ)
-PULLEY_DRAG_MARGIN_G = 1.0  # steady spool-side tension kept this far above min_tension_g
 MOVE_RESOLUTION = 1e-9  # [m or rad]: smaller commanded changes are no move (encoder resolution)
 POSE_TOL_M = 0.5e-3
 POSE_TOL_RAD = units.deg_to_rad(0.2)
@@ -649,22 +648,22 @@ class Twin:
         return active
 
     def _check_pulley_drag(self, action: str, speed_dps: float) -> None:
-        """The dancer pulley's viscous drag takes ``B_rd F_p / r_d^2`` of the tension from the
-        spool-side segment; refuse a speed at which that segment's steady tension would
-        come within ``PULLEY_DRAG_MARGIN_G`` of slack (the loops' ripple needs the room)."""
-        from fogwind.machine.tension_link import chapter4_calibration
+        """Refuse a speed at which the dancer pulley's drag (``B_rd F_p / r_d^2``, see
+        :mod:`fogwind.machine.pulley_drag`) would leave the spool-side segment under its
+        floor (``min_tension_g + pulley_drag_margin_g``) at the coil's radius."""
+        from fogwind.machine import pulley_drag as pd
 
-        plant, _ = chapter4_calibration()
-        u = self.units[self.active_unit()]
-        set_g = u.set_tension_g
-        f_p = self.shaft.coil_radius * units.dps_to_rads(speed_dps)
-        t1 = set_g - units.n_to_gf(plant.B_rd * f_p / plant.r_d**2)
-        floor = self.p.tension.min_tension_g + PULLEY_DRAG_MARGIN_G
+        set_g = self.units[self.active_unit()].set_tension_g
+        r = self.shaft.coil_radius
+        f_p = r * units.dps_to_rads(speed_dps)
+        t1 = set_g - pd.drag_g(f_p)
+        floor = pd.spool_side_floor_g(self.p.tension)
         if t1 < floor:
-            v_max = units.gf_to_n(set_g - floor) * plant.r_d**2 / plant.B_rd / self.shaft.coil_radius
+            v_max = pd.max_wind_speed_dps(r, set_g, self.p.tension)
             self._refuse(action, f"the spool-side fiber would be left with {t1:.1f} g (dancer-pulley drag at "
-                                 f"{units.m_to_mm(f_p):.0f} mm/s), under its {floor:g} g floor; at "
-                                 f"{set_g:g} g wind slower than {units.rads_to_dps(v_max):.0f} dps")
+                                 f"{units.m_to_mm(f_p):.0f} mm/s on the {units.m_to_mm(r):.1f} mm coil radius), "
+                                 f"under its {floor:g} g floor; at {set_g:g} g wind at most "
+                                 f"{math.floor(v_max * 10) / 10:g} dps")
 
     def wind(self, turns: float, speed_dps: float, accel_dps2: float | None = None, pitch_mm: float = 0.0,
              slow_zone: tuple[float, float, float] | None = None) -> None:
@@ -738,6 +737,47 @@ class Twin:
         self._advance(self._stop_profile(self.shaft.speed), label="stop shaft")
         self.shaft.speed = 0.0
         self._emit("shaft_stopped", theta_deg=units.rad_to_deg(self.shaft.angle))
+
+    def load_spool(self, hub_radius_mm: float, flange_height_mm: float | None = None) -> None:
+        """Mount the product spool of the coil to be wound: winding-surface (hub) radius and
+        flange height above it [mm] (default: the machine file's spool's flange height).
+
+        Everything that depends on the coil radius follows: the fiber speed ``omega (hub +
+        build)``, the wind-speed limit, the payout and docking poses, the clamping height of
+        a clamped unit (re-seated on its PCB lines) and the swept volumes. Refused while the
+        shaft turns, on a spool that already carries fiber, where a clamped unit would leave
+        its PCB contact range or where the carried parts would be inside the new spool.
+        Mounting the spool already on the shaft is no change.
+        """
+        sh = self.shaft
+        default_flange = self.p.shaft.flange_radius_mm - self.p.shaft.hub_radius_mm
+        flange_mm = default_flange if flange_height_mm is None else flange_height_mm
+        action = f"spool hub {hub_radius_mm:g} mm flange {flange_mm:g} mm"
+        if not (math.isfinite(hub_radius_mm) and hub_radius_mm > 0 and math.isfinite(flange_mm) and flange_mm > 0):
+            self._refuse(action, "hub radius and flange height must be numbers > 0")
+        hub, flange = units.mm_to_m(hub_radius_mm), units.mm_to_m(hub_radius_mm + flange_mm)
+        if abs(hub - sh.hub_radius) < MOVE_RESOLUTION and abs(flange - sh.flange_radius) < MOVE_RESOLUTION:
+            return
+        if sh.turning:
+            self._refuse(action, "the main shaft is turning")
+        if sh.coil_build > 0.0:
+            self._refuse(action, f"the mounted spool carries {units.m_to_mm(sh.coil_build):.2f} mm of fiber")
+        for i, c in self.clamps.items():
+            reason = c.height_reason(hub) if c.closed else None
+            if reason:
+                self._refuse(action, f"unit {c.unit} on clamp {i}: {reason}")
+        before = sh.spool()
+        sh.mount(hub, flange)
+        pose = self.axes.true_pose()
+        hit = check_path(pose, pose, self._carried_parts(), self.obstacles())
+        if hit is not None:
+            sh.mount(before["hub_radius"], before["flange_radius"])
+            self._refuse(action, f"interference: {hit.describe()}")
+        for c in self.clamps.values():
+            if c.closed:
+                c.reseat(sh.coil_radius)
+        self._emit("spool", hub_radius_mm=float(hub_radius_mm), flange_radius_mm=units.m_to_mm(flange),
+                   half_width_mm=units.m_to_mm(sh.half_width))
 
     def set_coil_build(self, build_mm: float) -> None:
         """Radial thickness of the fiber wound so far [mm] (the interpreter knows the layers)."""
@@ -838,7 +878,7 @@ class Twin:
             "axes": {n: {"position": ax.position, "motor_position": ax.motor_position, "homed": ax.homed,
                          "enabled": ax.enabled, "faulted": ax.faulted, "last_dir": ax._last_dir}
                      for n, ax in self.axes.axes.items()},
-            "shaft": {"angle": self.shaft.angle, "coil_build": self.shaft.coil_build},
+            "shaft": {"angle": self.shaft.angle, "coil_build": self.shaft.coil_build, "spool": self.shaft.spool()},
             "clamps": {str(i): {"closed": c.closed, "unit": c.unit, "height": c.height} for i, c in self.clamps.items()},
             "units": {n: u.snapshot() for n, u in self.units.items()},
             "relays": dict(self.wiring.board.coils), "board": {"powered": self.wiring.board.powered,
@@ -861,6 +901,8 @@ class Twin:
             ax = self.axes[n]
             ax.position, ax.motor_position, ax.homed = a["position"], a["motor_position"], a["homed"]
             ax.enabled, ax.faulted, ax._last_dir = a["enabled"], a["faulted"], a["last_dir"]
+        if "spool" in s["shaft"]:
+            self.shaft.mount(s["shaft"]["spool"]["hub_radius"], s["shaft"]["spool"]["flange_radius"])
         self.shaft.angle, self.shaft.coil_build, self.shaft.speed = s["shaft"]["angle"], s["shaft"]["coil_build"], 0.0
         for i, c in s["clamps"].items():
             cl = self.clamps[int(i)]
@@ -886,7 +928,9 @@ class Twin:
             "axes": {n: {"position": ax.user_value(ax.encoder_reading), "homed": ax.homed, "enabled": ax.enabled,
                          "faulted": ax.faulted} for n, ax in self.axes.axes.items()},
             "shaft": {"theta_deg": units.rad_to_deg(self.shaft.angle), "speed_dps": units.rads_to_dps(self.shaft.speed),
-                      "coil_build_mm": units.m_to_mm(self.shaft.coil_build)},
+                      "coil_build_mm": units.m_to_mm(self.shaft.coil_build),
+                      "hub_radius_mm": units.m_to_mm(self.shaft.hub_radius),
+                      "coil_radius_mm": units.m_to_mm(self.shaft.coil_radius)},
             "clamps": {i: {"closed": c.closed, "unit": c.unit, "detected": self.detected(i)} for i, c in self.clamps.items()},
             "units": {n: {"state": u.state.value, "coupled": u.coupled, "clamp": u.clamp, "channel": self.channel_of(n),
                           "tension_g": units.n_to_gf(u.model.tension_N()), "dancer_mm": units.m_to_mm(u.model.dancer_m()),

@@ -101,6 +101,10 @@ class Backend(Protocol):
     def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
         """Tension-loop PID gains of ``unit`` (None keeps the current value)."""
 
+    def set_spool(self, radius: float, flange: float | None) -> None:
+        """Mount the coil's product spool: winding-surface radius, flange height (None: the
+        machine spool's), m."""
+
     # run control -------------------------------------------------------------
     def safe_stop(self, reason: str) -> None:
         """Abort: stop the shaft under control, brakes on, units OFF with bias, axes still."""

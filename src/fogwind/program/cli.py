@@ -129,19 +129,27 @@ def program(
     spec: Path = typer.Argument(..., help="Coil spec (.toml) or a wind plan (.json from `fogwind coil plan --json`)."),
     out: Optional[Path] = typer.Option(None, "--out", help="Write the program here (default: print it)."),
     pattern: Optional[str] = typer.Option(None, "--pattern", help="Override the spec's pattern."),
-    speed: Optional[float] = typer.Option(None, "--speed", help="Winding speed, dps (default 90)."),
-    slow_speed: Optional[float] = typer.Option(None, "--slow-speed", help="Slow-zone speed, dps (default 30)."),
+    speed: Optional[float] = typer.Option(None, "--speed", help="Winding speed, dps (default 90, or the "
+                                          "coil's pulley-drag limit where that is lower; more is refused)."),
+    slow_speed: Optional[float] = typer.Option(None, "--slow-speed", help="Slow-zone speed, dps (default 30, at "
+                                               "most the winding speed)."),
     tension: Optional[float] = typer.Option(None, "--tension", help="Tension set point, g (default: the spec's)."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, layers, swaps, commands, text}."),
 ):
     """Compile a wind plan into a readable, editable program: layer by layer, swaps through the standard sublist."""
     from fogwind.program.checker import check_text
-    from fogwind.program.compile import compile_plan, parameters_from_spec
+    from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, compile_plan, parameters_from_spec, spool_of,
+                                         winding_speed)
 
     plan, coil_spec, title = _load_plan(spec, pattern)
-    params = parameters_from_spec(coil_spec, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension)
+    params = parameters_from_spec(coil_spec, tension_g=tension)
+    limit = _speed_limit(plan, params.tension_g)
+    v = winding_speed(speed, limit)
+    params = parameters_from_spec(coil_spec, speed_dps=v, tension_g=tension,
+                                  slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v))
     text = compile_plan(plan, params, title=title, source=str(spec),
-                        spec_path=str(spec) if coil_spec is not None else "")
+                        spec_path=str(spec) if coil_spec is not None else "", spool=spool_of(plan, coil_spec),
+                        speed_limit=limit)
     checked = check_text(text, str(out or "<compiled>"))
     if not checked.ok:  # a compiled program must check; anything else is refused, not written
         _print_diagnostics(checked.diagnostics)
@@ -159,6 +167,20 @@ def program(
         typer.echo(text, nl=False)
     else:
         typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
+
+
+def _speed_limit(plan, tension_g: float):
+    """The plan's wind-speed limit on the shipped machine (None without the machine package)."""
+    try:
+        from fogwind.machine import pulley_drag
+        from fogwind.machine.params import load_machine_params
+    except ImportError:
+        return None
+    from fogwind.program.compile import plan_speed_limit
+
+    t = load_machine_params().tension
+    return plan_speed_limit(plan, tension_g, lambda r, g: pulley_drag.max_wind_speed_dps(r, g, t),
+                            pulley_drag.spool_side_floor_g(t))
 
 
 def _load_plan(path: Path, pattern: Optional[str]):

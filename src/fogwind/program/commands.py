@@ -300,6 +300,13 @@ register(CommandSpec("jog_zone", "parameter", "Angular width of the jog zone whe
     (_angle("angle", "jog-zone width", 15.0, 40.0),), "set_jog_zone"))
 register(CommandSpec("set_tension", "parameter", "Tension set point of a supply unit.",
     (_unit(), ParamSpec("value", "quantity", "tension set point", "force", "g", 0.5, 50.0)), "set_tension_setpoint"))
+register(CommandSpec("spool", "parameter",
+    "The product spool this program winds on (the coil's mandrel): its winding-surface radius and "
+    "flange height. Before the first motion; without it the machine's own spool is used.",
+    (_length("radius", "mandrel winding-surface radius (the coil's inner radius)", 1.0, 500.0),
+     _length("flange", "flange height above the winding surface (default: the machine spool's)", 0.1, 200.0,
+             required=False)),
+    "set_spool"))
 register(CommandSpec("gains", "parameter", "Tension-loop PID gains of a supply unit (load cell -> dancer motor).",
     (_unit(),
      ParamSpec("kp", "number", "proportional gain", minimum=0.0, maximum=1e4),

@@ -1,6 +1,8 @@
 """Compile a wind plan into a program an operator can read and edit (``.wind`` text).
 
-The program winds the plan layer by layer: winding parameters first, then the
+The program winds the plan layer by layer: the product spool (``spool``: the coil's
+mandrel, so the machine winds at the coil's radius) and the winding parameters first,
+then the
 standard ``start`` sublist (the first layer's unit pays out, the other rides), then
 one ``layer`` command per plan layer followed by a ``checkpoint`` (a faulted run
 resumes from the last one), a ``call swap`` through the standard sublist wherever
@@ -11,6 +13,11 @@ and runs as it reads.
 The plan is any object with ``fiber_length_m`` and ``layers``, each layer with
 ``index, half, configuration, direction, turns, radius_m, s_start_m, s_end_m`` (the
 schema of ``fogwind coil plan --json``, e.g. :class:`fogwind.coil.plan.WindPlan`).
+
+The winding speed is the thesis's 90 dps where the tension system holds it; on a coil
+whose outer layer is too large for that (the dancer pulley's drag grows with the fiber
+speed, :mod:`fogwind.machine.pulley_drag`) it is the limit there, rounded down to a
+whole dps (:func:`winding_speed`), and a requested speed above the limit is refused.
 """
 
 from __future__ import annotations
@@ -18,7 +25,7 @@ from __future__ import annotations
 import math
 
 from dataclasses import dataclass
-from typing import Any, Iterable
+from typing import Any, Callable, Iterable
 
 from fogwind import __version__
 from fogwind.errors import InputError
@@ -26,15 +33,73 @@ from fogwind.errors import InputError
 _DIRECTIONS = {"+x": 1, "+": 1, "+1": 1, "1": 1, "-x": -1, "-": -1, "-1": -1}
 
 
+THESIS_SPEED_DPS = 90.0
+THESIS_SLOW_SPEED_DPS = 30.0
+
+
 @dataclass(frozen=True)
 class WindingParameters:
     """The parameter commands at the head of a compiled program (operator units)."""
 
-    speed_dps: float = 90.0
-    slow_speed_dps: float = 30.0
+    speed_dps: float = THESIS_SPEED_DPS
+    slow_speed_dps: float = THESIS_SLOW_SPEED_DPS
     accel_dps2: float = 480.0
     jog_zone_deg: float = 25.0
     tension_g: float = 6.0
+
+
+@dataclass(frozen=True)
+class Spool:
+    """The product spool a program mounts (``spool`` command) [m]; ``flange_m`` None: the machine's."""
+
+    radius_m: float
+    flange_m: float | None = None
+    source: str = "coil spec [mandrel]"
+
+
+@dataclass(frozen=True)
+class SpeedLimit:
+    """The fastest wind the tension system holds over a plan: at its outermost layer.
+
+    ``speed_dps`` is the limit at ``radius_m`` (layer ``layer``), rounded down to a whole
+    dps; ``floor_g`` the spool-side tension it keeps at ``tension_g``.
+    """
+
+    speed_dps: float
+    layer: int
+    radius_m: float
+    tension_g: float
+    floor_g: float
+
+    def describe(self) -> str:
+        return (f"the fastest the tension system holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "
+                f"mm: the dancer-pulley drag B_rd F_p / r_d^2 must leave the spool-side fiber {self.floor_g:g} g "
+                f"of the {self.tension_g:g} g)")
+
+
+#: (fiber radius [m], set tension [g]) -> largest shaft speed [dps] (the machine's pulley-drag limit)
+LimitAt = Callable[[float, float], float]
+
+
+def plan_speed_limit(plan: Any, tension_g: float, limit_at: LimitAt, floor_g: float) -> SpeedLimit:
+    """The speed limit of ``plan`` at ``tension_g``: ``limit_at`` at its outermost layer."""
+    outer = max(plan.layers, key=lambda layer: layer.radius_m)
+    return SpeedLimit(float(math.floor(limit_at(outer.radius_m, tension_g))), outer.index, outer.radius_m,
+                      tension_g, floor_g)
+
+
+def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: str = "--speed") -> float:
+    """The program's winding speed [dps]: ``requested_dps`` if the limit allows it (else an
+    InputError naming ``where``), by default the thesis's 90 dps or the limit if lower."""
+    if limit is not None and limit.speed_dps < 1.0:
+        raise InputError(f"{where}: no winding speed of 1 dps or more keeps the tension on this coil: "
+                         f"{limit.describe()}; raise the tension set point")
+    if requested_dps is None:
+        return THESIS_SPEED_DPS if limit is None else min(THESIS_SPEED_DPS, limit.speed_dps)
+    if limit is not None and requested_dps > limit.speed_dps:
+        raise InputError(f"{where} {requested_dps:g} dps: above {limit.speed_dps:g} dps, {limit.describe()}; "
+                         f"wind at {limit.speed_dps:g} dps or less (or raise the tension set point)")
+    return requested_dps
 
 
 def _num(x: float, decimals: int) -> str:
@@ -70,11 +135,14 @@ def layer_pitch(layer: Any) -> float | None:
 
 
 def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, title: str = "",
-                 source: str = "", spec_path: str = "") -> str:
+                 source: str = "", spec_path: str = "", spool: Spool | None = None,
+                 speed_limit: SpeedLimit | None = None) -> str:
     """The ``.wind`` program of ``plan``; refuses a plan without layers or with a bad half.
 
     ``spec_path``: the coil spec the plan came from, written as a ``# coil spec: PATH``
     header line (``fogwind wind`` reads it for the placement model of the wound coil).
+    ``spool``: the product spool to mount (``spool`` command; None: the machine's own).
+    ``speed_limit``: the plan's limit, explained in a comment when it sets the speed.
     """
     layers: list[Any] = list(plan.layers)
     if not layers:
@@ -97,7 +165,15 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     if spec_path:
         add(f"# coil spec: {spec_path}")
     add("")
+    if spool is not None:
+        add(f"# the product spool: the coil's mandrel ({spool.source}); the machine winds at its radius")
+        flange = f" flange={_num(spool.flange_m * 1e3, 4)} mm" if spool.flange_m else ""
+        add(f"spool radius={_num(spool.radius_m * 1e3, 4)} mm{flange}")
+        add("")
     add("# winding parameters")
+    if speed_limit is not None and params.speed_dps >= speed_limit.speed_dps:
+        add(f"# speed: {_num(speed_limit.speed_dps, 3)} dps (the thesis's {THESIS_SPEED_DPS:g} dps needs a smaller "
+            f"coil), {speed_limit.describe()}")
     add(f"speed {_num(params.speed_dps, 3)} dps")
     add(f"slow_speed {_num(params.slow_speed_dps, 3)} dps")
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")
@@ -123,6 +199,13 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     add("")
     add(f"call finish active={active} riding={'B' if active == 'A' else 'A'}")
     return "\n".join(out) + "\n"
+
+
+def spool_of(plan: Any, spec: Any | None) -> Spool:
+    """The spool of a plan: its spec's mandrel, else (a plan without spec) the first layer's radius."""
+    if spec is not None:
+        return Spool(spec.inner_radius_m, spec.flange_height_m)
+    return Spool(min(layer.radius_m for layer in plan.layers), None, "the plan's innermost layer radius: no coil spec")
 
 
 def parameters_from_spec(spec: Any, **overrides: float) -> WindingParameters:

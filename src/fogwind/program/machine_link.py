@@ -5,8 +5,11 @@ the machine's :class:`fogwind.machine.backend.Backend` speaks user units and its
 poses (``goto dock1``, ``wind(turns, speed_dps, ...)``). This link translates, keeps
 the winding parameters the parameter commands set (the machine's ``wind`` takes them
 per call), tells the machine the coil build as layers are wound (the ride clamps'
-height follows it), keeps the last checkpoint's machine snapshot, and turns the
-machine's :class:`~fogwind.machine.refusals.FaultStop` into :class:`MachineFault`.
+height follows it), mounts the coil's product spool (``spool``: the hub radius the
+fiber speed and every radius-dependent interlock use), keeps the last checkpoint's
+machine snapshot (with the link's own parameters, so a resumed run winds on at the
+program's speed and coil build), and turns the machine's
+:class:`~fogwind.machine.refusals.FaultStop` into :class:`MachineFault`.
 Refusals pass through unchanged (they are :class:`fogwind.errors.FogwindError`).
 """
 
@@ -21,6 +24,8 @@ from fogwind.program.backend_calls import MachineFault, MachineRefusal
 OWN_CLAMP = {"A": 1, "B": 2}
 BRAKED_STATES = ("OFF", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
 DEFAULT_LAYER_PITCH_MM = 0.15  # radial build of a layer before a second layer shows it
+#: what the link keeps between commands (the machine's wind takes it per call); checkpoints store it
+LINK_PARAMETERS = ("speed_dps", "slow_speed_dps", "accel_dps2", "jog_zone_deg", "first_radius_m", "last_radius_m")
 
 
 class MachineLink:
@@ -161,10 +166,17 @@ class MachineLink:
 
     def checkpoint(self, label: str) -> None:
         """Keep the machine's snapshot, with its control-period counter (a resumed twin
-        then goes on on the same 500 Hz sample grid)."""
+        then goes on on the same 500 Hz sample grid) and the link's parameters."""
         self.snapshot = self.machine.checkpoint(label)
         if hasattr(self.machine, "step"):
             self.snapshot["step"] = int(self.machine.step)
+        self.snapshot["link"] = {k: getattr(self, k) for k in LINK_PARAMETERS}
+
+    def restore_parameters(self, snapshot: dict) -> None:
+        """Take the link's parameters back from a checkpoint snapshot (a resumed run)."""
+        for k, v in (snapshot.get("link") or {}).items():
+            if k in LINK_PARAMETERS:
+                setattr(self, k, v)
 
     def inject_fault(self, kind: str, unit: str | None, axis: str | None) -> None:
         """Schedule the fault now; it strikes while the machine next advances."""
@@ -185,6 +197,10 @@ class MachineLink:
 
     def set_tension_setpoint(self, unit: str, value: float) -> None:
         self.machine.set_tension(unit, units.n_to_gf(value))
+
+    def set_spool(self, radius: float, flange: float | None) -> None:
+        with self._faults():
+            self.machine.load_spool(units.m_to_mm(radius), None if flange is None else units.m_to_mm(flange))
 
     def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
         gains = {f"loop2_{k}": v for k, v in (("kp", kp), ("ki", ki), ("kd", kd)) if v is not None}

@@ -95,6 +95,7 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         backend = MachineLink(twin, power_on=resume is None)
         if resume is not None:
             twin.restore(resume.snapshot)
+            backend.restore_parameters(resume.snapshot)
         if recorder:
             recorder.link = backend
             recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
