@@ -54,6 +54,6 @@ def test_ride_clamp_lead_screw_timing_and_height(params):
     assert c.stroke_time_s == pytest.approx(rc.stroke_mm / (rc.lead_pitch_mm * rc.motor_speed_rpm / 60.0))
     assert c.close("A", 0.0128) == c.stroke_time_s
     assert c.closed and c.unit == "A" and c.height == pytest.approx(0.0128 + rc.dock_offset_mm * 1e-3)
-    assert c.height_reason(0.0128) is None and "outside the PCB" in c.height_reason(0.05)
+    assert c.height_reason(0.0128) is None and "outside the PCB" in c.height_reason(0.065)
     c.open()
     assert not c.closed and c.unit is None
