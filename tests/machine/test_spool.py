@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from fogwind import units
-from fogwind.machine import pulley_drag as pd
+from fogwind.machine import wind_limits as pd
 from fogwind.machine.refusals import Refusal
 from fogwind.machine.tension_link import chapter4_calibration
 from tests.machine.conftest import make_ready
@@ -132,18 +132,44 @@ def test_speed_limit_enforced_at_the_coils_radius(params, snapshot_of):
 
 
 @pytest.mark.parametrize("hub_mm", [EXAMPLE_HUB_MM, 52.0])   # the example's inner and outer layers
-def test_kernel_holds_the_spool_side_at_the_limit_speed(params, hub_mm):
-    """The full tension model at the coil's radius and just under its limit, through the jog
-    zone's slow-down: the spool-side segment stays off slack (the derived limit is one the
-    plant holds; its margin covers the ripple)."""
+def test_kernel_holds_the_spool_side_at_the_limits(params, hub_mm):
+    """The full tension model at the coil's radius, just under its speed limit and at its
+    acceleration limit, through the jog zone's slow-down, two layers back to back (the
+    restart from the first one's stop is the hard case): the spool-side segment stays off
+    slack (the derived limits are ones the plant holds)."""
     tw = make_ready(params, "kernel")
     tw.goto("home")
     tw.load_spool(hub_mm, EXAMPLE_FLANGE_MM)
     tw.goto("active")
     v = math.floor(pd.max_wind_speed_dps(units.mm_to_m(hub_mm), 6.0, params.tension))
-    tw.wind(2.5, v, slow_zone=(0.0, 25.0, 30.0))
-    (rec,) = [r for r in tw.tension_record if r["action"].startswith("wind") and r["unit"] == "A"]
-    assert rec["segment1_min_g"] > params.tension.min_tension_g, rec
+    for pitch in (0.165, -0.165):
+        tw.wind(2.5, v, pitch_mm=pitch, slow_zone=(0.0, 25.0, 30.0))
+    rec = [r for r in tw.tension_record if r["action"].startswith("wind") and r["unit"] == "A"]
+    assert len(rec) == 2 and min(r["segment1_min_g"] for r in rec) > params.tension.min_tension_g, rec
+
+
+def test_acceleration_limit_at_the_coils_radius(params, snapshot_of):
+    """alpha_max = min(480 dps^2, a_f,max / r): the thesis's 480 on the 12.8 mm hub, 143 dps^2
+    at 52 mm; a wind without an acceleration uses it, a faster one is refused."""
+    t = params.tension
+    assert pd.max_shaft_accel_dps2(0.0128, t, 480.0) == 480.0
+    assert pd.max_shaft_accel_dps2(0.0155, t, 480.0) == 480.0
+    assert pd.max_shaft_accel_dps2(0.052012, t, 480.0) == pytest.approx(143.2, abs=0.05)
+    a_f = units.mm_to_m(t.max_fiber_accel_mm_s2)
+    assert units.deg_to_rad(pd.max_shaft_accel_dps2(0.05, t, 480.0)) * 0.05 == pytest.approx(a_f)
+    tw = _mounted(params)
+    before = snapshot_of(tw)
+    with pytest.raises(Refusal, match=r"^wind 1 turns at 30 dps: acceleration 480 dps\^2 accelerates the fiber at "
+                                      r"398 mm/s\^2 on the 47\.5 mm coil radius, above the 130 mm/s\^2 the "
+                                      r"tension loops hold; at most 156\.8 dps\^2$"):
+        tw.wind(1, 30, 480)
+    assert snapshot_of(tw) == before
+    seen = _spy_fiber_speed(tw)
+    tw.wind(0.5, 30)
+    omega = np.concatenate([s[0] for s in seen])
+    alpha = np.diff(omega[:50]).max() / tw.dt    # the start ramp (the last sample closes the angle exactly)
+    assert alpha == pytest.approx(units.deg_to_rad(pd.max_shaft_accel_dps2(units.mm_to_m(EXAMPLE_HUB_MM), t, 480.0)),
+                                  rel=1e-6)
 
 
 def test_spool_refusals_leave_everything(params, snapshot_of):

@@ -107,13 +107,13 @@ def test_compiled_program_mounts_the_coils_spool_at_a_speed_the_tension_holds(cl
     """The spec's mandrel becomes the program's ``spool``; the speed is the thesis's 90 dps
     where the pulley-drag limit allows it, else the limit at the outer layer (rounded down),
     and a requested speed above the limit is refused naming the option."""
-    pytest.importorskip("fogwind.machine.pulley_drag")
-    from fogwind.machine import pulley_drag
+    pytest.importorskip("fogwind.machine.wind_limits")
+    from fogwind.machine import wind_limits
     from fogwind.machine.params import load_machine_params
 
     plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
     outer = max(plan.layers, key=lambda l: l.radius_m)
-    limit = pulley_drag.max_wind_speed_dps(outer.radius_m, 6.0, load_machine_params().tension)
+    limit = wind_limits.max_wind_speed_dps(outer.radius_m, 6.0, load_machine_params().tension)
     assert 34.0 < limit < 35.0
     out = tmp_path / "q.wind"
     assert cli("program", EXAMPLE_SPEC, "--out", out).code == 0
@@ -121,6 +121,7 @@ def test_compiled_program_mounts_the_coils_spool_at_a_speed_the_tension_holds(cl
     assert "spool radius=47.5 mm flange=5.5 mm" in lines and "speed 34 dps" in lines
     assert lines.index("spool radius=47.5 mm flange=5.5 mm") < lines.index("call start active=A")
     assert any(l.startswith("# speed: 34 dps") and f"layer {outer.index}" in l for l in lines)
+    assert "accel 143 deg/s2" in lines   # the fiber-acceleration limit at the outer layer
     res = cli("program", EXAMPLE_SPEC, "--speed", "90")
     assert res.code == 2 and res.err.strip().startswith("fogwind: error: --speed 90 dps: above 34 dps")
     assert "wind at 34 dps or less" in res.err

@@ -151,7 +151,7 @@ def test_the_programs_spool_reaches_the_twin_and_sets_the_fiber_speed():
     from fogwind.program.compile import Spool, WindingParameters
 
     plan = small_quadrupole(turns=2)
-    text = compile_plan(plan, WindingParameters(speed_dps=35), spool=Spool(0.0475, 0.003))
+    text = compile_plan(plan, WindingParameters(speed_dps=35, accel_dps2=150), spool=Spool(0.0475, 0.003))
     assert "spool radius=47.5 mm flange=3 mm" in text.splitlines()
     checked = check_text(text, "t.wind")
     twin = twin_module.Twin(tension_model="equilibrium")
@@ -178,7 +178,8 @@ def test_a_program_without_a_spool_winds_on_the_machine_default():
 def test_too_fast_for_the_coils_radius_is_refused_at_the_layer_line():
     from fogwind.program.compile import Spool, WindingParameters
 
-    text = compile_plan(small_quadrupole(turns=2), WindingParameters(speed_dps=60), spool=Spool(0.0475, 0.003))
+    text = compile_plan(small_quadrupole(turns=2), WindingParameters(speed_dps=60, accel_dps2=150),
+                        spool=Spool(0.0475, 0.003))
     line = text.splitlines().index(next(l for l in text.splitlines() if l.startswith("layer index=1"))) + 1
     result, twin, _, _ = _run(text)
     assert result.outcome == "refused"

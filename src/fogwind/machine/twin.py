@@ -649,9 +649,9 @@ class Twin:
 
     def _check_pulley_drag(self, action: str, speed_dps: float) -> None:
         """Refuse a speed at which the dancer pulley's drag (``B_rd F_p / r_d^2``, see
-        :mod:`fogwind.machine.pulley_drag`) would leave the spool-side segment under its
+        :mod:`fogwind.machine.wind_limits`) would leave the spool-side segment under its
         floor (``min_tension_g + pulley_drag_margin_g``) at the coil's radius."""
-        from fogwind.machine import pulley_drag as pd
+        from fogwind.machine import wind_limits as pd
 
         set_g = self.units[self.active_unit()].set_tension_g
         r = self.shaft.coil_radius
@@ -665,20 +665,40 @@ class Twin:
                                  f"under its {floor:g} g floor; at {set_g:g} g wind at most "
                                  f"{math.floor(v_max * 10) / 10:g} dps")
 
+    def _winding_accel(self, action: str, accel_dps2: float | None) -> float:
+        """The shaft acceleration [dps^2] of a wind or spin: the limit at the coil radius
+        (:func:`~fogwind.machine.wind_limits.max_shaft_accel_dps2`) when none is given; a
+        given one above it is refused."""
+        from fogwind.machine import wind_limits
+
+        r = self.shaft.coil_radius
+        limit = wind_limits.max_shaft_accel_dps2(r, self.p.tension, self.p.shaft.max_accel_dps2)
+        if accel_dps2 is None:
+            return limit
+        if not (0 < accel_dps2 <= self.p.shaft.max_accel_dps2):
+            self._refuse(action, f"acceleration must lie in (0, {self.p.shaft.max_accel_dps2:g}] dps^2")
+        if accel_dps2 > limit * (1 + 1e-9):
+            a_f = r * units.deg_to_rad(accel_dps2)
+            self._refuse(action, f"acceleration {accel_dps2:g} dps^2 accelerates the fiber at {units.m_to_mm(a_f):.0f} "
+                                 f"mm/s^2 on the {units.m_to_mm(r):.1f} mm coil radius, above the "
+                                 f"{self.p.tension.max_fiber_accel_mm_s2:g} mm/s^2 the tension loops hold; "
+                                 f"at most {math.floor(limit * 10) / 10:g} dps^2")
+        return accel_dps2
+
     def wind(self, turns: float, speed_dps: float, accel_dps2: float | None = None, pitch_mm: float = 0.0,
              slow_zone: tuple[float, float, float] | None = None) -> None:
         """Wind ``turns`` (rest to rest) at ``speed_dps``; x traverses ``pitch_mm`` per turn.
 
-        ``slow_zone``: ``(start_deg, end_deg, speed_dps)`` within each revolution.
+        ``accel_dps2``: shaft acceleration (default: the most the tension loops hold at the
+        coil radius, :meth:`_winding_accel`). ``slow_zone``: ``(start_deg, end_deg,
+        speed_dps)`` within each revolution.
         """
         action = f"wind {turns:g} turns at {speed_dps:g} dps"
-        accel_dps2 = self.p.shaft.max_accel_dps2 if accel_dps2 is None else accel_dps2
         if not (math.isfinite(turns) and turns > 0):
             self._refuse(action, "turns must be a number > 0")
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
-        if not (0 < accel_dps2 <= self.p.shaft.max_accel_dps2):
-            self._refuse(action, f"acceleration must lie in (0, {self.p.shaft.max_accel_dps2:g}] dps^2")
+        accel_dps2 = self._winding_accel(action, accel_dps2)
         if self.shaft.turning:
             self._refuse(action, "the shaft is spinning (stop_shaft first)")
         self._winding_interlocks(action)
@@ -718,9 +738,9 @@ class Twin:
     def spin(self, speed_dps: float, accel_dps2: float | None = None) -> None:
         """Ramp the shaft to a steady ``speed_dps`` and leave it turning (see :meth:`dwell`)."""
         action = f"spin {speed_dps:g} dps"
-        accel = units.dps_to_rads(accel_dps2 or self.p.shaft.max_accel_dps2)
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
+        accel = units.dps_to_rads(self._winding_accel(action, accel_dps2))
         self._winding_interlocks(action)
         self._check_pulley_drag(action, speed_dps)
         w1 = units.dps_to_rads(speed_dps)

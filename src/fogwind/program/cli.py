@@ -138,15 +138,17 @@ def program(
 ):
     """Compile a wind plan into a readable, editable program: layer by layer, swaps through the standard sublist."""
     from fogwind.program.checker import check_text
-    from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, compile_plan, parameters_from_spec, spool_of,
-                                         winding_speed)
+    from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, compile_plan,
+                                         parameters_from_spec, spool_of, winding_speed)
 
     plan, coil_spec, title = _load_plan(spec, pattern)
     params = parameters_from_spec(coil_spec, tension_g=tension)
     limit = _speed_limit(plan, params.tension_g)
     v = winding_speed(speed, limit)
     params = parameters_from_spec(coil_spec, speed_dps=v, tension_g=tension,
-                                  slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v))
+                                  slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v),
+                                  accel_dps2=min(WindingParameters().accel_dps2, limit.accel_dps2)
+                                  if limit is not None and limit.accel_dps2 is not None else None)
     text = compile_plan(plan, params, title=title, source=str(spec),
                         spec_path=str(spec) if coil_spec is not None else "", spool=spool_of(plan, coil_spec),
                         speed_limit=limit)
@@ -172,15 +174,17 @@ def program(
 def _speed_limit(plan, tension_g: float):
     """The plan's wind-speed limit on the shipped machine (None without the machine package)."""
     try:
-        from fogwind.machine import pulley_drag
+        from fogwind.machine import wind_limits
         from fogwind.machine.params import load_machine_params
     except ImportError:
         return None
     from fogwind.program.compile import plan_speed_limit
 
-    t = load_machine_params().tension
-    return plan_speed_limit(plan, tension_g, lambda r, g: pulley_drag.max_wind_speed_dps(r, g, t),
-                            pulley_drag.spool_side_floor_g(t))
+    machine = load_machine_params()
+    t = machine.tension
+    return plan_speed_limit(plan, tension_g, lambda r, g: wind_limits.max_wind_speed_dps(r, g, t),
+                            wind_limits.spool_side_floor_g(t),
+                            lambda r: wind_limits.max_shaft_accel_dps2(r, t, machine.shaft.max_accel_dps2))
 
 
 def _load_plan(path: Path, pattern: Optional[str]):

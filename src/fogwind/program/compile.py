@@ -16,7 +16,7 @@ schema of ``fogwind coil plan --json``, e.g. :class:`fogwind.coil.plan.WindPlan`
 
 The winding speed is the thesis's 90 dps where the tension system holds it; on a coil
 whose outer layer is too large for that (the dancer pulley's drag grows with the fiber
-speed, :mod:`fogwind.machine.pulley_drag`) it is the limit there, rounded down to a
+speed, :mod:`fogwind.machine.wind_limits`) it is the limit there, rounded down to a
 whole dps (:func:`winding_speed`), and a requested speed above the limit is refused.
 """
 
@@ -70,6 +70,7 @@ class SpeedLimit:
     radius_m: float
     tension_g: float
     floor_g: float
+    accel_dps2: float | None = None   # the shaft acceleration limit there (whole dps^2), if known
 
     def describe(self) -> str:
         return (f"the fastest the tension system holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "
@@ -81,11 +82,14 @@ class SpeedLimit:
 LimitAt = Callable[[float, float], float]
 
 
-def plan_speed_limit(plan: Any, tension_g: float, limit_at: LimitAt, floor_g: float) -> SpeedLimit:
-    """The speed limit of ``plan`` at ``tension_g``: ``limit_at`` at its outermost layer."""
+def plan_speed_limit(plan: Any, tension_g: float, limit_at: LimitAt, floor_g: float,
+                     accel_at: Callable[[float], float] | None = None) -> SpeedLimit:
+    """The speed limit of ``plan`` at ``tension_g``: ``limit_at`` at its outermost layer
+    (and ``accel_at``, fiber radius [m] -> largest shaft acceleration [dps^2], there)."""
     outer = max(plan.layers, key=lambda layer: layer.radius_m)
+    accel = float(math.floor(accel_at(outer.radius_m))) if accel_at is not None else None
     return SpeedLimit(float(math.floor(limit_at(outer.radius_m, tension_g))), outer.index, outer.radius_m,
-                      tension_g, floor_g)
+                      tension_g, floor_g, accel)
 
 
 def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: str = "--speed") -> float:
@@ -176,6 +180,9 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             f"coil), {speed_limit.describe()}")
     add(f"speed {_num(params.speed_dps, 3)} dps")
     add(f"slow_speed {_num(params.slow_speed_dps, 3)} dps")
+    if speed_limit is not None and speed_limit.accel_dps2 is not None and params.accel_dps2 >= speed_limit.accel_dps2:
+        add(f"# accel: {_num(speed_limit.accel_dps2, 3)} deg/s2 keeps the fiber's acceleration at layer "
+            f"{speed_limit.layer} within what the tension loops hold (machine [tension] max_fiber_accel_mm_s2)")
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")
     add(f"jog_zone {_num(params.jog_zone_deg, 3)} deg")
     for unit in ("A", "B"):
