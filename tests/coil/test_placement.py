@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from fogwind.coil.geometry import CoilGeometry
@@ -109,6 +109,13 @@ def test_profile_is_bounded_seeded_and_correlated():
     pattern=st.sampled_from(["quadrupole", "dipole", "orthocyclic", "helical"]),
     noise=st.floats(0.0, 2.0),
 )
+# Found by hypothesis: a running-mean diameter 1.3 um (2 sigma) fat counted 21 turns where 22
+# fit exactly, and adaptive pitch spread the phantom spare, shifting the layer by 19 um.
+@example(n=22, margin=0.0, pattern="helical", noise=1.5)
+# Found by hypothesis: without noise, a 0.375 d margin opens the plan's flange pocket
+# (POCKET_OPEN = 0.35 d) and adaptive pitch must leave it open, not spread it.
+@example(n=3, margin=0.375, pattern="quadrupole", noise=0.0)
+@example(n=10, margin=0.35, pattern="orthocyclic", noise=0.0)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise):
     spec = small_spec(
         mandrel__width_mm=(n + margin) * 0.2, mandrel__flange_height_mm=20.0,

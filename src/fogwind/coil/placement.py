@@ -63,7 +63,7 @@ from fogwind.coil.profile import DiameterProfile
 DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
 POCKET_FALL = 0.85  # a pocket turn falls when its support is this far off (x contact distance)
 POCKET_SPARE = 0.75  # adaptive pitch leaves up to this much width (x d0) at the flange for a pocket
-POCKET_MARGIN = 0.05  # ... and at least this much more than POCKET_OPEN, so noise cannot close it
+POCKET_MARGIN = 8.0  # ... and at least this many camera sigmas more than POCKET_OPEN, so noise cannot close it
 SPREAD_MAX = 0.5  # largest extra spacing adaptive pitch adds between turns (x gap tolerance)
 
 
@@ -326,11 +326,17 @@ class AdaptivePitch:
                 return None  # edge correction: no room for another turn, turn around
             d0 = build.d0
             u0 = max(edge + d_est / 2.0, d0 / 2.0 + turn * d0)  # against the last turn, never short of nominal
-            fits = max(int((build.width - (u0 - d_est / 2.0) + squeeze) // d_est), 1)  # this one included
+            # turns that may still fit, this one included. The count multiplies the error of
+            # d_est by the number of turns, so near a whole count it is ambiguous; counting
+            # with d_est less its 3-sigma error takes the larger count there, which leaves no
+            # spare to spread: the turns lie in contact until the count is certain.
+            d_err = 3.0 * self.noise / math.sqrt(len(self._recent))
+            fits = max(int((build.width - (u0 - d_est / 2.0) + squeeze) // (d_est - d_err)), 1)
             last = max(u0 + (fits - 1) * d_est, d0 / 2.0 + (turn + fits - 1) * d0)  # centre of the last turn
             spare = build.width - last - d_est / 2.0  # width the last turn would leave at the flange
             pocket = build.width - d0 / 2.0 - last  # the next layer's flange pocket (CoilBuild's rule)
-            if (POCKET_OPEN + POCKET_MARGIN) * d0 <= pocket <= POCKET_SPARE * d0:
+            # the pocket CoilBuild opens (the plan's rule), plus room for the camera's error
+            if POCKET_OPEN * d0 - 1e-12 + POCKET_MARGIN * self.noise <= pocket <= POCKET_SPARE * d0:
                 spare = 0.0  # leave it: the next layer seats a turn in that pocket
             spread = min(max(spare, 0.0) / fits, SPREAD_MAX * build.gap_tol)
             u = max(u0, min(u0 + spread, edge + d_est / 2.0 + SPREAD_MAX * build.gap_tol))  # never a gap
