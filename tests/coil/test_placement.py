@@ -87,6 +87,34 @@ def test_adaptive_turns_around_by_edge_correction():
     assert n2 == 9
 
 
+class BiasedCamera:
+    """A stand-in for the noise generator: every measurement reads ``bias`` sigma high."""
+
+    def __init__(self, bias):
+        self.bias = bias
+
+    def normal(self, mean, sigma):
+        return mean + self.bias * sigma
+
+
+def test_adaptive_keeps_an_exactly_full_layer_despite_a_fat_diameter_estimate():
+    # 22 turns fill the layer exactly. Every measurement reads 0.9 sigma high, inside the
+    # 3 sigma / sqrt(5) error of the 5-turn running mean: 22 x 1.35 um = 30 um exceeds the
+    # 20 um squeeze, so counting with the estimate alone finds room for 21 and spreads a
+    # phantom spare of nearly a whole diameter: the layer shifts and its 22nd turn is lost.
+    noise = 1.5e-6
+    b = build(n=22, margin=0.0)
+    strat = AdaptivePitch(noise, BiasedCamera(0.9))
+    b.start_layer(1, "+x")
+    xs = []
+    while (x := strat.guide(b, len(xs), D)) is not None:
+        land = b.place(x, D)
+        assert land.kind == "seated"
+        xs.append(land.x_m)
+    assert len(xs) == 22
+    np.testing.assert_allclose(xs, (np.arange(22) + 0.5) * D, atol=3 * noise)
+
+
 def test_profile_is_bounded_seeded_and_correlated():
     p1 = DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=3)
     p2 = DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=3)

@@ -31,8 +31,9 @@ Strategies give ``x_guide`` for the next turn, or None to turn around at the fla
   against it (never closer to flange 0 than the nominal pitch, so thin fiber keeps the
   nominal lattice with harmless small gaps), spreading the space it predicts at the
   flange over the remaining turns (unless that space makes a good pocket for the next
-  layer),
-  and turning around when no turn fits (edge correction). On orthocyclic layers it
+  layer; only once the count of turns still to come is certain despite the camera's
+  diameter error, which that count multiplies), and turning around when no turn fits
+  (edge correction). On orthocyclic layers it
   measures the next free groove (the space beside the last turn) and places the turn
   there, turning around when no free site is left before the flange.
 
@@ -330,8 +331,8 @@ class AdaptivePitch:
             # d_est by the number of turns, so near a whole count it is ambiguous; counting
             # with d_est less its 3-sigma error takes the larger count there, which leaves no
             # spare to spread: the turns lie in contact until the count is certain.
-            d_err = 3.0 * self.noise / math.sqrt(len(self._recent))
-            fits = max(int((build.width - (u0 - d_est / 2.0) + squeeze) // (d_est - d_err)), 1)
+            d_low = max(d_est - 3.0 * self.noise / math.sqrt(len(self._recent)), 0.5 * d_est)
+            fits = max(int((build.width - (u0 - d_est / 2.0) + squeeze) // d_low), 1)
             last = max(u0 + (fits - 1) * d_est, d0 / 2.0 + (turn + fits - 1) * d0)  # centre of the last turn
             spare = build.width - last - d_est / 2.0  # width the last turn would leave at the flange
             pocket = build.width - d0 / 2.0 - last  # the next layer's flange pocket (CoilBuild's rule)
