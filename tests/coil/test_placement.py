@@ -168,6 +168,8 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
     if margin < 0.7:
         assert all(abs(a - p) <= (1 if noise else 0) for a, p in zip(adaptive.layer_turns, adaptive.plan_layer_turns))
     if adaptive.layer_turns == adaptive.plan_layer_turns:
+        # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
+        # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
 
 
