@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from fogwind.coil.geometry import CoilGeometry
@@ -87,6 +87,34 @@ def test_adaptive_turns_around_by_edge_correction():
     assert n2 == 9
 
 
+class BiasedCamera:
+    """A stand-in for the noise generator: every measurement reads ``bias`` sigma high."""
+
+    def __init__(self, bias):
+        self.bias = bias
+
+    def normal(self, mean, sigma):
+        return mean + self.bias * sigma
+
+
+def test_adaptive_keeps_an_exactly_full_layer_despite_a_fat_diameter_estimate():
+    # 22 turns fill the layer exactly. Every measurement reads 0.9 sigma high, inside the
+    # 3 sigma / sqrt(5) error of the 5-turn running mean: 22 x 1.35 um = 30 um exceeds the
+    # 20 um squeeze, so counting with the estimate alone finds room for 21 and spreads a
+    # phantom spare of nearly a whole diameter: the layer shifts and its 22nd turn is lost.
+    noise = 1.5e-6
+    b = build(n=22, margin=0.0)
+    strat = AdaptivePitch(noise, BiasedCamera(0.9))
+    b.start_layer(1, "+x")
+    xs = []
+    while (x := strat.guide(b, len(xs), D)) is not None:
+        land = b.place(x, D)
+        assert land.kind == "seated"
+        xs.append(land.x_m)
+    assert len(xs) == 22
+    np.testing.assert_allclose(xs, (np.arange(22) + 0.5) * D, atol=3 * noise)
+
+
 def test_profile_is_bounded_seeded_and_correlated():
     p1 = DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=3)
     p2 = DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=3)
@@ -109,6 +137,13 @@ def test_profile_is_bounded_seeded_and_correlated():
     pattern=st.sampled_from(["quadrupole", "dipole", "orthocyclic", "helical"]),
     noise=st.floats(0.0, 2.0),
 )
+# Found by hypothesis: a running-mean diameter 1.3 um (2 sigma) fat counted 21 turns where 22
+# fit exactly, and adaptive pitch spread the phantom spare, shifting the layer by 19 um.
+@example(n=22, margin=0.0, pattern="helical", noise=1.5)
+# Found by hypothesis: without noise, a 0.375 d margin opens the plan's flange pocket
+# (POCKET_OPEN = 0.35 d) and adaptive pitch must leave it open, not spread it.
+@example(n=3, margin=0.375, pattern="quadrupole", noise=0.0)
+@example(n=10, margin=0.35, pattern="orthocyclic", noise=0.0)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise):
     spec = small_spec(
         mandrel__width_mm=(n + margin) * 0.2, mandrel__flange_height_mm=20.0,
@@ -133,6 +168,8 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
     if margin < 0.7:
         assert all(abs(a - p) <= (1 if noise else 0) for a, p in zip(adaptive.layer_turns, adaptive.plan_layer_turns))
     if adaptive.layer_turns == adaptive.plan_layer_turns:
+        # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
+        # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
 
 
