@@ -40,7 +40,8 @@ velocity reaches zero with the applied force within it. Event instants are found
 Illinois regula falsi on RK4 steps from the substep start.
 
 Exact step: where the plant is affine (both segments taut, dancer clear of the end stops
-and the probe, brake off, one substep per period, friction mode fixed) a period is the
+and the probe, one substep per period, friction mode fixed; brake on or off: the braked
+spool is one more linear case, its momentum held at zero) a period is the
 exact ``y+ = Phi y + Gamma u`` with the tables of :func:`affine_step_tables` (stored in
 ``c`` by :func:`controller_array`; used only if ``c`` holds them for the same plant
 parameters and step, else everything goes through RK4). If the end state leaves the
@@ -122,9 +123,10 @@ C_DECIM = 24  # output decimation: one row every this many steps
 C_AFF_H = 25  # step length of the tables [s] (0: no tables)
 C_AFF_P = 26  # the N_AFF_PARAMS linear-plant parameters the tables were built from
 N_AFF_PARAMS = 10  # P_JS .. P_K2 (plant.P_* indices 0-9)
-C_AFF = C_AFF_P + N_AFF_PARAMS  # tables: [mode (free/slip, stick)][row 8][8 state + 4 input]
+C_AFF = C_AFF_P + N_AFF_PARAMS  # tables: [brake (off, on)][mode (free/slip, stick)][row 8][8 state + 4 input]
 N_AFF_COLS = 12
-N_CTRL = C_AFF + 2 * 8 * N_AFF_COLS
+N_AFF_TABLES = 4  # table index: 2 * brake + stuck
+N_CTRL = C_AFF + N_AFF_TABLES * 8 * N_AFF_COLS
 
 # --- settings (flags) layout --------------------------------------------------------------
 F_LOOP1 = 0  # 1: loop 1 (dancer position -> supply torque) on
@@ -411,9 +413,9 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
-def _affine_friction_split(y, yn, g0, g1, h, e_s, e_d, f_p, fmode, q):
+def _affine_friction_split(y, yn, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
     """Advance ``y`` by ``h`` when the exact affine step ``y -> yn`` crosses a stick/slip
-    switch (friction event ``g0 > 0 >= g1``) and nothing else.
+    switch (friction event ``g0 > 0 >= g1``) and nothing else (``brake``: 0 or 1).
 
     The switch is located on the step's cubic Hermite interpolant and landed on with one
     RK4 step; the rest of the step goes through :func:`_advance` in the new mode.
@@ -422,16 +424,16 @@ def _affine_friction_split(y, yn, g0, g1, h, e_s, e_d, f_p, fmode, q):
     """
     if g0 <= 0.0:
         return y, fmode, False
-    th = _hermite_root(y, yn, g0, g1, h, e_s, e_d, f_p, 0.0, fmode, q)
+    th = _hermite_root(y, yn, g0, g1, h, e_s, e_d, f_p, brake, fmode, q)
     t_land = th * h
-    y_land = _rk4(y, t_land, e_s, e_d, f_p, 0.0, fmode, q)
+    y_land = _rk4(y, t_land, e_s, e_d, f_p, brake, fmode, q)
     if _crossed(g0, _events_call(y_land, e_d, fmode, q)[FRICTION_EVENT], FRICTION_EVENT):
         y_land = _stopped(y_land)
         fmode = _friction_mode_at_rest(y_land, e_d, q)
         remaining = h - t_land
         if remaining > 1e-12 * h:
             ga = _events_call(y_land, e_d, fmode, q)
-            y_land, fmode, _ = _advance(y_land, ga, remaining, e_s, e_d, f_p, 0.0, fmode, q)
+            y_land, fmode, _ = _advance(y_land, ga, remaining, e_s, e_d, f_p, brake, fmode, q)
         return y_land, fmode, True
     return y, fmode, False
 
@@ -452,9 +454,9 @@ def _affine_row(c, base, y, u0, u1, u2, u3):
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def _affine_step(c, mode, y, u0, u1, u2, u3):
-    """``Phi y + Gamma u`` with the tables of ``mode`` (0: free or slipping, 1: stuck)."""
-    b = C_AFF + mode * 8 * N_AFF_COLS
+def _affine_step(c, table, y, u0, u1, u2, u3):
+    """``Phi y + Gamma u`` with table ``table`` = 2 * brake + stuck (see :func:`affine_step_tables`)."""
+    b = C_AFF + table * 8 * N_AFF_COLS
     return (_affine_row(c, b, y, u0, u1, u2, u3), _affine_row(c, b + N_AFF_COLS, y, u0, u1, u2, u3),
             _affine_row(c, b + 2 * N_AFF_COLS, y, u0, u1, u2, u3), _affine_row(c, b + 3 * N_AFF_COLS, y, u0, u1, u2, u3),
             _affine_row(c, b + 4 * N_AFF_COLS, y, u0, u1, u2, u3), _affine_row(c, b + 5 * N_AFF_COLS, y, u0, u1, u2, u3),
@@ -514,8 +516,10 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     fc = q[pl.P_FC]
     probe_on = q[pl.P_KPROBE] + q[pl.P_FPROBE] > 0.0
     # exact affine step: both segments taut, dancer strictly inside its free travel (no
-    # stop, no probe contact), brake off, one plant step per period, friction mode known
-    affine = _affine_tables_valid(c, p) and brake == 0.0
+    # stop, no probe contact), one plant step per period, friction mode known; the
+    # braked spool (momentum held at zero) has tables of its own
+    affine = _affine_tables_valid(c, p)
+    braked_tables = 2 if brake > 0.0 else 0
     x_lo = max(q[pl.P_XMIN], q[pl.P_XPROBE]) if probe_on else q[pl.P_XMIN]
     x_hi = q[pl.P_XMAX]
     ga_stale = True
@@ -595,7 +599,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
                 and (fc <= 0.0 or fmode != pl.FRICTION_KARNOPP)):
             stuck = fc > 0.0 and fmode == pl.FRICTION_STICK
             u3 = -q[pl.P_WEIGHT] - (fmode * fc if (fc > 0.0 and not stuck) else 0.0)
-            yn = _affine_step(c, 1 if stuck else 0, y, e_s, e_d, f_p[k], u3)
+            yn = _affine_step(c, braked_tables + (1 if stuck else 0), y, e_s, e_d, f_p[k], u3)
             done = yn[K_XK1] > 0.0 and yn[K_XK2] > 0.0 and yn[K_XD] > x_lo and yn[K_XD] < x_hi
             if done and fc > 0.0:  # no stick/slip switch inside the step
                 g_end = fc - abs(_free_applied_force(yn, e_d, q)) if stuck else fmode * yn[K_PLD]
@@ -603,7 +607,8 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
                     # a stick/slip switch inside an otherwise linear step: locate it on the
                     # exact step (no trial RK4), then RK4 with events for the rest
                     g_start = fc - abs(_free_applied_force(y, e_d, q)) if stuck else fmode * y[K_PLD]
-                    yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, f_p[k], fmode, q)
+                    yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, f_p[k],
+                                                             brake, fmode, q)
             if done:
                 y = yn
                 ga_stale = True
@@ -681,36 +686,40 @@ _TABLE_CACHE: dict[tuple, np.ndarray] = {}
 
 
 def affine_step_tables(params: "pl.PlantParams", h: float) -> np.ndarray:
-    """Exact step of the plant where it is affine, for held inputs: ``(2, 8, 12)``.
+    """Exact step of the plant where it is affine, for held inputs: ``(2, 2, 8, 12)``.
 
     Where both fiber segments are taut, the dancer is in its free travel and the friction
     mode does not change, the integrated state ``y = [plant x (6), fiber paid out, fiber
     wound on]`` obeys ``y' = A y + B u`` with ``u = [E_s, E_d, F_p, F_const]`` (``F_const``:
     the constant dancer force, ``-W - s F_c`` while slipping in direction ``s``). Table
-    ``[mode]`` is ``[Phi | Gamma]`` with ``Phi = expm(A h)``, ``Gamma = int_0^h expm(A t) dt B``
-    (mode 0: free or slipping; mode 1: stuck, the dancer-arm momentum held at zero).
+    ``[brake, mode]`` is ``[Phi | Gamma]`` with ``Phi = expm(A h)``, ``Gamma = int_0^h expm(A t) dt B``
+    (mode 0: free or slipping; mode 1: stuck, the dancer-arm momentum held at zero;
+    brake 1: the spool held, its momentum and speed zero and ``E_s`` without effect, as
+    :func:`plant.plant_derivatives` has it). Flattened, table ``2 * brake + mode`` is at
+    ``C_AFF + (2 * brake + mode) * 96`` in the controller array.
     """
     from scipy.linalg import expm
 
     a6, b6, _, _ = pl.linear_matrices(params, with_position=True)
-    tables = np.zeros((2, 8, N_AFF_COLS))
-    for mode in (0, 1):
-        a = np.zeros((8, 8))
-        a[:6, :6] = a6
-        a[K_LPAID, K_PRS] = params.r_s / params.J_s
-        b = np.zeros((8, 4))
-        b[:6, :3] = b6
-        b[K_PLD, 3] = 1.0
-        b[K_LWOUND, 2] = 1.0
-        if mode == 1:
-            a[:, K_PLD] = 0.0
-            a[K_PLD, :] = 0.0
-            b[K_PLD, :] = 0.0
-        m = np.zeros((12, 12))
-        m[:8, :8] = a
-        m[:8, 8:] = b
-        e = expm(m * h)
-        tables[mode] = e[:8, :]
+    tables = np.zeros((2, 2, 8, N_AFF_COLS))
+    for brake in (0, 1):
+        for mode in (0, 1):
+            a = np.zeros((8, 8))
+            a[:6, :6] = a6
+            a[K_LPAID, K_PRS] = params.r_s / params.J_s
+            b = np.zeros((8, 4))
+            b[:6, :3] = b6
+            b[K_PLD, 3] = 1.0
+            b[K_LWOUND, 2] = 1.0
+            for held, is_held in ((K_PLD, mode == 1), (K_PRS, brake == 1)):
+                if is_held:
+                    a[:, held] = 0.0
+                    a[held, :] = 0.0
+                    b[held, :] = 0.0
+            m = np.zeros((12, 12))
+            m[:8, :8] = a
+            m[:8, 8:] = b
+            tables[brake, mode] = expm(m * h)[:8, :]
     return tables
 
 
