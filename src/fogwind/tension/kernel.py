@@ -356,8 +356,14 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             return y1, fmode
         g0 = ga[first]
         if first == FRICTION_EVENT and g0 == 0.0:
-            # just broke away but the force falls back at once: it stays stuck
-            fmode = pl.FRICTION_STICK
+            if fmode == pl.FRICTION_STICK:
+                # stuck with the applied force exactly at the friction level (a landing on
+                # the switch) and rising past it: it breaks away
+                fa = pl.dancer_applied_force(y, e_d, q)
+                fmode = pl.FRICTION_SLIP_POS if fa > 0.0 else pl.FRICTION_SLIP_NEG
+            else:
+                # just broke away but the force falls back at once: it stays stuck
+                fmode = pl.FRICTION_STICK
             splits += 1
             ga = _events_call(y, e_d, fmode, q)
             y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
