@@ -9,6 +9,11 @@ measured in the same run:
   number of control periods in the same 100 ms blocks (the floor the machine adds to);
 * ``twin_equilibrium``: the same hour on the twin with the equilibrium tension model.
 
+Per unit (one more hour, not among the timed ones): the kernel's ns per control step
+(``step_closed_loop`` alone, timed around each call the twin makes) for the riding unit
+(brake on, loops off) and the paying unit (both loops on), and the whole
+``KernelTension.advance`` per step (noise, buffers, the Python around the kernel).
+
 Target (issue 4): the hour in under 15 s. Prints medians over ``--repeat`` runs.
 
     .venv/bin/python benchmarks/machine_speed.py [--repeat 3] [--json]
@@ -18,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import time
 
@@ -48,6 +54,39 @@ def wind_hour(model: str) -> dict:
     lo = min(r["min_g"] for r in tw.tension_record if r["action"].startswith("wind"))
     hi = max(r["max_g"] for r in tw.tension_record if r["action"].startswith("wind"))
     return {"wall_s": wall, "simulated_s": tw.time_s - t_sim0, "steps": tw.step, "tension_min_g": lo, "tension_max_g": hi}
+
+
+def per_unit_ns() -> dict:
+    """ns per control step of the riding and the paying unit in the twin's own calls."""
+    from fogwind.machine.tension_link import KernelTension
+    from fogwind.tension import kernel as K
+
+    acc = {"riding": [0.0, 0], "paying": [0.0, 0], "riding_advance": [0.0, 0], "paying_advance": [0.0, 0]}
+    step, advance = K.step_closed_loop, KernelTension.advance
+
+    def timed_step(x, p, c, flags, f_p, *rest):
+        t0 = time.perf_counter()
+        res = step(x, p, c, flags, f_p, *rest)
+        a = acc["riding" if flags[K.F_BRAKE] >= 0.5 else "paying"]
+        a[0] += time.perf_counter() - t0
+        a[1] += f_p.shape[0]
+        return res
+
+    def timed_advance(self, settings, fiber_speed, decimation=2):
+        t0 = time.perf_counter()
+        res = advance(self, settings, fiber_speed, decimation)
+        a = acc["riding_advance" if settings.brake else "paying_advance"]
+        a[0] += time.perf_counter() - t0
+        a[1] += len(fiber_speed)
+        return res
+
+    K.step_closed_loop, KernelTension.advance = timed_step, timed_advance
+    try:
+        wind_hour("kernel")
+    finally:
+        K.step_closed_loop, KernelTension.advance = step, advance
+    return {f"{k}_ns_per_step": 1e9 * t / max(n, 1) for k, (t, n) in acc.items()} | {
+        "riding_steps": acc["riding"][1], "paying_steps": acc["paying"][1]}
 
 
 def kernel_only(n_steps: int) -> float:
@@ -81,6 +120,7 @@ def main(argv=None) -> int:
     eq = [wind_hour("equilibrium") for _ in range(args.repeat)]
     steps = runs[0]["steps"]
     kern = [kernel_only(3_600_000) for _ in range(args.repeat)]
+    units_ns = per_unit_ns()
     res = {
         "simulated_hour_wall_s": statistics.median(r["wall_s"] for r in runs),
         "simulated_s": runs[0]["simulated_s"],
@@ -91,8 +131,11 @@ def main(argv=None) -> int:
             "kernel_only_2_units_1h_wall_s": statistics.median(kern),
             "twin_equilibrium_1h_wall_s": statistics.median(r["wall_s"] for r in eq),
         },
+        "per_unit": units_ns,
         "repeat": args.repeat,
         "total_steps_of_the_twin": steps,
+        "load_average_1min": os.getloadavg()[0],
+        "cpus": os.cpu_count(),
     }
     if args.json:
         print(json.dumps(res, indent=2))
@@ -102,6 +145,11 @@ def main(argv=None) -> int:
         print(f"  tension during winding: {res['tension_min_g']:.2f} .. {res['tension_max_g']:.2f} g")
         print(f"  peer: tension kernel alone, 2 units x 1 h: {res['peers']['kernel_only_2_units_1h_wall_s']:.2f} s")
         print(f"  peer: twin with the equilibrium model: {res['peers']['twin_equilibrium_1h_wall_s']:.2f} s")
+        u = res["per_unit"]
+        print(f"  per control step in the twin's calls: riding unit (braked) {u['riding_ns_per_step']:.0f} ns "
+              f"in the kernel ({u['riding_advance_ns_per_step']:.0f} ns with KernelTension.advance), "
+              f"paying unit {u['paying_ns_per_step']:.0f} ns ({u['paying_advance_ns_per_step']:.0f} ns)")
+        print(f"  load average {res['load_average_1min']:.1f} on {res['cpus']} CPUs (other work slows every wall figure)")
     return 0
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from fogwind.machine.faults import FAULT_KINDS, parse_fault
@@ -97,3 +98,94 @@ def test_parse_fault_spec():
         parse_fault("meteor@1")
     with pytest.raises(Refusal, match="not a number"):
         parse_fault("fiber_break@soon")
+
+
+def _riding_twin(params):
+    """Unit B pays out in ACTIVE, unit A rides clamp 1 in RIDE_ACTIVE (its load cell reads
+    the rotating guide wheel, eq.-5 compensated)."""
+    from conftest import make_ready
+    from fogwind.machine import sequences
+
+    tw = make_ready(params)
+    sequences.swap(tw, "A", 1, "B", 2)
+    assert tw.status()["units"]["A"]["state"] == "RIDE_ACTIVE" and tw.units["A"].clamp == 1
+    tw.wind(3, 90, pitch_mm=0.15)
+    return tw
+
+
+def _break_report(tw, target: str, delay_s: float) -> tuple[dict, float]:
+    t_fault = tw.time_s + delay_s
+    tw.inject_fault("fiber_break", at_s=t_fault, target=target)
+    with pytest.raises(FaultStop) as exc:
+        tw.wind(20, 90, pitch_mm=0.15)
+    return exc.value.report, t_fault
+
+
+# the ride load cell's eq.-5 residual is a 2-theta ripple: one period is 2 s at 90 dps;
+# these delays put the break at four phases of it
+RIPPLE_PHASES_S = (0.3, 0.8, 1.3, 1.8)
+
+
+@pytest.mark.parametrize("delay_s", RIPPLE_PHASES_S)
+@pytest.mark.parametrize("target", ["A", "B"])
+def test_fiber_break_is_caught_as_promptly_on_the_riding_unit_as_on_the_paying_one(params, target, delay_s):
+    """A break on the riding unit A (or the paying unit B) is detected as a fiber break
+    within the slack debounce plus two signal samples of the break, whatever the phase of
+    the ride ripple; before the collapse test it took the end-stop monitor ~0.12 s."""
+    tw = _riding_twin(params)
+    rep, t_fault = _break_report(tw, target, delay_s)
+    fp = params.faults
+    sample_s = params.tension.control_period_s * tw.decim
+    assert rep["kind"] == "fiber_break" and rep["target"] == target
+    assert rep["onset_s"] == pytest.approx(t_fault, abs=sample_s)
+    latency = rep["detected_s"] - t_fault
+    assert 0.0 <= latency <= fp.detect_fiber_break_s + 2 * sample_s, latency
+    assert rep["within_bound"]
+
+
+def test_without_the_collapse_test_the_riding_break_is_caught_late(params):
+    """The comparison has teeth: with the collapse test off (drop threshold out of reach) the
+    ripple keeps the riding unit's reading above the slack level after the break at some
+    phase, and the break is caught later than 0.1 s (by the end-stop monitor or a late slack)."""
+    slow = params.model_copy(update={"faults": params.faults.model_copy(update={"fiber_break_drop_g": 1e9})})
+    latencies = []
+    for delay_s in RIPPLE_PHASES_S:
+        rep, t_fault = _break_report(_riding_twin(slow), "A", delay_s)
+        latencies.append(rep["detected_s"] - t_fault)
+    assert max(latencies) > 0.1, latencies
+
+
+def test_riding_unit_collapse_test_does_not_trip_without_a_break(params):
+    """No false fiber break from the riding unit's ripple: spin-up to 150 dps (near the pulley-drag limit), a dwell there
+    (the ripple grows with speed), the stop, and winding at 90 dps, all without a fault."""
+    tw = _riding_twin(params)
+    tw.spin(150.0)
+    tw.dwell(3.0)
+    tw.stop_shaft()
+    tw.wind(10, 90, pitch_mm=0.15)
+    assert tw.fault is None
+    assert tw.status()["units"]["A"]["state"] == "RIDE_ACTIVE"
+
+
+def test_collapse_mask_marks_a_drop_for_lag_samples_and_is_block_invariant():
+    """A step down by more than the threshold marks exactly ``lag`` samples; a ramp and
+    noise below the threshold mark none; splitting the signal into blocks (history carried)
+    gives the same mask."""
+    from fogwind.machine.faults import collapse_mask
+
+    rng = np.random.default_rng(3)
+    n, lag = 400, 10
+    ripple = 2.0 * np.sin(np.linspace(0.0, 6.0, n)) + rng.normal(0.0, 0.1, n)
+    sig = 6.0 + ripple
+    sig[250:] -= 6.0                                  # the break at sample 250
+    mask, _ = collapse_mask(sig, np.zeros(0), lag, 2.0)
+    assert np.flatnonzero(mask).tolist() == list(range(250, 250 + lag))
+    assert not collapse_mask(6.0 + ripple, np.zeros(0), lag, 2.0)[0].any()
+    parts, hist = [], np.zeros(0)
+    for chunk in np.array_split(sig, [7, 120, 251, 255, 399]):
+        m, hist = collapse_mask(chunk, hist, lag, 2.0)
+        parts.append(m)
+    np.testing.assert_array_equal(np.concatenate(parts), mask)
+    nan_sig = sig.copy()
+    nan_sig[255] = np.nan
+    assert not collapse_mask(nan_sig, np.zeros(0), lag, 2.0)[0][255]

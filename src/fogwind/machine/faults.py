@@ -4,7 +4,10 @@ Kinds (``FAULT_KINDS``), their target, and how the twin detects them:
 
 =====================  =======  ==========================================================
 fiber_break            unit     tension collapses; the slack monitor (measured tension
-                                below ``min_tension_g`` for ``detect_fiber_break_s``)
+                                below ``min_tension_g`` for ``detect_fiber_break_s``; on a
+                                unit riding the shaft also: the reading more than
+                                ``fiber_break_drop_g`` below its value 2 x that time
+                                earlier, see :func:`collapse_mask`)
 load_cell_stuck        unit     reading freezes; no change for ``detect_stuck_s``
 load_cell_nan          unit     reading NaN; first NaN sample
 load_cell_saturation   unit     reading at full scale; first saturated sample
@@ -112,3 +115,37 @@ def first_run(mask: np.ndarray, length: int, carried: int = 0) -> tuple[int, int
         if run >= max(length, 1):
             return i, run
     return -1, run
+
+
+def collapse_mask(meas: np.ndarray, before: np.ndarray, lag: int, drop_g: float) -> tuple[np.ndarray, np.ndarray]:
+    """Samples at which the reading lies more than ``drop_g`` below its value ``lag`` samples earlier.
+
+    The slack test (reading under ``min_tension_g``) fails on a unit riding the shaft: its
+    load cell carries the residual of the thesis eq.-5 compensation, a 2-theta ripple of
+    about +-2 g at 90 dps (``ride.residual_study``), so after a break the reading can stay
+    above the slack level for up to half a ripple period (~1 s at 90 dps). The ripple is
+    additive and slow (under 0.7 g per 20 ms up to 300 dps), while a break takes the whole
+    tension away from one sample to the next: a drop of more than ``drop_g`` within ``lag``
+    samples is the break, whatever the ripple does. After a drop the mask is True for
+    ``lag`` samples in a row (the debounce needs fewer).
+
+    Parameters
+    ----------
+    meas : (n,) readings of this block [g]. before : the readings before it (only the last
+        ``lag`` are used; fewer at the start of a run: those samples are not compared).
+    lag : comparison distance [samples]. drop_g : drop that counts as a collapse [g].
+
+    Returns
+    -------
+    (mask (n,) bool, the last ``lag`` readings to pass as ``before`` with the next block)
+    """
+    meas = np.asarray(meas, dtype=float)
+    full = np.concatenate([np.asarray(before, dtype=float)[-lag:], meas])
+    offset = full.shape[0] - meas.shape[0]
+    idx = offset + np.arange(meas.shape[0]) - lag
+    earlier = np.full(meas.shape[0], np.nan)
+    ok = idx >= 0
+    earlier[ok] = full[idx[ok]]
+    with np.errstate(invalid="ignore"):
+        mask = meas < earlier - drop_g      # NaN (no earlier sample, or a NaN reading): False
+    return mask, full[-lag:].copy()

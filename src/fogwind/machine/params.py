@@ -169,6 +169,7 @@ class FaultParams(StrictModel):
     detect_saturation_s: float = Field(ge=0)
     detect_stuck_s: float = Field(ge=0)
     detect_fiber_break_s: float = Field(ge=0)
+    fiber_break_drop_g: float = Field(gt=0, description="riding unit: a load-cell drop this fast and this large is a break [g]")
     detect_end_stop_s: float = Field(ge=0)
     detect_detection_lost_s: float = Field(ge=0)
     detect_drive_fault_s: float = Field(ge=0)

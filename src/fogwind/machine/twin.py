@@ -110,7 +110,7 @@ class Twin:
         self.fault: dict | None = None         # the fault report while faulted
         self.estop = False
         self.tension_record: list[dict] = []   # per action and unit: state, min/max true tension
-        self._monitor_runs: dict[tuple[str, str], int] = {}
+        self._monitor_runs: dict[tuple[str, str], Any] = {}  # debounce runs, collapse history
         self._pending_detect: list[tuple[float, str, str | None, float]] = []
         # initial layout
         self.units["A"].coupled = True
@@ -964,9 +964,14 @@ class Twin:
 
     def _measured(self, name: str, true_g: np.ndarray, theta: np.ndarray, w_dps: np.ndarray) -> np.ndarray:
         u = self.units[name]
-        rotating = u.clamp is not None and not u.coupled
+        rotating = self._rotating(name)
         return u.measured_g(true_g, self._channel_cal(name), theta - math.pi / 2 if rotating else None,
                             w_dps if rotating else None)
+
+    def _rotating(self, name: str) -> bool:
+        """The unit rides the shaft: clamped, not held by the coupler."""
+        u = self.units[name]
+        return u.clamp is not None and not u.coupled
 
     def _readings(self, blocks: dict, w: np.ndarray) -> dict:
         """The 500 Hz samples of a block as the sensors give them: ``idx`` (control periods
@@ -1033,11 +1038,18 @@ class Twin:
         L = readings["idx"].shape[0]
         for name, b in blocks.items():
             meas = readings[name]["load_cell_g"]
+            slack = meas < tp.min_tension_g
+            if self._rotating(name):   # the ride ripple hides slack: catch the collapse itself
+                lag = 2 * max(1, int(math.ceil(fp.detect_fiber_break_s / sample_dt)))
+                key = (name, "collapse_history")
+                drop, self._monitor_runs[key] = fl.collapse_mask(meas, self._monitor_runs.get(key, meas[:0]), lag,
+                                                                 fp.fiber_break_drop_g)
+                slack = slack | drop
             checks = [
                 ("load_cell_nan", np.isnan(meas), fp.detect_nan_s),
                 ("load_cell_saturation", np.abs(meas) >= fp.load_cell_full_scale_g, fp.detect_saturation_s),
                 ("load_cell_stuck", np.concatenate([[False], np.diff(meas) == 0.0]), fp.detect_stuck_s),
-                ("fiber_break", meas < tp.min_tension_g, fp.detect_fiber_break_s),
+                ("fiber_break", slack, fp.detect_fiber_break_s),
                 ("over_tension", meas > tp.max_tension_g, fp.detect_fiber_break_s),
                 ("dancer_end_stop", (b.dancer_trace_m[:L] <= TRAVEL_MIN_M + fl.END_STOP_MARGIN_M)
                  | (b.dancer_trace_m[:L] >= TRAVEL_MAX_M - fl.END_STOP_MARGIN_M), fp.detect_end_stop_s),
