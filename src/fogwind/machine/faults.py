@@ -140,12 +140,8 @@ def collapse_mask(meas: np.ndarray, before: np.ndarray, lag: int, drop_g: float)
     (mask (n,) bool, the last ``lag`` readings to pass as ``before`` with the next block)
     """
     meas = np.asarray(meas, dtype=float)
-    full = np.concatenate([np.asarray(before, dtype=float)[-lag:], meas])
-    offset = full.shape[0] - meas.shape[0]
-    idx = offset + np.arange(meas.shape[0]) - lag
-    earlier = np.full(meas.shape[0], np.nan)
-    ok = idx >= 0
-    earlier[ok] = full[idx[ok]]
-    with np.errstate(invalid="ignore"):
-        mask = meas < earlier - drop_g      # NaN (no earlier sample, or a NaN reading): False
-    return mask, full[-lag:].copy()
+    before = np.asarray(before, dtype=float)[-lag:] if lag > 0 else np.zeros(0)
+    pad = np.full(lag - before.shape[0], np.nan)   # no earlier sample yet: not compared
+    full = np.concatenate([pad, before, meas])
+    mask = meas < full[:meas.shape[0]] - drop_g    # NaN compares False
+    return mask, full[full.shape[0] - lag:].copy()
