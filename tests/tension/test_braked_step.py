@@ -227,3 +227,19 @@ def test_braked_runs_match_fine_rk4_property(friction, bias, fp_mm_s, speed_mm_s
     assert np.all(exact[:, kn.O_WS] == 0.0) and x_end[kn.K_PRS] == 0.0
     assert x_end[kn.K_LPAID] == x0[kn.K_LPAID]
     assert x_end[kn.K_LWOUND] == pytest.approx(x0[kn.K_LWOUND] + fp_mm_s * 1e-3 * draw_steps * DT, abs=1e-12)
+
+
+@pytest.mark.parametrize("how", ["exact", "rk4"])
+def test_a_decaying_braked_pulley_never_ends_subnormal(how):
+    """Balanced segments, stuck dancer, brake on, the pulley with a last 1e-20 of momentum:
+    the RK4 decay used to end on a subnormal fixed point (2e-323 kg m^2/s, ~20x slower
+    arithmetic every step after); the kernel flushes momenta below TINY_MOMENTUM to zero.
+    The tension is the one of the balanced rest either way."""
+    params = plant(True)
+    x0 = steady(params)
+    x0[kn.K_PRD] = 1e-20
+    rec, x = braked_run(params, [(2 * T, np.zeros(10_000))], x0, how)
+    tiny = np.finfo(float).tiny   # smallest normal double
+    for i in (kn.K_PRS, kn.K_PRD, kn.K_PLD):
+        assert x[i] == 0.0 or abs(x[i]) >= tiny, (i, x[i])
+    np.testing.assert_allclose(gram(rec), 6.0, atol=1e-9)

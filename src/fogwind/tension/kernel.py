@@ -257,6 +257,19 @@ def _friction_force(y, e_d, fmode, q):
 
 
 
+#: momenta below this are zero [SI]: a decaying momentum (the braked pulley, a stuck
+#: dancer's neighbours) would otherwise end on a subnormal fixed point of the RK4 step
+#: (e.g. 2e-323), and every flop on a subnormal costs ~100 cycles (1.2 us a step)
+TINY_MOMENTUM = 1e-300
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _flush_tiny(y):
+    """``y`` with the three momenta below :data:`TINY_MOMENTUM` set to exactly zero."""
+    return (y[0] if abs(y[0]) >= TINY_MOMENTUM else 0.0, y[1] if abs(y[1]) >= TINY_MOMENTUM else 0.0,
+            y[2] if abs(y[2]) >= TINY_MOMENTUM else 0.0, y[3], y[4], y[5], y[6], y[7])
+
+
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def _stopped(y):
     return (y[0], y[1], 0.0, y[3], y[4], y[5], y[6], y[7])
@@ -624,7 +637,9 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
                 ga = _events_call(y, e_d, fmode, q)  # the stick margin depends on the new command
             for _ in range(m):
                 y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
-            ga_stale = False
+            y_flushed = _flush_tiny(y)
+            ga_stale = y_flushed[0] != y[0] or y_flushed[1] != y[1] or y_flushed[2] != y[2]
+            y = y_flushed
         step += 1
         # divergence detection
         bad = not np.isfinite(y[0] + y[1] + y[2] + y[3] + y[4] + y[5] + y[6] + y[7])  # NaN/inf propagate
