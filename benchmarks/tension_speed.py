@@ -7,8 +7,8 @@ All figures come from this one run on this machine:
   zone) over a 1-hour horizon; median wall and CPU time of 7 repeats after a warm-up run,
   inputs precomputed.
 * braked: the same plant and controller array run as a riding unit runs them (brake
-  on, loops off, dancer bias, no fiber drawn), engaged while paying out: ns per step
-  next to the paying loop's.
+  on, loops off, dancer bias, no fiber drawn), engaged while paying out, and settled on
+  balanced segments: ns per step next to the paying loop's.
 * peers: the SAME loop (the kernel's own controller evaluated at every sample by
   ``reference.kernel_controller``, commands held between samples) integrated by scipy
   ``solve_ivp`` and by python-control ``input_output_response``, one call per sample
@@ -53,11 +53,17 @@ def _median_wall(fn, repeats: int, clock=time.perf_counter) -> tuple[float, list
     return float(np.median(walls)), walls
 
 
-def measure_kernel(horizon_s: float, repeats: int, braked: bool = False) -> dict:
-    """The scenario's closed loop; ``braked``: the same plant and controller array as a
-    riding unit runs it (brake on, loops off, the dancer at twice the 6 g tension, no
-    fiber drawn), the brake engaged while the unit paid out 20 mm/s (the pulley and the
-    dancer then settle: the exact braked step, or RK4 where the tables are missing)."""
+BRAKED_CASES = {
+    "moving": "brake engaged while paying out 20 mm/s",
+    "settled": "at rest on balanced segments with a last 1e-20 kg m^2/s of pulley momentum "
+               "(where the twin's riding unit sits after RIDE_PREP)",
+}
+
+
+def measure_kernel(horizon_s: float, repeats: int, braked: str | None = None) -> dict:
+    """The scenario's closed loop; ``braked`` (a :data:`BRAKED_CASES` key): the same plant
+    and controller array as a riding unit runs them (brake on, loops off, the dancer at
+    twice the 6 g tension, no fiber drawn), from the state the key names."""
     from fogwind import units
     from fogwind.tension import kernel as kn
     from fogwind.tension.simulate import kernel_inputs
@@ -72,7 +78,9 @@ def measure_kernel(horizon_s: float, repeats: int, braked: bool = False) -> dict
     if braked:
         tension = units.gf_to_n(6.0)
         flags = kn.settings_array(loop1=False, loop2=False, brake=True, dancer_bias_N=2.0 * tension)
-        x0 = kn.initial_state(sc.effective_plant(), tension, 0.02)
+        x0 = kn.initial_state(sc.effective_plant(), tension, 0.02 if braked == "moving" else 0.0)
+        if braked == "settled":
+            x0[kn.K_PRD] = 1e-20
         f_p = np.zeros(n)
     out = kn.output_buffer(n, int(k.c[kn.C_DECIM]))
     kn.step_closed_loop(x0.copy(), k.p, k.c, flags, f_p[:10], k.ff[:10], k.noise[:10], out)  # compile
@@ -86,7 +94,8 @@ def measure_kernel(horizon_s: float, repeats: int, braked: bool = False) -> dict
     wall, walls = _median_wall(run, repeats)
     cpu, cpus = _median_wall(run, repeats, clock=time.process_time)
     return {
-        "scenario": SCENARIO + (" braked (riding unit)" if braked else ""), "horizon_s": horizon_s,
+        "scenario": SCENARIO + (f" braked (riding unit), {BRAKED_CASES[braked]}" if braked else ""),
+        "horizon_s": horizon_s,
         "control_rate_hz": 1.0 / float(k.c[kn.C_DT]),
         "friction_N": float(k.p[10]), "noise": bool(np.any(k.noise)), "repeats": repeats,
         "median_wall_s": wall, "walls_s": walls, "ns_per_step": wall / n * 1e9,
@@ -346,7 +355,7 @@ def main(argv: list[str] | None = None) -> int:
     quick = a.quick
     load_start = os.getloadavg()[0]
     kernel = measure_kernel(20.0 if quick else 3600.0, 3 if quick else 7)
-    braked = measure_kernel(20.0 if quick else 3600.0, 3 if quick else 7, braked=True)
+    braked = {case: measure_kernel(20.0 if quick else 3600.0, 3 if quick else 7, braked=case) for case in BRAKED_CASES}
     peers = measure_peers(3.0, 0.2 if quick else 1.0, 1 if quick else 3, ("scipy", "python-control"))
     kernel_window_std = peers.pop("_kernel_window_std_g")
     batch = measure_batch(10 if quick else 100)
@@ -379,9 +388,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"kernel  {k['scenario']}: {k['horizon_s']:g} s simulated, median {k['median_wall_s'] * 1e3:.1f} ms "
           f"of {k['repeats']} -> {rtf:,.0f}x real time ({k['ns_per_step']:.0f} ns/step; "
           f"{k['cpu_realtime_factor']:,.0f}x on CPU time), target {TARGET_RTF:,.0f}x")
-    print(f"braked  the same kernel as a riding unit runs it (brake on, loops off, at rest after the brake): "
-          f"{braked['ns_per_step']:.0f} ns/step ({braked['cpu_ns_per_step']:.0f} on CPU time) next to "
-          f"{k['ns_per_step']:.0f} ns/step paying out; {braked['realtime_factor']:,.0f}x real time")
+    for case, b in braked.items():
+        print(f"braked  as a riding unit runs it (brake on, loops off; {BRAKED_CASES[case]}): "
+              f"{b['ns_per_step']:.0f} ns/step ({b['cpu_ns_per_step']:.0f} on CPU time) next to "
+              f"{k['ns_per_step']:.0f} ns/step ({k['cpu_ns_per_step']:.0f}) paying out")
     for name, v in peers.items():
         print(f"peer    {name}: {v['realtime_factor']:.3g}x real time ({v['note']}); "
               f"kernel is {rtf / v['realtime_factor']:,.0f}x faster; max |dT| vs kernel {v['max_tension_diff_vs_kernel_g']:.3g} g")
