@@ -7,6 +7,8 @@ import json
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from fogwind.machine.faults import FAULT_KINDS, parse_fault
 from fogwind.machine.refusals import FaultStop, Refusal
@@ -189,3 +191,28 @@ def test_collapse_mask_marks_a_drop_for_lag_samples_and_is_block_invariant():
     nan_sig = sig.copy()
     nan_sig[255] = np.nan
     assert not collapse_mask(nan_sig, np.zeros(0), lag, 2.0)[0][255]
+
+
+@settings(max_examples=60, deadline=None)
+@given(tension_g=st.floats(4.0, 20.0), ripple_g=st.floats(0.0, 3.5), speed_dps=st.floats(0.0, 300.0),
+       phase=st.floats(0.0, 6.3), at=st.integers(0, 1999), cut=st.integers(1, 1999))
+def test_collapse_mask_property(tension_g, ripple_g, speed_dps, phase, at, cut):
+    """Any tension of 4-20 g riding on a 2-theta ripple up to 3.5 g at up to 300 dps, plus
+    the load-cell noise (0.07 g): without a break nothing is marked; a break at sample
+    ``at`` marks exactly the ``lag`` samples from it on, however the signal is cut in blocks.
+    Margin: the ripple changes by at most 0.73 g in 20 ms, the noise difference is 0.1 g std."""
+    from fogwind.machine.faults import collapse_mask
+
+    n, lag, dt = 2000, 10, 0.002                       # 500 Hz, 20 ms
+    t = np.arange(n) * dt
+    rng = np.random.default_rng(at)
+    ripple = ripple_g * np.sin(2.0 * np.radians(speed_dps) * t + phase) + rng.normal(0.0, 0.07, n)
+    whole = tension_g + ripple
+    assert not collapse_mask(whole, np.zeros(0), lag, 2.0)[0].any()
+    broken = whole.copy()
+    broken[at:] -= tension_g
+    m1, hist = collapse_mask(broken[:cut], np.zeros(0), lag, 2.0)
+    m2, _ = collapse_mask(broken[cut:], hist, lag, 2.0)
+    marked = np.flatnonzero(np.concatenate([m1, m2]))
+    # (the first ``lag`` samples of a run have nothing to compare with)
+    assert marked.tolist() == list(range(max(at, lag), min(at + lag, n)))
