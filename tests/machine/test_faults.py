@@ -158,10 +158,11 @@ def test_without_the_collapse_test_the_riding_break_is_caught_late(params):
 
 
 def test_riding_unit_collapse_test_does_not_trip_without_a_break(params):
-    """No false fiber break from the riding unit's ripple: spin-up to 150 dps (near the pulley-drag limit), a dwell there
-    (the ripple grows with speed), the stop, and winding at 90 dps, all without a fault."""
+    """No false fiber break from the riding unit's ripple: spin-up to 140 dps (just under the pulley-drag limit of
+    141.6 dps on the 12.8 mm hub), a dwell there (the ripple grows with speed), the stop, and winding at 90 dps, all
+    without a fault."""
     tw = _riding_twin(params)
-    tw.spin(150.0)
+    tw.spin(140.0)
     tw.dwell(3.0)
     tw.stop_shaft()
     tw.wind(10, 90, pitch_mm=0.15)
