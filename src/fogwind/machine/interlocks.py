@@ -67,16 +67,20 @@ def check_path(start: dict[str, float], end: dict[str, float], parts: list[Box],
     oc = np.stack([o.center for o in obstacles])
     oR = np.stack([o.R for o in obstacles])
     oh = np.stack([o.half for o in obstacles])
-    # between two samples a part moves at most half a step from the nearer one (corner
-    # reach times half the rotation step for the rotary axes): test with that clearance,
-    # so a graze between samples cannot slip through
-    reach = max(float(np.linalg.norm(np.abs(c) + h)) for c, h in zip(local_c, halves))
-    clearance = 0.5 * MAX_STEP_M + 0.5 * MAX_STEP_RAD * reach
-    i, j, l = first_hit(P, RS, local_c, halves, oc, oR, oh, -clearance)
+    i, j, l = first_hit(P, RS, local_c, halves, oc, oR, oh, -path_clearance(parts))
     if i < 0:
         return None
     pose = {k: float(q[k][i]) for k in keys}
     return Interference(float(s[i]), parts[j].name, obstacles[l].name, pose)
+
+
+def path_clearance(parts: list[Box]) -> float:
+    """The clearance [m] :func:`check_path` keeps between ``parts`` (at the identity pose)
+    and every obstacle: between two samples a part moves at most half a step from the
+    nearer one (corner reach times half the rotation step for the rotary axes), so a
+    graze between samples cannot slip through."""
+    reach = max(float(np.linalg.norm(np.abs(p.center) + p.half)) for p in parts)
+    return 0.5 * MAX_STEP_M + 0.5 * MAX_STEP_RAD * reach
 
 
 def swept_cylinder(name: str, x_lo: float, x_hi: float, radius: float) -> Box:

@@ -87,6 +87,7 @@ class UnitGeometry(StrictModel):
     half_height_mm: float = Field(gt=0)
     head_depth_mm: float = Field(gt=0)
     active_gap_mm: float = Field(gt=0)
+    wheel_half_thickness_mm: float = Field(1.0, gt=0)   # the thin guide wheel, along the shaft axis
 
 
 class UnitCalibration(StrictModel):

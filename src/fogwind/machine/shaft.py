@@ -81,8 +81,9 @@ class Shaft:
         Radial thickness of the fiber wound so far [m]; the clamping height grows with it.
     hub_radius, flange_radius, half_width : float
         The product spool on the shaft [m]: winding-surface radius, flange radius and
-        half the distance between the flanges. The machine file's spool until a coil's
-        own is mounted (:meth:`mount`).
+        half the distance between the flanges (x = 0 is the spool's mid-plane: flange 1's
+        face at ``-half_width``, flange 2's at ``+half_width``). The machine file's spool
+        until a coil's own is mounted (:meth:`mount`).
     """
 
     def __init__(self, params: ShaftParams):
@@ -97,9 +98,12 @@ class Shaft:
         self.coil_build = 0.0
         self.stopped_by_brake = True
 
-    def mount(self, hub_radius: float, flange_radius: float) -> None:
-        """Put a product spool with this hub and flange radius [m] on the shaft (empty: no build)."""
+    def mount(self, hub_radius: float, flange_radius: float, half_width: float | None = None) -> None:
+        """Put a product spool with this hub and flange radius and half width between the
+        flanges [m] on the shaft (empty: no build; ``half_width`` None: keep the present one)."""
         self.hub_radius, self.flange_radius = float(hub_radius), float(flange_radius)
+        if half_width is not None:
+            self.half_width = float(half_width)
         self.coil_build = 0.0
 
     def spool(self) -> dict[str, float]:

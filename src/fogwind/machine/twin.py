@@ -25,8 +25,8 @@ from fogwind import units
 from fogwind.machine import faults as fl
 from fogwind.machine.axes import PositioningSystem, Trapezoid
 from fogwind.machine.events import EventSink, ListSink, make_event
-from fogwind.machine.geometry import Box, UnitShape, aligned
-from fogwind.machine.interlocks import check_path, radial_block, swept_cylinder
+from fogwind.machine.geometry import TOUCH_TOL_M, Box, UnitShape, aligned
+from fogwind.machine.interlocks import check_path, path_clearance, radial_block, swept_cylinder
 from fogwind.machine.params import AXIS_NAMES, UNIT_NAMES, MachineParams, load_machine_params
 from fogwind.machine.refusals import FaultStop, Refusal
 from fogwind.machine.ride_clamp import RideClamp
@@ -102,7 +102,8 @@ class Twin:
                       for i, n in enumerate(UNIT_NAMES)}
         g = self.p.supply_unit
         self.shape = UnitShape(units.mm_to_m(g.half_length_mm), units.mm_to_m(g.depth_mm),
-                               units.mm_to_m(g.half_height_mm), units.mm_to_m(g.head_depth_mm))
+                               units.mm_to_m(g.half_height_mm), units.mm_to_m(g.head_depth_mm),
+                               wheel_half_length=units.mm_to_m(g.wheel_half_thickness_mm))
         self.active_gap = units.mm_to_m(g.active_gap_mm)
         self.powered = False
         self.faults: list[fl.Fault] = []
@@ -685,13 +686,70 @@ class Twin:
                                  f"at most {math.floor(limit * 10) / 10:g} dps^2")
         return accel_dps2
 
+    def wheel_reach(self) -> tuple[float, float] | None:
+        """The x range [m] the guide wheel's centre can take in the payout pose at the coil
+        radius without touching a flange, or None when its tip (:meth:`_wheel_tip_radius`)
+        is above the flange tops and it passes over them.
+
+        Between the flanges the centre keeps its half thickness plus the path checker's
+        clearance (:func:`~fogwind.machine.interlocks.path_clearance`) from each flange
+        face (flange faces at ``-half_width`` and ``+half_width``); an empty range (low >
+        high) means the wheel does not fit between them.
+        """
+        sh = self.shaft
+        clearance = path_clearance(self._carried_parts())
+        if self._wheel_tip_radius() >= sh.flange_radius + clearance:
+            return None
+        keep = self.shape.wheel_half_length + clearance + TOUCH_TOL_M
+        return -sh.half_width + keep, sh.half_width - keep
+
+    def _wheel_tip_radius(self) -> float:
+        """Distance of the guide wheel's tip from the shaft axis at the commanded pose [m]
+        (the unit faces the shaft; ``active_gap`` above the coil in a fresh payout pose)."""
+        p = self.axes.pose()
+        return math.hypot(p["y"], p["z"]) - self.shape.depth
+
+    def _layer_traverse(self, action: str, turns: float, pitch: float, first_x: float) -> tuple[float, float, float]:
+        """The guide wheel's traverse for turns centred at ``first_x + k pitch`` (k = 0 ..
+        turns - 1) [m]: ``(wheel start, wheel end, lead)``. Where the wheel cannot come
+        next to a flange (:meth:`wheel_reach`) it stops at its reach and the fiber's free
+        span (``active_gap`` long) bridges the ``lead`` to the turn against the flange.
+        Refuses turns outside the flanges and a wheel that does not fit between them."""
+        sh = self.shaft
+        last_x = first_x + pitch * (turns - 1)
+        for x in (first_x, last_x):
+            if abs(x) > sh.half_width + MOVE_RESOLUTION:
+                side = 2 if x > 0 else 1
+                self._refuse(action, f"a turn at x = {units.m_to_mm(x):.3f} mm lies beyond flange {side}'s face at "
+                                     f"x = {units.m_to_mm(math.copysign(sh.half_width, x)):.3f} mm (the spool is "
+                                     f"{units.m_to_mm(2 * sh.half_width):g} mm wide between its flanges)")
+        reach = self.wheel_reach()
+        if reach is None:
+            return first_x, last_x, 0.0
+        lo, hi = reach
+        if lo > hi:
+            keep = sh.half_width - hi
+            self._refuse(action, f"the guide wheel cannot reach between the flanges: at r = "
+                                 f"{units.m_to_mm(sh.coil_radius):.3f} mm its tip is "
+                                 f"{units.m_to_mm(sh.flange_radius - self._wheel_tip_radius()):.2f} mm below "
+                                 f"the flange tops, and its centre must keep {units.m_to_mm(keep):.2f} mm (half "
+                                 f"thickness {units.m_to_mm(self.shape.wheel_half_length):g} mm + path clearance) "
+                                 f"from each flange face, but the faces are only {units.m_to_mm(2 * sh.half_width):g} "
+                                 f"mm apart")
+        w0, w1 = min(max(first_x, lo), hi), min(max(last_x, lo), hi)
+        return w0, w1, max(abs(first_x - w0), abs(last_x - w1))
+
     def wind(self, turns: float, speed_dps: float, accel_dps2: float | None = None, pitch_mm: float = 0.0,
-             slow_zone: tuple[float, float, float] | None = None) -> None:
+             slow_zone: tuple[float, float, float] | None = None, first_turn_x_mm: float | None = None) -> None:
         """Wind ``turns`` (rest to rest) at ``speed_dps``; x traverses ``pitch_mm`` per turn.
 
         ``accel_dps2``: shaft acceleration (default: the most the tension loops hold at the
         coil radius, :meth:`_winding_accel`). ``slow_zone``: ``(start_deg, end_deg,
-        speed_dps)`` within each revolution.
+        speed_dps)`` within each revolution. ``first_turn_x_mm``: a layer's turns, centred
+        at ``first_turn_x_mm + k pitch_mm`` (k = 0 .. turns - 1, x from the spool's
+        mid-plane): the guide wheel first moves to the first turn, then traverses to the
+        last as far as it reaches (:meth:`_layer_traverse`). Without it x traverses
+        ``pitch_mm * turns`` from where it is.
         """
         action = f"wind {turns:g} turns at {speed_dps:g} dps"
         if not (math.isfinite(turns) and turns > 0):
@@ -703,9 +761,17 @@ class Twin:
             self._refuse(action, "the shaft is spinning (stop_shaft first)")
         self._winding_interlocks(action)
         x_ax = self.axes["x"]
-        dx = units.mm_to_m(pitch_mm) * turns
+        start, lead, to_start = self.axes.pose(), 0.0, None
+        if first_turn_x_mm is None:
+            dx = units.mm_to_m(pitch_mm) * turns
+        else:
+            w0, w1, lead = self._layer_traverse(action, turns, units.mm_to_m(pitch_mm), units.mm_to_m(first_turn_x_mm))
+            to_start = self._plan_move(action, start, {"x": w0})
+            if to_start is not None:
+                start = to_start[1]
+            dx = w1 - w0
         if dx != 0.0:
-            reason = x_ax.not_ready_reason() or x_ax.check_target(x_ax.encoder_reading + dx)
+            reason = x_ax.not_ready_reason() or x_ax.check_target(start["x"] + dx)
             if reason:
                 self._refuse(action, reason)
             v_x = abs(units.mm_to_m(pitch_mm)) * speed_dps / 360.0
@@ -718,13 +784,14 @@ class Twin:
                 self._refuse(action, "slow zone must be (start_deg < end_deg within 0..360, 0 < speed <= wind speed)")
             zone = (units.deg_to_rad(z0), units.deg_to_rad(z1), units.dps_to_rads(vs))
         self._check_pulley_drag(action, speed_dps)
-        start = self.axes.pose()
         end = dict(start, x=start["x"] + dx)
         self.shaft.speed = units.dps_to_rads(speed_dps)  # check against the turning shaft's swept volumes
         try:
             self._check_motion(action, start, end)
         finally:
             self.shaft.speed = 0.0
+        if to_start is not None:
+            self._execute_move(action, *to_start)
         omega = self.shaft.speed_profile(2 * math.pi * turns, units.dps_to_rads(speed_dps),
                                          units.dps_to_rads(accel_dps2), self.dt, zone)
         x_per_rad = dx / (2 * math.pi * turns)
@@ -733,7 +800,10 @@ class Twin:
         self.shaft.speed = 0.0
         self._emit("wind", turns=float(turns), speed_dps=float(speed_dps), pitch_mm=float(pitch_mm),
                    theta_deg=units.rad_to_deg(self.shaft.angle),
-                   x_placement_error_um=units.m_to_um(x_ax.placement_error))
+                   x_placement_error_um=units.m_to_um(x_ax.placement_error),
+                   x_start_mm=units.m_to_mm(start["x"]), x_end_mm=units.m_to_mm(end["x"]),
+                   lead_mm=units.m_to_mm(lead),
+                   fleet_angle_deg=units.rad_to_deg(math.atan2(lead, self.active_gap)))
 
     def spin(self, speed_dps: float, accel_dps2: float | None = None) -> None:
         """Ramp the shaft to a steady ``speed_dps`` and leave it turning (see :meth:`dwell`)."""
@@ -758,13 +828,17 @@ class Twin:
         self.shaft.speed = 0.0
         self._emit("shaft_stopped", theta_deg=units.rad_to_deg(self.shaft.angle))
 
-    def load_spool(self, hub_radius_mm: float, flange_height_mm: float | None = None) -> None:
-        """Mount the product spool of the coil to be wound: winding-surface (hub) radius and
-        flange height above it [mm] (default: the machine file's spool's flange height).
+    def load_spool(self, hub_radius_mm: float, flange_height_mm: float | None = None,
+                   width_mm: float | None = None) -> None:
+        """Mount the product spool of the coil to be wound: winding-surface (hub) radius,
+        flange height above it and winding width between the flanges [mm] (defaults: the
+        machine file's spool's). The spool is centred on x = 0: its flange faces stand at
+        x = -width/2 (flange 1) and +width/2 (flange 2).
 
-        Everything that depends on the coil radius follows: the fiber speed ``omega (hub +
+        Everything that depends on the coil follows: the fiber speed ``omega (hub +
         build)``, the wind-speed limit, the payout and docking poses, the clamping height of
-        a clamped unit (re-seated on its PCB lines) and the swept volumes. Refused while the
+        a clamped unit (re-seated on its PCB lines), the swept volumes, the flange boxes
+        and the guide wheel's reach between them (:meth:`wheel_reach`). Refused while the
         shaft turns, on a spool that already carries fiber, where a clamped unit would leave
         its PCB contact range or where the carried parts would be inside the new spool.
         Mounting the spool already on the shaft is no change.
@@ -772,11 +846,14 @@ class Twin:
         sh = self.shaft
         default_flange = self.p.shaft.flange_radius_mm - self.p.shaft.hub_radius_mm
         flange_mm = default_flange if flange_height_mm is None else flange_height_mm
-        action = f"spool hub {hub_radius_mm:g} mm flange {flange_mm:g} mm"
-        if not (math.isfinite(hub_radius_mm) and hub_radius_mm > 0 and math.isfinite(flange_mm) and flange_mm > 0):
-            self._refuse(action, "hub radius and flange height must be numbers > 0")
+        width = 2.0 * self.p.shaft.spool_half_width_mm if width_mm is None else width_mm
+        action = f"spool hub {hub_radius_mm:g} mm flange {flange_mm:g} mm width {width:g} mm"
+        if not all(math.isfinite(v) and v > 0 for v in (hub_radius_mm, flange_mm, width)):
+            self._refuse(action, "hub radius, flange height and width must be numbers > 0")
         hub, flange = units.mm_to_m(hub_radius_mm), units.mm_to_m(hub_radius_mm + flange_mm)
-        if abs(hub - sh.hub_radius) < MOVE_RESOLUTION and abs(flange - sh.flange_radius) < MOVE_RESOLUTION:
+        half_width = 0.5 * units.mm_to_m(width)
+        if all(abs(new - old) < MOVE_RESOLUTION for new, old in
+               ((hub, sh.hub_radius), (flange, sh.flange_radius), (half_width, sh.half_width))):
             return
         if sh.turning:
             self._refuse(action, "the main shaft is turning")
@@ -787,17 +864,17 @@ class Twin:
             if reason:
                 self._refuse(action, f"unit {c.unit} on clamp {i}: {reason}")
         before = sh.spool()
-        sh.mount(hub, flange)
+        sh.mount(hub, flange, half_width)
         pose = self.axes.true_pose()
         hit = check_path(pose, pose, self._carried_parts(), self.obstacles())
         if hit is not None:
-            sh.mount(before["hub_radius"], before["flange_radius"])
+            sh.mount(before["hub_radius"], before["flange_radius"], before["half_width"])
             self._refuse(action, f"interference: {hit.describe()}")
         for c in self.clamps.values():
             if c.closed:
                 c.reseat(sh.coil_radius)
         self._emit("spool", hub_radius_mm=float(hub_radius_mm), flange_radius_mm=units.m_to_mm(flange),
-                   half_width_mm=units.m_to_mm(sh.half_width))
+                   half_width_mm=units.m_to_mm(sh.half_width), width_mm=float(width))
 
     def set_coil_build(self, build_mm: float) -> None:
         """Radial thickness of the fiber wound so far [mm] (the interpreter knows the layers)."""
@@ -922,7 +999,8 @@ class Twin:
             ax.position, ax.motor_position, ax.homed = a["position"], a["motor_position"], a["homed"]
             ax.enabled, ax.faulted, ax._last_dir = a["enabled"], a["faulted"], a["last_dir"]
         if "spool" in s["shaft"]:
-            self.shaft.mount(s["shaft"]["spool"]["hub_radius"], s["shaft"]["spool"]["flange_radius"])
+            sp = s["shaft"]["spool"]
+            self.shaft.mount(sp["hub_radius"], sp["flange_radius"], sp.get("half_width"))
         self.shaft.angle, self.shaft.coil_build, self.shaft.speed = s["shaft"]["angle"], s["shaft"]["coil_build"], 0.0
         for i, c in s["clamps"].items():
             cl = self.clamps[int(i)]

@@ -49,8 +49,11 @@ class Backend(Protocol):
         """Wind ``turns`` with the active unit, traversing +1/-1 along x at ``pitch`` m per turn."""
 
     def wind_layer(self, index: int, unit: str, configuration: str, direction: int, turns: int,
-                   radius: float, s_start: float, s_end: float, pitch: float | None) -> None:
-        """Wind one plan layer (radius, s_start, s_end, pitch in m; s from the fiber midpoint)."""
+                   radius: float, s_start: float, s_end: float, pitch: float | None,
+                   x_start: float | None = None) -> None:
+        """Wind one plan layer (radius, s_start, s_end, pitch, x_start in m; s from the fiber
+        midpoint; x_start: the first turn's axial centre from the spool's mid-plane, None:
+        the layer starts where x is)."""
 
     def set_tension_state(self, unit: str, state: str) -> None:
         """Tension-control state: OFF, PASSIVE, ACTIVE, RIDE, RIDE_PREP, RIDE_ACTIVE."""
@@ -101,9 +104,9 @@ class Backend(Protocol):
     def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
         """Tension-loop PID gains of ``unit`` (None keeps the current value)."""
 
-    def set_spool(self, radius: float, flange: float | None) -> None:
-        """Mount the coil's product spool: winding-surface radius, flange height (None: the
-        machine spool's), m."""
+    def set_spool(self, radius: float, flange: float | None, width: float | None = None) -> None:
+        """Mount the coil's product spool: winding-surface radius, flange height and width
+        between the flanges (None: the machine spool's), m."""
 
     # run control -------------------------------------------------------------
     def safe_stop(self, reason: str) -> None:

@@ -251,7 +251,10 @@ register(CommandSpec("layer", "execution",
      _length("s_start", "fiber position at the layer start, from the midpoint (A negative)", -1e7, 1e7, "m"),
      _length("s_end", "fiber position at the layer end, from the midpoint", -1e7, 1e7, "m"),
      _length("pitch", "axial advance per turn (the plan's turn spacing; default: none, x stays)", 0.001, 2.0,
-             required=False)),
+             required=False),
+     _length("x_start", "axial centre of the layer's first turn from the spool's mid-plane (flange faces at "
+             "-width/2 and +width/2); the turns run from there to x_start + direction pitch (turns - 1) "
+             "(default: the layer starts where x is)", -500.0, 500.0, required=False)),
     "wind_layer"))
 register(CommandSpec("tension", "execution",
     "Set a supply unit's tension-control state (thesis 3.4); transitions out of order are refused.",
@@ -301,11 +304,14 @@ register(CommandSpec("jog_zone", "parameter", "Angular width of the jog zone whe
 register(CommandSpec("set_tension", "parameter", "Tension set point of a supply unit.",
     (_unit(), ParamSpec("value", "quantity", "tension set point", "force", "g", 0.5, 50.0)), "set_tension_setpoint"))
 register(CommandSpec("spool", "parameter",
-    "The product spool this program winds on (the coil's mandrel): its winding-surface radius and "
-    "flange height. Before the first motion; without it the machine's own spool is used.",
+    "The product spool this program winds on (the coil's mandrel): its winding-surface radius, "
+    "flange height and winding width between the flanges. Before the first motion; without it the "
+    "machine's own spool is used.",
     (_length("radius", "mandrel winding-surface radius (the coil's inner radius)", 1.0, 500.0),
      _length("flange", "flange height above the winding surface (default: the machine spool's)", 0.1, 200.0,
-             required=False)),
+             required=False),
+     _length("width", "winding width between the flanges, centred on x = 0 (default: the machine spool's)",
+             0.1, 1000.0, required=False)),
     "set_spool"))
 register(CommandSpec("gains", "parameter", "Tension-loop PID gains of a supply unit (load cell -> dancer motor).",
     (_unit(),

@@ -1,10 +1,13 @@
 """Compile a wind plan into a program an operator can read and edit (``.wind`` text).
 
 The program winds the plan layer by layer: the product spool (``spool``: the coil's
-mandrel, so the machine winds at the coil's radius) and the winding parameters first,
+mandrel, its radius, flange height and width, so the machine winds at the coil's radius
+between its flanges) and the winding parameters first,
 then the
 standard ``start`` sublist (the first layer's unit pays out, the other rides), then
-one ``layer`` command per plan layer followed by a ``checkpoint`` (a faulted run
+one ``layer`` command per plan layer (its first turn's ``x_start`` from the spool's
+mid-plane and the turn ``pitch``: the layer runs from the flange on its start side to the
+other) followed by a ``checkpoint`` (a faulted run
 resumes from the last one), a ``call swap`` through the standard sublist wherever
 the paying half changes, and the standard ``finish``. Every number is written with
 its unit, rounded to what the machine can resolve (0.1 um), so the program checks
@@ -50,11 +53,13 @@ class WindingParameters:
 
 @dataclass(frozen=True)
 class Spool:
-    """The product spool a program mounts (``spool`` command) [m]; ``flange_m`` None: the machine's."""
+    """The product spool a program mounts (``spool`` command) [m]: winding-surface radius,
+    flange height and winding width between the flanges (None: the machine's)."""
 
     radius_m: float
     flange_m: float | None = None
     source: str = "coil spec [mandrel]"
+    width_m: float | None = None
 
 
 @dataclass(frozen=True)
@@ -120,13 +125,25 @@ def direction_sign(direction: Any, where: str) -> int:
     raise InputError(f"{where}: direction {direction!r}: expected +x or -x")
 
 
-def layer_line(layer: Any, pitch_m: float | None = None) -> str:
-    """The ``layer`` command of one plan layer (lengths to 0.1 um: radius and pitch in mm, s in m)."""
+def layer_line(layer: Any, pitch_m: float | None = None, x_start_m: float | None = None) -> str:
+    """The ``layer`` command of one plan layer (lengths to 0.1 um: radius, pitch and x_start
+    in mm, s in m); ``x_start_m``: its first turn's centre from the spool's mid-plane."""
     sign = direction_sign(layer.direction, f"layer {layer.index}")
     pitch = f" pitch={_num(pitch_m * 1e3, 4)} mm" if pitch_m else ""
+    x_start = f" x_start={_num(x_start_m * 1e3, 4)} mm" if x_start_m is not None else ""
     return (f"layer index={layer.index} unit={layer.half} configuration={layer.configuration} "
             f"direction={sign:+d} turns={layer.turns} radius={_num(layer.radius_m * 1e3, 4)} mm "
-            f"s_start={_num(layer.s_start_m, 7)} m s_end={_num(layer.s_end_m, 7)} m{pitch}")
+            f"s_start={_num(layer.s_start_m, 7)} m s_end={_num(layer.s_end_m, 7)} m{pitch}{x_start}")
+
+
+def layer_x_start(layer: Any, width_m: float | None) -> float | None:
+    """The layer's first turn centre from the spool's mid-plane [m]: the plan's ``x_start_m``
+    (from flange 0's face, the machine's flange 1) minus half the ``width_m`` between the
+    flanges; None when either is unknown."""
+    x0 = getattr(layer, "x_start_m", math.nan)
+    if width_m is None or not math.isfinite(x0):
+        return None
+    return x0 - 0.5 * width_m
 
 
 def layer_pitch(layer: Any) -> float | None:
@@ -172,7 +189,8 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     if spool is not None:
         add(f"# the product spool: the coil's mandrel ({spool.source}); the machine winds at its radius")
         flange = f" flange={_num(spool.flange_m * 1e3, 4)} mm" if spool.flange_m else ""
-        add(f"spool radius={_num(spool.radius_m * 1e3, 4)} mm{flange}")
+        width = f" width={_num(spool.width_m * 1e3, 4)} mm" if spool.width_m else ""
+        add(f"spool radius={_num(spool.radius_m * 1e3, 4)} mm{flange}{width}")
         add("")
     add("# winding parameters")
     if speed_limit is not None and params.speed_dps >= speed_limit.speed_dps:
@@ -201,7 +219,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             active, swapped = layer.half, True
         add(f"# layer {layer.index}: half {layer.half}, configuration {layer.configuration}, "
             f"{layer.turns} turns at r = {_num(layer.radius_m * 1e3, 3)} mm")
-        add(layer_line(layer, layer_pitch(layer)))
+        add(layer_line(layer, layer_pitch(layer), layer_x_start(layer, spool.width_m if spool else None)))
         add(f'checkpoint "layer {layer.index}"')
     add("")
     add(f"call finish active={active} riding={'B' if active == 'A' else 'A'}")
@@ -211,7 +229,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
 def spool_of(plan: Any, spec: Any | None) -> Spool:
     """The spool of a plan: its spec's mandrel, else (a plan without spec) the first layer's radius."""
     if spec is not None:
-        return Spool(spec.inner_radius_m, spec.flange_height_m)
+        return Spool(spec.inner_radius_m, spec.flange_height_m, width_m=spec.width_m)
     return Spool(min(layer.radius_m for layer in plan.layers), None, "the plan's innermost layer radius: no coil spec")
 
 

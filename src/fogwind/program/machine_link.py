@@ -133,17 +133,20 @@ class MachineLink:
             self.machine.set_ride_relays(switched)
 
     # main shaft ---------------------------------------------------------------------------
-    def _wind(self, turns: float, pitch_mm: float) -> None:
+    def _wind(self, turns: float, pitch_mm: float, first_turn_x_mm: float | None = None) -> None:
         zone = (0.0, self.jog_zone_deg, self.slow_speed_dps) if self.slow_speed_dps < self.speed_dps else None
         with self._faults():
-            self.machine.wind(turns, self.speed_dps, self.accel_dps2, pitch_mm, zone)
+            self.machine.wind(turns, self.speed_dps, self.accel_dps2, pitch_mm, zone, first_turn_x_mm)
 
     def wind_turns(self, turns: float, direction: int, pitch: float | None) -> None:
         self._wind(turns, direction * units.m_to_mm(pitch or 0.0))
 
     def wind_layer(self, index: int, unit: str, configuration: str, direction: int, turns: int,
-                   radius: float, s_start: float, s_end: float, pitch: float | None) -> None:
-        """Wind the layer with ``unit`` paying out; the coil build follows the layer radii."""
+                   radius: float, s_start: float, s_end: float, pitch: float | None,
+                   x_start: float | None = None) -> None:
+        """Wind the layer with ``unit`` paying out; the coil build follows the layer radii.
+        With ``x_start`` the layer's turns run from there (its first turn's centre) to
+        ``x_start + direction pitch (turns - 1)``: flange to flange on a compiled program."""
         st = self._status(unit)
         if not st["coupled"] or st["clamp"] is not None:
             raise MachineRefusal(f"layer {index}: unit {unit} must pay out but is not on the positioning "
@@ -153,7 +156,7 @@ class MachineLink:
         layer_pitch = (radius - self.last_radius_m) if self.last_radius_m not in (None, radius) else None
         with self._faults():
             self.machine.set_coil_build(max(0.0, units.m_to_mm(radius - self.first_radius_m)))
-        self._wind(turns, direction * units.m_to_mm(pitch or 0.0))
+        self._wind(turns, direction * units.m_to_mm(pitch or 0.0), None if x_start is None else units.m_to_mm(x_start))
         built = units.m_to_mm(radius - self.first_radius_m) + (
             units.m_to_mm(layer_pitch) if layer_pitch else DEFAULT_LAYER_PITCH_MM)
         self.last_radius_m = radius
@@ -198,9 +201,10 @@ class MachineLink:
     def set_tension_setpoint(self, unit: str, value: float) -> None:
         self.machine.set_tension(unit, units.n_to_gf(value))
 
-    def set_spool(self, radius: float, flange: float | None) -> None:
+    def set_spool(self, radius: float, flange: float | None, width: float | None = None) -> None:
         with self._faults():
-            self.machine.load_spool(units.m_to_mm(radius), None if flange is None else units.m_to_mm(flange))
+            self.machine.load_spool(units.m_to_mm(radius), None if flange is None else units.m_to_mm(flange),
+                                    None if width is None else units.m_to_mm(width))
 
     def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
         gains = {f"loop2_{k}": v for k, v in (("kp", kp), ("ki", ki), ("kd", kd)) if v is not None}
