@@ -118,8 +118,8 @@ def test_compiled_program_mounts_the_coils_spool_at_a_speed_the_tension_holds(cl
     out = tmp_path / "q.wind"
     assert cli("program", EXAMPLE_SPEC, "--out", out).code == 0
     lines = out.read_text().splitlines()
-    assert "spool radius=47.5 mm flange=5.5 mm" in lines and "speed 34 dps" in lines
-    assert lines.index("spool radius=47.5 mm flange=5.5 mm") < lines.index("call start active=A")
+    assert "spool radius=47.5 mm flange=5.5 mm width=16.53 mm" in lines and "speed 34 dps" in lines
+    assert lines.index("spool radius=47.5 mm flange=5.5 mm width=16.53 mm") < lines.index("call start active=A")
     assert any(l.startswith("# speed: 34 dps") and f"layer {outer.index}" in l for l in lines)
     assert "accel 143 deg/s2" in lines   # the fiber-acceleration limit at the outer layer
     res = cli("program", EXAMPLE_SPEC, "--speed", "90")
@@ -145,4 +145,4 @@ def test_a_small_coil_keeps_the_thesis_speed(cli, tmp_path):
     res = cli("program", spec)
     assert res.code == 0, res.err
     lines = res.out.splitlines()
-    assert "spool radius=12 mm flange=5.5 mm" in lines and "speed 90 dps" in lines and "# speed:" not in res.out
+    assert "spool radius=12 mm flange=5.5 mm width=16.53 mm" in lines and "speed 90 dps" in lines and "# speed:" not in res.out

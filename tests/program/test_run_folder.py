@@ -69,7 +69,7 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     # braked (riding or OFF) spool stands still
     from fogwind.machine.tension_link import SUPPLY_RADIUS_M
 
-    assert "spool radius=47.5 mm flange=3 mm" in Path(small).read_text().splitlines()
+    assert "spool radius=47.5 mm flange=3 mm width=1.37 mm" in Path(small).read_text().splitlines()
     assert np.isfinite(sig["spool_a_rads"]).all() and np.isfinite(sig["spool_b_rads"]).all()
     layer1 = (sig["layer"] == 1) & (sig["turn"] > 0)
     shaft_rads = np.diff(np.radians(sig["shaft_deg"][layer1])).sum() / (layer1.sum() * SAMPLE_S)

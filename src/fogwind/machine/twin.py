@@ -686,7 +686,7 @@ class Twin:
                                  f"at most {math.floor(limit * 10) / 10:g} dps^2")
         return accel_dps2
 
-    def wheel_reach(self) -> tuple[float, float] | None:
+    def wheel_reach(self, pose: Mapping[str, float] | None = None) -> tuple[float, float] | None:
         """The x range [m] the guide wheel's centre can take in the payout pose at the coil
         radius without touching a flange, or None when its tip (:meth:`_wheel_tip_radius`)
         is above the flange tops and it passes over them.
@@ -697,17 +697,45 @@ class Twin:
         high) means the wheel does not fit between them.
         """
         sh = self.shaft
-        clearance = path_clearance(self._carried_parts())
-        if self._wheel_tip_radius() >= sh.flange_radius + clearance:
+        if self._wheel_tip_radius(pose) >= sh.flange_radius + path_clearance(self._carried_parts()):
             return None
-        keep = self.shape.wheel_half_length + clearance + TOUCH_TOL_M
+        keep = self.wheel_keep()
         return -sh.half_width + keep, sh.half_width - keep
 
-    def _wheel_tip_radius(self) -> float:
-        """Distance of the guide wheel's tip from the shaft axis at the commanded pose [m]
-        (the unit faces the shaft; ``active_gap`` above the coil in a fresh payout pose)."""
-        p = self.axes.pose()
+    def wheel_keep(self) -> float:
+        """How far the guide wheel's centre must stay from a flange face while below the
+        flange tops [m]: its half thickness plus the clearance the path checker keeps for
+        the carried unit's parts (plus the touch tolerance)."""
+        zero = {"x": 0.0, "y": 0.0, "z": 0.0, "a": 0.0, "b": 0.0}
+        parts = self.shape.boxes(zero, with_unit=True)
+        return self.shape.wheel_half_length + path_clearance(parts) + TOUCH_TOL_M
+
+    def _wheel_fit_reason(self, tip_below_m: float) -> str:
+        """Why the guide wheel does not fit between the mounted spool's flanges with its tip
+        ``tip_below_m`` below their tops ("" if it does)."""
+        sh, keep = self.shaft, self.wheel_keep()
+        if tip_below_m <= 0.0 or sh.half_width >= keep:
+            return ""
+        return (f"the guide wheel cannot reach between the flanges: at r = {units.m_to_mm(sh.coil_radius):.3f} mm "
+                f"its tip is {units.m_to_mm(tip_below_m):.2f} mm below the flange tops, and its centre must keep "
+                f"{units.m_to_mm(keep):.2f} mm (half thickness {units.m_to_mm(self.shape.wheel_half_length):g} mm + "
+                f"path clearance) from each flange face, but the faces are only "
+                f"{units.m_to_mm(2 * sh.half_width):g} mm apart")
+
+    def _wheel_tip_radius(self, pose: Mapping[str, float] | None = None) -> float:
+        """Distance of the guide wheel's tip from the shaft axis at ``pose`` (default: the
+        commanded one) [m] (the unit faces the shaft; ``active_gap`` above the coil in the
+        payout pose)."""
+        p = self.axes.pose() if pose is None else pose
         return math.hypot(p["y"], p["z"]) - self.shape.depth
+
+    def _layer_start_pose(self, x: float) -> dict[str, float]:
+        """Where a layer starts: the payout pose over the coil as it is now at ``x`` when the
+        unit faces the shaft from +y (its gap follows the coil build from layer to layer),
+        else the present pose at ``x``."""
+        p = self.axes.pose()
+        facing = abs(p["z"]) < POSE_TOL_M and abs(p["a"]) < POSE_TOL_RAD and abs(p["b"]) < POSE_TOL_RAD and p["y"] > 0
+        return self.active_pose(x) if facing else dict(p, x=x)
 
     def _layer_traverse(self, action: str, turns: float, pitch: float, first_x: float) -> tuple[float, float, float]:
         """The guide wheel's traverse for turns centred at ``first_x + k pitch`` (k = 0 ..
@@ -723,19 +751,13 @@ class Twin:
                 self._refuse(action, f"a turn at x = {units.m_to_mm(x):.3f} mm lies beyond flange {side}'s face at "
                                      f"x = {units.m_to_mm(math.copysign(sh.half_width, x)):.3f} mm (the spool is "
                                      f"{units.m_to_mm(2 * sh.half_width):g} mm wide between its flanges)")
-        reach = self.wheel_reach()
+        pose = self._layer_start_pose(first_x)
+        reach = self.wheel_reach(pose)
         if reach is None:
             return first_x, last_x, 0.0
         lo, hi = reach
         if lo > hi:
-            keep = sh.half_width - hi
-            self._refuse(action, f"the guide wheel cannot reach between the flanges: at r = "
-                                 f"{units.m_to_mm(sh.coil_radius):.3f} mm its tip is "
-                                 f"{units.m_to_mm(sh.flange_radius - self._wheel_tip_radius()):.2f} mm below "
-                                 f"the flange tops, and its centre must keep {units.m_to_mm(keep):.2f} mm (half "
-                                 f"thickness {units.m_to_mm(self.shape.wheel_half_length):g} mm + path clearance) "
-                                 f"from each flange face, but the faces are only {units.m_to_mm(2 * sh.half_width):g} "
-                                 f"mm apart")
+            self._refuse(action, self._wheel_fit_reason(sh.flange_radius - self._wheel_tip_radius(pose)))
         w0, w1 = min(max(first_x, lo), hi), min(max(last_x, lo), hi)
         return w0, w1, max(abs(first_x - w0), abs(last_x - w1))
 
@@ -747,8 +769,9 @@ class Twin:
         coil radius, :meth:`_winding_accel`). ``slow_zone``: ``(start_deg, end_deg,
         speed_dps)`` within each revolution. ``first_turn_x_mm``: a layer's turns, centred
         at ``first_turn_x_mm + k pitch_mm`` (k = 0 .. turns - 1, x from the spool's
-        mid-plane): the guide wheel first moves to the first turn, then traverses to the
-        last as far as it reaches (:meth:`_layer_traverse`). Without it x traverses
+        mid-plane): the guide wheel first moves to the first turn (in the payout pose, at
+        ``active_gap`` over the coil as built so far: :meth:`_layer_start_pose`), then
+        traverses to the last as far as it reaches (:meth:`_layer_traverse`). Without it x traverses
         ``pitch_mm * turns`` from where it is.
         """
         action = f"wind {turns:g} turns at {speed_dps:g} dps"
@@ -766,7 +789,8 @@ class Twin:
             dx = units.mm_to_m(pitch_mm) * turns
         else:
             w0, w1, lead = self._layer_traverse(action, turns, units.mm_to_m(pitch_mm), units.mm_to_m(first_turn_x_mm))
-            to_start = self._plan_move(action, start, {"x": w0})
+            goal = self._layer_start_pose(w0)
+            to_start = self._plan_move(action, start, {n: goal[n] for n in ("x", "y")})
             if to_start is not None:
                 start = to_start[1]
             dx = w1 - w0
@@ -840,7 +864,9 @@ class Twin:
         a clamped unit (re-seated on its PCB lines), the swept volumes, the flange boxes
         and the guide wheel's reach between them (:meth:`wheel_reach`). Refused while the
         shaft turns, on a spool that already carries fiber, where a clamped unit would leave
-        its PCB contact range or where the carried parts would be inside the new spool.
+        its PCB contact range, where the guide wheel does not fit between flanges taller than
+        its payout gap (:meth:`wheel_keep`) or where the carried parts would be inside the
+        new spool.
         Mounting the spool already on the shaft is no change.
         """
         sh = self.shaft
@@ -865,6 +891,10 @@ class Twin:
                 self._refuse(action, f"unit {c.unit} on clamp {i}: {reason}")
         before = sh.spool()
         sh.mount(hub, flange, half_width)
+        reason = self._wheel_fit_reason(flange - hub - self.active_gap)   # in the payout pose on the bare hub
+        if reason:
+            sh.mount(before["hub_radius"], before["flange_radius"], before["half_width"])
+            self._refuse(action, reason)
         pose = self.axes.true_pose()
         hit = check_path(pose, pose, self._carried_parts(), self.obstacles())
         if hit is not None:
