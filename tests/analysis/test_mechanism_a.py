@@ -46,8 +46,11 @@ def test_only_the_section43_twin_has_the_stiff_fiber_path():
 def test_two_mass_axis_with_a_stiff_shaft_is_the_rigid_axis():
     """A very stiff shaft makes the two-inertia axis follow the rigid one (same servo,
     same unbalance); the shaft's free frequency is what the stiffness was built for."""
-    rigid = rigid_calibration()
+    rigid = rigid_calibration().model_copy(deep=True)
+    rigid.theta_axis.servo_damping_ratio = 1.0  # a velocity gain the 1 kHz sampled loop holds on the motor alone
     two = load_calibration().model_copy(deep=True)
+    two.theta_axis.servo_damping_ratio = 1.0
+    two.shaft_mode.velocity_loop = "sampled"
     two.shaft_mode.mode_hz = 2000.0
     n = 20_000
     w_ref = np.full(n, units.dps_to_rads(90.0))
@@ -158,3 +161,84 @@ def test_what_mechanism_a_asks_of_the_machine_is_within_its_limits():
     assert p["min_true_tension_g"] > 0.0
     assert p["ff_over_pid_line"] < 0.8
     assert p["true_line_pid_g_rms"] > 0.5  # the line is a real part of the 1.5 g raw std
+
+
+# --- the 59.62 Hz line as a closed-loop resonance of the main shaft ---------------------
+
+LINE_HZ = 59.62
+
+
+def test_the_59_62_hz_line_is_a_lightly_damped_closed_loop_shaft_mode():
+    """With the servo in the loop, the axis has a lightly damped mode at the thesis's
+    59.62 Hz (set by the shaft stiffness, the inertias and the servo's velocity loop),
+    while the excitation is flat across the line: the mode sets the frequency."""
+    from scipy import signal
+
+    from fogwind.analysis.calibrate43 import is_resonance
+    from fogwind.analysis.mechanism_a import closed_loop_modes, resonance_peak_hz, torque_response
+
+    cal = load_calibration()
+    assert is_resonance(cal)
+    assert resonance_peak_hz(cal) == pytest.approx(LINE_HZ, abs=0.05)
+    f_mode, damping = closed_loop_modes(cal)[0]
+    assert f_mode == pytest.approx(LINE_HZ, abs=0.5)
+    assert 0.02 <= damping <= 0.1
+    f = np.linspace(40.0, 80.0, 401)
+    gain = np.abs(torque_response(cal, f)[0])
+    half = f[gain >= gain.max() / np.sqrt(2)]
+    assert half.max() - half.min() == pytest.approx(2 * damping * f_mode, rel=0.15)  # -3 dB width of the mode
+    sos = signal.butter(2, cal.shaft_mode.excitation_band_hz, btype="bandpass", fs=1 / DT, output="sos")
+    _, h = signal.sosfreqz(sos, worN=f[(f >= 50) & (f <= 70)], fs=1 / DT)
+    assert np.abs(h).max() / np.abs(h).min() < 1.1  # the torque is flat (+-0.4 dB) across the line
+
+
+def test_simulated_axis_has_the_linear_model_resonance():
+    """The compiled axis (position loop sampled at 1 kHz, velocity loop analog), shaken by
+    the shipped broadband torque at constant speed, has the linear model's response from
+    torque to mandrel speed (Welch estimate) around the mode."""
+    from scipy import signal
+
+    from fogwind.analysis.mechanism_a import torque_response
+
+    cal = load_calibration().model_copy(deep=True)
+    cal.theta_axis.unbalance_Nm = 0.0
+    n = 60_000
+    w_ref = np.full(n, units.dps_to_rads(90.0))
+    th_ref = w_ref * np.arange(n) * DT
+    tq = shaft_torque(cal, w_ref, DT)
+    _, w, _ = theta_axis(cal, th_ref, w_ref, DT, tq)
+    # the mandrel speed sampled at the step's start answers the torque held over the step before
+    f, pxy = signal.csd(tq[1000:-1], w[1001:] - w_ref[1001:], fs=1 / DT, nperseg=2048)
+    _, pxx = signal.welch(tq[1000:-1], fs=1 / DT, nperseg=2048)
+    h_sim = np.abs(pxy / pxx)
+    band = (f > 40) & (f < 80)
+    assert f[band][np.argmax(h_sim[band])] == pytest.approx(LINE_HZ, abs=0.5)
+    for f0 in (50.0, LINE_HZ, 70.0):
+        k = np.argmin(np.abs(f - f0))
+        assert h_sim[k] == pytest.approx(abs(torque_response(cal, f[k])[0][0]), rel=0.15)
+
+
+def test_a_plain_pd_servo_cannot_make_the_mode():
+    """With the servo's velocity gain at critical damping of the rigid axis (the round-1
+    PD, kd = 2 J w), any shaft stiffness that puts the closed-loop peak at 59.62 Hz gives a
+    heavily damped mode: the stiff velocity loop is what makes the shaft ring."""
+    from fogwind.analysis.mechanism_a import closed_loop_modes, place_resonance
+
+    cal = load_calibration().model_copy(deep=True)
+    cal.theta_axis.servo_damping_ratio = 1.0
+    try:
+        place_resonance(cal, LINE_HZ)
+    except ValueError:
+        return  # not even a peak there
+    assert closed_loop_modes(cal)[0][1] > 0.25
+
+
+def test_the_command_carries_the_mandrel_motion_at_the_line():
+    """What lets the feedforward cut the line: at the resonance the servo command is a
+    large, nearly in-phase share of the mandrel's inertial torque J a (the shaft passes
+    the ringing mandrel's torque to the held motor)."""
+    from fogwind.analysis.mechanism_a import torque_response
+
+    _, seen = torque_response(load_calibration(), LINE_HZ)
+    assert 0.4 < abs(seen[0]) < 1.0
+    assert abs(np.angle(seen[0], deg=True)) < 30.0

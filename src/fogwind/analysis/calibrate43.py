@@ -55,11 +55,45 @@ SPACE_MECHANISM_A = {
 }
 
 
+#: a resonance calibration (``[shaft_mode]`` with broadband excitation, no
+#: ``excitation_q``): the servo's damping is searched too, the shaft's free frequency is
+#: not (it is placed so the closed-loop resonance stays at ``excitation_hz``: see
+#: :func:`fogwind.analysis.mechanism_a.place_resonance`), and a point whose resonance is
+#: damped more than :data:`MAX_RESONANCE_DAMPING` is rejected
+SPACE_RESONANCE = {("theta_axis", "servo_damping_ratio"): (1.0, 8.0, "log")}
+MAX_RESONANCE_DAMPING = 0.1
+
+
+def is_resonance(cal) -> bool:
+    """Whether ``cal``'s 59.62 Hz line is a closed-loop shaft resonance under broadband excitation."""
+    return cal.shaft_mode is not None and cal.shaft_mode.excitation_q is None
+
+
 def search_space(cal) -> dict:
-    """:data:`SPACE`, plus :data:`SPACE_MECHANISM_A` for the sections ``cal`` has."""
+    """:data:`SPACE`, plus :data:`SPACE_MECHANISM_A` for the sections ``cal`` has (for a
+    resonance calibration, :data:`SPACE_RESONANCE` instead of the placed or absent keys)."""
     space = dict(SPACE)
     space.update({k: v for k, v in SPACE_MECHANISM_A.items() if getattr(cal, k[0]) is not None})
+    if is_resonance(cal):
+        for key in ("mode_hz", "excitation_q"):
+            space.pop(("shaft_mode", key))
+        space.update(SPACE_RESONANCE)
     return space
+
+
+def admissible(cal) -> bool:
+    """Place a resonance calibration's shaft mode (in place); False when it cannot be put
+    at ``excitation_hz`` or is damped more than :data:`MAX_RESONANCE_DAMPING`. Other
+    calibrations are always admissible."""
+    if not is_resonance(cal):
+        return True
+    from fogwind.analysis.mechanism_a import closed_loop_modes, place_resonance
+
+    try:
+        place_resonance(cal, cal.shaft_mode.excitation_hz)
+    except ValueError:
+        return False
+    return closed_loop_modes(cal)[0][1] <= MAX_RESONANCE_DAMPING
 
 
 PENALTY = 0.2  # per thesis conclusion that does not hold (with the reproduce margin)
@@ -139,17 +173,22 @@ def _set(point, sec: str, key: str, value: float) -> None:
         setattr(getattr(cal, sec), key, value)
 
 
-def search(evals: int, seed: int, progress=None):
+def search(evals: int, seed: int, progress=None, *, step_log: float = 0.4, step_lin: float = 0.15,
+           mutate: float = 0.5):
     """Random search from the shipped calibration and its gains; returns
-    ``(score, (calibration, gains))``. ``progress(i, best_score)`` is called per evaluation."""
+    ``(score, (calibration, gains))``. ``progress(i, best_score)`` is called per evaluation.
+    Each step mutates a parameter with probability ``mutate``: by a normal step of
+    ``step_log`` in log, or of ``step_lin`` times its range (linear and angles)."""
     from fogwind.analysis.experiments43 import machine_gains
     from fogwind.analysis.sensors import load_calibration
 
     rng = np.random.default_rng(seed)
-    base = load_calibration()
+    base = load_calibration().model_copy(deep=True)  # placing a resonance edits it
     space = search_space(base)
 
     def score_of(point):
+        if not admissible(point[0]):
+            return math.inf
         ps: list = []
         return objective(figures(point[0], per_seed=ps, gains=point[1]), ps)
 
@@ -158,14 +197,14 @@ def search(evals: int, seed: int, progress=None):
     for i in range(evals):
         point = (best[1][0].model_copy(deep=True), dict(best[1][1]))
         for (sec, key), (lo, hi, how) in space.items():
-            if rng.random() < 0.5:  # mutate about half the parameters around the best
+            if rng.random() < mutate:  # mutate some of the parameters around the best
                 cur = _get(point, sec, key)
                 if how == "log":
-                    v = math.exp(np.clip(math.log(cur) + rng.normal(0, 0.4), math.log(lo), math.log(hi)))
+                    v = math.exp(np.clip(math.log(cur) + rng.normal(0, step_log), math.log(lo), math.log(hi)))
                 elif how == "wrap":
-                    v = float(lo + (cur - lo + rng.normal(0, 0.15 * (hi - lo))) % (hi - lo))
+                    v = float(lo + (cur - lo + rng.normal(0, step_lin * (hi - lo))) % (hi - lo))
                 else:
-                    v = float(np.clip(cur + rng.normal(0, 0.15 * (hi - lo)), lo, hi))
+                    v = float(np.clip(cur + rng.normal(0, step_lin * (hi - lo)), lo, hi))
                 _set(point, sec, key, v)
         score = score_of(point)
         if score < best[0]:
@@ -179,15 +218,20 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--evals", type=int, default=300)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--step-log", type=float, default=0.4, help="normal step of log-scaled parameters")
+    ap.add_argument("--step-lin", type=float, default=0.15, help="normal step of the others, times their range")
+    ap.add_argument("--mutate", type=float, default=0.5, help="probability that a parameter moves in a step")
     args = ap.parse_args()
     from rich.progress import Progress
 
     with Progress() as bar:
         task = bar.add_task("calibrate43", total=args.evals)
-        score, point = search(args.evals, args.seed,
+        score, point = search(args.evals, args.seed, step_log=args.step_log, step_lin=args.step_lin,
+                              mutate=args.mutate,
                               progress=lambda i, b: bar.update(task, completed=i + 1, description=f"best {b:.3f}"))
     print(f"objective {score:.4f}")
-    for (sec, key) in search_space(point[0]):
+    keys = list(search_space(point[0])) + ([("shaft_mode", "mode_hz")] if is_resonance(point[0]) else [])
+    for (sec, key) in keys:
         where = "sensors.toml [experiment.gains]" if sec == "gains" else f"sensors.toml [{sec}]"
         print(f"{where} {key} = {_get(point, sec, key):.4g}")
     for name, (raw, avg) in figures(point[0], gains=point[1]).items():

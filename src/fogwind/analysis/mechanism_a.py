@@ -32,14 +32,101 @@ def band_rms(x: np.ndarray, fs: float, lo: float, hi: float) -> float:
     return float(np.sqrt(2.0 * p[(f >= lo) & (f < hi)].sum()) / x.size)
 
 
+def axis_matrices(cal) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The two-inertia theta axis under its PD servo, linearised about a constant speed.
+
+    State ``[motor angle, motor speed, mandrel angle, mandrel speed]`` (deviations from
+    the reference, rad and rad/s); input: torque on the mandrel side [N m]. The servo
+    is taken as continuous (its 1 kHz sampling of the position term neglected; the
+    simulation keeps it) and the unbalance as a load, not a stiffness. Returns
+    ``(A, b, c_cmd)`` with ``command = c_cmd @ x`` (the servo's feedback torque).
+    """
+    ax, sm = cal.theta_axis, cal.shaft_mode
+    from fogwind.analysis.theta_axis import shaft_stiffness
+
+    J, Jm = ax.inertia_kgm2, sm.motor_inertia_kgm2
+    Jl = J - Jm
+    wn = 2 * np.pi * ax.servo_bandwidth_hz
+    kp, kd = J * wn**2, 2.0 * ax.servo_damping_ratio * J * wn
+    kt = shaft_stiffness(J, Jm, sm.mode_hz)
+    ct = 2.0 * sm.damping_ratio * np.sqrt(kt * Jm * Jl / J)
+    B = ax.viscous_Nms
+    A = np.array([[0.0, 1.0, 0.0, 0.0],
+                  [-(kp + kt) / Jm, -(kd + B + ct) / Jm, kt / Jm, ct / Jm],
+                  [0.0, 0.0, 0.0, 1.0],
+                  [kt / Jl, ct / Jl, -kt / Jl, -ct / Jl]])
+    return A, np.array([0.0, 0.0, 0.0, 1.0 / Jl]), np.array([-kp, -kd, 0.0, 0.0])
+
+
+def closed_loop_modes(cal) -> list[tuple[float, float]]:
+    """The theta axis's oscillatory closed-loop modes: ``[(natural frequency Hz, damping
+    ratio)]``, least damped first (see :func:`axis_matrices`)."""
+    ev = np.linalg.eigvals(axis_matrices(cal)[0])
+    modes = [(float(abs(e) / (2 * np.pi)), float(-e.real / abs(e))) for e in ev if e.imag > 0]
+    return sorted(modes, key=lambda m: m[1])
+
+
+def torque_response(cal, freqs_hz) -> tuple[np.ndarray, np.ndarray]:
+    """Closed-loop response to a mandrel-side torque at ``freqs_hz``: mandrel speed per
+    torque [rad/s per N m] and the servo command per mandrel acceleration times the axis
+    inertia (``command / (J a_mandrel)``: what the feedforward from the command sees of
+    the mandrel's motion, 1 = all of it), both complex (see :func:`axis_matrices`)."""
+    A, b, c = axis_matrices(cal)
+    s = 2j * np.pi * np.atleast_1d(np.asarray(freqs_hz, float))
+    x = np.linalg.solve(s[:, None, None] * np.eye(4) - A, np.broadcast_to(b, (s.size, 4))[..., None])[..., 0]
+    return x[:, 3], (x @ c) / (cal.theta_axis.inertia_kgm2 * s * x[:, 3])
+
+
+#: where the resonance peak of :func:`torque_response` is looked for [Hz] (coarse grid step)
+PEAK_SEARCH_HZ = (30.0, 100.0, 0.1)
+
+
+def resonance_peak_hz(cal) -> float:
+    """Frequency [Hz] of the largest mandrel-speed response to a mandrel-side torque
+    (coarse grid, then refined to 1e-4 Hz)."""
+    from scipy.optimize import minimize_scalar
+
+    lo, hi, step = PEAK_SEARCH_HZ
+    f = np.arange(lo, hi + step / 2, step)
+    k = int(np.argmax(np.abs(torque_response(cal, f)[0])))
+    a, b = f[max(k - 1, 0)], f[min(k + 1, f.size - 1)]
+    r = minimize_scalar(lambda x: -abs(torque_response(cal, x)[0][0]), bounds=(a, b), method="bounded",
+                        options={"xatol": 1e-4})
+    return float(r.x)
+
+
+def place_resonance(cal, target_hz: float) -> float:
+    """Set ``cal.shaft_mode.mode_hz`` (the shaft's free torsional frequency, so its
+    stiffness) so the closed-loop resonance peak sits at ``target_hz``; returns it.
+    Raises ValueError when no shaft stiffness puts it there (servo too soft)."""
+    from scipy.optimize import brentq
+
+    def miss(mode_hz):
+        cal.shaft_mode.mode_hz = mode_hz
+        return resonance_peak_hz(cal) - target_hz
+
+    try:
+        cal.shaft_mode.mode_hz = brentq(miss, target_hz * 1.01, target_hz * 5.0, xtol=1e-4)
+    except ValueError as e:
+        raise ValueError(f"no shaft stiffness puts the closed-loop resonance at {target_hz} Hz") from e
+    return cal.shaft_mode.mode_hz
+
+
 def plausibility(cal, *, seed_offset: int = 0) -> dict:
     """What mechanism A asks of the machine and what it does (constant speed, 90 dps).
 
-    Returns ``{"shaft_torque_std_Nm", "mandrel_vibration_um_rms", "mandrel_vibration_urad_rms",
-    "theta_command_line_Nm_rms", "supply_torque_max_Nm", "supply_torque_limit_Nm",
-    "true_line_pid_g_rms", "true_line_ff_g_rms", "ff_over_pid_line", "min_true_tension_g"}``:
-    line quantities are the 50-70 Hz content; vibration is the mandrel surface's
-    (winding radius) and angle's; the supply torque is the FF case's largest.
+    Returns ``{"shaft_torque_std_Nm", "shaft_torque_line_Nm_rms", "unbalance_Nm",
+    "resonance_hz", "resonance_damping", "resonance_peak_hz", "command_sees_mandrel",
+    "mandrel_vibration_um_rms", "mandrel_vibration_urad_rms", "shaft_twist_urad_rms",
+    "theta_command_line_Nm_rms",
+    "supply_torque_max_Nm", "supply_torque_limit_Nm", "true_line_pid_g_rms",
+    "true_line_ff_g_rms", "ff_over_pid_line", "min_true_tension_g"}``: line quantities are
+    the 50-70 Hz content; ``resonance_*`` the least-damped closed-loop mode of the axis
+    (natural frequency, damping ratio) and the peak of its torque-to-mandrel-speed
+    response (:func:`torque_response`); ``command_sees_mandrel`` that response's
+    ``|command / (J a_mandrel)|`` at the peak; vibration is the mandrel surface's
+    (winding radius) and angle's, the twist the shaft's (linear model, same torque); the
+    supply torque is the FF case's largest.
     """
     from fogwind.analysis.experiments43 import machine_scenario, run_case
     from fogwind.analysis.sensors import shaft_torque
@@ -68,10 +155,24 @@ def plausibility(cal, *, seed_offset: int = 0) -> dict:
     fs_rec = cal.daq.sample_rate_hz
     line_pid = band_rms(pid.true_tension_g[m:], fs_rec, lo, hi)
     line_ff = band_rms(ff.true_tension_g[m:], fs_rec, lo, hi)
+    mode_hz, damping = closed_loop_modes(cal)[0]
+    peak = resonance_peak_hz(cal)
+    from scipy import signal
+
+    A, b, _ = axis_matrices(cal)  # the shaft's twist (motor minus mandrel angle) under the same torque
+    twist = signal.lsim((A, b[:, None], np.array([[1.0, 0.0, -1.0, 0.0]]), np.zeros((1, 1))), tq[k0:],
+                        np.arange(tq.size - k0) * dt)[1]
     return {
         "shaft_torque_std_Nm": float(np.std(tq[k0:])),
+        "shaft_torque_line_Nm_rms": band_rms(tq[k0:], fs, lo, hi),
+        "unbalance_Nm": float(cal.theta_axis.unbalance_Nm),
+        "resonance_hz": mode_hz,
+        "resonance_damping": damping,
+        "resonance_peak_hz": peak,
+        "command_sees_mandrel": float(abs(torque_response(cal, peak)[1][0])),
         "mandrel_vibration_um_rms": angle_urad * sc.profile.winding_radius_m,
         "mandrel_vibration_urad_rms": angle_urad,
+        "shaft_twist_urad_rms": float(np.std(twist)) * 1e6,
         "theta_command_line_Nm_rms": band_rms(command[k0:], fs, lo, hi),
         "supply_torque_max_Nm": float(np.max(np.abs(ff.supply_torque_Nm[m:]))),
         "supply_torque_limit_Nm": float(sc.controller.loop1.out_max),
@@ -111,16 +212,24 @@ def robustness(cal, seeds=(0, 1, 2, 3, 4), keys=None, progress=None) -> list[dic
     figures outside +-25 %.
 
     Returns ``[{"section", "key", "value", "held": [per conclusion], "outside": int,
-    "all_hold": bool}]`` (``all_hold``: every conclusion on at least 4 of 5 seeds and
-    every figure within tolerance); ``keys`` limits the scan to some ``(section, key)``.
+    "all_hold": bool, "resonance": [Hz, damping] or None}]`` (``all_hold``: every
+    conclusion on at least 4 of 5 seeds and every figure within tolerance); ``keys``
+    limits the scan to some ``(section, key)``. For a resonance calibration the shaft
+    stiffness is re-placed after each change so the closed-loop resonance stays at
+    ``excitation_hz`` (the line the thesis measured), except when the scanned key is the
+    shaft's free frequency itself (then the resonance moves); ``resonance`` is the
+    least-damped closed-loop mode of the point.
     """
-    from fogwind.analysis.calibrate43 import _get, _set, figures, outside_tolerance, search_space, seed_figures
+    from fogwind.analysis.calibrate43 import (
+        _get, _set, figures, is_resonance, outside_tolerance, search_space, seed_figures)
     from fogwind.analysis.experiments43 import machine_gains
     from fogwind.analysis.reproduce import conclusions
 
     base = (cal, machine_gains(cal))
     rows = []
-    space = [k for k in search_space(cal) if keys is None or k in keys]
+    resonant = is_resonance(cal)
+    space = list(search_space(cal)) + ([("shaft_mode", "mode_hz")] if resonant else [])
+    space = [k for k in space if keys is None or k in keys]
     for sec, key in space:
         cur = _get(base, sec, key)
         values = ([(cur + d) % 360.0 for d in SCAN_PHASE_OFFSETS_DEG] if key == "unbalance_phase_deg"
@@ -128,8 +237,16 @@ def robustness(cal, seeds=(0, 1, 2, 3, 4), keys=None, progress=None) -> list[dic
         for v in values:
             point = (cal.model_copy(deep=True), dict(base[1]))
             _set(point, sec, key, v)
+            ok, mode = True, None
+            if resonant:
+                if key != "mode_hz":
+                    try:
+                        place_resonance(point[0], cal.shaft_mode.excitation_hz)
+                    except ValueError:
+                        ok = False
+                mode = [round(x, 4) for x in closed_loop_modes(point[0])[0]] if ok else None
             per_seed: list = []
-            ok = bool(figures(point[0], seeds=seeds, per_seed=per_seed, gains=point[1]))
+            ok = ok and bool(figures(point[0], seeds=seeds, per_seed=per_seed, gains=point[1]))
             if ok:
                 cons = [conclusions(f) for f in seed_figures(per_seed)]
                 held = [sum(c[i]["holds"] for c in cons) for i in range(len(cons[0]))]
@@ -138,7 +255,7 @@ def robustness(cal, seeds=(0, 1, 2, 3, 4), keys=None, progress=None) -> list[dic
                 held, outside = [0] * 5, -1
             need = len(seeds) - 1
             rows.append({"section": sec, "key": key, "value": float(v), "held": held, "outside": outside,
-                         "all_hold": ok and outside == 0 and min(held) >= need})
+                         "all_hold": ok and outside == 0 and min(held) >= need, "resonance": mode})
             if progress is not None:
                 progress()
     return rows
@@ -161,8 +278,10 @@ def main() -> None:
     if args.robustness:
         from fogwind.analysis.calibrate43 import search_space
 
-        n = sum(len(SCAN_PHASE_OFFSETS_DEG) if k[1] == "unbalance_phase_deg" else len(SCAN_FACTORS)
-                for k in search_space(cal))
+        from fogwind.analysis.calibrate43 import is_resonance
+
+        keys = list(search_space(cal)) + ([("shaft_mode", "mode_hz")] if is_resonance(cal) else [])
+        n = sum(len(SCAN_PHASE_OFFSETS_DEG) if k[1] == "unbalance_phase_deg" else len(SCAN_FACTORS) for k in keys)
         with Progress(console=Console(stderr=True)) as bar:  # stdout is the JSON
             task = bar.add_task("robustness scan", total=n)
             out["robustness"] = robustness(cal, progress=lambda: bar.advance(task))

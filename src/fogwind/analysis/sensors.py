@@ -10,7 +10,7 @@ and what is fitted). This module turns it into the arrays the tension kernel tak
   fiber attached, main-shaft vibration (narrowband around 59.62 Hz) reaching the load
   cell through the fiber (scaled by speed);
 * :func:`shaft_torque` - mechanism A's spinning-shaft torque excitation [N m] on the
-  mandrel side of the theta axis (``[shaft_mode]``), narrowband around 59.62 Hz;
+  mandrel side of the theta axis (``[shaft_mode]``), narrowband around 59.62 Hz or white;
 * :func:`fogwind.analysis.theta_axis.theta_axis` - the product-spool axis under its
   servo against the ride-clamp unbalance (own module: it is compiled).
 
@@ -23,6 +23,7 @@ from __future__ import annotations
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 from pydantic import Field
@@ -87,6 +88,7 @@ class ThetaAxisModel(StrictModel):
     unbalance_Nm: float = Field(0.0, ge=0)
     unbalance_phase_deg: float = 0.0
     servo_bandwidth_hz: float = Field(8.0, gt=0)
+    servo_damping_ratio: float = Field(1.0, gt=0, description="PD damping: kd = 2 zeta J w_servo (1: critical)")
     feedforward_gain: float = Field(1.0, ge=0)
 
 
@@ -108,9 +110,14 @@ class ShaftMode(StrictModel):
     mandrel side (``theta_axis.inertia_kgm2`` minus it) through the main shaft's
     torsional spring; ``mode_hz`` is the shaft's torsional frequency with the motor free
     (sets the spring), ``damping_ratio`` its structural damping. The spinning shaft
-    excites it with a narrowband torque on the mandrel side around ``excitation_hz``
-    (quality ``excitation_q``), std ``torque_std_Nm`` at ``reference_speed_dps``, in
-    proportion to speed. The mandrel surface motion is the product fiber's speed F_p.
+    excites it with a torque on the mandrel side, std ``torque_std_Nm`` at
+    ``reference_speed_dps``, in proportion to speed: narrowband around ``excitation_hz``
+    (quality ``excitation_q``), or, when ``excitation_q`` is absent, broadband (bearing
+    noise, torque ripple): flat across ``excitation_band_hz`` (white without it, up to
+    the control rate's Nyquist frequency). ``velocity_loop``:
+    the servo's derivative (velocity) term is ``"sampled"`` with the position loop at
+    the control rate, or ``"analog"`` (the drive's own fast velocity loop, integrated
+    continuously). The mandrel surface motion is the product fiber's speed F_p.
     """
 
     motor_inertia_kgm2: float = Field(..., gt=0)
@@ -118,7 +125,10 @@ class ShaftMode(StrictModel):
     damping_ratio: float = Field(0.05, ge=0)
     torque_std_Nm: float = Field(..., ge=0)
     excitation_hz: float = Field(59.62, gt=0)
-    excitation_q: float = Field(5.0, gt=0)
+    excitation_q: float | None = Field(5.0, gt=0, description="None: broadband excitation")
+    excitation_band_hz: tuple[float, float] | None = Field(
+        None, description="broadband excitation's band (2nd-order Butterworth band-pass); None: white")
+    velocity_loop: Literal["sampled", "analog"] = "sampled"
     reference_speed_dps: float = Field(90.0, gt=0)
     seed: int = Field(1043, ge=0, description="its own noise stream (the load-cell noise stays the same)")
 
@@ -172,6 +182,17 @@ def _narrowband(rng, n: int, f0: float, q: float, fs: float) -> np.ndarray:
     return x / x.std()
 
 
+def _broadband(rng, n: int, band_hz: tuple[float, float] | None, fs: float) -> np.ndarray:
+    """Unit-std Gaussian noise, white or through a 2nd-order Butterworth band-pass."""
+    if band_hz is None:
+        return rng.standard_normal(n)
+    from scipy import signal
+
+    sos = signal.butter(2, band_hz, btype="bandpass", fs=fs, output="sos")
+    x = signal.sosfilt(sos, rng.standard_normal(n + 2000))[2000:]
+    return x / x.std()
+
+
 def shaft_torque(cal: SensorCalibration, omega_rads: np.ndarray, dt: float, *, seed_offset: int = 0) -> np.ndarray | None:
     """Mechanism A: the spinning shaft's narrowband torque on the mandrel side [N m] per
     step (``[shaft_mode]``; None when the calibration has no shaft mode)."""
@@ -180,6 +201,8 @@ def shaft_torque(cal: SensorCalibration, omega_rads: np.ndarray, dt: float, *, s
         return None
     rng = np.random.default_rng(sm.seed + seed_offset)
     s = np.abs(omega_rads) / units.dps_to_rads(sm.reference_speed_dps)
+    if sm.excitation_q is None:
+        return sm.torque_std_Nm * s * _broadband(rng, omega_rads.size, sm.excitation_band_hz, 1.0 / dt)
     return sm.torque_std_Nm * s * _narrowband(rng, omega_rads.size, sm.excitation_hz, sm.excitation_q, 1.0 / dt)
 
 

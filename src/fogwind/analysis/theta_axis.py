@@ -4,7 +4,11 @@ executing the speed profile against the ride-clamp unbalance ``U sin(theta + phi
 Rigid without ``[shaft_mode]``; with it (mechanism A, the shipped calibration) it
 is two inertias: the motor (encoder, servo) and the mandrel side, coupled by the main
 shaft's torsional spring and damper; the unbalance and the spinning shaft's torque
-excitation act on the mandrel side, and the returned motion is the mandrel's.
+excitation act on the mandrel side, and the returned motion is the mandrel's. The
+servo's derivative (velocity) term is sampled with the position term at the control
+rate, or (``velocity_loop = "analog"``, the shipped calibration) the drive's own fast
+velocity loop, integrated with the mechanics; held stiff, it makes the mandrel ring on
+the shaft: the closed-loop 59.62 Hz resonance (:mod:`fogwind.analysis.mechanism_a`).
 
 It gives the actual shaft motion (so the fiber speed the supply unit sees) and the
 motor command, which is what the thesis's analog feedforward used (thesis 4.3.3: the
@@ -47,7 +51,7 @@ TWO_MASS_SUBSTEPS = 20
 
 @njit(cache=True)
 def _theta_servo_two_mass(theta_ref, omega_ref, dt, J, Jm, kt, ct, B, U, phi, kp, kd, torque,
-                          nsub):  # pragma: no cover - compiled
+                          nsub, analog_velocity):  # pragma: no cover - compiled
     n = theta_ref.size
     Jl = J - Jm
     th = np.empty(n)
@@ -59,9 +63,14 @@ def _theta_servo_two_mass(theta_ref, omega_ref, dt, J, Jm, kt, ct, B, U, phi, kp
         th[k] = xl
         om[k] = vl
         a_ref = (omega_ref[k + 1] - omega_ref[k]) / dt if k + 1 < n else 0.0
-        cmd = J * a_ref + B * omega_ref[k] + kp * (theta_ref[k] - xm) + kd * (omega_ref[k] - vm)
-        u[k] = cmd  # held over the period (the servo samples at the control rate)
+        held = J * a_ref + B * omega_ref[k] + kp * (theta_ref[k] - xm)
+        if analog_velocity:
+            u[k] = held + kd * (omega_ref[k] - vm)  # the command as sampled at the period's start
+        else:
+            held += kd * (omega_ref[k] - vm)
+            u[k] = held  # held over the period (the servo samples at the control rate)
         for _ in range(nsub):
+            cmd = held + kd * (omega_ref[k] - vm) if analog_velocity else held
             shaft = kt * (xm - xl) + ct * (vm - vl)
             vm += (cmd - B * vm - shaft) / Jm * h
             vl += (shaft - U * np.sin(xl + phi) + torque[k]) / Jl * h
@@ -79,7 +88,8 @@ def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndar
                dt: float, torque: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The product-spool axis following a profile against the ride-clamp unbalance.
 
-    PD position servo (bandwidth ``servo_bandwidth_hz``, critically damped) plus the
+    PD servo ``kp = J w**2``, ``kd = 2 zeta J w`` (``w`` from ``servo_bandwidth_hz``,
+    ``zeta`` = ``servo_damping_ratio``, 1 = critically damped rigid axis) plus the
     model feedforward ``J alpha_ref + B omega_ref``; the load torque is
     ``U sin(theta + phi)``; ``torque`` [N m] per step is an extra load torque (mechanism
     A's shaft excitation, on the mandrel side of a ``[shaft_mode]`` axis).
@@ -93,7 +103,7 @@ def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndar
     ax = cal.theta_axis
     wn = 2 * np.pi * ax.servo_bandwidth_hz
     kp = ax.inertia_kgm2 * wn**2
-    kd = 2.0 * ax.inertia_kgm2 * wn
+    kd = 2.0 * ax.servo_damping_ratio * ax.inertia_kgm2 * wn
     sm = cal.shaft_mode
     if sm is not None:
         from fogwind.errors import InputError
@@ -106,7 +116,7 @@ def theta_axis(cal: SensorCalibration, theta_ref: np.ndarray, omega_ref: np.ndar
         tq = np.zeros(len(theta_ref)) if torque is None else np.asarray(torque, float)
         return _theta_servo_two_mass(np.asarray(theta_ref, float), np.asarray(omega_ref, float), float(dt), J, Jm, kt,
                                      ct, ax.viscous_Nms, ax.unbalance_Nm, np.deg2rad(ax.unbalance_phase_deg), kp, kd, tq,
-                                     TWO_MASS_SUBSTEPS)
+                                     TWO_MASS_SUBSTEPS, sm.velocity_loop == "analog")
     if torque is not None:
         raise ValueError("an extra shaft torque needs a [shaft_mode] axis")
     return _theta_servo(np.asarray(theta_ref, float), np.asarray(omega_ref, float), float(dt), ax.inertia_kgm2,
