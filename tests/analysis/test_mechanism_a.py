@@ -52,6 +52,7 @@ def test_two_mass_axis_with_a_stiff_shaft_is_the_rigid_axis():
     two.theta_axis.servo_damping_ratio = 1.0
     two.shaft_mode.velocity_loop = "sampled"
     two.shaft_mode.mode_hz = 2000.0
+    two.shaft_mode.damping_ratio = 0.1  # the stiff shaft's own ringing damped out
     n = 20_000
     w_ref = np.full(n, units.dps_to_rads(90.0))
     th_ref = w_ref * np.arange(n) * DT

@@ -10,7 +10,9 @@ squared log-error of the seed-mean figures to the thesis's five winding figures,
 :data:`PENALTY` per thesis conclusion that does not hold, :data:`SEED_PENALTY` per
 conclusion and seed that does not, and 0.1 per single-seed figure outside the +-25 %
 tolerance. The supply-unit plant, friction, limits and filters stay
-the tension area's. It prints the best parameters and their figures; the shipped values
+the tension area's. A resonance calibration (broadband shaft excitation) is searched
+with the shaft's free frequency re-placed at every point so the closed-loop resonance
+stays at 59.62 Hz (:data:`SPACE_RESONANCE`). It prints the best parameters and their figures; the shipped values
 are these rounded to 3 digits (``--evals 150 --seed 7``, started from the round-1 values
 with the unbalance at 0.7 N m, its phase at 180 deg and the feedforward gain at 1.2, the
 region a phase scan showed both averaged-std conclusions holding in).

@@ -2,17 +2,25 @@
 
 The section-4.3 twin with ``[fiber_path]`` (both supply-unit segments at a tight glass
 fiber's axial stiffness instead of the thesis's 12.57 N/m bending lump) and
-``[shaft_mode]`` (the theta axis as motor + main shaft + mandrel, the spinning shaft's
-narrowband torque at the 59.62 Hz resonance on the mandrel side): the mandrel surface
+``[shaft_mode]`` (the theta axis as motor + main shaft + mandrel): the mandrel surface
 vibration is product-fiber speed, it makes TRUE tension through the stiff fiber, the
 theta servo fights it so its command carries it, and the feedforward from that command
 can cancel part of it. The chapter-4 reproduction (the thesis's SIMULINK model) keeps
 12.57 N/m.
 
+In the shipped calibration the 59.62 Hz line is a closed-loop resonance: the mandrel
+rings on the shaft's torsional spring against the motor, which the servo's stiff
+(analog) velocity loop holds; a broadband torque flat across the line excites it.
+:func:`axis_matrices`, :func:`closed_loop_modes`, :func:`torque_response` give the
+linearised axis, its modes and its response from a mandrel-side torque;
+:func:`place_resonance` sets the shaft stiffness that puts the peak at a frequency.
+
 :func:`plausibility` measures what the mechanism asks of the machine (shaft vibration
-at the mandrel surface, torsion, the supply motor's torque against its limit) and what
-it does (the true-tension line with feedforward off and on); :func:`seed_table` the
-section-4.3 figures and the thesis's conclusions per noise seed. Units: g, um, urad, N m.
+at the mandrel surface, torsion, excitation against the unbalance, the servo's effort,
+the supply motor's torque against its limit) and what it does (the true-tension line
+with feedforward off and on); :func:`seed_table` the section-4.3 figures and the
+thesis's conclusions per noise seed; :func:`robustness` the one-at-a-time scan.
+Units: g, um, urad, N m, Hz.
 """
 
 from __future__ import annotations

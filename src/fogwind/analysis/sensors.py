@@ -125,7 +125,7 @@ class ShaftMode(StrictModel):
     damping_ratio: float = Field(0.05, ge=0)
     torque_std_Nm: float = Field(..., ge=0)
     excitation_hz: float = Field(59.62, gt=0)
-    excitation_q: float | None = Field(5.0, gt=0, description="None: broadband excitation")
+    excitation_q: float | None = Field(None, gt=0, description="None: broadband excitation")
     excitation_band_hz: tuple[float, float] | None = Field(
         None, description="broadband excitation's band (2nd-order Butterworth band-pass); None: white")
     velocity_loop: Literal["sampled", "analog"] = "sampled"
