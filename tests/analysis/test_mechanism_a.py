@@ -221,17 +221,20 @@ def test_simulated_axis_has_the_linear_model_resonance():
 
 def test_a_plain_pd_servo_cannot_make_the_mode():
     """With the servo's velocity gain at critical damping of the rigid axis (the round-1
-    PD, kd = 2 J w), any shaft stiffness that puts the closed-loop peak at 59.62 Hz gives a
-    heavily damped mode: the stiff velocity loop is what makes the shaft ring."""
-    from fogwind.analysis.mechanism_a import closed_loop_modes, place_resonance
+    PD, kd = 2 J w), no shaft stiffness (free frequency 40-400 Hz) gives a closed-loop mode
+    in 50-70 Hz damped less than 0.25 (the least: 0.28): the stiff velocity loop is
+    what makes the shaft ring."""
+    from fogwind.analysis.mechanism_a import closed_loop_modes
 
     cal = load_calibration().model_copy(deep=True)
     cal.theta_axis.servo_damping_ratio = 1.0
-    try:
-        place_resonance(cal, LINE_HZ)
-    except ValueError:
-        return  # not even a peak there
-    assert closed_loop_modes(cal)[0][1] > 0.25
+    damping = []
+    for mode_hz in np.geomspace(40.0, 400.0, 200):
+        cal.shaft_mode.mode_hz = mode_hz
+        damping += [z for f, z in closed_loop_modes(cal) if 50.0 <= f <= 70.0]
+    assert damping and min(damping) > 0.25
+    shipped = load_calibration()
+    assert closed_loop_modes(shipped)[0][1] < 0.1  # the same check on the shipped servo
 
 
 def test_the_command_carries_the_mandrel_motion_at_the_line():
