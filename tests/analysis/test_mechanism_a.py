@@ -246,3 +246,24 @@ def test_the_command_carries_the_mandrel_motion_at_the_line():
     _, seen = torque_response(load_calibration(), LINE_HZ)
     assert 0.4 < abs(seen[0]) < 1.0
     assert abs(np.angle(seen[0], deg=True)) < 30.0
+
+
+def test_a_motor_heavy_axis_rings_on_less_torque_but_the_feedforward_sees_less():
+    """The trade-off the shipped axis sits on (what-if, same mandrel vibration, resonance
+    re-placed at 59.62 Hz): with most of the inertia on the motor side the mode rings on
+    a smaller torque and the servo spends less, but its command then carries less of
+    the mandrel's motion, so the feedforward cuts less of the true-tension line."""
+    from fogwind.analysis.mechanism_a import closed_loop_modes, plausibility, resonance_peak_hz, what_if_axis
+
+    cal = load_calibration()
+    base = plausibility(cal)
+    alt_cal = what_if_axis(cal, motor_inertia_kgm2=0.016)
+    assert cal.shaft_mode.motor_inertia_kgm2 != 0.016  # the shipped calibration is untouched
+    assert resonance_peak_hz(alt_cal) == pytest.approx(LINE_HZ, abs=0.05)
+    assert closed_loop_modes(alt_cal)[0][1] < 0.1
+    alt = plausibility(alt_cal)
+    assert alt["mandrel_vibration_um_rms"] == pytest.approx(base["mandrel_vibration_um_rms"], rel=0.02)
+    assert alt["shaft_torque_std_Nm"] < 0.5 * base["shaft_torque_std_Nm"]
+    assert alt["theta_command_line_Nm_rms"] < 0.5 * base["theta_command_line_Nm_rms"]
+    assert alt["command_sees_mandrel"] < 0.5 * base["command_sees_mandrel"]
+    assert alt["ff_over_pid_line"] > base["ff_over_pid_line"] + 0.1

@@ -113,11 +113,13 @@ def place_resonance(cal, target_hz: float) -> float:
         cal.shaft_mode.mode_hz = mode_hz
         return resonance_peak_hz(cal) - target_hz
 
-    try:
-        cal.shaft_mode.mode_hz = brentq(miss, target_hz * 1.01, target_hz * 5.0, xtol=1e-4)
-    except ValueError as e:
-        raise ValueError(f"no shaft stiffness puts the closed-loop resonance at {target_hz} Hz") from e
-    return cal.shaft_mode.mode_hz
+    grid = target_hz * np.geomspace(0.7, 5.0, 40)  # free frequencies tried, then the first crossing refined
+    misses = [miss(f) for f in grid]
+    for a, b, ma, mb in zip(grid[:-1], grid[1:], misses[:-1], misses[1:]):
+        if ma <= 0.0 < mb and mb - ma < 0.5 * target_hz:  # a crossing, not a jump between two peaks
+            cal.shaft_mode.mode_hz = brentq(miss, a, b, xtol=1e-4)
+            return cal.shaft_mode.mode_hz
+    raise ValueError(f"no shaft stiffness puts the closed-loop resonance at {target_hz} Hz")
 
 
 def plausibility(cal, *, seed_offset: int = 0) -> dict:
@@ -189,6 +191,25 @@ def plausibility(cal, *, seed_offset: int = 0) -> dict:
         "ff_over_pid_line": line_ff / line_pid,
         "min_true_tension_g": float(min(pid.true_tension_g[m:].min(), ff.true_tension_g[m:].min())),
     }
+
+
+def what_if_axis(cal, *, motor_inertia_kgm2: float | None = None,
+                 servo_damping_ratio: float | None = None):
+    """What-if: another motor share of the axis inertia and/or servo damping, the shaft
+    stiffness re-placed so the closed-loop resonance stays at ``excitation_hz`` and the
+    excitation torque rescaled so the mandrel vibrates as much as with ``cal``; returns
+    that calibration (everything else, gains included, unchanged; ``cal`` is not
+    changed). Needs a resonance calibration (broadband excitation)."""
+    target = plausibility(cal)["mandrel_vibration_um_rms"]
+    alt = cal.model_copy(deep=True)
+    if motor_inertia_kgm2 is not None:
+        alt.shaft_mode.motor_inertia_kgm2 = motor_inertia_kgm2
+    if servo_damping_ratio is not None:
+        alt.theta_axis.servo_damping_ratio = servo_damping_ratio
+    place_resonance(alt, alt.shaft_mode.excitation_hz)
+    got = plausibility(alt)["mandrel_vibration_um_rms"]
+    alt.shaft_mode.torque_std_Nm *= target / got  # the axis is linear in the excitation
+    return alt
 
 
 def seed_table(cal, seeds=(0, 1, 2, 3, 4)) -> dict:
