@@ -65,15 +65,19 @@ def test_two_mass_axis_with_a_stiff_shaft_is_the_rigid_axis():
     assert np.sqrt(k * J / (Jm * (J - Jm))) / (2 * np.pi) == pytest.approx(100.0)
 
 
+def _shaken_at_constant_speed(n: int):
+    """The shipped axis without unbalance at 90 dps for ``n`` steps with the shipped shaft
+    torque: ``(cal, theta_ref, omega_ref, torque)``."""
+    cal = load_calibration().model_copy(deep=True)
+    cal.theta_axis.unbalance_Nm = 0.0
+    w_ref = np.full(n, units.dps_to_rads(90.0))
+    return cal, w_ref * np.arange(n) * DT, w_ref, shaft_torque(cal, w_ref, DT)
+
+
 def test_shaft_excitation_moves_the_mandrel_and_the_command_carries_it():
     """The spinning shaft's torque excitation makes the mandrel surface vibrate at the
     main-shaft resonance (micrometres), and the servo's command carries that vibration."""
-    cal = load_calibration().model_copy(deep=True)
-    cal.theta_axis.unbalance_Nm = 0.0
-    n = 10_000
-    w_ref = np.full(n, units.dps_to_rads(90.0))
-    th_ref = w_ref * np.arange(n) * DT
-    tq = shaft_torque(cal, w_ref, DT)
+    cal, th_ref, w_ref, tq = _shaken_at_constant_speed(10_000)
     assert tq.std() == pytest.approx(cal.shaft_mode.torque_std_Nm, rel=0.01)
     _, w, u = theta_axis(cal, th_ref, w_ref, DT, tq)
     r = 0.0127
@@ -82,7 +86,7 @@ def test_shaft_excitation_moves_the_mandrel_and_the_command_carries_it():
     vib = _band_amplitude(surface_um[1000:-1000], 1 / DT, 55, 65)
     assert 1.0 < vib < 100.0  # micrometres at the mandrel surface
     assert _band_amplitude(u, 1 / DT, 55, 65) > 0.1 * _band_amplitude(tq, 1 / DT, 55, 65)
-    _, w0, u0 = theta_axis(cal, th_ref, w_ref, DT, np.zeros(n))
+    _, w0, u0 = theta_axis(cal, th_ref, w_ref, DT, np.zeros(len(tq)))
     assert _band_amplitude(u0, 1 / DT, 55, 65) < 1e-6
 
 
@@ -201,12 +205,7 @@ def test_simulated_axis_has_the_linear_model_resonance():
 
     from fogwind.analysis.mechanism_a import torque_response
 
-    cal = load_calibration().model_copy(deep=True)
-    cal.theta_axis.unbalance_Nm = 0.0
-    n = 60_000
-    w_ref = np.full(n, units.dps_to_rads(90.0))
-    th_ref = w_ref * np.arange(n) * DT
-    tq = shaft_torque(cal, w_ref, DT)
+    cal, th_ref, w_ref, tq = _shaken_at_constant_speed(60_000)
     _, w, _ = theta_axis(cal, th_ref, w_ref, DT, tq)
     # the mandrel speed sampled at the step's start answers the torque held over the step before
     f, pxy = signal.csd(tq[1000:-1], w[1001:] - w_ref[1001:], fs=1 / DT, nperseg=2048)
