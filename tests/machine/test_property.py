@@ -7,6 +7,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from fogwind import units
 from fogwind.machine.refusals import FaultStop, Refusal
 from fogwind.machine.tension_states import TensionState
 
@@ -60,6 +61,12 @@ SWAP = [("state", "A", "RIDE"), ("goto", "dock1"), ("clamp", "A"), ("decouple", 
 @settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(actions=st.lists(action, min_size=1, max_size=10), mix=st.lists(st.booleans(), min_size=13, max_size=13))
 def test_fiber_in_band_and_refusals_change_nothing(params, snapshot_of, actions, mix):
+    _check_swap_script(params, snapshot_of, actions, mix)
+
+
+def _check_swap_script(params, snapshot_of, actions, mix):
+    """Run SWAP with ``actions`` mixed in (before step i when ``mix[i]``, the rest after);
+    every record in band, every refusal leaves the machine untouched."""
     import sys
     from pathlib import Path
 
@@ -145,3 +152,42 @@ def test_lowering_set_tension_while_winding_fast_is_refused(params, snapshot_of)
     assert snapshot_of(tw) == before
     tw.stop_shaft()
     tw.set_tension(active, 4.0)  # at rest the same value is fine
+
+
+def test_found_example_a_set_point_step_before_the_wind_keeps_segment1_taut(params, snapshot_of):
+    """Found by the property test (unseeded): B made ACTIVE at 11 g, set to 5 g at rest,
+    then a 1-turn wind at 90 dps: the set-point step slackened the spool-side segment to
+    0.0 g. The machine now ramps an ACTIVE unit's set point (and lets it settle)."""
+    actions = [("stop",), ("spin", 10.0), ("state", "A", "OFF"), ("state", "A", "OFF"), ("spin", 10.0),
+               ("tension", "B", 11.0), ("tension", "B", 5.0)]
+    _check_swap_script(params, snapshot_of, actions, [False] * 6 + [True] * 7)
+
+
+@pytest.mark.parametrize("high_g, low_g", [(11.0, 5.0), (20.0, 4.0)])
+def test_lowering_set_tension_at_rest_is_ramped_and_keeps_segment1_taut(params, high_g, low_g):
+    """A downward set-point step at rest made loop 1 overrun the spool (11 -> 5 g: spool-side
+    segment 0.0 g within 0.1 s; 20 -> 4 g: dancer end stop). Ramped, the segment stays
+    taut, the ramp takes machine time, and a wind right after stays in band."""
+    import sys
+    from pathlib import Path
+
+    from fogwind.machine import twin as twin_mod
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from conftest import make_ready
+
+    tw = make_ready(params)
+    unit = tw.active_unit()
+    tw.set_tension(unit, high_g)
+    tw.dwell(2.0)
+    t0, n0 = tw.time_s, len(tw.tension_record)
+    tw.set_tension(unit, low_g)
+    took_s = tw.time_s - t0
+    tw.wind(1.0, 40.0)
+    recs = [r for r in tw.tension_record[n0:] if r["unit"] == unit]
+    lo = params.tension.min_tension_g
+    assert recs and min(r["segment1_min_g"] for r in recs) > lo
+    assert min(r["min_g"] for r in recs) > lo
+    assert tw.units[unit].settings.tension_set_N == pytest.approx(units.gf_to_n(low_g))
+    ramp_s = (high_g - low_g) / twin_mod.SET_POINT_RATE_G_PER_S + twin_mod.SET_POINT_SETTLE_S
+    assert took_s == pytest.approx(ramp_s, abs=2e-3)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import copy
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Callable, Mapping
 
 import numpy as np
@@ -45,6 +45,9 @@ POSE_TOL_RAD = units.deg_to_rad(0.2)
 ARC_STEP_RAD = units.deg_to_rad(15.0)
 SHAFT_X_HALF = 0.2       # main shaft rod extent along x [m]
 SHAFT_ROD_RADIUS = 0.006
+SET_POINT_RATE_G_PER_S = 5.0  # an ACTIVE unit's set tension ramps at this rate (loop 2 follows it)
+SET_POINT_STEP_G = 0.25       # largest step of that ramp [g]
+SET_POINT_SETTLE_S = 0.5      # then held this long: loop 2 takes up the ramp's lag (about 0.3 g)
 
 
 @dataclass
@@ -461,8 +464,31 @@ class Twin:
             self._refuse(action, f"the shaft is turning and unit {unit} pays out (stop_shaft first, then set the tension)")
         u.set_tension_g = float(tension_g)
         if u.state == S.ACTIVE:
-            self._settings_update(unit)
+            self._ramp_set_point(action, unit)
         self._emit("parameter", unit=unit, set_tension_g=float(tension_g))
+
+    def _ramp_set_point(self, action: str, unit: str) -> None:
+        """Take an ACTIVE unit's loop-2 set point to its new set tension at
+        :data:`SET_POINT_RATE_G_PER_S` in steps of at most :data:`SET_POINT_STEP_G`, then
+        hold :data:`SET_POINT_SETTLE_S` (shaft at rest; the wind starts settled). A step
+        is not followed: loop 2 drops the dancer force at once, the dancer rises, loop 1
+        spins the spool up to 7 rad/s to pay that out and the spool's momentum overruns
+        it (an 11 -> 5 g step slackened the spool-side segment to 0.0 g within 0.1 s, shaft
+        at rest; a 20 -> 4 g step drove the dancer into its end stop)."""
+        u = self.units[unit]
+        start_N = u.settings.tension_set_N
+        target = u.phases(S.ACTIVE, self._channel_cal(unit))[-1].settings
+        if target.tension_set_N == start_N:
+            u.settings = target
+            return
+        delta_g = units.n_to_gf(target.tension_set_N - start_N)
+        n = max(1, int(math.ceil(abs(delta_g) / SET_POINT_STEP_G)))
+        step_s = abs(delta_g) / SET_POINT_RATE_G_PER_S / n
+        for k in range(1, n + 1):
+            u.settings = replace(target, tension_set_N=start_N + (target.tension_set_N - start_N) * k / n)
+            self._advance(self._shaft_hold(step_s), label=action)
+        u.settings = target
+        self._advance(self._shaft_hold(SET_POINT_SETTLE_S), label=action)
 
     def set_ride_tension(self, unit: str, tension_g: float) -> None:
         """Open-loop RIDE_ACTIVE tension [g] (applied at the next RIDE_ACTIVE entry)."""
@@ -901,8 +927,6 @@ class Twin:
         return np.zeros_like(omega)
 
     def _settings_of(self, u: SupplyUnit) -> UnitSettings:
-        from dataclasses import replace
-
         return replace(u.settings, brake=True) if u.jammed else u.settings
 
     def _advance(self, omega: np.ndarray, label: str, motion: _Motion | None = None, monitors: bool = True) -> None:
