@@ -145,11 +145,17 @@ def test_fiber_break_is_caught_as_promptly_on_the_riding_unit_as_on_the_paying_o
     assert rep["within_bound"]
 
 
-def test_without_the_collapse_test_the_riding_break_is_caught_late(params):
-    """The comparison has teeth: with the collapse test off (drop threshold out of reach) the
-    ripple keeps the riding unit's reading above the slack level after the break at some
-    phase, and the break is caught later than 0.1 s (by the end-stop monitor or a late slack)."""
+def test_without_the_collapse_test_the_riding_break_is_caught_late(params, monkeypatch):
+    """The comparison has teeth: with the collapse test off (drop threshold out of reach; and
+    the speed check that relies on it, which would otherwise refuse the wind) the ripple keeps
+    the riding unit's reading above the slack level after the break at some phase, and the
+    break is caught later than 0.1 s (by the end-stop monitor or a late slack)."""
+    from fogwind.machine.twin import Twin
+
     slow = params.model_copy(update={"faults": params.faults.model_copy(update={"fiber_break_drop_g": 1e9})})
+    with pytest.raises(Refusal, match="riding unit A holds .* collapse test needs"):
+        _riding_twin(slow)
+    monkeypatch.setattr(Twin, "_check_ride_break_detection", lambda self, action, speed_dps: None)
     latencies = []
     for delay_s in RIPPLE_PHASES_S:
         rep, t_fault = _break_report(_riding_twin(slow), "A", delay_s)

@@ -5,9 +5,11 @@ Kinds (``FAULT_KINDS``), their target, and how the twin detects them:
 =====================  =======  ==========================================================
 fiber_break            unit     tension collapses; the slack monitor (measured tension
                                 below ``min_tension_g`` for ``detect_fiber_break_s``; on a
-                                unit riding the shaft also: the reading more than
-                                ``fiber_break_drop_g`` below its value 2 x that time
-                                earlier, see :func:`collapse_mask`)
+                                unit riding the shaft below ``min_tension_g`` minus the
+                                compensation residual bound :func:`ride_residual_bound_g`,
+                                and also: the reading more than ``fiber_break_drop_g``
+                                below its value 2 x that time earlier, see
+                                :func:`collapse_mask`)
 load_cell_stuck        unit     reading freezes; no change for ``detect_stuck_s``
 load_cell_nan          unit     reading NaN; first NaN sample
 load_cell_saturation   unit     reading at full scale; first saturated sample
@@ -18,6 +20,31 @@ detection_lost         unit     the clamp's detection input opens while clamped;
 axis_drive_fault       axis     drive reports a fault; ``detect_drive_fault_s`` after
 emergency_stop         -        the e-stop input; ``detect_estop_s`` after
 =====================  =======  ==========================================================
+
+A unit riding the shaft (the riding-unit monitor)
+-------------------------------------------------
+Its load cell reads the true tension ``T`` plus what the eq.-5 compensation leaves
+(:mod:`fogwind.machine.ride`): ``r(w) sin(2 theta + 0.6)`` with ``r(w) = ripple_g
+(|w| / 100 dps)^ripple_exponent`` [g], plus noise of std ``sigma = hypot(0.07 g load
+cell, noise_std_g)`` [g] per 500 Hz sample. So, with ``z = ride_noise_sigmas``:
+
+* slack test: a healthy riding fiber reads at least ``T - B(w)``, with the residual bound
+  ``B(w) = r(w) + z sigma`` [g] (:func:`ride_residual_bound_g`); its slack level is
+  ``min_tension_g - B(w)`` (a fixed ``min_tension_g`` tripped on a healthy 3 g fiber
+  from about 190 dps on). At speed that level is below zero: the slack test then
+  cannot see a break (a broken fiber reads ``0 +- r(w)``), the collapse test does;
+* collapse test (:func:`collapse_mask`): over ``tau = lag x sample`` [s] the ripple
+  changes by at most ``2 r(w) sin(omega tau)`` (``omega`` [rad/s]), the difference of two
+  samples' noise has std ``sqrt(2) sigma``; a break from ``T`` is a drop of more than
+  ``fiber_break_drop_g`` for every sample of the debounce if
+
+      T >= T_c(w) = fiber_break_drop_g + 2 r(w) sin(min(omega tau, pi/2)) + z sqrt(2) sigma   [g]
+
+  (:func:`ride_break_floor_g`: 3.12 g at 300 dps, 2.99 g at 250, 2.76 g at 150; a unit riding in
+  OFF holds 3.0 g, so is refused above 252.8 dps). A
+  spin or wind at a speed where a riding unit holds less is refused
+  (:func:`ride_break_max_speed_dps` gives the speed it allows): the slack test is blind
+  there and the collapse test could miss the break.
 
 The reaction is the same for every kind (:func:`safe_state_bound`): the shaft is
 decelerated to rest at its maximum deceleration (a controlled stop), the axes stop at
@@ -32,7 +59,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fogwind.machine.params import FaultParams
+from fogwind import units
+from fogwind.machine.params import FaultParams, RideLoadCellParams
+from fogwind.machine.ride import residual_amplitude_g
+from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G
 from fogwind.machine.refusals import Refusal
 
 FAULT_KINDS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
@@ -145,3 +175,47 @@ def collapse_mask(meas: np.ndarray, before: np.ndarray, lag: int, drop_g: float)
     full = np.concatenate([pad, before, meas])
     mask = meas < full[:meas.shape[0]] - drop_g    # NaN compares False
     return mask, full[full.shape[0] - lag:].copy()
+
+
+def ride_noise_std_g(ride: RideLoadCellParams) -> float:
+    """Noise of one ride load-cell sample [g]: the load cell's (0.07 g) and the rotating
+    assembly's broadband ``noise_std_g``, independent."""
+    return math.hypot(LOAD_CELL_NOISE_G, ride.noise_std_g)
+
+
+def ride_residual_bound_g(w_dps, ride: RideLoadCellParams, p: FaultParams):
+    """``B(w) = r(|w|) + z sigma`` [g]: how far below its true tension a healthy riding unit
+    can read at shaft speed ``w_dps`` [dps] (eq.-5 residual amplitude plus ``z =
+    ride_noise_sigmas`` noise std). Array in, array out."""
+    return residual_amplitude_g(w_dps, ride) + p.ride_noise_sigmas * ride_noise_std_g(ride)
+
+
+def collapse_lag(p: FaultParams, sample_s: float) -> int:
+    """Comparison distance of :func:`collapse_mask` [samples]: twice the slack debounce."""
+    return 2 * max(1, int(math.ceil(p.detect_fiber_break_s / sample_s)))
+
+
+def ride_break_floor_g(w_dps: float, ride: RideLoadCellParams, p: FaultParams, sample_s: float) -> float:
+    """``T_c(w)`` [g]: the least tension a riding unit must hold at ``w_dps`` [dps] for the
+    collapse test to catch its break within the debounce at every ripple phase (module
+    docstring). ``sample_s``: the monitor's sample period [s]."""
+    tau = collapse_lag(p, sample_s) * sample_s
+    swing = 2.0 * float(residual_amplitude_g(w_dps, ride)) * math.sin(min(abs(units.deg_to_rad(w_dps)) * tau,
+                                                                          math.pi / 2))
+    return p.fiber_break_drop_g + swing + p.ride_noise_sigmas * math.sqrt(2.0) * ride_noise_std_g(ride)
+
+
+def ride_break_max_speed_dps(hold_g: float, max_speed_dps: float, ride: RideLoadCellParams, p: FaultParams,
+                             sample_s: float) -> float:
+    """Highest shaft speed [dps] (up to ``max_speed_dps``) at which a riding unit holding
+    ``hold_g`` [g] meets :func:`ride_break_floor_g` (0 if not even at rest; the floor
+    grows with speed, so bisection)."""
+    if ride_break_floor_g(max_speed_dps, ride, p, sample_s) <= hold_g:
+        return max_speed_dps
+    if ride_break_floor_g(0.0, ride, p, sample_s) > hold_g:
+        return 0.0
+    lo, hi = 0.0, max_speed_dps
+    for _ in range(50):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ride_break_floor_g(mid, ride, p, sample_s) <= hold_g else (lo, mid)
+    return lo

@@ -177,6 +177,7 @@ class FaultParams(StrictModel):
     detect_stuck_s: float = Field(ge=0)
     detect_fiber_break_s: float = Field(ge=0)
     fiber_break_drop_g: float = Field(gt=0, description="riding unit: a load-cell drop this fast and this large is a break [g]")
+    ride_noise_sigmas: float = Field(3.0, gt=0, description="riding unit: noise stds in its residual bound (faults.py)")
     detect_end_stop_s: float = Field(ge=0)
     detect_detection_lost_s: float = Field(ge=0)
     detect_drive_fault_s: float = Field(ge=0)

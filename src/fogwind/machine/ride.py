@@ -32,13 +32,18 @@ from fogwind import units
 from fogwind.machine.params import RideLoadCellParams
 
 
+def residual_amplitude_g(w_dps, p: RideLoadCellParams):
+    """Amplitude of the 2-theta ripple eq. 5 leaves, ``r(w) = ripple_g (|w| / 100 dps)^ripple_exponent`` [g]."""
+    return p.ripple_g * (np.abs(np.asarray(w_dps, dtype=float)) / 100.0) ** p.ripple_exponent
+
+
 def guide_wheel_load_g(theta, w_dps, p: RideLoadCellParams, rng: np.random.Generator | None = None):
     """What the guide-wheel assembly adds to the ride load-cell reading [g]."""
     theta = np.asarray(theta, dtype=float)
     w = np.asarray(w_dps, dtype=float)
     load = (p.m_g * (np.cos(theta) - 1.0) + p.c_g_per_dps2 * w**2
             + p.k_g_per_dps * w * np.cos(theta + np.pi / 4)
-            + p.ripple_g * (np.abs(w) / 100.0) ** p.ripple_exponent * np.sin(2.0 * theta + 0.6))
+            + residual_amplitude_g(w, p) * np.sin(2.0 * theta + 0.6))
     if rng is not None and p.noise_std_g > 0:
         load = load + rng.normal(0.0, p.noise_std_g, size=np.shape(load))
     return load

@@ -29,6 +29,7 @@ from fogwind.machine.geometry import TOUCH_TOL_M, Box, UnitShape, aligned
 from fogwind.machine.interlocks import check_path, path_clearance, radial_block, swept_cylinder
 from fogwind.machine.params import AXIS_NAMES, UNIT_NAMES, MachineParams, load_machine_params
 from fogwind.machine.refusals import FaultStop, Refusal
+from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.ride_clamp import RideClamp
 from fogwind.machine.supply_unit import SupplyUnit
 from fogwind.machine.tension_link import TRAVEL_MAX_M, TRAVEL_MIN_M, UnitSettings, expand_phase
@@ -692,6 +693,26 @@ class Twin:
                                  f"under its {floor:g} g floor; at {set_g:g} g wind at most "
                                  f"{math.floor(v_max * 10) / 10:g} dps")
 
+    def _check_ride_break_detection(self, action: str, speed_dps: float) -> None:
+        """Refuse a speed at which a riding unit's break could go unseen: its tension under
+        the collapse test's floor ``T_c(w)`` (:func:`~fogwind.machine.faults.ride_break_floor_g`;
+        the slack test is blind there, the residual exceeds the slack level). The tension is
+        what the unit holds now (on a real machine: its reading averaged at rest)."""
+        fp, ride = self.p.faults, self.p.ride_load_cell
+        sample_s = self.dt * self.decim
+        for n in self.riding_units():
+            u = self.units[n]
+            hold = units.n_to_gf(u.model.tension_N())
+            need = fl.ride_break_floor_g(speed_dps, ride, fp, sample_s)
+            if hold < need:
+                v = fl.ride_break_max_speed_dps(hold, self.p.shaft.max_speed_dps, ride, fp, sample_s)
+                r = float(residual_amplitude_g(speed_dps, ride))
+                slower = f"turn the shaft at most {math.floor(v * 10) / 10:g} dps" if v > 0 else "do not turn the shaft"
+                self._refuse(action, f"riding unit {n} holds {hold:.2f} g ({u.state.value}); at {speed_dps:g} dps "
+                                     f"its load-cell residual (+-{r:.2f} g) hides a break from the slack test and "
+                                     f"the collapse test needs at least {need:.2f} g; {slower}, or ride it in "
+                                     f"RIDE_ACTIVE at a higher ride tension")
+
     def _winding_accel(self, action: str, accel_dps2: float | None) -> float:
         """The shaft acceleration [dps^2] of a wind or spin: the limit at the coil radius
         (:func:`~fogwind.machine.wind_limits.max_shaft_accel_dps2`) when none is given; a
@@ -834,6 +855,7 @@ class Twin:
                 self._refuse(action, "slow zone must be (start_deg < end_deg within 0..360, 0 < speed <= wind speed)")
             zone = (units.deg_to_rad(z0), units.deg_to_rad(z1), units.dps_to_rads(vs))
         self._check_pulley_drag(action, speed_dps)
+        self._check_ride_break_detection(action, speed_dps)
         end = dict(start, x=start["x"] + dx)
         self.shaft.speed = units.dps_to_rads(speed_dps)  # check against the turning shaft's swept volumes
         try:
@@ -863,6 +885,7 @@ class Twin:
         accel = units.dps_to_rads(self._winding_accel(action, accel_dps2))
         self._winding_interlocks(action)
         self._check_pulley_drag(action, speed_dps)
+        self._check_ride_break_detection(action, speed_dps)
         w1 = units.dps_to_rads(speed_dps)
         n = _n(abs(w1 - self.shaft.speed) / accel, self.dt)
         omega = np.linspace(self.shaft.speed, w1, n + 1)[1:]
@@ -1235,8 +1258,10 @@ class Twin:
         for name, b in blocks.items():
             meas = readings[name]["load_cell_g"]
             slack = meas < tp.min_tension_g
-            if self._rotating(name):   # the ride ripple hides slack: catch the collapse itself
-                lag = 2 * max(1, int(math.ceil(fp.detect_fiber_break_s / sample_dt)))
+            if self._rotating(name):   # the eq.-5 residual: a lower slack level, and the collapse itself
+                bound = fl.ride_residual_bound_g(readings["w_dps"], self.p.ride_load_cell, fp)
+                slack = meas < tp.min_tension_g - bound
+                lag = fl.collapse_lag(fp, sample_dt)
                 key = (name, "collapse_history")
                 drop, self._monitor_runs[key] = fl.collapse_mask(meas, self._monitor_runs.get(key, meas[:0]), lag,
                                                                  fp.fiber_break_drop_g)
