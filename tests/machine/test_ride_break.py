@@ -91,41 +91,26 @@ def test_the_fixed_slack_level_trips_on_the_healthy_riding_fiber(params, monkeyp
     assert exc.value.report["kind"] == "fiber_break" and exc.value.report["target"] == "B"
 
 
-# one ripple period at 250 dps is 0.72 s: four phases of it
-PHASES_250_S = (0.1, 0.28, 0.46, 0.64)
+# breaks at four phases of the ripple (period 360 / (2 w): 0.72 s at 250 dps, 0.9 s at 200)
+BREAK_CASES = [("A", 250.0, d) for d in (0.1, 0.28, 0.46, 0.64)] + [("B", 200.0, d) for d in (0.1, 0.33, 0.55, 0.78)]
 
 
-@pytest.mark.parametrize("delay_s", PHASES_250_S)
-def test_break_on_the_riding_unit_at_250_dps_is_caught_within_the_debounce(params, delay_s):
-    """A break on riding unit A at 250 dps (where its slack level is below zero) is caught as
-    a fiber break within the debounce plus two samples, at four phases of the ripple."""
-    tw = _a_riding_active(params)
-    tw.spin(250.0)
+@pytest.mark.parametrize(("unit", "speed", "delay_s"), BREAK_CASES)
+def test_break_on_the_riding_unit_at_speed_is_caught_within_the_debounce(params, unit, speed, delay_s):
+    """A break on riding unit A (RIDE_ACTIVE) at 250 dps, or on B riding in OFF (3 g, just
+    above its floor T_c = 2.87 g) at 200 dps, where the slack level is below zero, is caught
+    as a fiber break within the debounce plus two samples at four phases of the ripple."""
+    tw = _a_riding_active(params) if unit == "A" else _b_riding_off(params)
+    tw.spin(speed)
     t_fault = tw.time_s + delay_s
-    tw.inject_fault("fiber_break", at_s=t_fault, target="A")
+    tw.inject_fault("fiber_break", at_s=t_fault, target=unit)
     with pytest.raises(FaultStop) as exc:
         tw.dwell(2.0)
     rep = exc.value.report
-    sample_s = _sample_s(params, tw)
-    assert rep["kind"] == "fiber_break" and rep["target"] == "A"
+    assert rep["kind"] == "fiber_break" and rep["target"] == unit
     latency = rep["detected_s"] - t_fault
-    assert 0.0 <= latency <= params.faults.detect_fiber_break_s + 2 * sample_s, latency
+    assert 0.0 <= latency <= params.faults.detect_fiber_break_s + 2 * _sample_s(params, tw), latency
     assert rep["within_bound"]
-
-
-@pytest.mark.parametrize("delay_s", (0.1, 0.33, 0.55, 0.78))
-def test_break_on_a_unit_riding_in_off_at_200_dps_is_caught(params, delay_s):
-    """The lowest tension a unit rides with (OFF, 3 g) at 200 dps, just above its floor
-    T_c = 2.87 g: the break is still caught within the debounce at four ripple phases."""
-    tw = _b_riding_off(params)
-    tw.spin(200.0)
-    t_fault = tw.time_s + delay_s
-    tw.inject_fault("fiber_break", at_s=t_fault, target="B")
-    with pytest.raises(FaultStop) as exc:
-        tw.dwell(2.0)
-    rep = exc.value.report
-    assert rep["kind"] == "fiber_break" and rep["target"] == "B"
-    assert 0.0 <= rep["detected_s"] - t_fault <= params.faults.detect_fiber_break_s + 2 * _sample_s(params, tw)
 
 
 def test_residual_bound_and_floor_figures(params):

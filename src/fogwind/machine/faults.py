@@ -31,8 +31,9 @@ cell, noise_std_g)`` [g] per 500 Hz sample. So, with ``z = ride_noise_sigmas``:
 * slack test: a healthy riding fiber reads at least ``T - B(w)``, with the residual bound
   ``B(w) = r(w) + z sigma`` [g] (:func:`ride_residual_bound_g`); its slack level is
   ``min_tension_g - B(w)`` (a fixed ``min_tension_g`` tripped on a healthy 3 g fiber
-  from about 190 dps on). At speed that level is below zero: the slack test then
-  cannot see a break (a broken fiber reads ``0 +- r(w)``), the collapse test does;
+  from about 190 dps on). At rest it is 0.13 g; once the shaft turns (above about 0.01 dps)
+  it is below zero: the slack test then cannot see a break (a broken fiber reads
+  ``0 +- r(w)``), the collapse test does;
 * collapse test (:func:`collapse_mask`): over ``tau = lag x sample`` [s] the ripple
   changes by at most ``2 r(w) sin(omega tau)`` (``omega`` [rad/s]), the difference of two
   samples' noise has std ``sqrt(2) sigma``; a break from ``T`` is a drop of more than
