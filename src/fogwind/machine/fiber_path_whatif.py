@@ -76,11 +76,12 @@ class Section43Noise:
         w = np.abs(fp) / self.radius_m
         s_spin = w / units.dps_to_rads(c.spinning.reference_speed_dps)
         s_wind = w / units.dps_to_rads(c.winding.reference_speed_dps)
-        g = lc.broadband_std_g * self.rng.standard_normal(n)
+        z = self.rng.standard_normal((n, 3))   # one row per step: the stream does not depend on the blocks
+        g = lc.broadband_std_g * z[:, 0]
         g += lc.tone_17_g * np.sin(2 * np.pi * lc.freq_17_hz * t + self.phase17)
-        g += s_spin * c.spinning.broadband_std_g * self.rng.standard_normal(n)
+        g += s_spin * c.spinning.broadband_std_g * z[:, 1]
         g += (lc.tone_59_g + s_spin * c.spinning.resonance_g) * np.sin(2 * np.pi * lc.freq_59_hz * t + self.phase59)
-        nb, self.zi = signal.lfilter(self.b, self.a, self.rng.standard_normal(n), zi=self.zi)
+        nb, self.zi = signal.lfilter(self.b, self.a, z[:, 2], zi=self.zi)
         g += s_wind * c.winding.vibration_std_g * self.nb_scale * nb
         return units.gf_to_n(g)
 
@@ -129,20 +130,25 @@ def _patched_class(stiff: bool, gains: str, noise: str, radius_m: float):
 
 @contextlib.contextmanager
 def section43_supply_units(*, stiff: bool = True, gains: str = "machine", noise: str = "band",
-                           radius_m: float = 0.0128):
+                           radius_m: float = 0.0128, ramp_steps: int | None = None):
     """Inside: every KernelTension built by the twin or the ride calibration is the
     what-if's (see the module docstring). ``radius_m``: fiber radius [m] that turns the
-    fiber speed into shaft speed for the section-4.3 noise."""
+    fiber speed into shaft speed for the section-4.3 noise. ``ramp_steps``: the number of
+    stairs a ramped state-entry phase is cut into (the twin's
+    :data:`~fogwind.machine.tension_link.SERVO_RAMP_STEPS`, 20 over 2 s; 2000 is a
+    staircase of 1 ms steps, i.e. a continuous ramp); None keeps the twin's."""
     from fogwind.machine import tension_link as tl
 
     if gains not in GAIN_SETS or noise not in NOISES:
         raise ValueError(f"gains in {GAIN_SETS}, noise in {NOISES}")
-    original = tl.KernelTension
+    original, steps = tl.KernelTension, tl.SERVO_RAMP_STEPS
     tl.KernelTension = _patched_class(stiff, gains, noise, radius_m)
+    if ramp_steps is not None:
+        tl.SERVO_RAMP_STEPS = int(ramp_steps)
     try:
         yield
     finally:
-        tl.KernelTension = original
+        tl.KernelTension, tl.SERVO_RAMP_STEPS = original, steps
 
 
 def _layer_rows(tw) -> list[dict]:
@@ -154,7 +160,7 @@ def _layer_rows(tw) -> list[dict]:
 
 
 def hour_case(*, stiff: bool, gains: str, noise: str, layers: int = 10, turns: int = 90,
-              speed_dps: float = 90.0) -> dict:
+              speed_dps: float = 90.0, ramp_steps: int | None = None) -> dict:
     """The machine-speed benchmark's hour (B pays out in ACTIVE, A rides in RIDE_ACTIVE;
     ``layers`` x ``turns`` at ``speed_dps`` on the 12.8 mm hub) in one configuration.
 
@@ -168,8 +174,10 @@ def hour_case(*, stiff: bool, gains: str, noise: str, layers: int = 10, turns: i
     from fogwind.machine.twin import Twin
 
     params = load_machine_params()
-    res = {"stiff": stiff, "gains": gains, "noise": noise, "layers": [], "fault": None}
-    with section43_supply_units(stiff=stiff, gains=gains, noise=noise, radius_m=units.mm_to_m(params.shaft.hub_radius_mm)):
+    res = {"stiff": stiff, "gains": gains, "noise": noise, "ramp_steps": ramp_steps, "layers": [], "fault": None}
+    tw = None
+    with section43_supply_units(stiff=stiff, gains=gains, noise=noise, radius_m=units.mm_to_m(params.shaft.hub_radius_mm),
+                                ramp_steps=ramp_steps):
         sink = _Signals()
         try:
             tw = Twin(params, signal_sink=sink)
@@ -182,7 +190,6 @@ def hour_case(*, stiff: bool, gains: str, noise: str, layers: int = 10, turns: i
                 res["layers"].append(_layer_stats(tw, n0, sink))
         except (FogwindError, Exception) as e:  # noqa: BLE001 - any stop is a result here
             res["fault"] = f"{type(e).__name__}: {e}"[:300]
-            tw = locals().get("tw")
     recs = [r for r in (tw.tension_record if tw is not None else []) if r["action"].startswith("wind")]
     pay = [r for r in recs if r["unit"] == "B"]
     ride = [r for r in recs if r["unit"] == "A"]
@@ -269,6 +276,48 @@ def winding_case(*, stiff: bool, gains: str, noise: str, unit: str = "B", speed_
     return res
 
 
+def speed_limit_check(set_tension_g: float = 6.0) -> dict:
+    """The wind-speed limit's pulley drag on both fiber paths: the steady spool-side
+    tension [g] of the kernel plant (:func:`fogwind.tension.plant.steady_state`) at the
+    machine's largest fiber speed (:func:`~fogwind.machine.wind_limits.max_fiber_speed`),
+    with the chapter-4 springs and with ``[fiber_path]``; the drag does not involve k."""
+    from fogwind.analysis.sensors import load_calibration
+    from fogwind.machine.params import load_machine_params
+    from fogwind.machine.tension_link import chapter4_calibration
+    from fogwind.machine.wind_limits import drag_g, max_fiber_speed
+    from fogwind.tension import plant as pl
+
+    t = load_machine_params().tension
+    f = max_fiber_speed(set_tension_g, t)
+    soft = chapter4_calibration()[0]
+    k = load_calibration().fiber_path.stiffness_Npm
+    out = {"fiber_speed_mm_s": units.m_to_mm(f), "drag_g": drag_g(f)}
+    for name, plant in (("soft", soft), ("stiff", soft.model_copy(update={"k1": k, "k2": k}))):
+        x, _, _ = pl.steady_state(plant, units.gf_to_n(set_tension_g), f)
+        out[f"{name}_k_Npm"] = plant.k1
+        out[f"{name}_segment1_g"] = units.n_to_gf(plant.k1 * x[pl.S_XK1])
+    return out
+
+
+def ride_case(*, stiff: bool, gains: str, unit: str = "A") -> dict:
+    """``fogwind calibrate ride`` of ``unit`` in one configuration (the ride plant runs
+    its loops only in RIDE_PREP; the load-cell noise model does not enter): the fit,
+    repeatability (+- half spread) and accuracy (largest error) [g], or ``fault``."""
+    from fogwind.machine.params import load_machine_params
+    from fogwind.machine.ride_calibration import calibrate_ride
+
+    res = {"stiff": stiff, "gains": gains, "unit": unit, "fault": None}
+    with section43_supply_units(stiff=stiff, gains=gains):
+        try:
+            r = calibrate_ride(load_machine_params(), unit, with_residuals=False)
+        except Exception as e:  # noqa: BLE001 - a failure is a result here
+            res["fault"] = f"{type(e).__name__}: {e}"[:300]
+            return res
+    res.update({"gain_g_per_cmd": r.fit.gain_g_per_cmd, "offset_g": r.fit.offset_g, "fit_rms_g": r.fit.rms_g,
+                "repeatability_g": r.repeatability_g, "accuracy_g": r.accuracy_g})
+    return res
+
+
 def main(argv=None) -> None:
     import argparse
     import json
@@ -277,13 +326,26 @@ def main(argv=None) -> None:
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--layers", type=int, default=10)
     a = ap.parse_args(argv)
-    rows = [hour_case(stiff=s, gains=g, noise=n, layers=a.layers)
-            for s, g, n in itertools.product((False, True), GAIN_SETS, NOISES)]
+    configs = [dict(stiff=s, gains=g, noise=n) for s, g, n in itertools.product((False, True), GAIN_SETS, NOISES)]
+    configs += [dict(stiff=True, gains=g, noise=n, ramp_steps=2000) for g, n in itertools.product(GAIN_SETS, NOISES)]
+    rows = [hour_case(layers=a.layers, **c) for c in configs]
+    single = [winding_case(**c) for c in configs if "ramp_steps" not in c]
+    rides = [ride_case(stiff=s, gains=g, unit=u) for s, g in ((False, "machine"), (True, "machine"), (True, "experiment"))
+             for u in ("A", "B")]
+    limit = speed_limit_check()
     if a.json:
-        print(json.dumps(rows, indent=1, default=float))
+        print(json.dumps({"hour": rows, "single_layer": single, "ride": rides, "speed_limit": limit},
+                         indent=1, default=float))
         return
+    for r in single:
+        print(f"single layer stiff={r['stiff']!s:5} gains={r['gains']:10} noise={r['noise']:9}: "
+              f"{r['mean_g']:.2f} +- {r['std_g']:.3f} g, {r['min_g']:.2f}..{r['max_g']:.2f} g, "
+              f"seg1 min {r['segment1_min_g']:.2f} g, fault={r['fault']}")
+    for r in rides:
+        print(f"ride {r}")
+    print(f"speed limit {limit}")
     for r in rows:
-        print(f"stiff={r['stiff']!s:5} gains={r['gains']:10} noise={r['noise']:9} "
+        print(f"hour stiff={r['stiff']!s:5} gains={r['gains']:10} noise={r['noise']:9} ramp={r['ramp_steps']} "
               f"paying {r['paying_min_g']:.2f}..{r['paying_max_g']:.2f} g seg1 min {r['segment1_min_g']:.2f} g "
               f"riding {r['riding_min_g']:.2f}..{r['riding_max_g']:.2f} fault={r['fault']}")
         for i, L in enumerate(r["layers"]):
