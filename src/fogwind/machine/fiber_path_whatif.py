@@ -117,14 +117,6 @@ def _patched_class(stiff: bool, gains: str, noise: str, radius_m: float):
                 self.noise.fiber_speed = np.ascontiguousarray(fiber_speed, dtype=float)
             return super().advance(settings, fiber_speed, decimation)
 
-        def repair_fiber(self, tension_N: float) -> None:
-            if self.broken:
-                self.broken = False
-                self.p = self.p_nominal.copy()
-                step = self.x[self.K.K_STEP]
-                self.x = self.K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
-                self.x[self.K.K_STEP] = step
-
     return WhatIfKernelTension
 
 
@@ -318,6 +310,34 @@ def ride_case(*, stiff: bool, gains: str, unit: str = "A") -> dict:
     return res
 
 
+def program_case(program, out, *, stiff: bool, gains: str, noise: str, radius_m: float = 0.050,
+                 ramp_steps: int | None = None) -> dict:
+    """``fogwind wind PROGRAM --out OUT`` (in this process, unattended) in one
+    configuration; ``radius_m``: the coil's fiber radius for the section-4.3 noise (the
+    example coil winds at 47.5-52 mm). Returns the outcome, commands completed / total,
+    errors and the per-layer tension rows' mean and std ranges [g]."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from fogwind.cli import app
+
+    with section43_supply_units(stiff=stiff, gains=gains, noise=noise, radius_m=radius_m, ramp_steps=ramp_steps):
+        r = CliRunner().invoke(app, ["wind", str(program), "--out", str(out), "--json", "--unattended"])
+    res = {"stiff": stiff, "gains": gains, "noise": noise, "ramp_steps": ramp_steps, "exit_code": r.exit_code}
+    try:
+        d = json.loads(r.output)
+    except ValueError:
+        res["error"] = r.output[-300:]
+        return res
+    rows = d.get("tension_by_layer") or []
+    res.update({k: d.get(k) for k in ("outcome", "completed", "total", "errors")})
+    for key in ("mean_g", "std_g", "min_g", "max_g"):
+        v = [row[key] for row in rows]
+        res[f"layer_{key}"] = [min(v), max(v)] if v else None
+    return res
+
+
 def main(argv=None) -> None:
     import argparse
     import json
@@ -325,6 +345,9 @@ def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--layers", type=int, default=10)
+    ap.add_argument("--program", help="also wind this .wind program (fogwind program ... --out) in the two "
+                    "configurations that complete the hour, run folders under --out")
+    ap.add_argument("--out", default="runs/fiber_path_whatif")
     a = ap.parse_args(argv)
     configs = [dict(stiff=s, gains=g, noise=n) for s, g, n in itertools.product((False, True), GAIN_SETS, NOISES)]
     configs += [dict(stiff=True, gains=g, noise=n, ramp_steps=2000) for g, n in itertools.product(GAIN_SETS, NOISES)]
@@ -333,10 +356,19 @@ def main(argv=None) -> None:
     rides = [ride_case(stiff=s, gains=g, unit=u) for s, g in ((False, "machine"), (True, "machine"), (True, "experiment"))
              for u in ("A", "B")]
     limit = speed_limit_check()
+    programs = []
+    if a.program:
+        from pathlib import Path
+
+        for i, c in enumerate((dict(stiff=False, gains="machine", noise="band"),
+                               dict(stiff=True, gains="experiment", noise="section43", ramp_steps=2000))):
+            programs.append(program_case(a.program, Path(a.out) / f"case{i}", **c))
     if a.json:
-        print(json.dumps({"hour": rows, "single_layer": single, "ride": rides, "speed_limit": limit},
-                         indent=1, default=float))
+        print(json.dumps({"hour": rows, "single_layer": single, "ride": rides, "speed_limit": limit,
+                          "program": programs}, indent=1, default=float))
         return
+    for r in programs:
+        print(f"program {r}")
     for r in single:
         print(f"single layer stiff={r['stiff']!s:5} gains={r['gains']:10} noise={r['noise']:9}: "
               f"{r['mean_g']:.2f} +- {r['std_g']:.3f} g, {r['min_g']:.2f}..{r['max_g']:.2f} g, "
