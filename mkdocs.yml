@@ -1,0 +1,20 @@
+site_name: fogwind
+site_description: Automated fiber-optic-gyroscope coil winding, on a physical digital twin
+repo_name: fogwind
+docs_dir: docs
+site_dir: build/site
+strict: true
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - navigation.indexes
+    - content.code.copy
+markdown_extensions:
+  - admonition
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.superfences
+  - pymdownx.arithmatex:
+      generic: true
