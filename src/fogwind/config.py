@@ -64,3 +64,30 @@ def validate(model: type[M], data: dict[str, Any], source: str) -> M:
 def load_model(model: type[M], path: str | Path) -> M:
     """Read a TOML file and validate it as ``model``."""
     return validate(model, read_toml(path), str(path))
+
+
+def merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    """``over`` merged into ``base`` table by table (a new dict; neither is changed)."""
+    merged = dict(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def with_value(data: dict[str, Any], dotted: str, value: Any, source: str) -> dict[str, Any]:
+    """Copy of the nested dict ``data`` with the existing key ``dotted`` (``a.b.c``) set to
+    ``value``; an unknown key or a non-table on the way is one InputError naming ``source``."""
+    head, _, rest = dotted.partition(".")
+    if head not in data:
+        raise InputError(f"{source}: unknown key {head!r}")
+    out = dict(data)
+    if rest:
+        if not isinstance(data[head], dict):
+            raise InputError(f"{source}: {head!r} is not a table")
+        out[head] = with_value(data[head], rest, value, source)
+    else:
+        out[head] = value
+    return out

@@ -1,5 +1,5 @@
 """Open-loop ride calibration and ``fogwind calibrate ride`` (thesis 3.5), on the twin's
-tension kernel (the chapter-4 dancer coulomb friction, 3.5 gf) unless a test says otherwise."""
+tension kernel (the supply-unit model's dancer coulomb friction) unless a test says otherwise."""
 
 from __future__ import annotations
 
@@ -10,15 +10,14 @@ from fogwind import units
 from fogwind.machine.dancer_motor import ideal_tension_g
 from fogwind.machine.ride_calibration import (THESIS_ACCURACY_G, THESIS_REPEATABILITY_G, RidePlant,
                                               calibrate_ride)
-from fogwind.machine.tension_link import TRAVEL_MAX_M, chapter4_calibration
+from fogwind.tension.unit_model import load_unit_model
 
 import numpy as np
 
 
 def friction_g() -> float:
     """The kernel's dancer coulomb friction as a tension band width [g] (force / 2 each way)."""
-    plant, _ = chapter4_calibration()
-    return units.n_to_gf(plant.coulomb_friction_N)
+    return units.n_to_gf(load_unit_model().plant.coulomb_friction_N)
 
 
 def with_ride_calibration(params, **update):
@@ -55,7 +54,7 @@ def test_ramped_approach_ends_at_the_band_edge_whatever_came_before(params, comm
     for c in commands:
         true, _ = su.trial(c)
         assert true - ideal_tension_g(cal, c) == pytest.approx(friction_g() / 2, abs=0.03)
-    assert su.dancer_extent_m < TRAVEL_MAX_M - 1e-3      # never leaning on an end stop
+    assert su.dancer_extent_m < load_unit_model().plant.travel_max - 1e-3      # never leaning on an end stop
 
 
 def test_step_approach_lands_anywhere_in_the_band(params):

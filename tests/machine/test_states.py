@@ -8,7 +8,9 @@ import pytest
 
 from fogwind import units
 from fogwind.machine.refusals import Refusal, TensionStateError
-from fogwind.machine.tension_link import PROBE_POSITION_M
+from fogwind.tension.unit_model import load_unit_model
+
+PROBE_POSITION_M = load_unit_model().plant.probe_position
 from fogwind.machine.tension_states import ALLOWED, TensionState, check_transition, parse_state
 
 S = TensionState

@@ -67,7 +67,9 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     # (the coil radius: on layer 1 the hub of the program's spool, the small coil's 47.5 mm
     # mandrel, x shaft rate / supply-spool radius 0.81 in, on average over the layer); a
     # braked (riding or OFF) spool stands still
-    from fogwind.machine.tension_link import SUPPLY_RADIUS_M
+    from fogwind.tension.unit_model import load_unit_model
+
+    SUPPLY_RADIUS_M = load_unit_model().plant.r_s
 
     assert "spool radius=47.5 mm flange=3 mm width=1.37 mm" in Path(small).read_text().splitlines()
     assert np.isfinite(sig["spool_a_rads"]).all() and np.isfinite(sig["spool_b_rads"]).all()

@@ -50,9 +50,22 @@ class AnalysisOptions:
 
     @staticmethod
     def with_calibration_lines(**kw) -> "AnalysisOptions":
-        from fogwind.analysis.sensors import spectral_lines
+        """Options that label peaks with the machine's known lines (:func:`machine_lines`)."""
+        return AnalysisOptions(lines=tuple(machine_lines()), **kw)
 
-        return AnalysisOptions(lines=tuple(spectral_lines()), **kw)
+
+MAINS_HZ = 60.0  # the thesis's lab: 60 Hz mains, next to the 59.62 Hz shaft line
+
+
+def machine_lines() -> list[SpectralLine]:
+    """The spectral lines of the machine the twin copies: the supply-unit model's two
+    load-cell lines (thesis 4.3.1) and the mains."""
+    from fogwind.tension.unit_model import load_unit_model
+
+    lc = load_unit_model().disturbances.load_cell
+    return [SpectralLine(lc.freq_17_hz, "positioning-system vibration (thesis 4.3.1)"),
+            SpectralLine(lc.freq_59_hz, "main-shaft resonance (thesis 4.3.1)"),
+            SpectralLine(MAINS_HZ, "mains 60 Hz")]
 
 
 @dataclass

@@ -1,16 +1,22 @@
 """``fogwind reproduce section4.3``: the thesis's experiments (section 4.3) on the twin.
 
-Each case is run (:mod:`fogwind.analysis.experiments43`) and its record analysed like
-any record (:func:`fogwind.analysis.analyze.analyze`): raw std at 500 Hz, std of the
-50 ms averages, spectral peaks, excursions and events. The table compares every figure
-the thesis gives (target: within +-25 %), the lines at 17.03 Hz and 59.62 Hz (within
-0.05 Hz) and the thesis's conclusions.
+Each case (:mod:`fogwind.analysis.experiments43`) runs on the one supply-unit model in its
+machine profile, and its record is analysed like any record
+(:func:`fogwind.analysis.analyze.analyze`): raw std at 500 Hz, std of the 50 ms averages,
+spectral peaks, excursions and events. Every figure the thesis gives is run on the shipped
+noise seed, the fit's seeds and the hold-out seeds and labelled input / fitted / predicted
+(:mod:`fogwind.tension.validation`); a thesis conclusion counts as reproduced where it
+holds on enough hold-out seeds. The report has the table and each case's plots.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from fogwind.analysis.averaging import block_means
+from fogwind.analysis.experiments43 import BLOCK_S, CASES, DAQ_RATE_HZ, WIND_CASES, CaseRecord, run_case
+from fogwind.tension.validation import ConclusionCheck, FigureCheck, load_fit_record, seed_sets
 
 #: The thesis's figures, section 4.3: (raw std at 500 Hz, std of the 50 ms averages) in g;
 #: None where the thesis gives no number.
@@ -26,135 +32,165 @@ TABLE_CASES = tuple(THESIS)
 THESIS_LINES_HZ = (17.03, 59.62)
 TOLERANCE = 0.25
 PEAK_TOLERANCE_HZ = 0.05
+#: the thesis's conclusions: id -> (text, (case a, measure), (case b, measure)): a below b
+CONCLUSIONS: dict[str, tuple[str, tuple[str, int], tuple[str, int]]] = {
+    "ff_lowers_raw_constant": ("feedforward lowers the raw std at constant speed (thesis 1.24 vs 1.53 g)",
+                               ("ff_constant", 0), ("pid_constant", 0)),
+    "ff_raises_avg_constant": ("feedforward raises the averaged std at constant speed (thesis 0.45 vs 0.37 g)",
+                               ("pid_constant", 1), ("ff_constant", 1)),
+    "ff_beats_pid_raw_slowzone": ("in the slow zone feedforward beats PID on the raw std",
+                                  ("ff_slowzone", 0), ("pid_slowzone", 0)),
+    "ff_beats_pid_avg_slowzone": ("in the slow zone feedforward beats PID on the averaged std",
+                                  ("ff_slowzone", 1), ("pid_slowzone", 1)),
+    "slowzone_raises_pid_avg": ("the slow zone raises PID's averaged std (thesis 0.49 vs 0.37 g)",
+                                ("pid_constant", 1), ("pid_slowzone", 1)),
+}
 
 
-#: a conclusion "a < b" holds only if a is below b by more than this fraction of b
-#: (differences of a percent are within what another noise seed changes)
-MARGIN = 0.03
+def record_figures(rec: CaseRecord) -> tuple[float, float]:
+    """(raw std, std of the 50 ms block means) of a case's load-cell record [g]."""
+    m = int(round(BLOCK_S * DAQ_RATE_HZ))
+    return float(rec.tension_g.std()), float(block_means(rec.tension_g, m).std())
 
 
-def _less(a: float, b: float) -> bool:
-    return a < b * (1.0 - MARGIN)
+def case_figures(seed_offset: int = 0, values: dict[str, float] | None = None,
+                 cases=TABLE_CASES) -> dict[str, tuple[float, float]]:
+    """(raw, avg) std [g] of each case for one noise realisation (``values``: model keys set)."""
+    return {name: record_figures(run_case(name, seed_offset=seed_offset, values=values)) for name in cases}
 
 
-def conclusions(fig: dict[str, tuple[float, float]]) -> list[dict]:
-    """The thesis's conclusions on (raw, avg) std per winding case, each with ``holds``."""
-    pc, ps, fc, fs = (fig[k] for k in ("pid_constant", "pid_slowzone", "ff_constant", "ff_slowzone"))
-    items = [
-        ("feedforward lowers the raw std at constant speed (thesis 1.24 vs 1.53 g)", fc[0], pc[0]),
-        ("feedforward raises the averaged std at constant speed (thesis 0.45 vs 0.37 g)", pc[1], fc[1]),
-        ("in the slow zone feedforward beats PID on the raw std", fs[0], ps[0]),
-        ("in the slow zone feedforward beats PID on the averaged std", fs[1], ps[1]),
-        ("the slow zone raises PID's averaged std (thesis 0.49 vs 0.37 g)", pc[1], ps[1]),
-    ]
-    return [{"text": f"{text}: {a:.3f} < {b:.3f} g", "holds": _less(a, b)} for text, a, b in items]
-
-
-def _within(value: float, target: float | None) -> bool | None:
-    return None if target is None else abs(value / target - 1.0) <= TOLERANCE
+def conclusions_hold(fig: dict[str, tuple[float, float]]) -> dict[str, bool]:
+    return {key: fig[a][i] < fig[b][j] for key, (_, (a, i), (b, j)) in CONCLUSIONS.items()}
 
 
 @dataclass
 class Section43Result:
     cases: list[dict]
     checks: list[dict]
-    conclusions: list[dict]
+    figures_checked: list[FigureCheck]
+    conclusions: list[ConclusionCheck]
     report: Path | None = None
     extra_cases: list[dict] = field(default_factory=list)
-    fiber_speed_response: list[dict] = field(default_factory=list)
-    mechanism_a: dict | None = None  # what the stiff-fiber mechanism asks of the machine
 
     @property
     def ok(self) -> bool:
-        figs = all(c[k] is not False for c in self.cases for k in ("raw_within_25pct", "avg_within_25pct"))
-        return figs and all(c["holds"] for c in self.conclusions + self.checks)
+        figs = all(f.to_json()["within_tolerance"] is not False for f in self.figures_checked)
+        return figs and all(c["holds"] for c in self.checks) and all(c.reproduced for c in self.conclusions)
 
     def to_json(self) -> dict:
+        fit, hold = seed_sets(load_fit_record())
         return {"cases": self.cases, "extra_cases": self.extra_cases, "checks": self.checks,
-                "conclusions": self.conclusions, "all_hold": self.ok,
-                "fiber_speed_response": self.fiber_speed_response, "mechanism_a": self.mechanism_a,
+                "figures": [f.to_json() for f in self.figures_checked],
+                "conclusions": [c.to_json() for c in self.conclusions], "all_hold": self.ok,
+                "fit_seeds": fit, "holdout_seeds": hold,
                 "report_html": None if self.report is None else str(self.report)}
 
     def render_text(self) -> str:
         def f(v):
             return "   -  " if v is None else f"{v:6.3f}"
 
-        lines = ["section 4.3 on the twin (std in g; thesis vs fogwind; target +-25 %)",
+        lines = ["section 4.3 on the twin (std in g; thesis vs fogwind on the shipped seed; target +-25 %)",
                  f"{'case':15s} {'thesis raw':>10s} {'raw':>7s} {'thesis avg':>10s} {'avg':>7s}"]
         for c in self.cases:
             lines.append(f"{c['name']:15s} {f(c['thesis_raw_std_g']):>10s} {f(c['raw_std_g']):>7s} "
                          f"{f(c['thesis_avg_std_g']):>10s} {f(c['avg_std_g']):>7s}")
-        for c in self.checks + self.conclusions:
+        for fc in self.figures_checked:
+            j = fc.to_json()
+            lines.append(f"{fc.id}: thesis {fc.thesis:g}, hold-out mean {j['holdout_mean']:.3f} "
+                         f"({j['holdout_within_tolerance']}/{j['holdout_n']} seeds within 25 %; {fc.kind})")
+        for c in self.checks:
             lines.append(f"[{'ok' if c['holds'] else 'FAIL'}] {c['text']}")
+        for c in self.conclusions:
+            j = c.to_json()
+            lines.append(f"{'reproduced' if c.reproduced else 'NOT reproduced'} ({j['holds_holdout_seeds']}/"
+                         f"{j['holdout_n']} hold-out seeds, {c.kind}): {c.text}")
         if self.report:
             lines.append(f"report: {self.report}")
         return "\n".join(lines)
 
 
-def _analyse(rec, cal):
+def _analyse(rec: CaseRecord):
     from fogwind.analysis.analyze import AnalysisOptions, analyze
     from fogwind.analysis.records import ArrayRecord
 
-    ar = ArrayRecord(rec.t_s, {"tension_g": rec.tension_g}, sample_rate_hz=cal.daq.sample_rate_hz,
+    ar = ArrayRecord(rec.t_s, {"tension_g": rec.tension_g}, sample_rate_hz=DAQ_RATE_HZ,
                      source=f"twin:{rec.name}", set_point_g=rec.set_point_g, aux={"shaft_deg": rec.shaft_deg},
-                     parameters={"jog_zone_deg": [cal.experiment.jog_start_deg,
-                                                  cal.experiment.jog_start_deg + cal.experiment.jog_zone_deg]})
-    return analyze(ar, AnalysisOptions.with_calibration_lines(block_s=cal.daq.block_s))
+                     parameters={"jog_zone_deg": list(rec.jog_zone_deg)})
+    return analyze(ar, AnalysisOptions.with_calibration_lines(block_s=BLOCK_S))
 
 
-def reproduce_section43(out: Path, *, cal=None, write_report: bool = True) -> Section43Result:
-    """Run every case, compare with the thesis, write ``out/report.html`` (and ``.json``)."""
+def _seed_rows(seeds, advance) -> list[dict[str, tuple[float, float]]]:
+    rows = []
+    for s in seeds:
+        rows.append(case_figures(s, cases=tuple(c for c in TABLE_CASES if c in WIND_CASES or THESIS[c][0])))
+        advance()
+    return rows
+
+
+def reproduce_section43(out: Path, *, write_report: bool = True) -> Section43Result:
+    """Run every case on every seed, compare with the thesis, write ``out/report.html`` (and ``.json``)."""
     from rich.console import Console
     from rich.progress import Progress
 
-    from fogwind.analysis.experiments43 import CASES, run_case
-    from fogwind.analysis.sensors import load_calibration
-
-    cal = cal or load_calibration()
+    rec_fit = load_fit_record()
+    fit, hold = seed_sets(rec_fit)
     analyses = {}
     with Progress(console=Console(stderr=True), transient=True) as bar:
-        task = bar.add_task("section 4.3 cases", total=len(CASES))
+        task = bar.add_task("section 4.3 cases x noise seeds", total=len(CASES) + len(fit) + len(hold))
         for name in CASES:
-            analyses[name] = (_analyse(run_case(name, cal), cal), name)
+            analyses[name] = _analyse(run_case(name))
             bar.advance(task)
+        fit_rows = _seed_rows(fit, lambda: bar.advance(task))
+        hold_rows = _seed_rows(hold, lambda: bar.advance(task))
     rows, extra = [], []
-    figs = {}
-    for name, (a, _) in analyses.items():
+    shipped = {}
+    for name, a in analyses.items():
         ch = a.channels[0]
         raw, avg = ch.raw["std_g"], ch.averaged["std_g"]
-        figs[name] = (raw, avg)
+        shipped[name] = (raw, avg)
         t_raw, t_avg = THESIS.get(name, (None, None))
         row = {"name": name, "thesis_raw_std_g": t_raw, "raw_std_g": raw, "thesis_avg_std_g": t_avg,
-               "avg_std_g": avg, "raw_within_25pct": _within(raw, t_raw), "avg_within_25pct": _within(avg, t_avg),
-               "peaks_hz": [p["freq_hz"] for p in (ch.hires or {}).get("peaks", [])],
+               "avg_std_g": avg, "peaks_hz": [p["freq_hz"] for p in (ch.hires or {}).get("peaks", [])],
                "excursions_raw": ch.excursions_raw["count"]}
         (rows if name in THESIS else extra).append(row)
+    figs = []
+    for name, targets in THESIS.items():
+        for i, (measure, target) in enumerate(zip(("raw", "avg"), targets)):
+            if target is None:
+                continue
+            fid = f"section4.3.{name}.{measure}"
+            figs.append(FigureCheck(fid, target, shipped[name][i], [r[name][i] for r in fit_rows],
+                                    [r[name][i] for r in hold_rows], rec_fit.kind(fid)))
     checks = []
-    rest = analyses["noise_rest"][0].channels[0]
+    rest = analyses["noise_rest"].channels[0]
     for f0 in THESIS_LINES_HZ:
         found = [p["freq_hz"] for p in rest.hires["peaks"] if abs(p["freq_hz"] - f0) <= PEAK_TOLERANCE_HZ] if rest.hires else []
-        checks.append({"text": f"noise at rest: a spectral peak at {f0} Hz within {PEAK_TOLERANCE_HZ} Hz "
+        checks.append({"id": "section4.3.lines", "kind": rec_fit.kind("section4.3.lines"),
+                       "text": f"noise at rest: a spectral peak at {f0} Hz within {PEAK_TOLERANCE_HZ} Hz "
                                f"(found {', '.join(f'{v:.3f}' for v in found) or 'none'})", "holds": bool(found)})
-    jog = analyses["noise_jog"][0].channels[0]
-    n_jogs = len(analyses["noise_jog"][0].channels[0].events)
-    checks.append({"text": f"noise with jog: the jogs break the +-1 g lines ({jog.excursions_raw['count']} "
-                           f"excursions, {n_jogs} bursts found)", "holds": jog.excursions_raw["count"] >= 2})
-    spin = analyses["noise_spinning"][0].channels[0]
-    checks.append({"text": "noise spinning: no excursion beyond +-1 g without the jog",
+    jog = analyses["noise_jog"].channels[0]
+    checks.append({"id": "section4.3.jog_breaks_1g", "kind": rec_fit.kind("section4.3.jog_breaks_1g"),
+                   "text": f"noise with jog: the jogs break the +-1 g lines ({jog.excursions_raw['count']} "
+                           f"excursions, {len(jog.events)} bursts found)", "holds": jog.excursions_raw["count"] >= 2})
+    spin = analyses["noise_spinning"].channels[0]
+    checks.append({"id": "section4.3.jog_breaks_1g", "kind": rec_fit.kind("section4.3.jog_breaks_1g"),
+                   "text": "noise spinning: no excursion beyond +-1 g without the jog",
                    "holds": spin.excursions_raw["count"] == 0})
-    from fogwind.analysis.fiber_response import fiber_speed_response
-
-    from fogwind.analysis.mechanism_a import plausibility
-
-    result = Section43Result(rows, checks, conclusions(figs), extra_cases=extra,
-                             fiber_speed_response=fiber_speed_response(cal=cal),
-                             mechanism_a=plausibility(cal) if cal.shaft_mode is not None else None)
+    concl = []
+    held = conclusions_hold(shipped)
+    fit_held = [conclusions_hold(r) for r in fit_rows]
+    hold_held = [conclusions_hold(r) for r in hold_rows]
+    for key, (text, _, _) in CONCLUSIONS.items():
+        cid = f"section4.3.conclusion.{key}"
+        concl.append(ConclusionCheck(cid, text, rec_fit.kind(cid), held[key], [h[key] for h in fit_held],
+                                     [h[key] for h in hold_held], rec_fit.holdout_needed))
+    result = Section43Result(rows, checks, figs, concl, extra_cases=extra)
     if write_report:
-        result.report = _write_report(out, analyses, result, cal)
+        result.report = _write_report(out, analyses, result)
     return result
 
 
-def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
+def _write_report(out: Path, analyses, result: Section43Result) -> Path:
     import html
 
     from fogwind.analysis import figures as F
@@ -166,23 +202,11 @@ def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
              "td,th{border:1px solid #ccc;padding:2px 6px}.bad{color:#b00}</style></head><body>",
              "<h1>Thesis section 4.3 on the twin</h1>",
              "<p>Each experiment of the thesis (500 Hz for 10 s, 50 ms averages, 90 dps, slow zone 60 dps, 6 g) "
-             "run on the twin with the calibration <code>src/fogwind/analysis/sensors.toml</code>. "
+             "run on the twin: the supply-unit model <code>tension/models/thesis.toml</code> in its machine "
+             "profile, the same model and gains as the chapter-4 reproduction and <code>fogwind wind</code>. "
              "Thesis figures beside fogwind's; target within ±25 %.</p>",
              "<pre>" + html.escape(result.render_text()) + "</pre>"]
-    parts.append("<h2>What the supply unit can follow</h2><p>Tension amplitude per fiber-speed amplitude "
-                 "(a disturbance of the product fiber's speed), PID alone and with the ideal feedforward (the exact "
-                 "fiber acceleration); coulomb friction off, no noise. <code>fogwind.analysis.fiber_response</code>.</p>"
-                 "<table><tr><th>Hz</th><th>PID g per mm/s</th><th>ideal FF g per mm/s</th><th>FF / PID</th>"
-                 "<th>fiber speed for 1 g, mm/s</th></tr>"
-                 + "".join(f"<tr><td>{r['freq_hz']:g}</td><td>{r['pid_g_per_mmps']:.4f}</td><td>{r['ff_g_per_mmps']:.4f}"
-                           f"</td><td>{r['ff_over_pid']:.2f}</td><td>{r['speed_for_1g_mmps']:.0f}</td></tr>"
-                           for r in result.fiber_speed_response) + "</table>")
-    if result.mechanism_a:
-        parts.append("<h2>Mechanism A: what the stiff fiber path asks of the machine</h2><p>Constant speed, 90 dps; "
-                     "line = 50-70 Hz content; <code>fogwind.analysis.mechanism_a</code>.</p><table>"
-                     + "".join(f"<tr><td>{html.escape(k)}</td><td>{v:.4g}</td></tr>" for k, v in result.mechanism_a.items())
-                     + "</table>")
-    for name, (a, _) in analyses.items():
+    for name, a in analyses.items():
         ch = a.channels[0]
         t_raw, t_avg = THESIS.get(name, (None, None))
         parts.append(f"<h2>{html.escape(name)}</h2>")
@@ -194,3 +218,4 @@ def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
     page.write_text("\n".join(parts), encoding="utf-8")
     (out / "report.json").write_text(to_json_text(result.to_json()), encoding="utf-8")
     return page
+

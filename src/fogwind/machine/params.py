@@ -95,12 +95,14 @@ class UnitCalibration(StrictModel):
 
     load_cell_offset_g: float
     load_cell_tempco_g_per_K: float
-    loop1_kp: float = Field(ge=0)
-    loop1_ki: float = Field(ge=0)
-    loop1_kd: float = Field(ge=0)
-    loop2_kp: float = Field(ge=0)
-    loop2_ki: float = Field(ge=0)
-    loop2_kd: float = Field(ge=0)
+    # the unit's own loop gains over the unit model's (thesis: each unit keeps its tuned
+    # gains on its own control channel); None: the model's
+    loop1_kp: float | None = Field(None, ge=0)
+    loop1_ki: float | None = Field(None, ge=0)
+    loop1_kd: float | None = Field(None, ge=0)
+    loop2_kp: float | None = Field(None, ge=0)
+    loop2_ki: float | None = Field(None, ge=0)
+    loop2_kd: float | None = Field(None, ge=0)
     off_dancer_bias_g: float = Field(gt=0)
     passive_tension_g: float = Field(gt=0)
     ride_spring_tension_g: float = Field(gt=0)
@@ -108,7 +110,9 @@ class UnitCalibration(StrictModel):
     dancer_motor_cogging_g: float = Field(ge=0)
 
     def gains(self) -> dict[str, float]:
-        return {k: getattr(self, k) for k in ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")}
+        """The unit's own gains (only those it sets; the rest are the unit model's)."""
+        keys = ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")
+        return {k: getattr(self, k) for k in keys if getattr(self, k) is not None}
 
     def load_cell_offset_at(self, temp_c: float, ref_c: float) -> float:
         """Offset of this unit's load cell at ``temp_c`` [g] (what its compensation removes)."""
@@ -122,8 +126,7 @@ class TensionParams(StrictModel):
     set_tension_max_g: float = Field(gt=0)
     min_tension_g: float = Field(gt=0)
     max_tension_g: float = Field(gt=0)
-    pulley_drag_margin_g: float = Field(1.5, ge=0)  # spool side kept this far above min_tension_g (wind_limits.py)
-    max_fiber_accel_mm_s2: float = Field(130.0, gt=0)  # fiber acceleration the loops hold (wind_limits.py)
+    spool_side_margin_g: float = Field(1.5, ge=0)  # spool side kept this far above min_tension_g (wind_limits.py)
     settle_s: float = Field(gt=0)
     time_constant_s: float = Field(gt=0)
     control_period_s: float = Field(gt=0)

@@ -6,7 +6,7 @@ for the wanted tension. The thesis's figures: repeatability +-0.1 g (trials at o
 point), accuracy +-0.4 g over set points 1 g apart.
 
 The trials run on the twin's own tension physics (:class:`RidePlant`: the compiled
-kernel by default, with the chapter-4 dancer coulomb friction of 3.5 gf), from the
+kernel on the supply-unit model by default, with its dancer coulomb friction), from the
 RIDE_PREP state the machine calibrates in. Every trial applies its command by the
 approach of :mod:`~fogwind.machine.ride_approach` (the same one RIDE_ACTIVE uses), so
 the braked dancer ends at the same edge of its stick band each time and the fitted
@@ -27,6 +27,8 @@ import numpy as np
 
 from fogwind import units
 from fogwind.machine.params import MachineParams
+from fogwind.tension.machine_disturbances import LoadCellDisturbance
+from fogwind.tension.unit_model import SupplyUnitModel, load_unit_model
 
 THESIS_REPEATABILITY_G = 0.1
 THESIS_ACCURACY_G = 0.4
@@ -132,7 +134,7 @@ class RidePlant:
     """
 
     def __init__(self, params: MachineParams, unit: str, channel: str, rng: np.random.Generator,
-                 plant: str = "kernel"):
+                 plant: str = "kernel", unit_model: SupplyUnitModel | None = None):
         from fogwind.machine.tension_link import make_tension_model, state_phases
         from fogwind.machine.tension_states import TensionState
 
@@ -146,22 +148,29 @@ class RidePlant:
         self.comp_error_g = (self.cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
                              - self.channel_cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c))
         t = params.tension
-        self.model = make_tension_model(t, units.gf_to_n(self.cal.ride_spring_tension_g), kind=plant,
+        um = unit_model if unit_model is not None else load_unit_model()
+        self.plant = um.plant
+        self.model = make_tension_model(um, t, units.gf_to_n(self.cal.ride_spring_tension_g), kind=plant,
                                         seed=int(rng.integers(1 << 31)))
         self.model.configure(self.channel_cal.gains(), units.gf_to_n(self.comp_error_g))
+        # the stationary load cell reads its rest noise (the shaft does not turn)
+        self.load_cell = LoadCellDisturbance(um.disturbances, t.control_period_s, seed_offset=int(rng.integers(1 << 16)))
         self.elapsed_s = 0.0
         self.dancer_extent_m = 0.0   # largest |dancer position| in the trials [m] (off the end stops)
         self.settings = None
-        self.run(state_phases(TensionState.RIDE, self.channel_cal, t))
+        self.run(state_phases(TensionState.RIDE, self.channel_cal, t, self.plant))
         # RIDE_PREP at prep_tension_g fixes the braked loop length with the dancer
         # horizontal there: the trials' dancer travel is centred on the swept range
-        self.run(state_phases(TensionState.RIDE_PREP, self.channel_cal, t, ride_command_g=self.rc.prep_tension_g))
+        self.run(state_phases(TensionState.RIDE_PREP, self.channel_cal, t, self.plant,
+                              ride_command_g=self.rc.prep_tension_g))
         self.dancer_extent_m = 0.0
 
     def _hold(self, settings, seconds: float, decimation: int = 1):
         n = int(round(seconds / self.model.dt))
         self.elapsed_s += n * self.model.dt
-        blk = self.model.advance(settings, np.zeros(n), decimation)
+        zero = np.zeros(n)
+        blk = self.model.advance(settings, zero, decimation, disturbance=self.load_cell.samples(zero, zero, spinning=False,
+                                                                                              fiber=False, jogging=False))
         if blk.dancer_trace_m.shape[0]:
             self.dancer_extent_m = max(self.dancer_extent_m, float(np.abs(blk.dancer_trace_m).max()))
         return blk
@@ -188,7 +197,7 @@ class RidePlant:
         self._hold(self.settings, self.rc.settle_s)
         blk = self._hold(self.settings, self.rc.average_s, decimation=2)   # 500 Hz, as the DAQ
         true = units.n_to_gf(blk.trace_N)
-        reading = true + self.comp_error_g + self.rng.normal(0.0, LOAD_CELL_NOISE_G, true.shape[0])
+        reading = units.n_to_gf(blk.meas_trace_N)   # compensated through the channel, with its noise
         return float(np.mean(true)), float(np.mean(reading))
 
 
@@ -203,7 +212,8 @@ def fit_line(commands, tensions_g) -> RideFit:
 
 def calibrate_ride(params: MachineParams, unit: str, channel: str | None = None, *,
                    seed: int | None = None, with_residuals: bool = True,
-                   plant: str = "kernel", approach: str | None = None) -> RideCalibrationReport:
+                   plant: str = "kernel", approach: str | None = None,
+                   unit_model: SupplyUnitModel | None = None) -> RideCalibrationReport:
     """Run the open-loop ride calibration of ``unit`` wired to ``channel`` (default: its own).
 
     Sweep ``[ride_calibration] commands`` and fit the load cell; then ``trials`` trials
@@ -219,7 +229,7 @@ def calibrate_ride(params: MachineParams, unit: str, channel: str | None = None,
             update={"approach": approach})})
     rc = params.ride_calibration
     rng = np.random.default_rng(rc.seed if seed is None else seed)
-    su = RidePlant(params, unit, channel, rng, plant)
+    su = RidePlant(params, unit, channel, rng, plant, unit_model)
     readings = [su.trial(c)[1] for c in rc.commands]
     fit = fit_line(rc.commands, readings)
     repeat = [su.trial(fit.command_for(rc.repeat_set_point_g)) for _ in range(rc.trials)]

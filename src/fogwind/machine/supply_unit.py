@@ -15,9 +15,11 @@ import numpy as np
 from fogwind import units
 from fogwind.machine.params import MachineParams, UnitCalibration
 from fogwind.machine.ride import compensation_eq5, guide_wheel_load_g
-from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G, RideFit
+from fogwind.machine.ride_calibration import RideFit
 from fogwind.machine.tension_link import Phase, UnitSettings, make_tension_model, state_phases
 from fogwind.machine.tension_states import TensionState, check_transition
+from fogwind.tension.machine_disturbances import LoadCellDisturbance
+from fogwind.tension.unit_model import SupplyUnitModel
 
 LOAD_CELL_FAULTS = ("stuck", "nan", "saturation")
 
@@ -37,9 +39,11 @@ class SupplyUnit:
         Ride clamp (1, 2) holding it.
     """
 
-    def __init__(self, name: str, params: MachineParams, rng: np.random.Generator, model: str = "kernel"):
+    def __init__(self, name: str, params: MachineParams, rng: np.random.Generator, unit_model: SupplyUnitModel,
+                 model: str = "kernel", seed_offset: int = 0):
         self.name = name
         self.params = params
+        self.unit_model = unit_model
         self.cal: UnitCalibration = params.units[name]
         self.rng = rng
         self.state = TensionState.OFF
@@ -49,7 +53,12 @@ class SupplyUnit:
         self.gain_overrides: dict[str, float] = {}
         self.ride_fit: RideFit | None = None
         off_bias_t = units.gf_to_n(self.cal.off_dancer_bias_g) / 2.0
-        self.model = make_tension_model(params.tension, off_bias_t, kind=model, seed=int(rng.integers(1 << 31)))
+        self.model = make_tension_model(unit_model, params.tension, off_bias_t, kind=model,
+                                        seed=int(rng.integers(1 << 31)))
+        # the load cell's reading: the machine's measured disturbances (the twin says which
+        # act); its jog angle is the twin's jog zone start, theta = 0
+        self.disturbance = LoadCellDisturbance(unit_model.disturbances, params.tension.control_period_s,
+                                               jog_start_deg=0.0, seed_offset=seed_offset)
         self.settings = UnitSettings()
         self.settings = self.phases(TensionState.OFF, self.cal)[-1].settings
         self.coupled = False
@@ -66,7 +75,8 @@ class SupplyUnit:
             ride_g = self.ride_tension_g         # braked dancer's travel is centred on it
         if state == TensionState.RIDE_ACTIVE:
             ride_g = self.open_loop_tension_g(channel_cal)
-        return state_phases(state, channel_cal, self.params.tension, set_tension_g=self.set_tension_g,
+        return state_phases(state, channel_cal, self.params.tension, self.unit_model.plant,
+                            set_tension_g=self.set_tension_g,
                             ride_command_g=ride_g, feedforward=self.feedforward,
                             held_bias_N=self.settings.dancer_bias_N, ride_approach=self.params.ride_calibration)
 
@@ -97,18 +107,16 @@ class SupplyUnit:
         return ideal_tension_g(self.cal, cmd)
 
     # --- load cell ---------------------------------------------------------------------
-    def measured_g(self, true_g: np.ndarray, channel_cal: UnitCalibration, theta: np.ndarray | None = None,
+    def measured_g(self, reading_g: np.ndarray, theta: np.ndarray | None = None,
                    w_dps: np.ndarray | None = None) -> np.ndarray:
-        """Load-cell tension as the controller on ``channel_cal``'s channel reads it [g].
+        """Load-cell tension as the controller on its channel reads it [g].
 
-        Raw reading = true tension + this unit's thermal offset (+ guide-wheel load when
-        rotating) + noise; the channel subtracts ITS compensation (and eq. 5 in ride).
+        ``reading_g``: the tension model's compensated reading (true tension + this unit's
+        thermal offset - the channel's compensation + the load cell's disturbances, what
+        loop 2 sees). Rotating with the shaft, the guide-wheel load is added and the
+        channel's eq.-5 compensation subtracted; then any injected load-cell fault.
         """
-        w = self.params.wiring
-        n = true_g.shape[0]
-        raw = true_g + self.cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
-        raw = raw + self.rng.normal(0.0, LOAD_CELL_NOISE_G, n)
-        meas = raw - channel_cal.load_cell_offset_at(w.ambient_temp_c, w.reference_temp_c)
+        meas = np.asarray(reading_g, dtype=float)
         if theta is not None and w_dps is not None:
             rp = self.params.ride_load_cell
             meas = meas + guide_wheel_load_g(theta, w_dps, rp) - compensation_eq5(theta, w_dps, rp)
@@ -131,7 +139,7 @@ class SupplyUnit:
             "clamp": self.clamp, "set_tension_g": self.set_tension_g, "ride_tension_g": self.ride_tension_g,
             "feedforward": self.feedforward, "gain_overrides": dict(self.gain_overrides),
             "ride_fit": None if self.ride_fit is None else self.ride_fit.to_json(),
-            "model": self.model.snapshot(),
+            "model": self.model.snapshot(), "disturbance": self.disturbance.snapshot(),
         }
 
     def restore(self, snap: dict) -> None:
@@ -144,4 +152,6 @@ class SupplyUnit:
         rf = snap["ride_fit"]
         self.ride_fit = None if rf is None else RideFit(rf["gain_g_per_cmd"], rf["offset_g"], rf["rms_g"])
         self.model.restore(snap["model"])
+        if "disturbance" in snap:
+            self.disturbance.restore(snap["disturbance"])
         self.load_cell_fault = None

@@ -28,20 +28,13 @@ from numba import njit
 
 from fogwind import units
 from fogwind.machine.params import TensionParams, UnitCalibration
-from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G
 from fogwind.machine.tension_states import TensionState
+from fogwind.tension.plant import PlantParams
+from fogwind.tension.unit_model import SupplyUnitModel
 
 S = TensionState
 
-# Dancer geometry of the twin (positions down-positive, 0 = horizontal) used by the
-# equilibrium model; the kernel carries its own (tension/data/supply_unit.toml).
-PROBE_POSITION_M = -6e-3
-TRAVEL_MIN_M = -8e-3
-TRAVEL_MAX_M = 8e-3
-PROBE_PRELOAD_N = units.gf_to_n(20.0)
-PROBE_STIFFNESS_N_M = 50.0
-FIBER_STIFFNESS_N_M = 12.57
-SUPPLY_RADIUS_M = units.in_to_m(0.81)
+#: compression of the spring probe a probe pull leaves the dancer resting with [N]
 RIDE_PROBE_MARGIN_N = units.gf_to_n(2.0)
 #: ``dancer_set_m`` marker: ramp the loop-1 set point from where the dancer is to 0
 #: over the phase (the servo lowers the dancer; no step for loop 1 to kick the spool)
@@ -79,12 +72,13 @@ class Phase:
     ramp: bool = False
 
 
-def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams,
+def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams, plant: PlantParams,
                  *, set_tension_g: float | None = None, ride_command_g: float | None = None,
                  feedforward: bool = False, held_bias_N: float = 0.0, ride_approach=None) -> list[Phase]:
     """Kernel settings that realise ``state`` with the calibration ``cal`` of a channel.
 
-    ``cal`` is the calibration of the CONTROL CHANNEL the unit is wired to (its own on a
+    ``plant``: the unit model's plant (supply radius, spring probe). ``cal`` is the
+    calibration of the CONTROL CHANNEL the unit is wired to (its own on a
     correct wiring; the other unit's when wired wrongly). ``ride_command_g`` is the
     calibrated open-loop dancer tension command of RIDE_ACTIVE (default: the ride set
     tension). ``held_bias_N`` is the dancer bias in force before the change: OFF keeps
@@ -100,11 +94,11 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
     if state == S.OFF:
         return [Phase(UnitSettings(brake=True, dancer_bias_N=max(off_bias, held_bias_N)), None)]
     if state == S.PASSIVE:
-        passive = _probe_pull(g(cal.passive_tension_g), off_bias)
+        passive = _probe_pull(g(cal.passive_tension_g), off_bias, plant)
         return [Phase(passive, settle, ramp=True), Phase(passive, None)]
     if state == S.ACTIVE:
         t_set = g(set_tension_g if set_tension_g is not None else tension.set_tension_g)
-        lower = _balanced_lowering(t_set)
+        lower = _balanced_lowering(t_set, plant)
         # the spool keeps the holding torque as a bias, so loop 1 starts from the right
         # command instead of winding its integrator up (segment 1 would go slack)
         loops = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
@@ -112,10 +106,10 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
         ramp = replace(loops, dancer_set_m=SERVO_RAMP)
         return [Phase(lower, settle, ramp=True), Phase(ramp, settle), Phase(loops, None)]
     if state == S.RIDE:
-        up = _probe_pull(g(cal.ride_spring_tension_g), off_bias)
+        up = _probe_pull(g(cal.ride_spring_tension_g), off_bias, plant)
         return [Phase(up, settle, ramp=True), Phase(replace(up, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_PREP:
-        lower = _balanced_lowering(ride_set)
+        lower = _balanced_lowering(ride_set, plant)
         # both loops (as in ACTIVE, at the ride tension) bring the dancer to horizontal;
         # loop 1 alone rings on this plant
         servo = UnitSettings(loop1=True, loop2=True, brake=False, supply_bias_Nm=lower.supply_bias_Nm,
@@ -132,20 +126,20 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
     raise ValueError(state)  # pragma: no cover
 
 
-def _probe_pull(tension_N: float, off_bias_N: float) -> UnitSettings:
+def _probe_pull(tension_N: float, off_bias_N: float, plant: PlantParams) -> UnitSettings:
     """Brake off, loops off: the spool pulls back with ``tension_N``; the dancer motor
     carries what the spring probe does not, so the dancer rests just on the probe
     (``RIDE_PROBE_MARGIN_N`` of probe compression), inside its travel."""
-    bias = max(off_bias_N, 2.0 * tension_N - PROBE_PRELOAD_N - RIDE_PROBE_MARGIN_N)
-    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=bias)
+    bias = max(off_bias_N, 2.0 * tension_N - plant.probe_preload_N - RIDE_PROBE_MARGIN_N)
+    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * plant.r_s, dancer_bias_N=bias)
 
 
-def _balanced_lowering(tension_N: float) -> UnitSettings:
+def _balanced_lowering(tension_N: float, plant: PlantParams) -> UnitSettings:
     """Brake off, loops off: the spool pulls back with ``tension_N`` and the dancer motor
     pushes with twice that, so the dancer leaves the spring probe and comes to rest
     near horizontal at ``tension_N`` (no servo transient: the kernel's loops started
     from the probe ring into the end stops)."""
-    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * SUPPLY_RADIUS_M, dancer_bias_N=2.0 * tension_N)
+    return UnitSettings(brake=False, supply_bias_Nm=-tension_N * plant.r_s, dancer_bias_N=2.0 * tension_N)
 
 
 def expand_phase(phase: Phase, hold: tuple[float, float], dancer_now_m: float) -> list[Phase]:
@@ -182,12 +176,14 @@ class Block:
     dancer_trace_m: np.ndarray   # decimated dancer position
     segment1_min_N: float = float("inf")   # lowest tension of the spool-to-dancer segment
     spool_trace_rads: np.ndarray | None = None   # decimated supply-spool speed (payout positive)
+    meas_trace_N: np.ndarray | None = None   # decimated load-cell reading as loop 2 sees it (compensated)
 
 
 class TensionModel(Protocol):
     """Advances one unit's tension dynamics in blocks."""
 
-    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int) -> Block: ...
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int, *,
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block: ...
 
     def tension_N(self) -> float: ...
 
@@ -209,32 +205,35 @@ class TensionModel(Protocol):
 
 
 @njit(cache=True)
-def _equilibrium_tension(x_d, brake, loop1, loop2, bias_s, bias_d, t_set):
+def _equilibrium_tension(x_d, brake, loop1, loop2, bias_s, bias_d, t_set, g):
     """Static tension [N] at dancer position ``x_d`` for the given settings.
 
-    Brake off, supply servo off: the spool's bias torque sets the tension. Brake on
-    (spool held, loop length fixed): half the dancer force (motor bias, or twice the
-    set tension while loop 2 holds it) plus the spring probe above ``PROBE_POSITION_M``
-    and the fiber itself stretching once the dancer is against its top stop.
+    ``g = (probe position, probe preload, probe stiffness, upper end stop, fiber stiffness,
+    supply radius)`` of the unit model's plant. Brake off, supply servo off: the spool's
+    bias torque sets the tension. Brake on (spool held, loop length fixed): half the
+    dancer force (motor bias, or twice the set tension while loop 2 holds it) plus the
+    spring probe above the probe position and the fiber itself stretching once the
+    dancer is against its top stop.
     """
+    x_probe, f_probe, k_probe, x_min, k_fiber, r_s = g
     if brake < 0.5:
         if loop2 > 0.5:
             return t_set
         if loop1 < 0.5:
-            pull = -bias_s / SUPPLY_RADIUS_M
+            pull = -bias_s / r_s
             return pull if pull > 0.0 else 0.0
     f = 2.0 * t_set if loop2 > 0.5 else bias_d
-    if x_d < PROBE_POSITION_M:
-        f += PROBE_PRELOAD_N + PROBE_STIFFNESS_N_M * (PROBE_POSITION_M - x_d)
+    if x_d < x_probe:
+        f += f_probe + k_probe * (x_probe - x_d)
     t = 0.5 * f
-    if x_d < TRAVEL_MIN_M:  # against the top stop: the fiber itself stretches
-        t += FIBER_STIFFNESS_N_M * 2.0 * (TRAVEL_MIN_M - x_d)
+    if x_d < x_min:  # against the top stop: the fiber itself stretches
+        t += k_fiber * 2.0 * (x_min - x_d)
     return t
 
 
 @njit(cache=True)
 def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s, bias_d, t_set,
-                       x_target, decim, trace, dtrace):
+                       x_target, decim, trace, dtrace, g):
     """Advance ``state = [tension_N, x_d, broken, step]``; returns (min, max, rows).
 
     Rows are recorded at global step multiples of ``decim`` (as the kernel does)."""
@@ -252,7 +251,7 @@ def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s,
             x -= 0.5 * fiber_speed[i] * dt
         else:
             x += (x_target - x) * a
-        teq = 0.0 if broken else _equilibrium_tension(x, brake, loop1, loop2, bias_s, bias_d, t_set)
+        teq = 0.0 if broken else _equilibrium_tension(x, brake, loop1, loop2, bias_s, bias_d, t_set, g)
         t += (teq - t) * a
         if broken:
             t = 0.0
@@ -271,18 +270,26 @@ def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s,
 
 
 class EquilibriumTension:
-    """Quasi-static tension model of one unit (see module docstring).
+    """Quasi-static tension model of one unit (see module docstring), on the geometry and
+    fiber stiffness of the unit model's plant.
 
     State: ``[tension_N, dancer_position_m, fiber_broken, step]``.
     """
 
-    def __init__(self, tension: TensionParams, tension_N: float, dancer_m: float = 0.0):
+    def __init__(self, unit_model: SupplyUnitModel, tension: TensionParams, tension_N: float, dancer_m: float = 0.0):
+        pl = unit_model.plant
+        self.plant = pl
         self.dt = tension.control_period_s
         self.tau = tension.time_constant_s
+        self.geometry = (pl.probe_position, pl.probe_preload_N, pl.probe_stiffness, pl.travel_min,
+                         0.5 * (pl.k1 + pl.k2), pl.r_s)
         self.state = np.array([tension_N, dancer_m, 0.0, 0.0])
         self.comp_error_N = 0.0
 
-    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2, *,
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block:
+        """``ff`` is accepted for the kernel's signature (no feedforward transient here);
+        ``disturbance`` [N] per period adds to the load-cell reading of the rows."""
         fs = np.ascontiguousarray(fiber_speed, dtype=float)
         n = fs.shape[0]
         rows_max = n // max(decimation, 1) + 1
@@ -292,26 +299,32 @@ class EquilibriumTension:
         x_target = self._dancer_target(s)
         if n == 0:
             t = float(self.state[0])
-            return Block(t, t, t, float(self.state[1]), trace[:0], dtrace[:0], spool_trace_rads=trace[:0])
+            return Block(t, t, t, float(self.state[1]), trace[:0], dtrace[:0], spool_trace_rads=trace[:0],
+                         meas_trace_N=trace[:0])
         step0 = int(self.state[3])
         t_min, t_max, rows = _equilibrium_block(
             self.state, fs, self.dt, self.tau, float(s.brake), float(s.loop1), float(s.loop2),
-            s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N - self.comp_error_N, x_target, max(decimation, 1), trace, dtrace)
+            s.supply_bias_Nm, s.dancer_bias_N, s.tension_set_N - self.comp_error_N, x_target, max(decimation, 1), trace,
+            dtrace, self.geometry)
         # the spool pays out what the product spool takes unless it is braked (quasi-static)
         first = (-step0) % max(decimation, 1)
-        spool = np.zeros(rows) if s.brake else fs[first::max(decimation, 1)][:rows] / SUPPLY_RADIUS_M
+        spool = np.zeros(rows) if s.brake else fs[first::max(decimation, 1)][:rows] / self.plant.r_s
+        meas = trace[:rows] + self.comp_error_N
+        if disturbance is not None:
+            meas = meas + np.asarray(disturbance, dtype=float)[first::max(decimation, 1)][:rows]
         return Block(t_min, t_max, float(self.state[0]), float(self.state[1]), trace[:rows], dtrace[:rows], t_min,
-                     spool)
+                     spool, meas)
 
     def _dancer_target(self, s: UnitSettings) -> float:
+        pl = self.plant
         if s.loop1:
             return s.dancer_set_m
         if not s.brake:
-            net_up = -2.0 * s.supply_bias_Nm / SUPPLY_RADIUS_M - s.dancer_bias_N
+            net_up = -2.0 * s.supply_bias_Nm / pl.r_s - s.dancer_bias_N
             if net_up <= 1e-9:       # balanced: the dancer settles at horizontal
                 return 0.0
             # the spool pulls the dancer up against the spring probe
-            return PROBE_POSITION_M - max(0.0, (net_up - PROBE_PRELOAD_N) / PROBE_STIFFNESS_N_M)
+            return pl.probe_position - max(0.0, (net_up - pl.probe_preload_N) / pl.probe_stiffness)
         return float(self.state[1])
 
     def tension_N(self) -> float:
@@ -326,7 +339,7 @@ class EquilibriumTension:
     def holding_commands(self, braked: bool) -> tuple[float, float]:
         """(supply torque [N m], dancer force [N]) that hold the present tension."""
         t = float(self.state[0])
-        return -t * SUPPLY_RADIUS_M, 2.0 * t
+        return -t * self.plant.r_s, 2.0 * t
 
     def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
         """Gains do not enter the equilibrium; a compensation error shifts what loop 2 holds."""
@@ -351,66 +364,29 @@ class EquilibriumTension:
         self.state[3] = float(step)
 
 
-NOISE_BANDWIDTH_HZ = 20.0   # as the chapter-4 calibration's load-cell noise
-NOISE_BATCH = 65_536        # noise samples filtered per call (about a minute at 1 kHz)
-
-
-class BandLimitedNoise:
-    """Load-cell noise [N]: white noise through a 2nd-order Butterworth low-pass at
-    ``bandwidth_hz``, scaled to ``std_N``; the filter state carries over from block to
-    block (no transient at block edges). Loop 2's derivative term would turn white
-    1 kHz noise into dancer-force kicks of a few tenths of a newton."""
-
-    def __init__(self, std_N: float, bandwidth_hz: float, dt: float, seed: int):
-        from scipy import signal
-
-        self.rng = np.random.default_rng(seed)
-        self.sos = signal.butter(2, bandwidth_hz * 2.0 * dt, output="sos")
-        probe = signal.sosfilt(self.sos, np.random.default_rng(0).standard_normal(200_000))[1000:]
-        self.scale = std_N / probe.std()
-        self.zi = np.zeros((self.sos.shape[0], 2))
-        self._buf = np.zeros(0)
-        self._pos = 0
-
-    def samples(self, n: int) -> np.ndarray:
-        """The next ``n`` samples [N]. Made :data:`NOISE_BATCH` at a time (one filter call per
-        batch, not per block); the sequence does not depend on how it is asked for."""
-        out = np.empty(n)
-        done = 0
-        while done < n:
-            if self._pos >= self._buf.shape[0]:
-                from scipy import signal
-
-                y, self.zi = signal.sosfilt(self.sos, self.rng.standard_normal(NOISE_BATCH), zi=self.zi)
-                self._buf, self._pos = y * self.scale, 0
-            k = min(n - done, self._buf.shape[0] - self._pos)
-            out[done:done + k] = self._buf[self._pos:self._pos + k]
-            done += k
-            self._pos += k
-        return out
-
-
 class KernelTension:
     """One unit's closed loop on the compiled tension kernel (:mod:`fogwind.tension.kernel`).
 
-    Plant and controller structure: the chapter-4 calibration of the tension area
-    (``tension/calibration/chapter4.toml``: plant friction, PID filters and limits,
-    Gain 1, sample rate); loop gains: the channel's own (:meth:`configure`). Load-cell
-    noise: ``LOAD_CELL_NOISE_G`` std (thesis 4.3.1, at rest), band-limited to
-    ``NOISE_BANDWIDTH_HZ`` (:class:`BandLimitedNoise`), plus the constant
-    thermal-compensation error of a wrong channel. Divergence raises
-    :class:`~fogwind.errors.DivergenceError` naming the machine time.
+    Everything comes from the injected :class:`~fogwind.tension.unit_model.SupplyUnitModel`:
+    plant, loop structure and gains (per-unit overrides by :meth:`configure`), sensors, and
+    the model's own load-cell noise when its ``[noise]`` is enabled. The machine's
+    disturbances (the product spool's actual motion, the analog feedforward's signal, the
+    load cell's measured disturbance) come from the twin with each block
+    (:meth:`advance`). Divergence raises :class:`~fogwind.errors.DivergenceError` naming
+    the step.
     """
 
-    def __init__(self, tension_N: float, seed: int = 0, dancer_m: float = 0.0):
+    def __init__(self, unit_model: SupplyUnitModel, tension_N: float, seed: int = 0, dancer_m: float = 0.0):
         from fogwind.tension import kernel as K
 
         self.K = K
-        self.plant, self.base = chapter4_calibration()
+        self.unit_model = unit_model
+        self.plant = unit_model.plant
+        self.base = unit_model.controller
         self.p_nominal = self.plant.to_array()
         self.p = self.p_nominal.copy()
         self.dt = self.base.dt
-        self.noise = BandLimitedNoise(units.gf_to_n(LOAD_CELL_NOISE_G), NOISE_BANDWIDTH_HZ, self.dt, seed)
+        self.noise = unit_model.noise.stream(self.dt, seed) if unit_model.noise.enabled else None
         self.x = K.initial_state(self.plant, tension_N, 0.0, gain1=self.base.gain1)
         self.x[K.K_XD] = dancer_m
         self.broken = False
@@ -419,26 +395,34 @@ class KernelTension:
         self._c = None
         self._c_decim = 0
         self._flags: dict[UnitSettings, np.ndarray] = {}
+        self._last_settings: UnitSettings | None = None
         self.configure({})
 
     def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
-        """Loop gains (``loop1_kp`` ... ``loop2_kd``) and the load-cell compensation error [N]."""
+        """Per-unit loop gains over the model's (``loop1_kp`` ... ``loop2_kd``, any subset)
+        and the load-cell compensation error [N]."""
         self.comp_error_N = float(comp_error_N)
         if gains == self._gains and self._c is not None:
             return
         self._gains = dict(gains)
-        l1 = self.base.loop1.model_copy(update={k.removeprefix("loop1_"): v for k, v in gains.items() if k.startswith("loop1_")})
-        l2 = self.base.loop2.model_copy(update={k.removeprefix("loop2_"): v for k, v in gains.items() if k.startswith("loop2_")})
-        self.cfg = self.base.model_copy(update={"loop1": l1, "loop2": l2})
+        self.cfg = self.unit_model.with_gains(gains).controller
         self._c = None
 
     def _controller(self, decimation: int) -> np.ndarray:
         if self._c is None or self._c_decim != decimation:
-            self._c = self.K.controller_array(self.cfg, self.plant, tension_limit_N=2.0, decimation=decimation)
+            s = self.unit_model.sensors
+            self._c = self.K.controller_array(self.cfg, self.plant, tension_limit_N=2.0, decimation=decimation,
+                                              daq_lsb_N=s.daq_lsb_N(), daq_range_N=s.daq_range_N(),
+                                              encoder_lsb_m=s.encoder_lsb_m(self.plant.arm_length))
             self._c_decim = decimation
         return self._c
 
-    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2) -> Block:
+    def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2, *,
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block:
+        """Advance by ``len(fiber_speed)`` control periods at product fiber speed
+        ``fiber_speed`` [m/s]. ``ff``: the feedforward signal (estimated fiber
+        acceleration [m/s^2]; default: from ``fiber_speed``, the software feedforward);
+        ``disturbance``: what the load cell adds to the tension [N] (default none)."""
         from fogwind.errors import DivergenceError
         from fogwind.tension.control import fiber_acceleration_from_profile
 
@@ -447,16 +431,28 @@ class KernelTension:
         n = fs.shape[0]
         if n == 0:
             t = self.tension_N()
-            return Block(t, t, t, self.dancer_m(), np.zeros(0), np.zeros(0), spool_trace_rads=np.zeros(0))
+            e = np.zeros(0)
+            return Block(t, t, t, self.dancer_m(), e, e, spool_trace_rads=e, meas_trace_N=e)
         flags = self._flags.get(settings)
         if flags is None:
             flags = self._flags[settings] = K.settings_array(**settings.as_kwargs())
-        ff = fiber_acceleration_from_profile(fs, self.dt) if settings.feedforward else np.zeros(n)
-        noise = self.noise.samples(n) + self.comp_error_N
+        if not settings.feedforward:
+            ff = np.zeros(n)
+        elif ff is None:
+            ff = fiber_acceleration_from_profile(fs, self.dt)
+        noise = np.full(n, self.comp_error_N)
+        if self.noise is not None:
+            noise += self.noise.samples(n)
+        if disturbance is not None:
+            noise += disturbance
+        if self._at_rest(settings, fs):
+            return self._hold(n, decimation, noise)
+        self._last_settings = settings
         c = self._controller(decimation)
         out = K.output_buffer(n, decimation)
         step0 = self.x[K.K_STEP]
-        rows, diverged = K.step_closed_loop(self.x, self.p, c, flags, fs, ff, noise, out)
+        rows, diverged = K.step_closed_loop(self.x, self.p, c, flags, fs, np.ascontiguousarray(ff, dtype=float),
+                                            noise, out)
         if diverged >= 0:
             raise DivergenceError(f"tension kernel diverged at step {int(step0) + diverged + 1} "
                                   "(tension, spool speed or dancer travel out of range; check the gains)")
@@ -467,29 +463,68 @@ class KernelTension:
         lo = min(float(trace.min()), t_end) if rows else t_end
         hi = max(float(trace.max()), t_end) if rows else t_end
         t1 = float(out[:rows, K.O_T1].min()) if rows else lo
-        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS])
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS], out[:rows, K.O_TMEAS])
+
+    def _at_rest(self, settings: UnitSettings, fiber_speed: np.ndarray) -> bool:
+        """The unit is at a fixed point the block cannot leave: both loops off (nothing
+        reads the load cell), brake on, no fiber drawn, the settings those of the last
+        block, and every momentum exactly zero with the dancer stuck (a riding or parked
+        unit, most of a wind). Its block is then :meth:`_hold`, not the kernel."""
+        K, x = self.K, self.x
+        return (not settings.loop1 and not settings.loop2 and settings.brake and not self.broken
+                and settings == self._last_settings and not np.any(fiber_speed)
+                and x[K.K_PRS] == 0.0 and x[K.K_PRD] == 0.0 and x[K.K_PLD] == 0.0
+                and x[K.K_FMODE] == K.pl.FRICTION_STICK)
+
+    def _hold(self, n: int, decimation: int, noise: np.ndarray) -> Block:
+        """A block at a fixed point: the state stays, the load cell reads the tension plus
+        ``noise``, quantized and clipped as the kernel's DAQ does."""
+        K = self.K
+        s = self.unit_model.sensors
+        step0 = int(self.x[K.K_STEP])
+        first = (-step0) % decimation
+        t_true = self.tension_N()
+        meas = t_true + noise
+        lsb, full = s.daq_lsb_N(), s.daq_range_N()
+        if lsb > 0.0:
+            meas = lsb * np.floor(meas / lsb + 0.5)
+        if full > 0.0:
+            meas = np.clip(meas, -full, full)
+        rows = meas[first::decimation]
+        self.x[K.K_STEP] = step0 + n
+        self.x[K.K_TMEAS] = meas[-1]
+        m = rows.shape[0]
+        t1 = self._tensions()[0]
+        return Block(t_true, t_true, t_true, self.dancer_m(), np.full(m, t_true), np.full(m, self.dancer_m()), t1,
+                     np.zeros(m), rows)
 
     def holding_commands(self, braked: bool) -> tuple[float, float]:
         """(supply torque [N m], dancer force [N]) that balance the unit as it is: the
         spool torque that holds segment 1 and the dancer force that carries both
         segments (the last commands themselves carry the loops' transients)."""
-        K = self.K
-        t1 = max(float(self.p[K.pl.P_K1] * self.x[K.K_XK1]), 0.0)
-        t2 = self.tension_N()
+        t1, t2 = self._tensions()
         return -t1 * self.plant.r_s, t1 + t2
 
+    def _tensions(self) -> tuple[float, float]:
+        """(spool side, load-cell side) tension of the state now [N], the fiber at rest."""
+        from fogwind.tension.plant import segment_tensions
+
+        t1, t2 = segment_tensions(self.x[:8], 0.0, 0.0, self.p)
+        return float(t1), float(t2)
+
     def tension_N(self) -> float:
-        k2 = self.p[self.K.pl.P_K2]
-        xk2 = self.x[self.K.K_XK2]
-        return float(k2 * xk2) if xk2 > 0 else 0.0
+        return self._tensions()[1]
 
     def dancer_m(self) -> float:
         return float(self.x[self.K.K_XD])
 
     def break_fiber(self) -> None:
         """The fiber parts at the load cell: segment 2 carries nothing from now on."""
+        from fogwind.tension.plant import P_C2, P_K2
+
         self.broken = True
-        self.p[self.K.pl.P_K2] = 0.0
+        self.p[P_K2] = 0.0
+        self.p[P_C2] = 0.0
 
     def repair_fiber(self, tension_N: float) -> None:
         if self.broken:
@@ -500,47 +535,39 @@ class KernelTension:
             self.x[self.K.K_STEP] = step
 
     def snapshot(self) -> dict:
-        return {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
+        snap = {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
+        if self.noise is not None:
+            snap["noise"] = self.noise.snapshot()
+        return snap
 
     def restore(self, snap: dict, keep_clock: bool = True) -> None:
         """Back to a snapshot's physical state. ``keep_clock``: the step counter keeps
         running (resuming from a checkpoint: time goes on); False: an exact rewind."""
+        from fogwind.tension.plant import P_C2, P_K2
+
         step = self.x[self.K.K_STEP]
         self.x = np.array(snap["state"], dtype=float)
         if keep_clock:
             self.x[self.K.K_STEP] = step
+        self._last_settings = None   # the next block runs the kernel
         self.broken = bool(snap.get("broken", False))
         self.p = self.p_nominal.copy()
         if self.broken:
-            self.p[self.K.pl.P_K2] = 0.0
+            self.p[P_K2] = 0.0
+            self.p[P_C2] = 0.0
+        if self.noise is not None and "noise" in snap:
+            self.noise.restore(snap["noise"])
 
     def set_clock(self, step: int) -> None:
         """Set the kernel's step counter (which periods are sampled at 500 Hz)."""
         self.x[self.K.K_STEP] = float(step)
 
 
-@functools.lru_cache(maxsize=1)
-def chapter4_calibration():
-    """(PlantParams, ControllerConfig) of the tension area's chapter-4 calibration (cached;
-    do not mutate the returned objects)."""
-    from fogwind.config import read_toml, validate
-    from fogwind.tension.control import ControllerConfig
-    from fogwind.tension.plant import PlantParams, load_plant_params
-    from fogwind.tension.simulate import calibration_path
-
-    path = calibration_path("chapter4")
-    data = read_toml(path)
-    base = load_plant_params().model_dump()
-    plant = validate(PlantParams, {**base, **data.get("plant", {})}, f"{path} [plant]")
-    cfg = validate(ControllerConfig, data.get("controller", {}), f"{path} [controller]")
-    return plant, cfg
-
-
-def make_tension_model(tension: TensionParams, tension_N: float, dancer_m: float = 0.0, *,
-                       kind: str = "kernel", seed: int = 0) -> TensionModel:
-    """The tension model of one unit: ``"kernel"`` (default) or ``"equilibrium"``."""
+def make_tension_model(unit_model: SupplyUnitModel, tension: TensionParams, tension_N: float, dancer_m: float = 0.0,
+                       *, kind: str = "kernel", seed: int = 0) -> TensionModel:
+    """The tension model of one unit on ``unit_model``: ``"kernel"`` (default) or ``"equilibrium"``."""
     if kind == "kernel":
-        return KernelTension(tension_N, seed=seed, dancer_m=dancer_m)
+        return KernelTension(unit_model, tension_N, seed=seed, dancer_m=dancer_m)
     if kind == "equilibrium":
-        return EquilibriumTension(tension, tension_N, dancer_m)
+        return EquilibriumTension(unit_model, tension, tension_N, dancer_m)
     raise ValueError(f"unknown tension model {kind!r} (kernel, equilibrium)")

@@ -32,9 +32,12 @@ from fogwind.machine.refusals import FaultStop, Refusal
 from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.ride_clamp import RideClamp
 from fogwind.machine.supply_unit import SupplyUnit
-from fogwind.machine.tension_link import TRAVEL_MAX_M, TRAVEL_MIN_M, UnitSettings, expand_phase
+from fogwind.machine.tension_link import UnitSettings, expand_phase
 from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState, parse_state
 from fogwind.machine.wiring import Wiring, ring_of_clamp
+from fogwind.tension.control import fiber_acceleration_from_theta_command
+from fogwind.tension.machine_disturbances import ThetaAxisMotion
+from fogwind.tension.unit_model import SupplyUnitModel, load_unit_model
 
 S = TensionState
 CHUNK_S = 1.0            # default monitor block length [s] (a detection rolls back to its exact sample)
@@ -78,6 +81,13 @@ class Twin:
         Seed of the noise generators.
     tension_model : str
         ``"kernel"`` (default) or ``"equilibrium"`` (quasi-static, for dry runs).
+    unit_model : SupplyUnitModel, optional
+        The supply-unit model both units run (default: the shipped thesis model in its
+        machine profile, :func:`fogwind.tension.unit_model.load_unit_model`). With its
+        machine disturbances on, the product spool follows its theta-axis servo against
+        the ride-clamp unbalance (the fiber speed and the analog feedforward's signal
+        come from it) and the load cells read the measured disturbances; the load cells
+        always read their rest noise (a noiseless reading is what a stuck sensor gives).
     block_s : float
         Length of the blocks the twin advances in between monitor checks [s] (a
         detection rolls back to its exact sample, so results do not depend on it;
@@ -86,8 +96,9 @@ class Twin:
 
     def __init__(self, params: MachineParams | None = None, sink: EventSink | None = None,
                  signal_sink: Callable[[dict], None] | None = None, seed: int = 0, tension_model: str = "kernel",
-                 block_s: float = CHUNK_S):
+                 block_s: float = CHUNK_S, unit_model: SupplyUnitModel | None = None):
         self.p = params or load_machine_params()
+        self.unit_model = unit_model if unit_model is not None else load_unit_model()
         self.sink = sink if sink is not None else ListSink()
         self.signal_sink = signal_sink
         self.rng = np.random.default_rng(seed)
@@ -102,8 +113,11 @@ class Twin:
         self.shaft = Shaft(self.p.shaft)
         self.clamps = {1: RideClamp(1, self.p.ride_clamp), 2: RideClamp(2, self.p.ride_clamp)}
         self.wiring = Wiring(self.p.wiring)
-        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), tension_model)
+        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), self.unit_model, tension_model,
+                                    seed_offset=seed * 16 + i)
                       for i, n in enumerate(UNIT_NAMES)}
+        dist = self.unit_model.disturbances
+        self.theta_axis = ThetaAxisMotion(dist.theta_axis, self.dt) if dist.enabled else None
         g = self.p.supply_unit
         self.shape = UnitShape(units.mm_to_m(g.half_length_mm), units.mm_to_m(g.depth_mm),
                                units.mm_to_m(g.half_height_mm), units.mm_to_m(g.head_depth_mm),
@@ -643,7 +657,8 @@ class Twin:
         if u.state != S.RIDE_PREP:
             self._refuse(action, f"unit {unit} is in {u.state.value}; the calibration starts from RIDE_PREP")
         rep = calibrate_ride(self.p, unit, self.channel_of(unit), seed=int(self.rng.integers(1 << 31)),
-                             with_residuals=False, plant=u.model.snapshot()["model"])   # the unit's own physics
+                             with_residuals=False, plant=u.model.snapshot()["model"],   # the unit's own physics
+                             unit_model=self.unit_model)
         u.ride_fit = rep.fit
         self._advance(np.zeros(_n(rep.duration_s, self.dt)), label=action)
         out = rep.to_json()
@@ -678,16 +693,16 @@ class Twin:
     def _check_pulley_drag(self, action: str, speed_dps: float) -> None:
         """Refuse a speed at which the dancer pulley's drag (``B_rd F_p / r_d^2``, see
         :mod:`fogwind.machine.wind_limits`) would leave the spool-side segment under its
-        floor (``min_tension_g + pulley_drag_margin_g``) at the coil's radius."""
+        floor (``min_tension_g + spool_side_margin_g``) at the coil's radius."""
         from fogwind.machine import wind_limits as pd
 
         set_g = self.units[self.active_unit()].set_tension_g
         r = self.shaft.coil_radius
         f_p = r * units.dps_to_rads(speed_dps)
-        t1 = set_g - pd.drag_g(f_p)
+        t1 = set_g - pd.drag_g(self.unit_model, f_p)
         floor = pd.spool_side_floor_g(self.p.tension)
         if t1 < floor:
-            v_max = pd.max_wind_speed_dps(r, set_g, self.p.tension)
+            v_max = pd.max_wind_speed_dps(self.unit_model, r, set_g, self.p.tension)
             self._refuse(action, f"the spool-side fiber would be left with {t1:.1f} g (dancer-pulley drag at "
                                  f"{units.m_to_mm(f_p):.0f} mm/s on the {units.m_to_mm(r):.1f} mm coil radius), "
                                  f"under its {floor:g} g floor; at {set_g:g} g wind at most "
@@ -713,23 +728,27 @@ class Twin:
                                      f"the collapse test needs at least {need:.2f} g; {slower}, or ride it in "
                                      f"RIDE_ACTIVE at a higher ride tension")
 
-    def _winding_accel(self, action: str, accel_dps2: float | None) -> float:
-        """The shaft acceleration [dps^2] of a wind or spin: the limit at the coil radius
-        (:func:`~fogwind.machine.wind_limits.max_shaft_accel_dps2`) when none is given; a
-        given one above it is refused."""
+    def _winding_accel(self, action: str, accel_dps2: float | None, speed_dps: float) -> float:
+        """The shaft acceleration [dps^2] of a wind or spin at ``speed_dps``: the limit at the
+        coil radius (:func:`~fogwind.machine.wind_limits.max_shaft_accel_dps2`, from the unit
+        model's closed loop) when none is given; a given one above it is refused."""
         from fogwind.machine import wind_limits
 
         r = self.shaft.coil_radius
-        limit = wind_limits.max_shaft_accel_dps2(r, self.p.tension, self.p.shaft.max_accel_dps2)
+        active = self.active_unit()
+        set_g = self.units[active].set_tension_g if active else self.p.tension.set_tension_g
+        limit = wind_limits.max_shaft_accel_dps2(self.unit_model, r, speed_dps, set_g, self.p.tension,
+                                                 self.p.shaft.max_accel_dps2)
         if accel_dps2 is None:
             return limit
         if not (0 < accel_dps2 <= self.p.shaft.max_accel_dps2):
             self._refuse(action, f"acceleration must lie in (0, {self.p.shaft.max_accel_dps2:g}] dps^2")
         if accel_dps2 > limit * (1 + 1e-9):
             a_f = r * units.deg_to_rad(accel_dps2)
+            a_max = r * units.deg_to_rad(limit)
             self._refuse(action, f"acceleration {accel_dps2:g} dps^2 accelerates the fiber at {units.m_to_mm(a_f):.0f} "
                                  f"mm/s^2 on the {units.m_to_mm(r):.1f} mm coil radius, above the "
-                                 f"{self.p.tension.max_fiber_accel_mm_s2:g} mm/s^2 the tension loops hold; "
+                                 f"{units.m_to_mm(a_max):.0f} mm/s^2 the tension loops hold at {speed_dps:g} dps; "
                                  f"at most {math.floor(limit * 10) / 10:g} dps^2")
         return accel_dps2
 
@@ -826,7 +845,7 @@ class Twin:
             self._refuse(action, "turns must be a number > 0")
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
-        accel_dps2 = self._winding_accel(action, accel_dps2)
+        accel_dps2 = self._winding_accel(action, accel_dps2, speed_dps)
         if self.shaft.turning:
             self._refuse(action, "the shaft is spinning (stop_shaft first)")
         self._winding_interlocks(action)
@@ -882,7 +901,7 @@ class Twin:
         action = f"spin {speed_dps:g} dps"
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
-        accel = units.dps_to_rads(self._winding_accel(action, accel_dps2))
+        accel = units.dps_to_rads(self._winding_accel(action, accel_dps2, speed_dps))
         self._winding_interlocks(action)
         self._check_pulley_drag(action, speed_dps)
         self._check_ride_break_detection(action, speed_dps)
@@ -1090,6 +1109,8 @@ class Twin:
             self.units[n].restore(us)
             self.units[n].jammed = False
             self.units[n].model.set_clock(self.step)
+        if self.theta_axis is not None:
+            self.theta_axis.restore({"theta": self.shaft.angle, "omega": 0.0})   # at rest where the shaft is
         self.wiring.board.coils.update(s["relays"])
         self.wiring.board.powered, self.wiring.board.charged = s["board"]["powered"], s["board"]["charged"]
         self.wiring.jumper_ok = {n: True for n in UNIT_NAMES}
@@ -1147,19 +1168,18 @@ class Twin:
             if nxt < self.time_s + m * self.dt:
                 m = max(1, int(math.ceil((nxt - self.time_s) / self.dt - 1e-9)))
             w = omega[pos:pos + m]
-            snaps = {name: u.model.snapshot() for name, u in self.units.items()}
+            snaps = self._dynamics_snapshot()
             runs = dict(self._monitor_runs)
-            blocks = self._run_block(w)
+            blocks = self._run_block(w, motion.kind == "wind")
             readings = self._readings(blocks, w)
             hit = (self._monitor(blocks, w, m, readings) if (monitors and self.powered and self.fault is None)
                    else None)
             if hit is not None:
                 k, kind, target, onset = hit
-                for name, u in self.units.items():
-                    u.model.restore(snaps[name], keep_clock=False)
+                self._dynamics_restore(snaps)
                 self._monitor_runs = runs
                 if k > 0:
-                    blocks = self._run_block(w[:k])
+                    blocks = self._run_block(w[:k], motion.kind == "wind")
                     self._commit(blocks, w[:k], record)
                     cum += float(np.sum(w[:k])) * self.dt
                 w_now = float(w[k - 1]) if k > 0 else (float(w[0]) if m else 0.0)
@@ -1174,17 +1194,60 @@ class Twin:
     def _due_now(self) -> bool:
         return any(not f.applied and f.at_s <= self.time_s + 1e-12 for f in self.faults)
 
-    def _run_block(self, w: np.ndarray) -> dict:
+    def _dynamics_snapshot(self) -> dict:
+        """Everything a block changes that a monitor's rollback must rewind exactly."""
+        snap = {name: (u.model.snapshot(), u.disturbance.snapshot()) for name, u in self.units.items()}
+        snap["theta_axis"] = None if self.theta_axis is None else self.theta_axis.snapshot()
+        return snap
+
+    def _dynamics_restore(self, snap: dict) -> None:
+        for name, u in self.units.items():
+            u.model.restore(snap[name][0], keep_clock=False)
+            u.disturbance.restore(snap[name][1])
+        if self.theta_axis is not None:
+            self.theta_axis.restore(snap["theta_axis"])
+
+    def _run_block(self, w: np.ndarray, winding: bool = False) -> dict:
+        """Advance both units by the block of commanded shaft rates ``w`` [rad/s].
+
+        The product spool's actual motion is the theta axis's (when the model's machine
+        disturbances are on); the active unit takes its fiber, its feedforward signal
+        (the profile's acceleration, or the analog circuit's from the theta command) and
+        its load cell's fiber-borne vibration and jog rings (``winding``: the traverse
+        jogs once per revolution); every load cell reads its rest noise, and the
+        spinning shaft's vibration while the shaft turns.
+        """
+        dist = self.unit_model.disturbances
+        theta = self.shaft.angle + np.cumsum(w) * self.dt - w * self.dt   # angle at each period's start
+        if self.theta_axis is not None and w.shape[0]:
+            _, omega, command = self.theta_axis.advance(theta, w)
+        else:
+            omega, command = w, None
+        active = self.active_unit()
         out = {}
         for name, u in self.units.items():
             u.configure_channel(self._channel_cal(name))
-            out[name] = u.model.advance(self._settings_of(u), self._fiber_speed(name, w), self.decim)
+            is_active = name == active
+            fs = self._fiber_speed(name, omega)
+            noise = u.disturbance.samples(omega, theta, spinning=dist.enabled, fiber=dist.enabled and is_active,
+                                          jogging=dist.enabled and is_active and winding)
+            out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command),
+                                        disturbance=noise)
         return out
 
-    def _measured(self, name: str, true_g: np.ndarray, theta: np.ndarray, w_dps: np.ndarray) -> np.ndarray:
+    def _feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None) -> np.ndarray | None:
+        """The feedforward signal of a unit taking ``fiber_speed`` (None: the model's
+        software feedforward from the fiber speed itself)."""
+        ffc = self.unit_model.controller.feedforward
+        if ffc.source != "theta_command" or command is None or not np.any(fiber_speed):
+            return None
+        ax = self.unit_model.disturbances.theta_axis
+        return ffc.analog_gain * fiber_acceleration_from_theta_command(command, ax.inertia_kgm2, self.shaft.coil_radius)
+
+    def _measured(self, name: str, reading_N: np.ndarray, theta: np.ndarray, w_dps: np.ndarray) -> np.ndarray:
         u = self.units[name]
         rotating = self._rotating(name)
-        return u.measured_g(true_g, self._channel_cal(name), theta - math.pi / 2 if rotating else None,
+        return u.measured_g(units.n_to_gf(reading_N), theta - math.pi / 2 if rotating else None,
                             w_dps if rotating else None)
 
     def _rotating(self, name: str) -> bool:
@@ -1199,13 +1262,14 @@ class Twin:
         the signals see the same reading)."""
         ang = self.shaft.angle + np.cumsum(w) * self.dt
         idx = self._signal_index(w.shape[0])
-        L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()])
+        L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()]
+                + [b.meas_trace_N.shape[0] for b in blocks.values()])
         idx = idx[:L]
         theta, w_dps = ang[idx], units.rads_to_dps(w[idx])
         out = {"idx": idx, "theta": theta, "w_dps": w_dps, "end_angle": float(ang[-1]) if w.shape[0] else None}
         for name, b in blocks.items():
             tg = units.n_to_gf(b.trace_N[:L])
-            out[name] = {"true_g": tg, "load_cell_g": self._measured(name, tg, theta, w_dps)}
+            out[name] = {"true_g": tg, "load_cell_g": self._measured(name, b.meas_trace_N[:L], theta, w_dps)}
         return out
 
     def _commit(self, blocks: dict, w: np.ndarray, record: dict, readings: dict | None = None) -> None:
@@ -1272,8 +1336,9 @@ class Twin:
                 ("load_cell_stuck", np.concatenate([[False], np.diff(meas) == 0.0]), fp.detect_stuck_s),
                 ("fiber_break", slack, fp.detect_fiber_break_s),
                 ("over_tension", meas > tp.max_tension_g, fp.detect_fiber_break_s),
-                ("dancer_end_stop", (b.dancer_trace_m[:L] <= TRAVEL_MIN_M + fl.END_STOP_MARGIN_M)
-                 | (b.dancer_trace_m[:L] >= TRAVEL_MAX_M - fl.END_STOP_MARGIN_M), fp.detect_end_stop_s),
+                ("dancer_end_stop", (b.dancer_trace_m[:L] <= self.unit_model.plant.travel_min + fl.END_STOP_MARGIN_M)
+                 | (b.dancer_trace_m[:L] >= self.unit_model.plant.travel_max - fl.END_STOP_MARGIN_M),
+                 fp.detect_end_stop_s),
             ]
             for kind, mask, latency in checks:
                 key = (name, kind)

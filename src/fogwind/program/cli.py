@@ -130,9 +130,9 @@ def program(
     out: Optional[Path] = typer.Option(None, "--out", help="Write the program here (default: print it)."),
     pattern: Optional[str] = typer.Option(None, "--pattern", help="Override the spec's pattern."),
     speed: Optional[float] = typer.Option(None, "--speed", help="Winding speed, dps (default 90, or the "
-                                          "coil's pulley-drag limit where that is lower; more is refused)."),
-    slow_speed: Optional[float] = typer.Option(None, "--slow-speed", help="Slow-zone speed, dps (default 30, at "
-                                               "most the winding speed)."),
+                                          "coil's limit where that is lower; more is refused)."),
+    slow_speed: Optional[float] = typer.Option(None, "--slow-speed", help="Slow-zone speed, dps (default 60, the "
+                                               "thesis machine's; at most the winding speed)."),
     tension: Optional[float] = typer.Option(None, "--tension", help="Tension set point, g (default: the spec's)."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, layers, swaps, commands, text}."),
 ):
@@ -172,19 +172,29 @@ def program(
 
 
 def _speed_limit(plan, tension_g: float):
-    """The plan's wind-speed limit on the shipped machine (None without the machine package)."""
+    """The plan's wind-speed limit on the shipped machine and unit model (None without the
+    machine package): the pulley drag's and the shaft's speed, the loops' acceleration."""
     try:
         from fogwind.machine import wind_limits
         from fogwind.machine.params import load_machine_params
     except ImportError:
         return None
-    from fogwind.program.compile import plan_speed_limit
+    from fogwind.program.compile import THESIS_SPEED_DPS, plan_speed_limit
+    from fogwind.tension.unit_model import load_unit_model
 
     machine = load_machine_params()
+    model = load_unit_model()
     t = machine.tension
-    return plan_speed_limit(plan, tension_g, lambda r, g: wind_limits.max_wind_speed_dps(r, g, t),
-                            wind_limits.spool_side_floor_g(t),
-                            lambda r: wind_limits.max_shaft_accel_dps2(r, t, machine.shaft.max_accel_dps2))
+    shaft = machine.shaft
+
+    def speed_at(r: float, g: float) -> float:
+        return min(shaft.max_speed_dps, wind_limits.max_wind_speed_dps(model, r, g, t))
+
+    def accel_at(r: float) -> float:
+        v = min(THESIS_SPEED_DPS, speed_at(r, tension_g))
+        return wind_limits.max_shaft_accel_dps2(model, r, v, tension_g, t, shaft.max_accel_dps2)
+
+    return plan_speed_limit(plan, tension_g, speed_at, wind_limits.spool_side_floor_g(t), accel_at)
 
 
 def _load_plan(path: Path, pattern: Optional[str]):

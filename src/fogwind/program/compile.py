@@ -17,10 +17,10 @@ The plan is any object with ``fiber_length_m`` and ``layers``, each layer with
 ``index, half, configuration, direction, turns, radius_m, s_start_m, s_end_m`` (the
 schema of ``fogwind coil plan --json``, e.g. :class:`fogwind.coil.plan.WindPlan`).
 
-The winding speed is the thesis's 90 dps where the tension system holds it; on a coil
-whose outer layer is too large for that (the dancer pulley's drag grows with the fiber
-speed, :mod:`fogwind.machine.wind_limits`) it is the limit there, rounded down to a
-whole dps (:func:`winding_speed`), and a requested speed above the limit is refused.
+The winding speed is the thesis's 90 dps where the machine holds it (the limits of
+:mod:`fogwind.machine.wind_limits`, from the supply-unit model, and the shaft's own);
+otherwise it is the limit at the outermost layer, rounded down to a whole dps
+(:func:`winding_speed`), and a requested speed above the limit is refused.
 """
 
 from __future__ import annotations
@@ -36,8 +36,8 @@ from fogwind.errors import InputError
 _DIRECTIONS = {"+x": 1, "+": 1, "+1": 1, "1": 1, "-x": -1, "-": -1, "-1": -1}
 
 
-THESIS_SPEED_DPS = 90.0
-THESIS_SLOW_SPEED_DPS = 30.0
+THESIS_SPEED_DPS = 90.0       # thesis 4.3: the machine's nominal wind speed
+THESIS_SLOW_SPEED_DPS = 60.0  # thesis 4.3: the machine's slow-zone speed
 
 
 @dataclass(frozen=True)
@@ -78,12 +78,12 @@ class SpeedLimit:
     accel_dps2: float | None = None   # the shaft acceleration limit there (whole dps^2), if known
 
     def describe(self) -> str:
-        return (f"the fastest the tension system holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "
-                f"mm: the dancer-pulley drag B_rd F_p / r_d^2 must leave the spool-side fiber {self.floor_g:g} g "
-                f"of the {self.tension_g:g} g)")
+        return (f"the fastest the machine holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "
+                f"mm: the shaft's own limit, and the dancer-pulley drag B_rd F_p / r_d^2 leaving the spool-side "
+                f"fiber {self.floor_g:g} g of the {self.tension_g:g} g)")
 
 
-#: (fiber radius [m], set tension [g]) -> largest shaft speed [dps] (the machine's pulley-drag limit)
+#: (fiber radius [m], set tension [g]) -> largest shaft speed [dps] (the machine's limit)
 LimitAt = Callable[[float, float], float]
 
 
@@ -194,13 +194,13 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
         add("")
     add("# winding parameters")
     if speed_limit is not None and params.speed_dps >= speed_limit.speed_dps:
-        add(f"# speed: {_num(speed_limit.speed_dps, 3)} dps (the thesis's {THESIS_SPEED_DPS:g} dps needs a smaller "
-            f"coil), {speed_limit.describe()}")
+        add(f"# speed: {_num(speed_limit.speed_dps, 3)} dps (the thesis's {THESIS_SPEED_DPS:g} dps is above it), "
+            f"{speed_limit.describe()}")
     add(f"speed {_num(params.speed_dps, 3)} dps")
     add(f"slow_speed {_num(params.slow_speed_dps, 3)} dps")
     if speed_limit is not None and speed_limit.accel_dps2 is not None and params.accel_dps2 >= speed_limit.accel_dps2:
         add(f"# accel: {_num(speed_limit.accel_dps2, 3)} deg/s2 keeps the fiber's acceleration at layer "
-            f"{speed_limit.layer} within what the tension loops hold (machine [tension] max_fiber_accel_mm_s2)")
+            f"{speed_limit.layer} within what the tension loops hold (machine/wind_limits.py, from the unit model)")
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")
     add(f"jog_zone {_num(params.jog_zone_deg, 3)} deg")
     for unit in ("A", "B"):

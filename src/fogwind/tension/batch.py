@@ -308,23 +308,6 @@ def _check_axes(axes: dict[str, list[float]], source: str) -> None:
             raise InputError(f"{source}: grid.{key}: no values")
 
 
-def _with_value(data: dict, dotted: str, value: float, source: str) -> dict:
-    """Copy of the nested dict ``data`` with ``dotted`` set (the key must exist)."""
-    from fogwind.errors import InputError
-
-    head, _, rest = dotted.partition(".")
-    if head not in data:
-        raise InputError(f"{source}: unknown key {head!r}")
-    out = dict(data)
-    if rest:
-        if not isinstance(data[head], dict):
-            raise InputError(f"{source}: {head!r} is not a table")
-        out[head] = _with_value(data[head], rest, value, source)
-    else:
-        out[head] = value
-    return out
-
-
 def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
     """Validate every grid point of ``axes`` over the scenario ``base``.
 
@@ -332,10 +315,6 @@ def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
     shared :class:`KernelInputs`. A key that does not exist or a value the plant or
     controller model rejects raises ``InputError`` naming ``source`` and the key.
     """
-    from fogwind.config import validate
-    from fogwind.tension.control import ControllerConfig
-    from fogwind.tension.plant import PlantParams
-
     _check_axes(axes, source)
     labels = expand_grid(axes)
     shared = kernel_inputs(base)
@@ -343,15 +322,8 @@ def grid_scenarios(base, axes: dict[str, list[float]], source: str = "grid"):
     x0 = np.empty((m, kn.N_KSTATE))
     p = np.empty((m, shared.p.shape[0]))
     c = np.empty((m, kn.N_CTRL))
-    dumps = {"controller": base.controller.model_dump(), "plant": base.plant.model_dump()}
-    models = {"controller": ControllerConfig, "plant": PlantParams}
     for i, label in enumerate(labels):
-        changed = {}
-        for key, value in label.items():
-            top, rest = key.split(".", 1)
-            changed[top] = _with_value(changed.get(top, dumps[top]), rest, value, f"{source}: grid.{key}")
-        update = {top: validate(models[top], data, f"{source} grid point {label}") for top, data in changed.items()}
-        k = kernel_inputs(base.model_copy(update=update), shared=shared)
+        k = kernel_inputs(base.with_values(label, f"{source}: grid point {label}"), shared=shared)
         x0[i], p[i], c[i] = k.x0, k.p, k.c
     return labels, x0, p, c, shared
 

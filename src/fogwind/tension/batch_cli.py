@@ -119,10 +119,9 @@ def write_report(result, axes: dict[str, list[float]], folder: Path, title: str)
 
 def register(app: typer.Typer) -> None:
     """Add ``fogwind tension batch`` (into an existing ``tension`` group if there is one)."""
-    group = next((g.typer_instance for g in app.registered_groups if g.name == "tension"), None)
-    if group is None:
-        group = typer.Typer(help="Tension-control tools.", no_args_is_help=True)
-        app.add_typer(group, name="tension")
+    from fogwind.cli_support import command_group
+
+    group = command_group(app, "tension", "Tension-control tools.")
 
     @group.command("batch")
     def batch(

@@ -36,12 +36,39 @@ from pydantic import Field, model_validator
 from fogwind.config import StrictModel
 from fogwind.tension.plant import FAST
 
-# --- PID gain-array layout (7 floats per loop) ----------------------------------------
-G_KP, G_KI, G_KD, G_TF, G_UMIN, G_UMAX, G_TT = range(7)
-N_GAINS = 7
-# --- PID state layout (4 floats per loop) ---------------------------------------------
-PS_I, PS_D, PS_YPREV, PS_INIT = range(4)
-N_PID_STATE = 4
+# --- PID gain-array layout (12 floats per loop) ---------------------------------------
+# gains and limits, then the measurement filter's biquad coefficients (b0 b1 b2 a1 a2)
+G_KP, G_KI, G_KD, G_TF, G_UMIN, G_UMAX, G_TT, G_FB0, G_FB1, G_FB2, G_FA1, G_FA2 = range(12)
+N_GAINS = 12
+# --- PID state layout (6 floats per loop) ---------------------------------------------
+PS_I, PS_D, PS_YPREV, PS_INIT, PS_F1, PS_F2 = range(6)
+N_PID_STATE = 6
+
+
+def lowpass_biquad(corner_hz: float, dt: float) -> tuple[float, float, float, float, float]:
+    """2nd-order Butterworth low-pass at ``corner_hz`` sampled every ``dt`` [s], as
+    ``(b0, b1, b2, a1, a2)`` of ``y = (b0 + b1 z^-1 + b2 z^-2) / (1 + a1 z^-1 + a2 z^-2) x``
+    (unit DC gain); ``corner_hz = 0`` is the identity ``(1, 0, 0, 0, 0)``."""
+    if corner_hz <= 0.0:
+        return 1.0, 0.0, 0.0, 0.0, 0.0
+    from scipy import signal
+
+    b, a = signal.butter(2, corner_hz, fs=1.0 / dt)
+    return float(b[0]), float(b[1]), float(b[2]), float(a[1]), float(a[2])
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def biquad_step(b0: float, b1: float, b2: float, a1: float, a2: float, s1: float, s2: float, x: float):
+    """One sample of the biquad (transposed direct form II). Returns ``(y, s1, s2)``."""
+    y = b0 * x + s1
+    return y, b1 * x - a1 * y + s2, b2 * x - a2 * y
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def biquad_rest(b0: float, b1: float, b2: float, a1: float, a2: float, x: float):
+    """Biquad states ``(s1, s2)`` at rest on a constant input ``x`` (output ``x``)."""
+    s2 = (b2 - a2) * x
+    return (b1 - a1) * x + s2, s2
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -99,6 +126,8 @@ class PIDGains(StrictModel):
     out_min: float = Field(..., description="lower output limit (motor limit)")
     out_max: float = Field(..., description="upper output limit (motor limit)")
     tracking_time_s: float = Field(0.0, ge=0, description="anti-windup back-calculation time [s]; 0: clamping")
+    filter_hz: float = Field(0.0, ge=0, description="measurement low-pass before the PID: 2nd-order Butterworth "
+                             "corner [Hz]; 0: none (keeps the loop off the fiber path's resonances)")
 
     @model_validator(mode="after")
     def _limits_ordered(self):
@@ -106,10 +135,15 @@ class PIDGains(StrictModel):
             raise ValueError(f"out_min ({self.out_min}) must be below out_max ({self.out_max})")
         return self
 
-    def to_array(self) -> np.ndarray:
+    def to_array(self, dt: float) -> np.ndarray:
+        """The ``G_*`` block for a loop sampled every ``dt`` [s]."""
+        if self.filter_hz >= 0.5 / dt:
+            raise ValueError(f"filter_hz ({self.filter_hz:g} Hz) must be below the Nyquist frequency "
+                             f"({0.5 / dt:g} Hz)")
         g = np.empty(N_GAINS)
         g[G_KP], g[G_KI], g[G_KD] = self.kp, self.ki, self.kd
         g[G_TF], g[G_UMIN], g[G_UMAX], g[G_TT] = self.derivative_filter_s, self.out_min, self.out_max, self.tracking_time_s
+        g[G_FB0:G_FA2 + 1] = lowpass_biquad(self.filter_hz, dt)
         return g
 
 
@@ -127,6 +161,8 @@ class FeedforwardConfig(StrictModel):
     gain: float = Field(1.0, ge=0, description="fraction of the ideal acceleration torque applied")
     source: Literal["profile", "theta_command"] = Field(
         "profile", description="acceleration estimate: the speed profile, or the theta-axis motor command")
+    analog_gain: float = Field(1.0, ge=0, description="with source = theta_command: the gain of the thesis's "
+                               "analog circuit (its potentiometer) on the command's acceleration estimate")
 
 
 class ControllerConfig(StrictModel):
@@ -142,6 +178,15 @@ class ControllerConfig(StrictModel):
     loop2: PIDGains = Field(default_factory=_loop2_default)
     gain1: float = Field(2.0, description="open-loop dancer force per set tension (Gain 1)")
     feedforward: FeedforwardConfig = Field(default_factory=FeedforwardConfig)
+
+    @model_validator(mode="after")
+    def _filters_below_nyquist(self):
+        for name in ("loop1", "loop2"):
+            f = getattr(self, name).filter_hz
+            if f >= 0.5 * self.sample_rate_hz:
+                raise ValueError(f"{name}.filter_hz ({f:g} Hz) must be below half the sample rate "
+                                 f"({0.5 * self.sample_rate_hz:g} Hz)")
+        return self
 
     @property
     def dt(self) -> float:

@@ -46,6 +46,79 @@ class LoadCellNoise(StrictModel):
         peak = units.gf_to_n(self.peak_g)
         return np.clip(noise, -peak, peak)
 
+    def stream(self, dt: float, seed: int | None = None) -> "NoiseStream":
+        """The same noise (std ``peak / 3``, clipped at the peak) as a block-by-block stream
+        for long runs (the machine twin); ``seed`` replaces :attr:`seed`."""
+        return NoiseStream(units.gf_to_n(self.peak_g), self.bandwidth_hz, dt, self.seed if seed is None else seed)
+
+
+NOISE_BATCH = 65_536  # stream samples filtered per call (about a minute at 1 kHz)
+
+
+class NoiseStream:
+    """Band-limited Gaussian noise [N], block after block: white noise through the
+    2nd-order Butterworth low-pass of :class:`LoadCellNoise` (none at or above 0.99 of
+    the Nyquist frequency), scaled to ``peak / 3`` and clipped at ``peak``; the filter
+    state carries over (no transient at block edges) and the sequence does not depend on
+    how it is asked for. :meth:`snapshot` / :meth:`restore` rewind it exactly."""
+
+    def __init__(self, peak_N: float, bandwidth_hz: float, dt: float, seed: int):
+        from scipy import signal
+
+        self.peak = float(peak_N)
+        self.rng = np.random.default_rng(seed)
+        nyquist = 0.5 / dt
+        self.sos = signal.butter(2, bandwidth_hz / nyquist, output="sos") if bandwidth_hz < 0.99 * nyquist else None
+        probe = np.random.default_rng(0).standard_normal(200_000)
+        if self.sos is not None:
+            probe = signal.sosfilt(self.sos, probe)[1000:]
+        self.scale = (self.peak / 3.0) / probe.std()
+        self.zi = np.zeros((self.sos.shape[0], 2)) if self.sos is not None else None
+        self._buf = np.zeros(0)
+        self._pos = 0
+        self._batch_start = None
+
+    def _refill(self) -> None:
+        """Draw the next batch; remember the generator and filter state it started from."""
+        from scipy import signal
+
+        self._batch_start = (self.rng.bit_generator.state, None if self.zi is None else self.zi.copy())
+        y = self.rng.standard_normal(NOISE_BATCH)
+        if self.sos is not None:
+            y, self.zi = signal.sosfilt(self.sos, y, zi=self.zi)
+        self._buf, self._pos = np.clip(y * self.scale, -self.peak, self.peak), 0
+
+    def samples(self, n: int) -> np.ndarray:
+        """The next ``n`` samples [N]."""
+        out = np.empty(n)
+        done = 0
+        while done < n:
+            if self._pos >= self._buf.shape[0]:
+                self._refill()
+            k = min(n - done, self._buf.shape[0] - self._pos)
+            out[done:done + k] = self._buf[self._pos:self._pos + k]
+            done += k
+            self._pos += k
+        return out
+
+    def snapshot(self) -> dict:
+        """JSON-able position in the sequence (the batch's start state and the offset in it)."""
+        if self._batch_start is None:
+            return {"start": None, "pos": 0, "rng": self.rng.bit_generator.state}
+        rng, zi = self._batch_start
+        return {"start": {"rng": rng, "zi": None if zi is None else zi.tolist()}, "pos": self._pos}
+
+    def restore(self, snap: dict) -> None:
+        if snap["start"] is None:
+            self.rng.bit_generator.state = snap["rng"]
+            self.zi = None if self.sos is None else np.zeros((self.sos.shape[0], 2))
+            self._buf, self._pos, self._batch_start = np.zeros(0), 0, None
+            return
+        self.rng.bit_generator.state = snap["start"]["rng"]
+        self.zi = None if snap["start"]["zi"] is None else np.array(snap["start"]["zi"])
+        self._refill()
+        self._pos = int(snap["pos"])
+
 
 class SensorModel(StrictModel):
     """Quantization of the two feedback signals."""

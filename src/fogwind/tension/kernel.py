@@ -95,34 +95,34 @@ K_LPAID = 6  # fiber paid out by the supply spool since start [m]
 K_LWOUND = 7  # fiber wound onto the product spool since start [m]
 N_INTEGRATED = 8
 K_FMODE = 8  # friction mode (plant.FRICTION_*), 0 = not yet initialised
-K_PID1 = 9  # loop-1 PID state (control.PS_* block, 4)
-K_PID2 = 13  # loop-2 PID state (4)
-K_ES = 17  # supply torque applied in the last step [N m]
-K_ED = 18  # dancer force applied in the last step [N]
-K_STEP = 19  # global step counter (float)
-K_TMEAS = 20  # last measured tension [N]
-K_FFRIC = 21  # last coulomb friction force on the dancer [N], positive up
-N_KSTATE = 22
+K_PID1 = 9  # loop-1 PID state (control.PS_* block, control.N_PID_STATE)
+K_PID2 = K_PID1 + ctl.N_PID_STATE  # loop-2 PID state
+K_ES = K_PID2 + ctl.N_PID_STATE  # supply torque applied in the last step [N m]
+K_ED = K_ES + 1  # dancer force applied in the last step [N]
+K_STEP = K_ES + 2  # global step counter (float)
+K_TMEAS = K_ES + 3  # last measured tension [N]
+K_FFRIC = K_ES + 4  # last coulomb friction force on the dancer [N], positive up
+N_KSTATE = K_ES + 5
 
 # --- controller configuration layout ----------------------------------------------------
-C_L1 = 0  # loop-1 gains (control.G_* block, 7)
-C_L2 = 7  # loop-2 gains (7)
-C_GAIN1 = 14  # open-loop dancer force per set tension
-C_FF_TORQUE = 15  # feedforward supply torque per fiber acceleration [N m s^2/m] (gain included)
-C_DT = 16  # control period [s]
-C_NSUB = 17  # RK4 substeps per control period
-C_DAQ_LSB = 18  # load-cell quantization step [N] (0: none)
-C_DAQ_RANGE = 19  # load-cell full scale, measurement clipped to +-range [N] (0: none)
-C_ENC_LSB = 20  # dancer encoder quantization step [m] (0: none)
-C_T_LIMIT = 21  # divergence: tension above this [N]
-C_WS_LIMIT = 22  # divergence: supply spool faster than this [rad/s]
-C_X_LIMIT = 23  # divergence: dancer beyond its end stops by more than this [m]
-C_DECIM = 24  # output decimation: one row every this many steps
+C_L1 = 0  # loop-1 gains (control.G_* block, control.N_GAINS)
+C_L2 = C_L1 + ctl.N_GAINS  # loop-2 gains
+C_GAIN1 = C_L2 + ctl.N_GAINS  # open-loop dancer force per set tension
+C_FF_TORQUE = C_GAIN1 + 1  # feedforward supply torque per fiber acceleration [N m s^2/m] (gain included)
+C_DT = C_GAIN1 + 2  # control period [s]
+C_NSUB = C_GAIN1 + 3  # RK4 substeps per control period
+C_DAQ_LSB = C_GAIN1 + 4  # load-cell quantization step [N] (0: none)
+C_DAQ_RANGE = C_GAIN1 + 5  # load-cell full scale, measurement clipped to +-range [N] (0: none)
+C_ENC_LSB = C_GAIN1 + 6  # dancer encoder quantization step [m] (0: none)
+C_T_LIMIT = C_GAIN1 + 7  # divergence: tension above this [N]
+C_WS_LIMIT = C_GAIN1 + 8  # divergence: supply spool faster than this [rad/s]
+C_X_LIMIT = C_GAIN1 + 9  # divergence: dancer beyond its end stops by more than this [m]
+C_DECIM = C_GAIN1 + 10  # output decimation: one row every this many steps
 # exact affine step of the plant where it is linear (see affine_step_tables): the step
 # length and the plant parameters the tables were built for, then the two tables
-C_AFF_H = 25  # step length of the tables [s] (0: no tables)
-C_AFF_P = 26  # the N_AFF_PARAMS linear-plant parameters the tables were built from
-N_AFF_PARAMS = 10  # P_JS .. P_K2 (plant.P_* indices 0-9)
+C_AFF_H = C_GAIN1 + 11  # step length of the tables [s] (0: no tables)
+C_AFF_P = C_GAIN1 + 12  # the plant parameters the tables were built from (all of them)
+N_AFF_PARAMS = pl.N_PARAMS
 C_AFF = C_AFF_P + N_AFF_PARAMS  # tables: [brake (off, on)][mode (free/slip, stick)][row 8][8 state + 4 input]
 N_AFF_COLS = 12
 N_AFF_TABLES = 4  # table index: 2 * brake + stuck
@@ -198,12 +198,12 @@ _rk4_inline = njit(inline="always", error_model="numpy", fastmath=FAST)(_rk4_ste
 _rk4 = njit(cache=True, error_model="numpy", fastmath=FAST)(_rk4_step)
 
 
-def _event_functions(y, e_d, fmode, q):
+def _event_functions(y, e_d, f_p, brake, fmode, q):
     """Event functions: a sign change inside a step marks a kink to land on."""
     if q[pl.P_FC] <= 0.0:
         g5 = 1.0
     elif fmode == pl.FRICTION_STICK:
-        g5 = q[pl.P_FC] - abs(pl.dancer_applied_force(y, e_d, q))
+        g5 = q[pl.P_FC] - abs(pl.dancer_applied_force(y, e_d, f_p, brake, q))
     else:
         g5 = fmode * y[K_PLD]  # slip: velocity in the slip direction
     # end-stop release: the clipped spring-damper force reaching zero inside a stop
@@ -214,7 +214,9 @@ def _event_functions(y, e_d, fmode, q):
         g7 = q[pl.P_KSTOP] - q[pl.P_CSTOP] * v
     else:
         g7 = 1.0
-    return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
+    r1, r2 = pl.stretch_rates(y, f_p, brake, q)
+    return (pl.segment_force(y[K_XK1], r1, q[pl.P_K1], q[pl.P_C1]), pl.segment_force(y[K_XK2], r2, q[pl.P_K2], q[pl.P_C2]),
+            y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
             y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7)
 
 
@@ -232,27 +234,27 @@ def _crossed(ga, gb, i):
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
-def _friction_mode_at_rest(y, e_d, q):
+def _friction_mode_at_rest(y, e_d, f_p, brake, q):
     """Stick if the applied force is within the friction level, else slip its way."""
-    fa = pl.dancer_applied_force(y, e_d, q)
+    fa = pl.dancer_applied_force(y, e_d, f_p, brake, q)
     if abs(fa) <= q[pl.P_FC]:
         return pl.FRICTION_STICK
     return pl.FRICTION_SLIP_POS if fa > 0.0 else pl.FRICTION_SLIP_NEG
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def _friction_force(y, e_d, fmode, q):
+def _friction_force(y, e_d, f_p, brake, fmode, q):
     """Coulomb friction on the dancer in the current mode [N], positive up."""
     fc = q[pl.P_FC]
     if fc <= 0.0:
         return 0.0
     if fmode == pl.FRICTION_STICK:
-        return pl.dancer_applied_force(y, e_d, q)
+        return pl.dancer_applied_force(y, e_d, f_p, brake, q)
     if fmode == pl.FRICTION_SLIP_POS:
         return fc
     if fmode == pl.FRICTION_SLIP_NEG:
         return -fc
-    return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, q), fc, q[pl.P_VSTICK])
+    return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, f_p, brake, q), fc, q[pl.P_VSTICK])
 
 
 
@@ -298,15 +300,15 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     (no event inside the substep) is inlined into the kernel; a substep with an event
     goes to :func:`_advance_split`.
     """
-    if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, q)) > q[pl.P_FC]:
-        fmode = _friction_mode_at_rest(y, e_d, q)  # the new command breaks it away
-        ga = _events_call(y, e_d, fmode, q)
+    if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, f_p, brake, q)) > q[pl.P_FC]:
+        fmode = _friction_mode_at_rest(y, e_d, f_p, brake, q)  # the new command breaks it away
+        ga = _events_call(y, e_d, f_p, brake, fmode, q)
     y1 = _rk4(y, h_total, e_s, e_d, f_p, brake, fmode, q)
-    gb = _events_call(y1, e_d, fmode, q)
+    gb = _events_call(y1, e_d, f_p, brake, fmode, q)
     if _first_event(ga, gb)[0] < 0:
         return y1, fmode, gb
     y1, fmode = _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q)
-    return y1, fmode, _events_call(y1, e_d, fmode, q)
+    return y1, fmode, _events_call(y1, e_d, f_p, brake, fmode, q)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -349,7 +351,7 @@ def _hermite_root(y0, y1, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
               a0 * y0[2] + a1 * y1[2] + b0 * f0[2] + b1 * f1[2], a0 * y0[3] + a1 * y1[3] + b0 * f0[3] + b1 * f1[3],
               a0 * y0[4] + a1 * y1[4] + b0 * f0[4] + b1 * f1[4], a0 * y0[5] + a1 * y1[5] + b0 * f0[5] + b1 * f1[5],
               a0 * y0[6] + a1 * y1[6] + b0 * f0[6] + b1 * f1[6], a0 * y0[7] + a1 * y1[7] + b0 * f0[7] + b1 * f1[7])
-        gm = _events_call(ym, e_d, fmode, q)[FRICTION_EVENT]
+        gm = _events_call(ym, e_d, f_p, brake, fmode, q)[FRICTION_EVENT]
         lo, glo, hi, ghi, side = _illinois(_crossed(g0, gm, FRICTION_EVENT), th, gm, lo, glo, hi, ghi, side)
     return hi
 
@@ -372,15 +374,15 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             if fmode == pl.FRICTION_STICK:
                 # stuck with the applied force exactly at the friction level (a landing on
                 # the switch) and rising past it: it breaks away
-                fa = pl.dancer_applied_force(y, e_d, q)
+                fa = pl.dancer_applied_force(y, e_d, f_p, brake, q)
                 fmode = pl.FRICTION_SLIP_POS if fa > 0.0 else pl.FRICTION_SLIP_NEG
             else:
                 # just broke away but the force falls back at once: it stays stuck
                 fmode = pl.FRICTION_STICK
             splits += 1
-            ga = _events_call(y, e_d, fmode, q)
+            ga = _events_call(y, e_d, f_p, brake, fmode, q)
             y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
-            gb = _events_call(y1, e_d, fmode, q)
+            gb = _events_call(y1, e_d, f_p, brake, fmode, q)
             continue
         # Illinois regula falsi on [0, remaining] for the earliest event function
         lo, glo = 0.0, g0
@@ -395,7 +397,7 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
             th = _hermite_root(y, y1, ga[first], gb[first], remaining, e_s, e_d, f_p, brake, fmode, q)
             t_try = th * remaining
             y_try = _rk4(y, t_try, e_s, e_d, f_p, brake, fmode, q)
-            g_try = _events_call(y_try, e_d, fmode, q)[first]
+            g_try = _events_call(y_try, e_d, f_p, brake, fmode, q)[first]
             if _crossed(g0, g_try, first):
                 hi, ghi, yhi = t_try, g_try, y_try
                 if th < 1.0:
@@ -403,7 +405,7 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
                 tland = hi
         for _ in range(_ROOT_ITERATIONS if hi > lo + tol else 0):
             ym = _rk4(y, tland, e_s, e_d, f_p, brake, fmode, q)
-            gm = _events_call(ym, e_d, fmode, q)[first]
+            gm = _events_call(ym, e_d, f_p, brake, fmode, q)[first]
             crossed = _crossed(g0, gm, first)
             if crossed:
                 yhi = ym
@@ -423,12 +425,12 @@ def _advance_split(y, ga, y1, gb, h_total, e_s, e_d, f_p, brake, fmode, q):
         if first == FRICTION_EVENT:
             # slip reached zero velocity, or a stuck dancer's force exceeded the level
             y = _stopped(y)
-            fmode = _friction_mode_at_rest(y, e_d, q)
-        ga = _events_call(y, e_d, fmode, q)
+            fmode = _friction_mode_at_rest(y, e_d, f_p, brake, q)
+        ga = _events_call(y, e_d, f_p, brake, fmode, q)
         if remaining < 1e-12 * h_total:
             return y, fmode
         y1 = _rk4(y, remaining, e_s, e_d, f_p, brake, fmode, q)
-        gb = _events_call(y1, e_d, fmode, q)
+        gb = _events_call(y1, e_d, f_p, brake, fmode, q)
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
@@ -446,23 +448,32 @@ def _affine_friction_split(y, yn, g0, g1, h, e_s, e_d, f_p, brake, fmode, q):
     th = _hermite_root(y, yn, g0, g1, h, e_s, e_d, f_p, brake, fmode, q)
     t_land = th * h
     y_land = _rk4(y, t_land, e_s, e_d, f_p, brake, fmode, q)
-    if _crossed(g0, _events_call(y_land, e_d, fmode, q)[FRICTION_EVENT], FRICTION_EVENT):
+    if _crossed(g0, _events_call(y_land, e_d, f_p, brake, fmode, q)[FRICTION_EVENT], FRICTION_EVENT):
         y_land = _stopped(y_land)
-        fmode = _friction_mode_at_rest(y_land, e_d, q)
+        fmode = _friction_mode_at_rest(y_land, e_d, f_p, brake, q)
         remaining = h - t_land
         if remaining > 1e-12 * h:
-            ga = _events_call(y_land, e_d, fmode, q)
+            ga = _events_call(y_land, e_d, f_p, brake, fmode, q)
             y_land, fmode, _ = _advance(y_land, ga, remaining, e_s, e_d, f_p, brake, fmode, q)
         return y_land, fmode, True
     return y, fmode, False
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def _free_applied_force(y, e_d, q):
+def _free_applied_force(y, e_d, f_p, brake, q):
     """:func:`plant.dancer_applied_force` where both segments are taut and the dancer is
     clear of the stops and the probe (the affine region)."""
-    return (e_d - q[pl.P_K1] * y[K_XK1] - q[pl.P_K2] * y[K_XK2] - q[pl.P_BLD] * (y[K_PLD] / q[pl.P_MD])
-            - q[pl.P_WEIGHT])
+    r1, r2 = pl.stretch_rates(y, f_p, brake, q)
+    return (e_d - q[pl.P_K1] * y[K_XK1] - q[pl.P_C1] * r1 - q[pl.P_K2] * y[K_XK2] - q[pl.P_C2] * r2
+            - q[pl.P_BLD] * (y[K_PLD] / q[pl.P_MD]) - q[pl.P_WEIGHT])
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def _both_taut(y, f_p, brake, q):
+    """Both segments carry tension (their force laws positive): the affine region's fiber part."""
+    r1, r2 = pl.stretch_rates(y, f_p, brake, q)
+    return (pl.segment_force(y[K_XK1], r1, q[pl.P_K1], q[pl.P_C1]) > 0.0
+            and pl.segment_force(y[K_XK2], r2, q[pl.P_K2], q[pl.P_C2]) > 0.0)
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -523,6 +534,9 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
           c[C_L1 + ctl.G_UMIN], c[C_L1 + ctl.G_UMAX], c[C_L1 + ctl.G_TT])
     g2 = (c[C_L2 + ctl.G_KP], c[C_L2 + ctl.G_KI], c[C_L2 + ctl.G_KD], c[C_L2 + ctl.G_TF],
           c[C_L2 + ctl.G_UMIN], c[C_L2 + ctl.G_UMAX], c[C_L2 + ctl.G_TT])
+    # measurement filters (biquads; the identity when a loop has none)
+    fb1 = (c[C_L1 + ctl.G_FB0], c[C_L1 + ctl.G_FB1], c[C_L1 + ctl.G_FB2], c[C_L1 + ctl.G_FA1], c[C_L1 + ctl.G_FA2])
+    fb2 = (c[C_L2 + ctl.G_FB0], c[C_L2 + ctl.G_FB1], c[C_L2 + ctl.G_FB2], c[C_L2 + ctl.G_FA1], c[C_L2 + ctl.G_FA2])
     gain1, ff_torque = c[C_GAIN1], c[C_FF_TORQUE]
     daq_lsb, daq_range, enc_lsb = c[C_DAQ_LSB], c[C_DAQ_RANGE], c[C_ENC_LSB]
     t_limit, ws_limit, x_limit = c[C_T_LIMIT], c[C_WS_LIMIT], c[C_X_LIMIT]
@@ -546,6 +560,8 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     fmode = int(x[K_FMODE])
     i1, d1, yp1, init1 = x[K_PID1 + ctl.PS_I], x[K_PID1 + ctl.PS_D], x[K_PID1 + ctl.PS_YPREV], x[K_PID1 + ctl.PS_INIT]
     i2, d2, yp2, init2 = x[K_PID2 + ctl.PS_I], x[K_PID2 + ctl.PS_D], x[K_PID2 + ctl.PS_YPREV], x[K_PID2 + ctl.PS_INIT]
+    s11, s12 = x[K_PID1 + ctl.PS_F1], x[K_PID1 + ctl.PS_F2]
+    s21, s22 = x[K_PID2 + ctl.PS_F1], x[K_PID2 + ctl.PS_F2]
     e_s, e_d, t_meas, f_fric = x[K_ES], x[K_ED], x[K_TMEAS], x[K_FFRIC]
     rows = 0
     diverged = -1
@@ -556,11 +572,11 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             y = (0.0, y[1], y[2], y[3], y[4], y[5], y[6], y[7])  # the ideal brake holds the spool
         if fc > 0.0 and fmode == pl.FRICTION_KARNOPP:
             if y[K_PLD] == 0.0:
-                fmode = _friction_mode_at_rest(y, e_d, q)
+                fmode = _friction_mode_at_rest(y, e_d, f_p[k], brake, q)
             else:
                 fmode = pl.FRICTION_SLIP_POS if y[K_PLD] > 0.0 else pl.FRICTION_SLIP_NEG
         # sensors at the sampling instant
-        t_true = pl.segment_tension(y[K_XK2], q[pl.P_K2])
+        t1_true, t_true = pl.segment_tensions(y, f_p[k], brake, q)
         t_meas = _quantize(t_true + noise[k], daq_lsb)
         if daq_range > 0.0:
             t_meas = min(max(t_meas, -daq_range), daq_range)
@@ -570,30 +586,34 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         if loop1:
             if init1 < 0.5:
                 yp1, init1 = x_meas, 1.0
+                s11, s12 = ctl.biquad_rest(fb1[0], fb1[1], fb1[2], fb1[3], fb1[4], x_meas)
+            x_filt, s11, s12 = ctl.biquad_step(fb1[0], fb1[1], fb1[2], fb1[3], fb1[4], s11, s12, x_meas)
             e_s, i1, d1, yp1 = ctl.pid_step(g1[0], g1[1], g1[2], g1[3], g1[4], g1[5], g1[6],
-                                            i1, d1, yp1, x_set, x_meas, off1, dt)
+                                            i1, d1, yp1, x_set, x_filt, off1, dt)
         else:
-            i1, d1, yp1, init1 = 0.0, 0.0, 0.0, 0.0
+            i1, d1, yp1, init1, s11, s12 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             e_s = min(max(bias_s, g1[4]), g1[5])
         # loop 2: load-cell tension -> dancer force, on top of Gain 1 * T_set (+ bias)
         if loop2:
             if init2 < 0.5:
                 yp2, init2 = t_meas, 1.0
+                s21, s22 = ctl.biquad_rest(fb2[0], fb2[1], fb2[2], fb2[3], fb2[4], t_meas)
+            t_filt, s21, s22 = ctl.biquad_step(fb2[0], fb2[1], fb2[2], fb2[3], fb2[4], s21, s22, t_meas)
             e_d, i2, d2, yp2 = ctl.pid_step(g2[0], g2[1], g2[2], g2[3], g2[4], g2[5], g2[6],
-                                            i2, d2, yp2, t_set, t_meas, bias_d + gain1 * t_set, dt)
+                                            i2, d2, yp2, t_set, t_filt, bias_d + gain1 * t_set, dt)
         else:
-            i2, d2, yp2, init2 = 0.0, 0.0, 0.0, 0.0
+            i2, d2, yp2, init2, s21, s22 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             e_d = min(max(bias_d, g2[4]), g2[5])
         if fmode == pl.FRICTION_STICK:
-            f_app = pl.dancer_applied_force(y, e_d, q)
+            f_app = pl.dancer_applied_force(y, e_d, f_p[k], brake, q)
             if abs(f_app) > fc:  # the new command breaks it away
                 fmode = pl.FRICTION_SLIP_POS if f_app > 0.0 else pl.FRICTION_SLIP_NEG
         if phase == 0:
-            f_fric = _friction_force(y, e_d, fmode, q)
+            f_fric = _friction_force(y, e_d, f_p[k], brake, fmode, q)
             out[rows, O_T] = step * dt
             out[rows, O_TMEAS] = t_meas
             out[rows, O_TTRUE] = t_true
-            out[rows, O_T1] = pl.segment_tension(y[K_XK1], q[pl.P_K1])
+            out[rows, O_T1] = t1_true
             out[rows, O_XD] = y[K_XD]
             out[rows, O_VD] = y[K_PLD] / q[pl.P_MD]
             out[rows, O_WS] = y[K_PRS] / q[pl.P_JS]
@@ -614,18 +634,18 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         else:
             m = nsub
         done = False
-        if (affine and m == 1 and y[K_XK1] > 0.0 and y[K_XK2] > 0.0 and y[K_XD] > x_lo and y[K_XD] < x_hi
+        if (affine and m == 1 and y[K_XD] > x_lo and y[K_XD] < x_hi and _both_taut(y, f_p[k], brake, q)
                 and (fc <= 0.0 or fmode != pl.FRICTION_KARNOPP)):
             stuck = fc > 0.0 and fmode == pl.FRICTION_STICK
             u3 = -q[pl.P_WEIGHT] - (fmode * fc if (fc > 0.0 and not stuck) else 0.0)
             yn = _affine_step(c, braked_tables + (1 if stuck else 0), y, e_s, e_d, f_p[k], u3)
-            done = yn[K_XK1] > 0.0 and yn[K_XK2] > 0.0 and yn[K_XD] > x_lo and yn[K_XD] < x_hi
+            done = yn[K_XD] > x_lo and yn[K_XD] < x_hi and _both_taut(yn, f_p[k], brake, q)
             if done and fc > 0.0:  # no stick/slip switch inside the step
-                g_end = fc - abs(_free_applied_force(yn, e_d, q)) if stuck else fmode * yn[K_PLD]
+                g_end = fc - abs(_free_applied_force(yn, e_d, f_p[k], brake, q)) if stuck else fmode * yn[K_PLD]
                 if g_end <= 0.0:
                     # a stick/slip switch inside an otherwise linear step: locate it on the
                     # exact step (no trial RK4), then RK4 with events for the rest
-                    g_start = fc - abs(_free_applied_force(y, e_d, q)) if stuck else fmode * y[K_PLD]
+                    g_start = fc - abs(_free_applied_force(y, e_d, f_p[k], brake, q)) if stuck else fmode * y[K_PLD]
                     yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, f_p[k],
                                                              brake, fmode, q)
             if done:
@@ -634,7 +654,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         if not done:
             hm = dt / m
             if ga_stale or fmode == pl.FRICTION_STICK or brake > 0.0:
-                ga = _events_call(y, e_d, fmode, q)  # the stick margin depends on the new command
+                ga = _events_call(y, e_d, f_p[k], brake, fmode, q)  # the stick margin depends on the new command
             for _ in range(m):
                 y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
             y_flushed = _flush_tiny(y)
@@ -644,8 +664,8 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         # divergence detection
         bad = not np.isfinite(y[0] + y[1] + y[2] + y[3] + y[4] + y[5] + y[6] + y[7])  # NaN/inf propagate
         if not bad:
-            if (pl.segment_tension(y[K_XK1], q[pl.P_K1]) > t_limit
-                    or pl.segment_tension(y[K_XK2], q[pl.P_K2]) > t_limit
+            t1_end, t2_end = pl.segment_tensions(y, f_p[k], brake, q)
+            if (t1_end > t_limit or t2_end > t_limit
                     or abs(y[K_PRS] / q[pl.P_JS]) > ws_limit
                     or y[K_XD] < q[pl.P_XMIN] - x_limit or y[K_XD] > q[pl.P_XMAX] + x_limit):
                 bad = True
@@ -657,6 +677,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     x[K_FMODE] = fmode
     x[K_PID1 + ctl.PS_I], x[K_PID1 + ctl.PS_D], x[K_PID1 + ctl.PS_YPREV], x[K_PID1 + ctl.PS_INIT] = i1, d1, yp1, init1
     x[K_PID2 + ctl.PS_I], x[K_PID2 + ctl.PS_D], x[K_PID2 + ctl.PS_YPREV], x[K_PID2 + ctl.PS_INIT] = i2, d2, yp2, init2
+    x[K_PID1 + ctl.PS_F1], x[K_PID1 + ctl.PS_F2], x[K_PID2 + ctl.PS_F1], x[K_PID2 + ctl.PS_F2] = s11, s12, s21, s22
     x[K_ES], x[K_ED], x[K_TMEAS], x[K_FFRIC] = e_s, e_d, t_meas, f_fric
     x[K_STEP] = step
     return rows, diverged
@@ -678,8 +699,8 @@ def controller_array(cfg: "ctl.ControllerConfig", params: "pl.PlantParams", *, s
     if substeps is None:
         substeps = max(1, int(np.ceil(cfg.dt / 1e-3 - 1e-9)))
     c = np.zeros(N_CTRL)
-    c[C_L1:C_L1 + ctl.N_GAINS] = cfg.loop1.to_array()
-    c[C_L2:C_L2 + ctl.N_GAINS] = cfg.loop2.to_array()
+    c[C_L1:C_L1 + ctl.N_GAINS] = cfg.loop1.to_array(cfg.dt)
+    c[C_L2:C_L2 + ctl.N_GAINS] = cfg.loop2.to_array(cfg.dt)
     c[C_GAIN1] = cfg.gain1
     c[C_FF_TORQUE] = cfg.feedforward.gain * ctl.feedforward_torque_per_accel(params.J_s, params.r_s, params.J_d, params.r_d)
     c[C_DT] = cfg.dt

@@ -21,8 +21,10 @@ Sign conventions
 * ``P_ld = M_d v_d`` and ``x_d``: positive DOWN, i.e. lengthening the fiber loop;
   ``x_d = 0`` is the dancer horizontal. ``E_d > 0`` pushes the dancer down (more
   tension).
-* ``X_k1``, ``X_k2``: stretch of the two segments; tension ``T_i = k_i max(X_ki, 0)``
-  (fiber cannot push: a negative stretch is slack).
+* ``X_k1``, ``X_k2``: stretch of the two segments. A segment is a Kelvin-Voigt element:
+  tension ``T_i = max(k_i X_ki + c_i dX_ki/dt, 0)`` while stretched (``X_ki > 0``), 0
+  otherwise (fiber cannot push: a negative stretch is slack; a segment unloading faster
+  than its damper allows goes slack too). ``c_i`` is the fiber path's structural damping.
 * ``F_p > 0`` winds fiber onto the product spool.
 
 Equations (taut, away from the end stops)::
@@ -30,8 +32,9 @@ Equations (taut, away from the end stops)::
     dP_rs/dt = E_s + r_s T1 - B_rs w_s                    (spool; brake: w_s held at 0)
     dP_rd/dt = r_d (T2 - T1) - B_rd w_d                   (dancer pulley)
     dP_ld/dt = E_d - T1 - T2 - B_ld v_d - F_c + F_stop + F_probe - W   (dancer arm)
-    dX_k1/dt = r_d w_d + v_d - r_s w_s                    (segment 1 stretch rate)
+    dX_k1/dt = r_d w_d + v_d - r_s w_s                    (segment 1 stretch rate; w_s = 0 braked)
     dX_k2/dt = F_p + v_d - r_d w_d                        (segment 2 stretch rate)
+    T_i = max(k_i X_ki + c_i dX_ki/dt, 0) if X_ki > 0 else 0
     dx_d/dt  = v_d
 
 ``F_c`` is the coulomb friction of the dancer motor (stick/slip, see
@@ -70,17 +73,18 @@ STATE_NAMES = ("P_rs", "P_rd", "P_ld", "X_k1", "X_k2", "x_d")
 (
     P_JS, P_JD, P_MD, P_BRS, P_BRD, P_BLD, P_RS, P_RD, P_K1, P_K2,
     P_FC, P_VSTICK, P_XMIN, P_XMAX, P_KSTOP, P_CSTOP,
-    P_XPROBE, P_KPROBE, P_FPROBE, P_WEIGHT,
-) = range(20)
-N_PARAMS = 20
+    P_XPROBE, P_KPROBE, P_FPROBE, P_WEIGHT, P_C1, P_C2,
+) = range(22)
+N_PARAMS = 22
 
 
 class PlantParams(StrictModel):
     """Physical parameters of one supply unit, SI. Defaults: thesis section 4.1.2.
 
     The thesis gives ``r_s = 0.81 in``, ``r_d = 0.5 in``, ``L = 1.375 in``; they are
-    stored here in metres. Coulomb friction, travel and spring-probe values are not in
-    the thesis; the defaults are the calibration documented in ``data/supply_unit.toml``.
+    stored here in metres. Coulomb friction, fiber damping, travel and spring-probe values
+    are not in the thesis; the machine's are in the supply-unit model file
+    (``tension/models/thesis.toml``, where each value's source is noted).
     """
 
     J_s: float = Field(9e-5, gt=0, description="supply spool inertia [kg m^2]")
@@ -93,6 +97,8 @@ class PlantParams(StrictModel):
     r_d: float = Field(units.in_to_m(0.5), gt=0, description="dancer pulley radius [m]")
     k1: float = Field(12.57, gt=0, description="fiber segment 1 bending stiffness [N/m]")
     k2: float = Field(12.57, gt=0, description="fiber segment 2 bending stiffness [N/m]")
+    c1: float = Field(0.0, ge=0, description="fiber segment 1 structural damping (Kelvin-Voigt) [N s/m]")
+    c2: float = Field(0.0, ge=0, description="fiber segment 2 structural damping (Kelvin-Voigt) [N s/m]")
     arm_length: float = Field(units.in_to_m(1.375), gt=0, description="dancer arm lever L [m]")
     coulomb_friction_N: float = Field(0.0, ge=0, description="dancer motor coulomb friction [N]")
     stick_velocity: float = Field(1e-4, gt=0, description="stick band of the friction model [m/s]")
@@ -116,15 +122,17 @@ class PlantParams(StrictModel):
         p[P_KSTOP], p[P_CSTOP] = self.stop_stiffness, self.stop_damping
         p[P_XPROBE], p[P_KPROBE], p[P_FPROBE] = self.probe_position, self.probe_stiffness, self.probe_preload_N
         p[P_WEIGHT] = self.dancer_weight_N
+        p[P_C1], p[P_C2] = self.c1, self.c2
         return p
 
 
 def default_params_path() -> Path:
-    return Path(str(resources.files("fogwind.tension") / "data" / "supply_unit.toml"))
+    """The shipped supply-unit model file (its ``[plant]`` table is the thesis machine's)."""
+    return Path(str(resources.files("fogwind.tension") / "models" / "thesis.toml"))
 
 
 def load_plant_params(path: str | Path | None = None) -> PlantParams:
-    """Load a ``[plant]`` table from TOML (default: the shipped thesis calibration)."""
+    """Load the ``[plant]`` table of a TOML file (default: the shipped supply-unit model's)."""
     path = Path(path) if path is not None else default_params_path()
     data = read_toml(path)
     return validate(PlantParams, data.get("plant", {}), f"{path} [plant]")
@@ -134,9 +142,38 @@ def load_plant_params(path: str | Path | None = None) -> PlantParams:
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def segment_tension(stretch: float, k: float) -> float:
-    """Tension of a fiber segment [N]: ``k * stretch`` when taut, 0 when slack."""
-    return k * stretch if stretch > 0.0 else 0.0
+def segment_force(stretch: float, rate: float, k: float, c: float) -> float:
+    """Force law of a fiber segment before the slack clip [N].
+
+    ``k * stretch + c * rate`` while stretched, ``k * stretch`` (<= 0) otherwise. The
+    segment carries ``max(segment_force, 0)``; a sign change of this function is the
+    slack/taut event the kernel locates.
+    """
+    return k * stretch + c * rate if stretch > 0.0 else k * stretch
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def segment_tension(stretch: float, rate: float, k: float, c: float) -> float:
+    """Tension of a fiber segment [N]: ``k stretch + c rate`` while taut, 0 when slack."""
+    f = segment_force(stretch, rate, k, c)
+    return f if f > 0.0 else 0.0
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def stretch_rates(x, f_p: float, brake: float, p):
+    """Stretch rates ``(dX_k1/dt, dX_k2/dt)`` [m/s] of the two segments (braked: ``w_s = 0``)."""
+    w_s = 0.0 if brake >= 0.5 else x[S_PRS] / p[P_JS]
+    w_d = x[S_PRD] / p[P_JD]
+    v_d = x[S_PLD] / p[P_MD]
+    return p[P_RD] * w_d + v_d - p[P_RS] * w_s, f_p + v_d - p[P_RD] * w_d
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def segment_tensions(x, f_p: float, brake: float, p):
+    """``(T1, T2)`` [N]: spool-side and load-cell-side segment tensions."""
+    r1, r2 = stretch_rates(x, f_p, brake, p)
+    return (segment_tension(x[S_XK1], r1, p[P_K1], p[P_C1]),
+            segment_tension(x[S_XK2], r2, p[P_K2], p[P_C2]))
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -185,11 +222,10 @@ def dancer_contact_force(x: float, v: float, p) -> float:
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def dancer_applied_force(x, e_d: float, p) -> float:
+def dancer_applied_force(x, e_d: float, f_p: float, brake: float, p) -> float:
     """Net downward force on the dancer arm before coulomb friction [N] (arrays or tuples)."""
     v_d = x[S_PLD] / p[P_MD]
-    t1 = segment_tension(x[S_XK1], p[P_K1])
-    t2 = segment_tension(x[S_XK2], p[P_K2])
+    t1, t2 = segment_tensions(x, f_p, brake, p)
     return e_d - t1 - t2 - p[P_BLD] * v_d + dancer_contact_force(x[S_XD], v_d, p) - p[P_WEIGHT]
 
 
@@ -217,15 +253,14 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
     w_s = x[S_PRS] / p[P_JS]
     w_d = x[S_PRD] / p[P_JD]
     v_d = x[S_PLD] / p[P_MD]
-    t1 = segment_tension(x[S_XK1], p[P_K1])
-    t2 = segment_tension(x[S_XK2], p[P_K2])
+    t1, t2 = segment_tensions(x, f_p, brake, p)
     if brake >= 0.5:
         d_prs = 0.0
         w_s = 0.0
     else:
         d_prs = e_s + p[P_RS] * t1 - p[P_BRS] * w_s
     d_prd = p[P_RD] * (t2 - t1) - p[P_BRD] * w_d
-    f_applied = dancer_applied_force(x, e_d, p)
+    f_applied = dancer_applied_force(x, e_d, f_p, brake, p)
     if p[P_FC] <= 0.0:
         f_fric = 0.0
     elif friction_mode == FRICTION_STICK:
@@ -245,7 +280,7 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
 def params_tuple(p: np.ndarray):
     """The parameter array as a tuple (what the stepping kernel passes around)."""
     return (p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9],
-            p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19])
+            p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19], p[20], p[21])
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
@@ -263,9 +298,9 @@ def plant_rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, brake: float,
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
-def load_cell_tension(x: np.ndarray, p: np.ndarray) -> float:
-    """True fiber tension at the load cell (segment 2) [N]."""
-    return segment_tension(x[S_XK2], p[P_K2])
+def load_cell_tension(x: np.ndarray, p: np.ndarray, f_p: float = 0.0, brake: float = 0.0) -> float:
+    """True fiber tension at the load cell (segment 2) [N] at product fiber speed ``f_p``."""
+    return segment_tensions(x, f_p, brake, p)[1]
 
 
 def rhs(x: np.ndarray, e_s: float, e_d: float, f_p: float, p: np.ndarray, brake: float = 0.0) -> np.ndarray:
@@ -302,28 +337,33 @@ def linear_matrices(params: PlantParams, with_position: bool = False):
     outputs ``[T_f, V_d]`` (load-cell tension [N], dancer velocity [m/s], down positive).
     With ``with_position=True`` the dancer position ``x_d`` is the 6th state and the
     3rd output. Hand the result to ``control.ss(A, B, C, D)`` for Bode plots and margins.
+    The segments' damping ``c_i`` makes each tension depend on the velocities (and
+    ``T2`` on ``F_p`` directly: a ``D`` term).
     """
     Js, Jd, Md = params.J_s, params.J_d, params.M_d
     rs, rd, k1, k2 = params.r_s, params.r_d, params.k1, params.k2
+    c1, c2 = params.c1, params.c2
+    # stretch rates as rows over the states, and the F_p column
+    rate1 = np.array([-rs / Js, rd / Jd, 1.0 / Md, 0.0, 0.0])
+    rate2 = np.array([0.0, -rd / Jd, 1.0 / Md, 0.0, 0.0])
+    t1 = np.array([0.0, 0.0, 0.0, k1, 0.0]) + c1 * rate1
+    t2 = np.array([0.0, 0.0, 0.0, 0.0, k2]) + c2 * rate2
     A = np.array([
-        [-params.B_rs / Js, 0.0, 0.0, rs * k1, 0.0],
-        [0.0, -params.B_rd / Jd, 0.0, -rd * k1, rd * k2],
-        [0.0, 0.0, -params.B_ld / Md, -k1, -k2],
-        [-rs / Js, rd / Jd, 1.0 / Md, 0.0, 0.0],
-        [0.0, -rd / Jd, 1.0 / Md, 0.0, 0.0],
+        rs * t1 - np.array([params.B_rs / Js, 0.0, 0.0, 0.0, 0.0]),
+        rd * (t2 - t1) - np.array([0.0, params.B_rd / Jd, 0.0, 0.0, 0.0]),
+        -(t1 + t2) - np.array([0.0, 0.0, params.B_ld / Md, 0.0, 0.0]),
+        rate1,
+        rate2,
     ])
     B = np.array([
         [1.0, 0.0, 0.0],
-        [0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0],
+        [0.0, 0.0, rd * c2],
+        [0.0, 1.0, -c2],
         [0.0, 0.0, 0.0],
         [0.0, 0.0, 1.0],
     ])
-    C = np.array([
-        [0.0, 0.0, 0.0, 0.0, k2],
-        [0.0, 0.0, 1.0 / Md, 0.0, 0.0],
-    ])
-    D = np.zeros((2, 3))
+    C = np.array([t2, [0.0, 0.0, 1.0 / Md, 0.0, 0.0]])
+    D = np.array([[0.0, 0.0, c2], [0.0, 0.0, 0.0]])
     if not with_position:
         return A, B, C, D
     A6 = np.zeros((6, 6))
@@ -333,4 +373,6 @@ def linear_matrices(params: PlantParams, with_position: bool = False):
     C6 = np.zeros((3, 6))
     C6[:2, :5] = C
     C6[2, 5] = 1.0
-    return A6, B6, C6, np.zeros((3, 3))
+    D6 = np.zeros((3, 3))
+    D6[:2] = D
+    return A6, B6, C6, D6

@@ -32,8 +32,8 @@ from typing import Callable
 import numpy as np
 
 from fogwind.tension.plant import (
-    N_STATES, P_FPROBE, P_KSTOP, P_XMAX, P_XMIN, P_XPROBE, S_PLD, S_XD, S_XK1, S_XK2, STATE_NAMES, PlantParams,
-    linear_matrices, plant_rhs,
+    N_STATES, P_C1, P_C2, P_FPROBE, P_K1, P_K2, P_KSTOP, P_XMAX, P_XMIN, P_XPROBE, S_PLD, S_XD, S_XK1, S_XK2,
+    STATE_NAMES, PlantParams, linear_matrices, load_cell_tension, plant_rhs, segment_force, stretch_rates,
 )
 
 ControlLaw = Callable[[int, float, np.ndarray], tuple[float, float, float]]
@@ -62,9 +62,12 @@ class ReferenceResult:
     x: np.ndarray
     u: np.ndarray
 
-    def tension(self, params: PlantParams) -> np.ndarray:
-        """True load-cell (segment 2) tension at the sample times [N]."""
-        return params.k2 * np.maximum(self.x[:, S_XK2], 0.0)
+    def tension(self, params: PlantParams, fiber_speed: np.ndarray | float = 0.0) -> np.ndarray:
+        """True load-cell (segment 2) tension at the sample times [N] (``fiber_speed``: the
+        product fiber speed at those instants, for the segment's damping term)."""
+        p = params.to_array()
+        v = np.broadcast_to(np.asarray(fiber_speed, dtype=float), (self.x.shape[0],))
+        return np.array([load_cell_tension(xk, p, float(vk)) for xk, vk in zip(self.x, v)])
 
 
 def command_replay(commands: np.ndarray) -> ControlLaw:
@@ -120,12 +123,12 @@ def _speed_on_interval(fiber_speed: FiberSpeed, k: int) -> Callable[[float], flo
     return lambda t: v
 
 
-def _kink_events(p: np.ndarray) -> list:
-    """solve_ivp event functions at the plant's kinks: slack/taut, stops, probe contact
-    and probe lift-off (see :func:`fogwind.tension.plant.dancer_contact_force`)."""
+def _kink_events(p: np.ndarray, speed: Callable[[float], float], brake: float) -> list:
+    """solve_ivp event functions at the plant's kinks: slack/taut (each segment's force
+    law, :func:`fogwind.tension.plant.segment_force`), stops, probe contact and probe
+    lift-off (see :func:`fogwind.tension.plant.dancer_contact_force`)."""
     lift = p[P_XPROBE] - p[P_FPROBE] / p[P_KSTOP]  # the probe lifts off its own stop
-    levels = ((S_XK1, 0.0), (S_XK2, 0.0), (S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]),
-              (S_XD, lift))
+    levels = ((S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]), (S_XD, lift))
 
     def make(i: int, level: float):
         def event(t, x):
@@ -134,7 +137,16 @@ def _kink_events(p: np.ndarray) -> list:
         event.terminal = True
         return event
 
-    return [make(i, level) for i, level in levels]
+    def make_segment(i: int):
+        def event(t, x):
+            rates = stretch_rates(x, speed(t), brake, p)
+            k, c = (p[P_K1], p[P_C1]) if i == 0 else (p[P_K2], p[P_C2])
+            return segment_force(x[S_XK1 + i], rates[i], k, c)
+
+        event.terminal = True
+        return event
+
+    return [make_segment(0), make_segment(1)] + [make(i, level) for i, level in levels]
 
 
 def _check_horizon(t_end: float, dt: float) -> int:
@@ -214,10 +226,10 @@ def _scipy_advance(params: PlantParams, fiber_speed: FiberSpeed, dt: float, opts
 
     p = params.to_array()
     dx = np.empty(N_STATES)
-    kinks = _kink_events(p) if locate_kinks else []
 
     def advance(k: int, t0: float, t1: float, x: np.ndarray, e_s: float, e_d: float, brake: float) -> np.ndarray:
         speed = _speed_on_interval(fiber_speed, k)
+        kinks = _kink_events(p, speed, brake) if locate_kinks else []
 
         def f(t, y):
             plant_rhs(y, e_s, e_d, speed(t), brake, p, dx)
@@ -288,7 +300,8 @@ def plant_iosys(params: PlantParams, name: str = "supply_unit"):
         return dx
 
     def outfcn(t, x, u, _params):
-        return np.array([params.k2 * max(x[S_XK2], 0.0), x[S_PLD] / params.M_d, x[S_XD]])
+        t2 = load_cell_tension(np.asarray(x, dtype=float), p, float(u[2]))
+        return np.array([t2, x[S_PLD] / params.M_d, x[S_XD]])
 
     return control.nlsys(
         updfcn, outfcn, states=list(STATE_NAMES), inputs=list(PLANT_INPUTS),

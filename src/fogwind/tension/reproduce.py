@@ -1,10 +1,12 @@
 """``fogwind reproduce chapter4``: the thesis's tension simulations (4.1.3, 4.2.3) on fogwind.
 
-Runs the six shipped chapter-4 scenarios with the one calibration
-``tension/calibration/chapter4.toml`` (one set of gains, one set of the parameters the
-thesis does not give), compares each tension std with the thesis's figure, checks the
-thesis's orderings, repeats the noisy cases over several noise seeds (how much of the
-agreement is luck), and writes ``report.md`` with the figures into the report folder.
+Runs the six shipped chapter-4 scenarios (conditions ``tension/conditions/chapter4.toml``:
+the one supply-unit model ``tension/models/thesis.toml`` in its idealized profile, none of
+the machine's measured disturbances) and compares each tension std with the thesis's
+figure and the thesis's orderings. Every figure is run on the shipped noise seed, on the
+fit's seeds and on the hold-out seeds, and labelled input / fitted / predicted from the
+model's fit record (:mod:`fogwind.tension.validation`); ``report.md`` gets the table and
+the figures.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from fogwind.cli_support import ensure_dir, to_json_text
+from fogwind.tension.validation import ConclusionCheck, FigureCheck, load_fit_record, seed_sets
 
 # name -> (thesis std [g] or None, thesis figure)
 THESIS_CASES: dict[str, tuple[float | None, str]] = {
@@ -41,72 +44,106 @@ THESIS_NOTES: dict[str, str] = {
                             "(Fig. 4.13 vs 4.14): the accelerations are infrequent.",
 }
 TOLERANCE = 0.25
-ROBUSTNESS_SEEDS = (1, 2, 3, 4, 5)
+#: the thesis's orderings: id -> (text, (a, b)): the std of case a below that of case b
+#: (``feedforward_no_worse_constant``: a <= b)
+ORDERINGS: dict[str, tuple[str, tuple[str, str]]] = {
+    "noise_raises_std": ("without friction, noise raises the std (Fig. 4.4 vs 4.6)", ("constant", "constant_noise")),
+    "noise_dithers_friction": ("with friction, noise lowers the std: dither (Fig. 4.7 vs 4.8)",
+                               ("slowzone_friction_noise", "slowzone_friction")),
+    "feedforward_beats_pid_slowzone": ("in the slow zone feedforward beats PID (Fig. 4.8 vs 4.15)",
+                                       ("slowzone_feedforward", "slowzone_friction_noise")),
+    "feedforward_no_worse_constant": ("at constant speed feedforward is no worse than PID (Fig. 4.13 vs 4.14)",
+                                      ("constant_feedforward", "constant_noise")),
+}
 
 
 def orderings(std: dict[str, float]) -> dict[str, bool]:
     """The thesis's qualitative findings, as checks on the case stds."""
-    return {
-        "noise_raises_std_without_friction": std["constant_noise"] > std["constant"],
-        "noise_lowers_std_with_friction_dither": std["slowzone_friction_noise"] < std["slowzone_friction"],
-        "feedforward_beats_pid_in_slow_zone": std["slowzone_feedforward"] < std["slowzone_friction_noise"],
-        "feedforward_no_worse_at_constant_speed": std["constant_feedforward"] <= std["constant_noise"],
-    }
+    out = {}
+    for key, (_, (a, b)) in ORDERINGS.items():
+        out[key] = std[a] <= std[b] if key == "feedforward_no_worse_constant" else std[a] < std[b]
+    return out
 
 
 @dataclass
 class Chapter4Result:
-    """Case table, orderings and robustness of the chapter-4 reproduction."""
+    """Case table and orderings of the chapter-4 reproduction, with their seed statistics."""
 
     cases: list[dict[str, Any]]
-    orderings: dict[str, bool]
-    robustness: dict[str, list[float]]
+    figures_checked: list[FigureCheck]
+    conclusions: list[ConclusionCheck]
     report: Path
     figures: list[Path] = field(default_factory=list)
 
+    @property
+    def orderings(self) -> dict[str, bool]:
+        return {c.id.removeprefix("chapter4.ordering."): c.shipped for c in self.conclusions}
+
     def to_json(self) -> dict[str, Any]:
+        rec = load_fit_record()
+        fit, hold = seed_sets(rec)
         return {
             "cases": self.cases,
             "orderings": self.orderings,
             "all_within_tolerance": all(c["within_tolerance"] is not False for c in self.cases),
             "tolerance": TOLERANCE,
-            "robustness_std_g_by_seed": {"seeds": list(ROBUSTNESS_SEEDS), **self.robustness},
-            "orderings_hold_for_all_seeds": self.orderings_all_seeds(),
+            "figures": [f.to_json() for f in self.figures_checked],
+            "conclusions": [c.to_json() for c in self.conclusions],
+            "all_reproduced": all(c.reproduced for c in self.conclusions),
+            "fit_seeds": fit, "holdout_seeds": hold,
             "report": str(self.report),
         }
 
-    def orderings_all_seeds(self) -> bool:
-        """True when the four orderings hold for every robustness seed."""
-        for i in range(len(ROBUSTNESS_SEEDS)):
-            if not all(orderings({name: vals[i] for name, vals in self.robustness.items()}).values()):
-                return False
-        return True
-
     def render_text(self) -> str:
         lines = ["chapter 4 tension simulations (thesis vs fogwind, std of tension over 10 s)",
-                 f"{'case':<26}{'thesis [g]':>11}{'fogwind [g]':>13}  within 25 %"]
-        for c in self.cases:
+                 f"{'case':<26}{'thesis [g]':>11}{'fogwind [g]':>13}{'hold-out mean':>15}  kind"]
+        for c, f in zip(self.cases, self.figures_checked):
             th = "-" if c["thesis_std_g"] is None else f"{c['thesis_std_g']:.2f}"
-            ok = "-" if c["within_tolerance"] is None else ("yes" if c["within_tolerance"] else "NO")
-            lines.append(f"{c['name']:<26}{th:>11}{c['std_g']:>13.3f}  {ok}")
-        for name, ok in self.orderings.items():
-            lines.append(f"{'holds' if ok else 'FAILS'}: {name}")
-        lines.append(f"orderings hold for noise seeds {list(ROBUSTNESS_SEEDS)}: {'yes' if self.orderings_all_seeds() else 'NO'}")
+            lines.append(f"{c['name']:<26}{th:>11}{c['std_g']:>13.3f}{f.to_json()['holdout_mean']:>15.3f}  {f.kind}")
+        for c in self.conclusions:
+            j = c.to_json()
+            lines.append(f"{'reproduced' if c.reproduced else 'NOT reproduced'} ({j['holds_holdout_seeds']}/"
+                         f"{j['holdout_n']} hold-out seeds, {c.kind}): {c.text}")
         lines.append(f"report: {self.report}")
         return "\n".join(lines)
 
 
-def run_cases(seed: int | None = None) -> dict[str, Any]:
-    """Simulate the six cases (optionally with another noise seed); name -> SimulationResult."""
+def run_cases(seed_offset: int = 0) -> dict[str, Any]:
+    """Simulate the six cases with noise realisation ``seed_offset``; name -> SimulationResult."""
     from fogwind.tension.simulate import load_scenario, run_scenario
 
-    results = {}
-    for name in THESIS_CASES:
-        sc = load_scenario(name)
-        if seed is not None:
-            sc = sc.model_copy(update={"noise": sc.noise.model_copy(update={"seed": seed})})
-        results[name] = run_scenario(sc)
-    return results
+    return {name: run_scenario(load_scenario(name), seed_offset=seed_offset) for name in THESIS_CASES}
+
+
+def case_stds(seed_offset: int = 0) -> dict[str, float]:
+    """The six cases' std [g] for one noise realisation."""
+    return {name: r.metrics["std_g"] for name, r in run_cases(seed_offset).items()}
+
+
+def seed_table(seeds: list[int], progress=None) -> list[dict[str, float]]:
+    """:func:`case_stds` for each seed (``progress()`` called after each)."""
+    rows = []
+    for s in seeds:
+        rows.append(case_stds(s))
+        if progress is not None:
+            progress()
+    return rows
+
+
+def checks(shipped: dict[str, float], fit_rows: list[dict[str, float]],
+           hold_rows: list[dict[str, float]]) -> tuple[list[FigureCheck], list[ConclusionCheck]]:
+    """Figure and conclusion checks from the per-seed case stds."""
+    rec = load_fit_record()
+    figs = [FigureCheck(f"chapter4.{name}", thesis, shipped[name], [r[name] for r in fit_rows],
+                        [r[name] for r in hold_rows], rec.kind(f"chapter4.{name}"))
+            for name, (thesis, _) in THESIS_CASES.items()]
+    concl = []
+    for key, (text, _) in ORDERINGS.items():
+        cid = f"chapter4.ordering.{key}"
+        concl.append(ConclusionCheck(cid, text, rec.kind(cid), orderings(shipped)[key],
+                                     [orderings(r)[key] for r in fit_rows], [orderings(r)[key] for r in hold_rows],
+                                     rec.holdout_needed))
+    return figs, concl
 
 
 def _comparison_plot(cases: list[dict[str, Any]], path: Path) -> None:
@@ -132,76 +169,65 @@ def _comparison_plot(cases: list[dict[str, Any]], path: Path) -> None:
 
 
 def reproduce_chapter4(out: Path) -> Chapter4Result:
-    """Run the chapter-4 cases, write ``out/report.md`` + figures, return the table."""
+    """Run the chapter-4 cases on every seed, write ``out/report.md`` + figures, return the table."""
     from rich.progress import Progress
 
-    from fogwind.tension.simulate import calibration_path, plot_result
+    from fogwind.tension.simulate import plot_result
 
     out = ensure_dir(out)
+    fit, hold = seed_sets(load_fit_record())
     with Progress(transient=True) as bar:
-        task = bar.add_task("chapter 4 cases", total=1 + len(ROBUSTNESS_SEEDS))
+        task = bar.add_task("chapter 4 cases x noise seeds", total=1 + len(fit) + len(hold))
         results = run_cases()
         bar.advance(task)
-        robustness: dict[str, list[float]] = {name: [] for name in THESIS_CASES}
-        for seed in ROBUSTNESS_SEEDS:
-            for name, res in run_cases(seed).items():
-                robustness[name].append(round(res.metrics["std_g"], 4))
-            bar.advance(task)
+        fit_rows = seed_table(fit, lambda: bar.advance(task))
+        hold_rows = seed_table(hold, lambda: bar.advance(task))
     cases = []
-    std = {}
+    shipped = {}
     figures: list[Path] = []
     for name, (thesis, fig) in THESIS_CASES.items():
         res = results[name]
         s = res.metrics["std_g"]
-        std[name] = s
+        shipped[name] = s
         within = None if thesis is None else abs(s - thesis) <= TOLERANCE * thesis
         cases.append({"name": name, "thesis_std_g": thesis, "std_g": round(s, 4), "thesis_figure": fig,
                       "within_tolerance": within, "peak_deviation_g": round(res.metrics["peak_deviation_g"], 4),
                       "settling_time_s": round(res.metrics["settling_time_s"], 3)})
         figures += plot_result(res, out, title=f"{name} (thesis {fig})")
-    order = orderings(std)
+    figs, concl = checks(shipped, fit_rows, hold_rows)
     comparison = out / "std_thesis_vs_fogwind.png"
     _comparison_plot(cases, comparison)
     figures.insert(0, comparison)
     report = out / "report.md"
-    result = Chapter4Result(cases, order, robustness, report, figures)
-    report.write_text(_markdown(result, calibration_path("chapter4")))
+    result = Chapter4Result(cases, figs, concl, report, figures)
+    report.write_text(_markdown(result))
     (out / "cases.json").write_text(to_json_text(result.to_json()) + "\n")
     return result
 
 
-def _markdown(res: Chapter4Result, calibration: Path) -> str:
+def _markdown(res: Chapter4Result) -> str:
+    rec = load_fit_record()
     lines = [
         "# Thesis chapter 4 tension simulations, reproduced by fogwind",
         "",
         "Thesis: sections 4.1.3 and 4.2.3 (Simulink model of the active-dancer supply unit).",
-        "fogwind: the 5th-order plant of `fogwind.tension.plant` (+ dancer position), both PID loops,",
-        "feedforward, load-cell noise and 16-bit quantization, stepped by the compiled kernel at 1 kHz.",
-        f"One calibration for every case: `{calibration.name}` (shipped in `fogwind/tension/calibration/`).",
-        "Std: whole 10 s record of the plant's load-cell tension at 500 Hz, start-up transient included.",
+        "fogwind: the supply-unit model `tension/models/thesis.toml` in its idealized profile (none of the",
+        "machine's measured disturbances), the same model and gains the machine twin winds with, stepped by",
+        "the compiled kernel at 1 kHz. Std: whole 10 s record of the true load-cell tension at 500 Hz,",
+        f"start-up transient included. Hold-out: noise seeds {rec.holdout_seeds[0]}-{rec.holdout_seeds[1]}, never fitted.",
         "",
-        "| case | thesis figure | thesis std [g] | fogwind std [g] | within +-25 % | peak dev. [g] | settling [s] |",
+        "| case | thesis figure | thesis std [g] | fogwind std [g] | hold-out mean [g] | kind | peak dev. [g] |",
         "|---|---|---|---|---|---|---|",
     ]
-    for c in res.cases:
+    for c, f in zip(res.cases, res.figures_checked):
         th = "-" if c["thesis_std_g"] is None else f"{c['thesis_std_g']:.2f}"
-        ok = "-" if c["within_tolerance"] is None else ("yes" if c["within_tolerance"] else "**no**")
-        lines.append(f"| {c['name']} | {c['thesis_figure']} | {th} | {c['std_g']:.3f} | {ok} | "
-                     f"{c['peak_deviation_g']:.3f} | {c['settling_time_s']:.2f} |")
+        lines.append(f"| {c['name']} | {c['thesis_figure']} | {th} | {c['std_g']:.3f} | "
+                     f"{f.to_json()['holdout_mean']:.3f} | {f.kind} | {c['peak_deviation_g']:.3f} |")
     lines += ["", "## Orderings the thesis reports", ""]
-    for name, ok in res.orderings.items():
-        lines.append(f"- {name.replace('_', ' ')}: {'holds' if ok else '**fails**'}")
-    lines += ["", f"## Robustness: std [g] with noise seeds {list(ROBUSTNESS_SEEDS)}", "",
-              "| case | " + " | ".join(f"seed {s}" for s in ROBUSTNESS_SEEDS) + " |",
-              "|---|" + "---|" * len(ROBUSTNESS_SEEDS)]
-    for name, vals in res.robustness.items():
-        lines.append(f"| {name} | " + " | ".join(f"{v:.3f}" for v in vals) + " |")
-    lines += ["", f"The four orderings hold for every seed: {'yes' if res.orderings_all_seeds() else '**no**'}."]
-    lines += ["", "## Known difference", "",
-              "The thesis reports that with noise the dancer command (Fig. 4.10) is smoother than "
-              "without it. In fogwind the dither acts through loop 2's filtered derivative, which "
-              "passes the load-cell noise to the dancer command, so the command is noisier with "
-              "noise while the friction force switches at high frequency as in Fig. 4.10.", ""]
+    for c in res.conclusions:
+        j = c.to_json()
+        lines.append(f"- {c.text}: {'reproduced' if c.reproduced else '**not reproduced**'} "
+                     f"({j['holds_holdout_seeds']} of {j['holdout_n']} hold-out seeds; {c.kind})")
     lines += ["", "## Cases: the thesis's description beside fogwind's figures", "",
               f"![std comparison]({res.figures[0].name})", ""]
     for c in res.cases:

@@ -1,11 +1,19 @@
 """Scenarios: one supply unit winding under tension control, from a TOML file to a report.
 
-A scenario names a calibration (a shipped file under ``tension/calibration/`` or a
-path) that supplies the plant, gains, profile, noise and sensor settings; the
-scenario's own tables are merged over it key by key. Case switches (``friction``,
-``noise.enabled``, ``profile.slow_zone``, ``feedforward``) select the thesis's cases.
-Quantities at the top level carry their unit (``duration = "10 s"``, ``tension = "6 g"``);
-tables use unit-suffixed keys (``speed_dps``) or SI (the ``[plant]`` table).
+A scenario names its conditions (a shipped file under ``tension/conditions/`` or a path:
+the record length, set tension, winding profile, and the unit model and profile to run,
+see :mod:`fogwind.tension.unit_model`); the model's tables, then the conditions', then
+the scenario's own are merged key by key. Case switches (``friction``,
+``noise.enabled``, ``profile.slow_zone``, ``feedforward``, ``fiber``, ``jogging``)
+select the thesis's cases. Quantities at the top level carry their unit
+(``duration = "10 s"``, ``tension = "6 g"``); tables use unit-suffixed keys
+(``speed_dps``) or SI (the ``[plant]`` table).
+
+With the model's machine disturbances on (``disturbances.enabled``), the product fiber's
+speed is the theta axis's actual motion under its servo and unbalance, the analog
+feedforward reads that axis's motor command, and the load cell adds the measured
+disturbances (:mod:`fogwind.tension.machine_disturbances`); without them the fiber
+speed is the profile's.
 
 This module is the high-level layer over :mod:`fogwind.tension.kernel` (it builds the
 arrays and reads the record back); nothing here is compiled.
@@ -23,12 +31,14 @@ import numpy as np
 from pydantic import BeforeValidator, Field
 
 from fogwind import units
-from fogwind.config import StrictModel, read_toml, validate
+from fogwind.config import StrictModel, merge, read_toml, validate, with_value
 from fogwind.errors import DivergenceError, InputError
 from fogwind.tension.control import ControllerConfig, fiber_acceleration_from_profile, fiber_acceleration_from_theta_command
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
+from fogwind.tension.machine_disturbances import LoadCellDisturbance, MachineDisturbances, ThetaAxisMotion
 from fogwind.tension.plant import PlantParams
 from fogwind.tension.profiles import SpeedProfile, theta_command
+from fogwind.tension.unit_model import DEFAULT_MODEL, SupplyUnitModel, model_tables
 
 
 def _quantity(dimension: str):
@@ -42,12 +52,8 @@ Time = Annotated[float, _quantity("time")]
 Frequency = Annotated[float, _quantity("frequency")]
 
 
-class ThetaAxis(StrictModel):
-    """The product-spool (theta) axis, for the feedforward from its motor command."""
-
-    inertia_kgm2: float = Field(0.02, gt=0, description="theta-axis inertia [kg m^2]")
-    viscous_Nms: float = Field(0.0, ge=0, description="theta-axis viscous friction [N m s]")
-    unbalance_Nm: float = Field(0.0, ge=0, description="ride-clamp unbalance torque amplitude [N m]")
+#: the scenario tables :meth:`Scenario.with_values` can set keys in
+VALUE_TABLES = ("plant", "controller", "noise", "sensors", "disturbances", "profile")
 
 
 class Scenario(StrictModel):
@@ -55,19 +61,24 @@ class Scenario(StrictModel):
 
     name: str = Field("scenario", description="case name used in reports")
     description: str = ""
-    calibration: str = Field("chapter4", description="shipped calibration name or TOML path")
+    conditions: str = Field("chapter4", description="shipped conditions name or TOML path")
+    model: str = Field(DEFAULT_MODEL, description="unit model: shipped name or TOML path")
+    model_profile: str | None = Field(None, description="the model's profile (None: its base tables)")
     duration: Time = Field(10.0, gt=0, description="simulated time, e.g. \"10 s\"")
     tension: Force = Field(units.gf_to_n(6.0), gt=0, description="set tension, e.g. \"6 g\"")
     record_rate: Frequency = Field(500.0, gt=0, description="record (DAQ) rate, e.g. \"500 Hz\"")
     settle_band: Force = Field(units.gf_to_n(0.5), gt=0, description="settling band around the set tension")
     friction: bool = Field(True, description="dancer-motor coulomb friction on (level in [plant])")
     feedforward: bool = Field(False, description="disturbance feedforward on loop 1")
+    fiber: bool = Field(True, description="fiber attached and wound (false: the load cell alone, thesis Figs 4.16-4.18)")
+    jogging: bool = Field(True, description="the supply unit jogs once per revolution at the jog zone "
+                          "(rings the load cell when the machine disturbances are on)")
     plant: PlantParams = Field(default_factory=PlantParams)
     controller: ControllerConfig = Field(default_factory=ControllerConfig)
     profile: SpeedProfile = Field(default_factory=SpeedProfile)
     noise: LoadCellNoise = Field(default_factory=LoadCellNoise)
     sensors: SensorModel = Field(default_factory=SensorModel)
-    theta_axis: ThetaAxis = Field(default_factory=ThetaAxis)
+    disturbances: MachineDisturbances = Field(default_factory=MachineDisturbances)
 
     @property
     def n_steps(self) -> int:
@@ -79,6 +90,24 @@ class Scenario(StrictModel):
 
     def effective_plant(self) -> PlantParams:
         return self.plant if self.friction else self.plant.model_copy(update={"coulomb_friction_N": 0.0})
+
+    def with_values(self, values: dict[str, Any], source: str = "override") -> "Scenario":
+        """A copy with dotted keys of its tables set (``{"plant.coulomb_friction_N": 0.01,
+        "controller.loop2.kp": 1.5}``); tables: :data:`VALUE_TABLES`. Unknown keys and
+        values a table rejects are one InputError naming ``source`` and the key."""
+        tables: dict[str, dict] = {}
+        for key, value in values.items():
+            top, _, rest = key.partition(".")
+            if top not in VALUE_TABLES or not rest:
+                raise InputError(f"{source}: {key}: only keys inside {', '.join(VALUE_TABLES)} can be set")
+            tables[top] = with_value(tables.get(top, getattr(self, top).model_dump()), rest, value, f"{source}: {key}")
+        update = {top: validate(type(getattr(self, top)), data, f"{source} [{top}]") for top, data in tables.items()}
+        return self.model_copy(update=update)
+
+    def unit_model(self) -> SupplyUnitModel:
+        """The supply-unit model this scenario runs (friction as the case switch has it)."""
+        return SupplyUnitModel(plant=self.effective_plant(), controller=self.controller, sensors=self.sensors,
+                               noise=self.noise, disturbances=self.disturbances)
 
 
 # --- finding and loading scenario files ------------------------------------------------------
@@ -112,9 +141,9 @@ def shipped_scenarios() -> list[str]:
     return _shipped("scenarios")
 
 
-def shipped_calibrations() -> list[str]:
-    """Names of the calibrations the package ships (``tension/calibration/*.toml``)."""
-    return _shipped("calibration")
+def shipped_conditions() -> list[str]:
+    """Names of the conditions files the package ships (``tension/conditions/*.toml``)."""
+    return _shipped("conditions")
 
 
 def scenario_path(name_or_path: str | Path) -> Path:
@@ -122,35 +151,33 @@ def scenario_path(name_or_path: str | Path) -> Path:
     return _shipped_or_file("scenarios", "scenario", name_or_path)
 
 
-def calibration_path(name: str, relative_to: Path | None = None) -> Path:
-    """A shipped calibration by name, else a TOML path (relative to the scenario file)."""
-    return _shipped_or_file("calibration", "calibration", name, relative_to)
+def conditions_path(name: str, relative_to: Path | None = None) -> Path:
+    """Shipped conditions by name, else a TOML path (relative to the scenario file)."""
+    return _shipped_or_file("conditions", "conditions", name, relative_to)
 
 
-def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
-    merged = dict(base)
-    for key, value in over.items():
-        if isinstance(value, dict) and isinstance(merged.get(key), dict):
-            merged[key] = _merge(merged[key], value)
-        else:
-            merged[key] = value
-    return merged
+def _name_key(data: dict[str, Any], key: str, default: str | None, path: Path) -> str | None:
+    value = data.get(key, default)
+    if value is not None and not isinstance(value, str):
+        raise InputError(f"{path}: {key}: must be a name or a path string (got {value!r})")
+    return value
 
 
 def load_scenario(name_or_path: str | Path) -> Scenario:
-    """Read a scenario, merge it over its calibration and validate it.
+    """Read a scenario, merge it over its conditions and their unit model, and validate it.
 
     Errors name the scenario file and the dotted key (one line, ``InputError``).
     """
     path = scenario_path(name_or_path)
     data = read_toml(path)
-    cal_name = data.get("calibration", "chapter4")
-    if not isinstance(cal_name, str):
-        raise InputError(f"{path}: calibration: must be a name or a path string (got {cal_name!r})")
-    cal_file = calibration_path(cal_name, path)
-    cal = read_toml(cal_file)
+    cond_file = conditions_path(_name_key(data, "conditions", "chapter4", path), path)
+    cond = read_toml(cond_file)
+    merged = merge(cond, data)
+    model = _name_key(merged, "model", DEFAULT_MODEL, path)
+    profile = _name_key(merged, "model_profile", None, path)
+    tables, _ = model_tables(model, profile, relative_to=cond_file if "model" not in data else path)
     data.setdefault("name", path.stem)
-    sc = validate(Scenario, _merge(cal, data), str(path))
+    sc = validate(Scenario, merge(tables, merge(cond, data)), str(path))
     rows = sc.duration * min(sc.record_rate, sc.controller.sample_rate_hz)
     if rows > MAX_RECORD_ROWS:
         raise InputError(f"{path}: record_rate: {rows:.3g} record rows for {sc.duration:g} s; keep duration x "
@@ -197,14 +224,61 @@ def tension_metrics(t: np.ndarray, tension_N: np.ndarray, set_N: float, motion_s
     }
 
 
-def feedforward_signal(sc: Scenario, f_p: np.ndarray) -> np.ndarray:
-    """Estimated product-fiber acceleration [m/s^2] from the configured source."""
-    dt = sc.controller.dt
-    if sc.controller.feedforward.source == "profile":
-        return fiber_acceleration_from_profile(f_p, dt)
-    theta, omega = sc.profile.angular_speed(sc.n_steps, dt)
-    u = theta_command(theta, omega, dt, sc.theta_axis.inertia_kgm2, sc.theta_axis.viscous_Nms, sc.theta_axis.unbalance_Nm)
-    return fiber_acceleration_from_theta_command(u, sc.theta_axis.inertia_kgm2, sc.profile.winding_radius_m)
+AVERAGE_S = 0.05   # thesis 4.3: the DAQ record averaged over 50 ms blocks
+
+
+def measured_metrics(meas_N: np.ndarray, record_rate_hz: float) -> dict[str, float]:
+    """The load cell's figures as the thesis reports them: ``std_measured_g`` (raw, at the
+    record rate) and ``avg_std_measured_g`` (std of the 50 ms block means) [g]."""
+    g = units.n_to_gf(np.asarray(meas_N, dtype=float))
+    m = max(1, int(round(AVERAGE_S * record_rate_hz)))
+    nb = g.size // m
+    avg = g[:nb * m].reshape(nb, m).mean(axis=1) if nb else g[:0]
+    return {"std_measured_g": float(g.std()), "avg_std_measured_g": float(avg.std()) if nb else 0.0}
+
+
+@dataclass
+class ShaftInputs:
+    """The product spool's motion over a scenario and what it makes (SI, per control step).
+
+    ``theta, omega``: the axis's actual angle [rad] and speed [rad/s] (the profile's
+    when the machine disturbances are off); ``command``: the theta motor's torque
+    command [N m]; ``f_p``: the product fiber speed (0 without fiber); ``ff``: the
+    feedforward signal (estimated fiber acceleration [m/s^2], gain included for the
+    analog source); ``disturbance``: the additive load-cell disturbance [N].
+    """
+
+    theta: np.ndarray
+    omega: np.ndarray
+    command: np.ndarray
+    f_p: np.ndarray
+    ff: np.ndarray
+    disturbance: np.ndarray
+
+
+def shaft_inputs(sc: Scenario, *, seed_offset: int = 0) -> ShaftInputs:
+    """The per-step inputs of ``sc`` that come from the product spool and the machine."""
+    n, dt = sc.n_steps, sc.controller.dt
+    theta_ref, omega_ref = sc.profile.angular_speed(n + 1, dt)
+    d = sc.disturbances
+    ax = d.theta_axis
+    if d.enabled:
+        motion = ThetaAxisMotion(ax, dt)
+        theta, omega, command = motion.advance(theta_ref[:n], omega_ref[:n], float(omega_ref[n]))
+        stream = LoadCellDisturbance(d, dt, jog_start_deg=sc.profile.jog_start_deg, seed_offset=seed_offset)
+        disturbance = stream.samples(omega, theta, spinning=True, fiber=sc.fiber, jogging=sc.jogging)
+    else:
+        theta, omega = theta_ref[:n], omega_ref[:n]
+        command = theta_command(theta_ref, omega_ref, dt, ax.inertia_kgm2, ax.viscous_Nms)[:n]
+        disturbance = np.zeros(n)
+    radius = sc.profile.winding_radius_m
+    f_p = omega * radius if sc.fiber else np.zeros(n)
+    fc = sc.controller.feedforward
+    if fc.source == "profile":
+        ff = fiber_acceleration_from_profile(omega_ref * radius, dt)[:n]
+    else:
+        ff = fc.analog_gain * fiber_acceleration_from_theta_command(command, ax.inertia_kgm2, radius)
+    return ShaftInputs(theta, omega, command, f_p, ff, disturbance)
 
 
 @dataclass
@@ -226,13 +300,14 @@ class KernelInputs:
     motion_start_s: float
 
 
-def kernel_inputs(sc: Scenario, *, shared: KernelInputs | None = None) -> KernelInputs:
+def kernel_inputs(sc: Scenario, *, shared: KernelInputs | None = None, seed_offset: int = 0) -> KernelInputs:
     """The kernel arrays of ``sc`` (ACTIVE tension mode from steady rest).
 
     The one place a scenario becomes kernel arrays (:func:`run_scenario` and the batch
     runner both use it). With ``shared`` the per-step inputs and settings (``flags, f_p,
     ff, noise``) are taken from it and only the plant, controller and initial state are
-    built (a grid point of the same scenario).
+    built (a grid point of the same scenario). ``seed_offset`` shifts the seeds of the
+    load-cell noise and the machine disturbances (another realisation).
     """
     from fogwind.tension import kernel as K
 
@@ -244,17 +319,43 @@ def kernel_inputs(sc: Scenario, *, shared: KernelInputs | None = None) -> Kernel
         return KernelInputs(x0, plant.to_array(), c, shared.flags, shared.f_p, shared.ff, shared.noise,
                             shared.tension_N, shared.band_N, shared.motion_start_s)
     n, dt = sc.n_steps, sc.controller.dt
-    f_p = sc.profile.fiber_speed(n, dt)
+    shaft = shaft_inputs(sc, seed_offset=seed_offset)
+    noise_model = sc.noise if seed_offset == 0 else sc.noise.model_copy(update={"seed": sc.noise.seed + seed_offset})
+    noise = noise_model.samples(n, dt) + shaft.disturbance
     flags = K.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
-    return KernelInputs(x0, plant.to_array(), c, flags, f_p, feedforward_signal(sc, f_p), sc.noise.samples(n, dt),
+    return KernelInputs(x0, plant.to_array(), c, flags, shaft.f_p, shaft.ff, noise,
                         sc.tension, sc.settle_band, sc.profile.rest_s)
 
 
-def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bool | None = None) -> SimulationResult:
-    """Simulate ``sc`` with the compiled kernel (ACTIVE tension mode from steady rest)."""
+def _load_cell_alone(sc: Scenario, seed_offset: int) -> SimulationResult:
+    """A scenario without fiber: the load cell reads its noise and the machine's
+    disturbances only (thesis Figs 4.16-4.18), quantized as the DAQ does."""
+    n, dt = sc.n_steps, sc.controller.dt
+    noise = kernel_inputs(sc, seed_offset=seed_offset).noise
+    lsb, full = sc.sensors.daq_lsb_N(), sc.sensors.daq_range_N()
+    meas = np.clip(np.round(noise / lsb) * lsb if lsb > 0 else noise, -full, full)
+    idx = np.arange(0, n, sc.decimation)
+    theta, _ = sc.profile.angular_speed(n, dt)
+    zero = np.zeros(idx.size)
+    signals = {"tension_meas_N": meas[idx], "tension_N": zero, "shaft_rad": theta[idx]}
+    metrics = {"mean_g": 0.0, "std_g": 0.0, "peak_deviation_g": 0.0, "settling_time_s": 0.0,
+               **measured_metrics(signals["tension_meas_N"], sc.record_rate),
+               "dancer_peak_mm": 0.0, "fiber_paid_out_m": 0.0, "fiber_wound_m": 0.0}
+    return SimulationResult(sc, idx * dt, signals, metrics)
+
+
+def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bool | None = None,
+                 seed_offset: int = 0) -> SimulationResult:
+    """Simulate ``sc`` with the compiled kernel (ACTIVE tension mode from steady rest).
+
+    ``seed_offset`` shifts the seeds of every random source (another noise realisation).
+    Without fiber (``sc.fiber`` false) the record is the load cell's reading alone.
+    """
     from fogwind.tension import kernel as K
 
-    k = kernel_inputs(sc)
+    if not sc.fiber:
+        return _load_cell_alone(sc, seed_offset)
+    k = kernel_inputs(sc, seed_offset=seed_offset)
     x, p, c, flags, f_p, ff, noise = k.x0, k.p, k.c, k.flags, k.f_p, k.ff, k.noise
     dt = sc.controller.dt
     n = sc.n_steps
@@ -294,7 +395,7 @@ def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bo
         metrics = {"mean_g": math.nan, "std_g": math.nan, "peak_deviation_g": math.nan, "settling_time_s": math.nan}
     else:
         metrics = tension_metrics(t, signals["tension_N"], sc.tension, sc.profile.rest_s, sc.settle_band)
-        metrics["std_measured_g"] = float(units.n_to_gf(signals["tension_meas_N"]).std())
+        metrics.update(measured_metrics(signals["tension_meas_N"], sc.record_rate))
         metrics["dancer_peak_mm"] = float(np.abs(signals["dancer_pos_m"]).max() * 1e3)
         metrics["fiber_paid_out_m"] = float(x[K.K_LPAID])
         metrics["fiber_wound_m"] = float(x[K.K_LWOUND])
