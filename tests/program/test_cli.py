@@ -46,7 +46,8 @@ def test_check_missing_file(cli, tmp_path):
 def test_check_ok_and_dry_run_on_the_recorder(cli, demo):
     res = cli("check", demo, "--backend", "record", "--json")
     assert res.code == 0
-    assert res.json() == {"program": demo, "ok": True, "steps": 6, "dry_run": "record", "errors": []}
+    assert res.json() == {"program": demo, "ok": True, "steps": 6, "dry_run": "record", "errors": [],
+                          "more_errors": 0}
 
 
 def test_wind_on_the_recorder_writes_every_event(cli, demo, tmp_path):

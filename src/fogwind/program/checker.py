@@ -22,6 +22,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from fogwind import limits
 from fogwind.program.commands import REGISTRY, CommandSpec, lookup
 from fogwind.program.nodes import Call, Command, Diagnostic, Pos, ProgramFile, Statement, SubDef, Value
 from fogwind.program.parser import parse_file, parse_text
@@ -62,10 +63,19 @@ class CheckedProgram:
     steps: list[Step] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
     files: dict[str, ProgramFile] = field(default_factory=dict)
+    more_errors: int = 0  # problems found past the limit program_errors_shown (counted, not listed)
 
     @property
     def ok(self) -> bool:
         return not self.diagnostics
+
+    def more_errors_note(self) -> str | None:
+        """``"... and N more errors (...)"`` when the list was cut at the limit, else None."""
+        if not self.more_errors:
+            return None
+        shown = int(limits.limit("program_errors_shown"))
+        return (f"{self.path}: ... and {self.more_errors} more errors not shown "
+                f"(limit program_errors_shown = {shown}; fix these first)")
 
     def lines(self) -> dict[str, list[str]]:
         return {name: f.lines for name, f in self.files.items()}
@@ -88,16 +98,20 @@ class _Checker:
     def __init__(self, main: str):
         self.main = main
         self.result = CheckedProgram(main)
-        self._seen: set[tuple[Pos, str]] = set()
+        self._seen: set[int] = set()
         self._static_done: set[int] = set()
+        self.cap = int(limits.limit("program_errors_shown"))
 
     # diagnostics ---------------------------------------------------------------
     def error(self, pos: Pos, message: str, key: tuple | None = None) -> None:
         """Report a problem once (``key`` defaults to position and message)."""
-        key = key or (pos, message)
+        key = hash(key or (pos, message))  # the hash only: a file of bad lines keeps no copy of each
         if key not in self._seen:
             self._seen.add(key)
-            self.result.diagnostics.append(Diagnostic(pos, message))
+            if len(self.result.diagnostics) < self.cap:
+                self.result.diagnostics.append(Diagnostic(pos, message))
+            else:
+                self.result.more_errors += 1
 
     def sorted_diagnostics(self) -> list[Diagnostic]:
         return sorted(self.result.diagnostics,
@@ -111,6 +125,7 @@ class _Checker:
             self.result.files[display] = parsed
             for d in parsed.errors:
                 self.error(d.pos, d.message)
+            self.result.more_errors += parsed.more_errors
             for sub in parsed.subs.values():
                 self.check_sub_statically(sub, parsed)
         return self.result.files[display]

@@ -29,7 +29,8 @@ def _print_diagnostics(diagnostics) -> None:
         typer.echo(str(d), err=True)
 
 
-def _fail_if_errors(diagnostics, json_output: bool, payload: dict) -> None:
+def _fail_if_errors(diagnostics, json_output: bool, payload: dict, note: str | None = None) -> None:
+    """Print every diagnostic (and ``note``: how many more were found) and exit 2, if there is any."""
     if not diagnostics:
         return
     if json_output:
@@ -37,6 +38,8 @@ def _fail_if_errors(diagnostics, json_output: bool, payload: dict) -> None:
 
         print_json(payload)
     _print_diagnostics(diagnostics)
+    if note:
+        typer.echo(note, err=True)
     raise typer.Exit(EXIT_BAD_PROGRAM)
 
 
@@ -109,8 +112,8 @@ def check(
 
     checked = check_program(program)
     payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
-               "errors": [d.to_json() for d in checked.diagnostics]}
-    _fail_if_errors(checked.diagnostics, json_output, payload)
+               "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
+    _fail_if_errors(checked.diagnostics, json_output, payload, checked.more_errors_note())
     name = None if no_dry_run else _choose_backend(backend)
     refusals = _dry_run(checked, name) if name else []
     payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
@@ -244,7 +247,8 @@ def wind(
     label = str(program) if program else point.program_path
     base = {"program": label, "backend": name}
     _fail_if_errors(checked.diagnostics, json_output,
-                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics]})
+                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],
+                     "more_errors": checked.more_errors}, checked.more_errors_note())
     faults = parse_faults(fault) if fault else []
     spec_rec = None
     if point is None and name == "twin":

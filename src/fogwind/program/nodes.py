@@ -13,7 +13,7 @@ from typing import Literal, Union
 from fogwind.errors import FogwindError
 
 
-@dataclass(frozen=True, order=True)
+@dataclass(frozen=True, order=True, slots=True)
 class Pos:
     """A place in a program file; ``line`` and ``col`` count from 1."""
 
@@ -25,7 +25,7 @@ class Pos:
         return f"{self.file}:{self.line}:{self.col}"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Diagnostic:
     """One problem found in a program: where, and what is wrong (one line)."""
 
@@ -50,7 +50,7 @@ class ProgramError(FogwindError):
 ValueKind = Literal["quantity", "number", "word", "string", "ref"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Value:
     """A literal as written.
 
@@ -86,7 +86,7 @@ def _fmt(x: float | None) -> str:
     return repr(float(x))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Arg:
     """One argument: ``key=value`` (``key`` set) or a positional ``value`` (``key`` None)."""
 
@@ -95,7 +95,7 @@ class Arg:
     pos: Pos
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Command:
     """An execution or parameter command as written: ``NAME arg...``."""
 
@@ -105,7 +105,7 @@ class Command:
     text: str = ""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Call:
     """``call TARGET arg...``: a named block (``is_file`` False) or another file."""
 
@@ -119,7 +119,7 @@ class Call:
 Statement = Union[Command, Call]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Param:
     """A block parameter, with its default value if it has one."""
 
@@ -128,7 +128,7 @@ class Param:
     pos: Pos
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SubDef:
     """``sub NAME(params) ... end``: a named, reusable block of statements."""
 
@@ -148,3 +148,4 @@ class ProgramFile:
     subs: dict[str, SubDef] = field(default_factory=dict)
     errors: list[Diagnostic] = field(default_factory=list)
     lines: list[str] = field(default_factory=list)
+    more_errors: int = 0  # syntax errors past the limit program_errors_shown (counted, not kept)
