@@ -60,7 +60,9 @@ def reproduce(
     """Run one of the thesis's reproductions on the twin and write its report."""
     if name not in REPRODUCTIONS:
         raise FogwindError(f"reproduce: unknown name {name!r}; choose one of {', '.join(REPRODUCTIONS)}")
-    out = out or Path("reports") / name
+    from fogwind.outputs import folder_target
+
+    out = folder_target(out or Path("reports") / name)
     result = _load(REPRODUCTIONS[name])(out)
     if json_output:
         from fogwind.cli_support import print_json
@@ -109,6 +111,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except BrokenPipeError:
         return 0
+    except OSError as exc:  # an output the helper did not see coming: still one line naming the path
+        where = exc.filename or "fogwind"
+        click.echo(f"fogwind: error: {where}: {exc.strerror or exc.__class__.__name__}", err=True)
+        return 2
 
 
 def _entry() -> None:

@@ -62,9 +62,10 @@ def use_agg() -> None:
 
 
 def ensure_dir(path: str | Path) -> Path:
-    p = Path(path)
-    p.mkdir(parents=True, exist_ok=True)
-    return p
+    """``mkdir -p`` (:func:`fogwind.outputs.make_folder`: an OS error is one line naming the path)."""
+    from fogwind.outputs import make_folder
+
+    return make_folder(path)
 
 
 def html_table(header: list[str], rows: list[list]) -> str:

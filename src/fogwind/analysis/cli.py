@@ -53,6 +53,10 @@ def report(
     csv_opts = dict(columns=column or None, time_column=time_column, sample_rate_hz=rate,
                     counts=True if counts else None, gain_g_per_count=gain, offset_counts=offset,
                     signed_counts=signed, set_point_g=set_point)
+    if not no_html:
+        from fogwind.outputs import folder_target
+
+        out = folder_target(out or Path("reports") / (source.name or "record").replace(".csv", ""))
     record = open_record(source, **csv_opts)
     options = AnalysisOptions.with_calibration_lines(set_point_g=set_point, band_g=band, block_s=block_ms / 1e3)
     analysis = _progress_analyze(record, options, quiet=json_output)
@@ -60,7 +64,6 @@ def report(
     if not no_html:
         from fogwind.analysis.report import write_report
 
-        out = out or Path("reports") / (source.name or "record").replace(".csv", "")
         page = write_report(analysis, out)
         payload["report_html"] = str(page)
         payload["cross_section"] = analysis.cross_section

@@ -107,7 +107,9 @@ def write_report(a: RecordAnalysis, out: str | Path, title: str | None = None) -
 
         a.cross_section = of_run_folder(RunReader(a.info.source), out, notes=a.info.notes)
         png = out / a.cross_section["cross_section"] if a.cross_section["cross_section"] else None
+    from fogwind.outputs import write_text
+
     page = out / "report.html"
-    page.write_text(render_html(a, title, png), encoding="utf-8")
-    (out / "report.json").write_text(to_json_text(a.to_json()), encoding="utf-8")
+    write_text(page, render_html(a, title, png))
+    write_text(out / "report.json", to_json_text(a.to_json()))
     return page

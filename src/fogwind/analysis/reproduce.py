@@ -159,6 +159,7 @@ def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
 
     from fogwind.analysis import figures as F
     from fogwind.cli_support import ensure_dir, to_json_text
+    from fogwind.outputs import write_text
 
     out = ensure_dir(out)
     parts = ["<html><head><meta charset='utf-8'><title>fogwind: thesis section 4.3 on the twin</title>"
@@ -191,6 +192,6 @@ def _write_report(out: Path, analyses, result: Section43Result, cal) -> Path:
         parts.append(f"<img src='data:image/png;base64,{F.to_png_base64(F.spectra(ch, name))}'>")
     parts.append("</body></html>")
     page = out / "report.html"
-    page.write_text("\n".join(parts), encoding="utf-8")
-    (out / "report.json").write_text(to_json_text(result.to_json()), encoding="utf-8")
+    write_text(page, "\n".join(parts))
+    write_text(out / "report.json", to_json_text(result.to_json()))
     return page

@@ -117,11 +117,12 @@ def thermal(
     for i, expr in enumerate(field, start=1):
         expression_field(expr, _dummy_extent(), f"--field {i}")  # validate before any work
         user[f"user{i}"] = lambda ext, e=expr, i=i: expression_field(e, ext, f"--field {i}")
-    if plot is not None and plot.suffix.lower() not in (".png", ".svg"):
-        raise InputError(f"--plot: {plot}: use a .png or .svg file name")
+    if plot is not None:
+        from fogwind.outputs import file_target
+
+        file_target(plot, "--plot", suffixes=(".png", ".svg"))
     report = thermal_report(_spec(spec, pattern), compare=compare, rate_k_per_min=rate, user_fields=user)
     if plot is not None:
-        plot.parent.mkdir(parents=True, exist_ok=True)
         report.plot(plot)
     _emit(report.to_json(), json_output, report.render_text())
 
@@ -194,7 +195,10 @@ def render(
     from fogwind.coil.plan import build_plan
     from fogwind.coil.render import Window, parse_range, render_cross_section
     from fogwind.errors import InputError
+    from fogwind.outputs import file_target
 
+    for target in out:
+        file_target(target, "--out", suffixes=(".svg", ".png"))
     s = _spec(spec, pattern)
     p = build_plan(s)
     placement = None

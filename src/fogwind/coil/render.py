@@ -167,9 +167,9 @@ def render_cross_section(
     fig.tight_layout()
     written = []
     for out in outputs:
-        out = Path(out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(out, dpi=200)
+        from fogwind.outputs import save_figure
+
+        out = save_figure(fig, out, "--out", dpi=200)
         written.append(str(out))
     plt.close(fig)
     return {"files": written, "turns_drawn": int(idx.size), "numbers_drawn": labelled, "colour": colour}

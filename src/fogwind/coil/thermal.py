@@ -131,7 +131,9 @@ class ThermalReport:
         ax.legend(fontsize=8)
         ax.set_title("Thermal sensitivity by winding pattern (same mandrel and fiber)")
         fig.tight_layout()
-        fig.savefig(path, dpi=150)
+        from fogwind.outputs import save_figure
+
+        save_figure(fig, path, dpi=150)
         plt.close(fig)
 
     def render_text(self) -> str:

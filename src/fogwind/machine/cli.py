@@ -41,6 +41,10 @@ def calibrate_ride_cmd(
         raise InputError(f"calibrate ride: --plant must be {' or '.join(PLANTS)} (got {plant!r})")
     if approach is not None and approach not in APPROACH_KINDS:
         raise InputError(f"calibrate ride: --approach must be {' or '.join(APPROACH_KINDS)} (got {approach!r})")
+    if plot is not None:
+        from fogwind.outputs import file_target
+
+        file_target(plot, "--plot", suffixes=(".png", ".svg", ".pdf"))
     params = load_machine_params(machine)
     report = calibrate_ride(params, unit, channel, seed=seed, plant=plant, approach=approach)
     if plot is not None:

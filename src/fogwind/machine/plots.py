@@ -14,6 +14,7 @@ def plot_ride_calibration(report, params: MachineParams, path: Path) -> Path:
     """Three panels: repeatability trials (cf. Fig. 3.7), accuracy (Fig. 3.8), and the
     ride load-cell residual after eq. 4 / eq. 5 at 60 and 270 dps (Fig. 3.5 / 3.6)."""
     from fogwind.cli_support import ensure_dir, use_agg
+    from fogwind.outputs import save_figure
 
     use_agg()
     import matplotlib.pyplot as plt
@@ -49,6 +50,6 @@ def plot_ride_calibration(report, params: MachineParams, path: Path) -> Path:
     fig.suptitle(f"ride calibration, unit {report.unit} (channel {report.channel}, {report.plant} plant, "
                  f"{report.approach} approach)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path

@@ -144,6 +144,10 @@ def program(
     from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, compile_plan,
                                          parameters_from_spec, spool_of, winding_speed)
 
+    if out is not None:
+        from fogwind.outputs import file_target
+
+        file_target(out, "--out")
     plan, coil_spec, title = _load_plan(spec, pattern)
     params = parameters_from_spec(coil_spec, tension_g=tension)
     limit = _speed_limit(plan, params.tension_g)
@@ -160,8 +164,9 @@ def program(
         _print_diagnostics(checked.diagnostics)
         raise typer.Exit(EXIT_BAD_PROGRAM)
     if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(text)
+        from fogwind.outputs import write_text
+
+        write_text(out, text, "--out")
     swaps = sum(1 for a, b in zip(plan.layers, plan.layers[1:]) if a.half != b.half)
     if json_output:
         from fogwind.cli_support import print_json
@@ -242,9 +247,18 @@ def wind(
     if resume is not None and out is not None:
         raise InputError("wind --resume: the run goes on in its own folder; --out is not used with it")
     target = RunTo.parse(run_to) if run_to else None
+    from fogwind.outputs import file_target, folder_target
+
+    if events is not None:
+        file_target(events, "--events")
     point = resume_point(resume) if resume else None
-    checked = point.checked() if point else check_program(program)
     label = str(program) if program else point.program_path
+    folder = None
+    if name == "twin":   # checked before the check and the dry run, not after them
+        folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
+        if resume is None:
+            folder_target(folder, "--out", new=True)
+    checked = point.checked() if point else check_program(program)
     base = {"program": label, "backend": name}
     _fail_if_errors(checked.diagnostics, json_output,
                     {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],
@@ -265,9 +279,6 @@ def wind(
     interactive = not unattended and sys.stdin.isatty()
     if single and not interactive:
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
-    folder = None
-    if name == "twin":
-        folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
     control = RunControl()
     progress = None if single or json_output else _Progress(checked.steps, point.seq + 1 if point else 0)
     log = open(events, "a", encoding="utf-8") if events else None

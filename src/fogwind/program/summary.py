@@ -108,8 +108,10 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
 
 def write_summary(run: str | Path) -> dict:
     """Summarize a run folder and write ``summary.json`` (and the cross-section) into it."""
+    from fogwind.outputs import write_text
+
     summary = summarize(run, coil_folder=run)
-    (Path(run) / "summary.json").write_text(json.dumps(summary, indent=1))
+    write_text(Path(run) / "summary.json", json.dumps(summary, indent=1))
     return summary
 
 

@@ -16,6 +16,7 @@ from collections import Counter
 from pathlib import Path
 
 from fogwind.cli_support import html_table
+from fogwind.outputs import write_text
 from fogwind.program.summary import paying_rows
 from fogwind.program.wound_coil import to_html as coil_html
 
@@ -26,6 +27,7 @@ TENSION_PLOT = "tension_by_layer.png"
 def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None = None) -> None:
     """Mean +- std (bar) and min..max (line) of each layer's paying unit while winding [g]."""
     from fogwind.cli_support import use_agg
+    from fogwind.outputs import save_figure
 
     use_agg()
     import matplotlib.pyplot as plt
@@ -46,7 +48,7 @@ def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None
     ax.set_title("tension of each layer's paying unit (500 Hz load cell)")
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    save_figure(fig, out, dpi=120)
     plt.close(fig)
 
 
@@ -85,6 +87,6 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
     style = "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}" \
             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>"
     path = folder / REPORT_FILE
-    path.write_text(f"<!doctype html><html><head><meta charset='utf-8'><title>fogwind wind</title>{style}</head>"
-                    f"<body>{''.join(parts)}</body></html>\n", encoding="utf-8")
+    write_text(path, f"<!doctype html><html><head><meta charset='utf-8'><title>fogwind wind</title>{style}</head>"
+                    f"<body>{''.join(parts)}</body></html>\n")
     return path

@@ -72,15 +72,17 @@ def write_report(result, axes: dict[str, list[float]], folder: Path, title: str)
     from fogwind.cli_support import to_json_text, use_agg
     from fogwind.tension.batch import METRIC_NAMES
 
+    from fogwind.outputs import atomic, save_figure, write_text
+
     keys = list(axes)
     csv_path = folder / "batch.csv"
-    with csv_path.open("w", newline="") as fh:
+    with atomic(csv_path) as tmp, tmp.open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(keys + list(METRIC_NAMES))
         for label, row in zip(result.labels, result.metrics):
             w.writerow([label[k] for k in keys] + [f"{v:.6g}" for v in row])
     json_path = folder / "batch.json"
-    json_path.write_text(to_json_text(result.to_json()) + "\n")
+    write_text(json_path, to_json_text(result.to_json()) + "\n")
 
     use_agg()
     import matplotlib.pyplot as plt
@@ -112,7 +114,7 @@ def write_report(result, axes: dict[str, list[float]], folder: Path, title: str)
     ax.set_title(f"{title}: {result.n_scenarios} points, {result.n_diverged} diverged")
     fig.tight_layout()
     png = folder / "batch.png"
-    fig.savefig(png, dpi=110)
+    save_figure(fig, png, dpi=110)
     plt.close(fig)
     return [csv_path, json_path, png]
 
@@ -135,13 +137,14 @@ def register(app: typer.Typer) -> None:
         """Run one scenario at every point of a gain grid, both cores; rank by tension std."""
         import numpy as np
 
-        from fogwind.cli_support import ensure_dir, print_json
+        from fogwind.cli_support import print_json
+        from fogwind.outputs import folder_target
         from fogwind.tension.batch import run_grid
 
         spec, sc = load_grid(grid_file)
         axes = spec.axes()
+        folder = folder_target(out or Path("reports") / "batch" / grid_file.stem)
         result = run_grid(sc, axes, source=str(grid_file), progress=progress, block_steps=spec.block_steps)
-        folder = ensure_dir(out or Path("reports") / "batch" / grid_file.stem)
         files = write_report(result, axes, folder, sc.name)
         order = np.argsort(np.nan_to_num(result.column("std_g"), nan=np.inf), kind="stable")[:top]
         rows = result.to_json()["scenarios"]

@@ -18,16 +18,17 @@ def register(app: typer.Typer) -> None:
         json_output: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
     ):
         """Simulate one supply unit under tension control; write plots and metrics."""
-        from fogwind.cli_support import ensure_dir, print_json, to_json_text
+        from fogwind.cli_support import print_json, to_json_text
+        from fogwind.outputs import folder_target, write_text
         from fogwind.tension.simulate import load_scenario, plot_result, run_scenario
 
         sc = load_scenario(scenario)
+        folder = folder_target(out or Path("reports") / "simulate" / sc.name)
         res = run_scenario(sc)
-        folder = ensure_dir(out or Path("reports") / "simulate" / sc.name)
         files = plot_result(res, folder)
         payload = res.to_json()
         payload["figures"] = [str(f) for f in files]
-        (folder / "metrics.json").write_text(to_json_text(payload) + "\n")
+        write_text(folder / "metrics.json", to_json_text(payload) + "\n")
         if json_output:
             print_json(payload)
         else:

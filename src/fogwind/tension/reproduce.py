@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from fogwind.cli_support import ensure_dir, to_json_text
+from fogwind.outputs import save_figure, write_text
 
 # name -> (thesis std [g] or None, thesis figure)
 THESIS_CASES: dict[str, tuple[float | None, str]] = {
@@ -127,7 +128,7 @@ def _comparison_plot(cases: list[dict[str, Any]], path: Path) -> None:
     ax.set_ylabel("tension std [g]")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -165,8 +166,8 @@ def reproduce_chapter4(out: Path) -> Chapter4Result:
     figures.insert(0, comparison)
     report = out / "report.md"
     result = Chapter4Result(cases, order, robustness, report, figures)
-    report.write_text(_markdown(result, calibration_path("chapter4")))
-    (out / "cases.json").write_text(to_json_text(result.to_json()) + "\n")
+    write_text(report, _markdown(result, calibration_path("chapter4")))
+    write_text(out / "cases.json", to_json_text(result.to_json()) + "\n")
     return result
 
 

@@ -25,6 +25,7 @@ from pydantic import BeforeValidator, Field
 from fogwind import units
 from fogwind.config import StrictModel, read_toml, validate
 from fogwind.errors import DivergenceError, InputError
+from fogwind.outputs import save_figure
 from fogwind.tension.control import ControllerConfig, fiber_acceleration_from_profile, fiber_acceleration_from_theta_command
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
 from fogwind.tension.plant import PlantParams
@@ -316,7 +317,7 @@ def _two_panel(path: Path, t: np.ndarray, top: tuple, bottom: tuple, title: str,
     axes[0].set_title(title, fontsize=10)
     axes[1].set_xlabel("time [s]")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path
 
