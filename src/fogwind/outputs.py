@@ -3,10 +3,11 @@
 Every output a command writes goes through here:
 
 - :func:`file_target` / :func:`folder_target` check a target *before* the command
-  does its work: the right kind (a file where a file goes, a folder where a folder
-  goes, no file in the way of a parent folder), and writable, by creating the missing
-  parent folders and a probe file beside the target (as root, ``os.access`` says yes
-  to ``/proc``; only a real write tells);
+  does its work, leaving nothing behind: the right kind (a file where a file goes, a
+  folder where a folder goes, no file in the way of a parent folder), and writable, by
+  creating and removing a probe file in the nearest existing folder (as root,
+  ``os.access`` says yes to ``/proc``; only a real write tells); missing folders are
+  made when the first file is written;
 - :func:`write_text`, :func:`write_bytes` and :func:`atomic` write through a temporary
   file in the target's folder and rename it into place, so a reader never sees half a
   file and a failed write leaves the old file (or none);
@@ -33,23 +34,32 @@ def os_error(path: str | Path, exc: OSError, option: str | None = None) -> Input
     return InputError(f"{where}: cannot write: {reason}")
 
 
-def _make_parents(folder: Path, option: str | None, shown: Path | None = None) -> None:
+def _nearest_existing(folder: Path, option: str | None, shown: Path) -> Path:
+    """The nearest existing folder at or above ``folder``; a file in the way is one line."""
     for p in [folder, *folder.parents]:
         if p.exists():
             if not p.is_dir():
-                what = f"{p} is a file, not a folder" if p != (shown or folder) else "is a file, not a folder"
-                raise InputError(f"{option + ' ' if option else ''}{shown or folder}: {what}")
-            break
+                what = f"{p} is a file, not a folder" if p != shown else "is a file, not a folder"
+                raise InputError(f"{option + ' ' if option else ''}{shown}: {what}")
+            return p
+    return Path(".")
+
+
+def _make_parents(folder: Path, option: str | None, shown: Path | None = None) -> None:
+    _nearest_existing(folder, option, shown or folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise os_error(folder, exc, option) from None
+        raise os_error(shown or folder, exc, option) from None
 
 
 def _probe(folder: Path, option: str | None, shown: Path) -> None:
-    """Create and remove a file in ``folder``: the only test of writability that holds for root."""
+    """Create and remove a file in the nearest existing folder at or above ``folder`` (nothing
+    is left behind): the only test of writability that holds for root (``os.access`` says
+    yes to ``/proc``)."""
+    base = _nearest_existing(folder, option, shown)
     try:
-        fd, name = tempfile.mkstemp(prefix=".fogwind-probe-", dir=folder)
+        fd, name = tempfile.mkstemp(prefix=".fogwind-probe-", dir=base)
         os.close(fd)
         os.unlink(name)
     except OSError as exc:
@@ -73,9 +83,7 @@ def file_target(path: str | Path, option: str | None = "--out", *, overwrite: bo
         raise InputError(f"{name}: already exists; give a new file name")
     if path.exists() and not path.is_file():
         raise InputError(f"{name}: is not a regular file")
-    parent = path.parent if str(path.parent) else Path(".")
-    _make_parents(parent, option, path)
-    _probe(parent, option, path)
+    _probe(path.parent if str(path.parent) else Path("."), option, path)
     return path
 
 
@@ -92,7 +100,6 @@ def folder_target(path: str | Path, option: str | None = "--out", *, new: bool =
     if new and path.is_dir() and any(path.iterdir()):
         raise InputError(f"{name}: already exists and is not empty; give a new folder "
                          "(or go on with a run in it with --resume)")
-    _make_parents(path, option)
     _probe(path, option, path)
     return path
 
@@ -102,6 +109,7 @@ def atomic(path: str | Path, option: str | None = None) -> Iterator[Path]:
     """A temporary path beside ``path`` to write; renamed onto ``path`` when the block succeeds."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
+    _make_parents(folder, option, path)
     try:
         fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp" + path.suffix, dir=folder)
         os.close(fd)

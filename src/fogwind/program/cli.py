@@ -263,6 +263,10 @@ def wind(
     _fail_if_errors(checked.diagnostics, json_output,
                     {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],
                      "more_errors": checked.more_errors}, checked.more_errors_note())
+    if target is not None:
+        problem = target.refusal(checked, point.seq if point else -1)
+        if problem:
+            raise InputError(f"--run-to {run_to}: {problem}")
     faults = parse_faults(fault) if fault else []
     spec_rec = None
     if point is None and name == "twin":
@@ -287,6 +291,7 @@ def wind(
         sinks.append(lambda e: (log.write(json.dumps(e) + "\n"), log.flush()))
     if progress:
         sinks.append(progress.on_event)
+    sinks.append(_tell_unattended_pauses)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
                       [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
@@ -340,6 +345,13 @@ def wind(
             "aborted": EXIT_ABORTED}[result.outcome]
     if code:
         raise typer.Exit(code)
+
+
+def _tell_unattended_pauses(event: dict) -> None:
+    """A ``pause`` command nobody is there to confirm is said on stderr, not skipped without a word."""
+    if event.get("event") == "pause" and event.get("attended") is False:
+        typer.echo(f"{event['where']}: pause {event['reason']!r}: nobody at the terminal; "
+                   "logged, not waited for", err=True)
 
 
 class _Progress:

@@ -48,6 +48,40 @@ class RunTo:
             raise FogwindError(f"--run-to {text!r}: expected LINE or FILE:LINE with LINE >= 1")
         return cls(int(line), file or None)
 
+    def _matches(self, file: str, main: str) -> bool:
+        if self.file is None:
+            return file == main
+        return file == self.file or file.endswith("/" + self.file)
+
+    def refusal(self, program: CheckedProgram, after_seq: int = -1) -> str | None:
+        """Why this target cannot stop the run, or None: it must name a line of one of the
+        program's files that has a command still to run (after step ``after_seq``).
+
+        A target on a comment, a blank line or past the end of the file would never be
+        reached, and the run would wind on to the end: on a machine that is a full wind
+        the operator did not ask for.
+        """
+        files = [f for f in program.files if self._matches(f, program.path)]
+        if not files:
+            return (f"no file {self.file!r} in this program (its files: {', '.join(program.files)})")
+        file = files[0]
+        lines = program.files[file].lines
+        where = f"{file}:{self.line}"
+        if self.line > len(lines):
+            return f"line {self.line} is past the end of {file} ({len(lines)} lines)"
+        ahead = sorted({p.line for s in program.steps[after_seq + 1:] for p in (s.pos,) + s.stack if p.file == file})
+        if self.line in ahead:
+            return None
+        text = lines[self.line - 1].strip()
+        what = ("is a comment" if text.startswith("#") else "is blank" if not text
+                else "has no command left to run" if after_seq >= 0 else "has no command")
+        before = [n for n in ahead if n < self.line][-1:]
+        after = [n for n in ahead if n > self.line][:1]
+        near = before + after
+        hint = (f"; the nearest command lines are {' and '.join(str(n) for n in near)}" if len(near) == 2
+                else f"; the nearest command line is {near[0]}" if near else "; no command is left to run")
+        return f"{where} {what}{hint}"
+
     def reached(self, step: Step, main: str) -> bool:
         places = (step.pos,) + step.stack
         if self.file is None:
@@ -175,8 +209,18 @@ class Interpreter:
     def _consult(self, step: Step, reason: str, default: str) -> str:
         """Ask the operator; returns "run" or "abort" and updates mode / run-to."""
         answer = self.operator.ask(step, reason, default) if self.operator else "abort"
+        while answer.startswith("run_to:"):
+            try:
+                target = RunTo.parse(answer.split(":", 1)[1])
+                problem = target.refusal(self.program, step.seq - 1)
+            except FogwindError as exc:
+                problem = str(exc)
+            if problem is None:
+                break
+            self.operator.tell(f"cannot run to {answer.split(':', 1)[1]}: {problem}")
+            answer = self.operator.ask(step, reason, default)
         if answer.startswith("run_to:"):
-            self.run_to = RunTo.parse(answer.split(":", 1)[1])
+            self.run_to = target
             self._emit("run_to", seq=step.seq, line=self.run_to.line, file=self.run_to.file)
             self._set_mode("automatic", step.seq)
             return "run"
@@ -221,7 +265,7 @@ class Interpreter:
                 self.operator.tell(step.params["text"])
             return "run"
         message = step.params.get("message") or "operator check"
-        self._emit("pause", seq=step.seq, where=str(step.pos), reason=message)
+        self._emit("pause", seq=step.seq, where=str(step.pos), reason=message, attended=self.operator is not None)
         if self.operator is None:
             return "run"
         verdict = self._consult(step, f"pause: {message}", "continue" if self.mode == "automatic" else "step")
