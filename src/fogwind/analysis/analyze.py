@@ -20,6 +20,7 @@ from fogwind.analysis.records import Record, RecordInfo
 from fogwind.analysis.runs import RunCollector
 from fogwind.analysis.spectra import AmplitudeSpectrum, SpectralLine, WelchAccumulator, amplitude_spectrum, label_peaks
 from fogwind.analysis.statistics import GroupedStats, StreamingStats
+from fogwind.runlog.layer_stats import TensionByKey
 
 PHASES = ("stopped", "winding", "jog zone", "acceleration")
 MAX_EVENTS_JSON = 200  # events listed in JSON (all are counted in event_counts)
@@ -142,7 +143,8 @@ def _pow2(n: float) -> int:
 class _Channel:
     """Streaming state of one channel."""
 
-    def __init__(self, name: str, rate: float, m: int, opts: AnalysisOptions, set_point: float) -> None:
+    def __init__(self, name: str, rate: float, m: int, opts: AnalysisOptions, set_point: float,
+                 layer_center_g: float | None = None) -> None:
         dt = 1.0 / rate
         self.name = name
         self.quality = ChannelQuality(dt)
@@ -150,7 +152,8 @@ class _Channel:
         self.exc = RunCollector(dt)
         self.welch = WelchAccumulator(rate, _pow2(opts.welch_segment_s * rate))
         self.blocks = BlockSeries()
-        self.layer = GroupedStats(set_point)
+        # a run folder's layers: the wind summary's accumulator, centred on the run's set point
+        self.layer = TensionByKey(layer_center_g) if layer_center_g is not None else GroupedStats(set_point)
         self.phase = GroupedStats(set_point)
         self.hires_n = int(round(opts.hires_s * rate))
         self.hires: list[np.ndarray] = []
@@ -267,7 +270,8 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
             set_point = round(float(np.median(finite)), 2)
             sp_source = "median of the first chunk (no set point given)"
         if not channels:
-            channels = {name: _Channel(name, rate, m, opts, set_point) for name in chunk.channels}
+            channels = {name: _Channel(name, rate, m, opts, set_point, info.layer_centers_g.get(name))
+                        for name in chunk.channels}
         breaks = timing.update(t, chunk.start)
         t_first = float(t[0]) if t_first is None else t_first
         t_last = float(t[-1])
@@ -289,7 +293,9 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
                     ch.plot_t.append(t[i0 : i0 + k])
                     ch.plot_x.append(np.where(usable[i0 : i0 + k], x[i0 : i0 + k], np.nan))
                     ch.plot_len += k
-            if "layer" in chunk.aux:
+            if "layer" in chunk.aux and name in chunk.layer_samples:
+                ch.layer.add(chunk.aux["layer"], np.where(chunk.layer_samples[name], x, np.nan))
+            elif "layer" in chunk.aux:
                 ch.layer.update(chunk.aux["layer"][usable], xu)
         if "layer" in chunk.aux:
             lay = chunk.aux["layer"]

@@ -34,6 +34,10 @@ class Chunk:
         tension control (a run folder's unit not ACTIVE); left out of statistics.
     aux : dict
         Other columns by name (``shaft_deg``, ``layer``, ``turn``, ``state_a`` ...).
+    layer_samples : dict
+        Channel name -> bool mask of the samples that enter its per-layer statistics
+        (run folders: the unit winding the layer, :func:`fogwind.runlog.layer_stats.winding_mask`);
+        a channel without one uses its usable samples.
     """
 
     start: int
@@ -42,6 +46,7 @@ class Chunk:
     saturated: dict[str, np.ndarray] = field(default_factory=dict)
     excluded: dict[str, np.ndarray] = field(default_factory=dict)
     aux: dict[str, np.ndarray] = field(default_factory=dict)
+    layer_samples: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return int(self.t_s.size)
@@ -71,6 +76,7 @@ class RecordInfo:
     notes: list[str] = field(default_factory=list)
     parameters: dict = field(default_factory=dict)
     spec: Any = None  # run folders: run.json's coil spec (None if absent)
+    layer_centers_g: dict[str, float] = field(default_factory=dict)  # run folders: per-layer moments' centre
 
     def to_json(self) -> dict:
         return {

@@ -9,6 +9,8 @@ import numpy as np
 
 from fogwind.analysis.records import Chunk, RecordInfo, prefetch
 from fogwind.runlog import RunReader, TENSION_STATES
+from fogwind.runlog.layer_stats import set_point_g as run_set_point_g
+from fogwind.runlog.layer_stats import winding_mask
 
 ACTIVE = TENSION_STATES.index("ACTIVE")
 AUX = ("shaft_deg", "layer", "turn", "state_a", "state_b")
@@ -19,8 +21,10 @@ class RunRecord:
     """Signals of a run folder as chunks (one per Parquet part or tail batch).
 
     A unit's tension enters statistics only while that unit is ACTIVE (winding under
-    load-cell control, thesis 3.4); other samples are ``excluded``, not errors. The set
-    point is run.json's ``parameters.tension_g`` (or ``set_point_g``) unless given.
+    load-cell control, thesis 3.4); other samples are ``excluded``, not errors. Per-layer
+    statistics take only the samples of a unit winding the layer (ACTIVE and turns
+    counting), as the wind summary does (:mod:`fogwind.runlog.layer_stats`). The set
+    point is the program's ``set_tension`` kept in run.json unless given.
     A truncated folder (a kill cuts the tail and the last event line) is read up to
     where it ends; :attr:`info.notes` says so. A damaged one (a Parquet part missing or
     unreadable: parts are written whole, so no crash explains it) is an InputError
@@ -31,7 +35,7 @@ class RunRecord:
     def __init__(self, folder: str | Path, set_point_g: float | None = None) -> None:
         self.reader = RunReader(folder)
         params = self.reader.parameters
-        sp = set_point_g if set_point_g is not None else params.get("tension_g", params.get("set_point_g"))
+        sp = set_point_g if set_point_g is not None else run_set_point_g(params)
         self.info = RecordInfo(
             source=str(folder),
             kind="run",
@@ -43,6 +47,7 @@ class RunRecord:
             notes=self.reader.notes,  # the reader appends to it while reading
             parameters=params,
             spec=self.reader.meta.get("spec"),
+            layer_centers_g={c: run_set_point_g(params, s[-1].upper()) or 0.0 for c, s in UNIT_CHANNELS.items()},
         )
         self._refuse_damage()
 
@@ -64,6 +69,8 @@ class RunRecord:
             channels = {c: block[c].astype(np.float64) for c in UNIT_CHANNELS}
             excluded = {c: block[s] != ACTIVE for c, s in UNIT_CHANNELS.items()}
             aux = {c: block[c] for c in AUX}
-            yield Chunk(start=start, t_s=block["t_s"], channels=channels, excluded=excluded, aux=aux)
+            winding = {c: winding_mask(block[s], block["turn"]) for c, s in UNIT_CHANNELS.items()}
+            yield Chunk(start=start, t_s=block["t_s"], channels=channels, excluded=excluded, aux=aux,
+                        layer_samples=winding)
             start += n
         self._refuse_damage()

@@ -251,6 +251,8 @@ def wind(
 
     if events is not None:
         file_target(events, "--events")
+    if resume is not None and _finish_if_only_reports_missing(resume, json_output):
+        return
     point = resume_point(resume) if resume else None
     label = str(program) if program else point.program_path
     folder = None
@@ -295,29 +297,34 @@ def wind(
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
                       [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
-    previous = signal.getsignal(signal.SIGINT)
-    if interactive:
-        signal.signal(signal.SIGINT, lambda *_: control.request_pause())
+    # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
+    # the interpreter stops before the next command, brings the machine to its safe state and
+    # the run folder gets its outcome, summary and report like any other run
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    signal.signal(signal.SIGINT, (lambda *_: control.request_pause()) if interactive
+                  else (lambda *_: control.request_abort()))
+    signal.signal(signal.SIGTERM, lambda *_: control.request_abort())
     try:
         with progress or nullcontext():
             result, machine = execute(checked, session, point)
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
         if log:
             log.close()
     payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
                "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
-               "tension_by_layer": None, "breaks": None, "coil": None, "report": None}
+               "tension_by_layer": None, "breaks": None, "faults": None, "coil": None, "report": None}
     if folder:
-        from fogwind.program.summary import paying_rows, write_summary
+        from fogwind.program.summary import paying_rows
+        from fogwind.program.wind_report import finish_run_folder
 
-        summary = write_summary(folder)
+        summary, report_path = finish_run_folder(folder)
         payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
                                        for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
-        from fogwind.program.wind_report import write_wind_report
-
-        payload["report"] = str(write_wind_report(folder, summary))
+        payload["faults"] = summary["faults"]
+        payload["report"] = str(report_path)
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -329,6 +336,10 @@ def wind(
         for r in payload["tension_by_layer"] or []:
             typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
                        f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+        for f in payload.get("faults") or []:
+            typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"
+                       + (f" during {f['command']}" if f["command"] else "")
+                       + (f"; safe state reached at t={f['safe_s']:.1f} s" if f["safe_s"] is not None else ""))
         for b in payload["breaks"] or []:
             typer.echo(f"  break: {b['previous_outcome']} ({b['message'] or 'no message'}); "
                        f"went on from checkpoint {b['checkpoint']!r} at t={b['t_s']:.1f} s")
@@ -345,6 +356,32 @@ def wind(
             "aborted": EXIT_ABORTED}[result.outcome]
     if code:
         raise typer.Exit(code)
+
+
+def _finish_if_only_reports_missing(folder: Path, json_output: bool) -> bool:
+    """A run that completed but was killed before its summary and report: write them, say so.
+
+    Returns True when that was all ``--resume`` had to do (the run has nothing left to wind).
+    """
+    from fogwind.program.wind_report import REPORT_FILE, finish_run_folder
+    from fogwind.runlog import RunReader, is_run_folder
+
+    if not is_run_folder(folder):
+        return False
+    outcome = RunReader(folder).meta.get("outcome") or {}
+    if outcome.get("status") != "completed":
+        return False
+    if (folder / "summary.json").is_file() and (folder / REPORT_FILE).is_file():
+        return False   # complete: resume_point says there is nothing to resume
+    summary, report_path = finish_run_folder(folder)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json({"run": str(folder), "outcome": "completed", "finished": True, "report": str(report_path),
+                    "breaks": summary["breaks"], "faults": summary["faults"]})
+    else:
+        typer.echo(f"{folder}: the run had completed; wrote its summary and report ({report_path})")
+    return True
 
 
 def _tell_unattended_pauses(event: dict) -> None:

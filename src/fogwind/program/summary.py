@@ -18,31 +18,21 @@ from pathlib import Path
 
 import numpy as np
 
+from fogwind.runlog.layer_stats import TensionByKey, set_point_g
 from fogwind.runlog.schema import TENSION_STATES
 
 N_STATES = len(TENSION_STATES)
 
 
-MAX_LAYERS = 10_000  # the registry's layer index range
-SIZE = (MAX_LAYERS + 1) * N_STATES * 2  # key: (layer, state, winding or not)
+def _key(layer: np.ndarray, state: np.ndarray, turn: np.ndarray) -> np.ndarray:
+    """One integer per (layer, state, winding) row of the summary."""
+    return (layer.astype(np.int64) * N_STATES + state.astype(np.int64)) * 2 + (np.asarray(turn) > 0)
 
 
-def _new_accumulator() -> dict:
-    return {"n": np.zeros(SIZE), "s": np.zeros(SIZE), "ss": np.zeros(SIZE),
-            "lo": np.full(SIZE, np.inf), "hi": np.full(SIZE, -np.inf)}
-
-
-def _accumulate(acc: dict, layer: np.ndarray, state: np.ndarray, turn: np.ndarray, tension: np.ndarray) -> None:
-    """Add a block of rows to the per-(layer, state, winding) sums of one unit."""
-    ok = np.isfinite(tension)
-    key = ((layer[ok].astype(np.int64) * N_STATES + state[ok].astype(np.int64)) * 2
-           + (turn[ok] > 0).astype(np.int64))
-    x = tension[ok].astype(np.float64)
-    acc["n"] += np.bincount(key, minlength=SIZE)
-    acc["s"] += np.bincount(key, x, minlength=SIZE)
-    acc["ss"] += np.bincount(key, x * x, minlength=SIZE)
-    np.minimum.at(acc["lo"], key, x)
-    np.maximum.at(acc["hi"], key, x)
+def _is_break(event: dict) -> bool:
+    """A ``program.resume`` written by ``--resume`` (it names the checkpoint), not the
+    interpreter's resume after an operator's pause (same kind, no checkpoint)."""
+    return event.get("kind") == "program.resume" and "checkpoint" in event
 
 
 def timeline(events: list[dict]) -> list[dict]:
@@ -55,7 +45,7 @@ def timeline(events: list[dict]) -> list[dict]:
     """
     out: list[dict] = []
     for e in events:
-        if e.get("kind") == "program.resume":
+        if _is_break(e):
             marks = [i for i, x in enumerate(out) if x.get("kind") == "program.checkpoint" and x.get("seq") == e["seq"]]
             if marks:
                 del out[marks[-1] + 1:]
@@ -69,11 +59,31 @@ def breaks(events: list[dict]) -> list[dict]:
     return [{"t_s": e["t_s"], "checkpoint": e["checkpoint"], "seq": e["seq"],
              "previous_outcome": e.get("previous_outcome"), "message": e.get("previous_message", ""),
              "abandoned_until_t_s": e.get("abandoned_until_t_s")}
-            for e in events if e.get("kind") == "program.resume"]
+            for e in events if _is_break(e)]
+
+
+def faults(events: list[dict]) -> list[dict]:
+    """Every machine fault of the run, from the whole log (a resumed run keeps its faults):
+    ``{"kind", "target", "t_s" (detected), "onset_s", "safe_s", "time_to_safe_s",
+    "within_bound", "command" (file:line:col of the command it struck), "message",
+    "safe_state": {"shaft_dps", "units", "brakes_on"} or None}``."""
+    out: list[dict] = []
+    for i, e in enumerate(events):
+        if e.get("kind") != "fault":
+            continue
+        later = events[i + 1:]
+        safe = next((x for x in later if x.get("kind") == "safe_state"), None)
+        stop = next((x for x in later if x.get("kind") in ("program.fault", "program.refused")), None)
+        out.append({"kind": e.get("fault"), "target": e.get("target"), "t_s": e.get("detected_s", e.get("t_s")),
+                    "onset_s": e.get("onset_s"), "safe_s": e.get("safe_s"),
+                    "time_to_safe_s": e.get("time_to_safe_s"), "within_bound": e.get("within_bound"),
+                    "command": (stop or {}).get("where"), "message": (stop or {}).get("message", ""),
+                    "safe_state": None if safe is None else {k: safe.get(k) for k in ("shaft_dps", "units", "brakes_on")}})
+    return out
 
 
 def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
-    """``{"run", "layers": [...], "states": [...], "breaks": [...], "coil": {...}}`` of a run folder.
+    """``{"run", "layers": [...], "states": [...], "breaks": [...], "faults": [...], "coil": {...}}`` of a run folder.
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
     "max_g"}``; ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
@@ -83,27 +93,23 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     from fogwind.runlog import RunReader
 
     reader = RunReader(run)
-    acc = {"A": _new_accumulator(), "B": _new_accumulator()}
+    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0) for u in ("A", "B")}
     columns = ["layer", "turn", "state_a", "state_b", "tension_a_g", "tension_b_g"]
     for block in reader.iter_blocks(columns):
-        _accumulate(acc["A"], block["layer"], block["state_a"], block["turn"], block["tension_a_g"])
-        _accumulate(acc["B"], block["layer"], block["state_b"], block["turn"], block["tension_b_g"])
+        acc["A"].add(_key(block["layer"], block["state_a"], block["turn"]), block["tension_a_g"])
+        acc["B"].add(_key(block["layer"], block["state_b"], block["turn"]), block["tension_b_g"])
     rows = []
     for unit, a in acc.items():
-        for k in np.flatnonzero(a["n"]).tolist():
-            n = int(a["n"][k])
-            mean = float(a["s"][k] / n)
-            var = max(float(a["ss"][k] / n) - mean * mean, 0.0)
+        for k, st in a.result().items():
             rows.append({"layer": k // (2 * N_STATES), "unit": unit, "state": TENSION_STATES[(k // 2) % N_STATES],
-                         "winding": bool(k % 2), "n": n,
-                         "mean_g": mean, "std_g": var ** 0.5, "min_g": float(a["lo"][k]),
-                         "max_g": float(a["hi"][k])})
+                         "winding": bool(k % 2), **st})
     rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"]), r["winding"]))
-    events = timeline(reader.events())
+    logged = reader.events()
+    events = timeline(logged)
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in events if e.get("kind") == "tension_state"]
     return {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
-            "coil": of_run_folder(reader, coil_folder)}
+            "faults": faults(logged), "coil": of_run_folder(reader, coil_folder)}
 
 
 def write_summary(run: str | Path) -> dict:
@@ -116,5 +122,6 @@ def write_summary(run: str | Path) -> dict:
 
 
 def paying_rows(summary: dict) -> list[dict]:
-    """Each layer's paying unit while it winds the layer (ACTIVE, turns counting), layer by layer."""
+    """Each layer's paying unit while it winds the layer (ACTIVE, turns counting:
+    :func:`fogwind.runlog.layer_stats.winding_mask`), layer by layer."""
     return [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["winding"] and r["layer"] > 0]

@@ -18,6 +18,7 @@ from pathlib import Path
 from fogwind.cli_support import html_table
 from fogwind.outputs import write_text
 from fogwind.program.summary import paying_rows
+from fogwind.runlog.layer_stats import set_point_g
 from fogwind.program.wound_coil import to_html as coil_html
 
 REPORT_FILE = "report.html"
@@ -52,18 +53,30 @@ def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None
     plt.close(fig)
 
 
+def _safe_state_text(safe: dict | None) -> str:
+    if not safe:
+        return "not logged"
+    units_off = ", ".join(f"{u} {s}" for u, s in sorted((safe.get("units") or {}).items()))
+    brakes = "brakes on" if safe.get("brakes_on") else "brakes NOT all on"
+    return f"shaft {safe.get('shaft_dps', 0):g} dps, {units_off}, {brakes}"
+
+
+def finish_run_folder(folder: str | Path) -> tuple[dict, Path]:
+    """Write a run folder's ``summary.json`` and ``report.html`` (what ``fogwind wind`` does
+    after a run, and ``--resume`` does for a run killed between its last command and them)."""
+    from fogwind.program.summary import write_summary
+
+    summary = write_summary(folder)
+    return summary, write_wind_report(folder, summary)
+
+
 def write_wind_report(folder: str | Path, summary: dict) -> Path:
     """Write ``report.html`` (and the tension plot) into the run folder; returns the report path."""
     folder = Path(folder)
     meta = json.loads((folder / "run.json").read_text())
     outcome = meta.get("outcome") or {}
     paying = paying_rows(summary)
-    set_point = None
-    sets = (meta.get("parameters", {}).get("program", {}) or {}).get("set_tension_A")
-    if sets and "value" in sets:
-        from fogwind import units
-
-        set_point = units.n_to_gf(sets["value"])
+    set_point = set_point_g(meta.get("parameters") or {})
     parts = [f"<h1>Wind of {html.escape(str((meta.get('program') or {}).get('path')))}</h1>",
              f"<p>Outcome: <b>{html.escape(str(outcome.get('status')))}</b> "
              f"({outcome.get('completed')}/{outcome.get('total')} commands), machine time "
@@ -75,6 +88,14 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
         parts.append(html_table(["layer", "unit", "mean g", "std g", "min g", "max g", "samples"],
                             [[r["layer"], r["unit"], f"{r['mean_g']:.3f}", f"{r['std_g']:.3f}", f"{r['min_g']:.2f}",
                               f"{r['max_g']:.2f}", r["n"]] for r in paying]))
+    parts.append("<h2>Faults</h2>")
+    fault_rows = summary.get("faults") or []
+    parts.append(html_table(["kind", "target", "detected at t (s)", "command", "safe state reached",
+                             "time to safe (s)", "message"],
+                            [[f["kind"], f["target"] or "", f"{f['t_s']:.3f}" if f["t_s"] is not None else "",
+                              f["command"] or "", _safe_state_text(f["safe_state"]),
+                              f"{f['time_to_safe_s']:.3f}" if f["time_to_safe_s"] is not None else "",
+                              f["message"]] for f in fault_rows]) if fault_rows else "<p>none</p>")
     parts.append("<h2>Breaks</h2>")
     parts.append(html_table(["went on at t (s)", "from checkpoint", "previous outcome", "message"],
                         [[f"{b['t_s']:.3f}", b["checkpoint"], b["previous_outcome"], b["message"]]

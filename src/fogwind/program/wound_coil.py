@@ -34,7 +34,8 @@ from fogwind.runlog.schema import EVENTS_JSONL
 SPEC_COMMENT = re.compile(r"^#\s*coil spec:\s*(\S.*?)\s*$")
 CROSS_SECTION_FILE = "cross_section.png"
 MAX_DEFECTS_LISTED = 200
-ENDS_LAYER = ("program.command", "program.checkpoint")
+# a pause (the operator's, a run-to stop) comes between commands: the layer before it is complete
+ENDS_LAYER = ("program.command", "program.checkpoint", "program.pause")
 BREAKS_LAYER = ("program.fault", "program.refused", "program.abort")
 
 

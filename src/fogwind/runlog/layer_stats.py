@@ -1,0 +1,100 @@
+"""Tension per layer of a run folder: which samples count, the set point, one accumulator.
+
+The wind summary (:mod:`fogwind.program.summary`) and ``fogwind report`` on a run folder
+(:mod:`fogwind.analysis.analyze`) both compute each layer's tension with this module,
+over the same samples, so they print the same numbers for the same run:
+
+- the samples of a unit while it **winds** a layer: the unit is ACTIVE (under
+  load-cell control) and the layer's turns are counting (``turn > 0``): not the swap
+  before it, not the spring-probe step after it while the state column still reads
+  ACTIVE (:func:`winding_mask`);
+- the set point is the one the program set (``set_tension UNIT VALUE``, kept in
+  run.json's ``parameters.program``), not a guess from the data (:func:`set_point_g`);
+- :class:`TensionByKey` accumulates count, sum and sum of squares about the set point,
+  min and max per integer key, block by block (gram-force).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fogwind import units
+from fogwind.runlog.schema import TENSION_STATES
+
+ACTIVE = TENSION_STATES.index("ACTIVE")
+
+
+def winding_mask(state: np.ndarray, turn: np.ndarray) -> np.ndarray:
+    """Samples of a unit winding a layer: its state column is ACTIVE and turns are counting."""
+    return (np.asarray(state) == ACTIVE) & (np.asarray(turn) > 0)
+
+
+def set_point_g(parameters: dict, unit: str | None = None) -> float | None:
+    """The tension set point of a run [gf], from run.json's ``parameters``.
+
+    The program's ``set_tension`` of ``unit`` (or of A, else B, when ``unit`` is None),
+    else a top-level ``tension_g`` / ``set_point_g``; None when the run names none.
+    """
+    program = (parameters or {}).get("program") or {}
+    for u in ([unit] if unit else ["A", "B"]):
+        entry = program.get(f"set_tension_{u}")
+        if isinstance(entry, dict) and isinstance(entry.get("value"), (int, float)):
+            return float(units.n_to_gf(entry["value"]))
+    for key in ("tension_g", "set_point_g"):
+        if isinstance((parameters or {}).get(key), (int, float)):
+            return float(parameters[key])
+    return None
+
+
+class TensionByKey:
+    """Count, mean, std (population), min, max of tension samples [gf] grouped by an integer key.
+
+    Moments are summed about ``center_g`` (the set point) for accuracy; keys are any
+    non-negative integers (the summary packs layer, state and winding into one).
+    """
+
+    def __init__(self, center_g: float = 0.0) -> None:
+        self.center = float(center_g)
+        self._size = 0
+        self.n = np.zeros(0)
+        self.s = np.zeros(0)
+        self.ss = np.zeros(0)
+        self.lo = np.zeros(0)
+        self.hi = np.zeros(0)
+
+    def _grow(self, size: int) -> None:
+        if size <= self._size:
+            return
+        extra = size - self._size
+        self.n = np.concatenate((self.n, np.zeros(extra)))
+        self.s = np.concatenate((self.s, np.zeros(extra)))
+        self.ss = np.concatenate((self.ss, np.zeros(extra)))
+        self.lo = np.concatenate((self.lo, np.full(extra, np.inf)))
+        self.hi = np.concatenate((self.hi, np.full(extra, -np.inf)))
+        self._size = size
+
+    def add(self, keys: np.ndarray, tension_g: np.ndarray) -> None:
+        """Add samples (finite ones only) under their keys."""
+        x = np.asarray(tension_g, dtype=np.float64)
+        ok = np.isfinite(x)
+        keys = np.asarray(keys, dtype=np.int64)[ok]
+        if keys.size == 0:
+            return
+        d = x[ok] - self.center
+        self._grow(int(keys.max()) + 1)
+        self.n += np.bincount(keys, minlength=self._size)
+        self.s += np.bincount(keys, d, minlength=self._size)
+        self.ss += np.bincount(keys, d * d, minlength=self._size)
+        np.minimum.at(self.lo, keys, d)
+        np.maximum.at(self.hi, keys, d)
+
+    def result(self) -> dict[int, dict]:
+        """``{key: {"n", "mean_g", "std_g", "min_g", "max_g"}}`` for every key with samples."""
+        out = {}
+        for k in np.flatnonzero(self.n).tolist():
+            n = int(self.n[k])
+            mean = float(self.s[k] / n)
+            var = max(float(self.ss[k] / n) - mean * mean, 0.0)
+            out[k] = {"n": n, "mean_g": mean + self.center, "std_g": var ** 0.5,
+                      "min_g": float(self.lo[k]) + self.center, "max_g": float(self.hi[k]) + self.center}
+        return out
