@@ -112,6 +112,28 @@ def dimension_of(symbol: str) -> str | None:
     return None
 
 
+def suggest_unit(symbol: str, dimension: str | None = None) -> str | None:
+    """The unit symbol ``symbol`` was probably meant to be, or None.
+
+    Units are matched case-sensitively everywhere (``mN`` is not ``MN``); this only
+    suggests: the same letters in another case (``DPS`` -> ``dps``), else the closest
+    spelling, among the units of ``dimension`` (all units when None or when none fits).
+    """
+    import difflib
+
+    tables = [QUANTITY_UNITS[dimension]] if dimension else []
+    tables.append({s: f for t in QUANTITY_UNITS.values() for s, f in t.items()})
+    for table in tables:
+        same_letters = [s for s in table if s.lower() == symbol.lower() and s != symbol]
+        if same_letters:
+            return same_letters[0]
+    for table in tables:
+        near = difflib.get_close_matches(symbol, list(table), n=1, cutoff=0.6)
+        if near and near[0] != symbol:
+            return near[0]
+    return None
+
+
 def parse_quantity(value, dimension: str) -> float:
     """``"6 g"`` -> 0.0588... (SI). A bare number is rejected: the unit is required.
 
@@ -131,7 +153,9 @@ def parse_quantity(value, dimension: str) -> float:
     if not unit:
         raise ValueError(f"missing unit in {value!r} (units: {accepted})")
     if unit not in table:
-        raise ValueError(f"unknown {dimension} unit {unit!r} in {value!r} (units: {accepted})")
+        near = suggest_unit(unit, dimension)
+        hint = f"; did you mean {near!r}?" if near else ""
+        raise ValueError(f"unknown {dimension} unit {unit!r} in {value!r} (units: {accepted}){hint}")
     try:
         magnitude = float(number)
     except ValueError:

@@ -14,7 +14,7 @@ HERE = Path(__file__).parent
 
 def diagnostics_of(path: str) -> list[str]:
     """Every ``file:line:col: message`` of a program (relative path), static then dry run."""
-    checked = check_program(path)
+    checked = check_program(path, machine=None)  # the fake machine, not the shipped one: no machine check
     if not checked.ok:
         return [str(d) for d in checked.diagnostics]
     result = Interpreter(checked, FakeMachine(), continue_on_refusal=True).run()
@@ -24,5 +24,5 @@ def diagnostics_of(path: str) -> list[str]:
 def events_of(path: str) -> list[dict]:
     """The event stream of a program run automatically on the fake machine."""
     events: list[dict] = []
-    Interpreter(check_program(path), FakeMachine(), events=events.append).run()
+    Interpreter(check_program(path, machine=None), FakeMachine(), events=events.append).run()
     return events

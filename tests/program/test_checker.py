@@ -23,7 +23,7 @@ def test_must_refuse(program: Path, in_programs):
 
 @pytest.mark.parametrize("program", GOLDEN, ids=lambda p: p.stem)
 def test_golden_programs_check_clean(program: Path, in_programs):
-    checked = check_program(str(program.relative_to(HERE)))
+    checked = check_program(str(program.relative_to(HERE)), machine=None)  # golden runs: the fake machine
     assert checked.ok, [str(d) for d in checked.diagnostics]
     assert checked.steps
 

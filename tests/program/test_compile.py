@@ -37,7 +37,7 @@ def test_layers_swaps_and_parameters_in_order():
     body = [l.split()[0] if not l.startswith("call") else l for l in lines[6:]]
     assert body == ["call start active=A", "layer", "checkpoint", "call first_swap from=A to=B", "layer",
                     "checkpoint", "call swap from=B to=A", "layer", "checkpoint", "call finish active=A riding=B"]
-    checked = check_text(text, "d.wind")
+    checked = check_text(text, "d.wind", machine=None)  # the order of commands, not the machine
     assert checked.ok, checked.diagnostics
     layers = layer_commands(checked.steps)
     assert [(l["index"], l["unit"], l["direction"], l["turns"]) for l in layers] == [
@@ -60,7 +60,7 @@ coil_spec = pytest.importorskip("fogwind.coil.spec")
 
 def test_example_quadrupole_round_trips_to_0p1_um():
     plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
-    checked = check_text(compile_plan(plan), "q.wind")
+    checked = check_text(compile_plan(plan), "q.wind", machine=None)  # the round trip, not the machine
     assert checked.ok, checked.diagnostics[:3]
     layers = layer_commands(checked.steps)
     assert len(layers) == len(plan.layers)
@@ -80,7 +80,7 @@ def test_shipped_example_program_is_the_compiled_plan():
     plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
     shipped = check_program(EXAMPLE_PROGRAM)
     assert shipped.ok
-    fresh = check_text(compile_plan(plan), "q.wind")
+    fresh = check_text(compile_plan(plan), "q.wind", machine=None)
     assert layer_commands(shipped.steps) == layer_commands(fresh.steps), (
         "examples/strategic_quadrupole.wind is stale: regenerate it with "
         "`fogwind program examples/strategic_quadrupole.toml --out examples/strategic_quadrupole.wind`")

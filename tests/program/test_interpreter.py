@@ -50,7 +50,7 @@ class Scripted:
 
 
 def _run(answers=(), **kw):
-    checked = check_text(PROGRAM, "p.wind")
+    checked = check_text(PROGRAM, "p.wind", machine=None)
     backend = FakeMachine()
     op = Scripted(answers)
     events: list[dict] = []
@@ -98,7 +98,7 @@ def test_run_to_line_hands_over_to_the_operator():
 
 
 def test_run_to_line_unattended_stops_there():
-    checked = check_text(PROGRAM, "p.wind")
+    checked = check_text(PROGRAM, "p.wind", machine=None)
     backend = RecordingBackend()
     result = Interpreter(checked, backend, run_to=RunTo(6)).run()
     assert result.outcome == "stopped" and result.stopped_at == 5 and result.completed == 5
@@ -113,7 +113,7 @@ def test_operator_run_to_from_single_mode():
 
 def test_pause_request_then_resume():
     control = RunControl()
-    checked = check_text(PROGRAM, "p.wind")
+    checked = check_text(PROGRAM, "p.wind", machine=None)
     backend = FakeMachine()
     op = Scripted(["continue"])
     events: list[dict] = []
@@ -132,7 +132,7 @@ def test_pause_request_then_resume():
 
 
 def test_pause_command_waits_for_the_operator_and_is_logged_unattended():
-    checked = check_text('home\npause "check the crossover"\nhome x\n', "q.wind")
+    checked = check_text('home\npause "check the crossover"\nhome x\n', "q.wind", machine=None)
     op = Scripted(["abort"])
     result = Interpreter(checked, RecordingBackend(), operator=op).run()
     assert result.outcome == "aborted" and op.asked == [(2, "pause: check the crossover", "continue")]
@@ -144,7 +144,7 @@ def test_pause_command_waits_for_the_operator_and_is_logged_unattended():
 
 def test_refusal_stops_the_run_at_the_command_and_moves_nothing():
     checked = check_text("tension A PASSIVE\nlayer index=1 unit=A configuration=a direction=+1 turns=2 "
-                         "radius=48 mm s_start=0 m s_end=-0.6 m\ndwell 1 s\n", "r.wind")
+                         "radius=48 mm s_start=0 m s_end=-0.6 m\ndwell 1 s\n", "r.wind", machine=None)
     backend = FakeMachine()
     result = Interpreter(checked, backend).run()
     assert result.outcome == "refused" and result.stopped_at == 1
@@ -154,7 +154,7 @@ def test_refusal_stops_the_run_at_the_command_and_moves_nothing():
 
 
 def test_resume_from_a_checkpoint_runs_the_rest_only():
-    checked = check_text(PROGRAM, "p.wind")
+    checked = check_text(PROGRAM, "p.wind", machine=None)
     backend = RecordingBackend()
     result = Interpreter(checked, backend, start_at=5).run()
     assert result.outcome == "completed" and result.completed == 9
@@ -162,7 +162,7 @@ def test_resume_from_a_checkpoint_runs_the_rest_only():
 
 
 def test_dry_run_skips_fault_commands_and_reports_every_refusal():
-    checked = check_text("fault fiber_break\nposition A payout\nhome\nposition A payout\nclamp A\n", "d.wind")
+    checked = check_text("fault fiber_break\nposition A payout\nhome\nposition A payout\nclamp A\n", "d.wind", machine=None)
     backend = FakeMachine()
     result = Interpreter(checked, backend, continue_on_refusal=True).run()
     assert [str(d) for d in result.diagnostics] == [

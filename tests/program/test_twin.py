@@ -13,7 +13,7 @@ import pytest
 
 twin_module = pytest.importorskip("fogwind.machine.twin")
 
-from fogwind.program.checker import check_text  # noqa: E402
+from fogwind.program.checker import SHIPPED, check_text  # noqa: E402
 from fogwind.program.compile import compile_plan  # noqa: E402
 from fogwind.program.interpreter import Interpreter  # noqa: E402
 from fogwind.program.machine_link import MachineLink  # noqa: E402
@@ -40,8 +40,10 @@ def small_quadrupole(turns=12):
     return SimpleNamespace(fiber_length_m=2.0, layers=layers)
 
 
-def _run(text, **kw):
-    checked = check_text(text, "t.wind")
+def _run(text, machine=SHIPPED, **kw):
+    """Check ``text`` (against ``machine``; None: the coil's layers lie off the machine's own
+    spool, which only the twin's interlocks, not its geometry, are tested with) and run it."""
+    checked = check_text(text, "t.wind", machine=machine)
     assert checked.ok, [str(d) for d in checked.diagnostics]
     twin = twin_module.Twin()
     link = MachineLink(twin)
@@ -51,7 +53,7 @@ def _run(text, **kw):
 
 
 def test_small_quadrupole_winds_end_to_end_with_tension_kept():
-    result, twin, link, _ = _run(compile_plan(small_quadrupole()))
+    result, twin, link, _ = _run(compile_plan(small_quadrupole()), machine=None)
     assert result.outcome == "completed", [str(d) for d in result.diagnostics]
     assert result.completed == result.total
     kinds = [e["kind"] for e in twin.sink.events]
@@ -72,7 +74,7 @@ def test_twin_refusal_names_the_line_and_nothing_moves():
     program = ("home\n"
                "layer index=1 unit=A configuration=a direction=+1 turns=5 radius=47.6 mm s_start=0 m "
                "s_end=-1.5 m pitch=0.165 mm\n")
-    checked = check_text(program, "r.wind")
+    checked = check_text(program, "r.wind", machine=None)
     twin = twin_module.Twin()
     link = MachineLink(twin)
     Interpreter(check_text("home\n", "h.wind"), link).run()
@@ -99,7 +101,7 @@ def test_fault_from_a_program_line_reaches_the_safe_state():
     lines = text.splitlines()
     at = lines.index('checkpoint "layer 1"') + 1
     lines.insert(at, "fault fiber_break")
-    result, twin, link, events = _run("\n".join(lines) + "\n")
+    result, twin, link, events = _run("\n".join(lines) + "\n", machine=None)
     assert result.outcome == "fault" and result.last_checkpoint is not None
     (diag,) = result.diagnostics
     assert "fault: fault fiber_break" in diag.message
@@ -181,7 +183,11 @@ def test_too_fast_for_the_coils_radius_is_refused_at_the_layer_line():
     text = compile_plan(small_quadrupole(turns=2), WindingParameters(speed_dps=60, accel_dps2=150),
                         spool=Spool(0.0475, 0.003))
     line = text.splitlines().index(next(l for l in text.splitlines() if l.startswith("layer index=1"))) + 1
-    result, twin, _, _ = _run(text)
+    # the static check knows the same limit (one range, one place) and refuses the same line first
+    static = check_text(text, "t.wind")
+    assert [str(d) for d in static.diagnostics][0].startswith(
+        f"t.wind:{line}:1: layer 1: speed at t.wind:") and "at most 38.1 dps" in str(static.diagnostics[0])
+    result, twin, _, _ = _run(text, machine=None)
     assert result.outcome == "refused"
     (diag,) = result.diagnostics
     assert str(diag).startswith(f"t.wind:{line}:1: layer: refused: wind 2 turns at 60 dps: the spool-side fiber "

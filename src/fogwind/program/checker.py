@@ -22,9 +22,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from fogwind import limits
+from fogwind import limits, units
 from fogwind.program.commands import REGISTRY, CommandSpec, lookup
-from fogwind.program.nodes import Call, Command, Diagnostic, Pos, ProgramFile, Statement, SubDef, Value
+from fogwind.program.nodes import Arg, Call, Command, Diagnostic, Pos, ProgramFile, Statement, SubDef, Value
 from fogwind.program.parser import parse_file, parse_text
 
 MAX_CALL_DEPTH = 8
@@ -92,6 +92,43 @@ def standard_library() -> dict[str, SubDef]:
                 raise RuntimeError("; ".join(str(e) for e in parsed.errors))
             subs.update(parsed.subs)
     return subs
+
+
+def _units_written_apart(args: tuple[Arg, ...], spec: CommandSpec) -> list[Arg]:
+    """``args`` with a number followed by a bare word that is no unit fogwind knows, for a
+    parameter that needs a unit (``speed 90 DPS``, ``set_tension A 8 kg``), read as one
+    quantity: its unit is then reported as unknown (with a suggestion) instead of as a
+    missing unit and a stray word. A word that is a valid value of the next parameter
+    (``layer 1 A ...``) is left alone."""
+    out: list[Arg] = []
+    positional = 0
+    i = 0
+    while i < len(args):
+        arg = args[i]
+        param = spec.param(arg.key) if arg.key is not None else (
+            spec.params[positional] if positional < len(spec.params) else None)
+        if arg.key is None:
+            positional += 1
+        nxt = args[i + 1] if i + 1 < len(args) else None
+        if (param is not None and param.kind == "quantity" and arg.value.kind == "number" and nxt is not None
+                and nxt.key is None and nxt.value.kind == "word" and nxt.value.pos.line == arg.value.pos.line
+                and units.dimension_of(nxt.value.text) is None and not _fits_next(spec, positional, nxt)):
+            v = arg.value
+            out.append(Arg(arg.key, Value("quantity", f"{v.text} {nxt.value.text}", v.pos, v.number,
+                                          nxt.value.text), arg.pos))
+            i += 2
+            continue
+        out.append(arg)
+        i += 1
+    return out
+
+
+def _fits_next(spec: CommandSpec, positional: int, arg: Arg) -> bool:
+    """True when ``arg`` (a word) is an accepted value of the next positional parameter."""
+    if positional >= len(spec.params):
+        return False
+    p = spec.params[positional]
+    return p.kind == "text" or (p.kind == "choice" and arg.value.text in (p.choices or {}))
 
 
 class _Checker:
@@ -169,7 +206,7 @@ class _Checker:
         unbound = False
         values: dict[str, Any] = {}
         positional = 0
-        for arg in cmd.args:
+        for arg in _units_written_apart(cmd.args, spec):
             if arg.key is None:
                 if positional >= len(spec.params):
                     self.error(arg.pos, f"{spec.name}: too many values; usage: {spec.usage()}")
@@ -328,8 +365,32 @@ class _Checker:
                 self.expand(callee.body, callee, bound, stack + ((name, st.pos),))
 
 
-def _finish(checker: _Checker, main: ProgramFile) -> CheckedProgram:
+SHIPPED = "shipped"  # check against the shipped machine (fogwind.machine), when this build has it
+
+
+def shipped_machine():
+    """The shipped machine's envelope, or None in a build without ``fogwind.machine``."""
+    try:
+        from fogwind.machine.envelope import machine_envelope
+    except ImportError:
+        return None
+    return _shipped_envelope(machine_envelope)
+
+
+@functools.cache
+def _shipped_envelope(factory):
+    return factory()
+
+
+def _finish(checker: _Checker, main: ProgramFile, machine: Any) -> CheckedProgram:
     checker.expand(main.body, main, None, ())
+    if not checker.result.diagnostics:
+        envelope = shipped_machine() if machine == SHIPPED else machine
+        if envelope is not None:
+            from fogwind.program.machine_check import machine_diagnostics
+
+            for d in machine_diagnostics(checker.result.steps, envelope):
+                checker.error(d.pos, d.message)
     result = checker.result
     result.diagnostics = checker.sorted_diagnostics()
     if result.diagnostics:
@@ -337,13 +398,18 @@ def _finish(checker: _Checker, main: ProgramFile) -> CheckedProgram:
     return result
 
 
-def check_program(path: str | Path) -> CheckedProgram:
-    """Parse and check a program file and everything it calls; expand it into steps."""
+def check_program(path: str | Path, machine: Any = SHIPPED) -> CheckedProgram:
+    """Parse and check a program file and everything it calls; expand it into steps.
+
+    ``machine``: the :class:`~fogwind.machine.envelope.MachineEnvelope` the program's
+    layers, speeds and accelerations are checked against (default: the shipped
+    machine; None: no machine check).
+    """
     checker = _Checker(str(path))
-    return _finish(checker, checker.load(Path(path), str(path)))
+    return _finish(checker, checker.load(Path(path), str(path)), machine)
 
 
-def check_text(text: str, file: str = "<program>") -> CheckedProgram:
+def check_text(text: str, file: str = "<program>", machine: Any = SHIPPED) -> CheckedProgram:
     """Check program text (tests, generated programs); calls to files resolve from the cwd."""
     checker = _Checker(file)
-    return _finish(checker, checker.load(Path(file), file, text))
+    return _finish(checker, checker.load(Path(file), file, text), machine)

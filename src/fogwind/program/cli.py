@@ -52,6 +52,14 @@ def _dry_run(checked, backend_name: str):
     return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
 
 
+def _machine_of(backend: Optional[str]):
+    """What the static check knows of the machine that will run the program: the shipped
+    machine for the twin, nothing for the call recorder (it is no machine)."""
+    from fogwind.program.checker import SHIPPED
+
+    return SHIPPED if backend == "twin" else None
+
+
 def _choose_backend(requested: Optional[str]) -> Optional[str]:
     from fogwind.program.backends import BACKENDS, twin_available
 
@@ -110,11 +118,12 @@ def check(
     """
     from fogwind.program.checker import check_program
 
-    checked = check_program(program)
+    name = None if no_dry_run and backend is None else _choose_backend(backend)
+    checked = check_program(program, machine=_machine_of(name or _choose_backend(None)))
     payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
                "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
     _fail_if_errors(checked.diagnostics, json_output, payload, checked.more_errors_note())
-    name = None if no_dry_run else _choose_backend(backend)
+    name = None if no_dry_run else name
     refusals = _dry_run(checked, name) if name else []
     payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
     _fail_if_errors(refusals, json_output, payload)
@@ -260,7 +269,7 @@ def wind(
         folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
         if resume is None:
             folder_target(folder, "--out", new=True)
-    checked = point.checked() if point else check_program(program)
+    checked = point.checked() if point else check_program(program, machine=_machine_of(name))
     base = {"program": label, "backend": name}
     _fail_if_errors(checked.diagnostics, json_output,
                     {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],

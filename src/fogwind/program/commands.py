@@ -96,9 +96,11 @@ class ParamSpec:
                 return None, f"is {shown} without a unit; write it with one of {', '.join(allowed_units)}"
             if value.unit not in allowed_units:
                 dim = units.dimension_of(value.unit)
-                what = _article(dim) if dim else "an unknown unit"
+                what = _article(dim) if dim else "not a unit fogwind knows; units are case-sensitive"
+                near = units.suggest_unit(value.unit, self.dimension)
+                hint = f" (did you mean {near!r}?)" if near and near in allowed_units else ""
                 return None, (f"has unit {value.unit!r} ({what}); it is {_article(self.dimension)}:"
-                              f" use one of {', '.join(allowed_units)}")
+                              f" use one of {', '.join(allowed_units)}{hint}")
             si = units.to_si(value.number, value.unit)
             shown_value = si / units.to_si(1.0, self.unit)
         else:
