@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import pytest
+
+from fogwind.errors import InputError
 from fogwind.program.wound_coil import interrupted_layer, spec_from_program, wound_coil, wound_layers
 from fogwind.program.summary import breaks, timeline
 
@@ -72,4 +75,5 @@ def test_spec_line_of_a_compiled_program(tmp_path):
     prog = tmp_path / "p.wind"
     assert spec_from_program(["# fogwind program", "# coil spec: c.toml", "", "home"], prog) == tmp_path / "c.toml"
     assert spec_from_program(["home", "# coil spec: c.toml"], prog) is None   # only the header counts
-    assert spec_from_program(["# coil spec: missing.toml"], prog) is None
+    with pytest.raises(InputError, match=r":1: '# coil spec: missing.toml' names a file that is not there"):
+        spec_from_program(["# coil spec: missing.toml"], prog)   # not silently dropped

@@ -257,12 +257,18 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
     last_state: dict[str, int] = {}
     n_total = 0
     t_first = t_last = None
+    from fogwind import limits
+
+    max_samples = limits.limit("daq_samples")
 
     for chunk in record.chunks():
         n = len(chunk)
         if n == 0:
             continue
         t = np.asarray(chunk.t_s, dtype=np.float64)
+        if n_total + n > max_samples:
+            raise InputError(f"{info.source}: more than {max_samples:.0f} samples, above the limit daq_samples "
+                             f"({limits.LIMITS['daq_samples'].bounds}); analyse it in parts")
         if set_point is None:
             finite = np.concatenate([v[chunk.usable(k)] for k, v in chunk.channels.items()])
             if finite.size == 0:
@@ -279,6 +285,7 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
         for name, ch in channels.items():
             x = chunk.channels[name]
             usable = chunk.usable(name)
+            _refuse_out_of_range(info.source, name, x, usable, chunk.start)
             ch.quality.update(x, chunk.saturated.get(name), chunk.excluded.get(name), t, chunk.start)
             xu = x[usable]
             ch.raw.update(xu)
@@ -396,6 +403,20 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
         layers=[{"layer": k, "start_s": v[0], "end_s": v[1]} for k, v in sorted(layers.items())],
         logged_events=logged,
     )
+
+
+def _refuse_out_of_range(source: str, name: str, x: np.ndarray, usable: np.ndarray, start: int) -> None:
+    """One line naming the first sample beyond the limit ``tension_value_g`` (a DAQ file of 1e308
+    would otherwise overflow every sum of squares and report nonsense)."""
+    from fogwind import limits
+    from fogwind.errors import InputError
+
+    top = limits.limit("tension_value_g")
+    bad = usable & (np.abs(np.where(usable, x, 0.0)) > top)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(f"{source}: {name}: sample {start + i + 1} is {x[i]:g} g, "
+                         + limits.LIMITS["tension_value_g"].message(f"|{x[i]:g}|").split(", ", 1)[1])
 
 
 def _state_name(record: Record, code: int) -> str:

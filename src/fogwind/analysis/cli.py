@@ -44,6 +44,14 @@ def report(
     from fogwind.analysis.records import open_record
     from fogwind.errors import InputError
 
+    from fogwind import limits
+
+    for option, value in (("--rate", rate), ("--gain", gain), ("--offset", offset), ("--set-point", set_point),
+                          ("--band", band), ("--block-ms", block_ms)):
+        if value is not None:
+            limits.check_finite(value, option)
+    if set_point is not None:
+        limits.check("tension_value_g", set_point, "--set-point")
     if rate is not None and not rate > 0:
         raise InputError(f"--rate: sample rate must be > 0 (got {rate:g})")
     if not band > 0:

@@ -103,8 +103,12 @@ class DaqCsvRecord:
         self.path = Path(path)
         if not self.path.is_file():
             raise InputError(f"{self.path}: file not found")
-        if self.path.stat().st_size == 0:
+        size = self.path.stat().st_size
+        if size == 0:
             raise InputError(f"{self.path}: empty file (no header line and no data)")
+        from fogwind import limits
+
+        limits.check("daq_file_bytes", size, str(self.path))   # before a single row is parsed
         self._skip, meta, self.header = _read_preamble(self.path)
         self.block_size = int(block_size)
         names = self.header

@@ -74,12 +74,33 @@ def expression_field(text: str, extent: WindingExtent, source: str = "--field") 
     Allowed: numbers, + - * / ** %, comparisons, and exp log sqrt sin cos tanh abs where
     minimum maximum. Anything else is an InputError naming what is not allowed.
     """
+    from fogwind import limits
+
+    max_chars = int(limits.limit("expression_chars"))
+    if len(text) > max_chars:
+        raise InputError(f"{source}: the expression is {len(text)} characters long, above the limit "
+                         f"expression_chars = {max_chars}")
     try:
         tree = ast.parse(text, mode="eval")
-    except SyntaxError as exc:
-        raise InputError(f"{source}: not an expression: {exc.msg} in {text!r}") from None
+    except (SyntaxError, ValueError) as exc:
+        raise InputError(f"{source}: not an expression: {getattr(exc, 'msg', exc)} in {text!r}") from None
+    nodes = [n for n in ast.walk(tree) if not isinstance(n, (ast.Load, ast.operator, ast.unaryop, ast.cmpop))]
+    max_nodes = int(limits.limit("expression_nodes"))
+    if len(nodes) > max_nodes:
+        raise InputError(f"{source}: the expression has {len(nodes)} terms, above the limit "
+                         f"expression_nodes = {max_nodes} ({text[:40]!r}...)")
+    max_exp = limits.limit("expression_exponent")
     names = {"r", "x", "r_in", "r_out", "W", *_ALLOWED_FUNCS}
     for node in ast.walk(tree):
+        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and isinstance(node.right, ast.Constant) \
+                and isinstance(node.right.value, (int, float)) and abs(node.right.value) > max_exp:
+            raise InputError(f"{source}: exponent {node.right.value:g} in {text!r} is above the limit "
+                             f"expression_exponent = {max_exp:g}")
+        if isinstance(node, ast.Constant) and not isinstance(node.value, (int, float)) or isinstance(node, ast.Constant) \
+                and isinstance(node.value, bool):
+            raise InputError(f"{source}: only numbers may be written in a field expression ({text!r})")
+        if isinstance(node, ast.Constant):
+            node.value = float(node.value)   # float arithmetic: 9**9**9 overflows at once, not after hours
         if not isinstance(node, _ALLOWED_NODES):
             raise InputError(f"{source}: {type(node).__name__} is not allowed in a field expression ({text!r})")
         if isinstance(node, ast.Name) and node.id not in names:
@@ -95,7 +116,14 @@ def expression_field(text: str, extent: WindingExtent, source: str = "--field") 
     def field(r, x):
         r = np.asarray(r, dtype=float)
         x = np.asarray(x, dtype=float)
-        value = eval(code, {"__builtins__": {}}, {**consts, "r": r, "x": x})  # noqa: S307 - whitelisted AST
-        return np.broadcast_to(np.asarray(value, dtype=float), np.broadcast(r, x).shape)
+        try:
+            with np.errstate(all="ignore"):
+                value = eval(code, {"__builtins__": {}}, {**consts, "r": r, "x": x})  # noqa: S307 - whitelisted AST
+        except (ArithmeticError, ValueError, TypeError) as exc:
+            raise InputError(f"{source}: {text!r} cannot be evaluated on the coil ({exc})") from None
+        out = np.broadcast_to(np.asarray(value, dtype=float), np.broadcast(r, x).shape)
+        if not np.isfinite(out).all():
+            raise InputError(f"{source}: {text!r} is not a finite number at every turn (inf or nan)")
+        return out
 
     return field

@@ -26,6 +26,16 @@ class FiberSpec(StrictModel):
         10.0, ge=0, le=30, description="+- variation of the diameter along the fiber, % of nominal"
     )
     length_m: float = Field(gt=0, description="total fiber length, m")
+
+    @field_validator("length_m")
+    @classmethod
+    def _within_limit(cls, v: float) -> float:
+        from fogwind import limits
+
+        top = limits.limit("fiber_length_m")
+        if v > top:   # checked before the planner does work that grows with the turns
+            raise ValueError(limits.LIMITS["fiber_length_m"].message(f"{v:g} m"))
+        return v
     wavelength_nm: float = Field(1550.0, gt=0, description="source wavelength in vacuum, nm")
     effective_index: float = Field(1.46, gt=1, lt=3, description="effective group index n")
     dn_dT_per_K: float = Field(1.0e-5, description="thermo-optic coefficient dn/dT, 1/K")

@@ -153,6 +153,9 @@ def program(
     from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, compile_plan,
                                          parameters_from_spec, spool_of, winding_speed)
 
+    for option, value, command in (("--speed", speed, "speed"), ("--slow-speed", slow_speed, "slow_speed"),
+                                   ("--tension", tension, "set_tension")):
+        _option_in_range(option, value, command)
     if out is not None:
         from fogwind.outputs import file_target
 
@@ -186,6 +189,20 @@ def program(
         typer.echo(text, nl=False)
     else:
         typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
+
+
+def _option_in_range(option: str, value: Optional[float], command: str) -> None:
+    """Refuse an option value the program command it becomes would refuse (one line naming the option)."""
+    if value is None:
+        return
+    from fogwind.program.commands import REGISTRY
+
+    param = REGISTRY[command].param("value")
+    if not math.isfinite(value):
+        raise InputError(f"{option} {value}: must be a finite number of {param.unit}")
+    if value < param.minimum or value > param.maximum:
+        raise InputError(f"{option} {value:g}: must lie in {param.minimum:g}..{param.maximum:g} {param.unit} "
+                         f"(the range of the {command} command)")
 
 
 def _speed_limit(plan, tension_g: float):

@@ -72,20 +72,26 @@ def spec_from_record(record: Any):
 
 
 def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
-    """The ``# coil spec: PATH`` line of a compiled program's header, resolved (None if absent or missing).
+    """The ``# coil spec: PATH`` line of a compiled program's header, resolved (None if absent).
 
     PATH is tried as written (relative to the working directory) and beside the program.
+    A header that names a file found in neither place is an InputError naming the line:
+    the run would otherwise go on without the coil's placement and cross-section.
     """
-    for line in lines:
+    from fogwind.errors import InputError
+
+    for number, line in enumerate(lines, start=1):
         if line.strip() and not line.lstrip().startswith("#"):
             break
         m = SPEC_COMMENT.match(line.strip())
         if m:
             raw = Path(m.group(1))
-            for cand in (raw, program.parent / raw.name):
+            places = list(dict.fromkeys((raw, program.parent / raw.name)))
+            for cand in places:
                 if cand.is_file():
                     return cand
-            return None
+            raise InputError(f"{program}:{number}: '# coil spec: {raw}' names a file that is not there (looked for "
+                             f"{' and '.join(map(str, places))}); give the spec with --spec or fix the line")
     return None
 
 
