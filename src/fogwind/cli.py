@@ -96,7 +96,7 @@ _register_areas()
 def main(argv: list[str] | None = None) -> int:
     """Entry point: run the CLI, turning user errors into one line and an exit code."""
     try:
-        rv = app(args=argv, standalone_mode=False)
+        rv = app(args=argv, prog_name="fogwind", standalone_mode=False)
         return int(rv or 0)
     except FogwindError as exc:
         click.echo(f"fogwind: error: {exc}", err=True)
@@ -106,8 +106,12 @@ def main(argv: list[str] | None = None) -> int:
     except click.exceptions.Abort:
         click.echo("fogwind: aborted", err=True)
         return 130
+    except click.UsageError as exc:   # one line, like every other error: the command, what, where to look
+        where = exc.ctx.command_path if exc.ctx is not None else "fogwind"
+        click.echo(f"fogwind: error: {where}: {exc.format_message()} (see {where} --help)", err=True)
+        return 2
     except click.ClickException as exc:
-        exc.show()
+        click.echo(f"fogwind: error: {exc.format_message()}", err=True)
         return 2
     except BrokenPipeError:
         return 0

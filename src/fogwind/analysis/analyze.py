@@ -269,6 +269,8 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
         if n_total + n > max_samples:
             raise InputError(f"{info.source}: more than {max_samples:.0f} samples, above the limit daq_samples "
                              f"({limits.LIMITS['daq_samples'].bounds}); analyse it in parts")
+        for name, x in chunk.channels.items():   # before any sum: 1e308 would overflow them
+            _refuse_out_of_range(info.source, name, x, chunk.usable(name), chunk.start)
         if set_point is None:
             finite = np.concatenate([v[chunk.usable(k)] for k, v in chunk.channels.items()])
             if finite.size == 0:
@@ -285,7 +287,6 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
         for name, ch in channels.items():
             x = chunk.channels[name]
             usable = chunk.usable(name)
-            _refuse_out_of_range(info.source, name, x, usable, chunk.start)
             ch.quality.update(x, chunk.saturated.get(name), chunk.excluded.get(name), t, chunk.start)
             xu = x[usable]
             ch.raw.update(xu)

@@ -132,7 +132,8 @@ def check(
 
         print_json(payload)
         return
-    dry = {None: "dry run skipped (no machine twin in this build)", "record": "dry run on the call recorder",
+    dry = {None: "dry run skipped (--no-dry-run)" if no_dry_run else "dry run skipped (no machine twin in this build)",
+           "record": "dry run on the call recorder",
            "twin": "dry run on the twin: no refusals"}[name]
     typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
 

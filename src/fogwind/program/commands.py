@@ -11,6 +11,7 @@ backend in SI units (m, rad, rad/s, rad/s^2, N, s).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Literal
 
@@ -90,6 +91,8 @@ class ParamSpec:
             return value.text, None
         if value.kind not in ("number", "quantity"):
             return None, f"is {shown}, must be a number" + (f" in {self.unit}" if self.unit else "")
+        if not math.isfinite(value.number):
+            return None, f"is {value.text}, not a finite number"
         if self.kind == "quantity":
             allowed_units = units.QUANTITY_UNITS[self.dimension]
             if value.kind == "number":

@@ -113,6 +113,7 @@ class _FileParser:
         self.program = ProgramFile(path=file, lines=lines)
         self.cap = int(limits.limit("program_errors_shown"))
         self.block: tuple[str, tuple[Param, ...], list, Pos, str] | None = None
+        self.refused_blocks = 0   # 'sub' headers refused: their 'end' closes them without a word
 
     def error(self, line: int, col: int, message: str) -> None:
         if len(self.program.errors) < self.cap:
@@ -189,16 +190,25 @@ class _FileParser:
             raise ln.unexpected("a name, end of line")
         ln.take()
         if word == "sub":
-            if ln.peek() is None or ln.peek()[0] != "NAME":
-                raise ln.unexpected("a name")
-            _, name, _ = ln.take()
-            params = self.params(ln, line)
-            if ln.peek() is not None:
-                raise ln.unexpected("end of line")
+            try:
+                if ln.peek() is None or ln.peek()[0] != "NAME":
+                    raise ln.unexpected("a name")
+                _, name, _ = ln.take()
+                params = self.params(ln, line)
+                if ln.peek() is not None:
+                    raise ln.unexpected("end of line")
+            except _SyntaxError:
+                if self.block is None:
+                    self.refused_blocks += 1   # its 'end' is expected: not a second error
+                raise
             if self.block is not None:
+                self.refused_blocks += 1
                 raise _SyntaxError(col, f"syntax error: 'sub' inside block {self.block[0]!r} "
                                         f"(line {self.block[3].line}); close that block with 'end' first")
             self.block = (name, params, [], Pos(self.file, line, col), _doc_above(self.lines, line))
+            return
+        if word == "end" and ln.peek() is None and self.refused_blocks:
+            self.refused_blocks -= 1
             return
         if word == "end" and ln.peek() is None and self.block is not None:
             name, params, body, pos, doc = self.block
