@@ -18,20 +18,10 @@ pytest.importorskip("fogwind.machine.twin")
 from fogwind.program.summary import timeline  # noqa: E402
 from fogwind.runlog import RunReader  # noqa: E402
 
-SMALL_SPEC = Path(__file__).parent / "data" / "small_quadrupole.toml"  # ABBA, 8/7/8/7 turns
 SAMPLE_S = 1.0 / 500.0
 
 FAULT_KINDS = ["fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation", "dancer_end_stop",
                "detection_lost", "axis_drive_fault", "emergency_stop"]
-
-
-@pytest.fixture
-def small(cli, tmp_path, monkeypatch):
-    """The small coil's program, compiled from its spec (its '# coil spec:' header names it)."""
-    monkeypatch.chdir(tmp_path)
-    (tmp_path / "small.toml").write_text(SMALL_SPEC.read_text())
-    assert cli("program", "small.toml", "--out", "small.wind").code == 0
-    return "small.wind"
 
 
 def _assert_continuous(folder):

@@ -34,9 +34,10 @@ from fogwind.runlog.schema import EVENTS_JSONL
 SPEC_COMMENT = re.compile(r"^#\s*coil spec:\s*(\S.*?)\s*$")
 CROSS_SECTION_FILE = "cross_section.png"
 MAX_DEFECTS_LISTED = 200
-# a pause (the operator's, a run-to stop) comes between commands: the layer before it is complete
-ENDS_LAYER = ("program.command", "program.checkpoint", "program.pause")
-BREAKS_LAYER = ("program.fault", "program.refused", "program.abort")
+# a pause (the operator's, a run-to stop) and an operator's abort come between commands: the
+# layer before them is complete; a fault or a refusal strikes the command being run
+ENDS_LAYER = ("program.command", "program.checkpoint", "program.pause", "program.abort")
+BREAKS_LAYER = ("program.fault", "program.refused")
 
 
 def spec_record(path: str | Path) -> dict:
