@@ -35,14 +35,11 @@ def _utc_now() -> str:
 
 
 def write_json_atomic(path: Path, payload: Mapping[str, Any]) -> None:
-    """Write JSON to ``path`` via a temporary file, fsync and rename (never half-written)."""
-    tmp = path.with_name(path.name + ".tmp")
-    with tmp.open("w", encoding="utf-8") as fh:
-        json.dump(payload, fh, indent=2, default=_json_default)
-        fh.write("\n")
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    """Write JSON to ``path`` via a temporary file, fsync and rename (never half-written:
+    :func:`fogwind.outputs.write_text`)."""
+    from fogwind.outputs import write_text
+
+    write_text(path, json.dumps(payload, indent=2, default=_json_default) + "\n")
 
 
 def _json_default(obj: Any):
@@ -266,9 +263,10 @@ class RunWriter:
         table = self._pa.Table.from_batches(self._tail_batches, schema=self._schema)
         sig = self.folder / schema.SIGNALS_DIR
         final = sig / schema.PART_PATTERN.format(index=self._part_index)
-        tmp = final.with_name(final.name + ".tmp")
-        pq.write_table(table, tmp, use_dictionary=list(schema.DICTIONARY_COLUMNS))
-        os.replace(tmp, final)
+        from fogwind.outputs import atomic
+
+        with atomic(final) as tmp:   # parts are written whole: a reader never sees half of one
+            pq.write_table(table, tmp, use_dictionary=list(schema.DICTIONARY_COLUMNS))
         self._tail_stream.close()
         self._tail_file.close()
         (sig / schema.TAIL_PATTERN.format(index=self._part_index)).unlink(missing_ok=True)
