@@ -110,7 +110,7 @@ def check(
     program: Path = typer.Argument(..., help="The .wind program to check."),
     backend: Optional[str] = typer.Option(None, "--backend", help="Dry-run machine: twin (default when present) or record."),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Static check only."),
-    json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors}."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors, more_errors}."),
 ):
     """Check a whole program before any motion: syntax, units, ranges, references, then a dry run.
 
