@@ -4,7 +4,7 @@ Writes the two programs into a temporary folder (the valid one: the example prog
 header, then layers with their checkpoints and comments, the layer index cycling
 1..10000, until the file has ``--mb`` megabytes; the bad one: the same size of
 ``speed 90 DPS`` lines, every one an error), then runs ``fogwind check --no-dry-run``
-on each as a subprocess and prints wall time, peak memory of the child (``ru_maxrss``)
+on each as a subprocess and prints wall and CPU time, peak memory of the child (``ru_maxrss``)
 and the number of lines printed. ``--json`` prints the figures as JSON.
 
     .venv/bin/python benchmarks/check_speed.py [--mb 10] [--json]
@@ -44,14 +44,18 @@ def bad_program(size: int) -> str:
 
 
 def run_check(path: Path) -> dict:
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    usage0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    before = usage0.ru_maxrss
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "fogwind", "check", str(path), "--no-dry-run"],
                           capture_output=True, text=True)
     wall = time.perf_counter() - t0
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    usage1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    peak = usage1.ru_maxrss
+    cpu = (usage1.ru_utime + usage1.ru_stime) - (usage0.ru_utime + usage0.ru_stime)
     out = (proc.stdout + proc.stderr).splitlines()
-    return {"bytes": path.stat().st_size, "wall_s": round(wall, 2), "exit_code": proc.returncode,
+    return {"bytes": path.stat().st_size, "wall_s": round(wall, 2), "cpu_s": round(cpu, 2),
+            "exit_code": proc.returncode,
             "lines_printed": len(out), "peak_rss_MB": round(max(peak, before) / 1024, 1),
             "last_line": out[-1][:160] if out else ""}
 
@@ -73,7 +77,8 @@ def main() -> None:
         return
     for name in ("valid", "bad_lines"):
         f = figures[name]
-        print(f"{name}: {f['bytes'] / 1e6:.1f} MB checked in {f['wall_s']} s wall, exit {f['exit_code']}, "
+        print(f"{name}: {f['bytes'] / 1e6:.1f} MB checked in {f['wall_s']} s wall ({f['cpu_s']} CPU-s), "
+              f"exit {f['exit_code']}, "
               f"{f['lines_printed']} lines printed, child peak RSS {f['peak_rss_MB']} MB")
         print(f"  last line: {f['last_line']}")
     print(f"load average (1 min): {figures['load_average_1min']:.2f}")

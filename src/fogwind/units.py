@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 G0 = 9.80665  # standard gravity, m/s^2
@@ -112,6 +113,7 @@ def dimension_of(symbol: str) -> str | None:
     return None
 
 
+@functools.cache
 def suggest_unit(symbol: str, dimension: str | None = None) -> str | None:
     """The unit symbol ``symbol`` was probably meant to be, or None.
 
