@@ -207,19 +207,17 @@ def _option_in_range(option: str, value: Optional[float], command: str) -> None:
 
 
 def _speed_limit(plan, tension_g: float):
-    """The plan's wind-speed limit on the shipped machine (None without the machine package)."""
+    """The plan's wind-speed limit on the shipped machine (None without the machine package);
+    the same limits the checker and the dry run apply (:mod:`fogwind.machine.envelope`)."""
     try:
-        from fogwind.machine import wind_limits
-        from fogwind.machine.params import load_machine_params
+        from fogwind.machine.envelope import machine_envelope
     except ImportError:
         return None
     from fogwind.program.compile import plan_speed_limit
 
-    machine = load_machine_params()
-    t = machine.tension
-    return plan_speed_limit(plan, tension_g, lambda r, g: wind_limits.max_wind_speed_dps(r, g, t),
-                            wind_limits.spool_side_floor_g(t),
-                            lambda r: wind_limits.max_shaft_accel_dps2(r, t, machine.shaft.max_accel_dps2))
+    machine = machine_envelope()
+    return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(),
+                            machine.max_accel_dps2)
 
 
 def _load_plan(path: Path, pattern: Optional[str]):
