@@ -27,8 +27,8 @@ from fogwind.program.commands import REGISTRY, CommandSpec, lookup
 from fogwind.program.nodes import Arg, Call, Command, Diagnostic, Pos, ProgramFile, Statement, SubDef, Value
 from fogwind.program.parser import parse_file, parse_text
 
-MAX_CALL_DEPTH = 8
-MAX_STEPS = 1_000_000
+MAX_CALL_DEPTH = int(limits.limit("program_call_depth"))
+MAX_STEPS = int(limits.limit("program_steps"))
 STDLIB_PREFIX = "fogwind:lib/"
 
 
@@ -330,8 +330,8 @@ class _Checker:
         """Append the steps of ``body`` (with ``env`` bound) to the result."""
         for st in body:
             if len(self.result.steps) > MAX_STEPS:
-                self.error(st.pos, f"program expands to more than {MAX_STEPS} commands; "
-                                   "split it or lower the repetition")
+                self.error(st.pos, f"program expands to more than {MAX_STEPS} commands, above the limit "
+                                   "program_steps; split it or lower the repetition")
                 return
             if isinstance(st, Command):
                 for arg in st.args:
@@ -353,7 +353,8 @@ class _Checker:
                 self.error(st.pos, f"call: recursive call {loop}; a block may not call itself")
                 continue
             if len(stack) >= MAX_CALL_DEPTH:
-                self.error(st.pos, f"call: sublists nested deeper than {MAX_CALL_DEPTH} ({' -> '.join(chain + [name])})")
+                self.error(st.pos, f"call: sublists nested deeper than {MAX_CALL_DEPTH}, the limit program_call_depth "
+                                   f"({' -> '.join(chain + [name])})")
                 continue
             bound = self.bind_arguments(st, name, callee, env)
             if bound is None:
