@@ -38,6 +38,8 @@ def _fmt(x: float) -> str:
 LIMITS: dict[str, Limit] = {limit.name: limit for limit in (
     Limit("fiber_length_m", 20_000.0, "the fiber length of a coil spec",
           "FOG coils use up to a few km; the planner's memory grows with the turns"),
+    Limit("mandrel_mm", 2_000.0, "each mandrel dimension of a coil spec (diameter, width, flange height), mm",
+          "FOG mandrels are tens of mm; the turn and layer counts grow with them"),
     Limit("program_size_bytes", 64 * 2**20, "the size of one .wind program file",
           "the compiled 32-layer example is 9 kB, about 290 bytes a layer"),
     Limit("program_line_chars", 4096, "the length of one program line",

@@ -208,6 +208,8 @@ def spec_cases() -> list[Case]:
         "mandrel_missing_width": (None, "width_mm", "", ["mandrel.width_mm", "missing"]),
         "mandrel_zero_diameter": ({"inner_diameter_mm": "0"}, None, "", ["mandrel.inner_diameter_mm"]),
         "mandrel_nan_flange": ({"flange_height_mm": "nan"}, None, "", ["mandrel.flange_height_mm", "finite"]),
+        "mandrel_huge_flange": ({"flange_height_mm": "1e308"}, None, "", ["mandrel.flange_height_mm", "mandrel_mm"]),
+        "mandrel_huge_width": ({"width_mm": "1e12"}, None, "", ["mandrel.width_mm", "mandrel_mm"]),
         "pattern_unknown": ({"pattern": '"spiral"'}, None, "", ["spiral"]),
         "pattern_number": ({"pattern": "3"}, None, "", ["winding.pattern"]),
         "unknown_key_fiber": (None, None, "", ["fiber.colour", "unknown key"]),

@@ -51,6 +51,15 @@ class MandrelSpec(StrictModel):
     width_mm: float = Field(gt=0, description="winding width between the flanges, mm")
     flange_height_mm: float = Field(gt=0, description="flange height above the winding surface, mm")
 
+    @field_validator("inner_diameter_mm", "width_mm", "flange_height_mm")
+    @classmethod
+    def _within_limit(cls, v: float) -> float:
+        from fogwind import limits
+
+        if v > limits.limit("mandrel_mm"):   # 1e308 mm would overflow the turn and layer counts
+            raise ValueError(limits.LIMITS["mandrel_mm"].message(f"{v:g} mm"))
+        return v
+
 
 class WindingSpec(StrictModel):
     """Pattern and winding parameters."""
