@@ -60,7 +60,9 @@ def reproduce(
     """Run one of the thesis's reproductions on the twin and write its report."""
     if name not in REPRODUCTIONS:
         raise FogwindError(f"reproduce: unknown name {name!r}; choose one of {', '.join(REPRODUCTIONS)}")
-    out = out or Path("reports") / name
+    from fogwind.outputs import folder_target
+
+    out = folder_target(out or Path("reports") / name)
     result = _load(REPRODUCTIONS[name])(out)
     if json_output:
         from fogwind.cli_support import print_json
@@ -94,7 +96,7 @@ _register_areas()
 def main(argv: list[str] | None = None) -> int:
     """Entry point: run the CLI, turning user errors into one line and an exit code."""
     try:
-        rv = app(args=argv, standalone_mode=False)
+        rv = app(args=argv, prog_name="fogwind", standalone_mode=False)
         return int(rv or 0)
     except FogwindError as exc:
         click.echo(f"fogwind: error: {exc}", err=True)
@@ -104,11 +106,19 @@ def main(argv: list[str] | None = None) -> int:
     except click.exceptions.Abort:
         click.echo("fogwind: aborted", err=True)
         return 130
+    except click.UsageError as exc:   # one line, like every other error: the command, what, where to look
+        where = exc.ctx.command_path if exc.ctx is not None else "fogwind"
+        click.echo(f"fogwind: error: {where}: {exc.format_message()} (see {where} --help)", err=True)
+        return 2
     except click.ClickException as exc:
-        exc.show()
+        click.echo(f"fogwind: error: {exc.format_message()}", err=True)
         return 2
     except BrokenPipeError:
         return 0
+    except OSError as exc:  # an output the helper did not see coming: still one line naming the path
+        where = exc.filename or "fogwind"
+        click.echo(f"fogwind: error: {where}: {exc.strerror or exc.__class__.__name__}", err=True)
+        return 2
 
 
 def _entry() -> None:

@@ -20,6 +20,7 @@ from fogwind.analysis.records import Record, RecordInfo
 from fogwind.analysis.runs import RunCollector
 from fogwind.analysis.spectra import AmplitudeSpectrum, SpectralLine, WelchAccumulator, amplitude_spectrum, label_peaks
 from fogwind.analysis.statistics import GroupedStats, StreamingStats
+from fogwind.runlog.layer_stats import TensionByKey
 
 PHASES = ("stopped", "winding", "jog zone", "acceleration")
 MAX_EVENTS_JSON = 200  # events listed in JSON (all are counted in event_counts)
@@ -155,7 +156,8 @@ def _pow2(n: float) -> int:
 class _Channel:
     """Streaming state of one channel."""
 
-    def __init__(self, name: str, rate: float, m: int, opts: AnalysisOptions, set_point: float) -> None:
+    def __init__(self, name: str, rate: float, m: int, opts: AnalysisOptions, set_point: float,
+                 layer_center_g: float | None = None) -> None:
         dt = 1.0 / rate
         self.name = name
         self.quality = ChannelQuality(dt)
@@ -163,7 +165,8 @@ class _Channel:
         self.exc = RunCollector(dt)
         self.welch = WelchAccumulator(rate, _pow2(opts.welch_segment_s * rate))
         self.blocks = BlockSeries()
-        self.layer = GroupedStats(set_point)
+        # a run folder's layers: the wind summary's accumulator, centred on the run's set point
+        self.layer = TensionByKey(layer_center_g) if layer_center_g is not None else GroupedStats(set_point)
         self.phase = GroupedStats(set_point)
         self.hires_n = int(round(opts.hires_s * rate))
         self.hires: list[np.ndarray] = []
@@ -267,12 +270,20 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
     last_state: dict[str, int] = {}
     n_total = 0
     t_first = t_last = None
+    from fogwind import limits
+
+    max_samples = limits.limit("daq_samples")
 
     for chunk in record.chunks():
         n = len(chunk)
         if n == 0:
             continue
         t = np.asarray(chunk.t_s, dtype=np.float64)
+        if n_total + n > max_samples:
+            raise InputError(f"{info.source}: more than {max_samples:.0f} samples, above the limit daq_samples "
+                             f"({limits.LIMITS['daq_samples'].bounds}); analyse it in parts")
+        for name, x in chunk.channels.items():   # before any sum: 1e308 would overflow them
+            _refuse_out_of_range(info.source, name, x, chunk.usable(name), chunk.start)
         if set_point is None:
             finite = np.concatenate([v[chunk.usable(k)] for k, v in chunk.channels.items()])
             if finite.size == 0:
@@ -280,7 +291,8 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
             set_point = round(float(np.median(finite)), 2)
             sp_source = "median of the first chunk (no set point given)"
         if not channels:
-            channels = {name: _Channel(name, rate, m, opts, set_point) for name in chunk.channels}
+            channels = {name: _Channel(name, rate, m, opts, set_point, info.layer_centers_g.get(name))
+                        for name in chunk.channels}
         breaks = timing.update(t, chunk.start)
         t_first = float(t[0]) if t_first is None else t_first
         t_last = float(t[-1])
@@ -302,7 +314,9 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
                     ch.plot_t.append(t[i0 : i0 + k])
                     ch.plot_x.append(np.where(usable[i0 : i0 + k], x[i0 : i0 + k], np.nan))
                     ch.plot_len += k
-            if "layer" in chunk.aux:
+            if "layer" in chunk.aux and name in chunk.layer_samples:
+                ch.layer.add(chunk.aux["layer"], np.where(chunk.layer_samples[name], x, np.nan))
+            elif "layer" in chunk.aux:
                 ch.layer.update(chunk.aux["layer"][usable], xu)
         if "layer" in chunk.aux:
             lay = chunk.aux["layer"]
@@ -403,6 +417,20 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
         layers=[{"layer": k, "start_s": v[0], "end_s": v[1]} for k, v in sorted(layers.items())],
         logged_events=logged,
     )
+
+
+def _refuse_out_of_range(source: str, name: str, x: np.ndarray, usable: np.ndarray, start: int) -> None:
+    """One line naming the first sample beyond the limit ``tension_value_g`` (a DAQ file of 1e308
+    would otherwise overflow every sum of squares and report nonsense)."""
+    from fogwind import limits
+    from fogwind.errors import InputError
+
+    top = limits.limit("tension_value_g")
+    bad = usable & (np.abs(np.where(usable, x, 0.0)) > top)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(f"{source}: {name}: sample {start + i + 1} is {x[i]:g} g, "
+                         + limits.LIMITS["tension_value_g"].message(f"|{x[i]:g}|").split(", ", 1)[1])
 
 
 def _state_name(record: Record, code: int) -> str:

@@ -44,6 +44,14 @@ def report(
     from fogwind.analysis.records import open_record
     from fogwind.errors import InputError
 
+    from fogwind import limits
+
+    for option, value in (("--rate", rate), ("--gain", gain), ("--offset", offset), ("--set-point", set_point),
+                          ("--band", band), ("--block-ms", block_ms)):
+        if value is not None:
+            limits.check_finite(value, option)
+    if set_point is not None:
+        limits.check("tension_value_g", set_point, "--set-point")
     if rate is not None and not rate > 0:
         raise InputError(f"--rate: sample rate must be > 0 (got {rate:g})")
     if not band > 0:
@@ -53,6 +61,10 @@ def report(
     csv_opts = dict(columns=column or None, time_column=time_column, sample_rate_hz=rate,
                     counts=True if counts else None, gain_g_per_count=gain, offset_counts=offset,
                     signed_counts=signed, set_point_g=set_point)
+    if not no_html:
+        from fogwind.outputs import folder_target
+
+        out = folder_target(out or Path("reports") / (source.name or "record").replace(".csv", ""))
     record = open_record(source, **csv_opts)
     options = AnalysisOptions.with_calibration_lines(set_point_g=set_point, band_g=band, block_s=block_ms / 1e3)
     analysis = _progress_analyze(record, options, quiet=json_output)
@@ -60,7 +72,6 @@ def report(
     if not no_html:
         from fogwind.analysis.report import write_report
 
-        out = out or Path("reports") / (source.name or "record").replace(".csv", "")
         page = write_report(analysis, out)
         payload["report_html"] = str(page)
         payload["cross_section"] = analysis.cross_section

@@ -22,12 +22,13 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from fogwind import limits, units
 from fogwind.program.commands import REGISTRY, CommandSpec, lookup
-from fogwind.program.nodes import Call, Command, Diagnostic, Pos, ProgramFile, Statement, SubDef, Value
+from fogwind.program.nodes import Arg, Call, Command, Diagnostic, Pos, ProgramFile, Statement, SubDef, Value
 from fogwind.program.parser import parse_file, parse_text
 
-MAX_CALL_DEPTH = 8
-MAX_STEPS = 1_000_000
+MAX_CALL_DEPTH = int(limits.limit("program_call_depth"))
+MAX_STEPS = int(limits.limit("program_steps"))
 STDLIB_PREFIX = "fogwind:lib/"
 
 
@@ -62,10 +63,19 @@ class CheckedProgram:
     steps: list[Step] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
     files: dict[str, ProgramFile] = field(default_factory=dict)
+    more_errors: int = 0  # problems found past the limit program_errors_shown (counted, not listed)
 
     @property
     def ok(self) -> bool:
         return not self.diagnostics
+
+    def more_errors_note(self) -> str | None:
+        """``"... and N more errors (...)"`` when the list was cut at the limit, else None."""
+        if not self.more_errors:
+            return None
+        shown = int(limits.limit("program_errors_shown"))
+        return (f"{self.path}: ... and {self.more_errors} more errors not shown "
+                f"(limit program_errors_shown = {shown}; fix these first)")
 
     def lines(self) -> dict[str, list[str]]:
         return {name: f.lines for name, f in self.files.items()}
@@ -84,20 +94,61 @@ def standard_library() -> dict[str, SubDef]:
     return subs
 
 
+def _units_written_apart(args: tuple[Arg, ...], spec: CommandSpec) -> list[Arg]:
+    """``args`` with a number followed by a bare word that is no unit fogwind knows, for a
+    parameter that needs a unit (``speed 90 DPS``, ``set_tension A 8 kg``), read as one
+    quantity: its unit is then reported as unknown (with a suggestion) instead of as a
+    missing unit and a stray word. A word that is a valid value of the next parameter
+    (``layer 1 A ...``) is left alone."""
+    out: list[Arg] = []
+    positional = 0
+    i = 0
+    while i < len(args):
+        arg = args[i]
+        param = spec.param(arg.key) if arg.key is not None else (
+            spec.params[positional] if positional < len(spec.params) else None)
+        if arg.key is None:
+            positional += 1
+        nxt = args[i + 1] if i + 1 < len(args) else None
+        if (param is not None and param.kind == "quantity" and arg.value.kind == "number" and nxt is not None
+                and nxt.key is None and nxt.value.kind == "word" and nxt.value.pos.line == arg.value.pos.line
+                and units.dimension_of(nxt.value.text) is None and not _fits_next(spec, positional, nxt)):
+            v = arg.value
+            out.append(Arg(arg.key, Value("quantity", f"{v.text} {nxt.value.text}", v.pos, v.number,
+                                          nxt.value.text), arg.pos))
+            i += 2
+            continue
+        out.append(arg)
+        i += 1
+    return out
+
+
+def _fits_next(spec: CommandSpec, positional: int, arg: Arg) -> bool:
+    """True when ``arg`` (a word) is an accepted value of the next positional parameter."""
+    if positional >= len(spec.params):
+        return False
+    p = spec.params[positional]
+    return p.kind == "text" or (p.kind == "choice" and arg.value.text in (p.choices or {}))
+
+
 class _Checker:
     def __init__(self, main: str):
         self.main = main
         self.result = CheckedProgram(main)
-        self._seen: set[tuple[Pos, str]] = set()
+        self._seen: set[int] = set()
         self._static_done: set[int] = set()
+        self.cap = int(limits.limit("program_errors_shown"))
 
     # diagnostics ---------------------------------------------------------------
     def error(self, pos: Pos, message: str, key: tuple | None = None) -> None:
         """Report a problem once (``key`` defaults to position and message)."""
-        key = key or (pos, message)
+        key = hash(key or (pos, message))  # the hash only: a file of bad lines keeps no copy of each
         if key not in self._seen:
             self._seen.add(key)
-            self.result.diagnostics.append(Diagnostic(pos, message))
+            if len(self.result.diagnostics) < self.cap:
+                self.result.diagnostics.append(Diagnostic(pos, message))
+            else:
+                self.result.more_errors += 1
 
     def sorted_diagnostics(self) -> list[Diagnostic]:
         return sorted(self.result.diagnostics,
@@ -111,6 +162,7 @@ class _Checker:
             self.result.files[display] = parsed
             for d in parsed.errors:
                 self.error(d.pos, d.message)
+            self.result.more_errors += parsed.more_errors
             for sub in parsed.subs.values():
                 self.check_sub_statically(sub, parsed)
         return self.result.files[display]
@@ -154,7 +206,7 @@ class _Checker:
         unbound = False
         values: dict[str, Any] = {}
         positional = 0
-        for arg in cmd.args:
+        for arg in _units_written_apart(cmd.args, spec):
             if arg.key is None:
                 if positional >= len(spec.params):
                     self.error(arg.pos, f"{spec.name}: too many values; usage: {spec.usage()}")
@@ -278,8 +330,8 @@ class _Checker:
         """Append the steps of ``body`` (with ``env`` bound) to the result."""
         for st in body:
             if len(self.result.steps) > MAX_STEPS:
-                self.error(st.pos, f"program expands to more than {MAX_STEPS} commands; "
-                                   "split it or lower the repetition")
+                self.error(st.pos, f"program expands to more than {MAX_STEPS} commands, above the limit "
+                                   "program_steps; split it or lower the repetition")
                 return
             if isinstance(st, Command):
                 for arg in st.args:
@@ -301,7 +353,8 @@ class _Checker:
                 self.error(st.pos, f"call: recursive call {loop}; a block may not call itself")
                 continue
             if len(stack) >= MAX_CALL_DEPTH:
-                self.error(st.pos, f"call: sublists nested deeper than {MAX_CALL_DEPTH} ({' -> '.join(chain + [name])})")
+                self.error(st.pos, f"call: sublists nested deeper than {MAX_CALL_DEPTH}, the limit program_call_depth "
+                                   f"({' -> '.join(chain + [name])})")
                 continue
             bound = self.bind_arguments(st, name, callee, env)
             if bound is None:
@@ -313,8 +366,32 @@ class _Checker:
                 self.expand(callee.body, callee, bound, stack + ((name, st.pos),))
 
 
-def _finish(checker: _Checker, main: ProgramFile) -> CheckedProgram:
+SHIPPED = "shipped"  # check against the shipped machine (fogwind.machine), when this build has it
+
+
+def shipped_machine():
+    """The shipped machine's envelope, or None in a build without ``fogwind.machine``."""
+    try:
+        from fogwind.machine.envelope import machine_envelope
+    except ImportError:
+        return None
+    return _shipped_envelope(machine_envelope)
+
+
+@functools.cache
+def _shipped_envelope(factory):
+    return factory()
+
+
+def _finish(checker: _Checker, main: ProgramFile, machine: Any) -> CheckedProgram:
     checker.expand(main.body, main, None, ())
+    if not checker.result.diagnostics:
+        envelope = shipped_machine() if machine == SHIPPED else machine
+        if envelope is not None:
+            from fogwind.program.machine_check import machine_diagnostics
+
+            for d in machine_diagnostics(checker.result.steps, envelope):
+                checker.error(d.pos, d.message)
     result = checker.result
     result.diagnostics = checker.sorted_diagnostics()
     if result.diagnostics:
@@ -322,13 +399,18 @@ def _finish(checker: _Checker, main: ProgramFile) -> CheckedProgram:
     return result
 
 
-def check_program(path: str | Path) -> CheckedProgram:
-    """Parse and check a program file and everything it calls; expand it into steps."""
+def check_program(path: str | Path, machine: Any = SHIPPED) -> CheckedProgram:
+    """Parse and check a program file and everything it calls; expand it into steps.
+
+    ``machine``: the :class:`~fogwind.machine.envelope.MachineEnvelope` the program's
+    layers, speeds and accelerations are checked against (default: the shipped
+    machine; None: no machine check).
+    """
     checker = _Checker(str(path))
-    return _finish(checker, checker.load(Path(path), str(path)))
+    return _finish(checker, checker.load(Path(path), str(path)), machine)
 
 
-def check_text(text: str, file: str = "<program>") -> CheckedProgram:
+def check_text(text: str, file: str = "<program>", machine: Any = SHIPPED) -> CheckedProgram:
     """Check program text (tests, generated programs); calls to files resolve from the cwd."""
     checker = _Checker(file)
-    return _finish(checker, checker.load(Path(file), file, text))
+    return _finish(checker, checker.load(Path(file), file, text), machine)

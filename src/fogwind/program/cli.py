@@ -29,7 +29,8 @@ def _print_diagnostics(diagnostics) -> None:
         typer.echo(str(d), err=True)
 
 
-def _fail_if_errors(diagnostics, json_output: bool, payload: dict) -> None:
+def _fail_if_errors(diagnostics, json_output: bool, payload: dict, note: str | None = None) -> None:
+    """Print every diagnostic (and ``note``: how many more were found) and exit 2, if there is any."""
     if not diagnostics:
         return
     if json_output:
@@ -37,6 +38,8 @@ def _fail_if_errors(diagnostics, json_output: bool, payload: dict) -> None:
 
         print_json(payload)
     _print_diagnostics(diagnostics)
+    if note:
+        typer.echo(note, err=True)
     raise typer.Exit(EXIT_BAD_PROGRAM)
 
 
@@ -47,6 +50,14 @@ def _dry_run(checked, backend_name: str):
 
     backend = open_backend(backend_name, dry_run=True)
     return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
+
+
+def _machine_of(backend: Optional[str]):
+    """What the static check knows of the machine that will run the program: the shipped
+    machine for the twin, nothing for the call recorder (it is no machine)."""
+    from fogwind.program.checker import SHIPPED
+
+    return SHIPPED if backend == "twin" else None
 
 
 def _choose_backend(requested: Optional[str]) -> Optional[str]:
@@ -99,7 +110,7 @@ def check(
     program: Path = typer.Argument(..., help="The .wind program to check."),
     backend: Optional[str] = typer.Option(None, "--backend", help="Dry-run machine: twin (default when present) or record."),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Static check only."),
-    json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors}."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors, more_errors}."),
 ):
     """Check a whole program before any motion: syntax, units, ranges, references, then a dry run.
 
@@ -107,11 +118,12 @@ def check(
     """
     from fogwind.program.checker import check_program
 
-    checked = check_program(program)
+    name = None if no_dry_run and backend is None else _choose_backend(backend)
+    checked = check_program(program, machine=_machine_of(name or _choose_backend(None)))
     payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
-               "errors": [d.to_json() for d in checked.diagnostics]}
-    _fail_if_errors(checked.diagnostics, json_output, payload)
-    name = None if no_dry_run else _choose_backend(backend)
+               "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
+    _fail_if_errors(checked.diagnostics, json_output, payload, checked.more_errors_note())
+    name = None if no_dry_run else name
     refusals = _dry_run(checked, name) if name else []
     payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
     _fail_if_errors(refusals, json_output, payload)
@@ -120,7 +132,8 @@ def check(
 
         print_json(payload)
         return
-    dry = {None: "dry run skipped (no machine twin in this build)", "record": "dry run on the call recorder",
+    dry = {None: "dry run skipped (--no-dry-run)" if no_dry_run else "dry run skipped (no machine twin in this build)",
+           "record": "dry run on the call recorder",
            "twin": "dry run on the twin: no refusals"}[name]
     typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
 
@@ -141,6 +154,13 @@ def program(
     from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, compile_plan,
                                          parameters_from_spec, spool_of, winding_speed)
 
+    for option, value, command in (("--speed", speed, "speed"), ("--slow-speed", slow_speed, "slow_speed"),
+                                   ("--tension", tension, "set_tension")):
+        _option_in_range(option, value, command)
+    if out is not None:
+        from fogwind.outputs import file_target
+
+        file_target(out, "--out")
     plan, coil_spec, title = _load_plan(spec, pattern)
     params = parameters_from_spec(coil_spec, tension_g=tension)
     limit = _speed_limit(plan, params.tension_g)
@@ -157,8 +177,9 @@ def program(
         _print_diagnostics(checked.diagnostics)
         raise typer.Exit(EXIT_BAD_PROGRAM)
     if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(text)
+        from fogwind.outputs import write_text
+
+        write_text(out, text, "--out")
     swaps = sum(1 for a, b in zip(plan.layers, plan.layers[1:]) if a.half != b.half)
     if json_output:
         from fogwind.cli_support import print_json
@@ -171,30 +192,37 @@ def program(
         typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
 
 
+def _option_in_range(option: str, value: Optional[float], command: str) -> None:
+    """Refuse an option value the program command it becomes would refuse (one line naming the option)."""
+    if value is None:
+        return
+    from fogwind.program.commands import REGISTRY
+
+    param = REGISTRY[command].param("value")
+    if not math.isfinite(value):
+        raise InputError(f"{option} {value}: must be a finite number of {param.unit}")
+    if value < param.minimum or value > param.maximum:
+        raise InputError(f"{option} {value:g}: must lie in {param.minimum:g}..{param.maximum:g} {param.unit} "
+                         f"(the range of the {command} command)")
+
+
 def _speed_limit(plan, tension_g: float):
     """The plan's wind-speed limit on the shipped machine and unit model (None without the
-    machine package): the pulley drag's and the shaft's speed, the loops' acceleration."""
+    machine package); the same limits the checker and the dry run apply
+    (:mod:`fogwind.machine.envelope`): the shaft's speed and the pulley drag's, the
+    acceleration the loops hold at the thesis's speed (or the limit, if lower)."""
     try:
-        from fogwind.machine import wind_limits
-        from fogwind.machine.params import load_machine_params
+        from fogwind.machine.envelope import machine_envelope
     except ImportError:
         return None
     from fogwind.program.compile import THESIS_SPEED_DPS, plan_speed_limit
-    from fogwind.tension.unit_model import load_unit_model
 
-    machine = load_machine_params()
-    model = load_unit_model()
-    t = machine.tension
-    shaft = machine.shaft
-
-    def speed_at(r: float, g: float) -> float:
-        return min(shaft.max_speed_dps, wind_limits.max_wind_speed_dps(model, r, g, t))
+    machine = machine_envelope()
 
     def accel_at(r: float) -> float:
-        v = min(THESIS_SPEED_DPS, speed_at(r, tension_g))
-        return wind_limits.max_shaft_accel_dps2(model, r, v, tension_g, t, shaft.max_accel_dps2)
+        return machine.max_accel_dps2(r, min(THESIS_SPEED_DPS, machine.max_speed_dps(r, tension_g)), tension_g)
 
-    return plan_speed_limit(plan, tension_g, speed_at, wind_limits.spool_side_floor_g(t), accel_at)
+    return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(), accel_at)
 
 
 def _load_plan(path: Path, pattern: Optional[str]):
@@ -249,12 +277,28 @@ def wind(
     if resume is not None and out is not None:
         raise InputError("wind --resume: the run goes on in its own folder; --out is not used with it")
     target = RunTo.parse(run_to) if run_to else None
+    from fogwind.outputs import file_target, folder_target
+
+    if events is not None:
+        file_target(events, "--events")
+    if resume is not None and _finish_if_only_reports_missing(resume, json_output):
+        return
     point = resume_point(resume) if resume else None
-    checked = point.checked() if point else check_program(program)
     label = str(program) if program else point.program_path
+    folder = None
+    if name == "twin":   # checked before the check and the dry run, not after them
+        folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
+        if resume is None:
+            folder_target(folder, "--out", new=True)
+    checked = point.checked() if point else check_program(program, machine=_machine_of(name))
     base = {"program": label, "backend": name}
     _fail_if_errors(checked.diagnostics, json_output,
-                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics]})
+                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],
+                     "more_errors": checked.more_errors}, checked.more_errors_note())
+    if target is not None:
+        problem = target.refusal(checked, point.seq if point else -1)
+        if problem:
+            raise InputError(f"--run-to {run_to}: {problem}")
     faults = parse_faults(fault) if fault else []
     spec_rec = None
     if point is None and name == "twin":
@@ -271,9 +315,6 @@ def wind(
     interactive = not unattended and sys.stdin.isatty()
     if single and not interactive:
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
-    folder = None
-    if name == "twin":
-        folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
     control = RunControl()
     progress = None if single or json_output else _Progress(checked.steps, point.seq + 1 if point else 0)
     log = open(events, "a", encoding="utf-8") if events else None
@@ -282,32 +323,38 @@ def wind(
         sinks.append(lambda e: (log.write(json.dumps(e) + "\n"), log.flush()))
     if progress:
         sinks.append(progress.on_event)
+    sinks.append(_tell_unattended_pauses)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
                       [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
-    previous = signal.getsignal(signal.SIGINT)
-    if interactive:
-        signal.signal(signal.SIGINT, lambda *_: control.request_pause())
+    # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
+    # the interpreter stops before the next command, brings the machine to its safe state and
+    # the run folder gets its outcome, summary and report like any other run
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    signal.signal(signal.SIGINT, (lambda *_: control.request_pause()) if interactive
+                  else (lambda *_: control.request_abort()))
+    signal.signal(signal.SIGTERM, lambda *_: control.request_abort())
     try:
         with progress or nullcontext():
             result, machine = execute(checked, session, point)
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
         if log:
             log.close()
     payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
                "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
-               "tension_by_layer": None, "breaks": None, "coil": None, "report": None}
+               "tension_by_layer": None, "breaks": None, "faults": None, "coil": None, "report": None}
     if folder:
-        from fogwind.program.summary import paying_rows, write_summary
+        from fogwind.program.summary import paying_rows
+        from fogwind.program.wind_report import finish_run_folder
 
-        summary = write_summary(folder)
+        summary, report_path = finish_run_folder(folder)
         payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
                                        for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
-        from fogwind.program.wind_report import write_wind_report
-
-        payload["report"] = str(write_wind_report(folder, summary))
+        payload["faults"] = summary["faults"]
+        payload["report"] = str(report_path)
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -319,6 +366,10 @@ def wind(
         for r in payload["tension_by_layer"] or []:
             typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
                        f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+        for f in payload.get("faults") or []:
+            typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"
+                       + (f" during {f['command']}" if f["command"] else "")
+                       + (f"; safe state reached at t={f['safe_s']:.1f} s" if f["safe_s"] is not None else ""))
         for b in payload["breaks"] or []:
             typer.echo(f"  break: {b['previous_outcome']} ({b['message'] or 'no message'}); "
                        f"went on from checkpoint {b['checkpoint']!r} at t={b['t_s']:.1f} s")
@@ -335,6 +386,39 @@ def wind(
             "aborted": EXIT_ABORTED}[result.outcome]
     if code:
         raise typer.Exit(code)
+
+
+def _finish_if_only_reports_missing(folder: Path, json_output: bool) -> bool:
+    """A run that completed but was killed before its summary and report: write them, say so.
+
+    Returns True when that was all ``--resume`` had to do (the run has nothing left to wind).
+    """
+    from fogwind.program.wind_report import REPORT_FILE, finish_run_folder
+    from fogwind.runlog import RunReader, is_run_folder
+
+    if not is_run_folder(folder):
+        return False
+    outcome = RunReader(folder).meta.get("outcome") or {}
+    if outcome.get("status") != "completed":
+        return False
+    if (folder / "summary.json").is_file() and (folder / REPORT_FILE).is_file():
+        return False   # complete: resume_point says there is nothing to resume
+    summary, report_path = finish_run_folder(folder)
+    if json_output:
+        from fogwind.cli_support import print_json
+
+        print_json({"run": str(folder), "outcome": "completed", "finished": True, "report": str(report_path),
+                    "breaks": summary["breaks"], "faults": summary["faults"]})
+    else:
+        typer.echo(f"{folder}: the run had completed; wrote its summary and report ({report_path})")
+    return True
+
+
+def _tell_unattended_pauses(event: dict) -> None:
+    """A ``pause`` command nobody is there to confirm is said on stderr, not skipped without a word."""
+    if event.get("event") == "pause" and event.get("attended") is False:
+        typer.echo(f"{event['where']}: pause {event['reason']!r}: nobody at the terminal; "
+                   "logged, not waited for", err=True)
 
 
 class _Progress:

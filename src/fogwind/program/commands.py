@@ -11,6 +11,7 @@ backend in SI units (m, rad, rad/s, rad/s^2, N, s).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Literal
 
@@ -90,15 +91,19 @@ class ParamSpec:
             return value.text, None
         if value.kind not in ("number", "quantity"):
             return None, f"is {shown}, must be a number" + (f" in {self.unit}" if self.unit else "")
+        if not math.isfinite(value.number):
+            return None, f"is {value.text}, not a finite number"
         if self.kind == "quantity":
             allowed_units = units.QUANTITY_UNITS[self.dimension]
             if value.kind == "number":
                 return None, f"is {shown} without a unit; write it with one of {', '.join(allowed_units)}"
             if value.unit not in allowed_units:
                 dim = units.dimension_of(value.unit)
-                what = _article(dim) if dim else "an unknown unit"
+                what = _article(dim) if dim else "not a unit fogwind knows; units are case-sensitive"
+                near = units.suggest_unit(value.unit, self.dimension)
+                hint = f" (did you mean {near!r}?)" if near and near in allowed_units else ""
                 return None, (f"has unit {value.unit!r} ({what}); it is {_article(self.dimension)}:"
-                              f" use one of {', '.join(allowed_units)}")
+                              f" use one of {', '.join(allowed_units)}{hint}")
             si = units.to_si(value.number, value.unit)
             shown_value = si / units.to_si(1.0, self.unit)
         else:

@@ -16,7 +16,9 @@ from collections import Counter
 from pathlib import Path
 
 from fogwind.cli_support import html_table
+from fogwind.outputs import write_text
 from fogwind.program.summary import paying_rows
+from fogwind.runlog.layer_stats import set_point_g
 from fogwind.program.wound_coil import to_html as coil_html
 
 REPORT_FILE = "report.html"
@@ -26,6 +28,7 @@ TENSION_PLOT = "tension_by_layer.png"
 def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None = None) -> None:
     """Mean +- std (bar) and min..max (line) of each layer's paying unit while winding [g]."""
     from fogwind.cli_support import use_agg
+    from fogwind.outputs import save_figure
 
     use_agg()
     import matplotlib.pyplot as plt
@@ -46,8 +49,25 @@ def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None
     ax.set_title("tension of each layer's paying unit (500 Hz load cell)")
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
-    fig.savefig(out, dpi=120)
+    save_figure(fig, out, dpi=120)
     plt.close(fig)
+
+
+def _safe_state_text(safe: dict | None) -> str:
+    if not safe:
+        return "not logged"
+    units_off = ", ".join(f"{u} {s}" for u, s in sorted((safe.get("units") or {}).items()))
+    brakes = "brakes on" if safe.get("brakes_on") else "brakes NOT all on"
+    return f"shaft {safe.get('shaft_dps', 0):g} dps, {units_off}, {brakes}"
+
+
+def finish_run_folder(folder: str | Path) -> tuple[dict, Path]:
+    """Write a run folder's ``summary.json`` and ``report.html`` (what ``fogwind wind`` does
+    after a run, and ``--resume`` does for a run killed between its last command and them)."""
+    from fogwind.program.summary import write_summary
+
+    summary = write_summary(folder)
+    return summary, write_wind_report(folder, summary)
 
 
 def write_wind_report(folder: str | Path, summary: dict) -> Path:
@@ -56,12 +76,7 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
     meta = json.loads((folder / "run.json").read_text())
     outcome = meta.get("outcome") or {}
     paying = paying_rows(summary)
-    set_point = None
-    sets = (meta.get("parameters", {}).get("program", {}) or {}).get("set_tension_A")
-    if sets and "value" in sets:
-        from fogwind import units
-
-        set_point = units.n_to_gf(sets["value"])
+    set_point = set_point_g(meta.get("parameters") or {})
     parts = [f"<h1>Wind of {html.escape(str((meta.get('program') or {}).get('path')))}</h1>",
              f"<p>Outcome: <b>{html.escape(str(outcome.get('status')))}</b> "
              f"({outcome.get('completed')}/{outcome.get('total')} commands), machine time "
@@ -73,6 +88,14 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
         parts.append(html_table(["layer", "unit", "mean g", "std g", "min g", "max g", "samples"],
                             [[r["layer"], r["unit"], f"{r['mean_g']:.3f}", f"{r['std_g']:.3f}", f"{r['min_g']:.2f}",
                               f"{r['max_g']:.2f}", r["n"]] for r in paying]))
+    parts.append("<h2>Faults</h2>")
+    fault_rows = summary.get("faults") or []
+    parts.append(html_table(["kind", "target", "detected at t (s)", "command", "safe state reached",
+                             "time to safe (s)", "message"],
+                            [[f["kind"], f["target"] or "", f"{f['t_s']:.3f}" if f["t_s"] is not None else "",
+                              f["command"] or "", _safe_state_text(f["safe_state"]),
+                              f"{f['time_to_safe_s']:.3f}" if f["time_to_safe_s"] is not None else "",
+                              f["message"]] for f in fault_rows]) if fault_rows else "<p>none</p>")
     parts.append("<h2>Breaks</h2>")
     parts.append(html_table(["went on at t (s)", "from checkpoint", "previous outcome", "message"],
                         [[f"{b['t_s']:.3f}", b["checkpoint"], b["previous_outcome"], b["message"]]
@@ -85,6 +108,6 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
     style = "<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}" \
             "td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}</style>"
     path = folder / REPORT_FILE
-    path.write_text(f"<!doctype html><html><head><meta charset='utf-8'><title>fogwind wind</title>{style}</head>"
-                    f"<body>{''.join(parts)}</body></html>\n", encoding="utf-8")
+    write_text(path, f"<!doctype html><html><head><meta charset='utf-8'><title>fogwind wind</title>{style}</head>"
+                    f"<body>{''.join(parts)}</body></html>\n")
     return path
