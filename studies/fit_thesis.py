@@ -49,7 +49,7 @@ FIT_KEYS = (
 #: key -> (case, measure index, thesis value, probe values)
 SOLVED_KEYS = {
     "disturbances.fiber.vibration_std_g": ("pid_constant", 0, 1.53, (1.0, 2.0)),
-    "disturbances.theta_axis.unbalance_Nm": ("ff_constant", 1, 0.45, (0.0, 0.4)),
+    "disturbances.theta_axis.unbalance_Nm": ("ff_constant", 1, 0.45, (0.0, 0.08)),
 }
 CH4 = ("constant", "constant_noise", "slowzone_friction", "slowzone_friction_noise", "slowzone_feedforward",
        "constant_feedforward")
@@ -182,6 +182,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", default="studies/fit.json")
+    ap.add_argument("--start", help="JSON file of a previous fit: its values join the first generation")
     args = ap.parse_args()
     bounds = [(math.log10(lo), math.log10(hi)) if log else (lo, hi) for _, lo, hi, log in FIT_KEYS]
     t0 = time.time()
@@ -200,9 +201,14 @@ def main() -> None:
         print(f"gen {gen}/{args.generations} best {best['f']:.4f} elapsed {elapsed:.0f} s eta {eta:.0f} s",
               file=sys.stderr, flush=True)
 
+    x0 = None
+    if args.start:
+        start = json.loads(open(args.start).read())["values"]
+        x0 = [math.log10(start[k]) if log else start[k] for k, _, _, log in FIT_KEYS]
+        x0 = [min(max(v, lo), hi) for v, (lo, hi) in zip(x0, bounds)]
     res = differential_evolution(score, bounds, maxiter=args.generations, popsize=args.popsize, seed=args.seed,
                                  tol=1e-8, polish=False, workers=args.workers, updating="deferred",
-                                 callback=report)
+                                 callback=report, x0=x0)
     figs = figures(point(res.x), full=True)
     print(json.dumps({"objective": float(res.fun), "values": {**point(res.x), **figs.get("solved", {})},
                       "figures": figs}, indent=1))

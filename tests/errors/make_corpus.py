@@ -61,7 +61,7 @@ PROGRAM_HEAD = "spool radius=47.5 mm flange=5 mm\nspeed 30 dps\nset_tension A 6 
 GOOD_LAYER = ("layer index=1 unit=A configuration=a direction=+1 turns=5 radius=47.6 mm "
               "s_start=0 m s_end=-1.5 m pitch=0.165 mm")
 
-SCENARIO = 'calibration = "chapter4"\nduration = "2 s"\n'
+SCENARIO = 'conditions = "chapter4"\nduration = "2 s"\n'
 
 DAQ_HEAD = "t_s,tension_g\n"
 
@@ -265,12 +265,17 @@ def scenario_cases() -> list[Case]:
         "friction_text": ('friction = "maybe"\n', ["s.toml", "friction"]),
         "noise_seed_text": ('[noise]\nseed = "x"\n', ["s.toml", "noise.seed"]),
         "profile_unknown_key": ("[profile]\nwarp = 9\n", ["s.toml", "profile.warp"]),
-        "unknown_calibration": ('calibration = "chapter9"\n', ["chapter9"]),
+        "unknown_conditions": ('conditions = "chapter9"\n', ["chapter9"]),
+        "unknown_model": ('model = "thesis9"\n', ["thesis9"]),
+        "unknown_model_profile": ('model_profile = "dreamy"\n', ["profiles.dreamy", "no such profile"]),
+        "fiber_damping_negative": ("[plant]\nc1 = -0.1\n", ["s.toml", "plant.c1"]),
+        "filter_above_nyquist": ("[controller.loop2]\nfilter_hz = 900.0\n", ["s.toml", "filter_hz"]),
+        "disturbance_unknown_key": ("[disturbances.jog]\npeak_gram = 1\n", ["s.toml", "disturbances.jog.peak_gram"]),
     }
     cases = []
     for name, (extra, words) in variants.items():
         base = SCENARIO
-        for key in ("duration", "calibration"):
+        for key in ("duration", "conditions"):
             if extra.startswith(key):   # the variant replaces the base's line
                 base = "".join(l + "\n" for l in base.splitlines() if not l.startswith(key))
         text = base + extra
