@@ -6,6 +6,7 @@ import json
 import pytest
 import tomllib
 
+from fogwind.coil.accounting import FIBER_KEYS
 from fogwind.coil.plan import LAYER_KEYS, WindPlan
 
 from coilspecs import STRATEGIC, TACTICAL, small_spec_dict
@@ -15,9 +16,13 @@ def test_plan_json_schema(cli):
     res = cli("coil", "plan", STRATEGIC, "--json")
     assert res.code == 0, res.err
     data = res.json()
-    assert set(data) == {"fiber_length_m", "layers"}
+    assert set(data) == {"fiber_length_m", "layers", "fiber"}
     assert data["fiber_length_m"] == 1000.0
-    assert [tuple(layer) for layer in data["layers"]] == [LAYER_KEYS] * 32
+    assert [tuple(layer) for layer in data["layers"]] == [LAYER_KEYS] * 35  # 32 whole, 3 partial
+    assert tuple(data["fiber"]) == FIBER_KEYS
+    f = data["fiber"]
+    assert f["wound_m"] + sum(f["leads_m"].values()) + sum(f["left_on_spools_m"].values()) == pytest.approx(1000.0)
+    assert abs(f["turns_vs_budget_pct"]) < 0.5
     res = cli("coil", "plan", STRATEGIC, "--json", "--turns")
     data = res.json()
     assert len(data["turns"]) == sum(layer["turns"] for layer in data["layers"])
@@ -36,9 +41,15 @@ def test_design_json(cli):
     res = cli("coil", "design", STRATEGIC, "--json")
     assert res.code == 0, res.err
     d = res.json()
-    assert d["layers"] == 32 and d["turns_per_layer"] == [100, 99]
+    assert d["layers"] == 35 and d["turns_per_layer"] == [100, 99, 2, 1]
+    assert d["max_layers"] == 38 and d["winding_height_mm"] < d["flange_height_mm"]
+    assert tuple(d["fiber"]) == FIBER_KEYS and abs(d["fiber"]["turns_vs_budget_pct"]) < 0.5
+    for r in d["placement"].values():
+        assert tuple(r["fiber"]) == FIBER_KEYS
+        assert r["fiber"]["wound_m"] <= d["fiber"]["length_m"] - 2 * d["fiber"]["lead_length_m"]
     assert d["configurations"] == ["a", "d"]
-    assert 0.85 < d["fill_factor"] < 0.9069
+    # 32 whole layers and 3 partial ones holding 4 turns: the partial layers add height, not fill
+    assert 0.82 < d["fill_factor"] < 0.9069
     assert d["placement"]["adaptive"]["defects_total"] == 0
     assert d["placement"]["fixed"]["defects_total"] > 0
     assert sum(d["fiber_per_layer_m"]) + d["transitions_m"] + sum(d["leads_m"].values()) == pytest.approx(1000.0)
@@ -91,7 +102,7 @@ BAD = [
     ("mandrel.width_mm", 0.3, "mandrel.width_mm: 0.3 mm is smaller than two fibers"),
     ("fiber.length_m", 5000.0, "fiber.length_m: fiber too long for the flanges"),
     ("winding.pattern", "ABXA", "winding.pattern: Value error, unknown pattern letter 'X' at position 3"),
-    ("winding.layers", 6, "winding.layers: 6 layers cannot be used by the quadrupole pattern"),
+    ("winding.layers", 6, "fiber.length_m: 25 m fills 13 layers of the quadrupole pattern, more than winding.layers = 6"),
     ("fiber.diameter_tolerance_pct", -1.0, "fiber.diameter_tolerance_pct: Input should be greater than or equal to 0"),
     ("winding.jog_zone_deg", 50.0, "winding.jog_zone_deg: Input should be less than or equal to 40"),
     ("mandrel.colour", "red", "mandrel.colour: unknown key"),
@@ -133,10 +144,14 @@ def test_thermal_plot_and_design_lead_exits(cli, tmp_path):
     assert out.read_bytes()[:4] == b"\x89PNG"
     assert "--plot" in cli("coil", "thermal", TACTICAL, "--plot", tmp_path / "x.txt").err
     d = cli("coil", "design", STRATEGIC, "--json").json()
-    # the quadrupole's last layers are 31 (B) and 32 (A), both ending at flange 0
-    assert d["lead_exits"] == {"A": {"layer": 32, "flange": "x=0"}, "B": {"layer": 31, "flange": "x=0"}}
+    # the quadrupole's whole layers end with 31 (B) and 32 (A) at flange 0; then A winds 2 turns
+    # on layer 33 from flange 0 and leaves at the second, B 1 turn on 34 and 1 on 35 in the pocket
+    assert d["lead_exits"]["A"] == {"layer": 33, "flange": None, "x_m": pytest.approx(1.5 * 165e-6)}
+    assert d["lead_exits"]["B"] == {"layer": 35, "flange": "x=0", "x_m": pytest.approx(0.5 * 165e-6)}
     single = cli("coil", "design", TACTICAL, "--json", "--pattern", "orthocyclic").json()
-    assert single["leads_m"]["end1_inner"] == pytest.approx(0.5)
+    # the lead and half the less-than-a-turn rest at each end
+    ends = single["leads_m"]
+    assert ends["end1_inner"] == pytest.approx(ends["end2_outer"]) and 0.5 <= ends["end1_inner"] < 0.5 + 0.08
     assert set(single["lead_exits"]) == {"end1_inner", "end2_outer"}
 
 

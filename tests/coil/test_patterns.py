@@ -52,7 +52,6 @@ def test_bad_patterns_name_the_problem(text, fragment):
         parse_pattern(text)
 
 
-def test_layer_count_must_be_a_multiple_of_the_period():
-    with pytest.raises(ValueError):
-        parse_pattern("quadrupole").layer_string(6)
-    assert parse_pattern("quadrupole").usable_layer_counts_near(6) == [4, 8]
+def test_a_layer_string_may_end_in_a_partial_period():
+    assert parse_pattern("quadrupole").layer_string(6) == "ABBAAB"
+    assert parse_pattern("reverse-octupole").layer_string(3) == "ABB"

@@ -12,6 +12,7 @@ from fogwind.coil.placement import AdaptivePitch, CoilBuild, FixedPitch, wind
 from fogwind.coil.plan import build_plan
 from fogwind.coil.profile import DiameterProfile
 from fogwind.coil.spec import load_spec
+from fogwind.errors import InputError
 
 from coilspecs import STRATEGIC, TACTICAL, small_spec
 
@@ -130,29 +131,38 @@ def test_profile_is_bounded_seeded_and_correlated():
     assert not np.array_equal(p1.diameter_m, DiameterProfile.random(2000.0, 165e-6, 0.1, 5.0, seed=4).diameter_m)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(
     n=st.integers(3, 30),
     margin=st.floats(0.0, 0.8),
-    pattern=st.sampled_from(["quadrupole", "dipole", "orthocyclic", "helical"]),
+    pattern=st.sampled_from(["quadrupole", "dipole", "orthocyclic", "helical", "octupole", "reverse-octupole",
+                             "AABB"]),
     noise=st.floats(0.0, 2.0),
+    layers=st.floats(2.0, 12.0),
 )
 # Found by hypothesis: a running-mean diameter 1.3 um (2 sigma) fat counted 21 turns where 22
 # fit exactly, and adaptive pitch spread the phantom spare, shifting the layer by 19 um.
-@example(n=22, margin=0.0, pattern="helical", noise=1.5)
+@example(n=22, margin=0.0, pattern="helical", noise=1.5, layers=8.0)
 # Found by hypothesis: without noise, a 0.375 d margin opens the plan's flange pocket
 # (POCKET_OPEN = 0.35 d) and adaptive pitch must leave it open, not spread it.
-@example(n=3, margin=0.375, pattern="quadrupole", noise=0.0)
-@example(n=10, margin=0.35, pattern="orthocyclic", noise=0.0)
-def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise):
-    spec = small_spec(
-        mandrel__width_mm=(n + margin) * 0.2, mandrel__flange_height_mm=20.0,
-        fiber__length_m=8.0 * n * 0.1, winding__pattern=pattern,
-        placement__camera_noise_um=noise,
-    )
+@example(n=3, margin=0.375, pattern="quadrupole", noise=0.0, layers=8.0)
+@example(n=10, margin=0.35, pattern="orthocyclic", noise=0.0, layers=8.0)
+# Found by hypothesis: a partial layer ending one site short of the flange leaves no pocket there
+@example(n=8, margin=0.0, pattern="quadrupole", noise=0.0, layers=10.5)
+# Found by hypothesis: a dipole's B half, a turn per period shorter, winds its rest first
+@example(n=8, margin=0.0, pattern="dipole", noise=0.0, layers=3.5)
+@example(n=12, margin=0.0, pattern="AABB", noise=0.0, layers=2.0)
+def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
+    """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:
+        spec = small_spec(
+            mandrel__width_mm=(n + margin) * 0.2, mandrel__flange_height_mm=20.0,
+            fiber__length_m=layers * n * 0.1, winding__pattern=pattern,
+            placement__camera_noise_um=noise,
+        )
         plan = build_plan(spec)
-    except Exception:  # too short for one period on narrow coils: nothing to wind
+    except InputError as exc:  # leads longer than the fiber, or not a turn for each half
+        assert "use up the whole fiber" in str(exc) or "too short to wind one turn" in str(exc)
         return
     constant = DiameterProfile.constant(spec.fiber.length_m, spec.fiber_diameter_m)
     fixed = wind(spec, plan, "fixed", constant)
@@ -164,10 +174,21 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
     adaptive = wind(spec, plan, "adaptive", constant)
     assert adaptive.defect_count == 0, adaptive.defects[:3]
     # camera noise may cost a turn on a layer with no spare width; never more. Beyond
-    # 0.75 d of margin adaptive pitch spreads the margin instead of leaving a pocket.
+    # 0.75 d of margin adaptive pitch spreads the margin instead of leaving a pocket. A half's
+    # last layer takes what the half's earlier layers did not (it winds the rest of the fiber).
+    last = {seg.half: seg.index for seg in plan.layers}
     if margin < 0.7:
-        assert all(abs(a - p) <= (1 if noise else 0) for a, p in zip(adaptive.layer_turns, adaptive.plan_layer_turns))
-    if adaptive.layer_turns == adaptive.plan_layer_turns:
+        assert all(abs(a - p) <= (1 if noise else 0)
+                   for seg, a, p in zip(plan.layers, adaptive.layer_turns, adaptive.plan_layer_turns)
+                   if seg.index != last[seg.half])
+    # the fiber is wound: less than two turns left per spool. With camera noise adaptive pitch
+    # may place fewer turns on many layers (a flange pocket it dares not fill); the half that
+    # ends the coil winds that rest, the other half may keep some on its spool.
+    top = plan.layers[-1].half
+    assert max(fixed.account.left_on_spools_m.values()) < 2 * plan.turns.length_m.max()
+    left = adaptive.account.left_on_spools_m
+    assert (max(left.values()) if noise == 0 else left[top]) < 2 * plan.turns.length_m.max()
+    if adaptive.layer_turns == adaptive.plan_layer_turns and not adaptive.rest_layers:
         # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
         # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
@@ -193,8 +214,10 @@ def test_target_example_adaptive_zero_defects_fixed_not(example_runs):
 
 def test_defects_are_located(example_runs):
     spec, plan, runs = example_runs
+    top = max(layer.index for layer in runs["fixed"].layers)  # rest layers may follow the plan's
+    assert top <= CoilGeometry.from_spec(spec).max_layers
     for d in runs["fixed"].defects:
-        assert 1 <= d.layer <= len(plan.layers)
+        assert 1 <= d.layer <= top
         assert d.turn >= 1
         assert 0.0 <= d.x_m <= spec.width_m
         assert abs(d.s_m) < spec.fiber.length_m / 2

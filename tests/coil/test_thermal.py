@@ -88,8 +88,29 @@ def test_user_expression_rejects_anything_else(text):
         expression_field(text, WindingExtent(0.01, 0.02, 0.01))
 
 
+def whole_period_spec():
+    """The strategic coil with the fiber its 32 whole quadrupole layers take: whole periods of every
+    compared pattern (the 1000 m of the example add a partial period of 4 turns at the outside)."""
+    spec = load_spec(STRATEGIC)
+    plan = build_plan(spec)
+    wound = max(abs(seg.s_end_m) for seg in plan.layers if seg.index <= 32)
+    length = 2 * (wound + spec.fiber.lead_length_m)
+    return spec.model_copy(update={"fiber": spec.fiber.model_copy(update={"length_m": length})})
+
+
 @pytest.fixture(scope="module")
 def compared():
+    """The pattern comparison on whole periods: what each pattern cancels."""
+    spec = whole_period_spec()
+    report = thermal_report(spec, compare=True)
+    out = {p.pattern: p.results for p in report.patterns}
+    assert [p.layers for p in report.patterns if p.pattern != "dipole"] == [32] * 4  # no partial layer
+    return out
+
+
+@pytest.fixture(scope="module")
+def compared_example():
+    """The same comparison on the example's 1000 m (a partial period at the outside)."""
     report = thermal_report(load_spec(STRATEGIC), compare=True)
     return {p.pattern: p.results for p in report.patterns}
 
@@ -116,6 +137,16 @@ def test_reverse_octupole_also_cancels_the_axial_term(compared):
     assert dph(compared, "reverse-octupole", "axial") < dph(compared, "octupole", "axial") / 10.0
     assert dph(compared, "reverse-octupole", "axial") < dph(compared, "quadrupole", "axial") / 1000.0
     assert dph(compared, "reverse-octupole", "one-sided") < dph(compared, "octupole", "one-sided") / 10.0
+
+
+def test_a_partial_final_period_costs_the_octupoles_their_higher_order_cancellation(compared, compared_example):
+    # the example's last 0.9 m per half (A 2 turns on layer 33, B 1 turn each on 34 and 35) pair
+    # fiber at |s| = 498.8 m one and two pitches apart: more than the whole octupole periods leave
+    for pattern in ("octupole", "reverse-octupole"):
+        assert dph(compared_example, pattern, "radial") > 10 * dph(compared, pattern, "radial")
+        # yet still an order of magnitude below the quadrupole, whose own residual dominates there
+        assert dph(compared_example, pattern, "radial") < dph(compared_example, "quadrupole", "radial") / 10.0
+    assert dph(compared_example, "quadrupole", "radial") == pytest.approx(dph(compared, "quadrupole", "radial"), rel=0.2)
 
 
 def test_asymmetric_length_and_grade(compared):

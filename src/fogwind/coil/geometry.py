@@ -153,10 +153,12 @@ class CoilGeometry:
         """Radial height of ``layers`` layers above the winding surface, m."""
         return (layers - 1) * self.layer_pitch_m + self.fiber_diameter_m if layers > 0 else 0.0
 
-    def fill_factor(self, layers: int) -> float:
-        """Fiber cross-section / (width x winding height) for ``layers`` full layers."""
+    def fill_factor(self, layers: int, turns: int | None = None) -> float:
+        """Fiber cross-section / (width x winding height) for ``layers`` layers holding ``turns``
+        turns (default: every layer whole)."""
         if layers <= 0:
             return 0.0
-        turns = int(np.sum(self.layer_turns(np.arange(1, layers + 1))))
+        if turns is None:
+            turns = int(np.sum(self.layer_turns(np.arange(1, layers + 1))))
         fiber_area = turns * math.pi * self.fiber_diameter_m**2 / 4.0
         return fiber_area / (self.width_m * self.winding_height(layers))

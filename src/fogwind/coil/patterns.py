@@ -1,7 +1,8 @@
 """Winding patterns: which supply spool (A or B) winds each layer.
 
 A pattern is a layer string of the letters ``A`` and ``B`` read from the mandrel
-outwards (layer 1 first), repeated period by period. ``A`` is fiber end 1 (negative
+outwards (layer 1 first), repeated period by period; a plan's last period may be partial
+(:mod:`fogwind.coil.layout`). ``A`` is fiber end 1 (negative
 distance from the midpoint), ``B`` fiber end 2. Single-ended patterns (helical,
 orthocyclic) wind the whole fiber from one spool, end 1 at the mandrel.
 """
@@ -49,16 +50,9 @@ class Pattern:
         return "B" not in self.period
 
     def layer_string(self, layers: int) -> str:
-        """Layer string for ``layers`` layers; ``layers`` must be a multiple of the period."""
-        if layers % len(self.period):
-            raise ValueError(f"{layers} layers is not a multiple of the period {len(self.period)}")
-        return self.period * (layers // len(self.period))
-
-    def usable_layer_counts_near(self, layers: int) -> list[int]:
-        """The usable layer counts (multiples of the period) just below and above ``layers``."""
+        """The first ``layers`` letters of the repeated layer string (a partial last period allowed)."""
         p = len(self.period)
-        below = (layers // p) * p
-        return [n for n in (below, below + p) if n > 0]
+        return (self.period * (layers // p + 1))[:layers]
 
 
 def parse_pattern(text: str) -> Pattern:

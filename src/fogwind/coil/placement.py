@@ -58,7 +58,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind.coil.geometry import POCKET_OPEN, CoilGeometry
-from fogwind.coil.plan import WindPlan, fiber_coordinates
+from fogwind.coil.layout import FLAT_OVERHANG
+from fogwind.coil.accounting import FiberAccount
+from fogwind.coil.plan import HALF_SIGN, WindPlan
 from fogwind.coil.profile import DiameterProfile
 
 DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
@@ -66,6 +68,8 @@ POCKET_FALL = 0.85  # a pocket turn falls when its support is this far off (x co
 POCKET_SPARE = 0.75  # adaptive pitch leaves up to this much width (x d0) at the flange for a pocket
 POCKET_MARGIN = 8.0  # ... and at least this many camera sigmas more than POCKET_OPEN, so noise cannot close it
 SPREAD_MAX = 0.5  # largest extra spacing adaptive pitch adds between turns (x gap tolerance)
+REST_REACH = 1.01  # a rest layer's first turn: the site of its layer within this (x d0) of the half's last turn
+POCKET_REACH = 1.5  # a layer whose first turn is this close (x d0) to its flange starts at the flange
 
 
 @dataclass(frozen=True)
@@ -116,27 +120,50 @@ class CoilBuild:
         self.gap_tol = gap_tolerance * self.d0
         self.climb_tol = climb_tolerance * self.d0
         self._below: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # x, r, d of supports
+        #: whether the layer below reaches each flange (a partial layer may end short of one: no pocket there)
+        self._below_reaches = {"x=0": True, "x=W": True}
         self.layer = 0
         self.direction = "+x"
         #: largest overlap of two neighbouring turns of one layer so far (the coating takes it), m
         self.max_overlap_m = 0.0
 
     # --- layer bookkeeping ---------------------------------------------------------------
-    def start_layer(self, index: int, direction: str) -> None:
-        """Begin layer ``index`` traversing ``direction`` (``"+x"`` or ``"-x"``)."""
+    def start_layer(self, index: int, direction: str, planned_x=None) -> None:
+        """Begin layer ``index`` traversing ``direction`` (``"+x"`` or ``"-x"``).
+
+        ``planned_x``: the plan's turn centres of the layer in winding order (m). A partial
+        layer (:mod:`fogwind.coil.layout`) may start away from the flange: its first
+        planned turn sets where the layer starts (sites before it are not gaps), and a layer
+        above finds a flange pocket only where this one reaches the flange.
+        """
         self.layer = index
         self.direction = direction
+        self.planned_x = None if planned_x is None else np.asarray(planned_x, dtype=float)
         self._prev: tuple[float, float, float] | None = None  # u, r, d of the last turn lying in the layer
         self._lying: list[tuple[float, float, float]] = []
         self.flat = self._below is None or not self.geom.orthocyclic
+        first_u = self._u(float(self.planned_x[0])) if self.planned_x is not None and self.planned_x.size else None
+        if first_u is not None and first_u < POCKET_REACH * self.d0:
+            first_u = None  # the layer starts at its flange (a flange pocket at most): as every whole layer
+        #: layer coordinate of the layer's start edge (0: the flange it starts at)
+        self.start_u = max(first_u - self.d0 / 2.0, 0.0) if first_u is not None else 0.0
+        #: layer coordinate where the surface under the layer ends (a flat layer turns around there)
+        self.end_u = self.width
         if self._below is None:
             self._base_r = self.geom.inner_radius_m
+            self._support_u = None
         else:
             x, r, d = self._below
             self._base_r = float(np.max(r + d / 2.0))
+            u = np.array([self._u(v) for v in x])
+            self._support_u = (float(u.min()), float(u.max()))
+            if self.flat:
+                self.end_u = min(self.width, self._support_u[1] + self.d0 / 2.0 + FLAT_OVERHANG * self.d0)
+        self._next_free = 0
         if not self.flat:
             self._build_sites()
-        self._next_free = 0
+            if first_u is not None:  # a partial layer starting inside the width: earlier sites are not its own
+                self._next_free = bisect.bisect_left(self._site_u, first_u - self.d0 / 2.0)
 
     def _u(self, x: float) -> float:
         """Layer coordinate: distance from the flange where this layer starts."""
@@ -157,11 +184,14 @@ class CoilBuild:
         d0, w = self.d0, self.width
         sites: list[tuple[float, int, int, int]] = []  # (u, type 0 groove / 1 start pocket / 2 end pocket, left, right)
         open_room = POCKET_OPEN * d0 - 1e-12  # same rule as CoilGeometry.even_layer_pocket
-        if su[0] - d0 / 2.0 >= open_room:
+        # a pocket lies between a flange and the end turn of the layer below, if that layer
+        # reaches the flange (a partial layer that ends short of it leaves no pocket there)
+        start_flange, end_flange = ("x=0", "x=W") if self.direction == "+x" else ("x=W", "x=0")
+        if self._below_reaches[start_flange] and su[0] - d0 / 2.0 >= open_room:
             sites.append((d0 / 2.0, 1, -1, 0))
         for i in range(su.size - 1):
             sites.append((0.5 * (su[i] + su[i + 1]), 0, i, i + 1))
-        if w - d0 / 2.0 - su[-1] >= open_room:
+        if self._below_reaches[end_flange] and w - d0 / 2.0 - su[-1] >= open_room:
             sites.append((w - d0 / 2.0, 2, su.size - 1, -1))
         self._sites = sites
         self._site_u = [s[0] for s in sites]
@@ -178,8 +208,9 @@ class CoilBuild:
         return self._site_u[self._next_free]
 
     def leading_edge_u(self) -> float:
-        """Leading edge of the last turn lying in this layer, from the starting flange (0 if none), m."""
-        return 0.0 if self._prev is None else self._prev[0] + self._prev[2] / 2.0
+        """Leading edge of the last turn lying in this layer, from the starting flange (the layer's
+        start edge, 0 at a flange, if none), m."""
+        return self.start_u if self._prev is None else self._prev[0] + self._prev[2] / 2.0
 
     def leading_edge_x(self) -> float:
         return self._x(self.leading_edge_u())
@@ -216,8 +247,11 @@ class CoilBuild:
         return Landing(self._x(u), r, kind, site, gaps)
 
     def _place_flat(self, u_g: float, d: float) -> Landing:
+        reach = FLAT_OVERHANG * self.d0
+        if self._support_u is not None and not (self._support_u[0] - reach < u_g < self._support_u[1] + reach):
+            return self._on_top(d, "fall", u_g)  # off the edge of the partial layer below
         if self._prev is None:
-            u_c = d / 2.0
+            u_c = self.start_u + d / 2.0
         else:
             pu, pr, pd = self._prev
             u_c = pu + (pd + d) / 2.0
@@ -278,21 +312,39 @@ class CoilBuild:
         if self._lying:
             arr = np.array(self._lying)
             self._below = (arr[:, 0], arr[:, 1], arr[:, 2])
+            self._below_reaches = self._reaches(arr[:, 0])
         return gaps
+
+    def _reaches(self, lying_x: np.ndarray) -> dict[str, bool]:
+        """Whether this layer reaches each flange: its plan holds the lattice's end site there, or a
+        turn lies within half a diameter of that site (a layer without a plan: both)."""
+        if self.planned_x is None:
+            return {"x=0": True, "x=W": True}
+        lattice = self.geom.turn_positions(self.layer, self.direction)
+        lo, hi = float(np.min(lattice)), float(np.max(lattice))
+        tol = self.d0 / 2.0
+        planned = self.planned_x
+        return {"x=0": bool(planned.min() <= lo + 1e-12 or lying_x.min() <= lo + tol),
+                "x=W": bool(planned.max() >= hi - 1e-12 or lying_x.max() >= hi - tol)}
 
 
 # --- strategies ------------------------------------------------------------------------------
 class FixedPitch:
-    """The plan's nominal turn positions (pitch d0) in winding order, and its turn count."""
+    """The plan's turn positions (nominal pitch d0) in winding order, and its turn count.
+
+    Beyond the plan's turns of a layer (a half's last layer winding the rest of its fiber)
+    it keeps the pitch, up to the flange.
+    """
 
     name = "fixed"
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
-        x = build.geom.turn_positions(build.layer, build.direction)
+        x = build.planned_x if build.planned_x is not None else build.geom.turn_positions(build.layer, build.direction)
         if turn < x.size:
             return float(x[turn])
         step = build.d0 if build.direction == "+x" else -build.d0  # beyond the plan: keep the pitch
-        return float(x[-1] + (turn - x.size + 1) * step)
+        nxt = float(x[-1] + (turn - x.size + 1) * step)
+        return nxt if build.d0 / 2.0 - 1e-12 <= nxt <= build.width - build.d0 / 2.0 + 1e-12 else None
 
 
 class AdaptivePitch:
@@ -321,37 +373,61 @@ class AdaptivePitch:
         d_est = sum(self._recent) / len(self._recent)  # running mean: the camera's diameter estimate
         edge = self._measure(build.leading_edge_u()) - 3.0 * self.noise  # aim into contact: it rolls back
         if build.flat:
-            room = build.width - edge
+            room = build.end_u - edge
             squeeze = 0.5 * build.climb_tol
             if room < d_est - squeeze:
                 return None  # edge correction: no room for another turn, turn around
             d0 = build.d0
-            u0 = max(edge + d_est / 2.0, d0 / 2.0 + turn * d0)  # against the last turn, never short of nominal
+            nominal = build.start_u + d0 / 2.0 + turn * d0
+            u0 = max(edge + d_est / 2.0, nominal)  # against the last turn, never short of nominal
             # turns that may still fit, this one included. The count multiplies the error of
             # d_est by the number of turns, so near a whole count it is ambiguous; counting
             # with d_est less its 3-sigma error takes the larger count there, which leaves no
             # spare to spread: the turns lie in contact until the count is certain.
             d_low = max(d_est - 3.0 * self.noise / math.sqrt(len(self._recent)), 0.5 * d_est)
-            fits = max(int((build.width - (u0 - d_est / 2.0) + squeeze) // d_low), 1)
-            last = max(u0 + (fits - 1) * d_est, d0 / 2.0 + (turn + fits - 1) * d0)  # centre of the last turn
-            spare = build.width - last - d_est / 2.0  # width the last turn would leave at the flange
+            fits = max(int((build.end_u - (u0 - d_est / 2.0) + squeeze) // d_low), 1)
+            last = max(u0 + (fits - 1) * d_est, nominal + (fits - 1) * d0)  # centre of the last turn
+            spare = build.end_u - last - d_est / 2.0  # width the last turn would leave at the flange
             pocket = build.width - d0 / 2.0 - last  # the next layer's flange pocket (CoilBuild's rule)
             # the pocket CoilBuild opens (the plan's rule), plus room for the camera's error
             if POCKET_OPEN * d0 - 1e-12 + POCKET_MARGIN * self.noise <= pocket <= POCKET_SPARE * d0:
                 spare = 0.0  # leave it: the next layer seats a turn in that pocket
             spread = min(max(spare, 0.0) / fits, SPREAD_MAX * build.gap_tol)
             u = max(u0, min(u0 + spread, edge + d_est / 2.0 + SPREAD_MAX * build.gap_tol))  # never a gap
-            return build.x_of(min(u, build.width - d_est / 2.0))
+            return build.x_of(min(u, build.end_u - d_est / 2.0))
         site = build.next_site_u()
         if site is None:
             return None  # the camera sees no free site before the flange: turn around
         return build.x_of(self._measure(site))
 
 
-# --- batch winding -----------------------------------------------------------------------------
+# --- winding a plan ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class PlacedLayer:
+    """One layer as the placement wound it: a plan layer, or a rest layer beyond the plan.
+
+    ``turns`` placed (``planned_turns`` the plan's, 0 for a rest layer); ``x_first_m`` and
+    ``x_last_m`` the axial centres of its first and last turn (NaN without turns), m.
+    """
+
+    index: int
+    half: str
+    direction: str
+    turns: int
+    planned_turns: int
+    radius_m: float
+    x_first_m: float
+    x_last_m: float
+    rest: bool = False
+
+    def to_json(self) -> dict:
+        return {"index": self.index, "half": self.half, "direction": self.direction, "turns": self.turns,
+                "planned_turns": self.planned_turns, "radius_m": self.radius_m, "rest": self.rest}
+
+
 @dataclass
 class PlacementResult:
-    """Every placed turn and the defects, for one strategy."""
+    """Every placed turn, the layers as wound, the defects and the fiber accounting, for one strategy."""
 
     strategy: str
     layer: np.ndarray
@@ -361,14 +437,20 @@ class PlacementResult:
     diameter_m: np.ndarray
     kind: np.ndarray  # str per turn
     defects: list[Defect]
-    layer_turns: list[int]
+    layer_turns: list[int]  # placed turns per plan layer wound
     plan_layer_turns: list[int]
     fiber_used_m: dict[str, float]
     settings: dict = field(default_factory=dict)
+    layers: list[PlacedLayer] = field(default_factory=list)  # plan layers wound, then rest layers
+    account: FiberAccount | None = None
 
     @property
     def defect_count(self) -> int:
         return len(self.defects)
+
+    @property
+    def rest_layers(self) -> list[PlacedLayer]:
+        return [layer for layer in self.layers if layer.rest]
 
     def defects_by_kind(self) -> dict[str, int]:
         counts = {k: 0 for k in DEFECT_KINDS}
@@ -387,7 +469,9 @@ class PlacementResult:
             "defects": [d.to_json() for d in self.defects[:max_defects]],
             "layer_turns": self.layer_turns,
             "plan_layer_turns": self.plan_layer_turns,
+            "rest_layers": [layer.to_json() for layer in self.rest_layers],
             "fiber_used_m": self.fiber_used_m,
+            "fiber": self.account.to_json() if self.account is not None else None,
             "diameter_min_um": float(self.diameter_m.min() * 1e6) if self.diameter_m.size else None,
             "diameter_max_um": float(self.diameter_m.max() * 1e6) if self.diameter_m.size else None,
         }
@@ -403,73 +487,201 @@ def make_strategy(name: str, spec, seed_offset: int = 1):
     raise ValueError(f"unknown strategy {name!r}; use fixed or adaptive")
 
 
-def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
-         progress=None) -> PlacementResult:
-    """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's).
+class Winder:
+    """Winds a plan layer by layer with a pitch strategy, each half within its fiber budget.
 
-    ``progress``, if given, is called as ``progress(layers_done, layers_total)`` after each layer.
+    Each half winds at most its share of the fiber less its lead(s). Fixed pitch winds the
+    plan's turns. Adaptive pitch winds a whole layer as the camera finds room for it (it
+    turns around when no turn fits: on fat fiber it may place fewer turns than planned, on
+    thin fiber more), a partial layer with the plan's turns plus those its half saved on
+    earlier layers, and a half's **last** layer on until the half's fiber is used (or the
+    layer has no room left); what the top half
+    (the half of the plan's last layer) still holds after that is wound in **rest layers**
+    over it (:meth:`wind_rest`), each turning back where the last one ended, while they have
+    room under the flange height. A half whose fiber runs out before its last layer leaves
+    the rest of its layers **short**.
+
+    Step-wise: :meth:`wind_layer` for each plan layer in order, then :meth:`wind_rest`,
+    then :meth:`result`.
     """
-    geom = CoilGeometry.from_spec(spec)
-    profile = profile or DiameterProfile.from_spec(spec)
-    strat = make_strategy(strategy, spec)
-    build = CoilBuild(geom, spec.placement.gap_tolerance, spec.placement.climb_tolerance)
-    length = plan.fiber_length_m
-    single = plan.single_ended
-    origin, sign = fiber_coordinates(single, length, plan.layers[0].s_start_m + length / 2.0 if single else 0.0)
-    run = {"A": 0.0, "B": 0.0}
-    last_r = {"A": plan.layers[0].radius_m, "B": plan.layers[0].radius_m}
-    z_grid, d_grid = profile.z_m, profile.diameter_m
-    cols: list[tuple] = []
-    defects: list[Defect] = []
-    layer_turns = []
-    max_turns = 4 * geom.turns_per_layer_max + 4
-    lead = spec.fiber.lead_length_m
-    budget = length - 2 * lead if single else length / 2.0 - lead
-    for seg in plan.layers:
-        h = seg.half
-        build.start_layer(seg.index, seg.direction)
-        run[h] += seg.radius_m - last_r[h]
-        last_r[h] = seg.radius_m
-        ell_est = 2.0 * math.pi * seg.radius_m
+
+    def __init__(self, spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None):
+        self.spec, self.plan = spec, plan
+        self.geom = CoilGeometry.from_spec(spec)
+        self.profile = profile or DiameterProfile.from_spec(spec)
+        self.strategy = strategy
+        self.strat = make_strategy(strategy, spec)
+        self.build = CoilBuild(self.geom, spec.placement.gap_tolerance, spec.placement.climb_tolerance)
+        self.single = plan.single_ended
+        self.origin = plan.layers[0].s_start_m if self.single else 0.0
+        self.sign = {"A": 1.0} if self.single else dict(HALF_SIGN)
+        length, lead = plan.fiber_length_m, spec.fiber.lead_length_m
+        self.budget = {"A": length - 2 * lead} if self.single else {"A": length / 2.0 - lead, "B": length / 2.0 - lead}
+        self.run = {h: 0.0 for h in self.budget}
+        self.last_r = {h: plan.layers[0].radius_m for h in self.budget}
+        self.last_x: dict[str, float] = {}
+        self.last_direction: dict[str, str] = {}
+        self.exhausted: set[str] = set()
+        self.final = {seg.half: seg.index for seg in plan.layers}
+        self.slices = plan.layer_slices() if len(plan.turns) else {}
+        self.max_turns = 4 * self.geom.turns_per_layer_max + 4
+        self.cols: list[tuple] = []
+        self.defects: list[Defect] = []
+        self.layers: list[PlacedLayer] = []
+        self.turns_m = 0.0
+
+    def _s(self, half: str, u: float) -> float:
+        return self.origin + self.sign[half] * u
+
+    def _turns(self, index: int, half: str, direction: str, planned_x, radius: float, cap: int | None,
+               until_budget: bool) -> int:
+        """Place turns of one layer; returns how many. ``cap``: at most this many; ``until_budget``:
+        running out of fiber ends the layer normally (else it is a ``short`` defect)."""
+        geom, build, h = self.geom, self.build, half
+        build.start_layer(index, direction, planned_x)
+        ell_est = 2.0 * math.pi * radius  # the circle: the turn's length once it lands
         k = 0
-        while k < max_turns:
-            if strat.name == "fixed" and k >= seg.turns:
-                break
-            s_est = origin + sign[h] * (run[h] + 0.5 * ell_est)
-            d = float(np.interp(s_est + length / 2.0, z_grid, d_grid))
-            x_g = strat.guide(build, k, d)
+        while k < self.max_turns and (cap is None or k < cap):
+            s_est = self._s(h, self.run[h] + 0.5 * ell_est)
+            d = float(np.interp(s_est + self.plan.fiber_length_m / 2.0, self.profile.z_m, self.profile.diameter_m))
+            x_g = self.strat.guide(build, k, d)
             if x_g is None:
                 break
-            if run[h] + ell_est > budget:
-                defects.append(Defect(seg.index, k + 1, "short", x_g, origin + sign[h] * run[h]))
+            if self.run[h] + ell_est > self.budget[h] + 1e-12:
+                if not until_budget:
+                    self.defects.append(Defect(index, k + 1, "short", x_g, self._s(h, self.run[h])))
+                    self.exhausted.add(h)
                 break
             land = build.place(x_g, d)
-            ell = geom.turn_length(float(land.r_m))
-            s_mid = origin + sign[h] * (run[h] + 0.5 * ell)
-            run[h] += ell
+            ell = float(geom.turn_length(float(land.r_m)))
+            s_mid = self._s(h, self.run[h] + 0.5 * ell)
+            self.run[h] += ell
+            self.turns_m += ell
             ell_est = ell
             k += 1
-            cols.append((seg.index, land.x_m, land.r_m, s_mid, d, land.kind))
+            self.cols.append((index, land.x_m, land.r_m, s_mid, d, land.kind))
+            self.last_x[h] = land.x_m
             if land.kind != "seated":
-                defects.append(Defect(seg.index, k, land.kind, land.x_m, s_mid))
+                self.defects.append(Defect(index, k, land.kind, land.x_m, s_mid))
             for gx in land.gaps_x:
                 if land.kind != "gap":
-                    defects.append(Defect(seg.index, k, "gap", gx, s_mid))
-        for gx in build.finish_layer():
-            defects.append(Defect(seg.index, k + 1, "gap", gx, origin + sign[h] * run[h]))
-        layer_turns.append(k)
+                    self.defects.append(Defect(index, k, "gap", gx, s_mid))
+        return k
+
+    def wind_layer(self, seg) -> PlacedLayer:
+        """Wind plan layer ``seg`` (a :class:`~fogwind.coil.plan.LayerSegment`)."""
+        h = seg.half
+        planned_x = self.plan.turns.x_m[self.slices[seg.index]] if seg.index in self.slices else None
+        self.run[h] += seg.radius_m - self.last_r[h]
+        self.last_r[h] = seg.radius_m
+        self.last_direction[h] = seg.direction
+        whole = seg.turns == int(self.geom.layer_turns(seg.index))
+        final = seg.index == self.final[h]
+        start = len(self.cols)
+        if h in self.exhausted:
+            x0 = float(planned_x[0]) if planned_x is not None else math.nan
+            self.build.start_layer(seg.index, seg.direction, planned_x)
+            self.defects.append(Defect(seg.index, 1, "short", x0, self._s(h, self.run[h])))
+            k = 0
+        else:
+            # fixed pitch winds the plan's turns; adaptive pitch winds a whole layer and a half's
+            # last layer as the camera finds room, a partial layer with the plan's turns and those
+            # its half saved on earlier layers (so a partial section keeps its shape)
+            if self.strat.name == "fixed":
+                cap = seg.turns
+            elif whole or final:
+                cap = None
+            else:
+                saved = abs(seg.s_start_m - self.origin) - self.run[h]
+                cap = seg.turns + max(int(saved // seg.turn_length_m), 0)
+            k = self._turns(seg.index, h, seg.direction, planned_x, seg.radius_m, cap, until_budget=final)
+        if whole:  # sites a whole layer left empty are gaps; a partial layer's empty rest is not
+            for gx in self.build.finish_layer():
+                self.defects.append(Defect(seg.index, k + 1, "gap", gx, self._s(h, self.run[h])))
+        else:
+            self.build.finish_layer()
+        return self._record(seg.index, h, seg.direction, k, seg.turns, seg.radius_m, start, rest=False)
+
+    def _record(self, index, half, direction, k, planned, radius, start, rest) -> PlacedLayer:
+        xs = [c[1] for c in self.cols[start:]]
+        layer = PlacedLayer(index, half, direction, k, planned, radius, xs[0] if xs else math.nan,
+                            xs[-1] if xs else math.nan, rest)
+        self.layers.append(layer)
+        return layer
+
+    def left_m(self, half: str) -> float:
+        """Fiber ``half`` may still wind (its budget less what it wound), m."""
+        return self.budget[half] - self.run[half]
+
+    def wind_rest(self) -> list[PlacedLayer]:
+        """Rest layers of the top half (the half of the plan's last layer) while it holds a turn of fiber."""
+        geom = self.geom
+        if self.strat.name == "fixed":
+            return []  # fixed pitch winds the plan and nothing else
+        top = self.plan.layers[-1].half
+        index = max(layer.index for layer in self.layers) if self.layers else self.plan.layers[-1].index
+        out: list[PlacedLayer] = []
+        while top not in self.exhausted and top in self.last_x and index < geom.max_layers:
+            index += 1
+            radius = float(geom.layer_radius(index))
+            if self.left_m(top) - (radius - self.last_r[top]) < float(geom.turn_length(radius)):
+                break
+            direction = "-x" if self.last_direction[top] == "+x" else "+x"
+            sites = geom.turn_positions(index, direction)
+            reach = np.abs(sites - self.last_x[top]) <= REST_REACH * geom.fiber_diameter_m
+            if not reach.any():
+                break
+            start_x = float(sites[int(np.flatnonzero(reach)[0])])
+            self.run[top] += radius - self.last_r[top]
+            self.last_r[top] = radius
+            self.last_direction[top] = direction
+            start = len(self.cols)
+            # planned: only its first site (where it starts); the camera finds the rest
+            k = self._turns(index, top, direction, np.array([start_x]), radius, None, until_budget=True)
+            self.build.finish_layer()
+            if k == 0:
+                break
+            out.append(self._record(index, top, direction, k, 0, radius, start, rest=True))
+        return out
+
+    def result(self) -> PlacementResult:
+        cols = self.cols
+        if cols:
+            layer, x, r, s, dia, kind = (np.array(c) for c in zip(*cols))
+        else:
+            layer, x, r, s, dia, kind = (np.zeros(0) for _ in range(6))
+        plan_layers = [layer for layer in self.layers if not layer.rest]
+        account = FiberAccount(self.plan.fiber_length_m, self.spec.fiber.lead_length_m, self.single,
+                               dict(self.run), self.turns_m)
+        return PlacementResult(
+            self.strategy,
+            layer.astype(np.int64), x.astype(float), r.astype(float), s.astype(float), dia.astype(float), kind,
+            self.defects, [pl.turns for pl in plan_layers], [pl.planned_turns for pl in plan_layers],
+            {h: v for h, v in self.run.items() if v > 0 or not self.single},
+            {
+                "correlation_length_m": self.spec.placement.correlation_length_m,
+                "seed": self.spec.placement.seed,
+                "camera_noise_um": self.spec.placement.camera_noise_um,
+                "max_neighbour_overlap_um": self.build.max_overlap_m * 1e6,
+            },
+            list(self.layers), account,
+        )
+
+
+def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
+         progress=None, layers: int | None = None) -> PlacementResult:
+    """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's).
+
+    ``layers``: wind only the plan's first ``layers`` layers (a run that stopped there; no
+    rest layers unless that is all of them). ``progress``, if given, is called as
+    ``progress(layers_done, layers_total)`` after each layer.
+    """
+    winder = Winder(spec, plan, strategy, profile)
+    todo = plan.layers if layers is None else plan.layers[:layers]
+    for seg in todo:
+        winder.wind_layer(seg)
         if progress is not None:
-            progress(len(layer_turns), len(plan.layers))
-    layer, x, r, s, dia, kind = (np.array(c) for c in zip(*cols))
-    return PlacementResult(
-        strategy,
-        layer.astype(np.int64), x.astype(float), r.astype(float), s.astype(float), dia.astype(float), kind,
-        defects, layer_turns, [seg.turns for seg in plan.layers],
-        {h: v for h, v in run.items() if v > 0 or not single},
-        {
-            "correlation_length_m": spec.placement.correlation_length_m,
-            "seed": spec.placement.seed,
-            "camera_noise_um": spec.placement.camera_noise_um,
-            "max_neighbour_overlap_um": build.max_overlap_m * 1e6,
-        },
-    )
+            progress(len(winder.layers), len(plan.layers))
+    if len(todo) == len(plan.layers):
+        winder.wind_rest()
+    return winder.result()

@@ -3,11 +3,16 @@
 Conventions
 -----------
 - Layers are numbered from 1 at the mandrel; ``x`` is measured from the inner face of
-  flange 0, so a layer with direction ``"+x"`` starts at flange 0 (``"x=0"``) and ends
-  at flange W (``"x=W"``).
+  flange 0, so a whole layer with direction ``"+x"`` starts at flange 0 (``"x=0"``) and
+  ends at flange W (``"x=W"``). A partial layer (:mod:`fogwind.coil.layout`) starts where
+  its half's fiber is and ends where its fiber or its support ends.
 - ``s`` is the signed fiber distance from the fiber midpoint, m: negative on half A
-  (fiber end 1), positive on half B. A single-ended coil winds everything from spool A,
-  end 1 at the mandrel, so its ``s`` runs from ``-L/2 + lead`` upwards.
+  (fiber end 1), positive on half B. A symmetric plan winds both halves from the
+  midpoint to their budget (each half's share L/2 less its lead), so its wound fiber runs
+  from ``s = -Lw/2`` to ``+Lw/2`` (Lw the wound fiber, turns and climbs; the halves differ
+  by less than one turn). A single-ended coil winds everything from spool A, end 1 at the
+  mandrel; its wound fiber is centred on the fiber midpoint as well, ``s`` from ``-Lw/2``
+  at the first turn to ``+Lw/2`` at the last (both ends keep at least the lead).
 - Configurations (thesis Fig. 2.1): active supply unit x product-spool rotation sense:
   ``a`` = (A, ccw), ``b`` = (A, cw), ``c`` = (B, ccw), ``d`` = (B, cw). The two halves of
   one fiber leave the midpoint in opposite senses, so a symmetric plan uses ``a`` + ``d``
@@ -18,9 +23,11 @@ JSON (stable; other tools read it)::
     {"fiber_length_m": float,
      "layers": [{"index", "half", "configuration", "direction", "turns",
                  "radius_m", "s_start_m", "s_end_m"}, ...],
+     "fiber": {...},                                      # the accounting (coil.accounting)
      "turns": [{"layer", "x_m", "r_m", "s_m"}, ...]}      # only with turns=True
 
-Swaps and crossovers are derived from the layers, so they survive the round trip.
+``fiber`` is output (read back only for its ``lead_length_m``). Swaps and crossovers are
+derived from the layers, so they survive the round trip.
 """
 
 from __future__ import annotations
@@ -30,8 +37,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from fogwind.coil.accounting import FiberAccount
 from fogwind.coil.geometry import CoilGeometry
-from fogwind.coil.patterns import Pattern
+from fogwind.coil.layout import Layout, lay_out_layers
 from fogwind.errors import InputError
 
 HALVES = ("A", "B")
@@ -133,6 +141,7 @@ class WindPlan:
     fiber_length_m: float
     layers: list[LayerSegment]
     turns: TurnArrays = field(default_factory=TurnArrays.empty)
+    lead_m: float | None = None  # the spec's free lead at each end (None: unknown, a plan read without it)
 
     # --- derived ------------------------------------------------------------------------
     @property
@@ -167,7 +176,7 @@ class WindPlan:
         return out
 
     def wound_length_m(self, half: str) -> float:
-        """Fiber of ``half`` from the midpoint (or the inner lead) to its last turn, m."""
+        """Fiber of ``half`` on the coil, turns and climbs, m (a single-ended coil: all of it)."""
         segs = [s for s in self.layers if s.half == half]
         if not segs:
             return 0.0
@@ -176,11 +185,17 @@ class WindPlan:
         return abs(segs[-1].s_end_m)
 
     def leads_m(self) -> dict[str, float]:
-        """Free fiber left at each end after winding: where the leftover fiber goes, m."""
+        """Free fiber at each end of the wound coil, m: the lead plus what the spool keeps beyond it."""
         half_l = self.fiber_length_m / 2.0
         if self.single_ended:
             return {"end1_inner": self.layers[0].s_start_m + half_l, "end2_outer": half_l - self.layers[-1].s_end_m}
         return {"A": half_l - self.wound_length_m("A"), "B": half_l - self.wound_length_m("B")}
+
+    def fiber_account(self) -> FiberAccount:
+        """Where the plan puts the fiber: wound per spool, leads, left on the spools (:mod:`.accounting`)."""
+        turns = float(sum(abs(seg.s_end_m - seg.s_start_m) for seg in self.layers))
+        wound = {h: self.wound_length_m(h) for h in HALVES}
+        return FiberAccount(self.fiber_length_m, self.lead_m, self.single_ended, wound, turns)
 
     @property
     def total_turns(self) -> int:
@@ -207,7 +222,8 @@ class WindPlan:
 
     # --- JSON ---------------------------------------------------------------------------
     def to_json(self, turns: bool = False) -> dict:
-        out = {"fiber_length_m": self.fiber_length_m, "layers": [seg.to_json() for seg in self.layers]}
+        out = {"fiber_length_m": self.fiber_length_m, "layers": [seg.to_json() for seg in self.layers],
+               "fiber": self.fiber_account().to_json()}
         if turns:
             t = self.turns
             out["turns"] = [
@@ -240,7 +256,8 @@ class WindPlan:
                     int(item["turns"]), float(item["radius_m"]), float(item["s_start_m"]), float(item["s_end_m"]),
                 )
             )
-        plan = cls(fiber_length, layers)
+        lead = (data.get("fiber") or {}).get("lead_length_m")
+        plan = cls(fiber_length, layers, lead_m=None if lead is None else float(lead))
         if "turns" not in data:
             return plan
         rows = data["turns"]
@@ -268,188 +285,116 @@ class WindPlan:
 
 
 # --- building a plan -------------------------------------------------------------------------
-@dataclass
-class FiberUse:
-    """Fiber use of each half after each layer of a layer string (climbs included), m."""
-
-    climb_m: np.ndarray  # per layer
-    layer_fiber_m: np.ndarray  # per layer
-    cumulative_m: dict[str, np.ndarray]  # per half: use after each layer
-
-    def used_after(self, layers: int) -> dict[str, float]:
-        if layers == 0:
-            return {h: 0.0 for h in self.cumulative_m}
-        return {h: float(c[layers - 1]) for h, c in self.cumulative_m.items()}
+BIG_BUDGET_M = 1e12  # "unlimited fiber": lays every layer whole, to find what a layer count holds
 
 
-def fiber_use(geom: CoilGeometry, layer_string: str) -> FiberUse:
-    """Per-half fiber accounting of ``layer_string`` on ``geom``."""
-    n = len(layer_string)
-    idx = np.arange(1, n + 1)
-    radius = geom.layer_radius(idx)
-    layer_fiber = geom.layer_length(idx)
-    climb = np.zeros(n)
-    last_r = {h: float(radius[0]) for h in HALVES}
-    halves = sorted(set(layer_string))
-    cumulative = {h: np.zeros(n) for h in halves}
-    running = {h: 0.0 for h in halves}
-    for j, h in enumerate(layer_string):
-        climb[j] = radius[j] - last_r[h]
-        last_r[h] = radius[j]
-        running[h] += climb[j] + layer_fiber[j]
-        for hh in halves:
-            cumulative[hh][j] = running[hh]
-    return FiberUse(climb, layer_fiber, cumulative)
-
-
-def _budget(spec, single_ended: bool) -> float:
+def _budgets(spec, single_ended: bool, length_m: float | None = None) -> dict[str, float]:
     """Fiber each half may wind: its share minus its lead(s), m."""
+    length = spec.fiber.length_m if length_m is None else length_m
     lead = spec.fiber.lead_length_m
     if single_ended:
-        return spec.fiber.length_m - 2 * lead
-    return spec.fiber.length_m / 2.0 - lead
+        return {"A": length - 2 * lead}
+    return {"A": length / 2.0 - lead, "B": length / 2.0 - lead}
 
 
-def _fiber_needed(use: FiberUse, layers: int, spec, single_ended: bool) -> float:
-    """Fiber length that winds exactly ``layers`` layers and leaves the minimum leads, m."""
-    used = use.used_after(layers)
+def _length_filling(spec, geom: CoilGeometry, period: str, layers: int) -> float:
+    """The longest fiber (m) whose plan stays within ``layers`` layers: each half as much as
+    ``layers`` whole layers of the pattern hold (the lesser half sets it), plus the leads."""
+    single = "B" not in period
+    full = lay_out_layers(geom, period, {h: BIG_BUDGET_M for h in sorted(set(period))}, layers)
     lead = spec.fiber.lead_length_m
-    if single_ended:
-        return used["A"] + 2 * lead
-    return 2 * (max(used.values()) + lead)
+    if single:
+        return full.wound_m["A"] + 2 * lead
+    return 2.0 * (min(full.wound_m.values()) + lead)
 
 
-def choose_layer_count(spec, geom: CoilGeometry, pattern: Pattern) -> int:
-    """Layer count of the plan: ``winding.layers`` checked, or as many as the fiber fills.
+def _pattern_name(pattern) -> str:
+    return pattern.name if pattern.name != "custom" else f"layer string {pattern.period}"
 
-    Raises InputError naming the key to change when the pattern cannot use the count,
-    the flanges cannot hold the fiber, the fiber is too short, or a half would leave
-    more unwound than the pattern's next period would take.
-    """
-    period = len(pattern.period)
-    single = pattern.single_ended
-    budget = _budget(spec, single)
+
+def plan_layout(spec) -> Layout:
+    """The checked layout of ``spec``'s fiber (refusals name the key to change)."""
+    pattern = spec.pattern
+    geom = CoilGeometry.from_spec(spec)
+    period, single = pattern.period, pattern.single_ended
     cap = geom.max_layers
-    min_layer_fiber = max(geom.turns_per_layer_max - 1, 1) * 2 * math.pi * float(geom.layer_radius(1))
-    probe_periods = int(math.ceil(spec.fiber.length_m / (min_layer_fiber * period))) + 2
+    name = _pattern_name(pattern)
+    layout = lay_out_layers(geom, period, _budgets(spec, single), cap)
+    if layout.hit_flange_height:
+        unbounded = lay_out_layers(geom, period, _budgets(spec, single), 100_000)
+        raise spec.error(
+            "fiber.length_m",
+            f"fiber too long for the flanges: {spec.fiber.length_m:g} m needs {len(unbounded.layers)} layers of the "
+            f"{name} pattern but mandrel.flange_height_mm = {spec.mandrel.flange_height_mm:g} holds {cap} layers; "
+            f"shorten fiber.length_m to {math.floor(_length_filling(spec, geom, period, cap) * 10) / 10:.1f} m "
+            f"({cap} layers) or raise mandrel.flange_height_mm to at least "
+            f"{geom.winding_height(len(unbounded.layers)) * 1e3:.3f} mm",
+        )
+    if {layer.half for layer in layout.layers} != set(period):  # a half without a turn
+        one_turn = float(geom.turn_length(float(geom.layer_radius(1))))
+        need = (one_turn if single else 2 * (one_turn + float(geom.layer_radius(2) - geom.layer_radius(1)))) \
+            + 2 * spec.fiber.lead_length_m
+        raise spec.error(
+            "fiber.length_m",
+            f"{spec.fiber.length_m:g} m is too short to wind one turn of each half of the {name} pattern "
+            f"(it needs more than {need:.2f} m with the leads); lengthen fiber.length_m or shorten fiber.lead_length_m",
+        )
     explicit = spec.winding.layers
-    if explicit is not None:
-        probe_periods = max(probe_periods, explicit // period + 2)
-    use = fiber_use(geom, pattern.period * probe_periods)
-
-    def fits(k: int) -> bool:
-        return all(u <= budget + 1e-9 for u in use.used_after(k * period).values())
-
-    k_fiber = 0
-    while k_fiber + 1 <= probe_periods and fits(k_fiber + 1):
-        k_fiber += 1
-    name = pattern.name if pattern.name != "custom" else f"layer string {pattern.period}"
-    k_cap = cap // period
-
-    if explicit is not None:
-        if explicit % period:
-            near = " or ".join(str(n) for n in pattern.usable_layer_counts_near(explicit))
-            raise spec.error(
-                "winding.layers",
-                f"{explicit} layers cannot be used by the {name} pattern (its layer string {pattern.period} repeats "
-                f"every {period} layers); use {near}",
-            )
-        k = explicit // period
+    n = len(layout.layers)
+    if explicit is not None and explicit != n:
         if explicit > cap:
             raise spec.error(
                 "winding.layers",
                 f"{explicit} layers need {geom.winding_height(explicit) * 1e3:.3f} mm of winding height but "
                 f"mandrel.flange_height_mm = {spec.mandrel.flange_height_mm:g} holds {cap} layers; use at most "
-                f"{k_cap * period} layers or raise the flange height",
+                f"{cap} layers or raise the flange height",
             )
-        if not fits(k):
-            fix = f"lengthen fiber.length_m or use winding.layers = {k_fiber * period}" if k_fiber else "lengthen fiber.length_m"
+        if explicit < n:
             raise spec.error(
                 "fiber.length_m",
-                f"{spec.fiber.length_m:g} m is too short for winding.layers = {explicit} ({name}): it needs "
-                f"{_fiber_needed(use, explicit, spec, single):.1f} m with the leads; {fix}",
+                f"{spec.fiber.length_m:g} m fills {n} layers of the {name} pattern, more than winding.layers = "
+                f"{explicit}; shorten fiber.length_m to {math.floor(_length_filling(spec, geom, period, explicit) * 10) / 10:.1f} m "
+                f"or use winding.layers = {n}",
             )
-    else:
-        if k_cap == 0:
-            raise spec.error(
-                "mandrel.flange_height_mm",
-                f"{spec.mandrel.flange_height_mm:g} mm holds {cap} layers, fewer than one period of the {name} "
-                f"pattern ({period} layers); raise it to at least {geom.winding_height(period) * 1e3:.3f} mm or "
-                "choose a pattern with a shorter period",
-            )
-        if k_fiber == 0:
-            raise spec.error(
-                "fiber.length_m",
-                f"{spec.fiber.length_m:g} m is too short for one period of the {name} pattern ({period} layers need "
-                f"{_fiber_needed(use, period, spec, single):.1f} m with the leads); lengthen fiber.length_m or use a "
-                "smaller mandrel",
-            )
-        if k_fiber > k_cap:
-            raise spec.error(
-                "fiber.length_m",
-                f"fiber too long for the flanges: {spec.fiber.length_m:g} m needs {k_fiber * period} layers of the "
-                f"{name} pattern but mandrel.flange_height_mm = {spec.mandrel.flange_height_mm:g} holds {cap} layers; "
-                f"shorten fiber.length_m to {_fiber_needed(use, k_cap * period, spec, single):.1f} m "
-                f"({k_cap * period} layers) or raise mandrel.flange_height_mm to at least "
-                f"{geom.winding_height(k_fiber * period) * 1e3:.3f} mm",
-            )
-        k = k_fiber
-
-    if explicit is not None and k < k_fiber:
-        unused = {h: budget - u for h, u in use.used_after(k * period).items()}
-        worst = max(unused, key=unused.get)
+        fewer = math.ceil(_length_filling(spec, geom, period, explicit - 1) * 10) / 10
+        most = math.floor(_length_filling(spec, geom, period, explicit) * 10) / 10
         raise spec.error(
             "winding.layers",
-            f"{explicit} layers leave {unused[worst]:.1f} m of half {worst} unwound, enough for more periods of the "
-            f"{name} pattern; both halves must use their share: use winding.layers = {k_fiber * period} or shorten "
-            f"fiber.length_m to {_fiber_needed(use, k * period, spec, single):.1f} m",
+            f"{explicit} layers of the {name} pattern need {fewer:.1f} to {most:.1f} m of fiber, but fiber.length_m = "
+            f"{spec.fiber.length_m:g} fills {n} (the last one partly); use winding.layers = {n} or lengthen fiber.length_m",
         )
-    return k * period
+    return layout
 
 
 def build_plan(spec) -> WindPlan:
     """The wind plan of ``spec`` (override the pattern with ``spec.with_pattern``)."""
-    pattern = spec.pattern
-    geom = CoilGeometry.from_spec(spec)
-    layers = choose_layer_count(spec, geom, pattern)
-    return lay_out(spec, geom, pattern.layer_string(layers))
+    return plan_from_layout(spec, plan_layout(spec))
 
 
-def fiber_coordinates(single_ended: bool, fiber_length_m: float, lead_m: float) -> tuple[float, dict[str, float]]:
-    """Origin and per-half sign of s: s = origin + sign[half] * (fiber wound by that half so far)."""
-    if single_ended:
-        return -fiber_length_m / 2.0 + lead_m, {"A": 1.0}
-    return 0.0, dict(HALF_SIGN)
-
-
-def lay_out(spec, geom: CoilGeometry, layer_string: str) -> WindPlan:
-    """Layer segments and turn arrays of ``layer_string`` (no fiber checks)."""
-    single = "B" not in layer_string
-    length = spec.fiber.length_m
+def plan_from_layout(spec, layout: Layout) -> WindPlan:
+    """Layer segments and turn arrays of ``layout``, with s from the fiber midpoint (see the module docstring)."""
+    single = "B" not in {layer.half for layer in layout.layers}
     rot = {"A": spec.winding.half_a_rotation, "B": OTHER_SENSE[spec.winding.half_a_rotation]}
-    origin, sign = fiber_coordinates(single, length, spec.fiber.lead_length_m)
-    use = fiber_use(geom, layer_string)
-    at_flange0 = {h: True for h in HALVES}
+    if single:
+        origin, sign = -sum(layer.fiber_m for layer in layout.layers) / 2.0, {"A": 1.0}
+    else:
+        origin, sign = 0.0, dict(HALF_SIGN)
     running = {h: 0.0 for h in HALVES}
     segs, parts = [], []
-    for j, half in enumerate(layer_string):
-        index = j + 1
-        r = float(geom.layer_radius(index))
-        direction = "+x" if at_flange0[half] else "-x"
-        x = geom.turn_positions(index, direction)
-        at_flange0[half] = not at_flange0[half]
-        ell = float(geom.turn_length(r))
-        running[half] += float(use.climb_m[j])
+    for layer in layout.layers:
+        half, x, ell, r = layer.half, layer.x_m, layer.turn_length_m, layer.radius_m
+        running[half] += layer.climb_m
         u0 = running[half]
         u_mid = u0 + ell * (np.arange(x.size) + 0.5)
         running[half] = u0 + ell * x.size
         s_sign = sign[half]
         segs.append(
-            LayerSegment(index, half, CONFIGURATIONS[(half, rot[half])], direction, int(x.size), r,
+            LayerSegment(layer.index, half, CONFIGURATIONS[(half, rot[half])], layer.direction, int(x.size), r,
                          float(origin + s_sign * u0), float(origin + s_sign * running[half]),
                          float(x[0]), float(x[-1]))
         )
-        parts.append((np.full(x.size, index), x, np.full(x.size, r), origin + s_sign * u_mid, np.full(x.size, ell)))
+        parts.append((np.full(x.size, layer.index), x, np.full(x.size, r), origin + s_sign * u_mid,
+                      np.full(x.size, ell)))
     turns = TurnArrays(*(np.concatenate(p) for p in zip(*parts)))
     turns.layer = turns.layer.astype(np.int64)
-    return WindPlan(length, segs, turns)
+    return WindPlan(spec.fiber.length_m, segs, turns, lead_m=spec.fiber.lead_length_m)
