@@ -133,8 +133,6 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "tactical_quadrupol
 
 @pytest.mark.parametrize("as_text", [True, False], ids=["path+toml (fogwind wind --spec)", "table"])
 def test_report_draws_the_cross_section_of_the_layers_wound(cli, tmp_path, as_text):
-    from dataclasses import replace
-
     from fogwind.coil.placement import wind
     from fogwind.coil.plan import build_plan
     from fogwind.coil.spec import spec_from_dict
@@ -151,7 +149,7 @@ def test_report_draws_the_cross_section_of_the_layers_wound(cli, tmp_path, as_te
     assert cs["layers_planned"] == len(plan.layers) > 2
     assert cs["layers_wound"] == [1, 2] and not cs["complete"]  # the run completed layers 1 and 2 only
     assert cs["plan_turns"] == plan.layers[0].turns + plan.layers[1].turns
-    expected = wind(coil, replace(plan, layers=plan.layers[:2]), strategy=coil.placement.strategy)
+    expected = wind(coil, plan, strategy=coil.placement.strategy, layers=2)  # the plan's first 2 layers
     assert cs["turns"] == expected.x_m.size and cs["defects_total"] == expected.defect_count
     assert f"drawn only the 2 of {len(plan.layers)} planned layers" in cs["note"]
     assert (tmp_path / "rep" / cs["cross_section"]).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -181,13 +181,18 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         assert all(abs(a - p) <= (1 if noise else 0)
                    for seg, a, p in zip(plan.layers, adaptive.layer_turns, adaptive.plan_layer_turns)
                    if seg.index != last[seg.half])
-    # the fiber is wound: less than two turns left per spool. With camera noise adaptive pitch
-    # may place fewer turns on many layers (a flange pocket it dares not fill); the half that
-    # ends the coil winds that rest, the other half may keep some on its spool.
-    top = plan.layers[-1].half
-    assert max(fixed.account.left_on_spools_m.values()) < 2 * plan.turns.length_m.max()
-    left = adaptive.account.left_on_spools_m
-    assert (max(left.values()) if noise == 0 else left[top]) < 2 * plan.turns.length_m.max()
+    # the fiber is wound: less than two turns left per spool. (With camera noise adaptive pitch
+    # may leave a flange pocket empty on every layer; on these few-turn coils the turns it saves
+    # may not fit over the narrow partial layers at the top: they stay on the spools, counted.)
+    ell = plan.turns.length_m.max()
+    assert max(fixed.account.left_on_spools_m.values()) < 2 * ell
+    if noise == 0:
+        assert max(adaptive.account.left_on_spools_m.values()) < 2 * ell
+    for run in (fixed, adaptive):
+        f = run.account.to_json()
+        assert f["wound_m"] + sum(f["leads_m"].values()) + sum(f["left_on_spools_m"].values()) == pytest.approx(
+            spec.fiber.length_m, rel=1e-12)
+        assert min(f["left_on_spools_m"].values()) > -1e-9  # never into the leads
     if adaptive.layer_turns == adaptive.plan_layer_turns and not adaptive.rest_layers:
         # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
         # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets

@@ -11,7 +11,7 @@ import pytest
 
 from fogwind.errors import InputError
 from fogwind.program.checker import check_program, check_text
-from fogwind.program.compile import WindingParameters, compile_plan, layer_commands
+from fogwind.program.compile import WindingParameters, compile_plan, layer_commands, spool_of
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE_SPEC = ROOT / "examples" / "strategic_quadrupole.toml"
@@ -71,16 +71,21 @@ def test_example_quadrupole_round_trips_to_0p1_um():
         for key in ("radius", "s_start", "s_end"):
             assert cmd[key] == pytest.approx(getattr(seg, key + "_m"), abs=1e-7)
         x0, x1 = seg.x_start_m, seg.x_end_m
-        assert cmd["pitch"] * (seg.turns - 1) == pytest.approx(abs(x1 - x0), abs=1e-7 * seg.turns)
+        if seg.turns == 1:  # a one-turn partial layer (the example's 34 and 35) has no pitch
+            assert "pitch" not in cmd or cmd["pitch"] is None
+        else:
+            assert cmd["pitch"] * (seg.turns - 1) == pytest.approx(abs(x1 - x0), abs=1e-7 * seg.turns)
     swap_calls = {s.stack[0] for s in checked.steps if s.pos.file.endswith("swap.wind")}
     assert len(swap_calls) == len(plan.swaps)
 
 
 def test_shipped_example_program_is_the_compiled_plan():
-    plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
+    spec = coil_spec.load_spec(EXAMPLE_SPEC)
+    plan = coil_plan.build_plan(spec)
     shipped = check_program(EXAMPLE_PROGRAM)
     assert shipped.ok
-    fresh = check_text(compile_plan(plan), "q.wind")
+    # as `fogwind program` compiles it: on the spec's spool (its width gives each layer's x_start)
+    fresh = check_text(compile_plan(plan, spool=spool_of(plan, spec)), "q.wind")
     assert layer_commands(shipped.steps) == layer_commands(fresh.steps), (
         "examples/strategic_quadrupole.wind is stale: regenerate it with "
         "`fogwind program examples/strategic_quadrupole.toml --out examples/strategic_quadrupole.wind`")
@@ -91,12 +96,13 @@ def test_program_cli(cli, tmp_path):
     res = cli("program", EXAMPLE_SPEC, "--out", out, "--json", "--tension", "5")
     assert res.code == 0, res.err
     data = res.json()
-    assert data["program"] == str(out) and data["layers"] == 32 and data["swaps"] == 16
+    # 32 whole layers and the partial period A 2 turns, B 1 + 1 turn: one swap more
+    assert data["program"] == str(out) and data["layers"] == 35 and data["swaps"] == 17
     assert "set_tension A 5 g" in out.read_text() and data["text"] == out.read_text()
     plan_json = tmp_path / "plan.json"  # the schema of `fogwind coil plan --json`
     plan_json.write_text(json.dumps(coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC)).to_json()))
     res = cli("program", plan_json)
-    assert res.code == 0 and res.out.count("\nlayer index=") == 32
+    assert res.code == 0 and res.out.count("\nlayer index=") == 35
     bad = tmp_path / "bad.json"
     bad.write_text("{\"fiber_length_m\": 1, \"layers\": [{}]}")
     res = cli("program", bad)
@@ -121,7 +127,8 @@ def test_compiled_program_mounts_the_coils_spool_at_a_speed_the_tension_holds(cl
     assert "spool radius=47.5 mm flange=5.5 mm width=16.53 mm" in lines and "speed 34 dps" in lines
     assert lines.index("spool radius=47.5 mm flange=5.5 mm width=16.53 mm") < lines.index("call start active=A")
     assert any(l.startswith("# speed: 34 dps") and f"layer {outer.index}" in l for l in lines)
-    assert "accel 143 deg/s2" in lines   # the fiber-acceleration limit at the outer layer
+    # the fiber-acceleration limit at the outer layer (35: 3 pitches above the 32nd, 143 deg/s2 there)
+    assert "accel 142 deg/s2" in lines
     res = cli("program", EXAMPLE_SPEC, "--speed", "90")
     assert res.code == 2 and res.err.strip().startswith("fogwind: error: --speed 90 dps: above 34 dps")
     assert "wind at 34 dps or less" in res.err

@@ -8,6 +8,7 @@ short as a killed run leaves it) through both.
 from __future__ import annotations
 
 import json
+import math
 import shutil
 from pathlib import Path
 
@@ -103,3 +104,60 @@ def test_a_faulted_run_names_the_layer_the_fault_struck(cli, tmp_path, monkeypat
     assert struck == len(coil["layers_wound"]) + 1 and not coil["complete"]
     assert f"layer {struck} was started but not completed" in coil["note"] and "truncated" not in coil["note"]
     assert cli("report", "run", "--out", "rep", "--json").json()["cross_section"] == coil
+
+
+@pytest.fixture
+def fat_run(cli, tmp_path, monkeypatch):
+    """The small coil on fat fiber (+-10 %, seed 3: 177 um on average) with adaptive pitch: the
+    camera finds room for 7 turns where the plan has 8, on layers 1 and 3."""
+    monkeypatch.chdir(tmp_path)
+    text = SMALL_SPEC.read_text().replace("lead_length_m = 0.5", "lead_length_m = 0.5\ndiameter_tolerance_pct = 10.0")
+    text = text.replace("layers = 4", 'layers = 4\n\n[placement]\nstrategy = "adaptive"\nseed = 3')
+    Path("fat.toml").write_text(text)
+    assert cli("program", "fat.toml", "--out", "fat.wind").code == 0
+    res = cli("wind", "fat.wind", "--out", "run", "--json", "--no-dry-run")
+    assert res.code == 0, res.err
+    return res.json()
+
+
+def _twin_winds(run: Path) -> list[float]:
+    """The turns of every ``wind`` the twin made (its own events), in order."""
+    events = [json.loads(line) for line in (run / "events.jsonl").read_text().splitlines()]
+    return [e["turns"] for e in events if e.get("kind") == "wind"]
+
+
+def test_a_wind_that_places_fewer_turns_than_planned_winds_the_rest(cli, fat_run):
+    coil = fat_run["coil"]
+    program = [int(line.split("turns=")[1].split()[0]) for line in Path("fat.wind").read_text().splitlines()
+               if line.startswith("layer ")]
+    assert program == [8, 7, 8, 7] and coil["plan_turns"] == 30
+    # the twin wound what the placement placed: 7 turns where the fat fiber left no room for the
+    # 8th, then (A ends the coil) A's rest in a rest layer over layer 4
+    assert _twin_winds(Path("run")) == [7.0, 7.0, 7.0, 7.0, 1.0]
+    assert coil["turns"] == 29 and coil["complete"] and coil["defects_total"] == 0 and coil["note"] is None
+    assert coil["rest_layers"] == [{"index": 5, "level": 5, "half": "A", "direction": "+x", "turns": 1,
+                                    "planned_turns": 0, "radius_m": pytest.approx(0.04815407676649773),
+                                    "after_index": 4}]
+    # the summary's fiber accounting: wound, leads, what is left on each supply spool
+    f = coil["fiber"]
+    assert f["length_m"] == 10.2 and f["leads_m"] == {"end1": 0.5, "end2": 0.5}
+    assert f["wound_m"] + 1.0 + sum(f["left_on_spools_m"].values()) == pytest.approx(10.2)
+    one_turn = 2 * math.pi * 0.0481  # a turn of the rest layer
+    assert f["left_on_spools_m"]["A"] < one_turn  # A wound its rest
+    # B's last layer (3) is full and lies under A's: the turn B saved there stays on spool B
+    assert one_turn < f["left_on_spools_m"]["B"] < 2 * one_turn
+    summary = json.loads(Path("run/summary.json").read_text())
+    assert summary["coil"]["fiber"] == f
+    assert cli("report", "run", "--out", "rep", "--json").json()["cross_section"]["fiber"] == f
+    text = cli("report", "run", "--out", "rep2").out
+    assert "+ 1 rest layers" in text and "left on the spools: A 0.09 m, B 0.39 m" in text
+
+
+def test_a_resumed_wind_goes_on_with_the_placements_turns(cli, fat_run):
+    res = cli("wind", "fat.wind", "--out", "faulted", "--fault", "fiber_break@200", "--json", "--no-dry-run")
+    assert res.code == 4, res.err
+    res = cli("wind", "--resume", "faulted", "--json", "--no-dry-run")
+    assert res.code == 0, res.err
+    assert res.json()["coil"]["fiber"] == fat_run["coil"]["fiber"]
+    winds = _twin_winds(Path("faulted"))
+    assert winds[-2:] == [7.0, 1.0] and set(winds) == {7.0, 1.0}  # layer 4 and the rest, never the plan's 8

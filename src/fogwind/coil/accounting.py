@@ -108,7 +108,12 @@ class FiberAccount:
 
     def describe(self) -> str:
         """One line: wound, leads, left on the spools."""
-        left = ", ".join(f"{s} {v:.2f} m" for s, v in self.left_on_spools_m.items()
-                         if not (self.single_ended and s == "B"))
-        lead = f"leads 2 x {self.lead_length_m:g} m, " if self.lead_length_m is not None else ""
-        return f"wound {self.wound_m:.2f} m of {self.length_m:g} m, {lead}left on the spools: {left}"
+        return describe_json(self.to_json())
+
+
+def describe_json(fiber: dict) -> str:
+    """One line from the ``fiber`` JSON block: wound, leads, left on the spools."""
+    single = fiber["wound_by_spool_m"]["B"] == 0.0 and fiber["left_on_spools_m"]["B"] == 0.0
+    left = ", ".join(f"{s} {v:.2f} m" for s, v in fiber["left_on_spools_m"].items() if not (single and s == "B"))
+    lead = f"leads 2 x {fiber['lead_length_m']:g} m, " if fiber["lead_length_m"] is not None else ""
+    return f"wound {fiber['wound_m']:.2f} m of {fiber['length_m']:g} m, {lead}left on the spools: {left}"

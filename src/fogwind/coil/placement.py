@@ -406,8 +406,11 @@ class AdaptivePitch:
 class PlacedLayer:
     """One layer as the placement wound it: a plan layer, or a rest layer beyond the plan.
 
-    ``turns`` placed (``planned_turns`` the plan's, 0 for a rest layer); ``x_first_m`` and
-    ``x_last_m`` the axial centres of its first and last turn (NaN without turns), m.
+    ``index``: the plan's layer index (a rest layer: its layer number); ``level``: the
+    layer number it lies at, from 1 at the mandrel; ``turns`` placed (``planned_turns`` the plan's, 0
+    for a rest layer); ``radius_m`` of its level; ``x_first_m``/``x_last_m`` the axial
+    centres of its first and last turn (NaN without turns), m; ``after_index``: a rest
+    layer is wound right after this plan layer (the plan's last), None for a plan layer.
     """
 
     index: int
@@ -418,11 +421,17 @@ class PlacedLayer:
     radius_m: float
     x_first_m: float
     x_last_m: float
-    rest: bool = False
+    level: int
+    after_index: int | None = None
+
+    @property
+    def rest(self) -> bool:
+        return self.after_index is not None
 
     def to_json(self) -> dict:
-        return {"index": self.index, "half": self.half, "direction": self.direction, "turns": self.turns,
-                "planned_turns": self.planned_turns, "radius_m": self.radius_m, "rest": self.rest}
+        return {"index": self.index, "level": self.level, "half": self.half, "direction": self.direction,
+                "turns": self.turns, "planned_turns": self.planned_turns, "radius_m": self.radius_m,
+                "after_index": self.after_index}
 
 
 @dataclass
@@ -495,14 +504,15 @@ class Winder:
     turns around when no turn fits: on fat fiber it may place fewer turns than planned, on
     thin fiber more), a partial layer with the plan's turns plus those its half saved on
     earlier layers, and a half's **last** layer on until the half's fiber is used (or the
-    layer has no room left); what the top half
-    (the half of the plan's last layer) still holds after that is wound in **rest layers**
-    over it (:meth:`wind_rest`), each turning back where the last one ended, while they have
-    room under the flange height. A half whose fiber runs out before its last layer leaves
-    the rest of its layers **short**.
+    layer has no room left). What the top half (the half of the plan's last layer) still
+    holds after that it winds in **rest layers** over it, each turning back where the last
+    one ended, while they have room under the flange height. (The other half's rest would
+    have to lie under the top half's last layers and take their support: it stays on its
+    spool.) A half whose fiber runs out before its last layer leaves the rest of its layers
+    **short**.
 
-    Step-wise: :meth:`wind_layer` for each plan layer in order, then :meth:`wind_rest`,
-    then :meth:`result`.
+    Step-wise: :meth:`wind_layer` for each plan layer in order (after the plan's last layer
+    it winds the rest layers), then :meth:`result`.
     """
 
     def __init__(self, spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None):
@@ -525,6 +535,7 @@ class Winder:
         self.final = {seg.half: seg.index for seg in plan.layers}
         self.slices = plan.layer_slices() if len(plan.turns) else {}
         self.max_turns = 4 * self.geom.turns_per_layer_max + 4
+        self.level = 0  # the highest layer number wound so far
         self.cols: list[tuple] = []
         self.defects: list[Defect] = []
         self.layers: list[PlacedLayer] = []
@@ -533,12 +544,12 @@ class Winder:
     def _s(self, half: str, u: float) -> float:
         return self.origin + self.sign[half] * u
 
-    def _turns(self, index: int, half: str, direction: str, planned_x, radius: float, cap: int | None,
+    def _turns(self, level: int, half: str, direction: str, planned_x, radius: float, cap: int | None,
                until_budget: bool) -> int:
-        """Place turns of one layer; returns how many. ``cap``: at most this many; ``until_budget``:
-        running out of fiber ends the layer normally (else it is a ``short`` defect)."""
+        """Place turns of one layer at layer number ``level``; returns how many. ``cap``: at most this
+        many; ``until_budget``: running out of fiber ends the layer normally (else ``short`` defect)."""
         geom, build, h = self.geom, self.build, half
-        build.start_layer(index, direction, planned_x)
+        build.start_layer(level, direction, planned_x)
         ell_est = 2.0 * math.pi * radius  # the circle: the turn's length once it lands
         k = 0
         while k < self.max_turns and (cap is None or k < cap):
@@ -549,7 +560,7 @@ class Winder:
                 break
             if self.run[h] + ell_est > self.budget[h] + 1e-12:
                 if not until_budget:
-                    self.defects.append(Defect(index, k + 1, "short", x_g, self._s(h, self.run[h])))
+                    self.defects.append(Defect(level, k + 1, "short", x_g, self._s(h, self.run[h])))
                     self.exhausted.add(h)
                 break
             land = build.place(x_g, d)
@@ -559,29 +570,34 @@ class Winder:
             self.turns_m += ell
             ell_est = ell
             k += 1
-            self.cols.append((index, land.x_m, land.r_m, s_mid, d, land.kind))
+            self.cols.append((level, land.x_m, land.r_m, s_mid, d, land.kind))
             self.last_x[h] = land.x_m
             if land.kind != "seated":
-                self.defects.append(Defect(index, k, land.kind, land.x_m, s_mid))
+                self.defects.append(Defect(level, k, land.kind, land.x_m, s_mid))
             for gx in land.gaps_x:
                 if land.kind != "gap":
-                    self.defects.append(Defect(index, k, "gap", gx, s_mid))
+                    self.defects.append(Defect(level, k, "gap", gx, s_mid))
         return k
 
+    def _climb_to(self, half: str, radius: float, direction: str) -> None:
+        self.run[half] += radius - self.last_r[half]
+        self.last_r[half] = radius
+        self.last_direction[half] = direction
+
     def wind_layer(self, seg) -> PlacedLayer:
-        """Wind plan layer ``seg`` (a :class:`~fogwind.coil.plan.LayerSegment`)."""
+        """Wind plan layer ``seg`` (a :class:`~fogwind.coil.plan.LayerSegment`), and after its half's
+        last layer the half's rest layers (see :attr:`layers`)."""
         h = seg.half
+        level, radius = seg.index, seg.radius_m
         planned_x = self.plan.turns.x_m[self.slices[seg.index]] if seg.index in self.slices else None
-        self.run[h] += seg.radius_m - self.last_r[h]
-        self.last_r[h] = seg.radius_m
-        self.last_direction[h] = seg.direction
+        self._climb_to(h, radius, seg.direction)
         whole = seg.turns == int(self.geom.layer_turns(seg.index))
         final = seg.index == self.final[h]
         start = len(self.cols)
         if h in self.exhausted:
             x0 = float(planned_x[0]) if planned_x is not None else math.nan
-            self.build.start_layer(seg.index, seg.direction, planned_x)
-            self.defects.append(Defect(seg.index, 1, "short", x0, self._s(h, self.run[h])))
+            self.build.start_layer(level, seg.direction, planned_x)
+            self.defects.append(Defect(level, 1, "short", x0, self._s(h, self.run[h])))
             k = 0
         else:
             # fixed pitch winds the plan's turns; adaptive pitch winds a whole layer and a half's
@@ -594,18 +610,22 @@ class Winder:
             else:
                 saved = abs(seg.s_start_m - self.origin) - self.run[h]
                 cap = seg.turns + max(int(saved // seg.turn_length_m), 0)
-            k = self._turns(seg.index, h, seg.direction, planned_x, seg.radius_m, cap, until_budget=final)
+            k = self._turns(level, h, seg.direction, planned_x, radius, cap, until_budget=final)
         if whole:  # sites a whole layer left empty are gaps; a partial layer's empty rest is not
             for gx in self.build.finish_layer():
-                self.defects.append(Defect(seg.index, k + 1, "gap", gx, self._s(h, self.run[h])))
+                self.defects.append(Defect(level, k + 1, "gap", gx, self._s(h, self.run[h])))
         else:
             self.build.finish_layer()
-        return self._record(seg.index, h, seg.direction, k, seg.turns, seg.radius_m, start, rest=False)
+        self.level = max(self.level, level)
+        placed = self._record(seg.index, level, h, seg.direction, k, seg.turns, radius, start, None)
+        if seg.index == self.plan.layers[-1].index and self.strat.name != "fixed":
+            self._wind_rest(h, seg.index)
+        return placed
 
-    def _record(self, index, half, direction, k, planned, radius, start, rest) -> PlacedLayer:
+    def _record(self, index, level, half, direction, k, planned, radius, start, after) -> PlacedLayer:
         xs = [c[1] for c in self.cols[start:]]
         layer = PlacedLayer(index, half, direction, k, planned, radius, xs[0] if xs else math.nan,
-                            xs[-1] if xs else math.nan, rest)
+                            xs[-1] if xs else math.nan, level, after)
         self.layers.append(layer)
         return layer
 
@@ -613,35 +633,33 @@ class Winder:
         """Fiber ``half`` may still wind (its budget less what it wound), m."""
         return self.budget[half] - self.run[half]
 
-    def wind_rest(self) -> list[PlacedLayer]:
-        """Rest layers of the top half (the half of the plan's last layer) while it holds a turn of fiber."""
+    def _wind_rest(self, half: str, after: int) -> list[PlacedLayer]:
+        """Rest layers of ``half`` (whose layer is the top of the coil) while it holds a turn of fiber."""
         geom = self.geom
-        if self.strat.name == "fixed":
-            return []  # fixed pitch winds the plan and nothing else
-        top = self.plan.layers[-1].half
-        index = max(layer.index for layer in self.layers) if self.layers else self.plan.layers[-1].index
         out: list[PlacedLayer] = []
-        while top not in self.exhausted and top in self.last_x and index < geom.max_layers:
-            index += 1
-            radius = float(geom.layer_radius(index))
-            if self.left_m(top) - (radius - self.last_r[top]) < float(geom.turn_length(radius)):
+        while half not in self.exhausted and half in self.last_x and self.level < geom.max_layers:
+            level = self.level + 1
+            radius = float(geom.layer_radius(level))
+            if self.left_m(half) - (radius - self.last_r[half]) < float(geom.turn_length(radius)):
                 break
-            direction = "-x" if self.last_direction[top] == "+x" else "+x"
-            sites = geom.turn_positions(index, direction)
-            reach = np.abs(sites - self.last_x[top]) <= REST_REACH * geom.fiber_diameter_m
+            direction = "-x" if self.last_direction[half] == "+x" else "+x"
+            sites = geom.turn_positions(level, direction)
+            reach = np.abs(sites - self.last_x[half]) <= REST_REACH * geom.fiber_diameter_m
             if not reach.any():
                 break
             start_x = float(sites[int(np.flatnonzero(reach)[0])])
-            self.run[top] += radius - self.last_r[top]
-            self.last_r[top] = radius
-            self.last_direction[top] = direction
+            run, last = dict(self.run), (self.last_r[half], self.last_direction[half])
+            self._climb_to(half, radius, direction)
             start = len(self.cols)
             # planned: only its first site (where it starts); the camera finds the rest
-            k = self._turns(index, top, direction, np.array([start_x]), radius, None, until_budget=True)
+            k = self._turns(level, half, direction, np.array([start_x]), radius, None, until_budget=True)
             self.build.finish_layer()
-            if k == 0:
+            if k == 0:  # nothing fits there: the climb did not happen
+                self.run = run
+                self.last_r[half], self.last_direction[half] = last
                 break
-            out.append(self._record(index, top, direction, k, 0, radius, start, rest=True))
+            self.level = level
+            out.append(self._record(level, level, half, direction, k, 0, radius, start, after))
         return out
 
     def result(self) -> PlacementResult:
@@ -672,16 +690,14 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
          progress=None, layers: int | None = None) -> PlacementResult:
     """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's).
 
-    ``layers``: wind only the plan's first ``layers`` layers (a run that stopped there; no
-    rest layers unless that is all of them). ``progress``, if given, is called as
+    ``layers``: wind only the plan's first ``layers`` layers (a run that stopped there).
+    ``progress``, if given, is called as
     ``progress(layers_done, layers_total)`` after each layer.
     """
     winder = Winder(spec, plan, strategy, profile)
     todo = plan.layers if layers is None else plan.layers[:layers]
-    for seg in todo:
+    for k, seg in enumerate(todo, start=1):
         winder.wind_layer(seg)
         if progress is not None:
-            progress(len(winder.layers), len(plan.layers))
-    if len(todo) == len(plan.layers):
-        winder.wind_rest()
+            progress(k, len(plan.layers))
     return winder.result()

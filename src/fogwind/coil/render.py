@@ -88,6 +88,8 @@ def render_cross_section(
             raise InputError(f"--out: {out}: use a .svg or .png file name")
     d0 = spec.fiber_diameter_m
     half_of_layer = {seg.index: seg.half for seg in plan.layers}
+    if placement is not None:  # the placement's layers, rest layers beyond the plan included
+        half_of_layer.update({pl.level: pl.half for pl in placement.layers})
     if colour == "defects":
         if placement is None:
             raise InputError("--color defects needs a placement run")

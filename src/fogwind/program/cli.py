@@ -143,7 +143,7 @@ def program(
 
     plan, coil_spec, title = _load_plan(spec, pattern)
     params = parameters_from_spec(coil_spec, tension_g=tension)
-    limit = _speed_limit(plan, params.tension_g)
+    limit = _speed_limit(plan, params.tension_g, coil_spec)
     v = winding_speed(speed, limit)
     params = parameters_from_spec(coil_spec, speed_dps=v, tension_g=tension,
                                   slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v),
@@ -171,8 +171,9 @@ def program(
         typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
 
 
-def _speed_limit(plan, tension_g: float):
-    """The plan's wind-speed limit on the shipped machine (None without the machine package)."""
+def _speed_limit(plan, tension_g: float, coil_spec=None):
+    """The plan's wind-speed limit on the shipped machine (None without the machine package), at
+    the outermost layer the wind lays (with the coil spec: the placement's rest layers included)."""
     try:
         from fogwind.machine import wind_limits
         from fogwind.machine.params import load_machine_params
@@ -182,9 +183,12 @@ def _speed_limit(plan, tension_g: float):
 
     machine = load_machine_params()
     t = machine.tension
+    from fogwind.program.wound_coil import placed_top
+
     return plan_speed_limit(plan, tension_g, lambda r, g: wind_limits.max_wind_speed_dps(r, g, t),
                             wind_limits.spool_side_floor_g(t),
-                            lambda r: wind_limits.max_shaft_accel_dps2(r, t, machine.shaft.max_accel_dps2))
+                            lambda r: wind_limits.max_shaft_accel_dps2(r, t, machine.shaft.max_accel_dps2),
+                            placed_top(coil_spec, plan) if coil_spec is not None else None)
 
 
 def _load_plan(path: Path, pattern: Optional[str]):

@@ -88,13 +88,16 @@ LimitAt = Callable[[float, float], float]
 
 
 def plan_speed_limit(plan: Any, tension_g: float, limit_at: LimitAt, floor_g: float,
-                     accel_at: Callable[[float], float] | None = None) -> SpeedLimit:
+                     accel_at: Callable[[float], float] | None = None,
+                     top: tuple[int, float] | None = None) -> SpeedLimit:
     """The speed limit of ``plan`` at ``tension_g``: ``limit_at`` at its outermost layer
-    (and ``accel_at``, fiber radius [m] -> largest shaft acceleration [dps^2], there)."""
+    (and ``accel_at``, fiber radius [m] -> largest shaft acceleration [dps^2], there).
+    ``top``: (layer, radius [m]) of the outermost layer the wind lays if it is above the
+    plan's (the rest layers of :func:`fogwind.program.wound_coil.placed_top`)."""
     outer = max(plan.layers, key=lambda layer: layer.radius_m)
-    accel = float(math.floor(accel_at(outer.radius_m))) if accel_at is not None else None
-    return SpeedLimit(float(math.floor(limit_at(outer.radius_m, tension_g))), outer.index, outer.radius_m,
-                      tension_g, floor_g, accel)
+    layer, radius = (outer.index, outer.radius_m) if top is None or top[1] <= outer.radius_m else top
+    accel = float(math.floor(accel_at(radius))) if accel_at is not None else None
+    return SpeedLimit(float(math.floor(limit_at(radius, tension_g))), layer, radius, tension_g, floor_g, accel)
 
 
 def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: str = "--speed") -> float:

@@ -11,6 +11,13 @@ machine snapshot (with the link's own parameters, so a resumed run winds on at t
 program's speed and coil build), and turns the machine's
 :class:`~fogwind.machine.refusals.FaultStop` into :class:`MachineFault`.
 Refusals pass through unchanged (they are :class:`fogwind.errors.FogwindError`).
+
+Given the run's placement (``placed``, :func:`fogwind.program.wound_coil.placed_turns`:
+the coil spec's pitch strategy on its fiber), a ``layer`` command winds the turns the
+placement places in that layer, where it places them, instead of the plan's count (adaptive
+pitch turns around where no turn fits; a half's last layer winds until its fiber is used),
+and the coil's last layer command then winds the rest layers that take the top half's
+remaining fiber.
 """
 
 from __future__ import annotations
@@ -39,10 +46,11 @@ class MachineLink:
         Initialise the machine (its DIO start-up) before the first command.
     """
 
-    def __init__(self, machine: Any, power_on: bool = True):
+    def __init__(self, machine: Any, power_on: bool = True, placed: Any = None):
         from fogwind.machine.refusals import FaultStop
 
         self.machine = machine
+        self.placed = placed  # a PlacedTurns (program.wound_coil), or None: the program's turns
         self._fault_type = FaultStop
         self.speed_dps = 90.0
         self.slow_speed_dps = 30.0
@@ -146,17 +154,38 @@ class MachineLink:
                    x_start: float | None = None) -> None:
         """Wind the layer with ``unit`` paying out; the coil build follows the layer radii.
         With ``x_start`` the layer's turns run from there (its first turn's centre) to
-        ``x_start + direction pitch (turns - 1)``: flange to flange on a compiled program."""
+        ``x_start + direction pitch (turns - 1)``: flange to flange on a compiled program.
+        With the run's placement, the placement's turns of the layer (and, after the coil's
+        last layer, the top half's rest layers)."""
         st = self._status(unit)
         if not st["coupled"] or st["clamp"] is not None:
             raise MachineRefusal(f"layer {index}: unit {unit} must pay out but is not on the positioning "
                                  f"system in the payout position (swap first)")
+        placed = self.placed.layers.get(index) if self.placed is not None else None
+        if placed is None or placed.half != unit:
+            self._wind_at(radius, turns, direction * (pitch or 0.0), x_start)
+            return
+        self._wind_placed(placed, placed.radius_m, pitch)
+        for rest in self.placed.rest_after.get(index, []):
+            self._wind_placed(rest, rest.radius_m, None)
+
+    def _wind_placed(self, placed: Any, radius: float, pitch: float | None) -> None:
+        """Wind a layer as the placement placed it: its turns from its first to its last turn centre."""
+        if placed.turns == 0:
+            return  # the half's fiber ran out before this layer
+        x0, x1 = placed.x_first_m, placed.x_last_m
+        step = (x1 - x0) / (placed.turns - 1) if placed.turns > 1 else (1 if placed.direction == "+x" else -1) * (pitch or 0.0)
+        self._wind_at(radius, placed.turns, step, x0 - 0.5 * self.placed.width_m)
+
+    def _wind_at(self, radius: float, turns: float, step: float, x_start: float | None) -> None:
+        """Wind ``turns`` at ``radius`` [m], ``step`` [m] along x per turn (signed), from the first
+        turn's centre ``x_start`` [m from the mid-plane] (None: where x is); the coil build follows."""
         if self.first_radius_m is None:
             self.first_radius_m = radius
         layer_pitch = (radius - self.last_radius_m) if self.last_radius_m not in (None, radius) else None
         with self._faults():
             self.machine.set_coil_build(max(0.0, units.m_to_mm(radius - self.first_radius_m)))
-        self._wind(turns, direction * units.m_to_mm(pitch or 0.0), None if x_start is None else units.m_to_mm(x_start))
+        self._wind(turns, units.m_to_mm(step), None if x_start is None else units.m_to_mm(x_start))
         built = units.m_to_mm(radius - self.first_radius_m) + (
             units.m_to_mm(layer_pitch) if layer_pitch else DEFAULT_LAYER_PITCH_MM)
         self.last_radius_m = radius

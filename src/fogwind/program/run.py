@@ -31,6 +31,7 @@ class ResumePoint:
     label: str
     snapshot: dict
     t_s: float = 0.0   # machine time of the checkpoint
+    spec: dict | None = None   # the run's coil spec record (run.json), for the placement's turns
 
     def checked(self) -> CheckedProgram:
         """The program as the run stored it (same positions), checked again."""
@@ -92,7 +93,8 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
                 sink(block)
 
         twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed)
-        backend = MachineLink(twin, power_on=resume is None)
+        backend = MachineLink(twin, power_on=resume is None,
+                              placed=_placed(checked, resume.spec if resume is not None else session.spec))
         if resume is not None:
             twin.restore(resume.snapshot)
             backend.restore_parameters(resume.snapshot)
@@ -125,6 +127,15 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     return result, backend
 
 
+def _placed(checked: CheckedProgram, spec: dict | None):
+    """The placement's turns for the program's layers (None: wind the program's own turns)."""
+    from fogwind.program.wound_coil import placed_turns
+
+    layers = [{"index": int(s.params["index"]), "unit": str(s.params["unit"]), "turns": int(s.params["turns"])}
+              for s in checked.steps if s.name == "layer"]
+    return placed_turns(spec, layers) if layers else None
+
+
 def resume_point(run: Path) -> ResumePoint:
     """The last completed checkpoint of a run folder (a faulted or killed run), to go on from."""
     from fogwind.runlog import RunReader, is_run_folder
@@ -141,4 +152,5 @@ def resume_point(run: Path) -> ResumePoint:
         raise InputError(f"--resume {run}: the run reached no checkpoint; start it again")
     last = checkpoints[-1]
     return ResumePoint(str(run), program.get("path", "<program>"), program.get("text", ""), int(last["seq"]),
-                       str(last["label"]), last["snapshot"], float(last["snapshot"].get("time_s", last["t_s"])))
+                       str(last["label"]), last["snapshot"], float(last["snapshot"].get("time_s", last["t_s"])),
+                       reader.meta.get("spec"))

@@ -1,4 +1,4 @@
-"""The coil a run wound: its placement, defects and cross-section, from the run folder alone.
+"""The coil a run wound: its placement, defects, fiber and cross-section, from the run folder alone.
 
 The one place that answers "what is on the mandrel after this run", for ``fogwind
 wind`` (its ``summary.json``, report and ``coil`` JSON key) and ``fogwind report RUN``
@@ -11,20 +11,30 @@ was given its coil spec, the spec itself (``run.json`` ``spec``: ``{"path", "tom
 as :func:`spec_record` writes it, or the spec's TOML tables as a JSON object). From
 these, :func:`wound_coil` winds the placement model (:mod:`fogwind.coil.placement`:
 the spec's pitch strategy, fiber diameter profile and seed) over exactly the completed
-layers of the spec's plan and draws them, defects marked (:mod:`fogwind.coil.render`).
+layers of the spec's plan and draws them, defects marked (:mod:`fogwind.coil.render`),
+and accounts for the fiber (``fiber``: :mod:`fogwind.coil.accounting`: wound per spool,
+leads, what is left on each supply spool).
+
+The placement model also decides the turns the twin winds: with the coil spec, each
+``layer`` command winds the turns the placement places in that layer (adaptive pitch
+turns around where the camera finds no room, so on fat fiber it may place fewer than
+planned; a half's last layer winds on until the half's fiber is used), and the coil's
+last layer command then winds the top half's rest layers (:func:`placed_turns`, used by
+:class:`fogwind.program.machine_link.MachineLink`). The same model from the same spec
+and seed gives the same turns again here.
 
 A layer the run started but did not complete (a fault, a refusal, an abort, or the
 end of a truncated folder) is not drawn: the result names it (``layer_interrupted``)
-and says so in ``note``. The twin does not model where each turn lands; the placement
-model does, from the same plan the program was compiled from. A program whose layers
-(index, unit, turns) differ from the spec's plan, or a spec that does not validate,
-gets no placement: ``note`` (or ``error``) says why. Nothing here raises on a bad
-spec record: the tension record of the run stays readable.
+and says so in ``note``. A program whose layers (index, unit, turns) differ from the
+spec's plan, or a spec that does not validate, gets no placement: ``note`` (or
+``error``) says why, and the twin winds the program's turns. Nothing here raises on a
+bad spec record: the tension record of the run stays readable.
 """
 
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -148,8 +158,67 @@ def program_layers(events: Iterable[dict]) -> dict[int, dict]:
 def _empty(layers_wound: list[int], interrupted: int | None, spec_path: str | None) -> dict[str, Any]:
     return {"spec": spec_path, "coil": None, "pattern": None, "strategy": None, "layers_planned": None,
             "layers_wound": layers_wound, "layer_interrupted": interrupted, "complete": False,
-            "turns": None, "plan_turns": None, "defects_total": None, "defects_by_kind": None, "defects": None,
-            "max_neighbour_overlap_um": None, "cross_section": None, "note": None, "error": None}
+            "turns": None, "plan_turns": None, "rest_layers": None, "fiber": None, "defects_total": None,
+            "defects_by_kind": None, "defects": None, "max_neighbour_overlap_um": None, "cross_section": None,
+            "note": None, "error": None}
+
+
+def _plan_mismatch(plan, layer_params: Iterable[dict]) -> int | None:
+    """The first program layer (``{"index", "unit", "turns"}``) that is not the plan's, or None."""
+    by_index = {seg.index: seg for seg in plan.layers}
+    for p in layer_params:
+        seg = by_index.get(p["index"])
+        if seg is None or seg.half != p["unit"] or seg.turns != p["turns"]:
+            return p["index"]
+    return None
+
+
+@dataclass(frozen=True)
+class PlacedTurns:
+    """The turns the machine winds for a program's layers: the placement model's.
+
+    ``layers``: plan layer index -> :class:`fogwind.coil.placement.PlacedLayer`;
+    ``rest_after``: plan layer index (the last) -> the rest layers its half winds right
+    after it; ``width_m``: the winding width between the flanges (x of the placement is
+    from flange 0).
+    """
+
+    layers: dict
+    rest_after: dict
+    width_m: float
+
+
+def placed_top(coil: Any, plan: Any) -> tuple[int, float]:
+    """(layer number, radius [m]) of the outermost layer the wind of ``plan`` lays on the coil
+    ``coil`` (a CoilSpec): the placement's, so a rest layer above the plan's last counts (the
+    program's speed and acceleration must hold there too)."""
+    from fogwind.coil.placement import wind
+
+    top = max(wind(coil, plan, strategy=coil.placement.strategy).layers, key=lambda pl: pl.radius_m)
+    return top.level, top.radius_m
+
+
+def placed_turns(spec: Any, layer_params: Iterable[dict]) -> PlacedTurns | None:
+    """The placement of a run's coil (run.json ``spec``) for a program with layers ``layer_params``
+    (``{"index", "unit", "turns"}`` each); None without a valid spec or when the program's layers
+    are not the spec's plan (then the machine winds the program's turns)."""
+    if spec is None:
+        return None
+    try:
+        from fogwind.coil.placement import wind
+        from fogwind.coil.plan import build_plan
+
+        coil = spec_from_record(spec)
+        plan = build_plan(coil)
+    except (ImportError, FogwindError):
+        return None
+    if _plan_mismatch(plan, layer_params) is not None:
+        return None
+    result = wind(coil, plan, strategy=coil.placement.strategy)
+    rest_after: dict[int, list] = {}
+    for pl in result.rest_layers:
+        rest_after.setdefault(pl.after_index, []).append(pl)
+    return PlacedTurns({pl.index: pl for pl in result.layers if not pl.rest}, rest_after, coil.width_m)
 
 
 def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
@@ -171,10 +240,14 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     -------
     dict
         ``{"spec", "coil", "pattern", "strategy", "layers_planned", "layers_wound",
-        "layer_interrupted", "complete", "turns", "plan_turns", "defects_total",
-        "defects_by_kind", "defects", "max_neighbour_overlap_um", "cross_section",
-        "note", "error"}``. ``turns`` and ``plan_turns`` count the drawn (completed)
-        layers; ``cross_section`` is the PNG's file name in ``out_dir`` (None if not
+        "layer_interrupted", "complete", "turns", "plan_turns", "rest_layers", "fiber",
+        "defects_total", "defects_by_kind", "defects", "max_neighbour_overlap_um",
+        "cross_section", "note", "error"}``. ``turns`` and ``plan_turns`` count the drawn
+        (completed) layers, ``turns`` with the rest layers (``rest_layers``: ``{"index",
+        "level", "half", "direction", "turns", "planned_turns", "radius_m", "after_index"}``
+        each: what the top half winds after the plan's last layer, ``after_index``); ``fiber`` is the fiber accounting of what was wound
+        (:mod:`fogwind.coil.accounting`: ``wound_m``, ``wound_by_spool_m``, ``leads_m``,
+        ``left_on_spools_m``, ...); ``cross_section`` is the PNG's file name in ``out_dir`` (None if not
         drawn); ``complete`` is True when every planned layer was wound; ``note`` says
         what is missing and why (None when the whole coil was wound); ``error`` is the
         reason a spec record is not a valid coil spec.
@@ -186,7 +259,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     out = _empty(layers_done, interrupted, spec_path)
     if spec is None:
         return {**out, "note": "no coil spec given (fogwind wind --spec SPEC): no placement model"}
-    from fogwind.coil.placement import DEFECT_KINDS, wind
+    from fogwind.coil.placement import wind
     from fogwind.coil.plan import build_plan
 
     try:
@@ -196,24 +269,23 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
         return {**out, "error": str(exc), "note": "the run's coil spec is not valid: no placement model"}
     out.update(coil=coil.name, pattern=coil.winding.pattern, strategy=coil.placement.strategy,
                layers_planned=len(plan.layers))
-    by_index = {seg.index: seg for seg in plan.layers}
-    for index, p in program_layers(events).items():
-        seg = by_index.get(index)
-        if seg is None or seg.half != p["unit"] or seg.turns != p["turns"]:
-            return {**out, "note": f"layer {index} of the program does not match the spec's plan "
-                                   f"(unit, turns): no placement model"}
+    mismatch = _plan_mismatch(plan, program_layers(events).values())
+    if mismatch is not None:
+        return {**out, "note": f"layer {mismatch} of the program does not match the spec's plan "
+                               f"(unit, turns): no placement model"}
     wound = set(layers_done)
-    layers = [seg for seg in plan.layers if seg.index in wound]
+    # the plan's layers in order up to the first one not completed (a resumed run completes them in order)
+    prefix = next((k for k, seg in enumerate(plan.layers) if seg.index not in wound), len(plan.layers))
+    layers = plan.layers[:prefix]
     out["complete"] = len(layers) == len(plan.layers)
     out["note"] = _missing_note(layers_done, interrupted, len(plan.layers), list(truncated_because))
-    if not layers:
-        return {**out, "turns": 0, "plan_turns": 0, "defects_total": 0, "defects": [],
-                "defects_by_kind": {k: 0 for k in DEFECT_KINDS}}
-    wound_plan = replace(plan, layers=layers)
-    result = wind(coil, wound_plan, strategy=coil.placement.strategy)
+    result = wind(coil, plan, strategy=coil.placement.strategy, layers=prefix)
     data = result.to_json(max_defects=MAX_DEFECTS_LISTED)
-    out.update({k: data[k] for k in ("turns", "plan_turns", "defects_total", "defects_by_kind", "defects",
-                                     "max_neighbour_overlap_um")})
+    out.update({k: data[k] for k in ("turns", "plan_turns", "rest_layers", "fiber", "defects_total",
+                                     "defects_by_kind", "defects", "max_neighbour_overlap_um")})
+    if not layers:
+        return out
+    wound_plan = replace(plan, layers=layers)
     if out_dir is not None:
         from fogwind.coil.render import render_cross_section
 
@@ -274,9 +346,14 @@ def describe(coil: dict[str, Any]) -> str:
     if coil.get("defects_total") is None:
         return f"no placement: {coil.get('error') or coil.get('note')}"
     kinds = ", ".join(f"{k} {v}" for k, v in coil["defects_by_kind"].items() if v) or "none"
+    rest = f" + {len(coil['rest_layers'])} rest layers" if coil.get("rest_layers") else ""
     line = (f"{coil['coil']} ({coil['pattern']}, {coil['strategy']} pitch, placement model): {coil['turns']} turns "
-            f"(plan {coil['plan_turns']}) in {len(coil['layers_wound'])} of {coil['layers_planned']} layers, "
+            f"(plan {coil['plan_turns']}) in {len(coil['layers_wound'])} of {coil['layers_planned']} layers{rest}, "
             f"{coil['defects_total']} defects ({kinds})")
+    if coil.get("fiber"):
+        from fogwind.coil.accounting import describe_json
+
+        line += f"; {describe_json(coil['fiber'])}"
     return line + (f"; {coil['note']}" if coil.get("note") else "")
 
 
