@@ -12,12 +12,13 @@ and prints per pattern:
 * ``worst_s_offset_m``: the largest distance of the wound fiber's s range (first and
   last turn's fiber ends) from -Lw/2 .. +Lw/2, Lw the wound fiber (turns + climbs);
 * ``worst_half_mismatch_m``: the largest difference of the two halves' wound fiber;
-* ``worst_left_off_m``: the most fiber beyond the minimum leads that the plan does not
-  wind (left on the spools), and ``refused``: coils the planner refused.
+* ``worst_left_off_m`` (``left m``): the most fiber beyond the minimum leads that the plan
+  does not wind on one spool (left on the spools), and ``refused``: coils the planner refused.
 
 It reads only the plan's layers and turn arrays, so it measures any version of the
-planner. Then (``--placement``) it winds a few coils with adaptive pitch on a +-tolerance
-diameter profile and prints planned vs placed turns and the fiber placed vs the budget.
+planner. Then (``--placement``) it winds the tactical and strategic examples with adaptive
+pitch on a +-0/5/10 % diameter profile and prints planned vs placed turns, the layers the
+camera gave fewer turns than planned, the rest layers, and the fiber placed vs the budget.
 
     .venv/bin/python benchmarks/fiber_accounting.py [--coils 120] [--placement] [--json]
 """
@@ -134,10 +135,11 @@ def placement(tolerances=(0.0, 5.0, 10.0)) -> list[dict]:
             profile = DiameterProfile.from_spec(base, tolerance=tol / 100.0)
             r = wind(base, plan, "adaptive", profile)
             budget = base.fiber.length_m - 2 * base.fiber.lead_length_m
-            short_layers = sum(1 for a, b in zip(r.layer_turns, r.plan_layer_turns) if a < b)
+            fewer = sum(1 for a, b in zip(r.layer_turns, r.plan_layer_turns) if a < b)
             rows.append({
                 "coil": e, "tolerance_pct": tol, "plan_turns": int(sum(r.plan_layer_turns)),
-                "placed_turns": int(r.x_m.size), "layers_short": short_layers,
+                "placed_turns": int(r.x_m.size), "layers_with_fewer_turns": fewer,
+                "rest_layers": len(getattr(r, "rest_layers", [])),
                 "fiber_used_m": r.fiber_used_m, "budget_m": budget,
                 "unwound_m": budget - sum(r.fiber_used_m.values()),
                 "short_defects": r.defects_by_kind()["short"],
@@ -158,11 +160,11 @@ def main() -> None:
         print(json.dumps(result, indent=1))
         return
     print(f"{'pattern':18s} {'coils':>5s} {'refused':>7s} {'worst err %':>11s} {'mean |err| %':>12s} "
-          f"{'s offset m':>10s} {'half diff m':>11s} {'left off m':>10s}")
+          f"{'s offset m':>10s} {'half diff m':>11s} {'left m':>10s}")
     for p, r in result["plans"].items():
         print(f"{p:18s} {r['coils']:5d} {r['refused']:7d} {r['worst_error_pct']:11.3f} {r['mean_abs_error_pct']:12.3f} "
               f"{r['worst_s_offset_m']:10.3f} {r['worst_half_mismatch_m']:11.3f} {r['worst_left_off_m']:10.3f}")
-    print("examples (error %, s range m, wound m, left off m):")
+    print("examples (error %, s range m, wound m, left m):")
     for p, r in result["plans"].items():
         for e, x in r["examples"].items():
             print(f"  {p:18s} {e:26s} {x['error_pct']:8.3f}  [{x['s_range_m'][0]:+9.3f}, {x['s_range_m'][1]:+9.3f}]"
@@ -171,8 +173,9 @@ def main() -> None:
         if r["refused_by_key"]:
             print(f"  refused ({p}): {r['refused_by_key']}")
     for row in result.get("placement", []):
-        print(f"placement {row['coil']:22s} +-{row['tolerance_pct']:4.1f} %: {row['placed_turns']} of "
-              f"{row['plan_turns']} planned turns ({row['layers_short']} layers short), fiber used "
+        print(f"placement {row['coil']:22s} +-{row['tolerance_pct']:4.1f} %: {row['placed_turns']} turns for "
+              f"{row['plan_turns']} planned ({row['layers_with_fewer_turns']} layers with fewer than planned, "
+              f"{row['rest_layers']} rest layers), fiber used "
               f"{ {k: round(v, 2) for k, v in row['fiber_used_m'].items()} } m of a {row['budget_m']:g} m budget: "
               f"{row['unwound_m']:.2f} m unwound, {row['short_defects']} short")
 

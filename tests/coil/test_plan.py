@@ -145,10 +145,12 @@ def test_refusals_name_the_key_and_the_fix():
     # the small coil's 25 m fill 13 layers (12 whole, A's last turn on the 13th); winding.layers must agree
     assert [seg.turns for seg in build_plan(small_spec()).layers][-2:] == [19, 1]
     with pytest.raises(InputError, match=r"fiber\.length_m: 25 m fills 13 layers of the quadrupole pattern, more than "
-                                         r"winding\.layers = 6; shorten fiber\.length_m to [0-9.]+ m or use winding\.layers = 13"):
+                                         r"winding\.layers = 6; fiber\.length_m = [0-9.]+ m fills 6 layers whole: "
+                                         r"shorten fiber\.length_m, or use winding\.layers = 13"):
         build_plan(small_spec(winding__layers=6))
-    with pytest.raises(InputError, match=r"winding\.layers: 15 layers of the quadrupole pattern need [0-9.]+ to [0-9.]+ m "
-                                         r"of fiber, but fiber\.length_m = 25 fills 13"):
+    # 15 layers end ..ABB: B has one layer more than A, so no fiber fills them whole with equal halves
+    with pytest.raises(InputError, match=r"winding\.layers: 15 layers of the quadrupole pattern: fiber\.length_m = "
+                                         r"[0-9.]+ to [0-9.]+ m gives 15 layers, but fiber\.length_m = 25 fills 13"):
         build_plan(small_spec(winding__layers=15))
     with pytest.raises(InputError, match=r"fiber\.length_m: fiber too long for the flanges.*shorten fiber\.length_m to"):
         build_plan(small_spec(fiber__length_m=2000.0))
@@ -156,16 +158,23 @@ def test_refusals_name_the_key_and_the_fix():
         build_plan(small_spec(fiber__length_m=1.05))
     with pytest.raises(InputError, match=r"winding\.layers: 40 layers need"):
         build_plan(small_spec(winding__layers=40))
+    # a dipole's B half is a turn per period short: no fiber fills 6 layers whole, a range gives 6
+    with pytest.raises(InputError, match=r"fiber\.length_m = [0-9.]+ to [0-9.]+ m gives 6 layers"):
+        build_plan(small_spec(winding__layers=6, winding__pattern="dipole"))
 
 
-def test_the_lengths_a_refusal_suggests_are_accepted():
-    msg = str(pytest.raises(InputError, build_plan, small_spec(winding__layers=6)).value)
-    shorter = float(re.search(r"shorten fiber\.length_m to ([0-9.]+) m", msg).group(1))
-    assert len(build_plan(small_spec(fiber__length_m=shorter, winding__layers=6)).layers) == 6
-    msg = str(pytest.raises(InputError, build_plan, small_spec(winding__layers=15)).value)
-    low, high = (float(v) for v in re.search(r"need ([0-9.]+) to ([0-9.]+) m", msg).groups())
-    for length in (low, (low + high) / 2, high):
-        assert len(build_plan(small_spec(fiber__length_m=length, winding__layers=15)).layers) == 15
+@pytest.mark.parametrize("pattern, layers", [("quadrupole", 6), ("quadrupole", 15), ("dipole", 6), ("octupole", 9)])
+def test_the_lengths_a_refusal_suggests_are_accepted(pattern, layers):
+    msg = str(pytest.raises(InputError, build_plan, small_spec(winding__layers=layers, winding__pattern=pattern)).value)
+    whole = re.search(r"fiber\.length_m = ([0-9.]+) m fills \d+ layers whole", msg)
+    lengths = [float(whole.group(1))] if whole else [
+        float(v) for v in re.search(r"fiber\.length_m = ([0-9.]+) to ([0-9.]+) m gives", msg).groups()]
+    for length in lengths:
+        plan = build_plan(small_spec(fiber__length_m=length, winding__layers=layers, winding__pattern=pattern))
+        assert len(plan.layers) == layers
+        if whole:  # every layer whole, less than a turn left per spool
+            assert all(seg.turns >= 19 for seg in plan.layers)
+            assert max(plan.fiber_account().left_on_spools_m.values()) < plan.turns.length_m.max()
 
 
 def test_a_fiber_shorter_than_one_period_winds_a_partial_period():

@@ -76,7 +76,7 @@ def design(
 def plan(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
-    json_output: bool = typer.Option(False, "--json", help='Print {"fiber_length_m", "layers": [...]}.'),
+    json_output: bool = typer.Option(False, "--json", help='Print {"fiber_length_m", "layers": [...], "fiber": {...}}.'),
     turns: bool = typer.Option(False, "--turns", help='With --json, also "turns": [{"layer", "x_m", "r_m", "s_m"}].'),
 ):
     """The wind plan: layer segments (half, configuration, direction), swaps, crossovers."""
@@ -92,7 +92,9 @@ def plan(
     lines.append(f"  swaps: {len(p.swaps)}; crossovers: " + ", ".join(
         f"layer {c.layer} ({c.half} at {c.flange} over {len(c.over_layers)})" for c in p.crossovers[:6])
         + (" ..." if len(p.crossovers) > 6 else ""))
-    lines.append("  leads: " + ", ".join(f"{k} {v:.3f} m" for k, v in p.leads_m().items()))
+    account = p.fiber_account()
+    lines.append(f"  fiber: {account.describe()} ({account.turns_vs_budget_pct:+.3f} % turns vs length - 2 leads)")
+    lines.append("  free fiber at the ends: " + ", ".join(f"{k} {v:.3f} m" for k, v in p.leads_m().items()))
     _emit(p.to_json(turns=turns), json_output, "\n".join(lines))
 
 

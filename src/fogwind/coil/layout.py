@@ -214,9 +214,8 @@ def _lay(sites: _Sites, state: _State, layer_string, first_index: int, max_layer
     out: list[LaidLayer] = []
     for k, half in enumerate(layer_string):
         index = first_index + k
-        if index > max_layers:  # the flanges are full: does any half still hold a turn's fiber?
-            top_turn = float(sites.geom.turn_length(float(sites.geom.layer_radius(max(max_layers, 1)))))
-            return out, max(state.remaining.values()) >= top_turn
+        if index > max_layers:  # the flanges are full: would the fiber wind another layer?
+            return out, _lay_one(sites, state.copy(), index, half) is not None
         layer = _lay_one(sites, state, index, half, band if k == 0 else None)
         if layer is None:
             return out, False

@@ -285,7 +285,7 @@ class WindPlan:
 
 
 # --- building a plan -------------------------------------------------------------------------
-BIG_BUDGET_M = 1e12  # "unlimited fiber": lays every layer whole, to find what a layer count holds
+LENGTH_STEP_M = 0.01  # fiber lengths a refusal suggests are found to this step
 
 
 def _budgets(spec, single_ended: bool, length_m: float | None = None) -> dict[str, float]:
@@ -297,15 +297,79 @@ def _budgets(spec, single_ended: bool, length_m: float | None = None) -> dict[st
     return {"A": length / 2.0 - lead, "B": length / 2.0 - lead}
 
 
-def _length_filling(spec, geom: CoilGeometry, period: str, layers: int) -> float:
-    """The longest fiber (m) whose plan stays within ``layers`` layers: each half as much as
-    ``layers`` whole layers of the pattern hold (the lesser half sets it), plus the leads."""
-    single = "B" not in period
-    full = lay_out_layers(geom, period, {h: BIG_BUDGET_M for h in sorted(set(period))}, layers)
+def _layer_count(spec, geom: CoilGeometry, period: str, length_m: float, cap: int) -> int:
+    """Layers the layout of ``length_m`` of fiber takes (cap + 1: more than ``cap``)."""
+    budgets = _budgets(spec, "B" not in period, length_m)
+    if min(budgets.values()) <= 0:
+        return 0
+    layout = lay_out_layers(geom, period, budgets, cap)
+    return cap + 1 if layout.hit_flange_height else len(layout.layers)
+
+
+def length_range(spec, geom: CoilGeometry, period: str, layers: int) -> tuple[float, float] | None:
+    """The fiber lengths (m, to LENGTH_STEP_M) whose plan takes exactly ``layers`` layers: from the
+    shortest (the last layer one turn) to the longest (the layers as full as they get); None if none.
+    Found by bisection: more fiber never takes fewer layers."""
+    cap = layers + 1
+    step = LENGTH_STEP_M
+
+    def count(length: float) -> int:
+        return _layer_count(spec, geom, period, length, cap)
+
+    hi = 2.0 * spec.fiber.lead_length_m + step
+    while count(hi) <= layers:  # bracket: a length that takes more layers
+        hi *= 2.0
+    lo_edge = _first_length(count, lambda n: n >= layers, 2.0 * spec.fiber.lead_length_m, hi, step)
+    hi_edge = _first_length(count, lambda n: n > layers, 2.0 * spec.fiber.lead_length_m, hi, step) - step
+    if hi_edge < lo_edge or count(lo_edge) != layers:
+        return None
+    return round(lo_edge, 2), round(hi_edge, 2)
+
+
+def longest_fitting(spec, geom: CoilGeometry, period: str, layers: int) -> float:
+    """The longest fiber (m, to LENGTH_STEP_M) whose plan takes at most ``layers`` layers."""
+    def count(length: float) -> int:
+        return _layer_count(spec, geom, period, length, layers)
+
+    lo, hi = 2.0 * spec.fiber.lead_length_m, 2.0 * spec.fiber.lead_length_m + LENGTH_STEP_M
+    while count(hi) <= layers:
+        hi *= 2.0
+    return round(_first_length(count, lambda n: n > layers, lo, hi, LENGTH_STEP_M) - LENGTH_STEP_M, 2)
+
+
+def _first_length(count, reached, lo: float, hi: float, step: float) -> float:
+    """The shortest length on the ``step`` grid in (lo, hi] whose layer count ``reached``."""
+    lo_k, hi_k = int(math.floor(lo / step)), int(math.ceil(hi / step))
+    while hi_k - lo_k > 1:
+        mid = (lo_k + hi_k) // 2
+        if reached(count(mid * step)):
+            hi_k = mid
+        else:
+            lo_k = mid
+    return hi_k * step
+
+
+def whole_length(spec, geom: CoilGeometry, period: str, layers: int) -> float | None:
+    """The fiber length (m, rounded up to LENGTH_STEP_M) that fills ``layers`` layers of the pattern
+    whole, both halves to their last turn; None if that fiber would take another layer (the
+    dipole's B half is a turn per period shorter: its surplus needs more)."""
+    halves = sorted(set(period))
+    full = lay_out_layers(geom, period, {h: 1e12 for h in halves}, layers)
     lead = spec.fiber.lead_length_m
-    if single:
-        return full.wound_m["A"] + 2 * lead
-    return 2.0 * (min(full.wound_m.values()) + lead)
+    need = full.wound_m["A"] + 2 * lead if len(halves) == 1 else 2.0 * (max(full.wound_m.values()) + lead)
+    length = math.ceil(need / LENGTH_STEP_M - 1e-6) * LENGTH_STEP_M
+    return round(length, 2) if _layer_count(spec, geom, period, length, layers + 1) == layers else None
+
+
+def _lengths_text(spec, geom: CoilGeometry, period: str, layers: int) -> str:
+    """Which fiber.length_m gives ``layers`` layers: the one that fills them whole, else a range."""
+    whole = whole_length(spec, geom, period, layers)
+    if whole is not None:
+        return f"fiber.length_m = {whole:.2f} m fills {layers} layers whole"
+    r = length_range(spec, geom, period, layers)
+    if r is None:
+        return f"no fiber length gives exactly {layers} layers"
+    return f"fiber.length_m = {r[0]:.2f} to {r[1]:.2f} m gives {layers} layers"
 
 
 def _pattern_name(pattern) -> str:
@@ -322,13 +386,13 @@ def plan_layout(spec) -> Layout:
     layout = lay_out_layers(geom, period, _budgets(spec, single), cap)
     if layout.hit_flange_height:
         unbounded = lay_out_layers(geom, period, _budgets(spec, single), 100_000)
+        fits = whole_length(spec, geom, period, cap) or longest_fitting(spec, geom, period, cap)
         raise spec.error(
             "fiber.length_m",
             f"fiber too long for the flanges: {spec.fiber.length_m:g} m needs {len(unbounded.layers)} layers of the "
             f"{name} pattern but mandrel.flange_height_mm = {spec.mandrel.flange_height_mm:g} holds {cap} layers; "
-            f"shorten fiber.length_m to {math.floor(_length_filling(spec, geom, period, cap) * 10) / 10:.1f} m "
-            f"({cap} layers) or raise mandrel.flange_height_mm to at least "
-            f"{geom.winding_height(len(unbounded.layers)) * 1e3:.3f} mm",
+            f"shorten fiber.length_m to {fits:.2f} m ({cap} layers) or raise "
+            f"mandrel.flange_height_mm to at least {geom.winding_height(len(unbounded.layers)) * 1e3:.3f} mm",
         )
     if {layer.half for layer in layout.layers} != set(period):  # a half without a turn
         one_turn = float(geom.turn_length(float(geom.layer_radius(1))))
@@ -349,19 +413,17 @@ def plan_layout(spec) -> Layout:
                 f"mandrel.flange_height_mm = {spec.mandrel.flange_height_mm:g} holds {cap} layers; use at most "
                 f"{cap} layers or raise the flange height",
             )
+        wanted = _lengths_text(spec, geom, period, explicit)
         if explicit < n:
             raise spec.error(
                 "fiber.length_m",
                 f"{spec.fiber.length_m:g} m fills {n} layers of the {name} pattern, more than winding.layers = "
-                f"{explicit}; shorten fiber.length_m to {math.floor(_length_filling(spec, geom, period, explicit) * 10) / 10:.1f} m "
-                f"or use winding.layers = {n}",
+                f"{explicit}; {wanted}: shorten fiber.length_m, or use winding.layers = {n}",
             )
-        fewer = math.ceil(_length_filling(spec, geom, period, explicit - 1) * 10) / 10
-        most = math.floor(_length_filling(spec, geom, period, explicit) * 10) / 10
         raise spec.error(
             "winding.layers",
-            f"{explicit} layers of the {name} pattern need {fewer:.1f} to {most:.1f} m of fiber, but fiber.length_m = "
-            f"{spec.fiber.length_m:g} fills {n} (the last one partly); use winding.layers = {n} or lengthen fiber.length_m",
+            f"{explicit} layers of the {name} pattern: {wanted}, but fiber.length_m = {spec.fiber.length_m:g} "
+            f"fills {n} (the last one partly); use winding.layers = {n} or lengthen fiber.length_m",
         )
     return layout
 
