@@ -174,7 +174,9 @@ def place(
     lines = [f"+-{payload['variation_pct']:g} % diameter variation, correlation length {s.placement.correlation_length_m:g} m, seed {s.placement.seed}"]
     for n, r in results.items():
         kinds = ", ".join(f"{k} {v}" for k, v in r.defects_by_kind().items())
-        lines.append(f"  {n:8s}: {r.defect_count} defects ({kinds}); {r.x_m.size} turns (plan {sum(r.plan_layer_turns)})")
+        rest = f" + {len(r.rest_layers)} rest layers" if r.rest_layers else ""
+        lines.append(f"  {n:8s}: {r.defect_count} defects ({kinds}); {r.x_m.size} turns (plan {sum(r.plan_layer_turns)}){rest}")
+        lines.append(f"            {r.account.describe()}")
         for d in r.defects[:5]:
             lines.append(f"      layer {d.layer} turn {d.turn}: {d.kind} at x = {d.x_m * 1e3:.3f} mm, s = {d.s_m:+.2f} m")
     _emit(payload, json_output, "\n".join(lines))

@@ -592,6 +592,10 @@ class Winder:
         planned_x = self.plan.turns.x_m[self.slices[seg.index]] if seg.index in self.slices else None
         self._climb_to(h, radius, seg.direction)
         whole = seg.turns == int(self.geom.layer_turns(seg.index))
+        if not whole and self.strat.name != "fixed" and h in self.last_x:
+            # a partial layer starts where its half's fiber is, which adaptive pitch may have moved
+            start = self._start_site(level, seg.direction, self.last_x[h])
+            planned_x = planned_x if start is None else np.array([start])
         final = seg.index == self.final[h]
         start = len(self.cols)
         if h in self.exhausted:
@@ -633,6 +637,12 @@ class Winder:
         """Fiber ``half`` may still wind (its budget less what it wound), m."""
         return self.budget[half] - self.run[half]
 
+    def _start_site(self, level: int, direction: str, x: float) -> float | None:
+        """The first site (in winding order) of layer ``level`` within REST_REACH of ``x``, m."""
+        sites = self.geom.turn_positions(level, direction)
+        near = np.flatnonzero(np.abs(sites - x) <= REST_REACH * self.geom.fiber_diameter_m)
+        return float(sites[near[0]]) if near.size else None
+
     def _wind_rest(self, half: str, after: int) -> list[PlacedLayer]:
         """Rest layers of ``half`` (whose layer is the top of the coil) while it holds a turn of fiber."""
         geom = self.geom
@@ -643,11 +653,9 @@ class Winder:
             if self.left_m(half) - (radius - self.last_r[half]) < float(geom.turn_length(radius)):
                 break
             direction = "-x" if self.last_direction[half] == "+x" else "+x"
-            sites = geom.turn_positions(level, direction)
-            reach = np.abs(sites - self.last_x[half]) <= REST_REACH * geom.fiber_diameter_m
-            if not reach.any():
+            start_x = self._start_site(level, direction, self.last_x[half])
+            if start_x is None:
                 break
-            start_x = float(sites[int(np.flatnonzero(reach)[0])])
             run, last = dict(self.run), (self.last_r[half], self.last_direction[half])
             self._climb_to(half, radius, direction)
             start = len(self.cols)
