@@ -8,13 +8,17 @@ surface below it:
   ``climb_tolerance`` d0 it **climbs** onto that turn; sent farther than contact by more
   than ``gap_tolerance`` d0 it lands there and leaves a **gap**.
 - on an orthocyclic layer it rolls into the nearest *site* of the layer below: a groove
-  between two turns, or a pocket between a flange and the end turn. Its exact (x, r)
+  between two turns, or a pocket between a flange and the end turn (only where the layer
+  below reaches that flange: a partial layer ending short of it leaves none). Its exact (x, r)
   follow from touching both supports (2-D circles). A site already taken means the
   turn **climbs**; sites passed over stay empty (**gap**: the next layer falls into
   it); a groove or pocket wider than the fiber can bridge makes the turn **fall**.
-- a turn driven into a flange beyond ``climb_tolerance`` d0 is **wedged**.
-- a half whose fiber runs out (its share less the minimum lead) before a layer is
-  full leaves the rest of the layer **short** (batch winding only).
+- a turn driven into a flange beyond ``climb_tolerance`` d0 is **wedged**; on a flat
+  layer, a turn sent beyond the edge of a partial layer below it **falls**.
+- a half whose fiber runs out (its share less the minimum lead) before its last layer
+  leaves the rest of its layers **short**; running out in its last layer is how a plan
+  ends (:class:`Winder`: a half's last layer and the top half's rest layers wind until
+  the fiber is used).
 
 A turn seats in its groove at the height where it touches both supports (r, exact
 2-D contact); its x is kept at the groove centre, so the lattice stays regular (the
@@ -25,7 +29,7 @@ layer. Climbed and wedged turns ride on top and do not support the next layer.
 
 Strategies give ``x_guide`` for the next turn, or None to turn around at the flange:
 
-- :class:`FixedPitch`: nominal pitch d0 from the nominal start, the plan's turn count.
+- :class:`FixedPitch`: the plan's turn positions (nominal pitch d0) and turn count.
 - :class:`AdaptivePitch`: measures with a camera (Gaussian noise). On flat layers it
   measures the last turn's edge and the incoming fiber and places the next turn
   against it (never closer to flange 0 than the nominal pitch, so thin fiber keeps the
@@ -40,10 +44,10 @@ Strategies give ``x_guide`` for the next turn, or None to turn around at the fla
 ``CoilBuild.max_overlap_m`` reports the largest overlap of two same-layer neighbours
 that the coating took (at most ``climb_tolerance`` d0 by construction).
 
-Step-wise use (the machine twin)::
+Step-wise use::
 
     build = CoilBuild(geom)
-    build.start_layer(index, direction)
+    build.start_layer(index, direction, planned_x)        # planned_x: the plan's turns (optional)
     x = strategy.guide(build, turn_in_layer, diameter_m)   # None: turn around
     landing = build.place(x, diameter_m)
     gaps_x = build.finish_layer()

@@ -286,6 +286,7 @@ class WindPlan:
 
 # --- building a plan -------------------------------------------------------------------------
 LENGTH_STEP_M = 0.01  # fiber lengths a refusal suggests are found to this step
+UNLIMITED_M = 1e12  # a budget no coil uses up
 
 
 def _budgets(spec, single_ended: bool, length_m: float | None = None) -> dict[str, float]:
@@ -307,20 +308,14 @@ def _layer_count(spec, geom: CoilGeometry, period: str, length_m: float, cap: in
 
 
 def length_range(spec, geom: CoilGeometry, period: str, layers: int) -> tuple[float, float] | None:
-    """The fiber lengths (m, to LENGTH_STEP_M) whose plan takes exactly ``layers`` layers: from the
-    shortest (the last layer one turn) to the longest (the layers as full as they get); None if none.
-    Found by bisection: more fiber never takes fewer layers."""
-    cap = layers + 1
-    step = LENGTH_STEP_M
-
-    def count(length: float) -> int:
-        return _layer_count(spec, geom, period, length, cap)
-
-    hi = 2.0 * spec.fiber.lead_length_m + step
-    while count(hi) <= layers:  # bracket: a length that takes more layers
-        hi *= 2.0
-    lo_edge = _first_length(count, lambda n: n >= layers, 2.0 * spec.fiber.lead_length_m, hi, step)
-    hi_edge = _first_length(count, lambda n: n > layers, 2.0 * spec.fiber.lead_length_m, hi, step) - step
+    """Fiber lengths (m, to LENGTH_STEP_M) whose plan takes exactly ``layers`` layers: from the
+    shortest (the last layer one turn) to the longest of the first such stretch; None if none.
+    By bisection: more fiber takes more layers, except where rest layers add one that whole
+    layers take back a little further on (the stretch found is then the shorter one)."""
+    count, hi = _counter(spec, geom, period, layers + 1, layers)
+    lo = 2.0 * spec.fiber.lead_length_m
+    lo_edge = _first_length(count, lambda n: n >= layers, lo, hi)
+    hi_edge = _first_length(count, lambda n: n > layers, lo, hi) - LENGTH_STEP_M
     if hi_edge < lo_edge or count(lo_edge) != layers:
         return None
     return round(lo_edge, 2), round(hi_edge, 2)
@@ -328,17 +323,24 @@ def length_range(spec, geom: CoilGeometry, period: str, layers: int) -> tuple[fl
 
 def longest_fitting(spec, geom: CoilGeometry, period: str, layers: int) -> float:
     """The longest fiber (m, to LENGTH_STEP_M) whose plan takes at most ``layers`` layers."""
-    def count(length: float) -> int:
-        return _layer_count(spec, geom, period, length, layers)
+    count, hi = _counter(spec, geom, period, layers, layers)
+    return round(_first_length(count, lambda n: n > layers, 2.0 * spec.fiber.lead_length_m, hi) - LENGTH_STEP_M, 2)
 
-    lo, hi = 2.0 * spec.fiber.lead_length_m, 2.0 * spec.fiber.lead_length_m + LENGTH_STEP_M
+
+def _counter(spec, geom: CoilGeometry, period: str, cap: int, layers: int):
+    """(length -> layer count with the flanges at ``cap`` layers, a length taking more than ``layers``)."""
+    def count(length: float) -> int:
+        return _layer_count(spec, geom, period, length, cap)
+
+    hi = 2.0 * spec.fiber.lead_length_m + LENGTH_STEP_M
     while count(hi) <= layers:
         hi *= 2.0
-    return round(_first_length(count, lambda n: n > layers, lo, hi, LENGTH_STEP_M) - LENGTH_STEP_M, 2)
+    return count, hi
 
 
-def _first_length(count, reached, lo: float, hi: float, step: float) -> float:
-    """The shortest length on the ``step`` grid in (lo, hi] whose layer count ``reached``."""
+def _first_length(count, reached, lo: float, hi: float) -> float:
+    """The shortest length on the LENGTH_STEP_M grid in (lo, hi] whose layer count is ``reached``."""
+    step = LENGTH_STEP_M
     lo_k, hi_k = int(math.floor(lo / step)), int(math.ceil(hi / step))
     while hi_k - lo_k > 1:
         mid = (lo_k + hi_k) // 2
@@ -354,7 +356,7 @@ def whole_length(spec, geom: CoilGeometry, period: str, layers: int) -> float | 
     whole, both halves to their last turn; None if that fiber would take another layer (the
     dipole's B half is a turn per period shorter: its surplus needs more)."""
     halves = sorted(set(period))
-    full = lay_out_layers(geom, period, {h: 1e12 for h in halves}, layers)
+    full = lay_out_layers(geom, period, {h: UNLIMITED_M for h in halves}, layers)  # every layer whole
     lead = spec.fiber.lead_length_m
     need = full.wound_m["A"] + 2 * lead if len(halves) == 1 else 2.0 * (max(full.wound_m.values()) + lead)
     length = math.ceil(need / LENGTH_STEP_M - 1e-6) * LENGTH_STEP_M
