@@ -76,7 +76,7 @@ def design(
 def plan(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
-    json_output: bool = typer.Option(False, "--json", help='Print {"fiber_length_m", "layers": [...]}.'),
+    json_output: bool = typer.Option(False, "--json", help='Print {"fiber_length_m", "layers": [...], "fiber": {...}}.'),
     turns: bool = typer.Option(False, "--turns", help='With --json, also "turns": [{"layer", "x_m", "r_m", "s_m"}].'),
 ):
     """The wind plan: layer segments (half, configuration, direction), swaps, crossovers."""
@@ -92,7 +92,9 @@ def plan(
     lines.append(f"  swaps: {len(p.swaps)}; crossovers: " + ", ".join(
         f"layer {c.layer} ({c.half} at {c.flange} over {len(c.over_layers)})" for c in p.crossovers[:6])
         + (" ..." if len(p.crossovers) > 6 else ""))
-    lines.append("  leads: " + ", ".join(f"{k} {v:.3f} m" for k, v in p.leads_m().items()))
+    account = p.fiber_account()
+    lines.append(f"  fiber: {account.describe()} ({account.turns_vs_budget_pct:+.3f} % turns vs length - 2 leads)")
+    lines.append("  free fiber at the ends: " + ", ".join(f"{k} {v:.3f} m" for k, v in p.leads_m().items()))
     _emit(p.to_json(turns=turns), json_output, "\n".join(lines))
 
 
@@ -173,7 +175,9 @@ def place(
     lines = [f"+-{payload['variation_pct']:g} % diameter variation, correlation length {s.placement.correlation_length_m:g} m, seed {s.placement.seed}"]
     for n, r in results.items():
         kinds = ", ".join(f"{k} {v}" for k, v in r.defects_by_kind().items())
-        lines.append(f"  {n:8s}: {r.defect_count} defects ({kinds}); {r.x_m.size} turns (plan {sum(r.plan_layer_turns)})")
+        rest = f" + {len(r.rest_layers)} rest layers" if r.rest_layers else ""
+        lines.append(f"  {n:8s}: {r.defect_count} defects ({kinds}); {r.x_m.size} turns (plan {sum(r.plan_layer_turns)}){rest}")
+        lines.append(f"            {r.account.describe()}")
         for d in r.defects[:5]:
             lines.append(f"      layer {d.layer} turn {d.turn}: {d.kind} at x = {d.x_m * 1e3:.3f} mm, s = {d.s_m:+.2f} m")
     _emit(payload, json_output, "\n".join(lines))

@@ -163,7 +163,7 @@ def program(
         file_target(out, "--out")
     plan, coil_spec, title = _load_plan(spec, pattern)
     params = parameters_from_spec(coil_spec, tension_g=tension)
-    limit = _speed_limit(plan, params.tension_g)
+    limit = _speed_limit(plan, params.tension_g, coil_spec)
     v = winding_speed(speed, limit)
     params = parameters_from_spec(coil_spec, speed_dps=v, tension_g=tension,
                                   slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v),
@@ -206,9 +206,10 @@ def _option_in_range(option: str, value: Optional[float], command: str) -> None:
                          f"(the range of the {command} command)")
 
 
-def _speed_limit(plan, tension_g: float):
+def _speed_limit(plan, tension_g: float, coil_spec=None):
     """The plan's wind-speed limit on the shipped machine and unit model (None without the
-    machine package); the same limits the checker and the dry run apply
+    machine package), at the outermost layer the wind lays (with the coil spec: the
+    placement's rest layers included); the same limits the checker and the dry run apply
     (:mod:`fogwind.machine.envelope`): the shaft's speed and the pulley drag's, the
     acceleration the loops hold at the thesis's speed (or the limit, if lower)."""
     try:
@@ -216,13 +217,15 @@ def _speed_limit(plan, tension_g: float):
     except ImportError:
         return None
     from fogwind.program.compile import THESIS_SPEED_DPS, plan_speed_limit
+    from fogwind.program.wound_coil import placed_top
 
     machine = machine_envelope()
 
     def accel_at(r: float) -> float:
         return machine.max_accel_dps2(r, min(THESIS_SPEED_DPS, machine.max_speed_dps(r, tension_g)), tension_g)
 
-    return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(), accel_at)
+    return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(), accel_at,
+                            placed_top(coil_spec, plan) if coil_spec is not None else None)
 
 
 def _load_plan(path: Path, pattern: Optional[str]):
