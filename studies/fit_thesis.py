@@ -56,8 +56,11 @@ CH4 = ("constant", "constant_noise", "slowzone_friction", "slowzone_friction_noi
 CH4_TARGETS = {"constant": 0.14, "constant_noise": 0.19, "slowzone_friction": 0.46,
                "slowzone_friction_noise": 0.32, "slowzone_feedforward": 0.24}
 S43 = ("pid_constant", "pid_slowzone", "ff_constant", "ff_slowzone")
-FIT_TARGETS = [f"chapter4 {k}" for k in CH4_TARGETS] + ["section4.3 pid_constant raw", "section4.3 ff_constant avg",
-                                                        "chapter4 orderings (4)"]
+#: section-4.3 figures fitted through the searched parameters: (case, measure index) -> thesis value
+S43_TARGETS = {("pid_constant", 1): 0.37, ("pid_slowzone", 1): 0.49}
+FIT_TARGETS = ([f"chapter4 {k}" for k in CH4_TARGETS]
+               + ["section4.3 pid_constant raw", "section4.3 ff_constant avg", "section4.3 pid_constant avg",
+                  "section4.3 pid_slowzone avg", "chapter4 orderings (4)"])
 BLOCK = 25  # 50 ms at 500 Hz
 
 
@@ -139,12 +142,13 @@ def figures(values: dict[str, float], seeds=FIT_SEEDS, full: bool = False) -> di
         if not ok:
             out["unreachable"].append(key)
     out["solved"] = {k: values[k] for k in SOLVED_KEYS}
-    if full:
-        for name in S43:
-            r = _run(name, values, seeds, sanity)
-            if r is None:
-                return {}
-            out[name] = (r[1], r[2])
+    for name in S43:
+        if name in out or not (full or any(c == name for c, _ in S43_TARGETS)):
+            continue
+        r = _run(name, values, seeds, sanity)
+        if r is None:
+            return {}
+        out[name] = (r[1], r[2])
     out.update({"tail": sanity.get("tail", 0.0), "dancer_mm": sanity.get("dancer_mm", 0.0),
                 "t_min": sanity.get("t_min", math.inf)})
     return out
@@ -155,6 +159,7 @@ def objective(f: dict) -> float:
         return 100.0
     err = sum(math.log(f[k] / v) ** 2 for k, v in CH4_TARGETS.items())
     err += sum(math.log(f[case][i] / target) ** 2 for case, i, target, _ in SOLVED_KEYS.values())
+    err += sum(math.log(f[case][i] / target) ** 2 for (case, i), target in S43_TARGETS.items())
     pen = 10.0 * max(0.0, f["constant"] - 0.95 * f["constant_noise"])
     pen += 10.0 * max(0.0, f["slowzone_friction_noise"] - 0.9 * f["slowzone_friction"])
     pen += 10.0 * max(0.0, f["slowzone_feedforward"] - 0.9 * f["slowzone_friction_noise"])

@@ -156,9 +156,9 @@ def program_cases() -> list[Case]:
         cases.append(Case(f"program_{name}", "program", ["check", "p.wind", "--no-dry-run"], 2,
                           ["p.wind:6:1:", *words], {"p.wind": PROGRAM_HEAD + "home\ncall start active=A\n" + line + "\n"},
                           subprocess=name == "layer_above_flange"))
-    too_fast = PROGRAM_HEAD.replace("speed 30 dps", "speed 90 dps") + "home\ncall start active=A\n" + GOOD_LAYER + "\n"
-    cases.append(Case("program_too_fast_for_radius", "program", ["check", "p.wind", "--no-dry-run"], 2,
-                      ["p.wind:6:1:", "speed at p.wind:2:1", "at most 38"], {"p.wind": too_fast}))
+    too_fast = PROGRAM_HEAD.replace("speed 30 dps", "speed 350 dps") + "home\ncall start active=A\n" + GOOD_LAYER + "\n"
+    cases.append(Case("program_too_fast_for_the_shaft", "program", ["check", "p.wind", "--no-dry-run"], 2,
+                      ["p.wind:2:1:", "350 dps", "main shaft's 300 dps"], {"p.wind": too_fast}))
     too_quick = PROGRAM_HEAD + "accel 480 deg/s2\nhome\ncall start active=A\n" + GOOD_LAYER + "\n"
     cases.append(Case("program_accel_for_radius", "program", ["check", "p.wind", "--no-dry-run"], 2,
                       ["p.wind:7:1:", "accel at p.wind:4:1", "deg/s2"], {"p.wind": too_quick}))

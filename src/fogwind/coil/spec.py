@@ -21,7 +21,7 @@ from fogwind.errors import InputError
 class FiberSpec(StrictModel):
     """The optical fiber (coated)."""
 
-    diameter_um: float = Field(gt=0, le=2000, description="nominal coated diameter, um")
+    diameter_um: float = Field(ge=20, le=2000, description="nominal coated diameter, um (20-2000: the smallest bare fibers to thick coatings)")
     diameter_tolerance_pct: float = Field(
         10.0, ge=0, le=30, description="+- variation of the diameter along the fiber, % of nominal"
     )

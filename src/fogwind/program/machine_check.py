@@ -87,7 +87,8 @@ def _check_layer(step, machine, hub, flange, spool_where, speed, speed_where, ac
     coil_r = hub + max(0.0, r - (first_radius if first_radius is not None else r))
     set_g, tension_where = tension
     v_max = machine.max_speed_dps(coil_r, set_g)
-    if speed > v_max * (1 + REL_TOL):
+    # above the shaft's own limit the speed command was reported already
+    if v_max * (1 + REL_TOL) < speed <= machine.shaft_max_speed_dps * (1 + REL_TOL):
         out.append(Diagnostic(step.pos, f"{where}: {speed_where} ({speed:g} dps) is faster than the tension "
                                         f"system holds on the {mm(coil_r):.3f} mm coil radius at {set_g:g} g "
                                         f"({tension_where}): at most {_down(v_max)} dps (the dry run refuses it)"))
