@@ -91,10 +91,11 @@ def per_unit_ns() -> dict:
 
 def kernel_only(n_steps: int) -> float:
     from fogwind import units
-    from fogwind.machine.tension_link import chapter4_calibration
     from fogwind.tension import kernel as K
+    from fogwind.tension.unit_model import load_unit_model
 
-    plant, cfg = chapter4_calibration()
+    model = load_unit_model()
+    plant, cfg = model.plant, model.controller
     p = plant.to_array()
     c = K.controller_array(cfg, plant, decimation=2)
     T = units.gf_to_n(6.0)

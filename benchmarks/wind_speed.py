@@ -10,6 +10,12 @@ Figures (medians over --repeat runs, wall seconds with the CPU seconds beside th
   same wind without one, the dry run (twin on the equilibrium tension model), the
   static check, and the summary (tension statistics, placement, cross-section).
 
+- the floors of the same run: ``kernel_floor``, the compiled tension kernel alone for the
+  wind's control periods (one unit winding at 90 dps: the least any wind can cost), and
+  ``physics_floor``, that plus the machine's disturbance streams and the theta axis for
+  the same periods (what the twin must compute; the rest is bookkeeping, monitors,
+  logging).
+
 The load average and CPU count are printed with them: the 2-core machine is shared,
 and other work slows every wall figure (the CPU figures less so).
 
@@ -53,6 +59,46 @@ def _command(out: Path) -> tuple[float, float, dict]:
         raise SystemExit(f"fogwind wind failed ({res.returncode}): {res.stderr.strip()[-500:]}")
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return wall, cpu, json.loads(res.stdout)
+
+
+def _floors(machine_s: float) -> tuple[float, float]:
+    """Wall seconds of (kernel alone, kernel + disturbance streams + theta axis) for the
+    control periods of ``machine_s`` of machine time, one unit winding at 90 dps."""
+    import numpy as np
+
+    from fogwind import units
+    from fogwind.tension import kernel as K
+    from fogwind.tension.machine_disturbances import LoadCellDisturbance, ThetaAxisMotion
+    from fogwind.tension.unit_model import load_unit_model
+
+    model = load_unit_model()
+    plant, cfg = model.plant, model.controller
+    dt = cfg.dt
+    n = int(machine_s / dt)
+    block = 1000
+    w = np.full(block, units.dps_to_rads(90.0))
+    f_p = w * 0.05
+    c = K.controller_array(cfg, plant, tension_limit_N=2.0, decimation=2)
+    flags = K.settings_array(tension_set_N=units.gf_to_n(6.0))
+    p = plant.to_array()
+    out = K.output_buffer(block, 2)
+    zero = np.zeros(block)
+
+    def run(with_streams: bool) -> float:
+        x = K.initial_state(plant, units.gf_to_n(6.0), f_p[0], gain1=cfg.gain1)
+        stream = LoadCellDisturbance(model.disturbances, dt)
+        axis = ThetaAxisMotion(model.disturbances.theta_axis, dt, 0.0, w[0])
+        theta = np.cumsum(w) * dt
+        t0 = time.perf_counter()
+        for k in range(0, n, block):
+            noise = zero
+            if with_streams:
+                _, om, _ = axis.advance(theta + k * dt * w[0], w)
+                noise = stream.samples(om, theta, fiber=True, jogging=True)
+            K.step_closed_loop(x, p, c, flags, f_p, zero, noise, out)
+        return time.perf_counter() - t0
+
+    return run(False), run(True)
 
 
 def main() -> int:
@@ -107,7 +153,9 @@ def main() -> int:
             cpu["summary"].append(c)
             rows = len(RunReader(folder).read_signals(["t_s"])["t_s"])
         machine_s = machine.now()
+    kernel_floor, physics_floor = _floors(machine_s)
     out = {f"{k}_s": statistics.median(v) for k, v in wall.items()}
+    out.update(kernel_floor_s=kernel_floor, physics_floor_s=physics_floor)
     out.update({f"{k}_cpu_s": statistics.median(v) for k, v in cpu.items()})
     out.update(machine_time_s=machine_s, signal_rows=int(rows), commands=len(checked.steps),
                layers=sum(1 for s in checked.steps if s.name == "layer"), defects=defects, repeat=args.repeat,
@@ -124,6 +172,8 @@ def main() -> int:
           f"without run folder {out['wind_no_run_folder_s']:.1f} s (CPU {out['wind_no_run_folder_cpu_s']:.1f}), "
           f"dry run {out['dry_run_s']:.1f} s, summary {out['summary_s']:.1f} s, "
           f"static check {out['static_check_s'] * 1e3:.0f} ms (medians of {args.repeat})")
+    print(f"  floors of the same machine time: kernel alone {out['kernel_floor_s']:.1f} s, kernel + disturbance "
+          f"streams + theta axis {out['physics_floor_s']:.1f} s")
     print(f"  load average {out['load_average_1min']:.1f} on {out['cpus']} CPUs (other work slows every wall figure)")
     return 0
 

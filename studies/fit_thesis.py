@@ -62,6 +62,8 @@ FIT_TARGETS = ([f"chapter4 {k}" for k in CH4_TARGETS]
                + ["section4.3 pid_constant raw", "section4.3 ff_constant avg", "section4.3 pid_constant avg",
                   "section4.3 pid_slowzone avg", "chapter4 orderings (4)"])
 BLOCK = 25  # 50 ms at 500 Hz
+#: the largest dancer excursion a case may reach: 1 mm short of the spring probe [mm]
+PROBE_CLEAR_MM = -1e3 * load_scenario("constant").plant.probe_position - 1.0
 
 
 @lru_cache(maxsize=None)
@@ -165,7 +167,7 @@ def objective(f: dict) -> float:
     pen += 10.0 * max(0.0, f["slowzone_feedforward"] - 0.9 * f["slowzone_friction_noise"])
     pen += 10.0 * max(0.0, f["constant_feedforward"] - f["constant_noise"])
     pen += 20.0 * max(0.0, f["tail"] - 0.01)             # the constant case settles
-    pen += 1.0 * max(0.0, f["dancer_mm"] - 5.0)          # the dancer stays clear of the probe (6 mm)
+    pen += 1.0 * max(0.0, f["dancer_mm"] - PROBE_CLEAR_MM)   # the dancer stays clear of the spring probe
     pen += 2.0 * max(0.0, 2.5 - f["t_min"])              # no near-slack fiber while winding at 6 g
     return err + pen
 
@@ -188,6 +190,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", default="studies/fit.json")
     ap.add_argument("--start", help="JSON file of a previous fit: its values join the first generation")
+    ap.add_argument("--polish", type=int, default=0, metavar="N",
+                    help="after the search (or from --start with --generations 0), N Nelder-Mead evaluations")
     args = ap.parse_args()
     bounds = [(math.log10(lo), math.log10(hi)) if log else (lo, hi) for _, lo, hi, log in FIT_KEYS]
     t0 = time.time()
@@ -211,12 +215,38 @@ def main() -> None:
         start = json.loads(open(args.start).read())["values"]
         x0 = [math.log10(start[k]) if log else start[k] for k, _, _, log in FIT_KEYS]
         x0 = [min(max(v, lo), hi) for v, (lo, hi) in zip(x0, bounds)]
-    res = differential_evolution(score, bounds, maxiter=args.generations, popsize=args.popsize, seed=args.seed,
-                                 tol=1e-8, polish=False, workers=args.workers, updating="deferred",
-                                 callback=report, x0=x0)
-    figs = figures(point(res.x), full=True)
-    print(json.dumps({"objective": float(res.fun), "values": {**point(res.x), **figs.get("solved", {})},
-                      "figures": figs}, indent=1))
+    if args.generations > 0:
+        res = differential_evolution(score, bounds, maxiter=args.generations, popsize=args.popsize, seed=args.seed,
+                                     tol=1e-8, polish=False, workers=args.workers, updating="deferred",
+                                     callback=report, x0=x0)
+        x, fun = res.x, float(res.fun)
+    else:
+        x, fun = np.asarray(x0, float), score(np.asarray(x0, float))
+    if args.polish:
+        from scipy.optimize import minimize
+
+        evals = {"n": 0}
+
+        def bounded(v):
+            evals["n"] += 1
+            if evals["n"] % 10 == 0:
+                print(f"polish {evals['n']}/{args.polish} best {best['f']:.4f}", file=sys.stderr, flush=True)
+            inside = all(lo <= vi <= hi for vi, (lo, hi) in zip(v, bounds))
+            f = score(v) if inside else 100.0
+            if f < best["f"]:
+                figs = figures(point(v), full=True)
+                best.update(f=f, x={**point(v), **figs.get("solved", {})})
+                with open(args.out, "w") as fh:
+                    json.dump({"objective": f, "values": best["x"], "figures": figs}, fh, indent=1)
+            return f
+
+        res = minimize(bounded, x, method="Nelder-Mead", options={"maxfev": args.polish, "xatol": 1e-3, "fatol": 1e-4,
+                                                                     "initial_simplex": None})
+        if res.fun < fun:
+            x, fun = res.x, float(res.fun)
+    figs = figures(point(x), full=True)
+    print(json.dumps({"objective": fun, "values": {**point(x), **figs.get("solved", {})}, "figures": figs},
+                     indent=1))
 
 
 if __name__ == "__main__":

@@ -166,14 +166,22 @@ def test_every_refusal_is_logged_as_an_event(ready):
     assert ev["kind"] == "refusal" and ev["action"].startswith("wind 0 turns") and "turns must be" in ev["reason"]
 
 
-def test_too_fast_for_the_dancer_pulley_drag_is_refused(ready, snapshot_of):
-    """Segment 1 (spool -> dancer) loses B_rd F_p / r_d^2 to the pulley drag: at 6 g the
-    limit on the 12.8 mm hub (steady spool side 1.5 g above slack) is 141.6 dps."""
+def test_too_fast_for_the_dancer_pulley_drag_is_refused(params, snapshot_of):
+    """Segment 1 (spool -> dancer) loses B_rd F_p / r_d^2 to the pulley drag: with a drag of
+    2e-4 N m s on the pulley's rotation (the thesis's figure read as rotational; injected
+    into the twin) the limit at 6 g on the 12.8 mm hub is 141.6 dps (steady spool side 1.5 g
+    above slack). The thesis model's drag leaves only the shaft's own 300 dps."""
+    from fogwind.machine import sequences
+    from fogwind.machine.twin import Twin
+    from fogwind.tension.unit_model import load_unit_model
+
+    ready = Twin(params, unit_model=load_unit_model(overrides={"plant": {"B_rd": 2e-4}}))
+    sequences.prepare(ready)
     before = snapshot_of(ready)
     with pytest.raises(Refusal, match=r"spool-side fiber would be left with .* on the 12.8 mm coil radius\), under its "
                                       r"2 g floor; at 6 g wind at most 141.6 dps$"):
         ready.wind(1, 250)
     assert snapshot_of(ready) == before
     ready.set_tension("A", 10.0)      # more tension, more headroom
-    ready.wind(0.5, 250)
+    ready.wind(0.5, 250, accel_dps2=200.0)
     assert min(r["segment1_min_g"] for r in ready.tension_record if r["action"].startswith("wind")) > 0.5

@@ -1,6 +1,6 @@
 """The product spool on the shaft: the coil's own hub radius reaches the fiber speed, the
-wind-speed limit (pulley drag) and every radius-dependent interlock; the machine file's
-spool is only the default."""
+wind limits (pulley drag, the loops' acceleration) and every radius-dependent interlock;
+the machine file's spool is only the default."""
 
 from __future__ import annotations
 
@@ -14,7 +14,8 @@ from hypothesis import strategies as st
 from fogwind import units
 from fogwind.machine import wind_limits as pd
 from fogwind.machine.refusals import Refusal
-from fogwind.machine.tension_link import chapter4_calibration
+from fogwind.machine.twin import Twin
+from fogwind.tension.unit_model import load_unit_model
 from tests.machine.conftest import make_ready
 
 EXAMPLE_HUB_MM = 47.5      # examples/strategic_quadrupole.toml: inner_diameter_mm = 95
@@ -44,19 +45,28 @@ def _mounted(params, model="equilibrium"):
     return tw
 
 
+MODEL = load_unit_model()
+#: the rotational reading of the thesis's pulley drag (what fogwind ran before): 2e-4 N m s
+DRAG_MODEL = load_unit_model(overrides={"plant": {"B_rd": 2e-4}})
+
+
 def test_limit_formula_and_values(params):
-    """F_max = (T - T_floor) r_d^2 / B_rd; at it the spool side keeps exactly its floor."""
-    plant, _ = chapter4_calibration()
+    """F_max = (T - T_floor) r_d^2 / B_rd; at it the spool side keeps exactly its floor. With
+    the thesis plant as its printed matrix places the drag, no winder reaches it."""
+    plant = MODEL.plant
     t = params.tension
     floor = pd.spool_side_floor_g(t)
-    assert floor == pytest.approx(t.min_tension_g + t.pulley_drag_margin_g) == pytest.approx(2.0)
-    f_max = pd.max_fiber_speed(6.0, t)
+    assert floor == pytest.approx(t.min_tension_g + t.spool_side_margin_g) == pytest.approx(2.0)
+    f_max = pd.max_fiber_speed(MODEL, 6.0, t)
     assert f_max == pytest.approx(units.gf_to_n(4.0) * plant.r_d**2 / plant.B_rd)
-    assert units.m_to_mm(f_max) == pytest.approx(31.6, abs=0.05)
-    assert 6.0 - pd.drag_g(f_max) == pytest.approx(floor)
-    assert pd.max_wind_speed_dps(0.0128, 6.0, t) == pytest.approx(141.6, abs=0.1)   # calibration hub
-    assert pd.max_wind_speed_dps(0.0475, 6.0, t) == pytest.approx(38.2, abs=0.1)    # example mandrel
-    assert pd.max_fiber_speed(1.0, t) == 0.0                                         # below the floor
+    assert f_max > 100.0                                                     # m/s
+    assert 6.0 - pd.drag_g(MODEL, f_max) == pytest.approx(floor)
+    assert pd.drag_g(MODEL, units.dps_to_rads(90.0) * 0.052) < 0.01          # 90 dps, the example's outer layer
+    assert pd.max_wind_speed_dps(MODEL, 0.052, 6.0, t) > params.shaft.max_speed_dps
+    assert pd.max_fiber_speed(MODEL, 1.0, t) == 0.0                          # below the floor
+    # the rotational reading gave the old 31.6 mm/s (38.2 dps on the example mandrel)
+    assert units.m_to_mm(pd.max_fiber_speed(DRAG_MODEL, 6.0, t)) == pytest.approx(31.6, abs=0.05)
+    assert pd.max_wind_speed_dps(DRAG_MODEL, 0.0475, 6.0, t) == pytest.approx(38.2, abs=0.1)
 
 
 @settings(max_examples=60, deadline=None)
@@ -64,16 +74,16 @@ def test_limit_formula_and_values(params):
 def test_limit_separates_held_from_slack_speeds(params, radius_mm, tension_g, frac):
     """Below the limit the steady spool side keeps its floor, above it it does not."""
     t = params.tension
-    v_max = pd.max_wind_speed_dps(units.mm_to_m(radius_mm), tension_g, t)
+    v_max = pd.max_wind_speed_dps(DRAG_MODEL, units.mm_to_m(radius_mm), tension_g, t)
     v = frac * v_max
-    left = tension_g - pd.drag_g(units.mm_to_m(radius_mm) * units.dps_to_rads(v))
+    left = tension_g - pd.drag_g(DRAG_MODEL, units.mm_to_m(radius_mm) * units.dps_to_rads(v))
     floor = pd.spool_side_floor_g(t)
     if frac <= 0.999:
         assert left > floor
     elif frac >= 1.001:
         assert left < floor
     # a larger coil lowers the limit in proportion: the fiber speed is the same
-    assert pd.max_wind_speed_dps(units.mm_to_m(2 * radius_mm), tension_g, t) == pytest.approx(v_max / 2)
+    assert pd.max_wind_speed_dps(DRAG_MODEL, units.mm_to_m(2 * radius_mm), tension_g, t) == pytest.approx(v_max / 2)
 
 
 def test_machine_default_spool_without_a_coil(params):
@@ -116,60 +126,79 @@ def test_mounted_spool_sets_the_fiber_speed_and_the_geometry(params):
 
 
 def test_speed_limit_enforced_at_the_coils_radius(params, snapshot_of):
+    """The thesis model winds the example coil at 90 dps; a twin given the rotational drag
+    reading (injected, nothing patched) refuses it with the drag's limit."""
     tw = _mounted(params)
-    v_max = pd.max_wind_speed_dps(units.mm_to_m(EXAMPLE_HUB_MM), 6.0, params.tension)
+    tw.wind(0.2, 90.0)                       # the thesis's speed on the 47.5 mm coil: accepted
+    tw = Twin(params, tension_model="equilibrium", unit_model=DRAG_MODEL)
+    from fogwind.machine import sequences
+
+    sequences.prepare(tw)
+    tw.goto("home")
+    tw.load_spool(EXAMPLE_HUB_MM, EXAMPLE_FLANGE_MM)
+    tw.goto("active")
+    v_max = pd.max_wind_speed_dps(DRAG_MODEL, units.mm_to_m(EXAMPLE_HUB_MM), 6.0, params.tension)
     before = snapshot_of(tw)
     with pytest.raises(Refusal, match=r"^wind 1 turns at 90 dps: the spool-side fiber would be left with -3\.4 g "
                                       r"\(dancer-pulley drag at 75 mm/s on the 47\.5 mm coil radius\), under its "
                                       r"2 g floor; at 6 g wind at most 38\.1 dps$"):
         tw.wind(1, 90)
     with pytest.raises(Refusal, match="wind at most 38.1 dps"):
-        tw.wind(1, v_max + 0.2)
-    with pytest.raises(Refusal, match="wind at most 38.1 dps"):
         tw.spin(v_max + 0.2)
     assert snapshot_of(tw) == before
-    tw.wind(0.2, v_max - 0.2)   # just under the limit: accepted
+    tw.wind(0.2, v_max - 0.2, accel_dps2=50.0)   # just under the limit: accepted
 
 
 @pytest.mark.parametrize("hub_mm", [EXAMPLE_HUB_MM, 52.0])   # the example's inner and outer layers
-def test_kernel_holds_the_spool_side_at_the_limits(params, hub_mm):
-    """The full tension model at the coil's radius, just under its speed limit and at its
-    acceleration limit, through the jog zone's slow-down, two layers back to back (the
-    restart from the first one's stop is the hard case): the spool-side segment stays off
-    slack (the derived limits are ones the plant holds)."""
+def test_kernel_holds_the_spool_side_at_the_thesis_speed(params, hub_mm):
+    """The full tension model at the coil's radius at the thesis's 90 dps with its 60 dps
+    slow zone, at the model's acceleration limit, two layers back to back (the restart
+    from the first one's stop is the hard case): the spool-side segment stays off slack."""
     tw = make_ready(params, "kernel")
     tw.goto("home")
     tw.load_spool(hub_mm, EXAMPLE_FLANGE_MM)
     tw.goto("active")
-    v = math.floor(pd.max_wind_speed_dps(units.mm_to_m(hub_mm), 6.0, params.tension))
     for pitch in (0.165, -0.165):
-        tw.wind(2.5, v, pitch_mm=pitch, slow_zone=(0.0, 25.0, 30.0))
+        tw.wind(2.5, 90.0, pitch_mm=pitch, slow_zone=(0.0, 25.0, 60.0))
     rec = [r for r in tw.tension_record if r["action"].startswith("wind") and r["unit"] == "A"]
     assert len(rec) == 2 and min(r["segment1_min_g"] for r in rec) > params.tension.min_tension_g, rec
 
 
-def test_acceleration_limit_at_the_coils_radius(params, snapshot_of):
-    """alpha_max = min(480 dps^2, a_f,max / r): the thesis's 480 on the 12.8 mm hub, 143 dps^2
-    at 52 mm; a wind without an acceleration uses it, a faster one is refused."""
+def test_acceleration_limit_is_the_one_the_loops_hold(params, snapshot_of):
+    """alpha_max = min(shaft limit, a_f,max / r), a_f,max found on the model's own closed loop:
+    at it the start-stop test profile keeps the spool side at its floor and the dancer clear
+    of the probe and the lower stop; 10 % above it one of them is crossed. A wind without an
+    acceleration uses it, a faster one is refused."""
     t = params.tension
-    assert pd.max_shaft_accel_dps2(0.0128, t, 480.0) == 480.0
-    assert pd.max_shaft_accel_dps2(0.0155, t, 480.0) == 480.0
-    assert pd.max_shaft_accel_dps2(0.052012, t, 480.0) == pytest.approx(143.2, abs=0.05)
-    a_f = units.mm_to_m(t.max_fiber_accel_mm_s2)
-    assert units.deg_to_rad(pd.max_shaft_accel_dps2(0.05, t, 480.0)) * 0.05 == pytest.approx(a_f)
+    v = units.dps_to_rads(90.0) * 0.052
+    a = pd.max_fiber_accel(MODEL, 6.0, v, t)
+    assert 0.05 < a < 20.0
+    plant = MODEL.plant
+    floor = pd.spool_side_floor_g(t)
+
+    def holds(acc):
+        t1, lo, hi = pd.start_stop_extremes(MODEL.model_copy(update={"disturbances": MODEL.disturbances.model_copy(
+            update={"enabled": False})}), 6.0, v, acc)
+        return t1 >= floor and lo >= plant.probe_position + pd.DANCER_MARGIN_M and hi <= plant.travel_max - pd.DANCER_MARGIN_M
+
+    assert holds(a)
+    if a < pd.ACCEL_SEARCH_M_S2[1]:
+        assert not holds(1.1 * a)
+    limit = pd.max_shaft_accel_dps2(MODEL, 0.052, 90.0, 6.0, t, 480.0)
+    assert limit == pytest.approx(min(480.0, units.rads_to_dps(a / 0.052)))
     tw = _mounted(params)
     before = snapshot_of(tw)
-    with pytest.raises(Refusal, match=r"^wind 1 turns at 30 dps: acceleration 480 dps\^2 accelerates the fiber at "
-                                      r"398 mm/s\^2 on the 47\.5 mm coil radius, above the 130 mm/s\^2 the "
-                                      r"tension loops hold; at most 156\.8 dps\^2$"):
-        tw.wind(1, 30, 480)
-    assert snapshot_of(tw) == before
+    too_fast = 1.2 * pd.max_shaft_accel_dps2(MODEL, units.mm_to_m(EXAMPLE_HUB_MM), 30.0, 6.0, t, 480.0)
+    if too_fast <= 480.0:
+        with pytest.raises(Refusal, match=r"the tension loops hold at 30 dps; at most"):
+            tw.wind(1, 30, too_fast)
+        assert snapshot_of(tw) == before
     seen = _spy_fiber_speed(tw)
     tw.wind(0.5, 30)
     omega = np.concatenate([s[0] for s in seen])
     alpha = np.diff(omega[:50]).max() / tw.dt    # the start ramp (the last sample closes the angle exactly)
-    assert alpha == pytest.approx(units.deg_to_rad(pd.max_shaft_accel_dps2(units.mm_to_m(EXAMPLE_HUB_MM), t, 480.0)),
-                                  rel=1e-6)
+    expected = pd.max_shaft_accel_dps2(MODEL, units.mm_to_m(EXAMPLE_HUB_MM), 30.0, 6.0, t, 480.0)
+    assert alpha == pytest.approx(units.deg_to_rad(expected), rel=1e-6)
 
 
 def test_spool_refusals_leave_everything(params, snapshot_of):

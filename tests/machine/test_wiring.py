@@ -27,13 +27,18 @@ def test_relays_need_board_power():
         RelayBoard(powered=False).set_ride_swap(True)
 
 
-def test_unit_on_the_wrong_channel_runs_with_the_other_compensation_and_gains(ready, params):
+def test_unit_on_the_wrong_channel_runs_with_the_other_compensation_and_gains(params):
     """Both relay modules switch together, so a wrong routing puts BOTH units on the
-    other's channel: A's loops run with B's gains, and B's reading gets A's thermal
-    compensation, so the OFF tension of 3 g reads as almost nothing and the slack
-    monitor stops the machine although the fiber is taut."""
+    other's channel: A's loops run with B's gains (here B has tuned its own over the unit
+    model's), and B's reading gets A's thermal compensation, so the OFF tension of 3 g
+    reads as almost nothing and the slack monitor stops the machine although the fiber
+    is taut."""
     from fogwind.machine.refusals import FaultStop
+    from tests.machine.conftest import make_ready
 
+    own = params.units["B"].model_copy(update={"loop2_kp": 0.9 * 0.32, "loop1_ki": 1.2 * 0.3})
+    params = params.model_copy(update={"units": {**params.units, "B": own}})
+    ready = make_ready(params)
     ready.set_ride_relays(True)
     assert ready.channel_of("A") == "B" and ready.channel_of("B") == "A"
     samples = []

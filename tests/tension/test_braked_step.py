@@ -137,7 +137,8 @@ def test_one_exact_braked_step_is_the_limit_of_rk4(friction):
             err = np.abs(exact - ref) / scale
             assert err.max() < 1e-12, err
             assert exact[kn.K_PRS] == 0.0 and exact[kn.K_LPAID] == y[kn.K_LPAID]
-            assert np.abs(one - ref).max() > 10 * np.abs(exact - ref).max()
+            plant_err = (np.abs(exact - ref) / scale)[:6]          # the accumulators carry only rounding
+            assert (np.abs(one - ref) / scale)[:6].max() > 10 * plant_err.max()
 
 
 @pytest.mark.parametrize("friction", [False, True])

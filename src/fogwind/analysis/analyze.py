@@ -20,7 +20,7 @@ from fogwind.analysis.records import Record, RecordInfo
 from fogwind.analysis.runs import RunCollector
 from fogwind.analysis.spectra import AmplitudeSpectrum, SpectralLine, WelchAccumulator, amplitude_spectrum, label_peaks
 from fogwind.analysis.statistics import GroupedStats, StreamingStats
-from fogwind.runlog.layer_stats import TensionByKey
+from fogwind.runlog.layer_stats import TensionByKey, average_rows
 
 PHASES = ("stopped", "winding", "jog zone", "acceleration")
 MAX_EVENTS_JSON = 200  # events listed in JSON (all are counted in event_counts)
@@ -166,7 +166,8 @@ class _Channel:
         self.welch = WelchAccumulator(rate, _pow2(opts.welch_segment_s * rate))
         self.blocks = BlockSeries()
         # a run folder's layers: the wind summary's accumulator, centred on the run's set point
-        self.layer = TensionByKey(layer_center_g) if layer_center_g is not None else GroupedStats(set_point)
+        self.layer = (TensionByKey(layer_center_g, average_rows(rate)) if layer_center_g is not None
+                      else GroupedStats(set_point))
         self.phase = GroupedStats(set_point)
         self.hires_n = int(round(opts.hires_s * rate))
         self.hires: list[np.ndarray] = []

@@ -1214,8 +1214,8 @@ class Twin:
         disturbances are on); the active unit takes its fiber, its feedforward signal
         (the profile's acceleration, or the analog circuit's from the theta command) and
         its load cell's fiber-borne vibration and jog rings (``winding``: the traverse
-        jogs once per revolution); every load cell reads its rest noise, and the
-        spinning shaft's vibration while the shaft turns.
+        jogs once per revolution); every load cell reads its rest noise, the carried unit's
+        also the spinning shaft's vibration.
         """
         dist = self.unit_model.disturbances
         theta = self.shaft.angle + np.cumsum(w) * self.dt - w * self.dt   # angle at each period's start
@@ -1229,8 +1229,12 @@ class Twin:
             u.configure_channel(self._channel_cal(name))
             is_active = name == active
             fs = self._fiber_speed(name, omega)
-            noise = u.disturbance.samples(omega, theta, spinning=dist.enabled, fiber=dist.enabled and is_active,
-                                          jogging=dist.enabled and is_active and winding)
+            # the carried unit stands on the positioning system by the spinning shaft; a unit
+            # riding a clamp or parked reads its rest noise (what the ride-break monitor's
+            # thresholds are set for, faults.ride_noise_std_g)
+            near = dist.enabled and u.coupled
+            noise = u.disturbance.samples(omega, theta, spinning=near, fiber=near and is_active,
+                                          jogging=near and is_active and winding)
             out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command),
                                         disturbance=noise)
         return out

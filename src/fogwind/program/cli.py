@@ -353,8 +353,8 @@ def wind(
         from fogwind.program.wind_report import finish_run_folder
 
         summary, report_path = finish_run_folder(folder)
-        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
-                                       for r in paying_rows(summary)]
+        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "avg_std_g", "min_g",
+                                                          "max_g")} for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
         payload["faults"] = summary["faults"]
         payload["report"] = str(report_path)
@@ -367,8 +367,9 @@ def wind(
         typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
                    f"machine time {payload['machine_time_s']:.1f} s{where}")
         for r in payload["tension_by_layer"] or []:
-            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
-                       f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+            avg = "-" if r["avg_std_g"] is None else f"{r['avg_std_g']:.2f}"
+            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: load cell {r['mean_g']:.2f} g, std {r['std_g']:.2f} g "
+                       f"raw / {avg} g over 50 ms [{r['min_g']:.2f}, {r['max_g']:.2f}]")
         for f in payload.get("faults") or []:
             typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"
                        + (f" during {f['command']}" if f["command"] else "")

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fogwind.runlog.layer_stats import TensionByKey, set_point_g
+from fogwind.runlog.layer_stats import TensionByKey, average_rows, set_point_g
 from fogwind.runlog.schema import TENSION_STATES
 
 N_STATES = len(TENSION_STATES)
@@ -86,14 +86,16 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     """``{"run", "layers": [...], "states": [...], "breaks": [...], "faults": [...], "coil": {...}}`` of a run folder.
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
-    "max_g"}``; ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
+    "max_g", "avg_std_g"}`` (``std_g``: the load cell at the record rate; ``avg_std_g``: of
+    its 50 ms averages, the thesis's two figures); ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
     cross-section drawn into ``coil_folder`` when given).
     """
     from fogwind.program.wound_coil import of_run_folder
     from fogwind.runlog import RunReader
 
     reader = RunReader(run)
-    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0) for u in ("A", "B")}
+    m = average_rows(reader.sample_rate_hz)
+    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0, m) for u in ("A", "B")}
     columns = ["layer", "turn", "state_a", "state_b", "tension_a_g", "tension_b_g"]
     for block in reader.iter_blocks(columns):
         acc["A"].add(_key(block["layer"], block["state_a"], block["turn"]), block["tension_a_g"])
