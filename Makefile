@@ -4,12 +4,12 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test bench clean
+.PHONY: run test docs docs-serve bench clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e ".[test]"
+	$(BIN)/pip install --quiet -e ".[test,docs]"
 	touch $(STAMP)
 
 ## run: set up, then plan, compile and wind the example 1 km quadrupole on the twin and write its report
@@ -23,13 +23,25 @@ run: $(STAMP)
 	$(BIN)/fogwind report $(RUN_DIR)/run --out $(RUN_DIR)/tension
 	@echo "report: $(RUN_DIR)/run/report.html (wind), $(RUN_DIR)/tension (tension analysis)"
 
-## test: set up and run the whole test suite
+## test: set up, run the whole test suite, then build the docs site (--strict)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+	$(MAKE) --no-print-directory docs
+
+## docs: regenerate the reference pages from the code, then build the site into build/site (--strict)
+docs: $(STAMP)
+	$(BIN)/python tools/gen_reference.py > /dev/null
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
+	@echo "docs: build/site/index.html"
+
+## docs-serve: build and serve the site on http://127.0.0.1:8000 (reloads on edits)
+docs-serve: $(STAMP)
+	$(BIN)/python tools/gen_reference.py > /dev/null
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs serve --strict -a 127.0.0.1:8000
 
 ## bench: run every benchmark (prints its figures and its peers')
 bench: $(STAMP)
 	for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
 clean:
-	rm -rf $(VENV) reports runs
+	rm -rf $(VENV) reports runs build
