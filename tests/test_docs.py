@@ -56,7 +56,8 @@ def test_the_staleness_check_fails_on_an_edited_or_missing_page(fresh, tmp_path)
 
 def test_generated_pages_say_they_are_generated(fresh):
     for name, text in _pages(fresh).items():
-        assert text.startswith(gen.HEADER), name
+        first = text.splitlines()[:5]
+        assert first[0].startswith("# ") and gen.HEADER in first and gen.NOTE in first, name
 
 
 def test_every_public_cli_command_has_its_section(fresh):
