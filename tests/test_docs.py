@@ -103,7 +103,7 @@ def test_every_program_command_and_parameter_is_in_the_language_page(fresh):
         assert f"| `{name}` |" in text
 
 
-def _fields(model, prefix=""):
+def _fields(model):
     """Every (table, key) of a pydantic model, as the reference pages name them."""
     out = []
     for table, m, _ in gen.key_tables(model):

@@ -262,21 +262,16 @@ def _quantity_dimension(field: FieldInfo) -> str | None:
     return None if q is None else f"{q[0].replace('_', ' ')}: " + ", ".join(q[1])
 
 
+# a bound's annotated-types class, its attribute and how it reads
+BOUNDS = ((annotated_types.Gt, "gt", "> {:g}"), (annotated_types.Ge, "ge", ">= {:g}"),
+          (annotated_types.Lt, "lt", "< {:g}"), (annotated_types.Le, "le", "<= {:g}"),
+          (annotated_types.MinLen, "min_length", "at least {} values"),
+          (annotated_types.MaxLen, "max_length", "at most {} values"))
+
+
 def _range(field: FieldInfo, annotation) -> str:
-    parts = []
-    for meta in field.metadata:
-        if isinstance(meta, annotated_types.Gt):
-            parts.append(f"> {meta.gt:g}")
-        elif isinstance(meta, annotated_types.Ge):
-            parts.append(f">= {meta.ge:g}")
-        elif isinstance(meta, annotated_types.Lt):
-            parts.append(f"< {meta.lt:g}")
-        elif isinstance(meta, annotated_types.Le):
-            parts.append(f"<= {meta.le:g}")
-        elif isinstance(meta, annotated_types.MinLen):
-            parts.append(f"at least {meta.min_length} values")
-        elif isinstance(meta, annotated_types.MaxLen):
-            parts.append(f"at most {meta.max_length} values")
+    parts = [form.format(getattr(meta, attr)) for meta in field.metadata
+             for kind, attr, form in BOUNDS if isinstance(meta, kind)]
     choices = _literal_choices(annotation)
     if choices:
         parts.append(" \\| ".join(f'"{c}"' for c in choices))
