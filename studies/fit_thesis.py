@@ -44,6 +44,7 @@ FIT_KEYS = (
     ("controller.loop2.filter_hz", 20.0, 450.0, True),
     ("plant.coulomb_friction_N", 0.005, 0.08, True),
     ("noise.bandwidth_hz", 10.0, 490.0, True),
+    ("profile.winding_radius_m", 0.010, 0.050, False),   # the thesis cases' coil (the thesis gives none)
 )
 #: solved for each candidate so its section-4.3 target is met exactly (1-D each):
 #: key -> (case, measure index, thesis value, probe values)

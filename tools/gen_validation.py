@@ -24,10 +24,23 @@ def _fmt(v, digits=3) -> str:
     return "-" if v is None else f"{v:.{digits}f}"
 
 
+def _verdict(kind: str, holds: bool | None) -> str:
+    """The reproduced column: an input only shows it is wired in; a fitted target is
+    reproduced by construction where the fit reached it."""
+    if holds is None:
+        return "-"
+    if kind == "fitted":
+        return "fitted" if holds else "**no: fit missed**"
+    if kind == "input":
+        return "input" if holds else "**input off**"
+    return "**yes**" if holds else "**no**"
+
+
 def render(ch4: dict, s43: dict) -> str:
-    from fogwind.tension.validation import TOLERANCE, load_fit_record
+    from fogwind.tension.validation import TOLERANCE, fitted_values, load_fit_record
 
     rec = load_fit_record()
+    values = fitted_values(rec)
     counts = rec.counts()
     figures = ch4["figures"] + s43["figures"]
     conclusions = ch4["conclusions"] + s43["conclusions"]
@@ -50,15 +63,18 @@ def render(ch4: dict, s43: dict) -> str:
              f"* fitted targets: **{fitted_targets}** (figures and conclusions the fit used)",
              f"* predicted figures and conclusions: "
              f"{sum(1 for f in figures if f['kind'] == 'predicted') + sum(1 for c in conclusions if c['kind'] == 'predicted')}",
-             f"* inputs: {sum(1 for f in figures if f['kind'] == 'input')} figures and the checks below", "",
-             "## Figures", "",
+             f"* inputs: {sum(1 for f in figures if f['kind'] == 'input')} figures and the checks below",
+             f"* fitted targets the fit missed: **{len(rec.missed)}** (marked *fit missed* below: not reproduced)",
+             "", "## The fitted parameters", "", "| parameter | what it is | value |", "|---|---|---|"]
+    lines += [f"| `{k}` | {what} | {values[k]:.4g} |" for k, what in rec.parameters.items()]
+    lines += ["", "## Figures", "",
              "| figure | kind | thesis [g] | fogwind, shipped seed [g] | hold-out mean [g] | hold-out range [g] "
-             "| hold-out seeds within 25 % | passes |",
+             "| hold-out seeds within 25 % | reproduced |",
              "|---|---|---|---|---|---|---|---|"]
     for f in figures:
         rng = f"{_fmt(f['holdout_min'])} - {_fmt(f['holdout_max'])}"
         within = "-" if f["holdout_within_tolerance"] is None else f"{f['holdout_within_tolerance']}/{f['holdout_n']}"
-        ok = "-" if f["within_tolerance"] is None else ("yes" if f["within_tolerance"] else "**no**")
+        ok = _verdict(f["kind"], f["within_tolerance"])
         lines.append(f"| `{f['id']}` | {f['kind']} | {_fmt(f['thesis'])} | {_fmt(f['value'])} | "
                      f"{_fmt(f['holdout_mean'])} | {rng} | {within} | {ok} |")
     lines += ["", "## Thesis conclusions", "",
@@ -67,7 +83,7 @@ def render(ch4: dict, s43: dict) -> str:
     for c in conclusions:
         lines.append(f"| {c['text']} | {c['kind']} | {'yes' if c['holds_shipped_seed'] else 'no'} | "
                      f"{c['holds_fit_seeds']}/{c['fit_seeds_n']} | {c['holds_holdout_seeds']}/{c['holdout_n']} | "
-                     f"{'yes' if c['reproduced'] else '**not reproduced**'} |")
+                     f"{_verdict(c['kind'], c['reproduced'])} |")
     lines += ["", "## Checks on the shipped seed (inputs)", ""]
     for c in s43["checks"]:
         lines.append(f"* {'holds' if c['holds'] else '**fails**'}: {c['text']}")

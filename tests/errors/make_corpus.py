@@ -159,9 +159,9 @@ def program_cases() -> list[Case]:
     too_fast = PROGRAM_HEAD.replace("speed 30 dps", "speed 350 dps") + "home\ncall start active=A\n" + GOOD_LAYER + "\n"
     cases.append(Case("program_too_fast_for_the_shaft", "program", ["check", "p.wind", "--no-dry-run"], 2,
                       ["p.wind:2:1:", "350 dps", "main shaft's 300 dps"], {"p.wind": too_fast}))
-    too_quick = PROGRAM_HEAD + "accel 480 deg/s2\nhome\ncall start active=A\n" + GOOD_LAYER + "\n"
-    cases.append(Case("program_accel_for_radius", "program", ["check", "p.wind", "--no-dry-run"], 2,
-                      ["p.wind:7:1:", "accel at p.wind:4:1", "deg/s2"], {"p.wind": too_quick}))
+    too_quick = PROGRAM_HEAD + "accel 600 deg/s2\nhome\ncall start active=A\n" + GOOD_LAYER + "\n"
+    cases.append(Case("program_accel_for_the_shaft", "program", ["check", "p.wind", "--no-dry-run"], 2,
+                      ["p.wind:4:1:", "600 deg/s2", "main shaft's 480 deg/s2"], {"p.wind": too_quick}))
     no_spool = "speed 30 dps\nhome\ncall start active=A\n" + GOOD_LAYER + "\n"
     cases.append(Case("program_layer_off_machine_spool", "program", ["check", "p.wind", "--no-dry-run"], 2,
                       ["p.wind:4:1:", "machine's spool", "spool radius="], {"p.wind": no_spool}))

@@ -66,9 +66,10 @@ def test_step_approach_lands_anywhere_in_the_band(params):
     assert rep.accuracy_g <= friction_g() / 2 + 0.5     # but bounded by the band (+ cogging)
 
 
-@pytest.mark.parametrize("from_g", [1.0, 2.0])
+@pytest.mark.parametrize("from_g", [0.5, 1.0])
 def test_approach_shorter_than_the_band_misses(params, from_g):
-    """From less than the band width (3.5 g) above, the dancer need not break away."""
+    """From well under the band width (the model's friction, 2.5 g) above, the dancer need
+    not break away."""
     assert from_g < friction_g()
     rep = calibrate_ride(with_ride_calibration(params, approach_from_g=from_g), "A", seed=0, with_residuals=False)
     assert rep.accuracy_g > THESIS_ACCURACY_G

@@ -149,7 +149,8 @@ def test_without_the_collapse_test_the_riding_break_is_caught_late(params, monke
     """The comparison has teeth: with the collapse test off (drop threshold out of reach; and
     the speed check that relies on it, which would otherwise refuse the wind) the ripple keeps
     the riding unit's reading above the slack level after the break at some phase, and the
-    break is caught later than 0.1 s (by the end-stop monitor or a late slack)."""
+    break is caught much later (by the end-stop monitor or a late slack) than the debounce
+    plus two samples the collapse test takes."""
     from fogwind.machine.twin import Twin
 
     slow = params.model_copy(update={"faults": params.faults.model_copy(update={"fiber_break_drop_g": 1e9})})
@@ -160,7 +161,8 @@ def test_without_the_collapse_test_the_riding_break_is_caught_late(params, monke
     for delay_s in RIPPLE_PHASES_S:
         rep, t_fault = _break_report(_riding_twin(slow), "A", delay_s)
         latencies.append(rep["detected_s"] - t_fault)
-    assert max(latencies) > 0.1, latencies
+    prompt = params.faults.detect_fiber_break_s + 2 * params.tension.control_period_s * 2
+    assert max(latencies) > 4 * prompt, latencies
 
 
 def test_riding_unit_collapse_test_does_not_trip_without_a_break(params):

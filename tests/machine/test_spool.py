@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from fogwind import units
+from fogwind.machine import sequences
 from fogwind.machine import wind_limits as pd
 from fogwind.machine.refusals import Refusal
 from fogwind.machine.twin import Twin
@@ -37,8 +38,9 @@ def _spy_fiber_speed(tw, unit="A"):
     return seen
 
 
-def _mounted(params, model="equilibrium"):
-    tw = make_ready(params, model)
+def _mounted(params, model="equilibrium", unit_model=None):
+    tw = Twin(params, tension_model=model, unit_model=unit_model)
+    sequences.prepare(tw)
     tw.goto("home")  # the spool is mounted before the coupler comes near it
     tw.load_spool(EXAMPLE_HUB_MM, EXAMPLE_FLANGE_MM)
     tw.goto("active")
@@ -48,6 +50,17 @@ def _mounted(params, model="equilibrium"):
 MODEL = load_unit_model()
 #: the rotational reading of the thesis's pulley drag (what fogwind ran before): 2e-4 N m s
 DRAG_MODEL = load_unit_model(overrides={"plant": {"B_rd": 2e-4}})
+#: the thesis model with its dancer-position loop (loop 1) ten times weaker: the loops, not the
+#: shaft, then set the acceleration limit
+WEAK_LOOP1_MODEL = load_unit_model(overrides={"controller": {"loop1": {
+    "kp": 0.1 * MODEL.controller.loop1.kp, "ki": 0.1 * MODEL.controller.loop1.ki,
+    "kd": 0.1 * MODEL.controller.loop1.kd}}})
+
+
+def _quiet(model):
+    """``model`` without the machine's measured disturbances: the shaft turns exactly at its
+    speed profile (no unbalance wobble of the theta axis)."""
+    return model.without_disturbances()
 
 
 def test_limit_formula_and_values(params):
@@ -96,7 +109,7 @@ def test_machine_default_spool_without_a_coil(params):
 
 
 def test_mounted_spool_sets_the_fiber_speed_and_the_geometry(params):
-    tw = _mounted(params)
+    tw = _mounted(params, unit_model=_quiet(MODEL))
     hub = units.mm_to_m(EXAMPLE_HUB_MM)
     assert tw.status()["shaft"]["hub_radius_mm"] == pytest.approx(EXAMPLE_HUB_MM)
     assert tw.shaft.flange_radius == pytest.approx(units.mm_to_m(EXAMPLE_HUB_MM + EXAMPLE_FLANGE_MM))
@@ -130,13 +143,7 @@ def test_speed_limit_enforced_at_the_coils_radius(params, snapshot_of):
     reading (injected, nothing patched) refuses it with the drag's limit."""
     tw = _mounted(params)
     tw.wind(0.2, 90.0)                       # the thesis's speed on the 47.5 mm coil: accepted
-    tw = Twin(params, tension_model="equilibrium", unit_model=DRAG_MODEL)
-    from fogwind.machine import sequences
-
-    sequences.prepare(tw)
-    tw.goto("home")
-    tw.load_spool(EXAMPLE_HUB_MM, EXAMPLE_FLANGE_MM)
-    tw.goto("active")
+    tw = _mounted(params, unit_model=DRAG_MODEL)
     v_max = pd.max_wind_speed_dps(DRAG_MODEL, units.mm_to_m(EXAMPLE_HUB_MM), 6.0, params.tension)
     before = snapshot_of(tw)
     with pytest.raises(Refusal, match=r"^wind 1 turns at 90 dps: the spool-side fiber would be left with -3\.4 g "
@@ -146,7 +153,9 @@ def test_speed_limit_enforced_at_the_coils_radius(params, snapshot_of):
     with pytest.raises(Refusal, match="wind at most 38.1 dps"):
         tw.spin(v_max + 0.2)
     assert snapshot_of(tw) == before
-    tw.wind(0.2, v_max - 0.2, accel_dps2=50.0)   # just under the limit: accepted
+    # under the limit: accepted, at the acceleration the loops hold there (the drag leaves
+    # less margin for the start ramp the nearer the speed is to the limit)
+    tw.wind(0.2, 0.8 * v_max)
 
 
 @pytest.mark.parametrize("hub_mm", [EXAMPLE_HUB_MM, 52.0])   # the example's inner and outer layers
@@ -167,37 +176,40 @@ def test_kernel_holds_the_spool_side_at_the_thesis_speed(params, hub_mm):
 def test_acceleration_limit_is_the_one_the_loops_hold(params, snapshot_of):
     """alpha_max = min(shaft limit, a_f,max / r), a_f,max found on the model's own closed loop:
     at it the start-stop test profile keeps the spool side at its floor and the dancer clear
-    of the probe and the lower stop; 10 % above it one of them is crossed. A wind without an
-    acceleration uses it, a faster one is refused."""
+    of the probe and the lower stop; 10 % above it one of them is crossed. The thesis loops
+    hold the shaft's own limit; with loop 1 ten times weaker the loops set it, a wind without
+    an acceleration uses it and a faster one is refused."""
     t = params.tension
     v = units.dps_to_rads(90.0) * 0.052
-    a = pd.max_fiber_accel(MODEL, 6.0, v, t)
-    assert 0.05 < a < 20.0
-    plant = MODEL.plant
+    shaft_limit = params.shaft.max_accel_dps2
+    assert pd.max_fiber_accel(MODEL, 6.0, v, t) >= pd.ACCEL_SEARCH_M_S2[1]
+    assert pd.max_shaft_accel_dps2(MODEL, 0.052, 90.0, 6.0, t, shaft_limit) == shaft_limit
+    weak = WEAK_LOOP1_MODEL
+    a = pd.max_fiber_accel(weak, 6.0, v, t)
+    assert pd.ACCEL_SEARCH_M_S2[0] < a < units.deg_to_rad(shaft_limit) * 0.052
+    plant = weak.plant
     floor = pd.spool_side_floor_g(t)
+    quiet = _quiet(weak)
 
     def holds(acc):
-        t1, lo, hi = pd.start_stop_extremes(MODEL.model_copy(update={"disturbances": MODEL.disturbances.model_copy(
-            update={"enabled": False})}), 6.0, v, acc)
+        t1, lo, hi = pd.start_stop_extremes(quiet, 6.0, v, acc)
         return t1 >= floor and lo >= plant.probe_position + pd.DANCER_MARGIN_M and hi <= plant.travel_max - pd.DANCER_MARGIN_M
 
     assert holds(a)
-    if a < pd.ACCEL_SEARCH_M_S2[1]:
-        assert not holds(1.1 * a)
-    limit = pd.max_shaft_accel_dps2(MODEL, 0.052, 90.0, 6.0, t, 480.0)
-    assert limit == pytest.approx(min(480.0, units.rads_to_dps(a / 0.052)))
-    tw = _mounted(params)
+    assert not holds(1.1 * a)
+    limit = pd.max_shaft_accel_dps2(weak, 0.052, 90.0, 6.0, t, shaft_limit)
+    assert limit == pytest.approx(units.rads_to_dps(a / 0.052))
+    tw = _mounted(params, unit_model=quiet)
     before = snapshot_of(tw)
-    too_fast = 1.2 * pd.max_shaft_accel_dps2(MODEL, units.mm_to_m(EXAMPLE_HUB_MM), 30.0, 6.0, t, 480.0)
-    if too_fast <= 480.0:
-        with pytest.raises(Refusal, match=r"the tension loops hold at 30 dps; at most"):
-            tw.wind(1, 30, too_fast)
-        assert snapshot_of(tw) == before
+    expected = pd.max_shaft_accel_dps2(weak, units.mm_to_m(EXAMPLE_HUB_MM), 90.0, 6.0, t, shaft_limit)
+    assert expected < shaft_limit
+    with pytest.raises(Refusal, match=r"the tension loops hold at 90 dps; at most"):
+        tw.wind(1, 90, 1.2 * expected)
+    assert snapshot_of(tw) == before
     seen = _spy_fiber_speed(tw)
-    tw.wind(0.5, 30)
+    tw.wind(0.5, 90)
     omega = np.concatenate([s[0] for s in seen])
     alpha = np.diff(omega[:50]).max() / tw.dt    # the start ramp (the last sample closes the angle exactly)
-    expected = pd.max_shaft_accel_dps2(MODEL, units.mm_to_m(EXAMPLE_HUB_MM), 30.0, 6.0, t, 480.0)
     assert alpha == pytest.approx(units.deg_to_rad(expected), rel=1e-6)
 
 

@@ -32,7 +32,7 @@ def _dipole():
 def test_layers_swaps_and_parameters_in_order():
     text = compile_plan(_dipole(), WindingParameters(speed_dps=60, tension_g=4.5))
     lines = [l for l in text.splitlines() if l and not l.startswith("#")]
-    assert lines[:6] == ["speed 60 dps", "slow_speed 30 dps", "accel 480 deg/s2", "jog_zone 25 deg",
+    assert lines[:6] == ["speed 60 dps", "slow_speed 60 dps", "accel 480 deg/s2", "jog_zone 25 deg",
                          "set_tension A 4.5 g", "set_tension B 4.5 g"]
     body = [l.split()[0] if not l.startswith("call") else l for l in lines[6:]]
     assert body == ["call start active=A", "layer", "checkpoint", "call first_swap from=A to=B", "layer",
@@ -109,38 +109,64 @@ def test_program_cli(cli, tmp_path):
     assert res.code == 2 and "layers[0]: missing key" in res.err
 
 
-def test_compiled_program_mounts_the_coils_spool_at_a_speed_the_tension_holds(cli, tmp_path):
-    """The spec's mandrel becomes the program's ``spool``; the speed is the thesis's 90 dps
-    where the pulley-drag limit allows it, else the limit at the outer layer (rounded down),
-    and a requested speed above the limit is refused naming the option."""
-    pytest.importorskip("fogwind.machine.wind_limits")
-    from fogwind.machine import wind_limits
-    from fogwind.machine.params import load_machine_params
-
+def test_compiled_program_mounts_the_coils_spool_at_the_thesis_speed(cli, tmp_path):
+    """The spec's mandrel becomes the program's ``spool``; the thesis machine holds the
+    thesis's 90 dps and the shaft's 480 deg/s2 on it, so no limit comment; a speed above the
+    shaft's own limit is refused naming the option and that limit."""
     plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
-    outer = max(plan.layers, key=lambda l: l.radius_m)
-    limit = wind_limits.max_wind_speed_dps(outer.radius_m, 6.0, load_machine_params().tension)
-    assert 34.0 < limit < 35.0
     out = tmp_path / "q.wind"
     assert cli("program", EXAMPLE_SPEC, "--out", out).code == 0
     lines = out.read_text().splitlines()
-    assert "spool radius=47.5 mm flange=5.5 mm width=16.53 mm" in lines and "speed 34 dps" in lines
+    assert "spool radius=47.5 mm flange=5.5 mm width=16.53 mm" in lines
     assert lines.index("spool radius=47.5 mm flange=5.5 mm width=16.53 mm") < lines.index("call start active=A")
-    assert any(l.startswith("# speed: 34 dps") and f"layer {outer.index}" in l for l in lines)
-    # the fiber-acceleration limit at the outer layer (35: 3 pitches above the 32nd, 143 deg/s2 there)
-    assert "accel 142 deg/s2" in lines
-    res = cli("program", EXAMPLE_SPEC, "--speed", "90")
-    assert res.code == 2 and res.err.strip().startswith("fogwind: error: --speed 90 dps: above 34 dps")
-    assert "wind at 34 dps or less" in res.err
-    res = cli("program", EXAMPLE_SPEC, "--speed", "30")          # slower than the limit: as asked
-    assert res.code == 0 and "speed 30 dps" in res.out.splitlines() and "# speed:" not in res.out
-    res = cli("program", EXAMPLE_SPEC, "--tension", "10")        # more tension, more room
-    assert res.code == 0 and f"speed {math.floor(limit * 8.0 / 4.0)} dps" in res.out.splitlines()
+    assert {"speed 90 dps", "slow_speed 60 dps", "accel 480 deg/s2"} <= set(lines)
+    assert not any(l.startswith(("# speed:", "# accel:")) for l in lines)
+    res = cli("program", EXAMPLE_SPEC, "--speed", "350")
+    assert res.code == 2 and res.err.strip() == ("fogwind: error: --speed 350 dps: above 300 dps, the main "
+                                                 "shaft's own limit (300 dps); wind at 300 dps or less")
+    res = cli("program", EXAMPLE_SPEC, "--speed", "30")          # slower: as asked, the slow zone no faster
+    assert res.code == 0 and {"speed 30 dps", "slow_speed 30 dps"} <= set(res.out.splitlines())
     # a plan without its spec: the spool at the innermost layer's radius, the machine's flange
     plan_json = tmp_path / "plan.json"
     plan_json.write_text(json.dumps(plan.to_json()))
     res = cli("program", plan_json)
     assert res.code == 0 and f"spool radius={plan.layers[0].radius_m * 1e3:.4f} mm" in res.out.splitlines()
+
+
+def test_a_machine_that_holds_less_sets_the_programs_speed_and_acceleration_and_says_why():
+    """On a machine whose unit model holds less (the rotational reading of the pulley drag,
+    2e-4 N m s: 31.6 mm/s of fiber; a loop 1 ten times weaker) the speed is the drag's limit at
+    the outer layer (rounded down) and the acceleration the loops' limit there, each explained
+    in a comment, and a faster requested speed is refused with the drag's reason."""
+    from fogwind.machine.envelope import machine_envelope
+    from fogwind.program.compile import envelope_speed_limit, winding_speed
+    from fogwind.tension.unit_model import load_unit_model
+
+    plan = coil_plan.build_plan(coil_spec.load_spec(EXAMPLE_SPEC))
+    outer = max(plan.layers, key=lambda l: l.radius_m)
+    thesis = load_unit_model()
+    loop1 = thesis.controller.loop1
+    model = load_unit_model(overrides={"plant": {"B_rd": 2e-4}, "controller": {"loop1": {
+        "kp": 0.1 * loop1.kp, "ki": 0.1 * loop1.ki, "kd": 0.1 * loop1.kd}}})
+    machine = machine_envelope(unit_model=model)
+    limit = envelope_speed_limit(plan, 6.0, machine)
+    assert limit.layer == outer.index and not limit.by_shaft
+    assert limit.speed_dps == math.floor(machine.max_speed_dps(outer.radius_m, 6.0))
+    assert 34.0 <= limit.speed_dps < 35.0          # 31.6 mm/s on the 52.4 mm outer layer
+    assert limit.accel_dps2 == math.floor(machine.max_accel_dps2(outer.radius_m, limit.speed_dps, 6.0)) < 480.0
+    v = winding_speed(None, limit)
+    assert v == limit.speed_dps
+    text = compile_plan(plan, WindingParameters(speed_dps=v, slow_speed_dps=v, accel_dps2=limit.accel_dps2),
+                        speed_limit=limit)
+    lines = text.splitlines()
+    assert f"speed {v:g} dps" in lines and f"accel {limit.accel_dps2:g} deg/s2" in lines
+    assert any(l.startswith(f"# speed: {v:g} dps") and f"layer {outer.index}" in l and "pulley drag" in l
+               for l in lines)
+    assert any(l.startswith(f"# accel: {limit.accel_dps2:g} deg/s2") and "tension loops" in l for l in lines)
+    with pytest.raises(InputError, match=rf"^--speed 90 dps: above {v:g} dps, the fastest the machine holds at "
+                                         rf"layer {outer.index} .*pulley drag .*\(or raise the tension set point\)$"):
+        winding_speed(90.0, limit)
+    assert envelope_speed_limit(plan, 10.0, machine).speed_dps > v   # more tension, more room
 
 
 def test_a_small_coil_keeps_the_thesis_speed(cli, tmp_path):

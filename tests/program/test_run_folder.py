@@ -43,8 +43,8 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert data["outcome"] == "completed" and data["run"] == "run"
     meta = json.loads(Path("run/run.json").read_text())
     assert meta["outcome"]["status"] == "completed" and meta["program"]["path"] == small
-    # the compiled speed: 37 dps, the pulley-drag limit at the small coil's outer layer (r = 48.0 mm)
-    assert meta["parameters"]["program"]["speed"]["value"] == pytest.approx(37 * 3.141592653589793 / 180)
+    # the compiled speed: the thesis's 90 dps, which the thesis machine holds on the small coil
+    assert meta["parameters"]["program"]["speed"]["value"] == pytest.approx(90 * 3.141592653589793 / 180)
     reader = RunReader("run")
     sig = reader.read_signals()
     assert reader.sample_rate_hz == 500.0
@@ -52,7 +52,14 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert sig["turn"].max() == 8
     assert abs(sig["t_s"][-1] - data["machine_time_s"]) < 0.01
     _assert_continuous("run")
-    assert (sig["tension_a_g"][sig["state_a"] == 2] > 1.0).all()  # A in ACTIVE: load cell sees tension
+    # A in ACTIVE: the load cell sees tension; raw it swings with the shaft's vibration through
+    # the fiber (thesis 4.3: std about 1.5 g), so in its 50 ms averages (whole blocks)
+    from fogwind.runlog.layer_stats import average_rows
+
+    active = sig["tension_a_g"][sig["state_a"] == 2]
+    n = average_rows(reader.sample_rate_hz)
+    blocks = active[: active.size // n * n].reshape(-1, n).mean(axis=1)
+    assert blocks.size > 100 and (blocks > 3.0).all()
     # supply-spool speeds: the paying spool gives the fiber the product spool takes
     # (the coil radius: on layer 1 the hub of the program's spool, the small coil's 47.5 mm
     # mandrel, x shaft rate / supply-spool radius 0.81 in, on average over the layer); a
@@ -65,14 +72,15 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert np.isfinite(sig["spool_a_rads"]).all() and np.isfinite(sig["spool_b_rads"]).all()
     layer1 = (sig["layer"] == 1) & (sig["turn"] > 0)
     shaft_rads = np.diff(np.radians(sig["shaft_deg"][layer1])).sum() / (layer1.sum() * SAMPLE_S)
-    assert shaft_rads == pytest.approx(np.radians(37), rel=0.1)
+    assert shaft_rads == pytest.approx(np.radians(90), rel=0.1)
     expected = 0.0475 * shaft_rads / SUPPLY_RADIUS_M
     assert sig["spool_a_rads"][layer1].mean() == pytest.approx(expected, rel=0.05)
     assert np.abs(sig["spool_b_rads"][layer1]).max() < 1e-9  # B rides, braked, while A winds layer 1
     # the summary: each layer's paying unit, near the 6 g set point, also in summary.json
     by_layer = data["tension_by_layer"]
     assert [(r["layer"], r["unit"]) for r in by_layer] == [(1, "A"), (2, "B"), (3, "B"), (4, "A")]
-    assert all(abs(r["mean_g"] - 6.0) < 1.0 and r["min_g"] > 0.5 for r in by_layer)
+    # (its 50 ms averages within the thesis machine's scatter: 4.3 measured 0.35 g)
+    assert all(abs(r["mean_g"] - 6.0) < 0.3 and r["avg_std_g"] < 0.6 for r in by_layer), by_layer
     summary = json.loads(Path("run/summary.json").read_text())
     assert [s["to"] for s in summary["states"] if s["unit"] == "A"][:2] == ["PASSIVE", "ACTIVE"]
     assert summary["breaks"] == [] and data["breaks"] == []
@@ -136,7 +144,7 @@ def test_resume_after_every_fault_kind(cli, small, kind):
     assert [(r["checkpoint"], r["previous_outcome"]) for r in meta["resumes"]] == [(checkpoint["label"], "fault")]
     # the resumed run winds on at the program's speed on its spool (the checkpoint keeps both)
     winds = [e for e in raw if e["kind"] == "wind"]
-    assert len(winds) >= 4 and {e["speed_dps"] for e in winds} == {37.0}
+    assert len(winds) >= 4 and {e["speed_dps"] for e in winds} == {90.0}
     sig = RunReader("run").read_signals(["layer", "turn"])
     for layer, turns in zip((1, 2, 3, 4), (8, 7, 8, 7)):
         assert sig["turn"][sig["layer"] == layer].max() == turns

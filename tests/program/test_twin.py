@@ -17,6 +17,7 @@ from fogwind.program.checker import SHIPPED, check_text  # noqa: E402
 from fogwind.program.compile import compile_plan  # noqa: E402
 from fogwind.program.interpreter import Interpreter  # noqa: E402
 from fogwind.program.machine_link import MachineLink  # noqa: E402
+from fogwind.tension.unit_model import load_unit_model  # noqa: E402
 
 PITCH_M = 165e-6
 
@@ -40,12 +41,13 @@ def small_quadrupole(turns=12):
     return SimpleNamespace(fiber_length_m=2.0, layers=layers)
 
 
-def _run(text, machine=SHIPPED, **kw):
+def _run(text, machine=SHIPPED, unit_model=None, **kw):
     """Check ``text`` (against ``machine``; None: the coil's layers lie off the machine's own
-    spool, which only the twin's interlocks, not its geometry, are tested with) and run it."""
+    spool, which only the twin's interlocks, not its geometry, are tested with) and run it
+    on a twin with ``unit_model`` (default the shipped one)."""
     checked = check_text(text, "t.wind", machine=machine)
     assert checked.ok, [str(d) for d in checked.diagnostics]
-    twin = twin_module.Twin()
+    twin = twin_module.Twin(unit_model=unit_model)
     link = MachineLink(twin)
     events: list[dict] = []
     result = Interpreter(checked, link, events=events.append, **kw).run()
@@ -156,7 +158,8 @@ def test_the_programs_spool_reaches_the_twin_and_sets_the_fiber_speed():
     text = compile_plan(plan, WindingParameters(speed_dps=35, accel_dps2=150), spool=Spool(0.0475, 0.003))
     assert "spool radius=47.5 mm flange=3 mm" in text.splitlines()
     checked = check_text(text, "t.wind")
-    twin = twin_module.Twin(tension_model="equilibrium")
+    # without the theta axis's unbalance wobble the shaft turns exactly at its speed profile
+    twin = twin_module.Twin(tension_model="equilibrium", unit_model=load_unit_model().without_disturbances())
     seen = _fiber_speeds(twin)
     result = Interpreter(checked, MachineLink(twin)).run()
     assert result.outcome == "completed", [str(d) for d in result.diagnostics]
@@ -178,16 +181,22 @@ def test_a_program_without_a_spool_winds_on_the_machine_default():
 
 
 def test_too_fast_for_the_coils_radius_is_refused_at_the_layer_line():
+    """A machine whose pulley drag holds less (the rotational reading, 2e-4 N m s: at most
+    38.1 dps on the 47.5 mm coil at 6 g): the static check against its envelope and its twin
+    refuse the same layer line with the same limit, before the shaft turns."""
+    from fogwind.machine.envelope import machine_envelope
     from fogwind.program.compile import Spool, WindingParameters
 
+    drag = load_unit_model(overrides={"plant": {"B_rd": 2e-4}})
     text = compile_plan(small_quadrupole(turns=2), WindingParameters(speed_dps=60, accel_dps2=150),
                         spool=Spool(0.0475, 0.003))
     line = text.splitlines().index(next(l for l in text.splitlines() if l.startswith("layer index=1"))) + 1
+    assert check_text(text, "t.wind").ok            # the shipped machine holds 60 dps there
     # the static check knows the same limit (one range, one place) and refuses the same line first
-    static = check_text(text, "t.wind")
+    static = check_text(text, "t.wind", machine=machine_envelope(unit_model=drag))
     assert [str(d) for d in static.diagnostics][0].startswith(
         f"t.wind:{line}:1: layer 1: speed at t.wind:") and "at most 38.1 dps" in str(static.diagnostics[0])
-    result, twin, _, _ = _run(text, machine=None)
+    result, twin, _, _ = _run(text, machine=None, unit_model=drag)
     assert result.outcome == "refused"
     (diag,) = result.diagnostics
     assert str(diag).startswith(f"t.wind:{line}:1: layer: refused: wind 2 turns at 60 dps: the spool-side fiber "

@@ -69,17 +69,18 @@ def replay_error_g(params, x0, record, f_p) -> np.ndarray:
     m = len(record) - 1
     ref = reference.simulate_scipy(params, x0[:pl.N_STATES], m * DT, DT,
                                    reference.command_replay(record[:, [kn.O_ES, kn.O_ED]]), f_p[:m])
-    return np.abs(gram(ref.tension(params)) - gram(record[:m + 1, kn.O_TTRUE]))
+    return np.abs(gram(ref.tension(params, f_p[:m + 1])) - gram(record[:m + 1, kn.O_TTRUE]))
 
 
 def test_open_loop_slack_episodes_match_scipy():
     """Dancer force dropped far enough that both fiber segments go slack and re-tension
-    again, repeatedly, while the product spool moves; the dancer stays off the stops."""
-    params = pl.load_plant_params()
+    again, repeatedly, while the product spool moves; the dancer stays off the stops (the
+    spring probe moved up out of the way for this test: slack is what it is about)."""
+    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0, "probe_position": -7.9e-3})
     n_blocks, per = 16, 100
     t = np.arange(n_blocks * per) * DT
     f_p = 0.002 * np.sin(2 * np.pi * 0.7 * t)  # product spool winding and unwinding [m/s]
-    x0, rec = kernel_open_loop(params, toggling_commands(params, 0.055, n_blocks), per, f_p)
+    x0, rec = kernel_open_loop(params, toggling_commands(params, 0.03, n_blocks), per, f_p)
     slack1 = np.count_nonzero(rec[:, kn.O_T1] == 0.0)
     slack2 = np.count_nonzero(rec[:, kn.O_TTRUE] == 0.0)
     assert slack1 > 20 and slack2 > 20, (slack1, slack2)  # slack episodes happened
@@ -97,13 +98,14 @@ def test_open_loop_slack_episodes_match_scipy():
 def test_closed_loop_matches_scipy_with_the_kernel_controller():
     """The full sampled loop (both PIDs, Gain 1, feedforward, noise samples) integrated by
     scipy between samples, the kernel's own controller evaluated at each sample: the
-    start-up transient leaves segment 1 slack for most of the run."""
-    params = pl.load_plant_params()
+    start-up transient of a 60 mm coil leaves segment 1 slack for a while and puts the
+    dancer on its lower stop."""
+    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
     cfg = stable_config()
     p = params.to_array()
     c = kn.controller_array(cfg, params, decimation=1, substeps=1)
     n = 2500
-    f_p = profiles.SpeedProfile(rest_s=0.3, winding_radius_m=0.03).fiber_speed(n, DT)
+    f_p = profiles.SpeedProfile(rest_s=0.3, winding_radius_m=0.06).fiber_speed(n, DT)
     ff = ctl.fiber_acceleration_from_profile(f_p, DT)
     noise = LoadCellNoise(enabled=True, peak_g=0.05, seed=3).samples(n, DT)
     flags = kn.settings_array(tension_set_N=T_SET, feedforward=True)
@@ -115,7 +117,7 @@ def test_closed_loop_matches_scipy_with_the_kernel_controller():
     assert np.count_nonzero(out[:rows, kn.O_T1] == 0.0) > 100  # slack segment 1
     law = reference.kernel_controller(p, c, flags, x0, f_p, ff, noise)
     ref = reference.simulate_scipy(params, x0[:pl.N_STATES], (n - 1) * DT, DT, law, f_p[:n - 1])
-    err = np.abs(gram(ref.tension(params)) - gram(out[:n, kn.O_TTRUE]))
+    err = np.abs(gram(ref.tension(params, f_p[:n])) - gram(out[:n, kn.O_TTRUE]))
     assert err.max() < TOL_G, err.max()
     # the reference applied the same commands the kernel applied
     np.testing.assert_allclose(ref.u[:, 1], out[:n - 1, kn.O_ED], atol=1e-6)
@@ -124,8 +126,9 @@ def test_closed_loop_matches_scipy_with_the_kernel_controller():
 @pytest.mark.parametrize("low_N, contact", [(0.04, "probe"), (0.0, "lower stop")])
 def test_open_loop_contact_matches_scipy(low_N, contact):
     """As the slack test, with the dancer rising onto the spring probe (preloaded, stiff
-    contact then lift-off) or, with no dancer force, swinging down onto its end stop."""
-    params = pl.load_plant_params()
+    contact then lift-off; the probe set 2 mm lower for it) or, with no dancer force,
+    swinging down onto its end stop."""
+    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0, "probe_position": -4e-3})
     n_blocks, per = 20, 100
     f_p = np.zeros(n_blocks * per)
     x0, rec = kernel_open_loop(params, toggling_commands(params, low_N, n_blocks), per, f_p)
@@ -140,7 +143,7 @@ def test_open_loop_contact_matches_scipy(low_N, contact):
 
 def test_python_control_peer_is_the_same_loop_as_scipy():
     """Both reference peers run the kernel controller on the same plant: they agree."""
-    params = pl.load_plant_params()
+    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
     cfg = stable_config()
     p = params.to_array()
     c = kn.controller_array(cfg, params, decimation=1)
@@ -155,5 +158,6 @@ def test_python_control_peer_is_the_same_loop_as_scipy():
         law = reference.kernel_controller(p, c, flags, x0, f_p, ff, noise)
         runs.append(simulate(params, x0[:pl.N_STATES], n * DT, DT, law, f_p))
     a, b = runs
-    assert np.abs(gram(a.tension(params)) - gram(b.tension(params))).max() < 1e-3
-    assert gram(a.tension(params)).max() > 6.05  # the start-up transient is in the window
+    speed = f_p[:n + 1] if f_p.size > n else np.r_[f_p, f_p[-1]]
+    assert np.abs(gram(a.tension(params, speed)) - gram(b.tension(params, speed))).max() < 1e-3
+    assert gram(a.tension(params, speed)).max() > 6.05  # the start-up transient is in the window

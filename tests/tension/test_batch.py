@@ -55,13 +55,14 @@ def test_random_loop1_gains_match_single_runs(kp, ki, friction):
 
 
 def test_unstable_gains_are_reported_as_divergence_with_the_time():
-    sc = short("constant", 4.0)
-    res = batch.run_grid(sc, {"controller.loop1.kp": [0.68, 20.0]})
+    # a dancer motor without its force limit, so the unstable point runs away instead of saturating
+    sc = short("constant", 4.0).with_values({"controller.loop2.out_min": -50.0, "controller.loop2.out_max": 50.0})
+    res = batch.run_grid(sc, {"controller.loop2.kp": [3.5, 80.0]})
     good, bad = res.metrics
     assert math.isnan(good[batch.M_DIVERGED]) and np.isfinite(good[: batch.M_DIVERGED]).all()
     assert np.isnan(bad[: batch.M_DIVERGED]).all()
     with pytest.raises(DivergenceError) as exc:
-        run_scenario(with_gains(sc, "loop1", kp=20.0))
+        run_scenario(with_gains(sc, "loop2", kp=80.0))
     assert f"t = {bad[batch.M_DIVERGED]:.3f} s" in str(exc.value)
     assert res.n_diverged == 1
     assert res.best() == 0
@@ -110,7 +111,7 @@ def batch_cli(cli):
 
 
 def write_grid(tmp_path, body: str):
-    (tmp_path / "short.toml").write_text('calibration = "chapter4"\nduration = "2 s"\nfriction = true\n'
+    (tmp_path / "short.toml").write_text('conditions = "chapter4"\nduration = "2 s"\nfriction = true\n'
                                          '[noise]\nenabled = true\n[profile]\nslow_zone = true\n')
     path = tmp_path / "grid.toml"
     path.write_text(body)

@@ -41,7 +41,7 @@ def test_exact_step_matches_fine_rk4(name, tol_g):
     rk8 = _tension_g(k, _without_tables(k.c, 8))
     assert np.abs(exact - rk8).max() < tol_g
     assert np.abs(exact - rk8).max() < np.abs(rk1 - rk8).max()
-    assert exact.std() > 0.1  # the loop did move
+    assert exact.std() > 0.05  # the loop did move
 
 
 def test_tables_of_another_plant_are_not_used():

@@ -23,7 +23,8 @@ from fogwind.tension.plant import S_XD, S_XK1, S_XK2, PlantParams, linear_matric
 
 @pytest.fixture(scope="module")
 def params() -> PlantParams:
-    return load_plant_params()
+    """The shipped plant without its coulomb friction (the linear model is friction-free)."""
+    return load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
 
 
 def lagrangian_poles(p: PlantParams) -> np.ndarray:
@@ -101,22 +102,24 @@ def test_nonlinear_dancer_rings_at_the_natural_frequency(params):
                                    lambda t: 0.0)
     xd = res.x[:, S_XD] - res.x[-400:, S_XD].mean()
     assert np.all(res.x[:, 3:5] > 0)  # never slack: the linear result applies
-    # zero crossings by linear interpolation
+    # zero crossings by linear interpolation, while the ring is well above the rest offset
+    xd = xd[res.t < 1.0]
     s = np.signbit(xd)
     idx = np.nonzero(s[1:] != s[:-1])[0]
     tc = res.t[idx] - xd[idx] * (res.t[idx + 1] - res.t[idx]) / (xd[idx + 1] - xd[idx])
     measured = np.pi / np.mean(np.diff(tc))
     w0 = np.sqrt((params.k1 + params.k2) / params.M_d)
-    sigma = params.B_ld / (2 * params.M_d)
-    assert len(tc) > 15
+    sigma = (params.B_ld + params.c1 + params.c2) / (2 * params.M_d)   # motor and fiber-path damping
+    assert len(tc) > 8
     assert measured == pytest.approx(np.sqrt(w0**2 - sigma**2), rel=2e-3)
 
 
 def test_margins_locate_the_stability_boundary(params):
     """Tension loop closed with a proportional gain on the dancer force: at the gain
     margin the closed loop has a pole pair on the imaginary axis at the phase-crossover
-    frequency, and at the gain-crossover frequency |L| = 1 with the reported phase margin."""
-    A, B, C, D = linear_matrices(params)
+    frequency, and at the gain-crossover frequency |L| = 1 with the reported phase margin.
+    (On the path without its damping: the damped path's proportional loop never crosses.)"""
+    A, B, C, D = linear_matrices(params.model_copy(update={"c1": 0.0, "c2": 0.0}))
     G = control.ss(A, B[:, [1]], C[[0], :], D[[0], [1]])  # E_d [N] -> T_f [N]
     K = 0.1  # [N/N]: stable (the loop goes unstable near K = 0.55)
     gm, pm, wcg, wcp = control.margin(K * G)

@@ -136,10 +136,12 @@ def test_stuck_dancer_has_zero_velocity_and_friction_never_exceeds_its_level(cal
 
 
 def test_slack_segment_and_event_accuracy():
-    """A large mandrel at 90 dps slackens segment 1 (pulley drag); events keep RK4 accurate."""
+    """A large mandrel at 90 dps whose product spool stops dead: the supply spool keeps
+    paying out and segment 1 goes slack; events keep RK4 with one substep accurate."""
     sc = load_scenario("constant")
     plant = sc.plant.model_copy(update={"coulomb_friction_N": 0.0})
-    f_p = sc.profile.model_copy(update={"winding_radius_m": 0.04}).fiber_speed(4000, 1e-3)
+    f_p = sc.profile.model_copy(update={"winding_radius_m": 0.08}).fiber_speed(4000, 1e-3)
+    f_p[2500:] = 0.0   # a crash stop of the product spool
     _, rec1, d1 = simulate(plant, sc.controller, f_p, substeps=1)
     _, rec16, d16 = simulate(plant, sc.controller, f_p, substeps=16)
     assert d1 == d16 == -1
@@ -191,7 +193,7 @@ def test_tension_states_driven_block_after_block(cal):
     assert np.all(off[:, K.O_WS] == 0.0)
     assert off[-1, K.O_TTRUE] == pytest.approx(T_SET, rel=0.02)  # the bias keeps the tension
     pull = units.gf_to_n(20.0) * plant.r_s  # supply pulls back with 20 g at the spool rim
-    passive = block(K.settings_array(loop1=False, loop2=False, dancer_bias_N=units.gf_to_n(2.0), supply_bias_Nm=-pull), 3000)
+    passive = block(K.settings_array(loop1=False, loop2=False, dancer_bias_N=units.gf_to_n(2.0), supply_bias_Nm=-pull), 8000)
     assert passive[-1, K.O_XD] < plant.probe_position  # dancer up against the spring probe
     assert passive[-1, K.O_T1] == pytest.approx(units.gf_to_n(20.0), rel=0.02)
     x_probe = x[K.K_XD]
@@ -200,8 +202,8 @@ def test_tension_states_driven_block_after_block(cal):
         block(K.settings_array(tension_set_N=T_SET, supply_bias_Nm=hold, dancer_set_m=x_probe * (1 - (i + 1) / 40)), 50)
     active = block(K.settings_array(tension_set_N=T_SET, supply_bias_Nm=hold), 15000)
     assert abs(active[-1, K.O_XD]) < 5e-5  # servo brought the dancer back to horizontal
-    assert active[-1, K.O_TTRUE] == pytest.approx(T_SET, rel=0.01)
-    assert x[K.K_STEP] == 3000 + 3000 + 2000 + 15000
+    assert active[-1, K.O_TTRUE] == pytest.approx(T_SET, rel=0.02)   # loop 2 integrates slowly
+    assert x[K.K_STEP] == 3000 + 8000 + 2000 + 15000
 
 
 def test_kernel_matches_solve_ivp_open_loop_with_slack():

@@ -12,7 +12,8 @@ from fogwind.tension.plant import PlantParams, linear_matrices, load_plant_param
 
 @pytest.fixture(scope="module")
 def params():
-    return load_plant_params()
+    """The shipped plant without its coulomb friction (the linear model is friction-free)."""
+    return load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
 
 
 def _fd_jacobian(f, x0, eps):

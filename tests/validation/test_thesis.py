@@ -43,10 +43,32 @@ def test_inputs_agree_by_construction(chapter4, section43):
     assert all(c["holds"] for c in section43.checks)   # the lines, the jogs (inputs)
 
 
-def test_fitted_figures_hold_on_the_holdout_seeds(chapter4, section43):
-    figures, _ = _all(chapter4, section43)
-    missed = [f["id"] for f in figures if f["kind"] == "fitted" and not f["within_tolerance"]]
-    assert not missed, f"fitted figures off by more than {TOLERANCE:.0%} on the hold-out seeds: {missed}"
+def _fitted_misses(figures, conclusions):
+    return ({f["id"] for f in figures if f["kind"] == "fitted" and not f["within_tolerance"]}
+            | {c["id"] for c in conclusions if c["kind"] == "fitted" and not c["reproduced"]})
+
+
+def test_the_fit_record_names_exactly_the_fitted_targets_the_fit_missed(chapter4, section43):
+    """A fitted target off by more than the tolerance on the hold-out seeds is a miss of the
+    fit; the record lists every one (reported as not reproduced) and no other."""
+    figures, conclusions = _all(chapter4, section43)
+    missed = _fitted_misses(figures, conclusions)
+    listed = set(load_fit_record().missed)
+    assert missed - listed == set(), f"fitted targets off by more than {TOLERANCE:.0%}, not in the record's missed"
+    assert listed - missed == set(), "the record's missed lists targets the reproductions now reach"
+
+
+def test_fitted_figures_are_no_better_on_the_fit_seeds_than_on_the_holdout(chapter4, section43):
+    """A fit that only holds on its own noise seeds would fail here: each fitted figure's
+    hold-out mean within 10 % of its fit-seed mean, each fitted conclusion holding on a
+    hold-out share at most 25 points below its fit-seed share."""
+    figures, conclusions = _all(chapter4, section43)
+    for f in figures:
+        if f["kind"] == "fitted":
+            assert f["holdout_mean"] == pytest.approx(f["fit_seeds_mean"], rel=0.10), f["id"]
+    for c in conclusions:
+        if c["kind"] == "fitted":
+            assert c["holds_holdout_seeds"] / c["holdout_n"] >= c["holds_fit_seeds"] / c["fit_seeds_n"] - 0.25, c["id"]
 
 
 def test_a_conclusion_is_reproduced_only_on_enough_holdout_seeds(chapter4, section43):

@@ -189,6 +189,8 @@ class TensionModel(Protocol):
 
     def dancer_m(self) -> float: ...
 
+    broken: bool
+
     def break_fiber(self) -> None: ...
 
     def holding_commands(self, braked: bool) -> tuple[float, float]: ...
@@ -333,6 +335,11 @@ class EquilibriumTension:
     def dancer_m(self) -> float:
         return float(self.state[1])
 
+    @property
+    def broken(self) -> bool:
+        """The fiber has parted (until :meth:`repair_fiber`)."""
+        return bool(self.state[2] > 0.5)
+
     def break_fiber(self) -> None:
         self.state[2] = 1.0
 
@@ -362,6 +369,11 @@ class EquilibriumTension:
     def set_clock(self, step: int) -> None:
         """Set the control-period counter (which periods are sampled at 500 Hz)."""
         self.state[3] = float(step)
+
+
+#: a braked, stuck unit whose pulley turns slower than this is at rest [rad/s]: what is left
+#: of its ring-down moves the fiber by less than 1e-11 m/s (0.1 ng of tension through the path)
+AT_REST_PULLEY_RADPS = 1e-9
 
 
 class KernelTension:
@@ -473,8 +485,8 @@ class KernelTension:
         K, x = self.K, self.x
         return (not settings.loop1 and not settings.loop2 and settings.brake and not self.broken
                 and settings == self._last_settings and not np.any(fiber_speed)
-                and x[K.K_PRS] == 0.0 and x[K.K_PRD] == 0.0 and x[K.K_PLD] == 0.0
-                and x[K.K_FMODE] == K.pl.FRICTION_STICK)
+                and x[K.K_PRS] == 0.0 and x[K.K_PLD] == 0.0 and x[K.K_FMODE] == K.pl.FRICTION_STICK
+                and abs(x[K.K_PRD]) < AT_REST_PULLEY_RADPS * self.plant.J_d)
 
     def _hold(self, n: int, decimation: int, noise: np.ndarray) -> Block:
         """A block at a fixed point: the state stays, the load cell reads the tension plus
@@ -491,6 +503,7 @@ class KernelTension:
         if full > 0.0:
             meas = np.clip(meas, -full, full)
         rows = meas[first::decimation]
+        self.x[K.K_PRD] = 0.0   # what is left of the pulley's ring-down: the fixed point itself
         self.x[K.K_STEP] = step0 + n
         self.x[K.K_TMEAS] = meas[-1]
         m = rows.shape[0]

@@ -845,10 +845,11 @@ class Twin:
             self._refuse(action, "turns must be a number > 0")
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
-        accel_dps2 = self._winding_accel(action, accel_dps2, speed_dps)
         if self.shaft.turning:
             self._refuse(action, "the shaft is spinning (stop_shaft first)")
         self._winding_interlocks(action)
+        self._check_pulley_drag(action, speed_dps)   # the speed first: above it no acceleration holds
+        accel_dps2 = self._winding_accel(action, accel_dps2, speed_dps)
         x_ax = self.axes["x"]
         start, lead, to_start = self.axes.pose(), 0.0, None
         if first_turn_x_mm is None:
@@ -873,7 +874,6 @@ class Twin:
             if not (0 <= z0 < z1 <= 360 and 0 < vs <= speed_dps):
                 self._refuse(action, "slow zone must be (start_deg < end_deg within 0..360, 0 < speed <= wind speed)")
             zone = (units.deg_to_rad(z0), units.deg_to_rad(z1), units.dps_to_rads(vs))
-        self._check_pulley_drag(action, speed_dps)
         self._check_ride_break_detection(action, speed_dps)
         end = dict(start, x=start["x"] + dx)
         self.shaft.speed = units.dps_to_rads(speed_dps)  # check against the turning shaft's swept volumes
@@ -901,9 +901,9 @@ class Twin:
         action = f"spin {speed_dps:g} dps"
         if not (0 < speed_dps <= self.p.shaft.max_speed_dps):
             self._refuse(action, f"speed must lie in (0, {self.p.shaft.max_speed_dps:g}] dps")
-        accel = units.dps_to_rads(self._winding_accel(action, accel_dps2, speed_dps))
         self._winding_interlocks(action)
-        self._check_pulley_drag(action, speed_dps)
+        self._check_pulley_drag(action, speed_dps)   # the speed first: above it no acceleration holds
+        accel = units.dps_to_rads(self._winding_accel(action, accel_dps2, speed_dps))
         self._check_ride_break_detection(action, speed_dps)
         w1 = units.dps_to_rads(speed_dps)
         n = _n(abs(w1 - self.shaft.speed) / accel, self.dt)
@@ -1233,8 +1233,8 @@ class Twin:
             # riding a clamp or parked reads its rest noise (what the ride-break monitor's
             # thresholds are set for, faults.ride_noise_std_g)
             near = dist.enabled and u.coupled
-            noise = u.disturbance.samples(omega, theta, spinning=near, fiber=near and is_active,
-                                          jogging=near and is_active and winding)
+            fiber = near and is_active and not u.model.broken   # the vibration comes through the fiber
+            noise = u.disturbance.samples(omega, theta, spinning=near, fiber=fiber, jogging=near and is_active and winding)
             out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command),
                                         disturbance=noise)
         return out

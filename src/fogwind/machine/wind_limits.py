@@ -124,7 +124,7 @@ def max_fiber_accel(model: SupplyUnitModel, set_tension_g: float, fiber_speed_m_
                     tension: TensionParams) -> float:
     """Largest fiber acceleration [m/s^2] the loops hold at ``set_tension_g`` [gf] winding at
     ``fiber_speed_m_s`` [m/s] (module docstring); 0 if not even the bracket's low end."""
-    fast = model.model_copy(update={"disturbances": model.disturbances.model_copy(update={"enabled": False})})
+    fast = model.without_disturbances()
     return _max_fiber_accel(fast.model_dump_json(), round(float(set_tension_g), 6), round(float(fiber_speed_m_s), 6),
                             spool_side_floor_g(tension))
 

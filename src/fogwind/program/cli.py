@@ -209,23 +209,16 @@ def _option_in_range(option: str, value: Optional[float], command: str) -> None:
 def _speed_limit(plan, tension_g: float, coil_spec=None):
     """The plan's wind-speed limit on the shipped machine and unit model (None without the
     machine package), at the outermost layer the wind lays (with the coil spec: the
-    placement's rest layers included); the same limits the checker and the dry run apply
-    (:mod:`fogwind.machine.envelope`): the shaft's speed and the pulley drag's, the
-    acceleration the loops hold at the thesis's speed (or the limit, if lower)."""
+    placement's rest layers included): :func:`~fogwind.program.compile.envelope_speed_limit`."""
     try:
         from fogwind.machine.envelope import machine_envelope
     except ImportError:
         return None
-    from fogwind.program.compile import THESIS_SPEED_DPS, plan_speed_limit
+    from fogwind.program.compile import envelope_speed_limit
     from fogwind.program.wound_coil import placed_top
 
-    machine = machine_envelope()
-
-    def accel_at(r: float) -> float:
-        return machine.max_accel_dps2(r, min(THESIS_SPEED_DPS, machine.max_speed_dps(r, tension_g)), tension_g)
-
-    return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(), accel_at,
-                            placed_top(coil_spec, plan) if coil_spec is not None else None)
+    return envelope_speed_limit(plan, tension_g, machine_envelope(),
+                                placed_top(coil_spec, plan) if coil_spec is not None else None)
 
 
 def _load_plan(path: Path, pattern: Optional[str]):

@@ -46,7 +46,7 @@ class WindingParameters:
 
     speed_dps: float = THESIS_SPEED_DPS
     slow_speed_dps: float = THESIS_SLOW_SPEED_DPS
-    accel_dps2: float = 480.0
+    accel_dps2: float = 480.0       # the main shaft's own limit (machine.toml [shaft] max_accel_dps2)
     jog_zone_deg: float = 25.0
     tension_g: float = 6.0
 
@@ -67,7 +67,8 @@ class SpeedLimit:
     """The fastest wind the tension system holds over a plan: at its outermost layer.
 
     ``speed_dps`` is the limit at ``radius_m`` (layer ``layer``), rounded down to a whole
-    dps; ``floor_g`` the spool-side tension it keeps at ``tension_g``.
+    dps; ``floor_g`` the spool-side tension it keeps at ``tension_g``; ``shaft_dps`` the
+    main shaft's own limit when known (then the limit names which of the two binds).
     """
 
     speed_dps: float
@@ -76,10 +77,18 @@ class SpeedLimit:
     tension_g: float
     floor_g: float
     accel_dps2: float | None = None   # the shaft acceleration limit there (whole dps^2), if known
+    shaft_dps: float | None = None    # the main shaft's own speed limit [dps], if known
+
+    @property
+    def by_shaft(self) -> bool:
+        """True when the main shaft's own limit, not the pulley drag, sets the speed."""
+        return self.shaft_dps is not None and self.speed_dps >= math.floor(self.shaft_dps)
 
     def describe(self) -> str:
+        if self.by_shaft:
+            return f"the main shaft's own limit ({self.shaft_dps:g} dps)"
         return (f"the fastest the machine holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "
-                f"mm: the shaft's own limit, and the dancer-pulley drag B_rd F_p / r_d^2 leaving the spool-side "
+                f"mm: the dancer-pulley drag B_rd F_p / r_d^2 leaves the spool-side "
                 f"fiber {self.floor_g:g} g of the {self.tension_g:g} g)")
 
 
@@ -89,15 +98,31 @@ LimitAt = Callable[[float, float], float]
 
 def plan_speed_limit(plan: Any, tension_g: float, limit_at: LimitAt, floor_g: float,
                      accel_at: Callable[[float], float] | None = None,
-                     top: tuple[int, float] | None = None) -> SpeedLimit:
+                     top: tuple[int, float] | None = None, shaft_dps: float | None = None) -> SpeedLimit:
     """The speed limit of ``plan`` at ``tension_g``: ``limit_at`` at its outermost layer
     (and ``accel_at``, fiber radius [m] -> largest shaft acceleration [dps^2], there).
     ``top``: (layer, radius [m]) of the outermost layer the wind lays if it is above the
-    plan's (the rest layers of :func:`fogwind.program.wound_coil.placed_top`)."""
+    plan's (the rest layers of :func:`fogwind.program.wound_coil.placed_top`); ``shaft_dps``:
+    the main shaft's own speed limit [dps], which ``limit_at`` includes."""
     outer = max(plan.layers, key=lambda layer: layer.radius_m)
     layer, radius = (outer.index, outer.radius_m) if top is None or top[1] <= outer.radius_m else top
     accel = float(math.floor(accel_at(radius))) if accel_at is not None else None
-    return SpeedLimit(float(math.floor(limit_at(radius, tension_g))), layer, radius, tension_g, floor_g, accel)
+    return SpeedLimit(float(math.floor(limit_at(radius, tension_g))), layer, radius, tension_g, floor_g, accel,
+                      shaft_dps)
+
+
+def envelope_speed_limit(plan: Any, tension_g: float, machine: Any,
+                         top: tuple[int, float] | None = None) -> SpeedLimit:
+    """:func:`plan_speed_limit` on a machine envelope (a
+    :class:`~fogwind.machine.envelope.MachineEnvelope`: the limits the checker and the dry run
+    apply): the shaft's speed and the pulley drag's, and the acceleration the loops hold at the
+    thesis's speed (or at the speed limit, if lower)."""
+
+    def accel_at(r: float) -> float:
+        return machine.max_accel_dps2(r, min(THESIS_SPEED_DPS, machine.max_speed_dps(r, tension_g)), tension_g)
+
+    return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(), accel_at, top,
+                            machine.shaft_max_speed_dps)
 
 
 def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: str = "--speed") -> float:
@@ -109,8 +134,9 @@ def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: 
     if requested_dps is None:
         return THESIS_SPEED_DPS if limit is None else min(THESIS_SPEED_DPS, limit.speed_dps)
     if limit is not None and requested_dps > limit.speed_dps:
+        more = "" if limit.by_shaft else " (or raise the tension set point)"
         raise InputError(f"{where} {requested_dps:g} dps: above {limit.speed_dps:g} dps, {limit.describe()}; "
-                         f"wind at {limit.speed_dps:g} dps or less (or raise the tension set point)")
+                         f"wind at {limit.speed_dps:g} dps or less{more}")
     return requested_dps
 
 
@@ -196,12 +222,15 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
         add(f"spool radius={_num(spool.radius_m * 1e3, 4)} mm{flange}{width}")
         add("")
     add("# winding parameters")
-    if speed_limit is not None and params.speed_dps >= speed_limit.speed_dps:
+    if (speed_limit is not None and speed_limit.speed_dps < THESIS_SPEED_DPS
+            and params.speed_dps >= speed_limit.speed_dps):
         add(f"# speed: {_num(speed_limit.speed_dps, 3)} dps (the thesis's {THESIS_SPEED_DPS:g} dps is above it), "
             f"{speed_limit.describe()}")
     add(f"speed {_num(params.speed_dps, 3)} dps")
     add(f"slow_speed {_num(params.slow_speed_dps, 3)} dps")
-    if speed_limit is not None and speed_limit.accel_dps2 is not None and params.accel_dps2 >= speed_limit.accel_dps2:
+    loops_bind = (speed_limit is not None and speed_limit.accel_dps2 is not None
+                  and speed_limit.accel_dps2 < WindingParameters.accel_dps2)
+    if loops_bind and params.accel_dps2 >= speed_limit.accel_dps2:
         add(f"# accel: {_num(speed_limit.accel_dps2, 3)} deg/s2 keeps the fiber's acceleration at layer "
             f"{speed_limit.layer} within what the tension loops hold (machine/wind_limits.py, from the unit model)")
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")

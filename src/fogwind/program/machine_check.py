@@ -61,6 +61,9 @@ def machine_diagnostics(steps: Iterable[Any], machine: Any) -> list[Diagnostic]:
                                                 f"{machine.shaft_max_speed_dps:g} dps"))
         elif step.name == "accel":
             accel, accel_where = units.rads_to_dps(p["value"]), f"accel at {step.pos}"
+            if accel > machine.shaft_max_accel_dps2 * (1 + REL_TOL):
+                out.append(Diagnostic(step.pos, f"accel: {accel:g} deg/s2 is above the main shaft's "
+                                                f"{machine.shaft_max_accel_dps2:g} deg/s2"))
         elif step.name == "set_tension":
             tension[p["unit"]] = (units.n_to_gf(p["value"]), f"set_tension at {step.pos}")
         elif step.name == "layer":
@@ -94,7 +97,8 @@ def _check_layer(step, machine, hub, flange, spool_where, speed, speed_where, ac
                                         f"({tension_where}): at most {_down(v_max)} dps (the dry run refuses it)"))
     if accel is not None:
         a_max = machine.max_accel_dps2(coil_r, speed, set_g)
-        if accel > a_max * (1 + REL_TOL):
+        # above the shaft's own limit the accel command was reported already
+        if a_max * (1 + REL_TOL) < accel <= machine.shaft_max_accel_dps2 * (1 + REL_TOL):
             out.append(Diagnostic(step.pos, f"{where}: {accel_where} ({accel:g} deg/s2) accelerates the fiber "
                                             f"faster than the tension loops follow on the {mm(coil_r):.3f} mm "
                                             f"coil radius: at most {_down(a_max)} deg/s2 (the dry run refuses it)"))

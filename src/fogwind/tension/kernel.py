@@ -145,8 +145,9 @@ N_OUT = 11
 OUT_NAMES = ("t", "tension_meas_N", "tension_N", "tension1_N", "dancer_pos_m", "dancer_vel_mps",
              "spool_speed_radps", "supply_torque_Nm", "dancer_force_N", "friction_N", "fiber_speed_mps")
 
-# slack 1, slack 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off, stop release
-N_EVENTS = 8
+# stretch 1, stretch 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off, stop
+# release, force law 1, force law 2 (the damped segments' slack/taut kinks)
+N_EVENTS = 10
 FRICTION_EVENT = 5
 RELEASE_EVENT = 7
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
@@ -214,10 +215,15 @@ def _event_functions(y, e_d, f_p, brake, fmode, q):
         g7 = q[pl.P_KSTOP] - q[pl.P_CSTOP] * v
     else:
         g7 = 1.0
+    # a damped segment's tension max(k x + c x', 0) (while stretched) kinks where the stretch
+    # crosses zero and where its force law does: two events, each continuous in the state
+    # (one discontinuous function would stall the root finder at the jump c x')
     r1, r2 = pl.stretch_rates(y, f_p, brake, q)
-    return (pl.segment_force(y[K_XK1], r1, q[pl.P_K1], q[pl.P_C1]), pl.segment_force(y[K_XK2], r2, q[pl.P_K2], q[pl.P_C2]),
-            y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
-            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7)
+    # (watched only while stretched: a slack segment's rate crossing zero is no kink)
+    f1 = q[pl.P_K1] * y[K_XK1] + q[pl.P_C1] * r1 if (q[pl.P_C1] > 0.0 and y[K_XK1] > 0.0) else 1.0
+    f2 = q[pl.P_K2] * y[K_XK2] + q[pl.P_C2] * r2 if (q[pl.P_C2] > 0.0 and y[K_XK2] > 0.0) else 1.0
+    return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
+            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7, f1, f2)
 
 
 # inlined on the common path, called (compiled once) on the rare event paths

@@ -21,10 +21,10 @@ Sign conventions
 * ``P_ld = M_d v_d`` and ``x_d``: positive DOWN, i.e. lengthening the fiber loop;
   ``x_d = 0`` is the dancer horizontal. ``E_d > 0`` pushes the dancer down (more
   tension).
-* ``X_k1``, ``X_k2``: stretch of the two segments. A segment is a Kelvin-Voigt element:
-  tension ``T_i = max(k_i X_ki + c_i dX_ki/dt, 0)`` while stretched (``X_ki > 0``), 0
-  otherwise (fiber cannot push: a negative stretch is slack; a segment unloading faster
-  than its damper allows goes slack too). ``c_i`` is the fiber path's structural damping.
+* ``X_k1``, ``X_k2``: stretch of the two segments. A segment is a Kelvin-Voigt element
+  that cannot push: tension ``T_i = max(k_i X_ki + c_i dX_ki/dt, 0)`` (a negative stretch
+  at rest is slack; a segment unloading faster than its damper allows goes slack too).
+  ``c_i`` is the fiber path's structural damping.
 * ``F_p > 0`` winds fiber onto the product spool.
 
 Equations (taut, away from the end stops)::
@@ -34,7 +34,7 @@ Equations (taut, away from the end stops)::
     dP_ld/dt = E_d - T1 - T2 - B_ld v_d - F_c + F_stop + F_probe - W   (dancer arm)
     dX_k1/dt = r_d w_d + v_d - r_s w_s                    (segment 1 stretch rate; w_s = 0 braked)
     dX_k2/dt = F_p + v_d - r_d w_d                        (segment 2 stretch rate)
-    T_i = max(k_i X_ki + c_i dX_ki/dt, 0) if X_ki > 0 else 0
+    T_i = max(k_i X_ki + c_i dX_ki/dt, 0)
     dx_d/dt  = v_d
 
 ``F_c`` is the coulomb friction of the dancer motor (stick/slip, see
@@ -143,18 +143,20 @@ def load_plant_params(path: str | Path | None = None) -> PlantParams:
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def segment_force(stretch: float, rate: float, k: float, c: float) -> float:
-    """Force law of a fiber segment before the slack clip [N].
+    """Force law of a fiber segment before the slack clip [N]: ``k * stretch + c * rate``.
 
-    ``k * stretch + c * rate`` while stretched, ``k * stretch`` (<= 0) otherwise. The
-    segment carries ``max(segment_force, 0)``; a sign change of this function is the
-    slack/taut event the kernel locates.
+    The segment carries ``max(segment_force, 0)``: it cannot push, and it goes slack where
+    it unloads faster than its damper allows. The law is continuous in the state (a taut
+    segment's tension builds up from zero, also when it tightens at speed: the damper
+    acts from the first contact, as the bent fiber's boundary layers do), so its sign
+    change is one smooth event the kernel and the reference solvers land on.
     """
-    return k * stretch + c * rate if stretch > 0.0 else k * stretch
+    return k * stretch + c * rate
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
 def segment_tension(stretch: float, rate: float, k: float, c: float) -> float:
-    """Tension of a fiber segment [N]: ``k stretch + c rate`` while taut, 0 when slack."""
+    """Tension of a fiber segment [N]: ``max(k stretch + c rate, 0)``."""
     f = segment_force(stretch, rate, k, c)
     return f if f > 0.0 else 0.0
 

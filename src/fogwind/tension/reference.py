@@ -33,7 +33,7 @@ import numpy as np
 
 from fogwind.tension.plant import (
     N_STATES, P_C1, P_C2, P_FPROBE, P_K1, P_K2, P_KSTOP, P_XMAX, P_XMIN, P_XPROBE, S_PLD, S_XD, S_XK1, S_XK2,
-    STATE_NAMES, PlantParams, linear_matrices, load_cell_tension, plant_rhs, stretch_rates,
+    STATE_NAMES, PlantParams, linear_matrices, load_cell_tension, plant_rhs, segment_force, stretch_rates,
 )
 
 ControlLaw = Callable[[int, float, np.ndarray], tuple[float, float, float]]
@@ -124,13 +124,11 @@ def _speed_on_interval(fiber_speed: FiberSpeed, k: int) -> Callable[[float], flo
 
 
 def _kink_events(p: np.ndarray, speed: Callable[[float], float], brake: float) -> list:
-    """solve_ivp event functions at the plant's kinks: each segment's stretch crossing zero
-    and its Kelvin-Voigt force ``k x + c x'`` crossing zero (slack/taut: the tension is
-    ``max(k x + c x', 0)`` while stretched, so it has a kink at either; both are smooth in
-    the state, so the solver lands on them), the end stops, the probe contact and the
-    probe lift-off (see :func:`fogwind.tension.plant.dancer_contact_force`)."""
+    """solve_ivp event functions at the plant's kinks: each segment's force law ``k x + c x'``
+    crossing zero (slack/taut, :func:`fogwind.tension.plant.segment_force`), the end stops,
+    the probe contact and the probe lift-off (see :func:`fogwind.tension.plant.dancer_contact_force`)."""
     lift = p[P_XPROBE] - p[P_FPROBE] / p[P_KSTOP]  # the probe lifts off its own stop
-    levels = ((S_XK1, 0.0), (S_XK2, 0.0), (S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]), (S_XD, lift))
+    levels = ((S_XD, p[P_XMIN]), (S_XD, p[P_XMAX]), (S_XD, p[P_XPROBE]), (S_XD, lift))
 
     def make(i: int, level: float):
         def event(t, x):
@@ -143,13 +141,12 @@ def _kink_events(p: np.ndarray, speed: Callable[[float], float], brake: float) -
         k, c = (p[P_K1], p[P_C1]) if i == 0 else (p[P_K2], p[P_C2])
 
         def event(t, x):
-            return k * x[S_XK1 + i] + c * stretch_rates(x, speed(t), brake, p)[i]
+            return segment_force(x[S_XK1 + i], stretch_rates(x, speed(t), brake, p)[i], k, c)
 
         event.terminal = True
         return event
 
-    forces = [make_force(i) for i in (0, 1) if (p[P_C1] if i == 0 else p[P_C2]) > 0.0]
-    return [make(i, level) for i, level in levels] + forces
+    return [make_force(0), make_force(1)] + [make(i, level) for i, level in levels]
 
 
 def _check_horizon(t_end: float, dt: float) -> int:

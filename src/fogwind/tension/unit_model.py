@@ -72,6 +72,12 @@ class SupplyUnitModel(StrictModel):
             raise ValueError(f"unknown gain keys {unknown}: expected loop1_* or loop2_*")
         return self.model_copy(update={"controller": self.controller.model_copy(update=loops)})
 
+    def without_disturbances(self) -> "SupplyUnitModel":
+        """A copy without the machine's measured disturbances (load-cell noise streams, fiber
+        vibration, jogs, the theta axis's unbalance wobble): the shaft turns exactly at its
+        speed profile and the load cell reads the fiber."""
+        return self.model_copy(update={"disturbances": self.disturbances.model_copy(update={"enabled": False})})
+
     def gains(self) -> dict[str, float]:
         """The loop gains as ``loop1_kp`` ... ``loop2_kd``."""
         return {f"{lp}_{k}": getattr(getattr(self.controller, lp), k) for lp in ("loop1", "loop2")

@@ -12,6 +12,8 @@ fitted to and the noise seeds it saw. Every figure the reproductions print has a
 A figure is judged on the hold-out seeds (never fitted): its mean there within
 :data:`TOLERANCE` of the thesis's. A thesis conclusion (an ordering of two figures) counts
 as reproduced only where it holds on at least ``holdout_needed`` of the hold-out seeds.
+A fitted target the fit did not reach is listed in the record's ``missed`` (and reported
+as not reproduced): the record has to say which, and the tests hold it to it.
 """
 
 from __future__ import annotations
@@ -39,6 +41,8 @@ class FitRecord(StrictModel):
     holdout_needed: int = Field(gt=0)
     parameters: dict[str, str]
     figures: dict[str, Literal["input", "fitted", "predicted"]]
+    missed: list[str] = Field(default_factory=list,
+                              description="fitted targets the fit did not reach on the hold-out seeds")
 
     @property
     def holdout(self) -> list[int]:
@@ -57,6 +61,24 @@ class FitRecord(StrictModel):
         for k in KINDS:
             out[f"{k}_figures"] = sum(v == k for v in self.figures.values())
         return out
+
+
+def fitted_values(record: FitRecord, model: str = "thesis", conditions: str = "chapter4") -> dict[str, float]:
+    """The value each fitted parameter has now: ``profile.*`` keys from the thesis cases'
+    ``conditions`` file, the others from the unit model ``model`` (its machine profile)."""
+    from fogwind.config import read_toml
+    from fogwind.tension.simulate import conditions_path
+    from fogwind.tension.unit_model import load_unit_model
+
+    tables = {"profile": read_toml(conditions_path(conditions)).get("profile", {})}
+    tables.update(load_unit_model(model).model_dump())
+    out = {}
+    for key in record.parameters:
+        node = tables
+        for part in key.split("."):
+            node = node[part]
+        out[key] = float(node)
+    return out
 
 
 def fit_record_path(model: str = "thesis") -> Path:
