@@ -426,13 +426,16 @@ class _Progress:
     """
 
     def __init__(self, steps, start_at: int = 0):
+        from rich.console import Console
         from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 
+        console = Console(stderr=True)   # stdout carries the wind's results
         self.turns = {s.seq: (s.params["turns"], s.params["index"]) for s in steps[start_at:] if s.name == "layer"}
         self.total = sum(t for t, _ in self.turns.values()) or 1
         self.bar = Progress(TextColumn("{task.description}"), BarColumn(),
                             TextColumn("{task.completed:.0f}/{task.total:.0f} turns"), TimeRemainingColumn(),
-                            transient=False)
+                            console=console, transient=True,   # the summary lines replace it at the end
+                            disable=not console.is_terminal)   # live on a terminal only, never in a pipe
         self.task = self.bar.add_task("winding", total=self.total)
         self.layer: int | None = None   # seq of the layer being wound
         self.done = 0.0                 # turns of finished layers
