@@ -50,7 +50,8 @@ def _layer_seqs(checked):
 
 def _wind(program: str, folder: Path, answers=(), request=None, at_layer: int = 2):
     """Run ``program`` on the twin into ``folder``; ``request`` ("pause" or "abort") is made
-    when layer ``at_layer``'s command starts (so it takes effect before the next command)."""
+    when layer ``at_layer``'s command starts (so it takes effect within that layer: the twin
+    holds the wind at its next safe point)."""
     checked = check_program(program)
     control = RunControl()
     target = _layer_seqs(checked)[at_layer - 1]
@@ -83,12 +84,13 @@ def test_pause_then_continue_completes_with_summary_and_report(small, tmp_path):
 
 
 def test_pause_then_abort_keeps_the_completed_layers(small, tmp_path):
-    """The layer wound before the pause is complete, not 'started but not completed'."""
-    result, summary, report, _ = _wind(small, tmp_path / "run", answers=["abort"], request="pause")
+    """The layer wound before the pause is complete; the one the pause held (within it) is
+    the layer the run broke off in."""
+    result, summary, report, op = _wind(small, tmp_path / "run", answers=["abort"], request="pause")
     assert result.outcome == "aborted"
+    assert op.asked[0] == (31, "paused")   # asked within layer 2 (small.wind:31)
     _complete_folder(tmp_path / "run", "aborted")
-    assert summary["coil"]["layers_wound"] == [1, 2]
-    assert "started but not completed" not in report
+    assert summary["coil"]["layers_wound"] == [1] and summary["coil"]["layer_interrupted"] == 2
     states = [s for s in summary["states"] if s["to"] == "OFF"]
     assert {s["unit"] for s in states} == {"A", "B"}   # the abort's safe stop: both units OFF
 
@@ -109,7 +111,7 @@ def test_abort_request_stops_safely_with_summary_and_report(small, tmp_path):
     result, summary, report, _ = _wind(small, tmp_path / "run", request="abort", at_layer=3)
     assert result.outcome == "aborted"
     _complete_folder(tmp_path / "run", "aborted")
-    assert summary["coil"]["layers_wound"] == [1, 2, 3]
+    assert summary["coil"]["layers_wound"] == [1, 2] and summary["coil"]["layer_interrupted"] == 3
 
 
 def test_sigterm_to_a_real_wind_ends_in_a_complete_folder(small, tmp_path):

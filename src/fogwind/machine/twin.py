@@ -28,7 +28,7 @@ from fogwind.machine.events import EventSink, ListSink, make_event
 from fogwind.machine.geometry import TOUCH_TOL_M, Box, UnitShape, aligned
 from fogwind.machine.interlocks import check_path, path_clearance, radial_block, swept_cylinder
 from fogwind.machine.params import AXIS_NAMES, UNIT_NAMES, MachineParams, load_machine_params
-from fogwind.machine.refusals import FaultStop, Refusal
+from fogwind.machine.refusals import FaultStop, Refusal, WindHeld
 from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.ride_clamp import RideClamp
 from fogwind.machine.supply_unit import SupplyUnit
@@ -62,6 +62,8 @@ class _Motion:
     deltas: dict[str, float] = field(default_factory=dict)
     profile: Trapezoid | None = None
     x_per_rad: float = 0.0                 # wind: x traverse per shaft radian [m/rad]
+    hold_accel: float = 0.0                # wind: deceleration when held at a safe point [rad/s^2]
+    held: bool = False                     # wind: the safe point asked to hold it (it ends early, at rest)
 
 
 class Twin:
@@ -92,6 +94,16 @@ class Twin:
         Length of the blocks the twin advances in between monitor checks [s] (a
         detection rolls back to its exact sample, so results do not depend on it;
         longer blocks cost less per simulated second, a fault's rollback more).
+
+    Attributes
+    ----------
+    safe_point : callable or None
+        The hold hook: called with no argument after every block (a safe point: the
+        block is committed, its signals sent). A true answer during a ``wind`` holds it:
+        the shaft decelerates to rest at the wind's acceleration, x stops with it, and
+        :meth:`wind` raises :class:`~fogwind.machine.refusals.WindHeld` with the turns
+        left (wind them with another ``wind`` to finish). Other actions go on. A caller
+        may pace the twin or schedule faults from it (it runs in the twin's thread).
     """
 
     def __init__(self, params: MachineParams | None = None, sink: EventSink | None = None,
@@ -130,6 +142,7 @@ class Twin:
         self.tension_record: list[dict] = []   # per action and unit: state, min/max true tension
         self._monitor_runs: dict[tuple[str, str], Any] = {}  # debounce runs, collapse history
         self._pending_detect: list[tuple[float, str, str | None, float]] = []
+        self.safe_point: Callable[[], bool] | None = None
         # initial layout
         self.units["A"].coupled = True
         self.units["B"].clamp = 2
@@ -886,7 +899,15 @@ class Twin:
         omega = self.shaft.speed_profile(2 * math.pi * turns, units.dps_to_rads(speed_dps),
                                          units.dps_to_rads(accel_dps2), self.dt, zone)
         x_per_rad = dx / (2 * math.pi * turns)
-        self._advance(omega, label=action, motion=_Motion("wind", start, {"x": dx}, None, x_per_rad))
+        motion, theta0 = _Motion("wind", start, {"x": dx}, None, x_per_rad, units.dps_to_rads(accel_dps2)), self.shaft.angle
+        self._advance(omega, label=action, motion=motion)
+        if motion.held:
+            swept = self.shaft.angle - theta0
+            x_ax.set_commanded(start["x"] + x_per_rad * swept)
+            self.shaft.speed = 0.0
+            done = swept / (2 * math.pi)
+            self._emit("wind_held", turns=float(turns), turns_wound=done, x_mm=units.m_to_mm(start["x"] + x_per_rad * swept))
+            raise WindHeld(action, done, turns - done, units.m_to_mm(x_per_rad * (2 * math.pi * turns - swept)))
         x_ax.set_commanded(end["x"])
         self.shaft.speed = 0.0
         self._emit("wind", turns=float(turns), speed_dps=float(speed_dps), pitch_mm=float(pitch_mm),
@@ -1189,6 +1210,9 @@ class Twin:
             self._commit(blocks, w, record, readings)
             cum += float(np.sum(w)) * self.dt
             pos += m
+            if self.safe_point is not None and self.safe_point() and motion.kind == "wind" and pos < n:
+                omega = _held(omega, pos, motion, self.dt)
+                n = omega.shape[0]
         self._record(label, record)
 
     def _due_now(self) -> bool:
@@ -1428,6 +1452,17 @@ class Twin:
                 self.tension_record.append({"action": label, "unit": name, "state": state,
                                             "state_after": self.units[name].state.value,
                                             "min_g": lo, "max_g": hi, "segment1_min_g": lo1})
+
+
+def _held(omega: np.ndarray, pos: int, motion: _Motion, dt: float) -> np.ndarray:
+    """A wind's shaft rates held at period ``pos``: what ran, then a stop at the wind's
+    acceleration (``motion.held`` set), unless the wind would end sooner by itself."""
+    w0 = float(omega[pos - 1]) if pos > 0 else 0.0
+    stop = np.linspace(w0, 0.0, _n(w0 / motion.hold_accel, dt) + 1)[1:] if motion.hold_accel > 0 else np.zeros(0)
+    if motion.held or float(np.sum(omega[pos:])) <= float(np.sum(stop)):
+        return omega
+    motion.held = True
+    return np.concatenate([omega[:pos], stop])
 
 
 def _wrap(angle: float) -> float:

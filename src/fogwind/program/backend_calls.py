@@ -10,11 +10,16 @@ A machine refuses an unsafe action by raising :class:`MachineRefusal` (or any
 reason, having moved nothing. A fault during an action raises :class:`MachineFault`
 after the machine has reached its safe state. The interpreter turns both into
 ``file:line:col: message`` at the command that caused them.
+
+A machine that can hold a running command at a safe point (the twin's winds, on a
+pause or abort request) asks its ``on_hold`` handler (a :data:`HoldHandler`, given by
+whoever runs the program) whether to go on with the rest; on a no it raises
+:class:`CommandAborted`, at rest where it held.
 """
 
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
+from typing import Callable, Protocol, runtime_checkable
 
 from fogwind.errors import FogwindError
 
@@ -25,6 +30,17 @@ class MachineRefusal(FogwindError):
 
 class MachineFault(FogwindError):
     """A fault stopped the machine during an action; it is in its safe state."""
+
+
+class CommandAborted(Exception):
+    """The run was aborted while the machine held a command at a safe point (the machine
+    is at rest there; the interpreter then brings it to its safe state). Not a
+    FogwindError: it is the operator's decision, not a refusal."""
+
+
+#: Called with what a held command did and has left (``{"action", "turns",
+#: "turns_wound", "turns_left"}`` for a wind); True: go on with the rest, False: abort.
+HoldHandler = Callable[[dict], bool]
 
 
 @runtime_checkable

@@ -45,11 +45,9 @@ def _fail_if_errors(diagnostics, json_output: bool, payload: dict, note: str | N
 
 def _dry_run(checked, backend_name: str):
     """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
-    from fogwind.program.backends import open_backend
-    from fogwind.program.interpreter import Interpreter
+    from fogwind.program.run import dry_run
 
-    backend = open_backend(backend_name, dry_run=True)
-    return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
+    return dry_run(checked, backend_name)
 
 
 def _machine_of(backend: Optional[str]):
@@ -331,7 +329,8 @@ def wind(
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
                       [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
     # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
-    # the interpreter stops before the next command, brings the machine to its safe state and
+    # a running wind holds at the twin's next safe point (else the interpreter stops before the
+    # next command), the interpreter brings the machine to its safe state and
     # the run folder gets its outcome, summary and report like any other run
     previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
     signal.signal(signal.SIGINT, (lambda *_: control.request_pause()) if interactive
@@ -345,19 +344,9 @@ def wind(
             signal.signal(s, handler)
         if log:
             log.close()
-    payload = {**base, **result.to_json(), "machine_time_s": float(machine.now()),
-               "run": str(folder) if folder else None, "resumed_from": str(resume) if resume else None,
-               "tension_by_layer": None, "breaks": None, "faults": None, "coil": None, "report": None}
-    if folder:
-        from fogwind.program.summary import paying_rows
-        from fogwind.program.wind_report import finish_run_folder
+    from fogwind.program.run import outcome_payload
 
-        summary, report_path = finish_run_folder(folder)
-        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
-                                       for r in paying_rows(summary)]
-        payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
-        payload["faults"] = summary["faults"]
-        payload["report"] = str(report_path)
+    payload = {**base, **outcome_payload(result, machine, folder), "resumed_from": str(resume) if resume else None}
     if json_output:
         from fogwind.cli_support import print_json
 

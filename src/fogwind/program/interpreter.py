@@ -5,8 +5,9 @@ whole before anything moves). Each step calls its backend method with SI
 parameters. Around that it keeps the run's control flow:
 
 - automatic mode runs the steps one after another; a pause request (the operator's
-  Ctrl-C, :meth:`RunControl.request_pause`) stops before the next step and asks the
-  operator what to do;
+  Ctrl-C, :meth:`RunControl.request_pause`) stops at the next safe point (a machine
+  that can hold a running wind holds it there and calls :meth:`Interpreter.hold_point`;
+  otherwise before the next step) and asks the operator what to do;
 - single mode asks the operator before every step;
 - run-to-line runs automatically up to the first step written on that line, then
   hands over to the operator (or stops, when nobody is at the terminal);
@@ -24,7 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Literal, Protocol
 
 from fogwind.errors import FogwindError
-from fogwind.program.backend_calls import MachineFault
+from fogwind.program.backend_calls import CommandAborted, MachineFault
 from fogwind.program.checker import STDLIB_PREFIX, CheckedProgram, Step
 from fogwind.program.nodes import Diagnostic
 
@@ -94,7 +95,9 @@ class Operator(Protocol):
     """Who confirms steps at the terminal.
 
     ``ask`` returns one of ``"step"`` (run this command, then ask again),
-    ``"continue"`` (run on automatically), ``"abort"``, or ``"run_to:LINE"``.
+    ``"continue"`` (run on automatically), ``"abort"``, or ``"run_to:LINE"``. It may raise
+    :class:`~fogwind.program.backend_calls.MachineFault` when the machine faulted while it
+    waited for the answer (an emergency stop): the run ends with that fault at the step.
     """
 
     def ask(self, step: Step, reason: str, default: str) -> str: ...
@@ -108,12 +111,21 @@ class RunControl:
 
     pause_requested: bool = False
     abort_requested: bool = False
+    mode_requested: Mode | None = None   # taken at the next step (then None)
 
     def request_pause(self) -> None:
         self.pause_requested = True
 
     def request_abort(self) -> None:
         self.abort_requested = True
+
+    def request_mode(self, mode: Mode) -> None:
+        """Automatic or single mode from the next step on."""
+        self.mode_requested = mode
+
+    def hold_wanted(self) -> bool:
+        """True while a pause or an abort waits: a machine holds a running command at its next safe point."""
+        return self.pause_requested or self.abort_requested
 
 
 @dataclass
@@ -189,6 +201,7 @@ class Interpreter:
         self.control = control or RunControl()
         self.continue_on_refusal = continue_on_refusal
         self.start_at = start_at
+        self._step: Step | None = None   # the step the backend is running
 
     # events --------------------------------------------------------------------
     def _now(self) -> float:
@@ -232,10 +245,29 @@ class Interpreter:
             return "run"
         return "abort"
 
+    def hold_point(self, done: dict) -> bool:
+        """The machine held the running step at a safe point on a pause or abort request
+        (``done``: what it did and has left, :data:`~fogwind.program.backend_calls.HoldHandler`):
+        True to go on with the rest of the step, False to abort. A pause asks the operator,
+        as between steps (nobody there: the run aborts)."""
+        step = self._step
+        if self.control.abort_requested or step is None:
+            return False
+        self.control.pause_requested = False
+        self._emit("pause", seq=step.seq, where=str(step.pos), reason="operator", within=step.name,
+                   **{k: v for k, v in done.items() if k != "action"})
+        if self._consult(step, "paused", "continue") != "run":
+            return False
+        self._emit("resume", seq=step.seq, mode=self.mode)
+        return True
+
     def _gate(self, step: Step) -> str:
         """Before a step: "run", "abort" or "stop" (unattended stop point reached)."""
         if self.control.abort_requested:
             return "abort"
+        if self.control.mode_requested is not None:
+            mode, self.control.mode_requested = self.control.mode_requested, None
+            self._set_mode(mode, step.seq)
         if self.run_to is not None and self.run_to.reached(step, self.program.path):
             target, self.run_to = self.run_to, None
             self._emit("pause", seq=step.seq, where=str(step.pos), reason=f"reached line {target.line}")
@@ -280,7 +312,14 @@ class Interpreter:
         self._emit("run_start", program=self.program.path, mode=self.mode, steps=len(steps),
                    start_at=self.start_at)
         for step in steps[self.start_at:]:
-            verdict = self._gate(step)
+            try:
+                verdict = self._gate(step)
+            except MachineFault as exc:   # the machine faulted while the operator was asked (an emergency stop)
+                diag = refusal_diagnostic(step, exc, "fault")
+                result.diagnostics.append(diag)
+                self._emit("fault", seq=step.seq, where=str(step.pos), message=str(diag))
+                result.outcome, result.stopped_at = "fault", step.seq
+                break
             if verdict in ("abort", "stop"):
                 result.outcome = "aborted" if verdict == "abort" else "stopped"
                 result.stopped_at = step.seq
@@ -298,7 +337,11 @@ class Interpreter:
                 result.completed = step.seq + 1
                 continue
             try:
+                self._step = step
                 getattr(self.backend, step.spec.backend_method)(**step.params)
+            except CommandAborted:
+                result.outcome, result.stopped_at = "aborted", step.seq
+                break
             except MachineFault as exc:
                 diag = refusal_diagnostic(step, exc, "fault")
                 result.diagnostics.append(diag)
@@ -321,7 +364,13 @@ class Interpreter:
             if result.diagnostics:
                 result.outcome = "refused"
         if result.outcome == "aborted":
-            self.backend.safe_stop("operator abort")
+            try:
+                self.backend.safe_stop("operator abort")
+            except MachineFault as exc:   # a fault (an emergency stop) during the stop: the machine is safe
+                step = self.program.steps[result.stopped_at]
+                diag = refusal_diagnostic(step, exc, "fault")
+                result.diagnostics.append(diag)
+                self._emit("fault", seq=step.seq, where=str(step.pos), message=str(diag))
             self._emit("abort", seq=result.stopped_at)
         self._emit("run_end", outcome=result.outcome, completed=result.completed)
         return result

@@ -8,8 +8,10 @@ per call), tells the machine the coil build as layers are wound (the ride clamps
 height follows it), mounts the coil's product spool (``spool``: the hub radius the
 fiber speed and every radius-dependent interlock use), keeps the last checkpoint's
 machine snapshot (with the link's own parameters, so a resumed run winds on at the
-program's speed and coil build), and turns the machine's
-:class:`~fogwind.machine.refusals.FaultStop` into :class:`MachineFault`.
+program's speed and coil build), turns the machine's
+:class:`~fogwind.machine.refusals.FaultStop` into :class:`MachineFault`, and finishes a
+wind the machine held at a safe point (:class:`~fogwind.machine.refusals.WindHeld`, a
+pause) once its ``on_hold`` handler says to go on (or raises :class:`CommandAborted`).
 Refusals pass through unchanged (they are :class:`fogwind.errors.FogwindError`).
 
 Given the run's placement (``placed``, :func:`fogwind.program.wound_coil.placed_turns`:
@@ -26,7 +28,7 @@ from contextlib import contextmanager
 from typing import Any
 
 from fogwind import units
-from fogwind.program.backend_calls import MachineFault, MachineRefusal
+from fogwind.program.backend_calls import CommandAborted, HoldHandler, MachineFault, MachineRefusal
 
 OWN_CLAMP = {"A": 1, "B": 2}
 BRAKED_STATES = ("OFF", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
@@ -47,9 +49,12 @@ class MachineLink:
     """
 
     def __init__(self, machine: Any, power_on: bool = True, placed: Any = None):
-        from fogwind.machine.refusals import FaultStop
+        from fogwind.machine.refusals import FaultStop, WindHeld
 
         self.machine = machine
+        self._held_type = WindHeld
+        #: asked whether to go on after the machine held a wind (None: nobody to ask, the run aborts)
+        self.on_hold: HoldHandler | None = None
         self.placed = placed  # a PlacedTurns (program.wound_coil), or None: the program's turns
         self._fault_type = FaultStop
         self.speed_dps = 90.0
@@ -144,7 +149,25 @@ class MachineLink:
     def _wind(self, turns: float, pitch_mm: float, first_turn_x_mm: float | None = None) -> None:
         zone = (0.0, self.jog_zone_deg, self.slow_speed_dps) if self.slow_speed_dps < self.speed_dps else None
         with self._faults():
-            self.machine.wind(turns, self.speed_dps, self.accel_dps2, pitch_mm, zone, first_turn_x_mm)
+            try:
+                self.machine.wind(turns, self.speed_dps, self.accel_dps2, pitch_mm, zone, first_turn_x_mm)
+            except self._held_type as held:
+                self._finish_held(held, turns, zone)
+
+    def _finish_held(self, held: Any, turns: float, zone: tuple | None) -> None:
+        """A wind the machine held at a safe point: ask :attr:`on_hold`, then wind the turns left
+        from where x stopped, at the same x traverse per turn (held again as often as asked)."""
+        while True:
+            done = {"action": held.action, "turns": float(turns), "turns_wound": float(turns) - held.turns_left,
+                    "turns_left": held.turns_left}
+            if self.on_hold is None or not self.on_hold(done):
+                raise CommandAborted(f"{held.action}: aborted after {done['turns_wound']:.2f} turns")
+            try:
+                self.machine.wind(held.turns_left, self.speed_dps, self.accel_dps2,
+                                  held.dx_left_mm / held.turns_left, zone, None)
+                return
+            except self._held_type as again:
+                held = again
 
     def wind_turns(self, turns: float, direction: int, pitch: float | None) -> None:
         self._wind(turns, direction * units.m_to_mm(pitch or 0.0))

@@ -1,8 +1,12 @@
-"""Running a checked program on a machine: the session behind ``fogwind wind``.
+"""Running a checked program on a machine: the session behind ``fogwind wind`` and ``fogwind serve``.
 
-:func:`execute` builds the backend (the twin, writing a run folder, or the call
+Both front ends run a program the same way, through these functions: :func:`dry_run`
+(the refusals a run would meet), :func:`execute` and :func:`outcome_payload` (what the
+run reports). :func:`execute` builds the backend (the twin, writing a run folder, or the call
 recorder), schedules ``--fault KIND@TIME`` faults, runs the interpreter and closes
-the run folder with the outcome. :func:`resume_point` reads a run folder back: the
+the run folder with the outcome; a pause or abort request holds a running wind at the
+twin's next safe point (:attr:`fogwind.machine.twin.Twin.safe_point`), where the
+interpreter asks the operator. :func:`resume_point` reads a run folder back: the
 last checkpoint a faulted (or killed) run completed, with the machine snapshot
 taken there, so :func:`execute` can restore the twin and go on from the next command,
 writing on in the same run folder (:meth:`RunRecorder.resume`).
@@ -56,6 +60,20 @@ class Session:
     signal_sinks: list[Callable[[dict], None]] = field(default_factory=list)
     seed: int = 0
     spec: dict | None = None   # the coil spec record (path, TOML text) for run.json
+    #: called at each of the twin's safe points (between its blocks, in the run's thread:
+    #: pacing, e-stop); a true answer holds a running wind, as a pause request does
+    safe_point: Callable[[], bool] | None = None
+    #: called with the backend once it is built, before the first command (a server reads its status)
+    on_backend: Callable[[Any], None] | None = None
+    block_s: float | None = None   # the twin's block length [s] (None: its default)
+
+
+def dry_run(checked: CheckedProgram, backend_name: str) -> list:
+    """The refusals ``checked`` meets on a fresh ``backend_name`` in dry-run mode (every one, not just the first)."""
+    from fogwind.program.backends import open_backend
+
+    backend = open_backend(backend_name, dry_run=True)
+    return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
 
 
 def parse_faults(specs: list[str]) -> list[tuple[str, float, str | None]]:
@@ -92,7 +110,9 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
             for sink in signal_sinks:
                 sink(block)
 
-        twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed)
+        twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed,
+                    **({"block_s": session.block_s} if session.block_s else {}))
+        twin.safe_point = _safe_point(session)
         backend = MachineLink(twin, power_on=resume is None,
                               placed=_placed(checked, resume.spec if resume is not None else session.spec))
         if resume is not None:
@@ -118,6 +138,10 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     interp = Interpreter(checked, backend, mode=session.mode, operator=session.operator, events=emit,
                          run_to=session.run_to, control=session.control,
                          start_at=resume.seq + 1 if resume else 0)
+    if hasattr(backend, "on_hold"):
+        backend.on_hold = interp.hold_point
+    if session.on_backend is not None:
+        session.on_backend(backend)
     result = None
     try:
         result = interp.run()
@@ -125,6 +149,34 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         if recorder:
             recorder.close(result or RunResult("aborted", 0, len(checked.steps)))
     return result, backend
+
+
+def _safe_point(session: Session) -> Callable[[], bool]:
+    """The twin's hold hook: the session's own (always called), or a pause or abort request."""
+    control, extra = session.control, session.safe_point
+    if extra is None:
+        return control.hold_wanted
+    return lambda: bool(extra()) or control.hold_wanted()
+
+
+def outcome_payload(result: RunResult, backend: Any, folder: Path | None) -> dict:
+    """What a run reports (``fogwind wind --json``, a server job's result): the result, the
+    machine time, and for a run folder its summary and report (written here:
+    :func:`~fogwind.program.wind_report.finish_run_folder`): the paying unit's tension by
+    layer, breaks, faults, the wound coil."""
+    payload = {**result.to_json(), "machine_time_s": float(backend.now()), "run": str(folder) if folder else None,
+               "tension_by_layer": None, "breaks": None, "faults": None, "coil": None, "report": None}
+    if folder:
+        from fogwind.program.summary import paying_rows
+        from fogwind.program.wind_report import finish_run_folder
+
+        summary, report_path = finish_run_folder(folder)
+        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
+                                       for r in paying_rows(summary)]
+        payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
+        payload["faults"] = summary["faults"]
+        payload["report"] = str(report_path)
+    return payload
 
 
 def _placed(checked: CheckedProgram, spec: dict | None):

@@ -111,23 +111,28 @@ def layer_progress(events: Iterable[dict]) -> tuple[list[int], int | None]:
 
     A ``layer`` command is complete once the interpreter moved on (the next command,
     a checkpoint, or the end of a completed run). It is where the run broke off when a
-    fault, refusal or abort struck it, or when the log ends while it is being wound (a
-    killed run), unless a later layer was completed after that.
+    fault, refusal or abort struck it (an abort while the machine held the layer at a
+    safe point names the layer's own step), or when the log ends while it is being wound
+    (a killed run), unless a later layer was completed after that. A pause within the
+    layer (a ``pause`` event naming what it held, ``within``) does not end it.
     """
     done: list[int] = []
     pending: int | None = None
+    pending_seq = None
     struck: int | None = None
     for e in events:
         kind = e.get("kind", "")
-        if kind in BREAKS_LAYER:
+        if kind in BREAKS_LAYER or (kind == "program.abort" and pending is not None and e.get("seq") == pending_seq):
             struck = pending if pending is not None else struck
             pending = None
+        elif kind == "program.pause" and e.get("within"):
+            continue
         elif kind in ENDS_LAYER or (kind == "program.run_end" and e.get("outcome") == "completed"):
             if pending is not None:
                 done.append(pending)
                 pending = struck = None
             if _is_layer(e):
-                pending = _layer_params(e)["index"]
+                pending, pending_seq = _layer_params(e)["index"], e.get("seq")
     return done, pending if pending is not None else struck
 
 
