@@ -80,6 +80,7 @@ def _register_areas() -> None:
         "fogwind.machine.cli",
         "fogwind.program.cli",
         "fogwind.analysis.cli",
+        "fogwind.server.cli",
     ):
         try:
             mod = importlib.import_module(module)

@@ -1,0 +1,254 @@
+"""The HTTP side of ``fogwind serve`` (aiohttp): the console, the API, the run files.
+
+Routes:
+
+- ``GET /``: the console (``static/index.html``); ``/?token=LOGIN`` exchanges a one-time
+  login token for a session cookie and redirects to ``/``;
+- ``GET /static/...``: the console's files (Chart.js vendored: no network needed);
+- ``GET /websocket``: JSON-RPC 2.0 over a websocket (notifications: ``status.update``);
+  the Origin must be this server's own (or ``--allow-origin``);
+- ``POST /jsonrpc``: the same methods over HTTP (``Content-Type: application/json``);
+- ``GET /runs/RUN/FILE``: a run folder's report and pictures (viewer role).
+
+The token comes from the ``Authorization: Bearer TOKEN`` header or the session cookie;
+on a websocket ``auth.login`` can also give one.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import logging
+import signal
+import sys
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from aiohttp import WSMsgType, web
+
+from fogwind.server import rpc
+from fogwind.server.auth import COOKIE, Tokens, allows, origin_allowed
+from fogwind.server.broadcast import Broadcaster
+from fogwind.server.machine import MachineService
+from fogwind.server.methods import METHODS
+
+log = logging.getLogger("fogwind.serve")
+RUN_FILES = {".html": "text/html", ".png": "image/png", ".json": "application/json", ".svg": "image/svg+xml"}
+WS_MAX_MSG = 8 << 20   # larger than the request limit, so an oversized request gets its JSON-RPC error
+
+
+@dataclass
+class ServerConfig:
+    """What ``fogwind serve`` was asked for."""
+
+    state_dir: Path
+    host: str = "127.0.0.1"
+    port: int = 8765
+    speed: str = "1"
+    seed: int = 0
+    login_role: str = "operator"
+    allow_origins: tuple[str, ...] = ()
+    programs: list[Path] = field(default_factory=list)
+
+
+class Context:
+    """What every handler reaches: the machine service, the tokens, the broadcaster."""
+
+    def __init__(self, config: ServerConfig):
+        self.config = config
+        self.tokens = Tokens(config.state_dir)
+        self.broadcaster: Broadcaster | None = None
+        self.service = MachineService(config.state_dir, config.speed, config.seed,
+                                      notify=lambda: self.broadcaster and self.broadcaster.changed())
+        self.broadcaster = Broadcaster(self.service)
+        self.base_url = ""
+        self.connections: set[rpc.Connection] = set()
+
+    def login_url(self, token: str) -> str:
+        return f"{self.base_url}/?token={token}"
+
+
+def _token_of(request: web.Request) -> str | None:
+    auth = request.headers.get("Authorization", "")
+    if auth.startswith("Bearer "):
+        return auth[7:].strip() or None
+    return request.cookies.get(COOKIE)
+
+
+def _peer(request: web.Request) -> str:
+    return request.remote or "?"
+
+
+def _static_text(name: str) -> bytes:
+    return resources.files("fogwind.server").joinpath("static", name).read_bytes()
+
+
+async def index(request: web.Request) -> web.StreamResponse:
+    ctx: Context = request.app["ctx"]
+    token = request.query.get("token")
+    if token:
+        got = ctx.tokens.login(token)
+        if got is None:
+            return web.Response(status=403, content_type="text/html",
+                                text="<p>This login link is not valid (it is good once). Ask the person running "
+                                     "<code>fogwind serve</code> for a new one (auth.issue).</p>")
+        session, _ = got
+        resp = web.HTTPFound("/")
+        resp.set_cookie(COOKIE, session, httponly=True, samesite="Strict", max_age=30 * 86400)
+        raise resp
+    return web.Response(body=_static_text("index.html"), content_type="text/html",
+                        headers={"Cache-Control": "no-store"})
+
+
+async def jsonrpc_post(request: web.Request) -> web.Response:
+    ctx: Context = request.app["ctx"]
+    if not origin_allowed(request.headers.get("Origin"), request.host, ctx.config.allow_origins):
+        return web.json_response(rpc.error_response(None, rpc.RpcError("forbidden", "Origin: not this server's")),
+                                 status=403)
+    if request.content_type != "application/json":
+        err = rpc.RpcError("invalid_request", "Content-Type: must be application/json", {"field": "Content-Type"})
+        return web.json_response(rpc.error_response(None, err), status=415)
+    chunks, size = [], 0
+    async for chunk in request.content.iter_chunked(1 << 16):
+        chunks.append(chunk)
+        size += len(chunk)
+        if size > rpc.MAX_REQUEST_BYTES:
+            break
+    body = b"".join(chunks)
+    if size > rpc.MAX_REQUEST_BYTES:
+        err = rpc.RpcError("too_large", f"request: over the {rpc.MAX_REQUEST_BYTES}-byte limit",
+                           {"field": "request", "limit_bytes": rpc.MAX_REQUEST_BYTES})
+        return web.json_response(rpc.error_response(None, err), status=413)
+    token = _token_of(request)
+    conn = rpc.Connection(role=ctx.tokens.role_of(token), token=token, peer=_peer(request), transport="http")
+    out = await rpc.handle(body, conn, METHODS, ctx)
+    if out is None:
+        return web.Response(status=204)
+    return web.json_response(out, dumps=_dumps)
+
+
+async def websocket(request: web.Request) -> web.StreamResponse:
+    ctx: Context = request.app["ctx"]
+    origin = request.headers.get("Origin")
+    if not origin_allowed(origin, request.host, ctx.config.allow_origins):
+        log.warning("websocket from %s refused: Origin %r is not this server's", _peer(request), origin)
+        return web.Response(status=403, text=f"Origin {origin!r} is not this server's\n")
+    ws = web.WebSocketResponse(max_msg_size=WS_MAX_MSG, heartbeat=20.0)
+    await ws.prepare(request)
+    token = _token_of(request)
+
+    async def send(text: str) -> None:
+        await ws.send_str(text)
+
+    conn = rpc.Connection(role=ctx.tokens.role_of(token), token=token, peer=_peer(request), transport="websocket",
+                          send=send)
+    ctx.connections.add(conn)
+    try:
+        async for msg in ws:
+            if msg.type == WSMsgType.TEXT:
+                data: Any = msg.data
+            elif msg.type == WSMsgType.BINARY:
+                data = msg.data
+            else:
+                break
+            out = await rpc.handle(data, conn, METHODS, ctx)
+            if out is not None:
+                await ws.send_str(_dumps(out))
+    except (ConnectionError, asyncio.CancelledError):
+        pass
+    finally:
+        ctx.broadcaster.drop(conn)
+        ctx.connections.discard(conn)
+    return ws
+
+
+async def run_file(request: web.Request) -> web.StreamResponse:
+    ctx: Context = request.app["ctx"]
+    if not allows(ctx.tokens.role_of(_token_of(request)), "viewer"):
+        return web.Response(status=401, text="log in first (the link `fogwind serve` printed)\n")
+    run, name = request.match_info["run"], request.match_info["file"]
+    runs = ctx.service.runs_dir.resolve()
+    path = (runs / run / name).resolve()
+    if path.parent.parent != runs or path.suffix not in RUN_FILES or not path.is_file():
+        return web.Response(status=404, text="no such run file\n")
+    return web.FileResponse(path, headers={"Content-Type": RUN_FILES[path.suffix], "Cache-Control": "no-store"})
+
+
+def _dumps(obj: Any) -> str:
+    return json.dumps(obj, separators=(",", ":"), allow_nan=False, default=_default)
+
+
+def _default(obj: Any):
+    import numpy as np
+
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if isinstance(obj, Path):
+        return str(obj)
+    raise TypeError(f"{type(obj).__name__} is not JSON")
+
+
+def make_app(ctx: Context) -> web.Application:
+    app = web.Application()
+    app["ctx"] = ctx
+    static = resources.files("fogwind.server").joinpath("static")
+    app.router.add_get("/", index)
+    app.router.add_post("/jsonrpc", jsonrpc_post)
+    app.router.add_get("/websocket", websocket)
+    app.router.add_get("/runs/{run}/{file}", run_file)
+    app.router.add_static("/static/", Path(str(static)), show_index=False)
+    return app
+
+
+def _say(text: str) -> None:
+    print(f"fogwind serve: {text}", flush=True)
+
+
+async def serve(config: ServerConfig) -> int:
+    """Run the server until SIGINT or SIGTERM; then stop cleanly. Returns the exit code."""
+    from fogwind.server.runs import finish_completed
+
+    config.state_dir.mkdir(parents=True, exist_ok=True)
+    ctx = Context(config)
+    loop = asyncio.get_running_loop()
+    ctx.broadcaster.bind(loop)
+    for name in finish_completed(ctx.service.runs_dir):
+        _say(f"run {name} had completed before the server stopped; wrote its summary and report")
+    await loop.run_in_executor(None, ctx.service.start)
+    runner = web.AppRunner(make_app(ctx), handle_signals=False, access_log=None)
+    await runner.setup()
+    site = web.TCPSite(runner, config.host, config.port)
+    await site.start()
+    port = site._server.sockets[0].getsockname()[1]   # the port really bound (--port 0: a free one)
+    shown = f"[{config.host}]" if ":" in config.host else config.host
+    ctx.base_url = f"http://{shown}:{port}"
+    if config.host not in ("127.0.0.1", "localhost", "::1"):
+        _say(f"warning: listening on {config.host}, not only on this machine: anyone who can reach it and has "
+             "a token can drive the machine; the traffic is not encrypted")
+    speed = "as fast as it runs" if config.speed == "max" else f"at {config.speed}x real time"
+    _say(f"machine twin {speed}; state in {config.state_dir} (runs in {ctx.service.runs_dir})")
+    for path in config.programs:
+        job = ctx.service.upload(path.name, path.read_text(encoding="utf-8"))
+        _say(f"job {job.id}: {path.name} uploaded (check it, then start it, in the console)")
+    for row in ctx.service.resumable:
+        where = (f"resume it from checkpoint {row['checkpoint']!r} (t = {row['t_s']:.1f} s) in the console, or "
+                 f"runs.resume {{\"run\": \"{row['id']}\"}}" if row["checkpoint"] else f"it cannot resume: {row['problem']}")
+        _say(f"run {row['id']} was cut short (the server was killed): {where}")
+    token = ctx.tokens.issue_login(config.login_role)
+    _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role})")
+    _say("API: JSON-RPC 2.0 at /websocket and POST /jsonrpc; Ctrl-C stops")
+    stop = asyncio.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        loop.add_signal_handler(sig, stop.set)
+    await stop.wait()
+    _say("stopping: the running job is aborted at its next safe point and its run folder closed")
+    done = await loop.run_in_executor(None, ctx.service.shutdown)
+    _say(f"{done}; the machine is in its safe state")
+    for conn in list(ctx.connections):
+        ctx.broadcaster.drop(conn)
+    await runner.cleanup()
+    _say("stopped")
+    sys.stdout.flush()
+    return 0

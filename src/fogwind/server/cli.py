@@ -1,0 +1,60 @@
+"""CLI: ``fogwind serve``: the machine server and its browser console."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from fogwind.errors import InputError
+
+
+def serve(
+    programs: Optional[list[Path]] = typer.Argument(None, help="Programs to upload as jobs at start."),
+    host: str = typer.Option("127.0.0.1", "--host", help="Address to listen on (another than 127.0.0.1 warns)."),
+    port: int = typer.Option(8765, "--port", help="Port (0: a free one; the login link says which)."),
+    speed: str = typer.Option("1", "--speed", help="Machine time per wall time: 1, 10, 100 or max."),
+    state: Path = typer.Option(Path("serve"), "--state", help="Folder for runs/, programs/ and sessions."),
+    login_role: str = typer.Option("operator", "--login-role", help="Role of the printed login link: "
+                                   "viewer, operator or engineer."),
+    allow_origin: list[str] = typer.Option([], "--allow-origin", help="Another page origin allowed on the "
+                                           "websocket (scheme://host:port)."),
+    seed: int = typer.Option(0, "--seed", help="The twin's noise seed."),
+):
+    """Serve the machine: JSON-RPC API (/websocket, POST /jsonrpc) and the operator console (/).
+
+    Prints a one-time login link; SIGINT or SIGTERM stops cleanly (the running job aborted
+    at its next safe point, its run folder closed, the machine in its safe state).
+    """
+    import asyncio
+    import logging
+
+    from fogwind.server.auth import ROLES
+    from fogwind.server.machine import SPEEDS
+
+    if speed not in SPEEDS:
+        raise InputError(f"--speed {speed!r}: choose 1, 10, 100 or max")
+    if login_role not in ROLES:
+        raise InputError(f"--login-role {login_role!r}: choose one of {', '.join(ROLES)}")
+    if not 0 <= port <= 65535:
+        raise InputError(f"--port {port}: must lie in 0..65535")
+    for p in programs or []:
+        if not p.is_file():
+            raise InputError(f"{p}: file not found")
+    from fogwind.outputs import folder_target
+    from fogwind.server.app import ServerConfig, serve as run
+
+    folder_target(state, "--state")
+    logging.basicConfig(level=logging.INFO, format="fogwind serve: %(levelname)s %(name)s: %(message)s")
+    logging.getLogger("aiohttp").setLevel(logging.WARNING)
+    config = ServerConfig(state, host, port, speed, seed, login_role, tuple(allow_origin), list(programs or []))
+    try:
+        code = asyncio.run(run(config))
+    except OSError as exc:
+        raise InputError(f"--host {host} --port {port}: cannot listen ({exc.strerror or exc})") from None
+    raise typer.Exit(code)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("serve")(serve)

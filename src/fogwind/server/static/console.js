@@ -1,0 +1,450 @@
+// fogwind console: a client of the machine server's JSON-RPC API (/websocket).
+// It subscribes to the status (changed fields only) and the signal history, and sends the
+// operator's commands. Charts are Chart.js (vendored); nothing here draws a chart by hand.
+"use strict";
+
+const STATES = ["OFF", "PASSIVE", "ACTIVE", "RIDE", "RIDE_PREP", "RIDE_ACTIVE"];
+const HISTORY_KEEP_S = 1800;
+const $ = (id) => document.getElementById(id);
+
+const app = {
+  ws: null, nextId: 1, pending: new Map(), role: null, status: {}, history: null,
+  jobId: null, job: null, selectedLine: null, retry: 500, chartsDue: false, coilKey: "", runsKey: "",
+};
+
+// ---------------------------------------------------------------- connection
+function connect() {
+  const ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/websocket`);
+  app.ws = ws;
+  ws.onopen = async () => {
+    app.retry = 500;
+    setConn(true);
+    try {
+      const info = await call("server.info");
+      app.role = info.role;
+      $("role").textContent = info.role ? `as ${info.role}` : "not logged in";
+      $("login").hidden = !!info.role;
+      document.body.dataset.role = info.role || "";
+      if (!info.role) { banner("offline", "NOT LOGGED IN", "open the login link the server printed"); return; }
+      const sub = await call("status.subscribe", { rate_hz: 10, history: true, max_points: 400 });
+      app.status = sub.status;
+      app.history = fromHistory(sub.history);
+      render();
+      refreshRuns();
+    } catch (e) { note(`connect: ${e.message}`); }
+  };
+  ws.onmessage = (ev) => {
+    const msg = JSON.parse(ev.data);
+    if (Array.isArray(msg)) { msg.forEach(answer); return; }
+    if (msg.method === "status.update") { update(msg.params); return; }
+    answer(msg);
+  };
+  ws.onclose = () => {
+    setConn(false);
+    for (const [, p] of app.pending) p.reject(new Error("connection lost"));
+    app.pending.clear();
+    banner("offline", "RECONNECTING", "the connection to the machine server was lost; reconnecting by itself…");
+    setTimeout(connect, app.retry);
+    app.retry = Math.min(app.retry * 2, 5000);
+  };
+}
+
+function answer(msg) {
+  const p = app.pending.get(msg.id);
+  if (!p) return;
+  app.pending.delete(msg.id);
+  if (msg.error) { const e = new Error(msg.error.message); e.data = msg.error.data; e.code = msg.error.code; p.reject(e); }
+  else p.resolve(msg.result);
+}
+
+function call(method, params = {}) {
+  return new Promise((resolve, reject) => {
+    if (!app.ws || app.ws.readyState !== WebSocket.OPEN) { reject(new Error("not connected")); return; }
+    const id = app.nextId++;
+    app.pending.set(id, { resolve, reject });
+    app.ws.send(JSON.stringify({ jsonrpc: "2.0", id, method, params }));
+  });
+}
+
+function setConn(up) {
+  $("conn").textContent = up ? "connected" : "offline";
+  $("conn").className = "conn " + (up ? "online" : "offline");
+}
+
+// ---------------------------------------------------------------- status and history
+function merge(target, changes) {
+  for (const [k, v] of Object.entries(changes)) {
+    if (v === null) delete target[k];
+    else if (typeof v === "object" && !Array.isArray(v)) { if (typeof target[k] !== "object" || target[k] === null || Array.isArray(target[k])) target[k] = {}; merge(target[k], v); }
+    else target[k] = v;
+  }
+}
+
+// a changed leaf comes as a value; a whole object that appears comes as its leaves
+function update(params) {
+  merge(app.status, params.changes || {});
+  if (params.history) appendHistory(params.history);
+  render();
+}
+
+function fromHistory(h) {
+  const out = {};
+  for (const [k, v] of Object.entries(h)) if (Array.isArray(v)) out[k] = v.slice();
+  return out;
+}
+
+function appendHistory(h) {
+  if (!app.history) { app.history = fromHistory(h); return; }
+  for (const [k, v] of Object.entries(h)) if (Array.isArray(v) && app.history[k]) app.history[k].push(...v);
+  const t = app.history.t_s;
+  if (t.length) {
+    const cut = t.findIndex((x) => x >= t[t.length - 1] - HISTORY_KEEP_S);
+    if (cut > 0) for (const k of Object.keys(app.history)) app.history[k].splice(0, cut);
+  }
+  app.chartsDue = true;
+}
+
+// ---------------------------------------------------------------- rendering
+function banner(state, title, text) {
+  $("banner").className = `banner state-${state}`;
+  $("banner-state").textContent = title;
+  $("banner-text").textContent = text;
+}
+
+const fmt = (v, d = 2, unit = "") => (v === null || v === undefined ? "–" : `${Number(v).toFixed(d)}${unit}`);
+
+function render() {
+  const s = app.status, m = s.machine || {};
+  const titles = { idle: "IDLE", running: "RUNNING", pausing: "PAUSING", paused: "PAUSED", fault: "FAULT",
+                   estop: "EMERGENCY STOP", stopping: "STOPPING" };
+  banner(m.state || "idle", titles[m.state] || (m.state || "").toUpperCase(), m.message || "");
+  for (const u of ["A", "B"]) renderUnit(u, (s.units || {})[u] || {});
+  renderFault(m.fault, m.state);
+  renderJobs();
+  renderProgram();
+  renderProgress();
+  renderAxes();
+  renderLog(m.log || []);
+  renderResumeOffer(s.resumable || []);
+  if (app.chartsDue) scheduleCharts();
+  renderCoil();
+  const runsKey = JSON.stringify([(s.run || {}).outcome, (s.jobs || {}).list && s.jobs.list.map((j) => j.state)]);
+  if (runsKey !== app.runsKey) { app.runsKey = runsKey; refreshRuns(); }
+}
+
+function renderUnit(name, u) {
+  const box = $(`unit-${name}`);
+  const chips = box.querySelector(".states");
+  if (!chips.children.length) for (const st of STATES) { const e = document.createElement("span"); e.textContent = st; e.dataset.state = st; chips.append(e); }
+  for (const e of chips.children) e.classList.toggle("on", e.dataset.state === u.state);
+  const set = (f, t) => { box.querySelector(`[data-field=${f}]`).textContent = t; };
+  set("load_cell_g", fmt(u.load_cell_g, 2, " g"));
+  set("set_tension_g", fmt(u.set_tension_g, 1, " g"));
+  set("dancer_mm", fmt(u.dancer_mm, 2, " mm"));
+  set("where", u.coupled ? (u.clamp ? `coupler, clamp ${u.clamp}` : "on the positioning system") : (u.clamp ? `riding, clamp ${u.clamp}` : "–"));
+}
+
+function renderFault(fault, state) {
+  $("fault").hidden = !fault;
+  if (!fault) return;
+  $("fault-what").textContent = fault.what_happened || "";
+  $("fault-todo").textContent = fault.what_to_do || "";
+  $("fault-message").textContent = fault.message || "";
+  $("clear-faults").disabled = !(state === "fault" || state === "estop");
+}
+
+function renderJobs() {
+  const jobs = ((app.status.jobs || {}).list) || [];
+  const sel = $("job-select");
+  const key = JSON.stringify(jobs.map((j) => [j.id, j.name, j.state]));
+  if (sel.dataset.key !== key) {
+    sel.dataset.key = key;
+    const keep = app.jobId;
+    sel.innerHTML = "";
+    if (!jobs.length) sel.append(new Option("no program loaded", ""));
+    for (const j of jobs) sel.append(new Option(`${j.name} (${j.state})`, j.id));
+    const running = app.status.job;
+    app.jobId = running || (jobs.some((j) => j.id === keep) ? keep : (jobs.length ? jobs[jobs.length - 1].id : null));
+    sel.value = app.jobId || "";
+  }
+  if (app.status.job && app.jobId !== app.status.job) { app.jobId = app.status.job; sel.value = app.jobId; }
+  const info = jobs.find((j) => j.id === app.jobId);
+  if (app.jobId && (!app.job || app.job.id !== app.jobId || (info && info.state !== app.job.state) ||
+                    (info && JSON.stringify(info.check) !== JSON.stringify(app.job.check)))) loadJob(app.jobId);
+}
+
+async function loadJob(id) {
+  if (app.loadingJob === id) return;
+  app.loadingJob = id;
+  try { app.job = await call("job.get", { job: id }); app.coilKey = ""; drawListing(); renderProgram(); renderCoil(); }
+  catch (e) { note(`job.get: ${e.message}`); }
+  finally { app.loadingJob = null; }
+}
+
+function drawListing() {
+  const ol = $("listing");
+  ol.innerHTML = "";
+  if (!app.job) return;
+  const errors = new Map();
+  for (const e of ((app.job.check || {}).errors || [])) if (e.file === app.job.name || e.file === app.job.path) errors.set(e.line, e.message);
+  app.job.text.split("\n").forEach((line, i) => {
+    const li = document.createElement("li");
+    li.textContent = line || " ";
+    li.dataset.line = i + 1;
+    if (errors.has(i + 1)) { li.classList.add("error"); li.title = errors.get(i + 1); }
+    li.onclick = () => { app.selectedLine = i + 1; for (const x of ol.children) x.classList.toggle("selected", x === li); renderProgram(); };
+    ol.append(li);
+  });
+  if (app.job.text.endsWith("\n")) ol.lastChild && ol.lastChild.remove();
+  const check = app.job.check;
+  const res = $("check-result");
+  if (!check) res.textContent = "not checked yet";
+  else if (check.ok) res.textContent = `checked: ${check.steps} commands, ${check.stage === "dry_run" ? "no refusals in the dry run" : check.stage}`;
+  else res.innerHTML = "";
+  if (check && !check.ok) for (const e of check.errors) { const d = document.createElement("div"); d.className = "error-text"; d.textContent = `${e.file}:${e.line}:${e.col}: ${e.message}`; res.append(d); }
+}
+
+function renderProgram() {
+  const s = app.status, it = s.interpreter || {}, state = (s.machine || {}).state;
+  const active = app.job && s.job === app.job.id;
+  const ol = $("listing");
+  let current = null;
+  for (const li of ol.children) {
+    const on = active && Number(li.dataset.line) === it.main_line;
+    li.classList.toggle("current", on);
+    if (on) current = li;
+  }
+  if (current && app.shownLine !== it.main_line) { app.shownLine = it.main_line; current.scrollIntoView({ block: "center" }); }
+  const op = ["operator", "engineer"].includes(app.role);
+  const job = app.job, jobState = job ? job.state : null;
+  const busy = ["running", "paused", "pausing"].includes(state);
+  $("start").disabled = !op || !job || busy || !["uploaded", "checked"].includes(jobState) || state === "fault" || state === "estop";
+  $("check").disabled = !op || !job || busy || !["uploaded", "checked", "invalid"].includes(jobState) || !!job.resume_of;
+  $("pause").disabled = !op || state !== "running";
+  $("resume").disabled = !op || state !== "paused";
+  $("step").disabled = !op || !(state === "paused" || state === "running");
+  $("abort").disabled = !op || !busy;
+  $("run-to").disabled = !op || !busy || !app.selectedLine;
+  $("run-to").textContent = app.selectedLine ? `Run to line ${app.selectedLine}` : "Run to line";
+  const mode = it.mode || document.querySelector("input[name=mode]:checked").value;
+  if (busy && it.mode) document.querySelector(`input[name=mode][value=${it.mode}]`).checked = true;
+  void mode;
+}
+
+function renderProgress() {
+  const r = app.status.run || {}, it = app.status.interpreter || {};
+  $("progress").value = r.progress || 0;
+  if (!r.id) { $("progress-text").textContent = "no run yet"; return; }
+  const parts = [];
+  if (r.layer) parts.push(`layer ${r.layer} of ${r.layers}, turn ${Math.min(Math.floor(r.layer_turns_done || 0) + 1, r.layer_turns)} of ${r.layer_turns}`);
+  parts.push(`${fmt(r.turns, 1)} of ${r.turns_total} turns`);
+  if (it.where) parts.push(`at ${it.where} (${it.command})`);
+  if (r.eta_wall_s !== null && r.eta_wall_s !== undefined) parts.push(`ETA ${Math.round(r.eta_wall_s)} s`);
+  parts.push(`machine time ${fmt(r.machine_time_s, 1, " s")}`);
+  if (r.outcome) parts.push(`outcome: ${r.outcome}`);
+  $("progress-text").textContent = parts.join(" · ");
+}
+
+function renderAxes() {
+  const axes = app.status.axes || {};
+  const body = $("axes");
+  const key = JSON.stringify(axes);
+  if (body.dataset.key === key) return;
+  body.dataset.key = key;
+  body.innerHTML = "";
+  for (const [n, a] of Object.entries(axes)) {
+    const tr = document.createElement("tr");
+    for (const t of [n, fmt(a.position, 3, ["a", "b"].includes(n) ? " deg" : " mm"), a.homed ? "yes" : "no",
+                     a.fault ? "FAULT" : (a.enabled ? "on" : "off")]) { const td = document.createElement("td"); td.textContent = t; tr.append(td); }
+    body.append(tr);
+  }
+}
+
+function renderLog(entries) {
+  const ul = $("log");
+  const key = entries.length ? entries[entries.length - 1].t_s + entries[entries.length - 1].text : "";
+  if (ul.dataset.key === key) return;
+  ul.dataset.key = key;
+  ul.innerHTML = "";
+  for (const e of entries.slice().reverse()) { const li = document.createElement("li"); li.textContent = `t=${fmt(e.t_s, 1)} s · ${e.kind}: ${e.text}`; ul.append(li); }
+}
+
+function renderResumeOffer(rows) {
+  const box = $("resume-offer");
+  const offer = rows.filter((r) => r.checkpoint);
+  box.hidden = !offer.length;
+  if (!offer.length) return;
+  const key = JSON.stringify(offer.map((r) => r.id));
+  if (box.dataset.key === key) return;
+  box.dataset.key = key;
+  box.innerHTML = "";
+  for (const r of offer) {
+    const p = document.createElement("p");
+    p.textContent = `Run ${r.id} (${r.program}) was cut short when the server stopped. It can go on from its last checkpoint “${r.checkpoint}” (machine time ${fmt(r.t_s, 1)} s). `;
+    const b = document.createElement("button");
+    b.className = "op go"; b.textContent = "Resume from checkpoint";
+    b.onclick = () => act("runs.resume", { run: r.id });
+    p.append(b); box.append(p);
+  }
+}
+
+async function refreshRuns() {
+  if (!app.role) return;
+  try {
+    const { runs } = await call("runs.list");
+    const body = $("runs");
+    body.innerHTML = "";
+    for (const r of runs) {
+      const tr = document.createElement("tr");
+      for (const t of [r.id, r.program || "", r.outcome, (r.created_utc || "").replace("T", " ").slice(0, 19)]) { const td = document.createElement("td"); td.textContent = t; tr.append(td); }
+      const td = document.createElement("td");
+      if (r.report_url) { const a = document.createElement("a"); a.href = r.report_url; a.target = "_blank"; a.textContent = "report"; td.append(a); }
+      if (r.resumable && ["operator", "engineer"].includes(app.role)) {
+        const b = document.createElement("button"); b.textContent = "Resume"; b.className = "op";
+        b.onclick = () => act("runs.resume", { run: r.id }); td.append(" ", b);
+      }
+      tr.append(td); body.append(tr);
+    }
+  } catch (e) { note(`runs.list: ${e.message}`); }
+}
+
+// ---------------------------------------------------------------- charts (Chart.js)
+const charts = {};
+function lineChart(canvas, datasets, yTitle) {
+  return new Chart($(canvas), {
+    type: "line",
+    data: { datasets: datasets.map((d) => ({ label: d.label, data: [], borderColor: d.color, borderDash: d.dash || [],
+                                                borderWidth: d.width || 1.2, pointRadius: 0, tension: 0 })) },
+    options: { animation: false, parsing: false, normalized: true, spanGaps: true, maintainAspectRatio: false,
+               plugins: { decimation: { enabled: true, algorithm: "lttb", samples: 600 }, legend: { labels: { boxWidth: 12 } } },
+               scales: { x: { type: "linear", title: { display: true, text: "machine time (s)" } }, y: { title: { display: true, text: yTitle } } } },
+  });
+}
+
+function setupCharts() {
+  charts.tension = lineChart("chart-tension", [
+    { label: "unit A load cell (g)", color: "#1a5fb4" }, { label: "unit B load cell (g)", color: "#e66100" },
+    { label: "A set point (g)", color: "#1a5fb4", dash: [6, 4], width: 1 }, { label: "B set point (g)", color: "#e66100", dash: [6, 4], width: 1 }],
+    "tension (g)");
+  charts.dancer = lineChart("chart-dancer", [
+    { label: "unit A dancer (mm)", color: "#1a5fb4" }, { label: "unit B dancer (mm)", color: "#e66100" }], "dancer position (mm)");
+  charts.coil = new Chart($("chart-coil"), {
+    type: "scatter",
+    data: { datasets: [
+      { label: "half A (unit A)", data: [], backgroundColor: "#1a5fb4", pointRadius: 2.5 },
+      { label: "half B (unit B)", data: [], backgroundColor: "#e66100", pointRadius: 2.5 },
+      { label: "layer being wound", data: [], backgroundColor: "#2ec27e", pointRadius: 3 }] },
+    options: { animation: false, maintainAspectRatio: false,
+               scales: { x: { title: { display: true, text: "axial position from the spool's mid-plane (mm)" } },
+                         y: { title: { display: true, text: "radius (mm)" } } } },
+  });
+}
+
+function scheduleCharts() {
+  if (app.chartTimer) return;
+  app.chartTimer = setTimeout(() => { app.chartTimer = null; app.chartsDue = false; drawCharts(); }, 250);
+}
+
+function drawCharts() {
+  const h = app.history;
+  if (!h || !h.t_s || !charts.tension) return;
+  const t = h.t_s, win = Number($("window").value);
+  const last = t.length ? t[t.length - 1] : 0;
+  let i0 = 0;
+  while (i0 < t.length && t[i0] < last - win) i0++;
+  const series = (name) => { const v = h[name], out = []; for (let i = i0; i < t.length; i++) out.push({ x: t[i], y: v[i] }); return out; };
+  ["tension_A_g", "tension_B_g", "set_A_g", "set_B_g"].forEach((n, k) => { charts.tension.data.datasets[k].data = series(n); });
+  ["dancer_A_mm", "dancer_B_mm"].forEach((n, k) => { charts.dancer.data.datasets[k].data = series(n); });
+  for (const c of [charts.tension, charts.dancer]) { c.options.scales.x.min = Math.max(0, last - win); c.options.scales.x.max = last; c.update("none"); }
+  document.body.dataset.historyPoints = String(t.length);
+}
+
+function renderCoil() {
+  if (!charts.coil) return;
+  const job = app.job, s = app.status, r = s.run || {}, it = s.interpreter || {};
+  if (!job || !job.layers) return;
+  const mine = s.job === job.id || r.job === job.id;   // running, or the last run
+  const finished = job.state === "done" && job.outcome === "completed";
+  const key = JSON.stringify([job.id, mine, it.step, r.layer, Math.floor(r.layer_turns_done || 0), finished]);
+  if (key === app.coilKey) return;
+  app.coilKey = key;
+  const pts = { A: [], B: [], now: [] };
+  let layersDone = 0;
+  for (const L of job.layers) {
+    let n = 0, target = null;
+    if (finished || (mine && it.step !== null && L.seq < it.step)) { n = L.turns; target = pts[L.unit]; layersDone++; }
+    else if (mine && r.layer === L.index && it.step === L.seq) { n = Math.min(L.turns, Math.floor(r.layer_turns_done || 0)); target = pts.now; }
+    const x0 = L.x_first_mm === null ? 0 : L.x_first_mm;
+    for (let k = 0; k < n; k++) target.push({ x: x0 + L.direction * L.pitch_mm * k, y: L.radius_mm });
+  }
+  charts.coil.data.datasets[0].data = pts.A;
+  charts.coil.data.datasets[1].data = pts.B;
+  charts.coil.data.datasets[2].data = pts.now;
+  charts.coil.update("none");
+  const turns = pts.A.length + pts.B.length + pts.now.length;
+  $("coil-text").textContent = `${layersDone} of ${job.layers.length} layers wound${pts.now.length ? ` + ${pts.now.length} turns of layer ${r.layer}` : ""} (${turns} turns drawn)`;
+  document.body.dataset.coilTurns = String(turns);
+}
+
+// ---------------------------------------------------------------- actions
+function note(text) { const res = $("manual-result"); res.textContent = text; }
+
+async function act(method, params = {}, where = "manual-result") {
+  try {
+    const out = await call(method, params);
+    $(where).textContent = `${method}: done`;
+    $(where).classList.remove("error-text");
+    return out;
+  } catch (e) {
+    $(where).textContent = `${method}: ${e.message}`;
+    $(where).classList.add("error-text");
+    return null;
+  }
+}
+
+function wire() {
+  const dlg = $("estop-dialog");
+  $("estop").onclick = () => dlg.showModal();
+  $("estop-cancel").onclick = () => dlg.close();
+  $("estop-confirm").onclick = async () => { dlg.close(); await act("machine.estop"); };
+  $("clear-faults").onclick = () => act("machine.clear_faults");
+  $("job-select").onchange = (e) => { app.jobId = e.target.value; app.selectedLine = null; loadJob(app.jobId); };
+  $("upload").onchange = async (e) => {
+    const files = [...e.target.files];
+    const prog = files.find((f) => !f.name.endsWith(".toml"));
+    const spec = files.find((f) => f.name.endsWith(".toml"));
+    if (!prog) { $("check-result").textContent = "choose a .wind program (and, if its '# coil spec:' line names one, its .toml)"; return; }
+    const params = { name: prog.name, text: await prog.text() };
+    if (spec) { params.spec_name = spec.name; params.spec_text = await spec.text(); }
+    $("check-result").textContent = `uploading and checking ${prog.name}…`;
+    const job = await act("job.upload", params, "check-result");
+    e.target.value = "";
+    if (job) { app.jobId = job.id; loadJob(job.id); }
+  };
+  $("check").onclick = async () => { $("check-result").textContent = "checking…"; await act("job.check", { job: app.jobId }, "check-result"); loadJob(app.jobId); };
+  $("start").onclick = () => act("job.start", { job: app.jobId, mode: document.querySelector("input[name=mode]:checked").value }, "check-result");
+  $("pause").onclick = () => act("job.pause", {}, "check-result");
+  $("resume").onclick = () => act("job.resume", {}, "check-result");
+  $("step").onclick = () => act("job.step", {}, "check-result");
+  $("abort").onclick = () => act("job.abort", {}, "check-result");
+  $("run-to").onclick = () => act("job.run_to", { line: app.selectedLine }, "check-result");
+  for (const r of document.querySelectorAll("input[name=mode]")) r.onchange = () => {
+    if (["running", "paused", "pausing"].includes((app.status.machine || {}).state)) act("job.set_mode", { mode: r.value }, "check-result");
+  };
+  $("home").onclick = () => act("machine.home", { axes: "all" });
+  const jog = (sign) => {
+    const axis = $("jog-axis").value, v = sign * Number($("jog-step").value);
+    act("machine.jog", ["a", "b"].includes(axis) ? { axis, angle_deg: v } : { axis, distance_mm: v });
+  };
+  $("jog-minus").onclick = () => jog(-1);
+  $("jog-plus").onclick = () => jog(1);
+  for (const st of STATES) $("t-state").append(new Option(st, st));
+  $("set-tension").onclick = () => act("machine.set_tension", { unit: $("t-unit").value, tension_g: Number($("t-value").value) });
+  $("set-state").onclick = () => act("machine.tension_state", { unit: $("t-unit").value, state: $("t-state").value });
+  $("mdi-run").onclick = () => act("machine.command", { line: $("mdi").value });
+  $("window").onchange = () => drawCharts();
+}
+
+wire();
+setupCharts();
+connect();
