@@ -14,12 +14,15 @@ from __future__ import annotations
 import asyncio
 import itertools
 import json
+import logging
 import time
 from dataclasses import dataclass, field
 from typing import Any
 
 from fogwind.server.rpc import Connection
 from fogwind.server.status import changes, flatten, select, unflatten
+
+log = logging.getLogger("fogwind.serve")
 
 
 @dataclass(eq=False)
@@ -104,7 +107,11 @@ class Broadcaster:
                 wait = sub.last_sent + sub.period_s - time.monotonic()
                 if wait > 0:
                     await asyncio.sleep(wait)
-                message = self._message(sub)
+                try:
+                    message = self._message(sub)
+                except Exception:  # noqa: BLE001 - a bug here must not end the subscription silently
+                    log.error("status.update for subscription %s failed", sub.id, exc_info=True)
+                    message = None
                 sub.last_sent = time.monotonic()
                 if message is not None and sub.conn.send is not None:
                     await sub.conn.send(message)

@@ -5,7 +5,8 @@ coil spec its ``# coil spec:`` header names beside it when one was uploaded) and
 started, one run. Its check is ``fogwind check``'s: the whole program statically, then a
 dry run on the twin (:func:`fogwind.program.run.dry_run`); every problem is a
 ``file:line:col`` diagnostic. States: ``uploaded`` -> ``checked`` or ``invalid`` ->
-``queued`` -> ``running`` (``paused`` while the operator is asked) -> ``done``.
+``queued`` -> ``running`` (``paused`` while the operator is asked) -> ``done`` (and again
+``queued`` when it is started again: a new run).
 A job made from a killed or faulted run goes on in that run's folder from its last
 checkpoint (:func:`fogwind.program.run.resume_point`), like ``fogwind wind --resume``.
 """

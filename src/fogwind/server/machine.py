@@ -348,9 +348,9 @@ class MachineService:
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is already {job.state}")
-            if job.state == "done":
-                raise MachineError("wrong_state", f"job {job.id} has run (its run: {job.run}); upload it again "
-                                                  "or resume its run (runs.resume)")
+            if job.state == "done" and job.resume is not None:
+                raise MachineError("wrong_state", f"job {job.id} went on with run {job.run}; to go on again, "
+                                                  "resume that run (runs.resume)")
         if job.checked is None:
             self.check(job_id)
         if job.checked is None:
@@ -367,6 +367,8 @@ class MachineService:
         with self._lock:
             if self._stopping:
                 raise MachineError("wrong_state", "the server is stopping")
+            if job.state == "done":   # run it again: a new run folder
+                job.run, job.result, job.error = None, None, None
             job.mode, job.run_to, job.state = mode, run_to, "queued"
             self.queue.append(job.id)
             if self.current is None:
@@ -428,8 +430,8 @@ class MachineService:
         from fogwind.program.run import Session, execute, outcome_payload
 
         control, operator = RunControl(), ServerOperator(self)
-        folder = self.runs_dir / job.run if job.resume else self.runs_dir / (
-            f"{Path(job.name).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}-{job.id}")
+        folder = self.runs_dir / job.run if job.resume else _new_folder(
+            self.runs_dir, f"{Path(job.name).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}-{job.id}")
         with self._lock:
             self.current, self.control, self.operator = job, control, operator
             job.state, job.run = "running", folder.name
@@ -860,6 +862,15 @@ class _RecentEvents:
     def emit(self, event: dict) -> None:
         if event["kind"] in ("refusal", "fault", "faults_cleared"):
             self.service._note(event["kind"], event.get("reason") or event.get("fault") or event["kind"])
+
+
+def _new_folder(parent: Path, name: str) -> Path:
+    """``parent/name``, or ``name-2``, ``name-3``, ... when that is taken."""
+    folder, k = parent / name, 1
+    while folder.exists():
+        k += 1
+        folder = parent / f"{name}-{k}"
+    return folder
 
 
 def _r(value: float | None, digits: int) -> float | None:

@@ -33,7 +33,9 @@ def unflatten(flat: dict[str, Any]) -> dict[str, Any]:
         node = out
         *parents, leaf = path.split(".")
         for p in parents:
-            node = node.setdefault(p, {})
+            if not isinstance(node.get(p), dict):
+                node[p] = {}
+            node = node[p]
         node[leaf] = value
     return out
 
@@ -47,9 +49,18 @@ def select(flat: dict[str, Any], fields: Iterable[str] | None) -> dict[str, Any]
 
 
 def changes(old: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
-    """The leaves of ``new`` that differ from ``old`` (flat dicts), and None for those gone."""
+    """The leaves of ``new`` that differ from ``old`` (flat dicts), and None for those gone.
+
+    A leaf that became an object (``fault: None`` -> ``fault.kind: ...``) is sent as the
+    object's leaves, an object that became a leaf as that leaf: neither also as gone."""
     out = {k: v for k, v in new.items() if k not in old or old[k] != v}
-    out.update({k: None for k in old if k not in new})
+    parents = {k.rsplit(".", i)[0] for k in new for i in range(1, k.count(".") + 1)}
+    for k in old:
+        if k in new or k in parents:
+            continue
+        prefixes = [k.rsplit(".", i)[0] for i in range(1, k.count(".") + 1)]
+        if not any(p in new for p in prefixes):
+            out[k] = None
     return out
 
 

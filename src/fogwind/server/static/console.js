@@ -141,7 +141,7 @@ function renderUnit(name, u) {
   set("load_cell_g", fmt(u.load_cell_g, 2, " g"));
   set("set_tension_g", fmt(u.set_tension_g, 1, " g"));
   set("dancer_mm", fmt(u.dancer_mm, 2, " mm"));
-  set("where", u.coupled ? (u.clamp ? `coupler, clamp ${u.clamp}` : "on the positioning system") : (u.clamp ? `riding, clamp ${u.clamp}` : "–"));
+  set("where", u.coupled ? (u.clamp ? `coupled at clamp ${u.clamp}` : "pays out") : (u.clamp ? `rides, clamp ${u.clamp}` : "–"));
 }
 
 function renderFault(fault, state) {
@@ -218,7 +218,7 @@ function renderProgram() {
   const op = ["operator", "engineer"].includes(app.role);
   const job = app.job, jobState = job ? job.state : null;
   const busy = ["running", "paused", "pausing"].includes(state);
-  $("start").disabled = !op || !job || busy || !["uploaded", "checked"].includes(jobState) || state === "fault" || state === "estop";
+  $("start").disabled = !op || !job || busy || !(["uploaded", "checked"].includes(jobState) || (jobState === "done" && !job.resume_of)) || state === "fault" || state === "estop";
   $("check").disabled = !op || !job || busy || !["uploaded", "checked", "invalid"].includes(jobState) || !!job.resume_of;
   $("pause").disabled = !op || state !== "running";
   $("resume").disabled = !op || state !== "paused";
@@ -377,6 +377,15 @@ function renderCoil() {
     const x0 = L.x_first_mm === null ? 0 : L.x_first_mm;
     for (let k = 0; k < n; k++) target.push({ x: x0 + L.direction * L.pitch_mm * k, y: L.radius_mm });
   }
+  const xs = [], ys = [];
+  for (const L of job.layers) {
+    const x0 = L.x_first_mm === null ? 0 : L.x_first_mm;
+    xs.push(x0, x0 + L.direction * L.pitch_mm * (L.turns - 1));
+    ys.push(L.radius_mm);
+  }
+  const pad = 0.05 * (Math.max(...xs) - Math.min(...xs) || 1);
+  Object.assign(charts.coil.options.scales.x, { min: Math.min(...xs) - pad, max: Math.max(...xs) + pad });
+  Object.assign(charts.coil.options.scales.y, { min: Math.min(...ys) - 0.2, max: Math.max(...ys) + 0.2 });
   charts.coil.data.datasets[0].data = pts.A;
   charts.coil.data.datasets[1].data = pts.B;
   charts.coil.data.datasets[2].data = pts.now;
