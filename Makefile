@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test bench clean
+.PHONY: run test bench clean chromium
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -23,8 +23,17 @@ run: $(STAMP)
 	$(BIN)/fogwind report $(RUN_DIR)/run --out $(RUN_DIR)/tension
 	@echo "report: $(RUN_DIR)/run/report.html (wind), $(RUN_DIR)/tension (tension analysis)"
 
+## chromium: Debian's chromium, which the console's browser tests drive (installed when missing; needs root)
+CHROMIUM := /usr/bin/chromium
+chromium:
+	@if [ ! -x $(CHROMIUM) ]; then \
+	  echo "installing Debian's chromium for the console's browser tests (log: chromium-install.log)"; \
+	  (apt-get install -y -q chromium || (apt-get update -q && apt-get install -y -q chromium)) \
+	    > chromium-install.log 2>&1 || echo "chromium could not be installed: the browser tests will be skipped"; \
+	fi
+
 ## test: set up and run the whole test suite
-test: $(STAMP)
+test: $(STAMP) chromium
 	$(BIN)/python -m pytest -q
 
 ## bench: run every benchmark (prints its figures and its peers')
@@ -32,4 +41,4 @@ bench: $(STAMP)
 	for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
 clean:
-	rm -rf $(VENV) reports runs
+	rm -rf $(VENV) reports runs serve chromium-install.log

@@ -197,7 +197,8 @@ def test_subscriptions_send_changed_fields_and_a_run_ends_in_a_complete_folder(s
             return state, _flat(final), seen_running
     state, final, seen_running = run(watch())
     assert seen_running and state["run.outcome"] == "completed"
-    steady = [k for k in final if not k.startswith(("machine.time_s", "machine.log", "machine.message"))]
+    steady = [k for k in final if not k.startswith(("machine.time_s", "machine.log", "machine.message",
+                                                    "server.published_unix"))]
     assert {k: state.get(k) for k in steady} == {k: final[k] for k in steady}
     result = server.rpc("job.get", {"job": job["id"]})["result"]
     assert result["outcome"] == "completed" and result["completed"] == 47

@@ -33,7 +33,7 @@ class History:
         self._data = {name: np.full(self.capacity, np.nan) for name in SIGNALS}
         self._lock = threading.Lock()
         self.seq = 0                   # samples added so far (the last one's sequence number)
-        self._next_t = -math.inf       # the next sample is the first at or after this time
+        self._next_cell = -math.inf    # the next sample is the first in this display period (or later)
 
     def add_block(self, t_s: np.ndarray, columns: dict[str, np.ndarray | float]) -> int:
         """Take the samples of one block that fall on the display grid; returns how many.
@@ -44,12 +44,11 @@ class History:
         t_s = np.asarray(t_s, dtype=float)
         if t_s.shape[0] == 0:
             return 0
-        period = 1.0 / self.rate_hz
-        if t_s[0] < self._next_t - period:   # the clock went back (it should not): start the grid again
-            self._next_t = -math.inf
-        grid = np.floor(t_s / period)
-        # the first sample of each period not sampled yet (``_next_t`` is a period boundary)
-        keep = np.flatnonzero(np.concatenate([[True], np.diff(grid) > 0]) & (t_s >= self._next_t))
+        grid = np.floor(t_s * self.rate_hz + 1e-6)   # the display period of each sample (1e-6: rounding)
+        if grid[0] < self._next_cell - 1:   # the clock went back (it should not): start the grid again
+            self._next_cell = -math.inf
+        # the first sample of each period not sampled yet
+        keep = np.flatnonzero(np.concatenate([[True], np.diff(grid) > 0]) & (grid >= self._next_cell))
         if keep.shape[0] == 0:
             return 0
         rows = {"t_s": t_s[keep]}
@@ -63,7 +62,7 @@ class History:
             for name, values in rows.items():
                 self._data[name][idx] = values
             self.seq += n
-        self._next_t = (math.floor(t_s[keep[-1]] / period) + 1) * period
+        self._next_cell = grid[keep[-1]] + 1
         return n
 
     def since(self, after_seq: int, signals: tuple[str, ...] = SIGNALS, max_points: int | None = None) -> dict:

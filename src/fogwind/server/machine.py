@@ -160,7 +160,7 @@ class MachineService:
         self.speed_name = speed
         self.pacer = Pacer(SPEEDS[speed])
         # short blocks when paced (smooth live plots), the twin's own when as fast as it goes
-        self.block_s = {"1": 0.1, "10": 0.5}.get(speed)
+        self.block_s = {"1": 0.05, "10": 0.5}.get(speed)
         self.seed = seed
         self.publish_period_s = 1.0 / publish_hz
         self.notify = notify or (lambda: None)
@@ -813,7 +813,8 @@ class MachineService:
             queued = list(self.queue)
             current = self.current.id if self.current else None
         return {
-            "server": {"version": __version__, "speed": self.speed_name, "started_utc": self.started_utc},
+            "server": {"version": __version__, "speed": self.speed_name, "started_utc": self.started_utc,
+                       "published_unix": round(time.time(), 3)},
             "machine": {"state": state, "message": self._message, "time_s": _r(self.clock_s(), 2),
                         "powered": st["powered"], "estop": bool(twin.estop), "fault": fault,
                         "shaft": {"theta_deg": _r(st["shaft"]["theta_deg"] % 360.0, 1),

@@ -17,8 +17,8 @@ OBJECTS = ("server", "machine", "units", "axes", "interpreter", "run", "job", "j
 
 
 def flatten(obj: Any, prefix: str = "") -> dict[str, Any]:
-    """``{"a": {"b": 1}}`` -> ``{"a.b": 1}``; lists, scalars and empty dicts are leaves."""
-    if isinstance(obj, dict) and obj:
+    """``{"a": {"b": 1}}`` -> ``{"a.b": 1}``; lists and scalars are leaves, an empty dict has none."""
+    if isinstance(obj, dict):
         out: dict[str, Any] = {}
         for k, v in obj.items():
             out.update(flatten(v, f"{prefix}.{k}" if prefix else str(k)))

@@ -141,7 +141,7 @@ function renderUnit(name, u) {
   set("load_cell_g", fmt(u.load_cell_g, 2, " g"));
   set("set_tension_g", fmt(u.set_tension_g, 1, " g"));
   set("dancer_mm", fmt(u.dancer_mm, 2, " mm"));
-  set("where", u.coupled ? (u.clamp ? `coupled at clamp ${u.clamp}` : "pays out") : (u.clamp ? `rides, clamp ${u.clamp}` : "–"));
+  set("where", u.coupled ? (u.clamp ? `coupled at clamp ${u.clamp}` : "on the coupler") : (u.clamp ? `rides, clamp ${u.clamp}` : "–"));
 }
 
 function renderFault(fault, state) {
@@ -333,7 +333,8 @@ function setupCharts() {
     data: { datasets: [
       { label: "half A (unit A)", data: [], backgroundColor: "#1a5fb4", pointRadius: 2.5 },
       { label: "half B (unit B)", data: [], backgroundColor: "#e66100", pointRadius: 2.5 },
-      { label: "layer being wound", data: [], backgroundColor: "#2ec27e", pointRadius: 3 }] },
+      { label: "layer being wound", data: [], backgroundColor: "#2ec27e", pointRadius: 3 },
+      { label: "still to wind", data: [], backgroundColor: "rgba(0,0,0,0)", borderColor: "#c0c0c0", pointRadius: 2.5 }] },
     options: { animation: false, maintainAspectRatio: false,
                scales: { x: { title: { display: true, text: "axial position from the spool's mid-plane (mm)" } },
                          y: { title: { display: true, text: "radius (mm)" } } } },
@@ -368,14 +369,14 @@ function renderCoil() {
   const key = JSON.stringify([job.id, mine, it.step, r.layer, Math.floor(r.layer_turns_done || 0), finished]);
   if (key === app.coilKey) return;
   app.coilKey = key;
-  const pts = { A: [], B: [], now: [] };
+  const pts = { A: [], B: [], now: [], todo: [] };
   let layersDone = 0;
   for (const L of job.layers) {
     let n = 0, target = null;
     if (finished || (mine && it.step !== null && L.seq < it.step)) { n = L.turns; target = pts[L.unit]; layersDone++; }
     else if (mine && r.layer === L.index && it.step === L.seq) { n = Math.min(L.turns, Math.floor(r.layer_turns_done || 0)); target = pts.now; }
     const x0 = L.x_first_mm === null ? 0 : L.x_first_mm;
-    for (let k = 0; k < n; k++) target.push({ x: x0 + L.direction * L.pitch_mm * k, y: L.radius_mm });
+    for (let k = 0; k < L.turns; k++) (k < n ? target : pts.todo).push({ x: x0 + L.direction * L.pitch_mm * k, y: L.radius_mm });
   }
   const xs = [], ys = [];
   for (const L of job.layers) {
@@ -389,6 +390,7 @@ function renderCoil() {
   charts.coil.data.datasets[0].data = pts.A;
   charts.coil.data.datasets[1].data = pts.B;
   charts.coil.data.datasets[2].data = pts.now;
+  charts.coil.data.datasets[3].data = pts.todo;
   charts.coil.update("none");
   const turns = pts.A.length + pts.B.length + pts.now.length;
   $("coil-text").textContent = `${layersDone} of ${job.layers.length} layers wound${pts.now.length ? ` + ${pts.now.length} turns of layer ${r.layer}` : ""} (${turns} turns drawn)`;
