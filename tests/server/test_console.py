@@ -9,7 +9,6 @@ from __future__ import annotations
 import pytest
 
 from tests.server.browser import banner, browser_page, chromium_missing, load_program, open_console, wait_banner
-from tests.server.harness import Server
 
 pytestmark = [pytest.mark.browser,
               pytest.mark.skipif(chromium_missing() is not None, reason=chromium_missing() or "")]

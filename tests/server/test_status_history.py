@@ -117,3 +117,11 @@ def test_every_fault_kind_has_advice():
         a = advice(kind, "A")
         assert "stopped the shaft" in a["what_happened"]
         assert "Clear faults" in a["what_to_do"] and "{target}" not in a["what_happened"] + a["what_to_do"]
+
+
+def test_another_address_than_loopback_is_warned_about():
+    from fogwind.server.app import ServerConfig, listen_warning
+
+    assert ServerConfig(state_dir=None).host == "127.0.0.1" and listen_warning("127.0.0.1") is None
+    warning = listen_warning("0.0.0.0")
+    assert warning.startswith("warning: listening on 0.0.0.0") and "not only on this machine" in warning

@@ -202,6 +202,14 @@ def make_app(ctx: Context) -> web.Application:
     return app
 
 
+def listen_warning(host: str) -> str | None:
+    """The warning for an address other than this machine's own loopback (None for 127.0.0.1)."""
+    if host in ("127.0.0.1", "localhost", "::1"):
+        return None
+    return (f"warning: listening on {host}, not only on this machine: anyone who can reach it and has a token "
+            "can drive the machine, and the traffic is not encrypted")
+
+
 def _say(text: str) -> None:
     print(f"fogwind serve: {text}", flush=True)
 
@@ -224,9 +232,9 @@ async def serve(config: ServerConfig) -> int:
     port = site._server.sockets[0].getsockname()[1]   # the port really bound (--port 0: a free one)
     shown = f"[{config.host}]" if ":" in config.host else config.host
     ctx.base_url = f"http://{shown}:{port}"
-    if config.host not in ("127.0.0.1", "localhost", "::1"):
-        _say(f"warning: listening on {config.host}, not only on this machine: anyone who can reach it and has "
-             "a token can drive the machine; the traffic is not encrypted")
+    warning = listen_warning(config.host)
+    if warning:
+        _say(warning)
     speed = "as fast as it runs" if config.speed == "max" else f"at {config.speed}x real time"
     _say(f"machine twin {speed}; state in {config.state_dir} (runs in {ctx.service.runs_dir})")
     for path in config.programs:

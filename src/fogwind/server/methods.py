@@ -9,7 +9,6 @@ its result and examples. The handlers are thin: the work is the machine service'
 from __future__ import annotations
 
 import asyncio
-import math
 from typing import Any, Literal, Optional
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
@@ -17,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 from fogwind.errors import FogwindError
 from fogwind.server.auth import ROLES, allows
 from fogwind.server.history import SIGNALS
+from fogwind.server.jobs import program_name
 from fogwind.server.machine import MachineError
 from fogwind.server.rpc import Method, RpcError
 from fogwind.server.status import flatten, select, unflatten, unknown_fields
@@ -203,10 +203,13 @@ async def job_upload(ctx, conn, p):
     if (p.spec_text is None) != (p.spec_name is None):
         field = "params.spec_text" if p.spec_text is None else "params.spec_name"
         raise RpcError("invalid_params", f"{field}: give spec_name and spec_text together", {"field": field})
-    try:
-        job = ctx.service.upload(p.name, p.text, p.spec_name, p.spec_text)
-    except FogwindError as exc:
-        raise RpcError("invalid_params", str(exc), {"field": "params." + str(exc).split(":")[0]}) from None
+    for field, value, suffix in (("name", p.name, ".wind"), ("spec_name", p.spec_name, ".toml")):
+        try:
+            if value is not None:
+                program_name(value, f"params.{field}", suffix)
+        except FogwindError as exc:
+            raise RpcError("invalid_params", str(exc), {"field": f"params.{field}"}) from None
+    job = ctx.service.upload(p.name, p.text, p.spec_name, p.spec_text)
     if p.check:
         await _off_loop(ctx.service.check, job.id)
     return job.to_json()
@@ -381,8 +384,6 @@ class SetTensionParams(Params):
 @method("machine.set_tension", "operator", SetTensionParams, motion=True)
 async def machine_set_tension(ctx, conn, p):
     """A supply unit's tension set point [g] (the program command ``set_tension``)."""
-    if not math.isfinite(p.tension_g):
-        raise RpcError("invalid_params", "params.tension_g: must be a finite number", {"field": "params.tension_g"})
     return await _manual(ctx, conn, f"set_tension unit={p.unit} value={p.tension_g!r} g")
 
 

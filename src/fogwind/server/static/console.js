@@ -414,6 +414,10 @@ async function act(method, params = {}, where = "manual-result") {
 }
 
 function wire() {
+  for (const box of document.querySelectorAll(".unit")) {
+    box.append($("unit-template").content.cloneNode(true));
+    box.querySelector("h2").textContent = `Supply unit ${box.dataset.name}`;
+  }
   const dlg = $("estop-dialog");
   $("estop").onclick = () => dlg.showModal();
   $("estop-cancel").onclick = () => dlg.close();
