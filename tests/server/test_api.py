@@ -246,6 +246,23 @@ def test_the_cli_and_the_server_wind_the_same(server, small, tmp_path):
     assert srv["coil"]["defects_total"] == cli["coil"]["defects_total"]
 
 
+def test_jobs_wait_in_the_queue_and_run_in_order(server, small):
+    server.wait_idle()
+    text, spec = small
+    first, second = (server.upload(f"q{k}.wind", text, spec) for k in (1, 2))
+    server.rpc("job.start", {"job": first["id"]})
+    queued = server.rpc("job.start", {"job": second["id"]})
+    assert queued["state"] in ("queued", "running")
+    again = server.call("job.start", {"job": second["id"]})
+    assert _error(again)["code"] == -32011 and "already" in again["error"]["message"]
+    server.wait("both jobs", lambda s: all(j["state"] == "done" for j in s["jobs"]["list"]
+                                           if j["id"] in (first["id"], second["id"])) and s["job"] is None)
+    runs = {r["id"]: r for r in server.rpc("runs.list")["runs"]}
+    done = [server.rpc("job.get", {"job": j["id"]}) for j in (first, second)]
+    assert [d["outcome"] for d in done] == ["completed", "completed"] and done[0]["run"] != done[1]["run"]
+    assert runs[done[0]["run"]]["created_utc"] <= runs[done[1]["run"]]["created_utc"]
+
+
 # ================================================================ run control (paced)
 def test_pause_within_a_layer_step_run_to_resume_and_abort(make_server, small):
     srv = make_server(speed="10")
