@@ -135,7 +135,7 @@ async def websocket(request: web.Request) -> web.StreamResponse:
     if not origin_allowed(origin, request.host, ctx.config.allow_origins):
         log.warning("websocket from %s refused: Origin %r is not this server's", _peer(request), origin)
         return web.Response(status=403, text=f"Origin {origin!r} is not this server's\n")
-    ws = web.WebSocketResponse(max_msg_size=WS_MAX_MSG, heartbeat=20.0)
+    ws = web.WebSocketResponse(max_msg_size=WS_MAX_MSG, heartbeat=20.0, compress=False)   # loopback or LAN: no deflate
     await ws.prepare(request)
     token = _token_of(request)
 

@@ -97,4 +97,6 @@ class History:
 def _jsonable(values: np.ndarray) -> list:
     """Floats rounded to 4 decimals (far below the sensors' resolution), NaN as None."""
     rounded = np.round(values.astype(float), 4)
+    if not np.isnan(rounded).any():
+        return rounded.tolist()
     return [None if math.isnan(v) else v for v in rounded.tolist()]

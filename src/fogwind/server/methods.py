@@ -139,7 +139,7 @@ async def status_query(ctx, conn, p):
 class SubscribeParams(QueryParams):
     rate_hz: float = Field(default=10.0, gt=0, le=20)
     history: bool = False
-    max_points: int = Field(default=200, ge=10, le=5000)
+    max_points: int = Field(default=50, ge=10, le=5000)
 
 
 @method("status.subscribe", "viewer", SubscribeParams, websocket_only=True)

@@ -26,7 +26,7 @@ function connect() {
       $("login").hidden = !!info.role;
       document.body.dataset.role = info.role || "";
       if (!info.role) { banner("offline", "NOT LOGGED IN", "open the login link the server printed"); return; }
-      const sub = await call("status.subscribe", { rate_hz: 10, history: true, max_points: 400 });
+      const sub = await call("status.subscribe", { rate_hz: 10, history: true, max_points: 100 });
       app.status = sub.status;
       app.history = fromHistory(sub.history);
       render();
