@@ -5,14 +5,18 @@ Starts real ``fogwind serve`` processes on 127.0.0.1 and prints (no figure is as
 1. **Progress per CPU-second at --speed max.** The example 1 km quadrupole runs to its
    layer ``--layers``'s line (``job.start run_to``), once with one observer (a websocket
    subscribed to three fields) and once with ``--clients`` more websocket clients, each
-   subscribed to everything (every status field and the history, at the maximum 20
-   updates a second). Progress = machine seconds wound per CPU second of the server
+   subscribed to everything (every status field and the history, ``--rate-hz`` updates a
+   second: 10, the console's and the API's default; at most 20). Progress = machine seconds wound per CPU second of the server
    process (user + system, from psutil) between the job's start and its stop at the line;
-   the drop is how much the clients cost (the issue's target: at most 10 %).
+   the drop is how much the clients cost (the issue's target: at most 10 %). A first run
+   (not counted) warms up; the runs alternate; the medians are printed, and every run
+   (the machine is shared: expect several percent of noise).
 2. **Status latency at --speed 1.** While the small quadrupole winds in real time with the
-   same clients subscribed, each ``status.update`` carries ``server.published_unix`` (when the
-   machine thread published it): latency = arrival at a client minus that (same clock,
-   loopback). Also the round trip of a manual command (``machine.set_tension`` on the
+   same clients subscribed: each time the interpreter starts a command the status gets
+   ``interpreter.started_unix`` (the wall time of that change); latency = its arrival at a
+   client minus that (same clock, loopback), over every client and command. Also the age
+   of every update's status (``server.published_unix``, when the machine thread published
+   it) on arrival. Also the round trip of a manual command (``machine.set_tension`` on the
    idle machine, one every 0.2 s: longer than a subscription's period) to the update that
    shows it. Median, 95th percentile and maximum
    (the issue's target: a status change reaches a client within 100 ms).
@@ -20,7 +24,7 @@ Starts real ``fogwind serve`` processes on 127.0.0.1 and prints (no figure is as
 Bounded: a fixed number of clients, runs stopped at a line or after ``--latency-s``
 seconds, every wait with a deadline; loopback only.
 
-    python benchmarks/serve_load.py [--clients 20] [--layers 3] [--repeat 1] [--latency-s 15]
+    python benchmarks/serve_load.py [--clients 20] [--rate-hz 10] [--layers 3] [--repeat 1] [--latency-s 15]
 """
 
 from __future__ import annotations
@@ -51,13 +55,16 @@ def _cpu_s(pid: int) -> float:
     return t.user + t.system
 
 
+RATE_HZ = 10.0   # the clients' update rate (--rate-hz; the console's, and the API's default)
+
+
 async def _subscribed(server: Server, n: int, everything: bool) -> list[Ws]:
     clients = []
     for _ in range(n):
         ws = Ws(server)
         await ws.__aenter__()
-        params = {"rate_hz": 20, "history": True} if everything else \
-            {"rate_hz": 20, "fields": ["machine.state", "run.machine_time_s", "server.published_unix"]}
+        params = {"rate_hz": RATE_HZ, "history": True} if everything else \
+            {"rate_hz": 2, "fields": ["machine.state", "run.machine_time_s", "server.published_unix"]}
         await ws.rpc("status.subscribe", params)
         clients.append(ws)
     return clients
@@ -103,6 +110,7 @@ def progress(clients: int, layers: int, repeat: int) -> dict:
         try:
             job = server.upload(EXAMPLE.name, EXAMPLE.read_text(), EXAMPLE_SPEC)
             assert job["check"]["ok"], job["check"]
+            asyncio.run(_progress_run(server, job["id"], stop, 0))   # warm-up, not counted
             for _ in range(repeat):
                 for name, n in (("alone", 0), ("clients", clients)):
                     rows[name].append(asyncio.run(_progress_run(server, job["id"], stop, n)))
@@ -139,14 +147,18 @@ async def _latency_run(server: Server, clients: int, seconds: float, job: str) -
     offset = time.time() - time.monotonic()   # the updates' arrival times are monotonic
     while time.time() - start < seconds:
         await asyncio.sleep(0.5)
+    steps = []
     for ws in crowd:
         for u in ws.updates:
             pub = (u["changes"].get("server") or {}).get("published_unix")
             if pub is not None:
                 lat.append(u["_received"] + offset - pub)
+            began = (u["changes"].get("interpreter") or {}).get("started_unix")
+            if began is not None:
+                steps.append(u["_received"] + offset - began)
     await watcher.rpc("job.abort")
     await _close(crowd)
-    return {"publish_to_client_s": lat, "command_round_trip_s": trips}
+    return {"publish_to_client_s": lat, "command_round_trip_s": trips, "step_change_s": steps}
 
 
 def latency(clients: int, seconds: float) -> dict:
@@ -177,21 +189,26 @@ def main() -> int:
     ap.add_argument("--layers", type=int, default=3, help="wind the 1 km quadrupole's first N layers")
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--latency-s", type=float, default=15.0, help="seconds of the real-time wind to watch")
+    ap.add_argument("--rate-hz", type=float, default=10.0, help="the clients' update rate (at most 20)")
     args = ap.parse_args()
-    if not 1 <= args.clients <= 100 or not 1 <= args.layers <= 10 or not 1 <= args.repeat <= 5:
-        raise SystemExit("--clients 1..100, --layers 1..10, --repeat 1..5")
+    global RATE_HZ
+    RATE_HZ = args.rate_hz
+    if not 1 <= args.clients <= 100 or not 1 <= args.layers <= 10 or not 1 <= args.repeat <= 5 \
+            or not 0 < args.rate_hz <= 20:
+        raise SystemExit("--clients 1..100, --layers 1..10, --repeat 1..5, --rate-hz (0, 20]")
     p = progress(args.clients, args.layers, args.repeat)
     print(f"progress at --speed max, 1 km quadrupole to layer {args.layers + 1}'s line ({p['stop_line']}), "
           f"median of {args.repeat}:")
-    for name, label in (("alone", "1 observer"), ("clients", f"1 observer + {args.clients} clients (everything, 20 Hz)")):
-        r = p["rows"][name][-1]
-        print(f"  {label}: {p['per_cpu_s'][name]:.0f} machine s per CPU s "
-              f"({r['machine_s']:.0f} machine s in {r['cpu_s']:.1f} CPU s, {r['wall_s']:.1f} s wall; "
-              f"{r['updates']} updates sent to the clients)")
+    for name, label in (("alone", "1 observer"),
+                        ("clients", f"1 observer + {args.clients} clients (everything, {RATE_HZ:g} Hz)")):
+        runs = ", ".join(f"{r['per_cpu_s']:.0f} ({r['machine_s']:.0f} machine s in {r['cpu_s']:.1f} CPU s, "
+                         f"{r['wall_s']:.1f} s wall, {r['updates']} updates to the clients)" for r in p["rows"][name])
+        print(f"  {label}: {p['per_cpu_s'][name]:.0f} machine s per CPU s; runs: {runs}")
     print(f"  drop with the clients: {p['drop_pct']:.1f} % (target: at most 10 %)")
     lat = latency(args.clients, args.latency_s)
     print(f"status latency at --speed 1 with {args.clients} clients subscribed to everything:")
-    print(f"  published -> received by a client: {_stats(lat['publish_to_client_s'])}")
+    print(f"  a command starts (interpreter.started_unix) -> received by a client: {_stats(lat['step_change_s'])}")
+    print(f"  the status in an update was published -> received: {_stats(lat['publish_to_client_s'])}")
     print(f"  manual command sent -> its update received: {_stats(lat['command_round_trip_s'])}")
     print(f"  (target: a status change reaches a client within 100 ms); load average {os.getloadavg()[0]:.1f} "
           f"on {os.cpu_count()} CPUs")

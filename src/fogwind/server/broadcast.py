@@ -4,9 +4,11 @@ The machine thread publishes a new status version and calls :meth:`Broadcaster.c
 (thread-safe). One task per subscription waits for a version newer than the one it last
 sent, waits out its period (``1 / rate_hz`` since its last message), and sends a
 ``status.update`` notification with only the changed fields (and, for a history
-subscription, the samples added since, thinned to ``max_points``). A status change
-therefore reaches a subscriber at once unless it was sent another within its period.
-Subscribers that were sent the same versions share one encoded message.
+subscription, the samples added since, thinned to ``max_points``). A version published
+for an event (a command starts, a pause, a fault, a manual command's effect: the
+service's ``event_version``) does not wait out the period, only :data:`MIN_GAP_S` since
+the last message: the signals stream at the subscriber's rate, a change of state goes out
+at once. Subscribers that were sent the same versions share one encoded message.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from fogwind.server.rpc import Connection
 from fogwind.server.status import changes, flatten, select, unflatten
 
 log = logging.getLogger("fogwind.serve")
+MIN_GAP_S = 0.02   # never two updates to one subscriber closer than this (an event's at most 50 a second)
 
 
 @dataclass(eq=False)
@@ -34,6 +37,7 @@ class Subscription:
     history: bool
     max_points: int
     version: int = 0
+    event_version: int = 0                      # the last event version it was sent
     sent: dict = field(default_factory=dict)   # the flat status it was last sent
     history_seq: int = 0
     last_sent: float = 0.0
@@ -78,7 +82,8 @@ class Broadcaster:
     def subscribe(self, conn: Connection, fields, rate_hz: float, history: bool, max_points: int) -> dict:
         version, flat = self._flat_status()
         sub = Subscription(next(self._ids), conn, tuple(fields) if fields else None, 1.0 / rate_hz, history,
-                           max_points, version=version, sent=select(flat, fields), last_sent=time.monotonic())
+                           max_points, version=version, event_version=min(self.service.event_version, version),
+                           sent=select(flat, fields), last_sent=time.monotonic())
         out: dict[str, Any] = {"subscription": sub.id, "version": version, "status": unflatten(sub.sent)}
         if history:
             hist = self.service.history.query(max_points=None)
@@ -104,7 +109,8 @@ class Broadcaster:
                                               or sub.id not in sub.conn.subscriptions)
                 if sub.id not in sub.conn.subscriptions:
                     return
-                wait = sub.last_sent + sub.period_s - time.monotonic()
+                gap = MIN_GAP_S if self.service.event_version > sub.event_version else sub.period_s
+                wait = sub.last_sent + gap - time.monotonic()
                 if wait > 0:
                     await asyncio.sleep(wait)
                 try:
@@ -141,6 +147,7 @@ class Broadcaster:
                                               separators=(",", ":"))
         text = self._cache[key]
         sub.sent, sub.version, sub.history_seq = mine, version, hist_seq
+        sub.event_version = min(self.service.event_version, version)
         if not text:
             return None
         return text.replace('"subscription":0', f'"subscription":{sub.id}', 1)

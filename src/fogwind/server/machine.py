@@ -145,12 +145,13 @@ class MachineService:
     seed : int
         The twin's noise seed (as ``fogwind wind``'s: the same program winds the same).
     publish_hz : float
-        The most often the status is published while nothing but signals change [1/s].
+        The most often the status is published while nothing but signals change [1/s]
+        (an event: a command, a pause, a fault, a task, publishes at once).
     notify : callable
         Called (from the machine thread) after each publish.
     """
 
-    def __init__(self, state_dir: Path, speed: str = "1", seed: int = 0, publish_hz: float = 20.0,
+    def __init__(self, state_dir: Path, speed: str = "1", seed: int = 0, publish_hz: float = 25.0,
                  notify: Callable[[], None] | None = None):
         if speed not in SPEEDS:
             raise FogwindError(f"--speed {speed!r}: choose 1, 10, 100 or max")
@@ -179,6 +180,7 @@ class MachineService:
         self.clock_offset_s = 0.0
         self.status: dict = {}
         self.version = 0
+        self.event_version = 0   # the versions published for an event (a command, a pause, a fault, a task)
         self.log: deque[dict] = deque(maxlen=200)
         self._last_publish = -math.inf
         self._estop_requested = threading.Event()
@@ -490,7 +492,8 @@ class MachineService:
     @staticmethod
     def _idle_interpreter() -> dict:
         return {"mode": None, "file": None, "line": None, "col": None, "where": None, "main_line": None,
-                "step": None, "steps": 0, "command": None, "waiting": False, "reason": "", "default": None}
+                "step": None, "steps": 0, "command": None, "started_unix": None, "waiting": False, "reason": "",
+                "default": None}
 
     def _program_event(self, event: dict) -> None:
         """An interpreter event of the running job (machine thread)."""
@@ -505,7 +508,8 @@ class MachineService:
             step = job.checked.steps[event["seq"]]
             main = [p for p in (step.pos,) + step.stack if p.file == job.checked.path]
             it.update(step=event["seq"], command=event["command"], where=event["where"], file=step.pos.file,
-                      line=step.pos.line, col=step.pos.col, main_line=main[-1].line if main else None)
+                      line=step.pos.line, col=step.pos.col, main_line=main[-1].line if main else None,
+                      started_unix=round(time.time(), 3))
             if event["command"] == "layer":
                 run["layer"], run["layer_turns"] = int(event["params"]["index"]), int(event["params"]["turns"])
                 run["layer_turns_done"], run["_theta"] = 0.0, None
@@ -846,6 +850,8 @@ class MachineService:
         with self._lock:
             self.status = status
             self.version += 1
+            if force:
+                self.event_version = self.version
         self.notify()
 
     def snapshot(self) -> tuple[int, dict]:
