@@ -346,7 +346,7 @@ def wind(
             log.close()
     from fogwind.program.run import outcome_payload
 
-    payload = {**base, **outcome_payload(result, machine, folder), "resumed_from": str(resume) if resume else None}
+    payload = {**base, **outcome_payload(result, machine, folder, str(resume) if resume else None)}
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -356,8 +356,9 @@ def wind(
         typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
                    f"machine time {payload['machine_time_s']:.1f} s{where}")
         for r in payload["tension_by_layer"] or []:
-            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: tension {r['mean_g']:.2f} g "
-                       f"std {r['std_g']:.2f} g [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+            avg = "-" if r["avg_std_g"] is None else f"{r['avg_std_g']:.2f}"
+            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: load cell {r['mean_g']:.2f} g, std {r['std_g']:.2f} g "
+                       f"raw / {avg} g over 50 ms [{r['min_g']:.2f}, {r['max_g']:.2f}]")
         for f in payload.get("faults") or []:
             typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"
                        + (f" during {f['command']}" if f["command"] else "")

@@ -159,20 +159,21 @@ def _safe_point(session: Session) -> Callable[[], bool]:
     return lambda: bool(extra()) or control.hold_wanted()
 
 
-def outcome_payload(result: RunResult, backend: Any, folder: Path | None) -> dict:
+def outcome_payload(result: RunResult, backend: Any, folder: Path | None, resumed_from: str | None = None) -> dict:
     """What a run reports (``fogwind wind --json``, a server job's result): the result, the
-    machine time, and for a run folder its summary and report (written here:
-    :func:`~fogwind.program.wind_report.finish_run_folder`): the paying unit's tension by
-    layer, breaks, faults, the wound coil."""
+    machine time, the run folder (and the one it resumed), and for a run folder its summary
+    and report (written here: :func:`~fogwind.program.wind_report.finish_run_folder`): the
+    paying unit's tension by layer, breaks, faults, the wound coil."""
     payload = {**result.to_json(), "machine_time_s": float(backend.now()), "run": str(folder) if folder else None,
-               "tension_by_layer": None, "breaks": None, "faults": None, "coil": None, "report": None}
+               "resumed_from": resumed_from, "tension_by_layer": None, "breaks": None, "faults": None, "coil": None,
+               "report": None}
     if folder:
         from fogwind.program.summary import paying_rows
         from fogwind.program.wind_report import finish_run_folder
 
         summary, report_path = finish_run_folder(folder)
-        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "min_g", "max_g")}
-                                       for r in paying_rows(summary)]
+        payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "avg_std_g", "min_g",
+                                                          "max_g")} for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
         payload["faults"] = summary["faults"]
         payload["report"] = str(report_path)

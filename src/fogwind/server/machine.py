@@ -452,7 +452,7 @@ class MachineService:
             result, link = execute(job.checked, session, job.resume)
             self._message = f"{job.name}: {result.outcome}; writing its summary and report"
             self._publish(force=True)
-            job.result = outcome_payload(result, link, folder)
+            job.result = outcome_payload(result, link, folder, str(folder) if job.resume else None)
         except Exception as exc:  # noqa: BLE001 - a job's failure must not end the service
             job.error = str(exc) if isinstance(exc, FogwindError) else f"{type(exc).__name__}: {exc}"
             if not isinstance(exc, FogwindError):
