@@ -2,8 +2,9 @@
 
 Starts real ``fogwind serve`` processes on 127.0.0.1 and prints (no figure is asserted):
 
-1. **Progress per CPU-second at --speed max.** The example 1 km quadrupole runs to its
-   layer ``--layers``'s line (``job.start run_to``), once with one observer (a websocket
+1. **Progress per CPU-second at --speed max.** The example 1 km quadrupole's first
+   ``--layers`` layers of half A (no swap) run to the program's last line (``job.start
+   run_to``: it stops there, the layers wound, before the summary), once with one observer (a websocket
    subscribed to three fields) and once with ``--clients`` more websocket clients, each
    subscribed to everything (every status field and the history, ``--rate-hz`` updates a
    second: 10, the console's and the API's default; at most 20). Progress = machine seconds wound per CPU second of the server
@@ -11,7 +12,7 @@ Starts real ``fogwind serve`` processes on 127.0.0.1 and prints (no figure is as
    the drop is how much the clients cost (the issue's target: at most 10 %). A first run
    (not counted) warms up; the runs alternate; the medians are printed, and every run
    (the machine is shared: expect several percent of noise).
-2. **Status latency at --speed 1.** While the small quadrupole winds in real time with the
+2. **Status latency at --speed 1.** While ``tests/server/data/short.wind`` winds in real time with the
    same clients subscribed: each time the interpreter starts a command the status gets
    ``interpreter.started_unix`` (the wall time of that change); latency = its arrival at a
    client minus that (same clock, loopback), over every client and command. Also the age
@@ -41,11 +42,23 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.server.harness import Server, Ws, small_program  # noqa: E402
+from tests.server.harness import Server, Ws, short_program  # noqa: E402
 
 EXAMPLE = ROOT / "examples" / "strategic_quadrupole.wind"
-EXAMPLE_SPEC = ROOT / "examples" / "strategic_quadrupole.toml"
 DEADLINE_S = 600.0
+
+
+def progress_program(layers: int) -> str:
+    """The example 1 km quadrupole's set-up and its first ``layers`` layers of half A (100 and 99
+    turns at 34 dps, radii growing), each with its checkpoint, no swap; then unit A to OFF.
+    No coil spec: the machine winds the program's turns."""
+    lines = EXAMPLE.read_text().splitlines()
+    head = [l for l in lines[:lines.index("call start active=A") + 1] if not l.startswith("# coil spec:")]
+    body = []
+    for i, line in enumerate(lines):
+        if line.startswith("layer ") and " unit=A " in line and len(body) < 2 * layers:
+            body += [line, lines[i + 1]]          # the layer and its checkpoint
+    return "\n".join(head + body + ["tension unit=A state=OFF", ""])
 
 
 def _cpu_s(pid: int) -> float:
@@ -79,19 +92,25 @@ async def _progress_run(server: Server, job: str, line: int, clients: int) -> di
     """Machine seconds per server CPU second from the job's start to its stop at ``line``."""
     observer = (await _subscribed(server, 1, everything=False))[0]
     crowd = await _subscribed(server, clients, everything=True)
-    t0 = server.status("run")["run"]["machine_time_s"] or 0.0
     cpu0, wall0 = _cpu_s(server.proc.pid), time.monotonic()
-    await observer.rpc("job.start", {"job": job, "run_to": str(line)})
-    deadline = time.monotonic() + DEADLINE_S
-    while time.monotonic() < deadline:
-        st = (await observer.rpc("status.query", {"fields": ["machine.state", "run"]}))["status"]
-        if st["machine"]["state"] == "paused":
-            break
-        await asyncio.sleep(0.05)
-    else:
-        raise SystemExit("the run did not reach its line in time")
+    try:
+        await observer.rpc("job.start", {"job": job, "run_to": str(line)})
+        deadline, started = time.monotonic() + DEADLINE_S, False
+        while time.monotonic() < deadline:
+            st = (await observer.rpc("status.query", {"fields": ["machine.state", "run", "job"]}))["status"]
+            started |= st.get("job") == job
+            if started and st["machine"]["state"] == "paused":
+                break
+            if started and st.get("job") is None:
+                raise SystemExit(f"the run ended ({st['run']['outcome']}) before its line {line}")
+            await asyncio.sleep(0.05)
+        else:
+            raise SystemExit("the run did not reach its line in time")
+    except BaseException:
+        await _close(crowd + [observer])
+        raise
     cpu1, wall1 = _cpu_s(server.proc.pid), time.monotonic()
-    machine_s = st["run"]["machine_time_s"] - (0.0 if t0 is None else 0.0)
+    machine_s = st["run"]["machine_time_s"]   # the run's own machine time (each job starts at 0)
     updates = sum(len(ws.updates) for ws in crowd)
     await observer.rpc("job.abort")
     while (await observer.rpc("status.query", {"fields": ["job"]}))["status"].get("job") is not None:
@@ -102,13 +121,13 @@ async def _progress_run(server: Server, job: str, line: int, clients: int) -> di
 
 
 def progress(clients: int, layers: int, repeat: int) -> dict:
-    lines = EXAMPLE.read_text().splitlines()
-    stop = next(i for i, l in enumerate(lines, start=1) if l.startswith(f"layer index={layers + 1} "))
+    text = progress_program(layers)
+    stop = len(text.splitlines())   # the last line (unit A to OFF): the run stops before it, its layers wound
     rows: dict[str, list[dict]] = {"alone": [], "clients": []}
     with tempfile.TemporaryDirectory() as tmp:
         server = Server(Path(tmp) / "state", speed="max")
         try:
-            job = server.upload(EXAMPLE.name, EXAMPLE.read_text(), EXAMPLE_SPEC)
+            job = server.upload("progress.wind", text)
             assert job["check"]["ok"], job["check"]
             asyncio.run(_progress_run(server, job["id"], stop, 0))   # warm-up, not counted
             for _ in range(repeat):
@@ -163,10 +182,10 @@ async def _latency_run(server: Server, clients: int, seconds: float, job: str) -
 
 def latency(clients: int, seconds: float) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
-        text, spec = small_program(Path(tmp))
+        text, spec = short_program(Path(tmp))
         server = Server(Path(tmp) / "state", speed="1")
         try:
-            job = server.upload("small.wind", text, spec)
+            job = server.upload("short.wind", text, spec)
             out = asyncio.run(_latency_run(server, clients, seconds, job["id"]))
             server.wait_idle(120)
         finally:
@@ -186,19 +205,19 @@ def _stats(values: list[float]) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--clients", type=int, default=20)
-    ap.add_argument("--layers", type=int, default=3, help="wind the 1 km quadrupole's first N layers")
+    ap.add_argument("--layers", type=int, default=3, help="wind the 1 km quadrupole's first N layers of half A")
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--latency-s", type=float, default=15.0, help="seconds of the real-time wind to watch")
     ap.add_argument("--rate-hz", type=float, default=10.0, help="the clients' update rate (at most 20)")
     args = ap.parse_args()
     global RATE_HZ
     RATE_HZ = args.rate_hz
-    if not 1 <= args.clients <= 100 or not 1 <= args.layers <= 10 or not 1 <= args.repeat <= 5 \
+    if not 1 <= args.clients <= 100 or not 1 <= args.layers <= 17 or not 1 <= args.repeat <= 5 \
             or not 0 < args.rate_hz <= 20:
-        raise SystemExit("--clients 1..100, --layers 1..10, --repeat 1..5, --rate-hz (0, 20]")
+        raise SystemExit("--clients 1..100, --layers 1..17, --repeat 1..5, --rate-hz (0, 20]")
     p = progress(args.clients, args.layers, args.repeat)
-    print(f"progress at --speed max, 1 km quadrupole to layer {args.layers + 1}'s line ({p['stop_line']}), "
-          f"median of {args.repeat}:")
+    print(f"progress at --speed max, the 1 km quadrupole's first {args.layers} layers of half A "
+          f"(to line {p['stop_line']}), median of {args.repeat}:")
     for name, label in (("alone", "1 observer"),
                         ("clients", f"1 observer + {args.clients} clients (everything, {RATE_HZ:g} Hz)")):
         runs = ", ".join(f"{r['per_cpu_s']:.0f} ({r['machine_s']:.0f} machine s in {r['cpu_s']:.1f} CPU s, "

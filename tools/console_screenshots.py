@@ -3,8 +3,8 @@
     .venv/bin/python tools/console_screenshots.py [--out docs/guides/img]
 
 Starts a real ``fogwind serve --speed 10`` on 127.0.0.1 in a temporary folder, logs in with
-a one-time link, loads the small quadrupole (tests/program/data/small_quadrupole.toml,
-compiled), starts it, and shoots: the console winding layer 1 (``console-running.png``),
+a one-time link, loads tests/server/data/short.wind (two layers of half A), starts it,
+and shoots: the console winding layer 1 (``console-running.png``),
 paused within the layer (``console-paused.png``), the emergency stop's confirmation
 (``console-estop-confirm.png``), the fault banner after it (``console-fault.png``), and the
 past runs with their reports (``console-runs.png``).
@@ -21,7 +21,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from tests.server.browser import browser_page, chromium_missing, load_program, open_console, wait_banner  # noqa: E402
-from tests.server.harness import Server, small_program  # noqa: E402
+from tests.server.harness import Server, short_program  # noqa: E402
 
 
 def main() -> int:
@@ -34,16 +34,16 @@ def main() -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        text, spec = small_program(tmp)
+        text, spec = short_program(tmp)
         server = Server(tmp / "state", speed="10")
         try:
             with browser_page(1400, 1250) as page:
                 open_console(page, server)
-                load_program(page, tmp / "small.wind", spec)
+                load_program(page, tmp / "short.wind", spec)
                 page.click("#start")
                 wait_banner(page, "RUNNING")
                 page.wait_for_function("document.getElementById('progress-text').textContent"
-                                       ".includes('layer 1 of 4, turn 5 of 8')", timeout=120_000)
+                                       ".includes('layer 1 of 2, turn 5 of 8')", timeout=120_000)
                 page.wait_for_timeout(600)   # let the charts draw their last update
                 page.screenshot(path=str(args.out / "console-running.png"))
                 page.click("#pause")

@@ -1,16 +1,16 @@
-"""Fixtures of the server tests: real servers on 127.0.0.1, the small program."""
+"""Fixtures of the server tests: real servers on 127.0.0.1, a short program."""
 
 from __future__ import annotations
 
 import pytest
 
-from tests.server.harness import Server, small_program
+from tests.server.harness import Server, short_program
 
 
 @pytest.fixture(scope="module")
-def small(tmp_path_factory):
-    """(program text, spec path) of the small quadrupole."""
-    return small_program(tmp_path_factory.mktemp("small"))
+def short(tmp_path_factory):
+    """(program text, None) of the short program (two layers of half A, no swap, no coil spec)."""
+    return short_program(tmp_path_factory.mktemp("short"))
 
 
 @pytest.fixture(scope="module")

@@ -26,7 +26,7 @@ from typing import Any, Callable
 import aiohttp
 
 ROOT = Path(__file__).resolve().parents[2]
-SMALL_SPEC = ROOT / "tests" / "program" / "data" / "small_quadrupole.toml"
+SHORT = Path(__file__).parent / "data" / "short.wind"
 DEADLINE_S = 180.0
 
 
@@ -197,15 +197,12 @@ class Ws:
         return out["result"]
 
 
-def small_program(tmp: Path) -> tuple[str, Path]:
-    """The small quadrupole's program (ABBA, 8/7/8/7 turns) compiled from its spec, and the spec."""
-    spec = tmp / "small.toml"
-    spec.write_text(SMALL_SPEC.read_text())
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    res = subprocess.run([sys.executable, "-m", "fogwind", "program", "small.toml", "--out", "small.wind"],
-                         cwd=tmp, env=env, capture_output=True, text=True)
-    assert res.returncode == 0, res.stderr
-    return (tmp / "small.wind").read_text(), spec
+def short_program(tmp: Path) -> tuple[str, None]:
+    """``data/short.wind`` (two layers of half A, 8 and 7 turns, checkpoints, no swap), written to
+    ``tmp/short.wind``; no coil spec (the machine winds the program's turns)."""
+    text = SHORT.read_text()
+    (tmp / "short.wind").write_text(text)
+    return text, None
 
 
 def run(coro):

@@ -166,12 +166,12 @@ def test_manual_commands_meet_the_programs_interlocks_and_messages(server, tmp_p
 
 
 # ================================================================ a run
-def test_subscriptions_send_changed_fields_and_a_run_ends_in_a_complete_folder(server, small):
+def test_subscriptions_send_changed_fields_and_a_run_ends_in_a_complete_folder(server, short):
     """A whole run at --speed max seen through a subscription: each update names only fields that
     changed; applying them to the first status gives the status the server reports at the end."""
-    text, spec = small
-    job = server.upload("small.wind", text, spec)
-    assert job["check"] == {"ok": True, "stage": "dry_run", "steps": 47, "errors": [], "more_errors": 0}
+    text, spec = short
+    job = server.upload("short.wind", text, spec)
+    assert job["check"] == {"ok": True, "stage": "dry_run", "steps": 16, "errors": [], "more_errors": 0}
 
     async def watch():
         async with Ws(server) as ws:
@@ -201,10 +201,10 @@ def test_subscriptions_send_changed_fields_and_a_run_ends_in_a_complete_folder(s
                                                     "server.published_unix"))]
     assert {k: state.get(k) for k in steady} == {k: final[k] for k in steady}
     result = server.rpc("job.get", {"job": job["id"]})["result"]
-    assert result["outcome"] == "completed" and result["completed"] == 47
-    assert [r["layer"] for r in result["tension_by_layer"]] == [1, 2, 3, 4]
+    assert result["outcome"] == "completed" and result["completed"] == 16
+    assert [r["layer"] for r in result["tension_by_layer"]] == [1, 2]
     got = server.rpc("runs.get", {"run": result["run"].split("/")[-1]})
-    assert got["outcome"] == "completed" and got["summary"]["coil"]["layers_wound"] == [1, 2, 3, 4]
+    assert got["outcome"] == "completed" and got["summary"]["coil"]["layers_wound"] == [1, 2]
     code, _ = _get(server, got["report_url"])
     assert code == 200
     assert _get(server, got["report_url"], token=None)[0] == 401
@@ -214,7 +214,7 @@ def test_the_history_holds_the_displayed_signals_at_display_rate(server):
     server.wait_idle()
     hist = server.rpc("history.query", {"max_points": 20000})
     t = hist["t_s"]
-    assert hist["rate_hz"] == 10.0 and len(t) > 1000
+    assert hist["rate_hz"] == 10.0 and len(t) > 500         # the short run: 73 s of machine time
     cells = [math.floor(x * 10.0 + 1e-9) for x in t]
     steps = [b - a for a, b in zip(cells, cells[1:])]
     assert min(steps) >= 1                                       # at most one sample per 0.1 s of machine time
@@ -226,29 +226,28 @@ def test_the_history_holds_the_displayed_signals_at_display_rate(server):
     assert late["t_s"][0] >= t[-1] - 10.0 and len(late["t_s"]) <= 101
 
 
-def test_the_cli_and_the_server_wind_the_same(server, small, tmp_path):
+def test_the_cli_and_the_server_wind_the_same(server, short, tmp_path):
     """`fogwind wind --json` and a server job (same program, same seed) report the same run."""
     server.wait_idle()
-    text, spec = small
-    (tmp_path / "small.wind").write_text(text)
-    (tmp_path / "small.toml").write_text(spec.read_text())
+    text, spec = short
+    (tmp_path / "short.wind").write_text(text)
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    res = subprocess.run([sys.executable, "-m", "fogwind", "wind", "small.wind", "--out", "run", "--json",
+    res = subprocess.run([sys.executable, "-m", "fogwind", "wind", "short.wind", "--out", "run", "--json",
                           "--unattended"], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     cli = json.loads(res.stdout)
-    job = server.upload("small.wind", text, spec)
+    job = server.upload("short.wind", text, spec)
     server.rpc("job.start", {"job": job["id"]})
     server.wait("the job to end", lambda s: s["job"] is None and s["run"]["job"] == job["id"] and s["run"]["outcome"])
     srv = server.rpc("job.get", {"job": job["id"]})["result"]
     for key in ("outcome", "completed", "total", "errors", "machine_time_s", "tension_by_layer", "faults", "breaks"):
         assert srv[key] == cli[key], key
-    assert srv["coil"]["defects_total"] == cli["coil"]["defects_total"]
+    assert srv["coil"] == cli["coil"]
 
 
-def test_jobs_wait_in_the_queue_and_run_in_order(server, small):
+def test_jobs_wait_in_the_queue_and_run_in_order(server, short):
     server.wait_idle()
-    text, spec = small
+    text, spec = short
     first, second = (server.upload(f"q{k}.wind", text, spec) for k in (1, 2))
     server.rpc("job.start", {"job": first["id"]})
     queued = server.rpc("job.start", {"job": second["id"]})
@@ -264,10 +263,10 @@ def test_jobs_wait_in_the_queue_and_run_in_order(server, small):
 
 
 # ================================================================ run control (paced)
-def test_pause_within_a_layer_step_run_to_resume_and_abort(make_server, small):
+def test_pause_within_a_layer_step_run_to_resume_and_abort(make_server, short):
     srv = make_server(speed="10")
-    text, spec = small
-    job = srv.upload("small.wind", text, spec)
+    text, spec = short
+    job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
     st = srv.wait("layer 1 winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.5)
     srv.rpc("job.pause")
@@ -285,7 +284,7 @@ def test_pause_within_a_layer_step_run_to_resume_and_abort(make_server, small):
     st = srv.wait("the step", lambda s: s["machine"]["state"] == "paused" and s["interpreter"]["step"] > st["interpreter"]["step"])
     assert st["interpreter"]["mode"] == "single" and st["interpreter"]["command"] == "checkpoint"
     assert st["interpreter"]["main_line"] == layer_line + 1
-    # run to layer 2's line (inside the swap's sublist calls first), then resume and abort
+    # run to layer 2's line (the checkpoint first), then resume and abort
     layer2 = next(i for i, l in enumerate(text.splitlines(), start=1) if l.startswith("layer index=2"))
     bad = srv.call("job.run_to", {"line": 2})
     assert bad["error"]["code"] == -32602 and "is a comment" in bad["error"]["message"]
@@ -303,7 +302,7 @@ def test_pause_within_a_layer_step_run_to_resume_and_abort(make_server, small):
     assert got["summary"]["coil"]["layers_wound"] == [1]
 
 
-def test_the_emergency_stop_is_always_accepted(make_server, small):
+def test_the_emergency_stop_is_always_accepted(make_server, short):
     srv = make_server(speed="10")
     assert srv.rpc("machine.estop") == {"accepted": True}          # idle
     st = srv.wait("the e-stop", lambda s: s["machine"]["state"] == "estop")
@@ -315,8 +314,8 @@ def test_the_emergency_stop_is_always_accepted(make_server, small):
     assert refused["code"] == -32010 and "emergency stop active (clear faults first)" in refused["message"]
     assert srv.rpc("machine.clear_faults") == {"cleared": True}
     assert srv.status("machine")["machine"]["state"] == "idle"
-    text, spec = small
-    job = srv.upload("small.wind", text, spec)
+    text, spec = short
+    job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
     srv.wait("winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2)
     assert _error(srv.call("machine.home", {}))["code"] == -32011   # no manual commands while a job runs
@@ -329,7 +328,7 @@ def test_the_emergency_stop_is_always_accepted(make_server, small):
     assert fault["kind"] == "emergency_stop" and fault["within_bound"] and fault["safe_state"]["brakes_on"]
     # and while paused: it stops the run there
     srv.rpc("machine.clear_faults")
-    job = srv.upload("small.wind", text, spec)
+    job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"], "mode": "single"})
     srv.wait("the first question", lambda s: s["machine"]["state"] == "paused")
     srv.rpc("machine.estop")
@@ -338,10 +337,10 @@ def test_the_emergency_stop_is_always_accepted(make_server, small):
 
 
 # ================================================================ stopping, killing, resuming
-def test_sigterm_stops_cleanly_with_the_run_folder_closed(make_server, small):
+def test_sigterm_stops_cleanly_with_the_run_folder_closed(make_server, short):
     srv = make_server(speed="10")
-    text, spec = small
-    job = srv.upload("small.wind", text, spec)
+    text, spec = short
+    job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
     srv.wait("winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2)
     run_id = srv.status("run")["run"]["id"]
@@ -354,10 +353,10 @@ def test_sigterm_stops_cleanly_with_the_run_folder_closed(make_server, small):
     assert meta["outcome"]["status"] == "aborted" and (folder / "report.html").is_file()
 
 
-def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_server, small):
+def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_server, short):
     srv = make_server(speed="10")
-    text, spec = small
-    job = srv.upload("small.wind", text, spec)
+    text, spec = short
+    job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
     srv.wait("the first checkpoint", lambda s: s["run"]["last_checkpoint"] == "layer 1", every=0.02)
     run_id = srv.status("run")["run"]["id"]
@@ -377,7 +376,7 @@ def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_s
     st = again.wait("the resumed run", lambda s: s["job"] is None and s["run"]["job"] == resumed["id"] and s["run"]["outcome"])
     assert st["run"]["outcome"] == "completed" and st["resumable"] == []
     result = again.rpc("job.get", {"job": resumed["id"]})["result"]
-    assert result["outcome"] == "completed" and result["coil"]["layers_wound"] == [1, 2, 3, 4]
+    assert result["outcome"] == "completed" and result["coil"]["layers_wound"] == [1, 2]
     (brk,) = result["breaks"]
     assert brk["checkpoint"] == "layer 1" and brk["previous_outcome"] == "killed"
 

@@ -23,9 +23,9 @@ def _current_line(page) -> int | None:
                          "return li ? Number(li.dataset.line) : null; })()")
 
 
-def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, small, tmp_path):
-    text, spec = small
-    (tmp_path / "small.wind").write_text(text)
+def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_path):
+    text, spec = short
+    (tmp_path / "short.wind").write_text(text)
     srv = make_server(speed="10")
     lines = text.splitlines()
     layer1 = next(i for i, l in enumerate(lines, start=1) if l.startswith("layer index=1"))
@@ -34,7 +34,7 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, small, tmp_
         page.on("pageerror", lambda e: errors.append(str(e)))
         open_console(page, srv)
         assert banner(page) == "IDLE"
-        load_program(page, tmp_path / "small.wind", spec)
+        load_program(page, tmp_path / "short.wind", spec)
         assert page.locator("#listing li").count() == len(lines)
         page.check("input[name=mode][value=automatic]")
         page.click("#start")
@@ -53,7 +53,7 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, small, tmp_
                                timeout=60_000)
         page.click("#pause")
         wait_banner(page, "PAUSED")
-        assert f"paused at small.wind:{layer1}:1 (layer)" in page.inner_text("#banner-text")
+        assert f"paused at short.wind:{layer1}:1 (layer)" in page.inner_text("#banner-text")
         assert _current_line(page) == layer1
         held = page.evaluate("Number(document.body.dataset.coilTurns)")
         assert 0 < held < 8                                             # the cross-section: part of layer 1
@@ -94,13 +94,13 @@ def test_without_a_login_the_console_says_how_to_log_in(server):
         assert "not valid" in page.inner_text("body")
 
 
-def test_the_console_reconnects_by_itself_after_a_kill_and_resumes_the_run(make_server, small, tmp_path):
-    text, spec = small
-    (tmp_path / "small.wind").write_text(text)
+def test_the_console_reconnects_by_itself_after_a_kill_and_resumes_the_run(make_server, short, tmp_path):
+    text, spec = short
+    (tmp_path / "short.wind").write_text(text)
     srv = make_server(speed="10")
     with browser_page() as page:
         open_console(page, srv)
-        load_program(page, tmp_path / "small.wind", spec)
+        load_program(page, tmp_path / "short.wind", spec)
         page.click("#start")
         srv.wait("the first checkpoint", lambda s: s["run"]["last_checkpoint"] == "layer 1", every=0.02)
         srv.kill()
