@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test docs docs-serve bench clean chromium
+.PHONY: run test studies docs docs-serve bench clean chromium
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -36,6 +36,11 @@ chromium:
 test: $(STAMP) chromium
 	$(BIN)/python -m pytest -q
 	$(MAKE) --no-print-directory docs
+
+## studies: the long study and validation tests only (marked slow: the fit study from its command
+## line, both thesis reproductions on every seed); `make test` runs them too, they fit its time
+studies: $(STAMP)
+	$(BIN)/python -m pytest -q -m slow
 
 ## docs: regenerate the reference pages from the code, then build the site into build/site (--strict)
 docs: $(STAMP)

@@ -17,6 +17,8 @@ import pytest
 from fogwind.tension.validation import TOLERANCE, load_fit_record
 
 ROOT = Path(__file__).resolve().parents[2]
+#: both reproductions on every seed (about 15 s): run by `make studies`, and by `make test` too
+pytestmark = pytest.mark.slow
 
 
 def _all(ch4, s43):

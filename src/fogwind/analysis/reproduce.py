@@ -1,6 +1,6 @@
 """``fogwind reproduce section4.3``: the thesis's experiments (section 4.3) on the twin.
 
-Each case (:mod:`fogwind.analysis.experiments43`) runs on the one supply-unit model in its
+Each case (:mod:`fogwind.analysis.section43_cases`) runs on the one supply-unit model in its
 machine profile, and its record is analysed like any record
 (:func:`fogwind.analysis.analyze.analyze`): raw std at 500 Hz, std of the 50 ms averages,
 spectral peaks, excursions and events. Every figure the thesis gives is run on the shipped
@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fogwind.analysis.averaging import block_means
-from fogwind.analysis.experiments43 import BLOCK_S, CASES, DAQ_RATE_HZ, WIND_CASES, CaseRecord, run_case
+from fogwind.analysis.section43_cases import BLOCK_S, CASES, DAQ_RATE_HZ, WIND_CASES, CaseRecord, run_case
 from fogwind.tension.validation import ConclusionCheck, FigureCheck, load_fit_record, seed_sets
 
 #: The thesis's figures, section 4.3: (raw std at 500 Hz, std of the 50 ms averages) in g;

@@ -1,0 +1,88 @@
+"""The package's shape: the product apart from the studies.
+
+Each rule is checked on the real tree and, once, on a small made-up tree that breaks it,
+so a rule that could not fail would show here.
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib.util
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = ROOT / "src"
+STUDIES = ROOT / "studies"
+
+
+def _tool():
+    spec = importlib.util.spec_from_file_location("import_graph", ROOT / "tools" / "import_graph.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _write(root: Path, files: dict[str, str]) -> None:
+    for rel, text in files.items():
+        p = root / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(text, encoding="utf-8")
+
+
+# ---------------------------------------------------------------- studies apart from the product
+def _imports_of(path: Path) -> list[tuple[int, str]]:
+    """(line, dotted name) of every import in ``path`` (any depth, relative ones resolved
+    only as far as their level: a product module never imports relatively out of src)."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            out.extend((node.lineno, a.name) for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            out.append((node.lineno, node.module))
+            out.extend((node.lineno, f"{node.module}.{a.name}") for a in node.names)
+    return out
+
+
+def product_imports_of_studies(src: Path, studies: Path) -> list[str]:
+    """``file:line: name`` of every import of a study (the ``studies`` package or one of
+    its scripts by module name) in the product tree ``src``."""
+    names = {"studies"} | {p.stem for p in studies.glob("*.py")}
+    bad = []
+    for path in sorted(src.rglob("*.py")):
+        for line, name in _imports_of(path):
+            if name.split(".")[0] in names:
+                bad.append(f"{path.relative_to(src)}:{line}: {name}")
+    return bad
+
+
+def private_names_used_by_studies(studies: Path) -> list[str]:
+    """``file:line: name`` of every fogwind module or name a study imports that is not
+    public (a leading underscore anywhere in its dotted path)."""
+    bad = []
+    for path in sorted(studies.rglob("*.py")):
+        for line, name in _imports_of(path):
+            if name.split(".")[0] == "fogwind" and any(part.startswith("_") for part in name.split(".")):
+                bad.append(f"{path.name}:{line}: {name}")
+    return bad
+
+
+def test_the_product_never_imports_a_study():
+    assert STUDIES.is_dir() and list(STUDIES.glob("*.py"))
+    assert product_imports_of_studies(SRC, STUDIES) == []
+
+
+def test_studies_use_only_the_public_api():
+    assert private_names_used_by_studies(STUDIES) == []
+
+
+def test_the_separation_rules_can_fail(tmp_path):
+    _write(tmp_path, {
+        "src/fogwind/x.py": "def f():\n    import studies.fit_thesis\n",
+        "src/fogwind/y.py": "from fit_thesis import objective\n",
+        "studies/fit_thesis.py": "from fogwind.tension.simulate import _private\nfrom fogwind._secret import x\n",
+    })
+    assert product_imports_of_studies(tmp_path / "src", tmp_path / "studies") == [
+        "fogwind/x.py:2: studies.fit_thesis", "fogwind/y.py:1: fit_thesis", "fogwind/y.py:1: fit_thesis.objective"]
+    assert private_names_used_by_studies(tmp_path / "studies") == [
+        "fit_thesis.py:1: fogwind.tension.simulate._private", "fit_thesis.py:2: fogwind._secret",
+        "fit_thesis.py:2: fogwind._secret.x"]
