@@ -79,7 +79,7 @@ def child(mode: str, path: str) -> dict:
     t0 = time.perf_counter()
     if mode.startswith("stream"):
         from fogwind.analysis.analyze import AnalysisOptions, analyze
-        from fogwind.analysis.records import open_record
+        from fogwind.analysis.record_files import open_record
 
         a = analyze(open_record(path), AnalysisOptions())
         ch = a.channels[0]

@@ -1,4 +1,4 @@
-"""The package's shape: the product apart from the studies.
+"""The package's shape: no import cycles, one home per vocabulary, the product apart from the studies.
 
 Each rule is checked on the real tree and, once, on a small made-up tree that breaks it,
 so a rule that could not fail would show here.
@@ -27,6 +27,62 @@ def _write(root: Path, files: dict[str, str]) -> None:
         p = root / rel
         p.parent.mkdir(parents=True, exist_ok=True)
         p.write_text(text, encoding="utf-8")
+
+
+# ---------------------------------------------------------------- import cycles
+def test_the_package_has_no_import_cycle():
+    ig = _tool()
+    found = ig.cycles(ig.graph())
+    assert found == [], f"import cycles (module-level or function-local imports): {found}"
+
+
+def test_a_cycle_through_a_function_local_import_is_found(tmp_path):
+    ig = _tool()
+    _write(tmp_path, {
+        "pkg/__init__.py": "",
+        "pkg/a.py": "from pkg.b import g\n\ndef f():\n    return g()\n",
+        "pkg/b.py": "def g():\n    from pkg import a\n    return a\n",
+        "pkg/c.py": "from . import a\n",
+    })
+    assert ig.cycles(ig.graph(tmp_path, "pkg")) == [["pkg.a", "pkg.b"]]
+
+
+# ---------------------------------------------------------------- one vocabulary
+def vocabulary_copies(src: Path) -> list[str]:
+    """``file:line: NAME`` of every literal tuple, list or set of strings in ``src`` (but
+    ``fogwind/vocabulary.py``) that spells one of the vocabulary's collections again."""
+    from fogwind import vocabulary as V
+
+    words = {name: frozenset(getattr(V, name)) for name in
+             ("UNIT_NAMES", "AXIS_NAMES", "TENSION_STATES", "FAULT_KINDS", "UNIT_FAULTS", "DETECTED_FAULTS")}
+    bad = []
+    for path in sorted(src.rglob("*.py")):
+        if path.relative_to(src).as_posix() == "fogwind/vocabulary.py":
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, (ast.Tuple, ast.List, ast.Set)) and node.elts and all(
+                    isinstance(e, ast.Constant) and isinstance(e.value, str) for e in node.elts):
+                spelled = frozenset(e.value for e in node.elts)
+                bad.extend(f"{path.relative_to(src)}:{node.lineno}: {name}"
+                           for name, w in words.items() if spelled == w)
+    return bad
+
+
+def test_the_vocabulary_has_one_home():
+    assert vocabulary_copies(SRC) == []
+
+
+def test_a_copied_vocabulary_is_found(tmp_path):
+    _write(tmp_path, {"fogwind/vocabulary.py": "UNIT_NAMES = ('A', 'B')\n",
+                      "fogwind/runlog/schema.py": "STATES = ('OFF', 'PASSIVE', 'ACTIVE', 'RIDE', 'RIDE_PREP', "
+                                                   "'RIDE_ACTIVE')\nfor u in ['B', 'A']:\n    pass\n"})
+    assert vocabulary_copies(tmp_path) == ["fogwind/runlog/schema.py:1: TENSION_STATES",
+                                           "fogwind/runlog/schema.py:2: UNIT_NAMES"]
+
+
+def test_the_vocabulary_is_a_leaf():
+    ig = _tool()
+    assert ig.graph()["fogwind.vocabulary"] == set()
 
 
 # ---------------------------------------------------------------- studies apart from the product

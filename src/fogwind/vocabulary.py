@@ -23,9 +23,14 @@ the twin (:mod:`fogwind.machine`) and the console all take their words from here
 from __future__ import annotations
 
 from enum import Enum
+from typing import Literal, get_args
 
-UNIT_NAMES = ("A", "B")
-AXIS_NAMES = ("x", "y", "z", "a", "b")
+#: a supply unit's name, as a type (pydantic models and the console's API take it)
+UnitName = Literal["A", "B"]
+UNIT_NAMES: tuple[str, ...] = get_args(UnitName)
+#: an axis's name, as a type
+AxisName = Literal["x", "y", "z", "a", "b"]
+AXIS_NAMES: tuple[str, ...] = get_args(AxisName)
 
 
 class TensionState(str, Enum):
@@ -39,7 +44,9 @@ class TensionState(str, Enum):
     RIDE_ACTIVE = "RIDE_ACTIVE"
 
 
-TENSION_STATES = tuple(s.value for s in TensionState)
+TENSION_STATES: tuple[str, ...] = tuple(s.value for s in TensionState)
+#: a tension state's name, as a type
+TensionStateName = Literal[TENSION_STATES]  # type: ignore[valid-type]
 
 UNIT_FAULTS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
                "dancer_end_stop", "detection_lost")

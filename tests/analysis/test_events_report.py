@@ -88,7 +88,7 @@ def _wind_run(folder, spec=None, layer_commands=()):
 
 
 def test_run_folder_statistics_per_layer_unit_and_phase(tmp_path):
-    from fogwind.analysis.records import open_record
+    from fogwind.analysis.record_files import open_record
 
     _wind_run(tmp_path / "run")
     a = analyze(open_record(tmp_path / "run"))

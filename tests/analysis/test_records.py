@@ -11,7 +11,7 @@ from fogwind.analysis.analyze import AnalysisOptions, analyze
 from fogwind.analysis.calibration import CountsCalibration
 from fogwind.analysis.daq_csv import DaqCsvRecord
 from fogwind.analysis.inmemory import analyze_in_memory
-from fogwind.analysis.records import open_record
+from fogwind.analysis.record_files import open_record
 from fogwind.analysis.runs import RunCollector
 
 from .conftest import FS, tones

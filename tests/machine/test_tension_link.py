@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from fogwind import units
-from fogwind.machine.tension_link import KernelTension, UnitSettings
+from fogwind.machine.tension_link import KernelTension
+from fogwind.machine.unit_settings import UnitSettings
 from fogwind.tension.unit_model import load_unit_model
 
 RIDE = UnitSettings(brake=True, dancer_bias_N=units.gf_to_n(12.0))

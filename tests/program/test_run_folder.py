@@ -15,7 +15,7 @@ import pytest
 
 pytest.importorskip("fogwind.machine.twin")
 
-from fogwind.program.summary import timeline  # noqa: E402
+from fogwind.runlog.timeline import timeline  # noqa: E402
 from fogwind.runlog import RunReader  # noqa: E402
 
 SAMPLE_S = 1.0 / 500.0

@@ -6,7 +6,8 @@ import pytest
 
 from fogwind.errors import InputError
 from fogwind.program.wound_coil import interrupted_layer, spec_from_program, wound_coil, wound_layers
-from fogwind.program.summary import breaks, timeline
+from fogwind.program.summary import breaks
+from fogwind.runlog.timeline import timeline
 
 
 def _cmd(seq, t, command="dwell", **params):

@@ -41,7 +41,7 @@ def report(
 ):
     """Analyse a tension record (run folder or DAQ CSV) and write an HTML report."""
     from fogwind.analysis.analyze import AnalysisOptions
-    from fogwind.analysis.records import open_record
+    from fogwind.analysis.record_files import open_record
     from fogwind.errors import InputError
 
     from fogwind import limits

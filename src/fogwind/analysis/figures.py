@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from fogwind.analysis.analyze import ChannelAnalysis, RecordAnalysis
+from fogwind.vocabulary import UNIT_NAMES
 
 
 def _plt():
@@ -123,7 +124,7 @@ def state_timeline(analysis: RecordAnalysis):
     names = sorted({s["state"] for s in analysis.state_timeline})
     colors = {n: plt.cm.tab10(i % 10) for i, n in enumerate(names)}
     fig, ax = plt.subplots(figsize=(9, 2.2))
-    for row, unit in enumerate(("A", "B")):
+    for row, unit in enumerate(UNIT_NAMES):
         for s in analysis.state_timeline:
             if s["unit"] == unit:
                 ax.broken_barh([(s["start_s"], max(s["end_s"] - s["start_s"], 1e-3))], (row - 0.4, 0.8),

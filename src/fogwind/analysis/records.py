@@ -9,7 +9,6 @@ records far larger than memory can be analysed in one pass.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Iterator, Protocol
 
 import numpy as np
@@ -98,25 +97,6 @@ class Record(Protocol):
 
     def chunks(self) -> Iterator[Chunk]:  # pragma: no cover - protocol
         ...
-
-
-def open_record(path: str | Path, **options) -> Record:
-    """Open a run folder or a DAQ CSV export (see :func:`fogwind.analysis.daq_csv.DaqCsvRecord`)."""
-    from fogwind.errors import InputError
-    from fogwind.runlog import is_run_folder
-
-    p = Path(path)
-    if is_run_folder(p):
-        from fogwind.analysis.run_record import RunRecord
-
-        return RunRecord(p, set_point_g=options.get("set_point_g"))
-    if p.is_dir():
-        raise InputError(f"{p}: a directory without run.json is not a fogwind run folder")
-    if not p.exists():
-        raise InputError(f"{p}: file not found")
-    from fogwind.analysis.daq_csv import DaqCsvRecord
-
-    return DaqCsvRecord(p, **options)
 
 
 def prefetch(iterator: Iterator, depth: int = 2) -> Iterator:

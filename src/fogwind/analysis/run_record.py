@@ -8,7 +8,8 @@ from typing import Iterator
 import numpy as np
 
 from fogwind.analysis.records import Chunk, RecordInfo, prefetch
-from fogwind.runlog import RunReader, TENSION_STATES
+from fogwind.runlog import RunReader
+from fogwind.vocabulary import TENSION_STATES
 from fogwind.runlog.layer_stats import set_point_g as run_set_point_g
 from fogwind.runlog.layer_stats import winding_mask
 

@@ -29,7 +29,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-SPOOLS = ("A", "B")
+from fogwind.vocabulary import UNIT_NAMES
+
+SPOOLS = UNIT_NAMES   # the supply units' spools, one per half of the fiber
 FIBER_KEYS = ("length_m", "lead_length_m", "wound_m", "turns_m", "climbs_m", "wound_by_spool_m", "leads_m",
               "left_on_spools_m", "turns_vs_budget_pct")
 

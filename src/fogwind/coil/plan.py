@@ -41,8 +41,9 @@ from fogwind.coil.accounting import FiberAccount
 from fogwind.coil.geometry import CoilGeometry
 from fogwind.coil.layout import Layout, lay_out_layers
 from fogwind.errors import InputError
+from fogwind.vocabulary import UNIT_NAMES
 
-HALVES = ("A", "B")
+HALVES = UNIT_NAMES   # each half of the fiber is wound from the supply unit it is named after
 HALF_SIGN = {"A": -1.0, "B": 1.0}
 CONFIGURATIONS = {("A", "ccw"): "a", ("A", "cw"): "b", ("B", "ccw"): "c", ("B", "cw"): "d"}
 OTHER_SENSE = {"ccw": "cw", "cw": "ccw"}

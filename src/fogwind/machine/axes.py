@@ -20,7 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from fogwind import units
-from fogwind.machine.params import AXIS_NAMES, AxisParams
+from fogwind.machine.params import AxisParams
+from fogwind.vocabulary import AXIS_NAMES
 
 
 @dataclass(frozen=True)

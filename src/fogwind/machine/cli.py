@@ -30,7 +30,8 @@ def calibrate_ride_cmd(
     open-loop repeatability and accuracy over set points 1 g apart, and the ride
     load-cell residuals after eq. 4 and eq. 5."""
     from fogwind.errors import InputError
-    from fogwind.machine.params import UNIT_NAMES, load_machine_params
+    from fogwind.machine.params import load_machine_params
+    from fogwind.vocabulary import UNIT_NAMES
     from fogwind.machine.ride_approach import APPROACH_KINDS
     from fogwind.machine.ride_calibration import PLANTS, calibrate_ride
 

@@ -1,6 +1,6 @@
 """Faults a real winder meets, and the monitors that detect them.
 
-Kinds (``FAULT_KINDS``), their target, and how the twin detects them:
+Kinds (:data:`fogwind.vocabulary.FAULT_KINDS`), their target, and how the twin detects them:
 
 =====================  =======  ==========================================================
 fiber_break            unit     tension collapses; the slack monitor (measured tension
@@ -65,11 +65,7 @@ from fogwind.machine.params import FaultParams, RideLoadCellParams
 from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G
 from fogwind.machine.refusals import Refusal
-
-FAULT_KINDS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
-               "dancer_end_stop", "detection_lost", "axis_drive_fault", "emergency_stop")
-UNIT_FAULTS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
-               "dancer_end_stop", "detection_lost")
+from fogwind.vocabulary import FAULT_KINDS
 END_STOP_MARGIN_M = 2e-4
 
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from fogwind import units
 from fogwind.machine.geometry import Box, aligned, first_hit, rot_x, rot_z
+from fogwind.vocabulary import AXIS_NAMES
 
 MAX_STEP_M = 1e-3
 MAX_STEP_RAD = units.deg_to_rad(0.25)
@@ -58,8 +59,7 @@ def check_path(start: dict[str, float], end: dict[str, float], parts: list[Box],
         return None
     n = n_samples(start, end)
     s = np.linspace(0.0, 1.0, n)
-    keys = ("x", "y", "z", "a", "b")
-    q = {k: start[k] + (end[k] - start[k]) * s for k in keys}
+    q = {k: start[k] + (end[k] - start[k]) * s for k in AXIS_NAMES}
     P = np.stack([q["x"], q["y"], q["z"]], axis=1)
     RS = np.stack([rot_x(a) @ rot_z(b) for a, b in zip(q["a"], q["b"])])
     local_c = np.stack([p.center for p in parts])
@@ -70,7 +70,7 @@ def check_path(start: dict[str, float], end: dict[str, float], parts: list[Box],
     i, j, l = first_hit(P, RS, local_c, halves, oc, oR, oh, -path_clearance(parts))
     if i < 0:
         return None
-    pose = {k: float(q[k][i]) for k in keys}
+    pose = {k: float(q[k][i]) for k in AXIS_NAMES}
     return Interference(float(s[i]), parts[j].name, obstacles[l].name, pose)
 
 

@@ -15,9 +15,7 @@ from pydantic import Field, model_validator
 
 from fogwind import units
 from fogwind.config import StrictModel, load_model
-
-AXIS_NAMES = ("x", "y", "z", "a", "b")
-UNIT_NAMES = ("A", "B")
+from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES, AxisName, UnitName
 
 
 class AxisParams(StrictModel):
@@ -190,11 +188,11 @@ class FaultParams(StrictModel):
 
 
 class MachineParams(StrictModel):
-    axes: dict[Literal["x", "y", "z", "a", "b"], AxisParams]
+    axes: dict[AxisName, AxisParams]
     shaft: ShaftParams
     ride_clamp: RideClampParams
     supply_unit: UnitGeometry
-    units: dict[Literal["A", "B"], UnitCalibration]
+    units: dict[UnitName, UnitCalibration]
     tension: TensionParams
     ride_load_cell: RideLoadCellParams
     ride_calibration: RideCalibrationParams

@@ -25,7 +25,7 @@ Units: tension in gram-force at the API, dancer force in newtons in the phases
 from __future__ import annotations
 
 from fogwind import units
-from fogwind.machine.tension_link import Phase, UnitSettings
+from fogwind.machine.unit_settings import Phase, UnitSettings
 
 APPROACH_KINDS = ("ramp", "step")
 

@@ -16,7 +16,8 @@ from fogwind import units
 from fogwind.machine.params import MachineParams, UnitCalibration
 from fogwind.machine.ride import compensation_eq5, guide_wheel_load_g
 from fogwind.machine.ride_calibration import RideFit
-from fogwind.machine.tension_link import Phase, UnitSettings, make_tension_model, state_phases
+from fogwind.machine.tension_link import make_tension_model, state_phases
+from fogwind.machine.unit_settings import Phase, UnitSettings
 from fogwind.machine.tension_states import TensionState, check_transition
 from fogwind.tension.machine_disturbances import LoadCellDisturbance
 from fogwind.tension.unit_model import SupplyUnitModel

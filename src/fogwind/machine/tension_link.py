@@ -2,8 +2,7 @@
 
 :func:`state_phases` maps a tension-control state (thesis 3.4) to the controller
 settings of the tension kernel, as a list of phases: an entry phase (dancer travel,
-brake release) and the hold phase the state stays in. :class:`UnitSettings` has the
-same fields as the keyword arguments of the kernel's ``settings_array``.
+brake release) and the hold phase the state stays in (:mod:`fogwind.machine.unit_settings`).
 
 A :class:`TensionModel` advances one unit's tension by a block of control periods
 given the product-fiber velocity at each period. Two implementations:
@@ -20,16 +19,19 @@ given the product-fiber velocity at each period. Two implementations:
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 import numpy as np
 from numba import njit
 
 from fogwind import units
+from fogwind.errors import DivergenceError
 from fogwind.machine.params import TensionParams, UnitCalibration
+from fogwind.machine.ride_approach import ride_active_phases
 from fogwind.machine.tension_states import TensionState
-from fogwind.tension.plant import PlantParams
+from fogwind.machine.unit_settings import Phase, UnitSettings
+from fogwind.tension.plant import P_C2, P_K2, PlantParams, segment_tensions
 from fogwind.tension.unit_model import SupplyUnitModel
 
 S = TensionState
@@ -40,36 +42,6 @@ RIDE_PROBE_MARGIN_N = units.gf_to_n(2.0)
 #: over the phase (the servo lowers the dancer; no step for loop 1 to kick the spool)
 SERVO_RAMP = float("nan")
 SERVO_RAMP_STEPS = 20
-
-
-@dataclass(frozen=True)
-class UnitSettings:
-    """Controller settings of one supply unit (the kernel's ``flags``), SI."""
-
-    loop1: bool = False
-    loop2: bool = False
-    brake: bool = True
-    supply_bias_Nm: float = 0.0
-    dancer_bias_N: float = 0.0
-    tension_set_N: float = 0.0
-    feedforward: bool = False
-    dancer_set_m: float = 0.0
-
-    def as_kwargs(self) -> dict:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-
-@dataclass(frozen=True)
-class Phase:
-    """Settings held for ``duration_s`` (``None``: until the next state change).
-
-    ``ramp``: move the two bias values linearly from the settings in force to these
-    over the phase (no step for the spool or the dancer to overshoot on).
-    """
-
-    settings: UnitSettings
-    duration_s: float | None
-    ramp: bool = False
 
 
 def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionParams, plant: PlantParams,
@@ -118,8 +90,6 @@ def state_phases(state: TensionState, cal: UnitCalibration, tension: TensionPara
                 Phase(replace(lower, brake=True, supply_bias_Nm=0.0), None)]
     if state == S.RIDE_ACTIVE:
         if ride_approach is not None:
-            from fogwind.machine.ride_approach import ride_active_phases
-
             return ride_active_phases(units.n_to_gf(ride_set), ride_approach, cal.off_dancer_bias_g / 2.0)
         hold = UnitSettings(brake=True, dancer_bias_N=2.0 * ride_set)
         return [Phase(hold, settle), Phase(hold, None)]
@@ -435,7 +405,6 @@ class KernelTension:
         ``fiber_speed`` [m/s]. ``ff``: the feedforward signal (estimated fiber
         acceleration [m/s^2]; default: from ``fiber_speed``, the software feedforward);
         ``disturbance``: what the load cell adds to the tension [N] (default none)."""
-        from fogwind.errors import DivergenceError
         from fogwind.tension.control import fiber_acceleration_from_profile
 
         K = self.K
@@ -520,8 +489,6 @@ class KernelTension:
 
     def _tensions(self) -> tuple[float, float]:
         """(spool side, load-cell side) tension of the state now [N], the fiber at rest."""
-        from fogwind.tension.plant import segment_tensions
-
         t1, t2 = segment_tensions(self.x[:8], 0.0, 0.0, self.p)
         return float(t1), float(t2)
 
@@ -533,8 +500,6 @@ class KernelTension:
 
     def break_fiber(self) -> None:
         """The fiber parts at the load cell: segment 2 carries nothing from now on."""
-        from fogwind.tension.plant import P_C2, P_K2
-
         self.broken = True
         self.p[P_K2] = 0.0
         self.p[P_C2] = 0.0
@@ -556,8 +521,6 @@ class KernelTension:
     def restore(self, snap: dict, keep_clock: bool = True) -> None:
         """Back to a snapshot's physical state. ``keep_clock``: the step counter keeps
         running (resuming from a checkpoint: time goes on); False: an exact rewind."""
-        from fogwind.tension.plant import P_C2, P_K2
-
         step = self.x[self.K.K_STEP]
         self.x = np.array(snap["state"], dtype=float)
         if keep_clock:

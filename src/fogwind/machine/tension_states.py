@@ -13,24 +13,15 @@ RIDE_PREP     dancer lowered to horizontal, brake engaged (no payout in ride)
 RIDE_ACTIVE   calibrated open-loop dancer-motor bias keeps tension while rotating
 ============  ====================================================================
 
-The allowed transitions are the table :data:`ALLOWED`; every state may drop to OFF
+The states themselves are :class:`fogwind.vocabulary.TensionState` (one vocabulary for
+the twin, the command language and the run folders). The allowed transitions are the table :data:`ALLOWED`; every state may drop to OFF
 (the safe state faults use). Anything else raises :class:`TensionStateError`.
 """
 
 from __future__ import annotations
 
-from enum import Enum
-
 from fogwind.machine.refusals import TensionStateError
-
-
-class TensionState(str, Enum):
-    OFF = "OFF"
-    PASSIVE = "PASSIVE"
-    ACTIVE = "ACTIVE"
-    RIDE = "RIDE"
-    RIDE_PREP = "RIDE_PREP"
-    RIDE_ACTIVE = "RIDE_ACTIVE"
+from fogwind.vocabulary import TensionState
 
 
 S = TensionState

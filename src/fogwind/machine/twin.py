@@ -27,17 +27,19 @@ from fogwind.machine.axes import PositioningSystem, Trapezoid
 from fogwind.machine.events import EventSink, ListSink, make_event
 from fogwind.machine.geometry import TOUCH_TOL_M, Box, UnitShape, aligned
 from fogwind.machine.interlocks import check_path, path_clearance, radial_block, swept_cylinder
-from fogwind.machine.params import AXIS_NAMES, UNIT_NAMES, MachineParams, load_machine_params
+from fogwind.machine.params import MachineParams, load_machine_params
 from fogwind.machine.refusals import FaultStop, Refusal, WindHeld
 from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.ride_clamp import RideClamp
 from fogwind.machine.supply_unit import SupplyUnit
-from fogwind.machine.tension_link import UnitSettings, expand_phase
+from fogwind.machine.tension_link import expand_phase
+from fogwind.machine.unit_settings import UnitSettings
 from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState, parse_state
 from fogwind.machine.wiring import Wiring, ring_of_clamp
 from fogwind.tension.control import fiber_acceleration_from_theta_command
 from fogwind.tension.machine_disturbances import ThetaAxisMotion
 from fogwind.tension.unit_model import SupplyUnitModel, load_unit_model
+from fogwind.vocabulary import AXIS_NAMES, FAULT_KINDS, UNIT_FAULTS, UNIT_NAMES
 
 S = TensionState
 CHUNK_S = 1.0            # default monitor block length [s] (a detection rolls back to its exact sample)
@@ -1024,16 +1026,16 @@ class Twin:
         Unit faults default to the active unit (``detection_lost``: the riding unit),
         ``axis_drive_fault`` to axis x. It takes effect while time advances.
         """
-        if kind not in fl.FAULT_KINDS:
-            raise Refusal(f"fault {kind}", f"unknown kind; choose one of {', '.join(fl.FAULT_KINDS)}")
+        if kind not in FAULT_KINDS:
+            raise Refusal(f"fault {kind}", f"unknown kind; choose one of {', '.join(FAULT_KINDS)}")
         if target is None:
             if kind == "detection_lost":
                 target = (self.riding_units() or [None])[0]
-            elif kind in fl.UNIT_FAULTS:
+            elif kind in UNIT_FAULTS:
                 target = self.active_unit() or "A"
             elif kind == "axis_drive_fault":
                 target = "x"
-        if kind in fl.UNIT_FAULTS and target not in self.units:
+        if kind in UNIT_FAULTS and target not in self.units:
             raise Refusal(f"fault {kind}", f"target {target!r} is not a unit (A or B)")
         if kind == "axis_drive_fault" and target not in self.axes.axes:
             raise Refusal(f"fault {kind}", f"target {target!r} is not an axis (x, y, z, a, b)")

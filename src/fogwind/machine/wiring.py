@@ -22,8 +22,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from fogwind.machine.params import WiringParams
+from fogwind.vocabulary import UNIT_NAMES
 
-CHANNELS = ("A", "B")
+CHANNELS = UNIT_NAMES           # one control channel per supply unit, named after it
 RINGS = ("ring1", "ring2")
 MODULES = ("K1", "K2")           # the two 4-SPDT ride-switching modules
 Z_BRAKE = "K3"

@@ -17,17 +17,11 @@ from typing import Any, Callable, Literal
 
 from fogwind import units
 from fogwind.program.nodes import Value
+from fogwind.vocabulary import AXIS_NAMES, FAULT_KINDS, TENSION_STATES, UNIT_FAULTS, UNIT_NAMES
 
 ParamKind = Literal["quantity", "integer", "number", "choice", "text"]
 CommandKind = Literal["execution", "parameter", "program"]
 
-UNITS = ("A", "B")
-TENSION_STATES = ("OFF", "PASSIVE", "ACTIVE", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
-# the fault kinds of fogwind.machine.faults (unit faults, then the others)
-UNIT_FAULTS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
-               "dancer_end_stop", "detection_lost")
-FAULT_KINDS = UNIT_FAULTS + ("axis_drive_fault", "emergency_stop")
-AXES = ("x", "y", "z", "a", "b")
 ON_OFF = {"on": True, "off": False}
 
 
@@ -185,7 +179,7 @@ def lookup(name: str) -> CommandSpec | None:
 # --- parameter builders ---------------------------------------------------------
 
 def _unit(help: str = "supply unit", required: bool = True) -> ParamSpec:
-    return ParamSpec("unit", "choice", help, choices={u: u for u in UNITS}, required=required)
+    return ParamSpec("unit", "choice", help, choices={u: u for u in UNIT_NAMES}, required=required)
 
 
 def _length(name: str, help: str, lo: float, hi: float, unit: str = "mm", required: bool = True) -> ParamSpec:
@@ -205,7 +199,7 @@ def _direction(help: str) -> ParamSpec:
 
 
 def _move_needs_an_axis(p: dict[str, Any]) -> str | None:
-    if all(p.get(a) is None for a in ("x", "y", "z", "a", "b")):
+    if all(p.get(a) is None for a in AXIS_NAMES):
         return "names no axis; give at least one of x, y, z, a, b"
     return None
 
@@ -222,7 +216,7 @@ def _fault_target(p: dict[str, Any]) -> str | None:
 
 register(CommandSpec("home", "execution",
     "Home the positioning-system axes (all, or one). No axis moves before it is homed.",
-    (ParamSpec("axes", "choice", "which axes to home", choices={a: a for a in ("all",) + AXES}, required=False),),
+    (ParamSpec("axes", "choice", "which axes to home", choices={a: a for a in ("all",) + AXIS_NAMES}, required=False),),
     "home"))
 register(CommandSpec("move", "execution",
     "Move positioning-system axes to absolute positions (trapezoidal move; checked along its whole path).",
@@ -291,7 +285,7 @@ register(CommandSpec("fault", "execution",
     "Inject a fault on the twin (testing): the machine must reach its safe state.",
     (ParamSpec("kind", "choice", "fault kind", choices={k: k for k in FAULT_KINDS}),
      _unit("unit of a unit fault (default: the paying unit; detection_lost: the riding one)", required=False),
-     ParamSpec("axis", "choice", "axis of axis_drive_fault (default x)", choices={a: a for a in AXES},
+     ParamSpec("axis", "choice", "axis of axis_drive_fault (default x)", choices={a: a for a in AXIS_NAMES},
                required=False)),
     "inject_fault", check=_fault_target))
 

@@ -32,6 +32,7 @@ from typing import Any, Callable, Iterable
 
 from fogwind import __version__
 from fogwind.errors import InputError
+from fogwind.vocabulary import UNIT_NAMES
 
 _DIRECTIONS = {"+x": 1, "+": 1, "+1": 1, "1": 1, "-x": -1, "-": -1, "-1": -1}
 
@@ -198,7 +199,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     if not layers:
         raise InputError(f"{source or 'plan'}: the plan has no layers; nothing to wind")
     for layer in layers:
-        if layer.half not in ("A", "B"):
+        if layer.half not in UNIT_NAMES:
             raise InputError(f"{source or 'plan'}: layer {layer.index}: half {layer.half!r} must be A or B")
     halves = "".join(layer.half for layer in layers)
     first = layers[0].half
@@ -235,7 +236,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             f"{speed_limit.layer} within what the tension loops hold (machine/wind_limits.py, from the unit model)")
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")
     add(f"jog_zone {_num(params.jog_zone_deg, 3)} deg")
-    for unit in ("A", "B"):
+    for unit in UNIT_NAMES:
         add(f"set_tension {unit} {_num(params.tension_g, 3)} g")
     add("")
     add(f"# {first} pays out from the midpoint; {other} waits on its ride clamp (OFF, brake on)")

@@ -29,9 +29,11 @@ from typing import Any
 
 from fogwind import units
 from fogwind.program.backend_calls import CommandAborted, HoldHandler, MachineFault, MachineRefusal
+from fogwind.machine.tension_states import BRAKED
+from fogwind.vocabulary import UNIT_NAMES
 
 OWN_CLAMP = {"A": 1, "B": 2}
-BRAKED_STATES = ("OFF", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
+BRAKED_STATES = frozenset(s.value for s in BRAKED)
 DEFAULT_LAYER_PITCH_MM = 0.15  # radial build of a layer before a second layer shows it
 #: what the link keeps between commands (the machine's wind takes it per call); checkpoints store it
 LINK_PARAMETERS = ("speed_dps", "slow_speed_dps", "accel_dps2", "jog_zone_deg", "first_radius_m", "last_radius_m")
@@ -267,5 +269,5 @@ class MachineLink:
         """Stop the shaft under control and drop both units to OFF (brakes on, bias kept)."""
         with self._faults():
             self.machine.stop_shaft()
-            for unit in ("A", "B"):
+            for unit in UNIT_NAMES:
                 self.machine.set_tension_state(unit, "OFF")

@@ -29,7 +29,7 @@ import numpy as np
 
 from fogwind import units
 from fogwind.program.checker import CheckedProgram
-from fogwind.runlog.schema import TENSION_STATES
+from fogwind.vocabulary import TENSION_STATES
 
 STATE_CODES = {s: i for i, s in enumerate(TENSION_STATES)}
 

@@ -4,7 +4,8 @@ Read from a run folder, streaming its signal parts: for each layer and supply un
 the load-cell tension of every tension-control state the unit was in during that
 layer, split into winding (turns counting) and the rest (swaps, transitions: a
 state is reported when its transition completes) (n, mean, std, min, max in
-gram-force); from the events, on the run's continuous timeline (:func:`timeline`:
+gram-force); from the events, on the run's continuous timeline
+(:func:`fogwind.runlog.timeline.timeline`:
 a resumed run's abandoned stretch left out), every state transition in time order
 and every break (fault or kill, and the checkpoint the run went on from); and the
 placement defects and cross-section of the layers wound (:mod:`.wound_coil`).
@@ -18,8 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
+from fogwind.outputs import write_text
+from fogwind.program.wound_coil import of_run_folder
+from fogwind.runlog import RunReader
 from fogwind.runlog.layer_stats import TensionByKey, average_rows, set_point_g
-from fogwind.runlog.schema import TENSION_STATES
+from fogwind.runlog.timeline import is_resume_break, timeline
+from fogwind.vocabulary import TENSION_STATES, UNIT_NAMES
 
 N_STATES = len(TENSION_STATES)
 
@@ -29,37 +34,13 @@ def _key(layer: np.ndarray, state: np.ndarray, turn: np.ndarray) -> np.ndarray:
     return (layer.astype(np.int64) * N_STATES + state.astype(np.int64)) * 2 + (np.asarray(turn) > 0)
 
 
-def _is_break(event: dict) -> bool:
-    """A ``program.resume`` written by ``--resume`` (it names the checkpoint), not the
-    interpreter's resume after an operator's pause (same kind, no checkpoint)."""
-    return event.get("kind") == "program.resume" and "checkpoint" in event
-
-
-def timeline(events: list[dict]) -> list[dict]:
-    """The events of the run as the machine went through them, in order.
-
-    A ``program.resume`` event (written when ``fogwind wind --resume`` goes on from a
-    checkpoint) drops the events after that checkpoint's ``program.checkpoint`` event
-    (the stretch between the checkpoint and the fault or kill, which the resumed run
-    winds again) and is kept itself.
-    """
-    out: list[dict] = []
-    for e in events:
-        if _is_break(e):
-            marks = [i for i, x in enumerate(out) if x.get("kind") == "program.checkpoint" and x.get("seq") == e["seq"]]
-            if marks:
-                del out[marks[-1] + 1:]
-        out.append(e)
-    return out
-
-
 def breaks(events: list[dict]) -> list[dict]:
     """Every break of the run: ``{"t_s" (the checkpoint it went on from), "checkpoint", "seq",
     "previous_outcome" (fault, refused, aborted, killed, ...), "message", "abandoned_until_t_s"}``."""
     return [{"t_s": e["t_s"], "checkpoint": e["checkpoint"], "seq": e["seq"],
              "previous_outcome": e.get("previous_outcome"), "message": e.get("previous_message", ""),
              "abandoned_until_t_s": e.get("abandoned_until_t_s")}
-            for e in events if _is_break(e)]
+            for e in events if is_resume_break(e)]
 
 
 def faults(events: list[dict]) -> list[dict]:
@@ -90,12 +71,9 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     its 50 ms averages, the thesis's two figures); ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
     cross-section drawn into ``coil_folder`` when given).
     """
-    from fogwind.program.wound_coil import of_run_folder
-    from fogwind.runlog import RunReader
-
     reader = RunReader(run)
     m = average_rows(reader.sample_rate_hz)
-    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0, m) for u in ("A", "B")}
+    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0, m) for u in UNIT_NAMES}
     columns = ["layer", "turn", "state_a", "state_b", "tension_a_g", "tension_b_g"]
     for block in reader.iter_blocks(columns):
         acc["A"].add(_key(block["layer"], block["state_a"], block["turn"]), block["tension_a_g"])
@@ -116,8 +94,6 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
 
 def write_summary(run: str | Path) -> dict:
     """Summarize a run folder and write ``summary.json`` (and the cross-section) into it."""
-    from fogwind.outputs import write_text
-
     summary = summarize(run, coil_folder=run)
     write_text(Path(run) / "summary.json", json.dumps(summary, indent=1))
     return summary

@@ -40,6 +40,7 @@ from typing import Any, Iterable
 
 from fogwind.errors import FogwindError
 from fogwind.runlog.schema import EVENTS_JSONL
+from fogwind.runlog.timeline import timeline
 
 SPEC_COMMENT = re.compile(r"^#\s*coil spec:\s*(\S.*?)\s*$")
 CROSS_SECTION_FILE = "cross_section.png"
@@ -243,7 +244,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     spec : dict or None
         run.json's ``spec`` (``{"path", "toml"}`` or the spec's tables).
     events : list of dict
-        The run's events on its continuous timeline (:func:`fogwind.program.summary.timeline`).
+        The run's events on its continuous timeline (:func:`fogwind.runlog.timeline.timeline`).
     out_dir : path, optional
         Draw ``out_dir/cross_section.png`` (only when at least one layer was completed).
     truncated_because : iterable of str
@@ -344,8 +345,6 @@ def of_run_folder(reader, out_dir: str | Path | None = None, notes: Iterable[str
     ``notes``: more reasons the folder ends early, found by whoever streamed its signals
     (added to the reader's own).
     """
-    from fogwind.program.summary import timeline
-
     events = timeline(reader.events())
     for e in events:
         if _is_layer(e):

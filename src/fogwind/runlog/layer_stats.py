@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from fogwind import units
-from fogwind.runlog.schema import TENSION_STATES
+from fogwind.vocabulary import TENSION_STATES, UNIT_NAMES
 
 ACTIVE = TENSION_STATES.index("ACTIVE")
 AVERAGE_S = 0.05   # thesis 4.3: tension averaged over 50 ms blocks
@@ -45,7 +45,7 @@ def set_point_g(parameters: dict, unit: str | None = None) -> float | None:
     else a top-level ``tension_g`` / ``set_point_g``; None when the run names none.
     """
     program = (parameters or {}).get("program") or {}
-    for u in ([unit] if unit else ["A", "B"]):
+    for u in ([unit] if unit else UNIT_NAMES):
         entry = program.get(f"set_tension_{u}")
         if isinstance(entry, dict) and isinstance(entry.get("value"), (int, float)):
             return float(units.n_to_gf(entry["value"]))

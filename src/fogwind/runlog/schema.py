@@ -13,10 +13,12 @@ Signals are sampled at ``sample_rate_hz`` (500 Hz by default). Every row has eve
 column of :data:`SIGNAL_COLUMNS`. Tension is in gram-force, like the thesis's load
 cells; the other columns are SI. ``shaft_deg`` is the *unwrapped* main-shaft angle
 (it keeps increasing over turns; ``shaft_deg % 360`` is the orientation).
-``state_a``/``state_b`` hold codes into :data:`TENSION_STATES` (thesis 3.4).
+``state_a``/``state_b`` hold codes into :data:`fogwind.vocabulary.TENSION_STATES` (thesis 3.4).
 """
 
 from __future__ import annotations
+
+from fogwind.vocabulary import TENSION_STATES
 
 FORMAT_NAME = "fogwind-run"
 FORMAT_VERSION = 1
@@ -32,9 +34,6 @@ DEFAULT_SAMPLE_RATE_HZ = 500.0
 FLUSH_ROWS = 500
 #: rows per Parquet part (60 s at 500 Hz): fewer, larger files read fast
 PART_ROWS = 30_000
-
-#: Tension-control states of a supply unit (thesis 3.4); state columns hold their index.
-TENSION_STATES = ("OFF", "PASSIVE", "ACTIVE", "RIDE", "RIDE_PREP", "RIDE_ACTIVE")
 
 #: name -> (numpy dtype, unit, meaning). Sensor values are float32 (resolution far
 #: below the sensors'); time and the unwrapped shaft angle need float64.

@@ -1,7 +1,8 @@
 """What the console tells an operator about a fault: what happened and what to do.
 
-One entry per kind the machine detects (:data:`fogwind.machine.faults.FAULT_KINDS`, plus
-``over_tension``, which the slack monitor reports when the tension exceeds its maximum).
+One entry per kind the machine detects (:data:`fogwind.vocabulary.DETECTED_FAULTS`: the
+injectable kinds and ``over_tension``, which the slack monitor reports when the tension
+exceeds its maximum).
 Every fault leaves the machine in the same safe state (shaft stopped, both units OFF with
 their brakes on); what to do before going on differs.
 """

@@ -20,10 +20,11 @@ from fogwind.server.jobs import program_name
 from fogwind.server.machine import MachineError
 from fogwind.server.rpc import Method, RpcError
 from fogwind.server.status import flatten, select, unflatten, unknown_fields
+from fogwind.vocabulary import AXIS_NAMES, AxisName, TensionStateName, UnitName
 
-Unit = Literal["A", "B"]
-Axis = Literal["x", "y", "z", "a", "b"]
-TensionState = Literal["OFF", "PASSIVE", "ACTIVE", "RIDE", "RIDE_PREP", "RIDE_ACTIVE"]
+Unit = UnitName
+Axis = AxisName
+TensionState = TensionStateName
 Mode = Literal["automatic", "single"]
 METHODS: dict[str, Method] = {}
 
@@ -335,7 +336,7 @@ async def _manual(ctx, conn, line: str) -> dict:
 
 
 class HomeParams(Params):
-    axes: Literal["all", "x", "y", "z", "a", "b"] = "all"
+    axes: Literal[("all", *AXIS_NAMES)] = "all"  # type: ignore[valid-type]
 
 
 @method("machine.home", "operator", HomeParams, motion=True)
