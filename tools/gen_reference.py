@@ -12,6 +12,8 @@ Writes, each with a "generated, do not edit" header:
 * ``coil-spec.md``, ``machine-file.md``, ``scenario.md``, ``unit-model-file.md``: every
   TOML key of the pydantic models (coil spec, machine file, scenario and batch grid,
   supply-unit model) with its unit, range, default and description;
+* ``backend.md``: the one machine interface, :class:`fogwind.machine.backend.Backend`:
+  its units and signs and every method with its signature and docstring;
 * ``json-output.md``: each command's ``--json`` keys as its option documents them, and
   the key tree of a real output for the commands that run in well under a second on a
   shipped example (run in-process in a temporary folder).
@@ -699,8 +701,88 @@ def page_json() -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
+# --- the machine interface ------------------------------------------------------------------
+
+def _rst_inline(text: str) -> str:
+    """Inline reST of a docstring as markdown: roles to code, double backticks to single."""
+    import re
+
+    text = re.sub(r":(?:class|func|meth|mod|data|attr):`~?([^`]+)`", lambda m: f"`{m.group(1)}`", text)
+    return text.replace("``", "`")
+
+
+def _rst_simple_table(lines: list[str]) -> list[str]:
+    """A reST simple table (rules of ``=``, two columns) as a markdown table; a line whose
+    first column is blank continues the row above."""
+    rule = lines[0]
+    split = rule.index(" ", rule.index("="))
+    split = len(rule) - len(rule[split:].lstrip()) if rule[split:].strip() else split
+    rows: list[list[str]] = []
+    for line in lines[1:]:
+        if set(line.strip()) <= {"=", " "}:
+            continue
+        left, right = line[:split].strip(), line[split:].strip()
+        if left or not rows:
+            rows.append([left, right])
+        else:
+            rows[-1][1] += " " + right
+    out = ["| | |", "|---|---|"]
+    return out + [f"| {_md(_rst_inline(a))} | {_md(_rst_inline(b))} |" for a, b in rows]
+
+
+def _rst_text(doc: str) -> list[str]:
+    """A docstring's paragraphs, bullet lists and simple tables as markdown lines."""
+    import inspect
+
+    lines = inspect.cleandoc(doc).splitlines()
+    out: list[str] = []
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("==="):   # a table ends at its second rule (third with a header)
+            j = i + 1
+            rules = 1
+            while j < len(lines) and rules < 3:
+                rules += lines[j].startswith("===")
+                j += 1
+                if rules == 2 and (j >= len(lines) or not lines[j].strip()):
+                    break
+            out += _rst_simple_table(lines[i:j]) + [""]
+            i = j
+            continue
+        out.append(_rst_inline(lines[i]))
+        i += 1
+    return out
+
+
+def page_backend() -> str:
+    import inspect
+
+    from fogwind.machine import backend
+
+    lines = [*_head("Machine interface (Backend)"),
+             "The one interface between a program and a machine: `fogwind.machine.backend.Backend`. "
+             "Each command of the [program language](program-language.md) with a machine call calls "
+             "the method of that name.", ""]
+    lines += _rst_text(backend.__doc__)
+    lines += ["", "## Methods", ""]
+    for name, member in vars(backend.Backend).items():   # in the order they are defined
+        if name.startswith("_") or not inspect.isfunction(member):
+            continue
+        sig = str(inspect.signature(member, eval_str=True)).replace("(self, ", "(").replace("(self)", "()")
+        lines += [f"### `{name}`", "", "```python", f"{name}{sig}", "```", ""]
+        lines += _rst_text(member.__doc__ or "") + [""]
+    lines += ["## Outcomes", ""]
+    for cls in (backend.MachineRefusal, backend.MachineFault, backend.CommandAborted):
+        lines += [f"- `{cls.__name__}`: {_md(_rst_inline(inspect.cleandoc(cls.__doc__)))}"]
+    lines += ["- `HoldHandler`: a callable `(dict) -> bool`, asked whether to go on after the machine held "
+              "a command at a safe point: `{\"action\", \"turns\", \"turns_wound\", \"turns_left\"}` for a wind; "
+              "True goes on with the rest, False aborts."]
+    return "\n".join(lines).rstrip() + "\n"
+
+
 PAGES = {
     "cli.md": page_cli,
+    "backend.md": page_backend,
     "program-language.md": page_program_language,
     "coil-spec.md": page_coil_spec,
     "machine-file.md": page_machine_file,

@@ -1,4 +1,4 @@
-"""The twin as a whole: Backend protocol, a full swap cycle, events, signals, checkpoints."""
+"""The twin as a whole: the Backend protocol on it, a full swap cycle, events, signals, checkpoints."""
 
 from __future__ import annotations
 
@@ -10,16 +10,19 @@ import pytest
 from fogwind.machine.backend import Backend
 from fogwind.machine.events import ListSink
 from fogwind.machine.twin import Twin
+from fogwind.program.machine_link import MachineLink
 
 
-def test_twin_implements_the_backend_protocol(params):
-    tw = Twin(params)
-    assert isinstance(tw, Backend)
+def test_the_twin_implements_the_backend_protocol_through_its_link(params):
     import inspect
 
+    link = MachineLink(Twin(params), power_on=False)
+    assert isinstance(link, Backend)
     for name, member in inspect.getmembers(Backend, inspect.isfunction):
         if not name.startswith("_"):
-            assert callable(getattr(tw, name)), name
+            impl = getattr(link, name)
+            assert callable(impl), name
+            assert list(inspect.signature(impl).parameters) == list(inspect.signature(member).parameters)[1:], name
 
 
 def test_quadrupole_swap_cycle(ready, params, do_swap):

@@ -8,7 +8,7 @@ nothing, as a refused action moves nothing.
 
 from __future__ import annotations
 
-from fogwind.program.backend_calls import MachineFault, MachineRefusal
+from fogwind.machine.backend import MachineFault, MachineRefusal
 from fogwind.program.recorder import RecordingBackend
 
 

@@ -6,7 +6,7 @@ import inspect
 
 import pytest
 
-from fogwind.program.backend_calls import Backend
+from fogwind.machine.backend import Backend
 from fogwind.program.checker import standard_library
 from fogwind.program.commands import REGISTRY, CommandSpec, ParamSpec, register
 from fogwind.program.nodes import Pos, Value

@@ -6,6 +6,6 @@ Modules: ``params`` (machine.toml), ``axes`` (positioning system), ``shaft``,
 tension-kernel settings), ``supply_unit``, ``ride`` (ride load cell, eq. 4/5),
 ``dancer_motor`` and ``ride_calibration`` (open-loop ride control), ``geometry`` and
 ``interlocks`` (swept-path interference), ``faults``, ``events``, ``refusals``,
-``sequences`` (swap and friends), ``backend`` (the Protocol), ``twin`` (the default
-backend), ``cli`` (``fogwind calibrate ride``), ``plots``.
+``sequences`` (swap and friends), ``backend`` (the one machine interface, SI: the
+Backend protocol programs run on), ``twin`` (the digital twin), ``cli`` (``fogwind calibrate ride``), ``plots``.
 """

@@ -1,4 +1,4 @@
-"""The recurring machine sequences as Python calls on any :class:`Backend`.
+"""The recurring machine sequences as Python calls on the twin's operator methods.
 
 These are the reference for the command language's standard sublists (the supply-unit
 swap of thesis 1.4.2 / 2.2): the same steps, in the same order, that the interlocks
@@ -7,10 +7,10 @@ accept.
 
 from __future__ import annotations
 
-from fogwind.machine.backend import Backend
+from fogwind.machine.twin import Twin
 
 
-def prepare(machine: Backend, unit: str = "A") -> None:
+def prepare(machine: Twin, unit: str = "A") -> None:
     """Clean start, home every axis, bring ``unit`` to the payout pose in ACTIVE."""
     machine.power_on(previous_cleanup=True)
     machine.home()
@@ -19,7 +19,7 @@ def prepare(machine: Backend, unit: str = "A") -> None:
     machine.set_tension_state(unit, "ACTIVE")
 
 
-def park(machine: Backend, unit: str, clamp: int, ride_active: bool = True) -> None:
+def park(machine: Twin, unit: str, clamp: int, ride_active: bool = True) -> None:
     """Put the carried ``unit`` on ride clamp ``clamp`` and let the coupler go.
 
     RIDE before the payout clamp lets go; RIDE_PREP and RIDE_ACTIVE once it rides
@@ -34,7 +34,7 @@ def park(machine: Backend, unit: str, clamp: int, ride_active: bool = True) -> N
         machine.set_tension_state(unit, "RIDE_ACTIVE")
 
 
-def pick_up(machine: Backend, unit: str, clamp: int, state: str) -> None:
+def pick_up(machine: Twin, unit: str, clamp: int, state: str) -> None:
     """Couple the riding ``unit`` (tension state ``state``) on ``clamp``, unclamp it and
     bring it to the payout pose in ACTIVE."""
     machine.goto(f"dock{clamp}")
@@ -47,7 +47,7 @@ def pick_up(machine: Backend, unit: str, clamp: int, state: str) -> None:
     machine.set_tension_state(unit, "ACTIVE")
 
 
-def swap(machine: Backend, out: str, out_clamp: int, inn: str, in_clamp: int) -> None:
+def swap(machine: Twin, out: str, out_clamp: int, inn: str, in_clamp: int) -> None:
     """The supply-unit swap: ``out`` goes to ride on ``out_clamp``, ``inn`` (riding on
     ``in_clamp``) becomes the active unit."""
     state = machine.status()["units"][inn]["state"]

@@ -1,4 +1,8 @@
-"""The digital twin of the winder: the default :class:`~fogwind.machine.backend.Backend`.
+"""The digital twin of the winder, with the operator's methods in user units (mm, deg, dps, g).
+
+Programs run on it through :class:`fogwind.program.machine_link.MachineLink`, the
+:class:`~fogwind.machine.backend.Backend` (SI) on the twin; the console's manual commands
+call these methods directly.
 
 It composes the positioning system, the main shaft, the two ride clamps, the wiring,
 the two supply units and their tension models, and advances them together in blocks

@@ -5,7 +5,7 @@ Every command an operator can write in a ``.wind`` file is registered here once
 commands actuate the machine, parameter commands change winding parameters,
 program commands (``pause``, ``message``) act on the run itself. A command's
 parameters are named exactly like the keyword arguments of its
-:class:`~fogwind.program.backend_calls.Backend` method, and their values reach the
+:class:`~fogwind.machine.backend.Backend` method, and their values reach the
 backend in SI units (m, rad, rad/s, rad/s^2, N, s).
 """
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Literal, Protocol
 
 from fogwind.errors import FogwindError
-from fogwind.program.backend_calls import CommandAborted, MachineFault
+from fogwind.machine.backend import CommandAborted, MachineFault
 from fogwind.program.checker import STDLIB_PREFIX, CheckedProgram, Step
 from fogwind.program.nodes import Diagnostic
 
@@ -96,7 +96,7 @@ class Operator(Protocol):
 
     ``ask`` returns one of ``"step"`` (run this command, then ask again),
     ``"continue"`` (run on automatically), ``"abort"``, or ``"run_to:LINE"``. It may raise
-    :class:`~fogwind.program.backend_calls.MachineFault` when the machine faulted while it
+    :class:`~fogwind.machine.backend.MachineFault` when the machine faulted while it
     waited for the answer (an emergency stop): the run ends with that fault at the step.
     """
 
@@ -168,7 +168,7 @@ class Interpreter:
     program
         A program that passed :func:`fogwind.program.checker.check_program`.
     backend
-        Anything with the methods of :class:`fogwind.program.backend_calls.Backend`.
+        Anything with the methods of :class:`fogwind.machine.backend.Backend`.
     mode
         ``"automatic"`` or ``"single"``.
     operator
@@ -247,7 +247,7 @@ class Interpreter:
 
     def hold_point(self, done: dict) -> bool:
         """The machine held the running step at a safe point on a pause or abort request
-        (``done``: what it did and has left, :data:`~fogwind.program.backend_calls.HoldHandler`):
+        (``done``: what it did and has left, :data:`~fogwind.machine.backend.HoldHandler`):
         True to go on with the rest of the step, False to abort. A pause asks the operator,
         as between steps (nobody there: the run aborts)."""
         step = self._step

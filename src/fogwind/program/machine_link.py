@@ -1,8 +1,9 @@
-"""The program's calls on the machine twin: :mod:`backend_calls` -> ``fogwind.machine`` Backend.
+"""The :class:`~fogwind.machine.backend.Backend` on the digital twin.
 
-The interpreter speaks SI and program terms (``position A ride``, ``layer ...``);
-the machine's :class:`fogwind.machine.backend.Backend` speaks user units and its own
-poses (``goto dock1``, ``wind(turns, speed_dps, ...)``). This link translates, keeps
+The interpreter speaks the Backend protocol: SI and program terms (``position A ride``,
+``layer ...``); the twin's operator methods (:class:`fogwind.machine.twin.Twin`) speak
+user units and its own poses (``goto dock1``, ``wind(turns, speed_dps, ...)``), as the
+console's manual commands do. This link translates (units through :mod:`fogwind.units`), keeps
 the winding parameters the parameter commands set (the machine's ``wind`` takes them
 per call), tells the machine the coil build as layers are wound (the ride clamps'
 height follows it), mounts the coil's product spool (``spool``: the hub radius the
@@ -28,7 +29,8 @@ from contextlib import contextmanager
 from typing import Any
 
 from fogwind import units
-from fogwind.program.backend_calls import CommandAborted, HoldHandler, MachineFault, MachineRefusal
+from fogwind.machine.backend import CommandAborted, HoldHandler, MachineFault, MachineRefusal
+from fogwind.machine.refusals import FaultStop, WindHeld
 from fogwind.machine.tension_states import BRAKED
 from fogwind.vocabulary import UNIT_NAMES
 
@@ -40,25 +42,21 @@ LINK_PARAMETERS = ("speed_dps", "slow_speed_dps", "accel_dps2", "jog_zone_deg", 
 
 
 class MachineLink:
-    """Implements :class:`fogwind.program.backend_calls.Backend` on a ``fogwind.machine`` Backend.
+    """Implements :class:`fogwind.machine.backend.Backend` on the twin.
 
     Parameters
     ----------
     machine
-        A ``fogwind.machine.backend.Backend`` (the :class:`~fogwind.machine.twin.Twin`).
+        The :class:`~fogwind.machine.twin.Twin` (or anything with its operator methods).
     power_on
         Initialise the machine (its DIO start-up) before the first command.
     """
 
     def __init__(self, machine: Any, power_on: bool = True, placed: Any = None):
-        from fogwind.machine.refusals import FaultStop, WindHeld
-
         self.machine = machine
-        self._held_type = WindHeld
         #: asked whether to go on after the machine held a wind (None: nobody to ask, the run aborts)
         self.on_hold: HoldHandler | None = None
         self.placed = placed  # a PlacedTurns (program.wound_coil), or None: the program's turns
-        self._fault_type = FaultStop
         self.speed_dps = 90.0
         self.slow_speed_dps = 30.0
         self.accel_dps2: float | None = None
@@ -75,7 +73,7 @@ class MachineLink:
     def _faults(self):
         try:
             yield
-        except self._fault_type as exc:
+        except FaultStop as exc:
             self.last_fault = exc.report
             raise MachineFault(str(exc)) from None
 
@@ -153,7 +151,7 @@ class MachineLink:
         with self._faults():
             try:
                 self.machine.wind(turns, self.speed_dps, self.accel_dps2, pitch_mm, zone, first_turn_x_mm)
-            except self._held_type as held:
+            except WindHeld as held:
                 self._finish_held(held, turns, zone)
 
     def _finish_held(self, held: Any, turns: float, zone: tuple | None) -> None:
@@ -168,7 +166,7 @@ class MachineLink:
                 self.machine.wind(held.turns_left, self.speed_dps, self.accel_dps2,
                                   held.dx_left_mm / held.turns_left, zone, None)
                 return
-            except self._held_type as again:
+            except WindHeld as again:
                 held = again
 
     def wind_turns(self, turns: float, direction: int, pitch: float | None) -> None:

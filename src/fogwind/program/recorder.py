@@ -13,7 +13,7 @@ import inspect
 import math
 
 from fogwind import units
-from fogwind.program.backend_calls import Backend
+from fogwind.machine.backend import Backend
 
 DEFAULT_WINDING_SPEED_DPS = 90.0
 

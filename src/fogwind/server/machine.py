@@ -667,7 +667,7 @@ class MachineService:
         return not stopped and (self._estop_requested.is_set() or self._estop_injected)
 
     def _task_estop(self, _: Any) -> None:
-        from fogwind.program.backend_calls import MachineFault
+        from fogwind.machine.backend import MachineFault
 
         if not self._estop_pending():
             self._estop_requested.clear()
@@ -757,7 +757,7 @@ class MachineService:
 
     def _safe_stop_idle(self, reason: str) -> None:
         """The idle machine to its safe state (shaft stopped, units OFF) before the server ends."""
-        from fogwind.program.backend_calls import MachineFault
+        from fogwind.machine.backend import MachineFault
 
         if self.link is None or self.twin.fault is not None:
             return
