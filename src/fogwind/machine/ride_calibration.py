@@ -26,7 +26,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fogwind import units
+from fogwind.machine.dancer_motor import ideal_tension_g
 from fogwind.machine.params import MachineParams
+from fogwind.machine.ride import residual_study
+from fogwind.machine.ride_approach import ride_active_phases
+from fogwind.machine.tension_link import expand_phase, make_tension_model, state_phases
+from fogwind.machine.tension_states import TensionState
 from fogwind.tension.machine_disturbances import LoadCellDisturbance
 from fogwind.tension.unit_model import SupplyUnitModel, load_unit_model
 
@@ -135,9 +140,6 @@ class RidePlant:
 
     def __init__(self, params: MachineParams, unit: str, channel: str, rng: np.random.Generator,
                  plant: str = "kernel", unit_model: SupplyUnitModel | None = None):
-        from fogwind.machine.tension_link import make_tension_model, state_phases
-        from fogwind.machine.tension_states import TensionState
-
         if plant not in PLANTS:
             raise ValueError(f"unknown plant {plant!r} ({', '.join(PLANTS)})")
         self.params = params
@@ -177,8 +179,6 @@ class RidePlant:
 
     def run(self, phases) -> None:
         """Run every phase but the last (as the twin does), then stay in the last one."""
-        from fogwind.machine.tension_link import expand_phase
-
         for phase in phases[:-1]:
             hold = self.model.holding_commands(True if self.settings is None else self.settings.brake)
             for ph in expand_phase(phase, hold, self.model.dancer_m()):
@@ -189,9 +189,6 @@ class RidePlant:
     def trial(self, command: float) -> tuple[float, float]:
         """Apply ``command`` by the configured approach; (true resting tension, averaged
         load-cell reading) [g] over ``average_s`` after ``settle_s``."""
-        from fogwind.machine.dancer_motor import ideal_tension_g
-        from fogwind.machine.ride_approach import ride_active_phases
-
         self.run(ride_active_phases(ideal_tension_g(self.cal, command), self.rc,
                                     self.channel_cal.off_dancer_bias_g / 2.0))
         self._hold(self.settings, self.rc.settle_s)
@@ -221,8 +218,6 @@ def calibrate_ride(params: MachineParams, unit: str, channel: str | None = None,
     each with the command the fit gives. ``plant``: see :class:`RidePlant`;
     ``approach``: overrides ``[ride_calibration] approach`` (``"ramp"``, ``"step"``).
     """
-    from fogwind.machine.ride import residual_study
-
     channel = channel or unit
     if approach is not None:
         params = params.model_copy(update={"ride_calibration": params.ride_calibration.model_copy(
