@@ -151,12 +151,12 @@ def test_without_the_collapse_test_the_riding_break_is_caught_late(params, monke
     the riding unit's reading above the slack level after the break at some phase, and the
     break is caught much later (by the end-stop monitor or a late slack) than the debounce
     plus two samples the collapse test takes."""
-    from fogwind.machine.twin import Twin
+    from fogwind.machine import twin_checks
 
     slow = params.model_copy(update={"faults": params.faults.model_copy(update={"fiber_break_drop_g": 1e9})})
     with pytest.raises(Refusal, match="riding unit A holds .* collapse test needs"):
         _riding_twin(slow)
-    monkeypatch.setattr(Twin, "_check_ride_break_detection", lambda self, action, speed_dps: None)
+    monkeypatch.setattr(twin_checks, "ride_break_detection", lambda st, speed_dps: None)
     latencies = []
     for delay_s in RIPPLE_PHASES_S:
         rep, t_fault = _break_report(_riding_twin(slow), "A", delay_s)

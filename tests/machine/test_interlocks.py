@@ -32,7 +32,7 @@ def test_path_sampling_is_fine_enough():
 
 def test_a_move_through_the_spool_is_refused_though_both_ends_are_clear(ready, snapshot_of):
     tw = ready
-    parts = tw._carried_parts()
+    parts = tw.geometry.carried_parts()
     start = tw.axes.pose()
     end = dict(start, y=-start["y"] - 0.05, a=0.0)    # the far side, facing away: clear
     assert check_path(end, end, parts, tw.obstacles()) is None

@@ -122,7 +122,7 @@ def test_accepted_moves_never_interfere_on_a_5x_finer_path(params, snapshot_of, 
             assert snapshot_of(tw) == before
             continue
         end = tw.axes.pose()
-        parts = tw._carried_parts()
+        parts = tw.geometry.carried_parts()
         obstacles = tw.obstacles()
         from fogwind.machine.interlocks import n_samples
 
@@ -171,7 +171,7 @@ def test_lowering_set_tension_at_rest_is_ramped_and_keeps_segment1_taut(params, 
     import sys
     from pathlib import Path
 
-    from fogwind.machine import twin as twin_mod
+    from fogwind.machine import twin_units as twin_mod
 
     sys.path.insert(0, str(Path(__file__).parent))
     from conftest import make_ready

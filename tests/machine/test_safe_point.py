@@ -70,15 +70,15 @@ def test_a_safe_point_that_never_holds_changes_nothing(params):
 
 
 def test_no_hold_when_the_wind_would_stop_sooner_by_itself():
-    from fogwind.machine.twin import _held, _Motion
+    from fogwind.machine.twin_stepper import Motion, held_rates
 
     dt, accel = 1e-3, 2.0
     ramp = np.linspace(1.0, 0.0, 501)[1:]             # braking at 2 rad/s^2 from 1 rad/s
     omega = np.concatenate([np.full(1000, 1.0), ramp])
-    late = _Motion("wind", hold_accel=accel)
-    assert _held(omega, 1000, late, dt) is omega and not late.held          # already braking: no change
-    early = _Motion("wind", hold_accel=accel)
-    out = _held(omega, 200, early, dt)
+    late = Motion("wind", hold_accel=accel)
+    assert held_rates(omega, 1000, late, dt) is omega and not late.held          # already braking: no change
+    early = Motion("wind", hold_accel=accel)
+    out = held_rates(omega, 200, early, dt)
     assert early.held and out.shape[0] == 200 + 500 and out[-1] == 0.0      # the same brake, 800 periods sooner
     assert np.all(np.diff(out[200:]) < 0)
 

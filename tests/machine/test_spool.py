@@ -26,7 +26,7 @@ EXAMPLE_FLANGE_MM = 5.5
 def _spy_fiber_speed(tw, unit="A"):
     """Record the fiber speed [m/s] the twin hands ``unit``'s tension model, with the shaft rates."""
     seen: list[tuple[np.ndarray, np.ndarray]] = []
-    real = tw._fiber_speed
+    real = tw.stepper.fiber_speed
 
     def spy(name, omega):
         out = real(name, omega)
@@ -34,7 +34,7 @@ def _spy_fiber_speed(tw, unit="A"):
             seen.append((np.array(omega), np.array(out)))
         return out
 
-    tw._fiber_speed = spy
+    tw.stepper.fiber_speed = spy
     return seen
 
 

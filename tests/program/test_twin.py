@@ -137,7 +137,7 @@ def _fiber_speeds(twin):
     """Spy on the fiber speed [m/s] the twin hands the paying unit's tension model while the
     shaft turns: (coil build [m], shaft rates, fiber speeds)."""
     seen = []
-    real = twin._fiber_speed
+    real = twin.stepper.fiber_speed
 
     def spy(name, omega):
         out = real(name, omega)
@@ -145,7 +145,7 @@ def _fiber_speeds(twin):
             seen.append((twin.shaft.coil_build, np.array(omega), np.array(out)))
         return out
 
-    twin._fiber_speed = spy
+    twin.stepper.fiber_speed = spy
     return seen
 
 
