@@ -79,7 +79,7 @@ def _section_parameters(doc: str) -> list[str] | None:
                     names.pop()      # the next section's title was read as a name
                     break
                 if entry and not entry.startswith(" "):
-                    head = entry.split(" : ")[0]
+                    head = re.split(r"\s+:(?:\s|$)", entry)[0]
                     names += [n.strip().lstrip("*") for n in head.split(",") if re.fullmatch(r"\s*\**\w+\s*", n)]
             return names
     return None

@@ -51,6 +51,7 @@ def _sanitize(obj: Any):
 
 
 def print_json(payload: Any) -> None:
+    """Print ``payload`` as the CLI's JSON (:func:`to_json_text`) on stdout."""
     typer.echo(to_json_text(payload))
 
 

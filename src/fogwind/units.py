@@ -28,18 +28,22 @@ def n_to_gf(newtons):
 
 
 def in_to_m(inches):
+    """Inches -> metres."""
     return inches * INCH_M
 
 
 def m_to_in(metres):
+    """Metres -> inches."""
     return metres / INCH_M
 
 
 def deg_to_rad(deg):
+    """Degrees -> radians."""
     return deg * DEG_RAD
 
 
 def rad_to_deg(rad):
+    """Radians -> degrees."""
     return rad / DEG_RAD
 
 
@@ -49,6 +53,7 @@ def dps_to_rads(dps):
 
 
 def rads_to_dps(rads):
+    """rad/s -> deg/s."""
     return rads / DEG_RAD
 
 
@@ -58,14 +63,17 @@ def dph_to_rads(dph):
 
 
 def rads_to_dph(rads):
+    """rad/s -> deg/h (gyroscope drift)."""
     return rads / DEG_RAD * 3600.0
 
 
 def um_to_m(um):
+    """Micrometres -> metres."""
     return um * UM_M
 
 
 def m_to_um(m):
+    """Metres -> micrometres."""
     return m / UM_M
 
 
@@ -172,6 +180,7 @@ NM_M = 1e-9
 
 
 def nm_to_m(nm):
+    """Nanometres -> metres."""
     return nm * NM_M
 
 

@@ -51,3 +51,14 @@ def test_anything_that_can_move_the_unit_runs_the_kernel(change):
     else:
         s = UnitSettings(brake=True, dancer_bias_N=units.gf_to_n(13.0))
     assert not kt._at_rest(s, fs)
+
+
+def test_both_tension_models_define_every_method_of_the_protocol():
+    """They subclass TensionModel for its documentation; none may fall back on a protocol stub."""
+    import inspect
+
+    from fogwind.machine.tension_link import EquilibriumTension, TensionModel
+
+    methods = [n for n, m in vars(TensionModel).items() if inspect.isfunction(m) and not n.startswith("_")]
+    for cls in (EquilibriumTension, KernelTension):
+        assert [n for n in methods if n not in vars(cls)] == [], cls.__name__

@@ -20,6 +20,7 @@ def test_the_twin_implements_the_backend_protocol_through_its_link(params):
     assert isinstance(link, Backend)
     for name, member in inspect.getmembers(Backend, inspect.isfunction):
         if not name.startswith("_"):
+            assert name in vars(MachineLink), f"{name}: MachineLink must define it (not inherit the stub)"
             impl = getattr(link, name)
             assert callable(impl), name
             assert list(inspect.signature(impl).parameters) == list(inspect.signature(member).parameters)[1:], name

@@ -125,9 +125,11 @@ class RecordAnalysis:
 
     @property
     def truncated(self) -> bool:
+        """A run folder that ends early (a kill or crash cut it; :attr:`info.notes` says where)."""
         return self.info.kind == "run" and bool(self.info.notes)
 
     def channel(self, name: str) -> ChannelAnalysis:
+        """The analysis of the channel named ``name`` (``tension_a_g`` ...)."""
         return next(c for c in self.channels if c.name == name)
 
     def to_json(self) -> dict:

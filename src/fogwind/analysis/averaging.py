@@ -37,6 +37,7 @@ class Blocker:
 
     @property
     def remainder(self) -> int:
+        """Samples held back for the next block (fewer than a block) [samples]."""
         return 0 if not self._rest else next(iter(self._rest.values())).size
 
 

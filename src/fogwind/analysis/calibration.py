@@ -36,6 +36,7 @@ class CountsCalibration:
 
     @property
     def count_range(self) -> tuple[int, int]:
+        """(lowest, highest) raw count the ADC gives: its end of range, signed or not."""
         if self.signed:
             return -(2 ** (self.bits - 1)), 2 ** (self.bits - 1) - 1
         return 0, 2**self.bits - 1

@@ -72,6 +72,16 @@ def find_events(t: np.ndarray, mean: np.ndarray, std: np.ndarray, set_point: flo
         Tension set point, gf.
     shaft_deg : ndarray, optional
         Block-mean unwrapped shaft angle, deg.
+    burst_factor : float
+        A burst: within-block std above this multiple of its median.
+    transient_factor, min_transient_g : float
+        A transient: block mean off the set point by more than ``transient_factor`` x the
+        robust std of the block means, and at least ``min_transient_g`` (gf).
+    accel_threshold_dps2 : float
+        A shaft speed change faster than this (deg/s^2) over ``window_s`` before an event
+        labels it start-up, stop or slow-zone entry/exit.
+    window_s : float
+        How far before an event the speed change is looked for, s.
     """
     if t.size < 3:
         return []

@@ -138,6 +138,7 @@ def state_timeline(analysis: RecordAnalysis):
 
 
 def to_png_base64(fig) -> str:
+    """``fig`` as a base64 PNG (90 dpi) for an ``<img src='data:...'>``; closes the figure."""
     import base64
     import io
 

@@ -59,6 +59,7 @@ class TimingMonitor:
 
     @property
     def uniform(self) -> bool:
+        """The time column had no irregular interval, gap or step backwards."""
         return self.irregular == 0 and self.gap_count == 0 and self.backwards == 0
 
     def to_json(self) -> dict:
@@ -86,6 +87,8 @@ class ChannelQuality:
 
     def update(self, x: np.ndarray, saturated: np.ndarray | None, excluded: np.ndarray | None,
                t: np.ndarray, start: int) -> None:
+        """Count a chunk's samples ``x`` [g]: NaN runs, saturated runs (``saturated`` mask), samples
+        excluded from statistics; ``t`` [s], ``start`` the chunk's first sample index."""
         self.n += x.size
         self.nan.update(~np.isfinite(x), t, start)
         if saturated is not None:

@@ -96,6 +96,7 @@ class Record(Protocol):
     info: RecordInfo
 
     def chunks(self) -> Iterator[Chunk]:  # pragma: no cover - protocol
+        """The record's samples as :class:`Chunk` objects in time order."""
         ...
 
 
@@ -156,4 +157,5 @@ class ArrayRecord:
                                set_point_g=set_point_g, parameters=dict(parameters or {}))
 
     def chunks(self) -> Iterator[Chunk]:
+        """The whole record as one :class:`Chunk`."""
         yield Chunk(start=0, t_s=self._t, channels=self._channels, aux=self._aux)

@@ -60,6 +60,8 @@ def case_figures(seed_offset: int = 0, values: dict[str, float] | None = None,
 
 
 def conclusions_hold(fig: dict[str, tuple[float, float]]) -> dict[str, bool]:
+    """Whether each thesis conclusion (:data:`CONCLUSIONS`) holds on the figures ``fig`` (case -> (raw,
+    avg) std [g])."""
     return {key: fig[a][i] < fig[b][j] for key, (_, (a, i), (b, j)) in CONCLUSIONS.items()}
 
 
@@ -74,6 +76,8 @@ class Section43Result:
 
     @property
     def ok(self) -> bool:
+        """Every figure within tolerance on the shipped seed, every check holding, every conclusion
+        reproduced."""
         figs = all(f.to_json()["within_tolerance"] is not False for f in self.figures_checked)
         return figs and all(c["holds"] for c in self.checks) and all(c.reproduced for c in self.conclusions)
 

@@ -64,6 +64,7 @@ class RunRecord:
         return sum(self.reader.part_rows())
 
     def chunks(self) -> Iterator[Chunk]:
+        """One chunk per Parquet part or tail batch, both units' tensions [g] with the machine columns."""
         start = 0
         for block in prefetch(self.reader.iter_blocks()):
             n = block["t_s"].size

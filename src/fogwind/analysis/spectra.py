@@ -145,8 +145,12 @@ def amplitude_spectrum(x: np.ndarray, rate_hz: float, *, pad: int = 16, start_s:
     rate_hz : float
     pad : int
         Zero-padding factor (FFT length = next power of two >= pad * len(x)).
+    start_s : float
+        Time of the first sample, s (kept with the spectrum).
     peak_factor : float
         Peaks must exceed this multiple of the spectrum's median (its noise floor).
+    max_peaks : int
+        At most this many peaks, the largest.
     """
     x = np.asarray(x, dtype=np.float64)
     n = x.size
@@ -220,6 +224,7 @@ class WelchAccumulator:
 
     @property
     def freq_hz(self) -> np.ndarray:
+        """The frequencies of the averaged spectrum's bins [Hz]."""
         return np.fft.rfftfreq(self.nperseg, 1.0 / self.rate)
 
     def psd(self) -> np.ndarray:

@@ -55,6 +55,7 @@ class StreamingStats:
 
     @property
     def std(self) -> float:
+        """Population standard deviation of the samples so far (NaN before any)."""
         return float(np.sqrt(self.m2 / self.n)) if self.n else float("nan")
 
     def percentile(self, q: float) -> float:
@@ -88,6 +89,7 @@ class GroupedStats:
         self._acc: dict[int, list[float]] = {}
 
     def update(self, keys: np.ndarray, x: np.ndarray) -> None:
+        """Add samples ``x`` [g], each to the group of its integer key in ``keys``."""
         if x.size == 0:
             return
         keys = np.asarray(keys, dtype=np.int64)
@@ -109,6 +111,7 @@ class GroupedStats:
             a[4] = max(a[4], float(mx[i]))
 
     def result(self) -> dict[int, dict]:
+        """Per key: ``{n, mean_g, std_g, min_g, max_g}`` of its samples [g]."""
         out = {}
         for k in sorted(self._acc):
             n, s1, s2, mn, mx = self._acc[k]

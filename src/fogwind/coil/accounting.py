@@ -75,16 +75,20 @@ class FiberAccount:
 
     @property
     def wound_m(self) -> float:
+        """Fiber wound onto the coil from both spools [m]."""
         return float(sum(self.wound_by_spool_m.get(s, 0.0) for s in SPOOLS))
 
     @property
     def leads_m(self) -> dict[str, float] | None:
+        """The leads left at each end of the coil [m] (None when the spec gives no lead length)."""
         if self.lead_length_m is None:
             return None
         return {"end1": self.lead_length_m, "end2": self.lead_length_m}
 
     @property
     def left_on_spools_m(self) -> dict[str, float]:
+        """Fiber left on each supply spool after the wind [m] (negative: the coil took more than its
+        budget)."""
         return {s: self.budget_m(s) - self.wound_by_spool_m.get(s, 0.0) for s in SPOOLS}
 
     @property

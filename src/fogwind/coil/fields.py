@@ -38,6 +38,8 @@ class WindingExtent:
 
     @classmethod
     def of_plan(cls, plan, fiber_diameter_m: float, width_m: float) -> "WindingExtent":
+        """The extent of a wind plan's turns: innermost and outermost fiber surface [m] and the winding
+        width ``width_m`` [m]."""
         r = plan.turns.r_m
         return cls(float(r.min()) - fiber_diameter_m / 2, float(r.max()) + fiber_diameter_m / 2, width_m)
 

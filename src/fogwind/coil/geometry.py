@@ -57,6 +57,7 @@ class CoilGeometry:
 
     @classmethod
     def from_spec(cls, spec) -> "CoilGeometry":
+        """The geometry of a coil spec (:class:`~fogwind.coil.spec.CoilSpec`), in SI."""
         return cls(
             spec.fiber_diameter_m,
             spec.inner_radius_m,
@@ -68,6 +69,7 @@ class CoilGeometry:
 
     @property
     def orthocyclic(self) -> bool:
+        """Turns of a layer lie in the grooves of the layer below (else helical, side by side)."""
         return self.winding_type == "orthocyclic"
 
     @property

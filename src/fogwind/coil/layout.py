@@ -83,6 +83,7 @@ class LaidLayer:
 
     @property
     def turns(self) -> int:
+        """Number of turns in the layer."""
         return int(self.x_m.size)
 
     @property

@@ -47,6 +47,7 @@ class Pattern:
 
     @property
     def single_ended(self) -> bool:
+        """The pattern winds from one supply unit only (no ``B`` layer)."""
         return "B" not in self.period
 
     def layer_string(self, layers: int) -> str:

@@ -217,6 +217,7 @@ class CoilBuild:
         return self.start_u if self._prev is None else self._prev[0] + self._prev[2] / 2.0
 
     def leading_edge_x(self) -> float:
+        """Axial position of the layer's leading edge [m, from flange x = 0]."""
         return self._x(self.leading_edge_u())
 
     # --- landing -------------------------------------------------------------------------
@@ -343,6 +344,9 @@ class FixedPitch:
     name = "fixed"
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
+        """Where the guide puts turn ``turn`` of the layer [m from flange x = 0]: the plan's position, then
+        the plan's pitch on; None when no turn fits before the flange. ``diameter``: the fiber's there
+        [m] (not used: a fixed pitch does not look)."""
         x = build.planned_x if build.planned_x is not None else build.geom.turn_positions(build.layer, build.direction)
         if turn < x.size:
             return float(x[turn])
@@ -359,6 +363,8 @@ class AdaptivePitch:
     noise_m : float
         1-sigma error of each camera measurement (edge and diameter), m.
     rng : numpy.random.Generator
+    smoothing : int
+        The diameter estimate is the mean of the last this many measurements.
     """
 
     name = "adaptive"
@@ -373,6 +379,8 @@ class AdaptivePitch:
         return value + (self.rng.normal(0.0, self.noise) if self.noise > 0 else 0.0)
 
     def guide(self, build: CoilBuild, turn: int, diameter: float) -> float | None:
+        """Where the guide puts turn ``turn`` [m from flange x = 0], from the measured leading edge and the
+        running mean of the measured fiber diameter ``diameter`` [m]; None when the layer is full."""
         self._recent = (self._recent + [self._measure(diameter)])[-self.smoothing:]
         d_est = sum(self._recent) / len(self._recent)  # running mean: the camera's diameter estimate
         edge = self._measure(build.leading_edge_u()) - 3.0 * self.noise  # aim into contact: it rolls back
@@ -430,6 +438,7 @@ class PlacedLayer:
 
     @property
     def rest(self) -> bool:
+        """A rest layer, wound after the plan's last layer with the half's remaining fiber."""
         return self.after_index is not None
 
     def to_json(self) -> dict:
@@ -459,13 +468,16 @@ class PlacementResult:
 
     @property
     def defect_count(self) -> int:
+        """Number of placement defects (gaps, climbs, overlaps)."""
         return len(self.defects)
 
     @property
     def rest_layers(self) -> list[PlacedLayer]:
+        """The rest layers wound after the plan's layers."""
         return [layer for layer in self.layers if layer.rest]
 
     def defects_by_kind(self) -> dict[str, int]:
+        """Defect kind -> count (every kind of :data:`DEFECT_KINDS`, zeros included)."""
         counts = {k: 0 for k in DEFECT_KINDS}
         for d in self.defects:
             counts[d.kind] += 1
@@ -675,6 +687,8 @@ class Winder:
         return out
 
     def result(self) -> PlacementResult:
+        """The placement as wound so far: turns (layer, x, r, s, diameter, kind), layers, defects, fiber
+        account."""
         cols = self.cols
         if cols:
             layer, x, r, s, dia, kind = (np.array(c) for c in zip(*cols))

@@ -74,14 +74,17 @@ class LayerSegment:
 
     @property
     def start_flange(self) -> str:
+        """The flange the layer starts at: ``x=0`` (winding towards +x) or ``x=W``."""
         return "x=0" if self.direction == "+x" else "x=W"
 
     @property
     def end_flange(self) -> str:
+        """The flange the layer ends at: ``x=W`` (winding towards +x) or ``x=0``."""
         return "x=W" if self.direction == "+x" else "x=0"
 
     @property
     def turn_length_m(self) -> float:
+        """Mean fiber length of one turn of the layer [m]."""
         return abs(self.s_end_m - self.s_start_m) / self.turns
 
     def to_json(self) -> dict:
@@ -131,6 +134,7 @@ class TurnArrays:
 
     @classmethod
     def empty(cls) -> "TurnArrays":
+        """Turn arrays with no turn."""
         z = np.zeros(0)
         return cls(np.zeros(0, dtype=np.int64), z, z.copy(), z.copy(), z.copy())
 
@@ -147,14 +151,17 @@ class WindPlan:
     # --- derived ------------------------------------------------------------------------
     @property
     def layer_string(self) -> str:
+        """The halves of the layers in order, e.g. ``ABBAABBA``."""
         return "".join(seg.half for seg in self.layers)
 
     @property
     def single_ended(self) -> bool:
+        """Every layer is wound from half A (one supply unit)."""
         return "B" not in self.layer_string
 
     @property
     def swaps(self) -> list[Swap]:
+        """Every supply-unit swap: between consecutive layers of different halves."""
         out = []
         for prev, seg in zip(self.layers, self.layers[1:]):
             if seg.half != prev.half:
@@ -200,6 +207,7 @@ class WindPlan:
 
     @property
     def total_turns(self) -> int:
+        """Turns of all layers."""
         return int(sum(seg.turns for seg in self.layers))
 
     def layer_slices(self) -> dict[int, slice]:

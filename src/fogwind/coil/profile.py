@@ -53,6 +53,7 @@ class DiameterProfile:
 
     @classmethod
     def constant(cls, length_m: float, nominal_m: float) -> "DiameterProfile":
+        """A fiber of ``length_m`` [m] with the diameter ``nominal_m`` [m] all along."""
         return cls(np.array([0.0, length_m]), np.array([nominal_m, nominal_m]), nominal_m)
 
     @classmethod

@@ -109,30 +109,37 @@ class CoilSpec(StrictModel):
 
     @property
     def fiber_diameter_m(self) -> float:
+        """Fiber (coating) diameter [m]."""
         return units.um_to_m(self.fiber.diameter_um)
 
     @property
     def wavelength_m(self) -> float:
+        """Optical wavelength [m]."""
         return units.nm_to_m(self.fiber.wavelength_nm)
 
     @property
     def inner_radius_m(self) -> float:
+        """Mandrel (winding-surface) radius [m]."""
         return units.mm_to_m(self.mandrel.inner_diameter_mm) / 2.0
 
     @property
     def width_m(self) -> float:
+        """Winding width between the flanges [m]."""
         return units.mm_to_m(self.mandrel.width_mm)
 
     @property
     def flange_height_m(self) -> float:
+        """Flange height above the mandrel [m]."""
         return units.mm_to_m(self.mandrel.flange_height_mm)
 
     @property
     def jog_zone_rad(self) -> float:
+        """Jog-zone width [rad]."""
         return units.deg_to_rad(self.winding.jog_zone_deg)
 
     @property
     def pattern(self) -> Pattern:
+        """The winding pattern, parsed (:func:`~fogwind.coil.patterns.parse_pattern`)."""
         return parse_pattern(self.winding.pattern)
 
     @property

@@ -48,6 +48,7 @@ class Trapezoid:
         return np.where(t < ta, rise, np.where(t <= tt - ta, flat, fall))
 
     def velocity(self, t):
+        """Speed at time ``t`` [s] (scalar or array, clipped to the move), in the move's units per s."""
         t = np.clip(np.asarray(t, dtype=float), 0.0, self.t_total)
         a, ta, tt = self.accel, self.t_acc, self.t_total
         return np.where(t < ta, a * t, np.where(t <= tt - ta, self.v_peak, a * (tt - t)))
@@ -100,6 +101,7 @@ class Axis:
         return self.homed and self.enabled and not self.faulted
 
     def not_ready_reason(self) -> str | None:
+        """Why the axis cannot move (drive fault, drive disabled, not homed), or None."""
         if self.faulted:
             return f"axis {self.name} drive fault (clear it and home again)"
         if not self.enabled:
@@ -119,6 +121,7 @@ class Axis:
         return self.position - self.encoder_reading
 
     def user_value(self, si: float) -> float:
+        """An SI value (m or rad) of this axis in user units (mm or deg)."""
         return si / self.params.scale
 
     # --- actions --------------------------------------------------------------------
@@ -131,6 +134,7 @@ class Axis:
         self.homed = True
 
     def disable(self) -> None:
+        """Disable the drive; homing is lost."""
         self.enabled = False
         self.homed = False
 
@@ -139,6 +143,7 @@ class Axis:
         self.enabled = True
 
     def fault(self) -> None:
+        """The drive reports a fault; homing is lost."""
         self.faulted = True
         self.homed = False
 
@@ -159,6 +164,7 @@ class Axis:
             self._last_dir = direction
 
     def check_target(self, target: float) -> str | None:
+        """Why ``target`` [m or rad] is refused (outside the axis's travel), or None."""
         lo, hi = self.travel
         if not lo - 1e-12 <= target <= hi + 1e-12:
             u = "mm" if self.kind == "linear" else "deg"
@@ -181,6 +187,7 @@ class PositioningSystem:
         return {n: ax.encoder_reading for n, ax in self.axes.items()}
 
     def true_pose(self) -> dict[str, float]:
+        """Where the axes actually are (SI; x lags its motor by the backlash with a rotary encoder)."""
         return {n: ax.position for n, ax in self.axes.items()}
 
     def profile(self, targets: dict[str, float]) -> tuple[Trapezoid, dict[str, float]]:

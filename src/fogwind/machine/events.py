@@ -13,7 +13,8 @@ from typing import Any, Protocol
 class EventSink(Protocol):
     """Receives machine events in time order."""
 
-    def emit(self, event: dict[str, Any]) -> None: ...
+    def emit(self, event: dict[str, Any]) -> None:
+        """Receive one event ``{time_s, kind, **fields}``."""
 
 
 class ListSink:
@@ -23,6 +24,7 @@ class ListSink:
         self.events: list[dict[str, Any]] = []
 
     def emit(self, event: dict[str, Any]) -> None:
+        """Keep the event."""
         self.events.append(event)
 
     def kinds(self) -> list[str]:
@@ -30,6 +32,7 @@ class ListSink:
         return [e["kind"] for e in self.events]
 
     def of_kind(self, kind: str) -> list[dict[str, Any]]:
+        """The events of ``kind``, in order."""
         return [e for e in self.events if e["kind"] == kind]
 
 

@@ -158,9 +158,15 @@ def collapse_mask(meas: np.ndarray, before: np.ndarray, lag: int, drop_g: float)
 
     Parameters
     ----------
-    meas : (n,) readings of this block [g]. before : the readings before it (only the last
-        ``lag`` are used; fewer at the start of a run: those samples are not compared).
-    lag : comparison distance [samples]. drop_g : drop that counts as a collapse [g].
+    meas : ndarray
+        (n,) readings of this block [g].
+    before : ndarray
+        The readings before it (only the last ``lag`` are used; fewer at the start of a
+        run: those samples are not compared) [g].
+    lag : int
+        Comparison distance [samples].
+    drop_g : float
+        Drop that counts as a collapse [g].
 
     Returns
     -------

@@ -39,11 +39,13 @@ class Box:
 
 
 def rot_x(angle: float) -> np.ndarray:
+    """Rotation matrix about x by ``angle`` [rad] (right-handed)."""
     c, s = math.cos(angle), math.sin(angle)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
 def rot_z(angle: float) -> np.ndarray:
+    """Rotation matrix about z by ``angle`` [rad] (right-handed)."""
     c, s = math.cos(angle), math.sin(angle)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 

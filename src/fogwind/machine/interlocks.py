@@ -34,6 +34,7 @@ class Interference:
     pose: dict[str, float]
 
     def describe(self) -> str:
+        """One line: what would hit what, where along the path, and the pose there (mm, deg)."""
         where = "at the start" if self.s == 0.0 else ("at the end" if self.s == 1.0 else f"at {100 * self.s:.0f}% of the path")
         p = self.pose
         return (f"{self.moving} would hit {self.obstacle} {where} (x={units.m_to_mm(p['x']):.1f} mm, "

@@ -118,6 +118,9 @@ class UnitCalibration(StrictModel):
 
 
 class TensionParams(StrictModel):
+    """``[tension]``: set, ride and limit tensions [g], settle and dry-run time constants and the control
+    period [s]."""
+
     set_tension_g: float = Field(gt=0)
     ride_tension_g: float = Field(gt=0)
     set_tension_min_g: float = Field(gt=0)
@@ -139,6 +142,9 @@ class TensionParams(StrictModel):
 
 
 class RideLoadCellParams(StrictModel):
+    """``[ride_load_cell]``: the ride load cell's eq.-5 terms, the 2-theta ripple its compensation leaves
+    and its noise [g], its sample rate [Hz]."""
+
     m_g: float
     c_g_per_dps2: float
     k_g_per_dps: float
@@ -149,6 +155,9 @@ class RideLoadCellParams(StrictModel):
 
 
 class RideCalibrationParams(StrictModel):
+    """``[ride_calibration]``: the open-loop ride calibration's commands, trials, set points [g] and
+    approach."""
+
     commands: list[float] = Field(min_length=2)
     trials: int = Field(ge=2)
     set_points_g: list[float] = Field(min_length=2)
@@ -165,6 +174,8 @@ class RideCalibrationParams(StrictModel):
 
 
 class WiringParams(StrictModel):
+    """``[wiring]``: DIO start-up and relay-board clean-up times [s], the z slip [mm], temperatures [degC]."""
+
     dio_flash_s: float = Field(gt=0)
     z_slip_mm: float = Field(ge=0)
     discharge_s: float = Field(gt=0)
@@ -173,6 +184,8 @@ class WiringParams(StrictModel):
 
 
 class FaultParams(StrictModel):
+    """``[faults]``: each monitor's debounce [s], thresholds [g] and the brake's engagement time [s]."""
+
     detect_nan_s: float = Field(ge=0)
     detect_saturation_s: float = Field(ge=0)
     detect_stuck_s: float = Field(ge=0)
@@ -188,6 +201,9 @@ class FaultParams(StrictModel):
 
 
 class MachineParams(StrictModel):
+    """The whole machine file (``machine.toml``): axes, shaft, clamps, units, tension, ride, wiring,
+    faults."""
+
     axes: dict[AxisName, AxisParams]
     shaft: ShaftParams
     ride_clamp: RideClampParams
@@ -210,6 +226,7 @@ class MachineParams(StrictModel):
 
 
 def default_machine_path() -> Path:
+    """The shipped ``machine/data/machine.toml``."""
     return Path(str(resources.files("fogwind.machine") / "data" / "machine.toml"))
 
 

@@ -49,6 +49,7 @@ class RideFit:
     rms_g: float
 
     def command_for(self, tension_g: float) -> float:
+        """The open-loop command that gives ``tension_g`` [g] by this fit (command units)."""
         return (tension_g - self.offset_g) / self.gain_g_per_cmd
 
     def to_json(self) -> dict:

@@ -58,5 +58,6 @@ class RideClamp:
         self.height = self.dock_height(coil_radius)
 
     def open(self) -> float:
+        """Open the clamp; returns its stroke time [s]."""
         self.closed, self.unit = False, None
         return self.stroke_time_s

@@ -117,6 +117,7 @@ class Shaft:
 
     @property
     def turning(self) -> bool:
+        """The shaft is turning (its commanded speed is not zero)."""
         return self.speed != 0.0
 
     def speed_profile(self, angle: float, speed: float, accel: float, dt: float,

@@ -89,6 +89,8 @@ class SupplyUnit:
         self.model.configure({**channel_cal.gains(), **self.gain_overrides}, units.gf_to_n(err_g))
 
     def check(self, new: TensionState) -> None:
+        """Raise :class:`~fogwind.machine.refusals.TensionStateError` unless the unit may change to
+        ``new``."""
         check_transition(self.name, self.state, new)
 
     def open_loop_tension_g(self, channel_cal: UnitCalibration) -> float:
@@ -124,6 +126,7 @@ class SupplyUnit:
         return self.apply_load_cell_fault(meas)
 
     def apply_load_cell_fault(self, meas: np.ndarray) -> np.ndarray:
+        """The reading ``meas`` [g] as an injected load-cell fault leaves it (NaN, full scale, or frozen)."""
         fs = self.params.faults.load_cell_full_scale_g
         if self.load_cell_fault == "nan":
             return np.full_like(meas, math.nan)
@@ -135,6 +138,7 @@ class SupplyUnit:
 
     # --- checkpoint ------------------------------------------------------------------------
     def snapshot(self) -> dict:
+        """The unit's state as JSON-able data (restore with :meth:`restore`)."""
         return {
             "state": self.state.value, "settings": self.settings.as_kwargs(), "coupled": self.coupled,
             "clamp": self.clamp, "set_tension_g": self.set_tension_g, "ride_tension_g": self.ride_tension_g,
@@ -144,6 +148,7 @@ class SupplyUnit:
         }
 
     def restore(self, snap: dict) -> None:
+        """Put the unit back into a :meth:`snapshot`."""
         self.state = TensionState(snap["state"])
         self.settings = UnitSettings(**snap["settings"])
         self.coupled, self.clamp = snap["coupled"], snap["clamp"]

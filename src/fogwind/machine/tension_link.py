@@ -153,27 +153,42 @@ class TensionModel(Protocol):
     """Advances one unit's tension dynamics in blocks."""
 
     def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int, *,
-                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block: ...
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block:
+        """Advance by ``len(fiber_speed)`` control periods with ``settings``, the product fiber drawn at
+        ``fiber_speed`` [m/s]; ``decimation``: control periods per traced sample; ``ff``: the
+        feedforward signal [m/s^2] (None: from ``fiber_speed``); ``disturbance``: what the load cell
+        adds [N]."""
 
-    def tension_N(self) -> float: ...
+    def tension_N(self) -> float:
+        """Fiber tension now [N] (the product-side segment's)."""
 
-    def dancer_m(self) -> float: ...
+    def dancer_m(self) -> float:
+        """Dancer position now [m] (0 = horizontal, down positive)."""
 
     broken: bool
 
-    def break_fiber(self) -> None: ...
+    def break_fiber(self) -> None:
+        """The fiber breaks: no tension from now on."""
 
-    def holding_commands(self, braked: bool) -> tuple[float, float]: ...
+    def holding_commands(self, braked: bool) -> tuple[float, float]:
+        """(supply torque [N m], dancer force [N]) that hold the unit where it is, brake on (``braked``) or
+        off."""
 
-    def repair_fiber(self, tension_N: float) -> None: ...
+    def repair_fiber(self, tension_N: float) -> None:
+        """The fiber is spliced and pulled taut at ``tension_N`` [N]."""
 
-    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None: ...
+    def configure(self, gains: dict[str, float], comp_error_N: float = 0.0) -> None:
+        """Use the loop gains ``gains`` (``loop1_kp`` ...) and a load-cell compensation error
+        ``comp_error_N`` [N]."""
 
-    def snapshot(self) -> dict: ...
+    def snapshot(self) -> dict:
+        """The model's state as JSON-able data."""
 
-    def restore(self, snap: dict, keep_clock: bool = True) -> None: ...
+    def restore(self, snap: dict, keep_clock: bool = True) -> None:
+        """Put the model back into a :meth:`snapshot` (``keep_clock``: keep the period counter)."""
 
-    def set_clock(self, step: int) -> None: ...
+    def set_clock(self, step: int) -> None:
+        """Set the control-period counter (the 500 Hz sample grid) to ``step``."""
 
 
 @njit(cache=True)
@@ -241,7 +256,7 @@ def _equilibrium_block(state, fiber_speed, dt, tau, brake, loop1, loop2, bias_s,
     return t_min, t_max, rows
 
 
-class EquilibriumTension:
+class EquilibriumTension(TensionModel):
     """Quasi-static tension model of one unit (see module docstring), on the geometry and
     fiber stiffness of the unit model's plant.
 
@@ -346,7 +361,7 @@ class EquilibriumTension:
 AT_REST_PULLEY_RADPS = 1e-9
 
 
-class KernelTension:
+class KernelTension(TensionModel):
     """One unit's closed loop on the compiled tension kernel (:mod:`fogwind.tension.kernel`).
 
     Everything comes from the injected :class:`~fogwind.tension.unit_model.SupplyUnitModel`:

@@ -25,6 +25,7 @@ class UnitSettings:
     dancer_set_m: float = 0.0
 
     def as_kwargs(self) -> dict:
+        """The settings as the keyword arguments of the kernel's ``settings_array``."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 

@@ -55,6 +55,7 @@ class RelayBoard:
         return self.coils["K1"] == self.coils["K2"]
 
     def set_ride_swap(self, on: bool) -> None:
+        """Energise (``on``) or release both ride-switching modules; needs board power."""
         if not self.powered:
             raise RuntimeError("relay board has no power")
         for m in MODULES:

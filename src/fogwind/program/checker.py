@@ -48,6 +48,7 @@ class Step:
 
     @property
     def name(self) -> str:
+        """The command's name."""
         return self.spec.name
 
     def to_json(self) -> dict:
@@ -67,6 +68,7 @@ class CheckedProgram:
 
     @property
     def ok(self) -> bool:
+        """No diagnostic: the program may run."""
         return not self.diagnostics
 
     def more_errors_note(self) -> str | None:
@@ -78,6 +80,7 @@ class CheckedProgram:
                 f"(limit program_errors_shown = {shown}; fix these first)")
 
     def lines(self) -> dict[str, list[str]]:
+        """File name -> its source lines (for messages that quote a line)."""
         return {name: f.lines for name, f in self.files.items()}
 
 

@@ -145,12 +145,14 @@ class CommandSpec:
     check: Callable[[dict[str, Any]], str | None] | None = field(default=None, compare=False)
 
     def param(self, name: str) -> ParamSpec | None:
+        """The parameter named ``name``, or None."""
         for p in self.params:
             if p.name == name:
                 return p
         return None
 
     def usage(self) -> str:
+        """The command as written, its parameters with their kinds (optional ones in brackets)."""
         parts = [self.name]
         for p in self.params:
             parts.append(f"{p.name}=<{p.describe()}>" if p.required else f"[{p.name}=<{p.describe()}>]")
@@ -173,6 +175,7 @@ def register(spec: CommandSpec) -> CommandSpec:
 
 
 def lookup(name: str) -> CommandSpec | None:
+    """The registered command ``name``, or None."""
     return REGISTRY.get(name)
 
 

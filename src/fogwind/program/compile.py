@@ -86,6 +86,7 @@ class SpeedLimit:
         return self.shaft_dps is not None and self.speed_dps >= math.floor(self.shaft_dps)
 
     def describe(self) -> str:
+        """What limits the speed, in words, with its figures (dps, mm)."""
         if self.by_shaft:
             return f"the main shaft's own limit ({self.shaft_dps:g} dps)"
         return (f"the fastest the machine holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "

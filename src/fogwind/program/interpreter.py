@@ -84,6 +84,7 @@ class RunTo:
         return f"{where} {what}{hint}"
 
     def reached(self, step: Step, main: str) -> bool:
+        """The run has reached the target line at ``step`` (in ``main`` or a file it calls)."""
         places = (step.pos,) + step.stack
         if self.file is None:
             return any(p.file == main and p.line == self.line for p in places)
@@ -100,9 +101,12 @@ class Operator(Protocol):
     waited for the answer (an emergency stop): the run ends with that fault at the step.
     """
 
-    def ask(self, step: Step, reason: str, default: str) -> str: ...
+    def ask(self, step: Step, reason: str, default: str) -> str:
+        """What to do at ``step`` (``reason``: why it asks): ``step``, ``continue``, ``abort`` or
+        ``run_to:LINE``; ``default`` if unsure."""
 
-    def tell(self, text: str) -> None: ...
+    def tell(self, text: str) -> None:
+        """Show the operator ``text`` (a program ``message``)."""
 
 
 @dataclass
@@ -114,9 +118,11 @@ class RunControl:
     mode_requested: Mode | None = None   # taken at the next step (then None)
 
     def request_pause(self) -> None:
+        """Hold the run at the next safe point (between commands, or within a wind)."""
         self.pause_requested = True
 
     def request_abort(self) -> None:
+        """Abort the run at the next safe point; the machine goes to its safe state."""
         self.abort_requested = True
 
     def request_mode(self, mode: Mode) -> None:
@@ -178,6 +184,9 @@ class Interpreter:
         Called with each event dict, in order.
     run_to
         Run automatically up to this line, then ask the operator (or stop).
+    control
+        Requests from outside the step loop (pause, abort, a change of mode); default a
+        fresh :class:`RunControl`.
     continue_on_refusal
         Dry run: record a refusal and go on with the next step (the machine moved
         nothing, so its state is still consistent); ``fault`` commands are skipped

@@ -29,7 +29,7 @@ from contextlib import contextmanager
 from typing import Any
 
 from fogwind import units
-from fogwind.machine.backend import CommandAborted, HoldHandler, MachineFault, MachineRefusal
+from fogwind.machine.backend import Backend, CommandAborted, HoldHandler, MachineFault, MachineRefusal
 from fogwind.machine.refusals import FaultStop, WindHeld
 from fogwind.machine.tension_states import BRAKED
 from fogwind.vocabulary import UNIT_NAMES
@@ -41,8 +41,9 @@ DEFAULT_LAYER_PITCH_MM = 0.15  # radial build of a layer before a second layer s
 LINK_PARAMETERS = ("speed_dps", "slow_speed_dps", "accel_dps2", "jog_zone_deg", "first_radius_m", "last_radius_m")
 
 
-class MachineLink:
-    """Implements :class:`fogwind.machine.backend.Backend` on the twin.
+class MachineLink(Backend):
+    """Implements :class:`fogwind.machine.backend.Backend` on the twin (each method as the
+    protocol documents it).
 
     Parameters
     ----------
@@ -50,6 +51,9 @@ class MachineLink:
         The :class:`~fogwind.machine.twin.Twin` (or anything with its operator methods).
     power_on
         Initialise the machine (its DIO start-up) before the first command.
+    placed
+        The run's placement (:class:`fogwind.program.wound_coil.PlacedTurns`): ``layer``
+        commands wind its turns; None: the program's turns.
     """
 
     def __init__(self, machine: Any, power_on: bool = True, placed: Any = None):

@@ -27,6 +27,7 @@ class RecordingBackend:
         self._speed = units.dps_to_rads(DEFAULT_WINDING_SPEED_DPS)
 
     def now(self) -> float:
+        """Machine time of the recorded calls [s]."""
         return self.t
 
     def _record(self, method: str, args: dict) -> None:
@@ -36,18 +37,22 @@ class RecordingBackend:
         self.t += turns * 2.0 * math.pi / self._speed
 
     def dwell(self, time: float) -> None:
+        """Record the dwell of ``time`` [s] and let it pass."""
         self._record("dwell", {"time": time})
         self.t += time
 
     def wind_turns(self, turns: float, direction: int, pitch: float | None) -> None:
+        """Record the wind; time passes as the turns at the winding speed."""
         self._record("wind_turns", {"turns": turns, "direction": direction, "pitch": pitch})
         self._advance_turns(turns)
 
     def wind_layer(self, **args) -> None:
+        """Record the layer (its arguments as given, SI); time passes as its turns at the winding speed."""
         self._record("wind_layer", args)
         self._advance_turns(args["turns"])
 
     def set_winding_speed(self, value: float) -> None:
+        """Record the winding speed ``value`` [rad/s]; later winds take their time at it."""
         self._record("set_winding_speed", {"value": value})
         self._speed = value
 

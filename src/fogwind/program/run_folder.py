@@ -94,6 +94,7 @@ class RunRecorder:
 
     # interpreter events ---------------------------------------------------------------
     def program_event(self, event: dict) -> None:
+        """Log an interpreter event (command started, paused, resumed, finished ...) to events.jsonl."""
         data = {k: v for k, v in event.items() if k not in ("event", "t")}
         if event["event"] == "command":
             self.winding_layer = event["command"] == "layer"
@@ -107,6 +108,8 @@ class RunRecorder:
 
     # machine events (EventSink) ---------------------------------------------------------
     def emit(self, event: dict) -> None:
+        """Log a machine event to events.jsonl and follow its state changes (tension states, layers) into
+        the signal columns."""
         data = {k: v for k, v in event.items() if k not in ("kind", "time_s")}
         if event["kind"] == "tension_state":
             self.states[event["unit"]] = event["new"]
@@ -138,6 +141,8 @@ class RunRecorder:
             state_a=STATE_CODES[self.states["A"]], state_b=STATE_CODES[self.states["B"]])
 
     def close(self, result) -> None:
+        """Close the run folder with the interpreter's ``result`` (outcome, diagnostics, progress, last
+        checkpoint)."""
         self.writer.close(result.outcome, "; ".join(str(d) for d in result.diagnostics),
                           completed=result.completed, total=result.total, last_checkpoint=result.last_checkpoint)
 

@@ -33,6 +33,7 @@ class TerminalOperator:
         self.hold = hold
 
     def ask(self, step: Step, reason: str, default: str) -> str:
+        """Ask at the terminal what to do at ``step`` (see :meth:`Operator.ask`)."""
         with self.hold():
             return self._ask(step, reason, default)
 
@@ -57,5 +58,6 @@ class TerminalOperator:
             self.write(HELP)
 
     def tell(self, text: str) -> None:
+        """Print a program message."""
         with self.hold():
             self.write(f"message: {text}")

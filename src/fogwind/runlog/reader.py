@@ -65,14 +65,17 @@ class RunReader:
     # ---- metadata ------------------------------------------------------------------
     @property
     def sample_rate_hz(self) -> float:
+        """Signal sample rate [Hz]."""
         return float(self.meta["sample_rate_hz"])
 
     @property
     def parameters(self) -> dict[str, Any]:
+        """The run's winding parameters as run.json records them (set tension [g], speed [dps] ...)."""
         return dict(self.meta.get("parameters") or {})
 
     @property
     def outcome(self) -> dict[str, Any] | None:
+        """The run's outcome from run.json (None while running or after a kill)."""
         return self.meta.get("outcome")
 
     @property

@@ -67,6 +67,7 @@ class Context:
         self.connections: set[rpc.Connection] = set()
 
     def login_url(self, token: str) -> str:
+        """The console's address with ``token`` to log in with."""
         return f"{self.base_url}/?token={token}"
 
 
@@ -86,6 +87,7 @@ def _static_text(name: str) -> bytes:
 
 
 async def index(request: web.Request) -> web.StreamResponse:
+    """``GET /``: the console page (a ``?token=`` logs in and sets the session cookie)."""
     ctx: Context = request.app["ctx"]
     token = request.query.get("token")
     if token:
@@ -103,6 +105,7 @@ async def index(request: web.Request) -> web.StreamResponse:
 
 
 async def jsonrpc_post(request: web.Request) -> web.Response:
+    """``POST /rpc``: one JSON-RPC request or a batch."""
     ctx: Context = request.app["ctx"]
     if not origin_allowed(request.headers.get("Origin"), request.host, ctx.config.allow_origins):
         return web.json_response(rpc.error_response(None, rpc.RpcError("forbidden", "Origin: not this server's")),
@@ -130,6 +133,7 @@ async def jsonrpc_post(request: web.Request) -> web.Response:
 
 
 async def websocket(request: web.Request) -> web.StreamResponse:
+    """``GET /ws``: the JSON-RPC websocket (requests, subscriptions)."""
     ctx: Context = request.app["ctx"]
     origin = request.headers.get("Origin")
     if not origin_allowed(origin, request.host, ctx.config.allow_origins):
@@ -165,6 +169,7 @@ async def websocket(request: web.Request) -> web.StreamResponse:
 
 
 async def run_file(request: web.Request) -> web.StreamResponse:
+    """``GET /runs/{run}/{file}``: a file of a run folder (a report, the summary)."""
     ctx: Context = request.app["ctx"]
     if not allows(ctx.tokens.role_of(_token_of(request)), "viewer"):
         return web.Response(status=401, text="log in first (the link `fogwind serve` printed)\n")
@@ -191,6 +196,7 @@ def _default(obj: Any):
 
 
 def make_app(ctx: Context) -> web.Application:
+    """The aiohttp application of the machine server on ``ctx``."""
     app = web.Application()
     app["ctx"] = ctx
     static = resources.files("fogwind.server").joinpath("static")

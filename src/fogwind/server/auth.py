@@ -98,6 +98,7 @@ class Tokens:
         return sess["role"] if sess else None
 
     def logout(self, token: str) -> bool:
+        """End the session of ``token``; False if there was none."""
         with self._lock:
             gone = self._sessions.pop(_digest(token), None) is not None
             if gone:

@@ -58,6 +58,7 @@ class Broadcaster:
         self.subscriptions: set[Subscription] = set()
 
     def bind(self, loop: asyncio.AbstractEventLoop) -> None:
+        """Run the broadcasts on the server's event ``loop``."""
         self._loop = loop
         self._cond = asyncio.Condition()
 
@@ -80,6 +81,8 @@ class Broadcaster:
         return self._flat
 
     def subscribe(self, conn: Connection, fields, rate_hz: float, history: bool, max_points: int) -> dict:
+        """Subscribe ``conn`` to the status ``fields`` (None: all) at ``rate_hz`` [Hz], with signal
+        ``history`` of up to ``max_points`` samples; returns the first update."""
         version, flat = self._flat_status()
         sub = Subscription(next(self._ids), conn, tuple(fields) if fields else None, 1.0 / rate_hz, history,
                            max_points, version=version, event_version=min(self.service.event_version, version),
@@ -95,6 +98,7 @@ class Broadcaster:
         return out
 
     def drop(self, conn: Connection) -> None:
+        """End every subscription of ``conn`` (it closed)."""
         for sub in list(conn.subscriptions.values()):
             self.subscriptions.discard(sub)
             if sub.task:

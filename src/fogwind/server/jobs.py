@@ -84,6 +84,7 @@ class Job:
 
 
 def new_job_id() -> str:
+    """A fresh job id (8 hex digits)."""
     return secrets.token_hex(4)
 
 

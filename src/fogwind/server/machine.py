@@ -75,12 +75,16 @@ class Pacer:
         self._wake = threading.Event()
 
     def reset(self) -> None:
+        """Start pacing afresh from the next machine time."""
         self._anchor = None
 
     def wake(self) -> None:
+        """Stop waiting now (a request came in)."""
         self._wake.set()
 
     def wait(self, machine_s: float) -> None:
+        """Hold the twin's thread until wall time catches up with ``machine_s`` [s] at the pacer's speed
+        (None: no pacing)."""
         if self.speed is None:
             return
         now = time.monotonic()
@@ -107,6 +111,8 @@ class ServerOperator:
         self.waiting = False
 
     def ask(self, step, reason: str, default: str) -> str:
+        """Wait for the console's answer at ``step`` (see
+        :meth:`fogwind.program.interpreter.Operator.ask`)."""
         self.waiting = True
         self.service._asked(step, reason, default)
         try:
@@ -124,12 +130,15 @@ class ServerOperator:
             self.service._asked(None, "", "")
 
     def tell(self, text: str) -> None:
+        """Send a program message to the console."""
         self.service._note("message", text)
 
     def answer(self, answer: str) -> None:
+        """The console's answer to the question asked."""
         self._answers.put(answer)
 
     def interrupt_for_estop(self) -> None:
+        """Wake a waiting question: the emergency stop was pressed."""
         self._answers.put(_ESTOP)
 
 
@@ -196,6 +205,7 @@ class MachineService:
 
     # ================================================================ life cycle
     def start(self) -> None:
+        """Create the runs and programs folders and start the twin's thread."""
         self.runs_dir.mkdir(parents=True, exist_ok=True)
         self.programs_dir.mkdir(parents=True, exist_ok=True)
         self._thread.start()
@@ -324,6 +334,7 @@ class MachineService:
         return job
 
     def job(self, job_id: str) -> Job:
+        """The job ``job_id`` (:class:`MachineError` ``not_found`` if none)."""
         with self._lock:
             job = self.jobs.get(job_id)
         if job is None:
@@ -404,6 +415,7 @@ class MachineService:
         return self.start_job(job.id)
 
     def remove(self, job_id: str) -> None:
+        """Remove a job that is not running."""
         job = self.job(job_id)
         with self._lock:
             if job.state in ("running", "paused"):
@@ -569,6 +581,7 @@ class MachineService:
         return job, op, control
 
     def pause(self) -> Job:
+        """Pause the running job at its next safe point."""
         job, op, control = self._need_job()
         if op.waiting:
             raise MachineError("wrong_state", f"job {job.id} is already paused")
@@ -586,6 +599,7 @@ class MachineService:
         return job
 
     def run_to(self, line: int, file: str | None) -> Job:
+        """Run the current job on to ``line`` (of ``file``; None: the program), then pause."""
         from fogwind.program.interpreter import RunTo
 
         job, op, control = self._need_job()
@@ -612,11 +626,13 @@ class MachineService:
         return job
 
     def set_mode(self, mode: str) -> Job:
+        """Run the current job ``automatic`` or ``single`` (step by step)."""
         job, op, control = self._need_job()
         control.request_mode(mode)
         return job
 
     def abort(self) -> Job:
+        """Abort the running job; the machine goes to its safe state."""
         job, _, _ = self._need_job()
         self._abort_current()
         return job
@@ -735,6 +751,7 @@ class MachineService:
             raise MachineError("refused", str(exc)) from None
 
     def clear_faults(self) -> cf.Future:
+        """Clear the machine's faults (no job running); a future of the new status."""
         with self._lock:
             if self.current is not None:
                 raise MachineError("wrong_state", "a job is running")

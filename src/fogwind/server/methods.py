@@ -30,14 +30,18 @@ METHODS: dict[str, Method] = {}
 
 
 class Params(BaseModel):
+    """Base of every method's parameters: unknown keys, wrong types and non-finite numbers refused."""
+
     model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False)
 
 
 class NoParams(Params):
-    pass
+    """A method without parameters."""
 
 
 class JobRef(Params):
+    """``job``: a job id."""
+
     job: str = Field(min_length=1, max_length=40)
 
 
@@ -79,6 +83,8 @@ async def server_info(ctx, conn, p):
 
 
 class LoginParams(Params):
+    """``token``: the login token `fogwind serve` printed or an engineer issued."""
+
     token: str = Field(min_length=10, max_length=200)
 
 
@@ -104,6 +110,8 @@ async def auth_logout(ctx, conn, p):
 
 
 class IssueParams(Params):
+    """``role``: the role of the token to issue."""
+
     role: Literal["viewer", "operator", "engineer"]
 
 
@@ -119,6 +127,8 @@ async def auth_issue(ctx, conn, p):
 
 # ================================================================ status, history
 class QueryParams(Params):
+    """``fields``: the status fields to return (dotted names; None: all)."""
+
     fields: Optional[list[str]] = Field(default=None, max_length=50)
 
     @field_validator("fields")
@@ -138,6 +148,8 @@ async def status_query(ctx, conn, p):
 
 
 class SubscribeParams(QueryParams):
+    """A status subscription: ``fields``, ``rate_hz`` [Hz, <= 20], signal ``history`` with ``max_points``."""
+
     rate_hz: float = Field(default=10.0, gt=0, le=20)
     history: bool = False
     max_points: int = Field(default=50, ge=10, le=5000)
@@ -151,6 +163,8 @@ async def status_subscribe(ctx, conn, p):
 
 
 class UnsubscribeParams(Params):
+    """``subscription``: the id :func:`subscribe` returned."""
+
     subscription: int
 
 
@@ -163,6 +177,8 @@ async def status_unsubscribe(ctx, conn, p):
 
 
 class HistoryParams(Params):
+    """Signal history: ``signals`` (None: all), ``since_t_s`` [s of machine time], ``max_points``."""
+
     signals: Optional[list[Literal[SIGNALS]]] = None  # type: ignore[valid-type]
     since_t_s: Optional[float] = None
     max_points: int = Field(default=2000, ge=10, le=20000)
@@ -191,6 +207,8 @@ async def job_get(ctx, conn, p):
 
 
 class UploadParams(Params):
+    """A program upload: its ``name``, ``text`` (at most 1 MiB) and the coil spec it winds (``spec_name``)."""
+
     name: str = Field(min_length=1, max_length=80)
     text: str = Field(max_length=1 << 20)
     spec_name: Optional[str] = Field(default=None, min_length=1, max_length=80)
@@ -223,6 +241,8 @@ async def job_check(ctx, conn, p):
 
 
 class StartParams(JobRef):
+    """Start a job: ``mode`` (automatic or single) and an optional ``run_to`` line."""
+
     mode: Mode = "automatic"
     run_to: Optional[str] = Field(default=None, max_length=300)
 
@@ -261,6 +281,8 @@ async def job_step(ctx, conn, p):
 
 
 class RunToParams(Params):
+    """Run on to ``line`` (1-based) of ``file`` (None: the program)."""
+
     line: int = Field(ge=1)
     file: Optional[str] = Field(default=None, max_length=300)
 
@@ -272,6 +294,8 @@ async def job_run_to(ctx, conn, p):
 
 
 class ModeParams(Params):
+    """``mode``: automatic or single."""
+
     mode: Mode
 
 
@@ -300,6 +324,8 @@ async def runs_list(ctx, conn, p):
 
 
 class RunRef(Params):
+    """``run``: a run folder's name."""
+
     run: str = Field(min_length=1, max_length=200)
 
 
@@ -336,6 +362,8 @@ async def _manual(ctx, conn, line: str) -> dict:
 
 
 class HomeParams(Params):
+    """``axes``: all, or one axis."""
+
     axes: Literal[("all", *AXIS_NAMES)] = "all"  # type: ignore[valid-type]
 
 
@@ -346,6 +374,8 @@ async def machine_home(ctx, conn, p):
 
 
 class JogParams(Params):
+    """Jog one ``axis`` by ``distance_mm`` (x, y, z) or ``angle_deg`` (a, b)."""
+
     axis: Axis
     distance_mm: Optional[float] = Field(default=None, ge=-500, le=500)
     angle_deg: Optional[float] = Field(default=None, ge=-360, le=360)
@@ -367,6 +397,8 @@ async def machine_jog(ctx, conn, p):
 
 
 class PositionParams(Params):
+    """Carry ``unit`` to ``pose``: payout or ride."""
+
     unit: Unit
     pose: Literal["payout", "ride"]
 
@@ -378,6 +410,8 @@ async def machine_position(ctx, conn, p):
 
 
 class SetTensionParams(Params):
+    """Set ``unit``'s tension set point ``tension_g`` [g]."""
+
     unit: Unit
     tension_g: float
 
@@ -389,6 +423,8 @@ async def machine_set_tension(ctx, conn, p):
 
 
 class TensionStateParams(Params):
+    """Set ``unit``'s tension-control ``state``."""
+
     unit: Unit
     state: TensionState
 
@@ -400,6 +436,8 @@ async def machine_tension_state(ctx, conn, p):
 
 
 class CommandParams(Params):
+    """``line``: one program command line, run as a manual command."""
+
     line: str = Field(min_length=1, max_length=500)
 
     @field_validator("line")
@@ -431,6 +469,8 @@ async def machine_estop(ctx, conn, p):
 
 
 class GainsParams(Params):
+    """``unit``'s loop-2 gains: ``kp`` (dimensionless), ``ki`` [1/s], ``kd`` [s] (None keeps)."""
+
     unit: Unit
     kp: float = Field(ge=0, le=10000)
     ki: Optional[float] = Field(default=None, ge=0, le=100000)
@@ -446,6 +486,8 @@ async def machine_set_gains(ctx, conn, p):
 
 
 class FeedforwardParams(Params):
+    """Switch ``unit``'s feedforward ``on`` or off."""
+
     unit: Unit
     on: bool
 
@@ -457,6 +499,8 @@ async def machine_set_feedforward(ctx, conn, p):
 
 
 class UnitParams(Params):
+    """``unit``: A or B."""
+
     unit: Unit
 
 

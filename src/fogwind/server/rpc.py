@@ -96,6 +96,7 @@ def _loads(text: str | bytes) -> Any:
 
 
 def error_response(req_id: Any, exc: RpcError) -> dict:
+    """The JSON-RPC error response to request ``req_id`` for ``exc``."""
     return {"jsonrpc": "2.0", "id": req_id, "error": exc.to_json()}
 
 
@@ -135,6 +136,7 @@ async def handle(raw: str | bytes, conn: Connection, methods: dict[str, Method],
 
 
 async def handle_one(msg: Any, conn: Connection, methods: dict[str, Method], context: Any) -> dict | None:
+    """Answer one JSON-RPC message ``msg`` from ``conn`` (None for a notification)."""
     if not isinstance(msg, dict):
         return error_response(None, RpcError("invalid_request", "request: must be a JSON object",
                                              {"field": "request"}))
@@ -191,5 +193,6 @@ async def handle_one(msg: Any, conn: Connection, methods: dict[str, Method], con
 
 
 def method_is_motion(methods: dict[str, Method], msg: dict) -> bool:
+    """The message calls a method that moves the machine."""
     m = methods.get(msg.get("method")) if isinstance(msg.get("method"), str) else None
     return bool(m and m.motion)

@@ -128,14 +128,17 @@ class BatchResult:
     wall_s: float = 0.0
 
     def column(self, name: str) -> np.ndarray:
+        """The metric ``name`` (:data:`METRIC_NAMES`) of every scenario, in its unit."""
         return self.metrics[:, METRIC_NAMES.index(name)]
 
     @property
     def n_scenarios(self) -> int:
+        """Number of scenarios run."""
         return self.metrics.shape[0]
 
     @property
     def n_diverged(self) -> int:
+        """Number of scenarios that diverged."""
         return int(np.count_nonzero(~np.isnan(self.column("diverged_at_s"))))
 
     def best(self, key: str = "std_g") -> int:

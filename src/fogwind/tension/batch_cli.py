@@ -31,6 +31,7 @@ class Linspace(StrictModel):
     num: int = Field(..., ge=1, le=100_000)
 
     def values(self) -> list[float]:
+        """The ``num`` values from ``start`` to ``stop``, both included."""
         import numpy as np
 
         return [float(v) for v in np.linspace(self.start, self.stop, self.num)]
@@ -44,6 +45,7 @@ class GridSpec(StrictModel):
     block_steps: int = Field(10_000, ge=1, description="kernel steps per call inside a scenario")
 
     def axes(self) -> dict[str, list[float]]:
+        """Dotted key -> its values, each axis of the grid."""
         return {k: (v.values() if isinstance(v, Linspace) else [float(x) for x in v]) for k, v in self.grid.items()}
 
 

@@ -109,6 +109,7 @@ class NoiseStream:
         return {"start": {"rng": rng, "zi": None if zi is None else zi.tolist()}, "pos": self._pos}
 
     def restore(self, snap: dict) -> None:
+        """Put the stream back into a ``snapshot`` (generator state, filter state)."""
         if snap["start"] is None:
             self.rng.bit_generator.state = snap["rng"]
             self.zi = None if self.sos is None else np.zeros((self.sos.shape[0], 2))
@@ -134,6 +135,7 @@ class SensorModel(StrictModel):
         return 2.0 * units.gf_to_n(self.daq_full_scale_g) / 2**self.daq_bits
 
     def daq_range_N(self) -> float:
+        """The DAQ's full scale as tension [N]."""
         return units.gf_to_n(self.daq_full_scale_g)
 
     def encoder_lsb_m(self, arm_length_m: float) -> float:

@@ -145,6 +145,9 @@ class ThetaAxisMotion:
 
     def advance(self, theta_ref: np.ndarray, omega_ref: np.ndarray,
                 omega_next: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Follow the reference angle ``theta_ref`` [rad] and rate ``omega_ref`` [rad/s] one control period
+        each: (actual angle [rad], actual rate [rad/s], motor command) per period; ``omega_next``: the
+        rate after the block (None: the last one)."""
         n = theta_ref.shape[0]
         w_ext = np.empty(n + 1)
         w_ext[:n] = omega_ref
@@ -159,9 +162,11 @@ class ThetaAxisMotion:
         return th, om, cmd
 
     def snapshot(self) -> dict:
+        """The axis state: angle [rad] and rate [rad/s]."""
         return {"theta": float(self.state[0]), "omega": float(self.state[1])}
 
     def restore(self, snap: dict) -> None:
+        """Put the axis back into a :meth:`snapshot`."""
         self.state[:] = (snap["theta"], snap["omega"])
 
 
@@ -235,6 +240,7 @@ class LoadCellDisturbance:
                 "zi": self.zi.tolist(), "rings": [list(r) for r in self.rings], "step": self.step}
 
     def restore(self, snap: dict) -> None:
+        """Put the generators and filter back into a ``snapshot``."""
         for r, state in zip((self.rng_rest, self.rng_spin, self.rng_fiber, self.rng_jog), snap["rngs"]):
             r.bit_generator.state = state
         self.zi = np.array(snap["zi"], dtype=float)

@@ -78,6 +78,7 @@ class Chapter4Result:
 
     @property
     def orderings(self) -> dict[str, bool]:
+        """Each chapter-4 ordering -> whether it holds on the shipped seed."""
         return {c.id.removeprefix("chapter4.ordering."): c.shipped for c in self.conclusions}
 
     def to_json(self) -> dict[str, Any]:

@@ -83,13 +83,16 @@ class Scenario(StrictModel):
 
     @property
     def n_steps(self) -> int:
+        """Control periods in the run."""
         return int(round(self.duration * self.controller.sample_rate_hz))
 
     @property
     def decimation(self) -> int:
+        """Control periods per recorded sample."""
         return max(1, int(round(self.controller.sample_rate_hz / self.record_rate)))
 
     def effective_plant(self) -> PlantParams:
+        """The plant the run uses (dancer friction off when ``friction`` is false)."""
         return self.plant if self.friction else self.plant.model_copy(update={"coulomb_friction_N": 0.0})
 
     def with_values(self, values: dict[str, Any], source: str = "override") -> "Scenario":
@@ -200,6 +203,7 @@ class SimulationResult:
     extras: dict[str, Any] = field(default_factory=dict)
 
     def tension_g(self) -> np.ndarray:
+        """The true fiber tension of each recorded sample [g]."""
         return units.n_to_gf(self.signals["tension_N"])
 
     def to_json(self) -> dict[str, Any]:

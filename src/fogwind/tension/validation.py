@@ -46,6 +46,7 @@ class FitRecord(StrictModel):
 
     @property
     def holdout(self) -> list[int]:
+        """The hold-out seed offsets, first to last."""
         return list(range(self.holdout_seeds[0], self.holdout_seeds[1] + 1))
 
     def kind(self, figure_id: str) -> str:
@@ -82,6 +83,7 @@ def fitted_values(record: FitRecord, model: str = "thesis", conditions: str = "c
 
 
 def fit_record_path(model: str = "thesis") -> Path:
+    """The fit record of the unit model ``model`` (``tension/models/<model>_fit.toml``)."""
     return Path(str(resources.files("fogwind.tension") / "models" / f"{model}_fit.toml"))
 
 
@@ -131,6 +133,7 @@ class ConclusionCheck:
 
     @property
     def reproduced(self) -> bool:
+        """It holds on at least ``needed`` of the hold-out seeds."""
         return sum(self.holdout_holds) >= self.needed
 
     def to_json(self) -> dict:
