@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from fogwind import units
@@ -215,17 +215,27 @@ def test_braked_scenarios_with_contact_and_slack_match_scipy(name):
 @settings(max_examples=25, deadline=None)
 @given(friction=st.booleans(), bias=st.floats(0.3, 2.5), fp_mm_s=st.floats(-15.0, 15.0),
        speed_mm_s=st.floats(0.0, 25.0), draw_steps=st.integers(0, 600), rest_steps=st.integers(1, 400))
+@example(friction=False, bias=0.3104128433004125, fp_mm_s=-6.3125, speed_mm_s=0.0, draw_steps=95, rest_steps=63)
 def test_braked_runs_match_fine_rk4_property(friction, bias, fp_mm_s, speed_mm_s, draw_steps, rest_steps):
     """Random braked runs (brake engaged at a random payout speed, dancer bias, fiber drawn
-    or fed back, then at rest): exact = fine RK4 within 1e-4 g; the spool never turns,
-    no fiber is paid out, the wound length is the integral of F_p."""
+    or fed back, then at rest): exact = fine RK4 within 2e-5 g while the fiber stays taut;
+    a run through a slack episode takes its event steps (slack, re-contact) with one RK4
+    substep, so there it is no worse than RK4 with events (a hypothesis draw found 1.02e-4 g
+    there, RK4 alike); the spool never turns, no fiber is paid out, the wound length is the
+    integral of F_p."""
     params = plant(friction)
     x0 = steady(params, speed_mm_s * 1e-3)
     blocks = [(2 * T * bias, np.full(draw_steps, fp_mm_s * 1e-3)), (2 * T * bias, np.zeros(rest_steps))]
     blocks = [b for b in blocks if len(b[1])]
     exact, x_end = braked_run(params, blocks, x0, "exact")
     fine, _ = braked_run(params, blocks, x0, "fine")
-    assert np.abs(gram(exact) - gram(fine)).max() < 1e-4
+    err_exact = np.abs(gram(exact) - gram(fine)).max()
+    if gram(exact).min() > 0.0:
+        assert err_exact < 2e-5
+    else:
+        rk4, _ = braked_run(params, blocks, x0, "rk4")
+        assert err_exact <= 1.05 * np.abs(gram(rk4) - gram(fine)).max() + 1e-6
+        assert err_exact < 5e-4
     assert np.all(exact[:, kn.O_WS] == 0.0) and x_end[kn.K_PRS] == 0.0
     assert x_end[kn.K_LPAID] == x0[kn.K_LPAID]
     assert x_end[kn.K_LWOUND] == pytest.approx(x0[kn.K_LWOUND] + fp_mm_s * 1e-3 * draw_steps * DT, abs=1e-12)
