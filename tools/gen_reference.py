@@ -300,7 +300,7 @@ def _type_name(annotation) -> str:
     if origin in (list, tuple):
         inner = _type_name(args[0]) if args else "value"
         n = f"{len(args)} " if origin is tuple and Ellipsis not in typing.get_args(annotation) else ""
-        return f"list of {n}{inner}s"
+        return f"list of {n}{inner if inner.endswith('s') else inner + 's'}"
     if origin is dict:
         return "table"
     return {bool: "true/false", int: "integer", float: "number", str: "text"}.get(annotation, getattr(annotation, "__name__", str(annotation)))
@@ -328,7 +328,11 @@ def _default_of(field: FieldInfo) -> str:
 
 
 def _submodel(annotation) -> tuple[type[pydantic.BaseModel] | None, list | None]:
-    """``(Model, None)`` for a table, ``(Model, keys)`` for a ``dict[Literal[...], Model]``."""
+    """``(Model, None)`` for a table (an optional one too), ``(Model, keys)`` for a
+    ``dict[Literal[...], Model]``."""
+    args = [a for a in typing.get_args(annotation) if a is not type(None)]
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType) and len(args) == 1:
+        return _submodel(args[0])
     if isinstance(annotation, type) and issubclass(annotation, pydantic.BaseModel):
         return annotation, None
     if typing.get_origin(annotation) is dict:

@@ -260,7 +260,8 @@ def analyze(record: Record, options: AnalysisOptions | None = None,
     blocker = Blocker(m)
     channels: dict[str, _Channel] = {}
     set_point = opts.set_point_g if opts.set_point_g is not None else info.set_point_g
-    sp_source = "option" if opts.set_point_g is not None else ("record" if info.set_point_g is not None else "")
+    sp_source = "option" if opts.set_point_g is not None else (
+        (info.set_point_source or "record") if info.set_point_g is not None else "")
     jog = info.parameters.get("jog_zone_deg") if info.parameters else None
     jog_zone = (float(jog[0]), float(jog[1])) if jog else None
     have_shaft = "shaft_deg" in info.aux

@@ -77,6 +77,7 @@ class RecordInfo:
     parameters: dict = field(default_factory=dict)
     spec: Any = None  # run folders: run.json's coil spec (None if absent)
     layer_centers_g: dict[str, float] = field(default_factory=dict)  # run folders: per-layer moments' centre
+    set_point_source: str = ""  # where set_point_g came from, when the reader knows more than "record"
 
     def to_json(self) -> dict:
         return {

@@ -48,8 +48,21 @@ class RunRecord:
             parameters=params,
             spec=self.reader.meta.get("spec"),
             layer_centers_g={c: run_set_point_g(params, s[-1].upper()) or 0.0 for c, s in UNIT_CHANNELS.items()},
+            set_point_source="" if set_point_g is not None else self._profile_note(sp),
         )
         self._refuse_damage()
+
+    def _profile_note(self, first_g: float | None) -> str:
+        """Say so when the program changed the set point during the run (a tension profile):
+        excursions are counted around the first; the wind summary's layer rows around each
+        layer's own (:func:`fogwind.program.summary.layer_set_point_g`)."""
+        values = sorted({round(float(e["set_tension_g"]), 3) for e in self.reader.events()
+                         if e.get("kind") == "parameter" and "set_tension_g" in e})
+        if first_g is None or len(values) < 2:
+            return ""
+        return (f"the program's first set_tension; it set {', '.join(f'{v:g}' for v in values)} g during the run "
+                "(a tension profile): excursions are counted around the first, summary.json's layers "
+                "around each layer's own")
 
     def _refuse_damage(self) -> None:
         from fogwind.errors import InputError

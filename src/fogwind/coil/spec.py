@@ -14,6 +14,7 @@ from pydantic import Field, PrivateAttr, field_validator
 
 from fogwind import units
 from fogwind.coil.patterns import Pattern, parse_pattern
+from fogwind.coil.tension_profile import TensionProfileSpec
 from fogwind.config import StrictModel, read_toml, validate
 from fogwind.errors import InputError
 
@@ -68,6 +69,8 @@ class WindingSpec(StrictModel):
     type: Literal["orthocyclic", "helical"] = "orthocyclic"
     jog_zone_deg: float = Field(25.0, ge=15, le=40, description="orthocyclic jog zone angle, deg")
     tension_g: float = Field(6.0, gt=0, le=100, description="winding tension, gram-force")
+    tension_profile: Optional[TensionProfileSpec] = Field(
+        None, description="tension along the pack, by layer or radius (replaces tension_g layer by layer)")
     layers: Optional[int] = Field(None, gt=0, description="layer count; default: as many as the fiber fills")
     half_a_rotation: Literal["ccw", "cw"] = Field(
         "ccw", description="product-spool rotation sense while spool A pays out (B uses the other)"

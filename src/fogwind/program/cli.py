@@ -160,10 +160,10 @@ def program(
 
         file_target(out, "--out")
     plan, coil_spec, title = _load_plan(spec, pattern)
-    params = parameters_from_spec(coil_spec, tension_g=tension)
-    limit = _speed_limit(plan, params.tension_g, coil_spec)
+    params = parameters_from_spec(coil_spec, plan, tension_g=tension)
+    limit = _speed_limit(plan, params, coil_spec)
     v = winding_speed(speed, limit)
-    params = parameters_from_spec(coil_spec, speed_dps=v, tension_g=tension,
+    params = parameters_from_spec(coil_spec, plan, speed_dps=v, tension_g=tension,
                                   slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v),
                                   accel_dps2=min(WindingParameters().accel_dps2, limit.accel_dps2)
                                   if limit is not None and limit.accel_dps2 is not None else None)
@@ -204,7 +204,7 @@ def _option_in_range(option: str, value: Optional[float], command: str) -> None:
                          f"(the range of the {command} command)")
 
 
-def _speed_limit(plan, tension_g: float, coil_spec=None):
+def _speed_limit(plan, params, coil_spec=None):
     """The plan's wind-speed limit on the shipped machine and unit model (None without the
     machine package), at the outermost layer the wind lays (with the coil spec: the
     placement's rest layers included): :func:`~fogwind.program.compile.envelope_speed_limit`."""
@@ -215,8 +215,9 @@ def _speed_limit(plan, tension_g: float, coil_spec=None):
     from fogwind.program.compile import envelope_speed_limit
     from fogwind.program.wound_coil import placed_top
 
-    return envelope_speed_limit(plan, tension_g, machine_envelope(),
-                                placed_top(coil_spec, plan) if coil_spec is not None else None)
+    return envelope_speed_limit(plan, params.tension_g, machine_envelope(),
+                                placed_top(coil_spec, plan) if coil_spec is not None else None,
+                                dict(params.layer_tensions_g))
 
 
 def _load_plan(path: Path, pattern: Optional[str]):
@@ -348,9 +349,12 @@ def wind(
         where = f"; run folder {folder}" if folder else ""
         typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
                    f"machine time {payload['machine_time_s']:.1f} s{where}")
-        for r in payload["tension_by_layer"] or []:
+        rows = payload["tension_by_layer"] or []
+        profiled = len({r["set_point_g"] for r in rows}) > 1   # a tension profile: say each layer's set point
+        for r in rows:
             avg = "-" if r["avg_std_g"] is None else f"{r['avg_std_g']:.2f}"
-            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: load cell {r['mean_g']:.2f} g, std {r['std_g']:.2f} g "
+            at = f" (set {r['set_point_g']:g} g)" if profiled and r["set_point_g"] is not None else ""
+            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: load cell {r['mean_g']:.2f} g{at}, std {r['std_g']:.2f} g "
                        f"raw / {avg} g over 50 ms [{r['min_g']:.2f}, {r['max_g']:.2f}]")
         for f in payload.get("faults") or []:
             typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"

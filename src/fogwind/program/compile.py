@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 
 from dataclasses import dataclass
-from typing import Any, Callable, Iterable
+from typing import Any, Callable, Iterable, Mapping
 
 from fogwind import __version__
 from fogwind.errors import InputError
@@ -49,6 +49,14 @@ class WindingParameters:
     accel_dps2: float = 480.0       # the main shaft's own limit (machine.toml [shaft] max_accel_dps2)
     jog_zone_deg: float = 25.0
     tension_g: float = 6.0
+    #: ((layer index, set tension [gf]), ...) from the spec's tension profile; empty: every
+    #: layer at ``tension_g`` (:mod:`fogwind.coil.tension_profile`)
+    layer_tensions_g: tuple[tuple[int, float], ...] = ()
+    tension_profile_by: str = ""      # "layer" or "radius_mm": what the profile follows (for the comments)
+
+    def layer_tension_g(self, index: int) -> float:
+        """The set tension [gf] of layer ``index``: the profile's, else ``tension_g``."""
+        return dict(self.layer_tensions_g).get(index, self.tension_g)
 
 
 @dataclass(frozen=True)
@@ -97,32 +105,43 @@ LimitAt = Callable[[float, float], float]
 
 
 def plan_speed_limit(plan: Any, tension_g: float, limit_at: LimitAt, floor_g: float,
-                     accel_at: Callable[[float], float] | None = None,
-                     top: tuple[int, float] | None = None, shaft_dps: float | None = None) -> SpeedLimit:
+                     accel_at: Callable[[float, float], float] | None = None,
+                     top: tuple[int, float] | None = None, shaft_dps: float | None = None,
+                     layer_tensions_g: Mapping[int, float] | None = None) -> SpeedLimit:
     """The speed limit of ``plan`` at ``tension_g``: ``limit_at`` at its outermost layer
-    (and ``accel_at``, fiber radius [m] -> largest shaft acceleration [dps^2], there).
-    ``top``: (layer, radius [m]) of the outermost layer the wind lays if it is above the
-    plan's (the rest layers of :func:`fogwind.program.wound_coil.placed_top`); ``shaft_dps``:
-    the main shaft's own speed limit [dps], which ``limit_at`` includes."""
+    (and ``accel_at``, (fiber radius [m], set tension [gf]) -> largest shaft acceleration
+    [dps^2], there). ``top``: (layer, radius [m]) of the outermost layer the wind lays if it
+    is above the plan's (the rest layers of :func:`fogwind.program.wound_coil.placed_top`);
+    ``shaft_dps``: the main shaft's own speed limit [dps], which ``limit_at`` includes.
+    ``layer_tensions_g``: layer index -> set tension [gf] of a tension profile; then the
+    limit is the lowest over every layer at its own tension (the outermost layer is not
+    the binding one when an inner layer winds at a lower tension)."""
     outer = max(plan.layers, key=lambda layer: layer.radius_m)
-    layer, radius = (outer.index, outer.radius_m) if top is None or top[1] <= outer.radius_m else top
-    accel = float(math.floor(accel_at(radius))) if accel_at is not None else None
-    return SpeedLimit(float(math.floor(limit_at(radius, tension_g))), layer, radius, tension_g, floor_g, accel,
+    tensions = dict(layer_tensions_g or {})
+    candidates = [(outer.index, outer.radius_m, tensions.get(outer.index, tension_g))]
+    if top is not None and top[1] > outer.radius_m:
+        candidates = [(top[0], top[1], tensions.get(outer.index, tension_g))]
+    if tensions:
+        candidates += [(layer.index, layer.radius_m, tensions.get(layer.index, tension_g)) for layer in plan.layers]
+    layer, radius, at_g = min(candidates, key=lambda c: limit_at(c[1], c[2]))
+    accel = float(math.floor(accel_at(radius, at_g))) if accel_at is not None else None
+    return SpeedLimit(float(math.floor(limit_at(radius, at_g))), layer, radius, at_g, floor_g, accel,
                       shaft_dps)
 
 
 def envelope_speed_limit(plan: Any, tension_g: float, machine: Any,
-                         top: tuple[int, float] | None = None) -> SpeedLimit:
+                         top: tuple[int, float] | None = None,
+                         layer_tensions_g: Mapping[int, float] | None = None) -> SpeedLimit:
     """:func:`plan_speed_limit` on a machine envelope (a
     :class:`~fogwind.machine.envelope.MachineEnvelope`: the limits the checker and the dry run
     apply): the shaft's speed and the pulley drag's, and the acceleration the loops hold at the
     thesis's speed (or at the speed limit, if lower)."""
 
-    def accel_at(r: float) -> float:
-        return machine.max_accel_dps2(r, min(THESIS_SPEED_DPS, machine.max_speed_dps(r, tension_g)), tension_g)
+    def accel_at(r: float, t_g: float) -> float:
+        return machine.max_accel_dps2(r, min(THESIS_SPEED_DPS, machine.max_speed_dps(r, t_g)), t_g)
 
     return plan_speed_limit(plan, tension_g, machine.max_speed_dps, machine.spool_side_floor_g(), accel_at, top,
-                            machine.shaft_max_speed_dps)
+                            machine.shaft_max_speed_dps, layer_tensions_g)
 
 
 def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: str = "--speed") -> float:
@@ -235,8 +254,13 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             f"{speed_limit.layer} within what the tension loops hold (machine/wind_limits.py, from the unit model)")
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")
     add(f"jog_zone {_num(params.jog_zone_deg, 3)} deg")
+    set_g = {unit: next((params.layer_tension_g(layer.index) for layer in layers if layer.half == unit),
+                        params.tension_g) for unit in ("A", "B")}
+    if params.layer_tensions_g:
+        add(f"# tension profile by {params.tension_profile_by or 'layer'} (coil spec [winding.tension_profile]): "
+            "each unit starts at its first layer's tension; a set_tension before a layer changes it")
     for unit in ("A", "B"):
-        add(f"set_tension {unit} {_num(params.tension_g, 3)} g")
+        add(f"set_tension {unit} {_num(set_g[unit], 3)} g")
     add("")
     add(f"# {first} pays out from the midpoint; {other} waits on its ride clamp (OFF, brake on)")
     add(f"call start active={first}")
@@ -244,6 +268,13 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     swapped = False
     for layer in layers:
         add("")
+        tension_g = params.layer_tension_g(layer.index)
+        if round(tension_g, 3) != round(set_g[layer.half], 3):
+            # before the swap that makes the unit pay out (it takes the new set point riding);
+            # between layers of one unit, at rest (the twin ramps an ACTIVE set point)
+            add(f"# tension profile: {_num(tension_g, 3)} g from layer {layer.index} on (was {_num(set_g[layer.half], 3)} g)")
+            add(f"set_tension {layer.half} {_num(tension_g, 3)} g")
+            set_g[layer.half] = tension_g
         if layer.half != active:
             block = "swap" if swapped else "first_swap"
             add(f"# swap: {layer.half} pays out, {active} rides")
@@ -265,15 +296,35 @@ def spool_of(plan: Any, spec: Any | None) -> Spool:
     return Spool(min(layer.radius_m for layer in plan.layers), None, "the plan's innermost layer radius: no coil spec")
 
 
-def parameters_from_spec(spec: Any, **overrides: float) -> WindingParameters:
-    """Winding parameters from a coil spec's ``winding`` table (jog zone, tension), then overrides."""
-    values: dict[str, float] = {}
+def parameters_from_spec(spec: Any, plan: Any = None, **overrides: float) -> WindingParameters:
+    """Winding parameters from a coil spec's ``winding`` table (jog zone, tension, and with
+    ``plan`` the tension profile's tension of each of its layers), then overrides. A
+    ``tension_g`` override winds every layer at that tension (the profile is not used)."""
+    values: dict[str, Any] = {}
     winding = getattr(spec, "winding", None)
     for name in ("jog_zone_deg", "tension_g"):
         if winding is not None and getattr(winding, name, None) is not None:
             values[name] = float(getattr(winding, name))
+    profile = getattr(winding, "tension_profile", None)
+    if profile is not None and plan is not None and overrides.get("tension_g") is None:
+        from fogwind.coil.tension_profile import layer_tensions_g
+
+        values["layer_tensions_g"] = layer_tensions_g(profile, plan.layers)
+        values["tension_profile_by"] = profile.by
+        _check_profile_range(values["layer_tensions_g"], getattr(spec, "source", "coil spec"))
     values.update({k: v for k, v in overrides.items() if v is not None})
     return WindingParameters(**values)
+
+
+def _check_profile_range(layer_tensions_g: Iterable[tuple[int, float]], source: str) -> None:
+    """Refuse a profile tension the ``set_tension`` command would refuse (naming the spec's key)."""
+    from fogwind.program.commands import REGISTRY
+
+    param = REGISTRY["set_tension"].param("value")
+    for index, tension_g in layer_tensions_g:
+        if not param.minimum <= tension_g <= param.maximum:
+            raise InputError(f"{source}: winding.tension_profile: layer {index} at {tension_g:g} g is outside the "
+                             f"set_tension command's {param.minimum:g}..{param.maximum:g} {param.unit}")
 
 
 def layer_commands(steps: Iterable[Any]) -> list[dict]:

@@ -173,7 +173,7 @@ def outcome_payload(result: RunResult, backend: Any, folder: Path | None, resume
 
         summary, report_path = finish_run_folder(folder)
         payload["tension_by_layer"] = [{k: r[k] for k in ("layer", "unit", "mean_g", "std_g", "avg_std_g", "min_g",
-                                                          "max_g")} for r in paying_rows(summary)]
+                                                          "max_g", "set_point_g")} for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
         payload["faults"] = summary["faults"]
         payload["report"] = str(report_path)

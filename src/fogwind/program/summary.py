@@ -82,11 +82,28 @@ def faults(events: list[dict]) -> list[dict]:
     return out
 
 
+def layer_set_point_g(events: list[dict], layer: int, unit: str) -> float | None:
+    """The set tension [gf] of ``unit`` when layer ``layer``'s command started: its last
+    ``parameter`` event (``set_tension``) before the ``layer`` command of that index
+    (a tension profile changes it between layers); None when the log has neither."""
+    start = next((e["t_s"] for e in events if e.get("kind") == "program.command" and e.get("command") == "layer"
+                  and (e.get("params") or {}).get("index") == layer), None)
+    if start is None:
+        return None
+    value = None
+    for e in events:
+        if e["t_s"] > start:
+            break
+        if e.get("kind") == "parameter" and e.get("unit") == unit and "set_tension_g" in e:
+            value = float(e["set_tension_g"])
+    return value
+
+
 def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     """``{"run", "layers": [...], "states": [...], "breaks": [...], "faults": [...], "coil": {...}}`` of a run folder.
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
-    "max_g", "avg_std_g"}`` (``std_g``: the load cell at the record rate; ``avg_std_g``: of
+    "max_g", "avg_std_g", "set_point_g"}`` (``set_point_g``: :func:`layer_set_point_g`) (``std_g``: the load cell at the record rate; ``avg_std_g``: of
     its 50 ms averages, the thesis's two figures); ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
     cross-section drawn into ``coil_folder`` when given).
     """
@@ -108,6 +125,8 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"]), r["winding"]))
     logged = reader.events()
     events = timeline(logged)
+    for row in rows:
+        row["set_point_g"] = layer_set_point_g(events, row["layer"], row["unit"])
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in events if e.get("kind") == "tension_state"]
     return {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),

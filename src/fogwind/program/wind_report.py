@@ -42,7 +42,11 @@ def plot_tension_by_layer(rows: list[dict], out: Path, set_point_g: float | None
         ax.vlines(x, [r["min_g"] for r in sel], [r["max_g"] for r in sel], colors=colour, alpha=0.4)
         ax.errorbar(x, [r["mean_g"] for r in sel], yerr=[r["std_g"] for r in sel], fmt="o", color=colour,
                     capsize=3, label=f"unit {unit} pays out: mean +- std (line: min..max)")
-    if set_point_g is not None:
+    layer_sp = sorted({(r["layer"], r["set_point_g"]) for r in rows if r.get("set_point_g") is not None})
+    if len({g for _, g in layer_sp}) > 1:   # a tension profile: the set point of each layer
+        ax.step([k for k, _ in layer_sp], [g for _, g in layer_sp], where="mid", color="k", linewidth=0.8,
+                linestyle="--", label="set point of the layer (tension profile)")
+    elif set_point_g is not None:
         ax.axhline(set_point_g, color="k", linewidth=0.8, linestyle="--", label=f"set point {set_point_g:g} g")
     ax.set_xlabel("layer")
     ax.set_ylabel("load-cell tension while winding (g)")
@@ -85,8 +89,9 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
     if paying:
         plot_tension_by_layer(paying, folder / TENSION_PLOT, set_point)
         parts.append(f'<h2>Tension while winding</h2><img src="{TENSION_PLOT}" width="900">')
-        parts.append(html_table(["layer", "unit", "mean g", "std g", "min g", "max g", "samples"],
-                            [[r["layer"], r["unit"], f"{r['mean_g']:.3f}", f"{r['std_g']:.3f}", f"{r['min_g']:.2f}",
+        parts.append(html_table(["layer", "unit", "set point g", "mean g", "std g", "min g", "max g", "samples"],
+                            [[r["layer"], r["unit"], "" if r.get("set_point_g") is None else f"{r['set_point_g']:g}",
+                              f"{r['mean_g']:.3f}", f"{r['std_g']:.3f}", f"{r['min_g']:.2f}",
                               f"{r['max_g']:.2f}", r["n"]] for r in paying]))
     parts.append("<h2>Faults</h2>")
     fault_rows = summary.get("faults") or []
