@@ -34,15 +34,19 @@ from numba import njit
 from pydantic import Field, model_validator
 
 from fogwind.config import StrictModel
+from fogwind.tension.learning import LearningConfig
+from fogwind.tension.notch import notch_biquad
 from fogwind.tension.plant import FAST
 
-# --- PID gain-array layout (12 floats per loop) ---------------------------------------
-# gains and limits, then the measurement filter's biquad coefficients (b0 b1 b2 a1 a2)
+# --- PID gain-array layout (17 floats per loop) ---------------------------------------
+# gains and limits, then the measurement filter's two biquads in cascade (b0 b1 b2 a1 a2
+# each): the low-pass (``filter_hz``), then the notch (``notch_hz``, :mod:`fogwind.tension.notch`)
 G_KP, G_KI, G_KD, G_TF, G_UMIN, G_UMAX, G_TT, G_FB0, G_FB1, G_FB2, G_FA1, G_FA2 = range(12)
-N_GAINS = 12
-# --- PID state layout (6 floats per loop) ---------------------------------------------
-PS_I, PS_D, PS_YPREV, PS_INIT, PS_F1, PS_F2 = range(6)
-N_PID_STATE = 6
+G_NB0, G_NB1, G_NB2, G_NA1, G_NA2 = range(12, 17)
+N_GAINS = 17
+# --- PID state layout (8 floats per loop) ---------------------------------------------
+PS_I, PS_D, PS_YPREV, PS_INIT, PS_F1, PS_F2, PS_N1, PS_N2 = range(8)
+N_PID_STATE = 8
 
 
 def lowpass_biquad(corner_hz: float, dt: float) -> tuple[float, float, float, float, float]:
@@ -128,6 +132,9 @@ class PIDGains(StrictModel):
     tracking_time_s: float = Field(0.0, ge=0, description="anti-windup back-calculation time [s]; 0: clamping")
     filter_hz: float = Field(0.0, ge=0, description="measurement low-pass before the PID: 2nd-order Butterworth "
                              "corner [Hz]; 0: none (keeps the loop off the fiber path's resonances)")
+    notch_hz: float = Field(0.0, ge=0, description="measurement notch after the low-pass: centre [Hz] of a line "
+                            "the loop must not act on (e.g. the shaft resonance, 59.62 Hz); 0: none")
+    notch_q: float = Field(5.0, gt=0, description="quality factor of the notch (centre / -3 dB width)")
 
     @model_validator(mode="after")
     def _limits_ordered(self):
@@ -137,13 +144,15 @@ class PIDGains(StrictModel):
 
     def to_array(self, dt: float) -> np.ndarray:
         """The ``G_*`` block for a loop sampled every ``dt`` [s]."""
-        if self.filter_hz >= 0.5 / dt:
-            raise ValueError(f"filter_hz ({self.filter_hz:g} Hz) must be below the Nyquist frequency "
-                             f"({0.5 / dt:g} Hz)")
+        for key in ("filter_hz", "notch_hz"):
+            if getattr(self, key) >= 0.5 / dt:
+                raise ValueError(f"{key} ({getattr(self, key):g} Hz) must be below the Nyquist frequency "
+                                 f"({0.5 / dt:g} Hz)")
         g = np.empty(N_GAINS)
         g[G_KP], g[G_KI], g[G_KD] = self.kp, self.ki, self.kd
         g[G_TF], g[G_UMIN], g[G_UMAX], g[G_TT] = self.derivative_filter_s, self.out_min, self.out_max, self.tracking_time_s
         g[G_FB0:G_FA2 + 1] = lowpass_biquad(self.filter_hz, dt)
+        g[G_NB0:G_NA2 + 1] = notch_biquad(self.notch_hz, self.notch_q, dt)
         return g
 
 
@@ -159,8 +168,10 @@ class FeedforwardConfig(StrictModel):
     """Disturbance feedforward from the product-fiber acceleration onto loop 1."""
 
     gain: float = Field(1.0, ge=0, description="fraction of the ideal acceleration torque applied")
-    source: Literal["profile", "theta_command"] = Field(
-        "profile", description="acceleration estimate: the speed profile, or the theta-axis motor command")
+    source: Literal["profile", "theta_command", "theta_reference"] = Field(
+        "profile", description="acceleration estimate: the speed profile; the theta-axis motor command (the "
+        "thesis's analog circuit); or fogwind's software feedforward from the theta command's trajectory "
+        "(acceleration and the spool's viscous torque, fogwind.tension.theta_feedforward)")
     analog_gain: float = Field(1.0, ge=0, description="with source = theta_command: the gain of the thesis's "
                                "analog circuit (its potentiometer) on the command's acceleration estimate")
 
@@ -178,14 +189,16 @@ class ControllerConfig(StrictModel):
     loop2: PIDGains = Field(default_factory=_loop2_default)
     gain1: float = Field(2.0, description="open-loop dancer force per set tension (Gain 1)")
     feedforward: FeedforwardConfig = Field(default_factory=FeedforwardConfig)
+    learning: LearningConfig = Field(default_factory=LearningConfig)
 
     @model_validator(mode="after")
     def _filters_below_nyquist(self):
         for name in ("loop1", "loop2"):
-            f = getattr(self, name).filter_hz
-            if f >= 0.5 * self.sample_rate_hz:
-                raise ValueError(f"{name}.filter_hz ({f:g} Hz) must be below half the sample rate "
-                                 f"({0.5 * self.sample_rate_hz:g} Hz)")
+            for key in ("filter_hz", "notch_hz"):
+                f = getattr(getattr(self, name), key)
+                if f >= 0.5 * self.sample_rate_hz:
+                    raise ValueError(f"{name}.{key} ({f:g} Hz) must be below half the sample rate "
+                                     f"({0.5 * self.sample_rate_hz:g} Hz)")
         return self
 
     @property

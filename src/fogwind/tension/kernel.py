@@ -543,6 +543,9 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     # measurement filters (biquads; the identity when a loop has none)
     fb1 = (c[C_L1 + ctl.G_FB0], c[C_L1 + ctl.G_FB1], c[C_L1 + ctl.G_FB2], c[C_L1 + ctl.G_FA1], c[C_L1 + ctl.G_FA2])
     fb2 = (c[C_L2 + ctl.G_FB0], c[C_L2 + ctl.G_FB1], c[C_L2 + ctl.G_FB2], c[C_L2 + ctl.G_FA1], c[C_L2 + ctl.G_FA2])
+    # the notches after them (the identity when a loop has none)
+    nb1 = (c[C_L1 + ctl.G_NB0], c[C_L1 + ctl.G_NB1], c[C_L1 + ctl.G_NB2], c[C_L1 + ctl.G_NA1], c[C_L1 + ctl.G_NA2])
+    nb2 = (c[C_L2 + ctl.G_NB0], c[C_L2 + ctl.G_NB1], c[C_L2 + ctl.G_NB2], c[C_L2 + ctl.G_NA1], c[C_L2 + ctl.G_NA2])
     gain1, ff_torque = c[C_GAIN1], c[C_FF_TORQUE]
     daq_lsb, daq_range, enc_lsb = c[C_DAQ_LSB], c[C_DAQ_RANGE], c[C_ENC_LSB]
     t_limit, ws_limit, x_limit = c[C_T_LIMIT], c[C_WS_LIMIT], c[C_X_LIMIT]
@@ -568,6 +571,8 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     i2, d2, yp2, init2 = x[K_PID2 + ctl.PS_I], x[K_PID2 + ctl.PS_D], x[K_PID2 + ctl.PS_YPREV], x[K_PID2 + ctl.PS_INIT]
     s11, s12 = x[K_PID1 + ctl.PS_F1], x[K_PID1 + ctl.PS_F2]
     s21, s22 = x[K_PID2 + ctl.PS_F1], x[K_PID2 + ctl.PS_F2]
+    n11, n12 = x[K_PID1 + ctl.PS_N1], x[K_PID1 + ctl.PS_N2]
+    n21, n22 = x[K_PID2 + ctl.PS_N1], x[K_PID2 + ctl.PS_N2]
     e_s, e_d, t_meas, f_fric = x[K_ES], x[K_ED], x[K_TMEAS], x[K_FFRIC]
     rows = 0
     diverged = -1
@@ -593,22 +598,26 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             if init1 < 0.5:
                 yp1, init1 = x_meas, 1.0
                 s11, s12 = ctl.biquad_rest(fb1[0], fb1[1], fb1[2], fb1[3], fb1[4], x_meas)
+                n11, n12 = ctl.biquad_rest(nb1[0], nb1[1], nb1[2], nb1[3], nb1[4], x_meas)
             x_filt, s11, s12 = ctl.biquad_step(fb1[0], fb1[1], fb1[2], fb1[3], fb1[4], s11, s12, x_meas)
+            x_filt, n11, n12 = ctl.biquad_step(nb1[0], nb1[1], nb1[2], nb1[3], nb1[4], n11, n12, x_filt)
             e_s, i1, d1, yp1 = ctl.pid_step(g1[0], g1[1], g1[2], g1[3], g1[4], g1[5], g1[6],
                                             i1, d1, yp1, x_set, x_filt, off1, dt)
         else:
-            i1, d1, yp1, init1, s11, s12 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+            i1, d1, yp1, init1, s11, s12, n11, n12 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             e_s = min(max(bias_s, g1[4]), g1[5])
         # loop 2: load-cell tension -> dancer force, on top of Gain 1 * T_set (+ bias)
         if loop2:
             if init2 < 0.5:
                 yp2, init2 = t_meas, 1.0
                 s21, s22 = ctl.biquad_rest(fb2[0], fb2[1], fb2[2], fb2[3], fb2[4], t_meas)
+                n21, n22 = ctl.biquad_rest(nb2[0], nb2[1], nb2[2], nb2[3], nb2[4], t_meas)
             t_filt, s21, s22 = ctl.biquad_step(fb2[0], fb2[1], fb2[2], fb2[3], fb2[4], s21, s22, t_meas)
+            t_filt, n21, n22 = ctl.biquad_step(nb2[0], nb2[1], nb2[2], nb2[3], nb2[4], n21, n22, t_filt)
             e_d, i2, d2, yp2 = ctl.pid_step(g2[0], g2[1], g2[2], g2[3], g2[4], g2[5], g2[6],
                                             i2, d2, yp2, t_set, t_filt, bias_d + gain1 * t_set, dt)
         else:
-            i2, d2, yp2, init2, s21, s22 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+            i2, d2, yp2, init2, s21, s22, n21, n22 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             e_d = min(max(bias_d, g2[4]), g2[5])
         if fmode == pl.FRICTION_STICK:
             f_app = pl.dancer_applied_force(y, e_d, f_p[k], brake, q)
@@ -684,6 +693,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     x[K_PID1 + ctl.PS_I], x[K_PID1 + ctl.PS_D], x[K_PID1 + ctl.PS_YPREV], x[K_PID1 + ctl.PS_INIT] = i1, d1, yp1, init1
     x[K_PID2 + ctl.PS_I], x[K_PID2 + ctl.PS_D], x[K_PID2 + ctl.PS_YPREV], x[K_PID2 + ctl.PS_INIT] = i2, d2, yp2, init2
     x[K_PID1 + ctl.PS_F1], x[K_PID1 + ctl.PS_F2], x[K_PID2 + ctl.PS_F1], x[K_PID2 + ctl.PS_F2] = s11, s12, s21, s22
+    x[K_PID1 + ctl.PS_N1], x[K_PID1 + ctl.PS_N2], x[K_PID2 + ctl.PS_N1], x[K_PID2 + ctl.PS_N2] = n11, n12, n21, n22
     x[K_ES], x[K_ED], x[K_TMEAS], x[K_FFRIC] = e_s, e_d, t_meas, f_fric
     x[K_STEP] = step
     return rows, diverged

@@ -39,6 +39,7 @@ from fogwind.tension.disturbances import LoadCellNoise, SensorModel
 from fogwind.tension.machine_disturbances import LoadCellDisturbance, MachineDisturbances, ThetaAxisMotion
 from fogwind.tension.plant import PlantParams
 from fogwind.tension.profiles import SpeedProfile, theta_command
+from fogwind.tension.theta_feedforward import feedforward_from_theta_reference
 from fogwind.tension.unit_model import DEFAULT_MODEL, SupplyUnitModel, model_tables
 
 
@@ -277,6 +278,8 @@ def shaft_inputs(sc: Scenario, *, seed_offset: int = 0) -> ShaftInputs:
     fc = sc.controller.feedforward
     if fc.source == "profile":
         ff = fiber_acceleration_from_profile(omega_ref * radius, dt)[:n]
+    elif fc.source == "theta_reference":
+        ff = feedforward_from_theta_reference(omega_ref, dt, radius, sc.effective_plant())[:n]
     else:
         ff = fc.analog_gain * fiber_acceleration_from_theta_command(command, ax.inertia_kgm2, radius)
     return ShaftInputs(theta, omega, command, f_p, ff, disturbance)
@@ -299,6 +302,8 @@ class KernelInputs:
     tension_N: float
     band_N: float
     motion_start_s: float
+    theta: np.ndarray | None = None  # the shaft's actual angle [rad] and speed [rad/s] per step
+    omega: np.ndarray | None = None  # (what the learning controller indexes its memory by)
 
 
 def kernel_inputs(sc: Scenario, *, shared: KernelInputs | None = None, seed_offset: int = 0) -> KernelInputs:
@@ -325,7 +330,7 @@ def kernel_inputs(sc: Scenario, *, shared: KernelInputs | None = None, seed_offs
     noise = noise_model.samples(n, dt) + shaft.disturbance
     flags = K.settings_array(tension_set_N=sc.tension, feedforward=sc.feedforward)
     return KernelInputs(x0, plant.to_array(), c, flags, shaft.f_p, shaft.ff, noise,
-                        sc.tension, sc.settle_band, sc.profile.rest_s)
+                        sc.tension, sc.settle_band, sc.profile.rest_s, shaft.theta, shaft.omega)
 
 
 def _load_cell_alone(sc: Scenario, seed_offset: int) -> SimulationResult:
@@ -346,18 +351,23 @@ def _load_cell_alone(sc: Scenario, seed_offset: int) -> SimulationResult:
 
 
 def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bool | None = None,
-                 seed_offset: int = 0) -> SimulationResult:
+                 seed_offset: int = 0, inputs: KernelInputs | None = None) -> SimulationResult:
     """Simulate ``sc`` with the compiled kernel (ACTIVE tension mode from steady rest).
 
     ``seed_offset`` shifts the seeds of every random source (another noise realisation).
     Without fiber (``sc.fiber`` false) the record is the load cell's reading alone.
+    ``inputs``: the kernel arrays to run instead of ``kernel_inputs(sc)`` (e.g. the
+    controller of ``sc`` on another plant). With ``controller.learning`` enabled the run
+    goes through :func:`_run_learning` (the learning controller between kernel blocks).
     """
     from fogwind.tension import kernel as K
 
     if not sc.fiber:
         return _load_cell_alone(sc, seed_offset)
-    k = kernel_inputs(sc, seed_offset=seed_offset)
-    x, p, c, flags, f_p, ff, noise = k.x0, k.p, k.c, k.flags, k.f_p, k.ff, k.noise
+    k = inputs if inputs is not None else kernel_inputs(sc, seed_offset=seed_offset)
+    if sc.controller.learning.enabled:
+        return _run_learning(sc, k, raise_on_divergence)
+    x, p, c, flags, f_p, ff, noise = k.x0.copy(), k.p, k.c, k.flags, k.f_p, k.ff, k.noise
     dt = sc.controller.dt
     n = sc.n_steps
     out = K.output_buffer(n, sc.decimation)
@@ -386,8 +396,16 @@ def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bo
     finally:
         if bar is not None:
             bar.stop()
-    rec = out[:rows]
+    return _result(sc, out[:rows], x, diverged_at, raise_on_divergence)
+
+
+def _result(sc: Scenario, rec: np.ndarray, x: np.ndarray, diverged_at: float | None, raise_on_divergence: bool,
+            extra_signals: dict[str, np.ndarray] | None = None, extras: dict[str, Any] | None = None) -> SimulationResult:
+    """The :class:`SimulationResult` of a kernel record ``rec`` and end state ``x``."""
+    from fogwind.tension import kernel as K
+
     signals = {name: rec[:, i].copy() for i, name in enumerate(K.OUT_NAMES) if name != "t"}
+    signals.update(extra_signals or {})
     t = rec[:, K.O_T].copy()
     if diverged_at is not None:
         if raise_on_divergence:
@@ -400,7 +418,45 @@ def run_scenario(sc: Scenario, *, raise_on_divergence: bool = True, progress: bo
         metrics["dancer_peak_mm"] = float(np.abs(signals["dancer_pos_m"]).max() * 1e3)
         metrics["fiber_paid_out_m"] = float(x[K.K_LPAID])
         metrics["fiber_wound_m"] = float(x[K.K_LWOUND])
-    return SimulationResult(sc, t, signals, metrics, diverged_at)
+    return SimulationResult(sc, t, signals, metrics, diverged_at, extras=dict(extras or {}))
+
+
+def _run_learning(sc: Scenario, k: KernelInputs, raise_on_divergence: bool) -> SimulationResult:
+    """Run ``k`` with the learning controller (:mod:`fogwind.tension.learning`): the kernel
+    steps one ``update_period_s`` block at a time with loop 2's set point ``T_set + u[bin]``;
+    each block's mean measured tension error teaches the memory. The record gains
+    ``learning_correction_N`` (the correction applied at each record row)."""
+    from fogwind.tension import kernel as K
+    from fogwind.tension.learning import RepetitiveLearner
+
+    cfg = sc.controller.learning
+    learner = RepetitiveLearner(cfg)
+    dt, n = sc.controller.dt, sc.n_steps
+    theta, omega = k.theta, k.omega
+    if theta is None or omega is None:
+        raise ValueError("learning control needs the shaft's angle and speed per step (KernelInputs.theta/omega)")
+    x, flags = k.x0.copy(), k.flags.copy()
+    t_set = float(flags[K.F_TSET])
+    out = K.output_buffer(n, sc.decimation)
+    applied = np.zeros(out.shape[0])
+    upd = max(1, int(round(cfg.update_period_s / dt)))
+    rows, diverged_at = 0, None
+    for k0 in range(0, n, upd):
+        k1 = min(n, k0 + upd)
+        corr = learner.correction(float(theta[k0]), float(omega[k0]))
+        flags[K.F_TSET] = t_set + corr
+        r, div = K.step_closed_loop(x, k.p, k.c, flags, k.f_p[k0:k1], k.ff[k0:k1], k.noise[k0:k1], out[rows:])
+        applied[rows:rows + r] = corr
+        if r:
+            learner.observe(float(theta[k0]), float(omega[k0]), t_set - float(out[rows:rows + r, K.O_TMEAS].mean()))
+        rows += r
+        if div >= 0:
+            diverged_at = (k0 + div + 1) * dt
+            break
+    return _result(sc, out[:rows], x, diverged_at, raise_on_divergence,
+                   {"learning_correction_N": applied[:rows]},
+                   {"learning_turns": learner.turns, "learning_resets": learner.resets,
+                    "learning_memory_N": learner.u.tolist()})
 
 
 # --- plots ------------------------------------------------------------------------------------------
