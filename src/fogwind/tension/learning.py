@@ -26,12 +26,13 @@ plant model beyond a phase lead:
   forgotten (with ``0.98``, in 34 turns to half) and nothing drifts;
 * the memory: ``bins_per_rev`` corrections [N], clipped to ``+- limit_g``.
 
-Safety: the memory is learned at one speed profile. Each bin remembers the shaft speed
-it was learned at; when the speed there differs by more than ``speed_tolerance`` (a
-speed change, a new layer's speed), or :meth:`RepetitiveLearner.reset` is called (a
-layer change: the radius and the fiber path change), the memory is cleared and learning
-starts again from zero correction. Below ``min_speed_dps`` (stopped, starting) nothing is
-applied and nothing learned.
+Safety: the memory is learned at one speed profile. Each bin remembers the mean shaft
+speed it was learned at; a bin whose mean speed this turn differs from that by more than
+``speed_tolerance`` (relative) is cleared and learned afresh at the new speed (a speed
+change clears every bin it touches: a new layer's speed clears them all within one
+turn), and :meth:`RepetitiveLearner.reset` clears everything at once (a layer change:
+the radius and the fiber path change). A cleared bin applies no correction. Below
+``min_speed_dps`` (stopped, starting) nothing is applied and nothing learned.
 
 Errors are the *measured* tension (the load cell: what a real machine has) against
 ``T_set``; units SI inside (N, rad, rad/s), ``g``/``dps`` in the keys.
@@ -76,9 +77,11 @@ class RepetitiveLearner:
         self.cfg = cfg
         n = cfg.bins_per_rev
         self.u = np.zeros(n)
-        self.speed = np.full(n, np.nan)      # speed each bin was learned at [rad/s]
+        self.speed = np.full(n, np.nan)      # mean speed each bin was learned at [rad/s]
         self._sum = np.zeros(n)
+        self._speed_sum = np.zeros(n)
         self._count = np.zeros(n, dtype=int)
+        self.cleared_bins = 0                # bins cleared by a speed change so far
         self._bin: int | None = None
         self._turn_bins = 0
         self.turns = 0
@@ -90,6 +93,7 @@ class RepetitiveLearner:
         self.u[:] = 0.0
         self.speed[:] = np.nan
         self._sum[:] = 0.0
+        self._speed_sum[:] = 0.0
         self._count[:] = 0
         self._bin = None
         self._turn_bins = 0
@@ -105,12 +109,7 @@ class RepetitiveLearner:
         """Set-point correction [N] for a block starting at ``theta`` [rad], ``omega`` [rad/s]."""
         if abs(omega) < units.dps_to_rads(self.cfg.min_speed_dps):
             return 0.0
-        b = self.bin_of(theta)
-        learned = self.speed[b]
-        if np.isfinite(learned) and abs(omega - learned) > self.cfg.speed_tolerance * max(abs(learned), 1e-12):
-            self.reset()
-            return 0.0
-        return float(self.u[b])
+        return float(self.u[self.bin_of(theta)])
 
     def observe(self, theta: float, omega: float, error_N: float) -> None:
         """Add a block's mean tension error [N] at ``theta`` [rad], ``omega`` [rad/s] (the
@@ -123,16 +122,24 @@ class RepetitiveLearner:
             self._learn_bin(self._bin)
         self._bin = b
         self._sum[b] += error_N
+        self._speed_sum[b] += omega
         self._count[b] += 1
-        if not np.isfinite(self.speed[b]):
-            self.speed[b] = omega
 
     def _learn_bin(self, b: int) -> None:
         c = self.cfg
         if self._count[b]:
             target = (b - c.lead_bins) % c.bins_per_rev
-            self.u[target] += c.learning_gain * self._sum[b] / self._count[b]
+            speed = self._speed_sum[b] / self._count[b]
+            learned = self.speed[b]
+            if np.isfinite(learned) and abs(speed - learned) > c.speed_tolerance * abs(learned):
+                self.u[b] = 0.0          # learned at another speed: start this bin afresh
+                self.u[target] = 0.0
+                self.cleared_bins += 1
+            else:
+                self.u[target] += c.learning_gain * self._sum[b] / self._count[b]
+            self.speed[b] = speed
         self._sum[b] = 0.0
+        self._speed_sum[b] = 0.0
         self._count[b] = 0
         self._turn_bins += 1
         if self._turn_bins >= c.bins_per_rev:

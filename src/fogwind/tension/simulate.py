@@ -66,6 +66,8 @@ class Scenario(StrictModel):
     conditions: str = Field("chapter4", description="shipped conditions name or TOML path")
     model: str = Field(DEFAULT_MODEL, description="unit model: shipped name or TOML path")
     model_profile: str | None = Field(None, description="the model's profile (None: its base tables)")
+    controller_set: str | None = Field(None, description="the model's named controller set to run "
+                                       "([controllers.NAME]; None: its base [controller], the thesis's PID)")
     duration: Time = Field(10.0, gt=0, description="simulated time, e.g. \"10 s\"")
     tension: Force = Field(units.gf_to_n(6.0), gt=0, description="set tension, e.g. \"6 g\"")
     record_rate: Frequency = Field(500.0, gt=0, description="record (DAQ) rate, e.g. \"500 Hz\"")
@@ -178,6 +180,13 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     model = _name_key(merged, "model", DEFAULT_MODEL, path)
     profile = _name_key(merged, "model_profile", None, path)
     tables, _ = model_tables(model, profile, relative_to=cond_file if "model" not in data else path)
+    sets = tables.pop("controllers")
+    chosen = _name_key(merged, "controller_set", None, path)
+    if chosen is not None:
+        if chosen not in sets:
+            raise InputError(f"{path}: controller_set: no controller set {chosen!r} in model {model} "
+                             f"(sets: {', '.join(sorted(sets)) or 'none'})")
+        tables["controller"] = sets[chosen]
     data.setdefault("name", path.stem)
     sc = validate(Scenario, merge(tables, merge(cond, data)), str(path))
     rows = sc.duration * min(sc.record_rate, sc.controller.sample_rate_hz)
@@ -456,6 +465,7 @@ def _run_learning(sc: Scenario, k: KernelInputs, raise_on_divergence: bool) -> S
     return _result(sc, out[:rows], x, diverged_at, raise_on_divergence,
                    {"learning_correction_N": applied[:rows]},
                    {"learning_turns": learner.turns, "learning_resets": learner.resets,
+                    "learning_cleared_bins": learner.cleared_bins,
                     "learning_memory_N": learner.u.tolist()})
 
 

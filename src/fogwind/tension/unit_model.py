@@ -23,6 +23,11 @@ profiles, each a partial set of the same tables merged over the base::
     [disturbances] ...      # the machine's measured disturbances
     [profiles.idealized]    # e.g. the thesis's SIMULINK conditions
     disturbances.enabled = false
+    [controllers.fogwind_ff] # a named controller set: a partial [controller] over the base
+    feedforward.source = "theta_reference"
+
+A machine file's unit picks a controller set by name (``[units.A] controller = ...``,
+:meth:`SupplyUnitModel.with_controller`); the base ``[controller]`` is the thesis's PID.
 
 Unknown keys, impossible values and a profile the file does not define are one
 :class:`~fogwind.errors.InputError` line naming the file and the dotted key.
@@ -48,6 +53,8 @@ DEFAULT_MODEL = "thesis"
 #: the profile of a machine that winds (every measured disturbance on)
 MACHINE_PROFILE = "machine"
 MODEL_TABLES = ("plant", "controller", "sensors", "noise", "disturbances")
+#: the named tables a model file may hold besides MODEL_TABLES
+NAMED_TABLES = ("profiles", "controllers")
 
 
 class SupplyUnitModel(StrictModel):
@@ -58,6 +65,18 @@ class SupplyUnitModel(StrictModel):
     sensors: SensorModel = Field(default_factory=SensorModel)
     noise: LoadCellNoise = Field(default_factory=LoadCellNoise)
     disturbances: MachineDisturbances = Field(default_factory=MachineDisturbances)
+    controllers: dict[str, ControllerConfig] = Field(
+        default_factory=dict, description="named controller sets (the model file's [controllers.NAME])")
+
+    def with_controller(self, name: str | None) -> "SupplyUnitModel":
+        """A copy running controller set ``name`` (None: this model's own ``[controller]``).
+        An unknown name is a ValueError listing the sets."""
+        if name is None:
+            return self
+        if name not in self.controllers:
+            raise ValueError(f"no controller set {name!r} in the unit model "
+                             f"(sets: {', '.join(sorted(self.controllers)) or 'none'})")
+        return self.model_copy(update={"controller": self.controllers[name]})
 
     def with_gains(self, gains: dict[str, float]) -> "SupplyUnitModel":
         """A copy with loop gains replaced: keys ``loop1_kp`` ... ``loop2_kd`` (the machine
@@ -113,12 +132,15 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     path = model_path(name, relative_to)
     data = read_toml(path)
     profiles = data.pop("profiles", {})
+    controllers = data.pop("controllers", {})
+    if not isinstance(controllers, dict) or not all(isinstance(v, dict) for v in controllers.values()):
+        raise InputError(f"{path}: controllers: must be a table of named controller sets ([controllers.NAME])")
     if not isinstance(profiles, dict):
         raise InputError(f"{path}: profiles: must be a table of named profiles")
     unknown = sorted(set(data) - set(MODEL_TABLES))
     if unknown:
-        raise InputError(f"{path}: {unknown[0]}: unknown table (a model file has {', '.join(MODEL_TABLES)} "
-                         "and [profiles.NAME])")
+        raise InputError(f"{path}: {unknown[0]}: unknown table (a model file has {', '.join(MODEL_TABLES)}, "
+                         "[profiles.NAME] and [controllers.NAME])")
     source = str(path)
     if profile is not None:
         if profile not in profiles:
@@ -129,6 +151,8 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
             raise InputError(f"{path}: profiles.{profile}.{bad[0]}: unknown table (a profile sets {', '.join(MODEL_TABLES)})")
         data = merge(data, over)
         source = f"{path} [profiles.{profile}]"
+    base = data.get("controller", {})
+    data["controllers"] = {name: merge(base, over) for name, over in controllers.items()}
     return data, source
 
 
