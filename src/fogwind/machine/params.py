@@ -103,6 +103,9 @@ class UnitCalibration(StrictModel):
     loop2_kp: float | None = Field(None, ge=0)
     loop2_ki: float | None = Field(None, ge=0)
     loop2_kd: float | None = Field(None, ge=0)
+    # the unit model's named controller set this unit runs ([controllers.NAME] of the model
+    # file, e.g. "fogwind_ff"); None: the model's base controller (the thesis's PID)
+    controller: str | None = None
     off_dancer_bias_g: float = Field(gt=0)
     passive_tension_g: float = Field(gt=0)
     ride_spring_tension_g: float = Field(gt=0)

@@ -392,6 +392,12 @@ class KernelTension:
         from fogwind.tension import kernel as K
 
         self.K = K
+        if unit_model.controller.learning.enabled:
+            from fogwind.errors import InputError
+
+            raise InputError("controller.learning.enabled: the machine twin does not run the learning controller "
+                             "(fogwind simulate and fogwind reproduce control do); choose a controller set "
+                             "without it for this unit")
         self.unit_model = unit_model
         self.plant = unit_model.plant
         self.base = unit_model.controller

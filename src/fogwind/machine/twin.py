@@ -22,6 +22,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from fogwind import units
+from fogwind.errors import InputError
 from fogwind.machine import faults as fl
 from fogwind.machine.axes import PositioningSystem, Trapezoid
 from fogwind.machine.events import EventSink, ListSink, make_event
@@ -125,8 +126,8 @@ class Twin:
         self.shaft = Shaft(self.p.shaft)
         self.clamps = {1: RideClamp(1, self.p.ride_clamp), 2: RideClamp(2, self.p.ride_clamp)}
         self.wiring = Wiring(self.p.wiring)
-        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), self.unit_model, tension_model,
-                                    seed_offset=seed * 16 + i)
+        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), self._unit_model_of(n),
+                                    tension_model, seed_offset=seed * 16 + i)
                       for i, n in enumerate(UNIT_NAMES)}
         dist = self.unit_model.disturbances
         self.theta_axis = ThetaAxisMotion(dist.theta_axis, self.dt) if dist.enabled else None
@@ -1259,14 +1260,22 @@ class Twin:
             near = dist.enabled and u.coupled
             fiber = near and is_active and not u.model.broken   # the vibration comes through the fiber
             noise = u.disturbance.samples(omega, theta, spinning=near, fiber=fiber, jogging=near and is_active and winding)
-            out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command),
+            out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command, u.unit_model),
                                         disturbance=noise)
         return out
 
-    def _feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None) -> np.ndarray | None:
-        """The feedforward signal of a unit taking ``fiber_speed`` (None: the model's
-        software feedforward from the fiber speed itself)."""
-        ffc = self.unit_model.controller.feedforward
+    def _unit_model_of(self, name: str) -> SupplyUnitModel:
+        """The unit model with the controller set unit ``name`` selects in the machine file."""
+        try:
+            return self.unit_model.with_controller(self.p.units[name].controller)
+        except ValueError as exc:
+            raise InputError(f"machine file: units.{name}.controller: {exc}") from None
+
+    def _feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None, unit_model: SupplyUnitModel
+                     ) -> np.ndarray | None:
+        """The feedforward signal of a unit (running ``unit_model``) taking ``fiber_speed``
+        (None: the model's software feedforward from the fiber speed itself)."""
+        ffc = unit_model.controller.feedforward
         if ffc.source != "theta_command" or command is None or not np.any(fiber_speed):
             return None
         ax = self.unit_model.disturbances.theta_axis
