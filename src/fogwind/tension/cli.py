@@ -37,6 +37,100 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"[{table}]")
             _echo_table(data[table], "  ")
 
+    @group.command("loops")
+    def loops_cmd(
+        name: str = typer.Argument("thesis", help="Shipped model name or a model TOML file."),
+        controller: Optional[str] = typer.Option(None, "--controller", help="A named controller set of the model "
+                                                 "([controllers.NAME]); default its base [controller]."),
+        json_output: bool = typer.Option(False, "--json", help="Print the analysis as JSON."),
+    ):
+        """Linear analysis of the two loops (python-control): closed-loop stability, each loop's
+        margins and crossover. Unstable gains: one line naming the loop's key, exit 2."""
+        from fogwind.cli_support import print_json
+        from fogwind.errors import InputError
+        from fogwind.tension.loop_design import check_stable
+        from fogwind.tension.unit_model import load_unit_model, model_path
+
+        model = load_unit_model(name, "machine" if name == "thesis" else None)
+        try:
+            model = model.with_controller(controller)
+        except ValueError as exc:
+            raise InputError(f"--controller: {exc}") from None
+        table = "controller" if controller is None else f"controllers.{controller}"
+        a = check_stable(model.plant, model.controller, str(model_path(name)), table)
+        if json_output:
+            print_json({"model": str(model_path(name)), "controller": controller, **a.to_json()})
+            return
+        typer.echo(f"{model_path(name)} [{table}]: closed loop stable (largest pole |z| = {a.pole_radius:.6f})")
+        for loop, m in (("loop1", a.loop1), ("loop2", a.loop2)):
+            j = m.to_json()
+            typer.echo(f"  {loop}: crossover {j['crossover_hz']} Hz, phase margin {j['phase_margin_deg']} deg, "
+                       f"gain margin {j['gain_margin_db']} dB, modulus margin {j['modulus_margin']}")
+
+    @group.command("tune")
+    def tune_cmd(
+        machine: Optional[Path] = typer.Option(None, "--machine", help="Machine parameter TOML (default: the shipped one)."),
+        out: Path = typer.Option(..., "--out", help="Machine file to write: --machine with the unit's tuned gains."),
+        unit: str = typer.Option("A", "--unit", help="Supply unit to tune: A or B."),
+        controller: Optional[str] = typer.Option(None, "--controller", help="The unit model's controller set to tune "
+                                                 "(default: the unit's own, else the model's base)."),
+        excitation_g: float = typer.Option(4.0, "--excitation-g", help="Multisine rms on the dancer force [g]."),
+        min_modulus_margin: float = typer.Option(0.4, "--min-modulus-margin", help="Design: min |1 + L| (0-1)."),
+        min_gain_margin_db: float = typer.Option(6.0, "--min-gain-margin-db", help="Design: gain margin [dB]."),
+        seed: int = typer.Option(0, "--seed", help="Noise seed of the identification run."),
+        json_output: bool = typer.Option(False, "--json", help="Print the design as JSON."),
+    ):
+        """Tune a unit's tension loop on the twin: identify its response (dancer-force multisine,
+        load cell, loop 1 closed), design loop 2 with python-control on it (margins), write the
+        gains into a copy of the machine file."""
+        import tomli_w
+
+        from fogwind import units
+        from fogwind.cli_support import print_json
+        from fogwind.config import read_toml
+        from fogwind.errors import InputError
+        from fogwind.machine.params import UNIT_NAMES, default_machine_path, load_machine_params
+        from fogwind.outputs import file_target, write_text
+        from fogwind.tension.autotune import TwinExcitation, tune
+        from fogwind.tension.unit_model import load_unit_model
+
+        if unit not in UNIT_NAMES:
+            raise InputError(f"tension tune: --unit must be A or B (got {unit!r})")
+        for opt, v, lo, hi in (("--excitation-g", excitation_g, 0.0, 20.0), ("--min-modulus-margin", min_modulus_margin, 0.0, 1.0)):
+            if not lo < v <= hi:
+                raise InputError(f"tension tune: {opt} must be in ({lo:g}, {hi:g}] (got {v:g})")
+        file_target(out, "--out", suffixes=(".toml",))
+        src = Path(machine) if machine is not None else default_machine_path()
+        params = load_machine_params(src)
+        cset = controller if controller is not None else params.units[unit].controller
+        try:
+            model = load_unit_model().with_controller(cset).with_gains(params.units[unit].gains())
+        except ValueError as exc:
+            raise InputError(f"{src}: units.{unit}.controller: {exc}") from None
+        tension_N = units.gf_to_n(params.tension.set_tension_g)
+        try:
+            res = tune(model, TwinExcitation(model, tension_N=tension_N, seed_offset=seed), tension_N,
+                       excitation_g=excitation_g, min_modulus_margin=min_modulus_margin,
+                       min_gain_margin_db=min_gain_margin_db)
+        except ValueError as exc:
+            raise InputError(f"tension tune: {exc}") from None
+        data = read_toml(src)
+        data["units"][unit].update({k: round(float(v), 6) for k, v in res.gains.items()})
+        if cset is not None:
+            data["units"][unit]["controller"] = cset
+        write_text(out, tomli_w.dumps(data))
+        load_machine_params(out)   # what was written reads back as a machine file
+        payload = {"machine": str(src), "out": str(out), "unit": unit, "controller": cset, **res.to_json()}
+        if json_output:
+            print_json(payload)
+            return
+        im = res.identified
+        typer.echo(f"unit {unit} ({cset or 'base controller'}): loop2_kp = {res.gains['loop2_kp']:.4g}, "
+                   f"loop2_ki = {res.gains['loop2_ki']:.4g}; identified: crossover {im['crossover_hz']} Hz, "
+                   f"phase margin {im['phase_margin_deg']} deg, gain margin {im['gain_margin_db']} dB, "
+                   f"modulus margin {im['modulus_margin']}")
+        typer.echo(f"written: {out}")
+
     @app.command()
     def simulate(
         scenario: str = typer.Argument(..., help="Shipped scenario name (e.g. slowzone_friction_noise) or a TOML file."),
