@@ -1,0 +1,287 @@
+"""fogwind's tension controllers (issue 14 item 1): notch, software feedforward from the
+theta command, learning control over turns, the linear loop analysis, automatic tuning,
+the per-unit selection and ``fogwind reproduce control``."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from fogwind import units
+from fogwind.errors import InputError
+from fogwind.tension.learning import LearningConfig, RepetitiveLearner, once_per_rev_profile
+from fogwind.tension.notch import notch_biquad
+
+FOGWIND_GAINS = {"controller.loop2.kp": 6.0, "controller.loop2.filter_hz": 80.0, "controller.loop1.kp": 0.5,
+                 "controller.loop1.kd": 0.05}
+
+
+# --- the notch ---------------------------------------------------------------------------
+
+def test_notch_removes_its_line_and_passes_dc_and_the_loop_band():
+    b0, b1, b2, a1, a2 = notch_biquad(59.62, 5.0, 1e-3)
+    f, h = signal.freqz([b0, b1, b2], [1.0, a1, a2], worN=[0.0, 5.0, 59.62], fs=1000.0)
+    assert abs(h[0]) == pytest.approx(1.0, abs=1e-9)
+    assert abs(h[2]) < 1e-6
+    # little phase cost at the loop's crossover: about 1 deg at 5 Hz (the docs' reason for a notch)
+    assert abs(math.degrees(np.angle(h[1]))) < 1.5
+    assert notch_biquad(0.0, 5.0, 1e-3) == (1.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def _line_amplitude(res, f0=59.62, half_width=2.0):
+    g = units.n_to_gf(res.signals["tension_N"])
+    sel = res.t > 1.0
+    x = g[sel] - g[sel].mean()
+    spec = np.abs(np.fft.rfft(x)) * 2 / x.size
+    f = np.fft.rfftfreq(x.size, res.t[1] - res.t[0])
+    return float(np.sqrt(np.sum(spec[(f > f0 - half_width) & (f < f0 + half_width)] ** 2)))
+
+
+def test_the_notch_keeps_the_shaft_line_out_of_the_true_tension():
+    """The 59.62 Hz line is a measurement disturbance: with the notch the loop stops turning
+    it into a real tension oscillation (same gains, same noise)."""
+    from fogwind.tension.simulate import load_scenario, run_scenario
+
+    base = load_scenario("pid_constant").with_values(FOGWIND_GAINS)
+    without = run_scenario(base, seed_offset=5)
+    with_notch = run_scenario(base.with_values({"controller.loop2.notch_hz": 59.62}), seed_offset=5)
+    assert _line_amplitude(with_notch) < 0.2 * _line_amplitude(without)
+    # and the measured record still shows the line: no controller takes it out of the reading
+    assert with_notch.metrics["std_measured_g"] > 1.3
+
+
+def test_notch_above_nyquist_is_refused_naming_the_key():
+    from fogwind.tension.unit_model import load_unit_model
+
+    with pytest.raises(InputError, match=r"loop2\.notch_hz"):
+        load_unit_model(overrides={"controller": {"loop2": {"notch_hz": 600.0}}})
+
+
+# --- software feedforward from the theta command --------------------------------------------
+
+def test_theta_reference_feedforward_is_acceleration_plus_the_spools_friction():
+    from fogwind.tension.control import feedforward_torque_per_accel
+    from fogwind.tension.plant import PlantParams
+    from fogwind.tension.theta_feedforward import feedforward_from_theta_reference
+
+    p = PlantParams()
+    dt, r = 1e-3, 0.04
+    w = np.r_[np.zeros(100), np.linspace(0, 1.5, 200), np.full(300, 1.5)]
+    ff = feedforward_from_theta_reference(w, dt, r, p)
+    j_eff = feedforward_torque_per_accel(p.J_s, p.r_s, p.J_d, p.r_d)
+    assert np.all(ff[:99] == 0.0)                     # at rest: no torque
+    accel = (1.5 / 199) / dt * r
+    assert ff[150] == pytest.approx(accel + p.B_rs * w[150] * r / (p.r_s * j_eff))
+    # at constant speed: exactly the torque that holds the spool's viscous friction
+    assert ff[-10] * j_eff == pytest.approx(p.B_rs * 1.5 * r / p.r_s)
+
+
+# --- learning control over turns --------------------------------------------------------------
+
+def test_learner_converges_on_a_repeating_error_and_ignores_noise():
+    """Set-point response T = 1 (what the learner assumes at the turn harmonics): the error
+    is d(theta) - u; the repeated part goes, the noise stays."""
+    cfg = LearningConfig(enabled=True, bins_per_rev=72, learning_gain=0.5, q_half_width_bins=2,
+                         forgetting=1.0, lead_bins=0, min_speed_dps=1.0)
+    learner = RepetitiveLearner(cfg)
+    rng = np.random.default_rng(3)
+    omega = units.dps_to_rads(90.0)
+    blocks_per_turn = 400
+    residual = []
+    for turn in range(8):
+        errs = []
+        for i in range(blocks_per_turn):
+            th = 2 * math.pi * (turn + i / blocks_per_turn)
+            u = learner.correction(th, omega)
+            e = 0.01 * math.sin(th) + 0.004 * math.sin(3 * th) - u + 0.002 * rng.standard_normal()
+            learner.observe(th, omega, e)
+            errs.append(e - 0.0)
+        residual.append(np.std(errs))
+    assert learner.turns >= 7
+    assert residual[-1] < 0.4 * residual[0]
+    assert residual[-1] > 0.0015          # the noise (0.002 N) is not learned away
+
+
+def test_learner_clears_bins_learned_at_another_speed_and_resets():
+    cfg = LearningConfig(enabled=True, bins_per_rev=36, min_speed_dps=1.0)
+    learner = RepetitiveLearner(cfg)
+    w = units.dps_to_rads(90.0)
+    for turn in range(3):
+        for i in range(360):
+            th = 2 * math.pi * (turn + i / 360)
+            learner.observe(th, w, 0.01)
+    assert np.all(learner.u > 0)
+    for i in range(360):                     # a new layer's speed: every bin cleared within a turn
+        th = 2 * math.pi * (3 + i / 360)
+        learner.observe(th, 0.5 * w, 0.0)
+    assert learner.cleared_bins >= 35
+    assert np.count_nonzero(learner.u) <= 2
+    learner.reset()
+    assert learner.resets == 1 and not np.any(learner.u)
+    assert learner.correction(1.0, 0.0) == 0.0       # stopped: nothing applied
+
+
+def _once_per_rev_std(res, sc, bins=72):
+    meas = units.n_to_gf(res.signals["tension_meas_N"]) - units.n_to_gf(sc.tension)
+    theta = sc.profile.angular_speed(sc.n_steps, sc.controller.dt)[0][::sc.decimation][:res.t.size]
+    turn = np.floor(theta / (2 * math.pi)).astype(int)
+    return [float(np.nanstd(once_per_rev_profile(theta[turn == j], meas[turn == j], bins)))
+            for j in range(1, int(turn.max()))]
+
+
+@pytest.mark.slow
+def test_learning_controller_lowers_the_once_per_rev_error_on_the_twin():
+    """Slow zone, no feedforward, dancer friction on: a once-per-rev error the loops leave.
+    Over 10 turns the learning controller takes most of it out; without it, it stays."""
+    from fogwind.tension.simulate import load_scenario, run_scenario
+
+    base = load_scenario("pid_slowzone").with_values({**FOGWIND_GAINS, "disturbances.enabled": False})
+    base = base.model_copy(update={"duration": 40.0})
+    off = run_scenario(base)
+    on_sc = base.with_values({"controller.learning.enabled": True})
+    on = run_scenario(on_sc)
+    a_off, a_on = _once_per_rev_std(off, base), _once_per_rev_std(on, on_sc)
+    assert on.extras["learning_turns"] >= 8
+    assert a_on[0] == pytest.approx(a_off[0], rel=0.2)        # turn 1: nothing learned yet
+    assert np.mean(a_on[5:8]) < 0.6 * a_on[0]                 # converged within a few turns
+    assert np.mean(a_off[5:8]) > 0.8 * a_off[0]               # without learning it stays
+    assert on.metrics["avg_std_measured_g"] < off.metrics["avg_std_measured_g"]
+
+
+# --- linear analysis and tuning ---------------------------------------------------------------
+
+def test_linear_analysis_agrees_with_the_twin_on_unstable_gains():
+    """Loop-1 ki = 5 diverges on the twin; the analysis calls it unstable and names loop 1."""
+    from fogwind.errors import DivergenceError
+    from fogwind.tension.loop_design import analyse, check_stable
+    from fogwind.tension.simulate import load_scenario, run_scenario
+    from fogwind.tension.unit_model import load_unit_model
+
+    m = load_unit_model()
+    assert analyse(m.plant, m.controller).stable
+    for name in m.controllers:
+        assert analyse(m.plant, m.controllers[name]).stable, name
+    bad = m.controller.model_copy(update={"loop1": m.controller.loop1.model_copy(update={"ki": 5.0})})
+    with pytest.raises(InputError, match=r"model\.toml: controller\.loop1: these gains make the loop unstable"):
+        check_stable(m.plant, bad, "model.toml")
+    with pytest.raises(DivergenceError):
+        run_scenario(load_scenario("pid_constant").with_values({"controller.loop1.ki": 5.0}))
+
+
+def test_tension_loops_cli_refuses_unstable_gains_with_exit_2(cli, tmp_path):
+    from fogwind.tension.unit_model import model_path
+
+    text = model_path("thesis").read_text() + "\n[controllers.too_hot]\nloop2.kp = 15.0\nloop2.filter_hz = 40.0\n" \
+        "loop2.notch_hz = 59.62\n"
+    path = tmp_path / "hot.toml"
+    path.write_text(text)
+    r = cli("tension", "loops", path, "--controller", "too_hot")
+    assert r.code == 2
+    assert "controllers.too_hot.loop2" in r.err and "unstable" in r.err
+    ok = cli("tension", "loops", path, "--controller", "fogwind_ff", "--json")
+    assert ok.code == 0 and ok.json()["stable"] is True
+    assert ok.json()["loop2"]["modulus_margin"] > 0.2
+
+
+def test_tune_identifies_designs_and_writes_a_machine_file(cli, tmp_path):
+    from fogwind.machine.params import load_machine_params
+    from fogwind.tension.loop_design import analyse
+    from fogwind.tension.unit_model import load_unit_model
+
+    out = tmp_path / "tuned.toml"
+    r = cli("tension", "tune", "--out", out, "--unit", "B", "--controller", "fogwind_ff", "--json")
+    assert r.code == 0, r.err
+    j = r.json()
+    p = load_machine_params(out)
+    assert p.units["B"].controller == "fogwind_ff"
+    assert p.units["B"].loop2_kp == pytest.approx(j["gains"]["loop2_kp"], rel=1e-5)
+    assert j["identified_margins"]["modulus_margin"] >= 0.4 and j["identified_margins"]["gain_margin_db"] >= 6.0
+    assert j["model_analysis"]["stable"] is True
+    m = load_unit_model().with_controller("fogwind_ff").with_gains(p.units["B"].gains())
+    assert analyse(m.plant, m.controller).stable
+    assert p.units["A"].loop2_kp is None                      # the other unit untouched
+    bad = cli("tension", "tune", "--out", tmp_path / "x.toml", "--controller", "nope")
+    assert bad.code == 2 and "units.A.controller" in bad.err
+
+
+# --- selection per unit, in scenarios and in the machine file ---------------------------------
+
+def test_unknown_controller_set_in_a_scenario_names_the_key(tmp_path):
+    from fogwind.tension.simulate import load_scenario
+
+    path = tmp_path / "s.toml"
+    path.write_text('conditions = "section43"\ncontroller_set = "nope"\n')
+    with pytest.raises(InputError, match=r"controller_set: no controller set 'nope'"):
+        load_scenario(path)
+    path.write_text('conditions = "section43"\ncontroller_set = "fogwind_notch"\n')
+    assert load_scenario(path).controller.loop2.notch_hz == pytest.approx(59.62)
+
+
+def _params_with(controller):
+    from fogwind.machine.params import load_machine_params
+
+    p = load_machine_params()
+    unit_a = p.units["A"].model_copy(update={"controller": controller})
+    return p.model_copy(update={"units": {**p.units, "A": unit_a}})
+
+
+def test_a_unit_runs_the_controller_set_its_machine_file_names():
+    from fogwind.machine.twin import Twin
+
+    twin = Twin(params=_params_with("fogwind_ff"))
+    assert twin.units["A"].unit_model.controller.loop2.notch_hz == pytest.approx(59.62)
+    assert twin.units["A"].unit_model.controller.feedforward.source == "theta_reference"
+    assert twin.units["B"].unit_model.controller.loop2.notch_hz == 0.0
+    with pytest.raises(InputError, match=r"units\.A\.controller: no controller set 'nope'"):
+        Twin(params=_params_with("nope"))
+    with pytest.raises(InputError, match=r"controller\.learning\.enabled: the machine twin does not run"):
+        Twin(params=_params_with("fogwind_learning"))
+
+
+# --- fogwind reproduce control ---------------------------------------------------------------
+
+def test_comparison_json_schema_and_its_findings(tmp_path):
+    from fogwind.tension.control_comparison import CONTROLLERS, compare_controllers
+
+    res = compare_controllers(tmp_path, n_plants=4, holdout=[5, 6, 7])
+    j = res.to_json()
+    assert {c["id"] for c in j["controllers"]} == set(CONTROLLERS)
+    assert {c["id"] for c in j["conditions"]} == {"constant_speed", "slow_zone"}
+    assert len(j["results"]) == len(CONTROLLERS) * 2
+    for r in j["results"]:
+        for k in ("raw_std_g", "avg_std_g", "true_raw_std_g", "true_avg_std_g"):
+            assert set(r["holdout"][k]) == {"mean", "worst"}
+            assert 0.0 < r["holdout"][k]["mean"] <= r["holdout"][k]["worst"]
+        assert r["perturbed"]["plants"] == 4 and 0 <= r["perturbed"]["stable"] <= 4
+        assert isinstance(r["meets_goal"], bool) and isinstance(r["meets_goal_true_tension"], bool)
+    by = {(r["controller"], r["condition"]): r for r in j["results"]}
+    # the thesis's PID on the twin is the thesis's machine: about 0.37 g averaged
+    assert by[("thesis_pid", "constant_speed")]["holdout"]["avg_std_g"]["mean"] == pytest.approx(0.37, rel=0.25)
+    # fogwind's software feedforward beats it, and the thesis's analog feedforward, in both conditions
+    for cond in ("constant_speed", "slow_zone"):
+        ours = by[("fogwind_ff", cond)]["holdout"]["avg_std_g"]["mean"]
+        assert ours < 0.5 * by[("thesis_pid", cond)]["holdout"]["avg_std_g"]["mean"]
+        assert ours < by[("thesis_analog_ff", cond)]["holdout"]["avg_std_g"]["mean"]
+    # no controller reads below the load cell's own disturbance
+    for r in j["results"]:
+        floor = j["measurement_floor"][r["condition"]]
+        assert r["holdout"]["raw_std_g"]["mean"] > 0.95 * floor["raw_std_g"]
+    assert (tmp_path / "report.md").is_file() and (tmp_path / "control.json").is_file()
+
+
+def test_perturbed_plants_are_seeded_and_within_20_percent():
+    from fogwind.tension.control_comparison import PERTURBED, perturbed_plants
+    from fogwind.tension.unit_model import load_unit_model
+
+    nominal = load_unit_model().plant
+    a = perturbed_plants(nominal, 50)
+    b = perturbed_plants(nominal, 50)
+    assert len(a) == 50 and [f for _, f in a] == [f for _, f in b]
+    for plant, factors in a:
+        for k in PERTURBED:
+            ratio = getattr(plant, k) / getattr(nominal, k)
+            assert 0.8 - 1e-9 <= ratio <= 1.2 + 1e-9
+            assert ratio == pytest.approx(factors[k], abs=1e-4)
