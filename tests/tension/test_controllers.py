@@ -285,3 +285,16 @@ def test_perturbed_plants_are_seeded_and_within_20_percent():
             ratio = getattr(plant, k) / getattr(nominal, k)
             assert 0.8 - 1e-9 <= ratio <= 1.2 + 1e-9
             assert ratio == pytest.approx(factors[k], abs=1e-4)
+
+
+@pytest.mark.slow
+def test_the_control_guide_prints_what_it_shows():
+    """docs/guides/control.md's sessions (reproduce control, tension loops, tension tune) rerun."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    r = subprocess.run([sys.executable, str(root / "tools" / "guide_sessions.py"), str(root / "docs/guides/control.md")],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr

@@ -263,11 +263,13 @@ def compare_controllers(out: Path, *, controllers=None, conditions=None, n_plant
 
 def reproduce_control(out: Path) -> ControlComparison:
     """``fogwind reproduce control``: :func:`compare_controllers` with a progress bar."""
+    from rich.console import Console
     from rich.progress import Progress
 
     hold = seed_sets(load_fit_record())[1]
     total = len(CONTROLLERS) * len(CONDITIONS) * (len(hold) + N_PLANTS)
-    with Progress(transient=True) as bar:
+    console = Console(stderr=True)   # stdout stays the result; no bar off a terminal
+    with Progress(console=console, transient=True, disable=not console.is_terminal) as bar:
         task = bar.add_task("controllers x conditions x (hold-out seeds + perturbed plants)", total=total)
         return compare_controllers(out, progress=lambda: bar.advance(task))
 
