@@ -298,3 +298,35 @@ def test_the_control_guide_prints_what_it_shows():
     r = subprocess.run([sys.executable, str(root / "tools" / "guide_sessions.py"), str(root / "docs/guides/control.md")],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def _wind_short(controller, feedforward):
+    from pathlib import Path
+
+    from fogwind.machine.twin import Twin
+    from fogwind.program.checker import check_text
+    from fogwind.program.interpreter import Interpreter
+    from fogwind.program.machine_link import MachineLink
+
+    text = (Path(__file__).resolve().parents[1] / "server" / "data" / "short.wind").read_text()
+    signals = []
+    twin = Twin(params=_params_with(controller), signal_sink=signals.append)
+    if feedforward:
+        twin.set_feedforward("A", True)
+    result = Interpreter(check_text(text, "short.wind"), MachineLink(twin)).run()
+    assert result.outcome == "completed"
+
+    def cat(k):
+        return np.concatenate([np.atleast_1d(np.asarray(s[k], float)) for s in signals])
+
+    at_speed = np.abs(cat("shaft_dps") - 90.0) < 1.0
+    return float(cat("tension_A_g")[at_speed].std())
+
+
+@pytest.mark.slow
+def test_a_wind_on_the_twin_with_fogwinds_controller_holds_the_tension_tighter():
+    """The program winds the same on the twin; unit A's true tension at 90 dps varies less
+    than half as much under fogwind_ff (feedforward on) as under the thesis's PID."""
+    thesis = _wind_short(None, False)
+    ours = _wind_short("fogwind_ff", True)
+    assert ours < 0.5 * thesis

@@ -1260,7 +1260,7 @@ class Twin:
             near = dist.enabled and u.coupled
             fiber = near and is_active and not u.model.broken   # the vibration comes through the fiber
             noise = u.disturbance.samples(omega, theta, spinning=near, fiber=fiber, jogging=near and is_active and winding)
-            out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command, u.unit_model),
+            out[name] = u.model.advance(self._settings_of(u), fs, self.decim, ff=self._feedforward(fs, command, u.unit_model, w if is_active else None),
                                         disturbance=noise)
         return out
 
@@ -1271,11 +1271,16 @@ class Twin:
         except ValueError as exc:
             raise InputError(f"machine file: units.{name}.controller: {exc}") from None
 
-    def _feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None, unit_model: SupplyUnitModel
-                     ) -> np.ndarray | None:
+    def _feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None, unit_model: SupplyUnitModel,
+                     w_ref: np.ndarray | None = None) -> np.ndarray | None:
         """The feedforward signal of a unit (running ``unit_model``) taking ``fiber_speed``
-        (None: the model's software feedforward from the fiber speed itself)."""
+        (None: the model's software feedforward from the fiber speed itself); ``w_ref``: the
+        shaft's commanded speed [rad/s] per period, for the feedforward from the theta command."""
         ffc = unit_model.controller.feedforward
+        if ffc.source == "theta_reference" and w_ref is not None and np.any(fiber_speed):
+            from fogwind.tension.theta_feedforward import feedforward_from_theta_reference
+
+            return feedforward_from_theta_reference(w_ref, self.dt, self.shaft.coil_radius, unit_model.plant)
         if ffc.source != "theta_command" or command is None or not np.any(fiber_speed):
             return None
         ax = self.unit_model.disturbances.theta_axis
