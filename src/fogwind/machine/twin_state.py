@@ -22,6 +22,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from fogwind import units
+from fogwind.errors import InputError
 from fogwind.machine import faults as fl
 from fogwind.machine.axes import PositioningSystem
 from fogwind.machine.events import EventSink, ListSink, make_event
@@ -62,8 +63,8 @@ class TwinState:
         self.shaft = Shaft(self.p.shaft)
         self.clamps = {1: RideClamp(1, self.p.ride_clamp), 2: RideClamp(2, self.p.ride_clamp)}
         self.wiring = Wiring(self.p.wiring)
-        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), self.unit_model, tension_model,
-                                    seed_offset=seed * 16 + i)
+        self.units = {n: SupplyUnit(n, self.p, np.random.default_rng(seed + 1 + i), self.unit_model_of(n),
+                                    tension_model, seed_offset=seed * 16 + i)
                       for i, n in enumerate(UNIT_NAMES)}
         dist = self.unit_model.disturbances
         self.theta_axis = ThetaAxisMotion(dist.theta_axis, self.dt) if dist.enabled else None
@@ -84,6 +85,13 @@ class TwinState:
         self.units["A"].coupled = True
         self.units["B"].clamp = 2
         self.clamps[2].close("B", self.shaft.coil_radius)
+
+    def unit_model_of(self, name: str) -> SupplyUnitModel:
+        """The unit model with the controller set unit ``name`` selects in the machine file."""
+        try:
+            return self.unit_model.with_controller(self.p.units[name].controller)
+        except ValueError as exc:
+            raise InputError(f"machine file: units.{name}.controller: {exc}") from None
 
     # ---------------------------------------------------------------- events, refusals
     def emit(self, kind: str, **fields: Any) -> None:

@@ -24,6 +24,8 @@ from fogwind.machine.twin_monitors import FaultMonitor
 from fogwind.machine.twin_state import TwinState, n_periods
 from fogwind.machine.unit_settings import UnitSettings
 from fogwind.tension.control import fiber_acceleration_from_theta_command
+from fogwind.tension.theta_feedforward import feedforward_from_theta_reference
+from fogwind.tension.unit_model import SupplyUnitModel
 
 
 @dataclass
@@ -163,14 +165,20 @@ class Stepper:
             near = dist.enabled and u.coupled
             fiber = near and is_active and not u.model.broken   # the vibration comes through the fiber
             noise = u.disturbance.samples(omega, theta, spinning=near, fiber=fiber, jogging=near and is_active and winding)
-            out[name] = u.model.advance(self.settings_of(u), fs, st.decim, ff=self.feedforward(fs, command),
+            out[name] = u.model.advance(self.settings_of(u), fs, st.decim,
+                                        ff=self.feedforward(fs, command, u.unit_model, w if is_active else None),
                                         disturbance=noise)
         return out
 
-    def feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None) -> np.ndarray | None:
-        """The feedforward signal [m/s^2] of a unit taking ``fiber_speed`` [m/s] (None: the
-        model's software feedforward from the fiber speed itself)."""
-        ffc = self.st.unit_model.controller.feedforward
+    def feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None, unit_model: SupplyUnitModel,
+                    w_ref: np.ndarray | None = None) -> np.ndarray | None:
+        """The feedforward signal [m/s^2] of a unit (running ``unit_model``) taking
+        ``fiber_speed`` [m/s] (None: the model's software feedforward from the fiber speed
+        itself); ``w_ref``: the shaft's commanded speed [rad/s] per period, for the
+        feedforward from the theta reference."""
+        ffc = unit_model.controller.feedforward
+        if ffc.source == "theta_reference" and w_ref is not None and np.any(fiber_speed):
+            return feedforward_from_theta_reference(w_ref, self.st.dt, self.st.shaft.coil_radius, unit_model.plant)
         if ffc.source != "theta_command" or command is None or not np.any(fiber_speed):
             return None
         ax = self.st.unit_model.disturbances.theta_axis
