@@ -9,7 +9,6 @@ records far larger than memory can be analysed in one pass.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Iterator, Protocol
 
 import numpy as np
@@ -98,26 +97,8 @@ class Record(Protocol):
     info: RecordInfo
 
     def chunks(self) -> Iterator[Chunk]:  # pragma: no cover - protocol
+        """The record's samples as :class:`Chunk` objects in time order."""
         ...
-
-
-def open_record(path: str | Path, **options) -> Record:
-    """Open a run folder or a DAQ CSV export (see :func:`fogwind.analysis.daq_csv.DaqCsvRecord`)."""
-    from fogwind.errors import InputError
-    from fogwind.runlog import is_run_folder
-
-    p = Path(path)
-    if is_run_folder(p):
-        from fogwind.analysis.run_record import RunRecord
-
-        return RunRecord(p, set_point_g=options.get("set_point_g"))
-    if p.is_dir():
-        raise InputError(f"{p}: a directory without run.json is not a fogwind run folder")
-    if not p.exists():
-        raise InputError(f"{p}: file not found")
-    from fogwind.analysis.daq_csv import DaqCsvRecord
-
-    return DaqCsvRecord(p, **options)
 
 
 def prefetch(iterator: Iterator, depth: int = 2) -> Iterator:
@@ -177,4 +158,5 @@ class ArrayRecord:
                                set_point_g=set_point_g, parameters=dict(parameters or {}))
 
     def chunks(self) -> Iterator[Chunk]:
+        """The whole record as one :class:`Chunk`."""
         yield Chunk(start=0, t_s=self._t, channels=self._channels, aux=self._aux)

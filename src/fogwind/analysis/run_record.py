@@ -8,7 +8,8 @@ from typing import Iterator
 import numpy as np
 
 from fogwind.analysis.records import Chunk, RecordInfo, prefetch
-from fogwind.runlog import RunReader, TENSION_STATES
+from fogwind.runlog import RunReader
+from fogwind.vocabulary import TENSION_STATES
 from fogwind.runlog.layer_stats import set_point_g as run_set_point_g
 from fogwind.runlog.layer_stats import winding_mask
 
@@ -76,6 +77,7 @@ class RunRecord:
         return sum(self.reader.part_rows())
 
     def chunks(self) -> Iterator[Chunk]:
+        """One chunk per Parquet part or tail batch, both units' tensions [g] with the machine columns."""
         start = 0
         for block in prefetch(self.reader.iter_blocks()):
             n = block["t_s"].size

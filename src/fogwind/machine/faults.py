@@ -1,6 +1,6 @@
 """Faults a real winder meets, and the monitors that detect them.
 
-Kinds (``FAULT_KINDS``), their target, and how the twin detects them:
+Kinds (:data:`fogwind.vocabulary.FAULT_KINDS`), their target, and how the twin detects them:
 
 =====================  =======  ==========================================================
 fiber_break            unit     tension collapses; the slack monitor (measured tension
@@ -65,11 +65,7 @@ from fogwind.machine.params import FaultParams, RideLoadCellParams
 from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.ride_calibration import LOAD_CELL_NOISE_G
 from fogwind.machine.refusals import Refusal
-
-FAULT_KINDS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
-               "dancer_end_stop", "detection_lost", "axis_drive_fault", "emergency_stop")
-UNIT_FAULTS = ("fiber_break", "load_cell_stuck", "load_cell_nan", "load_cell_saturation",
-               "dancer_end_stop", "detection_lost")
+from fogwind.vocabulary import FAULT_KINDS
 END_STOP_MARGIN_M = 2e-4
 
 
@@ -162,9 +158,15 @@ def collapse_mask(meas: np.ndarray, before: np.ndarray, lag: int, drop_g: float)
 
     Parameters
     ----------
-    meas : (n,) readings of this block [g]. before : the readings before it (only the last
-        ``lag`` are used; fewer at the start of a run: those samples are not compared).
-    lag : comparison distance [samples]. drop_g : drop that counts as a collapse [g].
+    meas : ndarray
+        (n,) readings of this block [g].
+    before : ndarray
+        The readings before it (only the last ``lag`` are used; fewer at the start of a
+        run: those samples are not compared) [g].
+    lag : int
+        Comparison distance [samples].
+    drop_g : float
+        Drop that counts as a collapse [g].
 
     Returns
     -------

@@ -22,8 +22,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from fogwind.machine.params import WiringParams
+from fogwind.vocabulary import UNIT_NAMES
 
-CHANNELS = ("A", "B")
+CHANNELS = UNIT_NAMES           # one control channel per supply unit, named after it
 RINGS = ("ring1", "ring2")
 MODULES = ("K1", "K2")           # the two 4-SPDT ride-switching modules
 Z_BRAKE = "K3"
@@ -54,6 +55,7 @@ class RelayBoard:
         return self.coils["K1"] == self.coils["K2"]
 
     def set_ride_swap(self, on: bool) -> None:
+        """Energise (``on``) or release both ride-switching modules; needs board power."""
         if not self.powered:
             raise RuntimeError("relay board has no power")
         for m in MODULES:

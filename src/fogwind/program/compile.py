@@ -32,6 +32,7 @@ from typing import Any, Callable, Iterable, Mapping
 
 from fogwind import __version__
 from fogwind.errors import InputError
+from fogwind.vocabulary import UNIT_NAMES
 
 _DIRECTIONS = {"+x": 1, "+": 1, "+1": 1, "1": 1, "-x": -1, "-": -1, "-1": -1}
 
@@ -93,6 +94,7 @@ class SpeedLimit:
         return self.shaft_dps is not None and self.speed_dps >= math.floor(self.shaft_dps)
 
     def describe(self) -> str:
+        """What limits the speed, in words, with its figures (dps, mm)."""
         if self.by_shaft:
             return f"the main shaft's own limit ({self.shaft_dps:g} dps)"
         return (f"the fastest the machine holds at layer {self.layer} (r = {_num(self.radius_m * 1e3, 3)} "
@@ -217,7 +219,7 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     if not layers:
         raise InputError(f"{source or 'plan'}: the plan has no layers; nothing to wind")
     for layer in layers:
-        if layer.half not in ("A", "B"):
+        if layer.half not in UNIT_NAMES:
             raise InputError(f"{source or 'plan'}: layer {layer.index}: half {layer.half!r} must be A or B")
     halves = "".join(layer.half for layer in layers)
     first = layers[0].half
@@ -255,11 +257,11 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
     add(f"accel {_num(params.accel_dps2, 3)} deg/s2")
     add(f"jog_zone {_num(params.jog_zone_deg, 3)} deg")
     set_g = {unit: next((params.layer_tension_g(layer.index) for layer in layers if layer.half == unit),
-                        params.tension_g) for unit in ("A", "B")}
+                        params.tension_g) for unit in UNIT_NAMES}
     if params.layer_tensions_g:
         add(f"# tension profile by {params.tension_profile_by or 'layer'} (coil spec [winding.tension_profile]): "
             "each unit starts at its first layer's tension; a set_tension before a layer changes it")
-    for unit in ("A", "B"):
+    for unit in UNIT_NAMES:
         add(f"set_tension {unit} {_num(set_g[unit], 3)} g")
     add("")
     add(f"# {first} pays out from the midpoint; {other} waits on its ride clamp (OFF, brake on)")

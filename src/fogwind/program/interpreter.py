@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Literal, Protocol
 
 from fogwind.errors import FogwindError
-from fogwind.program.backend_calls import CommandAborted, MachineFault
+from fogwind.machine.backend import CommandAborted, MachineFault
 from fogwind.program.checker import STDLIB_PREFIX, CheckedProgram, Step
 from fogwind.program.nodes import Diagnostic
 
@@ -84,6 +84,7 @@ class RunTo:
         return f"{where} {what}{hint}"
 
     def reached(self, step: Step, main: str) -> bool:
+        """The run has reached the target line at ``step`` (in ``main`` or a file it calls)."""
         places = (step.pos,) + step.stack
         if self.file is None:
             return any(p.file == main and p.line == self.line for p in places)
@@ -96,13 +97,16 @@ class Operator(Protocol):
 
     ``ask`` returns one of ``"step"`` (run this command, then ask again),
     ``"continue"`` (run on automatically), ``"abort"``, or ``"run_to:LINE"``. It may raise
-    :class:`~fogwind.program.backend_calls.MachineFault` when the machine faulted while it
+    :class:`~fogwind.machine.backend.MachineFault` when the machine faulted while it
     waited for the answer (an emergency stop): the run ends with that fault at the step.
     """
 
-    def ask(self, step: Step, reason: str, default: str) -> str: ...
+    def ask(self, step: Step, reason: str, default: str) -> str:
+        """What to do at ``step`` (``reason``: why it asks): ``step``, ``continue``, ``abort`` or
+        ``run_to:LINE``; ``default`` if unsure."""
 
-    def tell(self, text: str) -> None: ...
+    def tell(self, text: str) -> None:
+        """Show the operator ``text`` (a program ``message``)."""
 
 
 @dataclass
@@ -114,9 +118,11 @@ class RunControl:
     mode_requested: Mode | None = None   # taken at the next step (then None)
 
     def request_pause(self) -> None:
+        """Hold the run at the next safe point (between commands, or within a wind)."""
         self.pause_requested = True
 
     def request_abort(self) -> None:
+        """Abort the run at the next safe point; the machine goes to its safe state."""
         self.abort_requested = True
 
     def request_mode(self, mode: Mode) -> None:
@@ -168,7 +174,7 @@ class Interpreter:
     program
         A program that passed :func:`fogwind.program.checker.check_program`.
     backend
-        Anything with the methods of :class:`fogwind.program.backend_calls.Backend`.
+        Anything with the methods of :class:`fogwind.machine.backend.Backend`.
     mode
         ``"automatic"`` or ``"single"``.
     operator
@@ -178,6 +184,9 @@ class Interpreter:
         Called with each event dict, in order.
     run_to
         Run automatically up to this line, then ask the operator (or stop).
+    control
+        Requests from outside the step loop (pause, abort, a change of mode); default a
+        fresh :class:`RunControl`.
     continue_on_refusal
         Dry run: record a refusal and go on with the next step (the machine moved
         nothing, so its state is still consistent); ``fault`` commands are skipped
@@ -247,7 +256,7 @@ class Interpreter:
 
     def hold_point(self, done: dict) -> bool:
         """The machine held the running step at a safe point on a pause or abort request
-        (``done``: what it did and has left, :data:`~fogwind.program.backend_calls.HoldHandler`):
+        (``done``: what it did and has left, :data:`~fogwind.machine.backend.HoldHandler`):
         True to go on with the rest of the step, False to abort. A pause asks the operator,
         as between steps (nobody there: the run aborts)."""
         step = self._step

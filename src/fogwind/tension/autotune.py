@@ -55,10 +55,11 @@ class ExcitationBackend(Protocol):
 
     dt: float
 
-    def excite(self, dancer_force_N: np.ndarray) -> np.ndarray: ...
+    def excite(self, dancer_force_N: np.ndarray) -> np.ndarray:
+        """Apply ``dancer_force_N`` [N], one value per control period; the load cell's reading per period [N]."""
 
 
-class TwinExcitation:
+class TwinExcitation(ExcitationBackend):
     """:class:`ExcitationBackend` on the twin's kernel: the unit model winding at
     ``speed_dps`` on radius ``radius_m`` at ``tension_N``, its machine disturbances on
     (seed ``seed_offset``)."""
@@ -131,6 +132,7 @@ class Identification:
     excitation_rms_N: float
 
     def frd(self) -> ct.FrequencyResponseData:
+        """The response as python-control frequency-response data (frequencies in rad/s)."""
         return ct.frd(self.response, 2.0 * math.pi * self.freq_hz)
 
 

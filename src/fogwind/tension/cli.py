@@ -89,7 +89,8 @@ def register(app: typer.Typer) -> None:
         from fogwind.cli_support import print_json
         from fogwind.config import read_toml
         from fogwind.errors import InputError
-        from fogwind.machine.params import UNIT_NAMES, default_machine_path, load_machine_params
+        from fogwind.machine.params import default_machine_path, load_machine_params
+        from fogwind.vocabulary import UNIT_NAMES
         from fogwind.outputs import file_target, write_text
         from fogwind.tension.autotune import TwinExcitation, tune
         from fogwind.tension.unit_model import load_unit_model

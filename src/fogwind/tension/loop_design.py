@@ -88,6 +88,7 @@ class LoopAnalysis:
 
     @property
     def stable(self) -> bool:
+        """Every closed-loop pole inside the unit circle (the loop is stable)."""
         return self.pole_radius < 1.0
 
     def to_json(self) -> dict:
