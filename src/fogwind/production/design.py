@@ -1,0 +1,84 @@
+"""A coil design on a machine: what ``fogwind program`` would compile, as the fast path winds it.
+
+:func:`design_of` reads the coil spec, the machine file and the supply-unit model, and
+chooses the winding parameters exactly as ``fogwind program`` does: the tension from the
+option or the spec, the speed from the option or the thesis's 90 dps where the machine's
+envelope holds it (:func:`fogwind.program.compile.winding_speed`, a speed above the limit
+is refused), the slow-zone speed 60 dps (at most the speed), the acceleration the loops
+hold, the jog zone from the spec. Each supply unit runs the unit model with its own
+gains from the machine file (``[units.A]`` ``loop1_kp`` ...).
+
+Values outside the program commands' ranges are refused with one line naming the option
+(the same ranges ``fogwind commands`` lists).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from fogwind.errors import InputError
+from fogwind.production.fast_wind import Design
+
+#: option -> the program command whose range it must keep
+OPTION_COMMANDS = {"--speed": ("speed", "value"), "--slow-speed": ("slow_speed", "value"),
+                   "--tension": ("set_tension", "value"), "--jog-zone": ("jog_zone", "angle")}
+
+
+def check_option(option: str, value: float | None) -> None:
+    """Refuse a value the program command behind ``option`` would refuse (one line naming it)."""
+    if value is None:
+        return
+    from fogwind.program.commands import REGISTRY
+
+    command, name = OPTION_COMMANDS[option]
+    param = REGISTRY[command].param(name)
+    if not math.isfinite(value):
+        raise InputError(f"{option} {value}: must be a finite number of {param.unit}")
+    if value < param.minimum or value > param.maximum:
+        raise InputError(f"{option} {value:g}: must lie in {param.minimum:g}..{param.maximum:g} {param.unit} "
+                         f"(the range of the {command} command)")
+
+
+def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path = "thesis",
+              model_profile: str | None = "machine", speed_dps: float | None = None,
+              slow_speed_dps: float | None = None, tension_g: float | None = None,
+              jog_zone_deg: float | None = None, gains: dict[str, float] | None = None,
+              feedforward: bool = False, label: str = "", parameters: dict | None = None,
+              where: str = "") -> Design:
+    """The :class:`Design` of coil ``spec`` (a :class:`~fogwind.coil.spec.CoilSpec`) on the
+    machine of ``machine_path`` (default: the shipped one) with the unit ``model`` in
+    ``model_profile``. ``gains`` (``loop1_kp`` ...) override both units' gains (a sweep's
+    design question); ``where`` prefixes the options in messages (a sweep point)."""
+    from fogwind.coil.plan import build_plan
+    from fogwind.machine.envelope import machine_envelope
+    from fogwind.machine.params import load_machine_params
+    from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, envelope_speed_limit,
+                                         winding_speed)
+    from fogwind.program.wound_coil import placed_top
+    from fogwind.tension.unit_model import load_unit_model
+
+    for option, value in (("--speed", speed_dps), ("--slow-speed", slow_speed_dps), ("--tension", tension_g),
+                          ("--jog-zone", jog_zone_deg)):
+        check_option(f"{where}{option}", value)
+    params = load_machine_params(machine_path)
+    unit_model = load_unit_model(model, model_profile)
+    tension = float(tension_g if tension_g is not None else spec.winding.tension_g)
+    plan = build_plan(spec)
+    limit = envelope_speed_limit(plan, tension, machine_envelope(params, unit_model), placed_top(spec, plan))
+    speed = winding_speed(speed_dps, limit, f"{where}--speed")
+    slow = slow_speed_dps if slow_speed_dps is not None else min(THESIS_SLOW_SPEED_DPS, speed)
+    if slow > speed:
+        raise InputError(f"{where}--slow-speed {slow:g}: above the winding speed {speed:g} dps")
+    accel = WindingParameters().accel_dps2
+    if limit.accel_dps2 is not None:
+        accel = min(accel, limit.accel_dps2)
+    try:
+        models = {u: unit_model.with_gains({**params.units[u].gains(), **(gains or {})}) for u in ("A", "B")}
+    except ValueError as exc:
+        raise InputError(f"{where}gains: {exc}") from None
+    return Design(spec=spec, unit_models=models, speed_dps=float(speed), slow_speed_dps=float(slow),
+                  jog_zone_deg=float(jog_zone_deg if jog_zone_deg is not None else spec.winding.jog_zone_deg),
+                  accel_dps2=float(accel), tension_g=tension, feedforward=feedforward, label=label,
+                  parameters=dict(parameters or {}))
