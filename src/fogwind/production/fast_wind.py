@@ -21,19 +21,8 @@ the full wind itself is built from:
   position and signed distance from the fiber midpoint), with the plan's coefficient
   (:func:`fogwind.coil.thermal.shupe_coefficient`).
 
-What the fast path leaves out (the guide ``docs/guides/yield.md`` repeats it):
-
-- a long layer's tension is estimated from its first ``window_turns`` turns: the
-  once-per-revolution disturbances (unbalance, slow zone, jog) repeat every turn, but a
-  slow drift over hundreds of turns would be missed; the start from rest is in the
-  window, the stop at the layer's end is not;
-- the swaps, the ride of the unit that waits on its clamp, the set-point ramp before a
-  layer, the state machine's phases and every monitor and fault: a fast-path coil cannot
-  fault or break its fiber;
-- the load-cell thermal offset between a unit and its channel (the machine file's
-  calibration) and the ride clamps' guide-wheel load (they act on the riding unit);
-- tension does not feed back into placement (neither does it in the full wind: the
-  placement model has no tension input).
+What the fast path leaves out is :data:`LEFT_OUT` (the report and the guide
+``docs/guides/yield.md`` repeat it).
 """
 
 from __future__ import annotations
@@ -61,6 +50,18 @@ SHUPE_RATE_K_PER_MIN = 1.0
 RECORD_RATE_HZ = 500.0   # the twin's signal rate (thesis DAQ)
 REST_S = 0.2             # at rest under control before a window's turns start [s]
 LAYER_SEED_STRIDE = 7919  # noise-seed shift between one coil's layer windows (a prime: no overlap)
+
+#: what a full wind has that the fast path does not (shown in every report)
+LEFT_OUT = (
+    "A long layer's tension is estimated from its first window_turns turns (default 3): the "
+    "once-per-revolution disturbances (unbalance, slow zone, jog) repeat every turn, a drift over "
+    "hundreds of turns would be missed; the start from rest is in the window, the stop at the layer's end is not.",
+    "The swaps, the ride of the waiting unit on its clamp, the set-point ramp before a layer, the state "
+    "machine's phases, every monitor and fault: a fast-path coil cannot fault or break its fiber.",
+    "The load-cell thermal offset between a unit and its channel (machine file calibration) and the "
+    "guide-wheel load on a riding unit.",
+    "Tension does not act on placement (nor does it in the full wind: the placement model has no tension input).",
+)
 
 
 @dataclass(frozen=True)
