@@ -277,3 +277,19 @@ def test_bad_files_name_the_file_and_key(cli, tmp_path, kind, text, names):
     r = cli("yield", SMALL, "--runs", 1, "--workers", 0, f"--{kind}", path, "--out", tmp_path / "out")
     assert r.code == 2 and r.err.count("\n") == 1
     assert str(path) in r.err and names in r.err
+
+
+@pytest.mark.slow
+def test_fast_path_agrees_with_a_full_wind_on_the_small_coil():
+    """The same coil wound in full on the twin and on the fast path: the same turns and
+    defects (the same placement model and seeds), and per layer the raw and 50 ms std
+    within 15 % (two noise realisations of the same unit model; the guide reports the
+    3-seed comparison: within 3 %)."""
+    from fogwind.production.validation import compare_with_full_wind
+
+    out = compare_with_full_wind(SMALL, (0,), (0, 1))
+    assert out["placement"]["full"] == out["placement"]["fast"]
+    assert [r["layer"] for r in out["layers"]] == [1, 2, 3, 4]
+    for r in out["layers"]:
+        assert 0.85 < r["std_g_ratio"] < 1.15, r
+        assert 0.85 < r["avg_std_g_ratio"] < 1.15, r
