@@ -136,7 +136,9 @@ _LAYERS = typer.Option(0, "--tension-layers", help="Layers whose tension is simu
 _WORKERS = typer.Option(2, "--workers", help="Local dask workers (processes on 127.0.0.1); 0: in this process.")
 _SCHEDULER = typer.Option(None, "--scheduler", help="Address of an existing dask scheduler (tcp://HOST:PORT).")
 _OUT = typer.Option(None, "--out", help="Output folder (default reports/COMMAND-SPEC).")
-_JSON = typer.Option(False, "--json", help="Print the summary as JSON.")
+_JSON = typer.Option(False, "--json", help="Print the summary: {command, spec, machine, model, seed, runs_per_design, "
+                     "where, limits, designs: [{design, parameters, winding, runs, yield, failures, distributions, "
+                     "per_layer, defects_by_kind, ...}], files}.")
 
 
 def yield_command(
