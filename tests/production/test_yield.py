@@ -293,3 +293,60 @@ def test_fast_path_agrees_with_a_full_wind_on_the_small_coil():
     for r in out["layers"]:
         assert 0.85 < r["std_g_ratio"] < 1.15, r
         assert 0.85 < r["avg_std_g_ratio"] < 1.15, r
+
+
+# --- progress on a terminal, the machine file -------------------------------------------------------
+
+def test_progress_bar_with_eta_on_a_terminal_and_nothing_in_a_pipe(tmp_path):
+    """On a (pseudo-)terminal stderr shows ``k/N coils`` and an ETA while the coils are wound;
+    in a pipe stderr stays empty and stdout has only the results."""
+    import os
+    import pty
+    import re
+    import select
+    import subprocess
+    import sys
+    import time
+
+    fogwind = str(Path(sys.executable).parent / "fogwind")
+    args = [fogwind, "yield", str(SMALL), "--runs", "12", "--workers", "0"]
+    leader, follower = pty.openpty()
+    proc = subprocess.Popen([*args, "--out", str(tmp_path / "tty")], stdin=follower, stdout=follower,
+                            stderr=follower, env=dict(os.environ, COLUMNS="120", TERM="xterm"), close_fds=True)
+    os.close(follower)
+    out, end = b"", time.monotonic() + 300
+    try:
+        while time.monotonic() < end:
+            ready, _, _ = select.select([leader], [], [], 0.2)
+            if ready:
+                try:
+                    chunk = os.read(leader, 65536)
+                except OSError:
+                    break
+                if not chunk:
+                    break
+                out += chunk
+            elif proc.poll() is not None:
+                break
+        proc.wait(timeout=10)
+    finally:
+        os.close(leader)
+    plain = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", out.decode("utf-8", "replace"))
+    assert proc.returncode == 0, plain
+    assert re.search(r"yield .* \d+/12 coils \d:\d\d:\d\d", plain), plain[-2000:]
+    piped = subprocess.run([*args, "--out", str(tmp_path / "pipe")], capture_output=True, text=True, timeout=300)
+    assert piped.returncode == 0 and piped.stderr == ""
+    assert piped.stdout.startswith("12 coils (no limits given: no yield)")
+
+
+def test_the_machine_files_unit_gains_reach_their_unit(cli, tmp_path):
+    from fogwind.machine.params import default_machine_path
+
+    text = default_machine_path().read_text().replace("[units.A]\n", "[units.A]\nloop2_kp = 1.25\n", 1)
+    machine = tmp_path / "machine.toml"
+    machine.write_text(text)
+    r = cli("yield", SMALL, "--runs", 1, "--workers", 0, "--machine", machine, "--out", tmp_path / "out", "--json")
+    assert r.code == 0, r.err
+    winding = r.json()["designs"][0]["winding"]
+    assert winding["gains_A"]["loop2_kp"] == 1.25 and winding["gains_B"]["loop2_kp"] == 3.517
+    assert r.json()["machine"] == str(machine)
