@@ -273,6 +273,9 @@ def report_html(summary: dict, plot_file: str, scope: str) -> str:
     for g in summary["designs"]:
         head = f"Design {g['design']}" if g["design"] else "Coils"
         parts.append(f"<h2>{esc(head)}</h2>")
+        if g.get("plan_shupe_dph"):
+            parts.append("<p>Shupe of the plan's own turns [deg/h per 1 K/min]: "
+                         f"{esc(', '.join(f'{k} {v:+.4g}' for k, v in g['plan_shupe_dph'].items()))}</p>")
         if g.get("parameters"):
             parts.append(f"<p>{esc(', '.join(f'{k} = {v}' for k, v in g['parameters'].items()))}</p>")
         y = g["yield"]

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from fogwind.production.engine import CoilTask, run_tasks
-from fogwind.production.fast_wind import LEFT_OUT, Design, FastPath
+from fogwind.production.fast_wind import LEFT_OUT, Design, FastPath, shupe_as_wound
 from fogwind.production.limits import YieldLimits
 from fogwind.production.variation import Variation, draw
 
@@ -23,6 +23,15 @@ def study_tasks(designs: list[Design], runs: int, seed: int, variation: Variatio
     """``runs`` coils of every design, design by design (task index = design x runs + run)."""
     draws = [draw(variation, seed, run) for run in range(runs)]
     return [CoilTask(j * runs + k, d, draws[k], fast) for j, d in enumerate(designs) for k in range(runs)]
+
+
+def plan_shupe(design: Design) -> dict[str, float]:
+    """The Shupe figures of the design's plan (its nominal turns), beside which the wound
+    coils' spread is read (the same fields and units as the table's ``shupe_*`` columns)."""
+    from fogwind.coil.plan import build_plan
+
+    plan = build_plan(design.spec)
+    return shupe_as_wound(design.spec, plan, plan.turns)
 
 
 def run_study(command: str, designs: list[Design], *, runs: int, seed: int, variation: Variation, fast: FastPath,
@@ -43,7 +52,8 @@ def run_study(command: str, designs: list[Design], *, runs: int, seed: int, vari
                "winding": {"speed_dps": d.speed_dps, "slow_speed_dps": d.slow_speed_dps,
                            "jog_zone_deg": d.jog_zone_deg, "accel_dps2": d.accel_dps2, "tension_g": d.tension_g,
                            "pattern": d.spec.winding.pattern, "feedforward": d.feedforward,
-                           "gains_A": d.unit_models["A"].gains(), "gains_B": d.unit_models["B"].gains()}}
+                           "gains_A": d.unit_models["A"].gains(), "gains_B": d.unit_models["B"].gains()},
+               "plan_shupe_dph": plan_shupe(d)}
               for d in designs]
     summary = R.summarize(rows, limits, listed, {"command": command, **context, "runs_per_design": runs,
                                                  "seed": seed, "window_turns": fast.window_turns,
