@@ -4,8 +4,8 @@ Winds the same ``--runs`` coils (default 24 of the 1 km example quadrupole,
 examples/strategic_quadrupole.toml) once in this process and once on a
 ``dask.distributed.LocalCluster`` of ``--workers`` single-threaded worker processes on
 127.0.0.1, and prints the coils per second of each, the speed-up and the scaling
-efficiency (speed-up / workers), with the cluster's start-up counted and not (its workers
-are warmed with one coil each first: imports and the compiled kernels' caches). The rows of both runs are checked to be identical (the engine's contract).
+efficiency (speed-up / workers), with the cluster's start-up counted and not (each of its
+workers first winds one coil: imports and the compiled kernels' caches). The rows of both runs are checked to be identical (the engine's contract).
 Nothing here is asserted: the machine has 2 cores shared with other work, so the
 figures vary from run to run.
 
@@ -29,6 +29,14 @@ from fogwind.production.variation import load_variation
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def timed_task(task):
+    """``(row, wall_s, cpu_s)`` of one coil where it runs: the wall and the CPU time its
+    process spent on it (a wall well above the CPU time means the core was shared)."""
+    w0, c0 = time.perf_counter(), time.process_time()
+    row = run_task(task)
+    return row, time.perf_counter() - w0, time.process_time() - c0
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--spec", type=Path, default=ROOT / "examples" / "strategic_quadrupole.toml")
@@ -41,17 +49,18 @@ def main() -> None:
     tasks = study_tasks([design], args.runs, 1, load_variation(), FastPath())
     run_task(tasks[0])   # warm-up: imports, the kernels' compiled caches
     t0 = time.perf_counter()
-    serial = [run_task(t) for t in tasks]
+    serial_timed = [timed_task(t) for t in tasks]
     t_serial = time.perf_counter() - t0
+    serial = [r for r, _, _ in serial_timed]
 
     t0 = time.perf_counter()
     with dask_client(args.workers) as client:
         t_start = time.perf_counter() - t0
-        client.gather(client.map(run_task, study_tasks([design], args.workers, 99, load_variation(), FastPath()),
-                                 pure=False))   # one coil per worker first (warm)
+        client.run(timed_task, tasks[0])   # one coil on every worker first (imports, the kernels' caches)
         t1 = time.perf_counter()
-        cluster_rows = client.gather(client.map(run_task, tasks, pure=False))
+        cluster_timed = client.gather(client.map(timed_task, tasks, pure=False))
         t_cluster = time.perf_counter() - t1
+    cluster_rows = [r for r, _, _ in cluster_timed]
     t_total = time.perf_counter() - t0
     rate_1, rate_n = args.runs / t_serial, args.runs / t_cluster
     payload = {"spec": str(args.spec), "turns": serial[0]["turns"], "layers": serial[0]["layers"], "runs": args.runs,
@@ -59,7 +68,11 @@ def main() -> None:
                "cluster_s": t_cluster, "cluster_coils_per_s": rate_n, "speedup": rate_n / rate_1,
                "efficiency": rate_n / rate_1 / args.workers, "cluster_start_s": t_start,
                "cluster_with_start_coils_per_s": args.runs / t_total,
-               "identical_rows": serial == cluster_rows}
+               "identical_rows": serial == cluster_rows,
+               "one_process_coil_wall_s": sum(w for _, w, _ in serial_timed) / args.runs,
+               "one_process_coil_cpu_s": sum(c for _, _, c in serial_timed) / args.runs,
+               "worker_coil_wall_s": sum(w for _, w, _ in cluster_timed) / args.runs,
+               "worker_coil_cpu_s": sum(c for _, _, c in cluster_timed) / args.runs}
     if args.json:
         print(json.dumps(payload, indent=2))
         return
@@ -68,6 +81,9 @@ def main() -> None:
     print(f"  LocalCluster x{args.workers} (warm):  {t_cluster:7.2f} s  {rate_n:6.2f} coils/s   "
           f"speed-up {payload['speedup']:.2f}, efficiency {100 * payload['efficiency']:.0f} %")
     print(f"  with its start-up ({t_start:.1f} s) and warm-up: {args.runs / t_total:.2f} coils/s")
+    print(f"  per coil, wall / CPU: one process {payload['one_process_coil_wall_s']:.3f} / "
+          f"{payload['one_process_coil_cpu_s']:.3f} s, on a worker {payload['worker_coil_wall_s']:.3f} / "
+          f"{payload['worker_coil_cpu_s']:.3f} s (wall above CPU: the core was shared with other work)")
     print(f"  rows identical to the one-process run: {payload['identical_rows']}")
 
 

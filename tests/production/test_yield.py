@@ -159,8 +159,8 @@ def test_layer_window_physics():
     slow, constant = design_of(spec, tension_g=8.0), design_of(spec, tension_g=8.0, slow_speed_dps=90.0)
     quiet = load_unit_model("thesis", "idealized")
     quiet = quiet.model_copy(update={"plant": quiet.plant.model_copy(update={"coulomb_friction_N": 0.0})})
-    q_slow, q_const = layer_window(slow, quiet, 0.0476, 2.0, 0), layer_window(constant, quiet, 0.0476, 2.0, 0)
-    loud = layer_window(slow, load_unit_model(), 0.0476, 2.0, 0)
+    q_slow, q_const = layer_window(slow, quiet, 0.0476, 2.0, 2.0, 0), layer_window(constant, quiet, 0.0476, 2.0, 2.0, 0)
+    loud = layer_window(slow, load_unit_model(), 0.0476, 2.0, 2.0, 0)
     for w in (q_slow, q_const, loud):
         assert not w["diverged"]
         assert w["mean_g"] == pytest.approx(8.0, abs=0.05)
@@ -168,6 +168,34 @@ def test_layer_window_physics():
     assert loud["std_g"] > 3 * loud["true_std_g"]
     assert loud["std_g"] > 2 * loud["avg_std_g"]
     assert q_slow["true_std_g"] > 1.2 * q_const["true_std_g"]
+
+
+def test_a_long_layer_from_a_short_window_is_the_whole_layer():
+    """A 24-turn layer estimated from a 3-turn window (its first turn once, the later turns
+    standing for the rest) agrees with the whole layer simulated (same streams): the 50 ms
+    std within 10 %, the raw std within 10 %; the window without that weighting
+    overweights the start from rest."""
+    from fogwind.production.design import design_of
+    from fogwind.tension.unit_model import load_unit_model
+
+    design, model = design_of(load_spec(SMALL)), load_unit_model()
+    whole = layer_window(design, model, 0.0476, 24.0, 24.0, 5)
+    short = layer_window(design, model, 0.0476, 24.0, 3.0, 5)
+    as_if_short = layer_window(design, model, 0.0476, 3.0, 3.0, 5)
+    assert short["avg_std_g"] == pytest.approx(whole["avg_std_g"], rel=0.10)
+    assert short["std_g"] == pytest.approx(whole["std_g"], rel=0.10)
+    assert short["mean_g"] == pytest.approx(whole["mean_g"], abs=0.05)
+    assert abs(short["true_std_g"] - whole["true_std_g"]) < abs(as_if_short["true_std_g"] - whole["true_std_g"])
+
+
+@settings(max_examples=50, deadline=None)
+@given(first=st.lists(st.floats(-10, 10), min_size=1, max_size=20), rest=st.lists(st.floats(-10, 10), min_size=1, max_size=20),
+       k=st.integers(1, 5))
+def test_pooled_std_counts_the_rest_k_times(first, rest, k):
+    from fogwind.production.fast_wind import pooled_std
+
+    want = float(np.std(np.array(first + rest * k)))
+    assert pooled_std(np.array(first), np.array(rest), k) == pytest.approx(want, rel=1e-9, abs=1e-9)
 
 
 @settings(max_examples=40, deadline=None)

@@ -15,7 +15,9 @@ the full wind itself is built from:
   speed, slow-zone speed and jog zone, through the scenario runner
   (:func:`fogwind.tension.simulate.run_scenario`, the same compiled kernel and
   disturbance models the twin runs); the load cell's raw std and the std of its 50 ms
-  averages over the window's motion, as the wind summary counts them per layer;
+  averages over the layer's motion, as the wind summary counts them per layer (a layer
+  longer than the window: its first turn once, the window's later turns for all the rest,
+  :func:`layer_window`);
 - **Shupe**: the rate error per 1 K/min of the built-in temperature-rate fields
   (:mod:`fogwind.coil.fields`) summed over the *placed* turns (their radius, axial
   position and signed distance from the fiber midpoint), with the plan's coefficient
@@ -42,7 +44,7 @@ from fogwind.coil.spec import CoilSpec
 from fogwind.coil.thermal import shupe_coefficient
 from fogwind.production.variation import CoilDraw
 from fogwind.tension.profiles import SpeedProfile
-from fogwind.tension.simulate import Scenario, measured_metrics, run_scenario
+from fogwind.tension.simulate import AVERAGE_S, Scenario, run_scenario
 from fogwind.tension.unit_model import SupplyUnitModel
 
 #: the field rate the Shupe columns are per (K/min), as ``fogwind coil thermal`` reports
@@ -53,9 +55,10 @@ LAYER_SEED_STRIDE = 7919  # noise-seed shift between one coil's layer windows (a
 
 #: what a full wind has that the fast path does not (shown in every report)
 LEFT_OUT = (
-    "A long layer's tension is estimated from its first window_turns turns (default 3): the "
-    "once-per-revolution disturbances (unbalance, slow zone, jog) repeat every turn, a drift over "
-    "hundreds of turns would be missed; the start from rest is in the window, the stop at the layer's end is not.",
+    "A long layer's tension is estimated from a window of its first window_turns turns (default 3): the "
+    "first turn (the start from rest) once, the later ones standing for all the layer's later turns. The "
+    "once-per-revolution disturbances (unbalance, slow zone, jog) repeat every turn; a drift over hundreds of "
+    "turns would be missed, and the stop at the layer's end is not simulated.",
     "The swaps, the ride of the waiting unit on its clamp, the set-point ramp before a layer, the state "
     "machine's phases, every monitor and fault: a fast-path coil cannot fault or break its fiber.",
     "The load-cell thermal offset between a unit and its channel (machine file calibration) and the "
@@ -143,12 +146,33 @@ def window_duration_s(profile: SpeedProfile, turns: float, dt: float) -> float:
     return min(k, n - 1) * dt
 
 
-def layer_window(design: Design, model: SupplyUnitModel, radius_m: float, turns: float, seed_offset: int) -> dict:
-    """Tension of one layer window on ``model`` [g]: ``std_g`` (the load cell, raw at 500 Hz),
-    ``avg_std_g`` (its 50 ms averages), ``mean_g``, ``true_std_g`` (the fiber's own tension),
-    ``diverged`` (the loop left its physical range: the other figures are NaN)."""
+def pooled_std(first: np.ndarray, rest: np.ndarray, rest_weight: float) -> float:
+    """Std of ``first`` and ``rest`` pooled, each sample of ``rest`` counting ``rest_weight``
+    times (the window's later turns standing for all the layer's later turns)."""
+    parts = [(np.asarray(first, dtype=float), 1.0), (np.asarray(rest, dtype=float), float(rest_weight))]
+    parts = [(v, w) for v, w in parts if v.size]
+    total = sum(v.size * w for v, w in parts)
+    mean = sum(v.sum() * w for v, w in parts) / total
+    var = sum(w * float(np.sum((v - mean) ** 2)) for v, w in parts) / total
+    return float(math.sqrt(var))
+
+
+def layer_window(design: Design, model: SupplyUnitModel, radius_m: float, layer_turns: float,
+                 window_turns: float, seed_offset: int) -> dict:
+    """Tension of one layer of ``layer_turns`` turns on ``model`` [g], from a window of at most
+    ``window_turns`` turns from rest: ``std_g`` (the load cell, raw at 500 Hz), ``avg_std_g``
+    (its 50 ms averages), ``mean_g``, ``true_std_g`` (the fiber's own tension), ``diverged``
+    (the loop left its physical range: the other figures are NaN).
+
+    A layer no longer than the window is simulated whole. A longer one is estimated from the
+    window's first turn (the start from rest, once per layer) and its later turns standing
+    for all the layer's later turns (each of their samples counts ``(layer_turns - 1) /
+    (window_turns - 1)`` times), so a short window does not overweight the start.
+    """
     profile = window_profile(design, radius_m)
-    duration = window_duration_s(profile, turns, model.controller.dt)
+    turns = min(float(layer_turns), float(window_turns))
+    dt = model.controller.dt
+    duration = window_duration_s(profile, turns, dt)
     sc = Scenario(name="layer", duration=f"{duration!r} s", tension=f"{design.tension_g!r} g",
                   record_rate=f"{RECORD_RATE_HZ!r} Hz", plant=model.plant, controller=model.controller,
                   sensors=model.sensors, noise=model.noise, disturbances=model.disturbances, profile=profile,
@@ -157,11 +181,20 @@ def layer_window(design: Design, model: SupplyUnitModel, radius_m: float, turns:
     if res.diverged_at_s is not None:
         return {"std_g": math.nan, "avg_std_g": math.nan, "mean_g": math.nan, "true_std_g": math.nan, "diverged": True}
     moving = res.t >= profile.rest_s
-    meas = res.signals["tension_meas_N"][moving]
-    m = measured_metrics(meas, sc.record_rate)
-    return {"std_g": m["std_measured_g"], "avg_std_g": m["avg_std_measured_g"],
-            "mean_g": float(units.n_to_gf(meas).mean()),
-            "true_std_g": float(units.n_to_gf(res.signals["tension_N"][moving]).std()), "diverged": False}
+    t = res.t[moving]
+    meas = units.n_to_gf(res.signals["tension_meas_N"][moving])
+    true = units.n_to_gf(res.signals["tension_N"][moving])
+    extrapolate = layer_turns > window_turns and turns > 1
+    weight = (float(layer_turns) - 1.0) / (turns - 1.0) if extrapolate else 1.0
+    first = t < (window_duration_s(profile, 1.0, dt) if extrapolate else math.inf)
+    m = max(1, int(round(AVERAGE_S * sc.record_rate)))
+    nb = meas.size // m
+    blocks = meas[:nb * m].reshape(nb, m).mean(axis=1)
+    block_first = first[:nb * m].reshape(nb, m)[:, 0]
+    mean = (meas[first].sum() + weight * meas[~first].sum()) / (first.sum() + weight * (~first).sum())
+    return {"std_g": pooled_std(meas[first], meas[~first], weight),
+            "avg_std_g": pooled_std(blocks[block_first], blocks[~block_first], weight) if nb else 0.0,
+            "mean_g": float(mean), "true_std_g": pooled_std(true[first], true[~first], weight), "diverged": False}
 
 
 def tension_layers(n_layers: int, wanted: int) -> list[int]:
@@ -192,7 +225,7 @@ def wind_coil(design: Design, draw: CoilDraw, fast: FastPath = FastPath(), plan:
     diverged = False
     for pos in tension_layers(len(wound), fast.tension_layers):
         pl = wound[pos]
-        w = layer_window(design, models[pl.half], pl.radius_m, min(float(pl.turns), fast.window_turns),
+        w = layer_window(design, models[pl.half], pl.radius_m, float(pl.turns), fast.window_turns,
                          draw.noise_seed + LAYER_SEED_STRIDE * pl.level)
         diverged = diverged or w["diverged"]
         idx.append(int(pl.level))
