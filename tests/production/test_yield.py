@@ -378,3 +378,37 @@ def test_the_machine_files_unit_gains_reach_their_unit(cli, tmp_path):
     winding = r.json()["designs"][0]["winding"]
     assert winding["gains_A"]["loop2_kp"] == 1.25 and winding["gains_B"]["loop2_kp"] == 3.517
     assert r.json()["machine"] == str(machine)
+
+
+def test_a_tension_profile_sets_each_layers_window_and_tension_overrides_it(cli, tmp_path):
+    """The spec's [winding.tension_profile] (as `fogwind program` compiles it) sets each layer's
+    set point in its window; --tension winds every layer at one tension, as it does there."""
+    text = SMALL.read_text() + '\n[winding.tension_profile]\nby = "layer"\npoints = [[1, 8.0], [4, 5.0]]\n'
+    spec = tmp_path / "profiled.toml"
+    spec.write_text(text)
+    r = cli("yield", spec, "--runs", 1, "--workers", 0, "--out", tmp_path / "p", "--json")
+    assert r.code == 0, r.err
+    assert r.json()["designs"][0]["winding"]["layer_tensions_g"] == {"1": 8.0, "2": 7.0, "3": 6.0, "4": 5.0}
+    row = _table(tmp_path / "p").to_pylist()[0]
+    assert row["layers"] == 4
+    assert row["layer_mean_g"] == pytest.approx([8.0, 7.0, 6.0, 5.0], abs=0.05)
+    flat = cli("yield", spec, "--runs", 1, "--workers", 0, "--tension", 6, "--out", tmp_path / "f", "--json")
+    assert flat.code == 0 and flat.json()["designs"][0]["winding"]["layer_tensions_g"] == {}
+    assert _table(tmp_path / "f").to_pylist()[0]["layer_mean_g"] == pytest.approx([6.0] * 4, abs=0.05)
+
+
+def test_the_machine_files_controller_set_is_the_units_and_learning_control_is_refused(cli, tmp_path):
+    from fogwind.machine.params import default_machine_path
+
+    base = default_machine_path().read_text()
+    notch = tmp_path / "notch.toml"
+    notch.write_text(base.replace("[units.A]\n", '[units.A]\ncontroller = "fogwind_notch"\n', 1))
+    r = cli("yield", SMALL, "--runs", 1, "--workers", 0, "--machine", notch, "--out", tmp_path / "n", "--json")
+    assert r.code == 0, r.err
+    winding = r.json()["designs"][0]["winding"]
+    assert winding["gains_A"]["loop2_kp"] == 6.0 and winding["gains_B"]["loop2_kp"] == 3.517
+    learning = tmp_path / "learning.toml"
+    learning.write_text(base.replace("[units.B]\n", '[units.B]\ncontroller = "fogwind_learning"\n', 1))
+    bad = cli("yield", SMALL, "--runs", 1, "--workers", 0, "--machine", learning, "--out", tmp_path / "l")
+    assert bad.code == 2 and bad.err.count("\n") == 1
+    assert f"{learning}: units.B.controller: 'fogwind_learning' runs learning control" in bad.err

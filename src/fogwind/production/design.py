@@ -41,6 +41,26 @@ def check_option(option: str, value: float | None) -> None:
                          f"(the range of the {command} command)")
 
 
+def unit_of(unit_model, params, unit: str, gains: dict[str, float] | None, machine_path: Path | None):
+    """The model supply unit ``unit`` runs, as the twin builds it: the controller set its
+    machine-file entry selects (``units.X.controller``), then its own gains, then ``gains``
+    (a sweep's). The twin does not run learning control: a unit set to it is refused, as
+    ``fogwind wind`` refuses it."""
+    where = f"{machine_path or 'machine file'}: units.{unit}.controller"
+    cal = params.units[unit]
+    try:
+        model = unit_model.with_controller(cal.controller)
+    except ValueError as exc:
+        raise InputError(f"{where}: {exc}") from None
+    if model.controller.learning.enabled:
+        raise InputError(f"{where}: {cal.controller!r} runs learning control, which the machine twin does not run "
+                         "(fogwind wind refuses it too); choose a set without it")
+    try:
+        return model.with_gains({**cal.gains(), **(gains or {})})
+    except ValueError as exc:
+        raise InputError(f"gains: {exc}") from None
+
+
 def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path = "thesis",
               model_profile: str | None = "machine", speed_dps: float | None = None,
               slow_speed_dps: float | None = None, tension_g: float | None = None,
@@ -55,7 +75,7 @@ def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path 
     from fogwind.machine.envelope import machine_envelope
     from fogwind.machine.params import load_machine_params
     from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, envelope_speed_limit,
-                                         winding_speed)
+                                         parameters_from_spec, winding_speed)
     from fogwind.program.wound_coil import placed_top
     from fogwind.tension.unit_model import load_unit_model
 
@@ -64,9 +84,12 @@ def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path 
         check_option(f"{where}{option}", value)
     params = load_machine_params(machine_path)
     unit_model = load_unit_model(model, model_profile)
-    tension = float(tension_g if tension_g is not None else spec.winding.tension_g)
     plan = build_plan(spec)
-    limit = envelope_speed_limit(plan, tension, machine_envelope(params, unit_model), placed_top(spec, plan))
+    winding = parameters_from_spec(spec, plan, tension_g=tension_g)   # the spec's tension profile, unless --tension
+    tension = float(winding.tension_g)
+    layer_tensions = dict(winding.layer_tensions_g)
+    limit = envelope_speed_limit(plan, tension, machine_envelope(params, unit_model), placed_top(spec, plan),
+                                 layer_tensions)
     speed = winding_speed(speed_dps, limit, f"{where}--speed")
     slow = slow_speed_dps if slow_speed_dps is not None else min(THESIS_SLOW_SPEED_DPS, speed)
     if slow > speed:
@@ -74,11 +97,9 @@ def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path 
     accel = WindingParameters().accel_dps2
     if limit.accel_dps2 is not None:
         accel = min(accel, limit.accel_dps2)
-    try:
-        models = {u: unit_model.with_gains({**params.units[u].gains(), **(gains or {})}) for u in ("A", "B")}
-    except ValueError as exc:
-        raise InputError(f"{where}gains: {exc}") from None
+    models = {u: unit_of(unit_model, params, u, gains, machine_path) for u in ("A", "B")}
     return Design(spec=spec, unit_models=models, speed_dps=float(speed), slow_speed_dps=float(slow),
                   jog_zone_deg=float(jog_zone_deg if jog_zone_deg is not None else spec.winding.jog_zone_deg),
-                  accel_dps2=float(accel), tension_g=tension, feedforward=feedforward, label=label,
+                  accel_dps2=float(accel), tension_g=tension, layer_tensions_g=layer_tensions,
+                  feedforward=feedforward, label=label,
                   parameters=dict(parameters or {}))

@@ -10,9 +10,10 @@ the full wind itself is built from:
   (:func:`fogwind.program.wound_coil.placed_turns` winds the same model): the turns, the
   defects by kind, the rest layers;
 - **tension**: per layer, a window of ``window_turns`` turns from rest on the same
-  supply-unit model (this coil's plant values and unbalance, the paying unit's gains from
-  the machine file, its own noise and disturbance streams) at that layer's winding radius,
-  speed, slow-zone speed and jog zone, through the scenario runner
+  supply-unit model (this coil's plant values and unbalance, the paying unit's controller
+  set and gains from the machine file, its own noise and disturbance streams) at that
+  layer's winding radius, set tension (:meth:`Design.tension_of`), speed, slow-zone speed
+  and jog zone, through the scenario runner
   (:func:`fogwind.tension.simulate.run_scenario`, the same compiled kernel and
   disturbance models the twin runs); the load cell's raw std and the std of its 50 ms
   averages over the layer's motion, as the wind summary counts them per layer (a layer
@@ -76,6 +77,11 @@ class Design:
     places it; ``slow_speed_dps`` equal to ``speed_dps``: no slow zone.
     """
 
+    def tension_of(self, layer) -> float:
+        """Set tension [g] a placed layer (:class:`~fogwind.coil.placement.PlacedLayer`) winds at."""
+        index = layer.after_index if layer.rest else layer.index
+        return float(self.layer_tensions_g.get(index, self.tension_g))
+
     spec: CoilSpec
     unit_models: dict[str, SupplyUnitModel]
     speed_dps: float = 90.0
@@ -83,6 +89,9 @@ class Design:
     jog_zone_deg: float = 25.0
     accel_dps2: float = 480.0
     tension_g: float = 6.0
+    #: plan layer index -> set tension [g] of a spec's ``[winding.tension_profile]`` (empty: every
+    #: layer at ``tension_g``); a rest layer winds at the tension of the layer it follows
+    layer_tensions_g: dict[int, float] = field(default_factory=dict)
     feedforward: bool = False
     label: str = ""
     parameters: dict = field(default_factory=dict)   # a sweep point's own values, for the table
@@ -158,11 +167,12 @@ def pooled_std(first: np.ndarray, rest: np.ndarray, rest_weight: float) -> float
 
 
 def layer_window(design: Design, model: SupplyUnitModel, radius_m: float, layer_turns: float,
-                 window_turns: float, seed_offset: int) -> dict:
+                 window_turns: float, seed_offset: int, tension_g: float | None = None) -> dict:
     """Tension of one layer of ``layer_turns`` turns on ``model`` [g], from a window of at most
     ``window_turns`` turns from rest: ``std_g`` (the load cell, raw at 500 Hz), ``avg_std_g``
     (its 50 ms averages), ``mean_g``, ``true_std_g`` (the fiber's own tension), ``diverged``
-    (the loop left its physical range: the other figures are NaN).
+    (the loop left its physical range: the other figures are NaN). ``tension_g``: the set
+    tension (default the design's).
 
     A layer no longer than the window is simulated whole. A longer one is estimated from the
     window's first turn (the start from rest, once per layer) and its later turns standing
@@ -173,7 +183,8 @@ def layer_window(design: Design, model: SupplyUnitModel, radius_m: float, layer_
     turns = min(float(layer_turns), float(window_turns))
     dt = model.controller.dt
     duration = window_duration_s(profile, turns, dt)
-    sc = Scenario(name="layer", duration=f"{duration!r} s", tension=f"{design.tension_g!r} g",
+    set_g = design.tension_g if tension_g is None else float(tension_g)
+    sc = Scenario(name="layer", duration=f"{duration!r} s", tension=f"{set_g!r} g",
                   record_rate=f"{RECORD_RATE_HZ!r} Hz", plant=model.plant, controller=model.controller,
                   sensors=model.sensors, noise=model.noise, disturbances=model.disturbances, profile=profile,
                   feedforward=design.feedforward)
@@ -226,7 +237,7 @@ def wind_coil(design: Design, draw: CoilDraw, fast: FastPath = FastPath(), plan:
     for pos in tension_layers(len(wound), fast.tension_layers):
         pl = wound[pos]
         w = layer_window(design, models[pl.half], pl.radius_m, float(pl.turns), fast.window_turns,
-                         draw.noise_seed + LAYER_SEED_STRIDE * pl.level)
+                         draw.noise_seed + LAYER_SEED_STRIDE * pl.level, design.tension_of(pl))
         diverged = diverged or w["diverged"]
         idx.append(int(pl.level))
         std.append(w["std_g"])

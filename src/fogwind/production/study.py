@@ -51,6 +51,7 @@ def run_study(command: str, designs: list[Design], *, runs: int, seed: int, vari
     listed = [{"design": d.label, "parameters": d.parameters,
                "winding": {"speed_dps": d.speed_dps, "slow_speed_dps": d.slow_speed_dps,
                            "jog_zone_deg": d.jog_zone_deg, "accel_dps2": d.accel_dps2, "tension_g": d.tension_g,
+                           "layer_tensions_g": {str(k): v for k, v in d.layer_tensions_g.items()},
                            "pattern": d.spec.winding.pattern, "feedforward": d.feedforward,
                            "gains_A": d.unit_models["A"].gains(), "gains_B": d.unit_models["B"].gains()},
                "plan_shupe_dph": plan_shupe(d)}
