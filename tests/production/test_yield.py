@@ -261,6 +261,7 @@ def test_limits_file_and_option_over_it(tmp_path):
     (("--tension", 0.1), "--tension 0.1"),
     (("--window-turns", 0), "--window-turns 0"),
     (("--workers", -1), "--workers -1"),
+    (("--seed", 2**63), f"--seed {2**63}"),
     (("--machine", "nope.toml"), "--machine nope.toml"),
     (("--scheduler", "tcp://127.0.0.1:9"), "--scheduler tcp://127.0.0.1:9"),
 ])
@@ -286,6 +287,12 @@ def test_bad_sweep_axes_are_one_line_and_exit_2(cli, tmp_path, sets, names):
     assert r.code == 2
     assert r.err.count("\n") == 1 and "Traceback" not in r.err
     assert names in r.err
+
+
+def test_sweep_caps_its_coils(cli, tmp_path):
+    r = cli("sweep", SMALL, "--set", "tension_g=4,5,6,7,8,9,10,11,12,13,14", "--runs", 100000, "--out", tmp_path)
+    assert r.code == 2 and r.err.count("\n") == 1
+    assert "--runs 100000: 1100000 coils over 11 design points" in r.err
 
 
 def test_sweep_needs_an_axis(cli, tmp_path):

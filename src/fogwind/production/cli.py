@@ -17,6 +17,7 @@ from fogwind.errors import InputError
 
 DEFAULT_YIELD_RUNS = 100
 DEFAULT_SWEEP_RUNS = 20
+MAX_SWEEP_COILS = 1_000_000   # coils of a whole sweep at most
 
 
 class _Progress:
@@ -55,8 +56,8 @@ def _check_counts(runs: int, window_turns: float, tension_layers: int, seed: int
         raise InputError(f"--window-turns {window_turns}: must lie in (0, 1000] turns")
     if tension_layers < 0:
         raise InputError(f"--tension-layers {tension_layers}: must be 0 (every layer) or more")
-    if seed < 0:
-        raise InputError(f"--seed {seed}: must be 0 or more")
+    if not 0 <= seed < 2**63:
+        raise InputError(f"--seed {seed}: must lie in 0..{2**63 - 1} (it is a column of the table)")
 
 
 def _setup(spec_path: Path, machine: Optional[Path], variation: Optional[Path], limits_file: Optional[Path],
@@ -189,7 +190,11 @@ def sweep_command(
                                             "max_avg_std_g": max_avg_std_g, "max_shupe_dph": max_shupe},
                                            out, "sweep")
     base = {"machine_path": machine, "model": model, "model_profile": model_profile}
-    designs = [point_design(coil, point, base) for point in grid(axes)]
+    points = grid(axes)
+    if runs * len(points) > MAX_SWEEP_COILS:
+        raise InputError(f"--runs {runs}: {runs * len(points)} coils over {len(points)} design points; "
+                         f"keep runs x points at most {MAX_SWEEP_COILS}")
+    designs = [point_design(coil, point, base) for point in points]
     _run("sweep", designs, coil, spec, machine, model, model_profile, variation, tolerances, lim, folder, runs, seed,
          window_turns, tension_layers, workers, scheduler, json_output)
 
