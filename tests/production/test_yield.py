@@ -338,10 +338,10 @@ def test_progress_bar_with_eta_on_a_terminal_and_nothing_in_a_pipe(tmp_path):
     import os
     import pty
     import re
-    import select
     import subprocess
     import sys
-    import time
+
+    from tests.program.test_progress import _read_pty
 
     fogwind = str(Path(sys.executable).parent / "fogwind")
     args = [fogwind, "yield", str(SMALL), "--runs", "12", "--workers", "0"]
@@ -349,24 +349,11 @@ def test_progress_bar_with_eta_on_a_terminal_and_nothing_in_a_pipe(tmp_path):
     proc = subprocess.Popen([*args, "--out", str(tmp_path / "tty")], stdin=follower, stdout=follower,
                             stderr=follower, env=dict(os.environ, COLUMNS="120", TERM="xterm"), close_fds=True)
     os.close(follower)
-    out, end = b"", time.monotonic() + 300
     try:
-        while time.monotonic() < end:
-            ready, _, _ = select.select([leader], [], [], 0.2)
-            if ready:
-                try:
-                    chunk = os.read(leader, 65536)
-                except OSError:
-                    break
-                if not chunk:
-                    break
-                out += chunk
-            elif proc.poll() is not None:
-                break
-        proc.wait(timeout=10)
+        out = _read_pty(leader, proc)
     finally:
         os.close(leader)
-    plain = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", out.decode("utf-8", "replace"))
+    plain = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", out)
     assert proc.returncode == 0, plain
     assert re.search(r"yield .* \d+/12 coils \d:\d\d:\d\d", plain), plain[-2000:]
     piped = subprocess.run([*args, "--out", str(tmp_path / "pipe")], capture_output=True, text=True, timeout=300)
