@@ -227,6 +227,19 @@ def test_a_draw_moves_the_model_it_is_applied_to():
         model.disturbances.theta_axis.unbalance_Nm * d.unbalance_factor)
 
 
+def test_tension_layers_and_window_options_reach_the_fast_path(cli, tmp_path):
+    r = cli("yield", SMALL, "--runs", 2, "--workers", 0, "--tension-layers", 2, "--out", tmp_path / "two")
+    assert r.code == 0, r.err
+    assert [row["layer_level"][:1] + row["layer_level"][-1:] for row in _table(tmp_path / "two").to_pylist()] \
+        == [[1, row["layers"]] for row in _table(tmp_path / "two").to_pylist()]
+    assert all(len(row["layer_level"]) == 2 for row in _table(tmp_path / "two").to_pylist())
+    w8 = cli("yield", SMALL, "--runs", 2, "--workers", 0, "--window-turns", 8, "--out", tmp_path / "w8")
+    assert w8.code == 0, w8.err
+    rows3 = _table(tmp_path / "two").to_pylist()
+    rows8 = _table(tmp_path / "w8").to_pylist()
+    assert rows8[0]["layer_std_g"][0] != rows3[0]["layer_std_g"][0]
+
+
 def test_tension_layers_spread_first_and_last():
     assert tension_layers(5, 0) == [0, 1, 2, 3, 4]
     assert tension_layers(35, 4) == [0, 11, 23, 34]

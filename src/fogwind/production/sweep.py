@@ -2,7 +2,8 @@
 
 Keys (each a design question a process engineer asks):
 
-- ``tension_g``: the winding tension set point [g];
+- ``tension_g``: the winding tension set point [g] (every layer: it replaces the spec's
+  tension profile, as ``fogwind program --tension`` does);
 - ``speed_dps``: the winding speed [dps]; ``slow_speed_dps``: the slow-zone speed [dps];
 - ``jog_zone_deg``: the slow zone's (jog zone's) width [deg];
 - ``pattern``: the winding pattern (``quadrupole``, ``octupole``, a layer string ``ABBA...``);
