@@ -17,7 +17,7 @@ A page marks its sessions and files in plain markdown:
 
 Exit 1 with a diff of every mismatch, 0 when the page prints what it shows. ``--show``
 prints what each command actually printed (to update a page by hand). The test suite runs
-this on the README and the getting-started guide (``tests/test_guide_sessions.py``).
+this on the README and the getting-started guide (``tests/test_guide_sessions.py``), and each guide's own tests on its page.
 """
 
 from __future__ import annotations

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from fogwind.errors import InputError
+from fogwind.vocabulary import UNIT_NAMES
 from fogwind.production.fast_wind import Design
 
 #: option -> the program command whose range it must keep
@@ -97,7 +98,7 @@ def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path 
     accel = WindingParameters().accel_dps2
     if limit.accel_dps2 is not None:
         accel = min(accel, limit.accel_dps2)
-    models = {u: unit_of(unit_model, params, u, gains, machine_path) for u in ("A", "B")}
+    models = {u: unit_of(unit_model, params, u, gains, machine_path) for u in UNIT_NAMES}
     return Design(spec=spec, unit_models=models, speed_dps=float(speed), slow_speed_dps=float(slow),
                   jog_zone_deg=float(jog_zone_deg if jog_zone_deg is not None else spec.winding.jog_zone_deg),
                   accel_dps2=float(accel), tension_g=tension, layer_tensions_g=layer_tensions,

@@ -44,6 +44,7 @@ class YieldLimits(StrictModel):
     max_shupe_dph: float | None = Field(None, gt=0)
 
     def given(self) -> dict[str, float]:
+        """The limits the user set: name -> bound (defects count, g, deg/h per K/min), the unset left out."""
         return {k: v for k, v in self.model_dump().items() if v is not None}
 
     def check(self, row: dict) -> dict[str, bool]:

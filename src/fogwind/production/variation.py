@@ -66,6 +66,7 @@ class Variation(StrictModel):
 
 
 def default_variation_path() -> Path:
+    """The shipped coil-to-coil variation file (``fogwind/production/variation.toml``)."""
     return Path(str(resources.files("fogwind.production") / "variation.toml"))
 
 
