@@ -7,8 +7,8 @@ import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from fogwind.coil.geometry import CoilGeometry
-from fogwind.coil.placement import AdaptivePitch, CoilBuild, FixedPitch, wind
+from fogwind.coil.geometry import POCKET_OPEN, CoilGeometry
+from fogwind.coil.placement import POCKET_MARGIN, AdaptivePitch, CoilBuild, FixedPitch, wind
 from fogwind.coil.plan import build_plan
 from fogwind.coil.profile import DiameterProfile
 from fogwind.coil.spec import load_spec
@@ -152,6 +152,10 @@ def test_profile_is_bounded_seeded_and_correlated():
 # Found by hypothesis: a dipole's B half, a turn per period shorter, winds its rest first
 @example(n=8, margin=0.0, pattern="dipole", noise=0.0, layers=3.5)
 @example(n=12, margin=0.0, pattern="AABB", noise=0.0, layers=2.0)
+# Found by hypothesis: a 0.375 d margin opens the plan's pocket, but with 1 um camera noise it is
+# within POCKET_MARGIN sigmas of closing, so adaptive pitch spreads it (by design) and the next
+# layer's first turn seats in a groove instead: 107 um off the plan, no defect
+@example(n=11, margin=0.375, pattern="orthocyclic", noise=1.0, layers=2.0)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
     """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:
@@ -193,7 +197,10 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         assert f["wound_m"] + sum(f["leads_m"].values()) + sum(f["left_on_spools_m"].values()) == pytest.approx(
             spec.fiber.length_m, rel=1e-12)
         assert min(f["left_on_spools_m"].values()) > -1e-9  # never into the leads
-    if adaptive.layer_turns == adaptive.plan_layer_turns and not adaptive.rest_layers:
+    # adaptive pitch leaves the plan's open flange pocket only with POCKET_MARGIN camera sigmas
+    # to spare; in the band below that it spreads the spare and the layer above moves off the plan
+    pocket_closed = POCKET_OPEN <= margin < POCKET_OPEN + POCKET_MARGIN * noise * 1e-6 / D
+    if adaptive.layer_turns == adaptive.plan_layer_turns and not adaptive.rest_layers and not pocket_closed:
         # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
         # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
