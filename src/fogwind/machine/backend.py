@@ -161,6 +161,10 @@ class Backend(Protocol):
         """Loop-2 PID gains of ``unit`` (load-cell tension [N] -> dancer force [N]: ``kp``
         dimensionless, ``ki`` [1/s], ``kd`` [s]; all >= 0; None keeps the value in force)."""
 
+    def set_feedforward(self, unit: str, on: bool) -> None:
+        """Switch the tension feedforward of ``unit`` on (True) or off (False): loop 1 adds the
+        fiber-acceleration term its controller set's ``feedforward.source`` names."""
+
     def set_spool(self, radius: float, flange: float | None, width: float | None = None) -> None:
         """Mount the coil's product spool: winding-surface (hub) radius, flange height above
         it and winding width between the flanges [m] (None: the machine spool's). The spool

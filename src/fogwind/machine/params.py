@@ -14,7 +14,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from fogwind import units
-from fogwind.config import StrictModel, load_model
+from fogwind.config import StrictModel, load_model, read_toml, validate
 from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES, AxisName, UnitName
 
 
@@ -236,3 +236,26 @@ def default_machine_path() -> Path:
 def load_machine_params(path: str | Path | None = None) -> MachineParams:
     """Load machine parameters (default: the shipped ``data/machine.toml``)."""
     return load_model(MachineParams, Path(path) if path is not None else default_machine_path())
+
+
+def machine_file_record(path: str | Path) -> dict:
+    """``{"path", "toml"}`` of a machine file given by the user (``--machine``), validated
+    (an error names the file and key): what run.json keeps, so a resumed run goes on with the
+    very machine it started on even if the file changed since."""
+    read_toml(path)   # a missing file or bad TOML: one line naming it
+    load_machine_params(path)
+    return {"path": str(path), "toml": Path(path).read_text(encoding="utf-8")}
+
+
+def machine_params_of(record: dict) -> MachineParams:
+    """The machine parameters of a :func:`machine_file_record` (from a run.json)."""
+    import tomllib
+
+    source = str(record.get("path", "machine file"))
+    try:
+        data = tomllib.loads(record["toml"])
+    except (KeyError, TypeError, tomllib.TOMLDecodeError) as exc:
+        from fogwind.errors import InputError
+
+        raise InputError(f"{source} (kept in run.json): unreadable machine file record: {exc}") from None
+    return validate(MachineParams, data, source)

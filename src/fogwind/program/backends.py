@@ -26,10 +26,11 @@ def twin_available() -> bool:
     return hasattr(module, "Twin")
 
 
-def open_backend(name: str, *, dry_run: bool = False) -> Any:
+def open_backend(name: str, *, dry_run: bool = False, machine: Any = None) -> Any:
     """A fresh backend by name. ``dry_run``: the twin on its quasi-static (equilibrium) tension
     model in long blocks: every interlock and state transition as in the real run, in
-    seconds for a whole coil."""
+    seconds for a whole coil. ``machine``: the twin's
+    :class:`~fogwind.machine.params.MachineParams` (None: the shipped machine file)."""
     if name == "record":
         from fogwind.program.recorder import RecordingBackend
 
@@ -42,6 +43,6 @@ def open_backend(name: str, *, dry_run: bool = False) -> Any:
         from fogwind.program.machine_link import MachineLink
 
         if dry_run:
-            return MachineLink(Twin(tension_model="equilibrium", block_s=DRY_RUN_BLOCK_S))
-        return MachineLink(Twin())
+            return MachineLink(Twin(machine, tension_model="equilibrium", block_s=DRY_RUN_BLOCK_S))
+        return MachineLink(Twin(machine))
     raise InputError(f"--backend {name!r}: choose one of {', '.join(BACKENDS)}")

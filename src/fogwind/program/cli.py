@@ -43,19 +43,40 @@ def _fail_if_errors(diagnostics, json_output: bool, payload: dict, note: str | N
     raise typer.Exit(EXIT_BAD_PROGRAM)
 
 
-def _dry_run(checked, backend_name: str):
+def _dry_run(checked, backend_name: str, machine_file: Optional[dict] = None):
     """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
     from fogwind.program.run import dry_run
 
-    return dry_run(checked, backend_name)
+    return dry_run(checked, backend_name, machine_file)
 
 
-def _machine_of(backend: Optional[str]):
+def _machine_of(backend: Optional[str], machine_file: Optional[dict] = None):
     """What the static check knows of the machine that will run the program: the shipped
-    machine for the twin, nothing for the call recorder (it is no machine)."""
+    machine (or ``machine_file``'s) for the twin, nothing for the call recorder (it is no machine)."""
     from fogwind.program.checker import SHIPPED
 
-    return SHIPPED if backend == "twin" else None
+    if backend != "twin":
+        return None
+    if machine_file is None:
+        return SHIPPED
+    from fogwind.machine.envelope import machine_envelope
+    from fogwind.machine.params import machine_params_of
+
+    return machine_envelope(machine_params_of(machine_file))
+
+
+def _machine_file(path: Optional[Path], backend: Optional[str]) -> Optional[dict]:
+    """The ``--machine`` file's record (validated), or None; only the twin takes one."""
+    if path is None:
+        return None
+    if backend != "twin":
+        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin)")
+    from fogwind.machine.params import machine_file_record
+
+    return machine_file_record(path)
+
+
+MACHINE_HELP = "Machine parameter TOML the twin runs (default: the shipped one; e.g. from `fogwind tension tune`)."
 
 
 def _choose_backend(requested: Optional[str]) -> Optional[str]:
@@ -107,6 +128,7 @@ def commands(
 def check(
     program: Path = typer.Argument(..., help="The .wind program to check."),
     backend: Optional[str] = typer.Option(None, "--backend", help="Dry-run machine: twin (default when present) or record."),
+    machine: Optional[Path] = typer.Option(None, "--machine", help=MACHINE_HELP),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Static check only."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors, more_errors}."),
 ):
@@ -117,12 +139,13 @@ def check(
     from fogwind.program.checker import check_program
 
     name = None if no_dry_run and backend is None else _choose_backend(backend)
-    checked = check_program(program, machine=_machine_of(name or _choose_backend(None)))
+    machine_file = _machine_file(machine, name or _choose_backend(None))
+    checked = check_program(program, machine=_machine_of(name or _choose_backend(None), machine_file))
     payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
                "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
     _fail_if_errors(checked.diagnostics, json_output, payload, checked.more_errors_note())
     name = None if no_dry_run else name
-    refusals = _dry_run(checked, name) if name else []
+    refusals = _dry_run(checked, name, machine_file) if name else []
     payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
     _fail_if_errors(refusals, json_output, payload)
     if json_output:
@@ -246,6 +269,8 @@ def _load_plan(path: Path, pattern: Optional[str]):
 def wind(
     program: Optional[Path] = typer.Argument(None, help="The .wind program to run (not with --resume)."),
     backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present) or record."),
+    machine: Optional[Path] = typer.Option(None, "--machine", help=MACHINE_HELP + " Not with --resume: "
+                                           "a resumed run goes on with the machine it started on."),
     single: bool = typer.Option(False, "--single", help="Single-command mode: confirm each command at the terminal."),
     run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
     fault: list[str] = typer.Option([], "--fault", help="Inject a fault on the twin: KIND@TIME or KIND:TARGET@TIME (s)."),
@@ -271,6 +296,10 @@ def wind(
         raise InputError("wind: give a PROGRAM, or --resume RUN (not both)")
     if resume is not None and out is not None:
         raise InputError("wind --resume: the run goes on in its own folder; --out is not used with it")
+    if resume is not None and machine is not None:
+        raise InputError(f"--machine {machine}: not with --resume (the run goes on with the machine file it "
+                         "started on, kept in its run.json)")
+    machine_file = _machine_file(machine, name)
     target = RunTo.parse(run_to) if run_to else None
     from fogwind.outputs import file_target, folder_target
 
@@ -285,7 +314,7 @@ def wind(
         folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
         if resume is None:
             folder_target(folder, "--out", new=True)
-    checked = point.checked() if point else check_program(program, machine=_machine_of(name))
+    checked = point.checked() if point else check_program(program, machine=_machine_of(name, machine_file))
     base = {"program": label, "backend": name}
     _fail_if_errors(checked.diagnostics, json_output,
                     {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],
@@ -304,7 +333,7 @@ def wind(
     elif spec is not None:
         raise InputError("wind --spec: not with --resume (the run folder keeps its spec) or --backend record")
     if not no_dry_run and point is None:
-        refusals = _dry_run(checked, name)
+        refusals = _dry_run(checked, name, machine_file)
         _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid",
                                                 "errors": [d.to_json() for d in refusals]})
     interactive = not unattended and sys.stdin.isatty()
@@ -321,7 +350,8 @@ def wind(
     sinks.append(_tell_unattended_pauses)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
-                      [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
+                      [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec,
+                      machine_file=machine_file)
     # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
     # a running wind holds at the twin's next safe point (else the interpreter stops before the
     # next command), the interpreter brings the machine to its safe state and

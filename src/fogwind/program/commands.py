@@ -315,6 +315,10 @@ register(CommandSpec("spool", "parameter",
      _length("width", "winding width between the flanges, centred on x = 0 (default: the machine spool's)",
              0.1, 1000.0, required=False)),
     "set_spool"))
+register(CommandSpec("feedforward", "parameter",
+    "Switch a supply unit's tension feedforward on or off (the source its controller set names: the thesis's "
+    "analog path from the theta command, or fogwind's from the theta reference).",
+    (_unit(), ParamSpec("on", "choice", "on switches it on, off off", choices=ON_OFF)), "set_feedforward"))
 register(CommandSpec("gains", "parameter", "Tension-loop PID gains of a supply unit (load cell -> dancer motor).",
     (_unit(),
      ParamSpec("kp", "number", "proportional gain", minimum=0.0, maximum=1e4),

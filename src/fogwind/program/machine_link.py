@@ -262,6 +262,10 @@ class MachineLink(Backend):
             self.machine.load_spool(units.m_to_mm(radius), None if flange is None else units.m_to_mm(flange),
                                     None if width is None else units.m_to_mm(width))
 
+    def set_feedforward(self, unit: str, on: bool) -> None:
+        with self._faults():
+            self.machine.set_feedforward(unit, on)
+
     def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
         gains = {f"loop2_{k}": v for k, v in (("kp", kp), ("ki", ki), ("kd", kd)) if v is not None}
         self.machine.set_gains(unit, gains)

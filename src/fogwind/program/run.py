@@ -36,6 +36,7 @@ class ResumePoint:
     snapshot: dict
     t_s: float = 0.0   # machine time of the checkpoint
     spec: dict | None = None   # the run's coil spec record (run.json), for the placement's turns
+    machine_file: dict | None = None   # the run's machine file record (run.json), None: the shipped one
 
     def checked(self) -> CheckedProgram:
         """The program as the run stored it (same positions), checked again."""
@@ -66,13 +67,25 @@ class Session:
     #: called with the backend once it is built, before the first command (a server reads its status)
     on_backend: Callable[[Any], None] | None = None
     block_s: float | None = None   # the twin's block length [s] (None: its default)
+    #: the machine file the twin runs (:func:`fogwind.machine.params.machine_file_record`; None: the shipped one)
+    machine_file: dict | None = None
 
 
-def dry_run(checked: CheckedProgram, backend_name: str) -> list:
-    """The refusals ``checked`` meets on a fresh ``backend_name`` in dry-run mode (every one, not just the first)."""
+def _machine_params(record: dict | None):
+    """The twin's machine parameters from a machine file record (None: the shipped machine)."""
+    if record is None:
+        return None
+    from fogwind.machine.params import machine_params_of
+
+    return machine_params_of(record)
+
+
+def dry_run(checked: CheckedProgram, backend_name: str, machine_file: dict | None = None) -> list:
+    """The refusals ``checked`` meets on a fresh ``backend_name`` in dry-run mode (every one,
+    not just the first); ``machine_file``: the twin's machine file record (None: the shipped)."""
     from fogwind.program.backends import open_backend
 
-    backend = open_backend(backend_name, dry_run=True)
+    backend = open_backend(backend_name, dry_run=True, machine=_machine_params(machine_file))
     return Interpreter(checked, backend, continue_on_refusal=True).run().diagnostics
 
 
@@ -103,14 +116,17 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
                                           seq=resume.seq, faults=session.faults)
         elif session.out is not None:
             recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
-                                   "faults": [list(f) for f in session.faults]}, spec=session.spec)
+                                   "faults": [list(f) for f in session.faults],
+                                   **({"machine_file": session.machine_file} if session.machine_file else {})},
+                                   spec=session.spec)
         signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
 
         def signals(block: dict) -> None:
             for sink in signal_sinks:
                 sink(block)
 
-        twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed,
+        machine_file = resume.machine_file if resume is not None else session.machine_file
+        twin = Twin(_machine_params(machine_file), sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed,
                     **({"block_s": session.block_s} if session.block_s else {}))
         twin.safe_point = _safe_point(session)
         backend = MachineLink(twin, power_on=resume is None,
@@ -206,4 +222,4 @@ def resume_point(run: Path) -> ResumePoint:
     last = checkpoints[-1]
     return ResumePoint(str(run), program.get("path", "<program>"), program.get("text", ""), int(last["seq"]),
                        str(last["label"]), last["snapshot"], float(last["snapshot"].get("time_s", last["t_s"])),
-                       reader.meta.get("spec"))
+                       reader.meta.get("spec"), (reader.parameters or {}).get("machine_file"))
