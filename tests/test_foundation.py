@@ -51,3 +51,19 @@ def test_config_errors_name_file_and_key(tmp_path):
     p.write_text("[plant\n")
     with pytest.raises(InputError, match=r"TOML syntax error"):
         load_model(_Outer, p)
+
+
+def test_every_top_level_command_has_a_help_panel_in_pipeline_order():
+    """``fogwind --help`` groups the commands by what a user does: a new command must name its
+    panel in fogwind.cli.HELP_PANELS, and the panels come in the pipeline's order."""
+    import click
+    import typer.main
+
+    from fogwind.cli import HELP_PANELS, app
+
+    group = typer.main.get_command(app)
+    names = group.list_commands(click.Context(group))
+    assert set(names) == set(HELP_PANELS), set(names) ^ set(HELP_PANELS)
+    panels = list(dict.fromkeys(HELP_PANELS[n] for n in names))
+    assert panels[0] == "Design a coil" and panels[1] == "Program and wind" and panels[-1] == "The thesis"
+    assert all(group.get_command(click.Context(group), n).rich_help_panel == HELP_PANELS[n] for n in names)

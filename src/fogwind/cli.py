@@ -15,11 +15,22 @@ from typing import Optional
 
 import click
 import typer
+import typer.core
 
 from fogwind import __version__
 from fogwind.errors import FogwindError
 
+class _PipelineOrder(typer.core.TyperGroup):
+    """Lists the commands in :data:`HELP_PANELS` order (others after them)."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        """The command names, in the pipeline's order."""
+        order = list(HELP_PANELS)
+        return sorted(super().list_commands(ctx), key=lambda n: order.index(n) if n in order else len(order))
+
+
 app = typer.Typer(
+    cls=_PipelineOrder,
     name="fogwind",
     help="Automated FOG coil winding: coil design, tension control and the machine's digital twin.",
     no_args_is_help=True,
@@ -93,7 +104,30 @@ def _register_areas() -> None:
         mod.register(app)
 
 
+#: ``fogwind --help`` groups the commands by what a user does, panels in the pipeline's
+#: order (:class:`_PipelineOrder`), commands in each in the order they are used
+HELP_PANELS = {
+    "coil": "Design a coil",
+    "program": "Program and wind", "commands": "Program and wind", "check": "Program and wind",
+    "wind": "Program and wind",
+    "serve": "Operate the machine", "calibrate": "Operate the machine",
+    "report": "Read the records",
+    "tension": "Tension control", "simulate": "Tension control",
+    "yield": "Production: yield and sweeps", "sweep": "Production: yield and sweeps",
+    "reproduce": "The thesis", "version": "The thesis",
+}
+
+
+def _group_help() -> None:
+    """Put every top-level command and group in its :data:`HELP_PANELS` panel."""
+    for info in [*app.registered_commands, *app.registered_groups]:
+        name = info.name or (info.callback.__name__ if getattr(info, "callback", None) else None)
+        if name in HELP_PANELS:
+            info.rich_help_panel = HELP_PANELS[name]
+
+
 _register_areas()
+_group_help()
 
 
 def main(argv: list[str] | None = None) -> int:
