@@ -225,3 +225,23 @@ def test_collapse_mask_property(tension_g, ripple_g, speed_dps, phase, at, cut):
     marked = np.flatnonzero(np.concatenate([m1, m2]))
     # (the first ``lag`` samples of a run have nothing to compare with)
     assert marked.tolist() == list(range(max(at, lag), min(at + lag, n)))
+
+
+def _first_run_loop(mask, length, carried=0):
+    """The debounce's definition, one sample at a time (the reference for the vectorized one)."""
+    if not any(mask):
+        return -1, 0
+    run = carried
+    for i, m in enumerate(mask):
+        run = run + 1 if m else 0
+        if run >= max(length, 1):
+            return i, run
+    return -1, run
+
+
+@settings(max_examples=300, deadline=None)
+@given(mask=st.lists(st.booleans(), max_size=60), length=st.integers(0, 12), carried=st.integers(0, 15))
+def test_first_run_is_the_sample_by_sample_debounce(mask, length, carried):
+    from fogwind.machine.faults import first_run
+
+    assert first_run(np.array(mask, dtype=bool), length, carried) == _first_run_loop(mask, length, carried)

@@ -134,14 +134,18 @@ def first_run(mask: np.ndarray, length: int, carried: int = 0) -> tuple[int, int
     ``carried`` is the run length already True before this block. Returns
     ``(index or -1, run length at the block end)``.
     """
+    mask = np.asarray(mask, dtype=bool)
     if not mask.any():
         return -1, 0
-    run = carried
-    for i, m in enumerate(mask):
-        run = run + 1 if m else 0
-        if run >= max(length, 1):
-            return i, run
-    return -1, run
+    n = mask.shape[0]
+    index = np.arange(n)
+    last_false = np.maximum.accumulate(np.where(mask, -1, index))   # -1 while the carried run goes on
+    run = np.where(last_false < 0, index + 1 + carried, index - last_false)
+    hit = run >= max(length, 1)
+    if hit.any():
+        i = int(np.argmax(hit))
+        return i, int(run[i])
+    return -1, int(run[-1])
 
 
 def collapse_mask(meas: np.ndarray, before: np.ndarray, lag: int, drop_g: float) -> tuple[np.ndarray, np.ndarray]:
