@@ -81,6 +81,7 @@ def _register_areas() -> None:
         "fogwind.program.cli",
         "fogwind.analysis.cli",
         "fogwind.server.cli",
+        "fogwind.opcua.cli",
     ):
         try:
             mod = importlib.import_module(module)

@@ -47,7 +47,7 @@ def _dry_run(checked, backend_name: str):
     """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
     from fogwind.program.run import dry_run
 
-    return dry_run(checked, backend_name)
+    return dry_run(checked, "twin" if _is_machine(backend_name) else backend_name)   # a controller: on its twin
 
 
 def _machine_of(backend: Optional[str]):
@@ -55,7 +55,14 @@ def _machine_of(backend: Optional[str]):
     machine for the twin, nothing for the call recorder (it is no machine)."""
     from fogwind.program.checker import SHIPPED
 
-    return SHIPPED if backend == "twin" else None
+    return SHIPPED if _is_machine(backend) else None
+
+
+def _is_machine(backend: Optional[str]) -> bool:
+    """The twin or a controller (``opcua://HOST:PORT``, the shipped machine behind it): a run folder is written."""
+    from fogwind.opcua.endpoint import is_opcua
+
+    return backend == "twin" or is_opcua(backend)
 
 
 def _choose_backend(requested: Optional[str]) -> Optional[str]:
@@ -63,8 +70,12 @@ def _choose_backend(requested: Optional[str]) -> Optional[str]:
 
     if requested is None:
         return "twin" if twin_available() else None
+    from fogwind.opcua.endpoint import is_opcua, parse_endpoint
+
+    if is_opcua(requested):
+        return str(parse_endpoint(requested))
     if requested not in BACKENDS:
-        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)}")
+        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)} or opcua://HOST:PORT")
     return requested
 
 
@@ -132,7 +143,7 @@ def check(
         return
     dry = {None: "dry run skipped (--no-dry-run)" if no_dry_run else "dry run skipped (no machine twin in this build)",
            "record": "dry run on the call recorder",
-           "twin": "dry run on the twin: no refusals"}[name]
+           "twin": "dry run on the twin: no refusals"}.get(name, f"dry run on the twin ({name}'s machine): no refusals")
     typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
 
 
@@ -244,7 +255,8 @@ def _load_plan(path: Path, pattern: Optional[str]):
 
 def wind(
     program: Optional[Path] = typer.Argument(None, help="The .wind program to run (not with --resume)."),
-    backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present) or record."),
+    backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present), record, or "
+                                          "opcua://HOST:PORT (a controller serving the winder model, e.g. fogwind softplc)."),
     single: bool = typer.Option(False, "--single", help="Single-command mode: confirm each command at the terminal."),
     run_to: Optional[str] = typer.Option(None, "--run-to", help="Run automatically to LINE (or FILE:LINE), then ask."),
     fault: list[str] = typer.Option([], "--fault", help="Inject a fault on the twin: KIND@TIME or KIND:TARGET@TIME (s)."),
@@ -280,7 +292,7 @@ def wind(
     point = resume_point(resume) if resume else None
     label = str(program) if program else point.program_path
     folder = None
-    if name == "twin":   # checked before the check and the dry run, not after them
+    if _is_machine(name):   # checked before the check and the dry run, not after them
         folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
         if resume is None:
             folder_target(folder, "--out", new=True)
@@ -295,7 +307,7 @@ def wind(
             raise InputError(f"--run-to {run_to}: {problem}")
     faults = parse_faults(fault) if fault else []
     spec_rec = None
-    if point is None and name == "twin":
+    if point is None and _is_machine(name):
         from fogwind.program.wound_coil import spec_from_program, spec_record
 
         spec_path = spec or spec_from_program(checked.files[checked.path].lines, Path(label))
@@ -320,7 +332,7 @@ def wind(
     sinks.append(_tell_unattended_pauses)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
-                      [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec)
+                      [progress.on_signals] if progress and _is_machine(name) else [], spec=spec_rec)
     # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
     # a running wind holds at the twin's next safe point (else the interpreter stops before the
     # next command), the interpreter brings the machine to its safe state and

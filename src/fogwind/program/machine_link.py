@@ -41,6 +41,25 @@ DEFAULT_LAYER_PITCH_MM = 0.15  # radial build of a layer before a second layer s
 LINK_PARAMETERS = ("speed_dps", "slow_speed_dps", "accel_dps2", "jog_zone_deg", "first_radius_m", "last_radius_m")
 
 
+def placed_windings(placed: Any, index: int, unit: str, pitch: float | None) -> list[tuple] | None:
+    """What the run's placement (``placed``, a PlacedTurns) winds for layer ``index`` paid out by
+    ``unit``: ``(radius [m], turns, step [m along x per turn, signed], x_start [m from the spool's
+    mid-plane, the first turn's centre])`` for the layer and, after the coil's last layer, the top
+    half's rest layers; None: the placement does not place this layer (wind the program's turns).
+    A layer whose half's fiber ran out before it has no winding."""
+    layer = placed.layers.get(index) if placed is not None else None
+    if layer is None or layer.half != unit:
+        return None
+    out = []
+    for pl, pl_pitch in [(layer, pitch)] + [(rest, None) for rest in placed.rest_after.get(index, [])]:
+        if pl.turns == 0:
+            continue
+        x0, x1 = pl.x_first_m, pl.x_last_m
+        step = (x1 - x0) / (pl.turns - 1) if pl.turns > 1 else (1 if pl.direction == "+x" else -1) * (pl_pitch or 0.0)
+        out.append((pl.radius_m, pl.turns, step, x0 - 0.5 * placed.width_m))
+    return out
+
+
 class MachineLink:
     """Implements :class:`fogwind.machine.backend.Backend` on the twin.
 
@@ -184,21 +203,12 @@ class MachineLink:
         if not st["coupled"] or st["clamp"] is not None:
             raise MachineRefusal(f"layer {index}: unit {unit} must pay out but is not on the positioning "
                                  f"system in the payout position (swap first)")
-        placed = self.placed.layers.get(index) if self.placed is not None else None
-        if placed is None or placed.half != unit:
+        windings = placed_windings(self.placed, index, unit, pitch)
+        if windings is None:
             self._wind_at(radius, turns, direction * (pitch or 0.0), x_start)
             return
-        self._wind_placed(placed, placed.radius_m, pitch)
-        for rest in self.placed.rest_after.get(index, []):
-            self._wind_placed(rest, rest.radius_m, None)
-
-    def _wind_placed(self, placed: Any, radius: float, pitch: float | None) -> None:
-        """Wind a layer as the placement placed it: its turns from its first to its last turn centre."""
-        if placed.turns == 0:
-            return  # the half's fiber ran out before this layer
-        x0, x1 = placed.x_first_m, placed.x_last_m
-        step = (x1 - x0) / (placed.turns - 1) if placed.turns > 1 else (1 if placed.direction == "+x" else -1) * (pitch or 0.0)
-        self._wind_at(radius, placed.turns, step, x0 - 0.5 * self.placed.width_m)
+        for w_radius, w_turns, step, first_x in windings:
+            self._wind_at(w_radius, w_turns, step, first_x)
 
     def _wind_at(self, radius: float, turns: float, step: float, x_start: float | None) -> None:
         """Wind ``turns`` at ``radius`` [m], ``step`` [m] along x per turn (signed), from the first

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from fogwind.errors import InputError
+from fogwind.opcua.endpoint import is_opcua
 from fogwind.program.checker import CheckedProgram, check_text
 from fogwind.program.interpreter import Interpreter, Operator, RunControl, RunResult, RunTo
 
@@ -92,17 +93,19 @@ def parse_faults(specs: list[str]) -> list[tuple[str, float, str | None]]:
 def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | None = None) -> tuple[RunResult, Any]:
     """Run ``checked`` as ``session`` says; returns the result and the backend used."""
     recorder = None
-    if session.backend == "twin":
+    hardware = is_opcua(session.backend)
+    if session.backend == "twin" or hardware:
         from fogwind.machine.events import ListSink
-        from fogwind.machine.twin import Twin
-        from fogwind.program.machine_link import MachineLink
         from fogwind.program.run_folder import RunRecorder
 
+        if hardware and session.faults:
+            raise InputError("--fault KIND@TIME needs the twin backend (on a controller, write a fault command "
+                             "in the program)")
         if session.out is not None and resume is not None:
             recorder = RunRecorder.resume(session.out, checked, checkpoint_t_s=resume.t_s, label=resume.label,
                                           seq=resume.seq, faults=session.faults)
         elif session.out is not None:
-            recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
+            recorder = RunRecorder(session.out, checked, parameters={"backend": session.backend, "mode": session.mode,
                                    "faults": [list(f) for f in session.faults]}, spec=session.spec)
         signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
 
@@ -110,19 +113,28 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
             for sink in signal_sinks:
                 sink(block)
 
-        twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed,
-                    **({"block_s": session.block_s} if session.block_s else {}))
-        twin.safe_point = _safe_point(session)
-        backend = MachineLink(twin, power_on=resume is None,
-                              placed=_placed(checked, resume.spec if resume is not None else session.spec))
-        if resume is not None:
-            twin.restore(resume.snapshot)
-            backend.restore_parameters(resume.snapshot)
-        if recorder:
-            recorder.link = backend
-            recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
-        for kind, at, target in session.faults:
-            twin.inject_fault(kind, at, target)
+        placed = _placed(checked, resume.spec if resume is not None else session.spec)
+        if hardware:
+            backend = _controller(session, recorder or ListSink(), signals if signal_sinks else None, resume, placed)
+            if recorder:
+                recorder.link = backend
+                recorder.states = backend.unit_states()
+        else:
+            from fogwind.machine.twin import Twin
+            from fogwind.program.machine_link import MachineLink
+
+            twin = Twin(sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed,
+                        **({"block_s": session.block_s} if session.block_s else {}))
+            twin.safe_point = _safe_point(session)
+            backend = MachineLink(twin, power_on=resume is None, placed=placed)
+            if resume is not None:
+                twin.restore(resume.snapshot)
+                backend.restore_parameters(resume.snapshot)
+            if recorder:
+                recorder.link = backend
+                recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
+            for kind, at, target in session.faults:
+                twin.inject_fault(kind, at, target)
     else:
         from fogwind.program.backends import open_backend
 
@@ -148,7 +160,27 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     finally:
         if recorder:
             recorder.close(result or RunResult("aborted", 0, len(checked.steps)))
+        if hardware:
+            backend.close()
     return result, backend
+
+
+def _controller(session: Session, sink: Any, signals: Callable[[dict], None] | None, resume: ResumePoint | None,
+                placed: Any) -> Any:
+    """The hardware backend on the controller ``session.backend`` names (``opcua://HOST:PORT``),
+    started up for a fresh run or restored to the resume point's checkpoint."""
+    from fogwind.opcua.client import OpcuaBackend
+    from fogwind.opcua.endpoint import parse_endpoint
+
+    backend = OpcuaBackend(parse_endpoint(session.backend), sink=sink, signal_sink=signals, placed=placed,
+                           power_on=resume is None, hold_wanted=_safe_point(session))
+    if resume is not None:
+        try:
+            backend.restore(resume.snapshot)
+        except BaseException:
+            backend.close()
+            raise
+    return backend
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:

@@ -1,0 +1,61 @@
+"""CLI: ``fogwind softplc``: the winder's OPC UA model served on 127.0.0.1 with the twin behind it."""
+
+from __future__ import annotations
+
+import typer
+
+from fogwind.errors import InputError
+
+
+def softplc(
+    host: str = typer.Option("127.0.0.1", "--host", help="Address to listen on (loopback: the soft PLC has no "
+                             "security yet)."),
+    port: int = typer.Option(4840, "--port", help="TCP port of the OPC UA endpoint opc.tcp://HOST:PORT/fogwind/."),
+    speed: str = typer.Option("1", "--speed", help="Machine time per wall time: 1, 10, 100 or max."),
+    watchdog: float = typer.Option(2.0, "--watchdog", help="Heartbeat timeout, s: once a host writes "
+                                   "Heartbeat/Counter, a pause longer than this brings the machine to its safe state."),
+    seed: int = typer.Option(0, "--seed", help="The twin's noise seed."),
+):
+    """Serve the winder's OPC UA information model with the digital twin behind it (a soft PLC).
+
+    fogwind drives it with `fogwind wind PROGRAM --backend opcua://HOST:PORT`. Prints one line when
+    it listens; SIGINT or SIGTERM stops it.
+    """
+    import asyncio
+    import logging
+    import math
+    import signal
+
+    from fogwind.opcua.softplc import SoftPlc, parse_speed
+
+    factor = parse_speed(speed)
+    if not 1 <= port <= 65535:
+        raise InputError(f"--port {port}: must lie in 1..65535")
+    if host not in ("127.0.0.1", "localhost", "::1"):
+        raise InputError(f"--host {host}: the soft PLC serves loopback only (127.0.0.1) until it has security")
+    if not (math.isfinite(watchdog) and watchdog > 0):
+        raise InputError(f"--watchdog {watchdog}: must be a positive number of seconds")
+    logging.basicConfig(level=logging.WARNING, format="fogwind softplc: %(levelname)s %(name)s: %(message)s")
+    logging.getLogger("asyncua").setLevel(logging.ERROR)
+    plc = SoftPlc(host, port, speed=factor, watchdog_s=watchdog, seed=seed)
+
+    async def main() -> None:
+        task = asyncio.current_task()
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            loop.add_signal_handler(sig, task.cancel)
+        await plc.serve_forever(lambda: typer.echo(
+            f"fogwind softplc: serving the winder model on opc.tcp://{host}:{port}/fogwind/ "
+            f"(speed {speed}, watchdog {watchdog:g} s); fogwind wind PROGRAM --backend opcua://{host}:{port}",
+            err=False))
+
+    try:
+        asyncio.run(main())
+    except asyncio.CancelledError:
+        pass
+    except OSError as exc:
+        raise InputError(f"--host {host} --port {port}: cannot listen ({exc.strerror or exc})") from None
+
+
+def register(app: typer.Typer) -> None:
+    app.command("softplc")(softplc)

@@ -1,0 +1,44 @@
+"""``opcua://HOST:PORT`` addresses (the ``--backend`` option) and the OPC UA endpoint they name."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from urllib.parse import urlsplit
+
+from fogwind.errors import InputError
+
+SCHEME = "opcua://"
+PATH = "/fogwind/"
+
+
+@dataclass(frozen=True)
+class Endpoint:
+    host: str
+    port: int
+
+    @property
+    def url(self) -> str:
+        """The OPC UA endpoint URL (``opc.tcp://HOST:PORT/fogwind/``)."""
+        return f"opc.tcp://{self.host}:{self.port}{PATH}"
+
+    def __str__(self) -> str:
+        return f"{SCHEME}{self.host}:{self.port}"
+
+
+def is_opcua(backend: str | None) -> bool:
+    """True for a ``--backend`` value naming an OPC UA controller."""
+    return bool(backend) and backend.startswith(SCHEME)
+
+
+def parse_endpoint(text: str, option: str = "--backend") -> Endpoint:
+    """``opcua://HOST:PORT`` -> Endpoint; anything else is an InputError naming ``option``."""
+    if not is_opcua(text):
+        raise InputError(f"{option} {text!r}: expected opcua://HOST:PORT")
+    try:
+        parts = urlsplit(text)
+        port = parts.port
+    except ValueError as exc:
+        raise InputError(f"{option} {text!r}: {exc}") from None
+    if not parts.hostname or port is None or parts.path not in ("", "/") or parts.query:
+        raise InputError(f"{option} {text!r}: expected opcua://HOST:PORT (a host and a port, nothing else)")
+    return Endpoint(parts.hostname, port)

@@ -1,0 +1,231 @@
+"""The winder's OPC UA information model, as data (no server, no client here).
+
+One object ``Winder`` under ``Objects`` in namespace :data:`NAMESPACE_URI` holds:
+
+* ``Identification`` and ``MachineryBuildingBlocks`` with the OPC 40001 (Machinery)
+  names (``Manufacturer``, ``Model``, ..., ``MachineryItemState/CurrentState``,
+  ``MachineryOperationMode/CurrentState``), as plain variables: the companion
+  specification's object and state-machine types are not imported (see
+  :data:`MACHINERY_NOTE`);
+* the machine's state (:data:`VARIABLES`): axes, supply units, main shaft, ride clamps,
+  relays, the heartbeat and watchdog, every value in SI;
+* ``Commands``: one method per :class:`fogwind.machine.backend.Backend` method
+  (:func:`backend_methods`: same names in PascalCase, same arguments in the same units),
+  plus the controller's own (:data:`CONTROLLER_METHODS`); every method answers the same
+  outputs (:data:`METHOD_OUTPUTS`);
+* two event types (:data:`EVENT_TYPES`): every machine event, and every block of the
+  500 Hz signals.
+
+OPC UA has no null: an absent optional argument is sent as NaN (a number), ``""`` (a
+string) or 0 (an integer: ``ride``), see :data:`ABSENT`.
+"""
+
+from __future__ import annotations
+
+import inspect
+import math
+import typing
+from dataclasses import dataclass
+
+from fogwind.machine.backend import Backend
+from fogwind.vocabulary import UNIT_NAMES
+
+NAMESPACE_URI = "urn:fogwind:winder"
+#: the model's version (``Identification/ModelVersion``): a client refuses a server with another
+MODEL_VERSION = "1"
+ROOT = "Winder"
+AXIS_NAMES = ("x", "y", "z", "a", "b")
+CLAMP_NUMBERS = (1, 2)
+
+MACHINERY_NOTE = (
+    "The names follow OPC 40001-1 (Machinery): `Identification` with the MachineIdentificationType's "
+    "Manufacturer, Model, SerialNumber, ProductInstanceUri and SoftwareRevision, and "
+    "`MachineryBuildingBlocks` with MachineryItemState (NotAvailable, OutOfService, NotExecuting, Executing) "
+    "and MachineryOperationMode (None, Maintenance, Setup, Processing). They are plain variables of this "
+    "namespace with String values, not instances of the companion specification's types (its NodeSet "
+    "and the DI NodeSet it needs are not loaded), so a Machinery-aware client finds them by browse name, "
+    "not by type. `ModelVersion` is this model's own. Axes, supply units, shaft, clamps, relays, heartbeat "
+    "and the commands have no Machinery counterpart (OPC 40001 describes a machine, not its process); they "
+    "are this namespace's.")
+
+MACHINERY_ITEM_STATES = ("NotAvailable", "OutOfService", "NotExecuting", "Executing")
+OPERATION_MODES = ("None", "Maintenance", "Setup", "Processing")
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One variable: its browse path under ``Winder`` (``/``-separated), OPC UA type, unit, meaning."""
+
+    path: str
+    type: str          # Double, Boolean, String, UInt32, Int32
+    unit: str          # SI unit ("" for none)
+    description: str
+    writable: bool = False
+
+
+def _axis_vars(axis: str) -> list[Variable]:
+    unit = "m" if axis in ("x", "y", "z") else "rad"
+    base = f"Axes/{axis.upper()}"
+    return [Variable(f"{base}/Position", "Double", unit, f"axis {axis} position (encoder) [{unit}]"),
+            Variable(f"{base}/Homed", "Boolean", "", f"axis {axis} homed since power-on"),
+            Variable(f"{base}/Enabled", "Boolean", "", f"axis {axis} drive enabled"),
+            Variable(f"{base}/Fault", "Boolean", "", f"axis {axis} drive faulted")]
+
+
+def _unit_vars(unit: str) -> list[Variable]:
+    base = f"SupplyUnits/{unit}"
+    return [Variable(f"{base}/TensionState", "String", "", f"unit {unit} tension-control state (OFF, PASSIVE, "
+                     "ACTIVE, RIDE, RIDE_PREP, RIDE_ACTIVE)"),
+            Variable(f"{base}/TensionSetpoint", "Double", "N", f"unit {unit} fiber tension set point in ACTIVE [N]"),
+            Variable(f"{base}/Tension", "Double", "N", f"unit {unit} fiber tension at the last safe point [N] "
+                     "(the twin's true tension; a real controller serves its best estimate)"),
+            Variable(f"{base}/LoadCell", "Double", "N", f"unit {unit} load-cell reading, last sample [N]"),
+            Variable(f"{base}/DancerPosition", "Double", "m", f"unit {unit} dancer position [m]"),
+            Variable(f"{base}/Brake", "Boolean", "", f"unit {unit} supply-spool brake engaged"),
+            Variable(f"{base}/Coupled", "Boolean", "", f"unit {unit} on the positioning system"),
+            Variable(f"{base}/Clamp", "Int32", "", f"ride clamp holding unit {unit} (0: none)")]
+
+
+def _clamp_vars(n: int) -> list[Variable]:
+    base = f"RideClamps/Clamp{n}"
+    return [Variable(f"{base}/Closed", "Boolean", "", f"ride clamp {n} closed"),
+            Variable(f"{base}/Unit", "String", "", f"unit held by ride clamp {n} (\"\": none)"),
+            Variable(f"{base}/Detected", "Boolean", "", f"ride clamp {n}'s presence detection sees a unit")]
+
+
+IDENTIFICATION = ("Manufacturer", "Model", "SerialNumber", "ProductInstanceUri", "SoftwareRevision", "ModelVersion")
+
+VARIABLES: tuple[Variable, ...] = tuple(
+    [Variable(f"Identification/{n}", "String", "", f"OPC 40001 identification: {n}" if n != "ModelVersion"
+              else "version of this information model (a client refuses another)") for n in IDENTIFICATION]
+    + [Variable("MachineryBuildingBlocks/MachineryItemState/CurrentState", "String", "",
+                "OPC 40001 MachineryItemState: " + ", ".join(MACHINERY_ITEM_STATES)),
+       Variable("MachineryBuildingBlocks/MachineryOperationMode/CurrentState", "String", "",
+                "OPC 40001 MachineryOperationMode: " + ", ".join(OPERATION_MODES))]
+    + [Variable("MachineTime", "Double", "s", "machine time since the controller started [s]"),
+       Variable("Powered", "Boolean", "", "the machine's DIO start-up is done"),
+       Variable("Fault", "String", "", "the fault holding the machine in its safe state (\"\": none)")]
+    + [v for a in AXIS_NAMES for v in _axis_vars(a)]
+    + [v for u in UNIT_NAMES for v in _unit_vars(u)]
+    + [Variable("MainShaft/Angle", "Double", "rad", "main-shaft angle, wrapped to [0, 2 pi) [rad]"),
+       Variable("MainShaft/Speed", "Double", "rad/s", "main-shaft speed, winding sense positive [rad/s]"),
+       Variable("MainShaft/CoilBuild", "Double", "m", "radial build of the coil on the hub [m]"),
+       Variable("MainShaft/HubRadius", "Double", "m", "product spool's hub radius [m]")]
+    + [v for n in CLAMP_NUMBERS for v in _clamp_vars(n)]
+    + [Variable("Relays/Swapped", "Boolean", "", "ride relay board crossed (slip ring 1 to B, 2 to A)")]
+    + [Variable("Heartbeat/Counter", "UInt32", "", "written by the supervising host, changed at least every "
+                "Heartbeat/Timeout; the controller's watchdog trips when it stops changing", writable=True),
+       Variable("Heartbeat/Timeout", "Double", "s", "the watchdog's timeout [s]"),
+       Variable("Heartbeat/Tripped", "Boolean", "", "the watchdog tripped: the machine was brought to its "
+                "safe state (shaft stopped, units OFF, brakes on); cleared when the heartbeat comes back")]
+)
+
+#: outputs of every method: how the command ended (Status 0 done, 1 refused, 2 fault, 3 aborted)
+METHOD_OUTPUTS: tuple[tuple[str, str, str], ...] = (
+    ("Status", "Int32", "0 done, 1 refused (nothing moved), 2 fault (the machine is in its safe state), "
+                        "3 aborted (held at a safe point, at rest)"),
+    ("Message", "String", "the controller's message for a refusal, fault or abort (\"\" when done)"),
+    ("MachineTime", "Double", "machine time when the command ended [s]"),
+    ("EventSequence", "UInt32", "sequence number of the last MachineEvent the command emitted"),
+    ("SignalSequence", "UInt32", "sequence number of the last SignalBlock the command emitted"),
+    ("Data", "String", "JSON result: the machine snapshot for Checkpoint, else \"\""),
+)
+STATUS_DONE, STATUS_REFUSED, STATUS_FAULT, STATUS_ABORTED = 0, 1, 2, 3
+
+#: the controller's own methods (not Backend methods): name, inputs (name, type, description), meaning
+CONTROLLER_METHODS: tuple[tuple[str, tuple[tuple[str, str, str], ...], str], ...] = (
+    ("PowerOn", (), "the machine's DIO start-up (a fresh run, before its first command)"),
+    ("Restore", (("Snapshot", "String", "JSON snapshot a Checkpoint returned"),),
+     "put the machine back into a checkpointed state (a resumed run)"),
+    ("RequestHold", (), "hold a running wind at the next safe point (it then ends with Status 3); "
+                        "call it on a second session: the first one is waiting for the wind"),
+)
+
+#: OPC UA encoding of an absent optional argument, per type
+ABSENT = {"Double": math.nan, "String": "", "Int32": 0}
+
+_TYPES = {float: "Double", int: "Int32", str: "String", bool: "Boolean"}
+
+
+@dataclass(frozen=True)
+class Argument:
+    """One method input: the Backend parameter's name, OPC UA type, whether it may be absent."""
+
+    name: str
+    type: str
+    optional: bool
+
+
+@dataclass(frozen=True)
+class Method:
+    """One ``Commands`` method: its browse name, the Backend method it mirrors, inputs, docstring."""
+
+    name: str
+    backend: str | None
+    inputs: tuple[Argument, ...]
+    description: str
+
+
+def pascal(name: str) -> str:
+    """``wind_layer`` -> ``WindLayer``."""
+    return "".join(part.capitalize() for part in name.split("_"))
+
+
+def _argument(name: str, hint: object) -> Argument:
+    args = typing.get_args(hint)
+    optional = type(None) in args
+    base = next((a for a in args if a is not type(None)), hint) if args else hint
+    return Argument(name, _TYPES[base], optional)
+
+
+def backend_methods() -> tuple[Method, ...]:
+    """One method per :class:`~fogwind.machine.backend.Backend` method (``now`` is the
+    ``MachineTime`` variable instead), its arguments taken from the protocol's signature."""
+    out = []
+    for name, fn in inspect.getmembers(Backend, inspect.isfunction):
+        if name.startswith("_") or name == "now":
+            continue
+        hints = typing.get_type_hints(fn)
+        params = [p for p in inspect.signature(fn).parameters if p != "self"]
+        out.append(Method(pascal(name), name, tuple(_argument(p, hints[p]) for p in params),
+                          inspect.cleandoc(fn.__doc__ or "")))
+    return tuple(sorted(out, key=lambda m: m.name))
+
+
+def controller_methods() -> tuple[Method, ...]:
+    return tuple(Method(name, None, tuple(Argument(a, t, False) for a, t, _ in args), doc)
+                 for name, args, doc in CONTROLLER_METHODS)
+
+
+def all_methods() -> tuple[Method, ...]:
+    return backend_methods() + controller_methods()
+
+
+def method_by_backend_name() -> dict[str, Method]:
+    return {m.backend: m for m in backend_methods()}
+
+
+#: the two event types: name, fields (name, type, array?, unit, description), meaning
+EVENT_TYPES: tuple[tuple[str, tuple[tuple[str, str, bool, str, str], ...], str], ...] = (
+    ("MachineEventType", (
+        ("Sequence", "UInt32", False, "", "1, 2, ... in the order the machine emitted them (a gap is a lost event)"),
+        ("MachineTime", "Double", False, "s", "machine time of the event [s]"),
+        ("Kind", "String", False, "", "the event's kind (tension_state, clamp, refused, fault, checkpoint, ...)"),
+        ("Details", "String", False, "", "the event's other fields as a JSON object (SI where they carry a unit "
+                                          "in their name, as the twin's)"),
+        ("SignalSequence", "UInt32", False, "", "Sequence of the last SignalBlock emitted before this event"),
+    ), "every machine event: state transitions, clamps, refusals, faults"),
+    ("SignalBlockEventType", (
+        ("Sequence", "UInt32", False, "", "1, 2, ... per block (a gap is a lost block)"),
+        ("EventSequence", "UInt32", False, "", "Sequence of the last MachineEvent emitted before this block"),
+        ("SampleTime", "Double", True, "s", "machine time of each 500 Hz sample [s]"),
+        ("ShaftAngle", "Double", True, "rad", "main-shaft angle, unwrapped [rad]"),
+        ("ShaftSpeed", "Double", True, "rad/s", "main-shaft speed [rad/s]"),
+        *((f"LoadCell{u}", "Double", True, "N", f"unit {u} load-cell reading [N]") for u in UNIT_NAMES),
+        *((f"Tension{u}", "Double", True, "N", f"unit {u} true fiber tension [N] (the twin's; NaN on hardware)")
+          for u in UNIT_NAMES),
+        *((f"Dancer{u}", "Double", True, "m", f"unit {u} dancer position [m]") for u in UNIT_NAMES),
+        *((f"SpoolSpeed{u}", "Double", True, "rad/s", f"unit {u} supply-spool speed [rad/s] (NaN: not measured)")
+          for u in UNIT_NAMES),
+    ), "one block of the 500 Hz signals, emitted after each block the controller commits"),
+)
