@@ -14,6 +14,8 @@ Writes, each with a "generated, do not edit" header:
   supply-unit model) with its unit, range, default and description;
 * ``backend.md``: the one machine interface, :class:`fogwind.machine.backend.Backend`:
   its units and signs and every method with its signature and docstring;
+* ``opcua.md``: the winder's OPC UA information model (:mod:`fogwind.opcua.model`): its
+  variables, methods (mirroring the Backend's) and event types;
 * ``json-output.md``: each command's ``--json`` keys as its option documents them, and
   the key tree of a real output for the commands that run in well under a second on a
   shipped example (run in-process in a temporary folder).
@@ -780,8 +782,48 @@ def page_backend() -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
+def page_opcua() -> str:
+    """The winder's OPC UA information model, from ``fogwind.opcua.model`` (what the shipped NodeSet2 holds)."""
+    from fogwind.opcua import model
+    from fogwind.opcua.nodeset import SHIPPED
+
+    lines = [*_head("OPC UA information model"),
+             f"The winder's information model, namespace `{model.NAMESPACE_URI}`, version `{model.MODEL_VERSION}`: "
+             f"what `fogwind softplc` serves and `--backend opcua://HOST:PORT` expects. As NodeSet2 XML: "
+             f"`src/fogwind/opcua/data/{SHIPPED.name}` (shipped in the package). How a PLC implements it: "
+             "[the hardware guide](../guides/hardware.md).", ""]
+    lines += _rst_text(model.__doc__)
+    lines += ["", "## OPC 40001 (Machinery)", "", model.MACHINERY_NOTE, "",
+              "## Variables", "",
+              f"Each under `Winder/`; node id `ns=<{model.NAMESPACE_URI}>;s=Winder.<path with dots>`.", "",
+              "| path | type | unit | meaning | access |", "|---|---|---|---|---|"]
+    for v in model.VARIABLES:
+        lines.append(f"| `{v.path}` | {v.type} | {v.unit or '-'} | {_md(v.description)} | "
+                     f"{'read/write' if v.writable else 'read'} |")
+    lines += ["", "## Methods", "",
+              "Each under `Winder/Commands`. The Backend methods take the "
+              "[Backend](backend.md) method's arguments, by the same names, in SI; an absent optional "
+              "argument is " + ", ".join(f"{v!r} ({t})" for t, v in model.ABSENT.items()) + ". Every method "
+              "answers the same outputs:", "", "| output | type | meaning |", "|---|---|---|"]
+    lines += [f"| `{n}` | {t} | {_md(d)} |" for n, t, d in model.METHOD_OUTPUTS]
+    lines += ["", "| method | inputs | mirrors | meaning |", "|---|---|---|---|"]
+    for m in model.all_methods():
+        inputs = ", ".join(f"`{a.name}` {a.type}{' (optional)' if a.optional else ''}" for a in m.inputs) or "-"
+        first = m.description.split("\n\n")[0]
+        lines.append(f"| `{m.name}` | {inputs} | {f'`Backend.{m.backend}`' if m.backend else 'controller'} | "
+                     f"{_md(_rst_inline(first))} |")
+    lines += ["", "## Event types", ""]
+    for name, fields, meaning in model.EVENT_TYPES:
+        lines += [f"### `{name}`", "", f"Subtype of BaseEventType, emitted by `Winder`: {meaning}.", "",
+                  "| field | type | unit | meaning |", "|---|---|---|---|"]
+        lines += [f"| `{f}` | {t}{'[]' if arr else ''} | {u or '-'} | {_md(d)} |" for f, t, arr, u, d in fields]
+        lines.append("")
+    return "\n".join(lines).rstrip() + "\n"
+
+
 PAGES = {
     "cli.md": page_cli,
+    "opcua.md": page_opcua,
     "backend.md": page_backend,
     "program-language.md": page_program_language,
     "coil-spec.md": page_coil_spec,
