@@ -25,6 +25,7 @@ from __future__ import annotations
 import asyncio
 import inspect
 import json
+import logging
 import queue
 import threading
 import time
@@ -122,6 +123,13 @@ class _Stream:
                 return out
 
 
+def _quiet_library_logs() -> None:
+    """asyncua logs a lost link as tracebacks; fogwind reports it once, in its own line. Without a
+    logging set-up of the caller's (the CLI has none), its records below CRITICAL are dropped."""
+    if not logging.getLogger().handlers:
+        logging.getLogger("asyncua").setLevel(logging.CRITICAL)
+
+
 class OpcuaBackend:
     """Implements :class:`fogwind.machine.backend.Backend` on an OPC UA controller serving the winder model.
 
@@ -157,6 +165,7 @@ class OpcuaBackend:
         self.time_s = 0.0
         self.link_error: str | None = None
         self.stream = _Stream()
+        _quiet_library_logs()
         self.methods = method_by_backend_name()
         self.loop = asyncio.new_event_loop()
         self._thread = threading.Thread(target=self.loop.run_forever, name="opcua-client", daemon=True)
@@ -181,7 +190,15 @@ class OpcuaBackend:
 
         where = f"--backend {self.endpoint}"
         self.monitor = Client(self.endpoint.url, timeout=self.connect_timeout_s)
-        self.command = Client(self.endpoint.url, timeout=COMMAND_TIMEOUT_S)
+        # the command session's requests wait behind a running command: no keep-alive probe on it
+        # (asyncua's would time out during a long wind); the monitor session watches the link
+        self.command = Client(self.endpoint.url, timeout=COMMAND_TIMEOUT_S, watchdog_intervall=COMMAND_TIMEOUT_S)
+
+        async def lost(exc: Exception) -> None:
+            self.link_error = self.link_error or f"{type(exc).__name__}: {exc}"
+
+        self.monitor.connection_lost_callback = lost
+        self.command.connection_lost_callback = lost
         for client in (self.monitor, self.command):
             client.session_timeout = SESSION_TIMEOUT_MS
         try:
@@ -219,6 +236,14 @@ class OpcuaBackend:
             await self.subscription.subscribe_events(winder, etype, queuesize=100000)
         await self.heartbeat.write_value(ua.Variant(1, ua.VariantType.UInt32))
         self._heartbeat_task = asyncio.ensure_future(self._beat())
+        # a watchdog tripped by a lost host clears once it sees this host's heartbeat: wait for it
+        tripped = self.monitor.get_node(node_id(ns, ROOT, "Heartbeat", "Tripped"))
+        deadline = time.monotonic() + self.connect_timeout_s + 4 * self.heartbeat_s
+        while await tripped.read_value():
+            if time.monotonic() > deadline:
+                raise InputError(f"{where}: the controller's watchdog stays tripped although this host's "
+                                 "heartbeat is written (Heartbeat/Counter)")
+            await asyncio.sleep(POLL_S)
 
     async def _beat(self) -> None:
         from asyncua import ua

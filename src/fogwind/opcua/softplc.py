@@ -118,6 +118,7 @@ class SoftPlc:
         self.signal_seq = 0
         self.hold_requested = False
         self.tripped = False
+        self.trip_handled = False   # the safe state reached since the watchdog last tripped
         self.busy = False
         self._lock = threading.Lock()
         self._t0 = 0.0
@@ -225,8 +226,9 @@ class SoftPlc:
         if self.tripped and status in (STATUS_DONE, STATUS_ABORTED):
             status, message = STATUS_FAULT, ("the controller's watchdog tripped (heartbeat lost): "
                                              "the machine was brought to its safe state")
-        if self.tripped:
+        if self.tripped and not self.trip_handled:
             self._safe_state("watchdog")
+            self._emit_watchdog()
         self.busy = False
         self._put(("status", self._status()))
         return [status, message, float(self.twin.time_s), self.event_seq, self.signal_seq, data]
@@ -242,12 +244,18 @@ class SoftPlc:
                 except FogwindError:
                     pass
 
+    def _emit_watchdog(self) -> None:
+        self.trip_handled = True
+        units_now = self.twin.status()["units"]
+        self.emit(make_event(self.twin.time_s, "watchdog", reason="heartbeat lost", timeout_s=self.watchdog_s,
+                             states={u: s["state"] for u, s in units_now.items()}))
+
     def _watchdog_stop(self) -> None:
-        if not self.busy:
+        """The watchdog tripped with no command running: the safe state now (a running command
+        reaches it when it ends, held at its next safe point)."""
+        if not self.busy and self.tripped and not self.trip_handled:
             self._safe_state("watchdog")
-            self.emit(make_event(self.twin.time_s, "watchdog", reason="heartbeat lost",
-                                 timeout_s=self.watchdog_s, states={u: s["state"] for u, s in
-                                                                    self.twin.status()["units"].items()}))
+            self._emit_watchdog()
             self._put(("status", self._status()))
 
     # the server's loop ------------------------------------------------------------------
@@ -291,7 +299,7 @@ class SoftPlc:
                     self.tripped = False
                     await self.nodes.variables["Heartbeat/Tripped"].write_value(False)
             elif armed and not self.tripped and now - last_change > self.watchdog_s:
-                self.tripped, self.hold_requested = True, True
+                self.tripped, self.hold_requested, self.trip_handled = True, True, False
                 await self.nodes.variables["Heartbeat/Tripped"].write_value(True)
                 self.loop.run_in_executor(self.worker, self._watchdog_stop)
 

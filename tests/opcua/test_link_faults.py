@@ -1,0 +1,158 @@
+"""Faults of the link, on loopback: the soft PLC killed mid-wind, the connection dropped (a proxy
+that goes quiet) and restored. The machine ends in its safe state, fogwind says what happened in
+one line with a non-zero exit, the run folder keeps what it had, and ``--resume`` goes on."""
+
+from __future__ import annotations
+
+import json
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.opcua.conftest import SHORT, PlcThread, free_port, wait_for
+
+RUN_S = 240.0   # deadline of one `fogwind wind` child
+
+
+def _events(run: Path) -> list[dict]:
+    path = run / "events.jsonl"
+    if not path.exists():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def _checkpointed(run: Path, label: str) -> bool:
+    return any(e["kind"] == "program.checkpoint" and e.get("label") == label for e in _events(run))
+
+
+def _wind(*args: str) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "fogwind", "wind", *map(str, args)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+
+
+def _assert_one_line(err: str, *words: str) -> None:
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert "Traceback" not in err, err
+    fault = [line for line in lines if all(w in line for w in words)]
+    assert len(fault) == 1, err
+
+
+@pytest.mark.slow
+def test_soft_plc_killed_mid_wind_then_resumed_on_a_new_one(tmp_path, plc_process):
+    port = free_port()
+    plc = plc_process(port, "--speed", "10")
+    run = tmp_path / "run"
+    wind = _wind(SHORT, "--backend", plc.url, "--out", run, "--no-dry-run", "--unattended")
+    wait_for(lambda: _checkpointed(run, "layer 1") or wind.poll() is not None, RUN_S, "layer 1's checkpoint")
+    assert wind.poll() is None, "the run ended before the controller could be killed"
+    plc.kill()
+    _, err = wind.communicate(timeout=RUN_S)
+    assert wind.returncode not in (0, None)
+    _assert_one_line(err, "link to the controller", "was lost")
+    meta = json.loads((run / "run.json").read_text())
+    assert meta["outcome"]["status"] == "fault"
+    kept = _events(run)
+    assert _checkpointed(run, "layer 1") and any(e["kind"] == "wind" for e in kept)
+
+    plc_process(port, "--speed", "max")   # the controller is back (a fresh one: the resume restores its state)
+    resumed = _wind("--resume", run, "--backend", plc.url, "--unattended")
+    out, err = resumed.communicate(timeout=RUN_S)
+    assert resumed.returncode == 0, err
+    assert "completed" in out
+    after = _events(run)
+    assert after[:len(kept)] == kept   # nothing the first run wrote is lost
+    assert any(e["kind"] == "program.resume" for e in after) and _checkpointed(run, "layer 2")
+    assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "completed"
+
+
+class QuietProxy:
+    """A TCP proxy on 127.0.0.1 that can go quiet (holds every byte, closes nothing: a pulled
+    cable) and come back (the quiet connections are closed, new ones pass)."""
+
+    def __init__(self, target_port: int):
+        self.target = target_port
+        self.listener = socket.create_server(("127.0.0.1", 0))
+        self.port = self.listener.getsockname()[1]
+        self.quiet = threading.Event()
+        self.sockets: list[socket.socket] = []
+        threading.Thread(target=self._accept, daemon=True).start()
+
+    def _accept(self) -> None:
+        while True:
+            try:
+                client, _ = self.listener.accept()
+            except OSError:
+                return
+            upstream = socket.create_connection(("127.0.0.1", self.target), timeout=10)
+            upstream.settimeout(None)
+            self.sockets += [client, upstream]
+            for src, dst in ((client, upstream), (upstream, client)):
+                threading.Thread(target=self._pump, args=(src, dst), daemon=True).start()
+
+    def _pump(self, src: socket.socket, dst: socket.socket) -> None:
+        try:
+            while data := src.recv(65536):
+                while self.quiet.is_set():
+                    time.sleep(0.02)
+                    if src not in self.sockets:
+                        return
+                dst.sendall(data)
+        except OSError:
+            pass
+
+    def go_quiet(self) -> None:
+        self.quiet.set()
+
+    def come_back(self) -> None:
+        old, self.sockets = self.sockets, []
+        for s in old:
+            try:
+                s.close()
+            except OSError:
+                pass
+        self.quiet.clear()
+
+    def close(self) -> None:
+        self.listener.close()
+        self.come_back()
+
+
+@pytest.mark.slow
+def test_connection_dropped_watchdog_brings_the_machine_safe_and_resume_goes_on(cli, tmp_path):
+    plc = PlcThread(speed=10.0, watchdog_s=1.0).start()
+    proxy = QuietProxy(plc.port)
+    try:
+        url = f"opcua://127.0.0.1:{proxy.port}"
+        run = tmp_path / "run"
+        cutter = threading.Thread(target=lambda: (wait_for(lambda: _checkpointed(run, "layer 1"), RUN_S,
+                                                           "layer 1's checkpoint"), proxy.go_quiet()), daemon=True)
+        cutter.start()
+        res = cli("wind", SHORT, "--backend", url, "--out", run, "--no-dry-run", "--unattended")
+        cutter.join(5)
+        assert res.code not in (0, None)
+        _assert_one_line(res.err, "link to the controller", "was lost")
+        # the controller's watchdog: shaft stopped, both units OFF with their brakes on
+        wait_for(lambda: plc.plc.trip_handled, 60, "the watchdog's safe state")
+        status = plc.on_twin(plc.plc.twin.status)
+        assert status["shaft"]["speed_dps"] == 0.0
+        assert {u: (s["state"], s["brake"]) for u, s in status["units"].items()} == {"A": ("OFF", True),
+                                                                                    "B": ("OFF", True)}
+        assert any(e["kind"] == "watchdog" for e in plc.plc.events)
+        kept = _events(run)
+        assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "fault"
+
+        proxy.come_back()
+        res = cli("wind", "--resume", run, "--backend", url, "--unattended")
+        assert res.code == 0, res.err
+        after = _events(run)
+        assert after[:len(kept)] == kept
+        assert _checkpointed(run, "layer 2")
+        assert not plc.plc.tripped   # the heartbeat came back
+    finally:
+        proxy.close()
+        plc.stop()
