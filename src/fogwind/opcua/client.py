@@ -143,9 +143,6 @@ class OpcuaBackend:
         The run's placement: a ``layer`` command then winds the placement's turns of that layer
         (:func:`~fogwind.program.machine_link.placed_windings`), each sent as a ``WindLayer``
         with its own turns, pitch and start, as the twin's link winds them.
-    power_on
-        Run the machine's start-up (``PowerOn``) before the first command (a fresh run); a resumed
-        run calls :meth:`restore` instead.
     hold_wanted
         Asked while a command runs; a true answer asks the controller to hold it (``RequestHold``).
     connect_timeout_s, heartbeat_s, drain_timeout_s
@@ -153,7 +150,7 @@ class OpcuaBackend:
     """
 
     def __init__(self, endpoint: Endpoint, *, sink: Any = None, signal_sink: Callable[[dict], None] | None = None,
-                 placed: Any = None, power_on: bool = True, hold_wanted: Callable[[], bool] | None = None,
+                 placed: Any = None, hold_wanted: Callable[[], bool] | None = None,
                  connect_timeout_s: float = 5.0, heartbeat_s: float = 0.5, drain_timeout_s: float = 30.0):
         self.endpoint = endpoint
         self.sink, self.signal_sink, self.hold_wanted = sink, signal_sink, hold_wanted
@@ -176,8 +173,6 @@ class OpcuaBackend:
         except BaseException:
             self.close()
             raise
-        if power_on:
-            self._call_named("PowerOn", [])
 
     # the client's loop ------------------------------------------------------------------
     def _run(self, coro: Any, timeout: float) -> Any:
@@ -404,6 +399,14 @@ class OpcuaBackend:
     def checkpoint(self, label):
         """The controller's snapshot (kept for the run folder's checkpoint event, which a resume restores)."""
         self.snapshot = json.loads(self._call("checkpoint", label=label) or "null")
+
+    def start(self, snapshot: dict | None = None) -> None:
+        """Before the first command: the machine's start-up (``PowerOn``, a fresh run), or back to
+        a checkpoint's ``snapshot`` (``Restore``, a resumed run)."""
+        if snapshot is None:
+            self._call_named("PowerOn", [])
+        else:
+            self.restore(snapshot)
 
     def restore(self, snapshot: dict) -> None:
         """Put the controller back into a checkpointed state (a resumed run)."""

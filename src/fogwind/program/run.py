@@ -94,13 +94,14 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     """Run ``checked`` as ``session`` says; returns the result and the backend used."""
     recorder = None
     hardware = is_opcua(session.backend)
+    if hardware and session.faults:
+        raise InputError("--fault KIND@TIME needs the twin backend (on a controller, write a fault command "
+                         "in the program)")
+    controller = _connect(session) if hardware else None   # reached, its model checked, before a run folder exists
     if session.backend == "twin" or hardware:
         from fogwind.machine.events import ListSink
         from fogwind.program.run_folder import RunRecorder
 
-        if hardware and session.faults:
-            raise InputError("--fault KIND@TIME needs the twin backend (on a controller, write a fault command "
-                             "in the program)")
         if session.out is not None and resume is not None:
             recorder = RunRecorder.resume(session.out, checked, checkpoint_t_s=resume.t_s, label=resume.label,
                                           seq=resume.seq, faults=session.faults)
@@ -115,10 +116,18 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
 
         placed = _placed(checked, resume.spec if resume is not None else session.spec)
         if hardware:
-            backend = _controller(session, recorder or ListSink(), signals if signal_sinks else None, resume, placed)
-            if recorder:
-                recorder.link = backend
-                recorder.states = backend.unit_states()
+            backend = controller
+            backend.sink, backend.signal_sink, backend.placed = recorder or ListSink(), signals if signal_sinks else None, placed
+            try:
+                backend.start(resume.snapshot if resume is not None else None)
+                if recorder:
+                    recorder.link = backend
+                    recorder.states = backend.unit_states()
+            except BaseException:
+                backend.close()
+                if recorder:
+                    recorder.close(RunResult("aborted", resume.seq + 1 if resume else 0, len(checked.steps)))
+                raise
         else:
             from fogwind.machine.twin import Twin
             from fogwind.program.machine_link import MachineLink
@@ -165,22 +174,13 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     return result, backend
 
 
-def _controller(session: Session, sink: Any, signals: Callable[[dict], None] | None, resume: ResumePoint | None,
-                placed: Any) -> Any:
-    """The hardware backend on the controller ``session.backend`` names (``opcua://HOST:PORT``),
-    started up for a fresh run or restored to the resume point's checkpoint."""
+def _connect(session: Session) -> Any:
+    """The hardware backend on the controller ``session.backend`` names (``opcua://HOST:PORT``):
+    connected and its information model checked; nothing has moved (``start`` does)."""
     from fogwind.opcua.client import OpcuaBackend
     from fogwind.opcua.endpoint import parse_endpoint
 
-    backend = OpcuaBackend(parse_endpoint(session.backend), sink=sink, signal_sink=signals, placed=placed,
-                           power_on=resume is None, hold_wanted=_safe_point(session))
-    if resume is not None:
-        try:
-            backend.restore(resume.snapshot)
-        except BaseException:
-            backend.close()
-            raise
-    return backend
+    return OpcuaBackend(parse_endpoint(session.backend), hold_wanted=_safe_point(session))
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:
