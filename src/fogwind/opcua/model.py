@@ -28,13 +28,12 @@ import typing
 from dataclasses import dataclass
 
 from fogwind.machine.backend import Backend
-from fogwind.vocabulary import UNIT_NAMES
+from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES
 
 NAMESPACE_URI = "urn:fogwind:winder"
 #: the model's version (``Identification/ModelVersion``): a client refuses a server with another
 MODEL_VERSION = "1"
 ROOT = "Winder"
-AXIS_NAMES = ("x", "y", "z", "a", "b")
 CLAMP_NUMBERS = (1, 2)
 
 MACHINERY_NOTE = (
