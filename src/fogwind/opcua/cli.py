@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import typer
 
+from pathlib import Path
+from typing import Optional
+
 from fogwind.errors import InputError
 
 
@@ -15,6 +18,9 @@ def softplc(
     watchdog: float = typer.Option(2.0, "--watchdog", help="Heartbeat timeout, s: once a host writes "
                                    "Heartbeat/Counter, a pause longer than this brings the machine to its safe state."),
     seed: int = typer.Option(0, "--seed", help="The twin's noise seed."),
+    security: Optional[Path] = typer.Option(None, "--security", help="Security folder of fogwind opcua-setup: "
+                                            "Basic256Sha256 SignAndEncrypt only, its users by password, no "
+                                            "anonymous session (default: no security)."),
 ):
     """Serve the winder's OPC UA information model with the digital twin behind it (a soft PLC).
 
@@ -37,7 +43,10 @@ def softplc(
         raise InputError(f"--watchdog {watchdog}: must be a positive number of seconds")
     logging.basicConfig(level=logging.WARNING, format="fogwind softplc: %(levelname)s %(name)s: %(message)s")
     logging.getLogger("asyncua").setLevel(logging.ERROR)
-    plc = SoftPlc(host, port, speed=factor, watchdog_s=watchdog, seed=seed)
+    from fogwind.opcua.security import open_folder
+
+    files = open_folder(security, "--security") if security is not None else None
+    plc = SoftPlc(host, port, speed=factor, watchdog_s=watchdog, seed=seed, security=files)
 
     async def main() -> None:
         task = asyncio.current_task()
@@ -46,7 +55,9 @@ def softplc(
             loop.add_signal_handler(sig, task.cancel)
         await plc.serve_forever(lambda: typer.echo(
             f"fogwind softplc: serving the winder model on opc.tcp://{host}:{port}/fogwind/ "
-            f"(speed {speed}, watchdog {watchdog:g} s); fogwind wind PROGRAM --backend opcua://{host}:{port}",
+            f"(speed {speed}, watchdog {watchdog:g} s, "
+            f"{'Basic256Sha256 SignAndEncrypt' if files else 'no security'}); "
+            f"fogwind wind PROGRAM --backend opcua://{'USER@' if files else ''}{host}:{port}",
             err=False))
 
     try:
@@ -55,7 +66,32 @@ def softplc(
         pass
     except OSError as exc:
         raise InputError(f"--host {host} --port {port}: cannot listen ({exc.strerror or exc})") from None
+    except ValueError as exc:   # a certificate or key of the security folder that does not load
+        if files is None:
+            raise
+        raise InputError(f"--security {security}: {str(exc).splitlines()[0]}") from None
+
+
+def opcua_setup(
+    folder: Path = typer.Argument(..., help="The security folder to write (certificates, keys, users.json)."),
+    user: str = typer.Option(..., "--user", help="User name to add (its password: FOGWIND_OPCUA_PASSWORD)."),
+):
+    """Write an OPC UA security folder: the soft PLC's and fogwind's certificates and keys, and a user.
+
+    Use it with `fogwind softplc --security FOLDER` and
+    `fogwind wind ... --backend opcua://USER@HOST:PORT --opcua-security FOLDER`.
+    """
+    from fogwind.opcua.security import password_from_env, setup
+
+    if not user or any(c in user for c in "@:/ "):
+        raise InputError(f"--user {user!r}: a user name without @, :, / or spaces")
+    if folder.exists() and not folder.is_dir():
+        raise InputError(f"{folder}: exists and is not a folder")
+    files = setup(folder, user, password_from_env("--user"))
+    typer.echo(f"fogwind opcua-setup: wrote {files.server_cert}, {files.client_cert} (and their keys) and "
+               f"{files.users} (user {user})")
 
 
 def register(app: typer.Typer) -> None:
     app.command("softplc")(softplc)
+    app.command("opcua-setup")(opcua_setup)

@@ -123,6 +123,12 @@ class _Stream:
                 return out
 
 
+def _reason(exc: BaseException) -> str:
+    """One line for a failed connection (asyncua's service errors name their status code)."""
+    text = str(exc).strip().splitlines()[0] if str(exc).strip() else "timed out"
+    return f"{type(exc).__name__}: {text}"
+
+
 def _quiet_library_logs() -> None:
     """asyncua logs a lost link as tracebacks; fogwind reports it once, in its own line. Without a
     logging set-up of the caller's (the CLI has none), its records below CRITICAL are dropped."""
@@ -143,6 +149,9 @@ class OpcuaBackend:
         The run's placement: a ``layer`` command then winds the placement's turns of that layer
         (:func:`~fogwind.program.machine_link.placed_windings`), each sent as a ``WindLayer``
         with its own turns, pitch and start, as the twin's link winds them.
+    security, password
+        A :class:`~fogwind.opcua.security.SecurityFolder` and the password of ``endpoint.user``:
+        Basic256Sha256 SignAndEncrypt with the folder's certificates (None: no security).
     hold_wanted
         Asked while a command runs; a true answer asks the controller to hold it (``RequestHold``).
     connect_timeout_s, heartbeat_s, drain_timeout_s
@@ -150,9 +159,10 @@ class OpcuaBackend:
     """
 
     def __init__(self, endpoint: Endpoint, *, sink: Any = None, signal_sink: Callable[[dict], None] | None = None,
-                 placed: Any = None, hold_wanted: Callable[[], bool] | None = None,
+                 placed: Any = None, security: Any = None, password: str | None = None, hold_wanted: Callable[[], bool] | None = None,
                  connect_timeout_s: float = 5.0, heartbeat_s: float = 0.5, drain_timeout_s: float = 30.0):
         self.endpoint = endpoint
+        self.security, self.password = security, password
         self.sink, self.signal_sink, self.hold_wanted = sink, signal_sink, hold_wanted
         self.connect_timeout_s, self.heartbeat_s, self.drain_timeout_s = connect_timeout_s, heartbeat_s, drain_timeout_s
         self.placed = placed  # the run's placement (program.wound_coil.PlacedTurns), or None
@@ -196,10 +206,19 @@ class OpcuaBackend:
         self.command.connection_lost_callback = lost
         for client in (self.monitor, self.command):
             client.session_timeout = SESSION_TIMEOUT_MS
+        if self.security is not None:
+            from fogwind.opcua.security import secure_client
+
+            if not self.endpoint.user:
+                raise InputError(f"{where}: a secured link needs a user: opcua://USER@HOST:PORT")
+            for client in (self.monitor, self.command):
+                await secure_client(client, self.security, self.endpoint.user, self.password or "")
         try:
             await asyncio.wait_for(self.monitor.connect(), self.connect_timeout_s)
-        except (OSError, asyncio.TimeoutError, ua.UaError) as exc:
-            raise InputError(f"{where}: cannot connect to the controller ({type(exc).__name__}: {exc or 'timed out'})") from None
+        except Exception as exc:   # refused, unreachable, a certificate that does not match: one line
+            hint = ("; the certificates of --opcua-security must be the controller's folder's (fogwind opcua-setup)"
+                    if self.security is not None and not isinstance(exc, ua.UaStatusCodeError) else "")
+            raise InputError(f"{where}: cannot connect to the controller ({_reason(exc)}){hint}") from None
         namespaces = await self.monitor.get_namespace_array()
         if NAMESPACE_URI not in namespaces:
             await self.monitor.disconnect()
@@ -216,9 +235,9 @@ class OpcuaBackend:
                              f"version {MODEL_VERSION!r}")
         try:
             await asyncio.wait_for(self.command.connect(), self.connect_timeout_s)
-        except (OSError, asyncio.TimeoutError, ua.UaError) as exc:
+        except Exception as exc:   # refused, unreachable, a certificate that does not match: one line
             await self.monitor.disconnect()
-            raise InputError(f"{where}: cannot open the command session ({type(exc).__name__}: {exc})") from None
+            raise InputError(f"{where}: cannot open the command session ({_reason(exc)})") from None
         self.commands = self.command.get_node(node_id(ns, ROOT, "Commands"))
         self.heartbeat = self.monitor.get_node(node_id(ns, ROOT, "Heartbeat", "Counter"))
         winder = self.monitor.get_node(node_id(ns, ROOT))

@@ -13,8 +13,11 @@ PATH = "/fogwind/"
 
 @dataclass(frozen=True)
 class Endpoint:
+    """A controller's address; ``user``: the user name of a secured link (``opcua://USER@HOST:PORT``)."""
+
     host: str
     port: int
+    user: str | None = None
 
     @property
     def url(self) -> str:
@@ -22,7 +25,7 @@ class Endpoint:
         return f"opc.tcp://{self.host}:{self.port}{PATH}"
 
     def __str__(self) -> str:
-        return f"{SCHEME}{self.host}:{self.port}"
+        return f"{SCHEME}{self.user + '@' if self.user else ''}{self.host}:{self.port}"
 
 
 def is_opcua(backend: str | None) -> bool:
@@ -31,7 +34,7 @@ def is_opcua(backend: str | None) -> bool:
 
 
 def parse_endpoint(text: str, option: str = "--backend") -> Endpoint:
-    """``opcua://HOST:PORT`` -> Endpoint; anything else is an InputError naming ``option``."""
+    """``opcua://[USER@]HOST:PORT`` -> Endpoint; anything else is an InputError naming ``option``."""
     if not is_opcua(text):
         raise InputError(f"{option} {text!r}: expected opcua://HOST:PORT")
     try:
@@ -39,6 +42,7 @@ def parse_endpoint(text: str, option: str = "--backend") -> Endpoint:
         port = parts.port
     except ValueError as exc:
         raise InputError(f"{option} {text!r}: {exc}") from None
-    if not parts.hostname or port is None or parts.path not in ("", "/") or parts.query:
-        raise InputError(f"{option} {text!r}: expected opcua://HOST:PORT (a host and a port, nothing else)")
-    return Endpoint(parts.hostname, port)
+    if not parts.hostname or port is None or parts.path not in ("", "/") or parts.query or parts.password:
+        raise InputError(f"{option} {text!r}: expected opcua://HOST:PORT or opcua://USER@HOST:PORT (no password: "
+                         "it goes in FOGWIND_OPCUA_PASSWORD)")
+    return Endpoint(parts.hostname, port, parts.username or None)

@@ -99,14 +99,15 @@ class SoftPlc:
         Machine seconds per wall-clock second (None: as fast as the twin computes).
     watchdog_s
         Heartbeat timeout [s of wall time].
-    twin
-        The machine (default: a fresh :class:`~fogwind.machine.twin.Twin` with ``seed``), built
-        with this PLC as its event and signal sink.
+    security
+        A :class:`~fogwind.opcua.security.SecurityFolder`: Basic256Sha256 SignAndEncrypt only, its
+        users by password, no anonymous session (None: no security, loopback only).
     """
 
     def __init__(self, host: str = "127.0.0.1", port: int = DEFAULT_PORT, *, speed: float | None = 1.0,
-                 watchdog_s: float = 2.0, seed: int = 0, block_s: float | None = None):
+                 watchdog_s: float = 2.0, seed: int = 0, block_s: float | None = None, security: Any = None):
         self.host, self.port, self.speed, self.watchdog_s = host, port, speed, watchdog_s
+        self.security = security   # a SecurityFolder (fogwind.opcua.security), or None: no security
         self.seed, self.block_s = seed, block_s
         self.server: Server | None = None
         self.nodes: WinderNodes | None = None
@@ -308,11 +309,19 @@ class SoftPlc:
         self.loop = asyncio.get_running_loop()
         self.queue = asyncio.Queue()
         await self.loop.run_in_executor(self.worker, self._make_machine)
-        server = Server()
+        if self.security is not None:
+            from fogwind.opcua.security import PasswordUsers, secure_server
+
+            server = Server(user_manager=PasswordUsers(self.security.users))
+        else:
+            server = Server()
         await server.init()
         server.set_endpoint(f"opc.tcp://{self.host}:{self.port}/fogwind/")
         server.set_server_name("fogwind soft PLC")
-        server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
+        if self.security is not None:
+            await secure_server(server, self.security)
+        else:
+            server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
         self.server = server
         self.nodes = await build(server, self._handle)
         ident = {"Manufacturer": "fogwind", "Model": "fogwind soft PLC (digital twin)", "SerialNumber": "twin-0",

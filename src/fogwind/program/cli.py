@@ -268,6 +268,9 @@ def wind(
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
+    opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="With --backend opcua://USER@HOST:PORT: "
+                                                  "the security folder of fogwind opcua-setup (Basic256Sha256 "
+                                                  "SignAndEncrypt; the password in FOGWIND_OPCUA_PASSWORD)."),
 ):
     """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
     from fogwind.program.checker import check_program
@@ -276,6 +279,8 @@ def wind(
     from fogwind.program.terminal import TerminalOperator
 
     name = _choose_backend(backend)
+    if opcua_security is not None and (name is None or not name.startswith("opcua://")):
+        raise InputError("--opcua-security: only with --backend opcua://USER@HOST:PORT")
     if name is None:
         raise InputError("wind: the machine twin is not in this build; use --backend record")
     if (program is None) == (resume is None):
@@ -332,7 +337,8 @@ def wind(
     sinks.append(_tell_unattended_pauses)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
-                      [progress.on_signals] if progress and _is_machine(name) else [], spec=spec_rec)
+                      [progress.on_signals] if progress and _is_machine(name) else [], spec=spec_rec,
+                      security=opcua_security)
     # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
     # a running wind holds at the twin's next safe point (else the interpreter stops before the
     # next command), the interpreter brings the machine to its safe state and

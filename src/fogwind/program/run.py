@@ -67,6 +67,8 @@ class Session:
     #: called with the backend once it is built, before the first command (a server reads its status)
     on_backend: Callable[[Any], None] | None = None
     block_s: float | None = None   # the twin's block length [s] (None: its default)
+    #: a controller's security folder (fogwind opcua-setup): Basic256Sha256 SignAndEncrypt, a user
+    security: Path | None = None
 
 
 def dry_run(checked: CheckedProgram, backend_name: str) -> list:
@@ -179,8 +181,12 @@ def _connect(session: Session) -> Any:
     connected and its information model checked; nothing has moved (``start`` does)."""
     from fogwind.opcua.client import OpcuaBackend
     from fogwind.opcua.endpoint import parse_endpoint
+    from fogwind.opcua.security import open_folder, password_from_env
 
-    return OpcuaBackend(parse_endpoint(session.backend), hold_wanted=_safe_point(session))
+    endpoint = parse_endpoint(session.backend)
+    security = open_folder(session.security, "--opcua-security") if session.security is not None else None
+    password = password_from_env("--opcua-security") if security is not None else None
+    return OpcuaBackend(endpoint, security=security, password=password, hold_wanted=_safe_point(session))
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:
