@@ -156,3 +156,29 @@ def test_connection_dropped_watchdog_brings_the_machine_safe_and_resume_goes_on(
     finally:
         proxy.close()
         plc.stop()
+
+
+@pytest.mark.slow
+def test_sigterm_holds_the_running_wind_on_the_controller_and_leaves_it_safe(tmp_path):
+    """An abort (SIGTERM) during a wind: RequestHold on the monitor session, the controller holds the
+    wind at its next safe point, fogwind brings the machine to its safe state and closes the run folder."""
+    import signal
+
+    plc = PlcThread(speed=10.0).start()
+    try:
+        run = tmp_path / "run"
+        wind = _wind(SHORT, "--backend", plc.url, "--out", run, "--no-dry-run", "--unattended")
+        wait_for(lambda: any(e["kind"] == "program.command" and e.get("command") == "layer" for e in _events(run))
+                 or wind.poll() is not None, RUN_S, "layer 1's command")
+        assert wind.poll() is None
+        wind.send_signal(signal.SIGTERM)
+        _, err = wind.communicate(timeout=RUN_S)
+        assert wind.returncode not in (0, None) and "Traceback" not in err, err
+        assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "aborted"
+        status = plc.on_twin(plc.plc.twin.status)
+        assert status["shaft"]["speed_dps"] == 0.0
+        assert {u: s["state"] for u, s in status["units"].items()} == {"A": "OFF", "B": "OFF"}
+        kinds = [e["kind"] for e in _events(run)]
+        assert "program.abort" in kinds and "checkpoint" not in kinds   # held inside layer 1, before its checkpoint
+    finally:
+        plc.stop()

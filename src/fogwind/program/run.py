@@ -186,7 +186,9 @@ def _connect(session: Session) -> Any:
     endpoint = parse_endpoint(session.backend)
     security = open_folder(session.security, "--opcua-security") if session.security is not None else None
     password = password_from_env("--opcua-security") if security is not None else None
-    return OpcuaBackend(endpoint, security=security, password=password, hold_wanted=_safe_point(session))
+    # an abort holds a running command at the controller's next safe point; a pause waits for it to end
+    return OpcuaBackend(endpoint, security=security, password=password,
+                        hold_wanted=lambda: session.control.abort_requested)
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:
