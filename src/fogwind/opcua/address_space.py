@@ -38,6 +38,7 @@ class WinderNodes:
 
 
 def node_id(ns: int, *parts: str) -> ua.NodeId:
+    """The string node id ``ns=<ns>;s=<parts joined by dots>`` (``node_id(ns, "Winder", "Axes", "X")``)."""
     return ua.NodeId(".".join(parts), ns)
 
 

@@ -136,7 +136,7 @@ def _quiet_library_logs() -> None:
         logging.getLogger("asyncua").setLevel(logging.CRITICAL)
 
 
-class OpcuaBackend:
+class OpcuaBackend(Backend):
     """Implements :class:`fogwind.machine.backend.Backend` on an OPC UA controller serving the winder model.
 
     Parameters
@@ -399,6 +399,7 @@ class OpcuaBackend:
 
     # the Backend ---------------------------------------------------------------------------
     def now(self) -> float:
+        """Machine time of the last event, block or command end the controller reported [s]."""
         return float(self.time_s)
 
     def wind_layer(self, index, unit, configuration, direction, turns, radius, s_start, s_end, pitch, x_start=None):
@@ -450,5 +451,5 @@ def _forward(name: str) -> Callable[..., None]:
 
 
 for _name in method_by_backend_name():
-    if not hasattr(OpcuaBackend, _name):
+    if _name not in vars(OpcuaBackend):
         setattr(OpcuaBackend, _name, _forward(_name))

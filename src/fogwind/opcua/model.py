@@ -192,15 +192,18 @@ def backend_methods() -> tuple[Method, ...]:
 
 
 def controller_methods() -> tuple[Method, ...]:
+    """The controller's own methods (:data:`CONTROLLER_METHODS`), in the order listed."""
     return tuple(Method(name, None, tuple(Argument(a, t, False) for a, t, _ in args), doc)
                  for name, args, doc in CONTROLLER_METHODS)
 
 
 def all_methods() -> tuple[Method, ...]:
+    """Every ``Commands`` method: the Backend's, then the controller's."""
     return backend_methods() + controller_methods()
 
 
 def method_by_backend_name() -> dict[str, Method]:
+    """The Backend's methods by their Python name (``wind_layer`` -> the ``WindLayer`` method)."""
     return {m.backend: m for m in backend_methods()}
 
 

@@ -46,18 +46,22 @@ class SecurityFolder:
 
     @property
     def server_cert(self) -> Path:
+        """The controller's certificate (DER)."""
         return self.folder / "server" / "cert.der"
 
     @property
     def server_key(self) -> Path:
+        """The controller's private key (PEM)."""
         return self.folder / "server" / "key.pem"
 
     @property
     def client_cert(self) -> Path:
+        """fogwind's certificate (DER)."""
         return self.folder / "client" / "cert.der"
 
     @property
     def client_key(self) -> Path:
+        """fogwind's private key (PEM)."""
         return self.folder / "client" / "key.pem"
 
     @property
@@ -67,10 +71,12 @@ class SecurityFolder:
 
     @property
     def users(self) -> Path:
+        """The users file (names and PBKDF2-SHA256 password hashes)."""
         return self.folder / "users.json"
 
 
 def password_hash(password: str, salt: bytes, iterations: int = PBKDF2_ITERATIONS) -> str:
+    """PBKDF2-SHA256 of ``password`` with ``salt``, hex."""
     return hashlib.pbkdf2_hmac("sha256", password.encode(), salt, iterations).hex()
 
 
@@ -113,6 +119,7 @@ def open_folder(folder: Path, option: str) -> SecurityFolder:
 
 
 def password_from_env(option: str) -> str:
+    """The password in :data:`PASSWORD_ENV`; unset is an InputError naming ``option``."""
     password = os.environ.get(PASSWORD_ENV)
     if not password:
         raise InputError(f"{option}: set the user's password in the {PASSWORD_ENV} environment variable")
@@ -127,6 +134,7 @@ class PasswordUsers:
 
     def get_user(self, iserver: Any, username: str | None = None, password: str | None = None,
                  certificate: Any = None) -> Any:
+        """asyncua's question: the User for these credentials, or None (refused)."""
         from asyncua.crypto.permission_rules import User, UserRole
 
         entry = self.users.get(username or "")

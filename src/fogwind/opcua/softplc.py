@@ -95,10 +95,14 @@ class SoftPlc:
 
     Parameters
     ----------
+    host, port
+        Where the endpoint ``opc.tcp://HOST:PORT/fogwind/`` listens.
     speed
         Machine seconds per wall-clock second (None: as fast as the twin computes).
     watchdog_s
         Heartbeat timeout [s of wall time].
+    seed, block_s
+        The twin's noise seed and block length [s] (None: its default).
     security
         A :class:`~fogwind.opcua.security.SecurityFolder`: Basic256Sha256 SignAndEncrypt only, its
         users by password, no anonymous session (None: no security, loopback only).
@@ -336,6 +340,7 @@ class SoftPlc:
         self._put(("status", await self.loop.run_in_executor(self.worker, self._status)))
 
     async def stop(self) -> None:
+        """Stop serving: the pump and watchdog tasks, the server, the twin's worker thread."""
         for task in self._tasks:
             task.cancel()
         if self.server is not None:
