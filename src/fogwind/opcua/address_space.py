@@ -52,35 +52,43 @@ def _argument(name: str, type_name: str, description: str) -> ua.Argument:
     return arg
 
 
-async def build(server: Server, handler: Handler | None = None) -> WinderNodes:
-    """Add the winder model to ``server``; ``handler`` answers the methods (None: the model only,
-    for the NodeSet export: a call then answers BadNotImplemented)."""
-    ns = await server.register_namespace(NAMESPACE_URI)
+async def add_objects(server: Server, ns: int, root: str, description: str, variables: Any) -> tuple:
+    """Add object ``root`` under Objects with ``variables`` (:class:`~fogwind.opcua.model.Variable`)
+    in folders by their paths; returns the root node, the variable nodes by path and a function
+    giving (creating) the folder object of a path."""
     objects = server.nodes.objects
-    winder = await objects.add_object(node_id(ns, ROOT), ua.QualifiedName(ROOT, ns))
-    await winder.write_attribute(ua.AttributeIds.Description,
-                                 ua.DataValue(ua.Variant(ua.LocalizedText("fiber-optic-gyroscope coil winder"))))
-    nodes = WinderNodes(ns, winder)
-    folders: dict[str, Node] = {"": winder}
+    top = await objects.add_object(node_id(ns, root), ua.QualifiedName(root, ns))
+    await top.write_attribute(ua.AttributeIds.Description, ua.DataValue(ua.Variant(ua.LocalizedText(description))))
+    folders: dict[str, Node] = {"": top}
 
     async def folder(path: str) -> Node:
         if path in folders:
             return folders[path]
         parent_path, _, name = path.rpartition("/")
         parent = await folder(parent_path)
-        folders[path] = await parent.add_object(node_id(ns, ROOT, *path.split("/")), ua.QualifiedName(name, ns))
+        folders[path] = await parent.add_object(node_id(ns, root, *path.split("/")), ua.QualifiedName(name, ns))
         return folders[path]
 
-    for var in VARIABLES:
+    nodes = {}
+    for var in variables:
         parent_path, _, name = var.path.rpartition("/")
         parent = await folder(parent_path)
-        node = await parent.add_variable(node_id(ns, ROOT, *var.path.split("/")), ua.QualifiedName(name, ns),
+        node = await parent.add_variable(node_id(ns, root, *var.path.split("/")), ua.QualifiedName(name, ns),
                                          ua.Variant(INITIAL[var.type], VARIANT[var.type]))
         desc = var.description + (f" (unit: {var.unit})" if var.unit else "")
         await node.write_attribute(ua.AttributeIds.Description, ua.DataValue(ua.Variant(ua.LocalizedText(desc))))
         if var.writable:
             await node.set_writable()
-        nodes.variables[var.path] = node
+        nodes[var.path] = node
+    return top, nodes, folder
+
+
+async def build(server: Server, handler: Handler | None = None) -> WinderNodes:
+    """Add the winder model to ``server``; ``handler`` answers the methods (None: the model only,
+    for the NodeSet export: a call then answers BadNotImplemented)."""
+    ns = await server.register_namespace(NAMESPACE_URI)
+    winder, variables, folder = await add_objects(server, ns, ROOT, "fiber-optic-gyroscope coil winder", VARIABLES)
+    nodes = WinderNodes(ns, winder, variables)
 
     commands = await folder("Commands")
     outputs = [_argument(n, t, d) for n, t, d in METHOD_OUTPUTS]

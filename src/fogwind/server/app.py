@@ -28,6 +28,7 @@ from typing import Any
 
 from aiohttp import WSMsgType, web
 
+from fogwind.errors import InputError
 from fogwind.server import rpc
 from fogwind.server.auth import COOKIE, Tokens, allows, origin_allowed
 from fogwind.server.broadcast import Broadcaster
@@ -51,6 +52,7 @@ class ServerConfig:
     login_role: str = "operator"
     allow_origins: tuple[str, ...] = ()
     programs: list[Path] = field(default_factory=list)
+    opcua_port: int | None = None   # the read-only MES view over OPC UA (fogwind.opcua.mes), or None
 
 
 class Context:
@@ -244,6 +246,17 @@ async def serve(config: ServerConfig) -> int:
         where = (f"resume it from checkpoint {row['checkpoint']!r} (t = {row['t_s']:.1f} s) in the console, or "
                  f"runs.resume {{\"run\": \"{row['id']}\"}}" if row["checkpoint"] else f"it cannot resume: {row['problem']}")
         _say(f"run {row['id']} was cut short (the server was killed): {where}")
+    mes = None
+    if config.opcua_port is not None:
+        from fogwind.opcua.mes import MesServer
+
+        mes = MesServer(ctx.service.snapshot, config.host, config.opcua_port)
+        try:
+            await mes.start()
+        except OSError as exc:
+            await runner.cleanup()
+            raise InputError(f"--opcua {config.opcua_port}: cannot listen ({exc.strerror or exc})") from None
+        _say(f"MES view (OPC UA, read-only): {mes.url}")
     token = ctx.tokens.issue_login(config.login_role)
     _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role})")
     _say("API: JSON-RPC 2.0 at /websocket and POST /jsonrpc; Ctrl-C stops")
@@ -256,6 +269,8 @@ async def serve(config: ServerConfig) -> int:
     _say(f"{done}; the machine is in its safe state")
     for conn in list(ctx.connections):
         ctx.broadcaster.drop(conn)
+    if mes is not None:
+        await mes.stop()
     await runner.cleanup()
     _say("stopped")
     sys.stdout.flush()

@@ -21,6 +21,8 @@ def serve(
     allow_origin: list[str] = typer.Option([], "--allow-origin", help="Another page origin allowed on the "
                                            "websocket (scheme://host:port)."),
     seed: int = typer.Option(0, "--seed", help="The twin's noise seed."),
+    opcua: Optional[int] = typer.Option(None, "--opcua", help="Also serve a read-only OPC UA view for factory "
+                                        "systems (MES) on this port: machine state, current job, counters."),
 ):
     """Serve the machine: JSON-RPC API (/websocket, POST /jsonrpc) and the operator console (/).
 
@@ -39,6 +41,8 @@ def serve(
         raise InputError(f"--login-role {login_role!r}: choose one of {', '.join(ROLES)}")
     if not 0 <= port <= 65535:
         raise InputError(f"--port {port}: must lie in 0..65535")
+    if opcua is not None and not 1 <= opcua <= 65535:
+        raise InputError(f"--opcua {opcua}: must lie in 1..65535")
     for p in programs or []:
         if not p.is_file():
             raise InputError(f"{p}: file not found")
@@ -48,7 +52,9 @@ def serve(
     folder_target(state, "--state")
     logging.basicConfig(level=logging.INFO, format="fogwind serve: %(levelname)s %(name)s: %(message)s")
     logging.getLogger("aiohttp").setLevel(logging.WARNING)
-    config = ServerConfig(state, host, port, speed, seed, login_role, tuple(allow_origin), list(programs or []))
+    logging.getLogger("asyncua").setLevel(logging.ERROR)   # the MES view's library (fogwind serve --opcua)
+    config = ServerConfig(state, host, port, speed, seed, login_role, tuple(allow_origin), list(programs or []),
+                          opcua)
     try:
         code = asyncio.run(run(config))
     except OSError as exc:
