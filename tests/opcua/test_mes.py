@@ -64,10 +64,12 @@ def test_serve_opcua_follows_a_job_and_is_read_only(tmp_path):
         job = srv.upload("short.wind", SHORT.read_text())
         srv.rpc("job.start", {"job": job["id"]})
         srv.wait("the job to end", lambda s: s["job"] is None and s["run"]["job"] == job["id"] and s["run"]["outcome"])
+        # the view follows the server's status twice a second: wait for it to show the idle machine
+        state = "MachineryBuildingBlocks/MachineryItemState/CurrentState"
         after = wait_for(lambda: (v := asyncio.run(asyncio.wait_for(_read_all(port), 60)))["Counters/CoilsWound"] == 1
-                         and v, 60, "the MES view to count the coil")
+                         and v[state] == "NotExecuting" and v, 60, "the MES view to count the coil, machine idle")
         assert after["Counters/HoursRun"] > 0 and after["Machine/MachineTime"] > 70.0
-        assert after["MachineryBuildingBlocks/MachineryItemState/CurrentState"] == "NotExecuting"
+        assert after["Job/Id"] == "" and after["Job/Run"] != ""   # no job now; the last run's folder
         refused = asyncio.run(asyncio.wait_for(_try_write(port), 60))
         assert refused is not None, "a write to the MES view went through"
         assert asyncio.run(asyncio.wait_for(_read_all(port), 60))["Counters/CoilsWound"] == 1

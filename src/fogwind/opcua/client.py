@@ -29,7 +29,6 @@ import logging
 import queue
 import threading
 import time
-from concurrent.futures import TimeoutError as FutureTimeout
 from typing import Any, Callable
 
 from fogwind import units
@@ -86,6 +85,7 @@ class _Stream:
 
     def __init__(self) -> None:
         self.inbox: queue.Queue = queue.Queue()
+        self.arrived = threading.Event()   # set by each notification: the caller's thread wakes at once
         self.events: dict[int, dict] = {}
         self.blocks: dict[int, dict] = {}
         self.event_seq = 0      # the last one handed on
@@ -95,6 +95,7 @@ class _Stream:
         fields = event.get_event_props_as_fields_dict()
         values = {k: v.Value for k, v in fields.items()}
         self.inbox.put(("signals" if "SampleTime" in values else "event", values))
+        self.arrived.set()
 
     def status_change_notification(self, status: Any) -> None:
         pass
@@ -315,7 +316,8 @@ class OpcuaBackend(Backend):
             if time.monotonic() > deadline or self.link_error:
                 self._record_loss(event_seq, signal_seq)
                 return
-            time.sleep(POLL_S)
+            self.stream.arrived.wait(POLL_S)
+            self.stream.arrived.clear()
 
     def _record_loss(self, event_seq: int, signal_seq: int) -> None:
         """Some events or blocks never came: skip past them and say so in the event stream."""
@@ -334,14 +336,16 @@ class OpcuaBackend(Backend):
             raise self._lost(name, self.link_error)
         future = asyncio.run_coroutine_threadsafe(self._call_async(name, inputs), self.loop)
         hold_sent = False
+        future.add_done_callback(lambda _: self.stream.arrived.set())
         while True:
-            try:
-                outputs = future.result(POLL_S)
-                break
-            except FutureTimeout:
-                pass
-            except Exception as exc:
-                raise self._lost(name, f"{type(exc).__name__}: {exc}") from None
+            self.stream.arrived.wait(POLL_S)   # an event, a block or the answer wakes it
+            self.stream.arrived.clear()
+            if future.done():
+                try:
+                    outputs = future.result(0)
+                    break
+                except Exception as exc:
+                    raise self._lost(name, f"{type(exc).__name__}: {exc}") from None
             self._hand_on()
             if self.link_error:
                 future.cancel()
