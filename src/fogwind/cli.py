@@ -94,6 +94,7 @@ def _register_areas() -> None:
         "fogwind.analysis.cli",
         "fogwind.server.cli",
         "fogwind.production.cli",
+        "fogwind.opcua.cli",
     ):
         try:
             mod = importlib.import_module(module)
@@ -111,6 +112,7 @@ HELP_PANELS = {
     "program": "Program and wind", "commands": "Program and wind", "check": "Program and wind",
     "wind": "Program and wind",
     "serve": "Operate the machine", "calibrate": "Operate the machine",
+    "softplc": "Operate the machine", "opcua-setup": "Operate the machine",
     "report": "Read the records",
     "tension": "Tension control", "simulate": "Tension control",
     "yield": "Production: yield and sweeps", "sweep": "Production: yield and sweeps",

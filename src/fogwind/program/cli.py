@@ -47,7 +47,8 @@ def _dry_run(checked, backend_name: str, machine_file: Optional[dict] = None):
     """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
     from fogwind.program.run import dry_run
 
-    return dry_run(checked, backend_name, machine_file)
+    # a controller dry-runs on the twin (the shipped machine behind it, or the --machine file's)
+    return dry_run(checked, "twin" if _is_machine(backend_name) else backend_name, machine_file)
 
 
 def _machine_of(backend: Optional[str], machine_file: Optional[dict] = None):
@@ -55,7 +56,7 @@ def _machine_of(backend: Optional[str], machine_file: Optional[dict] = None):
     machine (or ``machine_file``'s) for the twin, nothing for the call recorder (it is no machine)."""
     from fogwind.program.checker import SHIPPED
 
-    if backend != "twin":
+    if not _is_machine(backend):
         return None
     if machine_file is None:
         return SHIPPED
@@ -65,12 +66,20 @@ def _machine_of(backend: Optional[str], machine_file: Optional[dict] = None):
     return machine_envelope(machine_params_of(machine_file))
 
 
+def _is_machine(backend: Optional[str]) -> bool:
+    """The twin or a controller (``opcua://HOST:PORT``, the shipped machine behind it): a run folder is written."""
+    from fogwind.opcua.endpoint import is_opcua
+
+    return backend == "twin" or is_opcua(backend)
+
+
 def _machine_file(path: Optional[Path], backend: Optional[str]) -> Optional[dict]:
     """The ``--machine`` file's record (validated), or None; only the twin takes one."""
     if path is None:
         return None
     if backend != "twin":
-        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin)")
+        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin); a controller "
+                         "holds its own parameters")
     from fogwind.machine.params import machine_file_record
 
     return machine_file_record(path)
@@ -84,8 +93,12 @@ def _choose_backend(requested: Optional[str]) -> Optional[str]:
 
     if requested is None:
         return "twin" if twin_available() else None
+    from fogwind.opcua.endpoint import is_opcua, parse_endpoint
+
+    if is_opcua(requested):
+        return str(parse_endpoint(requested))
     if requested not in BACKENDS:
-        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)}")
+        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)} or opcua://HOST:PORT")
     return requested
 
 
@@ -155,7 +168,7 @@ def check(
         return
     dry = {None: "dry run skipped (--no-dry-run)" if no_dry_run else "dry run skipped (no machine twin in this build)",
            "record": "dry run on the call recorder",
-           "twin": "dry run on the twin: no refusals"}[name]
+           "twin": "dry run on the twin: no refusals"}.get(name, f"dry run on the twin ({name}'s machine): no refusals")
     typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
 
 
@@ -268,7 +281,8 @@ def _load_plan(path: Path, pattern: Optional[str]):
 
 def wind(
     program: Optional[Path] = typer.Argument(None, help="The .wind program to run (not with --resume)."),
-    backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present) or record."),
+    backend: Optional[str] = typer.Option(None, "--backend", help="twin (default when present), record, or "
+                                          "opcua://HOST:PORT (a controller serving the winder model, e.g. fogwind softplc)."),
     machine: Optional[Path] = typer.Option(None, "--machine", help=MACHINE_HELP + " Not with --resume: "
                                            "a resumed run goes on with the machine it started on."),
     single: bool = typer.Option(False, "--single", help="Single-command mode: confirm each command at the terminal."),
@@ -282,6 +296,9 @@ def wind(
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
+    opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="With --backend opcua://USER@HOST:PORT: "
+                                                  "the security folder of fogwind opcua-setup (Basic256Sha256 "
+                                                  "SignAndEncrypt; the password in FOGWIND_OPCUA_PASSWORD)."),
 ):
     """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
     from fogwind.program.checker import check_program
@@ -290,6 +307,8 @@ def wind(
     from fogwind.program.terminal import TerminalOperator
 
     name = _choose_backend(backend)
+    if opcua_security is not None and (name is None or not name.startswith("opcua://")):
+        raise InputError("--opcua-security: only with --backend opcua://USER@HOST:PORT")
     if name is None:
         raise InputError("wind: the machine twin is not in this build; use --backend record")
     if (program is None) == (resume is None):
@@ -310,7 +329,7 @@ def wind(
     point = resume_point(resume) if resume else None
     label = str(program) if program else point.program_path
     folder = None
-    if name == "twin":   # checked before the check and the dry run, not after them
+    if _is_machine(name):   # checked before the check and the dry run, not after them
         folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
         if resume is None:
             folder_target(folder, "--out", new=True)
@@ -325,7 +344,7 @@ def wind(
             raise InputError(f"--run-to {run_to}: {problem}")
     faults = parse_faults(fault) if fault else []
     spec_rec = None
-    if point is None and name == "twin":
+    if point is None and _is_machine(name):
         from fogwind.program.wound_coil import spec_from_program, spec_record
 
         spec_path = spec or spec_from_program(checked.files[checked.path].lines, Path(label))
@@ -350,8 +369,8 @@ def wind(
     sinks.append(_tell_unattended_pauses)
     operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
     session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
-                      [progress.on_signals] if progress and name == "twin" else [], spec=spec_rec,
-                      machine_file=machine_file)
+                      [progress.on_signals] if progress and _is_machine(name) else [], spec=spec_rec,
+                      machine_file=machine_file, security=opcua_security)
     # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
     # a running wind holds at the twin's next safe point (else the interpreter stops before the
     # next command), the interpreter brings the machine to its safe state and

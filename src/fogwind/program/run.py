@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from fogwind.errors import InputError
+from fogwind.opcua.endpoint import is_opcua
 from fogwind.program.checker import CheckedProgram, check_text
 from fogwind.program.interpreter import Interpreter, Operator, RunControl, RunResult, RunTo
 
@@ -69,6 +70,8 @@ class Session:
     block_s: float | None = None   # the twin's block length [s] (None: its default)
     #: the machine file the twin runs (:func:`fogwind.machine.params.machine_file_record`; None: the shipped one)
     machine_file: dict | None = None
+    #: a controller's security folder (fogwind opcua-setup): Basic256Sha256 SignAndEncrypt, a user
+    security: Path | None = None
 
 
 def _machine_params(record: dict | None):
@@ -105,17 +108,20 @@ def parse_faults(specs: list[str]) -> list[tuple[str, float, str | None]]:
 def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | None = None) -> tuple[RunResult, Any]:
     """Run ``checked`` as ``session`` says; returns the result and the backend used."""
     recorder = None
-    if session.backend == "twin":
+    hardware = is_opcua(session.backend)
+    if hardware and session.faults:
+        raise InputError("--fault KIND@TIME needs the twin backend (on a controller, write a fault command "
+                         "in the program)")
+    controller = _connect(session) if hardware else None   # reached, its model checked, before a run folder exists
+    if session.backend == "twin" or hardware:
         from fogwind.machine.events import ListSink
-        from fogwind.machine.twin import Twin
-        from fogwind.program.machine_link import MachineLink
         from fogwind.program.run_folder import RunRecorder
 
         if session.out is not None and resume is not None:
             recorder = RunRecorder.resume(session.out, checked, checkpoint_t_s=resume.t_s, label=resume.label,
                                           seq=resume.seq, faults=session.faults)
         elif session.out is not None:
-            recorder = RunRecorder(session.out, checked, parameters={"backend": "twin", "mode": session.mode,
+            recorder = RunRecorder(session.out, checked, parameters={"backend": session.backend, "mode": session.mode,
                                    "faults": [list(f) for f in session.faults],
                                    **({"machine_file": session.machine_file} if session.machine_file else {})},
                                    spec=session.spec)
@@ -125,20 +131,38 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
             for sink in signal_sinks:
                 sink(block)
 
-        machine_file = resume.machine_file if resume is not None else session.machine_file
-        twin = Twin(_machine_params(machine_file), sink=recorder or ListSink(), signal_sink=signals if signal_sinks else None, seed=session.seed,
-                    **({"block_s": session.block_s} if session.block_s else {}))
-        twin.safe_point = _safe_point(session)
-        backend = MachineLink(twin, power_on=resume is None,
-                              placed=_placed(checked, resume.spec if resume is not None else session.spec))
-        if resume is not None:
-            twin.restore(resume.snapshot)
-            backend.restore_parameters(resume.snapshot)
-        if recorder:
-            recorder.link = backend
-            recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
-        for kind, at, target in session.faults:
-            twin.inject_fault(kind, at, target)
+        placed = _placed(checked, resume.spec if resume is not None else session.spec)
+        if hardware:
+            backend = controller
+            backend.sink, backend.signal_sink, backend.placed = recorder or ListSink(), signals if signal_sinks else None, placed
+            try:
+                backend.start(resume.snapshot if resume is not None else None)
+                if recorder:
+                    recorder.link = backend
+                    recorder.states = backend.unit_states()
+            except BaseException:
+                backend.close()
+                if recorder:
+                    recorder.close(RunResult("aborted", resume.seq + 1 if resume else 0, len(checked.steps)))
+                raise
+        else:
+            from fogwind.machine.twin import Twin
+            from fogwind.program.machine_link import MachineLink
+
+            machine_file = resume.machine_file if resume is not None else session.machine_file
+            twin = Twin(_machine_params(machine_file), sink=recorder or ListSink(),
+                        signal_sink=signals if signal_sinks else None, seed=session.seed,
+                        **({"block_s": session.block_s} if session.block_s else {}))
+            twin.safe_point = _safe_point(session)
+            backend = MachineLink(twin, power_on=resume is None, placed=placed)
+            if resume is not None:
+                twin.restore(resume.snapshot)
+                backend.restore_parameters(resume.snapshot)
+            if recorder:
+                recorder.link = backend
+                recorder.states = {u: st["state"] for u, st in twin.status()["units"].items()}
+            for kind, at, target in session.faults:
+                twin.inject_fault(kind, at, target)
     else:
         from fogwind.program.backends import open_backend
 
@@ -164,7 +188,24 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     finally:
         if recorder:
             recorder.close(result or RunResult("aborted", 0, len(checked.steps)))
+        if hardware:
+            backend.close()
     return result, backend
+
+
+def _connect(session: Session) -> Any:
+    """The hardware backend on the controller ``session.backend`` names (``opcua://HOST:PORT``):
+    connected and its information model checked; nothing has moved (``start`` does)."""
+    from fogwind.opcua.client import OpcuaBackend
+    from fogwind.opcua.endpoint import parse_endpoint
+    from fogwind.opcua.security import open_folder, password_from_env
+
+    endpoint = parse_endpoint(session.backend)
+    security = open_folder(session.security, "--opcua-security") if session.security is not None else None
+    password = password_from_env("--opcua-security") if security is not None else None
+    # an abort holds a running command at the controller's next safe point; a pause waits for it to end
+    return OpcuaBackend(endpoint, security=security, password=password,
+                        hold_wanted=lambda: session.control.abort_requested)
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:
