@@ -72,10 +72,14 @@ def test_soft_plc_killed_mid_wind_then_resumed_on_a_new_one(tmp_path, plc_proces
 
 class QuietProxy:
     """A TCP proxy on 127.0.0.1 that can go quiet (holds every byte, closes nothing: a pulled
-    cable) and come back (the quiet connections are closed, new ones pass)."""
+    cable) and come back (the quiet connections are closed, new ones pass). ``delay_s``: latency
+    added to every chunk in both directions; :meth:`go_stale` holds only what the controller
+    sends (its data goes stale at the host while the host's requests still reach it)."""
 
-    def __init__(self, target_port: int):
+    def __init__(self, target_port: int, delay_s: float = 0.0):
         self.target = target_port
+        self.delay_s = delay_s
+        self.stale = threading.Event()
         self.listener = socket.create_server(("127.0.0.1", 0))
         self.port = self.listener.getsockname()[1]
         self.quiet = threading.Event()
@@ -91,19 +95,24 @@ class QuietProxy:
             upstream = socket.create_connection(("127.0.0.1", self.target), timeout=10)
             upstream.settimeout(None)
             self.sockets += [client, upstream]
-            for src, dst in ((client, upstream), (upstream, client)):
-                threading.Thread(target=self._pump, args=(src, dst), daemon=True).start()
+            for src, dst, down in ((client, upstream, False), (upstream, client, True)):
+                threading.Thread(target=self._pump, args=(src, dst, down), daemon=True).start()
 
-    def _pump(self, src: socket.socket, dst: socket.socket) -> None:
+    def _pump(self, src: socket.socket, dst: socket.socket, down: bool) -> None:
         try:
             while data := src.recv(65536):
-                while self.quiet.is_set():
+                if self.delay_s:
+                    time.sleep(self.delay_s)
+                while self.quiet.is_set() or (down and self.stale.is_set()):
                     time.sleep(0.02)
                     if src not in self.sockets:
                         return
                 dst.sendall(data)
         except OSError:
             pass
+
+    def go_stale(self) -> None:
+        self.stale.set()
 
     def go_quiet(self) -> None:
         self.quiet.set()
@@ -116,6 +125,7 @@ class QuietProxy:
             except OSError:
                 pass
         self.quiet.clear()
+        self.stale.clear()
 
     def close(self) -> None:
         self.listener.close()
@@ -181,4 +191,61 @@ def test_sigterm_holds_the_running_wind_on_the_controller_and_leaves_it_safe(tmp
         kinds = [e["kind"] for e in _events(run)]
         assert "program.abort" in kinds and "checkpoint" not in kinds   # held inside layer 1, before its checkpoint
     finally:
+        plc.stop()
+
+
+@pytest.mark.slow
+def test_latency_on_the_link_changes_nothing_the_run_records(cli, tmp_path):
+    """40 ms added to every chunk each way (an 80 ms round trip, the heartbeat every 0.5 s): the
+    wind completes with the same event sequence as over a direct link to a fresh controller; a
+    second run on the same controller records no loss of the first run's events (it starts
+    after the controller's Events/LastSequence)."""
+    fresh = PlcThread(speed=10.0, watchdog_s=2.0).start()
+    plc = PlcThread(speed=10.0, watchdog_s=2.0).start()
+    proxy = QuietProxy(plc.port, delay_s=0.04)
+    try:
+        direct = cli("wind", SHORT, "--backend", fresh.url, "--out", tmp_path / "direct", "--no-dry-run", "--unattended")
+        slow = cli("wind", SHORT, "--backend", f"opcua://127.0.0.1:{proxy.port}", "--out", tmp_path / "slow",
+                   "--no-dry-run", "--unattended")
+        assert direct.code == 0 and slow.code == 0, (direct.err, slow.err)
+        kinds = {name: [(e["kind"], e.get("unit"), e.get("new")) for e in _events(tmp_path / name)
+                        if not e["kind"].startswith("program.")] for name in ("direct", "slow")}
+        assert kinds["slow"] == kinds["direct"] and len(kinds["direct"]) > 10
+        again = cli("wind", SHORT, "--backend", plc.url, "--out", tmp_path / "again", "--no-dry-run", "--unattended")
+        assert again.code == 0, again.err
+        assert not any(e["kind"] == "opcua_lost" for e in _events(tmp_path / "again"))
+        assert not plc.plc.tripped
+    finally:
+        proxy.close()
+        plc.stop()
+        fresh.stop()
+
+
+@pytest.mark.slow
+def test_stale_data_from_the_controller_stops_the_heartbeat_and_the_watchdog_makes_it_safe(cli, tmp_path):
+    """A half-open link: the host's requests still reach the controller but nothing comes back
+    (its status and signals go stale at the host). The host stops its heartbeat when a beat
+    goes unanswered, so the controller's watchdog takes the machine to its safe state and the
+    wind ends in one line; the run folder keeps what it had."""
+    plc = PlcThread(speed=10.0, watchdog_s=1.0).start()
+    proxy = QuietProxy(plc.port)
+    try:
+        run = tmp_path / "run"
+        cutter = threading.Thread(target=lambda: (wait_for(lambda: _checkpointed(run, "layer 1"), RUN_S,
+                                                           "layer 1's checkpoint"), proxy.go_stale()), daemon=True)
+        cutter.start()
+        res = cli("wind", SHORT, "--backend", f"opcua://127.0.0.1:{proxy.port}", "--out", run, "--no-dry-run",
+                  "--unattended")
+        cutter.join(5)
+        assert res.code not in (0, None)
+        _assert_one_line(res.err, "link to the controller", "was lost")
+        wait_for(lambda: plc.plc.trip_handled, 60, "the watchdog's safe state")
+        status = plc.on_twin(plc.plc.twin.status)
+        assert status["shaft"]["speed_dps"] == 0.0
+        assert {u: (s["state"], s["brake"]) for u, s in status["units"].items()} == {"A": ("OFF", True),
+                                                                                    "B": ("OFF", True)}
+        assert _checkpointed(run, "layer 1")
+        assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "fault"
+    finally:
+        proxy.close()
         plc.stop()

@@ -106,7 +106,16 @@ class _Stream:
                 kind, values = self.inbox.get_nowait()
             except queue.Empty:
                 return
-            (self.blocks if kind == "signals" else self.events)[int(values["Sequence"])] = values
+            seq = int(values["Sequence"])
+            if seq > (self.signal_seq if kind == "signals" else self.event_seq):   # not from before this host
+                (self.blocks if kind == "signals" else self.events)[seq] = values
+
+    def start_after(self, event_seq: int, signal_seq: int) -> None:
+        """This host's stream begins after these (what the controller emitted before it subscribed:
+        another run's events, not lost ones)."""
+        self.event_seq, self.signal_seq = max(self.event_seq, event_seq), max(self.signal_seq, signal_seq)
+        self.events = {k: v for k, v in self.events.items() if k > self.event_seq}
+        self.blocks = {k: v for k, v in self.blocks.items() if k > self.signal_seq}
 
     def ready(self) -> list[tuple[str, dict]]:
         """What can be handed on now, in emission order."""
@@ -249,6 +258,11 @@ class OpcuaBackend(Backend):
         for name in ("MachineEventType", "SignalBlockEventType"):
             etype = self.monitor.get_node(node_id(ns, name))
             await self.subscription.subscribe_events(winder, etype, queuesize=100000)
+        # subscribed: everything the controller emits from now on reaches this host; what it
+        # emitted before (an earlier run's events) is not this run's and is not a loss
+        last = [await self.monitor.get_node(node_id(ns, ROOT, "Events", name)).read_value()
+                for name in ("LastSequence", "LastSignalSequence")]
+        self.stream.start_after(int(last[0] or 0), int(last[1] or 0))
         await self.heartbeat.write_value(ua.Variant(1, ua.VariantType.UInt32))
         self._heartbeat_task = asyncio.ensure_future(self._beat())
         # a watchdog tripped by a lost host clears once it sees this host's heartbeat: wait for it

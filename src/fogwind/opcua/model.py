@@ -112,6 +112,9 @@ VARIABLES: tuple[Variable, ...] = tuple(
        Variable("MainShaft/HubRadius", "Double", "m", "product spool's hub radius [m]")]
     + [v for n in CLAMP_NUMBERS for v in _clamp_vars(n)]
     + [Variable("Relays/Swapped", "Boolean", "", "ride relay board crossed (slip ring 1 to B, 2 to A)")]
+    + [Variable("Events/LastSequence", "UInt32", "", "Sequence of the last MachineEvent emitted (0: none yet): "
+                "a host that subscribes later starts after it, the events before it are not its run's"),
+       Variable("Events/LastSignalSequence", "UInt32", "", "Sequence of the last SignalBlock emitted (0: none yet)")]
     + [Variable("Heartbeat/Counter", "UInt32", "", "written by the supervising host, changed at least every "
                 "Heartbeat/Timeout; the controller's watchdog trips when it stops changing", writable=True),
        Variable("Heartbeat/Timeout", "Double", "s", "the watchdog's timeout [s]"),

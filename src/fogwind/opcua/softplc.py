@@ -289,6 +289,8 @@ class SoftPlc:
                         setattr(gen.event, name, value)
                     gen.event.Message = ua.LocalizedText(payload.get("Kind", "signals"))
                     await gen.trigger()
+                    last = "Events/LastSequence" if kind == "event" else "Events/LastSignalSequence"
+                    await self.nodes.variables[last].write_value(ua.Variant(int(payload["Sequence"]), ua.VariantType.UInt32))
             finally:
                 self.queue.task_done()
 

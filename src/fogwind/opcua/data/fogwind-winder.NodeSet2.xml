@@ -33,6 +33,7 @@
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.MainShaft</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.RideClamps</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Relays</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Events</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Heartbeat</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands</Reference>
     </References>
@@ -708,6 +709,32 @@
     <Description>ride relay board crossed (slip ring 1 to B, 2 to A)</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Relays</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAObject NodeId="ns=1;s=Winder.Events" BrowseName="1:Events" ParentNodeId="ns=1;s=Winder">
+    <DisplayName>Events</DisplayName>
+    <Description>Events</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=58</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Events.LastSequence</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Events.LastSignalSequence</Reference>
+    </References>
+  </UAObject>
+  <UAVariable NodeId="ns=1;s=Winder.Events.LastSequence" BrowseName="1:LastSequence" ParentNodeId="ns=1;s=Winder.Events" DataType="UInt32">
+    <DisplayName>LastSequence</DisplayName>
+    <Description>Sequence of the last MachineEvent emitted (0: none yet): a host that subscribes later starts after it, the events before it are not its run's</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Events</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.Events.LastSignalSequence" BrowseName="1:LastSignalSequence" ParentNodeId="ns=1;s=Winder.Events" DataType="UInt32">
+    <DisplayName>LastSignalSequence</DisplayName>
+    <Description>Sequence of the last SignalBlock emitted (0: none yet)</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Events</Reference>
       <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
     </References>
   </UAVariable>
