@@ -70,6 +70,24 @@ def test_soft_plc_killed_mid_wind_then_resumed_on_a_new_one(tmp_path, plc_proces
     assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "completed"
 
 
+def _wind_cut_after_layer_1(cli, plc: PlcThread, url: str, run: Path, cut) -> None:
+    """Wind SHORT through ``url``, calling ``cut()`` once layer 1 is checkpointed: the wind must
+    end in one line naming the lost link, and the controller's watchdog must bring the machine
+    to its safe state (shaft stopped, both units OFF with their brakes on)."""
+    cutter = threading.Thread(target=lambda: (wait_for(lambda: _checkpointed(run, "layer 1"), RUN_S,
+                                                       "layer 1's checkpoint"), cut()), daemon=True)
+    cutter.start()
+    res = cli("wind", SHORT, "--backend", url, "--out", run, "--no-dry-run", "--unattended")
+    cutter.join(5)
+    assert res.code not in (0, None)
+    _assert_one_line(res.err, "link to the controller", "was lost")
+    wait_for(lambda: plc.plc.trip_handled, 60, "the watchdog's safe state")
+    status = plc.on_twin(plc.plc.twin.status)
+    assert status["shaft"]["speed_dps"] == 0.0
+    assert {u: (s["state"], s["brake"]) for u, s in status["units"].items()} == {"A": ("OFF", True),
+                                                                                "B": ("OFF", True)}
+
+
 class QuietProxy:
     """A TCP proxy on 127.0.0.1 that can go quiet (holds every byte, closes nothing: a pulled
     cable) and come back (the quiet connections are closed, new ones pass). ``delay_s``: latency
@@ -139,19 +157,7 @@ def test_connection_dropped_watchdog_brings_the_machine_safe_and_resume_goes_on(
     try:
         url = f"opcua://127.0.0.1:{proxy.port}"
         run = tmp_path / "run"
-        cutter = threading.Thread(target=lambda: (wait_for(lambda: _checkpointed(run, "layer 1"), RUN_S,
-                                                           "layer 1's checkpoint"), proxy.go_quiet()), daemon=True)
-        cutter.start()
-        res = cli("wind", SHORT, "--backend", url, "--out", run, "--no-dry-run", "--unattended")
-        cutter.join(5)
-        assert res.code not in (0, None)
-        _assert_one_line(res.err, "link to the controller", "was lost")
-        # the controller's watchdog: shaft stopped, both units OFF with their brakes on
-        wait_for(lambda: plc.plc.trip_handled, 60, "the watchdog's safe state")
-        status = plc.on_twin(plc.plc.twin.status)
-        assert status["shaft"]["speed_dps"] == 0.0
-        assert {u: (s["state"], s["brake"]) for u, s in status["units"].items()} == {"A": ("OFF", True),
-                                                                                    "B": ("OFF", True)}
+        _wind_cut_after_layer_1(cli, plc, url, run, proxy.go_quiet)
         assert any(e["kind"] == "watchdog" for e in plc.plc.events)
         kept = _events(run)
         assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "fault"
@@ -231,19 +237,7 @@ def test_stale_data_from_the_controller_stops_the_heartbeat_and_the_watchdog_mak
     proxy = QuietProxy(plc.port)
     try:
         run = tmp_path / "run"
-        cutter = threading.Thread(target=lambda: (wait_for(lambda: _checkpointed(run, "layer 1"), RUN_S,
-                                                           "layer 1's checkpoint"), proxy.go_stale()), daemon=True)
-        cutter.start()
-        res = cli("wind", SHORT, "--backend", f"opcua://127.0.0.1:{proxy.port}", "--out", run, "--no-dry-run",
-                  "--unattended")
-        cutter.join(5)
-        assert res.code not in (0, None)
-        _assert_one_line(res.err, "link to the controller", "was lost")
-        wait_for(lambda: plc.plc.trip_handled, 60, "the watchdog's safe state")
-        status = plc.on_twin(plc.plc.twin.status)
-        assert status["shaft"]["speed_dps"] == 0.0
-        assert {u: (s["state"], s["brake"]) for u, s in status["units"].items()} == {"A": ("OFF", True),
-                                                                                    "B": ("OFF", True)}
+        _wind_cut_after_layer_1(cli, plc, f"opcua://127.0.0.1:{proxy.port}", run, proxy.go_stale)
         assert _checkpointed(run, "layer 1")
         assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "fault"
     finally:
