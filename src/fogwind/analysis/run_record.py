@@ -56,7 +56,7 @@ class RunRecord:
     def _profile_note(self, first_g: float | None) -> str:
         """Say so when the program changed the set point during the run (a tension profile):
         excursions are counted around the first; the wind summary's layer rows around each
-        layer's own (:func:`fogwind.program.summary.layer_set_point_g`)."""
+        layer's own (:func:`fogwind.program.summary.layer_set_points_g`)."""
         values = sorted({round(float(e["set_tension_g"]), 3) for e in self.reader.events()
                          if e.get("kind") == "parameter" and "set_tension_g" in e})
         if first_g is None or len(values) < 2:

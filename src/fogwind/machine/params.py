@@ -242,8 +242,7 @@ def machine_file_record(path: str | Path) -> dict:
     """``{"path", "toml"}`` of a machine file given by the user (``--machine``), validated
     (an error names the file and key): what run.json keeps, so a resumed run goes on with the
     very machine it started on even if the file changed since."""
-    read_toml(path)   # a missing file or bad TOML: one line naming it
-    load_machine_params(path)
+    validate(MachineParams, read_toml(path), str(path))   # a missing file, bad TOML or a bad key: one line
     return {"path": str(path), "toml": Path(path).read_text(encoding="utf-8")}
 
 

@@ -14,6 +14,7 @@ Written as ``summary.json`` (and ``cross_section.png``) in the run folder.
 
 from __future__ import annotations
 
+import bisect
 import json
 from pathlib import Path
 
@@ -63,28 +64,34 @@ def faults(events: list[dict]) -> list[dict]:
     return out
 
 
-def layer_set_point_g(events: list[dict], layer: int, unit: str) -> float | None:
-    """The set tension [gf] of ``unit`` when layer ``layer``'s command started: its last
-    ``parameter`` event (``set_tension``) before the ``layer`` command of that index
-    (a tension profile changes it between layers); None when the log has neither."""
-    start = next((e["t_s"] for e in events if e.get("kind") == "program.command" and e.get("command") == "layer"
-                  and (e.get("params") or {}).get("index") == layer), None)
-    if start is None:
-        return None
-    value = None
+def layer_set_points_g(events: list[dict]) -> dict[tuple[int, str], float]:
+    """``(layer, unit) -> set tension [gf]`` when the layer's command started: the unit's last
+    ``parameter`` event (``set_tension``) at or before the first ``layer`` command of that
+    index (a tension profile changes it between layers), in one pass over the time-ordered
+    log; a pair the log has no set point for is absent."""
+    starts: dict[int, float] = {}
+    settings: dict[str, tuple[list[float], list[float]]] = {}   # unit -> (times [s], set points [gf])
     for e in events:
-        if e["t_s"] > start:
-            break
-        if e.get("kind") == "parameter" and e.get("unit") == unit and "set_tension_g" in e:
-            value = float(e["set_tension_g"])
-    return value
+        if e.get("kind") == "program.command" and e.get("command") == "layer":
+            starts.setdefault((e.get("params") or {}).get("index"), e["t_s"])
+        elif e.get("kind") == "parameter" and "set_tension_g" in e:
+            times, values = settings.setdefault(e.get("unit"), ([], []))
+            times.append(e["t_s"])
+            values.append(float(e["set_tension_g"]))
+    out = {}
+    for layer, start in starts.items():
+        for unit, (times, values) in settings.items():
+            k = bisect.bisect_right(times, start)
+            if k:
+                out[(layer, unit)] = values[k - 1]
+    return out
 
 
 def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     """``{"run", "layers": [...], "states": [...], "breaks": [...], "faults": [...], "coil": {...}}`` of a run folder.
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
-    "max_g", "avg_std_g", "set_point_g"}`` (``set_point_g``: :func:`layer_set_point_g`) (``std_g``: the load cell at the record rate; ``avg_std_g``: of
+    "max_g", "avg_std_g", "set_point_g"}`` (``set_point_g``: :func:`layer_set_points_g`) (``std_g``: the load cell at the record rate; ``avg_std_g``: of
     its 50 ms averages, the thesis's two figures); ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
     cross-section drawn into ``coil_folder`` when given).
     """
@@ -103,8 +110,9 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     rows.sort(key=lambda r: (r["layer"], r["unit"], TENSION_STATES.index(r["state"]), r["winding"]))
     logged = reader.events()
     events = timeline(logged)
+    set_points = layer_set_points_g(events)
     for row in rows:
-        row["set_point_g"] = layer_set_point_g(events, row["layer"], row["unit"])
+        row["set_point_g"] = set_points.get((row["layer"], row["unit"]))
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in events if e.get("kind") == "tension_state"]
     return {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
