@@ -55,14 +55,17 @@ def test_config_errors_name_file_and_key(tmp_path):
 
 def test_every_top_level_command_has_a_help_panel_in_pipeline_order():
     """``fogwind --help`` groups the commands by what a user does: a new command must name its
-    panel in fogwind.cli.HELP_PANELS, and the panels come in the pipeline's order."""
+    panel in fogwind.cli.HELP_PANELS, and the panels come in the pipeline's order. A hidden
+    alias (``simulate``: ``tension simulate``) is in no panel."""
     import click
     import typer.main
 
     from fogwind.cli import HELP_PANELS, app
 
     group = typer.main.get_command(app)
-    names = group.list_commands(click.Context(group))
+    ctx = click.Context(group)
+    names = [n for n in group.list_commands(ctx) if not group.get_command(ctx, n).hidden]
+    assert "simulate" in group.list_commands(ctx) and "simulate" not in names
     assert set(names) == set(HELP_PANELS), set(names) ^ set(HELP_PANELS)
     panels = list(dict.fromkeys(HELP_PANELS[n] for n in names))
     assert panels[0] == "Design a coil" and panels[1] == "Program and wind" and panels[-1] == "The thesis"

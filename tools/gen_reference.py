@@ -534,18 +534,18 @@ def page_machine_file() -> str:
 
 
 def page_scenario() -> str:
-    from fogwind.tension.batch_cli import GridSpec
+    from fogwind.tension.batch_grid import GridSpec
     from fogwind.tension.simulate import Scenario
 
     text = keys_page("Scenario keys", [
-        "A tension scenario (`fogwind simulate SCENARIO`: a shipped name under "
+        "A tension scenario (`fogwind tension simulate SCENARIO`: a shipped name under "
         "`src/fogwind/tension/scenarios/` or a TOML file), from "
         "`fogwind.tension.simulate.Scenario`. The unit model's tables, then the conditions', then "
         "the scenario's own are merged key by key (see [the supply-unit model](../guides/unit-model.md)). "
         "Top-level quantities are written with their unit (`duration = \"10 s\"`)."], Scenario)
     grid = keys_page("x", [], GridSpec).split("## The top level\n", 1)[1]
     return (text + "\n## The batch grid file\n\nThe grid file of `fogwind tension batch GRID.toml`, from "
-            "`fogwind.tension.batch_cli.GridSpec`: a scenario and the dotted keys to vary, each a list of "
+            "`fogwind.tension.batch_grid.GridSpec`: a scenario and the dotted keys to vary, each a list of "
             "values or `{start, stop, num}`; every combination is run.\n\n" + grid)
 
 

@@ -52,7 +52,6 @@ def _load(target: str):
     return getattr(importlib.import_module(module), func)
 
 
-@app.command()
 def version(json_output: bool = typer.Option(False, "--json", help="Print {\"version\"}.")):
     """Print the software version."""
     if json_output:
@@ -63,7 +62,6 @@ def version(json_output: bool = typer.Option(False, "--json", help="Print {\"ver
         typer.echo(__version__)
 
 
-@app.command()
 def reproduce(
     name: str = typer.Argument(..., help=f"One of: {', '.join(REPRODUCTIONS)}"),
     out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/NAME)."),
@@ -84,18 +82,28 @@ def reproduce(
         typer.echo(result.render_text())
 
 
+def register(root: typer.Typer) -> None:
+    """Add the root's own commands (``reproduce``, ``version``) to ``root``."""
+    root.command("reproduce")(reproduce)
+    root.command("version")(version)
+
+
+#: The area CLI modules, each with a ``register(app)`` that attaches its commands (the one
+#: registration style, held by tests/test_cli_shape.py)
+AREA_CLI_MODULES = (
+    "fogwind.tension.cli",
+    "fogwind.coil.cli",
+    "fogwind.machine.cli",
+    "fogwind.program.cli",
+    "fogwind.analysis.cli",
+    "fogwind.server.cli",
+    "fogwind.production.cli",
+    "fogwind.opcua.cli",
+)
+
+
 def _register_areas() -> None:
-    for module in (
-        "fogwind.tension.cli",
-        "fogwind.tension.batch_cli",
-        "fogwind.coil.cli",
-        "fogwind.machine.cli",
-        "fogwind.program.cli",
-        "fogwind.analysis.cli",
-        "fogwind.server.cli",
-        "fogwind.production.cli",
-        "fogwind.opcua.cli",
-    ):
+    for module in AREA_CLI_MODULES:
         try:
             mod = importlib.import_module(module)
         except ModuleNotFoundError as exc:
@@ -106,7 +114,8 @@ def _register_areas() -> None:
 
 
 #: ``fogwind --help`` groups the commands by what a user does, panels in the pipeline's
-#: order (:class:`_PipelineOrder`), commands in each in the order they are used
+#: order (:class:`_PipelineOrder`), commands in each in the order they are used; hidden
+#: aliases (``simulate``, now ``tension simulate``) have none
 HELP_PANELS = {
     "coil": "Design a coil",
     "program": "Program and wind", "commands": "Program and wind", "check": "Program and wind",
@@ -114,7 +123,7 @@ HELP_PANELS = {
     "serve": "Operate the machine", "calibrate": "Operate the machine",
     "softplc": "Operate the machine", "opcua-setup": "Operate the machine",
     "report": "Read the records",
-    "tension": "Tension control", "simulate": "Tension control",
+    "tension": "Tension control",
     "yield": "Production: yield and sweeps", "sweep": "Production: yield and sweeps",
     "reproduce": "The thesis", "version": "The thesis",
 }
@@ -128,6 +137,7 @@ def _group_help() -> None:
             info.rich_help_panel = HELP_PANELS[name]
 
 
+register(app)
 _register_areas()
 _group_help()
 

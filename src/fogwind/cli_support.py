@@ -80,14 +80,3 @@ def html_table(header: list[str], rows: list[list]) -> str:
     body = "".join("<tr>" + "".join(f"<td>{cell(c)}</td>" for c in r) + "</tr>" for r in rows)
     return f"<table><tr>{head}</tr>{body}</table>"
 
-
-def command_group(app, name: str, help: str):
-    """The ``fogwind NAME`` command group, created on first use (several area modules add
-    commands to one group)."""
-    import typer
-
-    group = next((g.typer_instance for g in app.registered_groups if g.name == name), None)
-    if group is None:
-        group = typer.Typer(help=help, no_args_is_help=True)
-        app.add_typer(group, name=name)
-    return group

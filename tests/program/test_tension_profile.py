@@ -84,7 +84,7 @@ def test_a_bad_profile_names_the_file_and_key(profile, key, words):
 
 def test_a_profile_outside_the_set_tension_range_is_refused_naming_the_key():
     spec = _spec({"by": "layer", "points": [[1, 0.2], [4, 5.0]]})
-    with pytest.raises(InputError, match=r"coil.toml: winding.tension_profile: layer 1 at 0.2 g is outside"):
+    with pytest.raises(InputError, match=r"coil.toml: winding.tension_profile: layer 1 at 0.2: must lie in 0.5..50 g"):
         parameters_from_spec(spec, _plan())
 
 

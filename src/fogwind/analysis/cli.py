@@ -40,46 +40,23 @@ def report(
     no_html: bool = typer.Option(False, "--no-html", help="Skip the HTML report (numbers only)."),
 ):
     """Analyse a tension record (run folder or DAQ CSV) and write an HTML report."""
-    from fogwind.analysis.analyze import AnalysisOptions
-    from fogwind.analysis.record_files import open_record
-    from fogwind.errors import InputError
+    from fogwind.analysis.record_report import report_record
 
-    from fogwind import limits
-
-    for option, value in (("--rate", rate), ("--gain", gain), ("--offset", offset), ("--set-point", set_point),
-                          ("--band", band), ("--block-ms", block_ms)):
-        if value is not None:
-            limits.check_finite(value, option)
-    if set_point is not None:
-        limits.check("tension_value_g", set_point, "--set-point")
-    if rate is not None and not rate > 0:
-        raise InputError(f"--rate: sample rate must be > 0 (got {rate:g})")
-    if not band > 0:
-        raise InputError(f"--band: must be > 0 g (got {band:g})")
-    if not block_ms > 0:
-        raise InputError(f"--block-ms: must be > 0 (got {block_ms:g})")
-    csv_opts = dict(columns=column or None, time_column=time_column, sample_rate_hz=rate,
-                    counts=True if counts else None, gain_g_per_count=gain, offset_counts=offset,
-                    signed_counts=signed, set_point_g=set_point)
-    if not no_html:
-        from fogwind.outputs import folder_target
-
-        out = folder_target(out or Path("reports") / (source.name or "record").replace(".csv", ""))
-    record = open_record(source, **csv_opts)
-    options = AnalysisOptions.with_calibration_lines(set_point_g=set_point, band_g=band, block_s=block_ms / 1e3)
-    analysis = _progress_analyze(record, options, quiet=json_output)
-    payload = analysis.to_json()
-    if not no_html:
-        from fogwind.analysis.report import write_report
-
-        page = write_report(analysis, out)
-        payload["report_html"] = str(page)
-        payload["cross_section"] = analysis.cross_section
+    rep = report_record(source, out, columns=column, time_column=time_column, rate_hz=rate, counts=counts,
+                        gain_g_per_count=gain, offset_counts=offset, signed_counts=signed, set_point_g=set_point,
+                        band_g=band, block_ms=block_ms, html=not no_html,
+                        analyze=lambda record, options: _progress_analyze(record, options, quiet=json_output))
     if json_output:
         from fogwind.cli_support import print_json
 
-        print_json(payload)
+        print_json(rep.payload)
         return
+    _print_analysis(rep)
+
+
+def _print_analysis(rep) -> None:
+    """The text summary of a record's analysis: notes, each channel's figures, the coil, the report."""
+    analysis = rep.analysis
     for note in analysis.info.notes:
         typer.echo(f"note: {note}")
     if analysis.truncated:
@@ -94,11 +71,12 @@ def report(
         from fogwind.program.wound_coil import describe
 
         cs = analysis.cross_section
-        typer.echo(f"coil: {describe(cs)}" + (f"; cross-section {Path(out) / cs['cross_section']}"
+        typer.echo(f"coil: {describe(cs)}" + (f"; cross-section {Path(rep.out) / cs['cross_section']}"
                                              if cs["cross_section"] else ""))
-    if not no_html:
-        typer.echo(f"report: {payload['report_html']}")
+    if rep.out is not None:
+        typer.echo(f"report: {rep.payload['report_html']}")
 
 
 def register(app: typer.Typer) -> None:
-    app.command(name="report")(report)
+    """Add ``fogwind report`` to the root CLI."""
+    app.command("report")(report)

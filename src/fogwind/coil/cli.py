@@ -11,8 +11,7 @@ from typing import List, Optional
 
 import typer
 
-coil_app = typer.Typer(help="Coil design: geometry, patterns, wind plan, Shupe sensitivity, placement, cross-sections.",
-                       no_args_is_help=True)
+COIL_HELP = "Coil design: geometry, patterns, wind plan, Shupe sensitivity, placement, cross-sections."
 
 PATTERN_HELP = ("Override the spec's pattern: helical, orthocyclic, dipole, quadrupole, octupole "
                 "(reverse-quadrupole pairs), reverse-octupole, or a layer string such as ABBABAAB.")
@@ -59,7 +58,6 @@ def _emit(payload, json_output: bool, text: str) -> None:
         typer.echo(text)
 
 
-@coil_app.command()
 def design(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
@@ -72,7 +70,6 @@ def design(
     _emit(result.to_json(), json_output, result.render_text())
 
 
-@coil_app.command()
 def plan(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
@@ -98,7 +95,6 @@ def plan(
     _emit(p.to_json(turns=turns), json_output, "\n".join(lines))
 
 
-@coil_app.command()
 def thermal(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
@@ -135,7 +131,6 @@ def _dummy_extent():
     return WindingExtent(0.01, 0.02, 0.01)
 
 
-@coil_app.command()
 def place(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
@@ -146,34 +141,17 @@ def place(
     json_output: bool = typer.Option(False, "--json", help="Print the placement results as JSON."),
 ):
     """Wind the plan turn by turn on fiber with a random diameter profile; count and locate defects."""
-    from fogwind.coil.placement import wind
+    from fogwind.coil.placement_comparison import compare_strategies, strategy_names, with_profile_options
     from fogwind.coil.plan import build_plan
-    from fogwind.coil.profile import DiameterProfile
-    from fogwind.errors import InputError
 
-    names = {"both": ["adaptive", "fixed"], "adaptive": ["adaptive"], "fixed": ["fixed"]}.get(strategy)
-    if names is None:
-        raise InputError(f"--strategy: use adaptive, fixed or both (got {strategy!r})")
-    if variation is not None and not 0 <= variation <= 30:
-        raise InputError(f"--variation: must be between 0 and 30 % (got {variation:g})")
-    s = _spec(spec, pattern)
-    if seed is not None:
-        s = s.with_placement(seed=seed)
-    if correlation_length is not None:
-        if correlation_length <= 0:
-            raise InputError(f"--correlation-length: must be > 0 m (got {correlation_length:g})")
-        s = s.with_placement(correlation_length_m=correlation_length)
+    names = strategy_names(strategy, variation)
+    s = with_profile_options(_spec(spec, pattern), seed, correlation_length)
     p = build_plan(s)
-    tol = None if variation is None else variation / 100.0
-    profile = DiameterProfile.from_spec(s, tolerance=tol)
-    results = {}
     with _layer_progress(len(p.layers) * len(names), enabled=not json_output) as advance:
-        for n in names:
-            results[n] = wind(s, p, n, profile, progress=lambda done, total: advance())
-    payload = {"variation_pct": s.fiber.diameter_tolerance_pct if variation is None else variation,
-               "results": {n: r.to_json() for n, r in results.items()}}
+        comparison = compare_strategies(s, names, variation, p, progress=lambda done, total: advance())
+    payload = comparison.to_json()
     lines = [f"+-{payload['variation_pct']:g} % diameter variation, correlation length {s.placement.correlation_length_m:g} m, seed {s.placement.seed}"]
-    for n, r in results.items():
+    for n, r in comparison.results.items():
         kinds = ", ".join(f"{k} {v}" for k, v in r.defects_by_kind().items())
         rest = f" + {len(r.rest_layers)} rest layers" if r.rest_layers else ""
         lines.append(f"  {n:8s}: {r.defect_count} defects ({kinds}); {r.x_m.size} turns (plan {sum(r.plan_layer_turns)}){rest}")
@@ -183,7 +161,6 @@ def place(
     _emit(payload, json_output, "\n".join(lines))
 
 
-@coil_app.command()
 def render(
     spec: Path = SpecArg,
     pattern: Optional[str] = typer.Option(None, "--pattern", help=PATTERN_HELP),
@@ -219,4 +196,10 @@ def render(
 
 def register(app: typer.Typer) -> None:
     """Add the ``coil`` command group to the root CLI."""
-    app.add_typer(coil_app, name="coil")
+    coil = typer.Typer(help=COIL_HELP, no_args_is_help=True)
+    coil.command("design")(design)
+    coil.command("plan")(plan)
+    coil.command("thermal")(thermal)
+    coil.command("place")(place)
+    coil.command("render")(render)
+    app.add_typer(coil, name="coil")

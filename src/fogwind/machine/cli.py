@@ -7,10 +7,9 @@ from typing import Optional
 
 import typer
 
-calibrate_app = typer.Typer(help="Machine calibrations on the digital twin.", no_args_is_help=True)
+CALIBRATE_HELP = "Machine calibrations on the digital twin."
 
 
-@calibrate_app.command("ride")
 def calibrate_ride_cmd(
     unit: str = typer.Option("A", "--unit", help="Supply unit to calibrate: A or B."),
     channel: Optional[str] = typer.Option(None, "--channel", help="Control channel it is wired to (default: its own)."),
@@ -67,4 +66,6 @@ def calibrate_ride_cmd(
 
 def register(app: typer.Typer) -> None:
     """Add ``fogwind calibrate ...`` to the root CLI."""
-    app.add_typer(calibrate_app, name="calibrate")
+    calibrate = typer.Typer(help=CALIBRATE_HELP, no_args_is_help=True)
+    calibrate.command("ride")(calibrate_ride_cmd)
+    app.add_typer(calibrate, name="calibrate")

@@ -27,10 +27,8 @@ def softplc(
     fogwind drives it with `fogwind wind PROGRAM --backend opcua://HOST:PORT`. Prints one line when
     it listens; SIGINT or SIGTERM stops it.
     """
-    import asyncio
     import logging
     import math
-    import signal
 
     from fogwind.opcua.softplc import SoftPlc, parse_speed
 
@@ -47,27 +45,35 @@ def softplc(
 
     files = open_folder(security, "--security") if security is not None else None
     plc = SoftPlc(host, port, speed=factor, watchdog_s=watchdog, seed=seed, security=files)
+    _serve_until_signal(plc, f"fogwind softplc: serving the winder model on opc.tcp://{host}:{port}/fogwind/ "
+                             f"(speed {speed}, watchdog {watchdog:g} s, "
+                             f"{'Basic256Sha256 SignAndEncrypt' if files else 'no security'}); "
+                             f"fogwind wind PROGRAM --backend opcua://{'USER@' if files else ''}{host}:{port}",
+                        f"--host {host} --port {port}", security if files is not None else None)
+
+
+def _serve_until_signal(plc, listening: str, where: str, security: Optional[Path]) -> None:
+    """Serve ``plc`` until SIGINT or SIGTERM, printing ``listening`` once it listens; a port
+    that cannot be opened (or, with ``security``, a certificate that does not load) is one
+    line naming ``where`` (or the folder)."""
+    import asyncio
+    import signal
 
     async def main() -> None:
         task = asyncio.current_task()
         loop = asyncio.get_running_loop()
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.add_signal_handler(sig, task.cancel)
-        await plc.serve_forever(lambda: typer.echo(
-            f"fogwind softplc: serving the winder model on opc.tcp://{host}:{port}/fogwind/ "
-            f"(speed {speed}, watchdog {watchdog:g} s, "
-            f"{'Basic256Sha256 SignAndEncrypt' if files else 'no security'}); "
-            f"fogwind wind PROGRAM --backend opcua://{'USER@' if files else ''}{host}:{port}",
-            err=False))
+        await plc.serve_forever(lambda: typer.echo(listening, err=False))
 
     try:
         asyncio.run(main())
     except asyncio.CancelledError:
         pass
     except OSError as exc:
-        raise InputError(f"--host {host} --port {port}: cannot listen ({exc.strerror or exc})") from None
+        raise InputError(f"{where}: cannot listen ({exc.strerror or exc})") from None
     except ValueError as exc:   # a certificate or key of the security folder that does not load
-        if files is None:
+        if security is None:
             raise
         raise InputError(f"--security {security}: {str(exc).splitlines()[0]}") from None
 
@@ -93,5 +99,6 @@ def opcua_setup(
 
 
 def register(app: typer.Typer) -> None:
+    """Add ``fogwind softplc`` and ``fogwind opcua-setup`` to the root CLI."""
     app.command("softplc")(softplc)
     app.command("opcua-setup")(opcua_setup)

@@ -14,7 +14,6 @@ Values outside the program commands' ranges are refused with one line naming the
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -25,21 +24,6 @@ from fogwind.production.fast_wind import Design
 #: option -> the program command whose range it must keep
 OPTION_COMMANDS = {"--speed": ("speed", "value"), "--slow-speed": ("slow_speed", "value"),
                    "--tension": ("set_tension", "value"), "--jog-zone": ("jog_zone", "angle")}
-
-
-def check_option(option: str, value: float | None) -> None:
-    """Refuse a value the program command behind ``option`` would refuse (one line naming it)."""
-    if value is None:
-        return
-    from fogwind.program.commands import REGISTRY
-
-    command, name = OPTION_COMMANDS[option]
-    param = REGISTRY[command].param(name)
-    if not math.isfinite(value):
-        raise InputError(f"{option} {value}: must be a finite number of {param.unit}")
-    if value < param.minimum or value > param.maximum:
-        raise InputError(f"{option} {value:g}: must lie in {param.minimum:g}..{param.maximum:g} {param.unit} "
-                         f"(the range of the {command} command)")
 
 
 def unit_of(unit_model, params, unit: str, gains: dict[str, float] | None, machine_path: Path | None):
@@ -75,32 +59,25 @@ def design_of(spec: Any, *, machine_path: Path | None = None, model: str | Path 
     from fogwind.coil.plan import build_plan
     from fogwind.machine.envelope import machine_envelope
     from fogwind.machine.params import load_machine_params
-    from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, envelope_speed_limit,
-                                         parameters_from_spec, winding_speed)
-    from fogwind.program.wound_coil import placed_top
+    from fogwind.program.command_ranges import check_in_range
+    from fogwind.program.compile import choose_parameters
     from fogwind.tension.unit_model import load_unit_model
 
     for option, value in (("--speed", speed_dps), ("--slow-speed", slow_speed_dps), ("--tension", tension_g),
                           ("--jog-zone", jog_zone_deg)):
-        check_option(f"{where}{option}", value)
+        check_in_range(f"{where}{option}", value, *OPTION_COMMANDS[option])
     params = load_machine_params(machine_path)
     unit_model = load_unit_model(model, model_profile)
     plan = build_plan(spec)
-    winding = parameters_from_spec(spec, plan, tension_g=tension_g)   # the spec's tension profile, unless --tension
-    tension = float(winding.tension_g)
-    layer_tensions = dict(winding.layer_tensions_g)
-    limit = envelope_speed_limit(plan, tension, machine_envelope(params, unit_model), placed_top(spec, plan),
-                                 layer_tensions)
-    speed = winding_speed(speed_dps, limit, f"{where}--speed")
-    slow = slow_speed_dps if slow_speed_dps is not None else min(THESIS_SLOW_SPEED_DPS, speed)
-    if slow > speed:
-        raise InputError(f"{where}--slow-speed {slow:g}: above the winding speed {speed:g} dps")
-    accel = WindingParameters().accel_dps2
-    if limit.accel_dps2 is not None:
-        accel = min(accel, limit.accel_dps2)
+    winding, _ = choose_parameters(plan, spec, machine_envelope(params, unit_model), speed_dps=speed_dps,
+                                   slow_speed_dps=slow_speed_dps, tension_g=tension_g, where=where)
+    if winding.slow_speed_dps > winding.speed_dps:
+        raise InputError(f"{where}--slow-speed {winding.slow_speed_dps:g}: above the winding speed "
+                         f"{winding.speed_dps:g} dps")
     models = {u: unit_of(unit_model, params, u, gains, machine_path) for u in UNIT_NAMES}
-    return Design(spec=spec, unit_models=models, speed_dps=float(speed), slow_speed_dps=float(slow),
+    return Design(spec=spec, unit_models=models, speed_dps=winding.speed_dps, slow_speed_dps=winding.slow_speed_dps,
                   jog_zone_deg=float(jog_zone_deg if jog_zone_deg is not None else spec.winding.jog_zone_deg),
-                  accel_dps2=float(accel), tension_g=tension, layer_tensions_g=layer_tensions,
+                  accel_dps2=winding.accel_dps2, tension_g=float(winding.tension_g),
+                  layer_tensions_g=dict(winding.layer_tensions_g),
                   feedforward=feedforward, label=label,
                   parameters=dict(parameters or {}))

@@ -6,12 +6,10 @@ refused a command; 4 a fault stopped the run; 130 the operator aborted.
 
 from __future__ import annotations
 
-import json
 import math
 import signal
 import sys
 from contextlib import contextmanager, nullcontext
-from datetime import datetime, timezone
 from pathlib import Path
 from typing import Optional
 
@@ -43,63 +41,18 @@ def _fail_if_errors(diagnostics, json_output: bool, payload: dict, note: str | N
     raise typer.Exit(EXIT_BAD_PROGRAM)
 
 
-def _dry_run(checked, backend_name: str, machine_file: Optional[dict] = None):
-    """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
-    from fogwind.program.run import dry_run
+@contextmanager
+def _reported(json_output: bool):
+    """Program errors (:class:`~fogwind.program.preflight.ProgramErrors`) printed, exit 2."""
+    from fogwind.program.preflight import ProgramErrors
 
-    # a controller dry-runs on the twin (the shipped machine behind it, or the --machine file's)
-    return dry_run(checked, "twin" if _is_machine(backend_name) else backend_name, machine_file)
-
-
-def _machine_of(backend: Optional[str], machine_file: Optional[dict] = None):
-    """What the static check knows of the machine that will run the program: the shipped
-    machine (or ``machine_file``'s) for the twin, nothing for the call recorder (it is no machine)."""
-    from fogwind.program.checker import SHIPPED
-
-    if not _is_machine(backend):
-        return None
-    if machine_file is None:
-        return SHIPPED
-    from fogwind.machine.envelope import machine_envelope
-    from fogwind.machine.params import machine_params_of
-
-    return machine_envelope(machine_params_of(machine_file))
-
-
-def _is_machine(backend: Optional[str]) -> bool:
-    """The twin or a controller (``opcua://HOST:PORT``, the shipped machine behind it): a run folder is written."""
-    from fogwind.opcua.endpoint import is_opcua
-
-    return backend == "twin" or is_opcua(backend)
-
-
-def _machine_file(path: Optional[Path], backend: Optional[str]) -> Optional[dict]:
-    """The ``--machine`` file's record (validated), or None; only the twin takes one."""
-    if path is None:
-        return None
-    if backend != "twin":
-        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin); a controller "
-                         "holds its own parameters")
-    from fogwind.machine.params import machine_file_record
-
-    return machine_file_record(path)
+    try:
+        yield
+    except ProgramErrors as exc:
+        _fail_if_errors(exc.diagnostics, json_output, exc.payload, exc.note)
 
 
 MACHINE_HELP = "Machine parameter TOML the twin runs (default: the shipped one; e.g. from `fogwind tension tune`)."
-
-
-def _choose_backend(requested: Optional[str]) -> Optional[str]:
-    from fogwind.program.backends import BACKENDS, twin_available
-
-    if requested is None:
-        return "twin" if twin_available() else None
-    from fogwind.opcua.endpoint import is_opcua, parse_endpoint
-
-    if is_opcua(requested):
-        return str(parse_endpoint(requested))
-    if requested not in BACKENDS:
-        raise InputError(f"--backend {requested!r}: choose one of {', '.join(BACKENDS)} or opcua://HOST:PORT")
-    return requested
 
 
 def commands(
@@ -149,27 +102,20 @@ def check(
 
     Every error is printed as ``file:line:col: message``; exit code 2 if there is any.
     """
-    from fogwind.program.checker import check_program
+    from fogwind.program.preflight import check_program_file
 
-    name = None if no_dry_run and backend is None else _choose_backend(backend)
-    machine_file = _machine_file(machine, name or _choose_backend(None))
-    checked = check_program(program, machine=_machine_of(name or _choose_backend(None), machine_file))
-    payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
-               "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
-    _fail_if_errors(checked.diagnostics, json_output, payload, checked.more_errors_note())
-    name = None if no_dry_run else name
-    refusals = _dry_run(checked, name, machine_file) if name else []
-    payload.update(dry_run=name or "skipped", ok=not refusals, errors=[d.to_json() for d in refusals])
-    _fail_if_errors(refusals, json_output, payload)
+    with _reported(json_output):
+        report = check_program_file(program, backend, machine, no_dry_run)
     if json_output:
         from fogwind.cli_support import print_json
 
-        print_json(payload)
+        print_json(report.payload)
         return
+    name = report.dry_run
     dry = {None: "dry run skipped (--no-dry-run)" if no_dry_run else "dry run skipped (no machine twin in this build)",
            "record": "dry run on the call recorder",
            "twin": "dry run on the twin: no refusals"}.get(name, f"dry run on the twin ({name}'s machine): no refusals")
-    typer.echo(f"{program}: ok, {len(checked.steps)} commands; {dry}")
+    typer.echo(f"{program}: ok, {report.payload['steps']} commands; {dry}")
 
 
 def program(
@@ -184,99 +130,21 @@ def program(
     json_output: bool = typer.Option(False, "--json", help="Print {program, layers, swaps, commands, text}."),
 ):
     """Compile a wind plan into a readable, editable program: layer by layer, swaps through the standard sublist."""
-    from fogwind.program.checker import check_text
-    from fogwind.program.compile import (THESIS_SLOW_SPEED_DPS, WindingParameters, compile_plan,
-                                         parameters_from_spec, spool_of, winding_speed)
+    from fogwind.program.build import build_program
 
-    for option, value, command in (("--speed", speed, "speed"), ("--slow-speed", slow_speed, "slow_speed"),
-                                   ("--tension", tension, "set_tension")):
-        _option_in_range(option, value, command)
-    if out is not None:
-        from fogwind.outputs import file_target
-
-        file_target(out, "--out")
-    plan, coil_spec, title = _load_plan(spec, pattern)
-    params = parameters_from_spec(coil_spec, plan, tension_g=tension)
-    limit = _speed_limit(plan, params, coil_spec)
-    v = winding_speed(speed, limit)
-    params = parameters_from_spec(coil_spec, plan, speed_dps=v, tension_g=tension,
-                                  slow_speed_dps=slow_speed if slow_speed is not None else min(THESIS_SLOW_SPEED_DPS, v),
-                                  accel_dps2=min(WindingParameters().accel_dps2, limit.accel_dps2)
-                                  if limit is not None and limit.accel_dps2 is not None else None)
-    text = compile_plan(plan, params, title=title, source=str(spec),
-                        spec_path=str(spec) if coil_spec is not None else "", spool=spool_of(plan, coil_spec),
-                        speed_limit=limit)
-    checked = check_text(text, str(out or "<compiled>"))
-    if not checked.ok:  # a compiled program must check; anything else is refused, not written
-        _print_diagnostics(checked.diagnostics)
+    built = build_program(spec, out, pattern=pattern, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension)
+    if not built.checked.ok:  # a compiled program must check; anything else is refused, not written
+        _print_diagnostics(built.checked.diagnostics)
         raise typer.Exit(EXIT_BAD_PROGRAM)
-    if out is not None:
-        from fogwind.outputs import write_text
-
-        write_text(out, text, "--out")
-    swaps = sum(1 for a, b in zip(plan.layers, plan.layers[1:]) if a.half != b.half)
     if json_output:
         from fogwind.cli_support import print_json
 
-        print_json({"program": str(out) if out else None, "layers": len(plan.layers), "swaps": swaps,
-                    "commands": len(checked.steps), "text": text})
+        print_json({"program": str(out) if out else None, "layers": built.layers, "swaps": built.swaps,
+                    "commands": len(built.checked.steps), "text": built.text})
     elif out is None:
-        typer.echo(text, nl=False)
+        typer.echo(built.text, nl=False)
     else:
-        typer.echo(f"{out}: {len(plan.layers)} layers, {swaps} swaps, {len(checked.steps)} commands")
-
-
-def _option_in_range(option: str, value: Optional[float], command: str) -> None:
-    """Refuse an option value the program command it becomes would refuse (one line naming the option)."""
-    if value is None:
-        return
-    from fogwind.program.commands import REGISTRY
-
-    param = REGISTRY[command].param("value")
-    if not math.isfinite(value):
-        raise InputError(f"{option} {value}: must be a finite number of {param.unit}")
-    if value < param.minimum or value > param.maximum:
-        raise InputError(f"{option} {value:g}: must lie in {param.minimum:g}..{param.maximum:g} {param.unit} "
-                         f"(the range of the {command} command)")
-
-
-def _speed_limit(plan, params, coil_spec=None):
-    """The plan's wind-speed limit on the shipped machine and unit model (None without the
-    machine package), at the outermost layer the wind lays (with the coil spec: the
-    placement's rest layers included): :func:`~fogwind.program.compile.envelope_speed_limit`."""
-    try:
-        from fogwind.machine.envelope import machine_envelope
-    except ImportError:
-        return None
-    from fogwind.program.compile import envelope_speed_limit
-    from fogwind.program.wound_coil import placed_top
-
-    return envelope_speed_limit(plan, params.tension_g, machine_envelope(),
-                                placed_top(coil_spec, plan) if coil_spec is not None else None,
-                                dict(params.layer_tensions_g))
-
-
-def _load_plan(path: Path, pattern: Optional[str]):
-    """(plan, coil spec or None, title) from a coil spec TOML or a plan JSON."""
-    try:
-        from fogwind.coil.plan import WindPlan, build_plan
-        from fogwind.coil.spec import load_spec
-    except ImportError:
-        raise InputError("program: the coil planner (fogwind.coil) is not in this build") from None
-    if path.suffix == ".json":
-        try:
-            data = json.loads(path.read_text())
-        except FileNotFoundError:
-            raise InputError(f"{path}: file not found") from None
-        except json.JSONDecodeError as exc:
-            raise InputError(f"{path}:{exc.lineno}:{exc.colno}: JSON syntax error: {exc.msg}") from None
-        if pattern:
-            raise InputError("program: --pattern needs a coil spec (.toml), not a plan")
-        return WindPlan.from_json(data, str(path)), None, path.stem
-    spec = load_spec(path)
-    if pattern:
-        spec = spec.with_pattern(pattern)
-    return build_plan(spec), spec, getattr(spec, "name", path.stem)
+        typer.echo(f"{out}: {built.layers} layers, {built.swaps} swaps, {len(built.checked.steps)} commands")
 
 
 def wind(
@@ -301,125 +169,25 @@ def wind(
                                                   "SignAndEncrypt; the password in FOGWIND_OPCUA_PASSWORD)."),
 ):
     """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
-    from fogwind.program.checker import check_program
-    from fogwind.program.interpreter import RunControl, RunTo
-    from fogwind.program.run import Session, execute, parse_faults, resume_point
-    from fogwind.program.terminal import TerminalOperator
+    from fogwind.program.preflight import prepare_wind
 
-    name = _choose_backend(backend)
-    if opcua_security is not None and (name is None or not name.startswith("opcua://")):
-        raise InputError("--opcua-security: only with --backend opcua://USER@HOST:PORT")
-    if name is None:
-        raise InputError("wind: the machine twin is not in this build; use --backend record")
-    if (program is None) == (resume is None):
-        raise InputError("wind: give a PROGRAM, or --resume RUN (not both)")
-    if resume is not None and out is not None:
-        raise InputError("wind --resume: the run goes on in its own folder; --out is not used with it")
-    if resume is not None and machine is not None:
-        raise InputError(f"--machine {machine}: not with --resume (the run goes on with the machine file it "
-                         "started on, kept in its run.json)")
-    machine_file = _machine_file(machine, name)
-    target = RunTo.parse(run_to) if run_to else None
-    from fogwind.outputs import file_target, folder_target
-
-    if events is not None:
-        file_target(events, "--events")
-    if resume is not None and _finish_if_only_reports_missing(resume, json_output):
+    with _reported(json_output):
+        job = prepare_wind(program, backend=backend, machine=machine, run_to=run_to, fault=fault, out=out, spec=spec,
+                           resume=resume, events=events, no_dry_run=no_dry_run, opcua_security=opcua_security)
+    if job.finished is not None:   # --resume of a completed run: only its summary and report were missing
+        _print_finished(job.finished, json_output)
         return
-    point = resume_point(resume) if resume else None
-    label = str(program) if program else point.program_path
-    folder = None
-    if _is_machine(name):   # checked before the check and the dry run, not after them
-        folder = resume or out or Path("runs") / f"{Path(label).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}"
-        if resume is None:
-            folder_target(folder, "--out", new=True)
-    checked = point.checked() if point else check_program(program, machine=_machine_of(name, machine_file))
-    base = {"program": label, "backend": name}
-    _fail_if_errors(checked.diagnostics, json_output,
-                    {**base, "outcome": "invalid", "errors": [d.to_json() for d in checked.diagnostics],
-                     "more_errors": checked.more_errors}, checked.more_errors_note())
-    if target is not None:
-        problem = target.refusal(checked, point.seq if point else -1)
-        if problem:
-            raise InputError(f"--run-to {run_to}: {problem}")
-    faults = parse_faults(fault) if fault else []
-    spec_rec = None
-    if point is None and _is_machine(name):
-        from fogwind.program.wound_coil import spec_from_program, spec_record
-
-        spec_path = spec or spec_from_program(checked.files[checked.path].lines, Path(label))
-        spec_rec = spec_record(spec_path) if spec_path else None
-    elif spec is not None:
-        raise InputError("wind --spec: not with --resume (the run folder keeps its spec) or --backend record")
-    if not no_dry_run and point is None:
-        refusals = _dry_run(checked, name, machine_file)
-        _fail_if_errors(refusals, json_output, {**base, "outcome": "invalid",
-                                                "errors": [d.to_json() for d in refusals]})
     interactive = not unattended and sys.stdin.isatty()
     if single and not interactive:
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
-    control = RunControl()
-    progress = None if single or json_output else _Progress(checked.steps, point.seq + 1 if point else 0)
-    log = open(events, "a", encoding="utf-8") if events else None
-    sinks = []
-    if log:
-        sinks.append(lambda e: (log.write(json.dumps(e) + "\n"), log.flush()))
-    if progress:
-        sinks.append(progress.on_event)
-    sinks.append(_tell_unattended_pauses)
-    operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
-    session = Session(name, "single" if single else "automatic", operator, control, target, faults, folder, sinks,
-                      [progress.on_signals] if progress and _is_machine(name) else [], spec=spec_rec,
-                      machine_file=machine_file, security=opcua_security)
-    # Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
-    # a running wind holds at the twin's next safe point (else the interpreter stops before the
-    # next command), the interpreter brings the machine to its safe state and
-    # the run folder gets its outcome, summary and report like any other run
-    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
-    signal.signal(signal.SIGINT, (lambda *_: control.request_pause()) if interactive
-                  else (lambda *_: control.request_abort()))
-    signal.signal(signal.SIGTERM, lambda *_: control.request_abort())
-    try:
-        with progress or nullcontext():
-            result, machine = execute(checked, session, point)
-    finally:
-        for s, handler in previous.items():
-            signal.signal(s, handler)
-        if log:
-            log.close()
-    from fogwind.program.run import outcome_payload
-
-    payload = {**base, **outcome_payload(result, machine, folder, str(resume) if resume else None)}
+    result, payload = _run_at_terminal(job, single=single, interactive=interactive, json_output=json_output,
+                                       events=events)
     if json_output:
         from fogwind.cli_support import print_json
 
         print_json(payload)
     else:
-        where = f"; run folder {folder}" if folder else ""
-        typer.echo(f"{label}: {result.outcome}, {result.completed}/{result.total} commands, "
-                   f"machine time {payload['machine_time_s']:.1f} s{where}")
-        rows = payload["tension_by_layer"] or []
-        profiled = len({r["set_point_g"] for r in rows}) > 1   # a tension profile: say each layer's set point
-        for r in rows:
-            avg = "-" if r["avg_std_g"] is None else f"{r['avg_std_g']:.2f}"
-            at = f" (set {r['set_point_g']:g} g)" if profiled and r["set_point_g"] is not None else ""
-            typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: load cell {r['mean_g']:.2f} g{at}, std {r['std_g']:.2f} g "
-                       f"raw / {avg} g over 50 ms [{r['min_g']:.2f}, {r['max_g']:.2f}]")
-        for f in payload.get("faults") or []:
-            typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"
-                       + (f" during {f['command']}" if f["command"] else "")
-                       + (f"; safe state reached at t={f['safe_s']:.1f} s" if f["safe_s"] is not None else ""))
-        for b in payload["breaks"] or []:
-            typer.echo(f"  break: {b['previous_outcome']} ({b['message'] or 'no message'}); "
-                       f"went on from checkpoint {b['checkpoint']!r} at t={b['t_s']:.1f} s")
-        coil = payload["coil"]
-        if coil:
-            from fogwind.program.wound_coil import describe
-
-            typer.echo(f"  coil: {describe(coil)}"
-                       + (f"; cross-section {Path(folder) / coil['cross_section']}" if coil["cross_section"] else ""))
-        if payload["report"]:
-            typer.echo(f"  report: {payload['report']}")
+        _print_wind(job, result, payload)
     _print_diagnostics(result.diagnostics)
     code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
             "aborted": EXIT_ABORTED}[result.outcome]
@@ -427,30 +195,80 @@ def wind(
         raise typer.Exit(code)
 
 
-def _finish_if_only_reports_missing(folder: Path, json_output: bool) -> bool:
-    """A run that completed but was killed before its summary and report: write them, say so.
+def _run_at_terminal(job, *, single: bool, interactive: bool, json_output: bool, events: Optional[Path]):
+    """Run a prepared wind with the terminal as its operator (and a progress bar); ``(result, payload)``.
 
-    Returns True when that was all ``--resume`` had to do (the run has nothing left to wind).
+    Ctrl-C pauses (an operator answers); with nobody there it, and a SIGTERM always, aborts:
+    a running wind holds at the twin's next safe point (else the interpreter stops before the
+    next command), the interpreter brings the machine to its safe state and the run folder
+    gets its outcome, summary and report like any other run.
     """
-    from fogwind.program.wind_report import REPORT_FILE, finish_run_folder
-    from fogwind.runlog import RunReader, is_run_folder
+    from fogwind.program.interpreter import RunControl
+    from fogwind.program.preflight import event_log, is_machine
+    from fogwind.program.run import Session, execute, outcome_payload
+    from fogwind.program.terminal import TerminalOperator
 
-    if not is_run_folder(folder):
-        return False
-    outcome = RunReader(folder).meta.get("outcome") or {}
-    if outcome.get("status") != "completed":
-        return False
-    if (folder / "summary.json").is_file() and (folder / REPORT_FILE).is_file():
-        return False   # complete: resume_point says there is nothing to resume
-    summary, report_path = finish_run_folder(folder)
+    control = RunControl()
+    point = job.point
+    progress = None if single or json_output else _Progress(job.checked.steps, point.seq + 1 if point else 0)
+    operator = TerminalOperator(hold=progress.held if progress else nullcontext) if interactive else None
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    with event_log(events) as log:
+        sinks = [log] if log else []
+        if progress:
+            sinks.append(progress.on_event)
+        sinks.append(_tell_unattended_pauses)
+        session = Session(job.backend, "single" if single else "automatic", operator, control, job.run_to, job.faults,
+                          job.folder, sinks, [progress.on_signals] if progress and is_machine(job.backend) else [],
+                          spec=job.spec, machine_file=job.machine_file, security=job.security)
+        signal.signal(signal.SIGINT, (lambda *_: control.request_pause()) if interactive
+                      else (lambda *_: control.request_abort()))
+        signal.signal(signal.SIGTERM, lambda *_: control.request_abort())
+        try:
+            with progress or nullcontext():
+                result, machine = execute(job.checked, session, point)
+        finally:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+    return result, {**job.base, **outcome_payload(result, machine, job.folder, job.resumed_from)}
+
+
+def _print_wind(job, result, payload: dict) -> None:
+    """The text summary of a wind: outcome, each layer's tension, faults, breaks, the coil, the report."""
+    where = f"; run folder {job.folder}" if job.folder else ""
+    typer.echo(f"{job.label}: {result.outcome}, {result.completed}/{result.total} commands, "
+               f"machine time {payload['machine_time_s']:.1f} s{where}")
+    rows = payload["tension_by_layer"] or []
+    profiled = len({r["set_point_g"] for r in rows}) > 1   # a tension profile: say each layer's set point
+    for r in rows:
+        avg = "-" if r["avg_std_g"] is None else f"{r['avg_std_g']:.2f}"
+        at = f" (set {r['set_point_g']:g} g)" if profiled and r["set_point_g"] is not None else ""
+        typer.echo(f"  layer {r['layer']:>3} unit {r['unit']}: load cell {r['mean_g']:.2f} g{at}, std {r['std_g']:.2f} g "
+                   f"raw / {avg} g over 50 ms [{r['min_g']:.2f}, {r['max_g']:.2f}]")
+    for f in payload.get("faults") or []:
+        typer.echo(f"  fault: {f['kind']} at t={f['t_s']:.1f} s"
+                   + (f" during {f['command']}" if f["command"] else "")
+                   + (f"; safe state reached at t={f['safe_s']:.1f} s" if f["safe_s"] is not None else ""))
+    for b in payload["breaks"] or []:
+        typer.echo(f"  break: {b['previous_outcome']} ({b['message'] or 'no message'}); "
+                   f"went on from checkpoint {b['checkpoint']!r} at t={b['t_s']:.1f} s")
+    coil = payload["coil"]
+    if coil:
+        from fogwind.program.wound_coil import describe
+
+        typer.echo(f"  coil: {describe(coil)}"
+                   + (f"; cross-section {Path(job.folder) / coil['cross_section']}" if coil["cross_section"] else ""))
+    if payload["report"]:
+        typer.echo(f"  report: {payload['report']}")
+
+
+def _print_finished(payload: dict, json_output: bool) -> None:
     if json_output:
         from fogwind.cli_support import print_json
 
-        print_json({"run": str(folder), "outcome": "completed", "finished": True, "report": str(report_path),
-                    "breaks": summary["breaks"], "faults": summary["faults"]})
+        print_json(payload)
     else:
-        typer.echo(f"{folder}: the run had completed; wrote its summary and report ({report_path})")
-    return True
+        typer.echo(f"{payload['run']}: the run had completed; wrote its summary and report ({payload['report']})")
 
 
 def _tell_unattended_pauses(event: dict) -> None:

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import math
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Callable, Iterable, Mapping
 
 from fogwind import __version__
@@ -159,6 +159,36 @@ def winding_speed(requested_dps: float | None, limit: SpeedLimit | None, where: 
         raise InputError(f"{where} {requested_dps:g} dps: above {limit.speed_dps:g} dps, {limit.describe()}; "
                          f"wind at {limit.speed_dps:g} dps or less{more}")
     return requested_dps
+
+
+def choose_parameters(plan: Any, spec: Any | None, machine: Any | None, *, speed_dps: float | None = None,
+                      slow_speed_dps: float | None = None, tension_g: float | None = None,
+                      where: str = "") -> tuple[WindingParameters, SpeedLimit | None]:
+    """The winding parameters a program of ``plan`` is compiled with, and the speed limit.
+
+    From the coil ``spec`` (None: a plan without its spec; :func:`parameters_from_spec`, the
+    tension profile unless ``tension_g`` [gf] is given), on ``machine`` (a
+    :class:`~fogwind.machine.envelope.MachineEnvelope`; None: no machine known, no limit): the
+    speed ``speed_dps`` if the limit allows it (:func:`winding_speed`, ``where`` prefixing
+    ``--speed`` in its message), the slow-zone speed ``slow_speed_dps`` (default the thesis's
+    60 dps, at most the speed), the acceleration the loops hold (at most the shaft's own
+    480 deg/s^2). The limit is taken at the outermost layer the wind lays (with the spec:
+    :func:`fogwind.program.wound_coil.placed_top`, rest layers included).
+    """
+    winding = parameters_from_spec(spec, plan, tension_g=tension_g)
+    limit = None
+    if machine is not None:
+        from fogwind.program.wound_coil import placed_top
+
+        limit = envelope_speed_limit(plan, winding.tension_g, machine,
+                                     placed_top(spec, plan) if spec is not None else None,
+                                     dict(winding.layer_tensions_g))
+    speed = winding_speed(speed_dps, limit, f"{where}--speed")
+    slow = slow_speed_dps if slow_speed_dps is not None else min(THESIS_SLOW_SPEED_DPS, speed)
+    accel = WindingParameters().accel_dps2
+    if limit is not None and limit.accel_dps2 is not None:
+        accel = min(accel, limit.accel_dps2)
+    return replace(winding, speed_dps=float(speed), slow_speed_dps=float(slow), accel_dps2=float(accel)), limit
 
 
 def _num(x: float, decimals: int) -> str:
@@ -313,20 +343,13 @@ def parameters_from_spec(spec: Any, plan: Any = None, **overrides: float) -> Win
 
         values["layer_tensions_g"] = layer_tensions_g(profile, plan.layers)
         values["tension_profile_by"] = profile.by
-        _check_profile_range(values["layer_tensions_g"], getattr(spec, "source", "coil spec"))
+        from fogwind.program.command_ranges import check_in_range
+
+        source = getattr(spec, "source", "coil spec")
+        for index, tension_g in values["layer_tensions_g"]:
+            check_in_range(f"{source}: winding.tension_profile: layer {index} at", tension_g, "set_tension")
     values.update({k: v for k, v in overrides.items() if v is not None})
     return WindingParameters(**values)
-
-
-def _check_profile_range(layer_tensions_g: Iterable[tuple[int, float]], source: str) -> None:
-    """Refuse a profile tension the ``set_tension`` command would refuse (naming the spec's key)."""
-    from fogwind.program.commands import REGISTRY
-
-    param = REGISTRY["set_tension"].param("value")
-    for index, tension_g in layer_tensions_g:
-        if not param.minimum <= tension_g <= param.maximum:
-            raise InputError(f"{source}: winding.tension_profile: layer {index} at {tension_g:g} g is outside the "
-                             f"set_tension command's {param.minimum:g}..{param.maximum:g} {param.unit}")
 
 
 def layer_commands(steps: Iterable[Any]) -> list[dict]:

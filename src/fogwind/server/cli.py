@@ -63,4 +63,5 @@ def serve(
 
 
 def register(app: typer.Typer) -> None:
+    """Add ``fogwind serve`` to the root CLI."""
     app.command("serve")(serve)

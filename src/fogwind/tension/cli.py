@@ -1,5 +1,8 @@
-"""``fogwind simulate SCENARIO``: run a shipped or user tension scenario, write its report;
-``fogwind tension model``: show the supply-unit model a profile resolves to."""
+"""``fogwind tension model|loops|tune|batch|simulate``: the tension-control commands.
+
+``fogwind simulate`` is a hidden alias of ``fogwind tension simulate`` (the same function),
+kept for scripts written before the command moved into the group.
+"""
 
 from __future__ import annotations
 
@@ -8,158 +11,136 @@ from typing import Optional
 
 import typer
 
+TENSION_HELP = "Tension-control tools."
 
-def register(app: typer.Typer) -> None:
-    """Add the tension commands to the root CLI."""
-    from fogwind.cli_support import command_group
 
-    group = command_group(app, "tension", "Tension-control tools.")
+def model_cmd(
+    name: str = typer.Argument("thesis", help="Shipped model name or a model TOML file."),
+    profile: Optional[str] = typer.Option("machine", "--profile", help="Profile to apply (e.g. machine, "
+                                          "idealized); 'none' for the base tables."),
+    json_output: bool = typer.Option(False, "--json", help="Print the resolved model as JSON."),
+):
+    """Show the supply-unit model that a model file and profile resolve to (SI, validated)."""
+    from fogwind.cli_support import print_json
+    from fogwind.tension.unit_model import load_unit_model, model_path
 
-    @group.command("model")
-    def model_cmd(
-        name: str = typer.Argument("thesis", help="Shipped model name or a model TOML file."),
-        profile: Optional[str] = typer.Option("machine", "--profile", help="Profile to apply (e.g. machine, "
-                                              "idealized); 'none' for the base tables."),
-        json_output: bool = typer.Option(False, "--json", help="Print the resolved model as JSON."),
-    ):
-        """Show the supply-unit model that a model file and profile resolve to (SI, validated)."""
-        from fogwind.cli_support import print_json
-        from fogwind.tension.unit_model import load_unit_model, model_path
+    prof = None if profile in (None, "none") else profile
+    model = load_unit_model(name, prof)
+    data = {"model": str(model_path(name)), "profile": prof, **model.model_dump()}
+    if json_output:
+        print_json(data)
+        return
+    typer.echo(f"{data['model']} [{prof or 'base'}]")
+    for table in ("plant", "controller", "sensors", "noise", "disturbances"):
+        typer.echo(f"[{table}]")
+        _echo_table(data[table], "  ")
 
-        prof = None if profile in (None, "none") else profile
-        model = load_unit_model(name, prof)
-        data = {"model": str(model_path(name)), "profile": prof, **model.model_dump()}
-        if json_output:
-            print_json(data)
-            return
-        typer.echo(f"{data['model']} [{prof or 'base'}]")
-        for table in ("plant", "controller", "sensors", "noise", "disturbances"):
-            typer.echo(f"[{table}]")
-            _echo_table(data[table], "  ")
 
-    @group.command("loops")
-    def loops_cmd(
-        name: str = typer.Argument("thesis", help="Shipped model name or a model TOML file."),
-        controller: Optional[str] = typer.Option(None, "--controller", help="A named controller set of the model "
-                                                 "([controllers.NAME]); default its base [controller]."),
-        json_output: bool = typer.Option(False, "--json", help="Print the analysis as JSON."),
-    ):
-        """Linear analysis of the two loops (python-control): closed-loop stability, each loop's
-        margins and crossover. Unstable gains: one line naming the loop's key, exit 2."""
-        from fogwind.cli_support import print_json
-        from fogwind.errors import InputError
-        from fogwind.tension.loop_design import check_stable
-        from fogwind.tension.unit_model import load_unit_model, model_path
+def loops_cmd(
+    name: str = typer.Argument("thesis", help="Shipped model name or a model TOML file."),
+    controller: Optional[str] = typer.Option(None, "--controller", help="A named controller set of the model "
+                                             "([controllers.NAME]); default its base [controller]."),
+    json_output: bool = typer.Option(False, "--json", help="Print the analysis as JSON."),
+):
+    """Linear analysis of the two loops (python-control): closed-loop stability, each loop's
+    margins and crossover. Unstable gains: one line naming the loop's key, exit 2."""
+    from fogwind.cli_support import print_json
+    from fogwind.errors import InputError
+    from fogwind.tension.loop_design import check_stable
+    from fogwind.tension.unit_model import load_unit_model, model_path
 
-        model = load_unit_model(name, "machine" if name == "thesis" else None)
-        try:
-            model = model.with_controller(controller)
-        except ValueError as exc:
-            raise InputError(f"--controller: {exc}") from None
-        table = "controller" if controller is None else f"controllers.{controller}"
-        a = check_stable(model.plant, model.controller, str(model_path(name)), table)
-        if json_output:
-            print_json({"model": str(model_path(name)), "controller": controller, **a.to_json()})
-            return
-        typer.echo(f"{model_path(name)} [{table}]: closed loop stable (largest pole |z| = {a.pole_radius:.6f})")
-        for loop, m in (("loop1", a.loop1), ("loop2", a.loop2)):
-            j = m.to_json()
-            typer.echo(f"  {loop}: crossover {j['crossover_hz']} Hz, phase margin {j['phase_margin_deg']} deg, "
-                       f"gain margin {j['gain_margin_db']} dB, modulus margin {j['modulus_margin']}")
+    model = load_unit_model(name, "machine" if name == "thesis" else None)
+    try:
+        model = model.with_controller(controller)
+    except ValueError as exc:
+        raise InputError(f"--controller: {exc}") from None
+    table = "controller" if controller is None else f"controllers.{controller}"
+    a = check_stable(model.plant, model.controller, str(model_path(name)), table)
+    if json_output:
+        print_json({"model": str(model_path(name)), "controller": controller, **a.to_json()})
+        return
+    typer.echo(f"{model_path(name)} [{table}]: closed loop stable (largest pole |z| = {a.pole_radius:.6f})")
+    for loop, m in (("loop1", a.loop1), ("loop2", a.loop2)):
+        j = m.to_json()
+        typer.echo(f"  {loop}: crossover {j['crossover_hz']} Hz, phase margin {j['phase_margin_deg']} deg, "
+                   f"gain margin {j['gain_margin_db']} dB, modulus margin {j['modulus_margin']}")
 
-    @group.command("tune")
-    def tune_cmd(
-        machine: Optional[Path] = typer.Option(None, "--machine", help="Machine parameter TOML (default: the shipped one)."),
-        out: Path = typer.Option(..., "--out", help="Machine file to write: --machine with the unit's tuned gains."),
-        unit: str = typer.Option("A", "--unit", help="Supply unit to tune: A or B."),
-        controller: Optional[str] = typer.Option(None, "--controller", help="The unit model's controller set to tune "
-                                                 "(default: the unit's own, else the model's base)."),
-        excitation_g: float = typer.Option(4.0, "--excitation-g", help="Multisine rms on the dancer force [g]."),
-        min_modulus_margin: float = typer.Option(0.4, "--min-modulus-margin", help="Design: min |1 + L| (0-1)."),
-        min_gain_margin_db: float = typer.Option(6.0, "--min-gain-margin-db", help="Design: gain margin [dB]."),
-        seed: int = typer.Option(0, "--seed", help="Noise seed of the identification run."),
-        json_output: bool = typer.Option(False, "--json", help="Print the design as JSON."),
-    ):
-        """Tune a unit's tension loop on the twin: identify its response (dancer-force multisine,
-        load cell, loop 1 closed), design loop 2 with python-control on it (margins), write the
-        gains into a copy of the machine file."""
-        import tomli_w
 
-        from fogwind import units
-        from fogwind.cli_support import print_json
-        from fogwind.config import read_toml
-        from fogwind.errors import InputError
-        from fogwind.machine.params import default_machine_path, load_machine_params
-        from fogwind.vocabulary import UNIT_NAMES
-        from fogwind.outputs import file_target, write_text
-        from fogwind.tension.autotune import TwinExcitation, tune
-        from fogwind.tension.unit_model import load_unit_model
+def tune_cmd(
+    machine: Optional[Path] = typer.Option(None, "--machine", help="Machine parameter TOML (default: the shipped one)."),
+    out: Path = typer.Option(..., "--out", help="Machine file to write: --machine with the unit's tuned gains."),
+    unit: str = typer.Option("A", "--unit", help="Supply unit to tune: A or B."),
+    controller: Optional[str] = typer.Option(None, "--controller", help="The unit model's controller set to tune "
+                                             "(default: the unit's own, else the model's base)."),
+    excitation_g: float = typer.Option(4.0, "--excitation-g", help="Multisine rms on the dancer force [g]."),
+    min_modulus_margin: float = typer.Option(0.4, "--min-modulus-margin", help="Design: min |1 + L| (0-1)."),
+    min_gain_margin_db: float = typer.Option(6.0, "--min-gain-margin-db", help="Design: gain margin [dB]."),
+    seed: int = typer.Option(0, "--seed", help="Noise seed of the identification run."),
+    json_output: bool = typer.Option(False, "--json", help="Print the design as JSON."),
+):
+    """Tune a unit's tension loop on the twin: identify its response (dancer-force multisine,
+    load cell, loop 1 closed), design loop 2 with python-control on it (margins), write the
+    gains into a copy of the machine file."""
+    from fogwind.cli_support import print_json
+    from fogwind.tension.tune_machine import tune_machine_file
 
-        if unit not in UNIT_NAMES:
-            raise InputError(f"tension tune: --unit must be A or B (got {unit!r})")
-        for opt, v, lo, hi in (("--excitation-g", excitation_g, 0.0, 20.0), ("--min-modulus-margin", min_modulus_margin, 0.0, 1.0)):
-            if not lo < v <= hi:
-                raise InputError(f"tension tune: {opt} must be in ({lo:g}, {hi:g}] (got {v:g})")
-        file_target(out, "--out", suffixes=(".toml",))
-        src = Path(machine) if machine is not None else default_machine_path()
-        params = load_machine_params(src)
-        cset = controller if controller is not None else params.units[unit].controller
-        try:
-            model = load_unit_model().with_controller(cset).with_gains(params.units[unit].gains())
-        except ValueError as exc:
-            raise InputError(f"{src}: units.{unit}.controller: {exc}") from None
-        tension_N = units.gf_to_n(params.tension.set_tension_g)
-        try:
-            res = tune(model, TwinExcitation(model, tension_N=tension_N, seed_offset=seed), tension_N,
-                       excitation_g=excitation_g, min_modulus_margin=min_modulus_margin,
-                       min_gain_margin_db=min_gain_margin_db)
-        except ValueError as exc:
-            raise InputError(f"tension tune: {exc}") from None
-        data = read_toml(src)
-        data["units"][unit].update({k: round(float(v), 6) for k, v in res.gains.items()})
-        if cset is not None:
-            data["units"][unit]["controller"] = cset
-        write_text(out, tomli_w.dumps(data))
-        load_machine_params(out)   # what was written reads back as a machine file
-        payload = {"machine": str(src), "out": str(out), "unit": unit, "controller": cset, **res.to_json()}
-        if json_output:
-            print_json(payload)
-            return
-        im = res.identified
-        typer.echo(f"unit {unit} ({cset or 'base controller'}): loop2_kp = {res.gains['loop2_kp']:.4g}, "
-                   f"loop2_ki = {res.gains['loop2_ki']:.4g}; identified: crossover {im['crossover_hz']} Hz, "
-                   f"phase margin {im['phase_margin_deg']} deg, gain margin {im['gain_margin_db']} dB, "
-                   f"modulus margin {im['modulus_margin']}")
-        typer.echo(f"written: {out}")
+    tuned = tune_machine_file(machine, out, unit, controller, excitation_g=excitation_g,
+                              min_modulus_margin=min_modulus_margin, min_gain_margin_db=min_gain_margin_db, seed=seed)
+    if json_output:
+        print_json(tuned.payload)
+        return
+    res, im = tuned.result, tuned.result.identified
+    typer.echo(f"unit {unit} ({tuned.controller or 'base controller'}): loop2_kp = {res.gains['loop2_kp']:.4g}, "
+               f"loop2_ki = {res.gains['loop2_ki']:.4g}; identified: crossover {im['crossover_hz']} Hz, "
+               f"phase margin {im['phase_margin_deg']} deg, gain margin {im['gain_margin_db']} dB, "
+               f"modulus margin {im['modulus_margin']}")
+    typer.echo(f"written: {out}")
 
-    @app.command()
-    def simulate(
-        scenario: str = typer.Argument(..., help="Shipped scenario name (e.g. slowzone_friction_noise) or a TOML file."),
-        out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/simulate/NAME)."),
-        json_output: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
-    ):
-        """Simulate one supply unit under tension control; write plots and metrics."""
-        from fogwind.cli_support import print_json, to_json_text
-        from fogwind.outputs import folder_target, write_text
-        from fogwind.tension.simulate import load_scenario, plot_result, run_scenario
 
-        sc = load_scenario(scenario)
-        folder = folder_target(out or Path("reports") / "simulate" / sc.name)
-        res = run_scenario(sc)
-        files = plot_result(res, folder)
-        payload = res.to_json()
-        payload["figures"] = [str(f) for f in files]
-        write_text(folder / "metrics.json", to_json_text(payload) + "\n")
-        if json_output:
-            print_json(payload)
-        else:
-            m = res.metrics
-            if sc.fiber:
-                typer.echo(f"{sc.name}: mean {m['mean_g']:.3f} g, std {m['std_g']:.3f} g, "
-                           f"peak deviation {m['peak_deviation_g']:.3f} g, settling {m['settling_time_s']:.2f} s")
-            typer.echo(f"{sc.name}: load cell std {m['std_measured_g']:.3f} g raw, "
-                       f"{m['avg_std_measured_g']:.3f} g over 50 ms averages")
-            typer.echo(f"report: {folder}")
+def batch_cmd(
+    grid_file: Path = typer.Argument(..., help="Grid TOML: scenario = NAME, \\[grid] dotted keys -> values."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/batch/NAME)."),
+    json_output: bool = typer.Option(False, "--json", help="Print the summary and the best points as JSON."),
+    top: int = typer.Option(10, "--top", min=0, help="Grid points listed (best std first)."),
+    progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar with ETA."),
+):
+    """Run one scenario at every point of a gain grid, both cores; rank by tension std."""
+    from fogwind.cli_support import print_json
+    from fogwind.tension.batch_grid import run_grid_file
+
+    run = run_grid_file(grid_file, out, top=top, progress=progress)
+    if json_output:
+        print_json(run.payload)
+        return
+    r = run.result
+    typer.echo(f"{run.scenario}: {r.n_scenarios} grid points x {r.duration_s:g} s in "
+               f"{r.wall_s:.2f} s wall, {r.n_diverged} diverged")
+    for row in run.top:
+        keys = ", ".join(f"{k}={row[k]:.6g}" for k in run.axes)
+        typer.echo(f"  std {row['std_g']:.4f} g  peak {row['peak_deviation_g']:.3f} g  {keys}")
+    typer.echo(f"report: {run.folder}")
+
+
+def simulate(
+    scenario: str = typer.Argument(..., help="Shipped scenario name (e.g. slowzone_friction_noise) or a TOML file."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/simulate/NAME)."),
+    json_output: bool = typer.Option(False, "--json", help="Print the metrics as JSON."),
+):
+    """Simulate one supply unit under tension control; write plots and metrics."""
+    from fogwind.cli_support import print_json
+    from fogwind.tension.scenario_run import simulate_to_folder
+
+    run = simulate_to_folder(scenario, out)
+    if json_output:
+        print_json(run.payload)
+        return
+    name, m = run.scenario.name, run.result.metrics
+    if run.scenario.fiber:
+        typer.echo(f"{name}: mean {m['mean_g']:.3f} g, std {m['std_g']:.3f} g, "
+                   f"peak deviation {m['peak_deviation_g']:.3f} g, settling {m['settling_time_s']:.2f} s")
+    typer.echo(f"{name}: load cell std {m['std_measured_g']:.3f} g raw, "
+               f"{m['avg_std_measured_g']:.3f} g over 50 ms averages")
+    typer.echo(f"report: {run.folder}")
 
 
 def _echo_table(d: dict, indent: str) -> None:
@@ -169,3 +150,15 @@ def _echo_table(d: dict, indent: str) -> None:
             _echo_table(v, indent + "  ")
         else:
             typer.echo(f"{indent}{k} = {v}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``fogwind tension ...`` (and the hidden ``fogwind simulate`` alias) to the root CLI."""
+    tension = typer.Typer(help=TENSION_HELP, no_args_is_help=True)
+    tension.command("model")(model_cmd)
+    tension.command("loops")(loops_cmd)
+    tension.command("tune")(tune_cmd)
+    tension.command("batch")(batch_cmd)
+    tension.command("simulate")(simulate)
+    app.add_typer(tension, name="tension")
+    app.command("simulate", hidden=True)(simulate)

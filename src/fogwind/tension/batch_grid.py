@@ -1,4 +1,4 @@
-"""``fogwind tension batch GRID.toml``: one scenario over a grid of gains, in parallel.
+"""A batch grid file (``fogwind tension batch GRID.toml``): its model, its run and its report.
 
 The grid file names a scenario (shipped name or path, relative to the grid file) and the
 values of each dotted key to vary::
@@ -8,16 +8,18 @@ values of each dotted key to vary::
     "controller.loop1.kp" = [0.4, 0.68, 1.0]
     "controller.loop2.kp" = { start = 1.0, stop = 4.0, num = 7 }
 
-Every combination is run (the last key varying fastest). Writes ``batch.csv`` (one row
-per grid point), ``batch.json`` and ``batch.png`` (std over the grid) to the report folder.
+Every combination is run (the last key varying fastest) by
+:func:`fogwind.tension.batch.run_grid`. :func:`run_grid_file` writes ``batch.csv`` (one row
+per grid point), ``batch.json`` and ``batch.png`` (tension std over the grid) to the
+report folder.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional, Union
+from typing import Union
 
-import typer
 from pydantic import Field
 
 from fogwind.config import StrictModel
@@ -72,9 +74,8 @@ def write_report(result, axes: dict[str, list[float]], folder: Path, title: str)
     import numpy as np
 
     from fogwind.cli_support import to_json_text, use_agg
-    from fogwind.tension.batch import METRIC_NAMES
-
     from fogwind.outputs import atomic, save_figure, write_text
+    from fogwind.tension.batch import METRIC_NAMES
 
     keys = list(axes)
     csv_path = folder / "batch.csv"
@@ -121,46 +122,39 @@ def write_report(result, axes: dict[str, list[float]], folder: Path, title: str)
     return [csv_path, json_path, png]
 
 
-def register(app: typer.Typer) -> None:
-    """Add ``fogwind tension batch`` (into an existing ``tension`` group if there is one)."""
-    from fogwind.cli_support import command_group
+@dataclass(frozen=True)
+class GridRun:
+    """A grid file's batch, run and reported: the :class:`~fogwind.tension.batch.BatchResult`,
+    the varied keys, the ``top`` rows (best tension std first, stable points only) and the
+    ``--json`` payload."""
 
-    group = command_group(app, "tension", "Tension-control tools.")
+    scenario: str
+    result: object
+    axes: dict
+    top: list
+    folder: Path
+    payload: dict
 
-    @group.command("batch")
-    def batch(
-        grid_file: Path = typer.Argument(..., help="Grid TOML: scenario = NAME, \\[grid] dotted keys -> values."),
-        out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/batch/NAME)."),
-        json_output: bool = typer.Option(False, "--json", help="Print the summary and the best points as JSON."),
-        top: int = typer.Option(10, "--top", min=0, help="Grid points listed (best std first)."),
-        progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar with ETA."),
-    ):
-        """Run one scenario at every point of a gain grid, both cores; rank by tension std."""
-        import numpy as np
 
-        from fogwind.cli_support import print_json
-        from fogwind.outputs import folder_target
-        from fogwind.tension.batch import run_grid
+def run_grid_file(grid_file: Path, out: Path | None = None, *, top: int = 10, progress: bool = False) -> GridRun:
+    """Run the batch of ``grid_file`` (:func:`load_grid`), write its report to ``out``
+    (default ``reports/batch/STEM``; :func:`write_report`) and rank the points by tension
+    std [g] (diverged points last; ``top`` of them kept)."""
+    import numpy as np
 
-        spec, sc = load_grid(grid_file)
-        axes = spec.axes()
-        folder = folder_target(out or Path("reports") / "batch" / grid_file.stem)
-        result = run_grid(sc, axes, source=str(grid_file), progress=progress, block_steps=spec.block_steps)
-        files = write_report(result, axes, folder, sc.name)
-        order = np.argsort(np.nan_to_num(result.column("std_g"), nan=np.inf), kind="stable")[:top]
-        rows = result.to_json()["scenarios"]
-        payload = {k: v for k, v in result.to_json().items() if k != "scenarios"}
-        payload.update({"scenario": sc.name, "top": [rows[i] for i in order], "report": str(folder),
-                        "files": [str(f) for f in files]})
-        if json_output:
-            print_json(payload)
-            return
-        typer.echo(f"{sc.name}: {result.n_scenarios} grid points x {result.duration_s:g} s in "
-                   f"{result.wall_s:.2f} s wall, {result.n_diverged} diverged")
-        for i in order:
-            row = rows[i]
-            if row["std_g"] is None or np.isnan(row["std_g"]):
-                continue
-            keys = ", ".join(f"{k}={row[k]:.6g}" for k in axes)
-            typer.echo(f"  std {row['std_g']:.4f} g  peak {row['peak_deviation_g']:.3f} g  {keys}")
-        typer.echo(f"report: {folder}")
+    from fogwind.outputs import folder_target
+    from fogwind.tension.batch import run_grid
+
+    spec, sc = load_grid(grid_file)
+    folder = folder_target(out or Path("reports") / "batch" / grid_file.stem)
+    axes = spec.axes()
+    result = run_grid(sc, axes, source=str(grid_file), progress=progress, block_steps=spec.block_steps)
+    files = write_report(result, axes, folder, sc.name)
+    order = np.argsort(np.nan_to_num(result.column("std_g"), nan=np.inf), kind="stable")[:top]
+    data = result.to_json()
+    rows = data["scenarios"]
+    payload = {k: v for k, v in data.items() if k != "scenarios"}
+    payload.update({"scenario": sc.name, "top": [rows[i] for i in order], "report": str(folder),
+                    "files": [str(f) for f in files]})
+    stable = [rows[i] for i in order if rows[i]["std_g"] is not None and not np.isnan(rows[i]["std_g"])]
+    return GridRun(sc.name, result, axes, stable, folder, payload)
