@@ -2,10 +2,9 @@
 
 The one registration style: every command is a plain module-level function of a CLI module
 (``src/fogwind/cli.py``, ``src/fogwind/*/cli.py``), never decorated; each CLI module's
-``register(app)`` is the only code that registers, one statement a command:
-``app.command("NAME")(function)`` for a top-level command, ``group.command("NAME")(function)``
-for a grouped one, where ``group = typer.Typer(...)`` is made in ``register`` and attached with
-``app.add_typer(group, name="NAME")``.
+``register(app)`` is the only code that registers: ``app.command("NAME")(function)`` for a
+top-level command, ``add_group(app, "NAME", HELP, {"command": function, ...})``
+(:func:`fogwind.cli_support.add_group`) for a group, names and functions written out.
 
 Thin: a CLI module defines no pydantic model and imports none of matplotlib, numpy, pandas,
 pyarrow, scipy, csv or tomli_w (plots, arrays and file formats live in the library), and no
@@ -56,12 +55,29 @@ def _literal_name(call: ast.Call, keyword: str) -> bool:
     return any(k.arg == keyword and isinstance(k.value, ast.Constant) for k in call.keywords)
 
 
+def _add_group_commands(call: ast.Call, line: str, functions: set[str], problems: list[str]) -> list[str]:
+    """The functions of an ``add_group(app, "NAME", HELP, {"cmd": function, ...})`` call."""
+    if len(call.args) != 4 or not (isinstance(call.args[1], ast.Constant) and isinstance(call.args[1].value, str)) \
+            or not isinstance(call.args[3], ast.Dict):
+        problems.append(f"{line}: add_group(app, \"NAME\", HELP, {{\"command\": function, ...}}) with literals")
+        return []
+    names = []
+    for key, value in zip(call.args[3].keys, call.args[3].values):
+        if not (isinstance(key, ast.Constant) and isinstance(key.value, str)):
+            problems.append(f"{line}: a group command without a literal name")
+        if not (isinstance(value, ast.Name) and value.id in functions):
+            problems.append(f"{line}: {ast.unparse(value)} is not a module-level function of this module")
+            continue
+        names.append(value.id)
+    return names
+
+
 def registrations(tree: ast.Module, where: str) -> tuple[list[str], list[str]]:
     """``(command function names, problems)`` of one CLI module's AST."""
     problems: list[str] = []
     functions = {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}
     register = next((n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "register"), None)
-    allowed: set[int] = set()   # ids of the calls register may make
+    allowed: set[int] = set()   # ids of the registering calls register makes
     commands: list[str] = []
     if register is None:
         problems.append(f"{where}: no module-level register(app)")
@@ -69,9 +85,7 @@ def registrations(tree: ast.Module, where: str) -> tuple[list[str], list[str]]:
         body = register.body[1:] if ast.get_docstring(register) else register.body
         for stmt in body:
             line = f"{where}:{stmt.lineno}"
-            if (isinstance(stmt, ast.Assign) and len(stmt.targets) == 1 and isinstance(stmt.targets[0], ast.Name)
-                    and _is_typer(stmt.value)):
-                allowed.add(id(stmt.value))
+            if isinstance(stmt, ast.ImportFrom):
                 continue
             call = stmt.value if isinstance(stmt, ast.Expr) else None
             if (isinstance(call, ast.Call) and _is_registering_call(call.func) and call.func.func.attr == "command"
@@ -84,13 +98,11 @@ def registrations(tree: ast.Module, where: str) -> tuple[list[str], list[str]]:
                     problems.append(f"{line}: {name} is not a module-level function of this module")
                 commands.append(name)
                 continue
-            if isinstance(call, ast.Call) and _is_registering_call(call) and call.func.attr == "add_typer":
-                allowed.add(id(call))
-                if not _literal_name(call, "name"):
-                    problems.append(f"{line}: a group attached without a literal name=")
+            if isinstance(call, ast.Call) and isinstance(call.func, ast.Name) and call.func.id == "add_group":
+                commands += _add_group_commands(call, line, functions, problems)
                 continue
-            problems.append(f"{line}: register may only make groups (g = typer.Typer(...)) and attach "
-                            "commands (X.command(\"NAME\")(function)) and groups (app.add_typer(g, name=...))")
+            problems.append(f"{line}: register may only attach commands (app.command(\"NAME\")(function)) "
+                            "and groups (add_group(app, \"NAME\", HELP, {\"command\": function, ...}))")
     for node in ast.walk(tree):
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
             for deco in node.decorator_list:
@@ -98,8 +110,8 @@ def registrations(tree: ast.Module, where: str) -> tuple[list[str], list[str]]:
                     problems.append(f"{where}:{node.lineno}: {node.name} registered by a decorator")
         if _is_registering_call(node) and id(node) not in allowed and node.func.attr in ("command", "add_typer"):
             problems.append(f"{where}:{node.lineno}: .{node.func.attr}(...) outside register(app)")
-        if _is_typer(node) and id(node) not in allowed and where != "fogwind/cli.py":
-            problems.append(f"{where}:{node.lineno}: typer.Typer(...) outside register(app)")
+        if _is_typer(node) and where != "fogwind/cli.py":
+            problems.append(f"{where}:{node.lineno}: typer.Typer(...) in an area module (groups: add_group)")
     return commands, problems
 
 
@@ -211,9 +223,10 @@ def register(app):
     def nested():
         pass
 
-    inner.command("long")(long_one)
     app.command()(decorated)
     app.add_typer(inner)
+    add_group(app, "g", "help", {"long": long_one, "lambda": lambda: None, name: decorated})
+    add_group(app, group_name, "help", {})
     print("registering")
 '''
     tree = ast.parse(bad)
@@ -221,9 +234,11 @@ def register(app):
     problems += thinness(tree, "bad.py", commands)
     text = "\n".join(problems)
     for needle in ("decorated registered by a decorator", "nested registered by a decorator",
-                   "register may only make groups", "typer.Typer(...) outside register",
-                   "without a literal command name", "a group attached without a literal name",
-                   "imports numpy", "imports pydantic", "Grid is a model", "command long_one has a"):
+                   "register may only attach commands", "typer.Typer(...) in an area module",
+                   "decorated registered without a literal command name", ".add_typer(...) outside register",
+                   "lambda: None is not a module-level function", "a group command without a literal name",
+                   "add_group(app, \"NAME\", HELP", "imports numpy", "imports pydantic", "Grid is a model",
+                   "command long_one has a"):
         assert needle in text, (needle, text)
     good = '''
 import typer
@@ -236,9 +251,9 @@ def one():
 
 def register(app):
     """Doc."""
-    g = typer.Typer(help="x")
-    g.command("one")(one)
-    app.add_typer(g, name="g")
+    from fogwind.cli_support import add_group
+
+    add_group(app, "g", "Help.", {"one": one})
     app.command("one", hidden=True)(one)
 '''
     tree = ast.parse(good)

@@ -80,3 +80,12 @@ def html_table(header: list[str], rows: list[list]) -> str:
     body = "".join("<tr>" + "".join(f"<td>{cell(c)}</td>" for c in r) + "</tr>" for r in rows)
     return f"<table><tr>{head}</tr>{body}</table>"
 
+
+
+def add_group(app, name: str, help: str, commands: dict) -> None:
+    """Attach the command group ``fogwind NAME`` to ``app``: ``commands`` maps each command's
+    name to its module-level function (in the order ``NAME --help`` lists them)."""
+    group = typer.Typer(help=help, no_args_is_help=True)
+    for command, function in commands.items():
+        group.command(command)(function)
+    app.add_typer(group, name=name)

@@ -1,4 +1,4 @@
-"""Scenarios, `fogwind simulate`, `fogwind reproduce chapter4`, and bad input."""
+"""Scenarios, `fogwind tension simulate` (and its hidden alias `fogwind simulate`), `fogwind reproduce chapter4`, and bad input."""
 
 from __future__ import annotations
 
@@ -40,6 +40,27 @@ def test_user_scenario_overrides_its_conditions(cli, tmp_path):
     assert data["name"] == "mine"
     assert 7.5 < data["mean_g"] < 8.5
     assert data["fiber_wound_m"] == pytest.approx(0.0128 * 3.14159 / 3 * 1.9, rel=0.1)  # 60 dps for ~1.9 s
+
+
+def test_tension_simulate_and_the_hidden_alias_give_the_same_run(cli, tmp_path):
+    """`fogwind simulate` (the name before the command joined the tension group) is the same
+    command: same metrics, same files, same text; bad input the same one line and exit 2."""
+    f = tmp_path / "short.toml"
+    f.write_text('duration = "1 s"\ntension = "7 g"\n')
+    runs = {argv[0]: cli(*argv, f, "--out", tmp_path / argv[0], "--json")
+            for argv in (("tension", "simulate"), ("simulate",))}
+    grouped, alias = (runs[k].json() for k in ("tension", "simulate"))
+    assert runs["tension"].code == runs["simulate"].code == 0
+    figures = [[p.replace(str(tmp_path / k), "OUT") for p in d.pop("figures")]
+               for k, d in (("tension", grouped), ("simulate", alias))]
+    assert figures[0] == figures[1] and figures[0]
+    assert grouped == alias
+    assert sorted(p.name for p in (tmp_path / "tension").iterdir()) == sorted(p.name for p in (tmp_path / "simulate").iterdir())
+    text = [cli(*argv, f, "--out", tmp_path / "t").out.replace("report: " + str(tmp_path / "t"), "")
+            for argv in (("tension", "simulate"), ("simulate",))]
+    assert text[0] == text[1] and "load cell std" in text[0]
+    bad = [cli(*argv, "no_such_case") for argv in (("tension", "simulate"), ("simulate",))]
+    assert bad[0].code == bad[1].code == 2 and bad[0].err == bad[1].err and "no_such_case" in bad[0].err
 
 
 def test_a_scenario_on_another_model_and_profile(cli, tmp_path):

@@ -196,10 +196,7 @@ def render(
 
 def register(app: typer.Typer) -> None:
     """Add the ``coil`` command group to the root CLI."""
-    coil = typer.Typer(help=COIL_HELP, no_args_is_help=True)
-    coil.command("design")(design)
-    coil.command("plan")(plan)
-    coil.command("thermal")(thermal)
-    coil.command("place")(place)
-    coil.command("render")(render)
-    app.add_typer(coil, name="coil")
+    from fogwind.cli_support import add_group
+
+    add_group(app, "coil", COIL_HELP, {"design": design, "plan": plan, "thermal": thermal, "place": place,
+                                       "render": render})

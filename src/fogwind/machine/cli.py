@@ -66,6 +66,6 @@ def calibrate_ride_cmd(
 
 def register(app: typer.Typer) -> None:
     """Add ``fogwind calibrate ...`` to the root CLI."""
-    calibrate = typer.Typer(help=CALIBRATE_HELP, no_args_is_help=True)
-    calibrate.command("ride")(calibrate_ride_cmd)
-    app.add_typer(calibrate, name="calibrate")
+    from fogwind.cli_support import add_group
+
+    add_group(app, "calibrate", CALIBRATE_HELP, {"ride": calibrate_ride_cmd})

@@ -8,5 +8,6 @@
 - :mod:`~fogwind.production.limits`: the user's acceptance limits and the yield;
 - :mod:`~fogwind.production.sweep`: design points (tension, speed, pattern, slow zone, gains);
 - :mod:`~fogwind.production.results`: the Parquet table, summary, plot and HTML report;
+- :mod:`~fogwind.production.study_plan`: a study planned from its options (inputs read, designs built);
 - :mod:`~fogwind.production.cli`: the two commands.
 """

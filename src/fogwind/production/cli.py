@@ -13,11 +13,7 @@ from typing import Optional
 
 import typer
 
-from fogwind.errors import InputError
-
-DEFAULT_YIELD_RUNS = 100
-DEFAULT_SWEEP_RUNS = 20
-MAX_SWEEP_COILS = 1_000_000   # coils of a whole sweep at most
+from fogwind.production.study_plan import DEFAULT_SWEEP_RUNS, DEFAULT_YIELD_RUNS
 
 
 class _Progress:
@@ -45,42 +41,6 @@ class _Progress:
         self.bar.update(self.task, completed=done, total=total)
 
 
-def _check_counts(runs: int, window_turns: float, tension_layers: int, seed: int) -> None:
-    import math
-
-    from fogwind.production.study import MAX_RUNS
-
-    if not 1 <= runs <= MAX_RUNS:
-        raise InputError(f"--runs {runs}: must lie in 1..{MAX_RUNS}")
-    if not (math.isfinite(window_turns) and 0 < window_turns <= 1000):
-        raise InputError(f"--window-turns {window_turns}: must lie in (0, 1000] turns")
-    if tension_layers < 0:
-        raise InputError(f"--tension-layers {tension_layers}: must be 0 (every layer) or more")
-    if not 0 <= seed < 2**63:
-        raise InputError(f"--seed {seed}: must lie in 0..{2**63 - 1} (it is a column of the table)")
-
-
-def _setup(spec_path: Path, machine: Optional[Path], variation: Optional[Path], limits_file: Optional[Path],
-           limit_options: dict, out: Optional[Path], default_out: str):
-    from fogwind.coil.spec import load_spec
-    from fogwind.outputs import folder_target
-    from fogwind.production.limits import load_limits
-    from fogwind.production.variation import load_variation
-
-    if machine is not None and not machine.is_file():
-        raise InputError(f"--machine {machine}: file not found")
-    spec = load_spec(spec_path)
-    tolerances = load_variation(variation)
-    limits = load_limits(limits_file, limit_options)
-    folder = folder_target(out or Path("reports") / f"{default_out}-{spec_path.stem}")
-    return spec, tolerances, limits, folder
-
-
-def _context(spec, spec_path: Path, machine: Optional[Path], model: str, profile: str, variation: Optional[Path]) -> dict:
-    return {"spec": str(spec_path), "spec_name": spec.name, "machine": str(machine) if machine else "shipped",
-            "model": model, "model_profile": profile, "variation": str(variation) if variation else "shipped"}
-
-
 def _print_text(summary: dict) -> None:
     for g in summary["designs"]:
         head = f"{g['design']}: " if g["design"] else ""
@@ -103,16 +63,10 @@ def _print_text(summary: dict) -> None:
     typer.echo(f"table {f['table']}; plot {f['plot']}; report {f['report']}")
 
 
-def _run(command: str, designs, spec, spec_path, machine, model, profile, variation, tolerances, limits, folder,
-         runs, seed, window_turns, tension_layers, workers, scheduler, json_output) -> None:
-    from fogwind.production.fast_wind import FastPath
-    from fogwind.production.study import run_study
-
-    fast = FastPath(window_turns=window_turns, tension_layers=tension_layers)
-    with _Progress(runs * len(designs), command) as progress:
-        summary = run_study(command, designs, runs=runs, seed=seed, variation=tolerances, fast=fast, limits=limits,
-                            out=folder, context=_context(spec, spec_path, machine, model, profile, variation),
-                            workers=workers, scheduler=scheduler, progress=progress)
+def _run(plan, json_output: bool) -> None:
+    """Run a planned study with a progress bar; print its summary."""
+    with _Progress(plan.coils, plan.command) as progress:
+        summary = plan.run(progress)
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -155,17 +109,12 @@ def yield_command(
     scheduler: Optional[str] = _SCHEDULER, out: Optional[Path] = _OUT, json_output: bool = _JSON,
 ):
     """How many coils of this design, wound on this machine, meet spec: coil-to-coil variation on the fast path."""
-    from fogwind.production.design import design_of
+    from fogwind.production.study_plan import StudyOptions, plan_yield
 
-    _check_counts(runs, window_turns, tension_layers, seed)
-    coil, tolerances, lim, folder = _setup(spec, machine, variation, limits,
-                                           {"max_defects": max_defects, "max_std_g": max_std_g,
-                                            "max_avg_std_g": max_avg_std_g, "max_shupe_dph": max_shupe},
-                                           out, "yield")
-    design = design_of(coil, machine_path=machine, model=model, model_profile=model_profile, speed_dps=speed,
-                       slow_speed_dps=slow_speed, tension_g=tension)
-    _run("yield", [design], coil, spec, machine, model, model_profile, variation, tolerances, lim, folder, runs, seed,
-         window_turns, tension_layers, workers, scheduler, json_output)
+    options = StudyOptions(spec, machine, model, model_profile, runs, seed, variation, limits,
+                           {"max_defects": max_defects, "max_std_g": max_std_g, "max_avg_std_g": max_avg_std_g,
+                            "max_shupe_dph": max_shupe}, window_turns, tension_layers, workers, scheduler, out)
+    _run(plan_yield(options, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension), json_output)
 
 
 def sweep_command(
@@ -181,22 +130,12 @@ def sweep_command(
     scheduler: Optional[str] = _SCHEDULER, out: Optional[Path] = _OUT, json_output: bool = _JSON,
 ):
     """Design questions on the yield engine: the same coils wound at every point of a grid of design values."""
-    from fogwind.production.sweep import grid, parse_axes, point_design
+    from fogwind.production.study_plan import StudyOptions, plan_sweep
 
-    _check_counts(runs, window_turns, tension_layers, seed)
-    axes = parse_axes(set_)
-    coil, tolerances, lim, folder = _setup(spec, machine, variation, limits,
-                                           {"max_defects": max_defects, "max_std_g": max_std_g,
-                                            "max_avg_std_g": max_avg_std_g, "max_shupe_dph": max_shupe},
-                                           out, "sweep")
-    base = {"machine_path": machine, "model": model, "model_profile": model_profile}
-    points = grid(axes)
-    if runs * len(points) > MAX_SWEEP_COILS:
-        raise InputError(f"--runs {runs}: {runs * len(points)} coils over {len(points)} design points; "
-                         f"keep runs x points at most {MAX_SWEEP_COILS}")
-    designs = [point_design(coil, point, base) for point in points]
-    _run("sweep", designs, coil, spec, machine, model, model_profile, variation, tolerances, lim, folder, runs, seed,
-         window_turns, tension_layers, workers, scheduler, json_output)
+    options = StudyOptions(spec, machine, model, model_profile, runs, seed, variation, limits,
+                           {"max_defects": max_defects, "max_std_g": max_std_g, "max_avg_std_g": max_avg_std_g,
+                            "max_shupe_dph": max_shupe}, window_turns, tension_layers, workers, scheduler, out)
+    _run(plan_sweep(options, set_), json_output)
 
 
 def register(app: typer.Typer) -> None:

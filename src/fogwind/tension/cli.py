@@ -154,11 +154,8 @@ def _echo_table(d: dict, indent: str) -> None:
 
 def register(app: typer.Typer) -> None:
     """Add ``fogwind tension ...`` (and the hidden ``fogwind simulate`` alias) to the root CLI."""
-    tension = typer.Typer(help=TENSION_HELP, no_args_is_help=True)
-    tension.command("model")(model_cmd)
-    tension.command("loops")(loops_cmd)
-    tension.command("tune")(tune_cmd)
-    tension.command("batch")(batch_cmd)
-    tension.command("simulate")(simulate)
-    app.add_typer(tension, name="tension")
+    from fogwind.cli_support import add_group
+
+    add_group(app, "tension", TENSION_HELP, {"model": model_cmd, "loops": loops_cmd, "tune": tune_cmd,
+                                             "batch": batch_cmd, "simulate": simulate})
     app.command("simulate", hidden=True)(simulate)
