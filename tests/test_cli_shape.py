@@ -7,7 +7,8 @@ top-level command, ``add_group(app, "NAME", HELP, {"command": function, ...})``
 (:func:`fogwind.cli_support.add_group`) for a group, names and functions written out.
 
 Thin: a CLI module defines no pydantic model and imports none of matplotlib, numpy, pandas,
-pyarrow, scipy, csv or tomli_w (plots, arrays and file formats live in the library), and no
+pyarrow, scipy, csv, json, tomllib or tomli_w (plots, arrays and file formats live in the
+library; ``--json`` output goes through :func:`fogwind.cli_support.print_json`), and no
 command function's body (after its docstring) is longer than :data:`MAX_COMMAND_LINES` lines.
 
 Each rule is checked on the real tree and, once, on a made-up module that breaks it, so a
@@ -27,7 +28,7 @@ PACKAGE = ROOT / "src" / "fogwind"
 MAX_COMMAND_LINES = 40
 
 #: what a CLI module must not import (module-level or inside a function)
-LIBRARY_ONLY = ("matplotlib", "numpy", "pandas", "pyarrow", "scipy", "csv", "tomli_w", "pydantic")
+LIBRARY_ONLY = ("matplotlib", "numpy", "pandas", "pyarrow", "scipy", "csv", "json", "tomllib", "tomli_w", "pydantic")
 
 REGISTERING = ("command", "add_typer", "callback", "group")
 
