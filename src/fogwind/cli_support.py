@@ -81,13 +81,11 @@ def html_table(header: list[str], rows: list[list]) -> str:
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
-def command_group(app, name: str, help: str):
-    """The ``fogwind NAME`` command group, created on first use (several area modules add
-    commands to one group)."""
-    import typer
 
-    group = next((g.typer_instance for g in app.registered_groups if g.name == name), None)
-    if group is None:
-        group = typer.Typer(help=help, no_args_is_help=True)
-        app.add_typer(group, name=name)
-    return group
+def add_group(app, name: str, help: str, commands: dict) -> None:
+    """Attach the command group ``fogwind NAME`` to ``app``: ``commands`` maps each command's
+    name to its module-level function (in the order ``NAME --help`` lists them)."""
+    group = typer.Typer(help=help, no_args_is_help=True)
+    for command, function in commands.items():
+        group.command(command)(function)
+    app.add_typer(group, name=name)
