@@ -156,6 +156,11 @@ def test_profile_is_bounded_seeded_and_correlated():
 # within POCKET_MARGIN sigmas of closing, so adaptive pitch spreads it (by design) and the next
 # layer's first turn seats in a groove instead: 107 um off the plan, no defect
 @example(n=11, margin=0.375, pattern="orthocyclic", noise=1.0, layers=2.0)
+# Found by hypothesis: the pocket turns (0.375 d margin) and those over them sit higher than the
+# lattice; the plan did not budget that hump and fixed pitch ran out a turn early (156 of 157)
+@example(n=14, margin=0.375, pattern="dipole", noise=0.0, layers=12.0)
+# Found by hypothesis: a rest layer started over a one-turn top layer, with no groove to hold it
+@example(n=8, margin=0.25, pattern="octupole", noise=0.0, layers=11.0)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
     """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:
@@ -252,3 +257,25 @@ def test_step_wise_fixed_pitch_follows_the_plan():
         xs = [b.place(strat.guide(b, k, geom.fiber_diameter_m), geom.fiber_diameter_m).x_m for k in range(seg.turns)]
         np.testing.assert_allclose(xs, plan.turns.x_m[sl], atol=spec.width_m - 20 * geom.fiber_diameter_m + 1e-12)
         assert b.finish_layer() == []
+
+
+@pytest.mark.parametrize("margin, hump", [(0.375, True), (0.45, True), (0.25, False), (0.6, False)])
+def test_the_plan_keeps_the_fiber_its_flange_pocket_hump_takes(margin, hump):
+    """A pocket narrower than half a diameter lifts its turn and those over it; the plan budgets that."""
+    from fogwind.coil.placement import nominal_excess_m
+
+    spec = small_spec(mandrel__width_mm=(14 + margin) * 0.2, mandrel__flange_height_mm=20.0,
+                      fiber__length_m=12 * 14 * 0.1, winding__pattern="dipole")
+    plan = build_plan(spec)
+    excess = nominal_excess_m(spec, plan)
+    if hump:
+        assert min(excess.values()) > 1e-4  # tenths of a mm of fiber per half: a real hump
+    else:
+        assert max(excess.values()) < 1e-9
+    fixed = wind(spec, plan, "fixed", DiameterProfile.constant(spec.fiber.length_m, spec.fiber_diameter_m))
+    assert fixed.layer_turns == fixed.plan_layer_turns and fixed.defect_count == 0
+    left = fixed.account.left_on_spools_m
+    for half in ("A", "B"):
+        # what the plan lays plus the hump fits the half's budget, and less than a turn is left over
+        assert plan.wound_length_m(half) + excess[half] <= fixed.account.budget_m(half) + 1e-12
+        assert 0.0 <= left[half] < plan.turns.length_m.max()

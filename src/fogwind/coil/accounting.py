@@ -32,6 +32,9 @@ from dataclasses import dataclass
 from fogwind.vocabulary import UNIT_NAMES
 
 SPOOLS = UNIT_NAMES   # the supply units' spools, one per half of the fiber
+#: sign of ``s`` (the fiber distance from the midpoint) on each half: half A runs to fiber end 1
+#: (s < 0), half B to end 2 (s > 0)
+HALF_SIGN = {"A": -1.0, "B": 1.0}
 FIBER_KEYS = ("length_m", "lead_length_m", "wound_m", "turns_m", "climbs_m", "wound_by_spool_m", "leads_m",
               "left_on_spools_m", "turns_vs_budget_pct")
 

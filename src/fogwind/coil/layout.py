@@ -44,7 +44,9 @@ Rest layers and the layers the balanced section gives the other half are the onl
 outside the pattern's order (``LaidLayer.rest``).
 
 What none of these can wind (at most a few turns, on short coils of few turns) is left on
-the spool and counted (:attr:`Layout.left_m`). Distances are in m; x is measured from the
+the spool and counted (:attr:`Layout.left_m`). Every turn of a layer is laid at the layer's
+lattice radius; where a flange pocket lifts its turn and those over it,
+:func:`fogwind.coil.plan.plan_layout` lays the halves again with that fiber kept back. Distances are in m; x is measured from the
 inner face of flange 0.
 """
 

@@ -56,6 +56,7 @@ Step-wise use::
 from __future__ import annotations
 
 import bisect
+import copy
 import math
 from dataclasses import dataclass, field
 
@@ -63,8 +64,7 @@ import numpy as np
 
 from fogwind.coil.geometry import POCKET_OPEN, CoilGeometry
 from fogwind.coil.layout import FLAT_OVERHANG
-from fogwind.coil.accounting import FiberAccount
-from fogwind.coil.plan import HALF_SIGN, WindPlan
+from fogwind.coil.accounting import HALF_SIGN, FiberAccount
 from fogwind.coil.profile import DiameterProfile
 
 DEFECT_KINDS = ("climb", "gap", "fall", "wedge", "short")
@@ -531,7 +531,7 @@ class Winder:
     it winds the rest layers), then :meth:`result`.
     """
 
-    def __init__(self, spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None):
+    def __init__(self, spec, plan, strategy: str = "adaptive", profile: DiameterProfile | None = None):
         self.spec, self.plan = spec, plan
         self.geom = CoilGeometry.from_spec(spec)
         self.profile = profile or DiameterProfile.from_spec(spec)
@@ -672,15 +672,19 @@ class Winder:
             start_x = self._start_site(level, direction, self.last_x[half])
             if start_x is None:
                 break
-            run, last = dict(self.run), (self.last_r[half], self.last_direction[half])
+            undo = (copy.deepcopy(self.build), dict(self.run), self.turns_m, dict(self.last_x),
+                    (self.last_r[half], self.last_direction[half]), len(self.defects))
             self._climb_to(half, radius, direction)
             start = len(self.cols)
             # planned: only its first site (where it starts); the camera finds the rest
             k = self._turns(level, half, direction, np.array([start_x]), radius, None, until_budget=True)
             self.build.finish_layer()
-            if k == 0:  # nothing fits there: the climb did not happen
-                self.run = run
+            if k == 0 or self.cols[start][5] != "seated":
+                # nothing fits there, or no groove holds its first turn (the top layer is too short
+                # to support one): the rest layer is not wound, its fiber stays on the spool
+                self.build, self.run, self.turns_m, self.last_x, last, n_defects = undo
                 self.last_r[half], self.last_direction[half] = last
+                del self.cols[start:], self.defects[n_defects:]
                 break
             self.level = level
             out.append(self._record(level, level, half, direction, k, 0, radius, start, after))
@@ -712,7 +716,7 @@ class Winder:
         )
 
 
-def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
+def wind(spec, plan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
          progress=None, layers: int | None = None) -> PlacementResult:
     """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's).
 
@@ -727,3 +731,27 @@ def wind(spec, plan: WindPlan, strategy: str = "adaptive", profile: DiameterProf
         if progress is not None:
             progress(k, len(plan.layers))
     return winder.result()
+
+
+def nominal_excess_m(spec, plan) -> dict[str, float]:
+    """Fiber each half's turns take beyond the plan's lattice when wound as planned, m (>= 0 where the
+    pack rises).
+
+    ``plan`` (a :class:`~fogwind.coil.plan.WindPlan`) is wound with fixed pitch on fiber of the
+    nominal diameter. A turn in a flange pocket rests on the flange and on the end turn below, higher
+    than a groove when the pocket is narrower than half a diameter, and the turns over it rise with
+    it, layer after layer: a hump at the flange whose turns are longer than the lattice radius says.
+    A plan whose halves end within a turn of their budget must keep that fiber in reserve
+    (:func:`fogwind.coil.plan.plan_layout`). Turns the wind could not place count at their plan
+    length.
+    """
+    run = wind(spec, plan, "fixed", DiameterProfile.constant(plan.fiber_length_m, spec.fiber_diameter_m))
+    geom = CoilGeometry.from_spec(spec)
+    placed_length = geom.turn_length(run.r_m)
+    excess = {seg.half: 0.0 for seg in plan.layers}
+    for seg in plan.layers:
+        placed = placed_length[run.layer == seg.index]
+        planned = plan.turns.length_m[plan.turns.layer == seg.index]
+        n = min(placed.size, planned.size)
+        excess[seg.half] += float(np.sum(placed[:n] - planned[:n]))
+    return excess

@@ -37,14 +37,14 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from fogwind.coil.accounting import FiberAccount
+from fogwind.coil.accounting import HALF_SIGN, FiberAccount
 from fogwind.coil.geometry import CoilGeometry
 from fogwind.coil.layout import Layout, lay_out_layers
+from fogwind.coil.placement import nominal_excess_m
 from fogwind.errors import InputError
 from fogwind.vocabulary import UNIT_NAMES
 
 HALVES = UNIT_NAMES   # each half of the fiber is wound from the supply unit it is named after
-HALF_SIGN = {"A": -1.0, "B": 1.0}
 CONFIGURATIONS = {("A", "ccw"): "a", ("A", "cw"): "b", ("B", "ccw"): "c", ("B", "cw"): "d"}
 OTHER_SENSE = {"ccw": "cw", "cw": "ccw"}
 LAYER_KEYS = ("index", "half", "configuration", "direction", "turns", "radius_m", "s_start_m", "s_end_m")
@@ -388,13 +388,20 @@ def _pattern_name(pattern) -> str:
 
 
 def plan_layout(spec) -> Layout:
-    """The checked layout of ``spec``'s fiber (refusals name the key to change)."""
+    """The checked layout of ``spec``'s fiber (refusals name the key to change).
+
+    Where the flange margin opens a pocket, each half's budget keeps back the fiber the pocket's
+    hump takes beyond the lattice (:func:`_reserve_for_pocket_hump`), so the coil wound as
+    planned never runs out before its last planned turn.
+    """
     pattern = spec.pattern
     geom = CoilGeometry.from_spec(spec)
     period, single = pattern.period, pattern.single_ended
     cap = geom.max_layers
     name = _pattern_name(pattern)
     layout = lay_out_layers(geom, period, _budgets(spec, single), cap)
+    if geom.even_layer_pocket and not layout.hit_flange_height and {lay.half for lay in layout.layers} == set(period):
+        layout = _reserve_for_pocket_hump(spec, geom, period, layout, cap)
     if layout.hit_flange_height:
         unbounded = lay_out_layers(geom, period, _budgets(spec, single), 100_000)
         fits = whole_length(spec, geom, period, cap) or longest_fitting(spec, geom, period, cap)
@@ -437,6 +444,30 @@ def plan_layout(spec) -> Layout:
             f"fills {n} (the last one partly); use winding.layers = {n} or lengthen fiber.length_m",
         )
     return layout
+
+
+#: re-layouts :func:`_reserve_for_pocket_hump` tries (each keeps a larger reserve; one is the rule)
+HUMP_ITERATIONS = 4
+
+
+def _reserve_for_pocket_hump(spec, geom: CoilGeometry, period: str, layout: Layout, cap: int) -> Layout:
+    """``layout`` laid again with each half's budget less the fiber its flange-pocket hump takes.
+
+    The layout puts every turn of a layer at the layer's lattice radius. Where the flange
+    margin opens a pocket (:attr:`CoilGeometry.even_layer_pocket`), the pocket turn and the
+    turns over it sit higher (:func:`~fogwind.coil.placement.nominal_excess_m`), so a half
+    laid to within a turn of its budget would run out before its last planned turn. The
+    returned layout keeps that excess on each spool, and reports the full budget.
+    """
+    budgets = dict(layout.budget_m)
+    reserve = {h: 0.0 for h in budgets}
+    for _ in range(HUMP_ITERATIONS):
+        excess = nominal_excess_m(spec, plan_from_layout(spec, layout))
+        if all(excess.get(h, 0.0) <= reserve[h] + 1e-12 for h in budgets):
+            break
+        reserve = {h: max(reserve[h], excess.get(h, 0.0)) for h in budgets}
+        layout = lay_out_layers(geom, period, {h: budgets[h] - reserve[h] for h in budgets}, cap)
+    return replace(layout, budget_m=budgets, wound_m={h: layout.wound_m[h] for h in budgets})
 
 
 def build_plan(spec) -> WindPlan:
