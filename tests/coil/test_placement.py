@@ -161,6 +161,10 @@ def test_profile_is_bounded_seeded_and_correlated():
 @example(n=14, margin=0.375, pattern="dipole", noise=0.0, layers=12.0)
 # Found by hypothesis: a rest layer started over a one-turn top layer, with no groove to hold it
 @example(n=8, margin=0.25, pattern="octupole", noise=0.0, layers=11.0)
+# Found by hypothesis: the pocket's estimate carried the diameter estimate's error over ten turns
+# (4.5 um at 1 um camera noise), so a pocket 2 sigma clear of the band was judged closed and spread
+@example(n=11, margin=0.40625, pattern="orthocyclic", noise=1.0, layers=2.0)
+@example(n=11, margin=0.4375, pattern="orthocyclic", noise=2.0, layers=2.0)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
     """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:

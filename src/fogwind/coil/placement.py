@@ -400,7 +400,11 @@ class AdaptivePitch:
             fits = max(int((build.end_u - (u0 - d_est / 2.0) + squeeze) // d_low), 1)
             last = max(u0 + (fits - 1) * d_est, nominal + (fits - 1) * d0)  # centre of the last turn
             spare = build.end_u - last - d_est / 2.0  # width the last turn would leave at the flange
-            pocket = build.width - d0 / 2.0 - last  # the next layer's flange pocket (CoilBuild's rule)
+            # the next layer's flange pocket (CoilBuild's rule). Carried over the turns to come, the
+            # diameter estimate's error would swamp the pocket's margin, so a fiber the camera cannot
+            # tell from nominal (within 3 sigma of the running mean) is taken as nominal there
+            nominal_fiber = abs(d_est - d0) <= 3.0 * self.noise / math.sqrt(len(self._recent))
+            pocket = build.width - d0 / 2.0 - (u0 + (fits - 1) * d0 if nominal_fiber else last)
             # the pocket CoilBuild opens (the plan's rule), plus room for the camera's error
             if POCKET_OPEN * d0 - 1e-12 + POCKET_MARGIN * self.noise <= pocket <= POCKET_SPARE * d0:
                 spare = 0.0  # leave it: the next layer seats a turn in that pocket
