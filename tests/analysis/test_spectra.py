@@ -24,8 +24,12 @@ def test_thesis_lines_resolved_within_0_05_hz_in_10_s(noise_g, seed):
         assert near[0].amplitude_g == pytest.approx(a0, rel=0.15)
 
 
+# In 0.05 g of white noise over 10 s a tone's amplitude is read with about 0.0012 g of random
+# error (1 sigma, measured over 300 seeds at 2-239 Hz). From 0.04 g on, 20 % is 7 sigma, a bound
+# a search over seeds cannot beat by luck; at 0.02 g it was 4 sigma, and hypothesis found a seed
+# (f=2.0 Hz, amp=0.0215 g, seed=366: 20.3 % off).
 @settings(max_examples=30, deadline=None)
-@given(f=st.floats(2.0, 240.0), amp=st.floats(0.02, 1.0), seed=st.integers(0, 10_000))
+@given(f=st.floats(2.0, 240.0), amp=st.floats(0.04, 1.0), seed=st.integers(0, 10_000))
 def test_any_tone_found_at_its_frequency(f, amp, seed):
     _, x = tones(freqs=(f,), amps=(amp,), noise_g=0.05, seed=seed)
     peaks = amplitude_spectrum(x, FS).peaks
