@@ -237,8 +237,8 @@ def test_a_unit_runs_the_controller_set_its_machine_file_names():
     assert twin.units["B"].unit_model.controller.loop2.notch_hz == 0.0
     with pytest.raises(InputError, match=r"units\.A\.controller: no controller set 'nope'"):
         Twin(params=_params_with("nope"))
-    with pytest.raises(InputError, match=r"controller\.learning\.enabled: the machine twin does not run"):
-        Twin(params=_params_with("fogwind_learning"))
+    learning = Twin(params=_params_with("fogwind_learning"))
+    assert learning.units["A"].model.learner is not None and learning.units["B"].model.learner is None
 
 
 # --- fogwind reproduce control ---------------------------------------------------------------

@@ -165,6 +165,11 @@ class Backend(Protocol):
         """Switch the tension feedforward of ``unit`` on (True) or off (False): loop 1 adds the
         fiber-acceleration term its controller set's ``feedforward.source`` names."""
 
+    def set_controller(self, unit: str, name: str) -> None:
+        """Run controller set ``name`` on ``unit`` from now on (the unit model's
+        ``[controllers.NAME]``, or ``thesis_pid``: its base ``[controller]``), its tension and
+        dancer position kept. Refused (:class:`MachineRefusal`) while ``unit`` is ACTIVE."""
+
     def set_spool(self, radius: float, flange: float | None, width: float | None = None) -> None:
         """Mount the coil's product spool: winding-surface (hub) radius, flange height above
         it and winding width between the flanges [m] (None: the machine spool's). The spool

@@ -19,6 +19,7 @@ from fogwind.machine.ride_calibration import RideFit
 from fogwind.machine.tension_link import make_tension_model, state_phases
 from fogwind.machine.unit_settings import Phase, UnitSettings
 from fogwind.machine.tension_states import TensionState, check_transition
+from fogwind.tension.controller_sets import BASE_CONTROLLER
 from fogwind.tension.machine_disturbances import LoadCellDisturbance
 from fogwind.tension.unit_model import SupplyUnitModel
 
@@ -48,6 +49,7 @@ class SupplyUnit:
         self.cal: UnitCalibration = params.units[name]
         self.rng = rng
         self.state = TensionState.OFF
+        self.controller = self.cal.controller or BASE_CONTROLLER   # the controller set it runs
         self.set_tension_g = params.tension.set_tension_g
         self.ride_tension_g = params.tension.ride_tension_g
         self.feedforward = False
@@ -80,6 +82,14 @@ class SupplyUnit:
                             set_tension_g=self.set_tension_g,
                             ride_command_g=ride_g, feedforward=self.feedforward,
                             held_bias_N=self.settings.dancer_bias_N, ride_approach=self.params.ride_calibration)
+
+    def switch_controller(self, name: str, unit_model: SupplyUnitModel) -> None:
+        """Run controller set ``name`` (``unit_model``: the unit model with it) from the next
+        block; the tension model keeps its physical state (:meth:`TensionModel.switch_controller`)
+        and the settings in force are those of the present state."""
+        self.unit_model = unit_model
+        self.controller = name
+        self.model.switch_controller(unit_model)
 
     def configure_channel(self, channel_cal: UnitCalibration) -> None:
         """Run the loops with ``channel_cal``'s gains (plus overrides) and thermal compensation."""
@@ -142,7 +152,7 @@ class SupplyUnit:
         return {
             "state": self.state.value, "settings": self.settings.as_kwargs(), "coupled": self.coupled,
             "clamp": self.clamp, "set_tension_g": self.set_tension_g, "ride_tension_g": self.ride_tension_g,
-            "feedforward": self.feedforward, "gain_overrides": dict(self.gain_overrides),
+            "feedforward": self.feedforward, "controller": self.controller, "gain_overrides": dict(self.gain_overrides),
             "ride_fit": None if self.ride_fit is None else self.ride_fit.to_json(),
             "model": self.model.snapshot(), "disturbance": self.disturbance.snapshot(),
         }

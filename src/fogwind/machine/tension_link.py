@@ -13,7 +13,18 @@ given the product-fiber velocity at each period. Two implementations:
   is drawn against the brake), approached with a first-order time constant. Fast,
   used for dry runs and whenever the compiled kernel is not installed.
 * :class:`KernelTension`: the compiled closed loop of :mod:`fogwind.tension.kernel`
-  (the default; :func:`make_tension_model`).
+  (the default; :func:`make_tension_model`), with the unit's learning controller over
+  turns when its controller set enables one (:mod:`fogwind.tension.learning`).
+
+Learning control on the twin: the paying unit's blocks come with the shaft's actual angle
+and speed (:meth:`TensionModel.advance` ``theta``/``omega``), and while loop 2 runs the
+learner corrects its set point bin by bin (:func:`~fogwind.tension.learning.step_with_learning`,
+the scenario runner's own). What repeats is learned at one layer, path and state: the twin
+calls :meth:`TensionModel.reset_learning` at a change of the coil build (a layer), of the
+mounted spool, of the unit's tension state, coupling or clamp (a swap), of its set point,
+at a fiber break or splice and at a controller switch; the learner itself clears a bin
+whose speed changed and applies nothing below its ``min_speed_dps``. The memory is part
+of :meth:`TensionModel.snapshot` (a monitor's rollback, a checkpoint, ``--resume``).
 """
 
 from __future__ import annotations
@@ -153,11 +164,21 @@ class TensionModel(Protocol):
     """Advances one unit's tension dynamics in blocks."""
 
     def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int, *,
-                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block:
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None,
+                theta: np.ndarray | None = None, omega: np.ndarray | None = None) -> Block:
         """Advance by ``len(fiber_speed)`` control periods with ``settings``, the product fiber drawn at
         ``fiber_speed`` [m/s]; ``decimation``: control periods per traced sample; ``ff``: the
         feedforward signal [m/s^2] (None: from ``fiber_speed``); ``disturbance``: what the load cell
-        adds [N]."""
+        adds [N]; ``theta`` [rad] and ``omega`` [rad/s]: the product spool's angle and speed per
+        period, given for the paying unit (what a learning controller learns over; None: no learning)."""
+
+    def reset_learning(self) -> dict | None:
+        """Clear a learning controller's memory (what repeated no longer will): what it held
+        (``turns`` learned, ``max_correction_g``), or None if it held nothing."""
+
+    def switch_controller(self, unit_model: SupplyUnitModel) -> None:
+        """Run ``unit_model``'s controller set from the next block, the physical state kept
+        (``unit_model`` differs from the present one in its controller only)."""
 
     def tension_N(self) -> float:
         """Fiber tension now [N] (the product-side segment's)."""
@@ -274,9 +295,11 @@ class EquilibriumTension(TensionModel):
         self.comp_error_N = 0.0
 
     def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2, *,
-                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block:
-        """``ff`` is accepted for the kernel's signature (no feedforward transient here);
-        ``disturbance`` [N] per period adds to the load-cell reading of the rows."""
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None,
+                theta: np.ndarray | None = None, omega: np.ndarray | None = None) -> Block:
+        """``ff``, ``theta`` and ``omega`` are accepted for the kernel's signature (no feedforward
+        transient, no learning here); ``disturbance`` [N] per period adds to the load-cell
+        reading of the rows."""
         fs = np.ascontiguousarray(fiber_speed, dtype=float)
         n = fs.shape[0]
         rows_max = n // max(decimation, 1) + 1
@@ -337,6 +360,13 @@ class EquilibriumTension(TensionModel):
         """Gains do not enter the equilibrium; a compensation error shifts what loop 2 holds."""
         self.comp_error_N = float(comp_error_N)
 
+    def reset_learning(self) -> dict | None:
+        """Nothing is learned in the equilibrium."""
+        return None
+
+    def switch_controller(self, unit_model: SupplyUnitModel) -> None:
+        """The controller does not enter the equilibrium (its plant is the same)."""
+
     def repair_fiber(self, tension_N: float) -> None:
         """After a splice: fiber whole again at ``tension_N`` (no-op when not broken)."""
         if self.state[2] > 0.5:
@@ -377,15 +407,10 @@ class KernelTension(TensionModel):
         from fogwind.tension import kernel as K
 
         self.K = K
-        if unit_model.controller.learning.enabled:
-            from fogwind.errors import InputError
-
-            raise InputError("controller.learning.enabled: the machine twin does not run the learning controller "
-                             "(fogwind simulate and fogwind reproduce control do); choose a controller set "
-                             "without it for this unit")
         self.unit_model = unit_model
         self.plant = unit_model.plant
         self.base = unit_model.controller
+        self.learner = _learner_of(unit_model)
         self.p_nominal = self.plant.to_array()
         self.p = self.p_nominal.copy()
         self.dt = self.base.dt
@@ -411,6 +436,28 @@ class KernelTension(TensionModel):
         self.cfg = self.unit_model.with_gains(gains).controller
         self._c = None
 
+    def switch_controller(self, unit_model: SupplyUnitModel) -> None:
+        """Run ``unit_model``'s controller set from the next block: the state vector (the
+        plant's, and the loops' memories, which the kernel clears while a loop is off) and
+        the noise stream are kept; a learning set starts from an empty memory."""
+        if unit_model.plant != self.plant:
+            raise ValueError("switch_controller: the unit model's plant differs (only the controller may change)")
+        self.unit_model = unit_model
+        self.base = unit_model.controller
+        self.learner = _learner_of(unit_model)
+        gains, self._gains = self._gains or {}, None
+        self.configure(gains, self.comp_error_N)
+
+    def reset_learning(self) -> dict | None:
+        """Clear the learning controller's memory (no-op without one): what it held
+        (``turns`` learned since its last reset, ``max_correction_g``), or None."""
+        lr = self.learner
+        if lr is None or not lr.learned:
+            return None
+        held = {"turns": lr.turns, "max_correction_g": units.n_to_gf(float(np.abs(lr.u).max()))}
+        lr.reset()
+        return held
+
     def _controller(self, decimation: int) -> np.ndarray:
         if self._c is None or self._c_decim != decimation:
             s = self.unit_model.sensors
@@ -421,11 +468,14 @@ class KernelTension(TensionModel):
         return self._c
 
     def advance(self, settings: UnitSettings, fiber_speed: np.ndarray, decimation: int = 2, *,
-                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None) -> Block:
+                ff: np.ndarray | None = None, disturbance: np.ndarray | None = None,
+                theta: np.ndarray | None = None, omega: np.ndarray | None = None) -> Block:
         """Advance by ``len(fiber_speed)`` control periods at product fiber speed
         ``fiber_speed`` [m/s]. ``ff``: the feedforward signal (estimated fiber
         acceleration [m/s^2]; default: from ``fiber_speed``, the software feedforward);
-        ``disturbance``: what the load cell adds to the tension [N] (default none)."""
+        ``disturbance``: what the load cell adds to the tension [N] (default none);
+        ``theta`` [rad], ``omega`` [rad/s]: the product spool's angle and speed per period
+        (the paying unit's; with a learning controller and loop 2 on, it learns over them)."""
         from fogwind.tension.control import fiber_acceleration_from_profile
 
         K = self.K
@@ -453,8 +503,14 @@ class KernelTension(TensionModel):
         c = self._controller(decimation)
         out = K.output_buffer(n, decimation)
         step0 = self.x[K.K_STEP]
-        rows, diverged = K.step_closed_loop(self.x, self.p, c, flags, fs, np.ascontiguousarray(ff, dtype=float),
-                                            noise, out)
+        ff = np.ascontiguousarray(ff, dtype=float)
+        if self.learner is not None and settings.loop2 and theta is not None and omega is not None:
+            from fogwind.tension.learning import step_with_learning
+
+            rows, diverged, _ = step_with_learning(self.learner, self.x, self.p, c, flags, fs, ff, noise, out,
+                                                   theta, omega, self.dt)
+        else:
+            rows, diverged = K.step_closed_loop(self.x, self.p, c, flags, fs, ff, noise, out)
         if diverged >= 0:
             raise DivergenceError(f"tension kernel diverged at step {int(step0) + diverged + 1} "
                                   "(tension, spool speed or dancer travel out of range; check the gains)")
@@ -537,6 +593,8 @@ class KernelTension(TensionModel):
         snap = {"model": "kernel", "state": self.x.tolist(), "broken": self.broken}
         if self.noise is not None:
             snap["noise"] = self.noise.snapshot()
+        if self.learner is not None:
+            snap["learner"] = self.learner.snapshot()
         return snap
 
     def restore(self, snap: dict, keep_clock: bool = True) -> None:
@@ -554,10 +612,23 @@ class KernelTension(TensionModel):
             self.p[P_C2] = 0.0
         if self.noise is not None and "noise" in snap:
             self.noise.restore(snap["noise"])
+        if self.learner is not None:
+            if "learner" in snap:
+                self.learner.restore(snap["learner"])
+            else:   # a snapshot taken before this controller set ran: nothing learned then
+                self.learner.reset()
 
     def set_clock(self, step: int) -> None:
         """Set the kernel's step counter (which periods are sampled at 500 Hz)."""
         self.x[self.K.K_STEP] = float(step)
+
+
+def _learner_of(unit_model: SupplyUnitModel):
+    """The learning controller of ``unit_model``'s controller set, or None when it has none."""
+    from fogwind.tension.learning import RepetitiveLearner
+
+    cfg = unit_model.controller.learning
+    return RepetitiveLearner(cfg) if cfg.enabled else None
 
 
 def make_tension_model(unit_model: SupplyUnitModel, tension: TensionParams, tension_N: float, dancer_m: float = 0.0,

@@ -253,6 +253,10 @@ class Twin:
         """Switch ``unit``'s loop-1 feedforward on or off."""
         self._units.set_feedforward(unit, on)
 
+    def set_controller(self, unit: str, name: str) -> None:
+        """Run controller set ``name`` on ``unit`` (refused while it is ACTIVE), its physical state kept."""
+        self._units.set_controller(unit, name)
+
     def clamp(self, unit: str) -> None:
         """Close the ride clamp at which the carried ``unit`` is docked."""
         self._units.clamp(unit)

@@ -131,6 +131,16 @@ def set_point_change(st: TwinState, unit: str, u: SupplyUnit, tension_g: float) 
     return None
 
 
+def controller_switch(u: SupplyUnit) -> str | None:
+    """A unit's controller set changes only while its loops are off (not ACTIVE): the new set's
+    filters, notch and integrators would start from nothing with the fiber under load, and a
+    learning memory learned on the old loops would be wrong on the new ones."""
+    if u.settings.loop1 or u.settings.loop2:
+        return (f"unit {u.name} is {u.state.value} (its loops hold the fiber); set another state first "
+                f"(or switch before `tension {u.name} ACTIVE`)")
+    return None
+
+
 def gains(st: TwinState, unit: str, values: Mapping[str, float]) -> str | None:
     """Known gain names (``loop1_kp`` ... ``loop2_kd``), each finite and >= 0."""
     known = set(st.p.units[unit].gains())

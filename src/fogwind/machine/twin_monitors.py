@@ -88,6 +88,7 @@ class FaultMonitor:
             st.estop = True
             st.pending_detect.append((st.time_s + lat, f.kind, None, st.time_s))
         st.emit("fault_onset", fault=f.kind, target=f.target)
+        st.reset_learning(f"fault {f.kind}")
 
     def clear(self) -> None:
         """Clear faults once the machine is at rest: splice the fiber, reset the load
@@ -98,6 +99,7 @@ class FaultMonitor:
             u.load_cell_fault = None
             u.jammed = False
             u.model.repair_fiber(units.gf_to_n(u.cal.off_dancer_bias_g) / 2.0)
+        st.reset_learning("faults cleared")
         for ax in st.axes.axes.values():
             if ax.faulted:
                 ax.faulted = False

@@ -181,6 +181,7 @@ class ShaftActions:
         for c in st.clamps.values():
             if c.closed:
                 c.reseat(sh.coil_radius)
+        st.reset_learning("spool")
         st.emit("spool", hub_radius_mm=float(hub_radius_mm), flange_radius_mm=units.m_to_mm(flange),
                 half_width_mm=units.m_to_mm(sh.half_width), width_mm=float(width))
 
@@ -191,7 +192,10 @@ class ShaftActions:
             st.refuse(f"coil build {build_mm:g} mm", "must be a number >= 0")
         if st.shaft.turning:
             st.refuse(f"coil build {build_mm:g} mm", "the main shaft is turning (the build changes between layers)")
-        st.shaft.coil_build = units.mm_to_m(build_mm)
+        build = units.mm_to_m(build_mm)
+        if build != st.shaft.coil_build:
+            st.reset_learning("coil build (a new layer: its radius and fiber path)")
+        st.shaft.coil_build = build
         st.emit("coil_build", build_mm=float(build_mm))
 
     def dwell(self, seconds: float) -> None:

@@ -114,6 +114,15 @@ class TwinState:
             self.refuse(action, f"unknown unit {name!r} (A or B)")
         return self.units[name]
 
+    def reset_learning(self, reason: str, names: tuple[str, ...] | None = None) -> None:
+        """Clear the learning controllers' memories of units ``names`` (default: both): what
+        repeated each turn no longer will (``reason``: a layer, a swap, a state change). Each
+        memory that held something is logged as a ``learning_reset`` event."""
+        for n in names or tuple(self.units):
+            held = self.units[n].model.reset_learning()
+            if held is not None:
+                self.emit("learning_reset", unit=n, reason=reason, **held)
+
     # ---------------------------------------------------------------- who is where
     def carried_unit(self) -> str | None:
         """The unit on the positioning system's coupler (clamped or not), or None."""
@@ -200,6 +209,9 @@ class TwinState:
         if "step" in s and s["time_s"] >= self.time_s - 1e-12:
             self.step = int(s["step"])  # the 500 Hz sample grid goes on where it was
         for n, us in s["units"].items():
+            name = us.get("controller", self.units[n].controller)
+            if name != self.units[n].controller:   # a controller command ran before the checkpoint
+                self.units[n].switch_controller(name, self.unit_model.with_controller(name))
             self.units[n].restore(us)
             self.units[n].jammed = False
             self.units[n].model.set_clock(self.step)

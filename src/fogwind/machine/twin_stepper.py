@@ -143,16 +143,17 @@ class Stepper:
         disturbances are on); the active unit takes its fiber, its feedforward signal
         (the profile's acceleration, or the analog circuit's from the theta command) and
         its load cell's fiber-borne vibration and jog rings (``winding``: the traverse
-        jogs once per revolution); every load cell reads its rest noise, the carried unit's
-        also the spinning shaft's vibration.
+        jogs once per revolution) and the product spool's actual angle and speed (what its
+        learning controller, if it runs one, learns over); every load cell reads its rest
+        noise, the carried unit's also the spinning shaft's vibration.
         """
         st = self.st
         dist = st.unit_model.disturbances
         theta = st.shaft.angle + np.cumsum(w) * st.dt - w * st.dt   # angle at each period's start
         if st.theta_axis is not None and w.shape[0]:
-            _, omega, command = st.theta_axis.advance(theta, w)
+            actual, omega, command = st.theta_axis.advance(theta, w)
         else:
-            omega, command = w, None
+            actual, omega, command = theta, w, None
         active = st.active_unit()
         out = {}
         for name, u in st.units.items():
@@ -167,7 +168,8 @@ class Stepper:
             noise = u.disturbance.samples(omega, theta, spinning=near, fiber=fiber, jogging=near and is_active and winding)
             out[name] = u.model.advance(self.settings_of(u), fs, st.decim,
                                         ff=self.feedforward(fs, command, u.unit_model, w if is_active else None),
-                                        disturbance=noise)
+                                        disturbance=noise, theta=actual if is_active else None,
+                                        omega=omega if is_active else None)
         return out
 
     def feedforward(self, fiber_speed: np.ndarray, command: np.ndarray | None, unit_model: SupplyUnitModel,

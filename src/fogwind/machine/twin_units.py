@@ -56,6 +56,7 @@ class UnitActions:
                 self.stepper.advance(self.stepper.shaft_hold(ph.duration_s), label=action)
         u.settings = phases[-1].settings
         u.state = new
+        st.reset_learning(f"tension state {new.value}", (unit,))
         st.emit("tension_state", unit=unit, old=old.value, new=new.value,
                 tension_g=units.n_to_gf(u.model.tension_N()), channel=st.channel_of(unit))
 
@@ -72,6 +73,7 @@ class UnitActions:
         st.check(action, check.tension_value(st, tension_g))
         st.check(action, check.set_point_change(st, unit, u, tension_g))
         u.set_tension_g = float(tension_g)
+        st.reset_learning("set point", (unit,))
         if u.state == S.ACTIVE:
             self._ramp_set_point(action, unit)
         st.emit("parameter", unit=unit, set_tension_g=float(tension_g))
@@ -125,6 +127,23 @@ class UnitActions:
             self._settings_update(unit)
         self.st.emit("parameter", unit=unit, feedforward=bool(on))
 
+    def set_controller(self, unit: str, name: str) -> None:
+        """Run controller set ``name`` on ``unit`` from now on (:meth:`SupplyUnit.switch_controller`:
+        tension, dancer position, gains kept); refused while its loops run (ACTIVE)."""
+        st = self.st
+        action = f"controller {unit} {name}"
+        u = st.unit(action, unit)
+        st.check(action, check.controller_switch(u))
+        try:
+            model = st.unit_model.with_controller(name)
+        except ValueError as exc:
+            st.refuse(action, str(exc))
+        old = u.controller
+        u.switch_controller(name, model)
+        st.emit("controller", unit=unit, old=old, new=name, state=u.state.value,
+                tension_g=units.n_to_gf(u.model.tension_N()), dancer_mm=units.m_to_mm(u.model.dancer_m()),
+                learning=model.controller.learning.enabled)
+
     # ---------------------------------------------------------------- clamps and coupling
     def clamp(self, unit: str) -> None:
         """Close the ride clamp at which the carried ``unit`` is docked."""
@@ -136,6 +155,7 @@ class UnitActions:
         st.check(action, check.clamp(st, self.geo, unit, u, i))
         duration = st.clamps[i].close(unit, st.shaft.coil_radius)
         u.clamp = i
+        st.reset_learning("clamped (a swap)", (unit,))
         self.stepper.advance(np.zeros(n_periods(duration, st.dt)), label=action)
         st.emit("clamp", unit=unit, clamp=i, height_mm=units.m_to_mm(st.clamps[i].height))
 
@@ -149,6 +169,7 @@ class UnitActions:
         i = u.clamp
         duration = st.clamps[i].open()
         u.clamp = None
+        st.reset_learning("unclamped (a swap)", (unit,))
         self.stepper.advance(np.zeros(n_periods(duration, st.dt)), label=action)
         st.emit("unclamp", unit=unit, clamp=i)
 
@@ -160,6 +181,7 @@ class UnitActions:
         st.check(action, check.swap_step(st))
         st.check(action, check.couple(st, self.geo, unit, u))
         u.coupled = True
+        st.reset_learning("coupled (a swap)", (unit,))
         st.emit("couple", unit=unit, clamp=u.clamp)
 
     def decouple(self, unit: str) -> None:
@@ -170,6 +192,7 @@ class UnitActions:
         st.check(action, check.ready(st))
         st.check(action, check.decouple(self.geo, unit, u))
         u.coupled = False
+        st.reset_learning("decoupled (a swap)", (unit,))
         st.emit("decouple", unit=unit, clamp=u.clamp)
 
     def set_ride_relays(self, swapped: bool) -> None:
@@ -178,6 +201,7 @@ class UnitActions:
         action = f"ride relays {'on' if swapped else 'off'}"
         st.check(action, check.relays(st))
         st.wiring.board.set_ride_swap(bool(swapped))
+        st.reset_learning("relays (the channels change)")
         st.emit("relays", swapped=bool(swapped), channels={n: st.channel_of(n) for n in st.units})
 
     def calibrate_ride(self, unit: str) -> dict[str, Any]:

@@ -45,8 +45,8 @@ def check_option(option: str, value: float | None) -> None:
 def unit_of(unit_model, params, unit: str, gains: dict[str, float] | None, machine_path: Path | None):
     """The model supply unit ``unit`` runs, as the twin builds it: the controller set its
     machine-file entry selects (``units.X.controller``), then its own gains, then ``gains``
-    (a sweep's). The twin does not run learning control: a unit set to it is refused, as
-    ``fogwind wind`` refuses it."""
+    (a sweep's). The fast path does not run learning control (its per-layer window stands
+    for every later turn of the layer, which learning changes): a unit set to it is refused."""
     where = f"{machine_path or 'machine file'}: units.{unit}.controller"
     cal = params.units[unit]
     try:
@@ -54,8 +54,8 @@ def unit_of(unit_model, params, unit: str, gains: dict[str, float] | None, machi
     except ValueError as exc:
         raise InputError(f"{where}: {exc}") from None
     if model.controller.learning.enabled:
-        raise InputError(f"{where}: {cal.controller!r} runs learning control, which the machine twin does not run "
-                         "(fogwind wind refuses it too); choose a set without it")
+        raise InputError(f"{where}: {cal.controller!r} runs learning control, which the yield's fast path does not "
+                         "model (fogwind wind runs it on the twin); choose a set without it")
     try:
         return model.with_gains({**cal.gains(), **(gains or {})})
     except ValueError as exc:

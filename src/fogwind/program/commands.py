@@ -17,6 +17,7 @@ from typing import Any, Callable, Literal
 
 from fogwind import units
 from fogwind.program.nodes import Value
+from fogwind.tension.controller_sets import controller_set_names
 from fogwind.vocabulary import AXIS_NAMES, FAULT_KINDS, TENSION_STATES, UNIT_FAULTS, UNIT_NAMES
 
 ParamKind = Literal["quantity", "integer", "number", "choice", "text"]
@@ -319,6 +320,13 @@ register(CommandSpec("feedforward", "parameter",
     "Switch a supply unit's tension feedforward on or off (the source its controller set names: the thesis's "
     "analog path from the theta command, or fogwind's from the theta reference).",
     (_unit(), ParamSpec("on", "choice", "on switches it on, off off", choices=ON_OFF)), "set_feedforward"))
+register(CommandSpec("controller", "parameter",
+    "Switch a supply unit's controller set: the unit model's [controllers.NAME] (loops, notch, feedforward "
+    "source, learning control over turns) or thesis_pid, its base (the thesis's PID). Refused while the unit is "
+    "ACTIVE (its loops hold the fiber: the new set's filters and integrators would start under load); switch "
+    "before `tension UNIT ACTIVE` or while it rides. The unit's tension, dancer position and gains are kept.",
+    (_unit(), ParamSpec("name", "choice", "controller set", choices={n: n for n in controller_set_names()})),
+    "set_controller"))
 register(CommandSpec("gains", "parameter", "Tension-loop PID gains of a supply unit (load cell -> dancer motor).",
     (_unit(),
      ParamSpec("kp", "number", "proportional gain", minimum=0.0, maximum=1e4),

@@ -276,6 +276,10 @@ class MachineLink(Backend):
         with self._faults():
             self.machine.set_feedforward(unit, on)
 
+    def set_controller(self, unit: str, name: str) -> None:
+        with self._faults():
+            self.machine.set_controller(unit, name)
+
     def set_gains(self, unit: str, kp: float, ki: float | None, kd: float | None) -> None:
         gains = {f"loop2_{k}": v for k, v in (("kp", kp), ("ki", ki), ("kd", kd)) if v is not None}
         self.machine.set_gains(unit, gains)

@@ -36,6 +36,12 @@ the radius and the fiber path change). A cleared bin applies no correction. Belo
 
 Errors are the *measured* tension (the load cell: what a real machine has) against
 ``T_set``; units SI inside (N, rad, rad/s), ``g``/``dps`` in the keys.
+
+:func:`step_with_learning` runs the compiled kernel (:mod:`fogwind.tension.kernel`) with a
+learner between its ``update_period_s`` blocks: the one place the learner meets the loops,
+used by the scenario runner (:func:`fogwind.tension.simulate.run_scenario`) and by the
+machine twin's tension link (:class:`fogwind.machine.tension_link.KernelTension`), which
+also resets the memory where the twin changes what repeats (a layer, a swap, a state).
 """
 
 from __future__ import annotations
@@ -99,6 +105,38 @@ class RepetitiveLearner:
         self._turn_bins = 0
         self.turns = 0
         self.resets += 1
+
+    def snapshot(self) -> dict:
+        """The memory and the learning in progress as JSON-able data (:meth:`restore`); an
+        empty memory is only its counters."""
+        counters = {"turns": self.turns, "resets": self.resets, "cleared_bins": self.cleared_bins}
+        if not self.learned and self._bin is None and not self._count.any():
+            return counters
+        return {"u": self.u.tolist(), "speed": [None if not math.isfinite(v) else float(v) for v in self.speed],
+                "sum": self._sum.tolist(), "speed_sum": self._speed_sum.tolist(), "count": self._count.tolist(),
+                "bin": self._bin, "turn_bins": self._turn_bins, "turns": self.turns, "resets": self.resets,
+                "cleared_bins": self.cleared_bins}
+
+    def restore(self, snap: dict) -> None:
+        """Put the learner back into a :meth:`snapshot` (same ``bins_per_rev``)."""
+        if "u" not in snap:   # an empty memory
+            resets = int(snap["resets"])
+            self.reset()
+            self.turns, self.resets, self.cleared_bins = int(snap["turns"]), resets, int(snap["cleared_bins"])
+            return
+        self.u = np.array(snap["u"], dtype=float)
+        self.speed = np.array([np.nan if v is None else v for v in snap["speed"]], dtype=float)
+        self._sum = np.array(snap["sum"], dtype=float)
+        self._speed_sum = np.array(snap["speed_sum"], dtype=float)
+        self._count = np.array(snap["count"], dtype=int)
+        self._bin = snap["bin"]
+        self._turn_bins = int(snap["turn_bins"])
+        self.turns, self.resets, self.cleared_bins = int(snap["turns"]), int(snap["resets"]), int(snap["cleared_bins"])
+
+    @property
+    def learned(self) -> bool:
+        """Some bin holds a correction (or has been learned at some speed)."""
+        return bool(np.any(self.u) or np.any(np.isfinite(self.speed)))
 
     def bin_of(self, theta: float) -> int:
         """The bin of shaft angle ``theta`` [rad]."""
@@ -166,3 +204,38 @@ def once_per_rev_profile(theta: np.ndarray, values: np.ndarray, bins: int) -> np
     c = np.bincount(idx, minlength=bins)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(c > 0, s / np.maximum(c, 1), np.nan)
+
+
+def step_with_learning(learner: RepetitiveLearner, x: np.ndarray, p: np.ndarray, c: np.ndarray, flags: np.ndarray,
+                       f_p: np.ndarray, ff: np.ndarray, noise: np.ndarray, out: np.ndarray, theta: np.ndarray,
+                       omega: np.ndarray, dt: float) -> tuple[int, int, np.ndarray]:
+    """Advance the kernel by ``len(f_p)`` control periods of ``dt`` [s] with ``learner``
+    correcting loop 2's set point (``flags``' set tension [N] plus the memory's bin) one
+    ``update_period_s`` block at a time; each block's mean measured tension error [N]
+    (``T_set - load cell``, the rows the kernel records) teaches the memory.
+
+    ``x, p, c, flags, f_p, ff, noise, out`` as :func:`fogwind.tension.kernel.step_closed_loop`
+    (``x`` and ``out`` mutated, ``flags`` not); ``theta`` [rad] and ``omega`` [rad/s]: the
+    shaft's angle and speed at each period. Returns (rows written, the period the kernel
+    diverged at or -1, the correction [N] applied at each written row).
+    """
+    from fogwind.tension import kernel as K
+
+    n = f_p.shape[0]
+    flags = flags.copy()
+    t_set = float(flags[K.F_TSET])
+    upd = max(1, int(round(learner.cfg.update_period_s / dt)))
+    applied = np.zeros(out.shape[0])
+    rows = 0
+    for k0 in range(0, n, upd):
+        k1 = min(n, k0 + upd)
+        corr = learner.correction(float(theta[k0]), float(omega[k0]))
+        flags[K.F_TSET] = t_set + corr
+        r, div = K.step_closed_loop(x, p, c, flags, f_p[k0:k1], ff[k0:k1], noise[k0:k1], out[rows:])
+        applied[rows:rows + r] = corr
+        if r:
+            learner.observe(float(theta[k0]), float(omega[k0]), t_set - float(out[rows:rows + r, K.O_TMEAS].mean()))
+        rows += r
+        if div >= 0:
+            return rows, k0 + div, applied[:rows]
+    return rows, -1, applied[:rows]

@@ -440,34 +440,19 @@ def _run_learning(sc: Scenario, k: KernelInputs, raise_on_divergence: bool) -> S
     each block's mean measured tension error teaches the memory. The record gains
     ``learning_correction_N`` (the correction applied at each record row)."""
     from fogwind.tension import kernel as K
-    from fogwind.tension.learning import RepetitiveLearner
+    from fogwind.tension.learning import RepetitiveLearner, step_with_learning
 
-    cfg = sc.controller.learning
-    learner = RepetitiveLearner(cfg)
+    learner = RepetitiveLearner(sc.controller.learning)
     dt, n = sc.controller.dt, sc.n_steps
-    theta, omega = k.theta, k.omega
-    if theta is None or omega is None:
+    if k.theta is None or k.omega is None:
         raise ValueError("learning control needs the shaft's angle and speed per step (KernelInputs.theta/omega)")
-    x, flags = k.x0.copy(), k.flags.copy()
-    t_set = float(flags[K.F_TSET])
+    x = k.x0.copy()
     out = K.output_buffer(n, sc.decimation)
-    applied = np.zeros(out.shape[0])
-    upd = max(1, int(round(cfg.update_period_s / dt)))
-    rows, diverged_at = 0, None
-    for k0 in range(0, n, upd):
-        k1 = min(n, k0 + upd)
-        corr = learner.correction(float(theta[k0]), float(omega[k0]))
-        flags[K.F_TSET] = t_set + corr
-        r, div = K.step_closed_loop(x, k.p, k.c, flags, k.f_p[k0:k1], k.ff[k0:k1], k.noise[k0:k1], out[rows:])
-        applied[rows:rows + r] = corr
-        if r:
-            learner.observe(float(theta[k0]), float(omega[k0]), t_set - float(out[rows:rows + r, K.O_TMEAS].mean()))
-        rows += r
-        if div >= 0:
-            diverged_at = (k0 + div + 1) * dt
-            break
+    rows, div, applied = step_with_learning(learner, x, k.p, k.c, k.flags, k.f_p, k.ff, k.noise, out,
+                                            k.theta, k.omega, dt)
+    diverged_at = (div + 1) * dt if div >= 0 else None
     return _result(sc, out[:rows], x, diverged_at, raise_on_divergence,
-                   {"learning_correction_N": applied[:rows]},
+                   {"learning_correction_N": applied},
                    {"learning_turns": learner.turns, "learning_resets": learner.resets,
                     "learning_cleared_bins": learner.cleared_bins,
                     "learning_memory_N": learner.u.tolist()})

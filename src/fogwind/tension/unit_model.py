@@ -44,6 +44,7 @@ from pydantic import Field
 from fogwind.config import StrictModel, merge, read_toml, validate
 from fogwind.errors import InputError
 from fogwind.tension.control import ControllerConfig
+from fogwind.tension.controller_sets import BASE_CONTROLLER
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
 from fogwind.tension.machine_disturbances import MachineDisturbances
 from fogwind.tension.plant import PlantParams
@@ -69,13 +70,13 @@ class SupplyUnitModel(StrictModel):
         default_factory=dict, description="named controller sets (the model file's [controllers.NAME])")
 
     def with_controller(self, name: str | None) -> "SupplyUnitModel":
-        """A copy running controller set ``name`` (None: this model's own ``[controller]``).
-        An unknown name is a ValueError listing the sets."""
-        if name is None:
+        """A copy running controller set ``name`` (None or ``BASE_CONTROLLER``, ``thesis_pid``:
+        this model's own ``[controller]``). An unknown name is a ValueError listing the sets."""
+        if name is None or name == BASE_CONTROLLER:
             return self
         if name not in self.controllers:
             raise ValueError(f"no controller set {name!r} in the unit model "
-                             f"(sets: {', '.join(sorted(self.controllers)) or 'none'})")
+                             f"(sets: {', '.join([BASE_CONTROLLER, *sorted(self.controllers)])})")
         return self.model_copy(update={"controller": self.controllers[name]})
 
     def with_gains(self, gains: dict[str, float]) -> "SupplyUnitModel":
