@@ -791,6 +791,7 @@
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SafeStop</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SetAcceleration</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SetBrake</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SetController</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SetFeedforward</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SetGains</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.SetJogZone</Reference>
@@ -1141,17 +1142,46 @@ axes still. ``reason``: what the operator or the interpreter gave.</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAMethod NodeId="ns=1;s=Winder.Commands.SetFeedforward" BrowseName="1:SetFeedforward" ParentNodeId="ns=1;s=Winder.Commands">
-    <DisplayName>SetFeedforward</DisplayName>
-    <Description>Switch the tension feedforward of ``unit`` on (True) or off (False): loop 1 adds the
-fiber-acceleration term its controller set's ``feedforward.source`` names.</Description>
+  <UAMethod NodeId="ns=1;s=Winder.Commands.SetController" BrowseName="1:SetController" ParentNodeId="ns=1;s=Winder.Commands">
+    <DisplayName>SetController</DisplayName>
+    <Description>Run controller set ``name`` on ``unit`` from now on (the unit model's
+``[controllers.NAME]``, or ``thesis_pid``: its base ``[controller]``), its tension and
+dancer position kept. Refused (:class:`MachineRefusal`) while ``unit`` is ACTIVE.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
       <Reference ReferenceType="HasProperty">ns=1;i=25</Reference>
       <Reference ReferenceType="HasProperty">ns=1;i=26</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=25" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetFeedforward" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=25" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetController" ValueRank="0" DataType="Argument">
+    <DisplayName>InputArguments</DisplayName>
+    <Description>InputArguments</Description>
+    <References>
+      <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.SetController</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
+      <Reference ReferenceType="HasModellingRule">i=78</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;i=26" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetController" ValueRank="0" DataType="Argument">
+    <DisplayName>OutputArguments</DisplayName>
+    <Description>OutputArguments</Description>
+    <References>
+      <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.SetController</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
+      <Reference ReferenceType="HasModellingRule">i=78</Reference>
+    </References>
+  </UAVariable>
+  <UAMethod NodeId="ns=1;s=Winder.Commands.SetFeedforward" BrowseName="1:SetFeedforward" ParentNodeId="ns=1;s=Winder.Commands">
+    <DisplayName>SetFeedforward</DisplayName>
+    <Description>Switch the tension feedforward of ``unit`` on (True) or off (False): loop 1 adds the
+fiber-acceleration term its controller set's ``feedforward.source`` names.</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=27</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=28</Reference>
+    </References>
+  </UAMethod>
+  <UAVariable NodeId="ns=1;i=27" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetFeedforward" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1160,7 +1190,7 @@ fiber-acceleration term its controller set's ``feedforward.source`` names.</Desc
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=26" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetFeedforward" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=28" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetFeedforward" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1175,11 +1205,11 @@ fiber-acceleration term its controller set's ``feedforward.source`` names.</Desc
 dimensionless, ``ki`` [1/s], ``kd`` [s]; all &gt;= 0; None keeps the value in force).</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=27</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=28</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=29</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=30</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=27" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetGains" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=29" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetGains" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1188,7 +1218,7 @@ dimensionless, ``ki`` [1/s], ``kd`` [s]; all &gt;= 0; None keeps the value in fo
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=28" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetGains" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=30" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetGains" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1202,11 +1232,11 @@ dimensionless, ``ki`` [1/s], ``kd`` [s]; all &gt;= 0; None keeps the value in fo
     <Description>Width of the jog zone [rad], from shaft angle 0 in the winding sense.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=29</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=30</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=31</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=32</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=29" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetJogZone" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=31" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetJogZone" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1215,7 +1245,7 @@ dimensionless, ``ki`` [1/s], ``kd`` [s]; all &gt;= 0; None keeps the value in fo
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=30" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetJogZone" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=32" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetJogZone" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1230,11 +1260,11 @@ dimensionless, ``ki`` [1/s], ``kd`` [s]; all &gt;= 0; None keeps the value in fo
 speed is slowed through, once per revolution.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=31</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=32</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=33</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=34</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=31" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSlowZoneSpeed" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=33" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSlowZoneSpeed" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1243,7 +1273,7 @@ speed is slowed through, once per revolution.</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=32" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSlowZoneSpeed" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=34" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSlowZoneSpeed" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1259,11 +1289,11 @@ it and winding width between the flanges [m] (None: the machine spool's). The sp
 is centred on x = 0.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=33</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=34</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=35</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=36</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=33" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSpool" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=35" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSpool" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1272,7 +1302,7 @@ is centred on x = 0.</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=34" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSpool" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=36" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetSpool" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1286,11 +1316,11 @@ is centred on x = 0.</Description>
     <Description>Fiber tension set point of ``unit`` in ACTIVE [N, a pull].</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=35</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=36</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=37</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=38</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=35" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionSetpoint" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=37" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionSetpoint" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1299,7 +1329,7 @@ is centred on x = 0.</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=36" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionSetpoint" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=38" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionSetpoint" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1315,11 +1345,11 @@ is centred on x = 0.</Description>
 out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=37</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=38</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=39</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=40</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=37" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionState" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=39" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionState" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1328,7 +1358,7 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=38" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionState" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=40" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetTensionState" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1342,11 +1372,11 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
     <Description>Main-shaft winding speed [rad/s, &gt; 0, winding sense].</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=39</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=40</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=41</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=42</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=39" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetWindingSpeed" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=41" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetWindingSpeed" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1355,7 +1385,7 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=40" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetWindingSpeed" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=42" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SetWindingSpeed" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1369,11 +1399,11 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
     <Description>Ride relay board: False = slip ring 1 to unit A, ring 2 to B; True = crossed.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=41</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=42</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=43</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=44</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=41" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SwitchRelays" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=43" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.SwitchRelays" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1382,7 +1412,7 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=42" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SwitchRelays" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=44" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.SwitchRelays" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1396,11 +1426,11 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
     <Description>Open the ride clamp holding ``unit`` (the coupler must hold it).</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=43</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=44</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=45</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=46</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=43" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.Unclamp" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=45" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.Unclamp" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1409,7 +1439,7 @@ out of order are refused, :mod:`fogwind.machine.tension_states`).</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=44" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.Unclamp" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=46" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.Unclamp" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1428,11 +1458,11 @@ turn]. ``x_start`` [m from the spool's mid-plane]: the axial centre of the first
 (the turns run to ``x_start + direction pitch (turns - 1)``); None: from where x is.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=45</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=46</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=47</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=48</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=45" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindLayer" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=47" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindLayer" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1441,7 +1471,7 @@ turn]. ``x_start`` [m from the spool's mid-plane]: the axial centre of the first
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=46" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindLayer" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=48" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindLayer" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1457,11 +1487,11 @@ turn]. ``x_start`` [m from the spool's mid-plane]: the axial centre of the first
 stays]; the shaft starts and ends at rest.</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=47</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=48</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=49</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=50</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=47" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindTurns" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=49" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindTurns" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1470,7 +1500,7 @@ stays]; the shaft starts and ends at rest.</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=48" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindTurns" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=50" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.WindTurns" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1484,10 +1514,10 @@ stays]; the shaft starts and ends at rest.</Description>
     <Description>the machine's DIO start-up (a fresh run, before its first command)</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=49</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=51</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=49" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.PowerOn" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=51" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.PowerOn" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1501,11 +1531,11 @@ stays]; the shaft starts and ends at rest.</Description>
     <Description>put the machine back into a checkpointed state (a resumed run)</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=50</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=51</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=52</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=53</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=50" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.Restore" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=52" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.Restore" ValueRank="0" DataType="Argument">
     <DisplayName>InputArguments</DisplayName>
     <Description>InputArguments</Description>
     <References>
@@ -1514,7 +1544,7 @@ stays]; the shaft starts and ends at rest.</Description>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
   </UAVariable>
-  <UAVariable NodeId="ns=1;i=51" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.Restore" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=53" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.Restore" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
@@ -1528,10 +1558,10 @@ stays]; the shaft starts and ends at rest.</Description>
     <Description>hold a running wind at the next safe point (it then ends with Status 3); call it on a second session: the first one is waiting for the wind</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
-      <Reference ReferenceType="HasProperty">ns=1;i=52</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=54</Reference>
     </References>
   </UAMethod>
-  <UAVariable NodeId="ns=1;i=52" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.RequestHold" ValueRank="0" DataType="Argument">
+  <UAVariable NodeId="ns=1;i=54" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.RequestHold" ValueRank="0" DataType="Argument">
     <DisplayName>OutputArguments</DisplayName>
     <Description>OutputArguments</Description>
     <References>
