@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from fogwind import units
 from fogwind.machine.params import load_machine_params
@@ -181,3 +183,28 @@ def test_a_snapshot_brings_the_learning_back_exactly():
     again = block(10000, 12000)
     np.testing.assert_array_equal(first.trace_N, again.trace_N)
     np.testing.assert_array_equal(u_first, model.learner.u)
+
+
+@given(errors_g=st.lists(st.floats(-20.0, 20.0), min_size=50, max_size=600),
+       speed_dps=st.floats(0.0, 200.0), limit_g=st.floats(0.01, 3.0), gain=st.floats(0.05, 1.0))
+@settings(max_examples=60, deadline=None)
+def test_property_the_memory_never_leaves_its_limit_and_nothing_applies_below_min_speed(errors_g, speed_dps,
+                                                                                       limit_g, gain):
+    """Whatever the errors the learner is fed (up to 10 x its limit), every correction it holds
+    or applies is within +-limit_g, and below min_speed_dps it applies none."""
+    from fogwind.tension.learning import RepetitiveLearner
+
+    cfg = LearningConfig(enabled=True, bins_per_rev=12, learning_gain=gain, limit_g=limit_g, forgetting=1.0)
+    lr = RepetitiveLearner(cfg)
+    w = units.dps_to_rads(speed_dps)
+    theta = 0.0
+    for e in errors_g:
+        c = lr.correction(theta, w)
+        assert abs(units.n_to_gf(c)) <= limit_g * (1 + 1e-12)
+        if speed_dps < cfg.min_speed_dps:
+            assert c == 0.0
+        lr.observe(theta, w, units.gf_to_n(e))
+        theta += 2 * math.pi / 36
+    assert np.all(np.abs(units.n_to_gf(lr.u)) <= limit_g * (1 + 1e-12))
+    if speed_dps < cfg.min_speed_dps:
+        assert not lr.learned

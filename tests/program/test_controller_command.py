@@ -134,3 +134,24 @@ def test_a_resumed_run_goes_on_with_the_set_the_program_chose(cli, short):
     after = [e for e in events if e["kind"] == "learning_reset" and e["t_s"] > 60.0]
     assert after and after[-1]["unit"] == "A" and after[-1]["reason"].startswith("coil build")
     assert not [e for e in events if e["kind"] == "controller" and e["t_s"] > 60.0]   # no second switch ran
+
+
+def test_the_coil_spec_names_the_controller_the_compiled_program_switches_to(cli, tmp_path, monkeypatch):
+    """``[winding] controller``/``feedforward``: the compiled program switches both units before
+    ``call start`` (and checks); an unknown set is refused naming the key."""
+    monkeypatch.chdir(tmp_path)
+    spec = SMALL_SPEC.read_text().replace("[winding]\n", '[winding]\ncontroller = "fogwind_learning"\nfeedforward = true\n', 1)
+    Path("learn.toml").write_text(spec)
+    assert cli("program", "learn.toml", "--out", "learn.wind").code == 0
+    lines = Path("learn.wind").read_text().splitlines()
+    start = lines.index("call start active=A")
+    for line in ("controller A fogwind_learning", "controller B fogwind_learning", "feedforward A on", "feedforward B on"):
+        assert lines.index(line) < start
+    assert cli("check", "learn.wind").code == 0
+    plain = cli("program", str(SMALL_SPEC), "--out", "plain.wind")
+    assert plain.code == 0
+    assert not [line for line in Path("plain.wind").read_text().splitlines() if line.startswith(("controller ", "feedforward "))]
+    Path("bad.toml").write_text(spec.replace('"fogwind_learning"', '"fogwind_fast"'))
+    bad = cli("program", "bad.toml", "--out", "bad.wind")
+    assert bad.code == 2 and bad.err.count("\n") == 1 and "Traceback" not in bad.err
+    assert "bad.toml" in bad.err and "winding.controller" in bad.err and "fogwind_learning" in bad.err, bad.err

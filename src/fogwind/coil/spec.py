@@ -72,6 +72,11 @@ class WindingSpec(StrictModel):
     tension_profile: Optional[TensionProfileSpec] = Field(
         None, description="tension along the pack, by layer or radius (replaces tension_g layer by layer)")
     layers: Optional[int] = Field(None, gt=0, description="layer count; default: as many as the fiber fills")
+    controller: Optional[str] = Field(
+        None, description="controller set both supply units run (a [controllers.NAME] of the shipped unit model, or "
+                          "thesis_pid); the compiled program switches them before the start; default: the machine "
+                          "file's")
+    feedforward: bool = Field(False, description="the compiled program switches both units' tension feedforward on")
     half_a_rotation: Literal["ccw", "cw"] = Field(
         "ccw", description="product-spool rotation sense while spool A pays out (B uses the other)"
     )
@@ -80,6 +85,15 @@ class WindingSpec(StrictModel):
     @classmethod
     def _known_pattern(cls, value: str) -> str:
         parse_pattern(value)
+        return value
+
+    @field_validator("controller")
+    @classmethod
+    def _known_controller(cls, value: str | None) -> str | None:
+        from fogwind.tension.controller_sets import controller_set_names
+
+        if value is not None and value not in controller_set_names():
+            raise ValueError(f"no controller set {value!r} (sets: {', '.join(controller_set_names())})")
         return value
 
 

@@ -54,6 +54,8 @@ class WindingParameters:
     #: layer at ``tension_g`` (:mod:`fogwind.coil.tension_profile`)
     layer_tensions_g: tuple[tuple[int, float], ...] = ()
     tension_profile_by: str = ""      # "layer" or "radius_mm": what the profile follows (for the comments)
+    controller: str = ""              # controller set both units switch to before the start ("": the machine's)
+    feedforward: bool = False         # both units' tension feedforward switched on before the start
 
     def layer_tension_g(self, index: int) -> float:
         """The set tension [gf] of layer ``index``: the profile's, else ``tension_g``."""
@@ -263,6 +265,14 @@ def compile_plan(plan: Any, params: WindingParameters = WindingParameters(), *, 
             "each unit starts at its first layer's tension; a set_tension before a layer changes it")
     for unit in UNIT_NAMES:
         add(f"set_tension {unit} {_num(set_g[unit], 3)} g")
+    if params.controller:
+        add("# tension controller (coil spec winding.controller), switched while both units are OFF")
+        for unit in UNIT_NAMES:
+            add(f"controller {unit} {params.controller}")
+    if params.feedforward:
+        add("# tension feedforward (coil spec winding.feedforward)")
+        for unit in UNIT_NAMES:
+            add(f"feedforward {unit} on")
     add("")
     add(f"# {first} pays out from the midpoint; {other} waits on its ride clamp (OFF, brake on)")
     add(f"call start active={first}")
@@ -299,14 +309,18 @@ def spool_of(plan: Any, spec: Any | None) -> Spool:
 
 
 def parameters_from_spec(spec: Any, plan: Any = None, **overrides: float) -> WindingParameters:
-    """Winding parameters from a coil spec's ``winding`` table (jog zone, tension, and with
-    ``plan`` the tension profile's tension of each of its layers), then overrides. A
+    """Winding parameters from a coil spec's ``winding`` table (jog zone, tension, controller
+    set and feedforward, and with ``plan`` the tension profile's tension of each of its
+    layers), then overrides. A
     ``tension_g`` override winds every layer at that tension (the profile is not used)."""
     values: dict[str, Any] = {}
     winding = getattr(spec, "winding", None)
     for name in ("jog_zone_deg", "tension_g"):
         if winding is not None and getattr(winding, name, None) is not None:
             values[name] = float(getattr(winding, name))
+    if winding is not None:
+        values["controller"] = getattr(winding, "controller", None) or ""
+        values["feedforward"] = bool(getattr(winding, "feedforward", False))
     profile = getattr(winding, "tension_profile", None)
     if profile is not None and plan is not None and overrides.get("tension_g") is None:
         from fogwind.coil.tension_profile import layer_tensions_g
