@@ -18,7 +18,7 @@ given the product-fiber velocity at each period. Two implementations:
 
 Learning control on the twin: the paying unit's blocks come with the shaft's actual angle
 and speed (:meth:`TensionModel.advance` ``theta``/``omega``), and while loop 2 runs the
-learner corrects its set point bin by bin (:func:`~fogwind.tension.learning.step_with_learning`,
+learner corrects its set point bin by bin (:func:`~fogwind.tension.learning_loop.step_with_learning`,
 the scenario runner's own). What repeats is learned at one layer, path and state: the twin
 calls :meth:`TensionModel.reset_learning` at a change of the coil build (a layer), of the
 mounted spool, of the unit's tension state, coupling or clamp (a swap), of its set point,
@@ -505,7 +505,7 @@ class KernelTension(TensionModel):
         step0 = self.x[K.K_STEP]
         ff = np.ascontiguousarray(ff, dtype=float)
         if self.learner is not None and settings.loop2 and theta is not None and omega is not None:
-            from fogwind.tension.learning import step_with_learning
+            from fogwind.tension.learning_loop import step_with_learning
 
             rows, diverged, _ = step_with_learning(self.learner, self.x, self.p, c, flags, fs, ff, noise, out,
                                                    theta, omega, self.dt)

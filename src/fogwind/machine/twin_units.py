@@ -72,8 +72,9 @@ class UnitActions:
         u = st.unit(action, unit)
         st.check(action, check.tension_value(st, tension_g))
         st.check(action, check.set_point_change(st, unit, u, tension_g))
+        if float(tension_g) != u.set_tension_g:
+            st.reset_learning("set point", (unit,))
         u.set_tension_g = float(tension_g)
-        st.reset_learning("set point", (unit,))
         if u.state == S.ACTIVE:
             self._ramp_set_point(action, unit)
         st.emit("parameter", unit=unit, set_tension_g=float(tension_g))
@@ -133,11 +134,11 @@ class UnitActions:
         st = self.st
         action = f"controller {unit} {name}"
         u = st.unit(action, unit)
-        st.check(action, check.controller_switch(u))
         try:
             model = st.unit_model.with_controller(name)
         except ValueError as exc:
             st.refuse(action, str(exc))
+        st.check(action, check.controller_switch(u))
         old = u.controller
         u.switch_controller(name, model)
         st.emit("controller", unit=unit, old=old, new=name, state=u.state.value,

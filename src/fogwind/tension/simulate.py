@@ -440,7 +440,8 @@ def _run_learning(sc: Scenario, k: KernelInputs, raise_on_divergence: bool) -> S
     each block's mean measured tension error teaches the memory. The record gains
     ``learning_correction_N`` (the correction applied at each record row)."""
     from fogwind.tension import kernel as K
-    from fogwind.tension.learning import RepetitiveLearner, step_with_learning
+    from fogwind.tension.learning import RepetitiveLearner
+    from fogwind.tension.learning_loop import step_with_learning
 
     learner = RepetitiveLearner(sc.controller.learning)
     dt, n = sc.controller.dt, sc.n_steps
