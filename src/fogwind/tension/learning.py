@@ -36,6 +36,10 @@ the radius and the fiber path change). A cleared bin applies no correction. Belo
 
 Errors are the *measured* tension (the load cell: what a real machine has) against
 ``T_set``; units SI inside (N, rad, rad/s), ``g``/``dps`` in the keys.
+
+:func:`fogwind.tension.learning_loop.step_with_learning` runs the compiled kernel with a
+learner between its ``update_period_s`` blocks (the scenario runner's and the machine
+twin's one way of doing it).
 """
 
 from __future__ import annotations
@@ -99,6 +103,38 @@ class RepetitiveLearner:
         self._turn_bins = 0
         self.turns = 0
         self.resets += 1
+
+    def snapshot(self) -> dict:
+        """The memory and the learning in progress as JSON-able data (:meth:`restore`); an
+        empty memory is only its counters."""
+        counters = {"turns": self.turns, "resets": self.resets, "cleared_bins": self.cleared_bins}
+        if not self.learned and self._bin is None and not self._count.any():
+            return counters
+        return {"u": self.u.tolist(), "speed": [None if not math.isfinite(v) else float(v) for v in self.speed],
+                "sum": self._sum.tolist(), "speed_sum": self._speed_sum.tolist(), "count": self._count.tolist(),
+                "bin": self._bin, "turn_bins": self._turn_bins, "turns": self.turns, "resets": self.resets,
+                "cleared_bins": self.cleared_bins}
+
+    def restore(self, snap: dict) -> None:
+        """Put the learner back into a :meth:`snapshot` (same ``bins_per_rev``)."""
+        if "u" not in snap:   # an empty memory
+            resets = int(snap["resets"])
+            self.reset()
+            self.turns, self.resets, self.cleared_bins = int(snap["turns"]), resets, int(snap["cleared_bins"])
+            return
+        self.u = np.array(snap["u"], dtype=float)
+        self.speed = np.array([np.nan if v is None else v for v in snap["speed"]], dtype=float)
+        self._sum = np.array(snap["sum"], dtype=float)
+        self._speed_sum = np.array(snap["speed_sum"], dtype=float)
+        self._count = np.array(snap["count"], dtype=int)
+        self._bin = snap["bin"]
+        self._turn_bins = int(snap["turn_bins"])
+        self.turns, self.resets, self.cleared_bins = int(snap["turns"]), int(snap["resets"]), int(snap["cleared_bins"])
+
+    @property
+    def learned(self) -> bool:
+        """Some bin holds a correction (or has been learned at some speed)."""
+        return bool(np.any(self.u) or np.any(np.isfinite(self.speed)))
 
     def bin_of(self, theta: float) -> int:
         """The bin of shaft angle ``theta`` [rad]."""
@@ -166,3 +202,4 @@ def once_per_rev_profile(theta: np.ndarray, values: np.ndarray, bins: int) -> np
     c = np.bincount(idx, minlength=bins)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(c > 0, s / np.maximum(c, 1), np.nan)
+
