@@ -21,7 +21,7 @@ def _one_line(res, *words):
 @pytest.mark.parametrize("url, words", [
     ("opcua://127.0.0.1", ("--backend", "HOST:PORT")),
     ("opcua://127.0.0.1:notaport", ("--backend",)),
-    ("opcua://127.0.0.1:4840/path", ("--backend", "HOST:PORT")),
+    ("opcua://127.0.0.1:4840/path?x=1", ("--backend", "HOST:PORT[/PATH]")),
     ("opcuax://127.0.0.1:4840", ("--backend", "opcua://HOST:PORT")),
 ])
 def test_a_malformed_address(cli, tmp_path, url, words):
@@ -66,6 +66,27 @@ def test_a_server_without_the_winder_model(cli, tmp_path):
     finally:
         loop.call_soon_threadsafe(stop.set)
         thread.join(30)
+
+
+def test_an_endpoint_path_the_controller_does_not_serve(cli, tmp_path, plc):
+    res = cli("wind", SHORT, "--backend", f"{plc.url}/elsewhere", "--out", tmp_path / "run", "--no-dry-run",
+              "--unattended")
+    _one_line(res, "--backend", "no endpoint at path /elsewhere/", "/fogwind/")
+    assert not (tmp_path / "run" / "events.jsonl").exists()
+
+
+def test_a_soft_plc_on_another_path_is_reached_there(cli, tmp_path):
+    from tests.opcua.conftest import PlcThread
+
+    plc = PlcThread(speed=None, path="/line2/winder/").start()
+    try:
+        res = cli("wind", SHORT, "--backend", f"{plc.url}/line2/winder", "--out", tmp_path / "ok", "--no-dry-run",
+                  "--unattended")
+        assert res.code == 0, res.err
+        res = cli("wind", SHORT, "--backend", plc.url, "--out", tmp_path / "run", "--no-dry-run", "--unattended")
+        _one_line(res, "no endpoint at path /fogwind/", "/line2/winder/")
+    finally:
+        plc.stop()
 
 
 def test_a_server_with_another_model_version(cli, tmp_path, plc):

@@ -13,7 +13,11 @@ from fogwind.errors import InputError
 def softplc(
     host: str = typer.Option("127.0.0.1", "--host", help="Address to listen on (loopback: the soft PLC has no "
                              "security yet)."),
-    port: int = typer.Option(4840, "--port", help="TCP port of the OPC UA endpoint opc.tcp://HOST:PORT/fogwind/."),
+    port: int = typer.Option(4840, "--port", help="TCP port of the OPC UA endpoint opc.tcp://HOST:PORT/PATH."),
+    path: str = typer.Option("/fogwind/", "--path", help="Path of the endpoint (a host names it: "
+                             "opcua://HOST:PORT/PATH)."),
+    machine: Optional[Path] = typer.Option(None, "--machine", help="Machine parameter TOML the twin runs (served "
+                                           "as MachineConfiguration; default: the shipped one)."),
     speed: str = typer.Option("1", "--speed", help="Machine time per wall time: 1, 10, 100 or max."),
     watchdog: float = typer.Option(2.0, "--watchdog", help="Heartbeat timeout, s: once a host writes "
                                    "Heartbeat/Counter, a pause longer than this brings the machine to its safe state."),
@@ -32,9 +36,14 @@ def softplc(
     import math
     import signal
 
+    from fogwind.machine.params import machine_file_record
+    from fogwind.opcua.endpoint import SCHEME, normal_path, parse_endpoint
     from fogwind.opcua.softplc import SoftPlc, parse_speed
 
     factor = parse_speed(speed)
+    endpoint = parse_endpoint(f"{SCHEME}{host}:{port}{normal_path(path)}", "--path")
+    if machine is not None:
+        machine_file_record(machine)   # a missing file, bad TOML or a bad key: one line naming it
     if not 1 <= port <= 65535:
         raise InputError(f"--port {port}: must lie in 1..65535")
     if host not in ("127.0.0.1", "localhost", "::1"):
@@ -46,7 +55,8 @@ def softplc(
     from fogwind.opcua.security import open_folder
 
     files = open_folder(security, "--security") if security is not None else None
-    plc = SoftPlc(host, port, speed=factor, watchdog_s=watchdog, seed=seed, security=files)
+    plc = SoftPlc(host, port, speed=factor, watchdog_s=watchdog, seed=seed, security=files, machine=machine,
+                  path=endpoint.path)
 
     async def main() -> None:
         task = asyncio.current_task()
@@ -54,10 +64,11 @@ def softplc(
         for sig in (signal.SIGINT, signal.SIGTERM):
             loop.add_signal_handler(sig, task.cancel)
         await plc.serve_forever(lambda: typer.echo(
-            f"fogwind softplc: serving the winder model on opc.tcp://{host}:{port}/fogwind/ "
+            f"fogwind softplc: serving the winder model on {endpoint.url} "
             f"(speed {speed}, watchdog {watchdog:g} s, "
             f"{'Basic256Sha256 SignAndEncrypt' if files else 'no security'}); "
-            f"fogwind wind PROGRAM --backend opcua://{'USER@' if files else ''}{host}:{port}",
+            f"fogwind wind PROGRAM --backend opcua://{'USER@' if files else ''}{host}:{port}"
+            f"{'' if endpoint.path == '/fogwind/' else endpoint.path}",
             err=False))
 
     try:

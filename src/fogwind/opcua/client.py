@@ -14,6 +14,13 @@ the order the controller emitted them (each carries the other stream's sequence 
 command runs and completely before its call returns (its outputs name the last sequence numbers).
 A gap (a lost event or block) is recorded as an ``opcua_lost`` event, never hidden.
 
+The state variables (:data:`~fogwind.opcua.model.VARIABLES`) are kept by a data-change subscription
+of the monitor session (:meth:`OpcuaBackend.state`: the last value of each, no round trip).
+
+A pause holds a running wind at the controller (``RequestHold``): the controller's ``held`` event
+comes back, the client asks its ``on_hold`` handler (the interpreter's, as on the twin) in the
+caller's thread and answers ``ResumeHold`` (go on with the turns left, or abort).
+
 How a call ends: Status 0 returns; 1 raises :class:`MachineRefusal` with the controller's message;
 2 raises :class:`MachineFault`; 3 raises :class:`CommandAborted`. A lost link (the controller
 gone, the connection dropped) raises :class:`MachineFault` saying so: the controller's watchdog
@@ -30,14 +37,15 @@ import queue
 import threading
 import time
 from typing import Any, Callable
+from urllib.parse import urlsplit
 
 from fogwind import units
 from fogwind.errors import InputError
 from fogwind.machine.backend import Backend, CommandAborted, MachineFault, MachineRefusal
 from fogwind.machine.events import make_event
-from fogwind.opcua.endpoint import Endpoint
+from fogwind.opcua.endpoint import Endpoint, same_path
 from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, ROOT, STATUS_ABORTED, STATUS_DONE,
-                                 STATUS_FAULT, STATUS_REFUSED, Method, method_by_backend_name)
+                                 STATUS_FAULT, STATUS_REFUSED, VARIABLES, Method, method_by_backend_name)
 from fogwind.vocabulary import UNIT_NAMES
 
 COMMAND_TIMEOUT_S = 24 * 3600.0   # a command's call lasts as long as the command (the monitor watches the link)
@@ -90,12 +98,19 @@ class _Stream:
         self.blocks: dict[int, dict] = {}
         self.event_seq = 0      # the last one handed on
         self.signal_seq = 0
+        self.paths: dict[Any, str] = {}    # state variable node id -> its path (the data-change subscription)
+        self.values: dict[str, Any] = {}   # state variable path -> its last value
 
     def event_notification(self, event: Any) -> None:   # asyncua's subscription handler
         fields = event.get_event_props_as_fields_dict()
         values = {k: v.Value for k, v in fields.items()}
         self.inbox.put(("signals" if "SampleTime" in values else "event", values))
         self.arrived.set()
+
+    def datachange_notification(self, node: Any, value: Any, data: Any) -> None:   # asyncua's, the state variables
+        path = self.paths.get(node.nodeid)
+        if path is not None:
+            self.values[path] = value
 
     def status_change_notification(self, status: Any) -> None:
         pass
@@ -176,7 +191,11 @@ class OpcuaBackend(Backend):
         self.sink, self.signal_sink, self.hold_wanted = sink, signal_sink, hold_wanted
         self.connect_timeout_s, self.heartbeat_s, self.drain_timeout_s = connect_timeout_s, heartbeat_s, drain_timeout_s
         self.placed = placed  # the run's placement (program.wound_coil.PlacedTurns), or None
-        self.on_hold = None   # the controller holds a wind only to abort it (no remote pause yet)
+        self.on_hold = None   # the HoldHandler asked when the controller holds a wind (None: abort it)
+        #: called in the caller's thread while a command runs, at every notification (at least every
+        #: POLL_S): a host's supervision between the controller's safe points (the console's publish)
+        self.safe_point: Callable[[], None] | None = None
+        self._held: dict | None = None
         self.snapshot: dict | None = None
         self.last_fault: dict | None = None
         self.time_s = 0.0
@@ -229,6 +248,11 @@ class OpcuaBackend(Backend):
             hint = ("; the certificates of --opcua-security must be the controller's folder's (fogwind opcua-setup)"
                     if self.security is not None and not isinstance(exc, ua.UaStatusCodeError) else "")
             raise InputError(f"{where}: cannot connect to the controller ({_reason(exc)}){hint}") from None
+        served = {urlsplit(e.EndpointUrl).path for e in await self.monitor.get_endpoints()}
+        if not any(same_path(self.endpoint.path, p) for p in served):
+            await self.monitor.disconnect()
+            raise InputError(f"{where}: the controller serves no endpoint at path {self.endpoint.path} (it serves "
+                             f"{', '.join(sorted(p or '/' for p in served))})")
         namespaces = await self.monitor.get_namespace_array()
         if NAMESPACE_URI not in namespaces:
             await self.monitor.disconnect()
@@ -258,6 +282,9 @@ class OpcuaBackend(Backend):
         for name in ("MachineEventType", "SignalBlockEventType"):
             etype = self.monitor.get_node(node_id(ns, name))
             await self.subscription.subscribe_events(winder, etype, queuesize=100000)
+        state = [self.monitor.get_node(node_id(ns, ROOT, *v.path.split("/"))) for v in VARIABLES]
+        self.stream.paths = {n.nodeid: v.path for n, v in zip(state, VARIABLES)}
+        await self.subscription.subscribe_data_change(state, queuesize=1)
         # subscribed: everything the controller emits from now on reaches this host; what it
         # emitted before (an earlier run's events) is not this run's and is not a loss
         last = [await self.monitor.get_node(node_id(ns, ROOT, "Events", name)).read_value()
@@ -294,11 +321,13 @@ class OpcuaBackend(Backend):
         out = await self.commands.call_method(node_id(self.ns, ROOT, "Commands", name), *inputs)
         return out if isinstance(out, list) else [out]
 
-    async def _request_hold(self) -> None:
+    async def _monitor_call(self, name: str, *inputs: Any) -> list:
+        """A controller method on the monitor session (the command session waits for a running command)."""
         from fogwind.opcua.address_space import node_id
 
         commands = self.monitor.get_node(node_id(self.ns, ROOT, "Commands"))
-        await commands.call_method(node_id(self.ns, ROOT, "Commands", "RequestHold"))
+        out = await commands.call_method(node_id(self.ns, ROOT, "Commands", name), *inputs)
+        return out if isinstance(out, list) else [out]
 
     # the caller's thread ------------------------------------------------------------------
     def _lost(self, name: str, reason: str) -> MachineFault:
@@ -315,6 +344,9 @@ class OpcuaBackend(Backend):
                 self.time_s = max(self.time_s, event["time_s"])
                 if event["kind"] == "fault":
                     self.last_fault = details
+                if event["kind"] == "held":   # the controller's hold of a running wind: answered, not recorded
+                    self._held = details
+                    continue
                 if self.sink is not None:
                     self.sink.emit(event)
             elif self.signal_sink is not None:
@@ -345,10 +377,22 @@ class OpcuaBackend(Backend):
             self.sink.emit(make_event(self.time_s, "opcua_lost", **lost))
         self._hand_on()
 
-    def _call_named(self, name: str, inputs: list) -> str:
+    def _answer_hold(self) -> None:
+        """The controller holds the running wind: ask ``on_hold`` (the operator may take a while:
+        the heartbeat goes on in the client's loop), then answer ``ResumeHold``."""
+        from asyncua import ua
+
+        done, self._held = self._held, None
+        proceed = bool(self.on_hold(done)) if self.on_hold is not None else False
+        if not self.link_error:
+            self._run(self._monitor_call("ResumeHold", ua.Variant(proceed, ua.VariantType.Boolean)),
+                      self.connect_timeout_s)
+
+    def _call_named(self, name: str, inputs: list, on_monitor: bool = False) -> str:
         if self.link_error:
             raise self._lost(name, self.link_error)
-        future = asyncio.run_coroutine_threadsafe(self._call_async(name, inputs), self.loop)
+        call = self._monitor_call(name, *inputs) if on_monitor else self._call_async(name, inputs)
+        future = asyncio.run_coroutine_threadsafe(call, self.loop)
         hold_sent = False
         future.add_done_callback(lambda _: self.stream.arrived.set())
         while True:
@@ -364,9 +408,14 @@ class OpcuaBackend(Backend):
             if self.link_error:
                 future.cancel()
                 raise self._lost(name, self.link_error)
+            if self._held is not None:
+                self._answer_hold()
+                hold_sent = False   # a later pause may hold it again
+            if self.safe_point is not None:
+                self.safe_point()
             if self.hold_wanted is not None and not hold_sent and self.hold_wanted():
                 hold_sent = True
-                asyncio.run_coroutine_threadsafe(self._request_hold(), self.loop)
+                asyncio.run_coroutine_threadsafe(self._monitor_call("RequestHold"), self.loop)
         status, message, machine_time, event_seq, signal_seq, data = outputs
         self._drain(int(event_seq), int(signal_seq))
         self.time_s = max(self.time_s, float(machine_time))
@@ -390,6 +439,31 @@ class OpcuaBackend(Backend):
 
         node = self.monitor.get_node(node_id(self.ns, ROOT, *path.split("/")))
         return self._run(node.read_value(), self.connect_timeout_s)
+
+    def state(self) -> dict[str, Any]:
+        """The state variables' last values by path (the data-change subscription; SI)."""
+        return dict(self.stream.values)
+
+    def poll(self) -> None:
+        """Hand on what arrived while no command ran (an idle host: the watchdog's event, ...)."""
+        self._hand_on()
+
+    def emergency_stop(self) -> None:
+        """``EmergencyStop`` on the monitor session (it acts at once, also while a command runs);
+        raises :class:`MachineFault` once the controller has stopped an idle machine."""
+        self._call_named("EmergencyStop", [], on_monitor=True)
+
+    def clear_faults(self) -> None:
+        """``ClearFaults``: the faults and the emergency stop cleared (refused while the shaft turns)."""
+        self._call_named("ClearFaults", [])
+
+    def power_on(self) -> None:
+        """``PowerOn``: the machine's DIO start-up."""
+        self._call_named("PowerOn", [])
+
+    def machine_configuration(self) -> tuple[str, str]:
+        """(machine file TOML, its version) as the controller serves them (``MachineConfiguration``)."""
+        return (self.read("MachineConfiguration/Toml"), self.read("MachineConfiguration/Version"))
 
     def unit_states(self) -> dict[str, str]:
         """Both units' tension states as the controller serves them."""
@@ -442,7 +516,7 @@ class OpcuaBackend(Backend):
         """Before the first command: the machine's start-up (``PowerOn``, a fresh run), or back to
         a checkpoint's ``snapshot`` (``Restore``, a resumed run)."""
         if snapshot is None:
-            self._call_named("PowerOn", [])
+            self.power_on()
         else:
             self.restore(snapshot)
 

@@ -32,7 +32,7 @@ from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES
 
 NAMESPACE_URI = "urn:fogwind:winder"
 #: the model's version (``Identification/ModelVersion``): a client refuses a server with another
-MODEL_VERSION = "1"
+MODEL_VERSION = "2"
 ROOT = "Winder"
 CLAMP_NUMBERS = (1, 2)
 
@@ -103,7 +103,15 @@ VARIABLES: tuple[Variable, ...] = tuple(
                 "OPC 40001 MachineryOperationMode: " + ", ".join(OPERATION_MODES))]
     + [Variable("MachineTime", "Double", "s", "machine time since the controller started [s]"),
        Variable("Powered", "Boolean", "", "the machine's DIO start-up is done"),
-       Variable("Fault", "String", "", "the fault holding the machine in its safe state (\"\": none)")]
+       Variable("Fault", "String", "", "the fault holding the machine in its safe state (\"\": none)"),
+       Variable("FaultKind", "String", "", "that fault's kind (fiber_break, emergency_stop, ...; \"\": none)"),
+       Variable("FaultTarget", "String", "", "the unit or axis that fault struck (\"\": none or the machine)"),
+       Variable("EmergencyStop", "Boolean", "", "the emergency stop is active (ClearFaults releases it)"),
+       Variable("Held", "Boolean", "", "a running wind is held at a safe point, waiting for ResumeHold"),
+       Variable("MachineConfiguration/Toml", "String", "", "the machine file the controller runs (fogwind's "
+                "machine TOML: geometry, limits, tension loops): a host's dry run runs on it"),
+       Variable("MachineConfiguration/Version", "String", "", "that file's version: the SHA-256 of its text "
+                "(hex); a host refuses a configuration whose text does not hash to it")]
     + [v for a in AXIS_NAMES for v in _axis_vars(a)]
     + [v for u in UNIT_NAMES for v in _unit_vars(u)]
     + [Variable("MainShaft/Angle", "Double", "rad", "main-shaft angle, wrapped to [0, 2 pi) [rad]"),
@@ -139,8 +147,17 @@ CONTROLLER_METHODS: tuple[tuple[str, tuple[tuple[str, str, str], ...], str], ...
     ("PowerOn", (), "the machine's DIO start-up (a fresh run, before its first command)"),
     ("Restore", (("Snapshot", "String", "JSON snapshot a Checkpoint returned"),),
      "put the machine back into a checkpointed state (a resumed run)"),
-    ("RequestHold", (), "hold a running wind at the next safe point (it then ends with Status 3); "
-                        "call it on a second session: the first one is waiting for the wind"),
+    ("RequestHold", (), "hold a running wind at the next safe point: the controller emits a `held` "
+                        "MachineEvent (Details: turns, turns_wound, turns_left), sets Held and waits for "
+                        "ResumeHold; call it on a second session: the first one is waiting for the wind"),
+    ("ResumeHold", (("Proceed", "Boolean", "true: wind the turns left; false: abort the wind (it then ends "
+                                           "with Status 3, at rest)"),),
+     "answer a held wind (refused when nothing is held); a host that is lost answers false (the watchdog)"),
+    ("EmergencyStop", (), "stop now, on any session and while a command runs: shaft stopped at its maximum "
+                          "deceleration, both units OFF with their brakes on, the axes disabled; a running "
+                          "command ends with Status 2"),
+    ("ClearFaults", (), "clear the faults (and the emergency stop) once the machine is at rest; the axes "
+                        "must be homed again"),
 )
 
 #: OPC UA encoding of an absent optional argument, per type

@@ -18,7 +18,13 @@ What a real controller does, done here on the twin so the whole hardware path ru
   least every ``watchdog_s`` seconds of wall time; when it stops, a running wind is held at its
   next safe point and the machine brought to its safe state (shaft stopped, both units OFF,
   brakes on), a ``watchdog`` machine event is emitted and ``Heartbeat/Tripped`` set. Commands are
-  refused while the heartbeat stays lost; it clears when the heartbeat comes back.
+  refused while the heartbeat stays lost; it clears when the heartbeat comes back;
+* a hold (``RequestHold``) stops a running wind at its next safe point, at rest, emits a ``held``
+  event with what it wound and has left, and waits for ``ResumeHold`` (go on with the turns left,
+  or abort: Status 3); a lost heartbeat or an ``EmergencyStop`` answers it with abort;
+* ``EmergencyStop`` acts at once, also while a command runs (at the twin's next safe point);
+* the machine file it runs is served as ``MachineConfiguration/Toml`` with its SHA-256 as
+  ``MachineConfiguration/Version``, so a host's dry run runs on the controller's machine.
 
 Events are also kept in memory (:attr:`SoftPlc.events`) for tests and diagnostics.
 """
@@ -26,8 +32,10 @@ Events are also kept in memory (:attr:`SoftPlc.events`) for tests and diagnostic
 from __future__ import annotations
 
 import asyncio
+import hashlib
 import json
 import math
+import queue
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -40,6 +48,7 @@ from fogwind.errors import FogwindError
 from fogwind.machine.backend import CommandAborted, MachineFault
 from fogwind.machine.events import make_event
 from fogwind.opcua.address_space import VARIANT, WinderNodes, build
+from fogwind.opcua.endpoint import PATH
 from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, STATUS_ABORTED, STATUS_DONE, STATUS_FAULT,
                                  STATUS_REFUSED, VARIABLES, Method)
 from fogwind.vocabulary import UNIT_NAMES
@@ -86,6 +95,11 @@ def signal_fields(sig: dict) -> dict[str, list]:
     return out
 
 
+def config_version(toml: str) -> str:
+    """``MachineConfiguration/Version`` of a machine file's text: its SHA-256 (hex)."""
+    return hashlib.sha256(toml.encode("utf-8")).hexdigest()
+
+
 def _json_default(obj: Any) -> Any:
     return obj.tolist() if hasattr(obj, "tolist") else str(obj)
 
@@ -103,13 +117,22 @@ class SoftPlc:
         Heartbeat timeout [s of wall time].
     seed, block_s
         The twin's noise seed and block length [s] (None: its default).
+    machine
+        The machine file the twin runs (a ``--machine`` TOML; None: the shipped one).
+    path
+        The endpoint's path (``/fogwind/``; :data:`fogwind.opcua.endpoint.PATH`).
     security
         A :class:`~fogwind.opcua.security.SecurityFolder`: Basic256Sha256 SignAndEncrypt only, its
         users by password, no anonymous session (None: no security, loopback only).
     """
 
     def __init__(self, host: str = "127.0.0.1", port: int = DEFAULT_PORT, *, speed: float | None = 1.0,
-                 watchdog_s: float = 2.0, seed: int = 0, block_s: float | None = None, security: Any = None):
+                 watchdog_s: float = 2.0, seed: int = 0, block_s: float | None = None, security: Any = None,
+                 machine: Any = None, path: str = PATH):
+        from fogwind.machine.params import default_machine_path, machine_file_record
+
+        self.machine_file = machine_file_record(machine if machine is not None else default_machine_path())
+        self.path = path
         self.host, self.port, self.speed, self.watchdog_s = host, port, speed, watchdog_s
         self.security = security   # a SecurityFolder (fogwind.opcua.security), or None: no security
         self.seed, self.block_s = seed, block_s
@@ -122,6 +145,11 @@ class SoftPlc:
         self.event_seq = 0
         self.signal_seq = 0
         self.hold_requested = False
+        self.held = False
+        self._answers: queue.Queue = queue.Queue()   # ResumeHold's answers to a held wind
+        self.estop_requested = False   # an EmergencyStop while a command runs: scheduled at its next safe point
+        self.estop_scheduled = False
+        self._last_load: dict[str, float] = {}
         self.tripped = False
         self.trip_handled = False   # the safe state reached since the watchdog last tripped
         self.busy = False
@@ -132,13 +160,15 @@ class SoftPlc:
 
     # the twin's thread ------------------------------------------------------------------
     def _make_machine(self) -> None:
+        from fogwind.machine.params import machine_params_of
         from fogwind.machine.twin import Twin
         from fogwind.program.machine_link import MachineLink
 
-        self.twin = Twin(sink=self, signal_sink=self._signals, seed=self.seed,
+        self.twin = Twin(machine_params_of(self.machine_file), sink=self, signal_sink=self._signals, seed=self.seed,
                          **({"block_s": self.block_s} if self.block_s else {}))
         self.twin.safe_point = self._safe_point
         self.link = MachineLink(self.twin, power_on=False)
+        self.link.on_hold = self._held
 
     def emit(self, event: dict) -> None:
         """The twin's event sink: number the event and queue it as a MachineEvent."""
@@ -151,6 +181,8 @@ class SoftPlc:
                              "Details": json.dumps(details, default=_json_default), "SignalSequence": signal_seq}))
 
     def _signals(self, sig: dict) -> None:
+        if len(sig["t_s"]):
+            self._last_load = {u: float(units.gf_to_n(sig[f"load_cell_{u}_g"][-1])) for u in UNIT_NAMES}
         with self._lock:
             self.signal_seq += 1
             seq, event_seq = self.signal_seq, self.event_seq
@@ -160,6 +192,9 @@ class SoftPlc:
         self.loop.call_soon_threadsafe(self.queue.put_nowait, item)
 
     def _safe_point(self) -> bool:
+        if self.estop_requested and not self.estop_scheduled:
+            self.twin.inject_fault("emergency_stop")
+            self.estop_scheduled = True
         self._put(("status", self._status()))
         if self.speed is not None:
             target = self._wall0 + (self.twin.time_s - self._t0) / self.speed
@@ -167,11 +202,36 @@ class SoftPlc:
                 time.sleep(min(left, WATCHDOG_POLL_S))
         return self.hold_requested
 
+    def _held(self, done: dict) -> bool:
+        """The twin's hold handler: the wind is held at rest; say so and wait for ResumeHold
+        (a tripped watchdog or an emergency stop: abort)."""
+        self.hold_requested = False
+        while not self._answers.empty():
+            self._answers.get_nowait()
+        self.emit(make_event(self.twin.time_s, "held", **{k: v for k, v in done.items()}))
+        self.held = True
+        self._put(("status", self._status()))
+        try:
+            while not (self.tripped or self.estop_requested):
+                try:
+                    proceed = self._answers.get(timeout=WATCHDOG_POLL_S)
+                except queue.Empty:
+                    continue
+                self._t0, self._wall0 = self.twin.time_s, time.monotonic()   # pacing starts again from here
+                return bool(proceed)
+            return False
+        finally:
+            self.held = False
+            self._put(("status", self._status()))
+
     def _status(self) -> dict[str, Any]:
         """The state variables' values (paths of :data:`~fogwind.opcua.model.VARIABLES`), SI."""
         st = self.twin.status()
+        fault = st["fault"] or {}
         out: dict[str, Any] = {"MachineTime": float(st["time_s"]), "Powered": bool(st["powered"]),
-                               "Fault": "" if not st["fault"] else str(st["fault"].get("message") or st["fault"]),
+                               "Fault": "" if not st["fault"] else str(fault.get("message") or fault),
+                               "FaultKind": str(fault.get("kind") or ""), "FaultTarget": str(fault.get("target") or ""),
+                               "EmergencyStop": bool(self.twin.estop), "Held": self.held,
                                "Heartbeat/Tripped": self.tripped,
                                "MachineryBuildingBlocks/MachineryItemState/CurrentState":
                                    "OutOfService" if self.tripped or st["fault"] else
@@ -186,6 +246,8 @@ class SoftPlc:
             base = f"SupplyUnits/{n}"
             out[f"{base}/TensionState"] = str(u["state"])
             out[f"{base}/Tension"] = float(units.gf_to_n(u["tension_g"]))
+            out[f"{base}/TensionSetpoint"] = float(units.gf_to_n(self.twin.units[n].set_tension_g))
+            out[f"{base}/LoadCell"] = self._last_load.get(n, math.nan)
             out[f"{base}/DancerPosition"] = float(units.mm_to_m(u["dancer_mm"]))
             out[f"{base}/Brake"], out[f"{base}/Coupled"] = bool(u["brake"]), bool(u["coupled"])
             out[f"{base}/Clamp"] = int(u["clamp"] or 0)
@@ -215,6 +277,11 @@ class SoftPlc:
                     data = json.dumps(self.link.snapshot, default=_json_default)
             elif method.name == "PowerOn":
                 self.twin.power_on()
+            elif method.name == "EmergencyStop":
+                self.link.emergency_stop(scheduled=self.estop_scheduled)
+            elif method.name == "ClearFaults":
+                self.twin.clear_faults()
+                self.estop_requested = self.estop_scheduled = False
             elif method.name == "Restore":
                 snapshot = json.loads(kwargs["Snapshot"])
                 self.twin.restore(snapshot)
@@ -228,6 +295,12 @@ class SoftPlc:
         except Exception as exc:  # a defect of the controller: still a safe state and an answer
             self._safe_state(f"controller error: {exc}")
             status, message = STATUS_FAULT, f"controller error: {type(exc).__name__}: {exc}"
+        if self.estop_requested and method.name != "ClearFaults":   # pressed while the command ran
+            try:
+                self.link.emergency_stop(scheduled=self.estop_scheduled)
+            except MachineFault as exc:
+                status, message = STATUS_FAULT, str(exc) if status != STATUS_FAULT else message
+            self.estop_requested = self.estop_scheduled = False
         if self.tripped and status in (STATUS_DONE, STATUS_ABORTED):
             status, message = STATUS_FAULT, ("the controller's watchdog tripped (heartbeat lost): "
                                              "the machine was brought to its safe state")
@@ -265,9 +338,18 @@ class SoftPlc:
 
     # the server's loop ------------------------------------------------------------------
     async def _handle(self, method: Method, values: list) -> list:
+        answer = [STATUS_DONE, "", float(self.twin.time_s), self.event_seq, self.signal_seq, ""]
         if method.name == "RequestHold":
             self.hold_requested = True
-            return [STATUS_DONE, "", float(self.twin.time_s), self.event_seq, self.signal_seq, ""]
+            return answer
+        if method.name == "ResumeHold":
+            if not self.held:
+                return [STATUS_REFUSED, "ResumeHold: refused: no wind is held"] + answer[2:]
+            self._answers.put(bool(values[0]))
+            return answer
+        if method.name == "EmergencyStop" and self.busy:   # the running command stops at its next safe point
+            self.estop_requested = True
+            return answer
         outputs = await self.loop.run_in_executor(self.worker, self._execute, method, decode_inputs(method, values))
         await self.queue.join()   # every event the command caused is with the subscriptions
         return outputs
@@ -322,7 +404,7 @@ class SoftPlc:
         else:
             server = Server()
         await server.init()
-        server.set_endpoint(f"opc.tcp://{self.host}:{self.port}/fogwind/")
+        server.set_endpoint(f"opc.tcp://{self.host}:{self.port}{self.path}")
         server.set_server_name("fogwind soft PLC")
         if self.security is not None:
             await secure_server(server, self.security)
@@ -337,6 +419,9 @@ class SoftPlc:
             await self.nodes.variables[f"Identification/{name}"].write_value(value)
         await self.nodes.variables["MachineryBuildingBlocks/MachineryOperationMode/CurrentState"].write_value("Processing")
         await self.nodes.variables["Heartbeat/Timeout"].write_value(float(self.watchdog_s))
+        toml = self.machine_file["toml"]
+        await self.nodes.variables["MachineConfiguration/Toml"].write_value(toml)
+        await self.nodes.variables["MachineConfiguration/Version"].write_value(config_version(toml))
         await server.start()
         self._tasks = [asyncio.create_task(self._pump()), asyncio.create_task(self._watchdog())]
         self._put(("status", await self.loop.run_in_executor(self.worker, self._status)))

@@ -36,6 +36,7 @@ from fogwind.vocabulary import UNIT_NAMES
 
 OWN_CLAMP = {"A": 1, "B": 2}
 BRAKED_STATES = frozenset(s.value for s in BRAKED)
+ESTOP_SETTLE_S = 0.5     # machine time after the e-stop's detection latency to let its stop finish [s]
 DEFAULT_LAYER_PITCH_MM = 0.15  # radial build of a layer before a second layer shows it
 #: what the link keeps between commands (the machine's wind takes it per call); checkpoints store it
 LINK_PARAMETERS = ("speed_dps", "slow_speed_dps", "accel_dps2", "jog_zone_deg", "first_radius_m", "last_radius_m")
@@ -281,6 +282,19 @@ class MachineLink(Backend):
         self.machine.set_gains(unit, gains)
 
     # run control ---------------------------------------------------------------------------
+    def emergency_stop(self, scheduled: bool = False) -> None:
+        """The emergency stop on a machine that is not advancing: scheduled now (``scheduled``: it
+        already is), then the machine runs until its monitor has stopped it (the stop's detection
+        latency and :data:`ESTOP_SETTLE_S`); raises :class:`MachineFault`. A machine an emergency
+        stop already stopped is left as it is."""
+        from fogwind.machine.faults import detection_latency
+
+        if (self.machine.fault or {}).get("kind") == "emergency_stop":
+            return
+        if not scheduled:
+            self.machine.inject_fault("emergency_stop")
+        self.dwell(detection_latency("emergency_stop", self.machine.p.faults) + ESTOP_SETTLE_S)
+
     def safe_stop(self, reason: str) -> None:
         """Stop the shaft under control and drop both units to OFF (brakes on, bias kept)."""
         with self._faults():

@@ -72,6 +72,9 @@ class Session:
     machine_file: dict | None = None
     #: a controller's security folder (fogwind opcua-setup): Basic256Sha256 SignAndEncrypt, a user
     security: Path | None = None
+    #: an open hardware backend to run on (a server's, which keeps it open after the run); None:
+    #: connect to ``backend`` for the run and close the link after it
+    controller: Any = None
 
 
 def _machine_params(record: dict | None):
@@ -112,7 +115,9 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     if hardware and session.faults:
         raise InputError("--fault KIND@TIME needs the twin backend (on a controller, write a fault command "
                          "in the program)")
-    controller = _connect(session) if hardware else None   # reached, its model checked, before a run folder exists
+    own_link = hardware and session.controller is None
+    # reached, its model checked, before a run folder exists
+    controller = (_connect(session) if own_link else session.controller) if hardware else None
     if session.backend == "twin" or hardware:
         from fogwind.machine.events import ListSink
         from fogwind.program.run_folder import RunRecorder
@@ -141,7 +146,8 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
                     recorder.link = backend
                     recorder.states = backend.unit_states()
             except BaseException:
-                backend.close()
+                if own_link:
+                    backend.close()
                 if recorder:
                     recorder.close(RunResult("aborted", resume.seq + 1 if resume else 0, len(checked.steps)))
                 raise
@@ -188,7 +194,7 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
     finally:
         if recorder:
             recorder.close(result or RunResult("aborted", 0, len(checked.steps)))
-        if hardware:
+        if own_link:
             backend.close()
     return result, backend
 
@@ -203,9 +209,8 @@ def _connect(session: Session) -> Any:
     endpoint = parse_endpoint(session.backend)
     security = open_folder(session.security, "--opcua-security") if session.security is not None else None
     password = password_from_env("--opcua-security") if security is not None else None
-    # an abort holds a running command at the controller's next safe point; a pause waits for it to end
-    return OpcuaBackend(endpoint, security=security, password=password,
-                        hold_wanted=lambda: session.control.abort_requested)
+    # a pause or abort holds a running wind at the controller's next safe point (as on the twin)
+    return OpcuaBackend(endpoint, security=security, password=password, hold_wanted=session.control.hold_wanted)
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:

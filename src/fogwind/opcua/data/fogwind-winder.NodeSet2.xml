@@ -28,6 +28,11 @@
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.MachineTime</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Powered</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Fault</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.FaultKind</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.FaultTarget</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.EmergencyStop</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Held</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.MachineConfiguration</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Axes</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.MainShaft</Reference>
@@ -165,6 +170,64 @@
     <Description>the fault holding the machine in its safe state ("": none)</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.FaultKind" BrowseName="1:FaultKind" ParentNodeId="ns=1;s=Winder" DataType="String">
+    <DisplayName>FaultKind</DisplayName>
+    <Description>that fault's kind (fiber_break, emergency_stop, ...; "": none)</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.FaultTarget" BrowseName="1:FaultTarget" ParentNodeId="ns=1;s=Winder" DataType="String">
+    <DisplayName>FaultTarget</DisplayName>
+    <Description>the unit or axis that fault struck ("": none or the machine)</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.EmergencyStop" BrowseName="1:EmergencyStop" ParentNodeId="ns=1;s=Winder" DataType="Boolean">
+    <DisplayName>EmergencyStop</DisplayName>
+    <Description>the emergency stop is active (ClearFaults releases it)</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.Held" BrowseName="1:Held" ParentNodeId="ns=1;s=Winder" DataType="Boolean">
+    <DisplayName>Held</DisplayName>
+    <Description>a running wind is held at a safe point, waiting for ResumeHold</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAObject NodeId="ns=1;s=Winder.MachineConfiguration" BrowseName="1:MachineConfiguration" ParentNodeId="ns=1;s=Winder">
+    <DisplayName>MachineConfiguration</DisplayName>
+    <Description>MachineConfiguration</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=58</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.MachineConfiguration.Toml</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.MachineConfiguration.Version</Reference>
+    </References>
+  </UAObject>
+  <UAVariable NodeId="ns=1;s=Winder.MachineConfiguration.Toml" BrowseName="1:Toml" ParentNodeId="ns=1;s=Winder.MachineConfiguration" DataType="String">
+    <DisplayName>Toml</DisplayName>
+    <Description>the machine file the controller runs (fogwind's machine TOML: geometry, limits, tension loops): a host's dry run runs on it</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.MachineConfiguration</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.MachineConfiguration.Version" BrowseName="1:Version" ParentNodeId="ns=1;s=Winder.MachineConfiguration" DataType="String">
+    <DisplayName>Version</DisplayName>
+    <Description>that file's version: the SHA-256 of its text (hex); a host refuses a configuration whose text does not hash to it</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.MachineConfiguration</Reference>
       <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
     </References>
   </UAVariable>
@@ -806,6 +869,9 @@
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.PowerOn</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.Restore</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.RequestHold</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.ResumeHold</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.EmergencyStop</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.Commands.ClearFaults</Reference>
     </References>
   </UAObject>
   <UAMethod NodeId="ns=1;s=Winder.Commands.Checkpoint" BrowseName="1:Checkpoint" ParentNodeId="ns=1;s=Winder.Commands">
@@ -1525,7 +1591,7 @@ stays]; the shaft starts and ends at rest.</Description>
   </UAVariable>
   <UAMethod NodeId="ns=1;s=Winder.Commands.RequestHold" BrowseName="1:RequestHold" ParentNodeId="ns=1;s=Winder.Commands">
     <DisplayName>RequestHold</DisplayName>
-    <Description>hold a running wind at the next safe point (it then ends with Status 3); call it on a second session: the first one is waiting for the wind</Description>
+    <Description>hold a running wind at the next safe point: the controller emits a `held` MachineEvent (Details: turns, turns_wound, turns_left), sets Held and waits for ResumeHold; call it on a second session: the first one is waiting for the wind</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
       <Reference ReferenceType="HasProperty">ns=1;i=52</Reference>
@@ -1536,6 +1602,67 @@ stays]; the shaft starts and ends at rest.</Description>
     <Description>OutputArguments</Description>
     <References>
       <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.RequestHold</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
+      <Reference ReferenceType="HasModellingRule">i=78</Reference>
+    </References>
+  </UAVariable>
+  <UAMethod NodeId="ns=1;s=Winder.Commands.ResumeHold" BrowseName="1:ResumeHold" ParentNodeId="ns=1;s=Winder.Commands">
+    <DisplayName>ResumeHold</DisplayName>
+    <Description>answer a held wind (refused when nothing is held); a host that is lost answers false (the watchdog)</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=53</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=54</Reference>
+    </References>
+  </UAMethod>
+  <UAVariable NodeId="ns=1;i=53" BrowseName="0:InputArguments" ParentNodeId="ns=1;s=Winder.Commands.ResumeHold" ValueRank="0" DataType="Argument">
+    <DisplayName>InputArguments</DisplayName>
+    <Description>InputArguments</Description>
+    <References>
+      <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.ResumeHold</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
+      <Reference ReferenceType="HasModellingRule">i=78</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;i=54" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.ResumeHold" ValueRank="0" DataType="Argument">
+    <DisplayName>OutputArguments</DisplayName>
+    <Description>OutputArguments</Description>
+    <References>
+      <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.ResumeHold</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
+      <Reference ReferenceType="HasModellingRule">i=78</Reference>
+    </References>
+  </UAVariable>
+  <UAMethod NodeId="ns=1;s=Winder.Commands.EmergencyStop" BrowseName="1:EmergencyStop" ParentNodeId="ns=1;s=Winder.Commands">
+    <DisplayName>EmergencyStop</DisplayName>
+    <Description>stop now, on any session and while a command runs: shaft stopped at its maximum deceleration, both units OFF with their brakes on, the axes disabled; a running command ends with Status 2</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=55</Reference>
+    </References>
+  </UAMethod>
+  <UAVariable NodeId="ns=1;i=55" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.EmergencyStop" ValueRank="0" DataType="Argument">
+    <DisplayName>OutputArguments</DisplayName>
+    <Description>OutputArguments</Description>
+    <References>
+      <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.EmergencyStop</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
+      <Reference ReferenceType="HasModellingRule">i=78</Reference>
+    </References>
+  </UAVariable>
+  <UAMethod NodeId="ns=1;s=Winder.Commands.ClearFaults" BrowseName="1:ClearFaults" ParentNodeId="ns=1;s=Winder.Commands">
+    <DisplayName>ClearFaults</DisplayName>
+    <Description>clear the faults (and the emergency stop) once the machine is at rest; the axes must be homed again</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.Commands</Reference>
+      <Reference ReferenceType="HasProperty">ns=1;i=56</Reference>
+    </References>
+  </UAMethod>
+  <UAVariable NodeId="ns=1;i=56" BrowseName="0:OutputArguments" ParentNodeId="ns=1;s=Winder.Commands.ClearFaults" ValueRank="0" DataType="Argument">
+    <DisplayName>OutputArguments</DisplayName>
+    <Description>OutputArguments</Description>
+    <References>
+      <Reference ReferenceType="HasProperty" IsForward="false">ns=1;s=Winder.Commands.ClearFaults</Reference>
       <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
       <Reference ReferenceType="HasModellingRule">i=78</Reference>
     </References>
