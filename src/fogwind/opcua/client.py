@@ -453,6 +453,12 @@ class OpcuaBackend(Backend):
         raises :class:`MachineFault` once the controller has stopped an idle machine."""
         self._call_named("EmergencyStop", [], on_monitor=True)
 
+    def request_emergency_stop(self) -> None:
+        """``EmergencyStop`` sent on the monitor session without waiting for its answer (a host's
+        supervision while a command runs: the command then ends with the fault)."""
+        if not self.link_error:
+            asyncio.run_coroutine_threadsafe(self._monitor_call("EmergencyStop"), self.loop)
+
     def clear_faults(self) -> None:
         """``ClearFaults``: the faults and the emergency stop cleared (refused while the shaft turns)."""
         self._call_named("ClearFaults", [])

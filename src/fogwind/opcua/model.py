@@ -82,7 +82,9 @@ def _unit_vars(unit: str) -> list[Variable]:
             Variable(f"{base}/DancerPosition", "Double", "m", f"unit {unit} dancer position [m]"),
             Variable(f"{base}/Brake", "Boolean", "", f"unit {unit} supply-spool brake engaged"),
             Variable(f"{base}/Coupled", "Boolean", "", f"unit {unit} on the positioning system"),
-            Variable(f"{base}/Clamp", "Int32", "", f"ride clamp holding unit {unit} (0: none)")]
+            Variable(f"{base}/Clamp", "Int32", "", f"ride clamp holding unit {unit} (0: none)"),
+            Variable(f"{base}/Channel", "String", "", f"control channel (A or B: load-cell compensation, gains) "
+                     f"unit {unit} is wired to through the slip rings and the ride relays")]
 
 
 def _clamp_vars(n: int) -> list[Variable]:

@@ -251,6 +251,7 @@ class SoftPlc:
             out[f"{base}/DancerPosition"] = float(units.mm_to_m(u["dancer_mm"]))
             out[f"{base}/Brake"], out[f"{base}/Coupled"] = bool(u["brake"]), bool(u["coupled"])
             out[f"{base}/Clamp"] = int(u["clamp"] or 0)
+            out[f"{base}/Channel"] = str(u["channel"])
         sh = st["shaft"]
         out["MainShaft/Angle"] = float(units.deg_to_rad(sh["theta_deg"]) % (2 * math.pi))
         out["MainShaft/Speed"] = float(units.dps_to_rads(sh["speed_dps"]))

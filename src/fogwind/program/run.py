@@ -140,6 +140,7 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         if hardware:
             backend = controller
             backend.sink, backend.signal_sink, backend.placed = recorder or ListSink(), signals if signal_sinks else None, placed
+            backend.hold_wanted = session.control.hold_wanted   # a pause or abort holds a running wind
             try:
                 backend.start(resume.snapshot if resume is not None else None)
                 if recorder:
@@ -209,8 +210,7 @@ def _connect(session: Session) -> Any:
     endpoint = parse_endpoint(session.backend)
     security = open_folder(session.security, "--opcua-security") if session.security is not None else None
     password = password_from_env("--opcua-security") if security is not None else None
-    # a pause or abort holds a running wind at the controller's next safe point (as on the twin)
-    return OpcuaBackend(endpoint, security=security, password=password, hold_wanted=session.control.hold_wanted)
+    return OpcuaBackend(endpoint, security=security, password=password)
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:

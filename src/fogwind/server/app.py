@@ -32,7 +32,8 @@ from fogwind.errors import InputError
 from fogwind.server import rpc
 from fogwind.server.auth import COOKIE, Tokens, allows, origin_allowed
 from fogwind.server.broadcast import Broadcaster
-from fogwind.server.machine import MachineService
+from fogwind.server.machine import MachineService, twin_block_s
+from fogwind.server.served_machine import open_machine
 from fogwind.server.methods import METHODS
 
 log = logging.getLogger("fogwind.serve")
@@ -53,6 +54,8 @@ class ServerConfig:
     allow_origins: tuple[str, ...] = ()
     programs: list[Path] = field(default_factory=list)
     opcua_port: int | None = None   # the read-only MES view over OPC UA (fogwind.opcua.mes), or None
+    backend: str | None = None      # the machine: None, the twin; opcua://HOST:PORT[/PATH], a controller
+    opcua_security: Path | None = None   # the controller's security folder (fogwind opcua-setup), or None
 
 
 class Context:
@@ -62,7 +65,8 @@ class Context:
         self.config = config
         self.tokens = Tokens(config.state_dir)
         self.broadcaster: Broadcaster | None = None
-        self.service = MachineService(config.state_dir, config.speed, config.seed,
+        machine = open_machine(config.backend, config.seed, twin_block_s(config.speed), config.opcua_security)
+        self.service = MachineService(config.state_dir, config.speed, machine,
                                       notify=lambda: self.broadcaster and self.broadcaster.changed())
         self.broadcaster = Broadcaster(self.service)
         self.base_url = ""
@@ -243,8 +247,12 @@ async def serve(config: ServerConfig) -> int:
     warning = listen_warning(config.host)
     if warning:
         _say(warning)
-    speed = "as fast as it runs" if config.speed == "max" else f"at {config.speed}x real time"
-    _say(f"machine twin {speed}; state in {config.state_dir} (runs in {ctx.service.runs_dir})")
+    if ctx.service.machine.paced_here:
+        speed = "as fast as it runs" if config.speed == "max" else f"at {config.speed}x real time"
+        _say(f"machine twin {speed}; state in {config.state_dir} (runs in {ctx.service.runs_dir})")
+    else:
+        _say(f"machine: {ctx.service.machine_name} (in its own time); state in {config.state_dir} "
+             f"(runs in {ctx.service.runs_dir})")
     for path in config.programs:
         job = ctx.service.upload(path.name, path.read_text(encoding="utf-8"))
         _say(f"job {job.id}: {path.name} uploaded (check it, then start it, in the console)")

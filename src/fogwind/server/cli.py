@@ -23,6 +23,11 @@ def serve(
     seed: int = typer.Option(0, "--seed", help="The twin's noise seed."),
     opcua: Optional[int] = typer.Option(None, "--opcua", help="Also serve a read-only OPC UA view for factory "
                                         "systems (MES) on this port: machine state, current job, counters."),
+    backend: str = typer.Option("twin", "--backend", help="The machine: twin, or a controller serving the "
+                                "winder model at opcua://[USER@]HOST:PORT[/PATH] (the soft PLC: fogwind softplc)."),
+    opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="Security folder of fogwind "
+                                                  "opcua-setup for a secured controller (password: "
+                                                  "FOGWIND_OPCUA_PASSWORD)."),
 ):
     """Serve the machine: JSON-RPC API (/websocket, POST /jsonrpc) and the operator console (/).
 
@@ -43,6 +48,10 @@ def serve(
         raise InputError(f"--port {port}: must lie in 0..65535")
     if opcua is not None and not 1 <= opcua <= 65535:
         raise InputError(f"--opcua {opcua}: must lie in 1..65535")
+    if backend != "twin":
+        from fogwind.opcua.endpoint import parse_endpoint
+
+        parse_endpoint(backend)   # a malformed address: one line naming --backend
     for p in programs or []:
         if not p.is_file():
             raise InputError(f"{p}: file not found")
@@ -54,7 +63,7 @@ def serve(
     logging.getLogger("aiohttp").setLevel(logging.WARNING)
     logging.getLogger("asyncua").setLevel(logging.ERROR)   # the MES view's library (fogwind serve --opcua)
     config = ServerConfig(state, host, port, speed, seed, login_role, tuple(allow_origin), list(programs or []),
-                          opcua)
+                          opcua, None if backend == "twin" else backend, opcua_security)
     try:
         code = asyncio.run(run(config))
     except OSError as exc:

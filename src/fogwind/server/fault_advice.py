@@ -30,6 +30,9 @@ ADVICE: dict[str, tuple[str, str]] = {
                        "Check that unit {target} sits in its ride clamp and that the detection jumper makes contact. "),
     "axis_drive_fault": ("The drive of axis {target} reported a fault.",
                          "Check the {target} drive's display and its cable; the axes must be homed again. "),
+    "link_lost": ("The link to the controller at {target} was lost (the controller stopped answering or the "
+                  "network dropped); the controller's watchdog stops the machine once the host's heartbeat stops.",
+                  "Check that the controller runs and is reachable; fogwind connects again by itself. "),
     "emergency_stop": ("The emergency stop was pressed.",
                        "Make sure it is safe to go on; the axes are disabled and must be homed again. "),
 }

@@ -17,7 +17,7 @@ from fogwind.errors import FogwindError
 from fogwind.server.auth import ROLES, allows
 from fogwind.server.history import SIGNALS
 from fogwind.server.jobs import program_name
-from fogwind.server.machine import MachineError
+from fogwind.server.machine_errors import MachineError
 from fogwind.server.rpc import Method, RpcError
 from fogwind.server.status import flatten, select, unflatten, unknown_fields
 from fogwind.vocabulary import AXIS_NAMES, AxisName, TensionStateName, UnitName

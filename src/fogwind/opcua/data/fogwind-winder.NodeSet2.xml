@@ -488,6 +488,7 @@
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.A.Brake</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.A.Coupled</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.A.Clamp</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.A.Channel</Reference>
     </References>
   </UAObject>
   <UAVariable NodeId="ns=1;s=Winder.SupplyUnits.A.TensionState" BrowseName="1:TensionState" ParentNodeId="ns=1;s=Winder.SupplyUnits.A" DataType="String">
@@ -554,6 +555,14 @@
       <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
     </References>
   </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.SupplyUnits.A.Channel" BrowseName="1:Channel" ParentNodeId="ns=1;s=Winder.SupplyUnits.A" DataType="String">
+    <DisplayName>Channel</DisplayName>
+    <Description>control channel (A or B: load-cell compensation, gains) unit A is wired to through the slip rings and the ride relays</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.SupplyUnits.A</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
   <UAObject NodeId="ns=1;s=Winder.SupplyUnits.B" BrowseName="1:B" ParentNodeId="ns=1;s=Winder.SupplyUnits">
     <DisplayName>B</DisplayName>
     <Description>B</Description>
@@ -568,6 +577,7 @@
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.B.Brake</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.B.Coupled</Reference>
       <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.B.Clamp</Reference>
+      <Reference ReferenceType="HasComponent">ns=1;s=Winder.SupplyUnits.B.Channel</Reference>
     </References>
   </UAObject>
   <UAVariable NodeId="ns=1;s=Winder.SupplyUnits.B.TensionState" BrowseName="1:TensionState" ParentNodeId="ns=1;s=Winder.SupplyUnits.B" DataType="String">
@@ -629,6 +639,14 @@
   <UAVariable NodeId="ns=1;s=Winder.SupplyUnits.B.Clamp" BrowseName="1:Clamp" ParentNodeId="ns=1;s=Winder.SupplyUnits.B" DataType="Int32">
     <DisplayName>Clamp</DisplayName>
     <Description>ride clamp holding unit B (0: none)</Description>
+    <References>
+      <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.SupplyUnits.B</Reference>
+      <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
+    </References>
+  </UAVariable>
+  <UAVariable NodeId="ns=1;s=Winder.SupplyUnits.B.Channel" BrowseName="1:Channel" ParentNodeId="ns=1;s=Winder.SupplyUnits.B" DataType="String">
+    <DisplayName>Channel</DisplayName>
+    <Description>control channel (A or B: load-cell compensation, gains) unit B is wired to through the slip rings and the ride relays</Description>
     <References>
       <Reference ReferenceType="HasComponent" IsForward="false">ns=1;s=Winder.SupplyUnits.B</Reference>
       <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
