@@ -143,3 +143,36 @@ def test_the_soft_plc_killed_mid_run_then_back_the_run_resumes(make_server, plc_
     assert st["run"]["outcome"] == "completed"
     got = srv.rpc("runs.get", {"run": run_id})
     assert got["outcome"] == "completed" and got["summary"]["coil"]["layers_wound"] == [1, 2]
+
+
+def test_the_emergency_stop_while_the_controller_winds(make_server, plc_process, tmp_path):
+    text, _ = short_program(tmp_path)
+    plc = plc_process(None, "--speed", "10")
+    srv = make_server("a", "--backend", plc.url)
+    job = srv.upload("short.wind", text)
+    srv.rpc("job.start", {"job": job["id"]})
+    srv.wait("layer 1 winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2,
+             DEADLINE_S)
+    assert srv.rpc("machine.estop") == {"accepted": True}
+    st = srv.wait_idle(DEADLINE_S)
+    assert st["machine"]["state"] == "estop" and st["run"]["outcome"] == "fault"
+    st = srv.wait("the controller's safe state", lambda s: s["machine"]["shaft"]["speed_dps"] == 0.0
+                  and {u["state"] for u in s["units"].values()} == {"OFF"}, 30)
+    assert not any(a["enabled"] for a in st["axes"].values())
+    result = srv.rpc("job.get", {"job": job["id"]})["result"]
+    (fault,) = result["faults"]
+    assert fault["kind"] == "emergency_stop" and fault["safe_state"]["brakes_on"]
+    assert st["run"]["turns"] < 8   # stopped within layer 1
+
+
+def test_a_jobs_check_on_the_controller_uses_its_machine_configuration(make_server, plc_process, tmp_path):
+    from tests.opcua.test_configuration import SPEED_REFUSAL, _slow_machine
+
+    text, _ = short_program(tmp_path)
+    plc = plc_process(None, "--speed", "max", "--machine", str(_slow_machine(tmp_path)))
+    srv = make_server("a", "--backend", plc.url)
+    job = srv.upload("short.wind", text)
+    assert job["check"]["ok"] is False
+    assert [f"{e['line']}:{e['col']}: {e['message']}" for e in job["check"]["errors"]] == [SPEED_REFUSAL]
+    refused = srv.call("job.start", {"job": job["id"]})["error"]
+    assert "has errors; nothing was started" in refused["message"]

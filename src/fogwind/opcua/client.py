@@ -181,11 +181,16 @@ class OpcuaBackend(Backend):
         Asked while a command runs; a true answer asks the controller to hold it (``RequestHold``).
     connect_timeout_s, heartbeat_s, drain_timeout_s
         Connecting, the heartbeat period, and how long a finished command waits for its last events [s].
+    supervise
+        False: a look at the controller only (the monitor session, its model checked, :meth:`read`);
+        no command session, no subscriptions, no heartbeat (its watchdog is not armed by it).
     """
 
     def __init__(self, endpoint: Endpoint, *, sink: Any = None, signal_sink: Callable[[dict], None] | None = None,
                  placed: Any = None, security: Any = None, password: str | None = None, hold_wanted: Callable[[], bool] | None = None,
-                 connect_timeout_s: float = 5.0, heartbeat_s: float = 0.5, drain_timeout_s: float = 30.0):
+                 connect_timeout_s: float = 5.0, heartbeat_s: float = 0.5, drain_timeout_s: float = 30.0,
+                 supervise: bool = True):
+        self.supervise = supervise
         self.endpoint = endpoint
         self.security, self.password = security, password
         self.sink, self.signal_sink, self.hold_wanted = sink, signal_sink, hold_wanted
@@ -267,6 +272,9 @@ class OpcuaBackend(Backend):
             await self.monitor.disconnect()
             raise InputError(f"{where}: the server's winder model is version {version!r}; this fogwind speaks "
                              f"version {MODEL_VERSION!r}")
+        if not self.supervise:
+            self.command = None
+            return
         try:
             await asyncio.wait_for(self.command.connect(), self.connect_timeout_s)
         except Exception as exc:   # refused, unreachable, a certificate that does not match: one line
@@ -532,6 +540,19 @@ class OpcuaBackend(Backend):
 
         self._call_named("Restore", [ua.Variant(json.dumps(snapshot), ua.VariantType.String)])
 
+
+
+def open_controller(url: str, security: Any = None, **options: Any) -> OpcuaBackend:
+    """The hardware backend on the controller ``url`` (``opcua://[USER@]HOST:PORT[/PATH]``), connected
+    and its model checked (nothing moves); ``security``: a security folder path (fogwind
+    opcua-setup; the password from ``FOGWIND_OPCUA_PASSWORD``); ``options``: :class:`OpcuaBackend`'s."""
+    from fogwind.opcua.endpoint import parse_endpoint
+    from fogwind.opcua.security import open_folder, password_from_env
+
+    endpoint = parse_endpoint(url)
+    files = open_folder(security, "--opcua-security") if security is not None else None
+    password = password_from_env("--opcua-security") if files is not None else None
+    return OpcuaBackend(endpoint, security=files, password=password, **options)
 
 
 def _forward(name: str) -> Callable[..., None]:

@@ -32,7 +32,6 @@ Events are also kept in memory (:attr:`SoftPlc.events`) for tests and diagnostic
 from __future__ import annotations
 
 import asyncio
-import hashlib
 import json
 import math
 import queue
@@ -48,6 +47,7 @@ from fogwind.errors import FogwindError
 from fogwind.machine.backend import CommandAborted, MachineFault
 from fogwind.machine.events import make_event
 from fogwind.opcua.address_space import VARIANT, WinderNodes, build
+from fogwind.opcua.configuration import config_version
 from fogwind.opcua.endpoint import PATH
 from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, STATUS_ABORTED, STATUS_DONE, STATUS_FAULT,
                                  STATUS_REFUSED, VARIABLES, Method)
@@ -93,11 +93,6 @@ def signal_fields(sig: dict) -> dict[str, list]:
         out[f"Dancer{u}"] = lst(units.mm_to_m(sig[f"dancer_{u}_mm"]))
         out[f"SpoolSpeed{u}"] = lst(sig[f"spool_{u}_rads"])
     return out
-
-
-def config_version(toml: str) -> str:
-    """``MachineConfiguration/Version`` of a machine file's text: its SHA-256 (hex)."""
-    return hashlib.sha256(toml.encode("utf-8")).hexdigest()
 
 
 def _json_default(obj: Any) -> Any:

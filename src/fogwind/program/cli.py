@@ -47,7 +47,7 @@ def _dry_run(checked, backend_name: str, machine_file: Optional[dict] = None):
     """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
     from fogwind.program.run import dry_run
 
-    # a controller dry-runs on the twin (the shipped machine behind it, or the --machine file's)
+    # a controller dry-runs on the twin with the controller's machine configuration (_machine_file)
     return dry_run(checked, "twin" if _is_machine(backend_name) else backend_name, machine_file)
 
 
@@ -73,15 +73,21 @@ def _is_machine(backend: Optional[str]) -> bool:
     return backend == "twin" or is_opcua(backend)
 
 
-def _machine_file(path: Optional[Path], backend: Optional[str]) -> Optional[dict]:
-    """The ``--machine`` file's record (validated), or None; only the twin takes one."""
+def _machine_file(path: Optional[Path], backend: Optional[str], security: Optional[Path] = None) -> Optional[dict]:
+    """The machine file the check and the dry run use: the ``--machine`` file's record (validated),
+    or None (the shipped one); a controller's own (read from it, and agreeing with ``--machine``)."""
+    from fogwind.machine.params import machine_file_record
+    from fogwind.opcua.endpoint import is_opcua
+
+    if is_opcua(backend):
+        from fogwind.opcua.configuration import read_configuration
+
+        return read_configuration(backend, machine_file_record(path) if path is not None else None, security)
     if path is None:
         return None
     if backend != "twin":
-        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin); a controller "
-                         "holds its own parameters")
-    from fogwind.machine.params import machine_file_record
-
+        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin), or a controller "
+                         "checks it against its own (--backend opcua://...)")
     return machine_file_record(path)
 
 
@@ -318,7 +324,7 @@ def wind(
     if resume is not None and machine is not None:
         raise InputError(f"--machine {machine}: not with --resume (the run goes on with the machine file it "
                          "started on, kept in its run.json)")
-    machine_file = _machine_file(machine, name)
+    machine_file = _machine_file(machine, name, opcua_security)
     target = RunTo.parse(run_to) if run_to else None
     from fogwind.outputs import file_target, folder_target
 

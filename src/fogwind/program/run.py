@@ -203,14 +203,9 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
 def _connect(session: Session) -> Any:
     """The hardware backend on the controller ``session.backend`` names (``opcua://HOST:PORT``):
     connected and its information model checked; nothing has moved (``start`` does)."""
-    from fogwind.opcua.client import OpcuaBackend
-    from fogwind.opcua.endpoint import parse_endpoint
-    from fogwind.opcua.security import open_folder, password_from_env
+    from fogwind.opcua.client import open_controller
 
-    endpoint = parse_endpoint(session.backend)
-    security = open_folder(session.security, "--opcua-security") if session.security is not None else None
-    password = password_from_env("--opcua-security") if security is not None else None
-    return OpcuaBackend(endpoint, security=security, password=password)
+    return open_controller(session.backend, session.security)
 
 
 def _safe_point(session: Session) -> Callable[[], bool]:

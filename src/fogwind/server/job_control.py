@@ -50,7 +50,11 @@ class JobControl:
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is {job.state}; it was checked before it was queued")
-        check = check_job(job)
+        try:
+            machine_file = self.machine.machine_file()
+        except FogwindError as exc:   # a controller whose configuration cannot be read or is not consistent
+            raise MachineError("refused", str(exc)) from None
+        check = check_job(job, machine_file)
         self._publish(force=True)
         return check
 

@@ -101,14 +101,21 @@ def store_program(folder: Path, name: str, text: str, spec_name: str | None = No
     return path
 
 
-def check_job(job: Job) -> dict:
-    """Check ``job``'s program as ``fogwind check`` does (static, then the dry run on the twin);
-    sets its check, state, checked program and coil spec record; returns the check."""
+def check_job(job: Job, machine_file: dict | None = None) -> dict:
+    """Check ``job``'s program as ``fogwind check`` does (static, then the dry run on the twin, with
+    ``machine_file``'s machine: a controller's configuration; None: the shipped machine); sets its
+    check, state, checked program and coil spec record; returns the check."""
     from fogwind.program.checker import SHIPPED, check_text
     from fogwind.program.run import dry_run
     from fogwind.program.wound_coil import spec_from_program, spec_record
 
-    checked = check_text(job.text, str(job.path.name), machine=SHIPPED)
+    machine = SHIPPED
+    if machine_file is not None:
+        from fogwind.machine.envelope import machine_envelope
+        from fogwind.machine.params import machine_params_of
+
+        machine = machine_envelope(machine_params_of(machine_file))
+    checked = check_text(job.text, str(job.path.name), machine=machine)
     check = {"ok": checked.ok, "stage": "static", "steps": len(checked.steps),
              "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
     spec = None
@@ -119,7 +126,7 @@ def check_job(job: Job) -> dict:
         except FogwindError as exc:
             check.update(ok=False, errors=[{"file": job.path.name, "line": 1, "col": 1, "message": str(exc)}])
     if check["ok"]:
-        refusals = dry_run(checked, "twin")
+        refusals = dry_run(checked, "twin", machine_file)
         check.update(stage="dry_run", ok=not refusals, errors=[d.to_json() for d in refusals])
     job.check, job.spec = check, spec
     job.checked = checked if check["ok"] else None

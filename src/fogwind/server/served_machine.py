@@ -120,6 +120,10 @@ class TwinMachine:
         """Why commands cannot reach the machine now (None: they can)."""
         return None
 
+    def machine_file(self) -> dict | None:
+        """The machine file a job's check and dry run use (None: the shipped one, the twin's)."""
+        return None
+
     def tick(self) -> str | None:
         """Idle housekeeping; nothing to do on the twin."""
         return None
@@ -260,6 +264,17 @@ class ControllerMachine:
         self.link.set_feedforward(params["unit"], params["on"])
         return {"unit": params["unit"], "feedforward": params["on"]}
 
+    def machine_file(self) -> dict:
+        """The controller's machine configuration (its subscription's values), checked
+        (:func:`fogwind.opcua.configuration.configuration_record`): what a job's dry run runs on."""
+        from fogwind.opcua.configuration import configuration_record
+
+        if self.unavailable():
+            raise FogwindError(f"the dry run needs the controller's machine configuration: {self.unavailable()}")
+        v = self._state()
+        return configuration_record(self.backend, v.get("MachineConfiguration/Toml"),
+                                    v.get("MachineConfiguration/Version"))
+
     def unavailable(self) -> str | None:
         """The lost link, while it stays lost (None: commands reach the controller)."""
         if self.link is None or self.link.link_error:
@@ -319,14 +334,11 @@ def open_machine(backend: str | None, seed: int = 0, block_s: float | None = Non
         return TwinMachine(seed, block_s)
     if not is_opcua(backend):
         raise InputError(f"--backend {backend!r}: choose twin or opcua://HOST:PORT[/PATH]")
-    endpoint = parse_endpoint(backend)
+    url = str(parse_endpoint(backend))
 
     def connect() -> Any:
-        from fogwind.opcua.client import OpcuaBackend
-        from fogwind.opcua.security import open_folder, password_from_env
+        from fogwind.opcua.client import open_controller
 
-        files = open_folder(security, "--opcua-security") if security is not None else None
-        password = password_from_env("--opcua-security") if files is not None else None
-        return OpcuaBackend(endpoint, security=files, password=password)
+        return open_controller(url, security)
 
-    return ControllerMachine(str(endpoint), connect)
+    return ControllerMachine(url, connect)
