@@ -88,14 +88,20 @@ def test_a_job_on_the_controller_runs_as_on_the_twin(make_server, plc_process, t
     hard_srv.wait("idle again", lambda s: s["machine"]["state"] == "idle", 30)
 
 
-def test_pause_within_a_layer_and_resume_on_the_controller(make_server, plc_process, tmp_path):
+def _winding_layer_1(make_server, plc_process, tmp_path, turns: float):
+    """A server on a soft PLC at 10x real time, its job winding layer 1 past ``turns``: (server, job)."""
     text, _ = short_program(tmp_path)
     plc = plc_process(None, "--speed", "10")
     srv = make_server("a", "--backend", plc.url)
     job = srv.upload("short.wind", text)
     srv.rpc("job.start", {"job": job["id"]})
-    srv.wait("layer 1 winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.5,
+    srv.wait("layer 1 winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > turns,
              DEADLINE_S)
+    return srv, job
+
+
+def test_pause_within_a_layer_and_resume_on_the_controller(make_server, plc_process, tmp_path):
+    srv, job = _winding_layer_1(make_server, plc_process, tmp_path, 0.5)
     srv.rpc("job.pause")
     st = srv.wait("the pause", lambda s: s["machine"]["state"] == "paused", DEADLINE_S)
     assert st["interpreter"]["command"] == "layer" and st["interpreter"]["reason"] == "paused"
@@ -146,13 +152,7 @@ def test_the_soft_plc_killed_mid_run_then_back_the_run_resumes(make_server, plc_
 
 
 def test_the_emergency_stop_while_the_controller_winds(make_server, plc_process, tmp_path):
-    text, _ = short_program(tmp_path)
-    plc = plc_process(None, "--speed", "10")
-    srv = make_server("a", "--backend", plc.url)
-    job = srv.upload("short.wind", text)
-    srv.rpc("job.start", {"job": job["id"]})
-    srv.wait("layer 1 winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2,
-             DEADLINE_S)
+    srv, job = _winding_layer_1(make_server, plc_process, tmp_path, 0.2)
     assert srv.rpc("machine.estop") == {"accepted": True}
     st = srv.wait_idle(DEADLINE_S)
     assert st["machine"]["state"] == "estop" and st["run"]["outcome"] == "fault"

@@ -175,7 +175,7 @@ class ControllerMachine:
         link = self.link
         if link is not None:
             link.sink, link.signal_sink, link.placed = sink, signal_sink, None
-            link.safe_point = lambda: safe_point() and None
+            link.safe_point = safe_point
             link.on_hold, link.hold_wanted = None, None
 
     def _state(self) -> dict:
