@@ -7,6 +7,9 @@ and drives it with the hardware backend (:class:`fogwind.opcua.client.OpcuaBacke
   median and 95th percentile wall time per call;
 * event latency: a ``tests/server/data/short.wind`` run at ``--latency-speed``, the wall time from
   the PLC emitting each machine event to the backend handing it to its sink (median, 95th, max);
+* pause within a wind: the same program at ``--latency-speed``, held in layer 1 (``RequestHold``),
+  the wall time until the controller's ``held`` event reaches the host (the wind stops at its next
+  safe point first), and from ``ResumeHold`` to the next signal block (winding again);
 * signal rate: the same program at each speed of ``--speeds`` (machine time per wall time,
   ``max``: unpaced), the 500 Hz samples the backend handed on per wall-clock second, and whether
   any event or signal block was lost (sequence gaps: ``opcua_lost`` events).
@@ -93,8 +96,9 @@ class _Sink:
         self.samples += len(block["t_s"])
 
 
-def _wind(speed: float | None):
-    """Wind the short program through a fresh soft PLC; (sink, plc, wall seconds)."""
+def _wind(speed: float | None, hold_after_s: float | None = None):
+    """Wind the short program through a fresh soft PLC; (sink, plc, wall seconds, hold times):
+    ``hold_after_s``: wall seconds into layer 1's wind when it is held once, then resumed at once."""
     from fogwind.opcua.client import OpcuaBackend
     from fogwind.opcua.endpoint import Endpoint
     from fogwind.program.checker import check_program
@@ -105,6 +109,26 @@ def _wind(speed: float | None):
     try:
         backend = OpcuaBackend(Endpoint("127.0.0.1", plc.port))
         backend.sink, backend.signal_sink = sink, sink.signals
+        hold = {}
+
+        def signals(block: dict) -> None:
+            sink.signals(block)
+            if "resumed" in hold and "winding" not in hold:
+                hold["winding"] = time.monotonic()
+
+        def wanted() -> bool:
+            started = next((t for t, e in sink.arrivals if e["kind"] == "wind"), None) if hold_after_s else None
+            if started is None or "asked" in hold or time.monotonic() - started < hold_after_s:
+                return False
+            hold["asked"] = time.monotonic()
+            return True
+
+        def on_hold(done: dict) -> bool:
+            hold["held"] = time.monotonic()
+            hold["resumed"] = time.monotonic()
+            return True
+
+        backend.signal_sink, backend.hold_wanted, backend.on_hold = signals, wanted, on_hold
         backend.start()
         t0 = time.monotonic()
         result = Interpreter(check_program(SHORT), backend).run()
@@ -112,7 +136,7 @@ def _wind(speed: float | None):
         backend.close()
         if result.outcome != "completed":
             sys.exit(f"the benchmark run ended {result.outcome}: {result.diagnostics}")
-        return sink, plc, wall
+        return sink, plc, wall, hold
     finally:
         stop()
 
@@ -147,15 +171,20 @@ def main(argv: list[str] | None = None) -> int:
     figures["round_trip_ms"] = {"calls": args.calls, "median": statistics.median(times),
                                 "p95": _percentile(times, 0.95)}
 
-    sink, plc, _ = _wind(SPEEDS[args.latency_speed])
+    sink, plc, _, _ = _wind(SPEEDS[args.latency_speed])
     seqs = sorted(plc.stamps)
     delays = [(arr - plc.stamps[seq]) * 1e3 for seq, (arr, _) in zip(seqs, sink.arrivals) if seq in plc.stamps]
     figures["event_latency_ms"] = {"speed": args.latency_speed, "events": len(delays),
                                    "median": statistics.median(delays), "p95": _percentile(delays, 0.95),
                                    "max": max(delays)}
+    _, _, _, hold = _wind(SPEEDS[args.latency_speed], hold_after_s=1.0)
+    if "held" not in hold:
+        sys.exit("the benchmark's pause did not hold the wind")
+    figures["pause_ms"] = {"speed": args.latency_speed, "held": (hold["held"] - hold["asked"]) * 1e3,
+                           "winding_again": (hold["winding"] - hold["resumed"]) * 1e3}
     rates = []
     for name in args.speeds.split(","):
-        sink, plc, wall = _wind(SPEEDS[name])
+        sink, plc, wall, _ = _wind(SPEEDS[name])
         rates.append({"speed": name, "wall_s": wall, "samples": sink.samples, "samples_per_s": sink.samples / wall,
                       "blocks_emitted": plc.signal_seq, "lost": len(sink.lost)})
     figures["signal_rate"] = rates
@@ -167,6 +196,9 @@ def main(argv: list[str] | None = None) -> int:
           f"p95 {rt['p95']:.2f} ms")
     print(f"event latency at speed {lat['speed']} ({lat['events']} events, PLC emit -> run sink): median "
           f"{lat['median']:.1f} ms, p95 {lat['p95']:.1f} ms, max {lat['max']:.1f} ms")
+    pause = figures["pause_ms"]
+    print(f"pause within a wind at speed {pause['speed']}: RequestHold -> held event at the host "
+          f"{pause['held']:.1f} ms, ResumeHold -> next signal block {pause['winding_again']:.1f} ms")
     for r in rates:
         print(f"signals at speed {r['speed']:>3}: {r['samples']} samples in {r['wall_s']:.1f} s wall = "
               f"{r['samples_per_s']:.0f} samples/s recorded ({r['blocks_emitted']} blocks), lost: {r['lost']}")

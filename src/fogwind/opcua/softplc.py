@@ -203,7 +203,7 @@ class SoftPlc:
         self.hold_requested = False
         while not self._answers.empty():
             self._answers.get_nowait()
-        self.emit(make_event(self.twin.time_s, "held", **{k: v for k, v in done.items()}))
+        self.emit(make_event(self.twin.time_s, "held", **done))
         self.held = True
         self._put(("status", self._status()))
         try:
