@@ -6,10 +6,7 @@ from __future__ import annotations
 import queue
 import threading
 import time
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:
-    from fogwind.server.machine import MachineService
+from typing import Any
 
 LAG_S = 0.25             # a paced twin this far behind real time starts the pacing again from where it is [s]
 AHEAD_S = 5.0            # ... and this far ahead (a resumed run restored a later machine time) [s]
@@ -58,9 +55,10 @@ class Pacer:
 
 class ServerOperator:
     """The interpreter's operator (:class:`fogwind.program.interpreter.Operator`) for the API:
-    :meth:`ask` publishes the question and waits, in the machine thread, for :meth:`answer`."""
+    :meth:`ask` publishes the question and waits, in the machine thread, for :meth:`answer`;
+    ``service``: the :class:`~fogwind.server.machine.MachineService` it answers for."""
 
-    def __init__(self, service: MachineService):
+    def __init__(self, service: Any):
         self.service = service
         self._answers: queue.Queue = queue.Queue()
         self.waiting = False

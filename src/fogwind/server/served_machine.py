@@ -25,7 +25,7 @@ from typing import Any, Callable
 from fogwind import units
 from fogwind.errors import FogwindError, InputError
 from fogwind.machine.backend import MachineFault
-from fogwind.vocabulary import UNIT_NAMES
+from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES
 
 RECONNECT_S = 1.0   # how often an idle server tries a lost controller again [s of wall time]
 
@@ -206,10 +206,10 @@ class ControllerMachine:
                                "coupled": bool(v.get(f"{b}/Coupled")), "clamp": v.get(f"{b}/Clamp") or None,
                                "brake": bool(v.get(f"{b}/Brake")),
                                "channel": v.get(f"{b}/Channel") or (n if not swapped else "?")}
-        for a in ("x", "y", "z", "a", "b"):
+        for a in AXIS_NAMES:
             b = f"Axes/{a.upper()}"
             pos = v.get(f"{b}/Position") or 0.0
-            out["axes"][a] = {"position": float(units.m_to_mm(pos) if a in "xyz" else units.rad_to_deg(pos)),
+            out["axes"][a] = {"position": float(units.m_to_mm(pos) if a in ("x", "y", "z") else units.rad_to_deg(pos)),
                               "homed": bool(v.get(f"{b}/Homed")), "enabled": bool(v.get(f"{b}/Enabled")),
                               "faulted": bool(v.get(f"{b}/Fault"))}
         return out

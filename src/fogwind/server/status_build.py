@@ -5,17 +5,15 @@ from __future__ import annotations
 
 import math
 import time
-from typing import TYPE_CHECKING
+from typing import Any
 
 from fogwind import __version__
 from fogwind.server import fault_advice
 
-if TYPE_CHECKING:
-    from fogwind.server.machine import MachineService
 
-
-def machine_state(service: MachineService) -> str:
-    """``estop``, ``fault``, ``stopping``, ``paused``, ``pausing``, ``running`` or ``idle``."""
+def machine_state(service: Any) -> str:
+    """``estop``, ``fault``, ``stopping``, ``paused``, ``pausing``, ``running`` or ``idle``
+    (``service``: the :class:`~fogwind.server.machine.MachineService`)."""
     self, machine = service, service.machine
     if machine.estop_stopped():
         return "estop"
@@ -31,8 +29,9 @@ def machine_state(service: MachineService) -> str:
         return "running"
     return "idle"
 
-def build_status(service: MachineService) -> dict:
-    """The whole status object (``docs/reference/api.md``) of the service and its machine now."""
+def build_status(service: Any) -> dict:
+    """The whole status object (``docs/reference/api.md``) of ``service`` (the
+    :class:`~fogwind.server.machine.MachineService`) and its machine now."""
     self, machine = service, service.machine
     st = machine.status()
     sig = self._signals_last
