@@ -60,15 +60,22 @@ def choose_backend(requested: Optional[str]) -> Optional[str]:
     return requested
 
 
-def machine_file(path: Optional[Path], backend: Optional[str]) -> Optional[dict]:
-    """The ``--machine`` file's record (validated), or None; only the twin takes one."""
+def machine_file(path: Optional[Path], backend: Optional[str], security: Optional[Path] = None) -> Optional[dict]:
+    """The machine file the check and the dry run use: the ``--machine`` file's record (validated),
+    or None (the shipped one); a controller's own (read from it, and agreeing with ``--machine``;
+    ``security``: the ``--opcua-security`` folder for a secured controller)."""
+    from fogwind.machine.params import machine_file_record
+    from fogwind.opcua.endpoint import is_opcua
+
+    if is_opcua(backend):
+        from fogwind.opcua.configuration import read_configuration
+
+        return read_configuration(backend, machine_file_record(path) if path is not None else None, security)
     if path is None:
         return None
     if backend != "twin":
-        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin); a controller "
-                         "holds its own parameters")
-    from fogwind.machine.params import machine_file_record
-
+        raise InputError(f"--machine {path}: only the twin runs a machine file (--backend twin), or a controller "
+                         "checks it against its own (--backend opcua://...)")
     return machine_file_record(path)
 
 
@@ -91,7 +98,7 @@ def dry_run_on(checked, backend: str, machine_file: Optional[dict] = None) -> li
     """Run the checked program on a fresh backend in dry-run mode; the refusals found."""
     from fogwind.program.run import dry_run
 
-    # a controller dry-runs on the twin (the shipped machine behind it, or the --machine file's)
+    # a controller dry-runs on the twin with the controller's machine configuration (machine_file)
     return dry_run(checked, "twin" if is_machine(backend) else backend, machine_file)
 
 
@@ -176,7 +183,7 @@ def prepare_wind(program: Optional[Path], *, backend: Optional[str] = None, mach
     if resume is not None and machine is not None:
         raise InputError(f"--machine {machine}: not with --resume (the run goes on with the machine file it "
                          "started on, kept in its run.json)")
-    record = machine_file(machine, name)
+    record = machine_file(machine, name, opcua_security)
     target = RunTo.parse(run_to) if run_to else None
     if events is not None:
         file_target(events, "--events")
