@@ -47,6 +47,24 @@ def test_a_cycle_through_a_function_local_import_is_found(tmp_path):
     assert ig.cycles(ig.graph(tmp_path, "pkg")) == [["pkg.a", "pkg.b"]]
 
 
+# ---------------------------------------------------------------- small classes
+#: no class of the product over this many lines (issue 13: "no class over about 400 lines")
+MAX_CLASS_LINES = 400
+
+
+def test_no_class_is_over_400_lines():
+    ig = _tool()
+    big = [(n, name) for n, name in ig.class_sizes() if n > MAX_CLASS_LINES]
+    assert big == [], f"classes over {MAX_CLASS_LINES} lines: {big}"
+
+
+def test_a_big_class_is_found(tmp_path):
+    ig = _tool()
+    body = "".join(f"    def m{i}(self):\n        return {i}\n" for i in range(250))
+    _write(tmp_path, {"pkg/__init__.py": "", "pkg/big.py": f"class Big:\n{body}", "pkg/small.py": "class S:\n    x = 1\n"})
+    assert [name for n, name in ig.class_sizes(tmp_path, "pkg") if n > MAX_CLASS_LINES] == ["pkg.big.Big"]
+
+
 # ---------------------------------------------------------------- one vocabulary
 def vocabulary_copies(src: Path) -> list[str]:
     """``file:line: NAME`` of every literal tuple, list or set of strings in ``src`` (but
