@@ -124,3 +124,15 @@ def test_an_encrypted_anonymous_session_cannot_write(folders, secured):
     assert refused is not None, "an anonymous session wrote the heartbeat"
     node = secured.plc.nodes.variables["Heartbeat/Counter"]
     assert asyncio.run_coroutine_threadsafe(node.read_value(), secured.loop).result(10) != 7
+
+
+def test_a_secured_controllers_configuration_is_read_for_the_check(cli, monkeypatch, folders, secured):
+    """``fogwind check --backend opcua://USER@... --opcua-security``: the check reads the secured
+    controller's machine configuration; without the folder there is no session to read it on."""
+    monkeypatch.setenv(PASSWORD_ENV, "s3cret")
+    url = f"opcua://winder@127.0.0.1:{secured.port}"
+    res = cli("check", SHORT, "--backend", url, "--opcua-security", folders[0].folder)
+    assert res.code == 0, res.err
+    assert "no refusals" in res.out
+    _one_line(cli("check", SHORT, "--backend", url), "--backend")
+    _one_line(cli("check", SHORT, "--opcua-security", folders[0].folder), "--opcua-security", "only with")

@@ -52,6 +52,8 @@ def _reported(json_output: bool):
         _fail_if_errors(exc.diagnostics, json_output, exc.payload, exc.note)
 
 
+OPCUA_SECURITY_HELP = ("With --backend opcua://USER@HOST:PORT: the security folder of fogwind opcua-setup "
+                       "(Basic256Sha256 SignAndEncrypt; the password in FOGWIND_OPCUA_PASSWORD).")
 MACHINE_HELP = "Machine parameter TOML the twin runs (default: the shipped one; e.g. from `fogwind tension tune`)."
 
 
@@ -97,6 +99,7 @@ def check(
     machine: Optional[Path] = typer.Option(None, "--machine", help=MACHINE_HELP),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Static check only."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, ok, steps, dry_run, errors, more_errors}."),
+    opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help=OPCUA_SECURITY_HELP),
 ):
     """Check a whole program before any motion: syntax, units, ranges, references, then a dry run.
 
@@ -105,7 +108,7 @@ def check(
     from fogwind.program.preflight import check_program_file
 
     with _reported(json_output):
-        report = check_program_file(program, backend, machine, no_dry_run)
+        report = check_program_file(program, backend, machine, no_dry_run, opcua_security)
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -164,9 +167,7 @@ def wind(
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
-    opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="With --backend opcua://USER@HOST:PORT: "
-                                                  "the security folder of fogwind opcua-setup (Basic256Sha256 "
-                                                  "SignAndEncrypt; the password in FOGWIND_OPCUA_PASSWORD)."),
+    opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help=OPCUA_SECURITY_HELP),
 ):
     """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
     from fogwind.program.preflight import prepare_wind

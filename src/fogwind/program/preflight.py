@@ -110,15 +110,23 @@ class CheckReport:
     dry_run: Optional[str]
 
 
+def security_for(backend: Optional[str], opcua_security: Optional[Path]) -> Optional[Path]:
+    """``--opcua-security``'s folder, refused (one line) unless the backend is a controller."""
+    if opcua_security is not None and (backend is None or not backend.startswith("opcua://")):
+        raise InputError("--opcua-security: only with --backend opcua://USER@HOST:PORT")
+    return opcua_security
+
+
 def check_program_file(program: Path, backend: Optional[str] = None, machine: Optional[Path] = None,
-                       no_dry_run: bool = False) -> CheckReport:
+                       no_dry_run: bool = False, opcua_security: Optional[Path] = None) -> CheckReport:
     """``fogwind check``: the static check of ``program`` (on what is known of the machine it
-    will run on), then a dry run on ``backend`` (default the twin) unless ``no_dry_run``.
+    will run on: a controller's own machine configuration, read with ``opcua_security`` when it
+    is secured), then a dry run on ``backend`` (default the twin) unless ``no_dry_run``.
     Errors: :class:`ProgramErrors`."""
     from fogwind.program.checker import check_program
 
     name = None if no_dry_run and backend is None else choose_backend(backend)
-    record = machine_file(machine, name or choose_backend(None))
+    record = machine_file(machine, name or choose_backend(None), security_for(name, opcua_security))
     checked = check_program(program, machine=machine_of(name or choose_backend(None), record))
     payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
                "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
@@ -172,8 +180,7 @@ def prepare_wind(program: Optional[Path], *, backend: Optional[str] = None, mach
     from fogwind.program.run import parse_faults, resume_point
 
     name = choose_backend(backend)
-    if opcua_security is not None and (name is None or not name.startswith("opcua://")):
-        raise InputError("--opcua-security: only with --backend opcua://USER@HOST:PORT")
+    security_for(name, opcua_security)
     if name is None:
         raise InputError("wind: the machine twin is not in this build; use --backend record")
     if (program is None) == (resume is None):
