@@ -23,7 +23,7 @@ from fogwind.machine.supply_unit import SupplyUnit
 from fogwind.machine.twin_monitors import FaultMonitor
 from fogwind.machine.twin_state import TwinState, n_periods
 from fogwind.machine.unit_settings import UnitSettings
-from fogwind.tension.control import fiber_acceleration_from_theta_command
+from fogwind.tension.control import fiber_acceleration_from_profile, fiber_acceleration_from_theta_command
 from fogwind.tension.theta_feedforward import feedforward_from_theta_reference
 from fogwind.tension.unit_model import SupplyUnitModel
 
@@ -177,8 +177,12 @@ class Stepper:
         """The feedforward signal [m/s^2] of a unit (running ``unit_model``) taking
         ``fiber_speed`` [m/s] (None: the model's software feedforward from the fiber speed
         itself); ``w_ref``: the shaft's commanded speed [rad/s] per period, for the
-        feedforward from the theta reference."""
+        feedforward from the speed profile and from the theta reference."""
         ffc = unit_model.controller.feedforward
+        if ffc.source == "profile" and w_ref is not None and np.any(fiber_speed):
+            # the speed profile the motion controller executes: the commanded rates, not the
+            # axis's actual motion (whose shaft vibration a derivative would amplify)
+            return fiber_acceleration_from_profile(self.st.shaft.coil_radius * w_ref, self.st.dt)
         if ffc.source == "theta_reference" and w_ref is not None and np.any(fiber_speed):
             return feedforward_from_theta_reference(w_ref, self.st.dt, self.st.shaft.coil_radius, unit_model.plant)
         if ffc.source != "theta_command" or command is None or not np.any(fiber_speed):
