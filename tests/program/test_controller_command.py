@@ -40,7 +40,7 @@ def test_check_refuses_an_unknown_set_at_its_line_listing_the_sets(cli, short):
     bad = cli("check", "bad.wind")
     assert bad.code == 2 and "Traceback" not in bad.err
     assert bad.err.startswith("bad.wind:2:"), bad.err
-    for name in ("thesis_pid", "fogwind_notch", "fogwind_ff", "fogwind_learning"):
+    for name in ("thesis_pid", "thesis_analog_ff", "fogwind_notch", "fogwind_ff", "fogwind_learning"):
         assert name in bad.err
     Path("good.wind").write_text("controller A fogwind_learning\ncontroller unit=B name=thesis_pid\n")
     assert cli("check", "good.wind", "--no-dry-run").code == 0
@@ -94,6 +94,20 @@ def test_the_twin_switches_a_units_set_keeping_its_tension_and_dancer():
     with pytest.raises(Refusal, match="no controller set 'nope'"):
         twin.set_controller("A", "nope")
     assert twin.units["A"].controller == "thesis_pid"
+
+
+def test_the_thesis_analog_feedforward_is_a_set_the_twin_runs():
+    """``controller A thesis_analog_ff``: the base loops with the analog circuit's feedforward from
+    the theta motor command, the thesis's own (what ``fogwind reproduce control`` compares)."""
+    from fogwind.machine.twin import Twin
+
+    twin = Twin()
+    twin.power_on()
+    base = twin.units["A"].unit_model.controller
+    twin.set_controller("A", "thesis_analog_ff")
+    analog = twin.units["A"].unit_model.controller
+    assert analog.feedforward.source == "theta_command" and base.feedforward.source == "profile"
+    assert analog.model_dump(exclude={"feedforward"}) == base.model_dump(exclude={"feedforward"})
 
 
 def test_a_wind_with_learning_on_both_units_completes_without_defects_or_breaks(cli, tmp_path, monkeypatch):

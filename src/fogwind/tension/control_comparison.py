@@ -35,14 +35,14 @@ from fogwind.outputs import write_text
 from fogwind.tension.validation import load_fit_record, seed_sets
 
 #: controller id -> (what it is, the model's controller set or None for the base [controller],
-#: feedforward on, feedforward source override or None)
-CONTROLLERS: dict[str, tuple[str, str | None, bool, str | None]] = {
-    "thesis_pid": ("the thesis's PID, gains fitted to its machine (Figs 4.19, 4.20)", None, False, None),
+#: feedforward on); each set's feedforward source is the set's own (``feedforward.source``)
+CONTROLLERS: dict[str, tuple[str, str | None, bool]] = {
+    "thesis_pid": ("the thesis's PID, gains fitted to its machine (Figs 4.19, 4.20)", None, False),
     "thesis_analog_ff": ("the thesis's PID + its analog feedforward from the theta motor command (Figs 4.22, 4.23)",
-                         None, True, "theta_command"),
-    "fogwind_notch": ("fogwind: retuned loops, notch on the 59.62 Hz shaft line", "fogwind_notch", False, None),
-    "fogwind_ff": ("fogwind: + software feedforward from the theta command", "fogwind_ff", True, None),
-    "fogwind_learning": ("fogwind: + learning control of the once-per-rev error", "fogwind_learning", True, None),
+                         "thesis_analog_ff", True),
+    "fogwind_notch": ("fogwind: retuned loops, notch on the 59.62 Hz shaft line", "fogwind_notch", False),
+    "fogwind_ff": ("fogwind: + software feedforward from the theta command", "fogwind_ff", True),
+    "fogwind_learning": ("fogwind: + learning control of the once-per-rev error", "fogwind_learning", True),
 }
 #: condition id -> (scenario, what it is)
 CONDITIONS: dict[str, tuple[str, str]] = {
@@ -88,19 +88,24 @@ def settled(res, set_g: float) -> bool:
     return bool(tail.size and np.all(np.isfinite(tail)) and np.max(np.abs(tail - set_g)) <= SETTLED_BAND_G)
 
 
+def _feedforward_source(controller: str) -> str | None:
+    """The feedforward source ``controller`` runs (None: its feedforward is off)."""
+    if not CONTROLLERS[controller][2]:
+        return None
+    return controller_scenario("constant_speed", controller).controller.feedforward.source
+
+
 def controller_scenario(condition: str, controller: str):
     """The scenario of ``condition`` run by ``controller`` (ids of :data:`CONDITIONS`, :data:`CONTROLLERS`)."""
     from fogwind.tension.simulate import load_scenario
     from fogwind.tension.unit_model import load_unit_model
 
     scenario, _ = CONDITIONS[condition]
-    _, cset, ff_on, source = CONTROLLERS[controller]
+    _, cset, ff_on = CONTROLLERS[controller]
     sc = load_scenario(scenario)
     cfg = sc.controller
     if cset is not None:
         cfg = load_unit_model(sc.model, sc.model_profile).with_controller(cset).controller
-    if source is not None:
-        cfg = cfg.model_copy(update={"feedforward": cfg.feedforward.model_copy(update={"source": source})})
     return sc.model_copy(update={"controller": cfg, "feedforward": ff_on, "name": f"{controller}_{condition}"})
 
 
@@ -173,7 +178,7 @@ class ControlComparison:
     def to_json(self) -> dict[str, Any]:
         return {
             "controllers": [{"id": k, "description": d, "controller_set": s, "feedforward": f,
-                             "feedforward_source": src} for k, (d, s, f, src) in CONTROLLERS.items()],
+                             "feedforward_source": _feedforward_source(k)} for k, (d, s, f) in CONTROLLERS.items()],
             "conditions": [{"id": k, "scenario": s, "description": d} for k, (s, d) in CONDITIONS.items()],
             "holdout_seeds": self.holdout, "thesis": THESIS, "goal": GOAL,
             "perturbation": {"relative": PERTURBATION, "parameters": list(PERTURBED), "plants": N_PLANTS,
