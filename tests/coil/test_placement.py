@@ -70,6 +70,39 @@ def test_wide_groove_makes_the_next_turn_fall():
     assert b.place(1.45 * D, D).kind == "fall"
 
 
+def test_a_partial_layer_gives_a_flange_pocket_only_where_its_turns_reach_the_flange():
+    b = build(n=10, margin=0.1)
+    b.start_layer(1, "+x", (np.arange(3, 10) + 0.5) * D)  # a partial layer from 3.5 d
+    for k in range(3, 10):
+        b.place((k + 0.5) * D, D)
+    b.finish_layer()
+    b.start_layer(2, "-x", np.arange(9, 3, -1) * D)  # grooves 9 d .. 4 d
+    for k in range(9, 3, -1):
+        assert b.place(k * D, D).kind == "seated"
+    b.finish_layer()
+    # its plan (as adaptive pitch starts a partial layer where its half's fiber is) says it starts at
+    # the flange's end site, but the layer below leaves it no site before 4.5 d (grooves 4.5 d .. 8.5 d,
+    # and the pocket at flange W, 0.6 d from the end turn below)
+    b.start_layer(3, "+x", np.array([0.5 * D]))
+    assert b.free_sites() == 6 and b.next_site_u() == pytest.approx(4.5 * D)
+    for k in range(4, 9):
+        assert b.place((k + 0.5) * D, D).kind == "seated"
+    b.finish_layer()
+    b.start_layer(4, "-x")
+    assert b.free_sites() == 4  # the grooves 8 d .. 5 d; no pocket at flange 0, 4.5 d from the end turn
+
+
+def test_take_back_undoes_the_last_turn():
+    b = build()
+    b.start_layer(1, "+x")
+    b.place(D / 2, D)
+    before = (b.leading_edge_u(), b.max_overlap_m)
+    b.place(1.45 * D, D)
+    b.take_back()
+    assert (b.leading_edge_u(), b.max_overlap_m) == before
+    assert b.place(1.5 * D, D).x_m == pytest.approx(1.5 * D)
+
+
 def test_adaptive_turns_around_by_edge_correction():
     b = build(n=10, margin=0.1)
     strat = AdaptivePitch(0.0, np.random.default_rng(0))
@@ -165,6 +198,12 @@ def test_profile_is_bounded_seeded_and_correlated():
 # (4.5 um at 1 um camera noise), so a pocket 2 sigma clear of the band was judged closed and spread
 @example(n=11, margin=0.40625, pattern="orthocyclic", noise=1.0, layers=2.0)
 @example(n=11, margin=0.4375, pattern="orthocyclic", noise=2.0, layers=2.0)
+# Found by hypothesis: a partial layer's start site at the flange vouched for a flange the layer never reached
+# (the layer below stopped 3 d short), so the layer above took a pocket there and its turn fell
+@example(n=14, margin=0.375, pattern="AABB", noise=1.0, layers=11.5)
+# Found by a random search of this domain: a half's last turn landed higher, so longer, than the one before, and
+# the budget was checked with the one before's length: the half wound 10 um into its lead
+@example(n=3, margin=0.45, pattern="reverse-octupole", noise=0.0, layers=8.5)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
     """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:

@@ -223,11 +223,17 @@ class CoilBuild:
     # --- landing -------------------------------------------------------------------------
     def place(self, x_guide: float, diameter: float) -> Landing:
         """Land a turn of ``diameter`` (m) sent by the guide to ``x_guide`` (m)."""
+        self._undo = (self._prev, len(self._lying), self._next_free, self.max_overlap_m)
         u_g = self._u(x_guide)
         if u_g + diameter / 2.0 > self.width + self.climb_tol or u_g - diameter / 2.0 < -self.climb_tol:
             return self._wedge(u_g, diameter)
         landing = self._place_flat(u_g, diameter) if self.flat else self._place_site(u_g, diameter)
         return landing
+
+    def take_back(self) -> None:
+        """Undo the last :meth:`place` (a turn the fiber does not last for): the layer is as before it."""
+        self._prev, n_lying, self._next_free, self.max_overlap_m = self._undo
+        del self._lying[n_lying:]
 
     def _on_top(self, diameter: float, kind: str, u: float | None = None) -> Landing:
         if self._prev is None:
@@ -321,16 +327,17 @@ class CoilBuild:
         return gaps
 
     def _reaches(self, lying_x: np.ndarray) -> dict[str, bool]:
-        """Whether this layer reaches each flange: its plan holds the lattice's end site there, or a
-        turn lies within half a diameter of that site (a layer without a plan: both)."""
-        if self.planned_x is None:
-            return {"x=0": True, "x=W": True}
+        """Whether this layer reaches each flange: it is a whole layer (its plan holds every site of
+        its lattice; a layer without a plan counts as one), or a turn lies within half a diameter of
+        the lattice's end site there. A partial layer's plan does not vouch for its ends: adaptive
+        pitch may start it a site or two away from where the plan (or the half's fiber) put its first
+        turn, and turn around before its last."""
         lattice = self.geom.turn_positions(self.layer, self.direction)
+        if self.planned_x is None or self.planned_x.size == lattice.size:
+            return {"x=0": True, "x=W": True}
         lo, hi = float(np.min(lattice)), float(np.max(lattice))
         tol = self.d0 / 2.0
-        planned = self.planned_x
-        return {"x=0": bool(planned.min() <= lo + 1e-12 or lying_x.min() <= lo + tol),
-                "x=W": bool(planned.max() >= hi - 1e-12 or lying_x.max() >= hi - tol)}
+        return {"x=0": bool(lying_x.min() <= lo + tol), "x=W": bool(lying_x.max() >= hi - tol)}
 
 
 # --- strategies ------------------------------------------------------------------------------
@@ -531,11 +538,17 @@ class Winder:
     spool.) A half whose fiber runs out before its last layer leaves the rest of its layers
     **short**.
 
+    A turn is wound only if its half's fiber lasts for it at the radius it lands at (a turn
+    that lands higher than the one before is longer than it), so a half never winds into its
+    lead. ``budget_m`` (half -> m) replaces the budgets (e.g. ``math.inf``: wind the plan's
+    turns whatever they take, to measure it).
+
     Step-wise: :meth:`wind_layer` for each plan layer in order (after the plan's last layer
     it winds the rest layers), then :meth:`result`.
     """
 
-    def __init__(self, spec, plan, strategy: str = "adaptive", profile: DiameterProfile | None = None):
+    def __init__(self, spec, plan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
+                 budget_m: dict[str, float] | None = None):
         self.spec, self.plan = spec, plan
         self.geom = CoilGeometry.from_spec(spec)
         self.profile = profile or DiameterProfile.from_spec(spec)
@@ -547,6 +560,8 @@ class Winder:
         self.sign = {"A": 1.0} if self.single else dict(HALF_SIGN)
         length, lead = plan.fiber_length_m, spec.fiber.lead_length_m
         self.budget = {"A": length - 2 * lead} if self.single else {"A": length / 2.0 - lead, "B": length / 2.0 - lead}
+        if budget_m is not None:
+            self.budget = {h: budget_m.get(h, b) for h, b in self.budget.items()}
         self.run = {h: 0.0 for h in self.budget}
         self.last_r = {h: plan.layers[0].radius_m for h in self.budget}
         self.last_x: dict[str, float] = {}
@@ -578,13 +593,16 @@ class Winder:
             x_g = self.strat.guide(build, k, d)
             if x_g is None:
                 break
-            if self.run[h] + ell_est > self.budget[h] + 1e-12:
+            land = build.place(x_g, d)
+            ell = float(geom.turn_length(float(land.r_m)))
+            if self.run[h] + ell > self.budget[h] + 1e-12:
+                # the half's fiber ends before this turn does, at the radius the turn lands at (a turn
+                # that lands higher than the last is longer): it is not wound, the rest stays on the spool
+                build.take_back()
                 if not until_budget:
                     self.defects.append(Defect(level, k + 1, "short", x_g, self._s(h, self.run[h])))
                     self.exhausted.add(h)
                 break
-            land = build.place(x_g, d)
-            ell = float(geom.turn_length(float(land.r_m)))
             s_mid = self._s(h, self.run[h] + 0.5 * ell)
             self.run[h] += ell
             self.turns_m += ell
@@ -721,14 +739,15 @@ class Winder:
 
 
 def wind(spec, plan, strategy: str = "adaptive", profile: DiameterProfile | None = None,
-         progress=None, layers: int | None = None) -> PlacementResult:
+         progress=None, layers: int | None = None, budget_m: dict[str, float] | None = None) -> PlacementResult:
     """Wind ``plan`` turn by turn with ``strategy`` on fiber of ``profile`` (default: the spec's).
 
     ``layers``: wind only the plan's first ``layers`` layers (a run that stopped there).
+    ``budget_m``: each half's budget, m (default: its share less its lead(s); see :class:`Winder`).
     ``progress``, if given, is called as
     ``progress(layers_done, layers_total)`` after each layer.
     """
-    winder = Winder(spec, plan, strategy, profile)
+    winder = Winder(spec, plan, strategy, profile, budget_m)
     todo = plan.layers if layers is None else plan.layers[:layers]
     for k, seg in enumerate(todo, start=1):
         winder.wind_layer(seg)
@@ -746,10 +765,12 @@ def nominal_excess_m(spec, plan) -> dict[str, float]:
     than a groove when the pocket is narrower than half a diameter, and the turns over it rise with
     it, layer after layer: a hump at the flange whose turns are longer than the lattice radius says.
     A plan whose halves end within a turn of their budget must keep that fiber in reserve
-    (:func:`fogwind.coil.plan.plan_layout`). Turns the wind could not place count at their plan
-    length.
+    (:func:`fogwind.coil.plan.plan_layout`). The wind is not held to the budgets (it measures what
+    the plan's turns take); turns it could not place count at their plan length.
     """
-    run = wind(spec, plan, "fixed", DiameterProfile.constant(plan.fiber_length_m, spec.fiber_diameter_m))
+    unlimited = {seg.half: math.inf for seg in plan.layers}
+    run = wind(spec, plan, "fixed", DiameterProfile.constant(plan.fiber_length_m, spec.fiber_diameter_m),
+               budget_m=unlimited)
     geom = CoilGeometry.from_spec(spec)
     placed_length = geom.turn_length(run.r_m)
     excess = {seg.half: 0.0 for seg in plan.layers}
