@@ -204,6 +204,12 @@ def test_profile_is_bounded_seeded_and_correlated():
 # Found by a random search of this domain: a half's last turn landed higher, so longer, than the one before, and
 # the budget was checked with the one before's length: the half wound 10 um into its lead
 @example(n=3, margin=0.45, pattern="reverse-octupole", noise=0.0, layers=8.5)
+# Found by a random search of this domain: B's fiber has no support over A's one-turn top layer, so
+# the plan leaves it 1.98 turns, and its low pocket turns (0.84 d from the end turn below) save 2.4 mm more
+@example(n=29, margin=0.34375, pattern="octupole", noise=0.0, layers=8.24520476237743)
+# Found so too: the same with wide even-layer pockets (0.66 d and 0.77 d), their turns and those above low
+@example(n=6, margin=0.65625, pattern="quadrupole", noise=0.0, layers=10.255763484131343)
+@example(n=6, margin=0.7692558861442771, pattern="octupole", noise=0.25, layers=10.25)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
     """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:
@@ -233,13 +239,17 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         assert all(abs(a - p) <= (1 if noise else 0)
                    for seg, a, p in zip(plan.layers, adaptive.layer_turns, adaptive.plan_layer_turns)
                    if seg.index != last[seg.half])
-    # the fiber is wound: less than two turns left per spool. (With camera noise adaptive pitch
-    # may leave a flange pocket empty on every layer; on these few-turn coils the turns it saves
-    # may not fit over the narrow partial layers at the top: they stay on the spools, counted.)
+    # the fiber is wound: the plan leaves less than two turns per spool, and a wind only what its
+    # turns are shorter than the lattice's beyond that (turns sitting low in a wide flange pocket,
+    # and those over them: the plan lays every turn at its layer's lattice radius, and a half whose
+    # partial top layer the other half's gives no support cannot wind that fiber). (With camera noise
+    # adaptive pitch may leave a flange pocket empty on every layer; on these few-turn coils the turns
+    # it saves may not fit over the narrow partial layers at the top: they stay on the spools, counted.)
     ell = plan.turns.length_m.max()
-    assert max(fixed.account.left_on_spools_m.values()) < 2 * ell
-    if noise == 0:
-        assert max(adaptive.account.left_on_spools_m.values()) < 2 * ell
+    assert max(plan.fiber_account().left_on_spools_m.values()) < 2 * ell
+    for run in (fixed, adaptive) if noise == 0 else (fixed,):
+        shorter = shorter_than_lattice_m(spec, run)
+        assert all(left < 2 * ell + shorter[h] for h, left in run.account.left_on_spools_m.items() if h in shorter)
     for run in (fixed, adaptive):
         f = run.account.to_json()
         assert f["wound_m"] + sum(f["leads_m"].values()) + sum(f["left_on_spools_m"].values()) == pytest.approx(
@@ -252,6 +262,15 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
         # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
+
+
+def shorter_than_lattice_m(spec, run) -> dict[str, float]:
+    """Per half, how much fiber ``run``'s turns that sit below their layer's lattice radius save, m."""
+    geom = CoilGeometry.from_spec(spec)
+    half_of = {layer.level: layer.half for layer in run.layers}
+    saved = np.maximum(geom.turn_length(geom.layer_radius(run.layer)) - geom.turn_length(run.r_m), 0.0)
+    halves = np.array([half_of[int(level)] for level in run.layer])
+    return {h: float(saved[halves == h].sum()) for h in set(half_of.values())}
 
 
 @pytest.fixture(scope="module")
