@@ -70,6 +70,39 @@ def test_wide_groove_makes_the_next_turn_fall():
     assert b.place(1.45 * D, D).kind == "fall"
 
 
+def test_a_partial_layer_gives_a_flange_pocket_only_where_its_turns_reach_the_flange():
+    b = build(n=10, margin=0.1)
+    b.start_layer(1, "+x", (np.arange(3, 10) + 0.5) * D)  # a partial layer from 3.5 d
+    for k in range(3, 10):
+        b.place((k + 0.5) * D, D)
+    b.finish_layer()
+    b.start_layer(2, "-x", np.arange(9, 3, -1) * D)  # grooves 9 d .. 4 d
+    for k in range(9, 3, -1):
+        assert b.place(k * D, D).kind == "seated"
+    b.finish_layer()
+    # its plan (as adaptive pitch starts a partial layer where its half's fiber is) says it starts at
+    # the flange's end site, but the layer below leaves it no site before 4.5 d (grooves 4.5 d .. 8.5 d,
+    # and the pocket at flange W, 0.6 d from the end turn below)
+    b.start_layer(3, "+x", np.array([0.5 * D]))
+    assert b.free_sites() == 6 and b.next_site_u() == pytest.approx(4.5 * D)
+    for k in range(4, 9):
+        assert b.place((k + 0.5) * D, D).kind == "seated"
+    b.finish_layer()
+    b.start_layer(4, "-x")
+    assert b.free_sites() == 4  # the grooves 8 d .. 5 d; no pocket at flange 0, 4.5 d from the end turn
+
+
+def test_take_back_undoes_the_last_turn():
+    b = build()
+    b.start_layer(1, "+x")
+    b.place(D / 2, D)
+    before = (b.leading_edge_u(), b.max_overlap_m)
+    b.place(1.45 * D, D)
+    b.take_back()
+    assert (b.leading_edge_u(), b.max_overlap_m) == before
+    assert b.place(1.5 * D, D).x_m == pytest.approx(1.5 * D)
+
+
 def test_adaptive_turns_around_by_edge_correction():
     b = build(n=10, margin=0.1)
     strat = AdaptivePitch(0.0, np.random.default_rng(0))
@@ -165,6 +198,18 @@ def test_profile_is_bounded_seeded_and_correlated():
 # (4.5 um at 1 um camera noise), so a pocket 2 sigma clear of the band was judged closed and spread
 @example(n=11, margin=0.40625, pattern="orthocyclic", noise=1.0, layers=2.0)
 @example(n=11, margin=0.4375, pattern="orthocyclic", noise=2.0, layers=2.0)
+# Found by hypothesis: a partial layer's start site at the flange vouched for a flange the layer never reached
+# (the layer below stopped 3 d short), so the layer above took a pocket there and its turn fell
+@example(n=14, margin=0.375, pattern="AABB", noise=1.0, layers=11.5)
+# Found by a random search of this domain: a half's last turn landed higher, so longer, than the one before, and
+# the budget was checked with the one before's length: the half wound 10 um into its lead
+@example(n=3, margin=0.45, pattern="reverse-octupole", noise=0.0, layers=8.5)
+# Found by a random search of this domain: B's fiber has no support over A's one-turn top layer, so
+# the plan leaves it 1.98 turns, and its low pocket turns (0.84 d from the end turn below) save 2.4 mm more
+@example(n=29, margin=0.34375, pattern="octupole", noise=0.0, layers=8.24520476237743)
+# Found so too: the same with wide even-layer pockets (0.66 d and 0.77 d), their turns and those above low
+@example(n=6, margin=0.65625, pattern="quadrupole", noise=0.0, layers=10.255763484131343)
+@example(n=6, margin=0.7692558861442771, pattern="octupole", noise=0.25, layers=10.25)
 def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, pattern, noise, layers):
     """``layers``: about that many layers' worth of fiber (partial layers at the end)."""
     try:
@@ -194,13 +239,17 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         assert all(abs(a - p) <= (1 if noise else 0)
                    for seg, a, p in zip(plan.layers, adaptive.layer_turns, adaptive.plan_layer_turns)
                    if seg.index != last[seg.half])
-    # the fiber is wound: less than two turns left per spool. (With camera noise adaptive pitch
-    # may leave a flange pocket empty on every layer; on these few-turn coils the turns it saves
-    # may not fit over the narrow partial layers at the top: they stay on the spools, counted.)
+    # the fiber is wound: the plan leaves less than two turns per spool, and a wind only what its
+    # turns are shorter than the lattice's beyond that (turns sitting low in a wide flange pocket,
+    # and those over them: the plan lays every turn at its layer's lattice radius, and a half whose
+    # partial top layer the other half's gives no support cannot wind that fiber). (With camera noise
+    # adaptive pitch may leave a flange pocket empty on every layer; on these few-turn coils the turns
+    # it saves may not fit over the narrow partial layers at the top: they stay on the spools, counted.)
     ell = plan.turns.length_m.max()
-    assert max(fixed.account.left_on_spools_m.values()) < 2 * ell
-    if noise == 0:
-        assert max(adaptive.account.left_on_spools_m.values()) < 2 * ell
+    assert max(plan.fiber_account().left_on_spools_m.values()) < 2 * ell
+    for run in (fixed, adaptive) if noise == 0 else (fixed,):
+        shorter = shorter_than_lattice_m(spec, run)
+        assert all(left < 2 * ell + shorter[h] for h, left in run.account.left_on_spools_m.items() if h in shorter)
     for run in (fixed, adaptive):
         f = run.account.to_json()
         assert f["wound_m"] + sum(f["leads_m"].values()) + sum(f["left_on_spools_m"].values()) == pytest.approx(
@@ -213,6 +262,15 @@ def test_zero_variation_gives_zero_defects_for_both_strategies(n, margin, patter
         # a spread spare is at most the margin; each turn is aimed 3 sigma into contact, so it
         # lands beyond contact only on a > 3 sigma reading, and 8 sigma bounds those offsets
         np.testing.assert_allclose(adaptive.x_m, plan.turns.x_m, atol=margin * D + 8 * noise * 1e-6 + 1e-12)
+
+
+def shorter_than_lattice_m(spec, run) -> dict[str, float]:
+    """Per half, how much fiber ``run``'s turns that sit below their layer's lattice radius save, m."""
+    geom = CoilGeometry.from_spec(spec)
+    half_of = {layer.level: layer.half for layer in run.layers}
+    saved = np.maximum(geom.turn_length(geom.layer_radius(run.layer)) - geom.turn_length(run.r_m), 0.0)
+    halves = np.array([half_of[int(level)] for level in run.layer])
+    return {h: float(saved[halves == h].sum()) for h in set(half_of.values())}
 
 
 @pytest.fixture(scope="module")
