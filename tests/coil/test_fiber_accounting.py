@@ -64,6 +64,12 @@ def wound_by_half(plan) -> dict[str, float]:
          winding_type="orthocyclic")  # the strategic coil as a dipole: B's surplus goes to a rest layer
 @example(pattern="AABB", d_um=195.2, turns=144, margin=0.53, inner_mm=86.9, length_m=146.6, lead_m=1.53,
          winding_type="orthocyclic")  # needs the band: A's second layer ends where B's first must start
+# Found by hypothesis: a flange pocket's hump (0.375 d) or sag (0.75 d) over 150 layers is tenths of a
+# metre; a plan that kept it back on the spool, or left the sag's savings there, left > 2 turns
+@example(pattern="orthocyclic", d_um=80.0, turns=20, margin=0.375, inner_mm=20.0, length_m=387.0, lead_m=1.0,
+         winding_type="orthocyclic")
+@example(pattern="orthocyclic", d_um=80.0, turns=20, margin=0.75, inner_mm=20.0, length_m=100.0, lead_m=1.0,
+         winding_type="orthocyclic")
 def test_turns_add_up_to_the_fiber_less_its_leads_and_s_spans_the_wound_fiber(
         pattern, d_um, turns, margin, inner_mm, length_m, lead_m, winding_type):
     spec = coil(pattern, d_um, turns, margin, inner_mm, length_m, lead_m, winding_type=winding_type)

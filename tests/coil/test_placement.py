@@ -321,23 +321,33 @@ def test_step_wise_fixed_pitch_follows_the_plan():
         assert b.finish_layer() == []
 
 
-@pytest.mark.parametrize("margin, hump", [(0.375, True), (0.45, True), (0.25, False), (0.6, False)])
-def test_the_plan_keeps_the_fiber_its_flange_pocket_hump_takes(margin, hump):
-    """A pocket narrower than half a diameter lifts its turn and those over it; the plan budgets that."""
+@pytest.mark.parametrize("margin, hump", [(0.375, 1), (0.45, 1), (0.25, 0), (0.6, -1)])
+def test_the_plan_lays_the_turns_a_flange_pocket_lifts_where_they_rest(margin, hump):
+    """A pocket narrower than half a diameter lifts its turn and those over it (a hump), a wider one
+    lowers them; the plan lays them where the nominal fiber rests and budgets their fiber, so fixed
+    pitch on nominal fiber winds exactly the plan and leaves less than a turn on each spool."""
     from fogwind.coil.placement import nominal_excess_m
 
     spec = small_spec(mandrel__width_mm=(14 + margin) * 0.2, mandrel__flange_height_mm=20.0,
                       fiber__length_m=12 * 14 * 0.1, winding__pattern="dipole")
     plan = build_plan(spec)
-    excess = nominal_excess_m(spec, plan)
-    if hump:
-        assert min(excess.values()) > 1e-4  # tenths of a mm of fiber per half: a real hump
+    geom = CoilGeometry.from_spec(spec)
+    lift = plan.turns.r_m - geom.layer_radius(plan.turns.layer)
+    if hump > 0:
+        assert lift.max() > 10e-6 and lift.min() > -1e-12   # tens of um higher, never lower
+    elif hump < 0:
+        assert lift.min() < -1e-6 and lift.max() < 1e-12
     else:
-        assert max(excess.values()) < 1e-9
+        assert np.abs(lift).max() < 1e-12
     fixed = wind(spec, plan, "fixed", DiameterProfile.constant(spec.fiber.length_m, spec.fiber_diameter_m))
     assert fixed.layer_turns == fixed.plan_layer_turns and fixed.defect_count == 0
+    if hump:   # with a pocket, the plan is the coil wound as planned, turn for turn
+        assert max(abs(v) for v in nominal_excess_m(spec, plan).values()) < 1e-12
+        np.testing.assert_allclose(fixed.r_m, plan.turns.r_m, rtol=0, atol=1e-12)
+    else:      # without, the lattice; an end turn by a flange may sit lower (shorter), never higher
+        assert max(nominal_excess_m(spec, plan).values()) <= 1e-12
     left = fixed.account.left_on_spools_m
     for half in ("A", "B"):
-        # what the plan lays plus the hump fits the half's budget, and less than a turn is left over
-        assert plan.wound_length_m(half) + excess[half] <= fixed.account.budget_m(half) + 1e-12
+        if hump:
+            assert fixed.account.wound_by_spool_m[half] == pytest.approx(plan.wound_length_m(half), abs=1e-9)
         assert 0.0 <= left[half] < plan.turns.length_m.max()

@@ -756,27 +756,39 @@ def wind(spec, plan, strategy: str = "adaptive", profile: DiameterProfile | None
     return winder.result()
 
 
-def nominal_excess_m(spec, plan) -> dict[str, float]:
-    """Fiber each half's turns take beyond the plan's lattice when wound as planned, m (>= 0 where the
-    pack rises).
+def nominal_turn_radii_m(spec, plan) -> np.ndarray:
+    """Radius of each of ``plan``'s turns (in its order) as wound with fixed pitch on fiber of the
+    nominal diameter, m: the lattice radius, or higher over a flange pocket (:func:`nominal_excess_m`).
 
-    ``plan`` (a :class:`~fogwind.coil.plan.WindPlan`) is wound with fixed pitch on fiber of the
-    nominal diameter. A turn in a flange pocket rests on the flange and on the end turn below, higher
-    than a groove when the pocket is narrower than half a diameter, and the turns over it rise with
-    it, layer after layer: a hump at the flange whose turns are longer than the lattice radius says.
-    A plan whose halves end within a turn of their budget must keep that fiber in reserve
-    (:func:`fogwind.coil.plan.plan_layout`). The wind is not held to the budgets (it measures what
-    the plan's turns take); turns it could not place count at their plan length.
+    The wind is not held to the budgets (it measures where the plan's turns lie); a turn it could
+    not place keeps the plan's radius.
     """
     unlimited = {seg.half: math.inf for seg in plan.layers}
     run = wind(spec, plan, "fixed", DiameterProfile.constant(plan.fiber_length_m, spec.fiber_diameter_m),
                budget_m=unlimited)
-    geom = CoilGeometry.from_spec(spec)
-    placed_length = geom.turn_length(run.r_m)
-    excess = {seg.half: 0.0 for seg in plan.layers}
+    r = np.array(plan.turns.r_m, dtype=float)
     for seg in plan.layers:
-        placed = placed_length[run.layer == seg.index]
-        planned = plan.turns.length_m[plan.turns.layer == seg.index]
-        n = min(placed.size, planned.size)
-        excess[seg.half] += float(np.sum(placed[:n] - planned[:n]))
+        idx = np.flatnonzero(plan.turns.layer == seg.index)
+        placed = run.r_m[run.layer == seg.index]
+        n = min(idx.size, placed.size)
+        r[idx[:n]] = placed[:n]
+    return r
+
+
+def nominal_excess_m(spec, plan) -> dict[str, float]:
+    """Fiber each half's turns take beyond ``plan``'s turn lengths when wound as planned, m (>= 0 where
+    the pack rises).
+
+    ``plan`` (a :class:`~fogwind.coil.plan.WindPlan`) is wound with fixed pitch on fiber of the
+    nominal diameter (:func:`nominal_turn_radii_m`). A turn in a flange pocket rests on the flange and
+    on the end turn below, higher than a groove when the pocket is narrower than half a diameter, and
+    the turns over it rise with it, layer after layer: a hump at the flange whose turns are longer
+    than the lattice radius says. A plan whose halves end within a turn of their budget must keep
+    that fiber in reserve (:func:`fogwind.coil.plan.plan_layout`).
+    """
+    extra = CoilGeometry.from_spec(spec).turn_length(nominal_turn_radii_m(spec, plan)) - plan.turns.length_m
+    half_of = {seg.index: seg.half for seg in plan.layers}
+    excess = {seg.half: 0.0 for seg in plan.layers}
+    for index, e in zip(plan.turns.layer, extra):
+        excess[half_of[int(index)]] += float(e)
     return excess

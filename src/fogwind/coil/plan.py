@@ -40,7 +40,7 @@ import numpy as np
 from fogwind.coil.accounting import HALF_SIGN, FiberAccount
 from fogwind.coil.geometry import CoilGeometry
 from fogwind.coil.layout import Layout, lay_out_layers
-from fogwind.coil.placement import nominal_excess_m
+from fogwind.coil.placement import nominal_excess_m, nominal_turn_radii_m
 from fogwind.errors import InputError
 from fogwind.vocabulary import UNIT_NAMES
 
@@ -446,7 +446,7 @@ def plan_layout(spec) -> Layout:
     return layout
 
 
-#: re-layouts :func:`_reserve_for_pocket_hump` tries (each keeps a larger reserve; one is the rule)
+#: layouts :func:`_reserve_for_pocket_hump` tries at most (one or two re-layouts are the rule)
 HUMP_ITERATIONS = 4
 
 
@@ -456,17 +456,22 @@ def _reserve_for_pocket_hump(spec, geom: CoilGeometry, period: str, layout: Layo
     The layout puts every turn of a layer at the layer's lattice radius. Where the flange
     margin opens a pocket (:attr:`CoilGeometry.even_layer_pocket`), the pocket turn and the
     turns over it sit higher (:func:`~fogwind.coil.placement.nominal_excess_m`), so a half
-    laid to within a turn of its budget would run out before its last planned turn. The
-    returned layout keeps that excess on each spool, and reports the full budget.
+    laid to within a turn of its budget would run out before its last planned turn; where a
+    pocket is wider than half a diameter its turns sit lower, and the half has fiber to spare.
+    The returned layout is laid on each half's budget less that excess (more, where it is
+    negative), the last one whose turns fit the budget as wound; it reports the full budget.
     """
     budgets = dict(layout.budget_m)
-    reserve = {h: 0.0 for h in budgets}
+    best = None
     for _ in range(HUMP_ITERATIONS):
-        excess = nominal_excess_m(spec, plan_from_layout(spec, layout))
-        if all(excess.get(h, 0.0) <= reserve[h] + 1e-12 for h in budgets):
+        excess = nominal_excess_m(spec, _plan_at(spec, layout))
+        if all(layout.wound_m[h] + excess.get(h, 0.0) <= budgets[h] + 1e-12 for h in budgets):
+            best = layout   # what the coil wound as planned takes fits each half's budget
+        again = lay_out_layers(geom, period, {h: budgets[h] - excess.get(h, 0.0) for h in budgets}, cap)
+        if [lay.turns for lay in again.layers] == [lay.turns for lay in layout.layers]:
             break
-        reserve = {h: max(reserve[h], excess.get(h, 0.0)) for h in budgets}
-        layout = lay_out_layers(geom, period, {h: budgets[h] - reserve[h] for h in budgets}, cap)
+        layout = again
+    layout = best or layout
     return replace(layout, budget_m=budgets, wound_m={h: layout.wound_m[h] for h in budgets})
 
 
@@ -476,29 +481,55 @@ def build_plan(spec) -> WindPlan:
 
 
 def plan_from_layout(spec, layout: Layout) -> WindPlan:
-    """Layer segments and turn arrays of ``layout``, with s from the fiber midpoint (see the module docstring)."""
+    """Layer segments and turn arrays of ``layout``, with s from the fiber midpoint (see the module docstring).
+
+    Each turn lies at its layer's lattice radius, except where a flange pocket lifts it: there the
+    turn and those over it lie where the nominal fiber rests (fixed pitch on fiber of the nominal
+    diameter, :func:`~fogwind.coil.placement.nominal_turn_radii_m`), and their lengths and ``s``
+    follow, so the plan's fiber account holds what the coil wound as planned takes.
+    """
+    plan = _plan_at(spec, layout)
+    if CoilGeometry.from_spec(spec).even_layer_pocket and len(plan.turns):
+        plan = _plan_at(spec, layout, nominal_turn_radii_m(spec, plan))
+    return plan
+
+
+def _plan_at(spec, layout: Layout, radii_m: np.ndarray | None = None) -> WindPlan:
+    """The plan of ``layout`` with its turns at ``radii_m`` (in the layout's turn order; None: each
+    layer's lattice radius)."""
+    geom = CoilGeometry.from_spec(spec)
     single = "B" not in {layer.half for layer in layout.layers}
     rot = {"A": spec.winding.half_a_rotation, "B": OTHER_SENSE[spec.winding.half_a_rotation]}
+    bounds = np.cumsum([0] + [layer.x_m.size for layer in layout.layers])
+    radii = [np.full(layer.x_m.size, layer.radius_m) if radii_m is None else radii_m[lo:hi]
+             for layer, lo, hi in zip(layout.layers, bounds[:-1], bounds[1:])]
+    lengths = [np.full(r.size, layer.turn_length_m) if radii_m is None else np.asarray(geom.turn_length(r), float)
+               for layer, r in zip(layout.layers, radii)]
     if single:
-        origin, sign = -sum(layer.fiber_m for layer in layout.layers) / 2.0, {"A": 1.0}
+        wound = (sum(layer.fiber_m for layer in layout.layers) if radii_m is None
+                 else sum(layer.climb_m + float(ell.sum()) for layer, ell in zip(layout.layers, lengths)))
+        origin, sign = -wound / 2.0, {"A": 1.0}
     else:
         origin, sign = 0.0, dict(HALF_SIGN)
     running = {h: 0.0 for h in HALVES}
     segs, parts = [], []
-    for layer in layout.layers:
-        half, x, ell, r = layer.half, layer.x_m, layer.turn_length_m, layer.radius_m
+    for layer, r, ell in zip(layout.layers, radii, lengths):
+        half, x = layer.half, layer.x_m
         running[half] += layer.climb_m
         u0 = running[half]
-        u_mid = u0 + ell * (np.arange(x.size) + 0.5)
-        running[half] = u0 + ell * x.size
+        if radii_m is None:   # one length per layer (as exact as the layout's own sums)
+            u_mid = u0 + layer.turn_length_m * (np.arange(x.size) + 0.5)
+            running[half] = u0 + layer.turn_length_m * x.size
+        else:
+            u_mid = u0 + np.cumsum(ell) - ell / 2.0
+            running[half] = u0 + float(ell.sum())
         s_sign = sign[half]
         segs.append(
-            LayerSegment(layer.index, half, CONFIGURATIONS[(half, rot[half])], layer.direction, int(x.size), r,
-                         float(origin + s_sign * u0), float(origin + s_sign * running[half]),
+            LayerSegment(layer.index, half, CONFIGURATIONS[(half, rot[half])], layer.direction, int(x.size),
+                         layer.radius_m, float(origin + s_sign * u0), float(origin + s_sign * running[half]),
                          float(x[0]), float(x[-1]))
         )
-        parts.append((np.full(x.size, layer.index), x, np.full(x.size, r), origin + s_sign * u_mid,
-                      np.full(x.size, ell)))
+        parts.append((np.full(x.size, layer.index), x, r, origin + s_sign * u_mid, ell))
     turns = TurnArrays(*(np.concatenate(p) for p in zip(*parts)))
     turns.layer = turns.layer.astype(np.int64)
     return WindPlan(spec.fiber.length_m, segs, turns, lead_m=spec.fiber.lead_length_m)
