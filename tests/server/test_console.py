@@ -79,8 +79,14 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_
         assert "Clear faults" in page.inner_text("#fault-todo")
         page.wait_for_function("[...document.querySelectorAll('#runs tr')].some(tr => tr.textContent.includes('fault'))",
                                timeout=120_000)
-        page.click("#clear-faults")
+        # enabled once the stopped job has closed its run folder (its summary and report written)
+        page.click("#clear-faults", timeout=120_000)
         wait_banner(page, "IDLE")
+        # while a stopped job still closes its folder the button waits (the server would refuse)
+        fault_shown = "({what_happened: 'x', what_to_do: 'y', message: 'z'}, 'estop', %s)"
+        assert page.evaluate(f"renderFault{fault_shown % repr('j1')}, $('clear-faults').disabled") is True
+        assert page.evaluate(f"renderFault{fault_shown % 'null'}, $('clear-faults').disabled") is False
+        page.evaluate("render()")
         assert not fault.is_visible()
         assert errors == []
 

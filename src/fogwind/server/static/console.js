@@ -119,7 +119,7 @@ function render() {
                    estop: "EMERGENCY STOP", stopping: "STOPPING" };
   banner(m.state || "idle", titles[m.state] || (m.state || "").toUpperCase(), m.message || "");
   for (const u of ["A", "B"]) renderUnit(u, (s.units || {})[u] || {});
-  renderFault(m.fault, m.state);
+  renderFault(m.fault, m.state, s.job);
   renderJobs();
   renderProgram();
   renderProgress();
@@ -144,13 +144,16 @@ function renderUnit(name, u) {
   set("where", u.coupled ? (u.clamp ? `coupled at clamp ${u.clamp}` : "on the coupler") : (u.clamp ? `rides, clamp ${u.clamp}` : "–"));
 }
 
-function renderFault(fault, state) {
+function renderFault(fault, state, job) {
   $("fault").hidden = !fault;
   if (!fault) return;
   $("fault-what").textContent = fault.what_happened || "";
   $("fault-todo").textContent = fault.what_to_do || "";
   $("fault-message").textContent = fault.message || "";
-  $("clear-faults").disabled = !(state === "fault" || state === "estop");
+  // the faulted job closes its run folder first (the server refuses a clear while a job runs)
+  const button = $("clear-faults");
+  button.disabled = !(state === "fault" || state === "estop") || !!job;
+  button.title = job ? "the stopped job is still closing its run folder" : "";
 }
 
 function renderJobs() {
