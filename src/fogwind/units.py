@@ -92,6 +92,11 @@ def m_to_mm(m):
     return m * 1e3
 
 
+def s_to_h(s):
+    """Second -> hour."""
+    return s / 3600.0
+
+
 # --- quantities written with their unit in user files ("6 g", "10 s", "90 dps") ----------
 QUANTITY_UNITS = {
     "force": {"g": GF_N, "gf": GF_N, "mN": 1e-3, "N": 1.0},

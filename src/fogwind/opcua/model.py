@@ -95,6 +95,8 @@ def _clamp_vars(n: int) -> list[Variable]:
 
 
 IDENTIFICATION = ("Manufacturer", "Model", "SerialNumber", "ProductInstanceUri", "SoftwareRevision", "ModelVersion")
+#: the names that describe the machine itself (not this model: ``ModelVersion``)
+MACHINE_IDENTIFICATION = IDENTIFICATION[:-1]
 
 VARIABLES: tuple[Variable, ...] = tuple(
     [Variable(f"Identification/{n}", "String", "", f"OPC 40001 identification: {n}" if n != "ModelVersion"

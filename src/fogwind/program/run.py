@@ -75,6 +75,9 @@ class Session:
     #: an open hardware backend to run on (a server's, which keeps it open after the run); None:
     #: connect to ``backend`` for the run and close the link after it
     controller: Any = None
+    #: the factory's order for this run (``order_number``, ``operator_note``: the MES's), recorded in
+    #: ``run.json`` as ``parameters.order``; None: none
+    order: dict | None = None
 
 
 def _machine_params(record: dict | None):
@@ -128,7 +131,8 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         elif session.out is not None:
             recorder = RunRecorder(session.out, checked, parameters={"backend": session.backend, "mode": session.mode,
                                    "faults": [list(f) for f in session.faults],
-                                   **({"machine_file": session.machine_file} if session.machine_file else {})},
+                                   **({"machine_file": session.machine_file} if session.machine_file else {}),
+                                   **({"order": session.order} if session.order else {})},
                                    spec=session.spec)
         signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
 

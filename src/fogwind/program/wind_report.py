@@ -86,6 +86,10 @@ def write_wind_report(folder: str | Path, summary: dict) -> Path:
              f"({outcome.get('completed')}/{outcome.get('total')} commands), machine time "
              f"{(outcome.get('t_end_s') or 0.0) / 3600:.2f} h, {outcome.get('rows')} signal rows at "
              f"{meta.get('sample_rate_hz'):g} Hz; fogwind {html.escape(str(meta.get('software_version')))}.</p>"]
+    order = (meta.get("parameters") or {}).get("order")
+    if order:   # the factory's order (fogwind serve --opcua-mes-write)
+        parts.append(f"<p>Order: <b>{html.escape(str(order.get('order_number') or '-'))}</b>; operator note: "
+                     f"{html.escape(str(order.get('operator_note') or '-'))}</p>")
     if paying:
         plot_tension_by_layer(paying, folder / TENSION_PLOT, set_point)
         parts.append(f'<h2>Tension while winding</h2><img src="{TENSION_PLOT}" width="900">')

@@ -53,7 +53,7 @@ class ServerConfig:
     login_role: str = "operator"
     allow_origins: tuple[str, ...] = ()
     programs: list[Path] = field(default_factory=list)
-    opcua_port: int | None = None   # the read-only MES view over OPC UA (fogwind.opcua.mes), or None
+    mes: Any = None                 # the MES view over OPC UA (fogwind.opcua.mes.MesConfig), or None
     backend: str | None = None      # the machine: None, the twin; opcua://HOST:PORT[/PATH], a controller
     opcua_security: Path | None = None   # the controller's security folder (fogwind opcua-setup), or None
 
@@ -261,16 +261,16 @@ async def serve(config: ServerConfig) -> int:
                  f"runs.resume {{\"run\": \"{row['id']}\"}}" if row["checkpoint"] else f"it cannot resume: {row['problem']}")
         _say(f"run {row['id']} was cut short (the server was killed): {where}")
     mes = None
-    if config.opcua_port is not None:
+    if config.mes is not None:
         from fogwind.opcua.mes import MesServer
 
-        mes = MesServer(ctx.service.snapshot, config.host, config.opcua_port)
+        mes = MesServer(ctx.service.snapshot, config.host, config.mes, ctx.service.set_next_order)
         try:
             await mes.start()
         except OSError as exc:
             await runner.cleanup()
-            raise InputError(f"--opcua {config.opcua_port}: cannot listen ({exc.strerror or exc})") from None
-        _say(f"MES view (OPC UA, read-only): {mes.url}")
+            raise InputError(f"--opcua {config.mes.port}: cannot listen ({exc.strerror or exc})") from None
+        _say(f"MES view (OPC UA, {config.mes.mode}): {mes.url}")
     token = ctx.tokens.issue_login(config.login_role)
     _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role})")
     _say("API: JSON-RPC 2.0 at /websocket and POST /jsonrpc; Ctrl-C stops")

@@ -21,8 +21,15 @@ def serve(
     allow_origin: list[str] = typer.Option([], "--allow-origin", help="Another page origin allowed on the "
                                            "websocket (scheme://host:port)."),
     seed: int = typer.Option(0, "--seed", help="The twin's noise seed."),
-    opcua: Optional[int] = typer.Option(None, "--opcua", help="Also serve a read-only OPC UA view for factory "
-                                        "systems (MES) on this port: machine state, current job, counters."),
+    opcua: Optional[int] = typer.Option(None, "--opcua", help="Also serve an OPC UA view for factory systems "
+                                        "(MES) on this port: machine state, current job, life counters; read-only "
+                                        "unless --opcua-mes-write."),
+    opcua_mes_write: Optional[Path] = typer.Option(None, "--opcua-mes-write", help="TOML file naming the MES "
+                                                   "view's variables the MES may write (writable = [...]: the next "
+                                                   "job's order); needs --opcua-mes-security."),
+    opcua_mes_security: Optional[Path] = typer.Option(None, "--opcua-mes-security", help="Security folder of "
+                                                      "fogwind opcua-setup for the MES view: Basic256Sha256 "
+                                                      "SignAndEncrypt, its users only (no anonymous session)."),
     backend: str = typer.Option("twin", "--backend", help="The machine: twin, or a controller serving the "
                                 "winder model at opcua://[USER@]HOST:PORT[/PATH] (the soft PLC: fogwind softplc)."),
     opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="Security folder of fogwind "
@@ -46,8 +53,9 @@ def serve(
         raise InputError(f"--login-role {login_role!r}: choose one of {', '.join(ROLES)}")
     if not 0 <= port <= 65535:
         raise InputError(f"--port {port}: must lie in 0..65535")
-    if opcua is not None and not 1 <= opcua <= 65535:
-        raise InputError(f"--opcua {opcua}: must lie in 1..65535")
+    from fogwind.opcua.mes import mes_config
+
+    mes = mes_config(opcua, opcua_mes_write, opcua_mes_security)
     if backend != "twin":
         from fogwind.opcua.endpoint import parse_endpoint
 
@@ -63,7 +71,7 @@ def serve(
     logging.getLogger("aiohttp").setLevel(logging.WARNING)
     logging.getLogger("asyncua").setLevel(logging.ERROR)   # the MES view's library (fogwind serve --opcua)
     config = ServerConfig(state, host, port, speed, seed, login_role, tuple(allow_origin), list(programs or []),
-                          opcua, None if backend == "twin" else backend, opcua_security)
+                          mes, None if backend == "twin" else backend, opcua_security)
     try:
         code = asyncio.run(run(config))
     except OSError as exc:

@@ -15,7 +15,7 @@ from typing import Any
 
 from fogwind.errors import FogwindError
 from fogwind.server import fault_advice
-from fogwind.server.jobs import Job, check_job, new_job_id, store_program
+from fogwind.server.jobs import ORDER_FIELDS, Job, check_job, new_job_id, store_program
 from fogwind.server.machine_errors import MachineError
 from fogwind.server.operator import ServerOperator
 
@@ -119,6 +119,21 @@ class JobControl:
             self.jobs[job.id] = job
         return self.start_job(job.id)
 
+    def set_next_order(self, fields: dict[str, str]) -> None:
+        """The factory's order for the next job to start (some of :data:`~fogwind.server.jobs.ORDER_FIELDS`;
+        the MES view writes them): that job's run records it in ``run.json`` and the fields are
+        then empty again."""
+        with self._lock:
+            self.next_order.update({k: str(v) for k, v in fields.items() if k in ORDER_FIELDS})
+        self._publish(force=True)
+
+    def _take_order(self) -> dict | None:
+        """The next job's order (None: none was given), emptied for the job after it."""
+        with self._lock:
+            order = {k: v for k, v in self.next_order.items() if v} or None
+            self.next_order = {k: "" for k in ORDER_FIELDS}
+        return order
+
     def remove(self, job_id: str) -> None:
         """Remove a job that is not running."""
         job = self.job(job_id)
@@ -148,11 +163,13 @@ class JobControl:
         from fogwind.program.run import Session, execute, outcome_payload
 
         control, operator = RunControl(), ServerOperator(self)
+        order = None if job.resume else self._take_order()   # a resumed run keeps the order it had
         folder = self.runs_dir / job.run if job.resume else _new_folder(
             self.runs_dir, f"{Path(job.name).stem}-{datetime.now(timezone.utc):%Y%m%dT%H%M%SZ}-{job.id}")
         with self._lock:
             self.current, self.control, self.operator = job, control, operator
             job.state, job.run = "running", folder.name
+            job.order = order or (job.order if job.resume else None)
         self._run = self._new_run(job)
         self._interp = self._idle_interpreter() | {"mode": job.mode, "steps": len(job.checked.steps)}
         self._fault = None
@@ -165,7 +182,7 @@ class JobControl:
             session = Session(**self.machine.session_options(), mode=job.mode, operator=operator, control=control,
                               run_to=RunTo.parse(job.run_to) if job.run_to else None, out=folder,
                               sinks=[self._program_event], signal_sinks=[self._signals], spec=job.spec,
-                              safe_point=self._safe_point, on_backend=self.machine.attach)
+                              safe_point=self._safe_point, on_backend=self.machine.attach, order=order)
             result, link = execute(job.checked, session, job.resume)
             self._message = f"{job.name}: {result.outcome}; writing its summary and report"
             self._publish(force=True)
@@ -182,6 +199,7 @@ class JobControl:
                 self.current, self.control, self.operator = None, None, None
                 job.state = "done"
             outcome = job.result["outcome"] if job.result else "error"
+            self.counters.run_ended(outcome)
             self._run["outcome"] = outcome
             self._message = (f"{job.name}: {outcome}" + (f" ({job.error})" if job.error else "")
                              + (f"; report in run {folder.name}" if job.result and job.result.get("report") else ""))
@@ -193,7 +211,7 @@ class JobControl:
     def _new_run(self, job: Job) -> dict:
         layers = {s.seq: int(s.params["turns"]) for s in job.checked.steps if s.name == "layer"}
         start = job.resume.seq + 1 if job.resume else 0
-        return {"id": job.run, "job": job.id, "layers": len(layers),
+        return {"id": job.run, "job": job.id, "order": job.order, "layers": len(layers),
                 "turns_total": sum(t for seq, t in layers.items() if seq >= start),
                 "turns_done": 0.0, "layer": None, "layer_turns": None, "layer_turns_done": 0.0,
                 "started_machine_s": None, "outcome": None, "last_checkpoint": None,
@@ -201,7 +219,7 @@ class JobControl:
 
     @staticmethod
     def _no_run() -> dict:
-        return {"id": None, "job": None, "layers": 0, "turns_total": 0, "turns_done": 0.0, "layer": None,
+        return {"id": None, "job": None, "order": None, "layers": 0, "turns_total": 0, "turns_done": 0.0, "layer": None,
                 "layer_turns": None, "layer_turns_done": 0.0, "started_machine_s": None, "outcome": None,
                 "last_checkpoint": None, "_layer_seqs": {}, "_theta": None}
 
@@ -235,6 +253,8 @@ class JobControl:
         elif kind == "checkpoint":
             run["last_checkpoint"] = event["label"]
         elif kind in ("fault", "refused"):
+            if kind == "fault":
+                self.counters.fault()
             self._fault = self._describe_fault(kind, event["message"])
             self._note(kind, event["message"])
         elif kind == "pause":

@@ -24,6 +24,9 @@ from fogwind.errors import FogwindError, InputError
 
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,79}$")
 MAX_PROGRAM_BYTES = 1 << 20
+#: the factory's order for a job (given by the MES, ``fogwind serve --opcua-mes-write``), recorded
+#: in its run folder's ``run.json`` as ``parameters.order``
+ORDER_FIELDS = ("order_number", "operator_note")
 
 
 def program_name(name: str, field_name: str = "name", suffix: str = ".wind") -> str:
@@ -51,12 +54,14 @@ class Job:
     run: str | None = None             # the run folder's name (under runs/)
     result: dict | None = None         # the run's outcome payload (as fogwind wind --json)
     error: str | None = None           # why the job could not run (a bad spec file, ...)
+    order: dict | None = None          # the factory's order (ORDER_FIELDS) its run took, or None
     created_utc: str = field(default_factory=lambda: datetime.now(timezone.utc).isoformat(timespec="seconds"))
 
     def to_json(self, with_text: bool = False) -> dict:
         out = {"id": self.id, "name": self.name, "state": self.state, "check": self.check, "mode": self.mode,
                "run_to": self.run_to, "run": self.run, "resume_of": self.resume.run if self.resume else None,
-               "outcome": (self.result or {}).get("outcome"), "error": self.error, "created_utc": self.created_utc}
+               "outcome": (self.result or {}).get("outcome"), "error": self.error, "created_utc": self.created_utc,
+               "order": self.order}
         if with_text:
             out["text"] = self.text
             out["layers"] = self.layers()

@@ -42,8 +42,9 @@ from pathlib import Path
 from typing import Any, Callable
 
 from fogwind.errors import FogwindError
+from fogwind.server.counters import MachineCounters
 from fogwind.server.history import History
-from fogwind.server.jobs import Job
+from fogwind.server.jobs import ORDER_FIELDS, Job
 from fogwind.server.job_control import JobControl
 from fogwind.server.machine_commands import MachineCommands
 from fogwind.server.machine_errors import MachineError
@@ -85,15 +86,19 @@ class MachineService(JobControl, MachineCommands):
         (an event: a command, a pause, a fault, a task, publishes at once).
     notify : callable
         Called (from the machine thread) after each publish.
+    counters : MachineCounters
+        The machine's life counters (:mod:`fogwind.server.counters`; None: those of ``state_dir``,
+        an InputError when their file is damaged).
     """
 
     def __init__(self, state_dir: Path, speed: str = "1", machine: Any = None, publish_hz: float = 25.0,
-                 notify: Callable[[], None] | None = None):
+                 notify: Callable[[], None] | None = None, counters: MachineCounters | None = None):
         if speed not in SPEEDS:
             raise FogwindError(f"--speed {speed!r}: choose 1, 10, 100 or max")
         self.state_dir = Path(state_dir)
         self.runs_dir = self.state_dir / "runs"
         self.programs_dir = self.state_dir / "programs"
+        self.counters = counters if counters is not None else MachineCounters(self.state_dir)
         self.machine = machine if machine is not None else TwinMachine(block_s=twin_block_s(speed))
         self.speed_name = speed if self.machine.paced_here else "controller"
         self.pacer = Pacer(SPEEDS[speed] if self.machine.paced_here else None)
@@ -124,6 +129,7 @@ class MachineService(JobControl, MachineCommands):
         self._message = "starting"
         self._fault: dict | None = None
         self.resumable: list[dict] = []
+        self.next_order: dict[str, str] = {k: "" for k in ORDER_FIELDS}   # the MES's order for the next job
 
     # ================================================================ life cycle
     def start(self) -> None:
@@ -182,6 +188,7 @@ class MachineService(JobControl, MachineCommands):
             if kind == "stop":
                 self._safe_stop_idle("server stop")
                 self.machine.close()
+                self.counters.save()
                 self._message = "stopped"
                 self._publish(force=True)
                 if fut:
@@ -265,6 +272,7 @@ class MachineService(JobControl, MachineCommands):
         if not force and now - self._last_publish < self.publish_period_s:
             return
         self._last_publish = now
+        self.counters.advance(self.clock_s())
         status = build_status(self)
         with self._lock:
             self.status = status
@@ -286,5 +294,7 @@ class _RecentEvents:
         self.service = service
 
     def emit(self, event: dict) -> None:
+        if event["kind"] == "fault":
+            self.service.counters.fault()
         if event["kind"] in ("refusal", "fault", "faults_cleared", "watchdog"):
             self.service._note(event["kind"], event.get("reason") or event.get("fault") or event["kind"])

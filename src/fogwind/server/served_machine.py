@@ -25,6 +25,7 @@ from typing import Any, Callable
 from fogwind import units
 from fogwind.errors import FogwindError, InputError
 from fogwind.machine.backend import MachineFault
+from fogwind.opcua.model import MACHINE_IDENTIFICATION
 from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES
 
 RECONNECT_S = 1.0   # how often an idle server tries a lost controller again [s of wall time]
@@ -119,6 +120,13 @@ class TwinMachine:
     def unavailable(self) -> str | None:
         """Why commands cannot reach the machine now (None: they can)."""
         return None
+
+    def identification(self) -> dict[str, str]:
+        """The machine's OPC 40001 identification (:data:`~fogwind.opcua.model.MACHINE_IDENTIFICATION` names): the twin of this process."""
+        from fogwind import __version__
+
+        return {"Manufacturer": "fogwind", "Model": "fogwind winder (digital twin)", "SerialNumber": f"twin-{self.seed}",
+                "ProductInstanceUri": f"urn:fogwind:twin:{self.seed}", "SoftwareRevision": __version__}
 
     def machine_file(self) -> dict | None:
         """The machine file a job's check and dry run use (None: the shipped one, the twin's)."""
@@ -282,6 +290,11 @@ class ControllerMachine:
                     f"({self.lost or (self.link.link_error if self.link else '?')}); it is tried again every "
                     f"{RECONNECT_S:g} s")
         return None
+
+    def identification(self) -> dict[str, str]:
+        """The controller's own ``Identification`` variables (:data:`~fogwind.opcua.model.MACHINE_IDENTIFICATION`; "" while unknown)."""
+        v = self._state()
+        return {name: str(v.get(f"Identification/{name}") or "") for name in MACHINE_IDENTIFICATION}
 
     def tick(self) -> str | None:
         """Idle: hand on what the controller sent; a lost link is tried again (at most every

@@ -242,6 +242,7 @@ function renderProgress() {
   if (r.eta_wall_s !== null && r.eta_wall_s !== undefined) parts.push(`ETA ${Math.round(r.eta_wall_s)} s`);
   parts.push(`machine time ${fmt(r.machine_time_s, 1, " s")}`);
   if (r.outcome) parts.push(`outcome: ${r.outcome}`);
+  if (r.order) parts.push(`order ${r.order.order_number || "-"}${r.order.operator_note ? ` (${r.order.operator_note})` : ""}`);
   $("progress-text").textContent = parts.join(" · ");
 }
 
