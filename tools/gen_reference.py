@@ -822,7 +822,30 @@ def page_opcua() -> str:
                   "| field | type | unit | meaning |", "|---|---|---|---|"]
         lines += [f"| `{f}` | {t}{'[]' if arr else ''} | {u or '-'} | {_md(d)} |" for f, t, arr, u, d in fields]
         lines.append("")
+    lines += _mes_section()
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _mes_section() -> list[str]:
+    """The MES view of ``fogwind serve --opcua`` (``fogwind.opcua.mes``): its variables and write configuration."""
+    from fogwind.opcua import mes
+
+    lines = ["## The MES view (`fogwind serve --opcua PORT`)", ""] + _rst_text(mes.__doc__)
+    lines += ["", f"Endpoint `opc.tcp://HOST:PORT{mes.MES_PATH}`; each variable under `{mes.MES_ROOT}/`, node id "
+              f"`ns=<{mes.MES_NAMESPACE_URI}>;s={mes.MES_ROOT}.<path with dots>`. The values follow the server's "
+              f"status every {mes.POLL_S:g} s.", "",
+              "| path | type | unit | meaning | access |", "|---|---|---|---|---|"]
+    for v in mes.MES_VARIABLES:
+        access = "read; write if configured" if v.path in mes.MES_WRITABLE else "read"
+        lines.append(f"| `{v.path}` | {v.type} | {v.unit or '-'} | {_md(v.description)} | {access} |")
+    lines += ["", "### `--opcua-mes-write FILE`", "",
+              "A TOML file with one key, `writable`: the list of variables the MES may write, among "
+              + ", ".join(f"`{p}`" for p in mes.MES_WRITABLE) + f" (text of at most {mes.MAX_ORDER_CHARS} "
+              "characters; a longer value or another type is refused, BadOutOfRange). It needs "
+              "`--opcua-mes-security FOLDER`. An unknown key, another variable or a file that is not TOML is "
+              "one line naming the file and the key, exit 2.", "",
+              "```toml", "writable = [\"NextJob/OrderNumber\", \"NextJob/OperatorNote\"]", "```", ""]
+    return lines
 
 
 PAGES = {

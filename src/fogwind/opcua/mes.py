@@ -45,33 +45,37 @@ ITEM_STATE = {"idle": "NotExecuting", "running": "Executing", "pausing": "Execut
 #: (:data:`fogwind.server.jobs.ORDER_FIELDS`)
 MES_WRITABLE = {"NextJob/OrderNumber": "order_number", "NextJob/OperatorNote": "operator_note"}
 
+#: (path, type, unit, meaning) of the view's variables after its identification
+_MES_ROWS: tuple[tuple[str, str, str, str], ...] = (
+    ("MachineryBuildingBlocks/MachineryItemState/CurrentState", "String", "",
+     "OPC 40001 MachineryItemState: NotExecuting (idle), Executing (a job runs, pauses or stops), "
+     "OutOfService (a fault or the emergency stop holds the machine)"),
+    ("MachineryBuildingBlocks/MachineryOperationMode/CurrentState", "String", "",
+     "OPC 40001 MachineryOperationMode: Processing while a job runs, else None"),
+    ("Machine/State", "String", "", "fogwind serve's machine state (idle, running, pausing, paused, "
+     "stopping, fault, estop)"),
+    ("Machine/MachineTime", "Double", "s", "the server's machine clock since it started [s]"),
+    ("Job/Id", "String", "", "the job being wound (\"\": none)"),
+    ("Job/Run", "String", "", "its run folder's name (the last run's when none runs; \"\": none yet)"),
+    ("Job/Progress", "Double", "", "fraction of the run's turns wound, 0..1 (NaN: not known)"),
+    ("Job/Layer", "Int32", "", "the layer being wound (0: none)"),
+    ("Job/OrderNumber", "String", "", "the order number that run took from NextJob (\"\": none)"),
+    ("Job/OperatorNote", "String", "", "the operator note that run took from NextJob (\"\": none)"),
+    ("NextJob/OrderNumber", "String", "", "order or batch number for the next job to start: recorded "
+     "in its run.json (parameters.order), then \"\" again; writable only if configured"),
+    ("NextJob/OperatorNote", "String", "", "operator note for the next job to start, as "
+     "NextJob/OrderNumber; writable only if configured"),
+    ("Counters/CoilsWound", "UInt32", "", "runs that completed, over the machine's life (every "
+     "server on this state folder: STATE/counters.json)"),
+    ("Counters/CoilsAborted", "UInt32", "", "runs that ended without completing (aborted, fault, "
+     "refusal, error), over the machine's life"),
+    ("Counters/Faults", "UInt32", "", "machine faults reported, over the machine's life"),
+    ("Counters/HoursRun", "Double", "h", "machine time run, over the machine's life [h]"))
+
 MES_VARIABLES: tuple[Variable, ...] = tuple(
     [Variable(f"Identification/{n}", "String", "", f"OPC 40001 identification of the machine served (the twin, "
               f"or the controller's own): {n}") for n in MACHINE_IDENTIFICATION]
-    + [Variable("MachineryBuildingBlocks/MachineryItemState/CurrentState", "String", "",
-                "OPC 40001 MachineryItemState: NotExecuting (idle), Executing (a job runs, pauses or stops), "
-                "OutOfService (a fault or the emergency stop holds the machine)"),
-       Variable("MachineryBuildingBlocks/MachineryOperationMode/CurrentState", "String", "",
-                "OPC 40001 MachineryOperationMode: Processing while a job runs, else None"),
-       Variable("Machine/State", "String", "", "fogwind serve's machine state (idle, running, pausing, paused, "
-                "stopping, fault, estop)"),
-       Variable("Machine/MachineTime", "Double", "s", "the server's machine clock since it started [s]"),
-       Variable("Job/Id", "String", "", "the job being wound (\"\": none)"),
-       Variable("Job/Run", "String", "", "its run folder's name (the last run's when none runs; \"\": none yet)"),
-       Variable("Job/Progress", "Double", "", "fraction of the run's turns wound, 0..1 (NaN: not known)"),
-       Variable("Job/Layer", "Int32", "", "the layer being wound (0: none)"),
-       Variable("Job/OrderNumber", "String", "", "the order number that run took from NextJob (\"\": none)"),
-       Variable("Job/OperatorNote", "String", "", "the operator note that run took from NextJob (\"\": none)"),
-       Variable("NextJob/OrderNumber", "String", "", "order or batch number for the next job to start: recorded "
-                "in its run.json (parameters.order), then \"\" again; writable only if configured"),
-       Variable("NextJob/OperatorNote", "String", "", "operator note for the next job to start, as "
-                "NextJob/OrderNumber; writable only if configured"),
-       Variable("Counters/CoilsWound", "UInt32", "", "runs that completed, over the machine's life (every "
-                "server on this state folder: STATE/counters.json)"),
-       Variable("Counters/CoilsAborted", "UInt32", "", "runs that ended without completing (aborted, fault, "
-                "refusal, error), over the machine's life"),
-       Variable("Counters/Faults", "UInt32", "", "machine faults reported, over the machine's life"),
-       Variable("Counters/HoursRun", "Double", "h", "machine time run, over the machine's life [h]")])
+    + [Variable(*row) for row in _MES_ROWS])
 
 
 def mes_values(status: dict) -> dict[str, Any]:
