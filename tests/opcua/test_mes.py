@@ -280,3 +280,23 @@ def test_mes_writable_variables_are_order_fields():
 
     assert sorted(MES_WRITABLE.values()) == sorted(ORDER_FIELDS)
     assert set(MES_WRITABLE) <= {v.path for v in MES_VARIABLES}
+
+
+@pytest.mark.slow
+def test_on_a_controller_the_view_identifies_the_controller_and_counts_its_runs(tmp_path, plc_process):
+    """fogwind serve --backend opcua://... --opcua: Identification is the controller's own (the soft PLC's)."""
+    plc = plc_process(None, "--speed", "max")
+    port = free_port()
+    srv = Server(tmp_path / "state", speed="max", extra=("--backend", plc.url, "--opcua", str(port)))
+    try:
+        view = wait_for(lambda: (v := _run(_read_all(port)))["Identification/SerialNumber"] and v, 60,
+                        "the view to show the controller's identification")
+        assert view["Identification/Model"] == "fogwind soft PLC (digital twin)"
+        assert view["Identification/SerialNumber"] == "twin-0"
+        assert view["Identification/ProductInstanceUri"] == "urn:fogwind:winder:softplc"
+        assert _wind_one(srv)["run"]["outcome"] == "completed"
+        after = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 1 and v, 60,
+                         "the view to count the controller's coil")
+        assert after["Counters/HoursRun"] > 0 and after["Counters/CoilsAborted"] == 0
+    finally:
+        srv.stop()
