@@ -334,6 +334,9 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
     srv.rpc("machine.estop")
     st = srv.wait_idle()
     assert st["machine"]["state"] == "estop" and st["run"]["outcome"] == "fault"
+    # the machine's life counters: two runs ended without a coil, three emergency stops
+    assert st["machine"]["counters"] | {"machine_time_s": 0} == {"coils_wound": 0, "coils_aborted": 2, "faults": 3,
+                                                                 "machine_time_s": 0}
 
 
 # ================================================================ stopping, killing, resuming

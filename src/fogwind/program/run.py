@@ -38,6 +38,7 @@ class ResumePoint:
     t_s: float = 0.0   # machine time of the checkpoint
     spec: dict | None = None   # the run's coil spec record (run.json), for the placement's turns
     machine_file: dict | None = None   # the run's machine file record (run.json), None: the shipped one
+    order: dict | None = None   # the factory's order the run took (run.json parameters.order), None: none
 
     def checked(self) -> CheckedProgram:
         """The program as the run stored it (same positions), checked again."""
@@ -267,4 +268,5 @@ def resume_point(run: Path) -> ResumePoint:
     last = checkpoints[-1]
     return ResumePoint(str(run), program.get("path", "<program>"), program.get("text", ""), int(last["seq"]),
                        str(last["label"]), last["snapshot"], float(last["snapshot"].get("time_s", last["t_s"])),
-                       reader.meta.get("spec"), (reader.parameters or {}).get("machine_file"))
+                       reader.meta.get("spec"), (reader.parameters or {}).get("machine_file"),
+                       (reader.parameters or {}).get("order"))

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from fogwind.errors import FogwindError
+from fogwind.runlog.schema import RUN_JSON
 from fogwind.server import fault_advice
 from fogwind.server.jobs import ORDER_FIELDS, Job, check_job, new_job_id, store_program
 from fogwind.server.machine_errors import MachineError
@@ -169,7 +170,7 @@ class JobControl:
         with self._lock:
             self.current, self.control, self.operator = job, control, operator
             job.state, job.run = "running", folder.name
-            job.order = order or (job.order if job.resume else None)
+            job.order = job.resume.order if job.resume else order
         self._run = self._new_run(job)
         self._interp = self._idle_interpreter() | {"mode": job.mode, "steps": len(job.checked.steps)}
         self._fault = None
@@ -199,7 +200,8 @@ class JobControl:
                 self.current, self.control, self.operator = None, None, None
                 job.state = "done"
             outcome = job.result["outcome"] if job.result else "error"
-            self.counters.run_ended(outcome)
+            if job.result is not None or (folder / RUN_JSON).is_file():   # a run began (not refused before it)
+                self.counters.run_ended(outcome)
             self._run["outcome"] = outcome
             self._message = (f"{job.name}: {outcome}" + (f" ({job.error})" if job.error else "")
                              + (f"; report in run {folder.name}" if job.result and job.result.get("report") else ""))
