@@ -75,3 +75,13 @@ def test_the_file_is_json_with_its_format(tmp_path):
     data = json.loads((tmp_path / COUNTERS_FILE).read_text())
     assert data == {"format": "fogwind-counters", "coils_wound": 1, "coils_aborted": 0, "faults": 0,
                     "machine_time_s": 0.0}
+
+
+def test_a_save_that_fails_is_a_warning_and_the_counts_stay(tmp_path, caplog):
+    c = MachineCounters(tmp_path)
+    (tmp_path / COUNTERS_FILE).mkdir()   # the file cannot be written now (as on a full disk)
+    c.run_ended("completed")
+    assert c.snapshot()["coils_wound"] == 1 and "could not be saved" in caplog.text
+    (tmp_path / COUNTERS_FILE).rmdir()
+    c.save()
+    assert json.loads((tmp_path / COUNTERS_FILE).read_text())["coils_wound"] == 1

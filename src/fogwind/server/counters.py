@@ -18,12 +18,15 @@ counters are never silently started again from zero.
 from __future__ import annotations
 
 import json
+import logging
 import math
 import threading
 import time
 from pathlib import Path
 
-from fogwind.errors import InputError
+from fogwind.errors import FogwindError, InputError
+
+log = logging.getLogger("fogwind.serve")
 
 COUNTERS_FILE = "counters.json"
 SAVE_EVERY_S = 10.0   # the most wall time between two saves while the machine clock advances [s]
@@ -70,13 +73,18 @@ class MachineCounters:
             return dict(self.values)
 
     def save(self) -> None:
-        """Write the file atomically."""
+        """Write the file atomically; a failure (a full disk) is a warning in the server's log, the
+        counts stay in memory and the next save tries again."""
         from fogwind.outputs import write_text
 
         with self._lock:
             payload = {"format": FORMAT, **self.values}
             self._saved_at = time.monotonic()
-            write_text(self.path, json.dumps(payload, indent=2) + "\n")
+            try:
+                write_text(self.path, json.dumps(payload, indent=2) + "\n")
+            except (OSError, FogwindError) as exc:
+                log.warning("%s: the machine counters could not be saved (%s); trying again at the next save",
+                            self.path, exc)
 
 
 def _load(path: Path) -> dict:
