@@ -38,6 +38,7 @@ class ResumePoint:
     t_s: float = 0.0   # machine time of the checkpoint
     spec: dict | None = None   # the run's coil spec record (run.json), for the placement's turns
     machine_file: dict | None = None   # the run's machine file record (run.json), None: the shipped one
+    order: dict | None = None   # the factory's order the run took (run.json parameters.order), None: none
 
     def checked(self) -> CheckedProgram:
         """The program as the run stored it (same positions), checked again."""
@@ -75,6 +76,9 @@ class Session:
     #: an open hardware backend to run on (a server's, which keeps it open after the run); None:
     #: connect to ``backend`` for the run and close the link after it
     controller: Any = None
+    #: the factory's order for this run (``order_number``, ``operator_note``: the MES's), recorded in
+    #: ``run.json`` as ``parameters.order``; None: none
+    order: dict | None = None
 
 
 def _machine_params(record: dict | None):
@@ -128,7 +132,8 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         elif session.out is not None:
             recorder = RunRecorder(session.out, checked, parameters={"backend": session.backend, "mode": session.mode,
                                    "faults": [list(f) for f in session.faults],
-                                   **({"machine_file": session.machine_file} if session.machine_file else {})},
+                                   **({"machine_file": session.machine_file} if session.machine_file else {}),
+                                   **({"order": session.order} if session.order else {})},
                                    spec=session.spec)
         signal_sinks = ([recorder.signals] if recorder else []) + session.signal_sinks
 
@@ -263,4 +268,5 @@ def resume_point(run: Path) -> ResumePoint:
     last = checkpoints[-1]
     return ResumePoint(str(run), program.get("path", "<program>"), program.get("text", ""), int(last["seq"]),
                        str(last["label"]), last["snapshot"], float(last["snapshot"].get("time_s", last["t_s"])),
-                       reader.meta.get("spec"), (reader.parameters or {}).get("machine_file"))
+                       reader.meta.get("spec"), (reader.parameters or {}).get("machine_file"),
+                       (reader.parameters or {}).get("order"))
