@@ -355,12 +355,16 @@ class SoftPlc:
                                                             self.nodes.winder)
         signal_gen = await self.server.get_event_generator(self.nodes.event_types["SignalBlockEventType"],
                                                            self.nodes.winder)
+        written = self._written
         while True:
             kind, payload = await self.queue.get()
             try:
-                if kind == "status":
+                if kind == "status":   # only what changed: each write notifies every subscriber
                     for path, value in payload.items():
+                        if path in written and _same(written[path], value):
+                            continue
                         await self.nodes.variables[path].write_value(ua.Variant(value, VARIANT[TYPES[path]]))
+                        written[path] = value
                 else:
                     gen = machine_gen if kind == "event" else signal_gen
                     for name, value in payload.items():
@@ -383,15 +387,18 @@ class SoftPlc:
                 if self.tripped:
                     self.tripped = False
                     await self.nodes.variables["Heartbeat/Tripped"].write_value(False)
+                    self._written["Heartbeat/Tripped"] = False
             elif armed and not self.tripped and now - last_change > self.watchdog_s:
                 self.tripped, self.hold_requested, self.trip_handled = True, True, False
                 await self.nodes.variables["Heartbeat/Tripped"].write_value(True)
+                self._written["Heartbeat/Tripped"] = True
                 self.loop.run_in_executor(self.worker, self._watchdog_stop)
 
     async def start(self) -> None:
         """Build the twin and the server and start serving (returns once it listens)."""
         self.loop = asyncio.get_running_loop()
         self.queue = asyncio.Queue()
+        self._written: dict[str, Any] = {}   # the state variables' values as last written (_pump)
         await self.loop.run_in_executor(self.worker, self._make_machine)
         if self.security is not None:
             from fogwind.opcua.security import PasswordUsers, secure_server
@@ -439,3 +446,10 @@ class SoftPlc:
             await asyncio.Event().wait()
         finally:
             await self.stop()
+
+
+def _same(a: Any, b: Any) -> bool:
+    """Equal values, NaN equal to NaN (a variable not yet known stays unwritten)."""
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return True
+    return type(a) is type(b) and a == b
