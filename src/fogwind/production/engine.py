@@ -62,8 +62,11 @@ def dask_client(workers: int = DEFAULT_WORKERS, scheduler: str | None = None) ->
         finally:
             client.close()
         return
+    # the cluster's own logs stay quiet below CRITICAL: a task's error reaches the caller as its
+    # exception, and at close a worker's heartbeat to the closing scheduler logs an ERROR with a
+    # traceback that is no error of the study (it printed into a finished yield's output)
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                           dashboard_address=None, silence_logs=logging.ERROR)
+                           dashboard_address=None, silence_logs=logging.CRITICAL)
     try:
         client = Client(cluster)
         try:
