@@ -48,6 +48,7 @@ from fogwind.tension.controller_sets import BASE_CONTROLLER
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
 from fogwind.tension.machine_disturbances import MachineDisturbances
 from fogwind.tension.plant import PlantParams
+from fogwind.tension.uncertainty import Posterior, Prior, load_posterior, parse_priors
 
 #: the shipped model the twin and the thesis reproductions use
 DEFAULT_MODEL = "thesis"
@@ -55,7 +56,7 @@ DEFAULT_MODEL = "thesis"
 MACHINE_PROFILE = "machine"
 MODEL_TABLES = ("plant", "controller", "sensors", "noise", "disturbances")
 #: the named tables a model file may hold besides MODEL_TABLES
-NAMED_TABLES = ("profiles", "controllers")
+NAMED_TABLES = ("profiles", "controllers", "priors")
 
 
 class SupplyUnitModel(StrictModel):
@@ -134,6 +135,7 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     data = read_toml(path)
     profiles = data.pop("profiles", {})
     controllers = data.pop("controllers", {})
+    data.pop("priors", None)  # the calibration's priors: model_priors()
     if not isinstance(controllers, dict) or not all(isinstance(v, dict) for v in controllers.values()):
         raise InputError(f"{path}: controllers: must be a table of named controller sets ([controllers.NAME])")
     if not isinstance(profiles, dict):
@@ -141,7 +143,7 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     unknown = sorted(set(data) - set(MODEL_TABLES))
     if unknown:
         raise InputError(f"{path}: {unknown[0]}: unknown table (a model file has {', '.join(MODEL_TABLES)}, "
-                         "[profiles.NAME] and [controllers.NAME])")
+                         "[profiles.NAME], [controllers.NAME] and [priors])")
     source = str(path)
     if profile is not None:
         if profile not in profiles:
@@ -155,6 +157,18 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     base = data.get("controller", {})
     data["controllers"] = {name: merge(base, over) for name, over in controllers.items()}
     return data, source
+
+
+def model_priors(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None = None) -> dict[str, Prior]:
+    """The ``[priors]`` table of model ``name``: each calibrated parameter's prior and source
+    (empty when the model file has none). Format: :mod:`fogwind.tension.uncertainty`."""
+    path = model_path(name, relative_to)
+    return parse_priors(read_toml(path).get("priors", {}), str(path))
+
+
+def model_posterior(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None = None) -> Posterior | None:
+    """The posterior draws shipped beside model ``name`` (``<model>_posterior.csv``), or None."""
+    return load_posterior(model_path(name, relative_to))
 
 
 def load_unit_model(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE_PROFILE,
