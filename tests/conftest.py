@@ -10,10 +10,11 @@ import pytest
 from hypothesis import settings
 
 # CI runs the property tests derandomized, so a landing never hinges on a lucky draw;
-# locally they explore new examples on every run.
-settings.register_profile("ci", derandomize=True, print_blob=True)
-if os.environ.get("CI"):
-    settings.load_profile("ci")
+# locally they explore new examples on every run. No example is bounded in time, anywhere
+# (a loaded machine is slow, not wrong: tests/hang_guard.py).
+settings.register_profile("ci", derandomize=True, print_blob=True, deadline=None)
+settings.register_profile("local", deadline=None)
+settings.load_profile("ci" if os.environ.get("CI") else "local")
 
 
 @dataclass

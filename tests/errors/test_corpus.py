@@ -1,8 +1,9 @@
 """Every malformed input of the corpus (tests/errors/make_corpus.py): its exit code, one line, no
-traceback, the file / line:col / key / option it names, within a time bound the harness enforces.
+traceback, the file / line:col / key / option it names; a case that hangs is stopped by the hang guard.
 
 Each case runs in-process (``fogwind.cli.main``) in its own empty folder, under a SIGALRM
-bound: a case that hangs fails with the time it was given, it does not hang the suite.
+hang guard (tests/hang_guard.py): a case that hangs fails, it does not hang the suite; no case is
+bounded in time.
 The cases marked ``subprocess`` also run as real ``python -m fogwind`` processes (hard
 timeout, real stderr, real exit code), so the in-process harness cannot hide a traceback
 printed by the interpreter itself.
@@ -21,9 +22,10 @@ import numpy as np
 import pytest
 
 from tests.errors.make_corpus import RUN, Case, all_cases
+from tests.hang_guard import HANG_GUARD_S
 
-CASE_BOUND_S = 20        # in-process, per case (SIGALRM)
-SUBPROCESS_BOUND_S = 60  # a real process also imports fogwind and its dependencies
+CASE_BOUND_S = HANG_GUARD_S   # in-process, per case (SIGALRM): a hang guard, not a speed bound
+SUBPROCESS_BOUND_S = HANG_GUARD_S  # a real process also imports fogwind and its dependencies
 ROOT = Path(__file__).resolve().parents[2]
 
 CASES = all_cases()

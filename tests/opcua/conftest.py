@@ -18,8 +18,9 @@ import pytest
 pytest.importorskip("asyncua")
 
 from fogwind.opcua.softplc import SoftPlc  # noqa: E402
+from tests.hang_guard import HANG_GUARD_S
 
-START_S = 60.0   # deadline for a soft PLC to listen (the twin's first build compiles)
+START_S = HANG_GUARD_S   # hang guard for a soft PLC to listen (the twin's first build compiles)
 
 
 def free_port() -> int:

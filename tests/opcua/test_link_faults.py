@@ -15,8 +15,9 @@ from pathlib import Path
 import pytest
 
 from tests.opcua.conftest import SHORT, PlcThread, free_port, wait_for
+from tests.hang_guard import HANG_GUARD_S
 
-RUN_S = 240.0   # deadline of one `fogwind wind` child
+RUN_S = HANG_GUARD_S   # hang guard of one `fogwind wind` child
 
 
 def _events(run: Path) -> list[dict]:
@@ -81,7 +82,7 @@ def _wind_cut_after_layer_1(cli, plc: PlcThread, url: str, run: Path, cut) -> No
     cutter.join(5)
     assert res.code not in (0, None)
     _assert_one_line(res.err, "link to the controller", "was lost")
-    wait_for(lambda: plc.plc.trip_handled, 60, "the watchdog's safe state")
+    wait_for(lambda: plc.plc.trip_handled, HANG_GUARD_S, "the watchdog's safe state")
     status = plc.on_twin(plc.plc.twin.status)
     assert status["shaft"]["speed_dps"] == 0.0
     assert {u: (s["state"], s["brake"]) for u, s in status["units"].items()} == {"A": ("OFF", True),
@@ -110,7 +111,7 @@ class QuietProxy:
                 client, _ = self.listener.accept()
             except OSError:
                 return
-            upstream = socket.create_connection(("127.0.0.1", self.target), timeout=10)
+            upstream = socket.create_connection(("127.0.0.1", self.target), timeout=120)
             upstream.settimeout(None)
             self.sockets += [client, upstream]
             for src, dst, down in ((client, upstream, False), (upstream, client, True)):

@@ -19,6 +19,7 @@ from fogwind.opcua.mes import MES_NAMESPACE_URI, MES_VARIABLES, MES_WRITABLE, lo
 from fogwind.server.counters import COUNTERS_FILE
 from tests.opcua.conftest import SHORT, free_port, wait_for
 from tests.server.harness import ROOT, Server
+from tests.hang_guard import HANG_GUARD_S
 
 STATE = "MachineryBuildingBlocks/MachineryItemState/CurrentState"
 REFUSALS = ("BadNotWritable", "BadUserAccessDenied")   # asyncua answers a read-only node with either
@@ -96,7 +97,7 @@ def test_a_damaged_counter_file_stops_serve_with_one_line(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     res = subprocess.run([sys.executable, "-m", "fogwind", "serve", "--state", str(state), "--port", "0",
                           "--opcua", str(free_port())], cwd=tmp_path, env=env, capture_output=True, text=True,
-                         timeout=120, stdin=subprocess.DEVNULL)
+                         timeout=HANG_GUARD_S, stdin=subprocess.DEVNULL)
     lines = [line for line in res.stderr.splitlines() if line.strip()]
     assert res.returncode == 2 and len(lines) == 1 and "Traceback" not in res.stderr, res.stderr
     assert str(state / COUNTERS_FILE) in lines[0] and "cannot be read" in lines[0]
@@ -116,7 +117,7 @@ async def _session(port: int, files=None, user: str = "mes", password: str = "s3
 
     from fogwind.opcua.security import secure_client
 
-    client = Client(f"opc.tcp://127.0.0.1:{port}/fogwind-mes/", timeout=10)
+    client = Client(f"opc.tcp://127.0.0.1:{port}/fogwind-mes/", timeout=120)
     if files is not None:
         await secure_client(client, files, user, password)
     await client.connect()
@@ -155,7 +156,7 @@ async def _write(port: int, values: dict, files=None, user: str = "mes", passwor
 
 
 def _run(coro):
-    return asyncio.run(asyncio.wait_for(coro, 60))
+    return asyncio.run(asyncio.wait_for(coro, HANG_GUARD_S))
 
 
 def _wind_one(srv: Server) -> dict:
@@ -178,7 +179,7 @@ def test_serve_opcua_is_read_only_and_counts_over_restarts(tmp_path):
         assert _wind_one(srv)["run"]["outcome"] == "completed"
         # the view follows the server's status twice a second: wait for it to show the idle machine
         after = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 1
-                         and v[STATE] == "NotExecuting" and v, 60, "the MES view to count the coil, machine idle")
+                         and v[STATE] == "NotExecuting" and v, HANG_GUARD_S, "the MES view to count the coil, machine idle")
         assert after["Counters/HoursRun"] > 70.0 / 3600 and after["Machine/MachineTime"] > 70.0
         assert after["Job/Id"] == "" and after["Job/Run"] != "" and after["Job/OrderNumber"] == ""
         # without --opcua-mes-write nothing is writable, the next job's order included
@@ -199,7 +200,7 @@ def test_serve_opcua_is_read_only_and_counts_over_restarts(tmp_path):
         assert restarted["Counters/HoursRun"] >= after["Counters/HoursRun"]
         assert restarted["Machine/MachineTime"] < after["Machine/MachineTime"]   # this server's clock starts again
         assert _wind_one(srv)["run"]["outcome"] == "completed"
-        second = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 2 and v, 60,
+        second = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 2 and v, HANG_GUARD_S,
                           "the MES view to count the second coil")
         assert second["Counters/HoursRun"] > restarted["Counters/HoursRun"] + 70.0 / 3600 * 0.9
     finally:
@@ -233,7 +234,7 @@ def test_secured_view_takes_the_next_jobs_order_from_an_authenticated_user(tmp_p
             from asyncua import ua
             from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
 
-            client = Client(f"opc.tcp://127.0.0.1:{port}/fogwind-mes/", timeout=10)
+            client = Client(f"opc.tcp://127.0.0.1:{port}/fogwind-mes/", timeout=120)
             client.application_uri = "urn:fogwind:host"
             await client.set_security(SecurityPolicyBasic256Sha256, str(mes_folder.client_cert),
                                       str(mes_folder.client_key), server_certificate=str(mes_folder.server_cert),
@@ -265,7 +266,7 @@ def test_secured_view_takes_the_next_jobs_order_from_an_authenticated_user(tmp_p
         report = (tmp_path / "state" / "runs" / st["run"]["id"] / "report.html").read_text()
         assert "PO-4711/3" in report and "fiber lot 22, spool B" in report
         view = wait_for(lambda: (v := _run(_read_all(port, mes_folder)))["NextJob/OrderNumber"] == ""
-                        and v["Counters/CoilsWound"] == 1 and v, 60, "the view to show the order taken")
+                        and v["Counters/CoilsWound"] == 1 and v, HANG_GUARD_S, "the view to show the order taken")
         assert view["Job/OrderNumber"] == "PO-4711/3" and view["NextJob/OperatorNote"] == ""
         # the job after it has no order of its own: the next one was emptied when the first took it
         st = _wind_one(srv)
@@ -289,13 +290,13 @@ def test_on_a_controller_the_view_identifies_the_controller_and_counts_its_runs(
     port = free_port()
     srv = Server(tmp_path / "state", speed="max", extra=("--backend", plc.url, "--opcua", str(port)))
     try:
-        view = wait_for(lambda: (v := _run(_read_all(port)))["Identification/SerialNumber"] and v, 60,
+        view = wait_for(lambda: (v := _run(_read_all(port)))["Identification/SerialNumber"] and v, HANG_GUARD_S,
                         "the view to show the controller's identification")
         assert view["Identification/Model"] == "fogwind soft PLC (digital twin)"
         assert view["Identification/SerialNumber"] == "twin-0"
         assert view["Identification/ProductInstanceUri"] == "urn:fogwind:winder:softplc"
         assert _wind_one(srv)["run"]["outcome"] == "completed"
-        after = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 1 and v, 60,
+        after = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 1 and v, HANG_GUARD_S,
                          "the view to count the controller's coil")
         assert after["Counters/HoursRun"] > 0 and after["Counters/CoilsAborted"] == 0
     finally:

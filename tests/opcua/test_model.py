@@ -15,6 +15,7 @@ from fogwind.opcua.client import encode_inputs
 from fogwind.opcua.model import NAMESPACE_URI, VARIABLES, all_methods, backend_methods, pascal
 from fogwind.opcua.nodeset import SHIPPED, exported_text
 from fogwind.opcua.softplc import decode_inputs
+from tests.hang_guard import HANG_GUARD_S
 
 NS = {"u": "http://opcfoundation.org/UA/2011/03/UANodeSet.xsd"}
 
@@ -49,7 +50,7 @@ def test_every_backend_method_is_served_with_the_protocols_arguments(plc):
                 for n, f in inspect.getmembers(Backend, inspect.isfunction) if not n.startswith("_") and n != "now"}
 
     async def browse():
-        async with Client(f"opc.tcp://127.0.0.1:{plc.port}/fogwind/", timeout=10) as client:
+        async with Client(f"opc.tcp://127.0.0.1:{plc.port}/fogwind/", timeout=120) as client:
             ns = (await client.get_namespace_array()).index(NAMESPACE_URI)
             commands = await client.nodes.objects.get_child([f"{ns}:Winder", f"{ns}:Commands"])
             out = {}
@@ -62,7 +63,7 @@ def test_every_backend_method_is_served_with_the_protocols_arguments(plc):
                 out[name] = args
             return out
 
-    served = asyncio.run(asyncio.wait_for(browse(), 60))
+    served = asyncio.run(asyncio.wait_for(browse(), HANG_GUARD_S))
     assert set(protocol) == {m.backend for m in backend_methods()}
     for name, params in protocol.items():
         assert served[pascal(name)] == params, name

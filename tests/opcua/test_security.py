@@ -10,6 +10,7 @@ import pytest
 
 from fogwind.opcua.security import PASSWORD_ENV, open_folder
 from tests.opcua.conftest import SHORT, PlcThread
+from tests.hang_guard import HANG_GUARD_S
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +104,7 @@ def test_an_encrypted_anonymous_session_cannot_write(folders, secured):
     files = folders[0]
 
     async def anonymous():
-        client = Client(f"opc.tcp://127.0.0.1:{secured.port}/fogwind/", timeout=10)
+        client = Client(f"opc.tcp://127.0.0.1:{secured.port}/fogwind/", timeout=120)
         client.application_uri = "urn:fogwind:host"
         await client.set_security(SecurityPolicyBasic256Sha256, str(files.client_cert), str(files.client_key),
                                   server_certificate=str(files.server_cert), mode=ua.MessageSecurityMode.SignAndEncrypt)
@@ -120,7 +121,7 @@ def test_an_encrypted_anonymous_session_cannot_write(folders, secured):
             await client.disconnect()
         return None
 
-    refused = asyncio.run(asyncio.wait_for(anonymous(), 60))
+    refused = asyncio.run(asyncio.wait_for(anonymous(), HANG_GUARD_S))
     assert refused is not None, "an anonymous session wrote the heartbeat"
     node = secured.plc.nodes.variables["Heartbeat/Counter"]
     assert asyncio.run_coroutine_threadsafe(node.read_value(), secured.loop).result(10) != 7

@@ -14,8 +14,9 @@ import pytest
 from tests.opcua.conftest import free_port
 from tests.opcua.test_wind import STAT_KEYS, TOLERANCE, _sequence
 from tests.server.harness import RpcFailed, Server, short_program
+from tests.hang_guard import HANG_GUARD_S
 
-DEADLINE_S = 240.0
+DEADLINE_S = HANG_GUARD_S
 
 
 @pytest.fixture
@@ -81,7 +82,7 @@ def test_a_job_on_the_controller_runs_as_on_the_twin(make_server, plc_process, t
 
     # the emergency stop, idle, on the controller; cleared there
     assert hard_srv.rpc("machine.estop") == {"accepted": True}
-    st = hard_srv.wait("the e-stop", lambda s: s["machine"]["state"] == "estop", 60)
+    st = hard_srv.wait("the e-stop", lambda s: s["machine"]["state"] == "estop", DEADLINE_S)
     assert st["machine"]["fault"]["kind"] == "emergency_stop"
     assert {u["state"] for u in st["units"].values()} == {"OFF"}
     assert hard_srv.rpc("machine.clear_faults") == {"cleared": True}

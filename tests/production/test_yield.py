@@ -17,6 +17,7 @@ from fogwind.production import results
 from fogwind.production.fast_wind import FastPath, layer_window, shupe_as_wound, tension_layers, wind_coil
 from fogwind.production.limits import YieldLimits, load_limits, yield_of
 from fogwind.production.variation import VARIED_PLANT, Variation, draw, load_variation
+from tests.hang_guard import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[2]
 SMALL = ROOT / "tests" / "program" / "data" / "small_quadrupole.toml"
@@ -369,7 +370,7 @@ def test_progress_bar_with_eta_on_a_terminal_and_nothing_in_a_pipe(tmp_path):
     plain = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", out)
     assert proc.returncode == 0, plain
     assert re.search(r"yield .* \d+/12 coils \d:\d\d:\d\d", plain), plain[-2000:]
-    piped = subprocess.run([*args, "--out", str(tmp_path / "pipe")], capture_output=True, text=True, timeout=300)
+    piped = subprocess.run([*args, "--out", str(tmp_path / "pipe")], capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert piped.returncode == 0 and piped.stderr == ""
     assert piped.stdout.startswith("12 coils (no limits given: no yield)")
 

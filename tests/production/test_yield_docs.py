@@ -10,6 +10,7 @@ import pytest
 
 from fogwind.production import results
 from fogwind.production.limits import YieldLimits
+from tests.hang_guard import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -18,7 +19,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_the_yield_guide_prints_what_it_shows():
     proc = subprocess.run([sys.executable, str(ROOT / "tools" / "guide_sessions.py"),
                            str(ROOT / "docs" / "guides" / "yield.md")],
-                          capture_output=True, text=True, timeout=900)
+                          capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert proc.returncode == 0, proc.stdout + proc.stderr
 
 

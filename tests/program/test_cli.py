@@ -9,6 +9,7 @@ import pexpect
 import pytest
 
 from tests.program.programs import HERE
+from tests.hang_guard import HANG_GUARD_S
 
 DEMO = """# demo
 home
@@ -80,7 +81,7 @@ def test_bad_options_are_one_line(cli, demo):
 
 
 def _spawn(*args, cwd):
-    return pexpect.spawn(sys.executable, ["-m", "fogwind", *args], cwd=str(cwd), encoding="utf-8", timeout=60)
+    return pexpect.spawn(sys.executable, ["-m", "fogwind", *args], cwd=str(cwd), encoding="utf-8", timeout=HANG_GUARD_S)
 
 
 PROMPT = r"\(Enter=[sc]\) > "

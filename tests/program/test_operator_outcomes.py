@@ -26,6 +26,7 @@ from fogwind.program.run import Session, execute  # noqa: E402
 from fogwind.program.wind_report import finish_run_folder  # noqa: E402
 
 from tests.program.fake_machine import FakeMachine  # noqa: E402
+from tests.hang_guard import HANG_GUARD_S
 
 
 class Scripted:
@@ -122,13 +123,13 @@ def test_sigterm_to_a_real_wind_ends_in_a_complete_folder(small, tmp_path):
                             cwd=tmp_path, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     events = tmp_path / "run" / "events.jsonl"
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + HANG_GUARD_S
     while time.monotonic() < deadline and proc.poll() is None:
         if events.is_file() and '"program.checkpoint"' in events.read_text():
             break
         time.sleep(0.02)
     proc.send_signal(signal.SIGTERM)
-    out, err = proc.communicate(timeout=120)
+    out, err = proc.communicate(timeout=HANG_GUARD_S)
     assert proc.returncode == 130, (out, err)
     assert "Traceback" not in err
     _complete_folder(tmp_path / "run", "aborted")

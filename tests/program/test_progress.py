@@ -12,13 +12,14 @@ import time
 from pathlib import Path
 
 import pytest
+from tests.hang_guard import HANG_GUARD_S
 
 pytest.importorskip("fogwind.machine.twin")
 
 FOGWIND = str(Path(sys.executable).parent / "fogwind")
 
 
-def _read_pty(fd: int, proc: subprocess.Popen, limit_s: float = 300.0) -> str:
+def _read_pty(fd: int, proc: subprocess.Popen, limit_s: float = HANG_GUARD_S) -> str:
     out, end = b"", time.monotonic() + limit_s
     while time.monotonic() < end:
         ready, _, _ = select.select([fd], [], [], 0.2)
@@ -32,7 +33,7 @@ def _read_pty(fd: int, proc: subprocess.Popen, limit_s: float = 300.0) -> str:
             out += chunk
         elif proc.poll() is not None:
             break
-    proc.wait(timeout=10)
+    proc.wait(timeout=HANG_GUARD_S)
     return out.decode("utf-8", "replace")
 
 
@@ -55,7 +56,7 @@ def test_a_wind_on_a_terminal_shows_layer_turn_and_eta(small):
 
 
 def test_a_wind_in_a_pipe_prints_only_its_results(cli, small):
-    proc = subprocess.run([FOGWIND, "wind", small, "--out", "run"], capture_output=True, text=True, timeout=300)
+    proc = subprocess.run([FOGWIND, "wind", small, "--out", "run"], capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert proc.returncode == 0, proc.stderr
     assert proc.stderr == "" and proc.stdout.startswith("small.wind: completed, 47/47 commands")
     assert "turns 0:" not in proc.stdout

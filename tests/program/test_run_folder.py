@@ -17,6 +17,7 @@ pytest.importorskip("fogwind.machine.twin")
 
 from fogwind.runlog.timeline import timeline  # noqa: E402
 from fogwind.runlog import RunReader  # noqa: E402
+from tests.hang_guard import HANG_GUARD_S
 
 SAMPLE_S = 1.0 / 500.0
 
@@ -171,7 +172,7 @@ def test_resume_after_sigkill(small, tmp_path):
     cmd = [sys.executable, "-m", "fogwind", "wind", small, "--out", "run", "--no-dry-run", "--json"]
     proc = subprocess.Popen(cmd, cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     events = tmp_path / "run" / "events.jsonl"
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + HANG_GUARD_S
     while time.monotonic() < deadline:
         if events.exists() and '"label": "layer 2"' in events.read_text():
             break
@@ -184,7 +185,7 @@ def test_resume_after_sigkill(small, tmp_path):
     assert all(json.loads(l) for l in lines[:-1])
     assert json.loads((tmp_path / "run" / "run.json").read_text())["outcome"] is None
     res = subprocess.run([sys.executable, "-m", "fogwind", "wind", "--resume", "run", "--json"], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=300)
+                         capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert res.returncode == 0, res.stderr
     out = json.loads(res.stdout)
     assert out["outcome"] == "completed" and out["completed"] == out["total"] and out["run"] == "run"

@@ -11,6 +11,7 @@ from __future__ import annotations
 import shutil
 from contextlib import contextmanager
 from pathlib import Path
+from tests.hang_guard import HANG_GUARD_MS
 
 CHROMIUM = Path("/usr/bin/chromium")
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
@@ -47,7 +48,7 @@ def open_console(page, server) -> None:
     """Log in with a fresh one-time link (as an operator would click it) and wait for the console."""
     link = server.rpc("auth.issue", {"role": "operator"})["url"]
     page.goto(link)
-    page.wait_for_function("document.getElementById('role').textContent === 'as operator'", timeout=60_000)
+    page.wait_for_function("document.getElementById('role').textContent === 'as operator'", timeout=HANG_GUARD_MS)
 
 
 def load_program(page, wind: Path, spec: Path | None = None) -> None:
@@ -55,7 +56,7 @@ def load_program(page, wind: Path, spec: Path | None = None) -> None:
     files = [str(wind)] + ([str(spec)] if spec else [])
     page.set_input_files("#upload", files)
     page.wait_for_function("document.getElementById('check-result').textContent.startsWith('checked')",
-                           timeout=120_000)
+                           timeout=HANG_GUARD_MS)
 
 
 def banner(page) -> str:

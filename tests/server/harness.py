@@ -24,10 +24,11 @@ from pathlib import Path
 from typing import Any, Callable
 
 import aiohttp
+from tests.hang_guard import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[2]
 SHORT = Path(__file__).parent / "data" / "short.wind"
-DEADLINE_S = 180.0
+DEADLINE_S = HANG_GUARD_S
 
 
 class RpcFailed(AssertionError):
@@ -64,7 +65,7 @@ class Server:
         for line in stream:
             into.append(line.rstrip("\n"))
 
-    def wait_line(self, text: str, timeout: float = 60) -> str:
+    def wait_line(self, text: str, timeout: float = HANG_GUARD_S) -> str:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             for line in self.lines + self.err:
@@ -84,7 +85,7 @@ class Server:
         h = {"Content-Type": "application/json", **({"Authorization": f"Bearer {tok}"} if tok else {}), **(headers or {})}
         req = urllib.request.Request(self.base + "/jsonrpc", data=data, headers=h)
         try:
-            with urllib.request.urlopen(req, timeout=120) as r:
+            with urllib.request.urlopen(req, timeout=HANG_GUARD_S) as r:
                 raw = r.read()
                 return r.status, json.loads(raw) if raw else None
         except urllib.error.HTTPError as e:
@@ -128,7 +129,7 @@ class Server:
         return self.rpc("job.upload", params)
 
     # ---- ending ---------------------------------------------------------------
-    def stop(self, sig: int = signal.SIGTERM, timeout: float = 120) -> int:
+    def stop(self, sig: int = signal.SIGTERM, timeout: float = HANG_GUARD_S) -> int:
         if self.proc.poll() is None:
             self.proc.send_signal(sig)
         try:
@@ -173,7 +174,7 @@ class Ws:
                 elif item.get("id") in self._pending:
                     self._pending.pop(item["id"]).set_result(item)
 
-    async def send_raw(self, text: str, expect_reply: bool = True, timeout: float = 60) -> Any:
+    async def send_raw(self, text: str, expect_reply: bool = True, timeout: float = HANG_GUARD_S) -> Any:
         """Send any text; the next reply with no id match is not waited for - this waits for id None."""
         fut = asyncio.get_running_loop().create_future()
         self._pending[None] = fut
@@ -182,7 +183,7 @@ class Ws:
             return None
         return await asyncio.wait_for(fut, timeout)
 
-    async def call(self, method: str, params: dict | None = None, timeout: float = 120) -> dict:
+    async def call(self, method: str, params: dict | None = None, timeout: float = HANG_GUARD_S) -> dict:
         self._ids += 1
         fut = asyncio.get_running_loop().create_future()
         self._pending[self._ids] = fut

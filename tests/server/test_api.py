@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from tests.server.harness import ROOT, RpcFailed, Server, Ws, run
+from tests.hang_guard import HANG_GUARD_S
 
 pytest.importorskip("aiohttp")
 
@@ -178,7 +179,7 @@ def test_subscriptions_send_changed_fields_and_a_run_ends_in_a_complete_folder(s
             sub = await ws.rpc("status.subscribe", {"rate_hz": 10, "history": True})
             state = _flat(sub["status"])
             await ws.rpc("job.start", {"job": job["id"]})
-            deadline = time.monotonic() + 180
+            deadline = time.monotonic() + HANG_GUARD_S
             seen_running = False
             while time.monotonic() < deadline:
                 await _sleep(0.05)
@@ -404,7 +405,7 @@ def _get(server: Server, path: str, token: str | None = "default"):
     tok = server.token if token == "default" else token
     req = urllib.request.Request(server.base + path, headers={"Authorization": f"Bearer {tok}"} if tok else {})
     try:
-        with urllib.request.urlopen(req, timeout=60) as r:
+        with urllib.request.urlopen(req, timeout=HANG_GUARD_S) as r:
             return r.status, r.read()
     except urllib.error.HTTPError as e:
         return e.code, e.read()

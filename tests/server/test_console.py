@@ -9,6 +9,7 @@ from __future__ import annotations
 import pytest
 
 from tests.server.browser import banner, browser_page, chromium_missing, load_program, open_console, wait_banner
+from tests.hang_guard import HANG_GUARD_MS
 
 pytestmark = [pytest.mark.browser,
               pytest.mark.skipif(chromium_missing() is not None, reason=chromium_missing() or "")]
@@ -40,17 +41,17 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_
         page.click("#start")
         wait_banner(page, "RUNNING")
         # the current line advances: the start sublist's call, then layer 1
-        page.wait_for_function("document.querySelector('#listing li.current') !== null", timeout=60_000)
+        page.wait_for_function("document.querySelector('#listing li.current') !== null", timeout=HANG_GUARD_MS)
         first = _current_line(page)
         page.wait_for_function(f"Number((document.querySelector('#listing li.current') || {{}}).dataset?.line) === {layer1}",
-                               timeout=120_000)
+                               timeout=HANG_GUARD_MS)
         assert first < layer1
         # the tension plot moves: more points, later machine time
         n0 = _points(page)
-        page.wait_for_function(f"Chart.getChart('chart-tension').data.datasets[0].data.length > {n0 + 5}", timeout=60_000)
+        page.wait_for_function(f"Chart.getChart('chart-tension').data.datasets[0].data.length > {n0 + 5}", timeout=HANG_GUARD_MS)
         assert page.evaluate("Chart.getChart('chart-tension').data.datasets[2].data.at(-1).y") == 6.0  # the set point
         page.wait_for_function("document.getElementById('progress-text').textContent.includes('turn 2 of 8')",
-                               timeout=60_000)
+                               timeout=HANG_GUARD_MS)
         page.click("#pause")
         wait_banner(page, "PAUSED")
         assert f"paused at short.wind:{layer1}:1 (layer)" in page.inner_text("#banner-text")
@@ -60,7 +61,7 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_
         page.screenshot(path=str(tmp_path / "paused.png"))
         page.click("#step")                                             # the rest of layer 1, then wait
         page.wait_for_function(f"Number((document.querySelector('#listing li.current') || {{}}).dataset?.line) === {layer1 + 1}",
-                               timeout=120_000)
+                               timeout=HANG_GUARD_MS)
         wait_banner(page, "PAUSED")
         assert page.is_checked("input[name=mode][value=single]")
         assert page.evaluate("Number(document.body.dataset.coilTurns)") == 8
@@ -78,9 +79,9 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_
         assert "The emergency stop was pressed" in page.inner_text("#fault-what")
         assert "Clear faults" in page.inner_text("#fault-todo")
         page.wait_for_function("[...document.querySelectorAll('#runs tr')].some(tr => tr.textContent.includes('fault'))",
-                               timeout=120_000)
+                               timeout=HANG_GUARD_MS)
         # enabled once the stopped job has closed its run folder (its summary and report written)
-        page.click("#clear-faults", timeout=120_000)
+        page.click("#clear-faults", timeout=HANG_GUARD_MS)
         wait_banner(page, "IDLE")
         # while a stopped job still closes its folder the button waits (the server would refuse)
         fault_shown = "({what_happened: 'x', what_to_do: 'y', message: 'z'}, 'estop', %s)"
@@ -94,7 +95,7 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_
 def test_without_a_login_the_console_says_how_to_log_in(server):
     with browser_page() as page:
         page.goto(server.base + "/")
-        page.wait_for_selector("#login:not([hidden])", timeout=30_000)
+        page.wait_for_selector("#login:not([hidden])", timeout=HANG_GUARD_MS)
         assert "Open the login link" in page.inner_text("#login")
         page.goto(server.base + "/?token=not-a-valid-token-at-all")
         assert "not valid" in page.inner_text("body")
@@ -112,12 +113,12 @@ def test_the_console_reconnects_by_itself_after_a_kill_and_resumes_the_run(make_
         srv.kill()
         wait_banner(page, "RECONNECTING", 30_000)
         again = make_server(speed="max", state=srv.state, port=srv.port)
-        page.wait_for_function("document.getElementById('conn').textContent === 'connected'", timeout=60_000)
+        page.wait_for_function("document.getElementById('conn').textContent === 'connected'", timeout=HANG_GUARD_MS)
         offer = page.locator("#resume-offer")
-        offer.wait_for(state="visible", timeout=60_000)
+        offer.wait_for(state="visible", timeout=HANG_GUARD_MS)
         assert "cut short when the server stopped" in offer.inner_text() and "layer 1" in offer.inner_text()
         offer.locator("button").click()
         page.wait_for_function("[...document.querySelectorAll('#runs tr')].some(tr => "
-                               "tr.textContent.includes('completed') && tr.querySelector('a'))", timeout=120_000)
+                               "tr.textContent.includes('completed') && tr.querySelector('a'))", timeout=HANG_GUARD_MS)
         assert offer.is_hidden()
         assert again.status("run")["run"]["outcome"] == "completed"

@@ -20,6 +20,7 @@ import pytest
 from fogwind.analysis.reproduce import case_figures
 from fogwind.tension.reproduce import case_stds
 from fogwind.tension.validation import load_fit_record
+from tests.hang_guard import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = ROOT / "studies" / "fit_thesis.py"
@@ -59,7 +60,7 @@ def test_the_study_runs_from_its_command_line(tmp_path, study):
     parameter, and its objective is the study's objective of the figures at those values."""
     out = tmp_path / "fit.json"
     res = subprocess.run([sys.executable, str(SCRIPT), "--generations", "1", "--popsize", "1", "--workers", "1",
-                          "--out", str(out)], capture_output=True, text=True, timeout=600, cwd=ROOT)
+                          "--out", str(out)], capture_output=True, text=True, timeout=HANG_GUARD_S, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     final = json.loads(res.stdout)
     assert set(final["values"]) == {k for k, *_ in study.FIT_KEYS} | set(study.SOLVED_KEYS)

@@ -14,6 +14,7 @@ from fogwind import units
 from fogwind.errors import InputError
 from fogwind.tension.learning import LearningConfig, RepetitiveLearner, once_per_rev_profile
 from fogwind.tension.notch import notch_biquad
+from tests.hang_guard import HANG_GUARD_S
 
 FOGWIND_GAINS = {"controller.loop2.kp": 6.0, "controller.loop2.filter_hz": 80.0, "controller.loop1.kp": 0.5,
                  "controller.loop1.kd": 0.05}
@@ -296,7 +297,7 @@ def test_the_control_guide_prints_what_it_shows():
 
     root = Path(__file__).resolve().parents[2]
     r = subprocess.run([sys.executable, str(root / "tools" / "guide_sessions.py"), str(root / "docs/guides/control.md")],
-                       capture_output=True, text=True, timeout=600)
+                       capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert r.returncode == 0, r.stdout + r.stderr
 
 
