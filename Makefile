@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test studies docs docs-serve bench clean chromium
+.PHONY: run test studies docs docs-serve bench clean chromium postgresql
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -32,8 +32,18 @@ chromium:
 	    > chromium-install.log 2>&1 || echo "chromium could not be installed: the browser tests will be skipped"; \
 	fi
 
-## test: set up, run the whole test suite (the browser tests on Debian's chromium), then build the docs site (--strict)
-test: $(STAMP) chromium
+## postgresql: Debian's PostgreSQL server, which the coil database's tests start a throwaway cluster of
+## (installed when missing; needs root); the tests skip with the reason only if it could not be installed
+postgresql:
+	@if ! ls /usr/lib/postgresql/*/bin/initdb > /dev/null 2>&1; then \
+	  echo "installing Debian's postgresql for the coil database's tests (log: postgresql-install.log)"; \
+	  (apt-get install -y -q postgresql || (apt-get update -q && apt-get install -y -q postgresql)) \
+	    > postgresql-install.log 2>&1 || echo "postgresql could not be installed: the PostgreSQL tests will be skipped"; \
+	fi
+
+## test: set up, run the whole test suite (the browser tests on Debian's chromium, the coil database's on a
+## PostgreSQL server they start), then build the docs site (--strict)
+test: $(STAMP) chromium postgresql
 	$(BIN)/python -m pytest -q
 	$(MAKE) --no-print-directory docs
 
@@ -58,4 +68,4 @@ bench: $(STAMP)
 	for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
 clean:
-	rm -rf $(VENV) reports runs build serve chromium-install.log
+	rm -rf $(VENV) reports runs build serve chromium-install.log postgresql-install.log

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 from dataclasses import dataclass
 
 import pytest
@@ -15,6 +16,10 @@ from hypothesis import settings
 settings.register_profile("ci", derandomize=True, print_blob=True, deadline=None)
 settings.register_profile("local", deadline=None)
 settings.load_profile("ci" if os.environ.get("CI") else "local")
+
+# Every wind, report and yield records its run in the coil database: the suite's go to a throwaway
+# SQLite file, never to the user's data folder (tests of the default location unset this).
+os.environ.setdefault("FOGWIND_DB", os.path.join(tempfile.mkdtemp(prefix="fogwind-test-coils-"), "coils.sqlite"))
 
 
 @dataclass

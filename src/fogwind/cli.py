@@ -99,6 +99,7 @@ AREA_CLI_MODULES = (
     "fogwind.server.cli",
     "fogwind.production.cli",
     "fogwind.opcua.cli",
+    "fogwind.coildb.cli",
 )
 
 
@@ -122,7 +123,7 @@ HELP_PANELS = {
     "wind": "Program and wind",
     "serve": "Operate the machine", "calibrate": "Operate the machine",
     "softplc": "Operate the machine", "opcua-setup": "Operate the machine",
-    "report": "Read the records",
+    "report": "Read the records", "coils": "Read the records",
     "tension": "Tension control",
     "yield": "Production: yield and sweeps", "sweep": "Production: yield and sweeps",
     "reproduce": "The thesis", "version": "The thesis",

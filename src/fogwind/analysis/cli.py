@@ -7,6 +7,8 @@ from typing import List, Optional
 
 import typer
 
+from fogwind.coildb.location import DB_HELP
+
 
 def _progress_analyze(record, options, quiet: bool):
     from fogwind.analysis.analyze import analyze
@@ -38,14 +40,19 @@ def report(
     band: float = typer.Option(1.0, "--band", help="Excursion band: +- this many g around the set point."),
     block_ms: float = typer.Option(50.0, "--block-ms", help="Averaging block length in ms."),
     no_html: bool = typer.Option(False, "--no-html", help="Skip the HTML report (numbers only)."),
+    db: Optional[str] = typer.Option(None, "--db", help=DB_HELP),
 ):
-    """Analyse a tension record (run folder or DAQ CSV) and write an HTML report."""
+    """Analyse a tension record (run folder or DAQ CSV) and write an HTML report (recorded in the coil database)."""
     from fogwind.analysis.record_report import report_record
+    from fogwind.coildb.recording import coil_recorder
+
+    coils = coil_recorder(db)   # a bad --db is refused before the analysis
 
     rep = report_record(source, out, columns=column, time_column=time_column, rate_hz=rate, counts=counts,
                         gain_g_per_count=gain, offset_counts=offset, signed_counts=signed, set_point_g=set_point,
                         band_g=band, block_ms=block_ms, html=not no_html,
                         analyze=lambda record, options: _progress_analyze(record, options, quiet=json_output))
+    coils.record_report(source, rep.out, rep.payload)
     if json_output:
         from fogwind.cli_support import print_json
 

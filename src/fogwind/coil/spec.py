@@ -43,6 +43,8 @@ class FiberSpec(StrictModel):
     expansion_per_K: float = Field(5.5e-7, description="thermal expansion coefficient alpha, 1/K")
     attenuation_db_per_km: float = Field(0.5, ge=0, description="fiber loss, dB/km")
     lead_length_m: float = Field(1.0, ge=0, description="minimum free lead at each fiber end, m")
+    lot: Optional[str] = Field(None, min_length=1, max_length=200,
+                               description="the fiber's lot (its supplier's batch): recorded with the coil in the coil database")
 
 
 class MandrelSpec(StrictModel):
@@ -51,6 +53,8 @@ class MandrelSpec(StrictModel):
     inner_diameter_mm: float = Field(gt=0, description="diameter of the winding surface, mm")
     width_mm: float = Field(gt=0, description="winding width between the flanges, mm")
     flange_height_mm: float = Field(gt=0, description="flange height above the winding surface, mm")
+    id: Optional[str] = Field(None, min_length=1, max_length=200,
+                              description="the mandrel's own id (its serial): recorded with the coil in the coil database")
 
     @field_validator("inner_diameter_mm", "width_mm", "flange_height_mm")
     @classmethod

@@ -13,6 +13,7 @@ from typing import Optional
 
 import typer
 
+from fogwind.coildb.location import DB_HELP
 from fogwind.production.study_plan import DEFAULT_SWEEP_RUNS, DEFAULT_YIELD_RUNS
 
 
@@ -63,10 +64,14 @@ def _print_text(summary: dict) -> None:
     typer.echo(f"table {f['table']}; plot {f['plot']}; report {f['report']}")
 
 
-def _run(plan, json_output: bool) -> None:
-    """Run a planned study with a progress bar; print its summary."""
+def _run(plan, json_output: bool, db: Optional[str]) -> None:
+    """Run a planned study with a progress bar (recorded in the coil database ``db``); print its summary."""
+    from fogwind.coildb.recording import coil_recorder
+
+    coils = coil_recorder(db)   # a bad --db is refused before the study
     with _Progress(plan.coils, plan.command) as progress:
         summary = plan.run(progress)
+    coils.record_yield(summary, Path(summary["files"]["summary"]).parent)
     if json_output:
         from fogwind.cli_support import print_json
 
@@ -91,6 +96,7 @@ _LAYERS = typer.Option(0, "--tension-layers", help="Layers whose tension is simu
 _WORKERS = typer.Option(2, "--workers", help="Local dask workers (processes on 127.0.0.1); 0: in this process.")
 _SCHEDULER = typer.Option(None, "--scheduler", help="Address of an existing dask scheduler (tcp://HOST:PORT).")
 _OUT = typer.Option(None, "--out", help="Output folder (default reports/COMMAND-SPEC).")
+_DB = typer.Option(None, "--db", help=DB_HELP)
 _JSON = typer.Option(False, "--json", help="Print the summary: {command, spec, machine, model, seed, runs_per_design, "
                      "where, limits, designs: [{design, parameters, winding, runs, yield, failures, distributions, "
                      "per_layer, defects_by_kind, ...}], files}.")
@@ -107,6 +113,7 @@ def yield_command(
     tension: Optional[float] = typer.Option(None, "--tension", help="Tension set point, g (default: the spec's)."),
     window_turns: float = _WINDOW, tension_layers: int = _LAYERS, workers: int = _WORKERS,
     scheduler: Optional[str] = _SCHEDULER, out: Optional[Path] = _OUT, json_output: bool = _JSON,
+    db: Optional[str] = _DB,
 ):
     """How many coils of this design, wound on this machine, meet spec: coil-to-coil variation on the fast path."""
     from fogwind.production.study_plan import StudyOptions, plan_yield
@@ -114,7 +121,7 @@ def yield_command(
     options = StudyOptions(spec, machine, model, model_profile, runs, seed, variation, limits,
                            {"max_defects": max_defects, "max_std_g": max_std_g, "max_avg_std_g": max_avg_std_g,
                             "max_shupe_dph": max_shupe}, window_turns, tension_layers, workers, scheduler, out)
-    _run(plan_yield(options, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension), json_output)
+    _run(plan_yield(options, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension), json_output, db)
 
 
 def sweep_command(
@@ -128,6 +135,7 @@ def sweep_command(
     max_avg_std_g: Optional[float] = _MAX_AVG, max_shupe: Optional[float] = _MAX_SHUPE,
     window_turns: float = _WINDOW, tension_layers: int = _LAYERS, workers: int = _WORKERS,
     scheduler: Optional[str] = _SCHEDULER, out: Optional[Path] = _OUT, json_output: bool = _JSON,
+    db: Optional[str] = _DB,
 ):
     """Design questions on the yield engine: the same coils wound at every point of a grid of design values."""
     from fogwind.production.study_plan import StudyOptions, plan_sweep
@@ -135,7 +143,7 @@ def sweep_command(
     options = StudyOptions(spec, machine, model, model_profile, runs, seed, variation, limits,
                            {"max_defects": max_defects, "max_std_g": max_std_g, "max_avg_std_g": max_avg_std_g,
                             "max_shupe_dph": max_shupe}, window_turns, tension_layers, workers, scheduler, out)
-    _run(plan_sweep(options, set_), json_output)
+    _run(plan_sweep(options, set_), json_output, db)
 
 
 def register(app: typer.Typer) -> None:

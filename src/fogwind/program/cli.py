@@ -15,6 +15,7 @@ from typing import Optional
 
 import typer
 
+from fogwind.coildb.location import DB_HELP
 from fogwind.errors import InputError
 
 EXIT_BAD_PROGRAM = 2
@@ -168,14 +169,19 @@ def wind(
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
     json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
     opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help=OPCUA_SECURITY_HELP),
+    db: Optional[str] = typer.Option(None, "--db", help=DB_HELP),
 ):
-    """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
+    """Check a program (statically and by a dry run), then run it on the machine, writing a run folder
+    (recorded in the coil database: ``fogwind coils``)."""
+    from fogwind.coildb.recording import coil_recorder
     from fogwind.program.preflight import prepare_wind
 
+    coils = coil_recorder(db)   # a bad --db is refused before anything moves
     with _reported(json_output):
         job = prepare_wind(program, backend=backend, machine=machine, run_to=run_to, fault=fault, out=out, spec=spec,
                            resume=resume, events=events, no_dry_run=no_dry_run, opcua_security=opcua_security)
     if job.finished is not None:   # --resume of a completed run: only its summary and report were missing
+        coils.record_wind(job.finished["run"])
         _print_finished(job.finished, json_output)
         return
     interactive = not unattended and sys.stdin.isatty()
@@ -183,6 +189,7 @@ def wind(
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
     result, payload = _run_at_terminal(job, single=single, interactive=interactive, json_output=json_output,
                                        events=events)
+    coils.record_wind(job.folder)   # never breaks the wind: an unreachable database warns once
     if json_output:
         from fogwind.cli_support import print_json
 

@@ -21,6 +21,8 @@ import datetime as _dt
 import json
 import os
 import re
+import socket
+import uuid
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -40,6 +42,16 @@ def write_json_atomic(path: Path, payload: Mapping[str, Any]) -> None:
     from fogwind.outputs import write_text
 
     write_text(path, json.dumps(payload, indent=2, default=_json_default) + "\n")
+
+
+def _user() -> str | None:
+    """The login name of the process's user (None when the system has none for its uid)."""
+    import getpass
+
+    try:
+        return getpass.getuser()
+    except (KeyError, OSError):
+        return None
 
 
 def _json_default(obj: Any):
@@ -100,6 +112,10 @@ class RunWriter:
             "format_version": schema.FORMAT_VERSION,
             "software_version": __version__,
             "created_utc": _utc_now(),
+            # who and where, for the coil database (fogwind.coildb): a run's own id, the host and the user
+            "run_id": uuid.uuid4().hex,
+            "host": socket.gethostname(),
+            "user": _user(),
             "sample_rate_hz": float(sample_rate_hz),
             "columns": schema.column_units(),
             "tension_states": list(schema.TENSION_STATES),

@@ -56,6 +56,7 @@ class ServerConfig:
     mes: Any = None                 # the MES view over OPC UA (fogwind.opcua.mes.MesConfig), or None
     backend: str | None = None      # the machine: None, the twin; opcua://HOST:PORT[/PATH], a controller
     opcua_security: Path | None = None   # the controller's security folder (fogwind opcua-setup), or None
+    coil_db: Any = None             # the coil database every job's run is recorded in (fogwind.coildb.location.DbTarget)
 
 
 class Context:
@@ -68,6 +69,10 @@ class Context:
         machine = open_machine(config.backend, config.seed, twin_block_s(config.speed), config.opcua_security)
         self.service = MachineService(config.state_dir, config.speed, machine,
                                       notify=lambda: self.broadcaster and self.broadcaster.changed())
+        if config.coil_db is not None:
+            from fogwind.coildb.recording import CoilRecorder
+
+            self.service.coil_recorder = CoilRecorder(config.coil_db, warn=logging.getLogger("fogwind.serve").warning)
         self.broadcaster = Broadcaster(self.service)
         self.base_url = ""
         self.connections: set[rpc.Connection] = set()

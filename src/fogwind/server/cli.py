@@ -7,6 +7,7 @@ from typing import Optional
 
 import typer
 
+from fogwind.coildb.location import SERVE_DB_HELP
 from fogwind.errors import InputError
 
 
@@ -35,6 +36,7 @@ def serve(
     opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="Security folder of fogwind "
                                                   "opcua-setup for a secured controller (password: "
                                                   "FOGWIND_OPCUA_PASSWORD)."),
+    db: Optional[str] = typer.Option(None, "--db", help=SERVE_DB_HELP),
 ):
     """Serve the machine: JSON-RPC API (/websocket, POST /jsonrpc) and the operator console (/).
 
@@ -66,12 +68,15 @@ def serve(
     from fogwind.outputs import folder_target
     from fogwind.server.app import ServerConfig, serve as run
 
+    from fogwind.coildb.location import resolve
+
     folder_target(state, "--state")
+    coil_db = resolve(db, state=state)   # a bad --db: one line before the server starts
     logging.basicConfig(level=logging.INFO, format="fogwind serve: %(levelname)s %(name)s: %(message)s")
     logging.getLogger("aiohttp").setLevel(logging.WARNING)
     logging.getLogger("asyncua").setLevel(logging.ERROR)   # the MES view's library (fogwind serve --opcua)
     config = ServerConfig(state, host, port, speed, seed, login_role, tuple(allow_origin), list(programs or []),
-                          mes, None if backend == "twin" else backend, opcua_security)
+                          mes, None if backend == "twin" else backend, opcua_security, coil_db)
     try:
         code = asyncio.run(run(config))
     except OSError as exc:

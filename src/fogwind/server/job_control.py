@@ -26,6 +26,10 @@ log = logging.getLogger("fogwind.serve")
 class JobControl:
     """Jobs and run control of :class:`~fogwind.server.machine.MachineService` (module docstring)."""
 
+    #: records every job's run in the coil database (:class:`fogwind.coildb.recording.CoilRecorder`;
+    #: None: not recorded), set by the server
+    coil_recorder: Any = None
+
     def upload(self, name: str, text: str, spec_name: str | None = None, spec_text: str | None = None) -> Job:
         """Store a program as a new job (not checked yet)."""
         path = store_program(self.programs_dir, name, text, spec_name, spec_text)
@@ -59,8 +63,10 @@ class JobControl:
         self._publish(force=True)
         return check
 
-    def start_job(self, job_id: str, mode: str = "automatic", run_to: str | None = None) -> Job:
-        """Queue a checked job (checking it first if it was not); it starts when the machine is free."""
+    def start_job(self, job_id: str, mode: str = "automatic", run_to: str | None = None,
+                  by: str | None = None) -> Job:
+        """Queue a checked job (checking it first if it was not); it starts when the machine is free.
+        ``by``: the console login's role that started it (the coil record's operator)."""
         from fogwind.program.interpreter import RunTo
 
         job = self.job(job_id)
@@ -88,7 +94,7 @@ class JobControl:
                 raise MachineError("wrong_state", "the server is stopping")
             if job.state == "done":   # run it again: a new run folder
                 job.run, job.result, job.error = None, None, None
-            job.mode, job.run_to, job.state = mode, run_to, "queued"
+            job.mode, job.run_to, job.state, job.started_by = mode, run_to, "queued", by
             self.queue.append(job.id)
             if self.current is None:
                 self._message = f"job {job.id} ({job.name}) queued: starting"
@@ -202,6 +208,8 @@ class JobControl:
             outcome = job.result["outcome"] if job.result else "error"
             if job.result is not None or (folder / RUN_JSON).is_file():   # a run began (not refused before it)
                 self.counters.run_ended(outcome)
+                if self.coil_recorder is not None:   # never breaks the job: an unreachable database warns once
+                    self.coil_recorder.record_wind(folder, f"console {job.started_by}" if job.started_by else None)
             self._run["outcome"] = outcome
             self._message = (f"{job.name}: {outcome}" + (f" ({job.error})" if job.error else "")
                              + (f"; report in run {folder.name}" if job.result and job.result.get("report") else ""))

@@ -55,6 +55,7 @@ class Job:
     result: dict | None = None         # the run's outcome payload (as fogwind wind --json)
     error: str | None = None           # why the job could not run (a bad spec file, ...)
     order: dict | None = None          # the factory's order (ORDER_FIELDS) its run took, or None
+    started_by: str | None = None      # the console login's role that started its run (the coil record's operator)
     created_utc: str = field(default_factory=lambda: datetime.now(timezone.utc).isoformat(timespec="seconds"))
 
     def to_json(self, with_text: bool = False) -> dict:

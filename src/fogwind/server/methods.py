@@ -250,7 +250,7 @@ class StartParams(JobRef):
 @method("job.start", "operator", StartParams, motion=True)
 async def job_start(ctx, conn, p):
     """Queue a job to run (checked first if it was not); it starts when the machine is free."""
-    job = await _off_loop(lambda: ctx.service.start_job(p.job, p.mode, p.run_to))
+    job = await _off_loop(lambda: ctx.service.start_job(p.job, p.mode, p.run_to, by=conn.role))
     return job.to_json()
 
 
