@@ -39,12 +39,13 @@ class DbTarget:
     source: str
 
     def shown(self) -> str:
-        """The URL as a message may show it (its password hidden)."""
+        """The URL as a message may show it (its password hidden, the driver not named)."""
         if self.url is None:
             return "off"
         from sqlalchemy.engine import make_url
 
-        return make_url(self.url).render_as_string(hide_password=True)
+        url = make_url(self.url)
+        return url.set(drivername=url.get_backend_name()).render_as_string(hide_password=True)
 
 
 def data_dir() -> Path:

@@ -92,7 +92,9 @@ def verdict_of(summary: dict | None) -> tuple[str | None, list]:
     word = str(value).upper() if value is not None else None
     if word not in VERDICTS:
         raise InputError(f"{SUMMARY_JSON}: verdict {value!r}: expected PASS or FAIL")
-    return word, list(failed or []) if isinstance(failed, (list, tuple)) else [failed]
+    if failed is None:
+        return word, []
+    return word, list(failed) if isinstance(failed, (list, tuple)) else [failed]
 
 
 def tension_figures(summary: dict) -> dict:

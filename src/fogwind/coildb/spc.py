@@ -126,7 +126,7 @@ def plot(chart_list: list[ControlChart], out: Path) -> Path:
     use_agg()
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2 * len(chart_list), 1, figsize=(10, 4.2 * len(chart_list)), squeeze=False)
+    fig, axes = plt.subplots(2 * len(chart_list), 1, figsize=(12, 4.2 * len(chart_list)), squeeze=False)
     for k, c in enumerate(chart_list):
         _individuals(axes[2 * k][0], c)
         _moving_ranges(axes[2 * k + 1][0], c)
@@ -150,7 +150,7 @@ def _individuals(ax, c: ControlChart) -> None:
         ax.axhline(c.lcl, color="tab:red", linestyle=":", linewidth=1, label=f"LCL {c.lcl:.4g} {unit}")
     ax.set_title(f"{c.machine}: individuals chart of {FIGURE_MEANING[c.figure]}")
     ax.set_ylabel(f"{c.figure} ({unit})")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     _coil_ticks(ax, c, x)
 
 
@@ -159,10 +159,13 @@ def _moving_ranges(ax, c: ControlChart) -> None:
     x = list(range(2, len(c.values) + 1))
     if c.moving_ranges:
         ax.plot(x, c.moving_ranges, "-o", color="tab:green", markersize=4, label="moving range of 2 coils")
+        bad = [(xi, r) for xi, r, o in zip(x, c.moving_ranges, c.mr_outside) if o]
+        if bad:
+            ax.plot(*zip(*bad), "o", color="tab:red", markersize=8, label="above the limit")
         ax.axhline(c.mr_center, color="k", linewidth=1, label=f"MRbar {c.mr_center:.3g} {unit}")
         ax.axhline(c.mr_ucl, color="tab:red", linestyle="--", linewidth=1,
                    label=f"UCL {c.mr_ucl:.3g} {unit} (3.267 MRbar)")
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.set_title(f"{c.machine}: moving-range chart")
     ax.set_ylabel(f"moving range ({unit})")
     _coil_ticks(ax, c, list(range(1, len(c.values) + 1)))

@@ -1,0 +1,191 @@
+"""Every run is recorded, and recording never breaks or loses one: ``fogwind wind`` on the twin with
+the database unreachable (the wind completes, one warning; ``fogwind coils import`` recovers it,
+idempotently, on SQLite and on PostgreSQL), a wind recorded as it ends (identity from the spec: fiber
+lot, mandrel id; operator; machine), a job of ``fogwind serve`` (the console login's role), the
+verdict a summary carries, and where the database is by default."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from fogwind.coildb.location import resolve
+from fogwind.coildb.store import CoilStore
+from tests.hang_guard import HANG_GUARD_S
+from tests.program.conftest import SMALL_SPEC
+
+ROOT = Path(__file__).resolve().parents[2]
+LOT, MANDREL = "F-2026-117", "M-0042"
+
+
+def _fogwind(*args, cwd: Path, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "fogwind", *map(str, args)], cwd=cwd, capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": str(ROOT / "src"), **(env or {})}, timeout=HANG_GUARD_S)
+
+
+def _closed_port() -> int:
+    """A port on 127.0.0.1 nobody listens on (bound, then closed)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def lot_coil(tmp_path_factory) -> Path:
+    """The small coil's spec with a fiber lot and a mandrel id, and its program (in one folder)."""
+    folder = tmp_path_factory.mktemp("coil")
+    text = SMALL_SPEC.read_text().replace("[fiber]\n", f'[fiber]\nlot = "{LOT}"\n').replace(
+        "[mandrel]\n", f'[mandrel]\nid = "{MANDREL}"\n')
+    (folder / "small.toml").write_text(text)
+    done = _fogwind("program", "small.toml", "--out", "small.wind", cwd=folder)
+    assert done.returncode == 0, done.stderr
+    return folder
+
+
+@pytest.fixture(scope="module")
+def unrecorded_wind(lot_coil) -> tuple[Path, subprocess.CompletedProcess]:
+    """A wind of the small coil while its coil database (a PostgreSQL URL) is unreachable."""
+    url = f"postgresql://fogwind@127.0.0.1:{_closed_port()}/coils"
+    done = _fogwind("wind", "small.wind", "--out", "run-offline", "--unattended", "--db", url, cwd=lot_coil)
+    return lot_coil / "run-offline", done
+
+
+def test_a_wind_completes_when_its_database_is_unreachable_and_says_so_once(unrecorded_wind):
+    run, done = unrecorded_wind
+    assert done.returncode == 0, done.stderr
+    assert "small.wind: completed, 47/47 commands" in done.stdout
+    warnings = [line for line in done.stderr.splitlines() if "coil database" in line]
+    assert len(warnings) == 1, done.stderr
+    assert warnings[0].startswith("fogwind: warning: not recorded in the coil database: coil database ")
+    assert "127.0.0.1" in warnings[0] and f"fogwind coils import {run.name}" in warnings[0]
+    assert "Traceback" not in done.stderr
+    assert (run / "summary.json").is_file() and (run / "report.html").is_file()
+    assert json.loads((run / "run.json").read_text())["outcome"]["status"] == "completed"
+
+
+def test_the_import_recovers_the_unrecorded_wind_once(unrecorded_wind, db_url, cli):
+    run, _ = unrecorded_wind
+    first = cli("coils", "import", run, "--db", db_url, "--json")
+    assert first.code == 0, first.err
+    again = cli("coils", "import", run.parent, "--db", db_url, "--json")   # a folder of run folders, again
+    assert again.code == 0 and again.json() == first.json()
+    rows = CoilStore.open(resolve(db_url)).select()
+    assert len(rows) == 1
+    row = rows[0]
+    meta = json.loads((run / "run.json").read_text())
+    assert row["run_id"] == meta["run_id"] and row["id"] == first.json()[0]["id"]
+    assert (row["coil"], row["fiber_lot"], row["mandrel_id"]) == ("small-quadrupole", LOT, MANDREL)
+    assert row["machine"] == f"twin@{socket.gethostname()}" and row["operator"] == meta["user"]
+    assert (row["outcome"], row["turns"], row["plan_turns"], row["layers_wound"]) == ("completed", 30, 30, 4)
+    summary = json.loads((run / "summary.json").read_text())
+    paying = [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["winding"] and r["layer"] > 0]
+    assert row["avg_std_g_max"] == pytest.approx(max(r["avg_std_g"] for r in paying))
+    assert row["mean_g"] == pytest.approx(sum(r["mean_g"] * r["n"] for r in paying) / sum(r["n"] for r in paying))
+    assert row["defects"] == summary["coil"]["defects_total"]
+    assert (row["verdict"], row["failed_limits"]) == (None, [])
+
+
+def test_a_wind_is_recorded_as_it_ends(lot_coil, tmp_path):
+    url = f"sqlite:///{tmp_path / 'coils.sqlite'}"
+    done = _fogwind("wind", "small.wind", "--out", "run-online", "--unattended", cwd=lot_coil, env={"FOGWIND_DB": url})
+    assert done.returncode == 0 and "coil database" not in done.stderr, done.stderr
+    (row,) = CoilStore.open(resolve(url)).select()
+    assert row["folder"] == str((lot_coil / "run-online").resolve()) and row["fiber_lot"] == LOT
+    assert row["program_path"] == "small.wind" and row["kind"] == "wind"
+    listed = _fogwind("coils", "list", "--db", url, "--fiber-lot", LOT, cwd=lot_coil)
+    assert listed.returncode == 0 and f"small-quadrupole  -      {LOT}" in listed.stdout and "1 run" in listed.stdout
+
+
+def test_a_bad_database_url_refuses_the_wind_before_anything_moves(lot_coil):
+    done = _fogwind("wind", "small.wind", "--out", "run-never", "--db", "mysql://me@db/coils", cwd=lot_coil)
+    assert done.returncode == 2 and not (lot_coil / "run-never").exists()
+    assert done.stderr.strip().splitlines() == ["fogwind: error: --db: mysql://me@db/coils: the coil database is "
+                                                "SQLite (a path or sqlite:///PATH) or PostgreSQL "
+                                                "(postgresql://USER@HOST/DB), not mysql"]
+
+
+def test_the_verdict_a_summary_carries_is_recorded(unrecorded_wind, tmp_path, cli):
+    run, _ = unrecorded_wind
+    failed = [{"limit": "max_defects", "value": 3, "bound": 0, "layer": 2, "turn": 7}]
+    copies = {}
+    for name, verdict in (("fail", {"verdict": "FAIL", "failed": failed}), ("pass", "PASS")):
+        copy = shutil.copytree(run, tmp_path / name)
+        meta = json.loads((copy / "run.json").read_text())
+        meta["run_id"] = f"copy-{name}"
+        (copy / "run.json").write_text(json.dumps(meta))
+        summary = json.loads((copy / "summary.json").read_text())
+        (copy / "summary.json").write_text(json.dumps({**summary, "verdict": verdict}))
+        copies[name] = copy
+    url = f"sqlite:///{tmp_path / 'coils.sqlite'}"
+    assert cli("coils", "import", copies["fail"], copies["pass"], run, "--db", url).code == 0
+    rows = {r["run_id"]: r for r in CoilStore.open(resolve(url)).select()}
+    assert (rows["copy-fail"]["verdict"], rows["copy-fail"]["failed_limits"]) == ("FAIL", failed)
+    assert (rows["copy-pass"]["verdict"], rows["copy-pass"]["failed_limits"]) == ("PASS", [])
+    assert rows[json.loads((run / "run.json").read_text())["run_id"]]["verdict"] is None
+    listed = cli("coils", "list", "--db", url, "--verdict", "FAIL", "--json").json()
+    assert [r["run_id"] for r in listed] == ["copy-fail"]
+
+
+def test_a_run_folder_of_an_older_fogwind_gets_a_stable_id(unrecorded_wind, tmp_path, cli):
+    run = shutil.copytree(unrecorded_wind[0], tmp_path / "old")
+    meta = json.loads((run / "run.json").read_text())
+    for key in ("run_id", "host", "user"):
+        meta.pop(key)
+    (run / "run.json").write_text(json.dumps(meta))
+    url = f"sqlite:///{tmp_path / 'coils.sqlite'}"
+    ids = [cli("coils", "import", run, "--db", url, "--json").json()[0]["id"] for _ in range(2)]
+    (row,) = CoilStore.open(resolve(url)).select()
+    assert ids == [row["id"]] * 2 and len(row["run_id"]) == 32 and row["machine"] == "twin" and row["operator"] is None
+
+
+def test_a_job_of_the_server_is_recorded_with_the_console_role_that_started_it(tmp_path):
+    from tests.server.harness import Server, short_program
+
+    (tmp_path / "short").mkdir()
+    text, _ = short_program(tmp_path / "short")
+    url = f"sqlite:///{tmp_path / 'serve-coils.sqlite'}"
+    server = Server(tmp_path / "state", speed="max", extra=("--db", url))
+    try:
+        job = server.upload("short.wind", text)
+        server.rpc("job.start", {"job": job["id"]})
+        server.wait("the job to end", lambda s: s["job"] is None and s["run"]["job"] == job["id"] and s["run"]["outcome"])
+        run = server.rpc("job.get", {"job": job["id"]})["result"]["run"]
+    finally:
+        assert server.stop() == 0
+    (row,) = CoilStore.open(resolve(url)).select()
+    assert row["folder"] == str(Path(run).resolve()) and row["operator"] == "console engineer"
+    assert row["outcome"] == "completed" and row["machine"] == f"twin@{socket.gethostname()}"
+
+
+def test_the_database_is_found_where_the_docs_say(tmp_path, monkeypatch):
+    monkeypatch.delenv("FOGWIND_DB", raising=False)
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
+    monkeypatch.setenv("FOGWIND_CONFIG", str(tmp_path / "config.toml"))
+    default = resolve(None)
+    assert (default.url, default.source) == (f"sqlite:///{tmp_path / 'data' / 'fogwind' / 'coils.sqlite'}", "default")
+    assert resolve(None, state=tmp_path / "serve").url == f"sqlite:///{tmp_path / 'serve' / 'coils.sqlite'}"
+    (tmp_path / "config.toml").write_text('[coils]\ndb = "postgresql://fab@db.factory/coils"\n')
+    configured = resolve(None)
+    assert configured.url == "postgresql+psycopg://fab@db.factory/coils"
+    assert configured.source == f"{tmp_path / 'config.toml'}: coils.db"
+    monkeypatch.setenv("FOGWIND_DB", "off")
+    assert resolve(None).url is None
+    assert resolve("postgresql://fab:secret@db/coils").shown() == "postgresql://fab:***@db/coils"
+
+
+@pytest.mark.parametrize("value, needle", [
+    ("postgresql://fab:secret@db", "--db: postgresql://fab:***@db: names no database"),
+    ("sqlite://", "--db: sqlite://: names no database file"),
+    ("http://db/coils", "--db: http://db/coils: the coil database is SQLite"),
+    ("", "--db: empty"),
+])
+def test_a_bad_database_value_is_one_line_naming_the_option_never_its_password(cli, value, needle):
+    r = cli("coils", "list", "--db", value)
+    assert r.code == 2 and needle in r.err and "secret" not in r.err and len(r.err.strip().splitlines()) == 1
