@@ -665,13 +665,18 @@ def sample_json(argv: list[str], tmp: Path) -> dict | None:
 
     args = [a.format(ex=ROOT / "examples", tmp=tmp) for a in argv]
     buf, err = io.StringIO(), io.StringIO()
-    cwd = os.getcwd()
+    cwd, db = os.getcwd(), os.environ.get("FOGWIND_DB")
     os.chdir(tmp)
+    os.environ["FOGWIND_DB"] = "off"   # a sample run is recorded in no coil database
     try:
         with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(err):
             code = main(args)
     finally:
         os.chdir(cwd)
+        if db is None:
+            os.environ.pop("FOGWIND_DB")
+        else:
+            os.environ["FOGWIND_DB"] = db
     if code != 0 and not (code == 2 and "bad" in " ".join(argv)):
         raise RuntimeError(f"fogwind {' '.join(argv)} exited {code}: {err.getvalue().strip()}")
     return json.loads(buf.getvalue())
@@ -702,6 +707,9 @@ def page_json() -> str:
                 data = _Merged(sample_json(argv, tmp) for argv in runs)
                 lines += [f"Keys of {shown}" + (f" (`bad.wind`: `{BAD_PROGRAM.strip()!r}`)" if "bad" in shown else "")
                           + ":", "", "```yaml", *_tree(data), "```", ""]
+            elif path.startswith("fogwind coils"):
+                lines += ["Not sampled here (it reads a coil database): a row's keys are the columns of "
+                          "[the coil database guide](../guides/coil-database.md#what-a-coil-record-holds).", ""]
             else:
                 lines += ["Not sampled here (the command takes seconds or more: it simulates).", ""]
     return "\n".join(lines).rstrip() + "\n"

@@ -157,11 +157,17 @@ def test_a_job_of_the_server_is_recorded_with_the_console_role_that_started_it(t
         server.rpc("job.start", {"job": job["id"]})
         server.wait("the job to end", lambda s: s["job"] is None and s["run"]["job"] == job["id"] and s["run"]["outcome"])
         run = server.rpc("job.get", {"job": job["id"]})["result"]["run"]
+        view = server.rpc("coils.spc", {"figure": "mean_g"})   # the console's coil section
+        bad = server.call("coils.spc", {"figure": "colour"})
     finally:
         assert server.stop() == 0
     (row,) = CoilStore.open(resolve(url)).select()
     assert row["folder"] == str(Path(run).resolve()) and row["operator"] == "console engineer"
     assert row["outcome"] == "completed" and row["machine"] == f"twin@{socket.gethostname()}"
+    assert view["db"] == url and [c["id"] for c in view["coils"]] == [row["id"]]
+    (chart,) = view["charts"]
+    assert (chart["machine"], chart["n"], chart["center"], chart["ucl"]) == (row["machine"], 1, row["mean_g"], None)
+    assert bad["error"]["code"] == -32602 and "figure" in bad["error"]["message"]
 
 
 def test_the_database_is_found_where_the_docs_say(tmp_path, monkeypatch):

@@ -19,6 +19,13 @@ from fogwind.config import StrictModel, read_toml, validate
 from fogwind.errors import InputError
 
 
+def _record_text(value: str | None) -> str | None:
+    """A coil record's text key (``[fiber] lot``, ``[mandrel] id``): 1 to 200 characters, not blank."""
+    if value is not None and not 0 < len(value.strip()) <= 200:
+        raise ValueError("give 1 to 200 characters (not blank)")
+    return value
+
+
 class FiberSpec(StrictModel):
     """The optical fiber (coated)."""
 
@@ -43,8 +50,9 @@ class FiberSpec(StrictModel):
     expansion_per_K: float = Field(5.5e-7, description="thermal expansion coefficient alpha, 1/K")
     attenuation_db_per_km: float = Field(0.5, ge=0, description="fiber loss, dB/km")
     lead_length_m: float = Field(1.0, ge=0, description="minimum free lead at each fiber end, m")
-    lot: Optional[str] = Field(None, min_length=1, max_length=200,
-                               description="the fiber's lot (its supplier's batch): recorded with the coil in the coil database")
+    lot: Optional[str] = Field(None, description="the fiber's lot (its supplier's batch; 1-200 characters): "
+                                                 "recorded with the coil in the coil database")
+    _lot_length = field_validator("lot")(lambda v: _record_text(v))
 
 
 class MandrelSpec(StrictModel):
@@ -53,8 +61,9 @@ class MandrelSpec(StrictModel):
     inner_diameter_mm: float = Field(gt=0, description="diameter of the winding surface, mm")
     width_mm: float = Field(gt=0, description="winding width between the flanges, mm")
     flange_height_mm: float = Field(gt=0, description="flange height above the winding surface, mm")
-    id: Optional[str] = Field(None, min_length=1, max_length=200,
-                              description="the mandrel's own id (its serial): recorded with the coil in the coil database")
+    id: Optional[str] = Field(None, description="the mandrel's own id (its serial; 1-200 characters): "
+                                                "recorded with the coil in the coil database")
+    _id_length = field_validator("id")(lambda v: _record_text(v))
 
     @field_validator("inner_diameter_mm", "width_mm", "flange_height_mm")
     @classmethod

@@ -75,7 +75,7 @@ def export(out: Optional[Path] = typer.Option(None, "--out", help="CSV file to w
     from fogwind.outputs import file_target, write_text
 
     write_text(file_target(out), to_csv(rows), "--out")
-    typer.echo(f"{out}: {len(rows)} runs")
+    typer.echo(f"{out}: {len(rows)} run{'s' if len(rows) != 1 else ''}")
 
 
 def import_command(runs: List[Path] = typer.Argument(..., help="Run folders, or folders of run folders."),
@@ -93,7 +93,7 @@ def import_command(runs: List[Path] = typer.Argument(..., help="Run folders, or 
         return
     for folder, row_id in done:
         typer.echo(f"{folder}: coil {row_id}")
-    typer.echo(f"{len(done)} run folders imported")
+    typer.echo(f"{len(done)} run folder{'s' if len(done) != 1 else ''} imported")
 
 
 def spc(out: Optional[Path] = typer.Option(None, "--out", help="Write the control charts to this PNG."),

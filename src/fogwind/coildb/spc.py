@@ -179,3 +179,25 @@ def _coil_ticks(ax, c: ControlChart, x: list[int]) -> None:
                         for i, t in zip(c.ids[::step], c.times[::step])], fontsize=7)
     ax.set_xlim(0.5, len(c.values) + 0.5)
     ax.set_xlabel("coil (id, date UTC), in the order wound")
+
+
+#: the fields of each coil the console's coil table shows
+CONSOLE_FIELDS = ("id", "started_utc", "machine", "coil", "order_number", "fiber_lot", "operator", "outcome",
+                  "turns", "defects", "mean_g", "avg_std_g_max", "verdict")
+
+
+def console_view(target, figure: str = "avg_std_g_max", limit: int = 50) -> dict:
+    """What the console's coil section shows (API ``coils.spc``): the newest ``limit`` winds of the
+    database ``target`` (:class:`~fogwind.coildb.location.DbTarget`) and each machine's control chart
+    of ``figure`` over them: ``{"db", "figure", "unit", "coils": [...], "charts": [...]}``."""
+    from fogwind.coildb.query import Filters, jsonable, select
+    from fogwind.coildb.store import CoilStore
+
+    store = CoilStore.open(target)
+    try:
+        rows = select(store, Filters(), limit)
+    finally:
+        store.close()
+    return {"db": target.shown(), "figure": figure, "unit": FIGURE_UNITS.get(figure),
+            "coils": [{k: v for k, v in jsonable(r).items() if k in CONSOLE_FIELDS} for r in reversed(rows)],
+            "charts": [c.to_json() for c in charts(rows, figure)]}

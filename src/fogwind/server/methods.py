@@ -329,6 +329,28 @@ class RunRef(Params):
     run: str = Field(min_length=1, max_length=200)
 
 
+class CoilsParams(Params):
+    """``figure``: the per-coil figure charted; ``limit``: the newest this many winds."""
+
+    figure: Literal["mean_g", "std_g_max", "avg_std_g_max", "min_g", "defects", "turns", "wound_m",
+                    "machine_time_s"] = "avg_std_g_max"
+    limit: int = Field(default=50, ge=1, le=1000)
+
+
+@method("coils.spc", "viewer", CoilsParams)
+async def coils_spc(ctx, conn, p):
+    """The coil database's newest winds and each machine's individuals / moving-range chart of a figure."""
+    from fogwind.coildb.spc import console_view
+
+    recorder = ctx.service.coil_recorder
+    if recorder is None or recorder.target.url is None:
+        raise RpcError("not_found", "coils.spc: this server records no coil database (fogwind serve --db off)")
+    try:
+        return await _off_loop(console_view, recorder.target, p.figure, p.limit)
+    except FogwindError as exc:   # the database unreachable or newer than the server: said, not raised
+        raise RpcError("not_found", f"coils.spc: {exc}") from None
+
+
 @method("runs.get", "viewer", RunRef)
 async def runs_get(ctx, conn, p):
     """One run: its listing, its summary (summary.json) and the links to its report and cross-section."""

@@ -310,6 +310,47 @@ async function refreshRuns() {
       tr.append(td); body.append(tr);
     }
   } catch (e) { note(`runs.list: ${e.message}`); }
+  refreshCoils();
+}
+
+// ---------------------------------------------------------------- coil records: SPC (coils.spc)
+const SPC_COLOURS = ["#1a5fb4", "#e66100", "#26a269", "#9141ac"];
+async function refreshCoils() {
+  if (!app.role) return;
+  let view;
+  try { view = await call("coils.spc", { figure: $("coils-figure").value, limit: 50 }); }
+  catch (e) { $("coils-note").textContent = e.message; return; }
+  $("coils-note").textContent = "";
+  $("coils-db").textContent = `(${view.db})`;
+  const body = $("coils");
+  body.innerHTML = "";
+  for (const c of view.coils) {
+    const tr = document.createElement("tr");
+    for (const t of [c.id, (c.started_utc || "").replace("T", " ").slice(0, 16), c.machine, c.order_number, c.fiber_lot,
+                     c.operator, c.outcome, c.defects, c.avg_std_g_max == null ? null : c.avg_std_g_max.toFixed(3), c.verdict]) {
+      const td = document.createElement("td"); td.textContent = t == null ? "-" : t; tr.append(td);
+    }
+    body.append(tr);
+  }
+  const datasets = [];
+  view.charts.forEach((ch, k) => {
+    const colour = SPC_COLOURS[k % SPC_COLOURS.length];
+    const pts = ch.points.map((p, i) => ({ x: i + 1, y: p.value, id: p.id }));
+    datasets.push({ label: `${ch.machine} (${ch.unit})`, data: pts, borderColor: colour, backgroundColor: colour, showLine: true,
+                    pointRadius: ch.points.map((p) => (p.outside ? 6 : 3)),
+                    pointBackgroundColor: ch.points.map((p) => (p.outside ? "#b3261e" : colour)) });
+    const across = (y, name, dash) => ({ label: `${ch.machine} ${name} ${y.toPrecision(4)}`, data: [{ x: 1, y }, { x: pts.length, y }],
+                                        borderColor: colour, borderDash: dash, borderWidth: 1, pointRadius: 0, showLine: true });
+    datasets.push(across(ch.center, "centre", []));
+    if (ch.ucl != null) { datasets.push(across(ch.ucl, "UCL", [6, 4])); datasets.push(across(ch.lcl, "LCL", [2, 3])); }
+  });
+  if (charts.spc) charts.spc.destroy();
+  charts.spc = new Chart($("chart-spc"), {
+    type: "scatter", data: { datasets },
+    options: { animation: false, maintainAspectRatio: false, plugins: { legend: { labels: { boxWidth: 12, font: { size: 10 } } } },
+               scales: { x: { title: { display: true, text: "coil, in the order wound (per machine)" }, ticks: { precision: 0 } },
+                         y: { title: { display: true, text: `${view.figure} (${view.unit})` } } } },
+  });
 }
 
 // ---------------------------------------------------------------- charts (Chart.js)
@@ -462,6 +503,7 @@ function wire() {
   $("set-state").onclick = () => act("machine.tension_state", { unit: $("t-unit").value, state: $("t-state").value });
   $("mdi-run").onclick = () => act("machine.command", { line: $("mdi").value });
   $("window").onchange = () => drawCharts();
+  $("coils-figure").onchange = () => refreshCoils();
 }
 
 wire();
