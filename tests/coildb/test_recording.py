@@ -195,3 +195,31 @@ def test_the_database_is_found_where_the_docs_say(tmp_path, monkeypatch):
 def test_a_bad_database_value_is_one_line_naming_the_option_never_its_password(cli, value, needle):
     r = cli("coils", "list", "--db", value)
     assert r.code == 2 and needle in r.err and "secret" not in r.err and len(r.err.strip().splitlines()) == 1
+
+
+def test_a_report_and_a_yield_study_are_recorded_with_the_coil_they_are_of(unrecorded_wind, lot_coil, tmp_path):
+    run, _ = unrecorded_wind
+    url = f"sqlite:///{tmp_path / 'coils.sqlite'}"
+    report = _fogwind("report", run, "--out", tmp_path / "report", "--db", url, cwd=lot_coil)
+    assert report.returncode == 0 and "coil database" not in report.stderr, report.stderr
+    study = _fogwind("yield", "small.toml", "--runs", "2", "--workers", "0", "--out", tmp_path / "yield",
+                     "--max-defects", "0", "--db", url, cwd=lot_coil)
+    assert study.returncode == 0 and "coil database" not in study.stderr, study.stderr
+    rows = {r["kind"]: r for r in CoilStore.open(resolve(url)).select([])}
+    assert set(rows) == {"report", "yield"}
+    rep, yld = rows["report"], rows["yield"]
+    assert rep["source_run_id"] == json.loads((run / "run.json").read_text())["run_id"]
+    assert (rep["coil"], rep["fiber_lot"], rep["folder"]) == ("small-quadrupole", LOT, str((tmp_path / "report").resolve()))
+    assert set(rep["figures"]["channels"]) == {"tension_a_g", "tension_b_g"}
+    assert (yld["coil"], yld["fiber_lot"], yld["mandrel_id"]) == ("small-quadrupole", LOT, MANDREL)
+    summary = json.loads((tmp_path / "yield" / "summary.json").read_text())
+    assert yld["figures"]["runs"] == 2 and yld["figures"]["designs"][0]["yield"] == summary["designs"][0]["yield"]
+    listed = _fogwind("coils", "list", "--db", url, "--kind", "all", "--json", cwd=lot_coil)
+    assert sorted(r["kind"] for r in json.loads(listed.stdout)) == ["report", "yield"]
+
+
+def test_a_controller_is_named_by_its_endpoint_without_its_user():
+    from fogwind.coildb.records import machine_name
+
+    assert machine_name("opcua://operator@10.0.0.5:4840/winder", "vm") == "opcua://10.0.0.5:4840/winder"
+    assert machine_name("twin", "vm") == "twin@vm" and machine_name(None, None) == "twin"

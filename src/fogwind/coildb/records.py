@@ -189,13 +189,21 @@ def yield_row(summary: dict, out: str | Path) -> dict:
     designs = [{"design": g.get("design"), "runs": g.get("runs"), "yield": g.get("yield"),
                 "failures": g.get("failures"), "diverged": g.get("diverged")} for g in summary.get("designs") or []]
     runs = sum(int(g["runs"] or 0) for g in designs)
+    identity = _spec_file_identity(summary.get("spec"))
     return {"run_id": hashlib.sha256(f"yield|{host}|{where}".encode()).hexdigest()[:32], "kind": "yield",
             "started_utc": now_utc(), "recorded_utc": now_utc(), "machine": f"fast-path@{host}", "host": host,
-            "folder": where, "coil": _spec_name(summary.get("spec")), "spec_path": _text(summary.get("spec")),
+            "folder": where, **identity, "spec_path": _text(summary.get("spec")),
             "outcome": str(summary.get("command") or "yield"), "software_version": __version__,
             "figures": {"runs": runs, "seed": summary.get("seed"), "limits": summary.get("limits"), "designs": designs},
             "verdict": None, "failed_limits": []}
 
 
-def _spec_name(spec: Any) -> str | None:
-    return Path(str(spec)).stem if spec else None
+def _spec_file_identity(spec: Any) -> dict:
+    """:func:`spec_identity` of a coil spec file (its name alone when it cannot be read)."""
+    if not spec:
+        return {"coil": None, "fiber_lot": None, "mandrel_id": None}
+    try:
+        identity = spec_identity({"toml": Path(str(spec)).read_text(encoding="utf-8")})
+    except (OSError, UnicodeDecodeError):
+        identity = {"coil": None, "fiber_lot": None, "mandrel_id": None}
+    return {**identity, "coil": identity["coil"] or Path(str(spec)).stem}
