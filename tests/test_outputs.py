@@ -63,3 +63,23 @@ def test_an_os_error_while_writing_is_one_line(tmp_path):
     with pytest.raises(InputError, match=r"cannot write"):
         write_text(Path(folder / "link") / "x.txt", "text", "--out")
     assert not full.exists()
+
+
+@pytest.mark.parametrize("mask", [0o022, 0o077])
+def test_every_file_of_a_wind_honours_the_umask(tmp_path, cli, mask):
+    """A run folder, its report and a compiled program get 0666 less the umask, as `open()` would
+    give them (the atomic writer's temporary file is 0600; that must not leak into the result)."""
+    import os
+
+    from tests.server.harness import SHORT
+
+    previous = os.umask(mask)
+    try:
+        assert cli("wind", str(SHORT), "--out", str(tmp_path / "run")).code == 0
+        assert cli("program", "examples/strategic_quadrupole.toml", "--out", str(tmp_path / "q.wind")).code == 0
+    finally:
+        os.umask(previous)
+    files = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert len(files) > 5
+    modes = {str(p.relative_to(tmp_path)): oct(p.stat().st_mode & 0o777) for p in files}
+    assert set(modes.values()) == {oct(0o666 & ~mask)}, modes

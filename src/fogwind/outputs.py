@@ -104,14 +104,31 @@ def folder_target(path: str | Path, option: str | None = "--out", *, new: bool =
     return path
 
 
+def current_umask() -> int:
+    """The process's file-mode creation mask (read without changing it where the OS tells it)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("Umask:"):
+                return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    mask = os.umask(0o022)   # no /proc: the classic read-and-restore
+    os.umask(mask)
+    return mask
+
+
 @contextmanager
 def atomic(path: str | Path, option: str | None = None) -> Iterator[Path]:
-    """A temporary path beside ``path`` to write; renamed onto ``path`` when the block succeeds."""
+    """A temporary path beside ``path`` to write; renamed onto ``path`` when the block succeeds.
+
+    The file gets the mode a plain ``open(path, "w")`` would give it (0666 less the umask),
+    not the temporary file's private 0600."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
     _make_parents(folder, option, path)
     try:
         fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp" + path.suffix, dir=folder)
+        os.fchmod(fd, 0o666 & ~current_umask())
         os.close(fd)
     except OSError as exc:
         raise os_error(path, exc, option) from None
