@@ -70,3 +70,11 @@ def test_every_top_level_command_has_a_help_panel_in_pipeline_order():
     panels = list(dict.fromkeys(HELP_PANELS[n] for n in names))
     assert panels[0] == "Design a coil" and panels[1] == "Program and wind" and panels[-1] == "The thesis"
     assert all(group.get_command(click.Context(group), n).rich_help_panel == HELP_PANELS[n] for n in names)
+
+
+def test_version_option_prints_the_version(cli):
+    from fogwind import __version__
+
+    result = cli("--version")
+    assert result.code == 0 and result.out.strip() == f"fogwind {__version__}"
+    assert cli("version").out.strip() == __version__

@@ -34,9 +34,20 @@ app = typer.Typer(
     name="fogwind",
     help="Automated FOG coil winding: coil design, tension control and the machine's digital twin.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,     # --install-completion / --show-completion for bash, zsh, fish
     pretty_exceptions_enable=False,
 )
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(f"fogwind {__version__}")
+        raise typer.Exit()
+
+
+def _root(version_flag: bool = typer.Option(False, "--version", is_eager=True, callback=_print_version,
+                                            help="Print the software version and exit.")) -> None:
+    """Automated FOG coil winding: coil design, tension control and the machine's digital twin."""
 
 # name -> "module:function"; the function takes (out: Path) and returns a result
 # object with .to_json() and .render_text().
@@ -137,6 +148,7 @@ def _group_help() -> None:
             info.rich_help_panel = HELP_PANELS[name]
 
 
+app.callback()(_root)   # the root's own options (--version)
 register(app)
 _register_areas()
 _group_help()
