@@ -138,6 +138,14 @@ def test_machine_file_page_shows_the_shipped_values_and_units(fresh):
     assert "| `min_tension_g` | number | g (gram-force) | > 0 | required | 0.5 | *below this the fiber counts as slack*" in text
 
 
+def test_a_keys_unit_is_its_descriptions_before_its_suffix():
+    """``J_s`` is the supply spool's inertia [kg m^2] (its ``_s`` names the spool, not seconds)."""
+    assert gen._unit_of("J_s", "supply spool inertia [kg m^2]", None) == "kg m^2"
+    assert gen._unit_of("r_s", "supply spool radius [m]", None) == "m"
+    assert gen._unit_of("decay_s", "ring-down time constant", None) == "s"
+    assert gen._unit_of("limit_g", "largest correction [g]", None) == "g (gram-force)"
+
+
 def test_the_readme_is_a_short_door():
     lines = (ROOT / "README.md").read_text().splitlines()
     assert len(lines) <= 200, f"README.md has {len(lines)} lines; documentation goes in docs/"

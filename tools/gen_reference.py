@@ -233,13 +233,17 @@ SUFFIX_UNITS = [
 
 
 def _unit_of(name: str, description: str | None, quantity: str | None) -> str:
+    """A key's unit: its parsed quantity, else the ``[unit]`` its description ends with (the
+    model's own word: ``J_s`` is the supply spool's inertia in kg m^2, not seconds), else the
+    unit its name's suffix carries."""
     if quantity:
         return quantity
+    if description and description.rstrip().endswith("]") and "[" in description:
+        unit = description[description.rindex("[") + 1:-1].strip()
+        return "g (gram-force)" if unit in ("g", "gram-force") else unit
     for suffix, unit in SUFFIX_UNITS:
         if name.endswith(suffix):
             return unit
-    if description and description.rstrip().endswith("]") and "[" in description:
-        return description[description.rindex("[") + 1:-1].strip()
     return ""
 
 

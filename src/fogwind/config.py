@@ -6,6 +6,7 @@ Every error names the file and the dotted key, e.g.
 
 from __future__ import annotations
 
+import math
 import tomllib
 from pathlib import Path
 from typing import Any, TypeVar
@@ -47,18 +48,77 @@ def read_toml(path: str | Path) -> dict[str, Any]:
         raise InputError(f"{path}: TOML syntax error: {exc}") from None
 
 
-def format_validation_error(source: str, exc: ValidationError) -> str:
-    """One line per problem: ``source: dotted.key: message``; joined with '; '."""
+#: unit suffixes of key names (``diameter_um``) and their scale, per quantity, for the hint that
+#: a value was given in another unit of the same quantity
+KEY_UNIT_SCALES = ({"um": 1e-6, "mm": 1e-3, "m": 1.0, "km": 1e3}, {"g": 1.0, "mg": 1e-3, "kg": 1e3},
+                   {"s": 1.0, "ms": 1e-3}, {"hz": 1.0, "khz": 1e3})
+_PYDANTIC_PREFIXES = ("Value error, ", "Assertion failed, ")
+
+
+def _fields_at(model: type[BaseModel] | None, loc: tuple) -> list[str]:
+    """The field names of the (nested) model table at ``loc`` (empty when unknown)."""
+    for part in loc:
+        if model is None:
+            return []
+        field = model.model_fields.get(str(part))
+        sub = field.annotation if field is not None else None
+        model = sub if isinstance(sub, type) and issubclass(sub, BaseModel) else None
+    return list(model.model_fields) if model is not None else []
+
+
+def _other_unit_hint(key: str, value: Any, err: dict) -> str:
+    """``; did you give it in mm? 0.165 mm = 165 um`` when the value of a unit-suffixed key
+    misses its range by a unit's scale and another unit of the quantity brings it inside."""
+    ctx = err.get("ctx") or {}
+    bound = next(((op, ctx[op]) for op in ("ge", "gt", "le", "lt") if op in ctx), None)
+    if bound is None or isinstance(value, bool) or not isinstance(value, (int, float)) or "_" not in key:
+        return ""
+    suffix = key.rsplit("_", 1)[1].lower()
+    for scales in KEY_UNIT_SCALES:
+        if suffix not in scales:
+            continue
+        here = scales[suffix]
+        op, limit = bound
+        fits = {"ge": lambda x: x >= limit, "gt": lambda x: x > limit, "le": lambda x: x <= limit,
+                "lt": lambda x: x < limit}[op]
+        options = sorted((abs(math.log10(f / here)), u, value * f / here) for u, f in scales.items() if u != suffix)
+        for _, unit, converted in options:
+            if fits(converted):
+                return f"; was it given in {unit}? {value:g} {unit} = {converted:g} {suffix}"
+    return ""
+
+
+def format_validation_error(source: str, exc: ValidationError, model: type[BaseModel] | None = None) -> str:
+    """One line per problem: ``source: dotted.key: message``; joined with '; '.
+
+    With the ``model`` validated, an unknown key names the nearest known key of its table
+    ("did you mean ...?"), and the required key it misspelt is not reported a second time;
+    pydantic's own wording ("Value error, ...") is not shown."""
+    import difflib
+
+    errors = exc.errors()
+    meant: set[tuple] = set()
+    hints: dict[int, str] = {}
+    for i, err in enumerate(errors):
+        if err["type"] == "extra_forbidden":
+            near = difflib.get_close_matches(str(err["loc"][-1]), _fields_at(model, err["loc"][:-1]), n=1, cutoff=0.6)
+            if near:
+                hints[i] = f"; did you mean {near[0]!r}?"
+                meant.add((*err["loc"][:-1], near[0]))
     parts = []
-    for err in exc.errors():
+    for i, err in enumerate(errors):
+        if err["type"] == "missing" and tuple(err["loc"]) in meant:
+            continue
         loc = ".".join(str(p) for p in err["loc"]) or "<root>"
         msg = err["msg"]
+        for prefix in _PYDANTIC_PREFIXES:
+            msg = msg.removeprefix(prefix)
         if err["type"] == "extra_forbidden":
-            msg = "unknown key (check the spelling; see the documented keys)"
+            msg = "unknown key" + hints.get(i, " (check the spelling; see the documented keys)")
         elif err["type"] == "missing":
             msg = "required key is missing"
         elif "input" in err and err["type"] not in ("missing",) and not isinstance(err["input"], dict):
-            msg = f"{msg} (got {err['input']!r})"
+            msg = f"{msg} (got {err['input']!r}{_other_unit_hint(str(err['loc'][-1]), err['input'], err)})"
         parts.append(f"{source}: {loc}: {msg}")
     return "; ".join(parts)
 
@@ -68,7 +128,7 @@ def validate(model: type[M], data: dict[str, Any], source: str) -> M:
     try:
         return model.model_validate(data)
     except ValidationError as exc:
-        raise InputError(format_validation_error(source, exc)) from None
+        raise InputError(format_validation_error(source, exc, model)) from None
 
 
 def load_model(model: type[M], path: str | Path) -> M:

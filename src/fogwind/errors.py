@@ -21,3 +21,12 @@ class DivergenceError(FogwindError):
     """A simulation left its physical range (e.g. unstable gains); names the time it happened."""
 
     exit_code = 3
+
+
+def did_you_mean(word: str, choices) -> str:
+    """``" (did you mean 'quadrupole'?)"`` for the nearest of ``choices`` to a misspelt
+    ``word``, or ``""`` when none is near (difflib's ratio at least 0.6)."""
+    import difflib
+
+    near = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
+    return f" (did you mean {near[0]!r}?)" if near and near[0] != word else ""

@@ -126,6 +126,20 @@ def dimension_of(symbol: str) -> str | None:
     return None
 
 
+#: SI prefixes: a symbol that is a known unit with one of these before it is another scale of
+#: that unit (``mg``, ``kN``), never a misspelling to correct
+SI_PREFIXES = ("m", "k", "u", "µ", "n", "M", "G", "c", "d", "p")
+
+
+def prefixed_unit(symbol: str) -> tuple[str, str] | None:
+    """``(prefix, unit)`` when ``symbol`` is an SI prefix before a known unit (``"mg"`` ->
+    ``("m", "g")``) that is not itself a known unit; else None."""
+    known = {s for t in QUANTITY_UNITS.values() for s in t}
+    if len(symbol) > 1 and symbol[0] in SI_PREFIXES and symbol[1:] in known and symbol not in known:
+        return symbol[0], symbol[1:]
+    return None
+
+
 @functools.cache
 def suggest_unit(symbol: str, dimension: str | None = None) -> str | None:
     """The unit symbol ``symbol`` was probably meant to be, or None.
@@ -141,7 +155,9 @@ def suggest_unit(symbol: str, dimension: str | None = None) -> str | None:
     for table in tables:
         same_letters = [s for s in table if s.lower() == symbol.lower() and s != symbol]
         if same_letters:
-            return same_letters[0]
+            return same_letters[0]   # 'MN' for 'mN': the case is the mistake
+    if prefixed_unit(symbol):
+        return None   # 'mg' is milli-'g': another scale, not a misspelling of 'g'
     for table in tables:
         near = difflib.get_close_matches(symbol, list(table), n=1, cutoff=0.6)
         if near and near[0] != symbol:

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fogwind.errors import did_you_mean
+
 #: Named symmetric patterns: one period of their layer string (REFERENCE.md, Patterns).
 SYMMETRIC = {
     "dipole": "AB",
@@ -76,7 +78,8 @@ def parse_pattern(text: str) -> Pattern:
         raise ValueError(f"empty pattern; use one of {', '.join(PATTERN_NAMES)} or a layer string such as ABBA")
     if not letters.isalpha() or len(letters) < 2 or 2 * sum(ch in "AB" for ch in letters) < len(letters):
         raise ValueError(
-            f"unknown pattern {text!r}; use one of {', '.join(PATTERN_NAMES)} or a layer string of A and B such as ABBA"
+            f"unknown pattern {text!r}{did_you_mean(key, PATTERN_NAMES)}; use one of {', '.join(PATTERN_NAMES)} "
+            "or a layer string of A and B such as ABBA"
         )
     for pos, ch in enumerate(letters, start=1):
         if ch not in "AB":

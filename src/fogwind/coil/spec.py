@@ -16,7 +16,7 @@ from fogwind import units
 from fogwind.coil.patterns import Pattern, parse_pattern
 from fogwind.coil.tension_profile import TensionProfileSpec
 from fogwind.config import StrictModel, read_toml, validate
-from fogwind.errors import InputError
+from fogwind.errors import InputError, did_you_mean
 
 
 class FiberSpec(StrictModel):
@@ -93,7 +93,8 @@ class WindingSpec(StrictModel):
         from fogwind.tension.controller_sets import controller_set_names
 
         if value is not None and value not in controller_set_names():
-            raise ValueError(f"no controller set {value!r} (sets: {', '.join(controller_set_names())})")
+            raise ValueError(f"no controller set {value!r}{did_you_mean(value, controller_set_names())} "
+                             f"(sets: {', '.join(controller_set_names())})")
         return value
 
 

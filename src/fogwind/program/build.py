@@ -62,6 +62,20 @@ def shipped_envelope():
     return machine_envelope()
 
 
+def spec_line_path(spec: Path, out: Path | None) -> str:
+    """The ``# coil spec:`` path of a program written to ``out``: relative to the program's
+    folder (how :func:`~fogwind.program.wound_coil.spec_from_program` reads it back), or as
+    given when the program is not written to a file."""
+    import os
+
+    if out is None:
+        return str(spec)
+    try:
+        return Path(os.path.relpath(Path(spec).resolve(), Path(out).resolve().parent)).as_posix()
+    except ValueError:   # another drive: no relative path
+        return str(Path(spec).resolve())
+
+
 def build_program(source: Path, out: Path | None = None, *, pattern: str | None = None,
                   speed_dps: float | None = None, slow_speed_dps: float | None = None,
                   tension_g: float | None = None) -> BuiltProgram:
@@ -85,7 +99,8 @@ def build_program(source: Path, out: Path | None = None, *, pattern: str | None 
     params, limit = choose_parameters(plan, coil_spec, shipped_envelope(), speed_dps=speed_dps,
                                       slow_speed_dps=slow_speed_dps, tension_g=tension_g)
     text = compile_plan(plan, params, title=title, source=str(source),
-                        spec_path=str(source) if coil_spec is not None else "", spool=spool_of(plan, coil_spec),
+                        spec_path=spec_line_path(source, out) if coil_spec is not None else "",
+                        spool=spool_of(plan, coil_spec),
                         speed_limit=limit)
     checked = check_text(text, str(out or "<compiled>"))
     if checked.ok and out is not None:

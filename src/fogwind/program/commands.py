@@ -97,6 +97,9 @@ class ParamSpec:
                 what = _article(dim) if dim else "not a unit fogwind knows; units are case-sensitive"
                 near = units.suggest_unit(value.unit, self.dimension)
                 hint = f" (did you mean {near!r}?)" if near and near in allowed_units else ""
+                scaled = units.prefixed_unit(value.unit)
+                if scaled and scaled[1] in allowed_units and not hint:
+                    hint = f" ({value.unit!r} is {scaled[1]!r} with the prefix {scaled[0]!r}: write the value in {scaled[1]})"
                 return None, (f"has unit {value.unit!r} ({what}); it is {_article(self.dimension)}:"
                               f" use one of {', '.join(allowed_units)}{hint}")
             si = units.to_si(value.number, value.unit)

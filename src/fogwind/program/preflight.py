@@ -37,6 +37,13 @@ def _refuse_if_any(diagnostics, payload: dict, note: str | None = None) -> None:
         raise ProgramErrors(diagnostics, payload, note)
 
 
+def refuse_if_empty(checked: Any, label: str) -> None:
+    """A program without a single command (empty, comments only, /dev/null) is refused: there
+    is nothing to check or wind, and "ok, 0 commands" would read as a good program."""
+    if checked.ok and not checked.steps:
+        raise InputError(f"{label}: no command in the program (empty or comments only): nothing to check or wind")
+
+
 def is_machine(backend: Optional[str]) -> bool:
     """The twin or a controller (``opcua://HOST:PORT``, the shipped machine behind it): a run folder is written."""
     from fogwind.opcua.endpoint import is_opcua
@@ -128,6 +135,11 @@ def check_program_file(program: Path, backend: Optional[str] = None, machine: Op
     name = None if no_dry_run and backend is None else choose_backend(backend)
     record = machine_file(machine, name or choose_backend(None), security_for(name, opcua_security))
     checked = check_program(program, machine=machine_of(name or choose_backend(None), record))
+    refuse_if_empty(checked, str(program))
+    if checked.ok:   # the coil spec the header names must be there, found as `fogwind wind` finds it
+        from fogwind.program.wound_coil import spec_from_program
+
+        spec_from_program(checked.files[checked.path].lines, Path(program))
     payload = {"program": str(program), "ok": checked.ok, "steps": len(checked.steps), "dry_run": None,
                "errors": [d.to_json() for d in checked.diagnostics], "more_errors": checked.more_errors}
     _refuse_if_any(checked.diagnostics, payload, checked.more_errors_note())
@@ -206,6 +218,7 @@ def prepare_wind(program: Optional[Path], *, backend: Optional[str] = None, mach
         if resume is None:
             folder_target(folder, "--out", new=True)
     checked = point.checked() if point else check_program(program, machine=machine_of(name, record))
+    refuse_if_empty(checked, label)
     job = WindJob(name, label, checked, point, folder, target, machine_file=record, security=opcua_security,
                   resumed_from=str(resume) if resume else None)
     _refuse_if_any(checked.diagnostics, {**job.base, "outcome": "invalid",

@@ -86,9 +86,12 @@ def spec_from_record(record: Any):
 def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
     """The ``# coil spec: PATH`` line of a compiled program's header, resolved (None if absent).
 
-    PATH is tried as written (relative to the working directory) and beside the program.
-    A header that names a file found in neither place is an InputError naming the line:
-    the run would otherwise go on without the coil's placement and cross-section.
+    ``fogwind check``, ``fogwind wind`` and the server's jobs all resolve it here, one way: an
+    absolute PATH as it is; a relative PATH relative to the program's folder (``fogwind
+    program`` writes it so), then its file name beside the program (a program kept or uploaded
+    with its spec beside it). Never relative to the working directory. A header that names a
+    file found in none of these places is an InputError naming the line: the run would
+    otherwise go on without the coil's placement and cross-section.
     """
     from fogwind.errors import InputError
 
@@ -98,12 +101,13 @@ def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
         m = SPEC_COMMENT.match(line.strip())
         if m:
             raw = Path(m.group(1))
-            places = list(dict.fromkeys((raw, program.parent / raw.name)))
+            places = [raw] if raw.is_absolute() else list(dict.fromkeys((program.parent / raw, program.parent / raw.name)))
             for cand in places:
                 if cand.is_file():
                     return cand
             raise InputError(f"{program}:{number}: '# coil spec: {raw}' names a file that is not there (looked for "
-                             f"{' and '.join(map(str, places))}); give the spec with --spec or fix the line")
+                             f"{' and '.join(map(str, places))}; a relative path is relative to the program's "
+                             "folder); give the spec with --spec or fix the line")
     return None
 
 

@@ -32,7 +32,7 @@ from pydantic import BeforeValidator, Field
 
 from fogwind import units
 from fogwind.config import StrictModel, merge, read_toml, validate, with_value
-from fogwind.errors import DivergenceError, InputError
+from fogwind.errors import DivergenceError, InputError, did_you_mean
 from fogwind.outputs import save_figure
 from fogwind.tension.control import ControllerConfig, fiber_acceleration_from_profile, fiber_acceleration_from_theta_command
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
@@ -187,7 +187,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     chosen = _name_key(merged, "controller_set", None, path)
     if chosen is not None:
         if chosen not in sets:
-            raise InputError(f"{path}: controller_set: no controller set {chosen!r} in model {model} "
+            raise InputError(f"{path}: controller_set: no controller set {chosen!r}{did_you_mean(chosen, sets)} in model {model} "
                              f"(sets: {', '.join(sorted(sets)) or 'none'})")
         tables["controller"] = sets[chosen]
     data.setdefault("name", path.stem)

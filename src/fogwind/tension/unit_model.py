@@ -42,7 +42,7 @@ from typing import Any
 from pydantic import Field
 
 from fogwind.config import StrictModel, merge, read_toml, validate
-from fogwind.errors import InputError
+from fogwind.errors import InputError, did_you_mean
 from fogwind.tension.control import ControllerConfig
 from fogwind.tension.controller_sets import BASE_CONTROLLER
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
@@ -76,7 +76,7 @@ class SupplyUnitModel(StrictModel):
         if name is None or name == BASE_CONTROLLER:
             return self
         if name not in self.controllers:
-            raise ValueError(f"no controller set {name!r} in the unit model "
+            raise ValueError(f"no controller set {name!r}{did_you_mean(name, [BASE_CONTROLLER, *self.controllers])} in the unit model "
                              f"(sets: {', '.join([BASE_CONTROLLER, *sorted(self.controllers)])})")
         return self.model_copy(update={"controller": self.controllers[name]})
 
