@@ -223,3 +223,30 @@ def test_a_controller_is_named_by_its_endpoint_without_its_user():
 
     assert machine_name("opcua://operator@10.0.0.5:4840/winder", "vm") == "opcua://10.0.0.5:4840/winder"
     assert machine_name("twin", "vm") == "twin@vm" and machine_name(None, None) == "twin"
+
+
+def test_a_server_whose_database_is_unreachable_runs_its_jobs_and_warns_once(tmp_path):
+    from tests.server.harness import Server, short_program
+
+    (tmp_path / "short").mkdir()
+    text, _ = short_program(tmp_path / "short")
+    url = f"postgresql://fogwind@127.0.0.1:{_closed_port()}/coils"
+    server = Server(tmp_path / "state", speed="max", extra=("--db", url))
+    try:
+        outcomes = []
+        for _ in range(2):
+            job = server.upload("short.wind", text)
+            server.rpc("job.start", {"job": job["id"]})
+            st = server.wait("the job to end", lambda s: s["job"] is None and s["run"]["job"] == job["id"]
+                             and s["run"]["outcome"])
+            outcomes.append(st["run"]["outcome"])
+        view = server.call("coils.spc", {})
+    finally:
+        assert server.stop() == 0
+    assert outcomes == ["completed", "completed"]
+    warnings = [line for line in server.err if "not recorded in the coil database" in line]
+    assert len(warnings) == 1, server.err
+    assert "127.0.0.1" in warnings[0] and "fogwind coils import" in warnings[0]
+    assert view["error"]["code"] == -32013 and "coils.spc: coil database postgresql://" in view["error"]["message"]
+    runs = sorted((tmp_path / "state" / "runs").iterdir())
+    assert len(runs) == 2 and all((r / "summary.json").is_file() for r in runs)
