@@ -250,3 +250,15 @@ def test_a_server_whose_database_is_unreachable_runs_its_jobs_and_warns_once(tmp
     assert view["error"]["code"] == -32013 and "coils.spc: coil database postgresql://" in view["error"]["message"]
     runs = sorted((tmp_path / "state" / "runs").iterdir())
     assert len(runs) == 2 and all((r / "summary.json").is_file() for r in runs)
+
+
+def test_a_faulted_wind_whose_output_reader_left_is_recorded(lot_coil, tmp_path):
+    url = f"sqlite:///{tmp_path / 'coils.sqlite'}"
+    wind = (f"{sys.executable} -m fogwind wind small.wind --out {tmp_path / 'run-fault'} --unattended "
+            "--fault fiber_break:A@120 | head -1")
+    done = subprocess.run(["bash", "-c", wind], cwd=lot_coil, capture_output=True, text=True, timeout=HANG_GUARD_S,
+                          env={**os.environ, "PYTHONPATH": str(ROOT / "src"), "FOGWIND_DB": url})
+    assert done.stdout.startswith("small.wind: fault, "), done.stdout + done.stderr
+    (row,) = CoilStore.open(resolve(url)).select()
+    assert (row["outcome"], row["figures"]["faults"]) == ("fault", ["fiber_break"])
+    assert row["commands_done"] < row["commands_total"] == 47 and row["layers_wound"] < 4

@@ -19,7 +19,11 @@ from fogwind.errors import FogwindError
 
 
 def _stderr(message: str) -> None:
-    print(message, file=sys.stderr, flush=True)
+    """Say ``message`` on stderr (a closed stderr loses the warning, never the run)."""
+    try:
+        print(message, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
 
 
 class CoilRecorder:

@@ -189,13 +189,15 @@ def wind(
         raise InputError("wind --single: needs an operator at a terminal (stdin is not one)")
     result, payload = _run_at_terminal(job, single=single, interactive=interactive, json_output=json_output,
                                        events=events)
-    if json_output:
-        from fogwind.cli_support import print_json
+    try:
+        if json_output:
+            from fogwind.cli_support import print_json
 
-        print_json(payload)
-    else:
-        _print_wind(job, result, payload)
-    coils.record_wind(job.folder)   # never breaks the wind: an unreachable database warns once
+            print_json(payload)
+        else:
+            _print_wind(job, result, payload)
+    finally:   # recorded even when the output's reader went away; an unreachable database warns once
+        coils.record_wind(job.folder)
     _print_diagnostics(result.diagnostics)
     code = {"completed": 0, "stopped": 0, "refused": EXIT_BAD_PROGRAM, "fault": EXIT_FAULT,
             "aborted": EXIT_ABORTED}[result.outcome]
