@@ -102,8 +102,9 @@ class JobControl:
         self._publish(force=True)
         return job
 
-    def resume_run(self, run_id: str) -> Job:
-        """A job that goes on with a killed or faulted run from its last checkpoint, queued."""
+    def resume_run(self, run_id: str, by: str | None = None) -> Job:
+        """A job that goes on with a killed or faulted run from its last checkpoint, queued (``by``:
+        as :meth:`start_job`)."""
         from fogwind.program.run import resume_point
         from fogwind.server.runs import run_folder
 
@@ -124,7 +125,7 @@ class JobControl:
         job.state = "checked"
         with self._lock:
             self.jobs[job.id] = job
-        return self.start_job(job.id)
+        return self.start_job(job.id, by=by)
 
     def set_next_order(self, fields: dict[str, str]) -> None:
         """The factory's order for the next job to start (some of :data:`~fogwind.server.jobs.ORDER_FIELDS`;

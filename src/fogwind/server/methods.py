@@ -373,7 +373,7 @@ async def runs_get(ctx, conn, p):
 @method("runs.resume", "operator", RunRef, motion=True)
 async def runs_resume(ctx, conn, p):
     """Go on with a killed (or faulted, aborted) run from its last checkpoint, in its folder (queued)."""
-    job = await _off_loop(ctx.service.resume_run, p.run)
+    job = await _off_loop(lambda: ctx.service.resume_run(p.run, by=conn.role))
     return job.to_json()
 
 
