@@ -22,14 +22,14 @@ def main() -> None:
     args = ap.parse_args()
     from fogwind import units
     from fogwind.tension.autotune import TwinExcitation, identify
-    from fogwind.tension.control_comparison import CONTROLLERS, compare_controllers, controller_scenario
+    from fogwind.tension.control_comparison import compare_controllers, controller_scenario, controllers_of
     from fogwind.tension.loop_design import analyse
     from fogwind.tension.simulate import run_scenario
     from fogwind.tension.unit_model import load_unit_model
 
     figures = {}
-    for ctrl in CONTROLLERS:
-        sc = controller_scenario("slow_zone", ctrl)
+    for ctrl, entry in controllers_of("thesis").items():
+        sc = controller_scenario("slow_zone", entry)
         run_scenario(sc, seed_offset=5)            # compile / warm caches
         t0 = time.perf_counter()
         for s in range(5, 10):
@@ -37,8 +37,11 @@ def main() -> None:
         figures[f"run_{ctrl}_s"] = (time.perf_counter() - t0) / 5
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        compare_controllers(Path(tmp))
-        figures["reproduce_control_s"] = time.perf_counter() - t0
+        compare_controllers(Path(tmp), workers=0)
+        figures["reproduce_control_100_draws_in_process_s"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        compare_controllers(Path(tmp), workers=2)
+        figures["reproduce_control_100_draws_2_workers_s"] = time.perf_counter() - t0
     m = load_unit_model().with_controller("fogwind_ff")
     t0 = time.perf_counter()
     analyse(m.plant, m.controller)

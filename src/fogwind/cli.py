@@ -66,14 +66,24 @@ def reproduce(
     name: str = typer.Argument(..., help=f"One of: {', '.join(REPRODUCTIONS)}"),
     out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default reports/NAME)."),
     json_output: bool = typer.Option(False, "--json", help="Print the case table as JSON."),
+    draws: Optional[int] = typer.Option(None, "--draws", help="control only: machine draws from the model's "
+                                        "posterior and [uncertainty] (default 100)."),
+    workers: Optional[int] = typer.Option(None, "--workers", help="control only: processes running the draws "
+                                          "(default 2; 0 or 1: in this process)."),
 ):
     """Run one of the thesis's reproductions on the twin and write its report."""
     if name not in REPRODUCTIONS:
         raise FogwindError(f"reproduce: unknown name {name!r}; choose one of {', '.join(REPRODUCTIONS)}")
+    from fogwind.errors import InputError
     from fogwind.outputs import folder_target
 
+    options = {k: v for k, v in (("draws", draws), ("workers", workers)) if v is not None}
+    if options and name != "control":
+        raise InputError(f"--{next(iter(options))}: only `fogwind reproduce control` takes it")
+    if options.get("workers", 0) < 0:
+        raise InputError(f"--workers {workers}: must be 0 or more")
     out = folder_target(out or Path("reports") / name)
-    result = _load(REPRODUCTIONS[name])(out)
+    result = _load(REPRODUCTIONS[name])(out, **options)
     if json_output:
         from fogwind.cli_support import print_json
 

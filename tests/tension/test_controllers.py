@@ -241,51 +241,7 @@ def test_a_unit_runs_the_controller_set_its_machine_file_names():
     assert learning.units["A"].model.learner is not None and learning.units["B"].model.learner is None
 
 
-# --- fogwind reproduce control ---------------------------------------------------------------
-
-def test_comparison_json_schema_and_its_findings(tmp_path):
-    from fogwind.tension.control_comparison import CONTROLLERS, compare_controllers
-
-    res = compare_controllers(tmp_path, n_plants=4, holdout=[5, 6, 7])
-    j = res.to_json()
-    assert {c["id"] for c in j["controllers"]} == set(CONTROLLERS)
-    assert {c["id"] for c in j["conditions"]} == {"constant_speed", "slow_zone"}
-    assert len(j["results"]) == len(CONTROLLERS) * 2
-    for r in j["results"]:
-        for k in ("raw_std_g", "avg_std_g", "true_raw_std_g", "true_avg_std_g"):
-            assert set(r["holdout"][k]) == {"mean", "worst"}
-            assert 0.0 < r["holdout"][k]["mean"] <= r["holdout"][k]["worst"]
-        assert r["perturbed"]["plants"] == 4 and 0 <= r["perturbed"]["stable"] <= 4
-        assert isinstance(r["meets_goal"], bool) and isinstance(r["meets_goal_true_tension"], bool)
-    by = {(r["controller"], r["condition"]): r for r in j["results"]}
-    # the thesis's PID on the twin is the thesis's machine: about 0.37 g averaged
-    assert by[("thesis_pid", "constant_speed")]["holdout"]["avg_std_g"]["mean"] == pytest.approx(0.37, rel=0.25)
-    # fogwind's software feedforward beats it, and the thesis's analog feedforward, in both conditions
-    for cond in ("constant_speed", "slow_zone"):
-        ours = by[("fogwind_ff", cond)]["holdout"]["avg_std_g"]["mean"]
-        assert ours < 0.5 * by[("thesis_pid", cond)]["holdout"]["avg_std_g"]["mean"]
-        assert ours < by[("thesis_analog_ff", cond)]["holdout"]["avg_std_g"]["mean"]
-    # no controller reads below the load cell's own disturbance
-    for r in j["results"]:
-        floor = j["measurement_floor"][r["condition"]]
-        assert r["holdout"]["raw_std_g"]["mean"] > 0.95 * floor["raw_std_g"]
-    assert (tmp_path / "report.md").is_file() and (tmp_path / "control.json").is_file()
-
-
-def test_perturbed_plants_are_seeded_and_within_20_percent():
-    from fogwind.tension.control_comparison import PERTURBED, perturbed_plants
-    from fogwind.tension.unit_model import load_unit_model
-
-    nominal = load_unit_model().plant
-    a = perturbed_plants(nominal, 50)
-    b = perturbed_plants(nominal, 50)
-    assert len(a) == 50 and [f for _, f in a] == [f for _, f in b]
-    for plant, factors in a:
-        for k in PERTURBED:
-            ratio = getattr(plant, k) / getattr(nominal, k)
-            assert 0.8 - 1e-9 <= ratio <= 1.2 + 1e-9
-            assert ratio == pytest.approx(factors[k], abs=1e-4)
-
+# --- fogwind reproduce control (over the model's uncertainty: tests/tension/test_control_posterior.py) ------
 
 @pytest.mark.slow
 def test_the_control_guide_prints_what_it_shows():

@@ -1,28 +1,46 @@
-"""``fogwind reproduce control``: fogwind's tension controllers against the thesis's, side by side.
+"""``fogwind reproduce control``: every controller set of the model against the thesis's PID,
+over the model's uncertainty.
 
-Every controller runs the same two section-4.3 conditions on the one supply-unit model in
-its machine profile (every measured disturbance on, 90 dps, 6 g, 10 s at 500 Hz):
-``constant_speed`` (scenario ``pid_constant``, thesis Fig. 4.19) and ``slow_zone``
-(``pid_slowzone``, Fig. 4.20). Controllers (:data:`CONTROLLERS`): the thesis's PID, the
-thesis's PID with its analog feedforward from the theta motor command, and fogwind's named
-controller sets of the model file (``[controllers.NAME]``).
+Controllers (:func:`controllers_of`): the unit model's own registry, its base
+``[controller]`` (``thesis_pid``, the thesis's PID) and every ``[controllers.NAME]`` of the
+model file, in file order: a set added to the model file is compared without another
+edit. A set runs with its feedforward switched on when it names a machine feedforward
+source (``theta_command``, the thesis's analog circuit, or ``theta_reference``, fogwind's
+software feedforward); ``profile`` (the chapter-4 simulation's) stays off, as on the thesis's
+machine.
 
-Figures, as the thesis gives them: ``raw_std_g`` (the load-cell record's std) and
-``avg_std_g`` (std of its 50 ms block means), plus the same two of the true tension
-(``true_*``: what the coil gets; the twin knows it, a machine does not). Each on the
-hold-out noise seeds (never used to fit the model nor to design a controller): mean and
-worst. Robustness: each controller, designed for the nominal unit, runs on
-:data:`N_PLANTS` plants with every parameter of :data:`PERTURBED` drawn uniformly within
-+-20 % (seeded), each on one hold-out seed; a plant counts as stable when the run does not
-diverge and ends settled (:func:`settled`). ``measurement_floor``: the same figures of the
-load-cell disturbance alone (a perfectly constant tension read by that load cell), which
-no controller can go below.
+Conditions (:data:`CONDITIONS`): the two section-4.3 ones, 90 dps, 6 g, 10 s at 500 Hz on
+the model's machine profile: ``constant_speed`` (scenario ``pid_constant``, Fig. 4.19) and
+``slow_zone`` (``pid_slowzone``, Fig. 4.20).
+
+Machines (:func:`fogwind.tension.unit_model.model_machine_draws`): ``draws`` machine draws
+(default 100): the posterior's (a seeded subsample), or without a posterior file the
+``[priors]`` sampled (labelled *prior predictive*), or without either the nominal model; and
+beside each, the model file's ``[uncertainty]`` spreads the posterior does not cover (the
+shaft line's frequency and damping, friction, unbalance, the coil's radius). Draw ``i``
+runs on the hold-out noise seed ``holdout[i % len]`` (seeds never used to fit the model
+nor to design a controller). Every controller runs every draw: the comparison is paired.
+
+A controller is designed for the nominal model and runs unchanged on a drawn machine: its
+loops, its feedforward torque per acceleration and its software feedforward's trajectory
+are the nominal design's (built on the draw's coil radius, which the program gives the
+machine); the machine's physics and what it measures (the plant, the disturbances, the
+theta motor's command the analog feedforward reads) are the draw's. A posterior column of
+``controller.*`` (the thesis's fitted gains) applies to a set only where the set does not
+set that key itself.
+
+Figures per run (grams): ``raw_std_g`` (the load-cell record's std), ``avg_std_g`` (std of
+its 50 ms block means), and the same two of the coil-side tension (``coil_*``, what the
+coil receives, :func:`coil_tension_N`). Each row gives per figure the median and the 90 %
+interval over draws, ``beats_thesis_fraction`` (paired, against ``thesis_pid``) and
+``beats_thesis`` (that fraction at least 95 %), and the goal's share of draws on the load
+cell and on the coil (met in at least 95 %; a draw counts only when its run ends settled,
+:func:`settled`). The rule: :mod:`fogwind.tension.control_claims`. ``measurement_floor``:
+the load-cell disturbance alone (a perfectly held tension as that load cell reads it).
 """
 
 from __future__ import annotations
 
-import dataclasses
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,36 +50,35 @@ import numpy as np
 from fogwind import units
 from fogwind.cli_support import ensure_dir, to_json_text
 from fogwind.outputs import write_text
+from fogwind.tension import control_claims as claims
 from fogwind.tension.validation import load_fit_record, seed_sets
 
-#: controller id -> (what it is, the model's controller set or None for the base [controller],
-#: feedforward on); each set's feedforward source is the set's own (``feedforward.source``)
-CONTROLLERS: dict[str, tuple[str, str | None, bool]] = {
-    "thesis_pid": ("the thesis's PID, gains fitted to its machine (Figs 4.19, 4.20)", None, False),
-    "thesis_analog_ff": ("the thesis's PID + its analog feedforward from the theta motor command (Figs 4.22, 4.23)",
-                         "thesis_analog_ff", True),
-    "fogwind_notch": ("fogwind: retuned loops, notch on the 59.62 Hz shaft line", "fogwind_notch", False),
-    "fogwind_ff": ("fogwind: + software feedforward from the theta command", "fogwind_ff", True),
-    "fogwind_learning": ("fogwind: + learning control of the once-per-rev error", "fogwind_learning", True),
-}
 #: condition id -> (scenario, what it is)
 CONDITIONS: dict[str, tuple[str, str]] = {
     "constant_speed": ("pid_constant", "winding at 90 dps constant speed (thesis Fig. 4.19)"),
     "slow_zone": ("pid_slowzone", "winding with the 60 dps slow zone once per revolution (thesis Fig. 4.20)"),
 }
+#: the controller every other is compared with, draw by draw
+THESIS_CONTROLLER = "thesis_pid"
+#: the feedforward sources a set runs switched on (the machine's; ``profile`` is chapter 4's)
+MACHINE_FEEDFORWARD = ("theta_command", "theta_reference")
 #: the thesis's machine (section 4.3, PID) and the issue's goal, per condition [g]
 THESIS = {"constant_speed": {"raw_std_g": 1.53, "avg_std_g": 0.37}, "slow_zone": {"raw_std_g": None, "avg_std_g": 0.49}}
 GOAL = {"constant_speed": {"raw_std_g": 0.8, "avg_std_g": 0.15}, "slow_zone": {"raw_std_g": None, "avg_std_g": 0.2}}
-#: the plant parameters perturbed (every dynamic one; the travel limits, end stops and probe are geometry)
-PERTURBED = ("J_s", "J_d", "M_d", "B_rs", "B_rd", "B_ld", "r_s", "r_d", "k1", "k2", "c1", "c2", "arm_length",
-             "coulomb_friction_N")
-PERTURBATION = 0.2
-N_PLANTS = 60
-PLANT_SEED = 14
+#: the figures of a run: the load cell's and the coil side's
+FIGURES = ("raw_std_g", "avg_std_g", "coil_raw_std_g", "coil_avg_std_g")
+DEFAULT_DRAWS = 100
+DRAW_SEED = 20
 BLOCK_S = 0.05
-#: a run ends settled when its last SETTLE_WINDOW_S of true tension stay within this of the set point
+#: a run ends settled when its last SETTLE_WINDOW_S of coil-side tension stay within this of the set point
 SETTLE_WINDOW_S = 2.0
 SETTLED_BAND_G = 1.0
+
+
+def coil_tension_N(res) -> np.ndarray:
+    """The coil-side tension of a run [N]: what the coil receives. The one accessor of that
+    channel (today the model's fiber tension, ``signals["tension_N"]``)."""
+    return res.signals["tension_N"]
 
 
 def _block_std(g: np.ndarray, m: int) -> float:
@@ -70,100 +87,221 @@ def _block_std(g: np.ndarray, m: int) -> float:
 
 
 def figures(res, record_rate_hz: float) -> dict[str, float]:
-    """raw/avg std [g] of a run's load-cell record and of its true tension."""
+    """:data:`FIGURES` of a run [g]: raw and 50 ms averaged std of the load-cell record and
+    of the coil-side tension (``inf`` each when the run diverged)."""
+    if res.diverged_at_s is not None:
+        return {k: float("inf") for k in FIGURES}
     m = max(1, int(round(BLOCK_S * record_rate_hz)))
     meas = units.n_to_gf(res.signals["tension_meas_N"])
-    true = units.n_to_gf(res.signals["tension_N"])
+    coil = units.n_to_gf(coil_tension_N(res))
     return {"raw_std_g": float(meas.std()), "avg_std_g": _block_std(meas, m),
-            "true_raw_std_g": float(true.std()), "true_avg_std_g": _block_std(true, m)}
+            "coil_raw_std_g": float(coil.std()), "coil_avg_std_g": _block_std(coil, m)}
 
 
 def settled(res, set_g: float) -> bool:
-    """The run did not diverge and its last :data:`SETTLE_WINDOW_S` of true tension stay
-    within :data:`SETTLED_BAND_G` of the set point (mean and every sample)."""
+    """The run did not diverge and its last :data:`SETTLE_WINDOW_S` of coil-side tension stay
+    within :data:`SETTLED_BAND_G` of the set point (every sample)."""
     if res.diverged_at_s is not None:
         return False
-    true = units.n_to_gf(res.signals["tension_N"])
-    tail = true[res.t >= res.t[-1] - SETTLE_WINDOW_S]
+    g = units.n_to_gf(coil_tension_N(res))
+    tail = g[res.t >= res.t[-1] - SETTLE_WINDOW_S]
     return bool(tail.size and np.all(np.isfinite(tail)) and np.max(np.abs(tail - set_g)) <= SETTLED_BAND_G)
 
 
-def _feedforward_source(controller: str) -> str | None:
-    """The feedforward source ``controller`` runs (None: its feedforward is off)."""
-    if not CONTROLLERS[controller][2]:
-        return None
-    return controller_scenario("constant_speed", controller).controller.feedforward.source
+# --- the controllers: the model file's registry -----------------------------------------------
+
+@dataclass(frozen=True)
+class Controller:
+    """One controller set of the model: its name, its own keys (dotted, below ``controller.``,
+    as the file sets them over the base), whether its feedforward runs, and a description."""
+
+    name: str
+    own_keys: frozenset[str]
+    feedforward: bool
+    description: str
 
 
-def controller_scenario(condition: str, controller: str):
-    """The scenario of ``condition`` run by ``controller`` (ids of :data:`CONDITIONS`, :data:`CONTROLLERS`)."""
+def _leaf_keys(table: dict, prefix: str = "") -> list[str]:
+    out = []
+    for k, v in table.items():
+        out.extend(_leaf_keys(v, f"{prefix}{k}.") if isinstance(v, dict) else [f"{prefix}{k}"])
+    return out
+
+
+def _describe(name: str, cfg, own: frozenset[str], feedforward: bool) -> str:
+    if name == THESIS_CONTROLLER:
+        return "the model's base [controller]: the thesis's PID, its gains fitted to the thesis's machine"
+    loop2 = cfg.loop2
+    parts = [f"loop 2 kp {loop2.kp:g}" + (f", notch {loop2.notch_hz:g} Hz" if loop2.notch_hz else "")]
+    parts.append(f"feedforward {cfg.feedforward.source}" if feedforward else "no feedforward")
+    if cfg.learning.enabled:
+        parts.append("learning control")
+    return f"[controllers.{name}] over the base ({len(own)} keys): " + "; ".join(parts)
+
+
+def controllers_of(model: str | Path) -> dict[str, Controller]:
+    """Every controller set of ``model`` (shipped name or path): the base ``[controller]``
+    (:data:`THESIS_CONTROLLER`) and each ``[controllers.NAME]``, in file order."""
+    from fogwind.config import read_toml
+    from fogwind.tension.controller_sets import BASE_CONTROLLER
+    from fogwind.tension.unit_model import load_unit_model, model_path
+
+    um = load_unit_model(model)
+    raw = read_toml(model_path(model)).get("controllers", {})
+    out = {BASE_CONTROLLER: Controller(BASE_CONTROLLER, frozenset(), False, "")}
+    for name, cfg in um.controllers.items():
+        out[name] = Controller(name, frozenset(_leaf_keys(raw.get(name, {}))),
+                               cfg.feedforward.source in MACHINE_FEEDFORWARD, "")
+    return {n: Controller(n, c.own_keys, c.feedforward, _describe(n, um.with_controller(n).controller, c.own_keys,
+                                                                  c.feedforward)) for n, c in out.items()}
+
+
+def controller_scenario(condition: str, controller: Controller, model: str | Path | None = None):
+    """The nominal scenario of ``condition`` run by ``controller`` on ``model`` (default the
+    conditions' own model)."""
     from fogwind.tension.simulate import load_scenario
     from fogwind.tension.unit_model import load_unit_model
 
     scenario, _ = CONDITIONS[condition]
-    _, cset, ff_on = CONTROLLERS[controller]
     sc = load_scenario(scenario)
-    cfg = sc.controller
-    if cset is not None:
-        cfg = load_unit_model(sc.model, sc.model_profile).with_controller(cset).controller
-    return sc.model_copy(update={"controller": cfg, "feedforward": ff_on, "name": f"{controller}_{condition}"})
+    um = load_unit_model(model if model is not None else sc.model, sc.model_profile).with_controller(controller.name)
+    return sc.model_copy(update={"model": str(model if model is not None else sc.model), "plant": um.plant,
+                                 "controller": um.controller, "sensors": um.sensors, "noise": um.noise,
+                                 "disturbances": um.disturbances, "feedforward": controller.feedforward,
+                                 "controller_set": controller.name, "name": f"{controller.name}_{condition}"})
 
 
-def perturbed_plants(nominal, n: int = N_PLANTS, seed: int = PLANT_SEED, relative: float = PERTURBATION):
-    """``n`` copies of ``nominal`` (PlantParams) with each :data:`PERTURBED` parameter
-    scaled by a factor drawn uniformly in ``[1 - relative, 1 + relative]`` (seeded)."""
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(n):
-        f = rng.uniform(1.0 - relative, 1.0 + relative, len(PERTURBED))
-        out.append((nominal.model_copy(update={k: getattr(nominal, k) * float(x) for k, x in zip(PERTURBED, f)}),
-                    {k: round(float(x), 4) for k, x in zip(PERTURBED, f)}))
-    return out
+# --- one machine draw ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Case:
+    """One controller on one condition: its nominal scenario and the set's own keys."""
+
+    condition: str
+    controller: Controller
+    scenario: Any
 
 
-def on_plant(sc, plant, seed_offset: int):
-    """Kernel inputs running ``sc``'s controller, designed for its nominal plant, on ``plant``:
-    the feedforward (signal and torque per acceleration) stays the nominal design's, the
-    plant, its exact-step tables and the initial rest state are ``plant``'s."""
+def draw_scenarios(case: Case, values: dict[str, float], source: str = "machine draw"):
+    """``(design, machine)``: the scenarios of ``case`` on a draw's ``values`` (dotted keys).
+    ``design``: the nominal model with only what the machine is told (``profile.*``) and the
+    calibrated ``controller.*`` keys the set inherits; ``machine``: every value but the
+    ``controller.*`` keys the set sets itself."""
+    own = case.controller.own_keys
+    mine = {k: v for k, v in values.items() if not (k.startswith("controller.") and k[len("controller."):] in own)}
+    told = {k: v for k, v in mine.items() if k.startswith(("profile.", "controller."))}
+    return case.scenario.with_values(told, source), case.scenario.with_values(mine, source)
+
+
+def run_case(case: Case, values: dict[str, float], seed: int):
+    """Run ``case`` on one machine draw with noise seed ``seed``: ``(result, kernel inputs)``
+    (the controller is the nominal design, see the module docstring)."""
+    import dataclasses
+
     from fogwind.tension import kernel as K
-    from fogwind.tension.simulate import kernel_inputs
+    from fogwind.tension.simulate import kernel_inputs, run_scenario, shaft_inputs
 
-    k = kernel_inputs(sc, seed_offset=seed_offset)
-    eff = plant if sc.friction else plant.model_copy(update={"coulomb_friction_N": 0.0})
-    c = K.controller_array(sc.controller, eff, daq_lsb_N=sc.sensors.daq_lsb_N(), daq_range_N=sc.sensors.daq_range_N(),
-                           encoder_lsb_m=sc.sensors.encoder_lsb_m(eff.arm_length), decimation=sc.decimation)
-    c[K.C_FF_TORQUE] = k.c[K.C_FF_TORQUE]
-    x0 = K.initial_state(eff, sc.tension, 0.0, gain1=sc.controller.gain1)
-    return dataclasses.replace(k, x0=x0, p=eff.to_array(), c=c)
-
-
-def measurement_floor(sc, seeds: list[int]) -> dict[str, float]:
-    """Mean raw/avg std [g] over ``seeds`` of the load-cell disturbance alone at the record
-    rate (what a perfectly held tension would read): no controller goes below it."""
-    from fogwind.tension.simulate import kernel_inputs
-
-    m = max(1, int(round(BLOCK_S * sc.record_rate)))
-    raw, avg = [], []
-    for s in seeds:
-        g = units.n_to_gf(kernel_inputs(sc, seed_offset=s).noise[::sc.decimation])
-        raw.append(float(g.std()))
-        avg.append(_block_std(g, m))
-    return {"raw_std_g": float(np.mean(raw)), "avg_std_g": float(np.mean(avg))}
+    design, machine = draw_scenarios(case, values)
+    k = kernel_inputs(machine, seed_offset=seed)
+    if machine.feedforward:
+        d = kernel_inputs(design, shared=k)
+        c = k.c.copy()
+        c[K.C_FF_TORQUE] = d.c[K.C_FF_TORQUE]
+        ff = k.ff if machine.controller.feedforward.source == "theta_command" else \
+            shaft_inputs(design, seed_offset=seed).ff
+        k = dataclasses.replace(k, c=c, ff=ff)
+    return run_scenario(machine, raise_on_divergence=False, seed_offset=seed, inputs=k), k
 
 
-def _stats(rows: list[dict[str, float]]) -> dict[str, dict[str, float]]:
-    return {k: {"mean": float(np.mean([r[k] for r in rows])), "worst": float(np.max([r[k] for r in rows]))}
-            for k in rows[0]}
+def floor_of(sc, k) -> dict[str, float]:
+    """Raw and averaged std [g] of the load-cell disturbance alone (``k.noise`` at the record rate)."""
+    g = units.n_to_gf(k.noise[::sc.decimation])
+    return {"raw_std_g": float(g.std()), "avg_std_g": _block_std(g, max(1, int(round(BLOCK_S * sc.record_rate))))}
 
 
-def _meets(condition: str, hold: dict, robust: dict, prefix: str = "") -> bool:
-    """The goal on the hold-out means and every perturbed plant stable; ``prefix = "true_"``:
-    judged on the true tension instead of the load-cell record."""
-    ok = robust["stable"] == robust["plants"]
+@dataclass
+class DrawRunner:
+    """Runs every case on machine draw ``i`` (picklable: a worker process gets one)."""
+
+    cases: list[Case]
+    draws: Any            # MachineDraws
+    seeds: list[int]
+
+    def __call__(self, i: int) -> dict[str, Any]:
+        values, seed = self.draws.draw(i), self.seeds[i % len(self.seeds)]
+        runs, floors = {}, {}
+        for case in self.cases:
+            res, k = run_case(case, values, seed)
+            sc = res.scenario
+            runs[(case.condition, case.controller.name)] = {**figures(res, sc.record_rate),
+                                                             "settled": settled(res, units.n_to_gf(sc.tension))}
+            floors.setdefault(case.condition, floor_of(sc, k))
+        return {"draw": i, "seed": seed, "runs": runs, "floors": floors}
+
+
+_RUNNER: DrawRunner | None = None
+
+
+def _init_worker(runner: DrawRunner) -> None:
+    global _RUNNER
+    _RUNNER = runner
+
+
+def _run_in_worker(i: int) -> dict[str, Any]:
+    assert _RUNNER is not None
+    return _RUNNER(i)
+
+
+def run_draws(runner: DrawRunner, workers: int = 0, progress=None) -> list[dict[str, Any]]:
+    """Every draw's runs, in draw order: in this process (``workers`` 0 or 1) or on a pool
+    of ``workers`` processes (each draw depends only on its index: the same results)."""
+    n = len(runner.draws)
+    if workers <= 1 or n < 2:
+        out = []
+        for i in range(n):
+            out.append(runner(i))
+            if progress is not None:
+                progress()
+        return out
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    results: dict[int, dict] = {}
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                             initializer=_init_worker, initargs=(runner,)) as pool:
+        for r in pool.map(_run_in_worker, range(n), chunksize=max(1, n // (8 * workers))):
+            results[r["draw"]] = r
+            if progress is not None:
+                progress()
+    return [results[i] for i in range(n)]
+
+
+# --- the table --------------------------------------------------------------------------------
+
+def _goal_fraction(condition: str, runs: list[dict], prefix: str) -> float:
+    ok = np.array([r["settled"] for r in runs], dtype=bool)
     for k, lim in GOAL[condition].items():
         if lim is not None:
-            ok = ok and hold[prefix + k]["mean"] <= lim
-    return bool(ok)
+            ok &= np.array([r[prefix + k] <= lim for r in runs], dtype=bool)
+    return float(ok.mean()) if ok.size else 0.0
+
+
+def row_of(condition: str, controller: str, runs: list[dict], thesis_runs: list[dict] | None) -> dict[str, Any]:
+    """One row of the table from the runs of ``controller`` over the draws (and, paired,
+    those of :data:`THESIS_CONTROLLER`; None for the thesis's own row)."""
+    median, interval, beats = {}, {}, None
+    for f in FIGURES:
+        median[f], interval[f] = claims.summary([r[f] for r in runs])
+    if thesis_runs is not None:
+        beats = {f: claims.beats_fraction([r[f] for r in runs], [r[f] for r in thesis_runs]) for f in FIGURES}
+    goal, goal_coil = _goal_fraction(condition, runs, ""), _goal_fraction(condition, runs, "coil_")
+    return {"controller": controller, "condition": condition, "draws": len(runs),
+            **{f: median[f] for f in FIGURES}, "median": median, "interval_90": {f: list(v) for f, v in interval.items()},
+            "beats_thesis_fraction": beats,
+            "beats_thesis": None if beats is None else {f: claims.holds(v) for f, v in beats.items()},
+            "settled_draws": int(sum(r["settled"] for r in runs)),
+            "goal_fraction": goal, "meets_goal": claims.holds(goal),
+            "goal_fraction_coil": goal_coil, "meets_goal_coil": claims.holds(goal_coil)}
 
 
 @dataclass
@@ -171,132 +309,116 @@ class ControlComparison:
     """The comparison table (see the module docstring) and where its report went."""
 
     rows: list[dict[str, Any]]
-    floors: dict[str, dict[str, float]]
+    floors: dict[str, dict[str, Any]]
+    controllers: dict[str, Controller]
+    machines: dict[str, Any]
     holdout: list[int]
     report: Path
+    plot: Path | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "controllers": [{"id": k, "description": d, "controller_set": s, "feedforward": f,
-                             "feedforward_source": _feedforward_source(k)} for k, (d, s, f) in CONTROLLERS.items()],
+            "controllers": [{"id": c.name, "description": c.description, "feedforward": c.feedforward,
+                             "own_keys": sorted(c.own_keys)} for c in self.controllers.values()],
             "conditions": [{"id": k, "scenario": s, "description": d} for k, (s, d) in CONDITIONS.items()],
-            "holdout_seeds": self.holdout, "thesis": THESIS, "goal": GOAL,
-            "perturbation": {"relative": PERTURBATION, "parameters": list(PERTURBED), "plants": N_PLANTS,
-                             "seed": PLANT_SEED, "settled_band_g": SETTLED_BAND_G, "settle_window_s": SETTLE_WINDOW_S},
-            "measurement_floor": self.floors,
-            "results": self.rows,
-            "report": str(self.report),
+            "machine_draws": self.machines, "holdout_seeds": self.holdout,
+            "rule": {"claim_fraction": claims.CLAIM_FRACTION, "interval": claims.INTERVAL,
+                     "compared_with": THESIS_CONTROLLER, "paired": True, "settled_band_g": SETTLED_BAND_G,
+                     "settle_window_s": SETTLE_WINDOW_S},
+            "thesis": THESIS, "goal": GOAL, "measurement_floor": self.floors, "results": self.rows,
+            "report": str(self.report), "plot": None if self.plot is None else str(self.plot),
         }
 
     def render_text(self) -> str:
-        n = self.rows[0]["perturbed"]["plants"] if self.rows else 0
-        lines = ["tension control on the twin (machine disturbances on, 90 dps, 6 g): load-cell std, hold-out seeds "
-                 f"{self.holdout[0]}-{self.holdout[-1]} mean (worst), and over {n} plants perturbed +-20 %",
-                 f"{'controller':<18}{'condition':<16}{'raw [g]':>16}{'avg [g]':>16}{'true raw [g]':>14}"
-                 f"{'stable':>9}{'worst avg':>11}  goal"]
+        m = self.machines
+        lines = [f"tension control on the twin (90 dps, 6 g) over {m['draws']} machine draws ({m['source']}: "
+                 f"{m['file']}; + {len(m['extra'])} spreads of [uncertainty]), hold-out seeds: median [90 % interval]",
+                 f"{'controller':<18}{'condition':<16}{'avg [g]':>22}{'raw [g]':>22}{'coil avg [g]':>22}"
+                 f"{'beats avg':>10}  goal (load cell / coil)"]
+        if m["source"] != "posterior":
+            lines.insert(1, f"no posterior file beside the model: the calibrated parameters are {m['source']} "
+                         "(see docs/guides/control.md)")
         for r in self.rows:
-            h, p = r["holdout"], r["perturbed"]
-            lines.append(f"{r['controller']:<18}{r['condition']:<16}"
-                         f"{h['raw_std_g']['mean']:>8.3f} ({h['raw_std_g']['worst']:.3f})"
-                         f"{h['avg_std_g']['mean']:>8.3f} ({h['avg_std_g']['worst']:.3f})"
-                         f"{h['true_raw_std_g']['mean']:>14.3f}{p['stable']:>5}/{p['plants']:<3}"
-                         f"{_fmt(p['worst_avg_std_g']):>11}  {'met' if r['meets_goal'] else 'not met'}"
-                         f"{' (true tension: met)' if r['meets_goal_true_tension'] and not r['meets_goal'] else ''}")
+            cell = lambda f: f"{_fmt(r['median'][f])} [{_fmt(r['interval_90'][f][0])}, {_fmt(r['interval_90'][f][1])}]"  # noqa: E731
+            beats = "-" if r["beats_thesis_fraction"] is None else f"{100 * r['beats_thesis_fraction']['avg_std_g']:.0f} %"
+            lines.append(f"{r['controller']:<18}{r['condition']:<16}{cell('avg_std_g'):>22}{cell('raw_std_g'):>22}"
+                         f"{cell('coil_avg_std_g'):>22}{beats:>10}  {100 * r['goal_fraction']:.0f} % / "
+                         f"{100 * r['goal_fraction_coil']:.0f} %: {_verdict(r)}")
         for c, f in self.floors.items():
-            lines.append(f"measurement floor, {c}: raw {f['raw_std_g']:.3f} g, avg {f['avg_std_g']:.3f} g "
-                         "(the load-cell disturbance alone)")
-        lines.append(f"report: {self.report}")
+            lines.append(f"measurement floor, {c}: raw {_fmt(f['median']['raw_std_g'])} g, avg "
+                         f"{_fmt(f['median']['avg_std_g'])} g (median; the load-cell disturbance alone)")
+        lines.append(f"a claim holds in at least {100 * claims.CLAIM_FRACTION:.0f} % of draws; report: {self.report}")
         return "\n".join(lines)
 
 
+def _verdict(row: dict) -> str:
+    if row["meets_goal"]:
+        return "met"
+    return "met on the coil" if row["meets_goal_coil"] else "not met"
+
+
 def _fmt(v):
-    return "-" if v is None else f"{v:.3f}"
+    return "-" if v is None else ("inf" if v == float("inf") else f"{v:.3f}")
 
 
-def compare_controllers(out: Path, *, controllers=None, conditions=None, n_plants: int = N_PLANTS,
-                        holdout: list[int] | None = None, progress=None) -> ControlComparison:
-    """Run every controller on every condition, on the hold-out seeds and the perturbed
-    plants; write ``out/report.md`` and ``out/control.json``. ``progress()`` after each run."""
-    from fogwind.tension.simulate import run_scenario
+def compare_controllers(out: Path, *, model: str | Path | None = None, draws: int = DEFAULT_DRAWS,
+                        seed: int = DRAW_SEED, conditions=None, controllers=None, holdout: list[int] | None = None,
+                        workers: int = 0, progress=None, machines=None) -> ControlComparison:
+    """Run every controller set of ``model`` (default the conditions' model) on every
+    condition over ``draws`` machine draws; write ``out/report.md``, ``out/control.json`` and
+    ``out/intervals.png``. ``machines``: the draws to use instead of the model's
+    (:class:`~fogwind.tension.uncertainty.MachineDraws`); ``progress()`` after each draw."""
+    from fogwind.tension.control_report import markdown, plot_intervals
+    from fogwind.tension.simulate import load_scenario
+    from fogwind.tension.unit_model import model_machine_draws, model_path
 
     out = ensure_dir(out)
-    hold = holdout if holdout is not None else seed_sets(load_fit_record())[1]
-    rows, floors = [], {}
-    for cond in conditions or CONDITIONS:
-        for ctrl in controllers or CONTROLLERS:
-            sc = controller_scenario(cond, ctrl)
-            set_g = units.n_to_gf(sc.tension)
-            if cond not in floors:
-                floors[cond] = measurement_floor(sc, hold)
-            per_seed, unsettled = [], []
-            for s in hold:
-                res = run_scenario(sc, raise_on_divergence=False, seed_offset=s)
-                if not settled(res, set_g):
-                    unsettled.append(s)
-                per_seed.append(figures(res, sc.record_rate) if res.diverged_at_s is None else
-                                {k: math.inf for k in ("raw_std_g", "avg_std_g", "true_raw_std_g", "true_avg_std_g")})
-                if progress is not None:
-                    progress()
-            stable, worst, worst_plant = 0, None, None
-            plants = perturbed_plants(sc.plant, n_plants)
-            for i, (plant, factors) in enumerate(plants):
-                seed = hold[i % len(hold)]
-                res = run_scenario(sc, raise_on_divergence=False, seed_offset=seed, inputs=on_plant(sc, plant, seed))
-                ok = settled(res, set_g)
-                stable += ok
-                if res.diverged_at_s is None:
-                    f = figures(res, sc.record_rate)
-                    if worst is None or f["avg_std_g"] > worst["avg_std_g"]:
-                        worst, worst_plant = f, {"index": i, "seed": seed, "factors": factors}
-                if progress is not None:
-                    progress()
-            robust = {"plants": len(plants), "stable": int(stable),
-                      "worst_raw_std_g": None if worst is None else worst["raw_std_g"],
-                      "worst_avg_std_g": None if worst is None else worst["avg_std_g"],
-                      "worst_true_raw_std_g": None if worst is None else worst["true_raw_std_g"],
-                      "worst_plant": worst_plant}
-            hstats = _stats(per_seed)
-            rows.append({"controller": ctrl, "condition": cond, "holdout": hstats, "holdout_unsettled_seeds": unsettled,
-                         "perturbed": robust, "meets_goal": _meets(cond, hstats, robust),
-                         "meets_goal_true_tension": _meets(cond, hstats, robust, "true_")})
-    report = out / "report.md"
-    result = ControlComparison(rows, floors, list(hold), report)
-    write_text(report, _markdown(result))
+    conds = list(conditions or CONDITIONS)
+    model = model if model is not None else load_scenario(CONDITIONS[conds[0]][0]).model
+    ctrls = controllers_of(model)
+    names = [n for n in (controllers or ctrls) if n in ctrls]
+    if THESIS_CONTROLLER not in names:
+        names.insert(0, THESIS_CONTROLLER)
+    machines = machines if machines is not None else model_machine_draws(model, draws, seed)
+    cases = [Case(c, ctrls[n], controller_scenario(c, ctrls[n], model)) for c in conds for n in names]
+    check_draws(cases[0], machines, model_path(model))
+    hold = list(holdout) if holdout is not None else seed_sets(load_fit_record())[1]
+    results = run_draws(DrawRunner(cases, machines, hold), workers, progress)
+    rows = []
+    for c in conds:
+        thesis = [r["runs"][(c, THESIS_CONTROLLER)] for r in results]
+        for n in names:
+            runs = [r["runs"][(c, n)] for r in results]
+            rows.append(row_of(c, n, runs, None if n == THESIS_CONTROLLER else thesis))
+    floors = {c: {"median": {k: claims.summary([r["floors"][c][k] for r in results])[0] for k in ("raw_std_g", "avg_std_g")},
+                  "interval_90": {k: list(claims.summary([r["floors"][c][k] for r in results])[1])
+                                  for k in ("raw_std_g", "avg_std_g")}} for c in conds}
+    result = ControlComparison(rows, floors, {n: ctrls[n] for n in names}, machines.describe(), hold,
+                               out / "report.md", out / "intervals.png")
+    plot_intervals(result, result.plot)
+    write_text(result.report, markdown(result))
     write_text(out / "control.json", to_json_text(result.to_json()) + "\n")
     return result
 
 
-def reproduce_control(out: Path) -> ControlComparison:
-    """``fogwind reproduce control``: :func:`compare_controllers` with a progress bar."""
+def check_draws(case: Case, machines, model_file: Path) -> None:
+    """Refuse draws a scenario cannot take before anything runs: one InputError naming the
+    file (the posterior, or the model file's ``[priors]``/``[uncertainty]``) and the key."""
+    first = machines.draw(0)
+    calibrated = {k: first[k] for k in machines.calibrated_keys()}
+    extra = {k: v for k, v in first.items() if k not in calibrated}
+    case.scenario.with_values(calibrated, machines.origin)
+    case.scenario.with_values(extra, f"{model_file} [uncertainty]")
+
+
+def reproduce_control(out: Path, draws: int = DEFAULT_DRAWS, workers: int = 2) -> ControlComparison:
+    """``fogwind reproduce control``: :func:`compare_controllers` with a progress bar (ETA)
+    on a terminal, on a pool of ``workers`` processes."""
     from rich.console import Console
-    from rich.progress import Progress
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    hold = seed_sets(load_fit_record())[1]
-    total = len(CONTROLLERS) * len(CONDITIONS) * (len(hold) + N_PLANTS)
     console = Console(stderr=True)   # stdout stays the result; no bar off a terminal
-    with Progress(console=console, transient=True, disable=not console.is_terminal) as bar:
-        task = bar.add_task("controllers x conditions x (hold-out seeds + perturbed plants)", total=total)
-        return compare_controllers(out, progress=lambda: bar.advance(task))
-
-
-def _markdown(res: ControlComparison) -> str:
-    lines = ["# Tension control: fogwind's controllers against the thesis's, on the twin", "",
-             "The one supply-unit model in its machine profile (every section-4.3 disturbance on), 90 dps, 6 g, "
-             f"10 s at 500 Hz. Hold-out noise seeds {res.holdout[0]}-{res.holdout[-1]} (never fitted, never tuned on): "
-             f"mean (worst). Robustness: {res.rows[0]['perturbed']['plants'] if res.rows else 0} plants with {', '.join(PERTURBED)} each within +-20 % "
-             f"(seed {PLANT_SEED}); stable = no divergence and the last {SETTLE_WINDOW_S:g} s within "
-             f"{SETTLED_BAND_G:g} g of the set point.", "",
-             "| controller | condition | raw std [g] | avg std [g] | true raw [g] | true avg [g] | stable plants | "
-             "worst avg over plants [g] | goal (load cell) | goal (true tension) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
-    for r in res.rows:
-        h, p = r["holdout"], r["perturbed"]
-        cell = lambda k: f"{h[k]['mean']:.3f} ({h[k]['worst']:.3f})"  # noqa: E731
-        lines.append(f"| {r['controller']} | {r['condition']} | {cell('raw_std_g')} | {cell('avg_std_g')} | "
-                     f"{cell('true_raw_std_g')} | {cell('true_avg_std_g')} | {p['stable']}/{p['plants']} | "
-                     f"{_fmt(p['worst_avg_std_g'])} | {'met' if r['meets_goal'] else 'not met'} | "
-                     f"{'met' if r['meets_goal_true_tension'] else 'not met'} |")
-    lines += ["", "Measurement floor (the load-cell disturbance alone, mean over the hold-out seeds):", ""]
-    for c, f in res.floors.items():
-        lines.append(f"- {c}: raw {f['raw_std_g']:.3f} g, averaged {f['avg_std_g']:.3f} g")
-    return "\n".join(lines) + "\n"
+    with Progress(TextColumn("machine draws"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                  console=console, transient=True, disable=not console.is_terminal) as bar:
+        task = bar.add_task("draws", total=draws)
+        return compare_controllers(out, draws=draws, workers=workers, progress=lambda: bar.advance(task))

@@ -105,17 +105,18 @@ class Prior(StrictModel):
         return f"{text} {self.unit}".rstrip()
 
 
-def parse_priors(table: object, source: str) -> dict[str, Prior]:
-    """The ``[priors]`` table of a model file (``source`` names it in messages)."""
+def parse_priors(table: object, source: str, name: str = "priors") -> dict[str, Prior]:
+    """The ``[priors]`` table of a model file (``source`` names it in messages; ``name``: the
+    table's name, ``uncertainty`` for :func:`parse_uncertainty`)."""
     from fogwind.config import validate
 
     if not isinstance(table, dict):
-        raise InputError(f"{source}: priors: must be a table of [priors.\"table.key\"] entries")
+        raise InputError(f"{source}: {name}: must be a table of [{name}.\"table.key\"] entries")
     priors = {}
     for key, entry in table.items():
         if "." not in key or not isinstance(entry, dict):
-            raise InputError(f"{source}: priors.{key}: expected [priors.\"table.key\"] with dist, bounds and source")
-        priors[key] = validate(Prior, entry, f"{source}: priors.\"{key}\"")
+            raise InputError(f"{source}: {name}.{key}: expected [{name}.\"table.key\"] with dist, bounds and source")
+        priors[key] = validate(Prior, entry, f"{source}: {name}.\"{key}\"")
     return priors
 
 
@@ -217,3 +218,96 @@ def load_posterior(model_file: Path) -> Posterior | None:
     """The posterior beside ``model_file`` (None when the model has none)."""
     path = posterior_path(model_file)
     return read_posterior(path) if path.is_file() else None
+
+
+# --- the machines a conclusion must hold across --------------------------------------------
+
+#: where a set of machine draws took its calibrated parameters from
+DRAW_SOURCES = ("posterior", "prior predictive", "nominal")
+
+
+def parse_uncertainty(table: object, source: str) -> dict[str, Prior]:
+    """The ``[uncertainty]`` table of a model file: the spreads the posterior does not cover,
+    each entry as in ``[priors]`` (dotted key, distribution, unit, source)."""
+    return parse_priors(table, source, "uncertainty")
+
+
+@dataclass
+class MachineDraws:
+    """The machines a study runs: one row of values per draw, dotted keys as
+    ``Scenario.with_values`` takes them.
+
+    Attributes
+    ----------
+    draws : Posterior
+        The values: the calibrated parameters (``source``) then the extra spreads.
+    source : str
+        One of :data:`DRAW_SOURCES`: the posterior file's draws, the ``[priors]`` sampled
+        (no posterior file: a prior-predictive study), or neither (the nominal model with
+        the extra spreads only).
+    origin : str
+        The file the calibrated columns came from (the posterior or the model file).
+    extra : dict of str to Prior
+        The ``[uncertainty]`` entries drawn beside them.
+    covered : list of str
+        ``[uncertainty]`` keys the posterior (or the priors) already carry: taken from there.
+    seed : int
+        The seed of the subsample and of every sampled column.
+    """
+
+    draws: Posterior
+    source: str
+    origin: str
+    extra: dict[str, Prior]
+    covered: list[str]
+    seed: int
+
+    def __len__(self) -> int:
+        return len(self.draws)
+
+    def draw(self, i: int) -> dict[str, float]:
+        """Draw ``i`` as ``{dotted key: value}``."""
+        return self.draws.draw(i)
+
+    def calibrated_keys(self) -> list[str]:
+        """The keys that came from the posterior or the priors."""
+        return [k for k in self.draws.keys if k not in self.extra]
+
+    def describe(self) -> dict:
+        """A JSON-ready account: source, file, draws, seed, the keys and the extra spreads."""
+        return {"source": self.source, "file": self.origin, "draws": len(self), "seed": self.seed,
+                "calibrated_keys": self.calibrated_keys(),
+                "extra": [{"key": k, "prior": p.describe(), "source": p.source} for k, p in self.extra.items()],
+                "covered_by_calibration": list(self.covered)}
+
+
+def _stream(seed: int, key: str) -> np.random.Generator:
+    """A generator of its own per (seed, key): adding or removing a key moves no other column."""
+    import zlib
+
+    return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(zlib.crc32(key.encode()),)))
+
+
+def machine_draws(model_file: Path, n: int, seed: int, *, priors: dict[str, Prior],
+                  uncertainty: dict[str, Prior]) -> MachineDraws:
+    """``n`` machines of the model at ``model_file``: its posterior's draws (a seeded
+    subsample; all of them when it has fewer than ``n``), else ``n`` draws of its
+    ``priors`` (labelled prior predictive), else none; and beside them each ``uncertainty``
+    entry the former do not carry, drawn ``n`` times (seeded per key)."""
+    if n < 1:
+        raise InputError(f"--draws {n}: must be 1 or more")
+    posterior = load_posterior(model_file)
+    if posterior is not None:
+        base, source, origin = posterior.subsample(n, seed), "posterior", str(posterior_path(model_file))
+    elif priors:
+        cols = [priors[k].sample(_stream(seed, k), n) for k in priors]
+        base = Posterior(list(priors), np.column_stack(cols), {})
+        source, origin = "prior predictive", f"{model_file} [priors]"
+    else:
+        base, source, origin = Posterior([], np.empty((n, 0)), {}), "nominal", str(model_file)
+    m = len(base)
+    extra = {k: p for k, p in uncertainty.items() if k not in base.keys}
+    covered = [k for k in uncertainty if k in base.keys]
+    cols = [base.draws] + [p.sample(_stream(seed, k), m)[:, None] for k, p in extra.items()]
+    draws = Posterior([*base.keys, *extra], np.hstack(cols) if cols else np.empty((m, 0)), dict(base.provenance))
+    return MachineDraws(draws, source, origin, extra, covered, int(seed))

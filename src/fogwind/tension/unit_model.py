@@ -48,7 +48,8 @@ from fogwind.tension.controller_sets import BASE_CONTROLLER
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
 from fogwind.tension.machine_disturbances import MachineDisturbances
 from fogwind.tension.plant import PlantParams
-from fogwind.tension.uncertainty import Posterior, Prior, load_posterior, parse_priors
+from fogwind.tension.uncertainty import (MachineDraws, Posterior, Prior, load_posterior, machine_draws, parse_priors,
+                                         parse_uncertainty)
 
 #: the shipped model the twin and the thesis reproductions use
 DEFAULT_MODEL = "thesis"
@@ -56,7 +57,7 @@ DEFAULT_MODEL = "thesis"
 MACHINE_PROFILE = "machine"
 MODEL_TABLES = ("plant", "controller", "sensors", "noise", "disturbances")
 #: the named tables a model file may hold besides MODEL_TABLES
-NAMED_TABLES = ("profiles", "controllers", "priors")
+NAMED_TABLES = ("profiles", "controllers", "priors", "uncertainty")
 
 
 class SupplyUnitModel(StrictModel):
@@ -136,6 +137,7 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     profiles = data.pop("profiles", {})
     controllers = data.pop("controllers", {})
     data.pop("priors", None)  # the calibration's priors: model_priors()
+    data.pop("uncertainty", None)  # the spreads the posterior does not cover: model_uncertainty()
     if not isinstance(controllers, dict) or not all(isinstance(v, dict) for v in controllers.values()):
         raise InputError(f"{path}: controllers: must be a table of named controller sets ([controllers.NAME])")
     if not isinstance(profiles, dict):
@@ -143,7 +145,7 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     unknown = sorted(set(data) - set(MODEL_TABLES))
     if unknown:
         raise InputError(f"{path}: {unknown[0]}: unknown table (a model file has {', '.join(MODEL_TABLES)}, "
-                         "[profiles.NAME], [controllers.NAME] and [priors])")
+                         "[profiles.NAME], [controllers.NAME], [priors] and [uncertainty])")
     source = str(path)
     if profile is not None:
         if profile not in profiles:
@@ -164,6 +166,21 @@ def model_priors(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None =
     (empty when the model file has none). Format: :mod:`fogwind.tension.uncertainty`."""
     path = model_path(name, relative_to)
     return parse_priors(read_toml(path).get("priors", {}), str(path))
+
+
+def model_uncertainty(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None = None) -> dict[str, Prior]:
+    """The ``[uncertainty]`` table of model ``name``: the spreads its posterior does not cover
+    (line frequency, damping, ...), each with its source (empty when the file has none)."""
+    path = model_path(name, relative_to)
+    return parse_uncertainty(read_toml(path).get("uncertainty", {}), str(path))
+
+
+def model_machine_draws(name: str | Path = DEFAULT_MODEL, n: int = 100, seed: int = 0) -> MachineDraws:
+    """``n`` machines of model ``name``: its posterior (else its priors, labelled prior
+    predictive; else the nominal model) and its ``[uncertainty]`` spreads
+    (:func:`fogwind.tension.uncertainty.machine_draws`)."""
+    path = model_path(name)
+    return machine_draws(path, n, seed, priors=model_priors(path), uncertainty=model_uncertainty(path))
 
 
 def model_posterior(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None = None) -> Posterior | None:
