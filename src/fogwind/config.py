@@ -87,6 +87,20 @@ def merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return merged
 
 
+def with_values(obj: StrictModel, values: dict[str, Any], tables: tuple[str, ...], source: str) -> StrictModel:
+    """A copy of ``obj`` with dotted keys inside its sub-models ``tables`` set
+    (``{"plant.k1": 12.0}``); an unknown key or a value the table rejects is one InputError
+    naming ``source`` and the key."""
+    data: dict[str, dict[str, Any]] = {}
+    for key, value in values.items():
+        top, _, rest = key.partition(".")
+        if top not in tables or not rest:
+            raise InputError(f"{source}: {key}: only keys inside {', '.join(tables)} can be set")
+        data[top] = with_value(data.get(top, getattr(obj, top).model_dump()), rest, value, f"{source}: {key}")
+    return obj.model_copy(update={top: validate(type(getattr(obj, top)), d, f"{source} [{top}]")
+                                  for top, d in data.items()})
+
+
 def with_value(data: dict[str, Any], dotted: str, value: Any, source: str) -> dict[str, Any]:
     """Copy of the nested dict ``data`` with the existing key ``dotted`` (``a.b.c``) set to
     ``value``; an unknown key or a non-table on the way is one InputError naming ``source``."""

@@ -130,23 +130,28 @@ def test_the_uncertainty_table_is_drawn_and_reaches_the_machine_not_the_design()
     assert machine.controller.loop2.notch_hz == 59.62    # the notch stays where it was designed
 
 
-def test_posterior_columns_come_first_and_gains_apply_only_where_a_set_inherits_them(tmp_path):
+def test_posterior_columns_come_first_and_calibrated_gains_apply_only_to_the_thesis_loops(tmp_path):
     model = _model_copy(tmp_path)
     rng = np.random.default_rng(0)
-    draws = np.column_stack([rng.normal(12.57, 1.0, 30), rng.uniform(0.015, 0.03, 30), rng.normal(3.5, 0.2, 30)])
+    draws = np.column_stack([rng.normal(12.57, 1.0, 30), rng.uniform(0.015, 0.03, 30), rng.normal(3.5, 0.2, 30),
+                             rng.uniform(0.2, 0.5, 30)])
     write_posterior(tmp_path / "m_posterior.csv", Posterior(
-        ["plant.k1", "plant.coulomb_friction_N", "controller.loop2.kp"], draws, {"population": "30"}))
+        ["plant.k1", "plant.coulomb_friction_N", "controller.loop2.kp", "controller.loop2.ki"], draws,
+        {"population": "30"}))
     m = model_machine_draws(model, 10, 1)
     assert m.source == "posterior" and len(m) == 10
-    assert m.calibrated_keys() == ["plant.k1", "plant.coulomb_friction_N", "controller.loop2.kp"]
+    assert m.calibrated_keys() == ["plant.k1", "plant.coulomb_friction_N", "controller.loop2.kp", "controller.loop2.ki"]
     assert "plant.coulomb_friction_N" in m.covered and "plant.coulomb_friction_N" not in m.extra
     sets = controllers_of(model)
     values = m.draw(0)
-    for name, expect in (("thesis_pid", values["controller.loop2.kp"]), ("thesis_analog_ff", values["controller.loop2.kp"]),
-                         ("fogwind_ff", 6.0)):
+    nominal_ki = controller_scenario("constant_speed", sets["fogwind_ff"], model).controller.loop2.ki
+    for name, kp, ki in (("thesis_pid", values["controller.loop2.kp"], values["controller.loop2.ki"]),
+                         ("thesis_analog_ff", values["controller.loop2.kp"], values["controller.loop2.ki"]),
+                         ("fogwind_ff", 6.0, nominal_ki)):   # its own loops: the file's values, inherited ki too
         case = Case("constant_speed", sets[name], controller_scenario("constant_speed", sets[name], model))
         design, machine = draw_scenarios(case, values)
-        assert machine.controller.loop2.kp == pytest.approx(expect) and design.controller.loop2.kp == pytest.approx(expect)
+        for sc in (design, machine):
+            assert sc.controller.loop2.kp == pytest.approx(kp) and sc.controller.loop2.ki == pytest.approx(ki)
         assert machine.plant.k1 == values["plant.k1"] and design.plant.k1 == case.scenario.plant.k1
 
 

@@ -59,8 +59,22 @@ def _print_text(summary: dict) -> None:
 
         typer.echo(f"  median [5 %, 95 %]: defects {q('defects')}, worst-layer std {q('std_g_max')} g raw / "
                    f"{q('avg_std_g_max')} g over 50 ms, worst |Shupe| {q('shupe_worst_dph')} deg/h per K/min")
+        if "machines" in g:
+            _print_machines(g["machines"])
     f = summary["files"]
     typer.echo(f"table {f['table']}; plot {f['plot']}; report {f['report']}")
+
+
+def _print_machines(m: dict) -> None:
+    typer.echo(f"  on {m['draws']} machine draws ({m['source']}: {m['file']}; + {len(m['extra'])} [uncertainty] spreads)")
+    y = m.get("yield_by_machine")
+    if y is not None:
+        typer.echo(f"  yield by machine: median {100 * y['median']:.1f} %, 90 % of machines "
+                   f"{100 * y['interval_90'][0]:.1f}-{100 * y['interval_90'][1]:.1f} %")
+    for metric, split in m["split"].items():
+        if split is not None and split["dominates"] is not None:
+            typer.echo(f"  {metric}: variance {split['epistemic_var']:.3g} over machines, {split['aleatory_var']:.3g} "
+                       f"over coils: {split['dominates']} dominates")
 
 
 def _run(plan, json_output: bool) -> None:
@@ -107,13 +121,17 @@ def yield_command(
     tension: Optional[float] = typer.Option(None, "--tension", help="Tension set point, g (default: the spec's)."),
     window_turns: float = _WINDOW, tension_layers: int = _LAYERS, workers: int = _WORKERS,
     scheduler: Optional[str] = _SCHEDULER, out: Optional[Path] = _OUT, json_output: bool = _JSON,
+    machine_draws: int = typer.Option(0, "--machine-draws", help="Machines drawn from the model's posterior and "
+                                      "[uncertainty] (epistemic): the same --runs coils wound on each; 0: the "
+                                      "nominal model only."),
 ):
     """How many coils of this design, wound on this machine, meet spec: coil-to-coil variation on the fast path."""
     from fogwind.production.study_plan import StudyOptions, plan_yield
 
     options = StudyOptions(spec, machine, model, model_profile, runs, seed, variation, limits,
                            {"max_defects": max_defects, "max_std_g": max_std_g, "max_avg_std_g": max_avg_std_g,
-                            "max_shupe_dph": max_shupe}, window_turns, tension_layers, workers, scheduler, out)
+                            "max_shupe_dph": max_shupe}, window_turns, tension_layers, workers, scheduler, out,
+                           machine_draws)
     _run(plan_yield(options, speed_dps=speed, slow_speed_dps=slow_speed, tension_g=tension), json_output)
 
 

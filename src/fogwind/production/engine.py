@@ -31,17 +31,19 @@ CONNECT_TIMEOUT_S = 10
 
 @dataclass(frozen=True)
 class CoilTask:
-    """One coil of a study: its place in the table (``index``), what is wound, its draw."""
+    """One coil of a study: its place in the table (``index``), what is wound, its draw, and
+    the machine draw it is wound on (0 in a study on the nominal model)."""
 
     index: int
     design: Design
     draw: CoilDraw
     fast: FastPath
+    machine_draw: int = 0
 
 
 def run_task(task: CoilTask) -> dict:
     """The fast-path row of one task (runs on a worker)."""
-    return {"task": task.index, **wind_coil(task.design, task.draw, task.fast)}
+    return {"task": task.index, "machine_draw": task.machine_draw, **wind_coil(task.design, task.draw, task.fast)}
 
 
 @contextmanager

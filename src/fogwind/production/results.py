@@ -39,7 +39,7 @@ def _base_schema():
     import pyarrow as pa
 
     f64, i64, lf, li = pa.float64(), pa.int64(), pa.list_(pa.float64()), pa.list_(pa.int64())
-    fields = [("task", i64), ("design", pa.string()), ("run", i64), ("seed", i64), ("fiber_seed", i64),
+    fields = [("task", i64), ("machine_draw", i64), ("design", pa.string()), ("run", i64), ("seed", i64), ("fiber_seed", i64),
               ("camera_seed", i64), ("noise_seed", i64), ("unbalance_factor", f64), ("unbalance_phase_shift_deg", f64),
               *[(f"plant_{n}_factor", f64) for n in VARIED_PLANT],
               ("turns", i64), ("plan_turns", i64), ("layers", i64), ("defects", i64),

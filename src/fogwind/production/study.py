@@ -19,10 +19,22 @@ from fogwind.production.variation import Variation, draw
 MAX_RUNS = 100_000   # coils per design at most (a table of a few hundred MB)
 
 
-def study_tasks(designs: list[Design], runs: int, seed: int, variation: Variation, fast: FastPath) -> list[CoilTask]:
-    """``runs`` coils of every design, design by design (task index = design x runs + run)."""
+def study_tasks(designs: list[Design], runs: int, seed: int, variation: Variation, fast: FastPath,
+                machines=None) -> list[CoilTask]:
+    """``runs`` coils of every design, design by design (task index = design x runs + run);
+    with ``machines`` (:class:`~fogwind.tension.uncertainty.MachineDraws`) the same coils on
+    each machine draw (task index = (design x machines + machine) x runs + run)."""
+    from fogwind.production.machines import on_machine
+
     draws = [draw(variation, seed, run) for run in range(runs)]
-    return [CoilTask(j * runs + k, d, draws[k], fast) for j, d in enumerate(designs) for k in range(runs)]
+    if machines is None:
+        return [CoilTask(j * runs + k, d, draws[k], fast) for j, d in enumerate(designs) for k in range(runs)]
+    tasks, n = [], len(machines)
+    for j, d in enumerate(designs):
+        for m in range(n):
+            dm = on_machine(d, machines.draw(m), f"machine draw {m} ({machines.origin})")
+            tasks += [CoilTask((j * n + m) * runs + k, dm, draws[k], fast, m) for k in range(runs)]
+    return tasks
 
 
 def plan_shupe(design: Design) -> dict[str, float]:
@@ -36,13 +48,16 @@ def plan_shupe(design: Design) -> dict[str, float]:
 
 def run_study(command: str, designs: list[Design], *, runs: int, seed: int, variation: Variation, fast: FastPath,
               limits: YieldLimits, out: Path, context: dict[str, Any], workers: int = 2,
-              scheduler: str | None = None, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+              scheduler: str | None = None, progress: Callable[[int, int], None] | None = None,
+              machines=None) -> dict[str, Any]:
     """Run the study, write ``out/`` (:mod:`fogwind.production.results`) and return its summary
-    (with ``files``: the paths written)."""
+    (with ``files``: the paths written). ``machines``: the machine draws to wind every coil
+    on (:mod:`fogwind.production.machines`; None: the nominal model)."""
     from fogwind.outputs import write_text
     from fogwind.production import results as R
+    from fogwind.production.machines import machines_summary
 
-    tasks = study_tasks(designs, runs, seed, variation, fast)
+    tasks = study_tasks(designs, runs, seed, variation, fast, machines)
     rows = run_tasks(tasks, workers=workers, scheduler=scheduler, progress=progress)
     for row in rows:
         row.update(limits.check(row))
@@ -57,10 +72,15 @@ def run_study(command: str, designs: list[Design], *, runs: int, seed: int, vari
                "plan_shupe_dph": plan_shupe(d)}
               for d in designs]
     summary = R.summarize(rows, limits, listed, {"command": command, **context, "runs_per_design": runs,
+                                                 "machine_draws": len(machines) if machines is not None else 0,
                                                  "seed": seed, "window_turns": fast.window_turns,
                                                  "tension_layers": fast.tension_layers or "all",
                                                  "where": scheduler or (f"LocalCluster, {workers} workers on 127.0.0.1"
                                                                         if workers else "in-process")})
+    if machines is not None:
+        for g in summary["designs"]:
+            g["machines"] = machines_summary([r for r in rows if r["design"] == g["design"]], machines.describe(),
+                                             bool(limits.given()))
     files = {"table": str(R.write_table(table, out / R.PARQUET_FILE))}
     plot = out / R.PLOT_FILE
     if command == "sweep":

@@ -28,7 +28,8 @@ class StudyOptions:
     the unit model and its profile, the tolerances file (None: the shipped one), the limits
     (a file and/or the ``--max-*`` options), coils per design, the seed, the fast path's
     tension window [turns] and simulated layers (0: every one), the dask workers or scheduler,
-    and the output folder (None: ``reports/COMMAND-SPEC``)."""
+    the output folder (None: ``reports/COMMAND-SPEC``), and the machine draws every coil is
+    wound on (0: the nominal model; :mod:`fogwind.production.machines`)."""
 
     spec: Path
     machine: Optional[Path] = None
@@ -44,6 +45,7 @@ class StudyOptions:
     workers: int = 2
     scheduler: Optional[str] = None
     out: Optional[Path] = None
+    machine_draws: int = 0
 
 
 @dataclass(frozen=True)
@@ -57,11 +59,12 @@ class StudyPlan:
     tolerances: Any
     limits: Any
     folder: Path
+    machines: Any = None
 
     @property
     def coils(self) -> int:
-        """Coils the study winds (runs x designs)."""
-        return self.options.runs * len(self.designs)
+        """Coils the study winds (runs x designs x machine draws)."""
+        return self.options.runs * len(self.designs) * (len(self.machines) if self.machines is not None else 1)
 
     def run(self, progress: Optional[Callable[[int, int], None]] = None) -> dict:
         """Run the study, write its folder; the summary (``progress(done, total)`` per coil)."""
@@ -75,15 +78,18 @@ class StudyPlan:
                    "variation": str(o.variation) if o.variation else "shipped"}
         return run_study(self.command, self.designs, runs=o.runs, seed=o.seed, variation=self.tolerances, fast=fast,
                          limits=self.limits, out=self.folder, context=context, workers=o.workers,
-                         scheduler=o.scheduler, progress=progress)
+                         scheduler=o.scheduler, progress=progress, machines=self.machines)
 
 
-def check_counts(runs: int, window_turns: float, tension_layers: int, seed: int) -> None:
+def check_counts(runs: int, window_turns: float, tension_layers: int, seed: int, machine_draws: int = 0) -> None:
     """Refuse counts a study cannot take (one line naming the option)."""
     from fogwind.production.study import MAX_RUNS
 
     if not 1 <= runs <= MAX_RUNS:
         raise InputError(f"--runs {runs}: must lie in 1..{MAX_RUNS}")
+    if not 0 <= machine_draws <= MAX_RUNS // runs:
+        raise InputError(f"--machine-draws {machine_draws}: must lie in 0..{MAX_RUNS // runs} "
+                         f"(runs x machine draws at most {MAX_RUNS})")
     if not (math.isfinite(window_turns) and 0 < window_turns <= 1000):
         raise InputError(f"--window-turns {window_turns}: must lie in (0, 1000] turns")
     if tension_layers < 0:
@@ -99,7 +105,7 @@ def _inputs(o: StudyOptions, command: str):
     from fogwind.production.limits import load_limits
     from fogwind.production.variation import load_variation
 
-    check_counts(o.runs, o.window_turns, o.tension_layers, o.seed)
+    check_counts(o.runs, o.window_turns, o.tension_layers, o.seed, o.machine_draws)
     if o.machine is not None and not o.machine.is_file():
         raise InputError(f"--machine {o.machine}: file not found")
     coil = load_spec(o.spec)
@@ -112,13 +118,21 @@ def _inputs(o: StudyOptions, command: str):
 def plan_yield(o: StudyOptions, *, speed_dps: Optional[float] = None, slow_speed_dps: Optional[float] = None,
                tension_g: Optional[float] = None) -> StudyPlan:
     """``fogwind yield``: one design (the speeds [deg/s] and tension [gram-force] as
-    ``fogwind program`` would choose them, or these), ``o.runs`` coils of it."""
+    ``fogwind program`` would choose them, or these), ``o.runs`` coils of it (on each of
+    ``o.machine_draws`` machines of the model's uncertainty, when given)."""
     from fogwind.production.design import design_of
 
     coil, tolerances, limits, folder = _inputs(o, "yield")
     design = design_of(coil, machine_path=o.machine, model=o.model, model_profile=o.model_profile,
                        speed_dps=speed_dps, slow_speed_dps=slow_speed_dps, tension_g=tension_g)
-    return StudyPlan("yield", [design], o, coil, tolerances, limits, folder)
+    machines = None
+    if o.machine_draws:
+        from fogwind.production.machines import check_machines
+        from fogwind.tension.unit_model import model_machine_draws
+
+        machines = model_machine_draws(o.model, o.machine_draws, o.seed)
+        check_machines(design, machines)
+    return StudyPlan("yield", [design], o, coil, tolerances, limits, folder, machines)
 
 
 def plan_sweep(o: StudyOptions, axes: list[str]) -> StudyPlan:

@@ -26,8 +26,11 @@ loops, its feedforward torque per acceleration and its software feedforward's tr
 are the nominal design's (built on the draw's coil radius, which the program gives the
 machine); the machine's physics and what it measures (the plant, the disturbances, the
 theta motor's command the analog feedforward reads) are the draw's. A posterior column of
-``controller.*`` (the thesis's fitted gains) applies to a set only where the set does not
-set that key itself.
+``controller.*`` is the thesis's own controller, whose gains the thesis never published
+(they are calibrated): it applies to the sets that keep the thesis's loops (set no
+``loop1.*``/``loop2.*`` key of their own: ``thesis_pid``, ``thesis_analog_ff``), except a key
+the set sets itself. A set with loops of its own runs the values its file gives (what a
+machine running it would load), whatever the thesis's machine ran.
 
 Figures per run (grams): ``raw_std_g`` (the load-cell record's std), ``avg_std_g`` (std of
 its 50 ms block means), and the same two of the coil-side tension (``coil_*``, what the
@@ -120,6 +123,12 @@ class Controller:
     feedforward: bool
     description: str
 
+    @property
+    def thesis_loops(self) -> bool:
+        """The set keeps the thesis's loops (no ``loop1.*``/``loop2.*`` key of its own): the
+        calibrated ``controller.*`` columns of a draw apply to it."""
+        return not any(k.startswith(("loop1.", "loop2.")) for k in self.own_keys)
+
 
 def _leaf_keys(table: dict, prefix: str = "") -> list[str]:
     out = []
@@ -185,10 +194,14 @@ class Case:
 def draw_scenarios(case: Case, values: dict[str, float], source: str = "machine draw"):
     """``(design, machine)``: the scenarios of ``case`` on a draw's ``values`` (dotted keys).
     ``design``: the nominal model with only what the machine is told (``profile.*``) and the
-    calibrated ``controller.*`` keys the set inherits; ``machine``: every value but the
-    ``controller.*`` keys the set sets itself."""
-    own = case.controller.own_keys
-    mine = {k: v for k, v in values.items() if not (k.startswith("controller.") and k[len("controller."):] in own)}
+    calibrated ``controller.*`` keys that apply to the set (:attr:`Controller.thesis_loops`,
+    not a key it sets itself); ``machine``: those and every other value."""
+    c = case.controller
+
+    def applies(key: str) -> bool:
+        return not key.startswith("controller.") or (c.thesis_loops and key[len("controller."):] not in c.own_keys)
+
+    mine = {k: v for k, v in values.items() if applies(k)}
     told = {k: v for k, v in mine.items() if k.startswith(("profile.", "controller."))}
     return case.scenario.with_values(told, source), case.scenario.with_values(mine, source)
 
@@ -332,7 +345,8 @@ class ControlComparison:
     def render_text(self) -> str:
         m = self.machines
         lines = [f"tension control on the twin (90 dps, 6 g) over {m['draws']} machine draws ({m['source']}: "
-                 f"{m['file']}; + {len(m['extra'])} spreads of [uncertainty]), hold-out seeds: median [90 % interval]",
+                 f"{Path(m['file']).name}; + {len(m['extra'])} spreads of [uncertainty]), hold-out seeds: "
+                 "median [90 % interval]",
                  f"{'controller':<18}{'condition':<16}{'avg [g]':>22}{'raw [g]':>22}{'coil avg [g]':>22}"
                  f"{'beats avg':>10}  goal (load cell / coil)"]
         if m["source"] != "posterior":
@@ -370,7 +384,7 @@ def compare_controllers(out: Path, *, model: str | Path | None = None, draws: in
     (:class:`~fogwind.tension.uncertainty.MachineDraws`); ``progress()`` after each draw."""
     from fogwind.tension.control_report import markdown, plot_intervals
     from fogwind.tension.simulate import load_scenario
-    from fogwind.tension.unit_model import model_machine_draws, model_path
+    from fogwind.tension.unit_model import model_machine_draws
 
     out = ensure_dir(out)
     conds = list(conditions or CONDITIONS)
@@ -381,7 +395,7 @@ def compare_controllers(out: Path, *, model: str | Path | None = None, draws: in
         names.insert(0, THESIS_CONTROLLER)
     machines = machines if machines is not None else model_machine_draws(model, draws, seed)
     cases = [Case(c, ctrls[n], controller_scenario(c, ctrls[n], model)) for c in conds for n in names]
-    check_draws(cases[0], machines, model_path(model))
+    check_draws(cases[0], machines)
     hold = list(holdout) if holdout is not None else seed_sets(load_fit_record())[1]
     results = run_draws(DrawRunner(cases, machines, hold), workers, progress)
     rows = []
@@ -401,14 +415,11 @@ def compare_controllers(out: Path, *, model: str | Path | None = None, draws: in
     return result
 
 
-def check_draws(case: Case, machines, model_file: Path) -> None:
+def check_draws(case: Case, machines) -> None:
     """Refuse draws a scenario cannot take before anything runs: one InputError naming the
     file (the posterior, or the model file's ``[priors]``/``[uncertainty]``) and the key."""
-    first = machines.draw(0)
-    calibrated = {k: first[k] for k in machines.calibrated_keys()}
-    extra = {k: v for k, v in first.items() if k not in calibrated}
-    case.scenario.with_values(calibrated, machines.origin)
-    case.scenario.with_values(extra, f"{model_file} [uncertainty]")
+    for values, source in machines.parts(0):
+        case.scenario.with_values(values, source)
 
 
 def reproduce_control(out: Path, draws: int = DEFAULT_DRAWS, workers: int = 2) -> ControlComparison:

@@ -90,6 +90,7 @@ def plot_intervals(res, path: Path) -> Path:
     import math
 
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
     from fogwind.cli_support import use_agg
     from fogwind.tension.control_comparison import GOAL, THESIS
@@ -98,7 +99,7 @@ def plot_intervals(res, path: Path) -> Path:
     conds = list(dict.fromkeys(r["condition"] for r in res.rows))
     names = list(dict.fromkeys(r["controller"] for r in res.rows))
     fig, axes = plt.subplots(len(conds), len(PANELS), figsize=(3.6 * len(PANELS), 0.45 * len(names) * len(conds) + 1.6),
-                             squeeze=False, sharey=True)
+                             squeeze=False, sharey=True, sharex="col")
     for i, cond in enumerate(conds):
         by = {r["controller"]: r for r in res.rows if r["condition"] == cond}
         for j, (key, title) in enumerate(PANELS):
@@ -114,12 +115,15 @@ def plot_intervals(res, path: Path) -> Path:
                 if med is not None and math.isfinite(med):
                     ax.plot([med], [y], "o", color="tab:blue", ms=5)
             base = key.removeprefix("coil_")
-            if THESIS[cond].get(base) is not None:
-                ax.axvline(THESIS[cond][base], color="k", ls="--", lw=0.8, label="thesis")
+            if THESIS[cond].get(base) is not None and base == key:   # the thesis measured the load cell only
+                ax.axvline(THESIS[cond][base], color="k", ls="--", lw=0.8, label="thesis (its machine)")
             if GOAL[cond].get(base) is not None:
                 ax.axvline(GOAL[cond][base], color="tab:green", ls=":", lw=1.2, label="goal")
             ax.set_yticks(range(len(names)), names)
             ax.set_xscale("log")
+            ax.xaxis.set_major_locator(LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.xaxis.set_minor_formatter(NullFormatter())
             ax.grid(True, axis="x", which="both", lw=0.3)
             if i == 0:
                 ax.set_title(title, fontsize=9)
@@ -128,7 +132,7 @@ def plot_intervals(res, path: Path) -> Path:
     axes[0][0].invert_yaxis()
     handles, labels = axes[0][0].get_legend_handles_labels()
     if handles:
-        fig.legend(handles, labels, loc="lower right", fontsize=8)
+        fig.legend(handles, labels, loc="upper right", fontsize=8)
     fig.suptitle(f"median (dot) and 90 % interval over {res.machines['draws']} machine draws "
                  f"({res.machines['source']})", fontsize=10)
     fig.tight_layout()

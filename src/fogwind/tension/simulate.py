@@ -31,7 +31,7 @@ import numpy as np
 from pydantic import BeforeValidator, Field
 
 from fogwind import units
-from fogwind.config import StrictModel, merge, read_toml, validate, with_value
+from fogwind.config import StrictModel, merge, read_toml, validate, with_values
 from fogwind.errors import DivergenceError, InputError
 from fogwind.outputs import save_figure
 from fogwind.tension.control import ControllerConfig, fiber_acceleration_from_profile, fiber_acceleration_from_theta_command
@@ -102,14 +102,7 @@ class Scenario(StrictModel):
         """A copy with dotted keys of its tables set (``{"plant.coulomb_friction_N": 0.01,
         "controller.loop2.kp": 1.5}``); tables: :data:`VALUE_TABLES`. Unknown keys and
         values a table rejects are one InputError naming ``source`` and the key."""
-        tables: dict[str, dict] = {}
-        for key, value in values.items():
-            top, _, rest = key.partition(".")
-            if top not in VALUE_TABLES or not rest:
-                raise InputError(f"{source}: {key}: only keys inside {', '.join(VALUE_TABLES)} can be set")
-            tables[top] = with_value(tables.get(top, getattr(self, top).model_dump()), rest, value, f"{source}: {key}")
-        update = {top: validate(type(getattr(self, top)), data, f"{source} [{top}]") for top, data in tables.items()}
-        return self.model_copy(update=update)
+        return with_values(self, values, VALUE_TABLES, source)
 
     def unit_model(self) -> SupplyUnitModel:
         """The supply-unit model this scenario runs (friction as the case switch has it)."""

@@ -253,6 +253,8 @@ class MachineDraws:
         ``[uncertainty]`` keys the posterior (or the priors) already carry: taken from there.
     seed : int
         The seed of the subsample and of every sampled column.
+    model_file : str
+        The model file (its ``[uncertainty]`` table named in messages).
     """
 
     draws: Posterior
@@ -261,6 +263,7 @@ class MachineDraws:
     extra: dict[str, Prior]
     covered: list[str]
     seed: int
+    model_file: str = ""
 
     def __len__(self) -> int:
         return len(self.draws)
@@ -272,6 +275,14 @@ class MachineDraws:
     def calibrated_keys(self) -> list[str]:
         """The keys that came from the posterior or the priors."""
         return [k for k in self.draws.keys if k not in self.extra]
+
+    def parts(self, i: int = 0) -> list[tuple[dict[str, float], str]]:
+        """Draw ``i`` split by where its columns come from: ``[(calibrated values, the
+        posterior or priors file), (extra values, "<model> [uncertainty]")]``, so that a key a
+        model cannot take is named with the file that holds it."""
+        values = self.draw(i)
+        return [({k: v for k, v in values.items() if k not in self.extra}, self.origin),
+                ({k: v for k, v in values.items() if k in self.extra}, f"{self.model_file} [uncertainty]")]
 
     def describe(self) -> dict:
         """A JSON-ready account: source, file, draws, seed, the keys and the extra spreads."""
@@ -310,4 +321,4 @@ def machine_draws(model_file: Path, n: int, seed: int, *, priors: dict[str, Prio
     covered = [k for k in uncertainty if k in base.keys]
     cols = [base.draws] + [p.sample(_stream(seed, k), m)[:, None] for k, p in extra.items()]
     draws = Posterior([*base.keys, *extra], np.hstack(cols) if cols else np.empty((m, 0)), dict(base.provenance))
-    return MachineDraws(draws, source, origin, extra, covered, int(seed))
+    return MachineDraws(draws, source, origin, extra, covered, int(seed), str(model_file))

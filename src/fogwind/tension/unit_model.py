@@ -26,6 +26,11 @@ profiles, each a partial set of the same tables merged over the base::
     [controllers.fogwind_ff] # a named controller set: a partial [controller] over the base
     feedforward.source = "theta_reference"
 
+Two more tables describe what the model does not know (format and loader:
+:mod:`fogwind.tension.uncertainty`): ``[priors]``, the calibrated parameters' priors, and
+``[uncertainty]``, the spreads the posterior (``<model>_posterior.csv`` beside the file)
+does not cover; :func:`model_machine_draws` draws machines from both.
+
 A machine file's unit picks a controller set by name (``[units.A] controller = ...``,
 :meth:`SupplyUnitModel.with_controller`); the base ``[controller]`` is the thesis's PID.
 
@@ -41,7 +46,7 @@ from typing import Any
 
 from pydantic import Field
 
-from fogwind.config import StrictModel, merge, read_toml, validate
+from fogwind.config import StrictModel, merge, read_toml, validate, with_values
 from fogwind.errors import InputError
 from fogwind.tension.control import ControllerConfig
 from fogwind.tension.controller_sets import BASE_CONTROLLER
@@ -93,6 +98,12 @@ class SupplyUnitModel(StrictModel):
         if unknown:
             raise ValueError(f"unknown gain keys {unknown}: expected loop1_* or loop2_*")
         return self.model_copy(update={"controller": self.controller.model_copy(update=loops)})
+
+    def with_values(self, values: dict[str, Any], source: str = "override") -> "SupplyUnitModel":
+        """A copy with dotted keys of its tables set (``{"plant.k1": 12.0}``; tables
+        :data:`MODEL_TABLES`), e.g. a machine draw of the posterior. Unknown keys and values
+        a table rejects are one InputError naming ``source`` and the key."""
+        return with_values(self, values, MODEL_TABLES, source)
 
     def without_disturbances(self) -> "SupplyUnitModel":
         """A copy without the machine's measured disturbances (load-cell noise streams, fiber
