@@ -66,7 +66,8 @@ def _print_text(summary: dict) -> None:
 
 
 def _print_machines(m: dict) -> None:
-    typer.echo(f"  on {m['draws']} machine draws ({m['source']}: {m['file']}; + {len(m['extra'])} [uncertainty] spreads)")
+    typer.echo(f"  on {m['draws']} machine draws ({m['source']}: {Path(m['file']).name}; + {len(m['extra'])} "
+               "[uncertainty] spreads)")
     y = m.get("yield_by_machine")
     if y is not None:
         typer.echo(f"  yield by machine: median {100 * y['median']:.1f} %, 90 % of machines "

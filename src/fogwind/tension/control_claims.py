@@ -13,6 +13,7 @@ what ``fogwind reproduce control`` states:
 * :func:`holds`: a claim (beats the thesis, meets the goal) holds when its share of draws
   is at least :data:`CLAIM_FRACTION`.
 
+The conditions, the thesis's figures and the goal the claims are about live here too.
 Figures are in grams (gram-force); lower is better.
 """
 
@@ -22,6 +23,16 @@ import math
 
 import numpy as np
 
+#: condition id -> (scenario, what it is)
+CONDITIONS: dict[str, tuple[str, str]] = {
+    "constant_speed": ("pid_constant", "winding at 90 dps constant speed (thesis Fig. 4.19)"),
+    "slow_zone": ("pid_slowzone", "winding with the 60 dps slow zone once per revolution (thesis Fig. 4.20)"),
+}
+#: the controller every other is compared with, draw by draw
+THESIS_CONTROLLER = "thesis_pid"
+#: the thesis's machine (section 4.3, PID) and the issue's goal, per condition [g]
+THESIS = {"constant_speed": {"raw_std_g": 1.53, "avg_std_g": 0.37}, "slow_zone": {"raw_std_g": None, "avg_std_g": 0.49}}
+GOAL = {"constant_speed": {"raw_std_g": 0.8, "avg_std_g": 0.15}, "slow_zone": {"raw_std_g": None, "avg_std_g": 0.2}}
 #: a claim holds in at least this share of the model's draws (issue 20)
 CLAIM_FRACTION = 0.95
 #: the central interval reported beside each median

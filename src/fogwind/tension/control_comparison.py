@@ -54,20 +54,11 @@ from fogwind import units
 from fogwind.cli_support import ensure_dir, to_json_text
 from fogwind.outputs import write_text
 from fogwind.tension import control_claims as claims
+from fogwind.tension.control_claims import CONDITIONS, GOAL, THESIS, THESIS_CONTROLLER
 from fogwind.tension.validation import load_fit_record, seed_sets
 
-#: condition id -> (scenario, what it is)
-CONDITIONS: dict[str, tuple[str, str]] = {
-    "constant_speed": ("pid_constant", "winding at 90 dps constant speed (thesis Fig. 4.19)"),
-    "slow_zone": ("pid_slowzone", "winding with the 60 dps slow zone once per revolution (thesis Fig. 4.20)"),
-}
-#: the controller every other is compared with, draw by draw
-THESIS_CONTROLLER = "thesis_pid"
 #: the feedforward sources a set runs switched on (the machine's; ``profile`` is chapter 4's)
 MACHINE_FEEDFORWARD = ("theta_command", "theta_reference")
-#: the thesis's machine (section 4.3, PID) and the issue's goal, per condition [g]
-THESIS = {"constant_speed": {"raw_std_g": 1.53, "avg_std_g": 0.37}, "slow_zone": {"raw_std_g": None, "avg_std_g": 0.49}}
-GOAL = {"constant_speed": {"raw_std_g": 0.8, "avg_std_g": 0.15}, "slow_zone": {"raw_std_g": None, "avg_std_g": 0.2}}
 #: the figures of a run: the load cell's and the coil side's
 FIGURES = ("raw_std_g", "avg_std_g", "coil_raw_std_g", "coil_avg_std_g")
 DEFAULT_DRAWS = 100

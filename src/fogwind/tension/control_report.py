@@ -36,7 +36,7 @@ def _beats(row: dict, fig: str) -> str:
 
 def markdown(res) -> str:
     """``report.md`` of a :class:`~fogwind.tension.control_comparison.ControlComparison`."""
-    from fogwind.tension.control_comparison import CONDITIONS, GOAL, THESIS, THESIS_CONTROLLER
+    from fogwind.tension.control_claims import CONDITIONS, GOAL, THESIS, THESIS_CONTROLLER
 
     m = res.machines
     pct = f"{100 * claims.CLAIM_FRACTION:.0f} %"
@@ -93,7 +93,7 @@ def plot_intervals(res, path: Path) -> Path:
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
     from fogwind.cli_support import use_agg
-    from fogwind.tension.control_comparison import GOAL, THESIS
+    from fogwind.tension.control_claims import GOAL, THESIS
 
     use_agg()
     conds = list(dict.fromkeys(r["condition"] for r in res.rows))
