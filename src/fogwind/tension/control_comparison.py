@@ -69,10 +69,15 @@ SETTLE_WINDOW_S = 2.0
 SETTLED_BAND_G = 1.0
 
 
+#: the record's coil-side channel (the tension of the segment at the product spool), where the
+#: model has one; a model without it has one fiber tension, ``tension_N``, which the coil receives
+COIL_SIGNAL = "tension_coil_N"
+
+
 def coil_tension_N(res) -> np.ndarray:
-    """The coil-side tension of a run [N]: what the coil receives. The one accessor of that
-    channel (today the model's fiber tension, ``signals["tension_N"]``)."""
-    return res.signals["tension_N"]
+    """The coil-side tension of a run [N]: what the coil receives (:data:`COIL_SIGNAL`, else
+    the model's one fiber tension ``tension_N``). The one accessor of that channel."""
+    return res.signals[COIL_SIGNAL] if COIL_SIGNAL in res.signals else res.signals["tension_N"]
 
 
 def _block_std(g: np.ndarray, m: int) -> float:
