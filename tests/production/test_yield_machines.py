@@ -51,6 +51,7 @@ def test_a_yield_study_machine_draws_keep_the_coils_and_move_the_machine(cli, tm
     assert m["draws"] == 2 and m["source"] in ("posterior", "prior predictive", "nominal")
     assert set(m["split"]) >= {"std_g_max", "avg_std_g_max", "passed"}
     assert 0.0 <= m["yield_by_machine"]["median"] <= 1.0
+    assert "variance over machines" in (tmp_path / "report.html").read_text()
     t = pq.read_table(tmp_path / "coils.parquet").to_pylist()
     assert sorted((row["machine_draw"], row["run"]) for row in t) == [(0, 0), (0, 1), (1, 0), (1, 1)]
     by = {(row["machine_draw"], row["run"]): row for row in t}

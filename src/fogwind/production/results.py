@@ -252,6 +252,20 @@ def _fmt(v: Any) -> str:
     return str(v)
 
 
+def _machines_html(m: dict) -> str:
+    """The machine draws' section of a design (``--machine-draws``): the yield per machine and
+    the epistemic/aleatory split of each figure."""
+    from fogwind.cli_support import html_table
+
+    head = (f"<h3>On {m['draws']} machine draws ({html.escape(m['source'])}: {html.escape(m['file'])})</h3>")
+    y = m.get("yield_by_machine")
+    text = "" if y is None else (f"<p>Yield by machine: median {100 * y['median']:.1f} %, 90 % of machines "
+                                 f"{100 * y['interval_90'][0]:.1f}-{100 * y['interval_90'][1]:.1f} %.</p>")
+    rows = [[k, _fmt(v["epistemic_var"]), _fmt(v["aleatory_var"]), str(v["dominates"])]
+            for k, v in m["split"].items() if v is not None]
+    return head + text + html_table(["figure", "variance over machines", "variance over coils", "dominates"], rows)
+
+
 def report_html(summary: dict, plot_file: str, scope: str) -> str:
     """The report page: context, limits, per design its yield and distributions, per-layer
     tension, the plot, and what the fast path leaves out (``scope``)."""
@@ -286,6 +300,8 @@ def report_html(summary: dict, plot_file: str, scope: str) -> str:
         parts.append(html_table(["metric", "min", "p5", "median", "p95", "max", "mean"],
                                 [[m, *(_fmt(d[k]) for k in ("min", "p5", "median", "p95", "max", "mean"))]
                                  for m, d in g["distributions"].items()]))
+        if g.get("machines"):
+            parts.append(_machines_html(g["machines"]))
         parts.append(f"<p>Defects by kind (all coils): {esc(json.dumps(g['defects_by_kind']))}; "
                      f"coils with a defect: {g['coils_with_defects']}.</p>")
         parts.append("<h3>Tension by layer (over the coils)</h3>")
