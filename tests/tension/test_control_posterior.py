@@ -12,8 +12,8 @@ import pytest
 
 from fogwind.errors import InputError
 from fogwind.tension import control_claims as claims
-from fogwind.tension.control_comparison import (Case, compare_controllers, controller_scenario, controllers_of,
-                                                draw_scenarios, run_draws, DrawRunner)
+from fogwind.tension.control_comparison import compare_controllers, controller_scenario, controllers_of
+from fogwind.tension.control_draws import Case, DrawRunner, draw_scenarios, run_draws
 from fogwind.tension.uncertainty import Posterior, write_posterior
 from fogwind.tension.unit_model import model_machine_draws, model_path, model_uncertainty
 

@@ -32,14 +32,15 @@ theta motor's command the analog feedforward reads) are the draw's. A posterior 
 the set sets itself. A set with loops of its own runs the values its file gives (what a
 machine running it would load), whatever the thesis's machine ran.
 
-Figures per run (grams): ``raw_std_g`` (the load-cell record's std), ``avg_std_g`` (std of
-its 50 ms block means), and the same two of the coil-side tension (``coil_*``, what the
-coil receives, :func:`coil_tension_N`). Each row gives per figure the median and the 90 %
-interval over draws, ``beats_thesis_fraction`` (paired, against ``thesis_pid``) and
-``beats_thesis`` (that fraction at least 95 %), and the goal's share of draws on the load
-cell and on the coil (met in at least 95 %; a draw counts only when its run ends settled,
-:func:`settled`). The rule: :mod:`fogwind.tension.control_claims`. ``measurement_floor``:
-the load-cell disturbance alone (a perfectly held tension as that load cell reads it).
+Figures per run (grams, :mod:`fogwind.tension.control_draws`): ``raw_std_g`` (the
+load-cell record's std), ``avg_std_g`` (std of its 50 ms block means), and the same two of
+the coil-side tension (``coil_*``, what the coil receives, ``coil_tension_N``). Each row
+gives per figure the median and the 90 % interval over draws, ``beats_thesis_fraction``
+(paired, against ``thesis_pid``) and ``beats_thesis`` (that fraction at least 95 %), and
+the goal's share of draws on the load cell and on the coil (met in at least 95 %; a draw
+counts only when its run ends settled). The rule: :mod:`fogwind.tension.control_claims`.
+``measurement_floor``: the load-cell disturbance alone (a perfectly held tension as that
+load cell reads it).
 """
 
 from __future__ import annotations
@@ -50,61 +51,18 @@ from typing import Any
 
 import numpy as np
 
-from fogwind import units
 from fogwind.cli_support import ensure_dir, to_json_text
 from fogwind.outputs import write_text
 from fogwind.tension import control_claims as claims
 from fogwind.tension.control_claims import CONDITIONS, GOAL, THESIS, THESIS_CONTROLLER
+from fogwind.tension.control_draws import (FIGURES, SETTLE_WINDOW_S, SETTLED_BAND_G, Case, DrawRunner, check_draws,
+                                           run_draws)
 from fogwind.tension.validation import load_fit_record, seed_sets
 
 #: the feedforward sources a set runs switched on (the machine's; ``profile`` is chapter 4's)
 MACHINE_FEEDFORWARD = ("theta_command", "theta_reference")
-#: the figures of a run: the load cell's and the coil side's
-FIGURES = ("raw_std_g", "avg_std_g", "coil_raw_std_g", "coil_avg_std_g")
 DEFAULT_DRAWS = 100
 DRAW_SEED = 20
-BLOCK_S = 0.05
-#: a run ends settled when its last SETTLE_WINDOW_S of coil-side tension stay within this of the set point
-SETTLE_WINDOW_S = 2.0
-SETTLED_BAND_G = 1.0
-
-
-#: the record's coil-side channel (the tension of the segment at the product spool), where the
-#: model has one; a model without it has one fiber tension, ``tension_N``, which the coil receives
-COIL_SIGNAL = "tension_coil_N"
-
-
-def coil_tension_N(res) -> np.ndarray:
-    """The coil-side tension of a run [N]: what the coil receives (:data:`COIL_SIGNAL`, else
-    the model's one fiber tension ``tension_N``). The one accessor of that channel."""
-    return res.signals[COIL_SIGNAL] if COIL_SIGNAL in res.signals else res.signals["tension_N"]
-
-
-def _block_std(g: np.ndarray, m: int) -> float:
-    nb = g.size // m
-    return float(g[:nb * m].reshape(nb, m).mean(axis=1).std()) if nb else 0.0
-
-
-def figures(res, record_rate_hz: float) -> dict[str, float]:
-    """:data:`FIGURES` of a run [g]: raw and 50 ms averaged std of the load-cell record and
-    of the coil-side tension (``inf`` each when the run diverged)."""
-    if res.diverged_at_s is not None:
-        return {k: float("inf") for k in FIGURES}
-    m = max(1, int(round(BLOCK_S * record_rate_hz)))
-    meas = units.n_to_gf(res.signals["tension_meas_N"])
-    coil = units.n_to_gf(coil_tension_N(res))
-    return {"raw_std_g": float(meas.std()), "avg_std_g": _block_std(meas, m),
-            "coil_raw_std_g": float(coil.std()), "coil_avg_std_g": _block_std(coil, m)}
-
-
-def settled(res, set_g: float) -> bool:
-    """The run did not diverge and its last :data:`SETTLE_WINDOW_S` of coil-side tension stay
-    within :data:`SETTLED_BAND_G` of the set point (every sample)."""
-    if res.diverged_at_s is not None:
-        return False
-    g = units.n_to_gf(coil_tension_N(res))
-    tail = g[res.t >= res.t[-1] - SETTLE_WINDOW_S]
-    return bool(tail.size and np.all(np.isfinite(tail)) and np.max(np.abs(tail - set_g)) <= SETTLED_BAND_G)
 
 
 # --- the controllers: the model file's registry -----------------------------------------------
@@ -174,115 +132,6 @@ def controller_scenario(condition: str, controller: Controller, model: str | Pat
                                  "controller": um.controller, "sensors": um.sensors, "noise": um.noise,
                                  "disturbances": um.disturbances, "feedforward": controller.feedforward,
                                  "controller_set": controller.name, "name": f"{controller.name}_{condition}"})
-
-
-# --- one machine draw ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class Case:
-    """One controller on one condition: its nominal scenario and the set's own keys."""
-
-    condition: str
-    controller: Controller
-    scenario: Any
-
-
-def draw_scenarios(case: Case, values: dict[str, float], source: str = "machine draw"):
-    """``(design, machine)``: the scenarios of ``case`` on a draw's ``values`` (dotted keys).
-    ``design``: the nominal model with only what the machine is told (``profile.*``) and the
-    calibrated ``controller.*`` keys that apply to the set (:attr:`Controller.thesis_loops`,
-    not a key it sets itself); ``machine``: those and every other value."""
-    c = case.controller
-
-    def applies(key: str) -> bool:
-        return not key.startswith("controller.") or (c.thesis_loops and key[len("controller."):] not in c.own_keys)
-
-    mine = {k: v for k, v in values.items() if applies(k)}
-    told = {k: v for k, v in mine.items() if k.startswith(("profile.", "controller."))}
-    return case.scenario.with_values(told, source), case.scenario.with_values(mine, source)
-
-
-def run_case(case: Case, values: dict[str, float], seed: int):
-    """Run ``case`` on one machine draw with noise seed ``seed``: ``(result, kernel inputs)``
-    (the controller is the nominal design, see the module docstring)."""
-    import dataclasses
-
-    from fogwind.tension import kernel as K
-    from fogwind.tension.simulate import kernel_inputs, run_scenario, shaft_inputs
-
-    design, machine = draw_scenarios(case, values)
-    k = kernel_inputs(machine, seed_offset=seed)
-    if machine.feedforward:
-        d = kernel_inputs(design, shared=k)
-        c = k.c.copy()
-        c[K.C_FF_TORQUE] = d.c[K.C_FF_TORQUE]
-        ff = k.ff if machine.controller.feedforward.source == "theta_command" else \
-            shaft_inputs(design, seed_offset=seed).ff
-        k = dataclasses.replace(k, c=c, ff=ff)
-    return run_scenario(machine, raise_on_divergence=False, seed_offset=seed, inputs=k), k
-
-
-def floor_of(sc, k) -> dict[str, float]:
-    """Raw and averaged std [g] of the load-cell disturbance alone (``k.noise`` at the record rate)."""
-    g = units.n_to_gf(k.noise[::sc.decimation])
-    return {"raw_std_g": float(g.std()), "avg_std_g": _block_std(g, max(1, int(round(BLOCK_S * sc.record_rate))))}
-
-
-@dataclass
-class DrawRunner:
-    """Runs every case on machine draw ``i`` (picklable: a worker process gets one)."""
-
-    cases: list[Case]
-    draws: Any            # MachineDraws
-    seeds: list[int]
-
-    def __call__(self, i: int) -> dict[str, Any]:
-        values, seed = self.draws.draw(i), self.seeds[i % len(self.seeds)]
-        runs, floors = {}, {}
-        for case in self.cases:
-            res, k = run_case(case, values, seed)
-            sc = res.scenario
-            runs[(case.condition, case.controller.name)] = {**figures(res, sc.record_rate),
-                                                             "settled": settled(res, units.n_to_gf(sc.tension))}
-            floors.setdefault(case.condition, floor_of(sc, k))
-        return {"draw": i, "seed": seed, "runs": runs, "floors": floors}
-
-
-_RUNNER: DrawRunner | None = None
-
-
-def _init_worker(runner: DrawRunner) -> None:
-    global _RUNNER
-    _RUNNER = runner
-
-
-def _run_in_worker(i: int) -> dict[str, Any]:
-    assert _RUNNER is not None
-    return _RUNNER(i)
-
-
-def run_draws(runner: DrawRunner, workers: int = 0, progress=None) -> list[dict[str, Any]]:
-    """Every draw's runs, in draw order: in this process (``workers`` 0 or 1) or on a pool
-    of ``workers`` processes (each draw depends only on its index: the same results)."""
-    n = len(runner.draws)
-    if workers <= 1 or n < 2:
-        out = []
-        for i in range(n):
-            out.append(runner(i))
-            if progress is not None:
-                progress()
-        return out
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
-    results: dict[int, dict] = {}
-    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
-                             initializer=_init_worker, initargs=(runner,)) as pool:
-        for r in pool.map(_run_in_worker, range(n), chunksize=max(1, n // (8 * workers))):
-            results[r["draw"]] = r
-            if progress is not None:
-                progress()
-    return [results[i] for i in range(n)]
 
 
 # --- the table --------------------------------------------------------------------------------
@@ -409,13 +258,6 @@ def compare_controllers(out: Path, *, model: str | Path | None = None, draws: in
     write_text(result.report, markdown(result))
     write_text(out / "control.json", to_json_text(result.to_json()) + "\n")
     return result
-
-
-def check_draws(case: Case, machines) -> None:
-    """Refuse draws a scenario cannot take before anything runs: one InputError naming the
-    file (the posterior, or the model file's ``[priors]``/``[uncertainty]``) and the key."""
-    for values, source in machines.parts(0):
-        case.scenario.with_values(values, source)
 
 
 def reproduce_control(out: Path, draws: int = DEFAULT_DRAWS, workers: int = 2) -> ControlComparison:
