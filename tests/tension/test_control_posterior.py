@@ -184,3 +184,24 @@ def test_reproduce_options_are_checked_before_anything_runs(cli, tmp_path):
     assert r.code == 2 and "--draws" in r.err and len(r.err.strip().splitlines()) == 1
     r = cli("reproduce", "control", "--draws", 0, "--out", tmp_path / "b")
     assert r.code == 2 and "--draws 0" in r.err and len(r.err.strip().splitlines()) == 1
+
+
+def test_a_run_is_settled_on_its_50_ms_means_a_shaft_line_passes_a_limit_cycle_fails():
+    from types import SimpleNamespace
+
+    from fogwind import units
+    from fogwind.tension.control_draws import settled
+
+    t = np.arange(0.0, 10.0, 1 / 500)
+
+    def run(grams, diverged=None):
+        return SimpleNamespace(t=t, diverged_at_s=diverged, scenario=SimpleNamespace(record_rate=500.0),
+                               signals={"tension_N": units.gf_to_n(grams)})
+
+    assert settled(run(6.0 + 2.0 * np.sin(2 * np.pi * 59.62 * t)), 6.0)      # 2 g line, its 50 ms means ~0
+    assert not settled(run(6.0 + 1.5 * np.sin(2 * np.pi * 1.5 * t)), 6.0)    # a 1.5 Hz limit cycle of 1.5 g
+    assert not settled(run(6.0 + 0.2 * t), 6.0)                               # a drift to 8 g
+    assert not settled(run(np.full_like(t, 6.0), diverged=3.0), 6.0)
+    line = run(6.0 + 0.1 * np.sin(2 * np.pi * 59.62 * t))
+    line.signals["tension_coil_N"] = units.gf_to_n(6.0 + 0.2 * t)              # the coil-side channel, where recorded
+    assert not settled(line, 6.0)

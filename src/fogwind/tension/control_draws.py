@@ -52,13 +52,20 @@ def figures(res, record_rate_hz: float) -> dict[str, float]:
 
 
 def settled(res, set_g: float) -> bool:
-    """The run did not diverge and its last :data:`SETTLE_WINDOW_S` of coil-side tension stay
-    within :data:`SETTLED_BAND_G` of the set point (every sample)."""
+    """The run did not diverge and over its last :data:`SETTLE_WINDOW_S` every 50 ms mean of
+    the coil-side tension stays within :data:`SETTLED_BAND_G` of the set point (the means:
+    a drift or a limit cycle of the loops fails, a line far above the loops' band such as
+    the shaft's 59.62 Hz does not)."""
     if res.diverged_at_s is not None:
         return False
     g = units.n_to_gf(coil_tension_N(res))
     tail = g[res.t >= res.t[-1] - SETTLE_WINDOW_S]
-    return bool(tail.size and np.all(np.isfinite(tail)) and np.max(np.abs(tail - set_g)) <= SETTLED_BAND_G)
+    m = max(1, int(round(BLOCK_S * res.scenario.record_rate)))
+    nb = tail.size // m
+    if nb == 0 or not np.all(np.isfinite(tail)):
+        return False
+    means = tail[:nb * m].reshape(nb, m).mean(axis=1)
+    return bool(np.max(np.abs(means - set_g)) <= SETTLED_BAND_G)
 
 
 # --- one machine draw ---------------------------------------------------------------------------
