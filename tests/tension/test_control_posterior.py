@@ -205,3 +205,14 @@ def test_a_run_is_settled_on_its_50_ms_means_a_shaft_line_passes_a_limit_cycle_f
     line = run(6.0 + 0.1 * np.sin(2 * np.pi * 59.62 * t))
     line.signals["tension_coil_N"] = units.gf_to_n(6.0 + 0.2 * t)              # the coil-side channel, where recorded
     assert not settled(line, 6.0)
+
+
+def test_reproduce_control_json_on_the_command_line(cli, tmp_path):
+    r = cli("reproduce", "control", "--draws", 2, "--workers", 0, "--out", tmp_path, "--json")
+    assert r.code == 0, r.err
+    j = r.json()
+    assert j["machine_draws"]["draws"] == 2 and j["machine_draws"]["source"] in ("posterior", "prior predictive", "nominal")
+    assert {row["draws"] for row in j["results"]} == {2}
+    assert all({"median", "interval_90", "beats_thesis_fraction", "raw_std_g", "avg_std_g"} <= set(row)
+               for row in j["results"])
+    assert (tmp_path / "intervals.png").is_file()
