@@ -26,6 +26,11 @@ profiles, each a partial set of the same tables merged over the base::
     [controllers.fogwind_ff] # a named controller set: a partial [controller] over the base
     feedforward.source = "theta_reference"
 
+Two more tables describe what the model does not know (format and loader:
+:mod:`fogwind.tension.uncertainty`): ``[priors]``, the calibrated parameters' priors, and
+``[uncertainty]``, the spreads the posterior (``<model>_posterior.csv`` beside the file)
+does not cover; :func:`model_machine_draws` draws machines from both.
+
 A machine file's unit picks a controller set by name (``[units.A] controller = ...``,
 :meth:`SupplyUnitModel.with_controller`); the base ``[controller]`` is the thesis's PID.
 
@@ -41,14 +46,15 @@ from typing import Any
 
 from pydantic import Field
 
-from fogwind.config import StrictModel, merge, read_toml, validate
+from fogwind.config import StrictModel, merge, read_toml, validate, with_values
 from fogwind.errors import InputError, did_you_mean
 from fogwind.tension.control import ControllerConfig
 from fogwind.tension.controller_sets import BASE_CONTROLLER
 from fogwind.tension.disturbances import LoadCellNoise, SensorModel
 from fogwind.tension.machine_disturbances import MachineDisturbances
 from fogwind.tension.plant import PlantParams
-from fogwind.tension.uncertainty import Posterior, Prior, load_posterior, parse_priors
+from fogwind.tension.uncertainty import (MachineDraws, Posterior, Prior, load_posterior, machine_draws, parse_priors,
+                                         parse_uncertainty)
 
 #: the shipped model the twin and the thesis reproductions use
 DEFAULT_MODEL = "thesis"
@@ -56,7 +62,7 @@ DEFAULT_MODEL = "thesis"
 MACHINE_PROFILE = "machine"
 MODEL_TABLES = ("plant", "controller", "sensors", "noise", "disturbances")
 #: the named tables a model file may hold besides MODEL_TABLES
-NAMED_TABLES = ("profiles", "controllers", "priors")
+NAMED_TABLES = ("profiles", "controllers", "priors", "uncertainty")
 
 
 class SupplyUnitModel(StrictModel):
@@ -92,6 +98,12 @@ class SupplyUnitModel(StrictModel):
         if unknown:
             raise ValueError(f"unknown gain keys {unknown}: expected loop1_* or loop2_*")
         return self.model_copy(update={"controller": self.controller.model_copy(update=loops)})
+
+    def with_values(self, values: dict[str, Any], source: str = "override") -> "SupplyUnitModel":
+        """A copy with dotted keys of its tables set (``{"plant.k1": 12.0}``; tables
+        :data:`MODEL_TABLES`), e.g. a machine draw of the posterior. Unknown keys and values
+        a table rejects are one InputError naming ``source`` and the key."""
+        return with_values(self, values, MODEL_TABLES, source)
 
     def without_disturbances(self) -> "SupplyUnitModel":
         """A copy without the machine's measured disturbances (load-cell noise streams, fiber
@@ -136,6 +148,7 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     profiles = data.pop("profiles", {})
     controllers = data.pop("controllers", {})
     data.pop("priors", None)  # the calibration's priors: model_priors()
+    data.pop("uncertainty", None)  # the spreads the posterior does not cover: model_uncertainty()
     if not isinstance(controllers, dict) or not all(isinstance(v, dict) for v in controllers.values()):
         raise InputError(f"{path}: controllers: must be a table of named controller sets ([controllers.NAME])")
     if not isinstance(profiles, dict):
@@ -143,7 +156,7 @@ def model_tables(name: str | Path = DEFAULT_MODEL, profile: str | None = MACHINE
     unknown = sorted(set(data) - set(MODEL_TABLES))
     if unknown:
         raise InputError(f"{path}: {unknown[0]}: unknown table (a model file has {', '.join(MODEL_TABLES)}, "
-                         "[profiles.NAME], [controllers.NAME] and [priors])")
+                         "[profiles.NAME], [controllers.NAME], [priors] and [uncertainty])")
     source = str(path)
     if profile is not None:
         if profile not in profiles:
@@ -164,6 +177,21 @@ def model_priors(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None =
     (empty when the model file has none). Format: :mod:`fogwind.tension.uncertainty`."""
     path = model_path(name, relative_to)
     return parse_priors(read_toml(path).get("priors", {}), str(path))
+
+
+def model_uncertainty(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None = None) -> dict[str, Prior]:
+    """The ``[uncertainty]`` table of model ``name``: the spreads its posterior does not cover
+    (line frequency, damping, ...), each with its source (empty when the file has none)."""
+    path = model_path(name, relative_to)
+    return parse_uncertainty(read_toml(path).get("uncertainty", {}), str(path))
+
+
+def model_machine_draws(name: str | Path = DEFAULT_MODEL, n: int = 100, seed: int = 0) -> MachineDraws:
+    """``n`` machines of model ``name``: its posterior (else its priors, labelled prior
+    predictive; else the nominal model) and its ``[uncertainty]`` spreads
+    (:func:`fogwind.tension.uncertainty.machine_draws`)."""
+    path = model_path(name)
+    return machine_draws(path, n, seed, priors=model_priors(path), uncertainty=model_uncertainty(path))
 
 
 def model_posterior(name: str | Path = DEFAULT_MODEL, *, relative_to: Path | None = None) -> Posterior | None:
