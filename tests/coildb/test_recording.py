@@ -113,9 +113,12 @@ def test_a_bad_database_url_refuses_the_wind_before_anything_moves(lot_coil):
 
 def test_the_verdict_a_summary_carries_is_recorded(unrecorded_wind, tmp_path, cli):
     run, _ = unrecorded_wind
-    failed = [{"limit": "max_defects", "value": 3, "bound": 0, "layer": 2, "turn": 7}]
+    failed = [{"limit": "max_defects", "bound": 0, "value": 3, "unit": "", "where": {"layer": 2, "turn": 7},
+               "places": [], "text": "3 placement defects (limit 0)"}]
+    acceptance = {"verdict": "FAIL", "passed": False, "coil_class": "tactical", "limits": {"max_defects": 0},
+                  "failures": failed, "not_judged": []}   # the shape the acceptance verdict writes
     copies = {}
-    for name, verdict in (("fail", {"verdict": "FAIL", "failed": failed}), ("pass", "PASS")):
+    for name, verdict in (("fail", acceptance), ("pass", "PASS")):
         copy = shutil.copytree(run, tmp_path / name)
         meta = json.loads((copy / "run.json").read_text())
         meta["run_id"] = f"copy-{name}"
@@ -127,6 +130,8 @@ def test_the_verdict_a_summary_carries_is_recorded(unrecorded_wind, tmp_path, cl
     assert cli("coils", "import", copies["fail"], copies["pass"], run, "--db", url).code == 0
     rows = {r["run_id"]: r for r in CoilStore.open(resolve(url)).select()}
     assert (rows["copy-fail"]["verdict"], rows["copy-fail"]["failed_limits"]) == ("FAIL", failed)
+    assert rows["copy-fail"]["figures"]["acceptance"] == {"coil_class": "tactical", "limits": {"max_defects": 0},
+                                                          "not_judged": []}
     assert (rows["copy-pass"]["verdict"], rows["copy-pass"]["failed_limits"]) == ("PASS", [])
     assert rows[json.loads((run / "run.json").read_text())["run_id"]]["verdict"] is None
     listed = cli("coils", "list", "--db", url, "--verdict", "FAIL", "--json").json()
@@ -262,3 +267,25 @@ def test_a_faulted_wind_whose_output_reader_left_is_recorded(lot_coil, tmp_path)
     (row,) = CoilStore.open(resolve(url)).select()
     assert (row["outcome"], row["figures"]["faults"]) == ("fault", ["fiber_break"])
     assert row["commands_done"] < row["commands_total"] == 47 and row["layers_wound"] < 4
+
+
+@pytest.mark.parametrize("summary, expected", [
+    ({}, (None, [])),
+    ({"verdict": None}, (None, [])),
+    ({"verdict": "pass"}, ("PASS", [])),
+    ({"verdict": "FAIL", "failed_limits": ["max_defects"]}, ("FAIL", ["max_defects"])),
+    ({"verdict": {"passed": False, "failures": [{"limit": "max_std_g"}]}}, ("FAIL", [{"limit": "max_std_g"}])),
+    ({"verdict": {"status": "PASS", "failed": []}}, ("PASS", [])),
+])
+def test_the_verdict_is_read_from_the_shapes_a_summary_may_carry(summary, expected):
+    from fogwind.coildb.records import verdict_of
+
+    assert verdict_of(summary) == expected
+
+
+def test_a_verdict_that_is_neither_pass_nor_fail_is_refused_naming_it():
+    from fogwind.coildb.records import verdict_of
+    from fogwind.errors import InputError
+
+    with pytest.raises(InputError, match="summary.json: verdict 'MAYBE': expected PASS or FAIL"):
+        verdict_of({"verdict": "MAYBE"})

@@ -74,33 +74,47 @@ def _text(value: Any) -> str | None:
     return None if value is None else str(value)
 
 
-def verdict_of(summary: dict | None) -> tuple[str | None, list]:
+def verdict_of(summary: dict | None, where: str | Path = SUMMARY_JSON) -> tuple[str | None, list]:
     """``(verdict, failed limits)`` of a run's summary: ``PASS`` / ``FAIL`` and the failed limits as
     the summary lists them, or ``(None, [])`` when it carries no ``verdict`` key. The key may hold
     the word itself (the failed limits then in ``failed_limits``) or a table with it (``verdict``,
-    ``status`` or ``result``; a boolean ``pass``) and its ``failed`` (or ``failed_limits``) list."""
+    ``status`` or ``result``; a boolean ``passed`` or ``pass``) and its failed limits (``failures``,
+    as the acceptance verdict writes them, or ``failed`` / ``failed_limits``). Another word is an
+    InputError naming ``where`` (the summary file)."""
     value = (summary or {}).get("verdict")
     if value is None:
         return None, []
     failed: Any = (summary or {}).get("failed_limits")
     if isinstance(value, dict):
-        failed = value.get("failed", value.get("failed_limits", failed))
+        failed = next((value[k] for k in ("failures", "failed", "failed_limits") if k in value), failed)
         word = value.get("verdict", value.get("status", value.get("result")))
-        if word is None and isinstance(value.get("pass"), bool):
-            word = "PASS" if value["pass"] else "FAIL"
+        passed = value.get("passed", value.get("pass"))
+        if word is None and isinstance(passed, bool):
+            word = "PASS" if passed else "FAIL"
         value = word
     word = str(value).upper() if value is not None else None
     if word not in VERDICTS:
-        raise InputError(f"{SUMMARY_JSON}: verdict {value!r}: expected PASS or FAIL")
+        raise InputError(f"{where}: verdict {value!r}: expected PASS or FAIL")
     if failed is None:
         return word, []
     return word, list(failed) if isinstance(failed, (list, tuple)) else [failed]
 
 
+def _acceptance(summary: dict | None) -> dict | None:
+    """What a verdict table says beside its word and failures (coil class, limits, not judged)."""
+    verdict = (summary or {}).get("verdict")
+    if not isinstance(verdict, dict):
+        return None
+    return {k: verdict[k] for k in ("coil_class", "limits", "not_judged") if k in verdict} or None
+
+
 def tension_figures(summary: dict) -> dict:
     """The coil's tension figures from its summary's paying rows: ``mean_g`` (sample-weighted),
     ``std_g_max``, ``avg_std_g_max`` (the worst layer's raw and 50 ms averaged std), ``min_g`` [gf]."""
-    from fogwind.program.summary import paying_rows
+    try:   # the acceptance work moves paying_rows to the layer statistics; either home serves
+        from fogwind.runlog.layer_stats import paying_rows
+    except ImportError:
+        from fogwind.program.summary import paying_rows
 
     rows = [r for r in paying_rows(summary) if r.get("n")]
     if not rows:
@@ -129,7 +143,7 @@ def wind_row(folder: str | Path, *, operator: str | None = None) -> dict:
     params, outcome = meta.get("parameters") or {}, meta.get("outcome") or {}
     order, program = params.get("order") or {}, meta.get("program") or {}
     coil = (summary or {}).get("coil") or {}
-    verdict, failed = verdict_of(summary)
+    verdict, failed = verdict_of(summary, folder / SUMMARY_JSON)
     layers_wound = coil.get("layers_wound")
     return {
         "run_id": run_id_of(meta, folder), "kind": "wind", "started_utc": utc(meta.get("created_utc")),
@@ -150,7 +164,7 @@ def wind_row(folder: str | Path, *, operator: str | None = None) -> dict:
         "figures": {"breaks": len((summary or {}).get("breaks") or []),
                     "faults": [f.get("kind") for f in (summary or {}).get("faults") or []],
                     "defects_by_kind": coil.get("defects_by_kind"), "order": order or None,
-                    "summary": summary is not None},
+                    "summary": summary is not None, "acceptance": _acceptance(summary)},
         "verdict": verdict, "failed_limits": failed,
     }
 
