@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import atexit
 import os
+import shutil
 import tempfile
 from dataclasses import dataclass
 
@@ -19,7 +21,10 @@ settings.load_profile("ci" if os.environ.get("CI") else "local")
 
 # Every wind, report and yield records its run in the coil database: the suite's go to a throwaway
 # SQLite file, never to the user's data folder (tests of the default location unset this).
-os.environ.setdefault("FOGWIND_DB", os.path.join(tempfile.mkdtemp(prefix="fogwind-test-coils-"), "coils.sqlite"))
+if "FOGWIND_DB" not in os.environ:
+    _COILS = tempfile.mkdtemp(prefix="fogwind-test-coils-")
+    atexit.register(shutil.rmtree, _COILS, ignore_errors=True)
+    os.environ["FOGWIND_DB"] = os.path.join(_COILS, "coils.sqlite")
 
 
 @dataclass
