@@ -250,7 +250,7 @@ class StartParams(JobRef):
 @method("job.start", "operator", StartParams, motion=True)
 async def job_start(ctx, conn, p):
     """Queue a job to run (checked first if it was not); it starts when the machine is free."""
-    job = await _off_loop(lambda: ctx.service.start_job(p.job, p.mode, p.run_to))
+    job = await _off_loop(lambda: ctx.service.start_job(p.job, p.mode, p.run_to, by=conn.role))
     return job.to_json()
 
 
@@ -329,6 +329,28 @@ class RunRef(Params):
     run: str = Field(min_length=1, max_length=200)
 
 
+class CoilsParams(Params):
+    """``figure``: the per-coil figure charted; ``limit``: the newest this many winds."""
+
+    figure: Literal["mean_g", "std_g_max", "avg_std_g_max", "min_g", "defects", "turns", "wound_m",
+                    "machine_time_s"] = "avg_std_g_max"
+    limit: int = Field(default=50, ge=1, le=1000)
+
+
+@method("coils.spc", "viewer", CoilsParams)
+async def coils_spc(ctx, conn, p):
+    """The coil database's newest winds and each machine's individuals / moving-range chart of a figure."""
+    from fogwind.coildb.spc import console_view
+
+    recorder = ctx.service.coil_recorder
+    if recorder is None or recorder.target.url is None:
+        raise RpcError("not_found", "coils.spc: this server records no coil database (fogwind serve --db off)")
+    try:
+        return await _off_loop(console_view, recorder.target, p.figure, p.limit)
+    except FogwindError as exc:   # the database unreachable or newer than the server: said, not raised
+        raise RpcError("not_found", f"coils.spc: {exc}") from None
+
+
 @method("runs.get", "viewer", RunRef)
 async def runs_get(ctx, conn, p):
     """One run: its listing, its summary (summary.json) and the links to its report and cross-section."""
@@ -351,7 +373,7 @@ async def runs_get(ctx, conn, p):
 @method("runs.resume", "operator", RunRef, motion=True)
 async def runs_resume(ctx, conn, p):
     """Go on with a killed (or faulted, aborted) run from its last checkpoint, in its folder (queued)."""
-    job = await _off_loop(ctx.service.resume_run, p.run)
+    job = await _off_loop(lambda: ctx.service.resume_run(p.run, by=conn.role))
     return job.to_json()
 
 
