@@ -101,7 +101,7 @@ def edit(data, dotted, value):
 BAD = [
     ("mandrel.width_mm", 0.3, "mandrel.width_mm: 0.3 mm is smaller than two fibers"),
     ("fiber.length_m", 5000.0, "fiber.length_m: fiber too long for the flanges"),
-    ("winding.pattern", "ABXA", "winding.pattern: Value error, unknown pattern letter 'X' at position 3"),
+    ("winding.pattern", "ABXA", "winding.pattern: unknown pattern letter 'X' at position 3"),
     ("winding.layers", 6, "fiber.length_m: 25 m fills 13 layers of the quadrupole pattern, more than winding.layers = 6"),
     ("fiber.diameter_tolerance_pct", -1.0, "fiber.diameter_tolerance_pct: Input should be greater than or equal to 0"),
     ("winding.jog_zone_deg", 50.0, "winding.jog_zone_deg: Input should be less than or equal to 40"),

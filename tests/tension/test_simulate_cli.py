@@ -76,10 +76,10 @@ def test_a_scenario_on_another_model_and_profile(cli, tmp_path):
     "text, key",
     [
         ("[plant]\nJ_ss = 1e-4\n", "plant.J_ss: unknown key"),
-        ('tension = 6\n', "tension: Value error, missing unit"),
+        ('tension = 6\n', "tension: missing unit"),
         ("[plant]\nJ_s = -9e-5\n", "plant.J_s: Input should be greater than 0"),
         ("[controller]\nsample_rate_hz = 0\n", "controller.sample_rate_hz: Input should be greater than 0"),
-        ('duration = "10 parsecs"\n', "duration: Value error, unknown time unit"),
+        ('duration = "10 parsecs"\n', "duration: unknown time unit"),
         ("[profile\n", "TOML syntax error"),
     ],
 )

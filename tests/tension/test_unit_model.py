@@ -43,7 +43,7 @@ def test_the_scenarios_of_both_reproductions_run_that_one_model():
     ("[plant]\nk1 = -1.0\n", r"m\.toml \[profiles\.machine\]: plant\.k1: Input should be greater than 0"),
     ("[plant]\nc1 = -0.1\n", r"plant\.c1: Input should be greater than or equal to 0"),
     ("[controller.loop2]\nkp = 1\nout_min = -1\nout_max = 1\nfilter_hz = 600.0\n",
-     r"controller: Value error, loop2\.filter_hz \(600 Hz\) must be below half the sample rate"),
+     r"controller: loop2\.filter_hz \(600 Hz\) must be below half the sample rate"),
     ("[plant]\nk1 = 1.0\n[profiles.machine.plant]\nkk = 2\n", r"plant\.kk: unknown key"),
 ])
 def test_bad_model_files_name_the_file_profile_and_key(tmp_path, text, match):
