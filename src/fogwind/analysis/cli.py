@@ -55,7 +55,8 @@ def report(
 
 
 def _print_analysis(rep) -> None:
-    """The text summary of a record's analysis: notes, each channel's figures, the coil, the report."""
+    """The text summary of a record's analysis: notes, each channel's figures, the coil, the report,
+    and a run folder's splices and verdict last."""
     analysis = rep.analysis
     for note in analysis.info.notes:
         typer.echo(f"note: {note}")
@@ -75,6 +76,11 @@ def _print_analysis(rep) -> None:
                                              if cs["cross_section"] else ""))
     if rep.out is not None:
         typer.echo(f"report: {rep.payload['report_html']}")
+    if rep.payload.get("verdict"):
+        from fogwind.program.verdict import verdict_lines
+
+        for line in verdict_lines(rep.payload):
+            typer.echo(line)
 
 
 def register(app: typer.Typer) -> None:

@@ -76,9 +76,15 @@ def report_record(source: Path, out: Optional[Path] = None, *, columns: Optional
     options = AnalysisOptions.with_calibration_lines(set_point_g=set_point_g, band_g=band_g, block_s=block_ms / 1e3)
     analysis = (analyze or analyze_record)(record, options)
     payload = analysis.to_json()
+    summary = None
+    if analysis.info.kind == "run":   # a wound coil: its verdict, the wind's (fogwind.program.verdict)
+        from fogwind.program.verdict import folder_summary
+
+        summary = folder_summary(source)
+        payload["verdict"], payload["splices"] = summary["verdict"], summary["splices"]
     if html:
         from fogwind.analysis.report import write_report
 
-        payload["report_html"] = str(write_report(analysis, out))
+        payload["report_html"] = str(write_report(analysis, out, summary=summary))
         payload["cross_section"] = analysis.cross_section
     return RecordReport(analysis, payload, out if html else None)

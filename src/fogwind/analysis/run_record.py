@@ -9,13 +9,14 @@ import numpy as np
 
 from fogwind.analysis.records import Chunk, RecordInfo, prefetch
 from fogwind.runlog import RunReader
-from fogwind.vocabulary import TENSION_STATES
+from fogwind.vocabulary import TENSION_STATES, UNIT_NAMES
 from fogwind.runlog.layer_stats import set_point_g as run_set_point_g
-from fogwind.runlog.layer_stats import winding_mask
+from fogwind.runlog.layer_stats import state_column, tension_column, winding_mask
 
 ACTIVE = TENSION_STATES.index("ACTIVE")
 AUX = ("shaft_deg", "layer", "turn", "state_a", "state_b")
-UNIT_CHANNELS = {"tension_a_g": "state_a", "tension_b_g": "state_b"}
+#: tension column -> the unit's state column (:func:`fogwind.runlog.layer_stats.tension_column`)
+UNIT_CHANNELS = {tension_column(u): state_column(u) for u in UNIT_NAMES}
 
 
 class RunRecord:

@@ -13,6 +13,7 @@ from typing import Literal, Optional
 from pydantic import Field, PrivateAttr, field_validator
 
 from fogwind import units
+from fogwind.coil.acceptance import AcceptanceLimits, AcceptanceSpec
 from fogwind.coil.patterns import Pattern, parse_pattern
 from fogwind.coil.tension_profile import TensionProfileSpec
 from fogwind.config import StrictModel, read_toml, validate
@@ -116,6 +117,7 @@ class CoilSpec(StrictModel):
     mandrel: MandrelSpec
     winding: WindingSpec = WindingSpec()
     placement: PlacementSpec = PlacementSpec()
+    acceptance: AcceptanceSpec = AcceptanceSpec()
     _source: str = PrivateAttr("<spec>")
 
     # --- SI views -------------------------------------------------------------------
@@ -163,6 +165,11 @@ class CoilSpec(StrictModel):
     def winding_type(self) -> str:
         """Winding type: fixed by a single-ended pattern, else ``winding.type``."""
         return self.pattern.winding_type or self.winding.type
+
+    def acceptance_limits(self) -> AcceptanceLimits:
+        """The limits the wound coil is judged against: ``[acceptance]``'s coil class with its
+        overrides (:mod:`fogwind.coil.acceptance`; the slack bound a fraction of ``winding.tension_g``)."""
+        return self.acceptance.limits(self.winding.tension_g)
 
     def error(self, key: str, message: str) -> InputError:
         """An InputError naming this spec's file and ``key``."""

@@ -22,12 +22,33 @@ import numpy as np
 from fogwind import optics, units
 from fogwind.coil.fields import Field
 
+#: the field rate the as-wound Shupe figures are per (K/min), as ``fogwind coil thermal`` reports
+SHUPE_RATE_K_PER_MIN = 1.0
+
 
 def shupe_coefficient(spec, plan) -> float:
     """n (dn/dT + n alpha) / (L D), 1/(K m^2) times (K/s m^2) -> rad/s."""
     f = spec.fiber
     n = f.effective_index
     return n * (f.dn_dT_per_K + n * f.expansion_per_K) / (plan.fiber_length_m * plan.mean_diameter_m)
+
+
+def shupe_as_wound(spec, plan, placed) -> dict[str, float]:
+    """Shupe rate error [deg/h] per :data:`SHUPE_RATE_K_PER_MIN` of each built-in field, over
+    the placed turns (a :class:`~fogwind.coil.placement.PlacementResult`, or a plan's ``turns``): ``shupe_<field>_dph`` (``one-sided`` as ``one_sided``)."""
+    from fogwind.coil.fields import BUILTIN_FIELDS, WindingExtent, builtin_field
+    from fogwind.coil.geometry import CoilGeometry
+
+    amplitude = units.k_per_min_to_k_per_s(SHUPE_RATE_K_PER_MIN)
+    extent = WindingExtent.of_plan(plan, spec.fiber_diameter_m, spec.width_m)
+    length = CoilGeometry.from_spec(spec).turn_length(placed.r_m)
+    weights = 2.0 * placed.s_m * np.asarray(length, dtype=float)
+    coefficient = shupe_coefficient(spec, plan)
+    out = {}
+    for name in BUILTIN_FIELDS:
+        rate = np.asarray(builtin_field(name, extent, amplitude)(placed.r_m, placed.x_m), dtype=float)
+        out[f"shupe_{name.replace('-', '_')}_dph"] = float(units.rads_to_dph(coefficient * float(np.sum(rate * weights))))
+    return out
 
 
 def shupe_weights(plan) -> np.ndarray:

@@ -42,14 +42,12 @@ from fogwind.coil.placement import DEFECT_KINDS, PlacementResult, wind
 from fogwind.coil.plan import WindPlan, build_plan
 from fogwind.coil.profile import DiameterProfile
 from fogwind.coil.spec import CoilSpec
-from fogwind.coil.thermal import shupe_coefficient
+from fogwind.coil.thermal import SHUPE_RATE_K_PER_MIN, shupe_as_wound  # noqa: F401 (re-exported)
 from fogwind.production.variation import CoilDraw
 from fogwind.tension.profiles import SpeedProfile
 from fogwind.tension.simulate import AVERAGE_S, Scenario, run_scenario
 from fogwind.tension.unit_model import SupplyUnitModel
 
-#: the field rate the Shupe columns are per (K/min), as ``fogwind coil thermal`` reports
-SHUPE_RATE_K_PER_MIN = 1.0
 RECORD_RATE_HZ = 500.0   # the twin's signal rate (thesis DAQ)
 REST_S = 0.2             # at rest under control before a window's turns start [s]
 LAYER_SEED_STRIDE = 7919  # noise-seed shift between one coil's layer windows (a prime: no overlap)
@@ -121,21 +119,6 @@ def place(spec: CoilSpec, plan: WindPlan, draw: CoilDraw) -> PlacementResult:
     """The placement of coil ``draw``: its diameter profile, its camera noise."""
     coil = spec.with_placement(seed=draw.camera_seed)
     return wind(coil, plan, strategy=spec.placement.strategy, profile=diameter_profile(spec, draw.fiber_seed))
-
-
-def shupe_as_wound(spec: CoilSpec, plan: WindPlan, placed: PlacementResult) -> dict[str, float]:
-    """Shupe rate error [deg/h] per :data:`SHUPE_RATE_K_PER_MIN` of each built-in field, over
-    the placed turns: ``shupe_<field>_dph`` (``one-sided`` as ``one_sided``)."""
-    amplitude = units.k_per_min_to_k_per_s(SHUPE_RATE_K_PER_MIN)
-    extent = WindingExtent.of_plan(plan, spec.fiber_diameter_m, spec.width_m)
-    length = CoilGeometry.from_spec(spec).turn_length(placed.r_m)
-    weights = 2.0 * placed.s_m * np.asarray(length, dtype=float)
-    coefficient = shupe_coefficient(spec, plan)
-    out = {}
-    for name in BUILTIN_FIELDS:
-        rate = np.asarray(builtin_field(name, extent, amplitude)(placed.r_m, placed.x_m), dtype=float)
-        out[f"shupe_{name.replace('-', '_')}_dph"] = float(units.rads_to_dph(coefficient * float(np.sum(rate * weights))))
-    return out
 
 
 def window_profile(design: Design, radius_m: float) -> SpeedProfile:

@@ -1,7 +1,7 @@
 """Acceptance limits of a coil and the yield of a study against them.
 
 A coil passes when it meets every limit the user gave and its tension loops did not
-diverge: at most ``max_defects`` placement defects, a per-layer load-cell std (raw,
+diverge (the verdict of :func:`fogwind.coil.acceptance.judge`, the same ``fogwind wind`` gives): at most ``max_defects`` placement defects, a per-layer load-cell std (raw,
 500 Hz) of at most ``max_std_g`` on its worst layer, a 50 ms averaged std of at most
 ``max_avg_std_g`` on its worst layer, a Shupe rate error of at most ``max_shupe_dph``
 (deg/h per 1 K/min, the worst of the built-in fields) on its as-wound turns.
@@ -20,41 +20,35 @@ import math
 from pathlib import Path
 from typing import Any
 
-from pydantic import Field
+from pydantic import model_validator
 
-from fogwind.config import StrictModel, read_toml, validate
+from fogwind.coil.acceptance import FAST_PATH_LIMITS, AcceptanceLimits
+from fogwind.config import read_toml, validate
 from fogwind.errors import InputError
 
 CONFIDENCE = 0.95
-#: limit -> (row column it bounds, what it is)
+#: limit -> (row column it bounds, what it is): the fast path's limits of :data:`fogwind.coil.acceptance.LIMITS`
 LIMIT_COLUMNS = {
     "max_defects": ("defects", "placement defects"),
     "max_std_g": ("std_g_max", "worst layer's raw load-cell std [g]"),
     "max_avg_std_g": ("avg_std_g_max", "worst layer's 50 ms averaged std [g]"),
     "max_shupe_dph": ("shupe_worst_dph", "worst |Shupe rate error| [deg/h per 1 K/min]"),
 }
+assert set(LIMIT_COLUMNS) == set(FAST_PATH_LIMITS)
 
 
-class YieldLimits(StrictModel):
-    """The user's acceptance limits (None: not a criterion)."""
+class YieldLimits(AcceptanceLimits):
+    """The acceptance limits (:class:`fogwind.coil.acceptance.AcceptanceLimits`, the one
+    definition ``fogwind wind`` judges a coil with) that the fast path measures; the others
+    (slack, fiber left, splices: a full wind's) are refused, naming the limit."""
 
-    max_defects: int | None = Field(None, ge=0)
-    max_std_g: float | None = Field(None, gt=0)
-    max_avg_std_g: float | None = Field(None, gt=0)
-    max_shupe_dph: float | None = Field(None, gt=0)
-
-    def given(self) -> dict[str, float]:
-        """The limits the user set: name -> bound (defects count, g, deg/h per K/min), the unset left out."""
-        return {k: v for k, v in self.model_dump().items() if v is not None}
-
-    def check(self, row: dict) -> dict[str, bool]:
-        """``pass_<limit>`` per given limit and ``passed`` (all of them, and no divergence)."""
-        out = {}
-        for name, bound in self.given().items():
-            value = row[LIMIT_COLUMNS[name][0]]
-            out[f"pass_{name}"] = bool(value is not None and math.isfinite(value) and value <= bound)
-        out["passed"] = bool(all(out.values()) and not row["diverged"])
-        return out
+    @model_validator(mode="after")
+    def _fast_path_only(self) -> "YieldLimits":
+        other = [k for k in self.given() if k not in FAST_PATH_LIMITS]
+        if other:
+            raise ValueError(f"{other[0]}: the fast path does not measure it (a full wind does: fogwind wind); "
+                             f"yield limits: {', '.join(FAST_PATH_LIMITS)}")
+        return self
 
 
 def load_limits(path: Path | None, options: dict[str, Any]) -> YieldLimits:

@@ -235,7 +235,8 @@ def _run_at_terminal(job, *, single: bool, interactive: bool, json_output: bool,
 
 
 def _print_wind(job, result, payload: dict) -> None:
-    """The text summary of a wind: outcome, each layer's tension, faults, breaks, the coil, the report."""
+    """The text summary of a wind: outcome, each layer's tension, faults, breaks, the coil, the report,
+    then its splices and verdict (PASS or FAIL, each failed limit and where)."""
     where = f"; run folder {job.folder}" if job.folder else ""
     typer.echo(f"{job.label}: {result.outcome}, {result.completed}/{result.total} commands, "
                f"machine time {payload['machine_time_s']:.1f} s{where}")
@@ -261,6 +262,11 @@ def _print_wind(job, result, payload: dict) -> None:
                    + (f"; cross-section {Path(job.folder) / coil['cross_section']}" if coil["cross_section"] else ""))
     if payload["report"]:
         typer.echo(f"  report: {payload['report']}")
+    if payload.get("verdict"):
+        from fogwind.program.verdict import verdict_lines
+
+        for line in verdict_lines(payload):
+            typer.echo(line)
 
 
 def _print_finished(payload: dict, json_output: bool) -> None:
@@ -269,7 +275,11 @@ def _print_finished(payload: dict, json_output: bool) -> None:
 
         print_json(payload)
     else:
+        from fogwind.program.verdict import verdict_lines
+
         typer.echo(f"{payload['run']}: the run had completed; wrote its summary and report ({payload['report']})")
+        for line in verdict_lines(payload):
+            typer.echo(line)
 
 
 def _tell_unattended_pauses(event: dict) -> None:

@@ -247,7 +247,8 @@ def finish_if_only_reports_missing(folder: Path) -> Optional[dict]:
         return None   # complete: resume_point says there is nothing to resume
     summary, report_path = finish_run_folder(folder)
     return {"run": str(folder), "outcome": "completed", "finished": True, "report": str(report_path),
-            "breaks": summary["breaks"], "faults": summary["faults"]}
+            "breaks": summary["breaks"], "faults": summary["faults"], "splices": summary["splices"],
+            "verdict": summary["verdict"]}
 
 
 @contextmanager

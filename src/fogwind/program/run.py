@@ -225,10 +225,11 @@ def outcome_payload(result: RunResult, backend: Any, folder: Path | None, resume
     """What a run reports (``fogwind wind --json``, a server job's result): the result, the
     machine time, the run folder (and the one it resumed), and for a run folder its summary
     and report (written here: :func:`~fogwind.program.wind_report.finish_run_folder`): the
-    paying unit's tension by layer, breaks, faults, the wound coil."""
+    paying unit's tension by layer, breaks, faults, the wound coil, its splices and its verdict
+    (:mod:`fogwind.program.verdict`)."""
     payload = {**result.to_json(), "machine_time_s": float(backend.now()), "run": str(folder) if folder else None,
                "resumed_from": resumed_from, "tension_by_layer": None, "breaks": None, "faults": None, "coil": None,
-               "report": None}
+               "splices": None, "verdict": None, "report": None}
     if folder:
         from fogwind.program.summary import paying_rows
         from fogwind.program.wind_report import finish_run_folder
@@ -238,6 +239,7 @@ def outcome_payload(result: RunResult, backend: Any, folder: Path | None, resume
                                                           "max_g", "set_point_g")} for r in paying_rows(summary)]
         payload["breaks"], payload["coil"] = summary["breaks"], summary["coil"]
         payload["faults"] = summary["faults"]
+        payload["splices"], payload["verdict"] = summary["splices"], summary["verdict"]
         payload["report"] = str(report_path)
     return payload
 

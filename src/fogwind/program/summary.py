@@ -23,7 +23,7 @@ import numpy as np
 from fogwind.outputs import write_text
 from fogwind.program.wound_coil import of_run_folder
 from fogwind.runlog import RunReader
-from fogwind.runlog.layer_stats import TensionByKey, average_rows, set_point_g
+from fogwind.runlog.layer_stats import TensionByKey, average_rows, set_point_g, state_column, tension_column
 from fogwind.runlog.timeline import is_resume_break, timeline
 from fogwind.vocabulary import TENSION_STATES, UNIT_NAMES
 
@@ -88,20 +88,32 @@ def layer_set_points_g(events: list[dict]) -> dict[tuple[int, str], float]:
 
 
 def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
-    """``{"run", "layers": [...], "states": [...], "breaks": [...], "faults": [...], "coil": {...}}`` of a run folder.
+    """``{"run", "layers": [...], "states": [...], "breaks": [...], "faults": [...], "coil": {...},
+    "splices": [...], "verdict": {...}}`` of a run folder.
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
-    "max_g", "avg_std_g", "set_point_g"}`` (``set_point_g``: :func:`layer_set_points_g`) (``std_g``: the load cell at the record rate; ``avg_std_g``: of
-    its 50 ms averages, the thesis's two figures); ``coil``: :func:`fogwind.program.wound_coil.of_run_folder` (its
-    cross-section drawn into ``coil_folder`` when given).
+    "max_g", "avg_std_g", "set_point_g", "t_start_s", "t_end_s", "min_avg_g", "min_avg_t_s",
+    "min_avg_turn", "slack_s", "slack_t_s", "slack_turn"}`` (``set_point_g``:
+    :func:`layer_set_points_g`; ``std_g``: the load cell at the record rate; ``avg_std_g``: of
+    its 50 ms averages, the thesis's two figures; the rest: :meth:`TensionByKey.result`, slack
+    below the acceptance's ``min_tension_g``); ``coil``:
+    :func:`fogwind.program.wound_coil.of_run_folder` (its cross-section drawn into
+    ``coil_folder`` when given); ``splices``: :func:`fogwind.program.verdict.splices`;
+    ``verdict``: :func:`fogwind.program.verdict.run_verdict` (PASS or FAIL against the coil
+    spec's ``[acceptance]``).
     """
+    from fogwind.program.verdict import run_limits, run_verdict, splices
+
     reader = RunReader(run)
     m = average_rows(reader.sample_rate_hz)
-    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0, m) for u in UNIT_NAMES}
-    columns = ["layer", "turn", "state_a", "state_b", "tension_a_g", "tension_b_g"]
+    limits, coil_class = run_limits(reader.meta.get("spec"), reader.parameters)
+    acc = {u: TensionByKey(set_point_g(reader.parameters, u) or 0.0, m, limits.min_tension_g, reader.sample_rate_hz)
+           for u in UNIT_NAMES}
+    columns = ["t_s", "layer", "turn", *(state_column(u) for u in UNIT_NAMES), *(tension_column(u) for u in UNIT_NAMES)]
     for block in reader.iter_blocks(columns):
-        acc["A"].add(_key(block["layer"], block["state_a"], block["turn"]), block["tension_a_g"])
-        acc["B"].add(_key(block["layer"], block["state_b"], block["turn"]), block["tension_b_g"])
+        for unit in UNIT_NAMES:
+            acc[unit].add(_key(block["layer"], block[state_column(unit)], block["turn"]), block[tension_column(unit)],
+                          block["t_s"], block["turn"])
     rows = []
     for unit, a in acc.items():
         for k, st in a.result().items():
@@ -115,8 +127,11 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
         row["set_point_g"] = set_points.get((row["layer"], row["unit"]))
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in events if e.get("kind") == "tension_state"]
-    return {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
-            "faults": faults(logged), "coil": of_run_folder(reader, coil_folder)}
+    out = {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
+           "faults": faults(logged), "coil": of_run_folder(reader, coil_folder), "splices": splices(logged)}
+    out["verdict"] = run_verdict(out, reader.meta.get("outcome") or {}, limits, coil_class).to_json()
+    return out
+
 
 
 def write_summary(run: str | Path) -> dict:

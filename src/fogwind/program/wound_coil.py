@@ -174,7 +174,7 @@ def _empty(layers_wound: list[int], interrupted: int | None, spec_path: str | No
             "layers_wound": layers_wound, "layer_interrupted": interrupted, "complete": False,
             "turns": None, "plan_turns": None, "rest_layers": None, "fiber": None, "defects_total": None,
             "defects_by_kind": None, "defects": None, "max_neighbour_overlap_um": None, "cross_section": None,
-            "note": None, "error": None}
+            "layers": None, "shupe_dph": None, "note": None, "error": None}
 
 
 def _plan_mismatch(plan, layer_params: Iterable[dict]) -> int | None:
@@ -256,7 +256,9 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
         ``{"spec", "coil", "pattern", "strategy", "layers_planned", "layers_wound",
         "layer_interrupted", "complete", "turns", "plan_turns", "rest_layers", "fiber",
         "defects_total", "defects_by_kind", "defects", "max_neighbour_overlap_um",
-        "cross_section", "note", "error"}``. ``turns`` and ``plan_turns`` count the drawn
+        "cross_section", "layers", "shupe_dph", "note", "error"}``. ``layers``: :func:`placed_layers`;
+        ``shupe_dph``: field -> Shupe rate error of the wound turns [deg/h per 1 K/min]
+        (:func:`fogwind.coil.thermal.shupe_as_wound`). ``turns`` and ``plan_turns`` count the drawn
         (completed) layers, ``turns`` with the rest layers (``rest_layers``: ``{"index",
         "level", "half", "direction", "turns", "planned_turns", "radius_m", "after_index"}``
         each: what the top half winds after the plan's last layer, ``after_index``); ``fiber`` is the fiber accounting of what was wound
@@ -297,8 +299,13 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
     data = result.to_json(max_defects=MAX_DEFECTS_LISTED)
     out.update({k: data[k] for k in ("turns", "plan_turns", "rest_layers", "fiber", "defects_total",
                                      "defects_by_kind", "defects", "max_neighbour_overlap_um")})
+    out["layers"] = placed_layers(coil, result)
     if not layers:
         return out
+    from fogwind.coil.thermal import shupe_as_wound
+
+    out["shupe_dph"] = {k.removeprefix("shupe_").removesuffix("_dph"): v
+                        for k, v in shupe_as_wound(coil, plan, result).items()}
     wound_plan = replace(plan, layers=layers)
     if out_dir is not None:
         from fogwind.coil.render import render_cross_section
@@ -307,6 +314,24 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
         render_cross_section(coil, wound_plan, [Path(out_dir) / CROSS_SECTION_FILE], colour="defects",
                              placement=result, subtitle=subtitle)
         out["cross_section"] = CROSS_SECTION_FILE
+    return out
+
+
+def placed_layers(coil: Any, result: Any) -> list[dict]:
+    """Each layer as the placement wound it (plan layers, then rest layers): ``{"index", "level",
+    "half", "direction", "turns", "planned_turns", "radius_m", "after_index", "length_m"}``
+    (``length_m``: the fiber in its turns, m)."""
+    import numpy as np
+
+    from fogwind.coil.geometry import CoilGeometry
+
+    lengths = np.asarray(CoilGeometry.from_spec(coil).turn_length(result.r_m), dtype=float) if result.r_m.size \
+        else np.zeros(0)
+    out = []
+    for pl in result.layers:
+        row = pl.to_json()
+        row["length_m"] = float(lengths[result.layer == pl.level].sum()) if lengths.size else 0.0
+        out.append(row)
     return out
 
 

@@ -33,6 +33,18 @@ def average_rows(sample_rate_hz: float) -> int:
     return max(1, int(round(AVERAGE_S * sample_rate_hz)))
 
 
+def tension_column(unit: str) -> str:
+    """The run-folder column a unit's tension statistics read [gf]: its load cell. The one
+    accessor the wind summary and ``fogwind report`` read tension through (a coil-side
+    channel would be chosen here)."""
+    return f"tension_{unit.lower()}_g"
+
+
+def state_column(unit: str) -> str:
+    """The run-folder column of a unit's tension-control state."""
+    return f"state_{unit.lower()}"
+
+
 def winding_mask(state: np.ndarray, turn: np.ndarray) -> np.ndarray:
     """Samples of a unit winding a layer: its state column is ACTIVE and turns are counting."""
     return (np.asarray(state) == ACTIVE) & (np.asarray(turn) > 0)
@@ -62,87 +74,136 @@ class TensionByKey:
     non-negative integers (the summary packs layer, state and winding into one).
     """
 
-    def __init__(self, center_g: float = 0.0, average_rows: int = 25) -> None:
+    def __init__(self, center_g: float = 0.0, average_rows: int = 25, slack_below_g: float | None = None,
+                 sample_rate_hz: float | None = None) -> None:
         self.center = float(center_g)
         self.m = max(1, int(average_rows))
+        #: a 50 ms average below this is slack [gf] (None: slack not counted)
+        self.slack_below = None if slack_below_g is None else float(slack_below_g)
+        self.block_s = self.m / sample_rate_hz if sample_rate_hz else None
         self._size = 0
-        self.n = np.zeros(0)
-        self.s = np.zeros(0)
-        self.ss = np.zeros(0)
-        self.lo = np.zeros(0)
-        self.hi = np.zeros(0)
-        self.bn = np.zeros(0)      # the 50 ms averages: count, sum, sum of squares (about center)
-        self.bs = np.zeros(0)
-        self.bss = np.zeros(0)
-        self._carry_k = np.zeros(0, dtype=np.int64)   # rows of an unfinished average
-        self._carry_x = np.zeros(0)
+        self._cols: dict[str, np.ndarray] = {}
+        self._carry: dict[str, np.ndarray] = {"k": np.zeros(0, dtype=np.int64), "x": np.zeros(0),
+                                               "t": np.zeros(0), "turn": np.zeros(0)}
+
+    #: per-key columns and their initial value: moments of the rows (n, s, ss about the center),
+    #: min and max, first and last time; of the 50 ms averages (bn, bs, bss), their minimum with its
+    #: time and turn, slack blocks and the first one's time and turn
+    _INIT = {"n": 0.0, "s": 0.0, "ss": 0.0, "lo": np.inf, "hi": -np.inf, "t0": np.inf, "t1": -np.inf,
+             "bn": 0.0, "bs": 0.0, "bss": 0.0, "bmin": np.inf, "bmin_t": np.nan, "bmin_turn": np.nan,
+             "slack": 0.0, "slack_t": np.inf, "slack_turn": np.nan}
 
     def _grow(self, size: int) -> None:
         if size <= self._size:
             return
         extra = size - self._size
-        self.n = np.concatenate((self.n, np.zeros(extra)))
-        self.s = np.concatenate((self.s, np.zeros(extra)))
-        self.ss = np.concatenate((self.ss, np.zeros(extra)))
-        self.lo = np.concatenate((self.lo, np.full(extra, np.inf)))
-        self.hi = np.concatenate((self.hi, np.full(extra, -np.inf)))
-        self.bn = np.concatenate((self.bn, np.zeros(extra)))
-        self.bs = np.concatenate((self.bs, np.zeros(extra)))
-        self.bss = np.concatenate((self.bss, np.zeros(extra)))
+        for name, init in self._INIT.items():
+            self._cols[name] = np.concatenate((self._cols.get(name, np.zeros(0)), np.full(extra, init)))
         self._size = size
 
-    def add(self, keys: np.ndarray, tension_g: np.ndarray) -> None:
-        """Add consecutive rows (in time order; non-finite ones are left out) under their keys."""
+    def add(self, keys: np.ndarray, tension_g: np.ndarray, t_s: np.ndarray | None = None,
+            turn: np.ndarray | None = None) -> None:
+        """Add consecutive rows (in time order; non-finite ones are left out) under their keys;
+        ``t_s`` [s] and ``turn`` (optional): where each row is, for the first and last time of a
+        key and the place of its lowest average and first slack."""
         x_all = np.asarray(tension_g, dtype=np.float64)
         k_all = np.asarray(keys, dtype=np.int64)
-        self._add_averages(k_all, x_all)
+        t_all = np.full(x_all.shape, np.nan) if t_s is None else np.broadcast_to(np.asarray(t_s, float), x_all.shape)
+        turn_all = np.full(x_all.shape, np.nan) if turn is None else np.broadcast_to(np.asarray(turn, float), x_all.shape)
+        self._add_averages(k_all, x_all, t_all, turn_all)
         ok = np.isfinite(x_all)
         keys = k_all[ok]
         if keys.size == 0:
             return
         d = x_all[ok] - self.center
         self._grow(int(keys.max()) + 1)
-        self.n += np.bincount(keys, minlength=self._size)
-        self.s += np.bincount(keys, d, minlength=self._size)
-        self.ss += np.bincount(keys, d * d, minlength=self._size)
-        np.minimum.at(self.lo, keys, d)
-        np.maximum.at(self.hi, keys, d)
+        c = self._cols
+        c["n"] += np.bincount(keys, minlength=self._size)
+        c["s"] += np.bincount(keys, d, minlength=self._size)
+        c["ss"] += np.bincount(keys, d * d, minlength=self._size)
+        np.minimum.at(c["lo"], keys, d)
+        np.maximum.at(c["hi"], keys, d)
+        if t_s is not None:
+            np.minimum.at(c["t0"], keys, t_all[ok])
+            np.maximum.at(c["t1"], keys, t_all[ok])
 
-    def _add_averages(self, keys: np.ndarray, x: np.ndarray) -> None:
-        k = np.concatenate((self._carry_k, keys))
-        v = np.concatenate((self._carry_x, x))
-        nb = k.size // self.m
-        self._carry_k, self._carry_x = k[nb * self.m:], v[nb * self.m:]
+    def _add_averages(self, keys: np.ndarray, x: np.ndarray, t: np.ndarray, turn: np.ndarray) -> None:
+        cat = {name: np.concatenate((self._carry[name], new)) for name, new in
+               (("k", keys), ("x", x), ("t", t), ("turn", turn))}
+        nb = cat["k"].size // self.m
+        self._carry = {name: v[nb * self.m:] for name, v in cat.items()}
         if nb == 0:
             return
-        kb = k[:nb * self.m].reshape(nb, self.m)
-        vb = v[:nb * self.m].reshape(nb, self.m)
+        kb = cat["k"][:nb * self.m].reshape(nb, self.m)
+        vb = cat["x"][:nb * self.m].reshape(nb, self.m)
         whole = (kb == kb[:, :1]).all(axis=1) & np.isfinite(vb).all(axis=1) & (kb[:, 0] >= 0)
         if not whole.any():
             return
         kk = kb[whole, 0]
-        mean = vb[whole].mean(axis=1) - self.center
+        avg = vb[whole].mean(axis=1)
+        tb = cat["t"][:nb * self.m].reshape(nb, self.m)[whole, 0]
+        turnb = cat["turn"][:nb * self.m].reshape(nb, self.m)[whole, 0]
+        mean = avg - self.center
         self._grow(int(kk.max()) + 1)
-        self.bn += np.bincount(kk, minlength=self._size)
-        self.bs += np.bincount(kk, mean, minlength=self._size)
-        self.bss += np.bincount(kk, mean * mean, minlength=self._size)
+        c = self._cols
+        c["bn"] += np.bincount(kk, minlength=self._size)
+        c["bs"] += np.bincount(kk, mean, minlength=self._size)
+        c["bss"] += np.bincount(kk, mean * mean, minlength=self._size)
+        order = np.lexsort((avg, kk))   # per key, its lowest average first
+        first = order[np.r_[True, kk[order][1:] != kk[order][:-1]]]
+        lower = avg[first] < c["bmin"][kk[first]]
+        for name, values in (("bmin", avg), ("bmin_t", tb), ("bmin_turn", turnb)):
+            c[name][kk[first][lower]] = values[first][lower]
+        if self.slack_below is not None:
+            slack = avg < self.slack_below
+            if slack.any():
+                c["slack"] += np.bincount(kk[slack], minlength=self._size)
+                ks, ts, us = kk[slack], tb[slack], turnb[slack]
+                earliest = np.lexsort((ts, ks))
+                firsts = earliest[np.r_[True, ks[earliest][1:] != ks[earliest][:-1]]]
+                new = ~(c["slack_t"][ks[firsts]] <= ts[firsts])
+                c["slack_t"][ks[firsts][new]] = ts[firsts][new]
+                c["slack_turn"][ks[firsts][new]] = us[firsts][new]
 
     def result(self) -> dict[int, dict]:
-        """``{key: {"n", "mean_g", "std_g", "min_g", "max_g", "avg_std_g"}}`` for every key
-        with samples (``avg_std_g``: std of its whole 50 ms averages; None without two)."""
-        out = {}
-        for k in np.flatnonzero(self.n).tolist():
-            n = int(self.n[k])
-            mean = float(self.s[k] / n)
-            var = max(float(self.ss[k] / n) - mean * mean, 0.0)
+        """``{key: {"n", "mean_g", "std_g", "min_g", "max_g", "avg_std_g", "t_start_s", "t_end_s",
+        "min_avg_g", "min_avg_t_s", "min_avg_turn", "slack_s", "slack_t_s", "slack_turn"}}`` for every
+        key with samples (``avg_std_g``: std of its whole 50 ms averages, None without two;
+        ``min_avg_g``: its lowest 50 ms average, at ``min_avg_t_s`` in turn ``min_avg_turn``;
+        ``slack_s``: the time of its averages below ``slack_below_g``, the first at ``slack_t_s``
+        in ``slack_turn``; times None when not given, slack None when not counted)."""
+        out: dict[int, dict] = {}
+        c = self._cols
+        if not self._size:
+            return out
+        for k in np.flatnonzero(c["n"]).tolist():
+            n = int(c["n"][k])
+            mean = float(c["s"][k] / n)
+            var = max(float(c["ss"][k] / n) - mean * mean, 0.0)
+            has_block = bool(np.isfinite(c["bmin"][k]))
             out[k] = {"n": n, "mean_g": mean + self.center, "std_g": var ** 0.5,
-                      "min_g": float(self.lo[k]) + self.center, "max_g": float(self.hi[k]) + self.center,
-                      "avg_std_g": self._avg_std(k)}
+                      "min_g": float(c["lo"][k]) + self.center, "max_g": float(c["hi"][k]) + self.center,
+                      "avg_std_g": self._avg_std(k), "t_start_s": _finite_or_none(c["t0"][k]),
+                      "t_end_s": _finite_or_none(c["t1"][k]),
+                      "min_avg_g": float(c["bmin"][k]) if has_block else None,
+                      "min_avg_t_s": _finite_or_none(c["bmin_t"][k]), "min_avg_turn": _int_or_none(c["bmin_turn"][k]),
+                      "slack_s": (None if self.slack_below is None or self.block_s is None
+                                  else float(c["slack"][k] * self.block_s)),
+                      "slack_t_s": _finite_or_none(c["slack_t"][k]), "slack_turn": _int_or_none(c["slack_turn"][k])}
         return out
 
     def _avg_std(self, k: int) -> float | None:
-        nb = int(self.bn[k]) if k < self.bn.size else 0
+        c = self._cols
+        nb = int(c["bn"][k]) if k < self._size else 0
         if nb < 2:
             return None
-        mean = float(self.bs[k] / nb)
-        return max(float(self.bss[k] / nb) - mean * mean, 0.0) ** 0.5
+        mean = float(c["bs"][k] / nb)
+        return max(float(c["bss"][k] / nb) - mean * mean, 0.0) ** 0.5
+
+
+def _finite_or_none(x: float) -> float | None:
+    return float(x) if np.isfinite(x) else None
+
+
+def _int_or_none(x: float) -> int | None:
+    return int(x) if np.isfinite(x) else None
