@@ -26,7 +26,8 @@ PHASES = ("stopped", "winding", "jog zone", "acceleration")
 MAX_EVENTS_JSON = 200  # events listed in JSON (all are counted in event_counts)
 
 
-def _count_labels(events: list[TensionEvent]) -> dict[str, int]:
+def count_labels(events: list[TensionEvent]) -> dict[str, int]:
+    """Event label -> how many events carry it."""
     counts: dict[str, int] = {}
     for e in events:
         counts[e.label] = counts.get(e.label, 0) + 1
@@ -102,7 +103,7 @@ class ChannelAnalysis:
             "excursions": {"raw": self.excursions_raw, "averaged": self.excursions_averaged},
             "spectrum": {"welch": self.welch, "hires": self.hires},
             "events": [e.to_json() for e in self.events[:MAX_EVENTS_JSON]],
-            "event_counts": _count_labels(self.events),
+            "event_counts": count_labels(self.events),
             "per_layer": {str(k): v for k, v in self.per_layer.items()},
             "per_phase": self.per_phase,
         }

@@ -57,6 +57,8 @@ def report(
 def _print_analysis(rep) -> None:
     """The text summary of a record's analysis: notes, each channel's figures, the coil, the report,
     and a run folder's splices and verdict last."""
+    from fogwind.analysis.report import winding_headline
+
     analysis = rep.analysis
     for note in analysis.info.notes:
         typer.echo(f"note: {note}")
@@ -65,9 +67,13 @@ def _print_analysis(rep) -> None:
     for ch in analysis.channels:
         r, a = ch.raw, ch.averaged
         peaks = ", ".join(f"{p['freq_hz']:.2f} Hz" for p in (ch.hires or {}).get("peaks", [])[:4])
-        typer.echo(f"{ch.name}: n={r['n']} mean={r['mean_g']:.3f} g raw std={r['std_g']:.3f} g "
+        typer.echo(f"{ch.name} (all phases): n={r['n']} mean={r['mean_g']:.3f} g raw std={r['std_g']:.3f} g "
                    f"avg std={a['std_g']:.3f} g excursions raw={ch.excursions_raw['count']} "
                    f"avg={ch.excursions_averaged['count']} peaks: {peaks or '-'}")
+    for name, layers, mean, raw, raw_worst, avg, avg_worst in winding_headline(analysis):
+        avg_text = "-" if avg == "" else f"{avg:.3f} g (worst {avg_worst:.3f} g)"
+        typer.echo(f"{name} while winding ({layers} layers, as fogwind wind): mean={mean:.3f} g raw std={raw:.3f} g "
+                   f"(worst {raw_worst:.3f} g) avg std={avg_text}")
     if analysis.cross_section is not None:
         from fogwind.program.wound_coil import describe
 

@@ -65,8 +65,12 @@ def render_cross_section(
     window: Window = Window(),
     placement=None,
     subtitle: str | None = None,
+    layer_numbers: bool = False,
 ) -> dict:
     """Draw the cross-section into each of ``outputs``; returns what was drawn.
+
+    ``layer_numbers``: write each layer's number (from 1 at the mandrel) and half beside its
+    last turn at the right (every k-th layer when they would overlap).
 
     ``placement`` (a PlacementResult) is required for ``colour="defects"``; the turns are
     then drawn where the placement model put them, at their real diameter. ``subtitle``,
@@ -114,6 +118,9 @@ def render_cross_section(
     xs, ys = x[idx] * 1e3, (r[idx] - r0) * 1e3  # mm; height above the winding surface
     radii = dia[idx] / 2.0 * 1e3
     x_lo, x_hi = xs.min() - radii.max() * 1.5, xs.max() + radii.max() * 1.5
+    label_x = x_hi
+    if layer_numbers:   # room for the numbers right of the flange
+        x_hi += max(0.08 * (x_hi - x_lo), 6 * radii.max())
     y_lo, y_hi = ys.min() - radii.max() * 1.5, ys.max() + radii.max() * 1.5
     span = max(x_hi - x_lo, 1e-9)
     fig_w = 12.0
@@ -158,6 +165,14 @@ def render_cross_section(
         for cx, cy, n, h in zip(xs, ys, numbers[idx], halves):
             ax.text(cx, cy, str(n), ha="center", va="center", fontsize=size, color=TEXT[h])
         labelled = int(idx.size)
+    if layer_numbers:
+        levels = np.unique(layer[idx])
+        fig_h_pt = fig_h * 72.0
+        step = max(1, int(np.ceil(levels.size * 9.0 / max(fig_h_pt * 0.8, 1.0))))
+        for n in levels[::step]:
+            sel = layer[idx] == n
+            ax.text(label_x, float(np.mean(ys[sel])), f" {int(n)} {half_of_layer.get(int(n), '')}", ha="left",
+                    va="center", fontsize=7)
     ax.set_xlim(x_lo, x_hi)
     ax.set_ylim(y_lo, y_hi)
     ax.set_aspect("equal")

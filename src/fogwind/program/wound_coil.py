@@ -312,7 +312,7 @@ def wound_coil(spec: Any, events: list[dict], out_dir: str | Path | None = None,
 
         subtitle = None if out["complete"] else f"layers wound: {_ranges(layers_done)} of {len(plan.layers)}"
         render_cross_section(coil, wound_plan, [Path(out_dir) / CROSS_SECTION_FILE], colour="defects",
-                             placement=result, subtitle=subtitle)
+                             placement=result, subtitle=subtitle, layer_numbers=True)
         out["cross_section"] = CROSS_SECTION_FILE
     return out
 
