@@ -81,7 +81,7 @@ def test_pause_then_continue_completes_with_summary_and_report(small, tmp_path):
     assert result.outcome == "completed" and op.asked and op.asked[0][1] == "paused"
     _complete_folder(tmp_path / "run", "completed")
     assert summary["breaks"] == [] and summary["coil"]["layers_wound"] == [1, 2, 3, 4]
-    assert "<h2>Breaks</h2><p>none</p>" in report
+    assert "<summary>Breaks (resumed runs) (0)</summary><p>none</p>" in report
 
 
 def test_pause_then_abort_keeps_the_completed_layers(small, tmp_path):
@@ -168,7 +168,7 @@ def test_a_fault_is_in_the_html_report(cli, small):
     assert fault["kind"] == "fiber_break" and fault["command"].startswith(f"{small}:")
     assert fault["safe_state"]["brakes_on"] is True
     report = Path("run/report.html").read_text()
-    faults_section = report.split("<h2>Faults</h2>")[1].split("<h2>")[0]
+    faults_section = report.split("<summary>Faults (1)</summary>")[1].split("</details>")[0]
     assert "fiber_break" in faults_section and fault["command"] in faults_section
     assert "brakes on" in faults_section and f"{fault['t_s']:.3f}" in faults_section
 

@@ -92,7 +92,8 @@ def test_wind_writes_a_complete_run_folder(cli, small):
     assert coil["defects_total"] == 0 and coil["defects"] == []
     assert Path("run", coil["cross_section"]).stat().st_size > 10_000
     report = Path(data["report"]).read_text()
-    assert data["report"] == "run/report.html" and "0 defects" in report and "cross_section.png" in report
+    assert data["report"] == "run/report.html" and "0 defects" in report
+    assert report.count("data:image/png;base64,") == 2 and "src=\"cross_section.png" not in report   # embedded
     assert Path("run/tension_by_layer.png").stat().st_size > 10_000
     kinds = [e["kind"] for e in _events("run")]
     assert kinds.count("program.command") == data["total"]

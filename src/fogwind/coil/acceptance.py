@@ -116,8 +116,9 @@ CLASS_SOURCES: dict[str, str] = {
                  "the load cell picks up): strategic 1.6 g rounds it up, navigation 1.8 g and tactical 2.0 g allow "
                  "for the slow zone (a choice)",
     "min_tension_g": "the set tension less the thesis's +-1 g band (thesis 4.3) at its 6 g: 5/6 of the set tension "
-                     "(strategic); navigation 2/3, tactical 1/2 (a choice); slack time allowed 0 / 0.1 / 0.5 s "
-                     "(a choice: a short dip is a transient, a long one a loose turn)",
+                     "(strategic); navigation 2/3, tactical 1/2 (a choice)",
+    "max_slack_s": "a choice: strategic 0 s, navigation 0.1 s, tactical 0.5 s below min_tension_g (a short dip is a "
+                   "transient, a long one a loose turn)",
     "max_defects": "a choice: no placement defect on a navigation or strategic coil (a crossover outside the jog "
                    "zone is a local Shupe and polarisation source), two on a tactical one",
     "min_fiber_left_m": "0 m beyond the lead (fiber.lead_length_m): a coil may not use its leads' fiber",
@@ -326,7 +327,7 @@ def _check_min_tension(fig: CoilFigures, bound: float, given) -> Failure | bool 
     worst = min(low, key=lambda lf: lf.min_avg_g)
     first = min((lf.slack_where for lf in low if lf.slack_where and lf.slack_where.t_s is not None),
                 key=lambda w: w.t_s, default=worst.min_where)
-    return Failure("min_tension_g", bound, worst.min_avg_g, worst.min_where,
+    return Failure("min_tension_g", bound, worst.min_avg_g, first or worst.min_where,
                    f"slack: {slack:.2f} s below {bound:g} g while winding (allowed {given.get('max_slack_s', 0.0):g} s), "
                    f"first {first.text() if first else '?'}; lowest {worst.min_avg_g:.2f} g on "
                    f"{worst.min_where.text() if worst.min_where else f'layer {worst.layer}'}",

@@ -42,13 +42,15 @@ class _Progress:
 
 
 def _print_text(summary: dict) -> None:
+    from fogwind.production.results import failures_text
+
     for g in summary["designs"]:
         head = f"{g['design']}: " if g["design"] else ""
         d = g["distributions"]
         y = g["yield"]
         if y is not None:
             typer.echo(f"{head}yield {100 * y['yield']:.1f} % ({y['passed']}/{y['runs']} coils; 95 % interval "
-                       f"{100 * y['ci_low']:.1f}-{100 * y['ci_high']:.1f} %); failures {g['failures']}, "
+                       f"{100 * y['ci_low']:.1f}-{100 * y['ci_high']:.1f} %); failures: {failures_text(g['failures'])}; "
                        f"diverged {g['diverged']}")
         else:
             typer.echo(f"{head}{g['runs']} coils (no limits given: no yield)")

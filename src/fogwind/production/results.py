@@ -14,13 +14,13 @@ Files in the output folder:
 from __future__ import annotations
 
 import html
-import json
 import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from fogwind.coil.acceptance import LIMITS
 from fogwind.coil.placement import DEFECT_KINDS
 from fogwind.production.limits import LIMIT_COLUMNS, YieldLimits, yield_of
 from fogwind.production.variation import VARIED_PLANT
@@ -126,12 +126,34 @@ def per_layer(rows: list[dict]) -> list[dict]:
     return out
 
 
+MAX_FAILED_LISTED = 50   # coils listed per limit (all are counted in ``failures``)
+
+
+def failed_coils(rows: list[dict], limits: YieldLimits) -> dict[str, list[dict]]:
+    """Per given limit (and ``diverged``), the coils that failed it: ``{"run", "value"}`` each (the
+    row's figure the limit bounds, in its unit), at most :data:`MAX_FAILED_LISTED`, by run."""
+    out: dict[str, list[dict]] = {}
+    for name in limits.given():
+        column = LIMIT_COLUMNS[name][0]
+        failed = [{"run": int(r["run"]), "value": r[column]} for r in rows if not r[f"pass_{name}"]]
+        out[name] = failed[:MAX_FAILED_LISTED]
+    out["diverged"] = [{"run": int(r["run"]), "value": True} for r in rows if r["diverged"]][:MAX_FAILED_LISTED]
+    return out
+
+
+def failures_text(failures: dict[str, int]) -> str:
+    """``"max_std_g 3, max_shupe_dph 6"``: coils failing each limit."""
+    return ", ".join(f"{name} {n}" for name, n in failures.items()) or "none"
+
+
 def summarize_group(rows: list[dict], limits: YieldLimits) -> dict[str, Any]:
-    """One design's summary: yield, failures per limit, distributions, per-layer tension, defects by kind."""
+    """One design's summary: yield, failures per limit (counts and which coils), distributions,
+    per-layer tension, defects by kind."""
     given = limits.given()
     out: dict[str, Any] = {"runs": len(rows), "diverged": int(sum(r["diverged"] for r in rows))}
     out["yield"] = yield_of([r["passed"] for r in rows]) if given else None
     out["failures"] = {name: int(sum(not r[f"pass_{name}"] for r in rows)) for name in given}
+    out["failed_coils"] = failed_coils(rows, limits)
     out["distributions"] = {m: distribution([r[m] for r in rows]) for m in METRICS}
     out["defects_by_kind"] = {k: int(sum(r[f"defects_{k}"] for r in rows)) for k in DEFECT_KINDS}
     out["coils_with_defects"] = int(sum(r["defects"] > 0 for r in rows))
@@ -151,11 +173,25 @@ def summarize(rows: list[dict], limits: YieldLimits, designs: list[dict], contex
 
 # --- plot ----------------------------------------------------------------------------------------
 
+def limit_label(name: str, value: float) -> str:
+    """``"limit max_std_g = 1.7 g"``: a limit with its unit, for a legend."""
+    from fogwind.coil.acceptance import LIMITS
+
+    unit = LIMITS[name].unit
+    return f"limit {name} = {value:g}" + (f" {unit}" if unit else "")
+
+
 def _limit_line(ax, limits: YieldLimits, name: str, vertical: bool = True) -> None:
     value = limits.given().get(name)
     if value is not None:
-        (ax.axvline if vertical else ax.axhline)(value, color="tab:red", ls="--", lw=1, label=f"limit {value:g}")
+        (ax.axvline if vertical else ax.axhline)(value, color="tab:red", ls="--", lw=1, label=limit_label(name, value))
         ax.legend(fontsize=7)
+
+
+def _integer_ticks(axis) -> None:
+    from matplotlib.ticker import MaxNLocator
+
+    axis.set_major_locator(MaxNLocator(integer=True))
 
 
 def plot_yield(rows: list[dict], limits: YieldLimits, summary: dict, path: Path) -> Path:
@@ -181,6 +217,9 @@ def plot_yield(rows: list[dict], limits: YieldLimits, summary: dict, path: Path)
             ax.hist(values, bins=min(30, max(5, values.size // 3)), color="tab:blue")
         ax.set_xlabel(label, fontsize=9)
         ax.set_ylabel("coils", fontsize=9)
+        _integer_ticks(ax.yaxis)
+        if column == "defects":
+            _integer_ticks(ax.xaxis)
         _limit_line(ax, limits, limit)
     group = summary["designs"][0]
     y = group["yield"]
@@ -194,7 +233,82 @@ def plot_yield(rows: list[dict], limits: YieldLimits, summary: dict, path: Path)
     return path
 
 
+def sweep_axes(summary: dict) -> dict[str, list]:
+    """The sweep's axes: parameter -> its values in grid order (from the design points)."""
+    axes: dict[str, list] = {}
+    for g in summary["designs"]:
+        for k, v in (g.get("parameters") or {}).items():
+            if v not in axes.setdefault(k, []):
+                axes[k].append(v)
+    return axes
+
+
 def plot_sweep(summary: dict, limits: YieldLimits, path: Path) -> Path:
+    """A sweep's plot: a 2-D grid of design points as heat maps (:func:`plot_sweep_grid`), any
+    other as the metrics by point (:func:`plot_sweep_points`)."""
+    axes = sweep_axes(summary)
+    if len(axes) == 2 and all(len(v) > 1 for v in axes.values()) \
+            and len(summary["designs"]) == math.prod(len(v) for v in axes.values()):
+        return plot_sweep_grid(summary, limits, axes, path)
+    return plot_sweep_points(summary, limits, path)
+
+
+def plot_sweep_grid(summary: dict, limits: YieldLimits, axes: dict[str, list], path: Path) -> Path:
+    """A 2-D sweep drawn as its grid: one heat map per metric (the yield with limits, the median
+    worst raw and 50 ms std, defects, |Shupe|), the value written in each cell."""
+    from fogwind.cli_support import use_agg
+
+    use_agg()
+    import matplotlib.pyplot as plt
+
+    from fogwind.outputs import save_figure
+
+    (ky, vy), (kx, vx) = axes.items()
+    panels = [("std_g_max", "median worst layer raw std [g]"), ("avg_std_g_max", "median worst layer 50 ms std [g]"),
+              ("defects", "median placement defects"), ("shupe_worst_dph", "median worst |Shupe| [deg/h per K/min]")]
+    if limits.given():
+        panels.insert(0, ("yield", "yield [%]"))
+    cell = {(g["parameters"][ky], g["parameters"][kx]): g for g in summary["designs"]}
+    cols = 2
+    rows = (len(panels) + 1) // 2
+    fig, grid = plt.subplots(rows, cols, figsize=(5.5 * cols, 0.5 * len(vy) * rows + 2.2 * rows), squeeze=False)
+    for ax, (metric, title) in zip(grid.flat, panels):
+        z = np.full((len(vy), len(vx)), np.nan)
+        for i, y in enumerate(vy):
+            for j, x in enumerate(vx):
+                g = cell.get((y, x))
+                if g is None:
+                    continue
+                if metric == "yield":
+                    z[i, j] = 100 * g["yield"]["yield"] if g["yield"] and g["yield"]["yield"] is not None else np.nan
+                else:
+                    m = g["distributions"][metric]["median"]
+                    z[i, j] = np.nan if m is None else m
+        image = ax.imshow(z, origin="lower", aspect="auto", cmap="viridis_r" if metric != "yield" else "viridis")
+        for i in range(len(vy)):
+            for j in range(len(vx)):
+                if np.isfinite(z[i, j]):
+                    ax.text(j, i, f"{z[i, j]:.3g}", ha="center", va="center", fontsize=8, color="k",
+                            bbox={"facecolor": "w", "alpha": 0.7, "linewidth": 0})
+        ax.set_xticks(range(len(vx)), [f"{v:g}" if isinstance(v, float) else str(v) for v in vx], fontsize=8)
+        ax.set_yticks(range(len(vy)), [f"{v:g}" if isinstance(v, float) else str(v) for v in vy], fontsize=8)
+        ax.set_xlabel(kx, fontsize=8)
+        ax.set_ylabel(ky, fontsize=8)
+        ax.set_title(title, fontsize=9)
+        bar = fig.colorbar(image, ax=ax)
+        if metric == "defects":
+            _integer_ticks(bar.ax.yaxis)
+    for ax in list(grid.flat)[len(panels):]:
+        ax.axis("off")
+    fig.suptitle(f"{summary['spec_name']}: sweep over {ky} x {kx}, {summary['runs_per_design']} coils per point",
+                 fontsize=10)
+    fig.tight_layout()
+    save_figure(fig, path, "--out", dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plot_sweep_points(summary: dict, limits: YieldLimits, path: Path) -> Path:
     """Per design point: median and 5-95 % band of the worst raw and 50 ms std, defects, |Shupe|,
     and (with limits) the yield."""
     from fogwind.cli_support import use_agg
@@ -223,6 +337,8 @@ def plot_sweep(summary: dict, limits: YieldLimits, path: Path) -> Path:
                         for m, l, h in zip(med_a, lo, hi)]).T
         ax.errorbar(x, med_a, yerr=err, fmt="o", capsize=3)
         ax.set_ylabel(label, fontsize=8)
+        if metric == "defects":
+            _integer_ticks(ax.yaxis)
         _limit_line(ax, limits, limit, vertical=False)
     if has_yield:
         ax = axes[-1]
@@ -252,6 +368,32 @@ def _fmt(v: Any) -> str:
     return str(v)
 
 
+def _context_value(v: Any) -> str:
+    """A context value for the table: a number or text as it is, a table as ``key: value`` pairs."""
+    if isinstance(v, dict):
+        return "; ".join(f"{k}: {_context_value(x)}" for k, x in v.items())
+    if isinstance(v, (list, tuple)):
+        return ", ".join(_context_value(x) for x in v)
+    return _fmt(v)
+
+
+def failures_html(group: dict, limits: dict) -> str:
+    """Which coils failed which limit: per limit, how many and the coils (run number and value, unit)."""
+    from fogwind.cli_support import html_table
+
+    rows = []
+    listed = group.get("failed_coils") or {}
+    for name, count in group["failures"].items():
+        unit = LIMITS[name].unit
+        coils = ", ".join(f"run {c['run']} ({_fmt(c['value'])}{' ' + unit if unit else ''})" for c in listed.get(name, []))
+        more = count - len(listed.get(name, []))
+        rows.append([name, f"{_fmt(limits.get(name))} {unit}".strip(), count,
+                     (coils or "-") + (f" and {more} more" if more > 0 else "")])
+    if group.get("diverged"):
+        rows.append(["diverged", "", group["diverged"], ", ".join(f"run {c['run']}" for c in listed.get("diverged", []))])
+    return "<h3>Coils that failed</h3>" + html_table(["limit", "bound", "coils failing", "which coils"], rows)
+
+
 def report_html(summary: dict, plot_file: str, scope: str) -> str:
     """The report page: context, limits, per design its yield and distributions, per-layer
     tension, the plot, and what the fast path leaves out (``scope``)."""
@@ -261,13 +403,14 @@ def report_html(summary: dict, plot_file: str, scope: str) -> str:
     title = f"fogwind {summary['command']}: {summary['spec_name']}"
     parts = [f"<!doctype html><html><head><meta charset='utf-8'><title>{esc(title)}</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto}table{border-collapse:collapse;"
-             "margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 6px;font-size:13px}</style></head><body>",
+             "margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 6px;font-size:13px;overflow-wrap:anywhere}"
+             "img{max-width:100%}details{margin:0.4em 0}summary{cursor:pointer}</style></head><body>",
              f"<h1>{esc(title)}</h1>",
-             html_table(["key", "value"], [[k, json.dumps(v)] for k, v in summary.items()
-                                           if k not in ("designs", "limits")]),
+             html_table(["key", "value"], [[k, _context_value(v)] for k, v in summary.items()
+                                           if k not in ("designs", "limits", "files")]),
              "<h2>Limits</h2>",
-             html_table(["limit", "value", "bounds"], [[k, _fmt(v), LIMIT_COLUMNS[k][1]]
-                                                      for k, v in summary["limits"].items()])
+             html_table(["limit", "value", "unit", "bounds"], [[k, _fmt(v), LIMITS[k].unit, LIMIT_COLUMNS[k][1]]
+                                                              for k, v in summary["limits"].items()])
              if summary["limits"] else "<p>No limits given: distributions only, no yield.</p>",
              f'<img src="{esc(plot_file)}" width="1000">']
     for g in summary["designs"]:
@@ -281,17 +424,19 @@ def report_html(summary: dict, plot_file: str, scope: str) -> str:
         y = g["yield"]
         if y is not None:
             parts.append(f"<p><b>Yield {100 * y['yield']:.1f} %</b> ({y['passed']} of {y['runs']} coils; "
-                         f"{100 * y['confidence']:.0f} % interval {100 * y['ci_low']:.1f}-{100 * y['ci_high']:.1f} %). "
-                         f"Failures per limit: {esc(json.dumps(g['failures']))}; diverged: {g['diverged']}.</p>")
+                         f"{100 * y['confidence']:.0f} % interval {100 * y['ci_low']:.1f}-{100 * y['ci_high']:.1f} %); "
+                         f"diverged: {g['diverged']}.</p>")
+            parts.append(failures_html(g, summary["limits"]))
         parts.append(html_table(["metric", "min", "p5", "median", "p95", "max", "mean"],
                                 [[m, *(_fmt(d[k]) for k in ("min", "p5", "median", "p95", "max", "mean"))]
                                  for m, d in g["distributions"].items()]))
-        parts.append(f"<p>Defects by kind (all coils): {esc(json.dumps(g['defects_by_kind']))}; "
-                     f"coils with a defect: {g['coils_with_defects']}.</p>")
+        kinds = ", ".join(f"{k} {n}" for k, n in g["defects_by_kind"].items())
+        parts.append(f"<p>Defects by kind (all coils): {esc(kinds)}; coils with a defect: {g['coils_with_defects']}.</p>")
         parts.append("<h3>Tension by layer (over the coils)</h3>")
         parts.append(html_table(["layer", "coils", "raw std median [g]", "raw std p95 [g]", "50 ms std median [g]",
                                  "50 ms std p95 [g]"],
                                 [[p["layer"], p["coils"], _fmt(p["std_g_median"]), _fmt(p["std_g_p95"]),
                                   _fmt(p["avg_std_g_median"]), _fmt(p["avg_std_g_p95"])] for p in g["per_layer"]]))
-    parts.append(f"<h2>What the fast path leaves out</h2><pre>{esc(scope)}</pre></body></html>")
+    parts.append("<h2>What the fast path leaves out</h2><ul>"
+                 + "".join(f"<li>{esc(item)}</li>" for item in scope.split("\n") if item.strip()) + "</ul></body></html>")
     return "".join(parts)

@@ -155,7 +155,7 @@ def layer_table(summary: dict) -> tuple[list[str], list[list]]:
     paying = {r["layer"]: r for r in paying_rows(summary)}
     defects = Counter(d["layer"] for d in coil.get("defects") or [])
     placed = coil.get("layers") or []
-    header = ["layer", "unit", "turns wound", "turns planned", "radius mm", "fiber m", "mean g", "std g raw",
+    header = ["layer", "unit", "turns wound", "turns planned", "radius mm", "fiber m", "set point g", "mean g", "std g raw",
               "std g 50 ms", "lowest 50 ms g", "slack s", "defects", "duration s"]
     rows = []
     seen = set()
@@ -178,7 +178,7 @@ def _layer_row(label, unit, pl: dict | None, r: dict | None, defects) -> list:
         else None
     return [label, unit, pl["turns"] if pl else "", (pl["planned_turns"] or "") if pl else "",
             f(pl and pl["radius_m"] * 1e3, ".3f"), f(pl and pl.get("length_m"), ".2f"),
-            f(r and r["mean_g"], ".3f"), f(r and r["std_g"], ".3f"), f(r and r["avg_std_g"], ".3f"),
+            f(r and r.get("set_point_g"), "g"), f(r and r["mean_g"], ".3f"), f(r and r["std_g"], ".3f"), f(r and r["avg_std_g"], ".3f"),
             f(r and r.get("min_avg_g"), ".2f"), f(r and r.get("slack_s"), ".2f"), defects, f(duration, ".1f")]
 
 
