@@ -78,7 +78,7 @@ def report_record(source: Path, out: Optional[Path] = None, *, columns: Optional
     payload = analysis.to_json()
     summary = None
     if analysis.info.kind == "run":   # a wound coil: its verdict, the wind's (fogwind.program.verdict)
-        from fogwind.program.verdict import folder_summary
+        from fogwind.program.summary import folder_summary
 
         summary = folder_summary(source)
         payload["verdict"], payload["splices"] = summary["verdict"], summary["splices"]

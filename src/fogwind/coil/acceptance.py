@@ -192,6 +192,7 @@ class LayerFigures:
     slack_s: float | None = None
     slack_where: Where | None = None
     where: Where | None = None
+    slack_below_g: float | None = None   # the threshold slack_s was timed below (None: the limit's)
 
 
 @dataclass
@@ -321,14 +322,19 @@ def _check_min_tension(fig: CoilFigures, bound: float, given) -> Failure | bool 
     if not fig.tension_measured or not values:
         return None
     low = [lf for lf in values if lf.min_avg_g < bound]
-    slack = sum(lf.slack_s or 0.0 for lf in values)
-    if not low or slack <= given.get("max_slack_s", 0.0):
+    # a layer whose slack was timed below another threshold: its time below this one is unknown
+    untimed = [lf for lf in low if lf.slack_below_g is not None and lf.slack_below_g != bound]
+    slack = sum(lf.slack_s or 0.0 for lf in values if lf not in untimed)
+    if not low or (not untimed and slack <= given.get("max_slack_s", 0.0)):
         return True
     worst = min(low, key=lambda lf: lf.min_avg_g)
     first = min((lf.slack_where for lf in low if lf.slack_where and lf.slack_where.t_s is not None),
                 key=lambda w: w.t_s, default=worst.min_where)
     return Failure("min_tension_g", bound, worst.min_avg_g, first or worst.min_where,
-                   f"slack: {slack:.2f} s below {bound:g} g while winding (allowed {given.get('max_slack_s', 0.0):g} s), "
+                   (f"slack: below {bound:g} g while winding, not timed (the record timed slack below "
+                    f"{untimed[0].slack_below_g:g} g), " if untimed else
+                    f"slack: {slack:.2f} s below {bound:g} g while winding (allowed {given.get('max_slack_s', 0.0):g} s), ")
+                   +
                    f"first {first.text() if first else '?'}; lowest {worst.min_avg_g:.2f} g on "
                    f"{worst.min_where.text() if worst.min_where else f'layer {worst.layer}'}",
                    tuple(lf.slack_where or Where(lf.layer) for lf in low))

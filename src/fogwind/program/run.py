@@ -231,7 +231,7 @@ def outcome_payload(result: RunResult, backend: Any, folder: Path | None, resume
                "resumed_from": resumed_from, "tension_by_layer": None, "breaks": None, "faults": None, "coil": None,
                "splices": None, "verdict": None, "report": None}
     if folder:
-        from fogwind.program.summary import paying_rows
+        from fogwind.runlog.layer_stats import paying_rows
         from fogwind.program.wind_report import finish_run_folder
 
         summary, report_path = finish_run_folder(folder)

@@ -23,7 +23,8 @@ import numpy as np
 from fogwind.outputs import write_text
 from fogwind.program.wound_coil import of_run_folder
 from fogwind.runlog import RunReader
-from fogwind.runlog.layer_stats import TensionByKey, average_rows, set_point_g, state_column, tension_column
+from fogwind.runlog.layer_stats import (TensionByKey, average_rows, set_point_g,
+                                         state_column, tension_column)
 from fogwind.runlog.timeline import is_resume_break, timeline
 from fogwind.vocabulary import TENSION_STATES, UNIT_NAMES
 
@@ -93,7 +94,7 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
 
     ``layers``: ``{"layer", "unit", "state", "winding", "n", "mean_g", "std_g", "min_g",
     "max_g", "avg_std_g", "set_point_g", "t_start_s", "t_end_s", "min_avg_g", "min_avg_t_s",
-    "min_avg_turn", "slack_s", "slack_t_s", "slack_turn"}`` (``set_point_g``:
+    "min_avg_turn", "slack_s", "slack_t_s", "slack_turn", "slack_below_g"}`` (``set_point_g``:
     :func:`layer_set_points_g`; ``std_g``: the load cell at the record rate; ``avg_std_g``: of
     its 50 ms averages, the thesis's two figures; the rest: :meth:`TensionByKey.result`, slack
     below the acceptance's ``min_tension_g``); ``coil``:
@@ -125,6 +126,7 @@ def summarize(run: str | Path, coil_folder: str | Path | None = None) -> dict:
     set_points = layer_set_points_g(events)
     for row in rows:
         row["set_point_g"] = set_points.get((row["layer"], row["unit"]))
+        row["slack_below_g"] = limits.min_tension_g
     states = [{"t_s": e["t_s"], "unit": e["unit"], "from": e["old"], "to": e["new"]}
               for e in events if e.get("kind") == "tension_state"]
     out = {"run": str(run), "layers": rows, "states": states, "breaks": breaks(events),
@@ -141,7 +143,15 @@ def write_summary(run: str | Path) -> dict:
     return summary
 
 
-def paying_rows(summary: dict) -> list[dict]:
-    """Each layer's paying unit while it winds the layer (ACTIVE, turns counting:
-    :func:`fogwind.runlog.layer_stats.winding_mask`), layer by layer."""
-    return [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["winding"] and r["layer"] > 0]
+def folder_summary(folder) -> dict:
+    """A run folder's summary with its verdict: its ``summary.json`` when that has one (the
+    wind wrote it), else summarized now (a killed run, an older folder; nothing is written)."""
+    path = Path(folder) / "summary.json"
+    if path.is_file():
+        try:
+            summary = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            summary = {}
+        if isinstance(summary, dict) and "verdict" in summary and "splices" in summary:
+            return summary
+    return summarize(folder)

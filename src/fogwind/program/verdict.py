@@ -26,7 +26,7 @@ import math
 from fogwind.coil.acceptance import (DEFAULT_CLASS, AcceptanceLimits, CoilFigures, LayerFigures, Verdict, Where,
                                      class_limits, judge)
 from fogwind.errors import FogwindError
-from fogwind.runlog.layer_stats import set_point_g
+from fogwind.runlog.layer_stats import paying_rows, set_point_g
 from fogwind.runlog.timeline import is_resume_break
 
 
@@ -90,8 +90,6 @@ def _where(s: dict) -> Where:
 def figures(summary: dict, outcome: dict) -> CoilFigures:
     """What the verdict reads of a run's summary (``layers``, ``coil``, ``splices``) and its
     run.json ``outcome``."""
-    from fogwind.program.summary import paying_rows
-
     coil = summary.get("coil") or {}
     layers = []
     for r in paying_rows(summary):
@@ -99,7 +97,7 @@ def figures(summary: dict, outcome: dict) -> CoilFigures:
         layers.append(LayerFigures(
             r["layer"], std_g=r["std_g"], avg_std_g=r["avg_std_g"], min_avg_g=r.get("min_avg_g"),
             min_where=Where(r["layer"], r.get("min_avg_turn"), r.get("min_avg_t_s"), unit),
-            slack_s=r.get("slack_s"),
+            slack_s=r.get("slack_s"), slack_below_g=r.get("slack_below_g"),
             slack_where=Where(r["layer"], r.get("slack_turn"), r.get("slack_t_s"), unit)
             if r.get("slack_t_s") is not None else None,
             where=Where(r["layer"], None, r.get("t_start_s"), unit)))
@@ -137,21 +135,3 @@ def verdict_lines(summary: dict) -> list[str]:
 
     return [*(f"splice: {splice_text(s)}" for s in summary.get("splices") or []), *lines(summary["verdict"])]
 
-
-def folder_summary(folder) -> dict:
-    """A run folder's summary with its verdict: its ``summary.json`` when that has one (the
-    wind wrote it), else summarized now (a killed run, an older folder; nothing is written)."""
-    import json
-    from pathlib import Path
-
-    from fogwind.program.summary import summarize
-
-    path = Path(folder) / "summary.json"
-    if path.is_file():
-        try:
-            summary = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
-            summary = {}
-        if isinstance(summary, dict) and "verdict" in summary and "splices" in summary:
-            return summary
-    return summarize(folder)

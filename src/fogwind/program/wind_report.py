@@ -29,7 +29,7 @@ from pathlib import Path
 
 from fogwind.cli_support import html_table
 from fogwind.outputs import write_text
-from fogwind.program.summary import paying_rows
+from fogwind.runlog.layer_stats import paying_rows
 from fogwind.runlog.layer_stats import set_point_g
 from fogwind.program.wound_coil import to_html as coil_html
 
@@ -150,7 +150,7 @@ def identity(folder: Path, meta: dict) -> dict:
 def layer_table(summary: dict) -> tuple[list[str], list[list]]:
     """(header, rows) of the per-layer table: the placement's layers (planned and wound turns,
     radius, fiber length, defects) beside the paying unit's tension while winding each
-    (:func:`.summary.paying_rows`: mean, raw and 50 ms std, lowest 50 ms average, duration)."""
+    (:func:`fogwind.runlog.layer_stats.paying_rows`: mean, raw and 50 ms std, lowest 50 ms average, duration)."""
     coil = summary.get("coil") or {}
     paying = {r["layer"]: r for r in paying_rows(summary)}
     defects = Counter(d["layer"] for d in coil.get("defects") or [])

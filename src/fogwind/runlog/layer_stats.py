@@ -50,6 +50,12 @@ def winding_mask(state: np.ndarray, turn: np.ndarray) -> np.ndarray:
     return (np.asarray(state) == ACTIVE) & (np.asarray(turn) > 0)
 
 
+def paying_rows(summary: dict) -> list[dict]:
+    """A wind summary's rows of each layer's paying unit while it winds the layer (ACTIVE, turns
+    counting: :func:`winding_mask`), layer by layer: the rows every per-layer figure reads."""
+    return [r for r in summary["layers"] if r["state"] == "ACTIVE" and r["winding"] and r["layer"] > 0]
+
+
 def set_point_g(parameters: dict, unit: str | None = None) -> float | None:
     """The tension set point of a run [gf], from run.json's ``parameters``.
 
