@@ -4,7 +4,8 @@
 (:func:`fogwind.analysis.record_files.open_record`), analyses it
 (:func:`fogwind.analysis.analyze.analyze`, labelling the machine's known lines), writes the
 HTML report (:func:`fogwind.analysis.report.write_report`) unless ``html`` is False, and
-returns the analysis with its ``--json`` payload.
+returns the analysis with its ``--json`` payload; a run folder's carries the wind's ``verdict``
+and ``splices`` (:func:`fogwind.program.summary.folder_summary`), which its report opens with.
 """
 
 from __future__ import annotations

@@ -126,25 +126,18 @@ CLASS_SOURCES: dict[str, str] = {
 }
 
 
-class AcceptanceSpec(StrictModel):
-    """A coil spec's ``[acceptance]`` table: the coil class and any limit of it overridden."""
+class AcceptanceSpec(AcceptanceLimits):
+    """A coil spec's ``[acceptance]`` table: the coil class, and any of its limits overridden (the
+    keys of :class:`AcceptanceLimits`; unset: the class's)."""
 
     coil_class: CoilClass = Field(DEFAULT_CLASS, description="the class whose shipped limits apply: tactical, "
                                                              "navigation or strategic")
-    max_defects: Optional[int] = Field(None, ge=0, description="override: placement defects at most this many")
-    max_std_g: Optional[float] = Field(None, gt=0, description="override: each layer's raw load-cell std while winding, g")
-    max_avg_std_g: Optional[float] = Field(None, gt=0, description="override: each layer's 50 ms averaged std while winding, g")
-    min_tension_g: Optional[float] = Field(None, gt=0, description="override: slack below this 50 ms averaged tension, g (default: a fraction of winding.tension_g)")
-    max_slack_s: Optional[float] = Field(None, ge=0, description="override: slack at most this long in all, s")
-    max_shupe_dph: Optional[float] = Field(None, gt=0, description="override: worst |Shupe| of the as-wound turns, deg/h per 1 K/min")
-    min_fiber_left_m: Optional[float] = Field(None, description="override: fiber left on each spool beyond its lead, m")
-    max_splices: Optional[int] = Field(None, ge=0, description="override: splices at most this many")
 
     def limits(self, tension_g: float) -> AcceptanceLimits:
         """The class's limits with this table's overrides; ``tension_g``: the spec's set tension [g]
         (the class's slack bound is a fraction of it)."""
-        return class_limits(self.coil_class, tension_g).model_copy(
-            update={k: v for k, v in self.model_dump(exclude={"coil_class"}).items() if v is not None})
+        overrides = {k: v for k, v in self.given().items() if k != "coil_class"}
+        return class_limits(self.coil_class, tension_g).model_copy(update=overrides)
 
 
 def class_limits(coil_class: str, tension_g: float) -> AcceptanceLimits:

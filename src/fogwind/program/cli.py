@@ -166,7 +166,7 @@ def wind(
     events: Optional[Path] = typer.Option(None, "--events", help="Append every program event as a JSON line to this file."),
     no_dry_run: bool = typer.Option(False, "--no-dry-run", help="Skip the dry run (the program was just checked)."),
     unattended: bool = typer.Option(False, "--unattended", help="Nobody at the terminal: pause commands only log."),
-    json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ...}."),
+    json_output: bool = typer.Option(False, "--json", help="Print {program, backend, outcome, completed, total, errors, run, ..., splices, verdict}."),
     opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help=OPCUA_SECURITY_HELP),
 ):
     """Check a program (statically and by a dry run), then run it on the machine, writing a run folder."""
