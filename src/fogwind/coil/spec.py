@@ -17,7 +17,7 @@ from fogwind.coil.acceptance import AcceptanceLimits, AcceptanceSpec
 from fogwind.coil.patterns import Pattern, parse_pattern
 from fogwind.coil.tension_profile import TensionProfileSpec
 from fogwind.config import StrictModel, read_toml, validate
-from fogwind.errors import InputError
+from fogwind.errors import InputError, did_you_mean
 
 
 class FiberSpec(StrictModel):
@@ -94,7 +94,8 @@ class WindingSpec(StrictModel):
         from fogwind.tension.controller_sets import controller_set_names
 
         if value is not None and value not in controller_set_names():
-            raise ValueError(f"no controller set {value!r} (sets: {', '.join(controller_set_names())})")
+            raise ValueError(f"no controller set {value!r}{did_you_mean(value, controller_set_names())} "
+                             f"(sets: {', '.join(controller_set_names())})")
         return value
 
 
