@@ -173,7 +173,7 @@ def choose_parameters(plan: Any, spec: Any | None, machine: Any | None, *, speed
     :class:`~fogwind.machine.envelope.MachineEnvelope`; None: no machine known, no limit): the
     speed ``speed_dps`` if the limit allows it (:func:`winding_speed`, ``where`` prefixing
     ``--speed`` in its message), the slow-zone speed ``slow_speed_dps`` (default the thesis's
-    60 dps, at most the speed), the acceleration the loops hold (at most the shaft's own
+    60 dps, at most the speed; one above it is refused, naming ``--slow-speed``), the acceleration the loops hold (at most the shaft's own
     480 deg/s^2). The limit is taken at the outermost layer the wind lays (with the spec:
     :func:`fogwind.program.wound_coil.placed_top`, rest layers included).
     """
@@ -187,6 +187,9 @@ def choose_parameters(plan: Any, spec: Any | None, machine: Any | None, *, speed
                                      dict(winding.layer_tensions_g))
     speed = winding_speed(speed_dps, limit, f"{where}--speed")
     slow = slow_speed_dps if slow_speed_dps is not None else min(THESIS_SLOW_SPEED_DPS, speed)
+    if slow > speed:   # the machine would not slow down in the jog zone: the program would say what it does not do
+        raise InputError(f"{where}--slow-speed {slow:g} dps: above the winding speed {speed:g} dps; the slow zone "
+                         f"slows the shaft in the jog zone: give at most {speed:g} dps (equal: no slow zone)")
     accel = WindingParameters().accel_dps2
     if limit is not None and limit.accel_dps2 is not None:
         accel = min(accel, limit.accel_dps2)
