@@ -17,6 +17,7 @@ on a websocket ``auth.login`` can also give one.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import logging
 import signal
@@ -26,7 +27,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from aiohttp import WSMsgType, web
+from aiohttp import WSCloseCode, WSMsgType, web
 
 from fogwind.errors import InputError
 from fogwind.server import rpc
@@ -39,6 +40,7 @@ from fogwind.server.methods import METHODS
 log = logging.getLogger("fogwind.serve")
 RUN_FILES = {".html": "text/html", ".png": "image/png", ".json": "application/json", ".svg": "image/svg+xml"}
 WS_MAX_MSG = 8 << 20   # larger than the request limit, so an oversized request gets its JSON-RPC error
+WS_IN_FLIGHT = 8       # requests of one websocket answered at once (machine.estop is never refused for it)
 
 
 @dataclass
@@ -138,37 +140,69 @@ async def jsonrpc_post(request: web.Request) -> web.Response:
     return web.json_response(out, dumps=_dumps)
 
 
+class _RpcWebSocket(web.WebSocketResponse):
+    """The server's websocket: a frame over :data:`WS_MAX_MSG` gets the JSON-RPC ``too_large``
+    error before the connection closes (aiohttp closes it with 1009 on reading such a frame)."""
+
+    async def close(self, *, code: int = WSCloseCode.OK, message: bytes = b"", drain: bool = True) -> bool:
+        if code == WSCloseCode.MESSAGE_TOO_BIG and not self.closed:
+            err = rpc.RpcError("too_large", f"request: a websocket frame over the {WS_MAX_MSG}-byte limit; "
+                                            "the connection closes", {"field": "request", "limit_bytes": WS_MAX_MSG})
+            with contextlib.suppress(ConnectionError, RuntimeError):
+                await self.send_str(_dumps(rpc.error_response(None, err)))
+            message = message or b"request over the size limit"
+        return await super().close(code=code, message=message, drain=drain)
+
+
 async def websocket(request: web.Request) -> web.StreamResponse:
-    """``GET /ws``: the JSON-RPC websocket (requests, subscriptions)."""
+    """``GET /ws``: the JSON-RPC websocket (requests, subscriptions).
+
+    The connection reads its next message while its requests are answered: each request is a
+    task of its own (at most :data:`WS_IN_FLIGHT` at once; one more gets ``busy``), its
+    response sent when it is ready (matched by its id). ``machine.estop`` is answered as it is
+    read, before the next message, and is never refused for being one too many."""
     ctx: Context = request.app["ctx"]
     origin = request.headers.get("Origin")
     if not origin_allowed(origin, request.host, ctx.config.allow_origins):
         log.warning("websocket from %s refused: Origin %r is not this server's", _peer(request), origin)
         return web.Response(status=403, text=f"Origin {origin!r} is not this server's\n")
-    ws = web.WebSocketResponse(max_msg_size=WS_MAX_MSG, heartbeat=20.0, compress=False)   # loopback or LAN: no deflate
+    ws = _RpcWebSocket(max_msg_size=WS_MAX_MSG, heartbeat=20.0, compress=False)   # loopback or LAN: no deflate
     await ws.prepare(request)
     token = _token_of(request)
 
     async def send(text: str) -> None:
         await ws.send_str(text)
 
+    async def reply(message: Any) -> None:
+        out = await rpc.answer(message, conn, METHODS, ctx)
+        if out is not None and not ws.closed:
+            with contextlib.suppress(ConnectionError, RuntimeError):
+                await ws.send_str(_dumps(out))
+
     conn = rpc.Connection(role=ctx.tokens.role_of(token), token=token, peer=_peer(request), transport="websocket",
                           send=send)
     ctx.connections.add(conn)
+    in_flight: set[asyncio.Task] = set()
     try:
         async for msg in ws:
-            if msg.type == WSMsgType.TEXT:
-                data: Any = msg.data
-            elif msg.type == WSMsgType.BINARY:
-                data = msg.data
-            else:
+            if msg.type not in (WSMsgType.TEXT, WSMsgType.BINARY):
                 break
-            out = await rpc.handle(data, conn, METHODS, ctx)
-            if out is not None:
-                await ws.send_str(_dumps(out))
+            message, error = rpc.parse(msg.data)
+            if error is not None:
+                await ws.send_str(_dumps(error))
+            elif rpc.calls(message, "machine.estop") and isinstance(message, dict):
+                await reply(message)   # at once, whatever else this connection has in flight
+            elif len(in_flight) >= WS_IN_FLIGHT and not rpc.calls(message, "machine.estop"):
+                await ws.send_str(_dumps(rpc.busy_response(message, WS_IN_FLIGHT)))
+            else:   # (a batch with an emergency stop in it, too: its requests are answered concurrently)
+                task = asyncio.ensure_future(reply(message))
+                in_flight.add(task)
+                task.add_done_callback(in_flight.discard)
     except (ConnectionError, asyncio.CancelledError):
         pass
     finally:
+        for task in list(in_flight):
+            task.cancel()
         ctx.broadcaster.drop(conn)
         ctx.connections.discard(conn)
     return ws

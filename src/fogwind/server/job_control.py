@@ -16,7 +16,7 @@ from typing import Any
 from fogwind.errors import FogwindError
 from fogwind.runlog.schema import RUN_JSON
 from fogwind.server import fault_advice
-from fogwind.server.jobs import ORDER_FIELDS, Job, check_job, new_job_id, store_program
+from fogwind.server.jobs import ORDER_FIELDS, Job, new_job_id, store_program
 from fogwind.server.machine_errors import MachineError
 from fogwind.server.operator import ServerOperator
 
@@ -51,11 +51,18 @@ class JobControl:
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is {job.state}; it was checked before it was queued")
+            if job.state == "checking":
+                raise MachineError("wrong_state", f"job {job.id} is being checked; wait for its check")
+            before, job.state = job.state, "checking"
         try:
             machine_file = self.machine.machine_file()
+            check = self.checks.check(job, machine_file)   # in a worker process: nothing here waits for it
         except FogwindError as exc:   # a controller whose configuration cannot be read or is not consistent
+            job.state = before
             raise MachineError("refused", str(exc)) from None
-        check = check_job(job, machine_file)
+        except BaseException:
+            job.state = before
+            raise
         self._publish(force=True)
         return check
 
@@ -67,6 +74,8 @@ class JobControl:
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is already {job.state}")
+            if job.state == "checking":
+                raise MachineError("wrong_state", f"job {job.id} is being checked; start it when its check is done")
             if job.state == "done" and job.resume is not None:
                 raise MachineError("wrong_state", f"job {job.id} went on with run {job.run}; to go on again, "
                                                   "resume that run (runs.resume)")

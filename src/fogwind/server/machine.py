@@ -42,6 +42,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from fogwind.errors import FogwindError
+from fogwind.server.check_pool import CheckPool
 from fogwind.server.counters import MachineCounters
 from fogwind.server.history import History
 from fogwind.server.jobs import ORDER_FIELDS, Job
@@ -89,16 +90,21 @@ class MachineService(JobControl, MachineCommands):
     counters : MachineCounters
         The machine's life counters (:mod:`fogwind.server.counters`; None: those of ``state_dir``,
         an InputError when their file is damaged).
+    checks : CheckPool
+        Where programs are checked (:mod:`fogwind.server.check_pool`; None: one worker process,
+        so that no check holds this process's interpreter lock against the emergency stop).
     """
 
     def __init__(self, state_dir: Path, speed: str = "1", machine: Any = None, publish_hz: float = 25.0,
-                 notify: Callable[[], None] | None = None, counters: MachineCounters | None = None):
+                 notify: Callable[[], None] | None = None, counters: MachineCounters | None = None,
+                 checks: CheckPool | None = None):
         if speed not in SPEEDS:
             raise FogwindError(f"--speed {speed!r}: choose 1, 10, 100 or max")
         self.state_dir = Path(state_dir)
         self.runs_dir = self.state_dir / "runs"
         self.programs_dir = self.state_dir / "programs"
         self.counters = counters if counters is not None else MachineCounters(self.state_dir)
+        self.checks = checks if checks is not None else CheckPool()
         self.machine = machine if machine is not None else TwinMachine(block_s=twin_block_s(speed))
         self.speed_name = speed if self.machine.paced_here else "controller"
         self.pacer = Pacer(SPEEDS[speed] if self.machine.paced_here else None)
@@ -153,6 +159,7 @@ class MachineService(JobControl, MachineCommands):
         if job is not None:
             self._abort_current()
         self._tasks.put(("stop", None, None))
+        self.checks.close()
         self._thread.join(timeout_s)
         return f"aborted job {job.id} ({job.name}); run folder {job.run} closed" if job else "no job was running"
 

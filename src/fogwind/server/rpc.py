@@ -11,7 +11,7 @@ Error codes (``error.code``; ``error.data`` carries ``field`` and details):
 ======  ====================  ===========================================================
 code    name                  meaning
 ======  ====================  ===========================================================
--32700  parse_error           not JSON
+-32700  parse_error           not JSON (or nested too deeply)
 -32600  invalid_request       not a JSON-RPC 2.0 request object (field named)
 -32601  method_not_found      no such method
 -32602  invalid_params        a param is missing, unknown, of the wrong type or out of range
@@ -25,11 +25,13 @@ code    name                  meaning
 -32014  too_large             the request is over the size limit
 -32015  fault                 a fault stopped the command; the machine is in its safe state
 -32016  needs_websocket       subscriptions need the websocket
+-32017  busy                  too many requests of this websocket in flight (``machine.estop`` never is)
 ======  ====================  ===========================================================
 """
 
 from __future__ import annotations
 
+import asyncio
 import json
 import logging
 from dataclasses import dataclass, field
@@ -43,7 +45,7 @@ audit = logging.getLogger("fogwind.serve.audit")
 CODES = {"parse_error": -32700, "invalid_request": -32600, "method_not_found": -32601, "invalid_params": -32602,
          "internal_error": -32603, "unauthorized": -32001, "forbidden": -32002, "refused": -32010,
          "wrong_state": -32011, "program_errors": -32012, "not_found": -32013, "too_large": -32014,
-         "fault": -32015, "needs_websocket": -32016}
+         "fault": -32015, "needs_websocket": -32016, "busy": -32017}
 MAX_REQUEST_BYTES = 2 << 20     # a program of up to 1 MiB fits, with its JSON escaping
 MAX_BATCH = 50
 
@@ -109,28 +111,61 @@ def field_errors(exc: ValidationError, prefix: str = "params") -> RpcError:
                     {"field": first["field"], "errors": errors})
 
 
-async def handle(raw: str | bytes, conn: Connection, methods: dict[str, Method], context: Any) -> Any:
-    """The response to one message: a dict, a list (batch), or None (only notifications)."""
+def parse(raw: str | bytes) -> tuple[Any, dict | None]:
+    """``(message, None)``, or ``(None, the error response)`` when ``raw`` is over the size limit
+    or not JSON (nested too deeply for the parser included)."""
     if len(raw) > MAX_REQUEST_BYTES:
-        return error_response(None, RpcError("too_large", f"request of {len(raw)} bytes is over the "
-                                                          f"{MAX_REQUEST_BYTES}-byte limit",
-                                             {"field": "request", "limit_bytes": MAX_REQUEST_BYTES}))
+        return None, error_response(None, RpcError("too_large", f"request of {len(raw)} bytes is over the "
+                                                                f"{MAX_REQUEST_BYTES}-byte limit",
+                                                   {"field": "request", "limit_bytes": MAX_REQUEST_BYTES}))
     try:
-        msg = _loads(raw)
+        return _loads(raw), None
     except UnicodeDecodeError:
-        return error_response(None, RpcError("parse_error", "parse error: the request is not UTF-8 text",
-                                             {"field": "request"}))
+        return None, error_response(None, RpcError("parse_error", "parse error: the request is not UTF-8 text",
+                                                   {"field": "request"}))
+    except RecursionError:
+        return None, error_response(None, RpcError("parse_error", "parse error: the request is nested too deeply",
+                                                   {"field": "request"}))
     except ValueError as exc:
         where = f" at line {exc.lineno} column {exc.colno}" if isinstance(exc, json.JSONDecodeError) else ""
         text = exc.msg if isinstance(exc, json.JSONDecodeError) else str(exc)
-        return error_response(None, RpcError("parse_error", f"parse error: {text}{where}", {"field": "request"}))
+        return None, error_response(None, RpcError("parse_error", f"parse error: {text}{where}", {"field": "request"}))
+
+
+def calls(msg: Any, name: str) -> bool:
+    """The parsed message ``msg`` (a request or a batch) calls method ``name``."""
+    items = msg if isinstance(msg, list) else [msg]
+    return any(isinstance(m, dict) and m.get("method") == name for m in items)
+
+
+def busy_response(msg: Any, limit: int) -> dict:
+    """The error for a message that came while ``limit`` requests of its connection were being answered."""
+    req_id = msg.get("id") if isinstance(msg, dict) and isinstance(msg.get("id"), (str, int)) else None
+    return error_response(req_id, RpcError("busy", f"request: {limit} requests of this connection are being "
+                                                   "answered; send it again when one has been",
+                                           {"field": "request", "limit": limit}))
+
+
+async def handle(raw: str | bytes, conn: Connection, methods: dict[str, Method], context: Any) -> Any:
+    """The response to one message: a dict, a list (batch), or None (only notifications)."""
+    msg, error = parse(raw)
+    if error is not None:
+        return error
+    return await answer(msg, conn, methods, context)
+
+
+async def answer(msg: Any, conn: Connection, methods: dict[str, Method], context: Any) -> Any:
+    """The response to one parsed message (:func:`parse`): a dict, a list (batch), or None.
+    A batch's requests are answered concurrently (an emergency stop in it waits for none of
+    the others), their responses in the batch's order."""
     if isinstance(msg, list):
         if not msg:
             return error_response(None, RpcError("invalid_request", "request: an empty batch", {"field": "request"}))
         if len(msg) > MAX_BATCH:
             return error_response(None, RpcError("too_large", f"request: a batch of {len(msg)} is over {MAX_BATCH}",
                                                  {"field": "request", "limit": MAX_BATCH}))
-        out = [r for r in [await handle_one(m, conn, methods, context) for m in msg] if r is not None]
+        out = [r for r in await asyncio.gather(*(handle_one(m, conn, methods, context) for m in msg))
+               if r is not None]
         return out or None
     return await handle_one(msg, conn, methods, context)
 

@@ -68,7 +68,7 @@ def build_status(service: Any) -> dict:
         "machine": {"state": state, "message": self._message, "time_s": _r(self.clock_s(), 2),
                     "powered": st["powered"], "estop": st["estop"], "fault": fault,
                     "shaft": {"theta_deg": _r(st["shaft"]["theta_deg"] % 360.0, 1),
-                              "speed_dps": _r(st["shaft"]["speed_dps"], 2),
+                              "speed_dps": _r(sig.get("shaft_dps", st["shaft"]["speed_dps"]), 2),   # the encoder's last
                               "coil_build_mm": _r(st["shaft"]["coil_build_mm"], 4),
                               "coil_radius_mm": _r(st["shaft"]["coil_radius_mm"], 4)},
                     "log": list(self.log)[-20:], "identification": machine.identification(),
