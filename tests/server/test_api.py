@@ -314,6 +314,7 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
     assert refused["code"] == -32010 and "emergency stop active (clear faults first)" in refused["message"]
     assert srv.rpc("machine.clear_faults") == {"cleared": True}
     assert srv.status("machine")["machine"]["state"] == "idle"
+    srv.rpc("machine.home")   # the stop took the axes' home: no job starts before they are homed
     text, spec = short
     job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
@@ -328,6 +329,7 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
     assert fault["kind"] == "emergency_stop" and fault["within_bound"] and fault["safe_state"]["brakes_on"]
     # and while paused: it stops the run there
     srv.rpc("machine.clear_faults")
+    srv.rpc("machine.home")
     job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"], "mode": "single"})
     srv.wait("the first question", lambda s: s["machine"]["state"] == "paused")

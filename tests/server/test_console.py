@@ -1,6 +1,6 @@
 """The console in a real browser (Playwright driving Debian's chromium) against a real server:
 load a program, start it, see the tension plot move and the current line advance, pause
-(within a layer), step, the emergency stop behind its confirmation, the fault banner; the
+(within a layer), step, the emergency stop (at once, no question), the fault banner; the
 login page; reconnecting by itself after the server was killed and started again, and
 resuming the run from there."""
 
@@ -64,15 +64,10 @@ def test_an_operator_runs_pauses_steps_and_stops_a_wind(make_server, short, tmp_
         wait_banner(page, "PAUSED")
         assert page.is_checked("input[name=mode][value=single]")
         assert page.evaluate("Number(document.body.dataset.coilTurns)") == 8
-        # the emergency stop asks first: cancelling does nothing
+        # the emergency stop acts at once: no question comes between the button and the machine
         page.click("#estop")
-        dialog = page.locator("#estop-dialog")
-        assert dialog.is_visible() and "stops the main shaft at once" in dialog.inner_text()
-        page.click("#estop-cancel")
-        assert not dialog.is_visible() and banner(page) == "PAUSED"
-        page.click("#estop")
-        page.click("#estop-confirm")
         wait_banner(page, "EMERGENCY STOP")
+        assert page.locator("#estop-alarm").is_hidden()
         fault = page.locator("#fault")
         assert fault.is_visible()
         assert "The emergency stop was pressed" in page.inner_text("#fault-what")

@@ -110,3 +110,24 @@ def test_deeply_nested_json_is_a_parse_error_and_an_oversized_frame_gets_its_err
     assert closed   # (1009 from the server; the client may see the reset of its unfinished send first)
     assert server.rpc("server.info")["version"]   # and the server lives on
     assert Path(server.state).is_dir()
+
+
+def test_after_an_emergency_stop_start_is_refused_until_the_axes_are_homed(make_server, short):
+    srv = make_server(speed="max")
+    job = srv.upload("short.wind", short[0])
+    assert srv.status("machine")["machine"]["homing_required"] is None
+    assert srv.rpc("machine.estop") == {"accepted": True}
+    st = srv.wait("the e-stop", lambda s: s["machine"]["state"] == "estop")
+    assert "must be homed after the emergency stop" in st["machine"]["homing_required"]
+    for cleared in (False, True):          # refused while e-stopped, and still after the faults are cleared
+        err = srv.call("job.start", {"job": job["id"]})["error"]
+        assert err["code"] == -32010 and err["data"] == {"needs": "machine.home"}, err
+        assert "the axes must be homed after the emergency stop" in err["message"] and job["id"] in err["message"]
+        if not cleared:
+            assert srv.rpc("machine.clear_faults") == {"cleared": True}
+    assert srv.status("jobs")["jobs"]["queued"] == []          # nothing was queued
+    srv.rpc("machine.home")
+    assert srv.status("machine")["machine"]["homing_required"] is None
+    srv.rpc("job.start", {"job": job["id"]})
+    st = srv.wait_idle()
+    assert st["run"]["outcome"] == "completed"

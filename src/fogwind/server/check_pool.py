@@ -27,10 +27,11 @@ def _check_in_worker(job: Job, machine_file: dict | None) -> tuple[dict, Any, An
 
 
 class CheckPool:
-    """Worker processes for program checks (``workers`` at most at once; started on first use,
-    kept for the next check, ended by :meth:`close`)."""
+    """Worker processes for program checks (``workers`` at most at once, so that a short program's
+    check need not wait for a long one's; started on first use, kept for the next check, ended by
+    :meth:`close`)."""
 
-    def __init__(self, workers: int = 1):
+    def __init__(self, workers: int = 2):
         self.workers = workers
         self._pool: cf.ProcessPoolExecutor | None = None
         self._lock = threading.Lock()   # guards only the pool's creation; never held during a check

@@ -13,6 +13,9 @@ SAFE_STATE = "The machine stopped the shaft and turned both supply units OFF (br
 GO_ON = ("Then clear the fault (Clear faults), and resume the run from its last checkpoint "
          "(Past runs: Resume): the layer that was struck is wound again.")
 
+#: the fault kinds that disable the axes (their home is lost): no job starts until they are homed
+NEEDS_HOMING = ("emergency_stop", "axis_drive_fault")
+
 ADVICE: dict[str, tuple[str, str]] = {
     "fiber_break": ("The fiber broke at unit {target}: its load cell read slack.",
                     "Splice or re-thread the fiber on unit {target} and check the guide wheels for a burr. "),

@@ -54,6 +54,7 @@ class JobControl:
             if job.state == "checking":
                 raise MachineError("wrong_state", f"job {job.id} is being checked; wait for its check")
             before, job.state = job.state, "checking"
+        self._publish(force=True)
         try:
             machine_file = self.machine.machine_file()
             check = self.checks.check(job, machine_file)   # in a worker process: nothing here waits for it
@@ -71,6 +72,7 @@ class JobControl:
         from fogwind.program.interpreter import RunTo
 
         job = self.job(job_id)
+        self._refuse_unhomed(f"job {job.id}")
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is already {job.state}")
@@ -110,6 +112,7 @@ class JobControl:
         from fogwind.program.run import resume_point
         from fogwind.server.runs import run_folder
 
+        self._refuse_unhomed(f"run {run_id}")
         try:
             folder = run_folder(self.runs_dir, run_id)
             with self._lock:
@@ -128,6 +131,12 @@ class JobControl:
         with self._lock:
             self.jobs[job.id] = job
         return self.start_job(job.id)
+
+    def _refuse_unhomed(self, what: str) -> None:
+        """Refuse to start ``what`` while a fault's lost home holds (:mod:`fogwind.server.homing`)."""
+        problem = self.homing.refusal()
+        if problem:
+            raise MachineError("refused", f"{what}: {problem}", {"needs": "machine.home"})
 
     def set_next_order(self, fields: dict[str, str]) -> None:
         """The factory's order for the next job to start (some of :data:`~fogwind.server.jobs.ORDER_FIELDS`;

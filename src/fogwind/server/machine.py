@@ -45,6 +45,7 @@ from fogwind.errors import FogwindError
 from fogwind.server.check_pool import CheckPool
 from fogwind.server.counters import MachineCounters
 from fogwind.server.history import History
+from fogwind.server.homing import HomingInterlock
 from fogwind.server.jobs import ORDER_FIELDS, Job
 from fogwind.server.job_control import JobControl
 from fogwind.server.machine_commands import MachineCommands
@@ -91,7 +92,7 @@ class MachineService(JobControl, MachineCommands):
         The machine's life counters (:mod:`fogwind.server.counters`; None: those of ``state_dir``,
         an InputError when their file is damaged).
     checks : CheckPool
-        Where programs are checked (:mod:`fogwind.server.check_pool`; None: one worker process,
+        Where programs are checked (:mod:`fogwind.server.check_pool`; None: worker processes,
         so that no check holds this process's interpreter lock against the emergency stop).
     """
 
@@ -105,6 +106,7 @@ class MachineService(JobControl, MachineCommands):
         self.programs_dir = self.state_dir / "programs"
         self.counters = counters if counters is not None else MachineCounters(self.state_dir)
         self.checks = checks if checks is not None else CheckPool()
+        self.homing = HomingInterlock()
         self.machine = machine if machine is not None else TwinMachine(block_s=twin_block_s(speed))
         self.speed_name = speed if self.machine.paced_here else "controller"
         self.pacer = Pacer(SPEEDS[speed] if self.machine.paced_here else None)
@@ -281,6 +283,8 @@ class MachineService(JobControl, MachineCommands):
         self._last_publish = now
         self.counters.advance(self.clock_s())
         status = build_status(self)
+        self.homing.observe(status["machine"]["fault"], status["axes"])
+        status["machine"]["homing_required"] = self.homing.refusal()
         with self._lock:
             self.status = status
             self.version += 1

@@ -217,7 +217,10 @@ function renderProgram() {
     li.classList.toggle("current", on);
     if (on) current = li;
   }
-  if (current && app.shownLine !== it.main_line) { app.shownLine = it.main_line; current.scrollIntoView({ block: "center" }); }
+  if (current && app.shownLine !== it.main_line) {   // scroll the listing only, never the page
+    app.shownLine = it.main_line;
+    ol.scrollTop = Math.max(0, current.offsetTop - ol.clientHeight / 2);
+  }
   const op = ["operator", "engineer"].includes(app.role);
   const job = app.job, jobState = job ? job.state : null;
   const busy = ["running", "paused", "pausing"].includes(state);
@@ -401,6 +404,50 @@ function renderCoil() {
   document.body.dataset.coilTurns = String(turns);
 }
 
+// ---------------------------------------------------------------- the emergency stop
+// Sent at once, with no question, by both ways there are: the websocket (when it is up) and an
+// HTTP POST (the session cookie), so a dropped websocket does not lose it. When neither reaches
+// the server, a red alarm says so: the stop did not happen.
+const ESTOP_TIMEOUT_MS = 2000;
+
+function estopOverWebsocket() {
+  return new Promise((resolve, reject) => {
+    call("machine.estop").then(resolve, reject);
+    setTimeout(() => reject(new Error("no answer over the websocket")), ESTOP_TIMEOUT_MS);
+  });
+}
+
+async function estopOverHttp() {
+  const abort = new AbortController();
+  const timer = setTimeout(() => abort.abort(), ESTOP_TIMEOUT_MS);
+  try {
+    const r = await fetch("/jsonrpc", { method: "POST", headers: { "Content-Type": "application/json" }, credentials: "same-origin",
+                                        body: JSON.stringify({ jsonrpc: "2.0", id: "estop", method: "machine.estop", params: {} }),
+                                        signal: abort.signal });
+    const out = await r.json();
+    if (out.error) throw new Error(out.error.message);
+    return out.result;
+  } finally { clearTimeout(timer); }
+}
+
+async function emergencyStop() {
+  document.body.dataset.estopPressed = String(Number(document.body.dataset.estopPressed || 0) + 1);
+  const tries = [estopOverWebsocket(), estopOverHttp()];
+  try {
+    await Promise.any(tries);
+    $("estop-alarm").hidden = true;
+    note("machine.estop: the machine was told to stop");
+  } catch (e) {
+    const why = e.errors ? e.errors.map((x) => x.message).join("; ") : e.message;
+    $("estop-alarm-text").innerHTML = "";
+    $("estop-alarm-text").append(`The stop did not reach the machine server (${why}). `);
+    const b = document.createElement("b");
+    b.textContent = "Use the machine's own emergency stop button now.";
+    $("estop-alarm-text").append(b);
+    $("estop-alarm").hidden = false;
+  }
+}
+
 // ---------------------------------------------------------------- actions
 function note(text) { const res = $("manual-result"); res.textContent = text; }
 
@@ -422,10 +469,11 @@ function wire() {
     box.append($("unit-template").content.cloneNode(true));
     box.querySelector("h2").textContent = `Supply unit ${box.dataset.name}`;
   }
-  const dlg = $("estop-dialog");
-  $("estop").onclick = () => dlg.showModal();
-  $("estop-cancel").onclick = () => dlg.close();
-  $("estop-confirm").onclick = async () => { dlg.close(); await act("machine.estop"); };
+  $("estop").onclick = () => emergencyStop();
+  $("estop-alarm-close").onclick = () => { $("estop-alarm").hidden = true; };
+  document.addEventListener("keydown", (e) => {   // anywhere in the page, in a text field too
+    if (e.key === "Escape" && !e.repeat) { e.preventDefault(); emergencyStop(); }
+  }, true);
   $("clear-faults").onclick = () => act("machine.clear_faults");
   $("job-select").onchange = (e) => { app.jobId = e.target.value; app.selectedLine = null; loadJob(app.jobId); };
   $("upload").onchange = async (e) => {
