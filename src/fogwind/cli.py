@@ -38,6 +38,29 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
+
+def _plain_help_text() -> None:
+    """Every command's and option's help is plain text, never rich markup: units and placeholders
+    in brackets (``[g]``, ``[dB]``, ``[/PATH]``) are shown as written (rich read them as tags and
+    dropped them, or raised a MarkupError). Typer (pinned) renders every help text of every
+    command and group through ``rich_utils._make_rich_text``; the text is escaped on its way
+    there, so the help panels stay and no help text can be read as markup."""
+    from rich.markup import escape
+    from typer import rich_utils
+
+    make = rich_utils._make_rich_text
+    if getattr(make, "plain_text", False):
+        return
+
+    def plain(*, text: str, style: str = "", markup_mode):
+        return make(text=escape(text) if markup_mode == "rich" else text, style=style, markup_mode=markup_mode)
+
+    plain.plain_text = True
+    rich_utils._make_rich_text = plain
+
+
+_plain_help_text()
+
 # name -> "module:function"; the function takes (out: Path) and returns a result
 # object with .to_json() and .render_text().
 REPRODUCTIONS = {

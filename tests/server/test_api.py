@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -343,19 +344,34 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
 
 # ================================================================ stopping, killing, resuming
 def test_sigterm_stops_cleanly_with_the_run_folder_closed(make_server, short):
-    srv = make_server(speed="10")
+    srv = make_server(speed="1")
     text, spec = short
     job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
-    srv.wait("winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2)
-    run_id = srv.status("run")["run"]["id"]
-    assert srv.stop() == 0
-    out = "\n".join(srv.lines)
-    assert "stopping" in out and "the machine is in its safe state" in out and out.rstrip().endswith("stopped")
-    assert "Traceback" not in "\n".join(srv.err)
+    st = srv.wait("winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2
+                  and s["machine"]["shaft"]["speed_dps"] > 10)
+    run_id = st["run"]["id"]
+    assert srv.stop(signal.SIGTERM) == 0
+    lines = [l.removeprefix("fogwind serve: ") for l in srv.lines]
+    start = next(i for i, l in enumerate(lines) if l.startswith("SIGTERM: stopping"))
+    steps = lines[start:]
+    # each step as it happened, in order: the abort asked for, the machine held and safe (before the
+    # report is written), the run folder closed, the machine's safe state, the end
+    want = [f"aborting job {job['id']} (short.wind) at its next safe point",
+            f"job {job['id']}: aborted at machine time", "writing run ",
+            f"run {run_id} closed: outcome aborted, report.html written",
+            "the machine is in its safe state: shaft at 0 dps, unit A OFF, unit B OFF",
+            f"aborted job {job['id']} (short.wind); run folder {run_id} closed; the machine is in its safe state",
+            "stopped"]
+    at = [next(i for i, l in enumerate(steps) if w in l) for w in want]
+    assert at == sorted(at), steps
+    held = steps[at[1]]
+    assert "shaft at 0 dps" in held and "unit A OFF" in held and "s after the signal)" in held, held
+    assert steps[-1] == "stopped" and "Traceback" not in "\n".join(srv.err)
     folder = srv.state / "runs" / run_id
     meta = json.loads((folder / "run.json").read_text())
     assert meta["outcome"]["status"] == "aborted" and (folder / "report.html").is_file()
+    assert (folder / "summary.json").is_file()
 
 
 def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_server, short):

@@ -22,6 +22,7 @@ import json
 import logging
 import signal
 import sys
+import time
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -309,11 +310,18 @@ async def serve(config: ServerConfig) -> int:
     _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role})")
     _say("API: JSON-RPC 2.0 at /websocket and POST /jsonrpc; Ctrl-C stops")
     stop = asyncio.Event()
+    got: list[str] = []
     for sig in (signal.SIGINT, signal.SIGTERM):
-        loop.add_signal_handler(sig, stop.set)
+        loop.add_signal_handler(sig, lambda name=sig.name: (got.append(name), stop.set()))
     await stop.wait()
-    _say("stopping: the running job is aborted at its next safe point and its run folder closed")
-    done = await loop.run_in_executor(None, ctx.service.shutdown)
+    signalled = time.monotonic()
+    _say(f"{got[0] if got else 'stop'}: stopping; a running job is aborted at its next safe point and its run "
+         "folder closed")
+
+    def step(text: str) -> None:
+        _say(f"{text} ({time.monotonic() - signalled:.1f} s after the signal)")
+
+    done = await loop.run_in_executor(None, lambda: ctx.service.shutdown(say=step))
     _say(f"{done}; the machine is in its safe state")
     for conn in list(ctx.connections):
         ctx.broadcaster.drop(conn)

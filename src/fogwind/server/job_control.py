@@ -205,6 +205,8 @@ class JobControl:
             result, link = execute(job.checked, session, job.resume)
             self._message = f"{job.name}: {result.outcome}; writing its summary and report"
             self._publish(force=True)
+            self._stop_step(f"job {job.id}: {result.outcome} at machine time {self.machine.time_s():.1f} s; "
+                            f"{self._safe_state_text()}; writing run {folder.name}'s summary and report")
             job.result = outcome_payload(result, link, folder, str(folder) if job.resume else None)
         except Exception as exc:  # noqa: BLE001 - a job's failure must not end the service
             job.error = str(exc) if isinstance(exc, FogwindError) else f"{type(exc).__name__}: {exc}"
@@ -224,6 +226,8 @@ class JobControl:
             self._message = (f"{job.name}: {outcome}" + (f" ({job.error})" if job.error else "")
                              + (f"; report in run {folder.name}" if job.result and job.result.get("report") else ""))
             self._note("job", self._message)
+            self._stop_step(f"run {folder.name} closed: outcome {outcome}"
+                            + (", report.html written" if job.result and job.result.get("report") else ""))
             if self._estop_pending():   # asked for while the job ended: carry it out before anything else
                 self._task_estop(None)
             self._refresh_resumable()

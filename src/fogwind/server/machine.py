@@ -130,6 +130,7 @@ class MachineService(JobControl, MachineCommands):
         self._estop_requested = threading.Event()
         self._estop_injected = False
         self._stopping = False
+        self._say_stop: Callable[[str], None] = lambda text: None   # shutdown's narrator
         self._ready = threading.Event()
         self._interp = self._idle_interpreter()
         self._run = self._no_run()
@@ -150,20 +151,40 @@ class MachineService(JobControl, MachineCommands):
         self._thread.start()
         self._ready.wait(60)
 
-    def shutdown(self, timeout_s: float = 120.0) -> str:
+    def shutdown(self, timeout_s: float = 120.0, say: Callable[[str], None] | None = None) -> str:
         """Stop cleanly: abort the running job at its next safe point (its run folder closed
         with summary and report), drop queued jobs, bring the machine to its safe state,
-        end the thread. Returns what was done."""
+        end the thread. ``say`` is told each step as it happens (the machine stopped, the run
+        folder closed). Returns what was done."""
         with self._lock:
             self._stopping = True
+            dropped = len(self.queue)
             self.queue.clear()
             job = self.current
+            self._say_stop = say or (lambda text: None)
+        if dropped:
+            self._say_stop(f"{dropped} queued job{'s' if dropped > 1 else ''} will not start")
         if job is not None:
+            self._say_stop(f"aborting job {job.id} ({job.name}) at its next safe point")
             self._abort_current()
         self._tasks.put(("stop", None, None))
         self.checks.close()
         self._thread.join(timeout_s)
+        if self._thread.is_alive():
+            return f"the machine thread did not end within {timeout_s:.0f} s"
         return f"aborted job {job.id} ({job.name}); run folder {job.run} closed" if job else "no job was running"
+
+    def _safe_state_text(self) -> str:
+        """The machine's state in words: shaft speed, both units' tension states (machine thread)."""
+        st = self.machine.status()
+        units = ", ".join(f"unit {n} {u['state']}" for n, u in st["units"].items())
+        speed = self._signals_last.get("shaft_dps", st["shaft"]["speed_dps"])
+        return f"shaft at {abs(speed):.0f} dps, {units}"
+
+    def _stop_step(self, text: str) -> None:
+        """A step of the server's stop, told as it happens (machine thread; nothing when not stopping)."""
+        if self._stopping:
+            self._say_stop(text)
 
     def submit(self, kind: str, payload: Any = None) -> cf.Future:
         """Queue a task for the machine thread; its future has the result."""
@@ -196,6 +217,7 @@ class MachineService(JobControl, MachineCommands):
                 continue
             if kind == "stop":
                 self._safe_stop_idle("server stop")
+                self._stop_step(f"the machine is in its safe state: {self._safe_state_text()}")
                 self.machine.close()
                 self.counters.save()
                 self._message = "stopped"
