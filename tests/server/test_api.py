@@ -426,3 +426,15 @@ def _get(server: Server, path: str, token: str | None = "default"):
             return r.status, r.read()
     except urllib.error.HTTPError as e:
         return e.code, e.read()
+
+
+def test_gains_are_accepted_by_the_command_line_the_api_and_fogwind_check(server, tmp_path, capsys):
+    from fogwind.cli import main
+
+    assert server.rpc("machine.command", {"line": "gains unit=A kp=2"})["outcome"] == "completed"
+    assert server.rpc("machine.set_gains", {"unit": "B", "kp": 2.0, "ki": 0.5})["outcome"] == "completed"
+    bad = server.call("machine.command", {"line": "gains unit=A kp=-1"})["error"]
+    assert bad["code"] in (-32010, -32012) and "kp" in bad["message"]      # a bad value is still refused
+    program = tmp_path / "gains.wind"
+    program.write_text("gains unit=A kp=2 ki=0.5\n")
+    assert main(["check", str(program)]) == 0, capsys.readouterr()

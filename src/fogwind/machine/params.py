@@ -88,6 +88,10 @@ class UnitGeometry(StrictModel):
     wheel_half_thickness_mm: float = Field(1.0, gt=0)   # the thin guide wheel, along the shaft axis
 
 
+#: the names of a unit's loop gains (the PID gains of its two control loops)
+GAIN_KEYS = ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")
+
+
 class UnitCalibration(StrictModel):
     """What belongs to one physical supply unit (and to its control channel)."""
 
@@ -112,8 +116,7 @@ class UnitCalibration(StrictModel):
 
     def gains(self) -> dict[str, float]:
         """The unit's own gains (only those it sets; the rest are the unit model's)."""
-        keys = ("loop1_kp", "loop1_ki", "loop1_kd", "loop2_kp", "loop2_ki", "loop2_kd")
-        return {k: getattr(self, k) for k in keys if getattr(self, k) is not None}
+        return {k: getattr(self, k) for k in GAIN_KEYS if getattr(self, k) is not None}
 
     def load_cell_offset_at(self, temp_c: float, ref_c: float) -> float:
         """Offset of this unit's load cell at ``temp_c`` [g] (what its compensation removes)."""

@@ -16,6 +16,7 @@ from fogwind import units
 from fogwind.machine import faults as fl
 from fogwind.machine import wind_limits
 from fogwind.machine.interlocks import check_path
+from fogwind.machine.params import GAIN_KEYS
 from fogwind.machine.ride import residual_amplitude_g
 from fogwind.machine.supply_unit import SupplyUnit
 from fogwind.machine.tension_states import BRAKED, RIDE_SIDE, TensionState
@@ -143,10 +144,9 @@ def controller_switch(u: SupplyUnit) -> str | None:
 
 def gains(st: TwinState, unit: str, values: Mapping[str, float]) -> str | None:
     """Known gain names (``loop1_kp`` ... ``loop2_kd``), each finite and >= 0."""
-    known = set(st.p.units[unit].gains())
     for k, v in values.items():
-        if k not in known:
-            return f"unknown gain {k!r} ({', '.join(sorted(known))})"
+        if k not in GAIN_KEYS:   # (the unit's own gains() are only those its machine file sets)
+            return f"unknown gain {k!r} ({', '.join(GAIN_KEYS)})"
         if not (math.isfinite(v) and v >= 0):
             return f"gain {k} must be a finite number >= 0"
     return None
