@@ -86,10 +86,13 @@ async def _one_stop(ws: Ws, job: str) -> dict:
         await asyncio.sleep(0.01)
     if rest_at is None:
         raise SystemExit("estop_latency: the machine did not come to rest")
+    fault = (await _status(ws, "machine"))["machine"]["fault"] or {}
+    braking = (fault["safe_s"] - fault["t_s"]) if fault.get("safe_s") is not None and fault.get("t_s") is not None \
+        else float("nan")
     # the run ends with the fault (its folder closed) before the next try
     while (await _status(ws, "job"))["job"] is not None:
         await asyncio.sleep(0.05)
-    return {"answer": answered - sent, "state": state_at - sent, "rest": rest_at - sent}
+    return {"answer": answered - sent, "state": state_at - sent, "rest": rest_at - sent, "braking": braking}
 
 
 async def bench(tries: int, baseline: int) -> None:
@@ -121,8 +124,8 @@ async def bench(tries: int, baseline: int) -> None:
                 if not upload.done():   # the check was in flight from before the stop until after it
                     loaded.append(got)
                     print(f"  try {len(loaded):2d} (check {checks}): answer {got['answer'] * 1e3:6.1f} ms, "
-                          f"state estop {got['state'] * 1e3:6.1f} ms, shaft at rest {got['rest'] * 1e3:6.1f} ms",
-                          flush=True)
+                          f"state estop {got['state'] * 1e3:6.1f} ms, shaft at rest {got['rest'] * 1e3:6.1f} ms "
+                          f"(braking {got['braking'] * 1e3:5.1f} ms)", flush=True)
             if upload is not None:
                 await upload
     finally:
@@ -130,14 +133,16 @@ async def bench(tries: int, baseline: int) -> None:
 
     def line(name: str, rows: list[dict]) -> str:
         parts = []
-        for key in ("answer", "state", "rest"):
+        for key in ("answer", "state", "rest", "braking"):
             xs = [r[key] * 1e3 for r in rows]
             parts.append(f"{key} median {statistics.median(xs):6.1f} ms, worst {max(xs):6.1f} ms")
         return f"{name:<28} ({len(rows):2d} tries): " + "; ".join(parts)
 
     print("E-STOP latency, fogwind serve --speed 1, from machine.estop sent on the websocket to: its answer; the "
           "first status.update with machine.state estop; the first with the shaft at rest too "
-          "(subscription at 20 Hz: up to 50 ms of that is the update's period)")
+          "(subscription at 20 Hz: up to 50 ms of that is the update's period); braking: the machine's own "
+          "time from the stop's detection to its safe state (fault t_s to safe_s, machine time = wall time at "
+          "--speed 1), part of 'rest'")
     if idle:
         print(line("no check in flight", idle))
     print(line("quadrupole check in flight", loaded))

@@ -394,8 +394,12 @@ def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_s
     assert again.rpc("status.query", {"fields": ["machine"]}, token=session)   # the console's cookie goes on working
     resumed = again.rpc("runs.resume", {"run": run_id})
     assert resumed["resume_of"].endswith(run_id)
+    st = again.wait("the resumed run's start", lambda s: s["run"]["job"] == resumed["id"], every=0.01)
+    assert st["resumable"] == []                                        # no offer to resume the run going on
     st = again.wait("the resumed run", lambda s: s["job"] is None and s["run"]["job"] == resumed["id"] and s["run"]["outcome"])
     assert st["run"]["outcome"] == "completed" and st["resumable"] == []
+    # its progress counts the whole coil: layer 1 (wound before the kill) and layer 2
+    assert st["run"]["turns_total"] == 15 and st["run"]["progress"] == 1.0 and st["run"]["turns"] == 15.0
     result = again.rpc("job.get", {"job": resumed["id"]})["result"]
     assert result["outcome"] == "completed" and result["coil"]["layers_wound"] == [1, 2]
     (brk,) = result["breaks"]
@@ -438,3 +442,30 @@ def test_gains_are_accepted_by_the_command_line_the_api_and_fogwind_check(server
     program = tmp_path / "gains.wind"
     program.write_text("gains unit=A kp=2 ki=0.5\n")
     assert main(["check", str(program)]) == 0, capsys.readouterr()
+
+
+def test_small_defects_login_coil_counting_spec_lookup_and_the_audit_line(server, make_server):
+    short_bad = server.call("auth.login", {"token": "abc"}, token=None)["error"]
+    assert short_bad["code"] == -32001 and short_bad["data"]["field"] == "params.token"
+    # a program that winds no layer is no coil
+    before = server.status("machine")["machine"]["counters"]
+    job = server.upload("nolayers.wind", "home\ntension unit=A state=OFF\n")
+    server.rpc("job.start", {"job": job["id"]})
+    st = server.wait_idle()
+    assert st["run"]["outcome"] == "completed"
+    after = st["machine"]["counters"]
+    assert (after["coils_wound"], after["coils_aborted"]) == (before["coils_wound"], before["coils_aborted"])
+    # the audit line of an upload names it, not its whole text
+    long_text = "home\n" + "".join(f"# comment line {k}\n" for k in range(200))
+    server.upload("long.wind", long_text)
+    (line,) = [l for l in server.err + server.lines if "job.upload from" in l and "long.wind" in l]
+    assert "comment line 199" not in line and "lines: 'home'" in line and len(line) < 400, line
+    # a '# coil spec:' file that is not beside the program is an error naming the line, even when the
+    # server's working directory has a file of that path
+    srv = make_server(speed="max", cwd=ROOT)
+    text = (ROOT / "examples" / "strategic_quadrupole.wind").read_text()
+    assert (ROOT / "examples" / "strategic_quadrupole.toml").is_file()
+    got = srv.upload("quad.wind", text, check=True)
+    assert got["check"]["ok"] is False and got["state"] == "invalid"
+    (err,) = got["check"]["errors"]
+    assert "quad.wind:7:" in err["message"] and "examples/strategic_quadrupole.toml" in err["message"] and "not there" in err["message"]

@@ -83,10 +83,12 @@ def spec_from_record(record: Any):
     return spec_from_dict(table, source)
 
 
-def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
+def spec_from_program(lines: Iterable[str], program: Path, beside_only: bool = False) -> Path | None:
     """The ``# coil spec: PATH`` line of a compiled program's header, resolved (None if absent).
 
-    PATH is tried as written (relative to the working directory) and beside the program.
+    PATH is tried as written (relative to the working directory) and beside the program
+    (``beside_only``: only beside it, by its file name: the server, whose working directory
+    is nobody's business).
     A header that names a file found in neither place is an InputError naming the line:
     the run would otherwise go on without the coil's placement and cross-section.
     """
@@ -98,7 +100,7 @@ def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
         m = SPEC_COMMENT.match(line.strip())
         if m:
             raw = Path(m.group(1))
-            places = list(dict.fromkeys((raw, program.parent / raw.name)))
+            places = [program.parent / raw.name] if beside_only else list(dict.fromkeys((raw, program.parent / raw.name)))
             for cand in places:
                 if cand.is_file():
                     return cand

@@ -194,6 +194,8 @@ class JobControl:
         self._fault = None
         self._message = f"running {job.name}"
         self._note("job", f"job {job.id} ({job.name}) started: run {folder.name}")
+        if job.resume:
+            self._refresh_resumable()   # the run going on is no longer offered for resuming
         result = None
         try:
             if not job.resume:
@@ -220,7 +222,8 @@ class JobControl:
                 self.current, self.control, self.operator = None, None, None
                 job.state = "done"
             outcome = job.result["outcome"] if job.result else "error"
-            if job.result is not None or (folder / RUN_JSON).is_file():   # a run began (not refused before it)
+            # a coil's run began (not refused before it; a program without layers winds no coil)
+            if (job.result is not None or (folder / RUN_JSON).is_file()) and self._run["layers"]:
                 self.counters.run_ended(outcome)
             self._run["outcome"] = outcome
             self._message = (f"{job.name}: {outcome}" + (f" ({job.error})" if job.error else "")
@@ -234,10 +237,11 @@ class JobControl:
 
     def _new_run(self, job: Job) -> dict:
         layers = {s.seq: int(s.params["turns"]) for s in job.checked.steps if s.name == "layer"}
-        start = job.resume.seq + 1 if job.resume else 0
+        start = job.resume.seq + 1 if job.resume else 0   # a resumed run: the layers before it are wound
         return {"id": job.run, "job": job.id, "order": job.order, "layers": len(layers),
-                "turns_total": sum(t for seq, t in layers.items() if seq >= start),
-                "turns_done": 0.0, "layer": None, "layer_turns": None, "layer_turns_done": 0.0,
+                "turns_total": sum(layers.values()),
+                "turns_done": float(sum(t for seq, t in layers.items() if seq < start)),
+                "layer": None, "layer_turns": None, "layer_turns_done": 0.0,
                 "started_machine_s": None, "outcome": None, "last_checkpoint": None,
                 "_layer_seqs": layers, "_theta": None}
 

@@ -126,7 +126,7 @@ def check_job(job: Job, machine_file: dict | None = None) -> dict:
     spec = None
     if checked.ok and job.resume is None:
         try:
-            spec_path = spec_from_program(checked.files[checked.path].lines, job.path)
+            spec_path = spec_from_program(checked.files[checked.path].lines, job.path, beside_only=True)
             spec = spec_record(spec_path) if spec_path else None
         except FogwindError as exc:
             check.update(ok=False, errors=[{"file": job.path.name, "line": 1, "col": 1, "message": str(exc)}])

@@ -85,7 +85,7 @@ async def server_info(ctx, conn, p):
 class LoginParams(Params):
     """``token``: the login token `fogwind serve` printed or an engineer issued."""
 
-    token: str = Field(min_length=10, max_length=200)
+    token: str = Field(max_length=200)   # any string: a wrong one, short or long, is unauthorized (-32001)
 
 
 @method("auth.login", None, LoginParams)

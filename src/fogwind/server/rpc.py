@@ -214,7 +214,7 @@ async def handle_one(msg: Any, conn: Connection, methods: dict[str, Method], con
         except ValidationError as exc:
             raise field_errors(exc) from None
         if method.motion:
-            audit.info("%s from %s (%s): %s", name, conn.peer, conn.role, p.model_dump_json())
+            audit.info("%s from %s (%s): %s", name, conn.peer, conn.role, audit_params(p))
         result = await method.handler(context, conn, p)
     except RpcError as exc:
         if method_is_motion(methods, msg) and exc.code in ("refused", "wrong_state", "fault", "forbidden"):
@@ -225,6 +225,20 @@ async def handle_one(msg: Any, conn: Connection, methods: dict[str, Method], con
         exc = RpcError("internal_error", f"{msg.get('method')}: internal error (logged by the server)")
         return None if notification else error_response(req_id, exc)
     return None if notification else {"jsonrpc": "2.0", "id": req_id, "result": result}
+
+
+AUDIT_TEXT_CHARS = 120   # a longer string param (a program's text) is logged as its size and first line
+
+
+def audit_params(p: BaseModel) -> str:
+    """A method's params for the audit log, on one short line: long texts as their size and first line."""
+    out = {}
+    for k, v in p.model_dump().items():
+        if isinstance(v, str) and (len(v) > AUDIT_TEXT_CHARS or "\n" in v):
+            first = v.split("\n", 1)[0][:60]
+            v = f"<{len(v)} chars, {v.count(chr(10)) + 1} lines: {first!r}...>"
+        out[k] = v
+    return json.dumps(out, separators=(",", ":"), default=str)
 
 
 def method_is_motion(methods: dict[str, Method], msg: dict) -> bool:
