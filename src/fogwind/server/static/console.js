@@ -29,6 +29,7 @@ function connect() {
       const sub = await call("status.subscribe", { rate_hz: 10, history: true, max_points: 100 });
       app.status = sub.status;
       app.history = fromHistory(sub.history);
+      app.chartsDue = true;   // the history the server holds, drawn at once (also at idle, after a reload)
       render();
       refreshRuns();
     } catch (e) { note(`connect: ${e.message}`); }
@@ -126,6 +127,10 @@ function render() {
   renderAxes();
   renderLog(m.log || []);
   renderResumeOffer(s.resumable || []);
+  renderReadout();
+  noteAlarms(m, s.run || {});
+  renderAlarms();
+  renderRole();
   if (app.chartsDue) scheduleCharts();
   renderCoil();
   const runsKey = JSON.stringify([(s.run || {}).outcome, (s.jobs || {}).list && s.jobs.list.map((j) => j.state)]);
@@ -159,13 +164,13 @@ function renderFault(fault, state, job) {
 function renderJobs() {
   const jobs = ((app.status.jobs || {}).list) || [];
   const sel = $("job-select");
-  const key = JSON.stringify(jobs.map((j) => [j.id, j.name, j.state]));
+  const key = JSON.stringify(jobs.map((j) => [j.id, j.name, j.state, j.outcome, j.error]));
   if (sel.dataset.key !== key) {
     sel.dataset.key = key;
     const keep = app.jobId;
     sel.innerHTML = "";
     if (!jobs.length) sel.append(new Option("no program loaded", ""));
-    for (const j of jobs) sel.append(new Option(`${j.name} (${j.state})`, j.id));
+    for (const j of jobs) sel.append(new Option(jobLabel(j), j.id));
     const running = app.status.job;
     app.jobId = running || (jobs.some((j) => j.id === keep) ? keep : (jobs.length ? jobs[jobs.length - 1].id : null));
     sel.value = app.jobId || "";
@@ -224,7 +229,9 @@ function renderProgram() {
   const op = ["operator", "engineer"].includes(app.role);
   const job = app.job, jobState = job ? job.state : null;
   const busy = ["running", "paused", "pausing"].includes(state);
-  $("start").disabled = !op || !job || busy || !(["uploaded", "checked"].includes(jobState) || (jobState === "done" && !job.resume_of)) || state === "fault" || state === "estop";
+  const homing = (s.machine || {}).homing_required;
+  $("start").disabled = !op || !job || busy || app.uploading || !!homing || !(["uploaded", "checked"].includes(jobState) || (jobState === "done" && !job.resume_of)) || state === "fault" || state === "estop";
+  $("start").title = app.uploading ? "a program is being uploaded and checked" : (homing || "");
   $("check").disabled = !op || !job || busy || !["uploaded", "checked", "invalid"].includes(jobState) || !!job.resume_of;
   $("pause").disabled = !op || state !== "running";
   $("resume").disabled = !op || state !== "paused";
@@ -245,7 +252,7 @@ function renderProgress() {
   if (r.layer) parts.push(`layer ${r.layer} of ${r.layers}, turn ${Math.min(Math.floor(r.layer_turns_done || 0) + 1, r.layer_turns)} of ${r.layer_turns}`);
   parts.push(`${fmt(r.turns, 1)} of ${r.turns_total} turns`);
   if (it.where) parts.push(`at ${it.where} (${it.command})`);
-  if (r.eta_wall_s !== null && r.eta_wall_s !== undefined) parts.push(`ETA ${Math.round(r.eta_wall_s)} s`);
+  if (r.eta_wall_s !== null && r.eta_wall_s !== undefined) parts.push(`done at ${clockIn(r.eta_wall_s)}`);
   parts.push(`machine time ${fmt(r.machine_time_s, 1, " s")}`);
   if (r.outcome) parts.push(`outcome: ${r.outcome}`);
   if (r.order) parts.push(`order ${r.order.order_number || "-"}${r.order.operator_note ? ` (${r.order.operator_note})` : ""}`);
@@ -273,7 +280,12 @@ function renderLog(entries) {
   if (ul.dataset.key === key) return;
   ul.dataset.key = key;
   ul.innerHTML = "";
-  for (const e of entries.slice().reverse()) { const li = document.createElement("li"); li.textContent = `t=${fmt(e.t_s, 1)} s · ${e.kind}: ${e.text}`; ul.append(li); }
+  for (const e of entries.slice().reverse()) {   // the wall clock of this computer; the machine time beside it
+    const li = document.createElement("li");
+    const when = e.utc ? new Date(e.utc).toLocaleTimeString() : "";
+    li.textContent = `${when} (machine ${fmt(e.t_s, 1)} s) · ${e.kind}: ${e.text}`;
+    ul.append(li);
+  }
 }
 
 function renderResumeOffer(rows) {
@@ -404,6 +416,121 @@ function renderCoil() {
   document.body.dataset.coilTurns = String(turns);
 }
 
+function jobLabel(j) {
+  const state = j.state === "done" ? `done: ${j.outcome || (j.error ? "error" : "?")}` : j.state;
+  const at = j.created_utc ? new Date(j.created_utc).toLocaleTimeString() : "";
+  return `${j.name} · ${j.id} · ${at} (${state})`;
+}
+
+// a wall-clock time of day, `seconds` from now (with how long that is)
+function clockIn(seconds) {
+  const at = new Date(Date.now() + seconds * 1000);
+  const mins = seconds >= 90 ? `${Math.round(seconds / 60)} min` : `${Math.round(seconds)} s`;
+  return `${at.toLocaleTimeString([], { hour: "2-digit", minute: "2-digit" })} (in ${mins})`;
+}
+
+function renderReadout() {
+  const m = app.status.machine || {}, sh = m.shaft || {}, r = app.status.run || {};
+  const active = !!app.status.job;
+  $("ro-speed").textContent = fmt(sh.speed_dps, 1, " deg/s");
+  $("ro-angle").textContent = fmt(sh.theta_deg, 1, " deg");
+  $("ro-layer").textContent = r.layer ? `${r.layer} of ${r.layers}` : (active ? "between layers" : "–");
+  $("ro-turn").textContent = r.layer ? `${Math.min(Math.floor(r.layer_turns_done || 0) + 1, r.layer_turns)} of ${r.layer_turns}` : "–";
+  $("ro-radius").textContent = fmt(sh.coil_radius_mm, 3, " mm");
+  $("ro-turns").textContent = r.id ? `${fmt(r.turns, 1)} of ${r.turns_total}` : "–";
+  $("ro-elapsed").textContent = r.machine_time_s === null || r.machine_time_s === undefined ? "–" : duration(r.machine_time_s);
+  $("ro-eta").textContent = active && r.eta_wall_s !== null && r.eta_wall_s !== undefined ? clockIn(r.eta_wall_s)
+    : (r.outcome ? r.outcome : "–");
+}
+
+function duration(s) {
+  const h = Math.floor(s / 3600), m = Math.floor((s % 3600) / 60), sec = Math.floor(s % 60);
+  return h ? `${h} h ${m} min` : (m ? `${m} min ${sec} s` : `${sec} s`);
+}
+
+// ---------------------------------------------------------------- alarms
+// Every fault the status shows becomes an alarm (time, kind, what to do) that stays listed until the
+// operator acknowledges it; a new one (and a completed run) sounds and, when allowed, notifies.
+const ALARMS_KEY = "fogwind-alarms";
+app.alarms = JSON.parse(localStorage.getItem(ALARMS_KEY) || "[]");
+
+function noteAlarms(m, r) {
+  const f = m.fault;
+  if (f) {
+    const key = JSON.stringify([f.kind, f.t_s, f.message]);
+    if (app.lastFaultKey !== key && !app.alarms.some((a) => a.key === key)) {
+      app.alarms.unshift({ key, at: new Date().toISOString(), kind: f.kind, what: f.what_happened || "",
+                           todo: f.what_to_do || "", acked: false });
+      app.alarms = app.alarms.slice(0, 50);
+      saveAlarms();
+      signal(`fogwind: ${f.kind}`, f.what_happened || f.message || "");
+    }
+    app.lastFaultKey = key;
+  } else app.lastFaultKey = null;
+  const done = r.id && r.outcome === "completed" ? r.id : null;
+  if (done && app.lastCompleted !== undefined && app.lastCompleted !== done) signal("fogwind: coil wound", `run ${done} completed`);
+  app.lastCompleted = done || app.lastCompleted || null;
+}
+
+function saveAlarms() { localStorage.setItem(ALARMS_KEY, JSON.stringify(app.alarms)); }
+
+function renderAlarms() {
+  const box = $("alarms"), list = $("alarm-list");
+  box.hidden = !app.alarms.length;
+  const key = JSON.stringify(app.alarms.map((a) => [a.key, a.acked]));
+  if (list.dataset.key === key) return;
+  list.dataset.key = key;
+  list.innerHTML = "";
+  const open = app.alarms.filter((a) => !a.acked).length;
+  $("alarms-count").textContent = open ? `${open} not acknowledged` : "all acknowledged";
+  for (const a of app.alarms) {
+    const li = document.createElement("li");
+    li.classList.toggle("acked", a.acked);
+    const t = document.createElement("span"); t.textContent = new Date(a.at).toLocaleTimeString();
+    const k = document.createElement("span"); k.className = "kind"; k.textContent = a.kind;
+    const w = document.createElement("span"); w.textContent = `${a.what} ${a.todo}`;
+    li.append(t, k, w);
+    if (!a.acked) {
+      const b = document.createElement("button"); b.textContent = "Acknowledge"; b.className = "ack";
+      b.onclick = () => { a.acked = true; saveAlarms(); renderAlarms(); };
+      li.append(b);
+    }
+    list.append(li);
+  }
+}
+
+function signal(title, body) {
+  document.body.dataset.signals = String(Number(document.body.dataset.signals || 0) + 1);
+  try {
+    const ctx = app.audio || (app.audio = new (window.AudioContext || window.webkitAudioContext)());
+    const osc = ctx.createOscillator(), gain = ctx.createGain();
+    osc.frequency.value = 880; gain.gain.value = 0.2;
+    osc.connect(gain); gain.connect(ctx.destination);
+    osc.start(); osc.stop(ctx.currentTime + 0.35);
+  } catch (e) { /* no sound device */ }
+  if (window.Notification && Notification.permission === "granted") {
+    try { new Notification(title, { body }); document.body.dataset.notifications = String(Number(document.body.dataset.notifications || 0) + 1); }
+    catch (e) { /* the browser refused */ }
+  }
+}
+
+// ---------------------------------------------------------------- roles, theme
+function renderRole() {
+  const op = ["operator", "engineer"].includes(app.role);
+  if (op) return;
+  const why = app.role ? `needs the operator role (you are ${app.role})` : "log in first";
+  for (const el of document.querySelectorAll("button.op, input#upload, #manual-inputs input, #manual-inputs select")) {
+    el.disabled = true; el.title = why;
+  }
+  for (const el of document.querySelectorAll("label.button.op")) { el.classList.add("disabled"); el.title = why; el.setAttribute("aria-disabled", "true"); }
+  $("estop").title = `Emergency stop: ${why}; use the machine's own button`;
+}
+
+function setTheme(dark) {
+  document.documentElement.classList.toggle("dark", dark);
+  localStorage.setItem("fogwind-theme", dark ? "dark" : "light");
+}
+
 // ---------------------------------------------------------------- the emergency stop
 // Sent at once, with no question, by both ways there are: the websocket (when it is up) and an
 // HTTP POST (the session cookie), so a dropped websocket does not lose it. When neither reaches
@@ -451,6 +578,9 @@ async function emergencyStop() {
 // ---------------------------------------------------------------- actions
 function note(text) { const res = $("manual-result"); res.textContent = text; }
 
+// a server message for a person: "params.angle_deg: Input should be ..." -> "angle_deg: Input should be ..."
+const plainMessage = (text) => String(text).replace(/\bparams\./g, "");
+
 async function act(method, params = {}, where = "manual-result") {
   try {
     const out = await call(method, params);
@@ -458,7 +588,7 @@ async function act(method, params = {}, where = "manual-result") {
     $(where).classList.remove("error-text");
     return out;
   } catch (e) {
-    $(where).textContent = `${method}: ${e.message}`;
+    $(where).textContent = `${method}: ${plainMessage(e.message)}`;
     $(where).classList.add("error-text");
     return null;
   }
@@ -484,7 +614,9 @@ function wire() {
     const params = { name: prog.name, text: await prog.text() };
     if (spec) { params.spec_name = spec.name; params.spec_text = await spec.text(); }
     $("check-result").textContent = `uploading and checking ${prog.name}…`;
-    const job = await act("job.upload", params, "check-result");
+    app.uploading = true; renderProgram();
+    let job;
+    try { job = await act("job.upload", params, "check-result"); } finally { app.uploading = false; }
     e.target.value = "";
     if (job) { app.jobId = job.id; loadJob(job.id); }
   };
@@ -500,7 +632,13 @@ function wire() {
   };
   $("home").onclick = () => act("machine.home", { axes: "all" });
   const jog = (sign) => {
-    const axis = $("jog-axis").value, v = sign * Number($("jog-step").value);
+    const axis = $("jog-axis").value, raw = $("jog-step").value.trim(), step = Number(raw);
+    if (!raw || !Number.isFinite(step) || step === 0) {
+      $("manual-result").textContent = `Jog: enter a step first (${["a", "b"].includes(axis) ? "deg" : "mm"}, not zero); nothing moved`;
+      $("manual-result").classList.add("error-text");
+      return;
+    }
+    const v = sign * Math.abs(step);
     act("machine.jog", ["a", "b"].includes(axis) ? { axis, angle_deg: v } : { axis, distance_mm: v });
   };
   $("jog-minus").onclick = () => jog(-1);
@@ -510,8 +648,29 @@ function wire() {
   $("set-state").onclick = () => act("machine.tension_state", { unit: $("t-unit").value, state: $("t-state").value });
   $("mdi-run").onclick = () => act("machine.command", { line: $("mdi").value });
   $("window").onchange = () => drawCharts();
+  $("theme").onclick = () => setTheme(!document.documentElement.classList.contains("dark"));
+  $("notify").onclick = async () => {
+    if (window.Notification && Notification.permission !== "granted") await Notification.requestPermission();
+    $("notify").textContent = window.Notification && Notification.permission === "granted" ? "Notify: on" : "Notify: sound only";
+    signal("fogwind", "notifications on");
+  };
+  $("logout").onclick = async () => {
+    try { await call("auth.logout"); } catch (e) { /* gone already */ }
+    location.reload();
+  };
+  document.addEventListener("keydown", (e) => {   // shortcuts outside text fields (Esc: everywhere, above)
+    if (e.ctrlKey || e.metaKey || e.altKey || e.repeat) return;
+    const t = e.target;
+    if (t && (t.tagName === "INPUT" || t.tagName === "SELECT" || t.tagName === "TEXTAREA" || t.tagName === "BUTTON")) return;
+    const state = (app.status.machine || {}).state;
+    if (e.key === " ") { e.preventDefault(); if (state === "running") $("pause").click(); else if (state === "paused") $("resume").click(); }
+    else if (e.key === "s" || e.key === "S") { if (!$("step").disabled) $("step").click(); }
+    else if (e.key === "d" || e.key === "D") $("theme").click();
+  });
 }
 
+setTheme(localStorage.getItem("fogwind-theme") ? localStorage.getItem("fogwind-theme") === "dark"
+         : window.matchMedia("(prefers-color-scheme: dark)").matches);
 wire();
 setupCharts();
 connect();
