@@ -469,3 +469,26 @@ def test_small_defects_login_coil_counting_spec_lookup_and_the_audit_line(server
     assert got["check"]["ok"] is False and got["state"] == "invalid"
     (err,) = got["check"]["errors"]
     assert "quad.wind:7:" in err["message"] and "examples/strategic_quadrupole.toml" in err["message"] and "not there" in err["message"]
+
+
+def test_a_new_login_link_from_the_command_line_without_a_restart(make_server, tmp_path):
+    srv = make_server(speed="max")
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+
+    def link(state, role):
+        return subprocess.run([sys.executable, "-m", "fogwind", "serve", "--state", str(state), "--login-link", role],
+                              capture_output=True, text=True, env=env, timeout=120)
+
+    out = link(srv.state, "viewer")
+    assert out.returncode == 0, out.stderr
+    url = out.stdout.split()[1]
+    assert url.startswith(srv.base + "/?token=") and "role viewer" in out.stdout
+    token = url.split("token=", 1)[1]
+    got = srv.rpc("auth.login", {"token": token}, token=None)
+    assert got["role"] == "viewer" and srv.rpc("status.query", token=got["session"])["status"]["machine"]["state"]
+    again = srv.call("auth.login", {"token": token}, token=None)["error"]      # good once
+    assert again["code"] == -32001
+    assert link(srv.state, "boss").returncode == 2
+    none = link(tmp_path / "nothing-here", "operator")
+    assert none.returncode == 2 and "no fogwind serve is running on it" in none.stderr and "Traceback" not in none.stderr
+    assert srv.stop() == 0 and not (srv.state / "server.json").exists()

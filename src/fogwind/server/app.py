@@ -20,6 +20,7 @@ import asyncio
 import contextlib
 import json
 import logging
+import os
 import signal
 import sys
 import time
@@ -32,7 +33,8 @@ from aiohttp import WSCloseCode, WSMsgType, web
 
 from fogwind.errors import InputError
 from fogwind.server import rpc
-from fogwind.server.auth import COOKIE, Tokens, allows, origin_allowed
+from fogwind.outputs import write_text
+from fogwind.server.auth import COOKIE, SERVER_FILE, Tokens, allows, origin_allowed
 from fogwind.server.broadcast import Broadcaster
 from fogwind.server.machine import MachineService, twin_block_s
 from fogwind.server.served_machine import open_machine
@@ -306,8 +308,10 @@ async def serve(config: ServerConfig) -> int:
             await runner.cleanup()
             raise InputError(f"--opcua {config.mes.port}: cannot listen ({exc.strerror or exc})") from None
         _say(f"MES view (OPC UA, {config.mes.mode}): {mes.url}")
+    write_text(config.state_dir / SERVER_FILE, json.dumps({"url": ctx.base_url, "pid": os.getpid()}))
     token = ctx.tokens.issue_login(config.login_role)
-    _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role})")
+    _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role}; another: "
+         f"fogwind serve --state {config.state_dir} --login-link ROLE)")
     _say("API: JSON-RPC 2.0 at /websocket and POST /jsonrpc; Ctrl-C stops")
     stop = asyncio.Event()
     got: list[str] = []
@@ -328,6 +332,7 @@ async def serve(config: ServerConfig) -> int:
     if mes is not None:
         await mes.stop()
     await runner.cleanup()
+    (config.state_dir / SERVER_FILE).unlink(missing_ok=True)
     _say("stopped")
     sys.stdout.flush()
     return 0

@@ -24,11 +24,15 @@ import secrets
 import threading
 import time
 from pathlib import Path
+from typing import Any
 from urllib.parse import urlsplit
 
 ROLES = ("viewer", "operator", "engineer")
 COOKIE = "fogwind_session"
 SESSIONS_FILE = "sessions.json"
+LINKS_FILE = "login_links.json"   # one-time links issued from the command line for the running server
+SERVER_FILE = "server.json"       # the running server's address (written at start, removed at the end)
+LINK_TTL_S = 3600.0               # a link issued from the command line is good for an hour
 
 
 def role_rank(role: str | None) -> int:
@@ -77,10 +81,14 @@ class Tokens:
         return token
 
     def login(self, token: str) -> tuple[str, str] | None:
-        """(session token, role) for a login token (used up) or a session token (kept); None if neither."""
+        """(session token, role) for a login token (used up) or a session token (kept); None if neither.
+        A login token issued from the command line (:func:`issue_link`) is taken from the folder's
+        links file."""
         d = _digest(token)
         with self._lock:
             role = self._login.pop(d, None)
+            if role is None and self._file is not None:
+                role = _take_link(self._file.parent, d)
             if role is None:
                 sess = self._sessions.get(d)
                 return (token, sess["role"]) if sess else None
@@ -113,6 +121,56 @@ class Tokens:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             json.dump({"sessions": self._sessions}, fh)
         os.replace(tmp, self._file)
+
+
+def _links(folder: Path, change) -> Any:
+    """Read the links file of ``folder``, let ``change(links)`` edit it, write it back (under a file
+    lock: the server takes links while the command line adds them); ``change``'s result."""
+    import fcntl
+
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / LINKS_FILE
+    with open(folder / (LINKS_FILE + ".lock"), "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            links = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+        except (OSError, ValueError):
+            links = {}
+        now = time.time()
+        links = {k: v for k, v in links.items() if isinstance(v, dict) and v.get("role") in ROLES
+                 and now - float(v.get("created", 0)) < LINK_TTL_S}
+        out = change(links)
+        tmp = path.with_suffix(".tmp")
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            json.dump(links, fh)
+        os.replace(tmp, path)
+    return out
+
+
+def _take_link(folder: Path, digest: str) -> str | None:
+    """The role of the command-line link ``digest`` (used up), or None."""
+    if not (folder / LINKS_FILE).is_file():
+        return None
+    got = _links(folder, lambda links: links.pop(digest, None))
+    return got["role"] if got else None
+
+
+def issue_link(folder: Path, role: str) -> str:
+    """A one-time login link of ``role`` for the server running on state folder ``folder``
+    (``fogwind serve --login-link ROLE``): its URL. An InputError when no server runs there."""
+    from fogwind.errors import InputError
+
+    if role not in ROLES:
+        raise InputError(f"--login-link {role!r}: choose one of {', '.join(ROLES)}")
+    try:
+        server = json.loads((folder / SERVER_FILE).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        raise InputError(f"--state {folder}: no fogwind serve is running on it (start it first; "
+                         f"it writes {folder / SERVER_FILE})") from None
+    token = secrets.token_urlsafe(32)
+    _links(folder, lambda links: links.__setitem__(_digest(token), {"role": role, "created": time.time()}))
+    return f"{server['url']}/?token={token}"
 
 
 def origin_allowed(origin: str | None, host: str | None, extra: tuple[str, ...] = ()) -> bool:

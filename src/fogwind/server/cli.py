@@ -35,17 +35,27 @@ def serve(
     opcua_security: Optional[Path] = typer.Option(None, "--opcua-security", help="Security folder of fogwind "
                                                   "opcua-setup for a secured controller (password: "
                                                   "FOGWIND_OPCUA_PASSWORD)."),
+    login_link: Optional[str] = typer.Option(None, "--login-link", help="Start nothing: print a new one-time "
+                                             "login link of this role (viewer, operator, engineer) for the "
+                                             "server running on --state."),
 ):
     """Serve the machine: JSON-RPC API (/websocket, POST /jsonrpc) and the operator console (/).
 
     Prints a one-time login link; SIGINT or SIGTERM stops cleanly (the running job aborted
-    at its next safe point, its run folder closed, the machine in its safe state).
+    at its next safe point, its run folder closed, the machine in its safe state). With
+    --login-link ROLE it starts nothing: it prints a new one-time link for the server running
+    on --state.
     """
     import asyncio
     import logging
 
-    from fogwind.server.auth import ROLES
+    from fogwind.server.auth import ROLES, issue_link
     from fogwind.server.machine import SPEEDS
+
+    if login_link is not None:
+        typer.echo(f"console: {issue_link(state, login_link)}  (one-time login link, role {login_link}; "
+                   "good for an hour)")
+        raise typer.Exit(0)
 
     if speed not in SPEEDS:
         raise InputError(f"--speed {speed!r}: choose 1, 10, 100 or max")
