@@ -11,8 +11,10 @@ and timed from its send (wall clock, loopback) to
 - the first ``status.update`` (a subscription of that websocket at 20 Hz) with
   ``machine.state == "estop"`` (the machine has carried the stop out: both units OFF, the
   shaft braking);
-- the first update with the shaft at rest too (``machine.shaft.speed_dps == 0``): this
-  includes the shaft's own braking from 90 dps, in real time.
+- the first update with the shaft at rest too (``machine.shaft.speed_dps == 0``). The twin's
+  own braking from 90 dps (``fault.safe_s - fault.t_s``, machine time) is printed beside it:
+  the twin computes a stop ahead of the wall clock, so this is when the twin has stopped,
+  not when a real shaft would be at rest.
 
 A try counts only if the upload was still unanswered when the machine had stopped (the check
 was really in flight); the check runs on across tries (one upload keeps the check worker busy
@@ -140,9 +142,9 @@ async def bench(tries: int, baseline: int) -> None:
 
     print("E-STOP latency, fogwind serve --speed 1, from machine.estop sent on the websocket to: its answer; the "
           "first status.update with machine.state estop; the first with the shaft at rest too "
-          "(subscription at 20 Hz: up to 50 ms of that is the update's period); braking: the machine's own "
-          "time from the stop's detection to its safe state (fault t_s to safe_s, machine time = wall time at "
-          "--speed 1), part of 'rest'")
+          "(subscription at 20 Hz: up to 50 ms of that is the update's period); braking: the twin's own time "
+          "from the stop's detection to its safe state (fault t_s to safe_s, machine time: the twin computes a "
+          "stop ahead of the wall clock, so 'rest' is when the twin has computed it, not a real shaft's)")
     if idle:
         print(line("no check in flight", idle))
     print(line("quadrupole check in flight", loaded))

@@ -5,9 +5,10 @@
 Starts a real ``fogwind serve --speed 10`` on 127.0.0.1 in a temporary folder, logs in with
 a one-time link, loads tests/server/data/short.wind (two layers of half A), starts it,
 and shoots: the console winding layer 1 (``console-running.png``),
-paused within the layer (``console-paused.png``), the emergency stop's confirmation
-(``console-estop-confirm.png``), the fault banner after it (``console-fault.png``), and the
-past runs with their reports (``console-runs.png``).
+paused within the layer (``console-paused.png``), the fault banner and the alarm after the
+emergency stop (``console-fault.png``), the past runs with their reports (``console-runs.png``),
+the console at a phone's width, 390 x 844 (``console-phone.png``), and the alarm when the stop
+cannot reach the server (``console-estop-alarm.png``).
 """
 
 from __future__ import annotations
@@ -51,8 +52,6 @@ def main() -> int:
                 page.wait_for_timeout(600)
                 page.screenshot(path=str(args.out / "console-paused.png"))
                 page.click("#estop")
-                page.screenshot(path=str(args.out / "console-estop-confirm.png"))
-                page.click("#estop-confirm")
                 wait_banner(page, "EMERGENCY STOP")
                 page.wait_for_function("[...document.querySelectorAll('#runs tr')].some("
                                        "tr => tr.textContent.includes('fault') && tr.querySelector('a'))",
@@ -61,9 +60,19 @@ def main() -> int:
                 page.click("#clear-faults")
                 wait_banner(page, "IDLE")
                 page.locator("section.runs").screenshot(path=str(args.out / "console-runs.png"))
+            with browser_page(390, 844) as page:
+                open_console(page, server)
+                page.wait_for_timeout(600)
+                page.screenshot(path=str(args.out / "console-phone.png"))
+                server.kill()
+                wait_banner(page, "RECONNECTING")
+                page.click("#estop")
+                page.locator("#estop-alarm").wait_for(state="visible", timeout=60_000)
+                page.screenshot(path=str(args.out / "console-estop-alarm.png"))
         finally:
-            server.stop()
-    for name in ("running", "paused", "estop-confirm", "fault", "runs"):
+            if server.proc.poll() is None:
+                server.stop()
+    for name in ("running", "paused", "fault", "runs", "phone", "estop-alarm"):
         print(args.out / f"console-{name}.png")
     return 0
 

@@ -49,17 +49,20 @@ def test_readout_keys_alarms_reload_jog_and_sign_out(make_server, short):
         wait_banner(page, "EMERGENCY STOP", GUARD_MS)
         alarms = page.locator("#alarms")
         alarms.wait_for(state="visible", timeout=GUARD_MS)
+        srv.wait_idle()                                    # the stopped job has closed its run folder
+        page.wait_for_function("document.querySelectorAll('#alarm-list li').length >= 1", timeout=GUARD_MS)
         assert "emergency_stop" in alarms.inner_text() and "1 not acknowledged" in alarms.inner_text()
+        assert page.locator("#alarm-list li").count() == 1              # one stop, one alarm
+        assert "The emergency stop was pressed" in alarms.inner_text()
         assert int(page.evaluate("document.body.dataset.signals")) >= 1
         page.click("#alarm-list button.ack")
         assert "all acknowledged" in alarms.inner_text() and page.locator("#alarm-list button.ack").count() == 0
-        srv.wait_idle()
         page.wait_for_function("!document.getElementById('clear-faults').disabled", timeout=GUARD_MS)
         # a reload at idle: the charts show the history the server holds; the acknowledged alarm is kept
         page.reload()
         page.wait_for_function("document.getElementById('role').textContent === 'as operator'", timeout=GUARD_MS)
         page.wait_for_function("Chart.getChart('chart-tension').data.datasets[0].data.length > 10", timeout=GUARD_MS)
-        assert "all acknowledged" in page.inner_text("#alarms")
+        assert "all acknowledged" in page.inner_text("#alarms") and page.locator("#alarm-list li").count() == 1
         # an empty jog step moves nothing and says so
         before = srv.status("axes")["axes"]
         page.fill("#jog-step", "")

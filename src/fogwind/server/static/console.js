@@ -455,18 +455,22 @@ const ALARMS_KEY = "fogwind-alarms";
 app.alarms = JSON.parse(localStorage.getItem(ALARMS_KEY) || "[]");
 
 function noteAlarms(m, r) {
-  const f = m.fault;
+  // one alarm per fault: from the status showing a fault (of a new kind) until it shows none;
+  // its advice is the latest the server gave (kept across a reload, so a reload adds none)
+  const f = m.fault, open = localStorage.getItem(ALARMS_KEY + "-open");
   if (f) {
-    const key = JSON.stringify([f.kind, f.t_s, f.message]);
-    if (app.lastFaultKey !== key && !app.alarms.some((a) => a.key === key)) {
-      app.alarms.unshift({ key, at: new Date().toISOString(), kind: f.kind, what: f.what_happened || "",
-                           todo: f.what_to_do || "", acked: false });
+    if (open !== f.kind) {
+      app.alarms.unshift({ at: new Date().toISOString(), kind: f.kind, what: "", todo: "", acked: false });
       app.alarms = app.alarms.slice(0, 50);
-      saveAlarms();
+      localStorage.setItem(ALARMS_KEY + "-open", f.kind);
       signal(`fogwind: ${f.kind}`, f.what_happened || f.message || "");
     }
-    app.lastFaultKey = key;
-  } else app.lastFaultKey = null;
+    const a = app.alarms[0];
+    if (a && a.kind === f.kind && (a.what !== (f.what_happened || "") || a.todo !== (f.what_to_do || ""))) {
+      a.what = f.what_happened || ""; a.todo = f.what_to_do || "";
+    }
+    saveAlarms();
+  } else if (open !== null && m.state) localStorage.removeItem(ALARMS_KEY + "-open");
   const done = r.id && r.outcome === "completed" ? r.id : null;
   if (done && app.lastCompleted !== undefined && app.lastCompleted !== done) signal("fogwind: coil wound", `run ${done} completed`);
   app.lastCompleted = done || app.lastCompleted || null;
@@ -477,7 +481,7 @@ function saveAlarms() { localStorage.setItem(ALARMS_KEY, JSON.stringify(app.alar
 function renderAlarms() {
   const box = $("alarms"), list = $("alarm-list");
   box.hidden = !app.alarms.length;
-  const key = JSON.stringify(app.alarms.map((a) => [a.key, a.acked]));
+  const key = JSON.stringify(app.alarms.map((a) => [a.at, a.what, a.acked]));
   if (list.dataset.key === key) return;
   list.dataset.key = key;
   list.innerHTML = "";
