@@ -53,8 +53,7 @@ def serve(
     from fogwind.server.machine import SPEEDS
 
     if login_link is not None:
-        typer.echo(f"console: {issue_link(state, login_link)}  (one-time login link, role {login_link}; "
-                   "good for an hour)")
+        typer.echo(f"console: {issue_link(state, login_link)}  (one-time login link, role {login_link}; an hour)")
         raise typer.Exit(0)
 
     if speed not in SPEEDS:
