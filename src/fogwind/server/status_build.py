@@ -36,6 +36,10 @@ def build_status(service: Any) -> dict:
     st = machine.status()
     sig = self._signals_last
     state = machine_state(service)
+    # while a command advances the machine (and as a stop brakes it) the shaft's speed is the encoder's
+    # last sample (the machine's own status holds the commanded speed); held (paused) or idle, the machine's
+    shaft_dps = st["shaft"]["speed_dps"] if state in ("paused", "idle") \
+        else sig.get("shaft_dps", st["shaft"]["speed_dps"])
     fault = self._fault
     report = machine.fault()
     if fault is None and report is not None:
@@ -68,7 +72,7 @@ def build_status(service: Any) -> dict:
         "machine": {"state": state, "message": self._message, "time_s": _r(self.clock_s(), 2),
                     "powered": st["powered"], "estop": st["estop"], "fault": fault,
                     "shaft": {"theta_deg": _r(st["shaft"]["theta_deg"] % 360.0, 1),
-                              "speed_dps": _r(sig.get("shaft_dps", st["shaft"]["speed_dps"]), 2),   # the encoder's last
+                              "speed_dps": _r(shaft_dps, 2),
                               "coil_build_mm": _r(st["shaft"]["coil_build_mm"], 4),
                               "coil_radius_mm": _r(st["shaft"]["coil_radius_mm"], 4)},
                     "log": list(self.log)[-20:], "identification": machine.identification(),
