@@ -108,6 +108,10 @@ def test_the_console_reconnects_by_itself_after_a_kill_and_resumes_the_run(make_
         wait_banner(page, "RECONNECTING", 30_000)
         again = make_server(speed="max", state=srv.state, port=srv.port)
         page.wait_for_function("document.getElementById('conn').textContent === 'connected'", timeout=60_000)
+        # the job the tab showed is not on the new server: the tab says so instead of showing it
+        page.wait_for_function("document.getElementById('check-result').textContent.includes('no longer on the server')",
+                               timeout=60_000)
+        assert page.locator("#listing li").count() == 0
         offer = page.locator("#resume-offer")
         offer.wait_for(state="visible", timeout=60_000)
         assert "cut short when the server stopped" in offer.inner_text() and "layer 1" in offer.inner_text()

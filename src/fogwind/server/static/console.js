@@ -177,6 +177,10 @@ function renderJobs() {
   }
   if (app.status.job && app.jobId !== app.status.job) { app.jobId = app.status.job; sel.value = app.jobId; }
   const info = jobs.find((j) => j.id === app.jobId);
+  if (app.job && !jobs.some((j) => j.id === app.job.id)) {   // gone from the server (removed, or a restart): not shown
+    app.job = null; app.jobId = info ? app.jobId : null; app.coilKey = "";
+    drawListing(); $("check-result").textContent = "the program is no longer on the server: load it again";
+  }
   if (app.jobId && (!app.job || app.job.id !== app.jobId || (info && info.state !== app.job.state) ||
                     (info && JSON.stringify(info.check) !== JSON.stringify(app.job.check)))) loadJob(app.jobId);
 }
