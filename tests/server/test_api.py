@@ -492,3 +492,13 @@ def test_a_new_login_link_from_the_command_line_without_a_restart(make_server, t
     none = link(tmp_path / "nothing-here", "operator")
     assert none.returncode == 2 and "no fogwind serve is running on it" in none.stderr and "Traceback" not in none.stderr
     assert srv.stop() == 0 and not (srv.state / "server.json").exists()
+
+
+def test_a_fault_injected_at_idle_strikes_and_says_so(server):
+    out = server.call("machine.command", {"line": "fault kind=fiber_break"})
+    err = out["error"]
+    assert err["code"] == -32015 and err["data"]["fault"]["kind"] == "fiber_break", out
+    st = server.status("machine")["machine"]
+    assert st["state"] == "fault" and st["fault"]["kind"] == "fiber_break" and "fiber broke" in st["fault"]["what_happened"]
+    assert server.rpc("machine.clear_faults") == {"cleared": True}
+    assert server.status("machine")["machine"]["state"] == "idle"

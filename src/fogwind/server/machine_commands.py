@@ -14,6 +14,7 @@ from fogwind.server import fault_advice
 from fogwind.server.machine_errors import MachineError
 
 ENGINEER_COMMANDS = ("gains", "fault")   # program commands a manual line needs the engineer role for
+FAULT_STRIKE_S = 1.0   # machine time a manual ``fault`` line holds the idle machine for, so the fault strikes [s]
 
 
 class MachineCommands:
@@ -86,6 +87,10 @@ class MachineCommands:
         if needs and not allows(role, "engineer"):
             raise MachineError("forbidden", f"{', '.join(needs)}: needs the engineer role (you are {role})",
                                {"needs": "engineer", "role": role})
+        if any(st.name == "fault" for st in checked.steps):
+            # an injected fault strikes while machine time advances; the idle machine does not advance
+            # by itself, so the line holds the machine as it is until the fault has struck
+            checked = check_text(f"{line}\ndwell {FAULT_STRIKE_S:g} s", "<manual>", machine=SHIPPED)
         events: list[dict] = []
         result = Interpreter(checked, self.machine.link, events=events.append).run()
         self._note("manual", f"{line.strip()}: {result.outcome}")
