@@ -1,8 +1,8 @@
 """What an operator gets in the console besides the program (Playwright on Debian's chromium):
 the readout of what the machine does (ETA as a time of day), the keys (Space pauses and
 resumes, D switches dark and light, Esc stops), the alarms list with its acknowledgement and
-its sound, the charts after a reload at idle, a refused empty jog, signing out; a viewer's
-command buttons disabled with the reason."""
+its sound, the charts after a reload at idle, a refused empty jog, the command line's Enter
+and history, signing out; a viewer's command buttons disabled with the reason."""
 
 from __future__ import annotations
 
@@ -75,6 +75,15 @@ def test_readout_keys_alarms_reload_jog_and_sign_out(make_server, short):
         page.wait_for_function("document.getElementById('manual-result').textContent.includes('machine.jog: ')",
                                timeout=GUARD_MS)
         assert "params." not in _text(page, "#manual-result")
+        # the command line: Enter runs it, up-arrow recalls it
+        page.fill("#mdi", "set_tension A 7 g")
+        page.press("#mdi", "Enter")
+        page.wait_for_function("document.getElementById('manual-result').textContent === 'machine.command: done'",
+                               timeout=GUARD_MS)
+        assert srv.status("units")["units"]["A"]["set_tension_g"] == 7.0
+        page.fill("#mdi", "")
+        page.press("#mdi", "ArrowUp")
+        assert page.input_value("#mdi") == "set_tension A 7 g"
         page.click("#logout")
         page.wait_for_selector("#login:not([hidden])", timeout=GUARD_MS)
         assert errors == []

@@ -654,7 +654,23 @@ function wire() {
   for (const st of STATES) $("t-state").append(new Option(st, st));
   $("set-tension").onclick = () => act("machine.set_tension", { unit: $("t-unit").value, tension_g: Number($("t-value").value) });
   $("set-state").onclick = () => act("machine.tension_state", { unit: $("t-unit").value, state: $("t-state").value });
-  $("mdi-run").onclick = () => act("machine.command", { line: $("mdi").value });
+  // the command line: Enter runs it, up and down recall the earlier ones (kept in this browser)
+  const MDI_KEY = "fogwind-mdi-history";
+  let mdiHistory = JSON.parse(localStorage.getItem(MDI_KEY) || "[]"), mdiAt = mdiHistory.length;
+  const runLine = () => {
+    const line = $("mdi").value.trim();
+    if (!line) return;
+    mdiHistory = [...mdiHistory.filter((x) => x !== line), line].slice(-50);
+    localStorage.setItem(MDI_KEY, JSON.stringify(mdiHistory));
+    mdiAt = mdiHistory.length;
+    act("machine.command", { line });
+  };
+  $("mdi-run").onclick = runLine;
+  $("mdi").addEventListener("keydown", (e) => {
+    if (e.key === "Enter") { e.preventDefault(); runLine(); }
+    else if (e.key === "ArrowUp" && mdiAt > 0) { e.preventDefault(); $("mdi").value = mdiHistory[--mdiAt]; }
+    else if (e.key === "ArrowDown") { e.preventDefault(); mdiAt = Math.min(mdiAt + 1, mdiHistory.length); $("mdi").value = mdiHistory[mdiAt] || ""; }
+  });
   $("window").onchange = () => drawCharts();
   $("theme").onclick = () => setTheme(!document.documentElement.classList.contains("dark"));
   $("notify").onclick = async () => {
