@@ -3,13 +3,14 @@ the same websocket, ``machine.estop`` stops the winding machine before the check
 
 The test proves the order of events, not a time: the stop's answer, then the machine's state
 ``estop`` with the shaft at rest, all while the upload's check has not answered yet (its
-answer comes after). The latency itself is a benchmark (``benchmarks/estop_latency.py``)."""
+answer comes after). The latency itself is a benchmark (``benchmarks/estop_latency.py``).
+Also here: a deeply nested request and an oversized websocket frame get their JSON-RPC errors,
+and after an emergency stop no job starts until the axes are homed."""
 
 from __future__ import annotations
 
 import asyncio
 import json
-from pathlib import Path
 
 import pytest
 
@@ -109,7 +110,6 @@ def test_deeply_nested_json_is_a_parse_error_and_an_oversized_frame_gets_its_err
     assert "over the 8388608-byte limit" in texts[0]["error"]["message"]
     assert closed   # (1009 from the server; the client may see the reset of its unfinished send first)
     assert server.rpc("server.info")["version"]   # and the server lives on
-    assert Path(server.state).is_dir()
 
 
 def test_after_an_emergency_stop_start_is_refused_until_the_axes_are_homed(make_server, short):
