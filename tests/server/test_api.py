@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -315,6 +316,7 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
     assert refused["code"] == -32010 and "emergency stop active (clear faults first)" in refused["message"]
     assert srv.rpc("machine.clear_faults") == {"cleared": True}
     assert srv.status("machine")["machine"]["state"] == "idle"
+    srv.rpc("machine.home")   # the stop took the axes' home: no job starts before they are homed
     text, spec = short
     job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
@@ -329,6 +331,7 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
     assert fault["kind"] == "emergency_stop" and fault["within_bound"] and fault["safe_state"]["brakes_on"]
     # and while paused: it stops the run there
     srv.rpc("machine.clear_faults")
+    srv.rpc("machine.home")
     job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"], "mode": "single"})
     srv.wait("the first question", lambda s: s["machine"]["state"] == "paused")
@@ -342,19 +345,34 @@ def test_the_emergency_stop_is_always_accepted(make_server, short):
 
 # ================================================================ stopping, killing, resuming
 def test_sigterm_stops_cleanly_with_the_run_folder_closed(make_server, short):
-    srv = make_server(speed="10")
+    srv = make_server(speed="1")
     text, spec = short
     job = srv.upload("short.wind", text, spec)
     srv.rpc("job.start", {"job": job["id"]})
-    srv.wait("winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2)
-    run_id = srv.status("run")["run"]["id"]
-    assert srv.stop() == 0
-    out = "\n".join(srv.lines)
-    assert "stopping" in out and "the machine is in its safe state" in out and out.rstrip().endswith("stopped")
-    assert "Traceback" not in "\n".join(srv.err)
+    st = srv.wait("winding", lambda s: s["run"]["layer"] == 1 and (s["run"]["layer_turns_done"] or 0) > 0.2
+                  and s["machine"]["shaft"]["speed_dps"] > 10)
+    run_id = st["run"]["id"]
+    assert srv.stop(signal.SIGTERM) == 0
+    lines = [l.removeprefix("fogwind serve: ") for l in srv.lines]
+    start = next(i for i, l in enumerate(lines) if l.startswith("SIGTERM: stopping"))
+    steps = lines[start:]
+    # each step as it happened, in order: the abort asked for, the machine held and safe (before the
+    # report is written), the run folder closed, the machine's safe state, the end
+    want = [f"aborting job {job['id']} (short.wind) at its next safe point",
+            f"job {job['id']}: aborted at machine time", "writing run ",
+            f"run {run_id} closed: outcome aborted, report.html written",
+            "the machine is in its safe state: shaft at 0 dps, unit A OFF, unit B OFF",
+            f"aborted job {job['id']} (short.wind); run folder {run_id} closed; the machine is in its safe state",
+            "stopped"]
+    at = [next(i for i, l in enumerate(steps) if w in l) for w in want]
+    assert at == sorted(at), steps
+    held = steps[at[1]]
+    assert "shaft at 0 dps" in held and "unit A OFF" in held and "s after the signal)" in held, held
+    assert steps[-1] == "stopped" and "Traceback" not in "\n".join(srv.err)
     folder = srv.state / "runs" / run_id
     meta = json.loads((folder / "run.json").read_text())
     assert meta["outcome"]["status"] == "aborted" and (folder / "report.html").is_file()
+    assert (folder / "summary.json").is_file()
 
 
 def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_server, short):
@@ -377,8 +395,12 @@ def test_a_killed_server_offers_to_resume_and_the_old_session_still_works(make_s
     assert again.rpc("status.query", {"fields": ["machine"]}, token=session)   # the console's cookie goes on working
     resumed = again.rpc("runs.resume", {"run": run_id})
     assert resumed["resume_of"].endswith(run_id)
+    st = again.wait("the resumed run's start", lambda s: s["run"]["job"] == resumed["id"], every=0.01)
+    assert st["resumable"] == []                                        # no offer to resume the run going on
     st = again.wait("the resumed run", lambda s: s["job"] is None and s["run"]["job"] == resumed["id"] and s["run"]["outcome"])
     assert st["run"]["outcome"] == "completed" and st["resumable"] == []
+    # its progress counts the whole coil: layer 1 (wound before the kill) and layer 2
+    assert st["run"]["turns_total"] == 15 and st["run"]["progress"] == 1.0 and st["run"]["turns"] == 15.0
     result = again.rpc("job.get", {"job": resumed["id"]})["result"]
     assert result["outcome"] == "completed" and result["coil"]["layers_wound"] == [1, 2]
     (brk,) = result["breaks"]
@@ -409,3 +431,75 @@ def _get(server: Server, path: str, token: str | None = "default"):
             return r.status, r.read()
     except urllib.error.HTTPError as e:
         return e.code, e.read()
+
+
+def test_gains_are_accepted_by_the_command_line_the_api_and_fogwind_check(server, tmp_path, capsys):
+    from fogwind.cli import main
+
+    assert server.rpc("machine.command", {"line": "gains unit=A kp=2"})["outcome"] == "completed"
+    assert server.rpc("machine.set_gains", {"unit": "B", "kp": 2.0, "ki": 0.5})["outcome"] == "completed"
+    bad = server.call("machine.command", {"line": "gains unit=A kp=-1"})["error"]
+    assert bad["code"] in (-32010, -32012) and "kp" in bad["message"]      # a bad value is still refused
+    program = tmp_path / "gains.wind"
+    program.write_text("gains unit=A kp=2 ki=0.5\n")
+    assert main(["check", str(program)]) == 0, capsys.readouterr()
+
+
+def test_small_defects_login_coil_counting_spec_lookup_and_the_audit_line(server, make_server):
+    short_bad = server.call("auth.login", {"token": "abc"}, token=None)["error"]
+    assert short_bad["code"] == -32001 and short_bad["data"]["field"] == "params.token"
+    # a program that winds no layer is no coil
+    before = server.status("machine")["machine"]["counters"]
+    job = server.upload("nolayers.wind", "home\ntension unit=A state=OFF\n")
+    server.rpc("job.start", {"job": job["id"]})
+    st = server.wait_idle()
+    assert st["run"]["outcome"] == "completed"
+    after = st["machine"]["counters"]
+    assert (after["coils_wound"], after["coils_aborted"]) == (before["coils_wound"], before["coils_aborted"])
+    # the audit line of an upload names it, not its whole text
+    long_text = "home\n" + "".join(f"# comment line {k}\n" for k in range(200))
+    server.upload("long.wind", long_text)
+    (line,) = [l for l in server.err + server.lines if "job.upload from" in l and "long.wind" in l]
+    assert "comment line 199" not in line and "lines: 'home'" in line and len(line) < 400, line
+    # a '# coil spec:' file that is not beside the program is an error naming the line, even when the
+    # server's working directory has a file of that path
+    srv = make_server(speed="max", cwd=ROOT)
+    text = (ROOT / "examples" / "strategic_quadrupole.wind").read_text()
+    assert (ROOT / "examples" / "strategic_quadrupole.toml").is_file()
+    got = srv.upload("quad.wind", text, check=True)
+    assert got["check"]["ok"] is False and got["state"] == "invalid"
+    (err,) = got["check"]["errors"]
+    assert "quad.wind:7:" in err["message"] and "examples/strategic_quadrupole.toml" in err["message"] and "not there" in err["message"]
+
+
+def test_a_new_login_link_from_the_command_line_without_a_restart(make_server, tmp_path):
+    srv = make_server(speed="max")
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+
+    def link(state, role):
+        return subprocess.run([sys.executable, "-m", "fogwind", "serve", "--state", str(state), "--login-link", role],
+                              capture_output=True, text=True, env=env, timeout=120)
+
+    out = link(srv.state, "viewer")
+    assert out.returncode == 0, out.stderr
+    url = out.stdout.split()[1]
+    assert url.startswith(srv.base + "/?token=") and "role viewer" in out.stdout
+    token = url.split("token=", 1)[1]
+    got = srv.rpc("auth.login", {"token": token}, token=None)
+    assert got["role"] == "viewer" and srv.rpc("status.query", token=got["session"])["status"]["machine"]["state"]
+    again = srv.call("auth.login", {"token": token}, token=None)["error"]      # good once
+    assert again["code"] == -32001
+    assert link(srv.state, "boss").returncode == 2
+    none = link(tmp_path / "nothing-here", "operator")
+    assert none.returncode == 2 and "no fogwind serve is running on it" in none.stderr and "Traceback" not in none.stderr
+    assert srv.stop() == 0 and not (srv.state / "server.json").exists()
+
+
+def test_a_fault_injected_at_idle_strikes_and_says_so(server):
+    out = server.call("machine.command", {"line": "fault kind=fiber_break"})
+    err = out["error"]
+    assert err["code"] == -32015 and err["data"]["fault"]["kind"] == "fiber_break", out
+    st = server.status("machine")["machine"]
+    assert st["state"] == "fault" and st["fault"]["kind"] == "fiber_break" and "fiber broke" in st["fault"]["what_happened"]
+    assert server.rpc("machine.clear_faults") == {"cleared": True}
+    assert server.status("machine")["machine"]["state"] == "idle"

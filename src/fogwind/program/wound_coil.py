@@ -83,7 +83,7 @@ def spec_from_record(record: Any):
     return spec_from_dict(table, source)
 
 
-def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
+def spec_from_program(lines: Iterable[str], program: Path, beside_only: bool = False) -> Path | None:
     """The ``# coil spec: PATH`` line of a compiled program's header, resolved (None if absent).
 
     ``fogwind check``, ``fogwind wind`` and the server's jobs all resolve it here, one way: an
@@ -92,6 +92,8 @@ def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
     with its spec beside it). Never relative to the working directory. A header that names a
     file found in none of these places is an InputError naming the line: the run would
     otherwise go on without the coil's placement and cross-section.
+    ``beside_only``: only its file name beside the program (the server: an uploaded program's
+    spec is stored beside it, and nothing outside its folder is read).
     """
     from fogwind.errors import InputError
 
@@ -101,7 +103,12 @@ def spec_from_program(lines: Iterable[str], program: Path) -> Path | None:
         m = SPEC_COMMENT.match(line.strip())
         if m:
             raw = Path(m.group(1))
-            places = [raw] if raw.is_absolute() else list(dict.fromkeys((program.parent / raw, program.parent / raw.name)))
+            if beside_only:
+                places = [program.parent / raw.name]
+            elif raw.is_absolute():
+                places = [raw]
+            else:
+                places = list(dict.fromkeys((program.parent / raw, program.parent / raw.name)))
             for cand in places:
                 if cand.is_file():
                     return cand

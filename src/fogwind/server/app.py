@@ -17,20 +17,24 @@ on a websocket ``auth.login`` can also give one.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import logging
+import os
 import signal
 import sys
+import time
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from aiohttp import WSMsgType, web
+from aiohttp import WSCloseCode, WSMsgType, web
 
 from fogwind.errors import InputError
 from fogwind.server import rpc
-from fogwind.server.auth import COOKIE, Tokens, allows, origin_allowed
+from fogwind.outputs import write_text
+from fogwind.server.auth import COOKIE, SERVER_FILE, Tokens, allows, origin_allowed
 from fogwind.server.broadcast import Broadcaster
 from fogwind.server.machine import MachineService, twin_block_s
 from fogwind.server.served_machine import open_machine
@@ -39,6 +43,7 @@ from fogwind.server.methods import METHODS
 log = logging.getLogger("fogwind.serve")
 RUN_FILES = {".html": "text/html", ".png": "image/png", ".json": "application/json", ".svg": "image/svg+xml"}
 WS_MAX_MSG = 8 << 20   # larger than the request limit, so an oversized request gets its JSON-RPC error
+WS_IN_FLIGHT = 8       # requests of one websocket answered at once (machine.estop is never refused for it)
 
 
 @dataclass
@@ -57,6 +62,26 @@ class ServerConfig:
     backend: str | None = None      # the machine: None, the twin; opcua://HOST:PORT[/PATH], a controller
     opcua_security: Path | None = None   # the controller's security folder (fogwind opcua-setup), or None
     coil_db: Any = None             # the coil database every job's run is recorded in (fogwind.coildb.location.DbTarget)
+
+
+def refuse_bad_options(speed: str, login_role: str, port: int, backend: str, programs: list[Path]) -> None:
+    """``fogwind serve``'s options checked before anything starts: one InputError naming the option."""
+    from fogwind.server.auth import ROLES
+    from fogwind.server.machine import SPEEDS
+
+    if speed not in SPEEDS:
+        raise InputError(f"--speed {speed!r}: choose 1, 10, 100 or max")
+    if login_role not in ROLES:
+        raise InputError(f"--login-role {login_role!r}: choose one of {', '.join(ROLES)}")
+    if not 0 <= port <= 65535:
+        raise InputError(f"--port {port}: must lie in 0..65535")
+    if backend != "twin":
+        from fogwind.opcua.endpoint import parse_endpoint
+
+        parse_endpoint(backend)   # a malformed address: one line naming --backend
+    for p in programs:
+        if not p.is_file():
+            raise InputError(f"{p}: file not found")
 
 
 class Context:
@@ -143,37 +168,69 @@ async def jsonrpc_post(request: web.Request) -> web.Response:
     return web.json_response(out, dumps=_dumps)
 
 
+class _RpcWebSocket(web.WebSocketResponse):
+    """The server's websocket: a frame over :data:`WS_MAX_MSG` gets the JSON-RPC ``too_large``
+    error before the connection closes (aiohttp closes it with 1009 on reading such a frame)."""
+
+    async def close(self, *, code: int = WSCloseCode.OK, message: bytes = b"", drain: bool = True) -> bool:
+        if code == WSCloseCode.MESSAGE_TOO_BIG and not self.closed:
+            err = rpc.RpcError("too_large", f"request: a websocket frame over the {WS_MAX_MSG}-byte limit; "
+                                            "the connection closes", {"field": "request", "limit_bytes": WS_MAX_MSG})
+            with contextlib.suppress(ConnectionError, RuntimeError):
+                await self.send_str(_dumps(rpc.error_response(None, err)))
+            message = message or b"request over the size limit"
+        return await super().close(code=code, message=message, drain=drain)
+
+
 async def websocket(request: web.Request) -> web.StreamResponse:
-    """``GET /ws``: the JSON-RPC websocket (requests, subscriptions)."""
+    """``GET /ws``: the JSON-RPC websocket (requests, subscriptions).
+
+    The connection reads its next message while its requests are answered: each request is a
+    task of its own (at most :data:`WS_IN_FLIGHT` at once; one more gets ``busy``), its
+    response sent when it is ready (matched by its id). ``machine.estop`` is answered as it is
+    read, before the next message, and is never refused for being one too many."""
     ctx: Context = request.app["ctx"]
     origin = request.headers.get("Origin")
     if not origin_allowed(origin, request.host, ctx.config.allow_origins):
         log.warning("websocket from %s refused: Origin %r is not this server's", _peer(request), origin)
         return web.Response(status=403, text=f"Origin {origin!r} is not this server's\n")
-    ws = web.WebSocketResponse(max_msg_size=WS_MAX_MSG, heartbeat=20.0, compress=False)   # loopback or LAN: no deflate
+    ws = _RpcWebSocket(max_msg_size=WS_MAX_MSG, heartbeat=20.0, compress=False)   # loopback or LAN: no deflate
     await ws.prepare(request)
     token = _token_of(request)
 
     async def send(text: str) -> None:
         await ws.send_str(text)
 
+    async def reply(message: Any) -> None:
+        out = await rpc.answer(message, conn, METHODS, ctx)
+        if out is not None and not ws.closed:
+            with contextlib.suppress(ConnectionError, RuntimeError):
+                await ws.send_str(_dumps(out))
+
     conn = rpc.Connection(role=ctx.tokens.role_of(token), token=token, peer=_peer(request), transport="websocket",
                           send=send)
     ctx.connections.add(conn)
+    in_flight: set[asyncio.Task] = set()
     try:
         async for msg in ws:
-            if msg.type == WSMsgType.TEXT:
-                data: Any = msg.data
-            elif msg.type == WSMsgType.BINARY:
-                data = msg.data
-            else:
+            if msg.type not in (WSMsgType.TEXT, WSMsgType.BINARY):
                 break
-            out = await rpc.handle(data, conn, METHODS, ctx)
-            if out is not None:
-                await ws.send_str(_dumps(out))
+            message, error = rpc.parse(msg.data)
+            if error is not None:
+                await ws.send_str(_dumps(error))
+            elif rpc.calls(message, "machine.estop") and isinstance(message, dict):
+                await reply(message)   # at once, whatever else this connection has in flight
+            elif len(in_flight) >= WS_IN_FLIGHT and not rpc.calls(message, "machine.estop"):
+                await ws.send_str(_dumps(rpc.busy_response(message, WS_IN_FLIGHT)))
+            else:   # (a batch with an emergency stop in it, too: its requests are answered concurrently)
+                task = asyncio.ensure_future(reply(message))
+                in_flight.add(task)
+                task.add_done_callback(in_flight.discard)
     except (ConnectionError, asyncio.CancelledError):
         pass
     finally:
+        for task in list(in_flight):
+            task.cancel()
         ctx.broadcaster.drop(conn)
         ctx.connections.discard(conn)
     return ws
@@ -276,21 +333,31 @@ async def serve(config: ServerConfig) -> int:
             await runner.cleanup()
             raise InputError(f"--opcua {config.mes.port}: cannot listen ({exc.strerror or exc})") from None
         _say(f"MES view (OPC UA, {config.mes.mode}): {mes.url}")
+    write_text(config.state_dir / SERVER_FILE, json.dumps({"url": ctx.base_url, "pid": os.getpid()}))
     token = ctx.tokens.issue_login(config.login_role)
-    _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role})")
+    _say(f"console: {ctx.login_url(token)}  (one-time login link, role {config.login_role}; another: "
+         f"fogwind serve --state {config.state_dir} --login-link ROLE)")
     _say("API: JSON-RPC 2.0 at /websocket and POST /jsonrpc; Ctrl-C stops")
     stop = asyncio.Event()
+    got: list[str] = []
     for sig in (signal.SIGINT, signal.SIGTERM):
-        loop.add_signal_handler(sig, stop.set)
+        loop.add_signal_handler(sig, lambda name=sig.name: (got.append(name), stop.set()))
     await stop.wait()
-    _say("stopping: the running job is aborted at its next safe point and its run folder closed")
-    done = await loop.run_in_executor(None, ctx.service.shutdown)
+    signalled = time.monotonic()
+    _say(f"{got[0] if got else 'stop'}: stopping; a running job is aborted at its next safe point and its run "
+         "folder closed")
+
+    def step(text: str) -> None:
+        _say(f"{text} ({time.monotonic() - signalled:.1f} s after the signal)")
+
+    done = await loop.run_in_executor(None, lambda: ctx.service.shutdown(say=step))
     _say(f"{done}; the machine is in its safe state")
     for conn in list(ctx.connections):
         ctx.broadcaster.drop(conn)
     if mes is not None:
         await mes.stop()
     await runner.cleanup()
+    (config.state_dir / SERVER_FILE).unlink(missing_ok=True)
     _say("stopped")
     sys.stdout.flush()
     return 0

@@ -37,34 +37,32 @@ def serve(
                                                   "opcua-setup for a secured controller (password: "
                                                   "FOGWIND_OPCUA_PASSWORD)."),
     db: Optional[str] = typer.Option(None, "--db", help=SERVE_DB_HELP),
+    login_link: Optional[str] = typer.Option(None, "--login-link", help="Start nothing: print a new one-time "
+                                             "login link of this role (viewer, operator, engineer) for the "
+                                             "server running on --state."),
 ):
     """Serve the machine: JSON-RPC API (/websocket, POST /jsonrpc) and the operator console (/).
 
     Prints a one-time login link; SIGINT or SIGTERM stops cleanly (the running job aborted
-    at its next safe point, its run folder closed, the machine in its safe state).
+    at its next safe point, its run folder closed, the machine in its safe state). With
+    --login-link ROLE it starts nothing: it prints a new one-time link for the server running
+    on --state.
     """
     import asyncio
     import logging
 
-    from fogwind.server.auth import ROLES
-    from fogwind.server.machine import SPEEDS
+    from fogwind.server.auth import issue_link
 
-    if speed not in SPEEDS:
-        raise InputError(f"--speed {speed!r}: choose 1, 10, 100 or max")
-    if login_role not in ROLES:
-        raise InputError(f"--login-role {login_role!r}: choose one of {', '.join(ROLES)}")
-    if not 0 <= port <= 65535:
-        raise InputError(f"--port {port}: must lie in 0..65535")
+    if login_link is not None:
+        typer.echo(f"console: {issue_link(state, login_link)}  (one-time login link, role {login_link}; an hour)")
+        raise typer.Exit(0)
+
+    from fogwind.server.app import refuse_bad_options
+
+    refuse_bad_options(speed, login_role, port, backend, list(programs or []))
     from fogwind.opcua.mes import mes_config
 
     mes = mes_config(opcua, opcua_mes_write, opcua_mes_security)
-    if backend != "twin":
-        from fogwind.opcua.endpoint import parse_endpoint
-
-        parse_endpoint(backend)   # a malformed address: one line naming --backend
-    for p in programs or []:
-        if not p.is_file():
-            raise InputError(f"{p}: file not found")
     from fogwind.outputs import folder_target
     from fogwind.server.app import ServerConfig, serve as run
 

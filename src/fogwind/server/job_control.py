@@ -16,7 +16,7 @@ from typing import Any
 from fogwind.errors import FogwindError
 from fogwind.runlog.schema import RUN_JSON
 from fogwind.server import fault_advice
-from fogwind.server.jobs import ORDER_FIELDS, Job, check_job, new_job_id, store_program
+from fogwind.server.jobs import ORDER_FIELDS, Job, new_job_id, store_program
 from fogwind.server.machine_errors import MachineError
 from fogwind.server.operator import ServerOperator
 
@@ -55,11 +55,19 @@ class JobControl:
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is {job.state}; it was checked before it was queued")
+            if job.state == "checking":
+                raise MachineError("wrong_state", f"job {job.id} is being checked; wait for its check")
+            before, job.state = job.state, "checking"
+        self._publish(force=True)
         try:
             machine_file = self.machine.machine_file()
+            check = self.checks.check(job, machine_file)   # in a worker process: nothing here waits for it
         except FogwindError as exc:   # a controller whose configuration cannot be read or is not consistent
+            job.state = before
             raise MachineError("refused", str(exc)) from None
-        check = check_job(job, machine_file)
+        except BaseException:
+            job.state = before
+            raise
         self._publish(force=True)
         return check
 
@@ -70,9 +78,12 @@ class JobControl:
         from fogwind.program.interpreter import RunTo
 
         job = self.job(job_id)
+        self._refuse_unhomed(f"job {job.id}")
         with self._lock:
             if job.state in ("queued", "running", "paused"):
                 raise MachineError("wrong_state", f"job {job.id} is already {job.state}")
+            if job.state == "checking":
+                raise MachineError("wrong_state", f"job {job.id} is being checked; start it when its check is done")
             if job.state == "done" and job.resume is not None:
                 raise MachineError("wrong_state", f"job {job.id} went on with run {job.run}; to go on again, "
                                                   "resume that run (runs.resume)")
@@ -108,6 +119,7 @@ class JobControl:
         from fogwind.program.run import resume_point
         from fogwind.server.runs import run_folder
 
+        self._refuse_unhomed(f"run {run_id}")
         try:
             folder = run_folder(self.runs_dir, run_id)
             with self._lock:
@@ -126,6 +138,12 @@ class JobControl:
         with self._lock:
             self.jobs[job.id] = job
         return self.start_job(job.id, by=by)
+
+    def _refuse_unhomed(self, what: str) -> None:
+        """Refuse to start ``what`` while a fault's lost home holds (:mod:`fogwind.server.homing`)."""
+        problem = self.homing.refusal()
+        if problem:
+            raise MachineError("refused", f"{what}: {problem}", {"needs": "machine.home"})
 
     def set_next_order(self, fields: dict[str, str]) -> None:
         """The factory's order for the next job to start (some of :data:`~fogwind.server.jobs.ORDER_FIELDS`;
@@ -183,6 +201,8 @@ class JobControl:
         self._fault = None
         self._message = f"running {job.name}"
         self._note("job", f"job {job.id} ({job.name}) started: run {folder.name}")
+        if job.resume:
+            self._refresh_resumable()   # the run going on is no longer offered for resuming
         result = None
         try:
             if not job.resume:
@@ -194,6 +214,8 @@ class JobControl:
             result, link = execute(job.checked, session, job.resume)
             self._message = f"{job.name}: {result.outcome}; writing its summary and report"
             self._publish(force=True)
+            self._stop_step(f"job {job.id}: {result.outcome} at machine time {self.machine.time_s():.1f} s; "
+                            f"{self._safe_state_text()}; writing run {folder.name}'s summary and report")
             job.result = outcome_payload(result, link, folder, str(folder) if job.resume else None)
         except Exception as exc:  # noqa: BLE001 - a job's failure must not end the service
             job.error = str(exc) if isinstance(exc, FogwindError) else f"{type(exc).__name__}: {exc}"
@@ -207,7 +229,8 @@ class JobControl:
                 self.current, self.control, self.operator = None, None, None
                 job.state = "done"
             outcome = job.result["outcome"] if job.result else "error"
-            if job.result is not None or (folder / RUN_JSON).is_file():   # a run began (not refused before it)
+            # a coil's run began (not refused before it; a program without layers winds no coil)
+            if (job.result is not None or (folder / RUN_JSON).is_file()) and self._run["layers"]:
                 self.counters.run_ended(outcome)
                 if self.coil_recorder is not None:   # never breaks the job: an unreachable database warns once
                     self.coil_recorder.record_wind(folder, f"console {job.started_by}" if job.started_by else None)
@@ -215,16 +238,19 @@ class JobControl:
             self._message = (f"{job.name}: {outcome}" + (f" ({job.error})" if job.error else "")
                              + (f"; report in run {folder.name}" if job.result and job.result.get("report") else ""))
             self._note("job", self._message)
+            self._stop_step(f"run {folder.name} closed: outcome {outcome}"
+                            + (", report.html written" if job.result and job.result.get("report") else ""))
             if self._estop_pending():   # asked for while the job ended: carry it out before anything else
                 self._task_estop(None)
             self._refresh_resumable()
 
     def _new_run(self, job: Job) -> dict:
         layers = {s.seq: int(s.params["turns"]) for s in job.checked.steps if s.name == "layer"}
-        start = job.resume.seq + 1 if job.resume else 0
+        start = job.resume.seq + 1 if job.resume else 0   # a resumed run: the layers before it are wound
         return {"id": job.run, "job": job.id, "order": job.order, "layers": len(layers),
-                "turns_total": sum(t for seq, t in layers.items() if seq >= start),
-                "turns_done": 0.0, "layer": None, "layer_turns": None, "layer_turns_done": 0.0,
+                "turns_total": sum(layers.values()),
+                "turns_done": float(sum(t for seq, t in layers.items() if seq < start)),
+                "layer": None, "layer_turns": None, "layer_turns_done": 0.0,
                 "started_machine_s": None, "outcome": None, "last_checkpoint": None,
                 "_layer_seqs": layers, "_theta": None}
 
