@@ -31,9 +31,9 @@ def free_port() -> int:
 class PlcThread:
     """A :class:`SoftPlc` served from a thread of this process."""
 
-    def __init__(self, port: int | None = None, **options):
+    def __init__(self, port: int | None = None, plc_class: type = SoftPlc, **options):
         self.port = port or free_port()
-        self.plc = SoftPlc("127.0.0.1", self.port, **options)
+        self.plc = plc_class("127.0.0.1", self.port, **options)
         self.url = f"opcua://127.0.0.1:{self.port}"
         self.loop = asyncio.new_event_loop()
         self.task = None

@@ -43,13 +43,15 @@ from fogwind import units
 from fogwind.errors import InputError
 from fogwind.machine.backend import Backend, CommandAborted, MachineFault, MachineRefusal
 from fogwind.machine.events import make_event
+from fogwind.opcua.arguments import CallRefused
 from fogwind.opcua.endpoint import Endpoint, same_path
 from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, ROOT, STATUS_ABORTED, STATUS_DONE,
-                                 STATUS_FAULT, STATUS_REFUSED, VARIABLES, Method, method_by_backend_name)
+                                 STATUS_FAULT, STATUS_REFUSED, VARIABLES, Method, all_methods, method_by_backend_name)
 from fogwind.vocabulary import UNIT_NAMES
 
 COMMAND_TIMEOUT_S = 24 * 3600.0   # a command's call lasts as long as the command (the monitor watches the link)
 POLL_S = 0.05
+METHODS = {m.name: m for m in all_methods()}
 SESSION_TIMEOUT_MS = 600_000   # what asyncua servers grant at most (asking more only logs a warning)
 
 
@@ -323,19 +325,17 @@ class OpcuaBackend(Backend):
                 self.link_error = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
                 return
 
-    async def _call_async(self, name: str, inputs: list) -> list:
+    async def _call_async(self, name: str, inputs: list, on_monitor: bool = False) -> list:
+        """A ``Commands`` method on the command session (or the monitor session: the command
+        session waits for a running command); a Bad status raises CallRefused."""
         from fogwind.opcua.address_space import node_id
+        from fogwind.opcua.arguments import call_method
 
-        out = await self.commands.call_method(node_id(self.ns, ROOT, "Commands", name), *inputs)
-        return out if isinstance(out, list) else [out]
+        commands = self.monitor.get_node(node_id(self.ns, ROOT, "Commands")) if on_monitor else self.commands
+        return await call_method(commands, node_id(self.ns, ROOT, "Commands", name), METHODS[name], inputs)
 
-    async def _monitor_call(self, name: str, *inputs: Any) -> list:
-        """A controller method on the monitor session (the command session waits for a running command)."""
-        from fogwind.opcua.address_space import node_id
-
-        commands = self.monitor.get_node(node_id(self.ns, ROOT, "Commands"))
-        out = await commands.call_method(node_id(self.ns, ROOT, "Commands", name), *inputs)
-        return out if isinstance(out, list) else [out]
+    def _monitor_call(self, name: str, *inputs: Any) -> Any:
+        return self._call_async(name, list(inputs), on_monitor=True)
 
     # the caller's thread ------------------------------------------------------------------
     def _lost(self, name: str, reason: str) -> MachineFault:
@@ -410,6 +410,8 @@ class OpcuaBackend(Backend):
                 try:
                     outputs = future.result(0)
                     break
+                except CallRefused as exc:   # the controller answered: a refusal, the link is fine
+                    raise MachineRefusal(str(exc)) from None
                 except Exception as exc:
                     raise self._lost(name, f"{type(exc).__name__}: {exc}") from None
             self._hand_on()

@@ -213,7 +213,7 @@ class MesServer:
             server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
         ns = await server.register_namespace(MES_NAMESPACE_URI)
         variables = [replace(v, writable=v.path in self.config.writable) for v in MES_VARIABLES]
-        _, self.nodes, _ = await add_objects(server, ns, MES_ROOT, "fogwind winder, factory view", variables)
+        _, self.nodes, _, _ = await add_objects(server, ns, MES_ROOT, "fogwind winder, factory view", variables)
         self._writable_ids = {self.nodes[p].nodeid: p for p in self.config.writable}
         if self._writable_ids:
             server.subscribe_server_callback(CallbackType.PreWrite, self._checking)

@@ -16,6 +16,12 @@ One object ``Winder`` under ``Objects`` in namespace :data:`NAMESPACE_URI` holds
 * two event types (:data:`EVENT_TYPES`): every machine event, and every block of the
   500 Hz signals.
 
+Every Double with a unit is an analog value: an ``AnalogUnitRangeType`` (an AnalogItemType
+with mandatory EngineeringUnits) carrying its unit as EUInformation with the UNECE code
+(:data:`UNECE_UNITS`) and its EURange from the machine file (:func:`analog_ranges`); the two
+clocks (``MachineTime``, ``Heartbeat/Timeout``) have a unit but no range and are
+``AnalogUnitType``. Every machine event carries a Severity by its kind (:func:`severity`).
+
 OPC UA has no null: an absent optional argument is sent as NaN (a number), ``""`` (a
 string) or 0 (an integer: ``ride``), see :data:`ABSENT`.
 """
@@ -26,13 +32,16 @@ import inspect
 import math
 import typing
 from dataclasses import dataclass
+from typing import Any
 
 from fogwind.machine.backend import Backend
 from fogwind.vocabulary import AXIS_NAMES, UNIT_NAMES
 
 NAMESPACE_URI = "urn:fogwind:winder"
 #: the model's version (``Identification/ModelVersion``): a client refuses a server with another
-MODEL_VERSION = "2"
+MODEL_VERSION = "3"
+#: the date this version of the model was published (NodeSet2 ``<Models>``, NamespaceMetadata)
+PUBLICATION_DATE = "2026-12-25T00:00:00Z"
 ROOT = "Winder"
 CLAMP_NUMBERS = (1, 2)
 
@@ -47,6 +56,22 @@ MACHINERY_NOTE = (
     "and the commands have no Machinery counterpart (OPC 40001 describes a machine, not its process); they "
     "are this namespace's.")
 
+#: UNECE Recommendation 20 common code and name of each SI unit the model uses (OPC UA Part 8,
+#: EUInformation: UnitId packs the code's characters into an Int32, :func:`unece_unit_id`)
+UNECE_URI = "http://www.opcfoundation.org/UA/units/un/cefact"
+UNECE_UNITS = {"m": ("MTR", "metre"), "rad": ("C81", "radian"), "N": ("NEW", "newton"), "s": ("SEC", "second"),
+               "rad/s": ("2A", "radian per second")}
+
+
+def unece_unit_id(code: str) -> int:
+    """The EUInformation UnitId of a UNECE common code (OPC UA Part 8, 5.6.3: each character's
+    byte shifted in, ``"MTR"`` -> 5067858)."""
+    unit_id = 0
+    for char in code:
+        unit_id = (unit_id << 8) | ord(char)
+    return unit_id
+
+
 MACHINERY_ITEM_STATES = ("NotAvailable", "OutOfService", "NotExecuting", "Executing")
 OPERATION_MODES = ("None", "Maintenance", "Setup", "Processing")
 
@@ -60,6 +85,46 @@ class Variable:
     unit: str          # SI unit ("" for none)
     description: str
     writable: bool = False
+
+    @property
+    def analog(self) -> bool:
+        """A value with a unit (AnalogUnitType; with a range AnalogUnitRangeType)."""
+        return self.type == "Double" and self.unit != ""
+
+
+def analog_ranges(machine: Any, dancer_travel_m: tuple[float, float]) -> dict[str, tuple[float, float]]:
+    """EURange (low, high) in SI of each analog value with a range, from a machine's parameters.
+
+    Parameters
+    ----------
+    machine
+        :class:`fogwind.machine.params.MachineParams`: axis travel [mm, deg], shaft speed limit
+        [deg/s], spool hub and flange radii [mm], tension set-point limits and load-cell full
+        scale [g].
+    dancer_travel_m
+        The supply units' dancer end stops (the unit model's plant ``travel_min``, ``travel_max``) [m].
+    """
+    from fogwind import units
+
+    out: dict[str, tuple[float, float]] = {}
+    for name, axis in machine.axes.items():
+        conv = units.mm_to_m if name in ("x", "y", "z") else units.deg_to_rad
+        out[f"Axes/{name.upper()}/Position"] = (float(conv(axis.travel_min)), float(conv(axis.travel_max)))
+    t = machine.tension
+    full_scale = float(units.gf_to_n(machine.faults.load_cell_full_scale_g))
+    for u in UNIT_NAMES:
+        base = f"SupplyUnits/{u}"
+        out[f"{base}/TensionSetpoint"] = (float(units.gf_to_n(t.set_tension_min_g)), float(units.gf_to_n(t.set_tension_max_g)))
+        out[f"{base}/Tension"] = (0.0, float(units.gf_to_n(t.max_tension_g)))   # above it: a fault
+        out[f"{base}/LoadCell"] = (-full_scale, full_scale)
+        out[f"{base}/DancerPosition"] = (float(dancer_travel_m[0]), float(dancer_travel_m[1]))
+    shaft = machine.shaft
+    top = float(units.dps_to_rads(shaft.max_speed_dps))
+    out["MainShaft/Angle"] = (0.0, 2 * math.pi)
+    out["MainShaft/Speed"] = (-top, top)
+    out["MainShaft/CoilBuild"] = (0.0, float(units.mm_to_m(shaft.flange_radius_mm - shaft.hub_radius_mm)))
+    out["MainShaft/HubRadius"] = (0.0, float(units.mm_to_m(shaft.flange_radius_mm)))
+    return out
 
 
 def _axis_vars(axis: str) -> list[Variable]:
@@ -170,13 +235,60 @@ ABSENT = {"Double": math.nan, "String": "", "Int32": 0}
 _TYPES = {float: "Double", int: "Int32", str: "String", bool: "Boolean"}
 
 
+#: what each Backend argument means, with its unit (``method.argument`` where a name means
+#: different things in different methods); an InputArguments Description (absent: "optional: ...")
+ARGUMENT_TEXT = {
+    "axes": "the axes to home: all, x, y, z, a or b (absent: all)",
+    "x": "x target [m from the product spool's mid-plane, along the shaft] (absent: x stays)",
+    "y": "y target [m] (absent: y stays)", "z": "z target [m] (absent: z stays)",
+    "a": "a target [rad, round the shaft from +y towards +z] (absent: a stays)",
+    "b": "b target [rad, tilt about z] (absent: b stays)",
+    "unit": "supply unit: A or B",
+    "inject_fault.unit": "unit the fault strikes: A or B (absent: the paying unit; detection_lost: the riding one)",
+    "pose": "payout (guide wheel at the product spool) or ride (at its ride clamp)",
+    "turns": "turns to wind (> 0)",
+    "direction": "traverse direction: +1 towards +x, -1 towards -x",
+    "pitch": "axial advance per turn [m, >= 0] (absent: x stays)",
+    "index": "layer number of the plan (1: on the mandrel)",
+    "configuration": "machine configuration a, b, c or d (thesis Fig. 2.1)",
+    "radius": "winding radius at the fiber centre [m]",
+    "s_start": "fiber position where the layer starts [m from the fiber's midpoint; half A negative]",
+    "s_end": "fiber position where the layer ends [m from the fiber's midpoint; half A negative]",
+    "x_start": "axial centre of the first turn [m from the spool's mid-plane] (absent: from where x is)",
+    "state": "tension-control state: OFF, PASSIVE, ACTIVE, RIDE, RIDE_PREP or RIDE_ACTIVE",
+    "ride": "ride clamp expected: 1 or 2 (absent, 0: whichever the unit is docked at)",
+    "engaged": "true: brake engaged, false: released",
+    "switched": "false: slip ring 1 to unit A, ring 2 to B; true: crossed",
+    "time": "dwell time [s, >= 0]",
+    "label": "name of the completed stage (normally the layer)",
+    "kind": "fault kind (fiber_break, emergency_stop, axis_drive_fault, ...: fogwind.vocabulary.FAULT_KINDS)",
+    "axis": "axis the fault strikes: x, y, z, a or b (absent: x)",
+    "set_winding_speed.value": "main-shaft winding speed [rad/s, > 0]",
+    "set_slow_zone_speed.value": "main-shaft speed inside the jog zone [rad/s, > 0]",
+    "set_acceleration.value": "main-shaft acceleration and deceleration limit [rad/s^2, > 0]",
+    "set_tension_setpoint.value": "fiber tension set point in ACTIVE [N, a pull]",
+    "angle": "width of the jog zone [rad, from shaft angle 0 in the winding sense]",
+    "kp": "loop-2 proportional gain (load-cell tension [N] -> dancer force [N]; dimensionless, >= 0)",
+    "ki": "loop-2 integral gain [1/s, >= 0] (absent: kept)",
+    "kd": "loop-2 derivative gain [s, >= 0] (absent: kept)",
+    "on": "true: tension feedforward on, false: off",
+    "name": "controller set of the unit model ([controllers.NAME], or thesis_pid)",
+    "set_spool.radius": "product spool's hub (winding-surface) radius [m]",
+    "flange": "flange height above the hub [m] (absent: the machine spool's)",
+    "width": "winding width between the flanges [m] (absent: the machine spool's)",
+    "reason": "why the run is stopped (the operator's or the interpreter's words)",
+}
+
+
 @dataclass(frozen=True)
 class Argument:
-    """One method input: the Backend parameter's name, OPC UA type, whether it may be absent."""
+    """One method input: the Backend parameter's name, OPC UA type, whether it may be absent,
+    and what it means (with its unit: :data:`ARGUMENT_TEXT`, :data:`CONTROLLER_METHODS`)."""
 
     name: str
     type: str
     optional: bool
+    description: str = ""
 
 
 @dataclass(frozen=True)
@@ -194,11 +306,12 @@ def pascal(name: str) -> str:
     return "".join(part.capitalize() for part in name.split("_"))
 
 
-def _argument(name: str, hint: object) -> Argument:
+def _argument(method: str, name: str, hint: object) -> Argument:
     args = typing.get_args(hint)
     optional = type(None) in args
     base = next((a for a in args if a is not type(None)), hint) if args else hint
-    return Argument(name, _TYPES[base], optional)
+    text = ARGUMENT_TEXT.get(f"{method}.{name}") or ARGUMENT_TEXT[name]
+    return Argument(name, _TYPES[base], optional, ("optional: " if optional else "") + text)
 
 
 def backend_methods() -> tuple[Method, ...]:
@@ -210,14 +323,14 @@ def backend_methods() -> tuple[Method, ...]:
             continue
         hints = typing.get_type_hints(fn)
         params = [p for p in inspect.signature(fn).parameters if p != "self"]
-        out.append(Method(pascal(name), name, tuple(_argument(p, hints[p]) for p in params),
+        out.append(Method(pascal(name), name, tuple(_argument(name, p, hints[p]) for p in params),
                           inspect.cleandoc(fn.__doc__ or "")))
     return tuple(sorted(out, key=lambda m: m.name))
 
 
 def controller_methods() -> tuple[Method, ...]:
     """The controller's own methods (:data:`CONTROLLER_METHODS`), in the order listed."""
-    return tuple(Method(name, None, tuple(Argument(a, t, False) for a, t, _ in args), doc)
+    return tuple(Method(name, None, tuple(Argument(a, t, False, d) for a, t, d in args), doc)
                  for name, args, doc in CONTROLLER_METHODS)
 
 
@@ -255,3 +368,16 @@ EVENT_TYPES: tuple[tuple[str, tuple[tuple[str, str, bool, str, str], ...], str],
           for u in UNIT_NAMES),
     ), "one block of the 500 Hz signals, emitted after each block the controller commits"),
 )
+
+
+#: Severity (OPC UA Part 5 BaseEventType: 1 lowest ... 1000 highest) of a MachineEvent by its
+#: kind: a fault or a tripped watchdog high, a refusal medium, the rest (state changes,
+#: checkpoints, ...) low; a SignalBlock (data, not a notification) lowest
+SEVERITY = {"fault": 900, "watchdog": 900, "fault_onset": 800, "safe_state": 700, "refused": 500, "refusal": 500}
+SEVERITY_INFO = 100
+SEVERITY_SIGNALS = 1
+
+
+def severity(kind: str) -> int:
+    """The Severity of a MachineEvent of ``kind`` (:data:`SEVERITY`; others :data:`SEVERITY_INFO`)."""
+    return SEVERITY.get(kind, SEVERITY_INFO)

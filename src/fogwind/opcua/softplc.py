@@ -38,6 +38,7 @@ import queue
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
+from datetime import datetime
 from typing import Any
 
 from asyncua import Server, ua
@@ -49,13 +50,17 @@ from fogwind.machine.events import make_event
 from fogwind.opcua.address_space import VARIANT, WinderNodes, build
 from fogwind.opcua.configuration import config_version
 from fogwind.opcua.endpoint import PATH
-from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, STATUS_ABORTED, STATUS_DONE, STATUS_FAULT,
-                                 STATUS_REFUSED, VARIABLES, Method)
+from fogwind.opcua.arguments import check_arguments
+from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, PUBLICATION_DATE, ROOT, SEVERITY_SIGNALS,
+                                 STATUS_ABORTED, STATUS_DONE, STATUS_FAULT, STATUS_REFUSED, VARIABLES, Method,
+                                 analog_ranges, severity)
 from fogwind.vocabulary import UNIT_NAMES
 
 DEFAULT_PORT = 4840
 WATCHDOG_POLL_S = 0.05
 TYPES = {v.path: v.type for v in VARIABLES}
+#: BuildInfo's BuildDate: the model's publication date (the package carries no build time)
+BUILD_DATE = datetime.fromisoformat(PUBLICATION_DATE)
 
 
 def parse_speed(text: str) -> float | None:
@@ -351,10 +356,8 @@ class SoftPlc:
         return outputs
 
     async def _pump(self) -> None:
-        machine_gen = await self.server.get_event_generator(self.nodes.event_types["MachineEventType"],
-                                                            self.nodes.winder)
-        signal_gen = await self.server.get_event_generator(self.nodes.event_types["SignalBlockEventType"],
-                                                           self.nodes.winder)
+        generators = {kind: await self._generators(etype) for kind, etype in
+                      (("event", "MachineEventType"), ("signals", "SignalBlockEventType"))}
         written = self._written
         while True:
             kind, payload = await self.queue.get()
@@ -366,15 +369,27 @@ class SoftPlc:
                         await self.nodes.variables[path].write_value(ua.Variant(value, VARIANT[TYPES[path]]))
                         written[path] = value
                 else:
-                    gen = machine_gen if kind == "event" else signal_gen
-                    for name, value in payload.items():
-                        setattr(gen.event, name, value)
-                    gen.event.Message = ua.LocalizedText(payload.get("Kind", "signals"))
-                    await gen.trigger()
+                    level = severity(payload["Kind"]) if kind == "event" else SEVERITY_SIGNALS
+                    for gen in generators[kind]:   # subscribed on Winder, and on the Server object
+                        for name, value in payload.items():
+                            setattr(gen.event, name, value)
+                        gen.event.Message = ua.LocalizedText(payload.get("Kind", "signals"))
+                        gen.event.Severity = level
+                        await gen.trigger()
                     last = "Events/LastSequence" if kind == "event" else "Events/LastSignalSequence"
                     await self.nodes.variables[last].write_value(ua.Variant(int(payload["Sequence"]), ua.VariantType.UInt32))
             finally:
                 self.queue.task_done()
+
+    async def _generators(self, etype: str) -> list:
+        """Event generators of ``etype`` on Winder and on the Server object (asyncua delivers an
+        event only to the monitored items of its emitting node); both name Winder as the source."""
+        out = []
+        for emitter in (self.nodes.winder, self.server.nodes.server):
+            gen = await self.server.get_event_generator(self.nodes.event_types[etype], emitter)
+            gen.event.SourceNode, gen.event.SourceName = self.nodes.winder.nodeid, ROOT
+            out.append(gen)
+        return out
 
     async def _watchdog(self) -> None:
         node = self.nodes.variables["Heartbeat/Counter"]
@@ -414,7 +429,11 @@ class SoftPlc:
         else:
             server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
         self.server = server
-        self.nodes = await build(server, self._handle)
+        await server.set_build_info(f"{NAMESPACE_URI}:softplc", "fogwind", "fogwind soft PLC", __version__,
+                                    __version__, BUILD_DATE)
+        plant = self.twin.unit_model.plant
+        self.nodes = await build(server, self._handle, checker=check_arguments,
+                                 ranges=analog_ranges(self.twin.p, (plant.travel_min, plant.travel_max)))
         ident = {"Manufacturer": "fogwind", "Model": "fogwind soft PLC (digital twin)", "SerialNumber": "twin-0",
                  "ProductInstanceUri": f"{NAMESPACE_URI}:softplc", "SoftwareRevision": __version__,
                  "ModelVersion": MODEL_VERSION}

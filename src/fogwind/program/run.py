@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from fogwind.errors import InputError
+from fogwind.machine.backend import MachineFault, MachineRefusal
 from fogwind.opcua.endpoint import is_opcua
 from fogwind.program.checker import CheckedProgram, check_text
 from fogwind.program.interpreter import Interpreter, Operator, RunControl, RunResult, RunTo
@@ -151,6 +152,10 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
                 if recorder:
                     recorder.link = backend
                     recorder.states = backend.unit_states()
+            except (MachineRefusal, MachineFault) as exc:   # PowerOn or Restore refused, or a fault: not started
+                if own_link:
+                    backend.close()
+                return _not_started(checked, resume, recorder, exc), backend
             except BaseException:
                 if own_link:
                     backend.close()
@@ -203,6 +208,27 @@ def execute(checked: CheckedProgram, session: Session, resume: ResumePoint | Non
         if own_link:
             backend.close()
     return result, backend
+
+
+def _not_started(checked: CheckedProgram, resume: ResumePoint | None, recorder: Any, exc: Exception) -> RunResult:
+    """The result of a run whose start (``PowerOn``, or ``Restore`` of a resumed run) was refused
+    (outcome refused) or faulted (fault), at the command it would have begun with. A resumed
+    run's folder keeps its previous outcome and message (it can still be resumed), the reason
+    added; a fresh one records this outcome."""
+    from fogwind.program.nodes import Diagnostic, Pos
+
+    start = resume.seq + 1 if resume is not None else 0
+    pos = checked.steps[min(start, len(checked.steps) - 1)].pos if checked.steps else Pos(str(checked.path), 1, 1)
+    verb = "resume" if resume is not None else "start"
+    result = RunResult("fault" if isinstance(exc, MachineFault) else "refused", start, len(checked.steps),
+                       [Diagnostic(pos, f"the run could not {verb}: {exc}")], stopped_at=start)
+    if recorder is not None and resume is not None:
+        before = recorder.previous_outcome
+        recorder.writer.close(before["status"], f"{before.get('message') or ''}; resume refused: {exc}".lstrip("; "),
+                              completed=start, total=len(checked.steps), last_checkpoint=resume.seq)
+    elif recorder is not None:
+        recorder.close(result)
+    return result
 
 
 def _connect(session: Session) -> Any:

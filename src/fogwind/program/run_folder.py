@@ -85,6 +85,7 @@ class RunRecorder:
         writer = RunWriter.resume(folder, after_t_s=cut, info={"checkpoint": label, "seq": seq,
                                                                "previous_outcome": before.get("status")})
         self = cls(folder, checked, writer=writer)
+        self.previous_outcome = before   # a resume that cannot start keeps it (fogwind.program.run)
         self.writer.event("program.resume", checkpoint_t_s, checkpoint=label, seq=seq,
                           previous_outcome=before.get("status"), previous_message=before.get("message", ""),
                           abandoned_until_t_s=max([e["t_s"] for e in abandoned], default=checkpoint_t_s),
