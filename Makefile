@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test studies docs docs-serve bench clean chromium
+.PHONY: run test studies docs docs-serve bench clean chromium node-opcua
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -32,8 +32,21 @@ chromium:
 	    > chromium-install.log 2>&1 || echo "chromium could not be installed: the browser tests will be skipped"; \
 	fi
 
-## test: set up, run the whole test suite (the browser tests on Debian's chromium), then build the docs site (--strict)
-test: $(STAMP) chromium
+## node-opcua: the foreign OPC UA stack the interop tests drive, from tests/opcua/node's lockfile (npm ci;
+## installed when missing; without npm the interop tests are skipped, saying so)
+NODE_OPCUA := tests/opcua/node
+node-opcua:
+	@if [ ! -d $(NODE_OPCUA)/node_modules/node-opcua ]; then \
+	  if command -v npm > /dev/null; then \
+	    echo "installing node-opcua from $(NODE_OPCUA)/package-lock.json (log: $(NODE_OPCUA)/npm-install.log)"; \
+	    (cd $(NODE_OPCUA) && npm ci --no-audit --no-fund > npm-install.log 2>&1) \
+	      || echo "npm ci failed (see $(NODE_OPCUA)/npm-install.log): the node-opcua tests will fail"; \
+	  else echo "npm is not installed: the node-opcua interop tests will be skipped"; fi; \
+	fi
+
+## test: set up, run the whole test suite (the browser tests on Debian's chromium, the OPC UA interop
+## tests on node-opcua), then build the docs site (--strict)
+test: $(STAMP) chromium node-opcua
 	$(BIN)/python -m pytest -q
 	$(MAKE) --no-print-directory docs
 
@@ -58,4 +71,4 @@ bench: $(STAMP)
 	for b in benchmarks/*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
 clean:
-	rm -rf $(VENV) reports runs build serve chromium-install.log
+	rm -rf $(VENV) reports runs build serve chromium-install.log $(NODE_OPCUA)/node_modules $(NODE_OPCUA)/npm-install.log
