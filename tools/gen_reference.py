@@ -802,7 +802,8 @@ def page_opcua() -> str:
               f"Each under `Winder/`; node id `ns=<{model.NAMESPACE_URI}>;s=Winder.<path with dots>`.", "",
               "| path | type | unit | meaning | access |", "|---|---|---|---|---|"]
     for v in model.VARIABLES:
-        lines.append(f"| `{v.path}` | {v.type} | {v.unit or '-'} | {_md(v.description)} | "
+        unit = f"{v.unit} (UNECE {model.UNECE_UNITS[v.unit][0]})" if v.analog else (v.unit or "-")
+        lines.append(f"| `{v.path}` | {v.type} | {_md(unit)} | {_md(v.description)} | "
                      f"{'read/write' if v.writable else 'read'} |")
     lines += ["", "## Methods", "",
               "Each under `Winder/Commands`. The Backend methods take the "
@@ -816,7 +817,16 @@ def page_opcua() -> str:
         first = m.description.split("\n\n")[0]
         lines.append(f"| `{m.name}` | {inputs} | {f'`Backend.{m.backend}`' if m.backend else 'controller'} | "
                      f"{_md(_rst_inline(first))} |")
-    lines += ["", "## Event types", ""]
+    lines += ["", "### Arguments", "", "Each method's `InputArguments` (node id `Winder.Commands.<method>.InputArguments`), "
+              "as the NodeSet2 carries them; a bad argument is refused before the machine acts "
+              "(BadArgumentsMissing, BadTooManyArguments, BadInvalidArgument with BadTypeMismatch or "
+              "BadInvalidArgument per argument).", "", "| method | argument | type | meaning |", "|---|---|---|---|"]
+    for m in model.all_methods():
+        lines += [f"| `{m.name}` | `{a.name}` | {a.type} | {_md(a.description)} |" for a in m.inputs]
+    lines += ["", "## Event types", "",
+              "Both emitted by `Winder`, an event notifier of the Server object (HasNotifier): subscribe on "
+              "either. Severity: " + ", ".join(f"{k} {v}" for k, v in model.SEVERITY.items())
+              + f", any other machine event {model.SEVERITY_INFO}, a signal block {model.SEVERITY_SIGNALS}.", ""]
     for name, fields, meaning in model.EVENT_TYPES:
         lines += [f"### `{name}`", "", f"Subtype of BaseEventType, emitted by `Winder`: {meaning}.", "",
                   "| field | type | unit | meaning |", "|---|---|---|---|"]
