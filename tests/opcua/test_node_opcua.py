@@ -17,7 +17,7 @@ import pytest
 from fogwind import __version__
 from fogwind.opcua.model import MACHINERY_ITEM_STATES, MODEL_VERSION, all_methods, analog_ranges, severity, unece_unit_id
 from fogwind.opcua.nodeset import SHIPPED
-from tests.opcua.conftest import PlcThread
+from tests.opcua.conftest import SHORT, PlcThread, free_port
 
 NODE_DIR = Path(__file__).parent / "node"
 XSD = NODE_DIR / "node_modules" / "node-opcua-nodesets" / "nodesets" / "UANodeSet.xsd"
@@ -125,3 +125,57 @@ def test_the_schema_check_fails_on_a_broken_nodeset(node, tmp_path):
     broken = tmp_path / "broken.xml"
     tree.write(broken, encoding="utf-8", xml_declaration=True)
     assert list(xmlschema.XMLSchema(str(XSD)).iter_errors(str(broken)))
+
+
+@pytest.fixture
+def node_server(node):
+    """A node-opcua server built from the shipped NodeSet2 (tests/opcua/node/server.js) on a free port:
+    its ``url`` and ``loader_log`` (what it printed while loading the file)."""
+    import os
+    import signal
+    import threading
+
+    from fogwind.machine.params import default_machine_path
+
+    port = free_port()
+    proc = subprocess.Popen([node, "server.js", str(SHIPPED), str(default_machine_path()), str(port)], cwd=NODE_DIR,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log: list[str] = []
+    listening = threading.Event()
+
+    def read() -> None:   # node-opcua logs on stdout: drain it all, note "listening"
+        for line in proc.stdout:
+            log.append(line)
+            if line.strip() == "listening":
+                listening.set()
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    assert listening.wait(HANG_GUARD_S), f"the node-opcua server did not start: {''.join(log)[-3000:]}"
+    server = type("NodeServer", (), {})()
+    server.url, server.loader_log = f"opcua://127.0.0.1:{port}", list(log)
+    try:
+        yield server
+    finally:
+        os.kill(proc.pid, signal.SIGTERM)
+        proc.wait(HANG_GUARD_S)
+        reader.join(HANG_GUARD_S)
+
+
+def test_node_opcua_loads_the_shipped_nodeset_without_a_complaint(node_server):
+    complaints = [line for line in node_server.loader_log
+                  if any(w in line for w in ("Warning", "ERROR", "failed", "cannot")) and "NODE-OPCUA-W27" not in line]
+    assert complaints == [], "".join(complaints)[:3000]
+
+
+def test_fogwind_winds_against_the_node_opcua_server(cli, tmp_path, node_server):
+    """The shipped NodeSet2 in a foreign server, scripted from the model: the dry run takes the served
+    machine file, every command is called with the file's signatures, every event comes back."""
+    run = tmp_path / "run"
+    res = cli("wind", SHORT, "--backend", node_server.url, "--out", run, "--unattended", "--json")
+    assert res.code == 0, res.err
+    assert json.loads(res.out)["outcome"] == "completed"
+    events = [json.loads(line) for line in (run / "events.jsonl").read_text().splitlines()]
+    called = [e["method"] for e in events if e["kind"] == "command"]
+    assert called[0] == "PowerOn" and {"WindLayer", "Checkpoint", "SetTensionState"} <= set(called)
+    assert not [e for e in events if e["kind"] == "opcua_lost"]   # every call's event, in sequence

@@ -217,6 +217,7 @@ async def build(server: Server, handler: Handler | None = None, *, checker: Chec
     winder, variables, range_nodes, folder = await add_objects(server, ns, ROOT, "fiber-optic-gyroscope coil winder",
                                                                VARIABLES, ranges)
     nodes = WinderNodes(ns, winder, variables, ranges=range_nodes)
+    await variables["Identification/ModelVersion"].write_value(MODEL_VERSION)   # the file says which model it is
     await _add_methods(await folder("Commands"), ns, handler, checker, nodes)
     await winder.set_event_notifier([ua.EventNotifier.SubscribeToEvents])
     await server.nodes.server.add_reference(winder.nodeid, ua.ObjectIds.HasNotifier, forward=True, bidirectional=True)

@@ -56,6 +56,8 @@ def add_models(root: ET.Element, required: tuple[str, str]) -> None:
 #: an ExtensionObject's TypeId in XML is its DefaultXml encoding (Part 6, 5.3.1.16), not the data
 #: type asyncua writes: Argument, Range, EUInformation
 XML_ENCODINGS = {"i=296": "i=297", "i=884": "i=885", "i=887": "i=888"}
+#: data types that are Strings on the wire (Part 3: NumericRange is a String)
+STRING_TYPES = ("String", "NumericRange")
 UAX = "uax:"   # asyncua names the elements with the prefix
 
 
@@ -70,6 +72,13 @@ def fix_values(root: ET.Element) -> None:
             node.text = XML_ENCODINGS[node.text]
     for stamp in root.iter(f"{UAX}DateTime"):
         stamp.text = datetime.fromisoformat(stamp.text).strftime("%Y-%m-%dT%H:%M:%SZ")
+    for variable in root:   # asyncua lists an enum's or a String subtype's values as ExtensionObjects
+        for listed in variable.iter(f"{UAX}ListOfExtensionObject"):
+            kinds = {child.tag for child in listed}
+            if kinds and kinds != {f"{UAX}ExtensionObject"}:
+                listed.tag = f"{UAX}ListOf" + kinds.pop()[len(UAX):]
+            elif not kinds and variable.get("DataType") in STRING_TYPES:
+                listed.tag = f"{UAX}ListOfString"
 
 
 async def _export(path: Path) -> None:

@@ -162,9 +162,9 @@
       <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
     </References>
     <Value>
-      <uax:ListOfExtensionObject>
+      <uax:ListOfInt32>
         <uax:Int32>1</uax:Int32>
-      </uax:ListOfExtensionObject>
+      </uax:ListOfInt32>
     </Value>
   </UAVariable>
   <UAVariable NodeId="ns=1;s=NamespaceMetadata.StaticNumericNodeIdRange" BrowseName="0:StaticNumericNodeIdRange" ParentNodeId="ns=1;s=NamespaceMetadata" ValueRank="1" ArrayDimensions="0" DataType="NumericRange">
@@ -174,7 +174,7 @@
       <Reference ReferenceType="HasTypeDefinition">i=68</Reference>
     </References>
     <Value>
-      <uax:ListOfExtensionObject />
+      <uax:ListOfString />
     </Value>
   </UAVariable>
   <UAVariable NodeId="ns=1;s=NamespaceMetadata.StaticStringNodeIdPattern" BrowseName="0:StaticStringNodeIdPattern" ParentNodeId="ns=1;s=NamespaceMetadata" DataType="String">
@@ -6783,7 +6783,7 @@ stays]; the shaft starts and ends at rest.</Description>
       <Reference ReferenceType="HasTypeDefinition">i=63</Reference>
     </References>
     <Value>
-      <uax:String />
+      <uax:String>3</uax:String>
     </Value>
   </UAVariable>
   <UAVariable NodeId="ns=1;s=Winder.Identification.ProductInstanceUri" BrowseName="1:ProductInstanceUri" ParentNodeId="ns=1;s=Winder.Identification" DataType="String">
