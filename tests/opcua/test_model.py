@@ -111,8 +111,10 @@ def test_every_analog_value_has_its_unece_unit_and_range():
 
 
 def test_unece_unit_ids_are_the_published_codes():
-    """OPC UA's UNECE_to_OPCUA.csv: metre MTR 5067858, newton NEW 5129559, radian C81 4405297, second SEC 5457219."""
-    assert [unece_unit_id(c) for c in ("MTR", "NEW", "C81", "SEC")] == [5067858, 5129559, 4405297, 5457219]
+    """OPC UA's UNECE_to_OPCUA.csv: metre MTR 5067858, newton NEW 5129559, radian C81 4405297, second SEC
+    5457219, hour HUR 4740434."""
+    assert [unece_unit_id(c) for c in ("MTR", "NEW", "C81", "SEC", "HUR")] == [5067858, 5129559, 4405297, 5457219,
+                                                                            4740434]
 
 
 def test_the_file_names_its_model_namespace_and_notifiers():

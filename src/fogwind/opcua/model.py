@@ -56,11 +56,12 @@ MACHINERY_NOTE = (
     "and the commands have no Machinery counterpart (OPC 40001 describes a machine, not its process); they "
     "are this namespace's.")
 
-#: UNECE Recommendation 20 common code and name of each SI unit the model uses (OPC UA Part 8,
+#: UNECE Recommendation 20 common code and name of each unit the models use (the SI units; the MES
+#: view's hours) (OPC UA Part 8,
 #: EUInformation: UnitId packs the code's characters into an Int32, :func:`unece_unit_id`)
 UNECE_URI = "http://www.opcfoundation.org/UA/units/un/cefact"
 UNECE_UNITS = {"m": ("MTR", "metre"), "rad": ("C81", "radian"), "N": ("NEW", "newton"), "s": ("SEC", "second"),
-               "rad/s": ("2A", "radian per second")}
+               "rad/s": ("2A", "radian per second"), "h": ("HUR", "hour")}
 
 
 def unece_unit_id(code: str) -> int:
