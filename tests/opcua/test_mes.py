@@ -124,9 +124,14 @@ async def _session(port: int, files=None, user: str = "mes", password: str = "s3
 
 
 async def _read_all(port: int, files=None) -> dict:
+    """Every MES variable by path, and the server's BuildInfo as ``"BuildInfo"``."""
+    from asyncua import ua
+
     client, ns = await _session(port, files)
     try:
-        return {v.path: await client.get_node(_node_id(v.path, ns)).read_value() for v in MES_VARIABLES}
+        out = {v.path: await client.get_node(_node_id(v.path, ns)).read_value() for v in MES_VARIABLES}
+        out["BuildInfo"] = await client.get_node(ua.ObjectIds.Server_ServerStatus_BuildInfo).read_value()
+        return out
     finally:
         await client.disconnect()
 
@@ -175,6 +180,9 @@ def test_serve_opcua_is_read_only_and_counts_over_restarts(tmp_path):
         assert before["Counters/CoilsWound"] == 0 and before[STATE] == "NotExecuting"
         assert before["Identification/Model"] == "fogwind winder (digital twin)"
         assert before["Identification/SoftwareRevision"] == __version__
+        build = before["BuildInfo"]
+        assert (build.ManufacturerName, build.ProductName, build.SoftwareVersion) == (
+            "fogwind", "fogwind MES view", __version__)
         assert _wind_one(srv)["run"]["outcome"] == "completed"
         # the view follows the server's status twice a second: wait for it to show the idle machine
         after = wait_for(lambda: (v := _run(_read_all(port)))["Counters/CoilsWound"] == 1

@@ -149,6 +149,17 @@ async def add_objects(server: Server, ns: int, root: str, description: str, vari
     return top, nodes, range_nodes, folder
 
 
+async def set_build_info(server: Server, product_uri: str, product_name: str) -> None:
+    """The server's BuildInfo: fogwind, its version (BuildDate: the model's publication date, the
+    package carries no build time)."""
+    from datetime import datetime
+
+    from fogwind import __version__
+
+    await server.set_build_info(product_uri, "fogwind", product_name, __version__, __version__,
+                                datetime.fromisoformat(PUBLICATION_DATE))
+
+
 async def add_namespace_metadata(server: Server, ns: int) -> Node:
     """The namespace's NamespaceMetadataType object under ``Server/Namespaces`` (URI, version,
     publication date, static string node ids)."""

@@ -199,7 +199,7 @@ class MesServer:
         from asyncua import Server, ua
         from asyncua.common.callback import CallbackType
 
-        from fogwind.opcua.address_space import add_objects
+        from fogwind.opcua.address_space import add_objects, set_build_info
         from fogwind.opcua.security import PasswordUsers, secure_server
 
         security = self.config.security
@@ -207,6 +207,7 @@ class MesServer:
         await server.init()
         server.set_endpoint(self.url)
         server.set_server_name("fogwind MES view")
+        await set_build_info(server, f"{MES_NAMESPACE_URI}:view", "fogwind MES view")
         if security:
             await secure_server(server, security)
         else:

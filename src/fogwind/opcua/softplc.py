@@ -38,7 +38,6 @@ import queue
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
-from datetime import datetime
 from typing import Any
 
 from asyncua import Server, ua
@@ -47,11 +46,11 @@ from fogwind import __version__, units
 from fogwind.errors import FogwindError
 from fogwind.machine.backend import CommandAborted, MachineFault
 from fogwind.machine.events import make_event
-from fogwind.opcua.address_space import VARIANT, WinderNodes, build
+from fogwind.opcua.address_space import VARIANT, WinderNodes, build, set_build_info
 from fogwind.opcua.configuration import config_version
 from fogwind.opcua.endpoint import PATH
 from fogwind.opcua.arguments import check_arguments
-from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, PUBLICATION_DATE, ROOT, SEVERITY_SIGNALS,
+from fogwind.opcua.model import (ABSENT, MODEL_VERSION, NAMESPACE_URI, ROOT, SEVERITY_SIGNALS,
                                  STATUS_ABORTED, STATUS_DONE, STATUS_FAULT, STATUS_REFUSED, VARIABLES, Method,
                                  analog_ranges, severity)
 from fogwind.vocabulary import UNIT_NAMES
@@ -59,8 +58,6 @@ from fogwind.vocabulary import UNIT_NAMES
 DEFAULT_PORT = 4840
 WATCHDOG_POLL_S = 0.05
 TYPES = {v.path: v.type for v in VARIABLES}
-#: BuildInfo's BuildDate: the model's publication date (the package carries no build time)
-BUILD_DATE = datetime.fromisoformat(PUBLICATION_DATE)
 
 
 def parse_speed(text: str) -> float | None:
@@ -429,8 +426,7 @@ class SoftPlc:
         else:
             server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
         self.server = server
-        await server.set_build_info(f"{NAMESPACE_URI}:softplc", "fogwind", "fogwind soft PLC", __version__,
-                                    __version__, BUILD_DATE)
+        await set_build_info(server, f"{NAMESPACE_URI}:softplc", "fogwind soft PLC")
         plant = self.twin.unit_model.plant
         self.nodes = await build(server, self._handle, checker=check_arguments,
                                  ranges=analog_ranges(self.twin.p, (plant.travel_min, plant.travel_max)))

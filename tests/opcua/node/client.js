@@ -120,7 +120,8 @@ async function check(session) {
     // every call's answer names the last event sequence it caused: wait for it (hang guard 60 s)
     const last = Math.max(...Object.values(calls).filter((c) => c.outputs.length).map((c) => c.outputs[3]));
     const deadline = Date.now() + 60000;
-    while (!events.some((e) => e.Sequence >= last) && Date.now() < deadline) {
+    const machineEvent = (e) => e.EventType.endsWith(";s=MachineEventType");
+    while (!events.some((e) => machineEvent(e) && e.Sequence >= last) && Date.now() < deadline) {
         await new Promise((ok) => setTimeout(ok, 20));
     }
     out({ step: "events", ok: events.length > 0, last_sequence: last, events });
