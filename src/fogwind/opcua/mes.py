@@ -199,7 +199,7 @@ class MesServer:
         from asyncua import Server, ua
         from asyncua.common.callback import CallbackType
 
-        from fogwind.opcua.address_space import add_objects
+        from fogwind.opcua.address_space import add_objects, set_build_info
         from fogwind.opcua.security import PasswordUsers, secure_server
 
         security = self.config.security
@@ -207,13 +207,14 @@ class MesServer:
         await server.init()
         server.set_endpoint(self.url)
         server.set_server_name("fogwind MES view")
+        await set_build_info(server, f"{MES_NAMESPACE_URI}:view", "fogwind MES view")
         if security:
             await secure_server(server, security)
         else:
             server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
         ns = await server.register_namespace(MES_NAMESPACE_URI)
         variables = [replace(v, writable=v.path in self.config.writable) for v in MES_VARIABLES]
-        _, self.nodes, _ = await add_objects(server, ns, MES_ROOT, "fogwind winder, factory view", variables)
+        _, self.nodes, _, _ = await add_objects(server, ns, MES_ROOT, "fogwind winder, factory view", variables)
         self._writable_ids = {self.nodes[p].nodeid: p for p in self.config.writable}
         if self._writable_ids:
             server.subscribe_server_callback(CallbackType.PreWrite, self._checking)
