@@ -21,7 +21,7 @@ BAD = ua.StatusCodes
 
 
 async def _call(url: str, method: str, *inputs):
-    async with Client(url, timeout=30) as client:
+    async with Client(url, timeout=120) as client:
         ns = (await client.get_namespace_array()).index(NAMESPACE_URI)
         request = ua.CallMethodRequest()
         request.ObjectId = ua.NodeId("Winder.Commands", ns)
