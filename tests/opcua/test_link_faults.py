@@ -169,7 +169,11 @@ def test_connection_dropped_watchdog_brings_the_machine_safe_and_resume_goes_on(
         after = _events(run)
         assert after[:len(kept)] == kept
         assert _checkpointed(run, "layer 2")
-        assert not plc.plc.tripped   # the heartbeat came back
+        # the heartbeat came back: a tripped controller refuses every command (softplc: "refused: the
+        # controller's watchdog tripped"), so the resumed wind's completion proves the trip cleared. Its
+        # `tripped` flag is not read here: once the resumed wind ends and the host leaves, the armed
+        # watchdog trips again after watchdog_s (1 s), which a loaded machine reaches before this line.
+        assert not any(e["kind"] == "program.refused" for e in after[len(kept):])
     finally:
         proxy.close()
         plc.stop()
