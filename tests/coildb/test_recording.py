@@ -89,7 +89,8 @@ def test_the_import_recovers_the_unrecorded_wind_once(unrecorded_wind, db_url, c
     assert row["avg_std_g_max"] == pytest.approx(max(r["avg_std_g"] for r in paying))
     assert row["mean_g"] == pytest.approx(sum(r["mean_g"] * r["n"] for r in paying) / sum(r["n"] for r in paying))
     assert row["defects"] == summary["coil"]["defects_total"]
-    assert (row["verdict"], row["failed_limits"]) == (None, [])
+    assert summary["verdict"]["verdict"] == "PASS"   # the acceptance verdict the wind wrote, recorded
+    assert (row["verdict"], row["failed_limits"]) == ("PASS", [])
 
 
 def test_a_wind_is_recorded_as_it_ends(lot_coil, tmp_path):
@@ -133,7 +134,7 @@ def test_the_verdict_a_summary_carries_is_recorded(unrecorded_wind, tmp_path, cl
     assert rows["copy-fail"]["figures"]["acceptance"] == {"coil_class": "tactical", "limits": {"max_defects": 0},
                                                           "not_judged": []}
     assert (rows["copy-pass"]["verdict"], rows["copy-pass"]["failed_limits"]) == ("PASS", [])
-    assert rows[json.loads((run / "run.json").read_text())["run_id"]]["verdict"] is None
+    assert rows[json.loads((run / "run.json").read_text())["run_id"]]["verdict"] == "PASS"   # the wind's own
     listed = cli("coils", "list", "--db", url, "--verdict", "FAIL", "--json").json()
     assert [r["run_id"] for r in listed] == ["copy-fail"]
 

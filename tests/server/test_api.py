@@ -464,12 +464,14 @@ def test_small_defects_login_coil_counting_spec_lookup_and_the_audit_line(server
     # a '# coil spec:' file that is not beside the program is an error naming the line, even when the
     # server's working directory has a file of that path
     srv = make_server(speed="max", cwd=ROOT)
-    text = (ROOT / "examples" / "strategic_quadrupole.wind").read_text()
+    text = (ROOT / "examples" / "strategic_quadrupole.wind").read_text().replace(
+        "# coil spec: strategic_quadrupole.toml", "# coil spec: examples/strategic_quadrupole.toml")
     assert (ROOT / "examples" / "strategic_quadrupole.toml").is_file()
     got = srv.upload("quad.wind", text, check=True)
     assert got["check"]["ok"] is False and got["state"] == "invalid"
     (err,) = got["check"]["errors"]
-    assert "quad.wind:7:" in err["message"] and "examples/strategic_quadrupole.toml" in err["message"] and "not there" in err["message"]
+    assert "quad.wind:7:" in err["message"] and "examples/strategic_quadrupole.toml" in err["message"] \
+        and "not there" in err["message"]
 
 
 def test_a_new_login_link_from_the_command_line_without_a_restart(make_server, tmp_path):

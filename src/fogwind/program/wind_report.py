@@ -125,7 +125,7 @@ def verdict_html(verdict: dict | None, splices: list[dict]) -> str:
 
 
 def identity(folder: Path, meta: dict) -> dict:
-    """The coil's identity: ``{"coil serial", "order", "operator", "machine", "program", "program sha256",
+    """The coil's identity: ``{"coil serial", "order", "operator note", "operator", "machine", "program", "program sha256",
     "coil spec", "date (UTC)", "software"}`` from run.json (a missing field reads "not recorded")."""
     params = meta.get("parameters") or {}
     order = params.get("order") or {}
@@ -140,6 +140,7 @@ def identity(folder: Path, meta: dict) -> dict:
     missing = "not recorded"
     return {"coil serial": order.get("serial") or folder.resolve().name,
             "order": order.get("order_number") or missing,
+            "operator note": order.get("operator_note") or missing,
             "operator": params.get("operator") or order.get("operator") or missing,
             "machine": machine, "program": program.get("path") or missing,
             "program sha256": program.get("sha256") or missing,
