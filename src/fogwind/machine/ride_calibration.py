@@ -173,7 +173,7 @@ class RidePlant:
         self.elapsed_s += n * self.model.dt
         zero = np.zeros(n)
         blk = self.model.advance(settings, zero, decimation, disturbance=self.load_cell.samples(zero, zero, spinning=False,
-                                                                                              fiber=False, jogging=False))
+                                                                                              jogging=False))
         if blk.dancer_trace_m.shape[0]:
             self.dancer_extent_m = max(self.dancer_extent_m, float(np.abs(blk.dancer_trace_m).max()))
         return blk

@@ -158,6 +158,7 @@ class Block:
     segment1_min_N: float = float("inf")   # lowest tension of the spool-to-dancer segment
     spool_trace_rads: np.ndarray | None = None   # decimated supply-spool speed (payout positive)
     meas_trace_N: np.ndarray | None = None   # decimated load-cell reading as loop 2 sees it (compensated)
+    coil_trace_N: np.ndarray | None = None   # decimated tension the coil receives (segment 3; None: trace_N)
 
 
 class TensionModel(Protocol):
@@ -521,7 +522,8 @@ class KernelTension(TensionModel):
         lo = min(float(trace.min()), t_end) if rows else t_end
         hi = max(float(trace.max()), t_end) if rows else t_end
         t1 = float(out[:rows, K.O_T1].min()) if rows else lo
-        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS], out[:rows, K.O_TMEAS])
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS], out[:rows, K.O_TMEAS],
+                     out[:rows, K.O_TCOIL])
 
     def _at_rest(self, settings: UnitSettings, fiber_speed: np.ndarray) -> bool:
         """The unit is at a fixed point the block cannot leave: both loops off (nothing

@@ -63,8 +63,10 @@ class Twin:
         Receives every event (default: a :class:`~fogwind.machine.events.ListSink`, at :attr:`sink`).
     signal_sink : callable, optional
         Called with a dict of 500 Hz arrays after every block: ``t_s``, ``theta_rad``,
-        ``shaft_dps``, ``tension_A_g``, ``tension_B_g`` (true), ``load_cell_A_g``,
-        ``load_cell_B_g`` (as the controller reads them), ``dancer_A_mm``, ``dancer_B_mm``.
+        ``shaft_dps``, ``tension_A_g``, ``tension_B_g`` (true, the load cell's segment),
+        ``coil_A_g``, ``coil_B_g`` (what the coil receives: the tension at the product
+        spool), ``load_cell_A_g``, ``load_cell_B_g`` (as the controller reads them),
+        ``dancer_A_mm``, ``dancer_B_mm``.
     seed : int
         Seed of the noise generators.
     tension_model : str

@@ -67,7 +67,8 @@ class TwinState:
                                     tension_model, seed_offset=seed * 16 + i)
                       for i, n in enumerate(UNIT_NAMES)}
         dist = self.unit_model.disturbances
-        self.theta_axis = ThetaAxisMotion(dist.theta_axis, self.dt) if dist.enabled else None
+        self.theta_axis = (ThetaAxisMotion(dist.theta_axis, self.dt, mode=dist.shaft_mode, seed=dist.seed, seed_offset=seed)
+                           if dist.enabled else None)
         g = self.p.supply_unit
         self.shape = UnitShape(units.mm_to_m(g.half_length_mm), units.mm_to_m(g.depth_mm),
                                units.mm_to_m(g.half_height_mm), units.mm_to_m(g.head_depth_mm),

@@ -141,8 +141,9 @@ class Stepper:
 
         The product spool's actual motion is the theta axis's (when the model's machine
         disturbances are on); the active unit takes its fiber, its feedforward signal
-        (the profile's acceleration, or the analog circuit's from the theta command) and
-        its load cell's fiber-borne vibration and jog rings (``winding``: the traverse
+        (the profile's acceleration, or the analog circuit's from the theta command), the
+        shaft mode's motion of the fiber's end (real tension through the guide wheel) and
+        its load cell's jog rings (``winding``: the traverse
         jogs once per revolution) and the product spool's actual angle and speed (what its
         learning controller, if it runs one, learns over); every load cell reads its rest
         noise, the carried unit's also the spinning shaft's vibration.
@@ -151,21 +152,22 @@ class Stepper:
         dist = st.unit_model.disturbances
         theta = st.shaft.angle + np.cumsum(w) * st.dt - w * st.dt   # angle at each period's start
         if st.theta_axis is not None and w.shape[0]:
-            actual, omega, command = st.theta_axis.advance(theta, w)
+            actual, omega, command, mode_rate = st.theta_axis.advance(theta, w)
         else:
-            actual, omega, command = theta, w, None
+            actual, omega, command, mode_rate = theta, w, None, None
+        # the product spool's surface moves with the axis and its shaft mode
+        surface = omega if mode_rate is None else omega + mode_rate
         active = st.active_unit()
         out = {}
         for name, u in st.units.items():
             u.configure_channel(st.channel_cal(name))
             is_active = name == active
-            fs = self.fiber_speed(name, omega)
+            fs = self.fiber_speed(name, surface)
             # the carried unit stands on the positioning system by the spinning shaft; a unit
             # riding a clamp or parked reads its rest noise (what the ride-break monitor's
             # thresholds are set for, faults.ride_noise_std_g)
             near = dist.enabled and u.coupled
-            fiber = near and is_active and not u.model.broken   # the vibration comes through the fiber
-            noise = u.disturbance.samples(omega, theta, spinning=near, fiber=fiber, jogging=near and is_active and winding)
+            noise = u.disturbance.samples(omega, theta, spinning=near, jogging=near and is_active and winding)
             out[name] = u.model.advance(self.settings_of(u), fs, st.decim,
                                         ff=self.feedforward(fs, command, u.unit_model, w if is_active else None),
                                         disturbance=noise, theta=actual if is_active else None,
@@ -205,8 +207,9 @@ class Stepper:
     def readings(self, blocks: dict, w: np.ndarray) -> dict:
         """The 500 Hz samples of a block as the sensors give them: ``idx`` (control periods
         into the block), ``theta`` and ``w_dps`` there, and per unit the true tension
-        ``true_g`` and the load cell ``load_cell_g`` (noise drawn once: the monitors and
-        the signals see the same reading)."""
+        ``true_g`` (the load cell's segment), what the coil receives ``coil_g`` and the
+        load cell ``load_cell_g`` (noise drawn once: the monitors and the signals see the
+        same reading)."""
         ang = self.st.shaft.angle + np.cumsum(w) * self.st.dt
         idx = self.signal_index(w.shape[0])
         L = min([idx.shape[0]] + [b.trace_N.shape[0] for b in blocks.values()]
@@ -216,7 +219,8 @@ class Stepper:
         out = {"idx": idx, "theta": theta, "w_dps": w_dps, "end_angle": float(ang[-1]) if w.shape[0] else None}
         for name, b in blocks.items():
             tg = units.n_to_gf(b.trace_N[:L])
-            out[name] = {"true_g": tg, "load_cell_g": self.measured(name, b.meas_trace_N[:L], theta, w_dps)}
+            coil = tg if b.coil_trace_N is None else units.n_to_gf(b.coil_trace_N[:L])
+            out[name] = {"true_g": tg, "coil_g": coil, "load_cell_g": self.measured(name, b.meas_trace_N[:L], theta, w_dps)}
         return out
 
     def commit(self, blocks: dict, w: np.ndarray, record: dict, readings: dict | None = None) -> None:
@@ -238,6 +242,7 @@ class Stepper:
             sig = {"t_s": st.time_s + idx * st.dt, "theta_rad": rd["theta"], "shaft_dps": rd["w_dps"]}
             for name, b in blocks.items():
                 sig[f"tension_{name}_g"] = rd[name]["true_g"]
+                sig[f"coil_{name}_g"] = rd[name]["coil_g"]
                 sig[f"load_cell_{name}_g"] = rd[name]["load_cell_g"]
                 sig[f"dancer_{name}_mm"] = units.m_to_mm(b.dancer_trace_m[:L])
                 spool = b.spool_trace_rads

@@ -82,8 +82,10 @@ class TwinExcitation(ExcitationBackend):
         theta_ref = w * dt * np.arange(n + 1)
         d = m.disturbances
         if d.enabled:
-            _, omega, _ = ThetaAxisMotion(d.theta_axis, dt, 0.0, w).advance(theta_ref[:n], omega_ref[:n], w)
+            _, omega, _, mode_rate = ThetaAxisMotion(d.theta_axis, dt, 0.0, w, mode=d.shaft_mode, seed=d.seed,
+                                                     seed_offset=self.seed).advance(theta_ref[:n], omega_ref[:n], w)
             noise = LoadCellDisturbance(d, dt, seed_offset=self.seed).samples(omega, theta_ref[:n], jogging=False)
+            omega = omega + mode_rate   # the fiber's end moves with the shaft mode too
         else:
             omega, noise = omega_ref[:n], np.zeros(n)
         f_p = omega * self.radius_m

@@ -102,7 +102,9 @@ K_ED = K_ES + 1  # dancer force applied in the last step [N]
 K_STEP = K_ES + 2  # global step counter (float)
 K_TMEAS = K_ES + 3  # last measured tension [N]
 K_FFRIC = K_ES + 4  # last coulomb friction force on the dancer [N], positive up
-N_KSTATE = K_ES + 5
+K_VG = K_ES + 5  # guide wheel rim speed [m/s] (the far end of segment 2; product speed without the wheel)
+K_XK3 = K_ES + 6  # segment 3 (guide wheel -> product spool) stretch [m]
+N_KSTATE = K_ES + 7
 
 # --- controller configuration layout ----------------------------------------------------
 C_L1 = 0  # loop-1 gains (control.G_* block, control.N_GAINS)
@@ -126,7 +128,11 @@ N_AFF_PARAMS = pl.N_PARAMS
 C_AFF = C_AFF_P + N_AFF_PARAMS  # tables: [brake (off, on)][mode (free/slip, stick)][row 8][8 state + 4 input]
 N_AFF_COLS = 12
 N_AFF_TABLES = 4  # table index: 2 * brake + stuck
-N_CTRL = C_AFF + N_AFF_TABLES * 8 * N_AFF_COLS
+# the guide wheel and segment 3 (linear, exact per period): z = [v_g, X_k3], inputs held
+# over the period u = [F_end, T2]; z+ = Phi z + Gamma u (see guide_wheel_tables)
+C_GW_ON = C_AFF + N_AFF_TABLES * 8 * N_AFF_COLS  # 1: the wheel is integrated (plant guide_wheel_inertia > 0)
+C_GW = C_GW_ON + 1  # Phi (2x2) then Gamma (2x2), row-major
+N_CTRL = C_GW + 8
 
 # --- settings (flags) layout --------------------------------------------------------------
 F_LOOP1 = 0  # 1: loop 1 (dancer position -> supply torque) on
@@ -140,10 +146,11 @@ F_XSET = 7  # dancer set point [m], down positive (0: horizontal)
 N_FLAGS = 8
 
 # --- output channels -----------------------------------------------------------------------
-O_T, O_TMEAS, O_TTRUE, O_T1, O_XD, O_VD, O_WS, O_ES, O_ED, O_FFRIC, O_FP = range(11)
-N_OUT = 11
+O_T, O_TMEAS, O_TTRUE, O_T1, O_XD, O_VD, O_WS, O_ES, O_ED, O_FFRIC, O_FP, O_TCOIL = range(12)
+N_OUT = 12
 OUT_NAMES = ("t", "tension_meas_N", "tension_N", "tension1_N", "dancer_pos_m", "dancer_vel_mps",
-             "spool_speed_radps", "supply_torque_Nm", "dancer_force_N", "friction_N", "fiber_speed_mps")
+             "spool_speed_radps", "supply_torque_Nm", "dancer_force_N", "friction_N", "fiber_speed_mps",
+             "tension_coil_N")
 
 # stretch 1, stretch 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off, stop
 # release, force law 1, force law 2 (the damped segments' slack/taut kinks)
@@ -204,7 +211,7 @@ def _event_functions(y, e_d, f_p, brake, fmode, q):
     if q[pl.P_FC] <= 0.0:
         g5 = 1.0
     elif fmode == pl.FRICTION_STICK:
-        g5 = q[pl.P_FC] - abs(pl.dancer_applied_force(y, e_d, f_p, brake, q))
+        g5 = q[pl.P_FS] - abs(pl.dancer_applied_force(y, e_d, f_p, brake, q))
     else:
         g5 = fmode * y[K_PLD]  # slip: velocity in the slip direction
     # end-stop release: the clipped spring-damper force reaching zero inside a stop
@@ -241,9 +248,9 @@ def _crossed(ga, gb, i):
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
 def _friction_mode_at_rest(y, e_d, f_p, brake, q):
-    """Stick if the applied force is within the friction level, else slip its way."""
+    """Stick if the applied force is within the static (breakaway) level, else slip its way."""
     fa = pl.dancer_applied_force(y, e_d, f_p, brake, q)
-    if abs(fa) <= q[pl.P_FC]:
+    if abs(fa) <= q[pl.P_FS]:
         return pl.FRICTION_STICK
     return pl.FRICTION_SLIP_POS if fa > 0.0 else pl.FRICTION_SLIP_NEG
 
@@ -260,7 +267,8 @@ def _friction_force(y, e_d, f_p, brake, fmode, q):
         return fc
     if fmode == pl.FRICTION_SLIP_NEG:
         return -fc
-    return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, f_p, brake, q), fc, q[pl.P_VSTICK])
+    return pl.coulomb_friction(y[K_PLD] / q[pl.P_MD], pl.dancer_applied_force(y, e_d, f_p, brake, q), fc, q[pl.P_VSTICK],
+                               q[pl.P_FS])
 
 
 
@@ -306,7 +314,7 @@ def _advance(y, ga, h_total, e_s, e_d, f_p, brake, fmode, q):
     (no event inside the substep) is inlined into the kernel; a substep with an event
     goes to :func:`_advance_split`.
     """
-    if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, f_p, brake, q)) > q[pl.P_FC]:
+    if fmode == pl.FRICTION_STICK and abs(pl.dancer_applied_force(y, e_d, f_p, brake, q)) > q[pl.P_FS]:
         fmode = _friction_mode_at_rest(y, e_d, f_p, brake, q)  # the new command breaks it away
         ga = _events_call(y, e_d, f_p, brake, fmode, q)
     y1 = _rk4(y, h_total, e_s, e_d, f_p, brake, fmode, q)
@@ -556,6 +564,15 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     t_set, x_set = flags[F_TSET], flags[F_XSET]
     bias_s, bias_d = flags[F_BIAS_S], flags[F_BIAS_D]
     fc = q[pl.P_FC]
+    fs_static = q[pl.P_FS]
+    tcs, wcs = q[pl.P_TCS], q[pl.P_WCS]
+    # the guide wheel and segment 3 (exact per period, inputs held: F_end, T2)
+    gw_on = c[C_GW_ON] > 0.5
+    gp00, gp01, gp10, gp11 = c[C_GW], c[C_GW + 1], c[C_GW + 2], c[C_GW + 3]
+    gg00, gg01, gg10, gg11 = c[C_GW + 4], c[C_GW + 5], c[C_GW + 6], c[C_GW + 7]
+    k3, c3, w3 = q[pl.P_K3], q[pl.P_C3], q[pl.P_W3]
+    v_g, x3 = x[K_VG], x[K_XK3]
+    t_coil = 0.0
     probe_on = q[pl.P_KPROBE] + q[pl.P_FPROBE] > 0.0
     # exact affine step: both segments taut, dancer strictly inside its free travel (no
     # stop, no probe contact), one plant step per period, friction mode known; the
@@ -579,16 +596,26 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     step = int(x[K_STEP])
     phase = step % decim  # steps since the last record row (no division in the loop)
     for k in range(n):
+        f_end = f_p[k]  # the product spool's surface speed along the fiber
+        fpk = v_g if gw_on else f_end  # segment 2's far end: the guide wheel's rim
         if brake > 0.0:
             y = (0.0, y[1], y[2], y[3], y[4], y[5], y[6], y[7])  # the ideal brake holds the spool
         if fc > 0.0 and fmode == pl.FRICTION_KARNOPP:
             if y[K_PLD] == 0.0:
-                fmode = _friction_mode_at_rest(y, e_d, f_p[k], brake, q)
+                fmode = _friction_mode_at_rest(y, e_d, fpk, brake, q)
             else:
                 fmode = pl.FRICTION_SLIP_POS if y[K_PLD] > 0.0 else pl.FRICTION_SLIP_NEG
         # sensors at the sampling instant
-        t1_true, t_true = pl.segment_tensions(y, f_p[k], brake, q)
-        t_meas = _quantize(t_true + noise[k], daq_lsb)
+        t1_true, t_true = pl.segment_tensions(y, fpk, brake, q)
+        if gw_on:
+            t_coil = k3 * x3 + c3 * (f_end - v_g)
+            if t_coil < 0.0:
+                t_coil = 0.0
+            t_read = (1.0 - w3) * t_true + w3 * t_coil
+        else:
+            t_coil = t_true
+            t_read = t_true
+        t_meas = _quantize(t_read + noise[k], daq_lsb)
         if daq_range > 0.0:
             t_meas = min(max(t_meas, -daq_range), daq_range)
         x_meas = _quantize(y[K_XD], enc_lsb)
@@ -620,11 +647,11 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             i2, d2, yp2, init2, s21, s22, n21, n22 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             e_d = min(max(bias_d, g2[4]), g2[5])
         if fmode == pl.FRICTION_STICK:
-            f_app = pl.dancer_applied_force(y, e_d, f_p[k], brake, q)
-            if abs(f_app) > fc:  # the new command breaks it away
+            f_app = pl.dancer_applied_force(y, e_d, fpk, brake, q)
+            if abs(f_app) > fs_static:  # the new command breaks it away
                 fmode = pl.FRICTION_SLIP_POS if f_app > 0.0 else pl.FRICTION_SLIP_NEG
         if phase == 0:
-            f_fric = _friction_force(y, e_d, f_p[k], brake, fmode, q)
+            f_fric = _friction_force(y, e_d, fpk, brake, fmode, q)
             out[rows, O_T] = step * dt
             out[rows, O_TMEAS] = t_meas
             out[rows, O_TTRUE] = t_true
@@ -635,7 +662,8 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
             out[rows, O_ES] = e_s
             out[rows, O_ED] = e_d
             out[rows, O_FFRIC] = f_fric
-            out[rows, O_FP] = f_p[k]
+            out[rows, O_FP] = f_end
+            out[rows, O_TCOIL] = t_coil
             rows += 1
         phase += 1
         if phase == decim:
@@ -649,19 +677,34 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         else:
             m = nsub
         done = False
-        if (affine and m == 1 and y[K_XD] > x_lo and y[K_XD] < x_hi and _both_taut(y, f_p[k], brake, q)
+        # the supply spool's coulomb torque is a constant input where the spool turns
+        # beyond its band (winding), folded into E_s; inside the band: the general path
+        es_aff = e_s
+        supply_ok = True
+        if tcs > 0.0 and brake <= 0.0:
+            w0 = y[K_PRS] / q[pl.P_JS]
+            if w0 >= wcs:
+                es_aff = e_s - tcs
+            elif w0 <= -wcs:
+                es_aff = e_s + tcs
+            else:
+                supply_ok = False
+        if (supply_ok and affine and m == 1 and y[K_XD] > x_lo and y[K_XD] < x_hi and _both_taut(y, fpk, brake, q)
                 and (fc <= 0.0 or fmode != pl.FRICTION_KARNOPP)):
             stuck = fc > 0.0 and fmode == pl.FRICTION_STICK
             u3 = -q[pl.P_WEIGHT] - (fmode * fc if (fc > 0.0 and not stuck) else 0.0)
-            yn = _affine_step(c, braked_tables + (1 if stuck else 0), y, e_s, e_d, f_p[k], u3)
-            done = yn[K_XD] > x_lo and yn[K_XD] < x_hi and _both_taut(yn, f_p[k], brake, q)
+            yn = _affine_step(c, braked_tables + (1 if stuck else 0), y, es_aff, e_d, fpk, u3)
+            done = yn[K_XD] > x_lo and yn[K_XD] < x_hi and _both_taut(yn, fpk, brake, q)
+            if done and es_aff != e_s:  # still beyond the band, the same way
+                w1 = yn[K_PRS] / q[pl.P_JS]
+                done = (w1 >= wcs) if es_aff < e_s else (w1 <= -wcs)
             if done and fc > 0.0:  # no stick/slip switch inside the step
-                g_end = fc - abs(_free_applied_force(yn, e_d, f_p[k], brake, q)) if stuck else fmode * yn[K_PLD]
+                g_end = fs_static - abs(_free_applied_force(yn, e_d, fpk, brake, q)) if stuck else fmode * yn[K_PLD]
                 if g_end <= 0.0:
                     # a stick/slip switch inside an otherwise linear step: locate it on the
                     # exact step (no trial RK4), then RK4 with events for the rest
-                    g_start = fc - abs(_free_applied_force(y, e_d, f_p[k], brake, q)) if stuck else fmode * y[K_PLD]
-                    yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, f_p[k],
+                    g_start = fs_static - abs(_free_applied_force(y, e_d, fpk, brake, q)) if stuck else fmode * y[K_PLD]
+                    yn, fmode, done = _affine_friction_split(y, yn, g_start, g_end, dt, e_s, e_d, fpk,
                                                              brake, fmode, q)
             if done:
                 y = yn
@@ -669,18 +712,21 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
         if not done:
             hm = dt / m
             if ga_stale or fmode == pl.FRICTION_STICK or brake > 0.0:
-                ga = _events_call(y, e_d, f_p[k], brake, fmode, q)  # the stick margin depends on the new command
+                ga = _events_call(y, e_d, fpk, brake, fmode, q)  # the stick margin depends on the new command
             for _ in range(m):
-                y, fmode, ga = _advance(y, ga, hm, e_s, e_d, f_p[k], brake, fmode, q)
+                y, fmode, ga = _advance(y, ga, hm, e_s, e_d, fpk, brake, fmode, q)
             y_flushed = _flush_tiny(y)
             ga_stale = y_flushed[0] != y[0] or y_flushed[1] != y[1] or y_flushed[2] != y[2]
             y = y_flushed
         step += 1
+        if gw_on:  # the guide wheel and segment 3 over the same period (T2 held at its start value)
+            v_g, x3 = (gp00 * v_g + gp01 * x3 + gg00 * f_end + gg01 * t_true,
+                       gp10 * v_g + gp11 * x3 + gg10 * f_end + gg11 * t_true)
         # divergence detection
         bad = not np.isfinite(y[0] + y[1] + y[2] + y[3] + y[4] + y[5] + y[6] + y[7])  # NaN/inf propagate
         if not bad:
-            t1_end, t2_end = pl.segment_tensions(y, f_p[k], brake, q)
-            if (t1_end > t_limit or t2_end > t_limit
+            t1_end, t2_end = pl.segment_tensions(y, fpk, brake, q)
+            if (t1_end > t_limit or t2_end > t_limit or (gw_on and abs(k3 * x3) > t_limit)
                     or abs(y[K_PRS] / q[pl.P_JS]) > ws_limit
                     or y[K_XD] < q[pl.P_XMIN] - x_limit or y[K_XD] > q[pl.P_XMAX] + x_limit):
                 bad = True
@@ -695,6 +741,7 @@ def step_closed_loop(x, p, c, flags, f_p, ff, noise, out):
     x[K_PID1 + ctl.PS_F1], x[K_PID1 + ctl.PS_F2], x[K_PID2 + ctl.PS_F1], x[K_PID2 + ctl.PS_F2] = s11, s12, s21, s22
     x[K_PID1 + ctl.PS_N1], x[K_PID1 + ctl.PS_N2], x[K_PID2 + ctl.PS_N1], x[K_PID2 + ctl.PS_N2] = n11, n12, n21, n22
     x[K_ES], x[K_ED], x[K_TMEAS], x[K_FFRIC] = e_s, e_d, t_meas, f_fric
+    x[K_VG], x[K_XK3] = v_g, x3
     x[K_STEP] = step
     return rows, diverged
 
@@ -736,8 +783,37 @@ def controller_array(cfg: "ctl.ControllerConfig", params: "pl.PlantParams", *, s
             if len(_TABLE_CACHE) > 256:
                 _TABLE_CACHE.clear()
             _TABLE_CACHE[key] = affine_step_tables(params, cfg.dt).ravel()
-        c[C_AFF:] = _TABLE_CACHE[key]
+        c[C_AFF:C_GW_ON] = _TABLE_CACHE[key]
+    if params.guide_wheel_dynamic:
+        c[C_GW_ON] = 1.0
+        c[C_GW:C_GW + 8] = guide_wheel_tables(params, cfg.dt).ravel()
     return c
+
+
+def guide_wheel_tables(params: "pl.PlantParams", h: float) -> np.ndarray:
+    """Exact step of the guide wheel and segment 3 over ``h`` [s]: ``(2, 2, 2)`` = ``[Phi, Gamma]``.
+
+    State ``z = [v_g, X_k3]`` (the wheel's rim speed [m/s], positive with the fiber, and
+    segment 3's stretch [m]), inputs held ``u = [F_end, T2]`` (the product spool's surface
+    speed [m/s], segment 2's tension [N]); with ``m_g = J_g / r_g^2`` and ``b_g = B_g / r_g^2``::
+
+        m_g dv_g/dt = T3 - T2 - b_g v_g,    T3 = k3 X_k3 + c3 (F_end - v_g)
+        dX_k3/dt    = F_end - v_g
+
+    Segment 3 is stiff against the 6 g it carries (never slack while winding), so it is
+    linear here; the kernel clips the reported ``T3`` at zero.
+    """
+    from scipy.linalg import expm
+
+    m = params.guide_wheel_inertia / params.guide_wheel_radius ** 2
+    b = params.guide_wheel_drag_Nms / params.guide_wheel_radius ** 2
+    a = np.array([[-(params.c3 + b) / m, params.k3 / m], [-1.0, 0.0]])
+    bu = np.array([[params.c3 / m, -1.0 / m], [1.0, 0.0]])
+    big = np.zeros((4, 4))
+    big[:2, :2] = a
+    big[:2, 2:] = bu
+    e = expm(big * h)
+    return np.stack([e[:2, :2], e[:2, 2:]])
 
 
 _TABLE_CACHE: dict[tuple, np.ndarray] = {}
@@ -807,6 +883,8 @@ def initial_state(params: "pl.PlantParams", tension_N: float, fiber_speed: float
     x[K_PID2 + ctl.PS_I] = e_d - gain1 * tension_N
     x[K_ES] = e_s
     x[K_ED] = e_d
+    x[K_VG] = fiber_speed
+    x[K_XK3] = (tension_N + params.guide_wheel_drag_Nms * fiber_speed / params.guide_wheel_radius ** 2) / params.k3
     return x
 
 

@@ -29,7 +29,7 @@ Sign conventions
 
 Equations (taut, away from the end stops)::
 
-    dP_rs/dt = E_s + r_s T1 - B_rs w_s                    (spool; brake: w_s held at 0)
+    dP_rs/dt = E_s + r_s T1 - B_rs w_s - tau_cs(w_s)      (spool; brake: w_s held at 0)
     dP_rd/dt = r_d (T2 - T1) - B_rd w_d                   (dancer pulley)
     dP_ld/dt = E_d - T1 - T2 - B_ld v_d - F_c + F_stop + F_probe - W   (dancer arm)
     dX_k1/dt = r_d w_d + v_d - r_s w_s                    (segment 1 stretch rate; w_s = 0 braked)
@@ -37,13 +37,21 @@ Equations (taut, away from the end stops)::
     T_i = max(k_i X_ki + c_i dX_ki/dt, 0)
     dx_d/dt  = v_d
 
-``F_c`` is the coulomb friction of the dancer motor (stick/slip, see
-:func:`coulomb_friction`), ``F_stop`` the travel end stops, ``F_probe`` the passive
+``F_c`` is the dry friction of the dancer motor (stick/slip with breakaway: it sticks
+until the applied force exceeds the static level ``F_s = static_friction_ratio F_c``,
+then slides against the kinetic level ``F_c``; see :func:`coulomb_friction`),
+``tau_cs`` the supply spool's coulomb friction (:func:`supply_friction`), ``F_stop`` the travel end stops, ``F_probe`` the passive
 spring probe at the top of the travel (pushes down on the dancer when it rises above
 ``probe_position``; the probe is preloaded against its own stop, so the contact force
 rises continuously at the contact stiffness to the preload, then follows the probe
 spring), ``W`` a residual dancer weight (0 for the counterbalanced arm).
-The load cell reads ``T2``; at rest ``E_d = T1 + T2 = 2 T2`` (half the dancer force).
+The load cell's guide wheel passes the fiber on to the product spool through segment 3
+(stiffness ``k3``, damping ``c3``); with a guide wheel inertia (``guide_wheel_inertia > 0``)
+the kernel integrates the wheel and segment 3 (:mod:`fogwind.tension.kernel`), segment 2's
+far end then moves with the wheel's rim and the coil receives ``T3``; the load cell
+reads ``(1 - w) T2 + w T3`` (``w = load_cell_coil_weight``). Without it (the thesis's
+assumptions: segment 3 stiff, the guide wheel's inertia negligible) ``T3 = T2`` and the
+load cell reads ``T2``. At rest ``E_d = T1 + T2 = 2 T2`` (half the dancer force).
 
 The right-hand side is a numba-compiled function on plain floats and a parameter
 array (indices ``P_*`` below), so the stepping kernel and the reference solvers share
@@ -74,8 +82,9 @@ STATE_NAMES = ("P_rs", "P_rd", "P_ld", "X_k1", "X_k2", "x_d")
     P_JS, P_JD, P_MD, P_BRS, P_BRD, P_BLD, P_RS, P_RD, P_K1, P_K2,
     P_FC, P_VSTICK, P_XMIN, P_XMAX, P_KSTOP, P_CSTOP,
     P_XPROBE, P_KPROBE, P_FPROBE, P_WEIGHT, P_C1, P_C2,
-) = range(22)
-N_PARAMS = 22
+    P_FS, P_TCS, P_WCS, P_JG, P_RG, P_BG, P_K3, P_C3, P_W3,
+) = range(31)
+N_PARAMS = 31
 
 
 class PlantParams(StrictModel):
@@ -100,7 +109,22 @@ class PlantParams(StrictModel):
     c1: float = Field(0.0, ge=0, description="fiber segment 1 structural damping (Kelvin-Voigt) [N s/m]")
     c2: float = Field(0.0, ge=0, description="fiber segment 2 structural damping (Kelvin-Voigt) [N s/m]")
     arm_length: float = Field(units.in_to_m(1.375), gt=0, description="dancer arm lever L [m]")
-    coulomb_friction_N: float = Field(0.0, ge=0, description="dancer motor coulomb friction [N]")
+    coulomb_friction_N: float = Field(0.0, ge=0, description="dancer motor kinetic (sliding) coulomb friction [N]")
+    static_friction_ratio: float = Field(1.0, ge=1.0, description="dancer motor breakaway (static) friction over "
+                                         "the kinetic level [-] (1: plain coulomb)")
+    supply_coulomb_Nm: float = Field(0.0, ge=0, description="supply spool coulomb friction torque (bearings, "
+                                     "motor brushes) [N m]")
+    supply_coulomb_band_radps: float = Field(0.2, gt=0, description="supply friction's linear band around zero "
+                                             "speed (regularization; the spool turns >= 1 rad/s winding) [rad/s]")
+    guide_wheel_inertia: float = Field(0.0, ge=0, description="guide wheel inertia [kg m^2] (0: the thesis's "
+                                       "assumption: negligible, and the segment to the product spool stiff)")
+    guide_wheel_radius: float = Field(units.in_to_m(0.5), gt=0, description="guide wheel radius [m]")
+    guide_wheel_drag_Nms: float = Field(0.0, ge=0, description="guide wheel bearing viscous drag [N m s]")
+    k3: float = Field(780.0, gt=0, description="stiffness of fiber segment 3, guide wheel -> product spool [N/m]")
+    c3: float = Field(0.0, ge=0, description="segment 3 structural damping (Kelvin-Voigt) [N s/m]")
+    load_cell_coil_weight: float = Field(0.5, ge=0, le=1, description="share of segment 3 (coil side) in the "
+                                         "load cell's reading [-]; the rest is segment 2's (0.5: the cell on "
+                                         "the bisector of the guide wheel's wrap)")
     stick_velocity: float = Field(1e-4, gt=0, description="stick band of the friction model [m/s]")
     travel_min: float = Field(-8e-3, lt=0, description="upper end stop (dancer up) [m]")
     travel_max: float = Field(8e-3, gt=0, description="lower end stop (dancer down) [m]")
@@ -123,7 +147,17 @@ class PlantParams(StrictModel):
         p[P_XPROBE], p[P_KPROBE], p[P_FPROBE] = self.probe_position, self.probe_stiffness, self.probe_preload_N
         p[P_WEIGHT] = self.dancer_weight_N
         p[P_C1], p[P_C2] = self.c1, self.c2
+        p[P_FS] = self.coulomb_friction_N * self.static_friction_ratio
+        p[P_TCS], p[P_WCS] = self.supply_coulomb_Nm, self.supply_coulomb_band_radps
+        p[P_JG], p[P_RG], p[P_BG] = self.guide_wheel_inertia, self.guide_wheel_radius, self.guide_wheel_drag_Nms
+        p[P_K3], p[P_C3], p[P_W3] = self.k3, self.c3, self.load_cell_coil_weight
         return p
+
+    @property
+    def guide_wheel_dynamic(self) -> bool:
+        """The guide wheel has inertia: segment 3 and the wheel are integrated (else the
+        thesis's assumption: stiff segment 3, the coil receives the load-cell segment's tension)."""
+        return self.guide_wheel_inertia > 0.0
 
 
 def default_params_path() -> Path:
@@ -179,20 +213,38 @@ def segment_tensions(x, f_p: float, brake: float, p):
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
-def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float) -> float:
-    """Coulomb friction force [N] on the dancer (Karnopp stick/slip model).
+def coulomb_friction(v: float, f_applied: float, f_c: float, v_stick: float, f_s: float) -> float:
+    """Dry friction force [N] on the dancer (Karnopp stick/slip model with breakaway).
 
     Inside the stick band ``|v| <= v_stick`` the friction cancels the applied force up
-    to ``f_c`` (the dancer sticks: no chattering sign function); outside it opposes the
-    motion with magnitude ``f_c``. Returns the force to SUBTRACT from ``f_applied``.
+    to the static level ``f_s`` (the dancer sticks: no chattering sign function); an
+    applied force beyond ``f_s`` breaks it away against the kinetic level ``f_c``;
+    outside the band it opposes the motion with magnitude ``f_c`` (``f_s >= f_c``).
+    Returns the force to SUBTRACT from ``f_applied``.
     """
     if f_c <= 0.0:
         return 0.0
     if abs(v) <= v_stick:
-        if abs(f_applied) <= f_c:
+        if abs(f_applied) <= f_s:
             return f_applied
         return f_c if f_applied > 0.0 else -f_c
     return f_c if v > 0.0 else -f_c
+
+
+@njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
+def supply_friction(w_s: float, p) -> float:
+    """Coulomb friction torque on the supply spool [N m], opposing its rotation: ``t_cs``
+    beyond the band ``|w_s| >= w_cs``, linear inside it (a regularization: while winding
+    the spool turns faster than the band, where the torque is the constant ``t_cs``)."""
+    tcs = p[P_TCS]
+    if tcs <= 0.0:
+        return 0.0
+    r = w_s / p[P_WCS]
+    if r > 1.0:
+        return tcs
+    if r < -1.0:
+        return -tcs
+    return tcs * r
 
 
 @njit(cache=True, inline="always", error_model="numpy", fastmath=FAST)
@@ -260,7 +312,7 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
         d_prs = 0.0
         w_s = 0.0
     else:
-        d_prs = e_s + p[P_RS] * t1 - p[P_BRS] * w_s
+        d_prs = e_s + p[P_RS] * t1 - p[P_BRS] * w_s - supply_friction(w_s, p)
     d_prd = p[P_RD] * (t2 - t1) - p[P_BRD] * w_d
     f_applied = dancer_applied_force(x, e_d, f_p, brake, p)
     if p[P_FC] <= 0.0:
@@ -273,7 +325,7 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
     elif friction_mode == FRICTION_SLIP_NEG:
         f_fric = -p[P_FC]
     else:
-        f_fric = coulomb_friction(v_d, f_applied, p[P_FC], p[P_VSTICK])
+        f_fric = coulomb_friction(v_d, f_applied, p[P_FC], p[P_VSTICK], p[P_FS])
     return (d_prs, d_prd, f_applied - f_fric, p[P_RD] * w_d + v_d - p[P_RS] * w_s,
             f_p + v_d - p[P_RD] * w_d, v_d, f_fric)
 
@@ -282,7 +334,8 @@ def plant_derivatives(x, e_s: float, e_d: float, f_p: float, brake: float, frict
 def params_tuple(p: np.ndarray):
     """The parameter array as a tuple (what the stepping kernel passes around)."""
     return (p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9],
-            p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19], p[20], p[21])
+            p[10], p[11], p[12], p[13], p[14], p[15], p[16], p[17], p[18], p[19], p[20], p[21],
+            p[22], p[23], p[24], p[25], p[26], p[27], p[28], p[29], p[30])
 
 
 @njit(cache=True, error_model="numpy", fastmath=FAST)
@@ -327,7 +380,7 @@ def steady_state(params: PlantParams, tension_N: float, fiber_speed: float = 0.0
     x[S_PRD] = params.J_d * w_d
     x[S_XK1] = t1 / params.k1
     x[S_XK2] = t2 / params.k2
-    e_s = params.B_rs * w_s - params.r_s * t1
+    e_s = params.B_rs * w_s - params.r_s * t1 + supply_friction(w_s, params.to_array())
     e_d = t1 + t2 + params.dancer_weight_N
     return x, e_s, e_d
 

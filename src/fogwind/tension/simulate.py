@@ -213,8 +213,19 @@ class SimulationResult:
     extras: dict[str, Any] = field(default_factory=dict)
 
     def tension_g(self) -> np.ndarray:
-        """The true fiber tension of each recorded sample [g]."""
+        """The true fiber tension of the load cell's segment (segment 2) at each recorded sample [g]."""
         return units.n_to_gf(self.signals["tension_N"])
+
+    def load_cell_g(self) -> np.ndarray:
+        """What the load cell reads at each recorded sample [g]: its segments' real tension
+        plus the sensor noise, quantized by the DAQ (``signals["tension_meas_N"]``)."""
+        return units.n_to_gf(self.signals["tension_meas_N"])
+
+    def coil_tension_g(self) -> np.ndarray:
+        """What the coil receives at each recorded sample [g]: the tension of segment 3 at
+        the product spool (``signals["tension_coil_N"]``; the load-cell segment's tension
+        where the model has no guide-wheel dynamics)."""
+        return units.n_to_gf(self.signals["tension_coil_N"])
 
     def to_json(self) -> dict[str, Any]:
         return {"name": self.scenario.name, "diverged_at_s": self.diverged_at_s, **self.metrics}
@@ -252,13 +263,22 @@ def measured_metrics(meas_N: np.ndarray, record_rate_hz: float) -> dict[str, flo
     return {"std_measured_g": float(g.std()), "avg_std_measured_g": float(avg.std()) if nb else 0.0}
 
 
+def coil_metrics(coil_N: np.ndarray, record_rate_hz: float) -> dict[str, float]:
+    """What the coil receives, as the thesis reports tension: ``mean_coil_g``, ``std_coil_g``
+    (raw, at the record rate) and ``avg_std_coil_g`` (std of the 50 ms block means) [g]."""
+    m = measured_metrics(coil_N, record_rate_hz)
+    return {"mean_coil_g": float(units.n_to_gf(np.mean(coil_N))) if len(coil_N) else 0.0,
+            "std_coil_g": m["std_measured_g"], "avg_std_coil_g": m["avg_std_measured_g"]}
+
+
 @dataclass
 class ShaftInputs:
     """The product spool's motion over a scenario and what it makes (SI, per control step).
 
     ``theta, omega``: the axis's actual angle [rad] and speed [rad/s] (the profile's
     when the machine disturbances are off); ``command``: the theta motor's torque
-    command [N m]; ``f_p``: the product fiber speed (0 without fiber); ``ff``: the
+    command [N m]; ``f_p``: the product spool's surface speed along the fiber (the axis's
+    speed and its shaft mode's times the winding radius; 0 without fiber); ``ff``: the
     feedforward signal (estimated fiber acceleration [m/s^2], gain included for the
     analog source); ``disturbance``: the additive load-cell disturbance [N].
     """
@@ -278,16 +298,18 @@ def shaft_inputs(sc: Scenario, *, seed_offset: int = 0) -> ShaftInputs:
     d = sc.disturbances
     ax = d.theta_axis
     if d.enabled:
-        motion = ThetaAxisMotion(ax, dt)
-        theta, omega, command = motion.advance(theta_ref[:n], omega_ref[:n], float(omega_ref[n]))
+        motion = ThetaAxisMotion(ax, dt, mode=d.shaft_mode, seed=d.seed, seed_offset=seed_offset)
+        theta, omega, command, mode_rate = motion.advance(theta_ref[:n], omega_ref[:n], float(omega_ref[n]))
         stream = LoadCellDisturbance(d, dt, jog_start_deg=sc.profile.jog_start_deg, seed_offset=seed_offset)
-        disturbance = stream.samples(omega, theta, spinning=True, fiber=sc.fiber, jogging=sc.jogging)
+        disturbance = stream.samples(omega, theta, spinning=True, jogging=sc.jogging)
     else:
         theta, omega = theta_ref[:n], omega_ref[:n]
         command = theta_command(theta_ref, omega_ref, dt, ax.inertia_kgm2, ax.viscous_Nms)[:n]
+        mode_rate = np.zeros(n)
         disturbance = np.zeros(n)
     radius = sc.profile.winding_radius_m
-    f_p = omega * radius if sc.fiber else np.zeros(n)
+    # the fiber's end: the product spool's surface, with the axis and its shaft mode
+    f_p = (omega + mode_rate) * radius if sc.fiber else np.zeros(n)
     fc = sc.controller.feedforward
     if fc.source == "profile":
         ff = fiber_acceleration_from_profile(omega_ref * radius, dt)[:n]
@@ -356,8 +378,9 @@ def _load_cell_alone(sc: Scenario, seed_offset: int) -> SimulationResult:
     idx = np.arange(0, n, sc.decimation)
     theta, _ = sc.profile.angular_speed(n, dt)
     zero = np.zeros(idx.size)
-    signals = {"tension_meas_N": meas[idx], "tension_N": zero, "shaft_rad": theta[idx]}
+    signals = {"tension_meas_N": meas[idx], "tension_N": zero, "tension_coil_N": zero, "shaft_rad": theta[idx]}
     metrics = {"mean_g": 0.0, "std_g": 0.0, "peak_deviation_g": 0.0, "settling_time_s": 0.0,
+               "mean_coil_g": 0.0, "std_coil_g": 0.0, "avg_std_coil_g": 0.0,
                **measured_metrics(signals["tension_meas_N"], sc.record_rate),
                "dancer_peak_mm": 0.0, "fiber_paid_out_m": 0.0, "fiber_wound_m": 0.0}
     return SimulationResult(sc, idx * dt, signals, metrics)
@@ -428,6 +451,7 @@ def _result(sc: Scenario, rec: np.ndarray, x: np.ndarray, diverged_at: float | N
     else:
         metrics = tension_metrics(t, signals["tension_N"], sc.tension, sc.profile.rest_s, sc.settle_band)
         metrics.update(measured_metrics(signals["tension_meas_N"], sc.record_rate))
+        metrics.update(coil_metrics(signals["tension_coil_N"], sc.record_rate))
         metrics["dancer_peak_mm"] = float(np.abs(signals["dancer_pos_m"]).max() * 1e3)
         metrics["fiber_paid_out_m"] = float(x[K.K_LPAID])
         metrics["fiber_wound_m"] = float(x[K.K_LWOUND])
