@@ -361,3 +361,8 @@ def distance_for(targets: TargetSet, exclude: frozenset[str] = frozenset(),
     without the conditions ``exclude`` uses."""
     return Distance(tuple(targets.calibration_figures(exclude, roles)),
                     tuple(targets.calibration_conclusions(exclude, roles)), targets.sanity, probe_clearance_mm())
+
+
+#: figure or conclusion id -> the mechanism the model lacks, for the validation page's list of
+#: what is not reproduced (written by whoever adds or removes a mechanism; empty: not yet said)
+MISSING_MECHANISM: dict[str, str] = {}
