@@ -9,6 +9,8 @@ explicit stick/slip modes: different models at the stick band by design).
 
 from __future__ import annotations
 
+from fogwind.tension.plant import NO_GUIDE_WHEEL  # the reference solvers' plant
+
 import numpy as np
 import pytest
 
@@ -76,7 +78,7 @@ def test_open_loop_slack_episodes_match_scipy():
     """Dancer force dropped far enough that both fiber segments go slack and re-tension
     again, repeatedly, while the product spool moves; the dancer stays off the stops (the
     spring probe moved up out of the way for this test: slack is what it is about)."""
-    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0, "probe_position": -7.9e-3})
+    params = pl.load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": 0.0, "probe_position": -7.9e-3})
     n_blocks, per = 16, 100
     t = np.arange(n_blocks * per) * DT
     f_p = 0.002 * np.sin(2 * np.pi * 0.7 * t)  # product spool winding and unwinding [m/s]
@@ -100,7 +102,7 @@ def test_closed_loop_matches_scipy_with_the_kernel_controller():
     scipy between samples, the kernel's own controller evaluated at each sample: the
     start-up transient of a 60 mm coil leaves segment 1 slack for a while and puts the
     dancer on its lower stop."""
-    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
+    params = pl.load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": 0.0})
     cfg = stable_config()
     p = params.to_array()
     c = kn.controller_array(cfg, params, decimation=1, substeps=1)
@@ -128,7 +130,9 @@ def test_open_loop_contact_matches_scipy(low_N, contact):
     """As the slack test, with the dancer rising onto the spring probe (preloaded, stiff
     contact then lift-off; the probe set 2 mm lower for it) or, with no dancer force,
     swinging down onto its end stop."""
-    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0, "probe_position": -4e-3})
+    # (no supply-spool friction: the spool must turn freely for the dancer to reach its stop)
+    params = pl.load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": 0.0, "probe_position": -4e-3,
+                                                       "supply_coulomb_Nm": 0.0})
     n_blocks, per = 20, 100
     f_p = np.zeros(n_blocks * per)
     x0, rec = kernel_open_loop(params, toggling_commands(params, low_N, n_blocks), per, f_p)
@@ -143,7 +147,7 @@ def test_open_loop_contact_matches_scipy(low_N, contact):
 
 def test_python_control_peer_is_the_same_loop_as_scipy():
     """Both reference peers run the kernel controller on the same plant: they agree."""
-    params = pl.load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
+    params = pl.load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": 0.0})
     cfg = stable_config()
     p = params.to_array()
     c = kn.controller_array(cfg, params, decimation=1)

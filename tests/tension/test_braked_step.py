@@ -12,6 +12,8 @@ stick/slip switches; and random braked scenarios (hypothesis).
 
 from __future__ import annotations
 
+from fogwind.tension.plant import NO_GUIDE_WHEEL  # the reference solvers' plant
+
 import numpy as np
 import pytest
 from hypothesis import example, given, settings
@@ -30,7 +32,7 @@ CFG = ctl.ControllerConfig()  # loops off: only the period and the output limits
 
 
 def plant(friction: bool) -> pl.PlantParams:
-    return pl.load_plant_params().model_copy(update={"coulomb_friction_N": FRICTION_N if friction else 0.0})
+    return pl.load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": FRICTION_N if friction else 0.0})
 
 
 def braked_run(params: pl.PlantParams, blocks, x0: np.ndarray, how: str) -> tuple[np.ndarray, np.ndarray]:
@@ -108,7 +110,7 @@ def test_braked_tables_hold_the_spool():
         np.testing.assert_array_equal(b[:, 8], np.zeros(8))                   # nor does E_s
         assert np.abs(tab[0, mode, :, kn.K_PRS]).max() > 0                    # unbraked: the spool couples
     c = kn.controller_array(CFG, params, substeps=1)
-    np.testing.assert_array_equal(c[kn.C_AFF:], tab.ravel())
+    np.testing.assert_array_equal(c[kn.C_AFF:kn.C_GW_ON], tab.ravel())
 
 
 @pytest.mark.parametrize("friction", [False, True])

@@ -9,6 +9,8 @@ the two fiber segments as springs on the stretches
 
 from __future__ import annotations
 
+from fogwind.tension.plant import NO_GUIDE_WHEEL  # the reference solvers' plant
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -24,7 +26,7 @@ from fogwind.tension.plant import S_XD, S_XK1, S_XK2, PlantParams, linear_matric
 @pytest.fixture(scope="module")
 def params() -> PlantParams:
     """The shipped plant without its coulomb friction (the linear model is friction-free)."""
-    return load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
+    return load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": 0.0})
 
 
 def lagrangian_poles(p: PlantParams) -> np.ndarray:

@@ -129,10 +129,13 @@ def test_stuck_dancer_has_zero_velocity_and_friction_never_exceeds_its_level(cal
     v = res.signals["dancer_vel_mps"]
     f = res.signals["friction_N"]
     fc = sc.plant.coulomb_friction_N
+    fs = fc * sc.plant.static_friction_ratio
+    assert fs > fc  # the model's breakaway level is above the kinetic
     stuck = v == 0.0
     assert 0.05 < stuck.mean() < 0.95  # it both sticks and slips
-    assert np.all(np.abs(f) <= fc * (1 + 1e-9))
-    assert np.all(np.abs(f[~stuck]) == pytest.approx(fc))
+    assert np.all(np.abs(f) <= fs * (1 + 1e-9))  # stuck: up to the static level
+    assert np.abs(f[stuck]).max() > fc  # held beyond the kinetic level at times (breakaway)
+    assert np.all(np.abs(f[~stuck]) == pytest.approx(fc))  # sliding: the kinetic level
 
 
 def test_slack_segment_and_event_accuracy():

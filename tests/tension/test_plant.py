@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from fogwind.tension.plant import NO_GUIDE_WHEEL  # the reference solvers' plant
+
 import numpy as np
 import pytest
 
@@ -13,7 +15,7 @@ from fogwind.tension.plant import PlantParams, linear_matrices, load_plant_param
 @pytest.fixture(scope="module")
 def params():
     """The shipped plant without its coulomb friction (the linear model is friction-free)."""
-    return load_plant_params().model_copy(update={"coulomb_friction_N": 0.0})
+    return load_plant_params().model_copy(update={**NO_GUIDE_WHEEL, "coulomb_friction_N": 0.0})
 
 
 def _fd_jacobian(f, x0, eps):

@@ -84,21 +84,41 @@ class AnalogTuning:
 
 
 def tune_analog_gain(sc: Scenario | str = "ff_slowzone", grid: tuple[float, ...] = GAIN_GRID, *,
-                     seed_offset: int = 0) -> AnalogTuning:
+                     refine: int = 4, seed_offset: int = 0) -> AnalogTuning:
     """The thesis's rule on the model: the analog feedforward gain with the least tension
     transients (:func:`transient_error_g`) on ``sc`` (a scenario with
-    ``feedforward.source = "theta_command"``), loop gains unchanged."""
+    ``feedforward.source = "theta_command"``), loop gains unchanged. The coarse ``grid``'s
+    least point is refined on a grid ``refine`` times finer between its neighbours, then
+    by the parabola through the finer grid's least point and its neighbours. A gain whose
+    wind diverges has infinite transients."""
     sc = load_scenario(sc) if isinstance(sc, str) else sc
-    errs = [transient_error_g(run_scenario(sc.with_values({"controller.feedforward.analog_gain": g}),
-                                           seed_offset=seed_offset)) for g in grid]
-    i = int(np.argmin(errs))
-    gain = float(grid[i])
-    if 0 < i < len(grid) - 1:  # the parabola's vertex through the least point and its neighbours
-        x, y = np.asarray(grid[i - 1:i + 2], float), np.asarray(errs[i - 1:i + 2], float)
-        a, b, _ = np.polyfit(x, y, 2)
-        if a > 0:
+    tried: dict[float, float] = {}
+
+    def error(g: float) -> float:
+        g = round(float(g), 6)
+        if g not in tried:
+            res = run_scenario(sc.with_values({"controller.feedforward.analog_gain": g}), seed_offset=seed_offset,
+                               raise_on_divergence=False)
+            tried[g] = math.inf if res.diverged_at_s is not None else transient_error_g(res)
+        return tried[g]
+
+    def least(points: list[float]) -> int:
+        return int(np.argmin([error(g) for g in points]))
+
+    points = [float(g) for g in grid]
+    i = least(points)
+    if refine > 1 and len(points) > 1:
+        lo, hi = points[max(i - 1, 0)], points[min(i + 1, len(points) - 1)]
+        points = list(np.linspace(lo, hi, 2 * refine + 1 if 0 < i < len(grid) - 1 else refine + 1))
+        i = least(points)
+    gain = points[i]
+    if 0 < i < len(points) - 1 and all(math.isfinite(error(g)) for g in points[i - 1:i + 2]):
+        x = np.asarray(points[i - 1:i + 2], float)
+        a, b, _ = np.polyfit(x, [error(g) for g in x], 2)
+        if a > 0:  # the parabola's vertex, within the bracket
             gain = float(np.clip(-b / (2 * a), x[0], x[2]))
-    return AnalogTuning(gain, list(grid), errs)
+    keys = sorted(tried)
+    return AnalogTuning(gain, keys, [tried[k] for k in keys])
 
 
 def once_per_rev_amplitude_g(res: SimulationResult, start_s: float = 2.0) -> float:
@@ -128,3 +148,33 @@ def size_unbalance(sc: Scenario | str = "ff_constant", target_g: float = FIG_4_2
             break
         u = u * target_g / amp
     return u, amp
+
+
+#: PID's raw std at constant speed (thesis 4.3.2, Fig. 4.19) [g]: what the shaft mode's
+#: excitation is solved against (that target is consumed by it)
+PID_RAW_STD_G = 1.53
+
+
+def size_shaft_mode(sc: Scenario | str = "pid_constant", target_g: float = PID_RAW_STD_G, *,
+                    iterations: int = 3, seed_offset: int = 0) -> tuple[float, float]:
+    """The shaft mode's rms rotation [urad] that gives ``sc``'s load-cell reading the raw std
+    ``target_g`` (Fig. 4.19's 1.53 g): the reading's variance is the line's (quadratic in the
+    rms) plus the rest, so each step solves ``raw^2 = a + b rms^2`` through the last two
+    points. Returns (rms [urad], raw std reached [g])."""
+    sc = load_scenario(sc) if isinstance(sc, str) else sc
+
+    def raw(rms: float) -> float:
+        res = run_scenario(sc.with_values({"disturbances.shaft_mode.rms_urad": rms}), seed_offset=seed_offset)
+        return res.metrics["std_measured_g"]
+
+    r0 = 0.0
+    v0 = raw(r0) ** 2
+    r1 = sc.disturbances.shaft_mode.rms_urad or 100.0
+    v1 = raw(r1) ** 2
+    for _ in range(iterations):
+        b = (v1 - v0) / (r1 ** 2 - r0 ** 2)
+        if b <= 0:
+            break
+        r_new = math.sqrt(max(target_g ** 2 - v0 + b * r0 ** 2, 0.0) / b)
+        r0, v0, r1, v1 = r1, v1, r_new, raw(r_new) ** 2
+    return r1, math.sqrt(v1)

@@ -153,8 +153,9 @@ OUT_NAMES = ("t", "tension_meas_N", "tension_N", "tension1_N", "dancer_pos_m", "
              "tension_coil_N")
 
 # stretch 1, stretch 2, upper stop, lower stop, probe contact, stick/slip, probe lift-off, stop
-# release, force law 1, force law 2 (the damped segments' slack/taut kinks)
-N_EVENTS = 10
+# release, force law 1, force law 2 (the damped segments' slack/taut kinks), the supply
+# friction's band edges (its torque kinks where the spool speed crosses +-w_cs)
+N_EVENTS = 12
 FRICTION_EVENT = 5
 RELEASE_EVENT = 7
 _MAX_SPLITS = 6  # per substep; beyond that the rest of the substep is stepped over
@@ -229,8 +230,14 @@ def _event_functions(y, e_d, f_p, brake, fmode, q):
     # (watched only while stretched: a slack segment's rate crossing zero is no kink)
     f1 = q[pl.P_K1] * y[K_XK1] + q[pl.P_C1] * r1 if (q[pl.P_C1] > 0.0 and y[K_XK1] > 0.0) else 1.0
     f2 = q[pl.P_K2] * y[K_XK2] + q[pl.P_C2] * r2 if (q[pl.P_C2] > 0.0 and y[K_XK2] > 0.0) else 1.0
+    if q[pl.P_TCS] > 0.0 and brake < 0.5:
+        w_s = y[K_PRS] / q[pl.P_JS]
+        s1, s2 = w_s - q[pl.P_WCS], w_s + q[pl.P_WCS]
+    else:
+        s1, s2 = 1.0, 1.0
     return (y[K_XK1], y[K_XK2], y[K_XD] - q[pl.P_XMIN], y[K_XD] - q[pl.P_XMAX],
-            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7, f1, f2)
+            y[K_XD] - q[pl.P_XPROBE], g5, y[K_XD] - q[pl.P_XPROBE] + q[pl.P_FPROBE] / q[pl.P_KSTOP], g7, f1, f2,
+            s1, s2)
 
 
 # inlined on the common path, called (compiled once) on the rare event paths

@@ -85,6 +85,9 @@ STATE_NAMES = ("P_rs", "P_rd", "P_ld", "X_k1", "X_k2", "x_d")
     P_FS, P_TCS, P_WCS, P_JG, P_RG, P_BG, P_K3, P_C3, P_W3,
 ) = range(31)
 N_PARAMS = 31
+#: the thesis's assumption (4.1: segment 3 stiff, the guide wheel's inertia negligible) as a
+#: PlantParams update: the plant the reference solvers of :mod:`fogwind.tension.reference` integrate
+NO_GUIDE_WHEEL = {"guide_wheel_inertia": 0.0}
 
 
 class PlantParams(StrictModel):
