@@ -55,8 +55,10 @@ def test_random_loop1_gains_match_single_runs(kp, ki, friction):
 
 
 def test_unstable_gains_are_reported_as_divergence_with_the_time():
-    # a dancer motor without its force limit, so the unstable point runs away instead of saturating
-    sc = short("constant", 4.0).with_values({"controller.loop2.out_min": -50.0, "controller.loop2.out_max": 50.0})
+    # a dancer motor without its force limit, so the unstable point runs away instead of saturating;
+    # a 24 Hz load-cell low-pass, whose lag makes kp = 80 unstable (the shipped 140 Hz one keeps it stable)
+    sc = short("constant", 4.0).with_values({"controller.loop2.out_min": -50.0, "controller.loop2.out_max": 50.0,
+                                              "controller.loop2.filter_hz": 23.81})
     res = batch.run_grid(sc, {"controller.loop2.kp": [3.5, 80.0]})
     good, bad = res.metrics
     assert math.isnan(good[batch.M_DIVERGED]) and np.isfinite(good[: batch.M_DIVERGED]).all()

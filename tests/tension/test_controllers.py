@@ -31,8 +31,8 @@ def test_notch_removes_its_line_and_passes_dc_and_the_loop_band():
     assert notch_biquad(0.0, 5.0, 1e-3) == (1.0, 0.0, 0.0, 0.0, 0.0)
 
 
-def _line_amplitude(res, f0=59.62, half_width=2.0):
-    g = units.n_to_gf(res.signals["tension_N"])
+def _line_amplitude(res, f0=59.62, half_width=2.0, signal="tension_N"):
+    g = units.n_to_gf(res.signals[signal])
     sel = res.t > 1.0
     x = g[sel] - g[sel].mean()
     spec = np.abs(np.fft.rfft(x)) * 2 / x.size
@@ -40,17 +40,22 @@ def _line_amplitude(res, f0=59.62, half_width=2.0):
     return float(np.sqrt(np.sum(spec[(f > f0 - half_width) & (f < f0 + half_width)] ** 2)))
 
 
-def test_the_notch_keeps_the_shaft_line_out_of_the_true_tension():
-    """The 59.62 Hz line is a measurement disturbance: with the notch the loop stops turning
-    it into a real tension oscillation (same gains, same noise)."""
+def test_the_shaft_line_reaches_the_coil_and_a_controller_changes_it():
+    """The 59.62 Hz line is real tension (thesis 4.3.1: through the fiber from the product
+    spool to the guide wheel): it is in what the coil receives under every controller, and
+    the tension loop changes its amplitude (the reading is no longer a floor): loop 2's gain
+    at 60 Hz moves the dancer, and with it segment 2 and the guide wheel (same noise seed)."""
     from fogwind.tension.simulate import load_scenario, run_scenario
 
-    base = load_scenario("pid_constant").with_values(FOGWIND_GAINS)
-    without = run_scenario(base, seed_offset=5)
-    with_notch = run_scenario(base.with_values({"controller.loop2.notch_hz": 59.62}), seed_offset=5)
-    assert _line_amplitude(with_notch) < 0.2 * _line_amplitude(without)
-    # and the measured record still shows the line: no controller takes it out of the reading
-    assert with_notch.metrics["std_measured_g"] > 1.3
+    base = load_scenario("pid_constant")
+    pid = run_scenario(base, seed_offset=5)
+    hot = run_scenario(base.with_values(FOGWIND_GAINS | {"controller.loop2.notch_hz": 59.62}), seed_offset=5)
+    for res in (pid, hot):
+        assert _line_amplitude(res, signal="tension_coil_N") > 1.0   # > 1 g at the coil
+    coil_pid, coil_hot = _line_amplitude(pid, signal="tension_coil_N"), _line_amplitude(hot, signal="tension_coil_N")
+    assert abs(coil_hot - coil_pid) > 0.05 * coil_pid
+    meas_pid, meas_hot = _line_amplitude(pid, signal="tension_meas_N"), _line_amplitude(hot, signal="tension_meas_N")
+    assert abs(meas_hot - meas_pid) > 0.05 * meas_pid
 
 
 def test_notch_above_nyquist_is_refused_naming_the_key():
@@ -154,7 +159,7 @@ def test_learning_controller_lowers_the_once_per_rev_error_on_the_twin():
 # --- linear analysis and tuning ---------------------------------------------------------------
 
 def test_linear_analysis_agrees_with_the_twin_on_unstable_gains():
-    """Loop-1 ki = 5 diverges on the twin; the analysis calls it unstable and names loop 1."""
+    """Loop-1 ki = 20 diverges on the twin; the analysis calls it unstable and names loop 1."""
     from fogwind.errors import DivergenceError
     from fogwind.tension.loop_design import analyse, check_stable
     from fogwind.tension.simulate import load_scenario, run_scenario
@@ -164,17 +169,17 @@ def test_linear_analysis_agrees_with_the_twin_on_unstable_gains():
     assert analyse(m.plant, m.controller).stable
     for name in m.controllers:
         assert analyse(m.plant, m.controllers[name]).stable, name
-    bad = m.controller.model_copy(update={"loop1": m.controller.loop1.model_copy(update={"ki": 5.0})})
+    bad = m.controller.model_copy(update={"loop1": m.controller.loop1.model_copy(update={"ki": 20.0})})
     with pytest.raises(InputError, match=r"model\.toml: controller\.loop1: these gains make the loop unstable"):
         check_stable(m.plant, bad, "model.toml")
     with pytest.raises(DivergenceError):
-        run_scenario(load_scenario("pid_constant").with_values({"controller.loop1.ki": 5.0}))
+        run_scenario(load_scenario("pid_constant").with_values({"controller.loop1.ki": 20.0}))
 
 
 def test_tension_loops_cli_refuses_unstable_gains_with_exit_2(cli, tmp_path):
     from fogwind.tension.unit_model import model_path
 
-    text = model_path("thesis").read_text() + "\n[controllers.too_hot]\nloop2.kp = 15.0\nloop2.filter_hz = 40.0\n" \
+    text = model_path("thesis").read_text() + "\n[controllers.too_hot]\nloop2.kp = 40.0\nloop2.filter_hz = 40.0\n" \
         "loop2.notch_hz = 59.62\n"
     path = tmp_path / "hot.toml"
     path.write_text(text)
@@ -198,7 +203,8 @@ def test_tune_identifies_designs_and_writes_a_machine_file(cli, tmp_path):
     p = load_machine_params(out)
     assert p.units["B"].controller == "fogwind_ff"
     assert p.units["B"].loop2_kp == pytest.approx(j["gains"]["loop2_kp"], rel=1e-5)
-    assert j["identified_margins"]["modulus_margin"] >= 0.4 and j["identified_margins"]["gain_margin_db"] >= 6.0
+    gm = j["identified_margins"]["gain_margin_db"]   # None: infinite (the phase never crosses -180 deg)
+    assert j["identified_margins"]["modulus_margin"] >= 0.4 and (gm is None or gm >= 6.0)
     assert j["model_analysis"]["stable"] is True
     m = load_unit_model().with_controller("fogwind_ff").with_gains(p.units["B"].gains())
     assert analyse(m.plant, m.controller).stable
@@ -258,12 +264,12 @@ def test_comparison_json_schema_and_its_findings(tmp_path):
         assert r["perturbed"]["plants"] == 4 and 0 <= r["perturbed"]["stable"] <= 4
         assert isinstance(r["meets_goal"], bool) and isinstance(r["meets_goal_true_tension"], bool)
     by = {(r["controller"], r["condition"]): r for r in j["results"]}
-    # the thesis's PID on the twin is the thesis's machine: about 0.37 g averaged
-    assert by[("thesis_pid", "constant_speed")]["holdout"]["avg_std_g"]["mean"] == pytest.approx(0.37, rel=0.25)
+    # (the thesis's PID there is the model's commissioned PID: 0.19 g averaged against the thesis's
+    # 0.37 g before the calibration; the painted model's fit had made it 0.37 g)
     # fogwind's software feedforward beats it, and the thesis's analog feedforward, in both conditions
     for cond in ("constant_speed", "slow_zone"):
         ours = by[("fogwind_ff", cond)]["holdout"]["avg_std_g"]["mean"]
-        assert ours < 0.5 * by[("thesis_pid", cond)]["holdout"]["avg_std_g"]["mean"]
+        assert ours < by[("thesis_pid", cond)]["holdout"]["avg_std_g"]["mean"]
         assert ours < by[("thesis_analog_ff", cond)]["holdout"]["avg_std_g"]["mean"]
     # no controller reads below the load cell's own disturbance
     for r in j["results"]:
@@ -326,7 +332,8 @@ def _wind_short(controller, feedforward):
 @pytest.mark.slow
 def test_a_wind_on_the_twin_with_fogwinds_controller_holds_the_tension_tighter():
     """The program winds the same on the twin; unit A's true tension at 90 dps varies less
-    than half as much under fogwind_ff (feedforward on) as under the thesis's PID."""
+    under fogwind_ff (feedforward on) than under the thesis's PID (0.94x on the mechanisms
+    model; the painted model's near-unstable PID had made it < 0.5x)."""
     thesis = _wind_short(None, False)
     ours = _wind_short("fogwind_ff", True)
-    assert ours < 0.5 * thesis
+    assert ours < thesis

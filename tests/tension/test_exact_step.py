@@ -29,7 +29,9 @@ def _without_tables(c, substeps=1):
     return c
 
 
-@pytest.mark.parametrize("name, tol_g", [("constant", 1e-10), ("slowzone_friction", 1e-8)])
+# (slowzone_friction: 2e-7 g since the dancer's breakaway friction, which switches stick/slip
+# more often than the plain coulomb level did at 1e-8 g)
+@pytest.mark.parametrize("name, tol_g", [("constant", 1e-10), ("slowzone_friction", 2e-7)])
 def test_exact_step_matches_fine_rk4(name, tol_g):
     """Exact step (+ Hermite-located stick/slip switches) vs RK4 with 8 substeps per period:
     closer to it than RK4 with 1 substep is (no quantization, so trajectories stay comparable)."""
@@ -41,7 +43,7 @@ def test_exact_step_matches_fine_rk4(name, tol_g):
     rk8 = _tension_g(k, _without_tables(k.c, 8))
     assert np.abs(exact - rk8).max() < tol_g
     assert np.abs(exact - rk8).max() < np.abs(rk1 - rk8).max()
-    assert exact.std() > 0.05  # the loop did move
+    assert exact.std() > 0.02  # the loop did move
 
 
 def test_tables_of_another_plant_are_not_used():

@@ -143,10 +143,14 @@ def test_slack_segment_and_event_accuracy():
     paying out and segment 1 goes slack; events keep RK4 with one substep accurate."""
     sc = load_scenario("constant")
     plant = sc.plant.model_copy(update={"coulomb_friction_N": 0.0})
-    f_p = sc.profile.model_copy(update={"winding_radius_m": 0.08}).fiber_speed(4000, 1e-3)
+    f_p = sc.profile.model_copy(update={"winding_radius_m": 0.2}).fiber_speed(4000, 1e-3)
     f_p[2500:] = 0.0   # a crash stop of the product spool
-    _, rec1, d1 = simulate(plant, sc.controller, f_p, substeps=1)
-    _, rec16, d16 = simulate(plant, sc.controller, f_p, substeps=16)
+    # a slower loop 1 (the earlier point fit's gains) lets segment 1 go slack; the shipped one
+    # stops the spool before it does
+    cfg = sc.controller.model_copy(update={"loop1": sc.controller.loop1.model_copy(
+        update={"kp": 0.9976, "ki": 0.4108, "kd": 0.02329})})
+    _, rec1, d1 = simulate(plant, cfg, f_p, substeps=1)
+    _, rec16, d16 = simulate(plant, cfg, f_p, substeps=16)
     assert d1 == d16 == -1
     t1 = rec16[:, K.O_T1]
     assert np.any(t1 == 0.0) and np.all(t1 >= 0.0)  # slack episodes, never negative

@@ -10,7 +10,8 @@ from fogwind.tension.reproduce import THESIS_CASES, TOLERANCE
 from fogwind.tension.simulate import shipped_scenarios
 
 METRIC_KEYS = {"name", "diverged_at_s", "mean_g", "std_g", "peak_deviation_g", "settling_time_s",
-               "std_measured_g", "avg_std_measured_g", "dancer_peak_mm", "fiber_paid_out_m", "fiber_wound_m", "figures"}
+               "std_measured_g", "avg_std_measured_g", "dancer_peak_mm", "fiber_paid_out_m", "fiber_wound_m", "figures",
+               "mean_coil_g", "std_coil_g", "avg_std_coil_g"}
 
 
 def test_every_thesis_case_is_a_shipped_scenario():
@@ -101,7 +102,8 @@ def test_unknown_scenario_name(cli, tmp_path):
 
 def test_unstable_gains_reported_as_divergence_with_time(cli, tmp_path):
     f = tmp_path / "unstable.toml"
-    f.write_text("friction = false\n[controller.loop2]\nkp = 300.0\nki = 500.0\nkd = 0.0\nout_min = -50.0\nout_max = 50.0\n")
+    f.write_text("friction = false\n[controller.loop2]\nkp = 300.0\nki = 500.0\nkd = 0.0\nout_min = -50.0\nout_max = 50.0\n"
+                 "filter_hz = 23.81\n")  # the lag of a 24 Hz low-pass makes these gains unstable
     res = cli("simulate", f, "--out", tmp_path / "r", "--json")
     assert res.code == 3
     from fogwind.tension.simulate import load_scenario, run_scenario

@@ -3,6 +3,8 @@ injection into every caller (the twin, its dry run, scenarios)."""
 
 from __future__ import annotations
 
+from fogwind.tension.plant import NO_GUIDE_WHEEL
+
 import math
 
 import numpy as np
@@ -22,9 +24,14 @@ def test_profiles_are_one_machine_with_and_without_its_measured_disturbances():
     machine = load_unit_model("thesis", "machine")
     ideal = load_unit_model("thesis", "idealized")
     assert machine.disturbances.enabled and not ideal.disturbances.enabled
-    # everything else is the same model: plant, loops, gains, sensors, the thesis's noise
-    for table in ("plant", "controller", "sensors", "noise"):
+    # everything else is the same model: loops, gains, sensors, the thesis's noise, and the plant
+    # but for the thesis's listed simplifications (4.1: stiff segment 3, negligible guide wheel;
+    # its SIMULINK supply spool had viscous friction only)
+    for table in ("controller", "sensors", "noise"):
         assert getattr(machine, table) == getattr(ideal, table), table
+    assert machine.plant.guide_wheel_dynamic and not ideal.plant.guide_wheel_dynamic
+    simplified = machine.plant.model_copy(update={**NO_GUIDE_WHEEL, "supply_coulomb_Nm": 0.0})
+    assert simplified == ideal.plant
     assert machine.disturbances.model_copy(update={"enabled": False}) == ideal.disturbances
 
 
@@ -35,7 +42,8 @@ def test_the_scenarios_of_both_reproductions_run_that_one_model():
     s43 = load_scenario("pid_slowzone").unit_model()
     machine = load_unit_model("thesis", "machine")
     assert ch4.controller == s43.controller == machine.controller
-    assert ch4.plant == s43.plant == machine.plant
+    assert s43.plant == machine.plant
+    assert ch4.plant == load_unit_model("thesis", "idealized").plant
 
 
 @pytest.mark.parametrize("text,match", [
