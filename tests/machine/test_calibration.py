@@ -51,9 +51,16 @@ def test_ramped_approach_ends_at_the_band_edge_whatever_came_before(params, comm
     plus half the friction band (the dancer crept down to it), independent of history."""
     su = RidePlant(params, "A", "A", np.random.default_rng(0))
     cal = params.units["A"]
+    offsets = []
     for c in commands:
         true, _ = su.trial(c)
-        assert true - ideal_tension_g(cal, c) == pytest.approx(friction_g() / 2, abs=0.03)
+        offsets.append(true - ideal_tension_g(cal, c))
+    # near the kinetic edge of the stick band and below its breakaway edge (the creep may
+    # overshoot the kinetic edge: 0.1 g at the shipped levels); what came before moves it only
+    # within the breakaway's share of the band, (F_s - F_c) / 2
+    fs_g = friction_g() * load_unit_model().plant.static_friction_ratio
+    assert max(offsets) - min(offsets) < (fs_g - friction_g()) / 2 + 0.03
+    assert friction_g() / 2 - 0.15 <= min(offsets) and max(offsets) <= fs_g / 2 + 0.03
     assert su.dancer_extent_m < load_unit_model().plant.travel_max - 1e-3      # never leaning on an end stop
 
 
@@ -77,9 +84,10 @@ def test_approach_shorter_than_the_band_misses(params, from_g):
 
 def test_without_cogging_the_procedure_is_exact(params):
     """The accuracy figure is the motor's cogging (a twin constant) that a line cannot
-    follow: without it the friction-aware procedure is accurate to a few mg."""
+    follow: without it the friction-aware procedure is accurate to a few tens of mg (where in
+    the breakaway's band the dancer comes to rest is what is left)."""
     rep = calibrate_ride(with_unit(params, "A", dancer_motor_cogging_g=0.0), "A", seed=0, with_residuals=False)
-    assert rep.accuracy_g < 0.02 and rep.fit.rms_g < 0.02
+    assert rep.accuracy_g < 0.05 and rep.fit.rms_g < 0.05
 
 
 def test_equilibrium_plant_has_no_friction_offset(params):

@@ -154,8 +154,9 @@ def test_speed_limit_enforced_at_the_coils_radius(params, snapshot_of):
         tw.spin(v_max + 0.2)
     assert snapshot_of(tw) == before
     # under the limit: accepted, at the acceleration the loops hold there (the drag leaves
-    # less margin for the start ramp the nearer the speed is to the limit)
-    tw.wind(0.2, 0.8 * v_max)
+    # less margin for the start ramp the nearer the speed is to the limit: at 0.8 v_max the
+    # commissioned loops hold none)
+    tw.wind(0.2, 0.7 * v_max)
 
 
 @pytest.mark.parametrize("hub_mm", [EXAMPLE_HUB_MM, 52.0])   # the example's inner and outer layers

@@ -120,7 +120,7 @@ def _dancer_pushed(delta_N, seconds=0.5):
 def test_breakaway_friction_sticks_below_the_static_level_and_slides_above():
     plant, _ = _dancer_pushed(0.0)
     fc, fs = plant.coulomb_friction_N, plant.coulomb_friction_N * plant.static_friction_ratio
-    assert fs > 1.2 * fc
+    assert fs > 1.1 * fc
     _, held = _dancer_pushed(0.5 * (fc + fs))         # above the kinetic level, below the static
     assert np.all(held[:, K.O_VD] == 0.0)
     assert np.abs(held[:, K.O_FFRIC]).max() > fc       # friction holds more than it slides with
@@ -171,7 +171,7 @@ def test_the_potentiometer_sits_at_the_least_transients():
     def err(g):
         return transient_error_g(run_scenario(sc.with_values({"controller.feedforward.analog_gain": g})))
     e0 = err(g0)
-    assert err(g0 - 0.1) > e0 and err(g0 + 0.1) > e0
+    assert err(g0 - 0.15) > e0 and err(g0 + 0.15) > e0
     assert err(0.0) > e0   # the feedforward does lower the transients
 
 

@@ -42,7 +42,7 @@ from fogwind.machine.params import TensionParams, UnitCalibration
 from fogwind.machine.ride_approach import ride_active_phases
 from fogwind.machine.tension_states import TensionState
 from fogwind.machine.unit_settings import Phase, UnitSettings
-from fogwind.tension.plant import P_C2, P_K2, PlantParams, segment_tensions
+from fogwind.tension.plant import P_C2, P_C3, P_K2, P_K3, PlantParams, segment_tensions
 from fogwind.tension.unit_model import SupplyUnitModel
 
 S = TensionState
@@ -578,10 +578,16 @@ class KernelTension(TensionModel):
         return float(self.x[self.K.K_XD])
 
     def break_fiber(self) -> None:
-        """The fiber parts at the load cell: segment 2 carries nothing from now on."""
+        """The fiber parts at the load cell: segment 2, and segment 3 on to the coil, carry
+        nothing from now on."""
         self.broken = True
-        self.p[P_K2] = 0.0
-        self.p[P_C2] = 0.0
+        self._cut(self.p)
+
+    @staticmethod
+    def _cut(p: np.ndarray) -> None:
+        """The plant array of a fiber parted at the load cell: both segments there slack."""
+        p[P_K2] = p[P_C2] = 0.0
+        p[P_K3] = p[P_C3] = 0.0
 
     def repair_fiber(self, tension_N: float) -> None:
         if self.broken:
@@ -610,8 +616,7 @@ class KernelTension(TensionModel):
         self.broken = bool(snap.get("broken", False))
         self.p = self.p_nominal.copy()
         if self.broken:
-            self.p[P_K2] = 0.0
-            self.p[P_C2] = 0.0
+            self._cut(self.p)
         if self.noise is not None and "noise" in snap:
             self.noise.restore(snap["noise"])
         if self.learner is not None:
