@@ -155,7 +155,9 @@ def test_braked_scenarios_match_fine_rk4(name, friction):
     blocks, x0 = scenario(name, params)
     err_exact, err_rk4, rec = errors_g(params, blocks, x0)
     assert err_exact < 1e-4, err_exact
-    assert err_exact <= 2.0 * err_rk4 + 1e-9, (err_exact, err_rk4)
+    # (+1e-6 g, 1/1500 of the DAQ's step: with the dancer's breakaway the stick/slip switches
+    # located on the step's interpolant leave a few 1e-7 g where plain RK4 leaves 1e-7 g)
+    assert err_exact <= 2.0 * err_rk4 + 1e-6, (err_exact, err_rk4)
     xd = rec[:, kn.O_XD]
     assert np.all(rec[:, kn.O_WS] == 0.0)          # the brake holds the spool
     if name == "brake_at_speed":

@@ -365,4 +365,31 @@ def distance_for(targets: TargetSet, exclude: frozenset[str] = frozenset(),
 
 #: figure or conclusion id -> the mechanism the model lacks, for the validation page's list of
 #: what is not reproduced (written by whoever adds or removes a mechanism; empty: not yet said)
-MISSING_MECHANISM: dict[str, str] = {}
+MISSING_MECHANISM: dict[str, str] = {
+    "section4.3.ff_constant.raw": (
+        "the raw std is the 59.62 Hz shaft line, which reaches the coil through segment 3 downstream of "
+        "every actuator: neither loop 2 nor the analog feedforward (through the soft spool-side path) moves "
+        "it by 20 %; the thesis's 1.53 -> 1.24 g needs the line itself to change between its two records "
+        "(the mode's excitation or damping on another day, or the servo's reaction on the mode, which the "
+        "model folds into a fixed damping ratio)"),
+    "section4.3.conclusion.ff_lowers_raw_constant": (
+        "as section4.3.ff_constant.raw: the line that makes the raw std is not the feedforward's to move"),
+    "section4.3.conclusion.ff_beats_pid_raw_slowzone": (
+        "as section4.3.ff_constant.raw: in both records the raw std is the shaft line's"),
+    "section4.3.ff_constant.avg": (
+        "Fig. 4.22's once-per-rev sinusoid: on commissioned loops the ride-clamp unbalance that the theta "
+        "command carries moves the dancer (loop 1), and loop 2 keeps the tension; a dancer-position-dependent "
+        "force (the arm's geometry over its travel, a passive spring, motor torque ripple with angle) that "
+        "would turn that travel into tension is not modelled; sized by the sinusoid the unbalance reaches "
+        "~0.9 N m, where the feedforward wind diverges"),
+    "section4.3.conclusion.ff_raises_avg_constant": ("as section4.3.ff_constant.avg"),
+    "section4.3.pid_slowzone.avg": (
+        "the large deviations entering and leaving the slow zone (Fig. 4.20, 3 s and 7 s) need a loop 1 "
+        "slower than the commissioned one (the thesis: 'the supply spool motor cannot accelerate the supply "
+        "spool in time') or a supply-motor torque limit reached at 480 dps^2; the model's are 0.05 N m and "
+        "a 1.9 Hz loop 1, which follow the slow zone"),
+    "chapter4.constant": (
+        "the start-up transient (0.14 g) is loop 1's lag behind the first acceleration: the thesis's "
+        "(unstated) gains were slower than the commissioned ones; a parameter (the gains' priors), not a "
+        "missing mechanism"),
+}

@@ -18,7 +18,7 @@ quality ``q`` removes the line completely at its centre, costs a phase lag of on
 and needs no model of the line's dynamics. An observer (a disturbance model with the
 line's frequency and damping, estimated and subtracted) would do the same at best, with
 more parameters to get wrong. The notch is wide enough (``q = 5``: 12 Hz at -3 dB) for the
-band the fiber-borne vibration occupies (resonance quality 20: 3 Hz).
+band the shaft mode occupies (damping ratio 0.02, quality 25: 2.4 Hz).
 
 The notch is the second biquad of a loop's measurement filter
 (:class:`~fogwind.tension.control.PIDGains` ``notch_hz``, ``notch_q``), after the

@@ -7,7 +7,8 @@ quantization (:class:`~fogwind.tension.disturbances.SensorModel`), the load-cell
 the thesis simulated (:class:`~fogwind.tension.disturbances.LoadCellNoise`, chapter 4)
 and the disturbances the thesis measured on the machine
 (:class:`~fogwind.tension.machine_disturbances.MachineDisturbances`, section 4.3: load
-cell, spinning shaft, fiber-borne vibration, jogs, the theta axis with its unbalance).
+cell, spinning shaft, jogs: sensor noise measured without fiber; the theta axis with its
+friction, unbalance and 59.62 Hz shaft mode, which moves the fiber's end).
 
 Every caller builds its unit from one of these: ``fogwind simulate`` and ``fogwind
 reproduce`` (through scenarios), the machine twin (``Twin(unit_model=...)``), its dry run
