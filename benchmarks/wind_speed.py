@@ -87,15 +87,16 @@ def _floors(machine_s: float) -> tuple[float, float]:
     def run(with_streams: bool) -> float:
         x = K.initial_state(plant, units.gf_to_n(6.0), f_p[0], gain1=cfg.gain1)
         stream = LoadCellDisturbance(model.disturbances, dt)
-        axis = ThetaAxisMotion(model.disturbances.theta_axis, dt, 0.0, w[0])
+        axis = ThetaAxisMotion(model.disturbances.theta_axis, dt, 0.0, w[0], mode=model.disturbances.shaft_mode)
         theta = np.cumsum(w) * dt
         t0 = time.perf_counter()
         for k in range(0, n, block):
-            noise = zero
-            if with_streams:
-                _, om, _ = axis.advance(theta + k * dt * w[0], w)
-                noise = stream.samples(om, theta, fiber=True, jogging=True)
-            K.step_closed_loop(x, p, c, flags, f_p, zero, noise, out)
+            noise, fiber = zero, f_p
+            if with_streams:   # the axis with its shaft mode moves the fiber's end
+                _, om, _, mode_rate = axis.advance(theta + k * dt * w[0], w)
+                noise = stream.samples(om, theta, jogging=True)
+                fiber = (om + mode_rate) * 0.05
+            K.step_closed_loop(x, p, c, flags, fiber, zero, noise, out)
         return time.perf_counter() - t0
 
     return run(False), run(True)
