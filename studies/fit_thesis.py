@@ -48,9 +48,8 @@ FIT_KEYS = (
 )
 #: solved for each candidate so its section-4.3 target is met exactly (1-D each):
 #: key -> (case, measure index, thesis value, probe values)
-SOLVED_KEYS = {
-    "disturbances.fiber.vibration_std_g": ("pid_constant", 0, 1.53, (1.0, 2.0)),
-    "disturbances.theta_axis.unbalance_Nm": ("ff_constant", 1, 0.45, (0.0, 0.08)),
+SOLVED_KEYS = {   # (issue 20: the painted line is the shaft mode now; the unbalance is assumed)
+    "disturbances.shaft_mode.rms_urad": ("pid_constant", 0, 1.53, (100.0, 500.0)),
 }
 CH4 = ("constant", "constant_noise", "slowzone_friction", "slowzone_friction_noise", "slowzone_feedforward",
        "constant_feedforward")
