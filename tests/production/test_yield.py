@@ -339,7 +339,9 @@ def test_fast_path_agrees_with_a_full_wind_on_the_small_coil():
     assert out["placement"]["full"] == out["placement"]["fast"]
     assert [r["layer"] for r in out["layers"]] == [1, 2, 3, 4]
     for r in out["layers"]:
-        assert 0.85 < r["std_g_ratio"] < 1.15, r
+        # (the raw std is the shaft mode's narrowband line, damping 0.02: ~2.4 Hz wide, whose
+        # variance one layer's record knows to ~10 %; the averaged std stays within 15 %)
+        assert 0.8 < r["std_g_ratio"] < 1.2, r
         assert 0.85 < r["avg_std_g_ratio"] < 1.15, r
 
 
@@ -383,7 +385,10 @@ def test_the_machine_files_unit_gains_reach_their_unit(cli, tmp_path):
     r = cli("yield", SMALL, "--runs", 1, "--workers", 0, "--machine", machine, "--out", tmp_path / "out", "--json")
     assert r.code == 0, r.err
     winding = r.json()["designs"][0]["winding"]
-    assert winding["gains_A"]["loop2_kp"] == 1.25 and winding["gains_B"]["loop2_kp"] == 3.517
+    from fogwind.tension.unit_model import load_unit_model
+
+    base_kp = load_unit_model().controller.loop2.kp
+    assert winding["gains_A"]["loop2_kp"] == 1.25 and winding["gains_B"]["loop2_kp"] == base_kp
     assert r.json()["machine"] == str(machine)
 
 
@@ -413,7 +418,10 @@ def test_the_machine_files_controller_set_is_the_units_and_learning_control_is_r
     r = cli("yield", SMALL, "--runs", 1, "--workers", 0, "--machine", notch, "--out", tmp_path / "n", "--json")
     assert r.code == 0, r.err
     winding = r.json()["designs"][0]["winding"]
-    assert winding["gains_A"]["loop2_kp"] == 6.0 and winding["gains_B"]["loop2_kp"] == 3.517
+    from fogwind.tension.unit_model import load_unit_model
+
+    assert winding["gains_A"]["loop2_kp"] == 6.0
+    assert winding["gains_B"]["loop2_kp"] == load_unit_model().controller.loop2.kp
     learning = tmp_path / "learning.toml"
     learning.write_text(base.replace("[units.B]\n", '[units.B]\ncontroller = "fogwind_learning"\n', 1))
     bad = cli("yield", SMALL, "--runs", 1, "--workers", 0, "--machine", learning, "--out", tmp_path / "l")

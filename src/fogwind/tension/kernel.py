@@ -24,6 +24,13 @@ Arrays (index constants below; all SI: N, m, s, rad)
 ``out`` (>= rows, N_OUT) decimated record, one row every ``c[C_DECIM]`` steps (global
        step counter multiple), sampled at the control instant before the step.
 
+Guide wheel and segment 3 (``plant.guide_wheel_inertia > 0``): ``f_p`` is the product
+spool's surface speed along the fiber (the fiber's end, shaft mode included); the wheel's
+rim speed and segment 3's stretch (state ``K_VG``, ``K_XK3``) are stepped exactly once per
+period (:func:`guide_wheel_tables`, ``F_end`` and ``T2`` held), segment 2's far end moves
+with the rim, the load cell reads ``(1 - w) T2 + w T3`` plus ``noise`` and the record's
+``tension_coil_N`` is ``T3``, what the coil receives. Without it ``T3 = T2``.
+
 Returns ``(rows_written, diverged_step)``; ``diverged_step`` is -1, or the index within
 this block of the step after which the state left its physical range (non-finite,
 tension above ``C_T_LIMIT``, spool faster than ``C_WS_LIMIT``, dancer beyond its end
