@@ -42,7 +42,7 @@ from fogwind.machine.params import TensionParams, UnitCalibration
 from fogwind.machine.ride_approach import ride_active_phases
 from fogwind.machine.tension_states import TensionState
 from fogwind.machine.unit_settings import Phase, UnitSettings
-from fogwind.tension.plant import P_C2, P_K2, PlantParams, segment_tensions
+from fogwind.tension.plant import P_C2, P_C3, P_K2, P_K3, PlantParams, segment_tensions
 from fogwind.tension.unit_model import SupplyUnitModel
 
 S = TensionState
@@ -158,6 +158,7 @@ class Block:
     segment1_min_N: float = float("inf")   # lowest tension of the spool-to-dancer segment
     spool_trace_rads: np.ndarray | None = None   # decimated supply-spool speed (payout positive)
     meas_trace_N: np.ndarray | None = None   # decimated load-cell reading as loop 2 sees it (compensated)
+    coil_trace_N: np.ndarray | None = None   # decimated tension the coil receives (segment 3; None: trace_N)
 
 
 class TensionModel(Protocol):
@@ -521,7 +522,8 @@ class KernelTension(TensionModel):
         lo = min(float(trace.min()), t_end) if rows else t_end
         hi = max(float(trace.max()), t_end) if rows else t_end
         t1 = float(out[:rows, K.O_T1].min()) if rows else lo
-        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS], out[:rows, K.O_TMEAS])
+        return Block(lo, hi, t_end, self.dancer_m(), trace, dtrace, t1, out[:rows, K.O_WS], out[:rows, K.O_TMEAS],
+                     out[:rows, K.O_TCOIL])
 
     def _at_rest(self, settings: UnitSettings, fiber_speed: np.ndarray) -> bool:
         """The unit is at a fixed point the block cannot leave: both loops off (nothing
@@ -576,10 +578,16 @@ class KernelTension(TensionModel):
         return float(self.x[self.K.K_XD])
 
     def break_fiber(self) -> None:
-        """The fiber parts at the load cell: segment 2 carries nothing from now on."""
+        """The fiber parts at the load cell: segment 2, and segment 3 on to the coil, carry
+        nothing from now on."""
         self.broken = True
-        self.p[P_K2] = 0.0
-        self.p[P_C2] = 0.0
+        self._cut(self.p)
+
+    @staticmethod
+    def _cut(p: np.ndarray) -> None:
+        """The plant array of a fiber parted at the load cell: both segments there slack."""
+        p[P_K2] = p[P_C2] = 0.0
+        p[P_K3] = p[P_C3] = 0.0
 
     def repair_fiber(self, tension_N: float) -> None:
         if self.broken:
@@ -608,8 +616,7 @@ class KernelTension(TensionModel):
         self.broken = bool(snap.get("broken", False))
         self.p = self.p_nominal.copy()
         if self.broken:
-            self.p[P_K2] = 0.0
-            self.p[P_C2] = 0.0
+            self._cut(self.p)
         if self.noise is not None and "noise" in snap:
             self.noise.restore(snap["noise"])
         if self.learner is not None:
