@@ -37,9 +37,11 @@ test: $(STAMP) chromium
 	$(BIN)/python -m pytest -q
 	$(MAKE) --no-print-directory docs
 
-## studies: the long study and validation tests only (marked slow: the fit study from its command
-## line, both thesis reproductions on every seed); `make test` runs them too, they fit its time
+## studies: the thesis model's calibration (ABC-SMC on 2 local dask workers, about 20 min; results in
+## reports/calibration, `--ship` to make them the model's), then the long tests only (marked slow: the
+## reduced calibration end to end, both thesis reproductions); `make test` runs those tests too
 studies: $(STAMP)
+	$(BIN)/python studies/calibrate_thesis.py --out reports/calibration
 	$(BIN)/python -m pytest -q -m slow
 
 ## docs: regenerate the reference pages from the code, then build the site into build/site (--strict)

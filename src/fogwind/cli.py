@@ -44,6 +44,7 @@ REPRODUCTIONS = {
     "chapter4": "fogwind.tension.reproduce:reproduce_chapter4",
     "section4.3": "fogwind.analysis.reproduce:reproduce_section43",
     "control": "fogwind.tension.control_comparison:reproduce_control",
+    "validation": "fogwind.tension.predictive:reproduce_validation",
 }
 
 

@@ -1,7 +1,8 @@
 """What a reproduced figure is worth: input, fitted or predicted, and how it holds on hold-out seeds.
 
 The fit of the thesis model (``tension/models/thesis_fit.toml``, written beside the fit
-study ``studies/fit_thesis.py``) names its fitted parameters, the thesis figures it was
+study, removed: the model is now calibrated by ``studies/calibrate_thesis.py`` and judged
+by :mod:`fogwind.tension.predictive` on held-out conditions) names its fitted parameters, the thesis figures it was
 fitted to and the noise seeds it saw. Every figure the reproductions print has an id
 (``chapter4.constant``, ``section4.3.pid_constant.avg``, ...) and one kind:
 
