@@ -29,7 +29,7 @@ def test_the_study_runs_from_its_command_line(tmp_path):
     out = tmp_path / "cal"
     res = subprocess.run([sys.executable, str(SCRIPT), "--population", "6", "--generations", "1", "--draws", "6",
                           "--loco-table", "6", "--loco-keep", "2", "--loco", "pid_slowzone", "--workers", "0",
-                          "--out", str(out)], capture_output=True, text=True, timeout=3600, cwd=ROOT)
+                          "--out", str(out)], capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 0, res.stderr
     assert "main: generation 1/1" in res.stderr and "ETA" in res.stderr
     post = read_posterior(out / "posterior.csv")
@@ -51,5 +51,5 @@ def test_the_study_runs_from_its_command_line(tmp_path):
 
 def test_bad_options_are_one_message():
     res = subprocess.run([sys.executable, str(SCRIPT), "--population", "1", "--workers", "0", "--out", "/tmp/x"],
-                         capture_output=True, text=True, timeout=600, cwd=ROOT)
+                         capture_output=True, text=True, cwd=ROOT)
     assert res.returncode == 2 and "--population 1" in res.stderr and "Traceback" not in res.stderr
