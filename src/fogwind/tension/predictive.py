@@ -25,8 +25,6 @@ orderings, and the figures a model input was solved one-to-one against.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
 from dataclasses import dataclass, field
@@ -39,6 +37,7 @@ from fogwind.errors import InputError
 from fogwind.tension.calibration_targets import (
     CONCLUSION_SHARE, MISSING_MECHANISM, TOLERANCE, Conclusion, Figure, TargetSet, thesis_targets,
 )
+from fogwind.tension.uncertainty import read_provenance_csv, write_provenance_csv
 
 PREDICTIVE_SUFFIX = "_predictive.csv"
 MAIN = "main"
@@ -70,33 +69,17 @@ class PredictiveDraws:
 def write_predictive(path: Path, draws: PredictiveDraws) -> None:
     """Write ``draws`` in the CSV format above (values to 6 significant digits)."""
     keys = sorted({k for stats in draws.calibrations.values() for k in stats})
-    buf = io.StringIO()
-    for k, v in draws.provenance.items():
-        buf.write(f"# {k}: {v}\n")
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["calibration", "draw", *keys])
+    rows = [["calibration", "draw", *keys]]
     for label, stats in draws.calibrations.items():
         n = len(next(iter(stats.values())))
-        for i in range(n):
-            w.writerow([label, i, *(f"{float(stats[k][i]):.6g}" if k in stats else "nan" for k in keys)])
-    Path(path).write_text(buf.getvalue(), encoding="utf-8")
+        rows += [[label, i, *(f"{float(stats[k][i]):.6g}" if k in stats else "nan" for k in keys)] for i in range(n)]
+    write_provenance_csv(path, draws.provenance, rows)
 
 
 def read_predictive(path: Path) -> PredictiveDraws:
     """Read a predictive CSV; a malformed file is one InputError naming the file and line."""
     path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read: {exc.strerror or exc.__class__.__name__}") from None
-    provenance, first = {}, len(lines)
-    for i, line in enumerate(lines):
-        if not line.startswith("#"):
-            first = i
-            break
-        k, _, v = line[1:].partition(":")
-        provenance[k.strip()] = v.strip()
-    rows = list(csv.reader(lines[first:]))
+    provenance, rows, first = read_provenance_csv(path)
     if not rows or rows[0][:2] != ["calibration", "draw"]:
         raise InputError(f"{path}: line {first + 1}: expected the header calibration,draw,<statistic keys>")
     keys = rows[0][2:]

@@ -166,34 +166,44 @@ def posterior_path(model_file: Path) -> Path:
     return model_file.with_name(model_file.stem + POSTERIOR_SUFFIX)
 
 
-def write_posterior(path: Path, posterior: Posterior) -> None:
-    """Write ``posterior`` as the CSV format above (provenance lines first)."""
+def write_provenance_csv(path: Path, provenance: dict[str, str], rows) -> None:
+    """Write ``# key: value`` provenance lines, then ``rows`` (header first) as CSV: the layout
+    of the posterior file and of the calibration's predictive file."""
     buf = io.StringIO()
-    for k, v in posterior.provenance.items():
+    for k, v in provenance.items():
         buf.write(f"# {k}: {v}\n")
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(posterior.keys)
-    for row in posterior.draws:
-        writer.writerow([repr(float(x)) for x in row])
+    csv.writer(buf, lineterminator="\n").writerows(rows)
     Path(path).write_text(buf.getvalue(), encoding="utf-8")
 
 
-def read_posterior(path: Path) -> Posterior:
-    """Read a posterior CSV; a malformed file is one InputError naming the file and line."""
+def read_provenance_csv(path: Path) -> tuple[dict[str, str], list[list[str]], int]:
+    """(provenance, CSV rows, index of the header line) of a file :func:`write_provenance_csv`
+    wrote; an unreadable file is one InputError naming it."""
     path = Path(path)
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except OSError as exc:
         raise InputError(f"{path}: cannot read: {exc.strerror or exc.__class__.__name__}") from None
-    provenance, body, first = {}, [], 0
+    provenance, first = {}, len(lines)
     for i, line in enumerate(lines):
-        if line.startswith("#"):
-            k, _, v = line[1:].partition(":")
-            provenance[k.strip()] = v.strip()
-        else:
-            body, first = lines[i:], i
+        if not line.startswith("#"):
+            first = i
             break
-    rows = list(csv.reader(body))
+        k, _, v = line[1:].partition(":")
+        provenance[k.strip()] = v.strip()
+    return provenance, list(csv.reader(lines[first:])), first
+
+
+def write_posterior(path: Path, posterior: Posterior) -> None:
+    """Write ``posterior`` as the CSV format above (provenance lines first)."""
+    write_provenance_csv(path, posterior.provenance,
+                         [posterior.keys, *([repr(float(x)) for x in row] for row in posterior.draws)])
+
+
+def read_posterior(path: Path) -> Posterior:
+    """Read a posterior CSV; a malformed file is one InputError naming the file and line."""
+    path = Path(path)
+    provenance, rows, first = read_provenance_csv(path)
     if not rows or not rows[0]:
         raise InputError(f"{path}: no header row of parameter keys")
     keys = rows[0]
