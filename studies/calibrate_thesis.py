@@ -7,6 +7,8 @@ ABC-SMC of :mod:`fogwind.tension.calibration` (pyabc on a dask cluster).
 1. main: calibrated on the ``fit`` conditions (chapter 4's PID cases, section 4.3's noise
    records, PID at constant speed and in the slow zone); its posterior predictive on every
    condition, the feedforward ones (chapter 4 Figs 4.13-4.15, 4.3 Figs 4.22, 4.23) held out;
+   (the analog feedforward's potentiometer is never fitted: it is commissioned per draw by
+   the thesis's rule, least tension transients on ff_slowzone);
 2. leave-one-condition-out: for each condition, a calibration on every other condition (ABC
    rejection on one shared table of prior draws: a reduced calibration, stated in the
    output), its accepted draws re-run on fresh noise.
@@ -40,7 +42,7 @@ import numpy as np
 from fogwind.tension.calibration import (
     MIN_DRAWS, Settings, calibrate, cluster, parameter_free, predictive, prior_draws, reject,
 )
-from fogwind.tension.calibration_targets import distance_for, thesis_targets
+from fogwind.tension.calibration_targets import ANALOG_GAIN_KEY, commissioned_gain, distance_for, thesis_targets
 from fogwind.tension.predictive import LOCO_PREFIX, MAIN, PredictiveDraws, predictive_path, provenance_json, write_predictive
 from fogwind.tension.uncertainty import posterior_path, write_posterior
 from fogwind.tension.unit_model import model_path, model_priors
@@ -91,23 +93,30 @@ def run(args: argparse.Namespace) -> dict:
     with cluster(settings) as client:
         main = calibrate(priors, targets, distance_for(targets, exclude=frozenset(free)), fit, settings, client=client,
                          label=MAIN, draws=max(args.draws, args.population), progress=_say)
-        calibrations[MAIN] = predictive(main.posterior, every, targets, client=client, progress=_predict_progress(MAIN))
+        # the analog potentiometer is commissioned per draw by the thesis's rule (never fitted)
+        calibrations[MAIN] = predictive(main.posterior, every, targets, client=client, analog_gain="tune",
+                                        progress=_predict_progress(MAIN))
+        median_gain = commissioned_gain(main.posterior.median(), 0)
+        _say(f"analog feedforward commissioned at the posterior median: gain {median_gain:.3f}")
         record["main"] = {"conditions": main.conditions, "figures": main.figures, "generations": main.generations,
                           "simulations": main.simulations, "wall_s": round(main.wall_s, 1),
                           "draws": len(main.posterior)}
+        record["main"]["analog_gain_at_median"] = round(median_gain, 4)
         record["loco"] = {"method": f"ABC rejection: the {args.loco_keep} nearest of {args.loco_table} prior draws "
-                                    "by the distance over every other condition, re-run on fresh noise",
+                                    "by the distance over every other condition, re-run on fresh noise (analog "
+                                    f"feedforward gain {median_gain:.3f}, commissioned at the main posterior median)",
                           "parameter_free": free, "conditions": {}}
         if loco:
             table = prior_draws(priors, args.loco_table, args.seed)
             t1 = time.perf_counter()
-            stats = predictive(table, live, targets, client=client, salt="table",
+            stats = predictive(table, live, targets, client=client, salt="table", analog_gain=median_gain,
                                progress=_predict_progress("leave-one-out reference table"))
             record["loco"]["table_wall_s"] = round(time.perf_counter() - t1, 1)
             for k, cond in enumerate(loco, start=1):
                 dist = distance_for(targets, exclude=frozenset({cond, *free}), roles=("fit", "predict"))
                 rej = reject(table, stats, dist, args.loco_keep, f"{LOCO_PREFIX}{cond}")
-                calibrations[rej.label] = predictive(rej.posterior, every, targets, client=client, salt=rej.label)
+                calibrations[rej.label] = predictive(rej.posterior, every, targets, client=client, salt=rej.label,
+                                                     analog_gain=median_gain)
                 record["loco"]["conditions"][cond] = {"figures": rej.figures, "epsilon": round(rej.epsilon, 4),
                                                       "draws": len(rej.posterior)}
                 _say(f"{rej.label} ({k}/{len(loco)}): epsilon {rej.epsilon:.3g}, "
@@ -138,7 +147,7 @@ def run(args: argparse.Namespace) -> dict:
         spec = importlib.util.spec_from_file_location("apply_posterior", ROOT / "tools" / "apply_posterior.py")
         tool = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(tool)
-        for path in tool.apply(model_file, posterior):
+        for path in tool.apply(model_file, posterior, extra={ANALOG_GAIN_KEY: median_gain}):
             _say(f"medians written: {path}")
     _say(f"done in {record['wall_s']:.0f} s: {out}")
     return record

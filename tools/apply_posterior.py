@@ -38,10 +38,11 @@ def rounded(value: float, digits: int = 4) -> float:
     return float(f"{value:.{digits}g}")
 
 
-def apply(model_file: Path, posterior=None, conditions_dir: Path | None = None) -> list[Path]:
+def apply(model_file: Path, posterior=None, conditions_dir: Path | None = None,
+          extra: dict[str, float] | None = None) -> list[Path]:
     """Set the posterior medians in ``model_file`` and the conditions files (see the module
     docstring); returns the files changed. ``posterior``: the draws (default: the file beside
-    the model)."""
+    the model); ``extra``: model keys set too (e.g. a gain commissioned at the medians)."""
     import tomlkit
 
     from fogwind.tension.uncertainty import load_posterior
@@ -50,7 +51,7 @@ def apply(model_file: Path, posterior=None, conditions_dir: Path | None = None) 
     post = posterior if posterior is not None else load_posterior(model_file)
     if post is None:
         raise FileNotFoundError(f"{model_file}: no posterior beside it")
-    med = {k: rounded(v) for k, v in post.median().items()}
+    med = {k: rounded(v) for k, v in {**post.median(), **(extra or {})}.items()}
     model_keys = {k: v for k, v in med.items() if not k.startswith("profile.")}
     profile_keys = {k: v for k, v in med.items() if k.startswith("profile.")}
     changed = []

@@ -305,17 +305,21 @@ def calibrate(priors: dict[str, Prior], targets: TargetSet, distance: Distance, 
                           [f.id for f in distance.figures])
 
 
-def _draw_stats(job: tuple[dict[str, float], list[str], TargetSet, int, str]) -> dict[str, float]:
-    values, names, targets, i, salt = job
-    return simulate_conditions(values, names, targets, seed_offset=run_seed({**values, f"draw {salt}": float(i)}))
+def _draw_stats(job: tuple) -> dict[str, float]:
+    values, names, targets, i, salt, analog_gain = job
+    return simulate_conditions(values, names, targets, seed_offset=run_seed({**values, f"draw {salt}": float(i)}),
+                               analog_gain=analog_gain)
 
 
 def predictive(posterior: Posterior, conditions: list[str], targets: TargetSet, *, client=None, salt: str = "",
+               analog_gain: float | str | None = None,
                progress: Callable[[int, int], None] | None = None) -> dict[str, np.ndarray]:
     """The posterior predictive: every condition of ``conditions`` run once per draw, each
     draw on its own noise realisation (``salt`` makes another set); statistic key ->
-    per-draw values (NaN: diverged)."""
-    jobs = [(posterior.draw(i), list(conditions), targets, i, salt) for i in range(len(posterior))]
+    per-draw values (NaN: diverged). ``analog_gain``: the analog feedforward's potentiometer
+    (a number, ``"tune"``: commissioned per draw, or None: the model's; see
+    :func:`fogwind.tension.calibration_targets.simulate_conditions`)."""
+    jobs = [(posterior.draw(i), list(conditions), targets, i, salt, analog_gain) for i in range(len(posterior))]
     if client is None:
         rows = []
         for k, job in enumerate(jobs, start=1):

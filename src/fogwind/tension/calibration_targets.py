@@ -10,7 +10,9 @@ seen by the calibration). Each condition is summarised by its *measures* [g]:
           the thesis's figures are simulations of the true tension);
 ``raw``   std of the load cell's reading at 500 Hz (section 4.3: what the DAQ recorded);
 ``avg``   std of that reading's 50 ms block means;
-``peak``  largest excursion of the reading from its mean (the jog record, Fig. 4.18).
+``peak``  largest excursion of the reading from its mean (the jog record, Fig. 4.18);
+``coil``, ``coil_avg``  std of what the coil receives (the tension at the product spool), raw
+          and over 50 ms blocks: reported beside the load cell's, no thesis figure.
 
 A *figure* is a thesis number for one measure of one condition, with the tolerance the
 distance weights it by; a figure that a model input was solved one-to-one against
@@ -37,7 +39,7 @@ import numpy as np
 from fogwind import units
 
 Role = Literal["fit", "predict"]
-MEASURES = ("true", "raw", "avg", "peak")
+MEASURES = ("true", "raw", "avg", "peak", "coil", "coil_avg")
 #: a figure is reproduced when the thesis value lies in the posterior-predictive 90 % interval
 #: and that interval is no wider than this fraction of the thesis value either side
 TOLERANCE = 0.25
@@ -219,12 +221,12 @@ def thesis_targets() -> TargetSet:
         Condition("noise_rest", "fit", ("raw", "avg", "peak"), "thesis Fig. 4.16 (load cell at rest)"),
         Condition("noise_spinning", "fit", ("raw", "avg", "peak"), "thesis Fig. 4.17 (spinning, no fiber)"),
         Condition("noise_jog", "fit", ("raw", "avg", "peak"), "thesis Fig. 4.18 (spinning and jogging)"),
-        Condition("pid_constant", "fit", ("raw", "avg", "true"), "thesis Fig. 4.19 (PID, constant speed)"),
-        Condition("pid_slowzone", "fit", ("raw", "avg", "true"), "thesis Fig. 4.20 (PID, slow zone)"),
+        Condition("pid_constant", "fit", ("raw", "avg", "true", "coil", "coil_avg"), "thesis Fig. 4.19 (PID, constant speed)"),
+        Condition("pid_slowzone", "fit", ("raw", "avg", "true", "coil", "coil_avg"), "thesis Fig. 4.20 (PID, slow zone)"),
         Condition("constant_feedforward", "predict", ("true",), "thesis Figs 4.13 vs 4.14 (feedforward)"),
         Condition("slowzone_feedforward", "predict", ("true",), "thesis Fig. 4.15 (feedforward, slow zone)"),
-        Condition("ff_constant", "predict", ("raw", "avg", "true"), "thesis Fig. 4.22 (analog feedforward)"),
-        Condition("ff_slowzone", "predict", ("raw", "avg", "true"), "thesis Fig. 4.23 (analog feedforward, slow zone)"),
+        Condition("ff_constant", "predict", ("raw", "avg", "true", "coil", "coil_avg"), "thesis Fig. 4.22 (analog feedforward)"),
+        Condition("ff_slowzone", "predict", ("raw", "avg", "true", "coil", "coil_avg"), "thesis Fig. 4.23 (analog feedforward, slow zone)"),
     )
     return TargetSet(conditions, tuple(_chapter4_figures() + _section43_figures()), tuple(_conclusions()))
 
@@ -265,6 +267,8 @@ def condition_stats(name: str, measures: tuple[str, ...], values: dict[str, floa
             out[f"{name}.{m}"] = float(r.metrics["std_measured_g"])
         elif m == "avg":
             out[f"{name}.{m}"] = float(r.metrics["avg_std_measured_g"])
+        elif m in ("coil", "coil_avg"):
+            out[f"{name}.{m}"] = float(r.metrics.get("std_coil_g" if m == "coil" else "avg_std_coil_g", math.nan))
         else:
             out[f"{name}.{m}"] = float(np.abs(meas - meas.mean()).max())
     if sc.fiber:
@@ -285,17 +289,49 @@ def run_seed(values: dict[str, float]) -> int:
     return lo + zlib.crc32(text.encode()) % (hi - lo)
 
 
+#: the analog feedforward's potentiometer: not calibrated, set by the thesis's commissioning rule
+ANALOG_GAIN_KEY = "controller.feedforward.analog_gain"
+#: the scenario the potentiometer is tuned on (fogwind.tension.commissioning.tune_analog_gain)
+ANALOG_TUNING_CONDITION = "ff_slowzone"
+
+
+def uses_analog_feedforward(name: str) -> bool:
+    """Whether condition ``name`` runs the thesis's analog feedforward (the theta motor command)."""
+    sc = _base_scenario(name)
+    return bool(sc.fiber and sc.feedforward and sc.controller.feedforward.source == "theta_command")
+
+
+def commissioned_gain(values: dict[str, float], seed_offset: int) -> float:
+    """The analog feedforward gain a commissioning engineer would set on the machine ``values``
+    describe: the thesis's rule (least tension transients) on :data:`ANALOG_TUNING_CONDITION`."""
+    from fogwind.tension.commissioning import tune_analog_gain
+
+    sc = _base_scenario(ANALOG_TUNING_CONDITION)
+    if values:
+        sc = sc.with_values(values, "calibration: commissioning")
+    return float(tune_analog_gain(sc, seed_offset=seed_offset).gain)
+
+
 def simulate_conditions(values: dict[str, float], names: list[str], targets: TargetSet | None = None,
-                        seed_offset: int | None = None) -> dict[str, float]:
+                        seed_offset: int | None = None, analog_gain: float | str | None = None) -> dict[str, float]:
     """The summary statistics of conditions ``names`` at model keys ``values``: every measure
     of each (``<condition>.<measure>`` [g]) and the sanity figures :data:`SANITY_KEYS`. All
-    conditions share one noise realisation (``seed_offset``; default :func:`run_seed`)."""
+    conditions share one noise realisation (``seed_offset``; default :func:`run_seed`).
+    ``analog_gain``: for the conditions with the analog feedforward, the potentiometer's gain
+    (a number), ``"tune"`` (commissioned on this machine: :func:`commissioned_gain`, reported
+    as ``commissioning.analog_gain``) or None (the model's)."""
     targets = targets or thesis_targets()
     seed = run_seed(values) if seed_offset is None else seed_offset
     stats: dict[str, float] = {}
     sanity: dict[str, float] = {}
+    ff_values = values
+    if analog_gain is not None and any(uses_analog_feedforward(n) for n in names):
+        gain = commissioned_gain(values, seed) if analog_gain == "tune" else float(analog_gain)
+        ff_values = {**values, ANALOG_GAIN_KEY: gain}
+        stats["commissioning.analog_gain"] = gain
     for name in names:
-        stats.update(condition_stats(name, targets.condition(name).measures, values, seed, sanity))
+        v = ff_values if uses_analog_feedforward(name) else values
+        stats.update(condition_stats(name, targets.condition(name).measures, v, seed, sanity))
     stats["sanity.constant_tail_g"] = sanity.get("sanity.constant_tail_g", 0.0)
     stats["sanity.dancer_peak_mm"] = sanity.get("sanity.dancer_peak_mm", 0.0)
     stats["sanity.tension_min_g"] = min(sanity.get("sanity.tension_min_g", math.inf), 1e9)

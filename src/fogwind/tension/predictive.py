@@ -35,7 +35,8 @@ import numpy as np
 
 from fogwind.errors import InputError
 from fogwind.tension.calibration_targets import (
-    CONCLUSION_SHARE, MISSING_MECHANISM, TOLERANCE, Conclusion, Figure, TargetSet, thesis_targets,
+    ANALOG_GAIN_KEY, ANALOG_TUNING_CONDITION, CONCLUSION_SHARE, MISSING_MECHANISM, TOLERANCE, Conclusion, Figure,
+    TargetSet, thesis_targets,
 )
 from fogwind.tension.uncertainty import read_provenance_csv, write_provenance_csv
 
@@ -204,9 +205,10 @@ def model_value(key: str, model: str | Path = "thesis") -> float:
     return float(node)
 
 
-def parameter_rows(model: str | Path = "thesis") -> list[dict[str, Any]]:
-    """Each calibrated parameter (prior, source, posterior median and 90 % interval) and each
-    input solved one-to-one against a thesis figure (its value; no prior)."""
+def parameter_rows(model: str | Path = "thesis", main: dict[str, np.ndarray] | None = None) -> list[dict[str, Any]]:
+    """Each calibrated parameter (prior, source, posterior median and 90 % interval), each
+    input solved one-to-one against a thesis figure (its value; no prior), and the analog
+    feedforward's gain as commissioned per draw (``main``: the main predictive's statistics)."""
     from fogwind.tension.unit_model import model_posterior, model_priors
 
     priors = model_priors(model)
@@ -225,6 +227,13 @@ def parameter_rows(model: str | Path = "thesis") -> list[dict[str, Any]]:
             v = model_value(f.solved_by, model)
             rows.append({"name": f.solved_by, "source": f"solved one-to-one against {f.id} ({f.source})",
                          "prior": None, "median": v, "interval_90": [v, v]})
+    gains = None if main is None else main.get("commissioning.analog_gain")
+    if gains is not None and np.isfinite(gains).any():
+        lo, med, hi = np.quantile(gains[np.isfinite(gains)], [0.05, 0.5, 0.95])
+        rows.append({"name": ANALOG_GAIN_KEY, "prior": None, "median": round(float(med), 4),
+                     "interval_90": [round(float(lo), 4), round(float(hi), 4)],
+                     "source": "commissioned per posterior draw by the thesis's rule (4.3.3: the potentiometer set "
+                               f"for the least tension transients, on {ANALOG_TUNING_CONDITION}); fitted to nothing"})
     return rows
 
 
@@ -293,7 +302,7 @@ def validation(model: str | Path = "thesis") -> ValidationResult:
         free = frozenset(json.loads(draws.provenance.get("parameter_free", "[]")))
     except ValueError:
         raise InputError(f"{path}: parameter_free: not a JSON list") from None
-    return ValidationResult(parameter_rows(model), target_rows(targets, main, free),
+    return ValidationResult(parameter_rows(model, main), target_rows(targets, main, free),
                             main_predictions(targets, main) + loco_predictions(targets, draws.calibrations),
                             draws.provenance)
 
