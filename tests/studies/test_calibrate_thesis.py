@@ -46,7 +46,10 @@ def test_the_study_runs_from_its_command_line(tmp_path):
     shutil.copyfile(out / "predictive.csv", tmp_path / "thesis_predictive.csv")
     v = validation(model).to_json()
     assert {p["condition"] for p in v["predictions"] if p["name"].startswith("loco:")} >= {"pid_slowzone"}
-    assert v["counts"]["parameters"] == len(model_priors()) + 2
+    names = [p["name"] for p in v["parameters"]]
+    solved = [p["name"] for p in v["parameters"] if p["source"].startswith("solved one-to-one")]
+    # calibrated, solved against a thesis figure, and the analog gain commissioned per draw
+    assert names == [*model_priors(), *solved, "controller.feedforward.analog_gain"] and len(solved) == 2
 
 
 def test_bad_options_are_one_message():

@@ -89,8 +89,11 @@ class Settings:
 
 
 class ParameterSpace:
-    """The priors in pyabc's coordinates: log for (log)uniform-in-log and lognormal, linear
-    otherwise; parameters named ``p0, p1, ...`` (pyabc's names), mapped back to dotted keys."""
+    """The priors in pyabc's coordinates: each parameter as a standard normal latent ``z``
+    (``value = F^-1(Phi(z))``, ``F`` its prior's distribution function), so the prior pyabc
+    sees is N(0, I) and its Gaussian proposals weigh particles evenly (a uniform box prior in
+    many dimensions against a Gaussian kernel leaves a few particles with all the weight);
+    parameters named ``p0, p1, ...`` (pyabc's names), mapped back to dotted keys."""
 
     def __init__(self, priors: dict[str, Prior]):
         if not priors:
@@ -98,37 +101,90 @@ class ParameterSpace:
         self.priors = dict(priors)
         self.keys = list(priors)
         self.names = [f"p{i}" for i in range(len(self.keys))]
+        self._dists = {key: self._scipy(p) for key, p in self.priors.items()}
 
-    def _log(self, key: str) -> bool:
-        return self.priors[key].dist in ("loguniform", "lognormal")
+    @staticmethod
+    def _scipy(p: Prior):
+        """The prior as a frozen scipy distribution of the value (log of it for log priors)."""
+        from scipy import stats
+
+        lo, hi = p.bounds()
+        log = p.dist in ("loguniform", "lognormal")
+        if p.dist in ("uniform", "loguniform"):
+            a, b = (math.log(lo), math.log(hi)) if log else (lo, hi)
+            return stats.uniform(a, b - a), log
+        loc = math.log(p.mean) if log else p.mean
+        tlo = -math.inf if not math.isfinite(lo) or (log and lo <= 0) else (math.log(lo) if log else lo)
+        thi = math.inf if not math.isfinite(hi) else (math.log(hi) if log else hi)
+        return stats.truncnorm((tlo - loc) / p.std, (thi - loc) / p.std, loc=loc, scale=p.std), log
 
     def pyabc_prior(self):
-        """The prior as a ``pyabc.Distribution`` over :attr:`names`."""
+        """The prior as a ``pyabc.Distribution`` over :attr:`names`: independent N(0, 1) latents."""
         import pyabc
 
-        rvs = {}
-        for name, key in zip(self.names, self.keys):
-            p = self.priors[key]
-            lo, hi = p.bounds()
-            if p.dist in ("uniform", "loguniform"):
-                a, b = (math.log(lo), math.log(hi)) if p.dist == "loguniform" else (lo, hi)
-                rvs[name] = pyabc.RV("uniform", a, b - a)
-            else:
-                loc = math.log(p.mean) if p.dist == "lognormal" else p.mean
-                tlo = -math.inf if not math.isfinite(lo) else (math.log(lo) if self._log(key) and lo > 0 else lo)
-                thi = math.inf if not math.isfinite(hi) else (math.log(hi) if self._log(key) else hi)
-                rvs[name] = pyabc.RV("truncnorm", (tlo - loc) / p.std, (thi - loc) / p.std, loc=loc, scale=p.std)
-        return pyabc.Distribution(**rvs)
+        return pyabc.Distribution(**{name: pyabc.RV("norm", 0.0, 1.0) for name in self.names})
 
     def values(self, par) -> dict[str, float]:
-        """pyabc parameters -> ``{dotted key: value}`` in each key's unit."""
-        return {key: float(math.exp(par[name]) if self._log(key) else par[name])
-                for name, key in zip(self.names, self.keys)}
+        """pyabc parameters (latents) -> ``{dotted key: value}`` in each key's unit."""
+        from scipy.special import ndtr
+
+        out = {}
+        for name, key in zip(self.names, self.keys):
+            dist, log = self._dists[key]
+            u = min(max(float(ndtr(par[name])), 1e-12), 1.0 - 1e-12)
+            x = float(dist.ppf(u))
+            out[key] = math.exp(x) if log else x
+        return out
 
     def internal(self, values: dict[str, float]) -> dict[str, float]:
         """``{dotted key: value}`` -> pyabc parameters (the inverse of :meth:`values`)."""
-        return {name: math.log(values[key]) if self._log(key) else float(values[key])
-                for name, key in zip(self.names, self.keys)}
+        from scipy.special import ndtri
+
+        out = {}
+        for name, key in zip(self.names, self.keys):
+            dist, log = self._dists[key]
+            out[name] = float(ndtri(dist.cdf(math.log(values[key]) if log else values[key])))
+        return out
+
+
+#: the proposal's covariance inflation over the population's (coverage of the posterior's tails)
+GAUSSIAN_INFLATION = 1.2
+
+
+def gaussian_proposal(inflation: float = GAUSSIAN_INFLATION):
+    """pyabc's proposal between generations: ONE Gaussian fitted to the weighted population
+    (mean and covariance, the covariance times ``inflation``), not a kernel per particle.
+
+    In many dimensions a kernel mixture of a hundred particles is lumpy, and the importance
+    weights (prior over proposal) leave a few particles with all of the weight (the
+    effective sample size fell to 1-5 of 100 in three generations on the thesis's 20
+    parameters). A single Gaussian over the latent N(0, I) prior matches it in every
+    direction the data leave uninformed, so the weights stay even there; it covers the
+    whole space, so the importance sampling stays exact."""
+    from pyabc import Parameter
+    from pyabc.transition import Transition
+
+    class GaussianProposal(Transition):
+        """One inflated Gaussian fitted to the weighted population (see :func:`gaussian_proposal`)."""
+
+        def fit(self, X, w) -> None:
+            from scipy import stats
+
+            x = X.values
+            w = np.asarray(w, float) / np.sum(w)
+            mean = w @ x
+            cov = np.atleast_2d(np.cov(x.T, aweights=w, ddof=0)) * inflation
+            self.normal = stats.multivariate_normal(mean=mean, cov=cov, allow_singular=True)
+
+        def rvs_single(self):
+            return Parameter(dict(zip(self.X.columns, np.atleast_1d(self.normal.rvs()))))
+
+        def pdf(self, x):
+            if hasattr(x, "keys") and not hasattr(x, "columns"):
+                return float(self.normal.pdf(np.array([x[k] for k in self.X.columns])))
+            return np.atleast_1d(self.normal.pdf(x[self.X.columns].to_numpy()))
+
+    return GaussianProposal()
 
 
 @dataclass
@@ -247,7 +303,8 @@ def calibrate(priors: dict[str, Prior], targets: TargetSet, distance: Distance, 
     space = ParameterSpace(priors)
     np.random.seed(settings.seed)
     abc = pyabc.ABCSMC(ConditionsModel(space, conditions, targets), space.pyabc_prior(), distance,
-                       population_size=settings.population, sampler=_sampler(client, settings))
+                       population_size=settings.population, sampler=_sampler(client, settings),
+                       transitions=gaussian_proposal())
     tmp = tempfile.TemporaryDirectory(prefix="fogwind-abc-") if settings.history_dir is None else nullcontext(None)
     with tmp as tmpdir:
         folder = Path(tmpdir) if tmpdir is not None else Path(settings.history_dir)
