@@ -50,8 +50,8 @@ def _before_cell(b: dict | None) -> str:
     return f"{b['holds_holdout_seeds']}/{b['holdout_n']} seeds ({b['kind']}, {'reproduced' if b['reproduced'] else 'not reproduced'})"
 
 
-def render(data: dict, provenance: dict, before: dict) -> str:
-    """The page from the validation JSON, its provenance and the before snapshot."""
+def render(data: dict, provenance: dict, before: dict, coil: list | None = None) -> str:
+    """The page from the validation JSON, its provenance, the before snapshot and the coil table."""
     from fogwind.tension.calibration_targets import CONCLUSION_SHARE, MISSING_MECHANISM, TOLERANCE, thesis_targets
     from fogwind.tension.predictive import LOCO_PREFIX
 
@@ -69,8 +69,12 @@ def render(data: dict, provenance: dict, before: dict) -> str:
              "noise realisation; the distance is the root sum of each figure's log-ratio to the thesis in units of "
              f"its tolerance (ln 1.25), plus hinge terms for the thesis's orderings and for what a commissioning "
              "engineer would reject (a constant-speed run that does not settle, a dancer on its spring probe, slack "
-             "fiber). The posterior ships as `tension/models/thesis_posterior.csv`, its medians are the model's "
-             "values.", "",
+             "fiber). The priors are sampled as standard-normal latents and pyabc proposes each generation from one "
+             "Gaussian fitted to the last (a kernel per particle left 1-5 particles with all the weight on 20 "
+             "parameters); the effective sample size (ESS) of each generation is in the table below. The "
+             "analog feedforward's potentiometer is never fitted: each posterior draw is commissioned by the "
+             "thesis's rule (least tension transients). The posterior ships as "
+             "`tension/models/thesis_posterior.csv`, its medians are the model's values.", "",
              "**Hold-out by condition.** Calibrated on the PID and noise conditions: "
              + ", ".join(f"`{n}`" for n in targets.condition_names("fit"))
              + (f" (no calibrated parameter moves {', '.join(f'`{n}`' for n in free)}: an input, not simulated per "
@@ -88,9 +92,9 @@ def render(data: dict, provenance: dict, before: dict) -> str:
              f"{provenance.get('wall_s', '-')} s on 2 cores shared with other work (load {provenance.get('load', '-')})",
              f"* main calibration: {main.get('simulations', '-')} simulations, {main.get('draws', '-')} posterior draws",
              f"* leave-one-condition-out: {provenance.get('leave_one_out', '-')}", "",
-             "| generation | epsilon | accepted / simulated | acceptance | wall [s] |", "|---|---|---|---|---|"]
+             "| generation | epsilon | accepted / simulated | acceptance | ESS | wall [s] |", "|---|---|---|---|---|---|"]
     lines += [f"| {g['t']} | {g['epsilon']:.4g} | {g['accepted']} / {g['simulations']} | {g['acceptance']:.3f} | "
-              f"{g['wall_s']:.0f} |" for g in main.get("generations", [])]
+              f"{g.get('ess', float('nan')):.0f} | {g['wall_s']:.0f} |" for g in main.get("generations", [])]
     lines += ["", "## The count", "",
               f"* parameters: **{c['parameters']}** (calibrated, and inputs solved one-to-one against a figure)",
               f"* targets consumed: **{c['targets_consumed']}** (by the calibration, or by a solved input)",
@@ -150,12 +154,12 @@ def render(data: dict, provenance: dict, before: dict) -> str:
     return "\n".join(lines)
 
 
-def current() -> tuple[dict, dict]:
-    """(validation JSON, provenance) of the shipped calibration."""
+def current() -> tuple[dict, dict, list]:
+    """(validation JSON, provenance, coil table) of the shipped calibration."""
     from fogwind.tension.predictive import validation
 
     result = validation()
-    return result.to_json(), result.provenance
+    return result.to_json(), result.provenance, result.coil
 
 
 def main() -> None:
@@ -166,13 +170,13 @@ def main() -> None:
     args = ap.parse_args()
     if args.from_json:
         data = json.loads(Path(args.from_json).read_text())
-        provenance = data.pop("provenance", {})
+        provenance, coil = data.pop("provenance", {}), data.pop("coil", [])
     else:
-        data, provenance = current()
+        data, provenance, coil = current()
     before = json.loads(BEFORE.read_text(encoding="utf-8"))
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(render(data, provenance, before), encoding="utf-8")
+    out.write_text(render(data, provenance, before, coil), encoding="utf-8")
     print(out, file=sys.stderr)
 
 

@@ -9,7 +9,10 @@ tolerance. pyabc's ABC-SMC runs its populations on a ``dask.distributed`` cluste
 127.0.0.1, or an existing one at ``scheduler``); ``workers=0`` runs in this process.
 
 Each particle is one run of every calibration condition on its own noise realisation, so
-the posterior carries the noise as well as the parameters. The final weighted population
+the posterior carries the noise as well as the parameters. The priors are sampled as
+standard-normal latents (:class:`ParameterSpace`) and each generation is proposed from one
+Gaussian fitted to the last (:func:`gaussian_proposal`), which keeps the importance weights
+even on many parameters. The final weighted population
 is resampled into equally weighted draws (:class:`fogwind.tension.uncertainty.Posterior`);
 :func:`predictive` runs every condition once per draw, on fresh noise: the posterior
 predictive the validation judges (:mod:`fogwind.tension.predictive`).
