@@ -152,6 +152,8 @@ class ParameterSpace:
 
 #: the proposal's covariance inflation over the population's (coverage of the posterior's tails)
 GAUSSIAN_INFLATION = 1.2
+#: the proposal's least variance per latent (the prior's is 1)
+PROPOSAL_VARIANCE_FLOOR = 1e-3
 
 
 def gaussian_proposal(inflation: float = GAUSSIAN_INFLATION):
@@ -177,7 +179,10 @@ def gaussian_proposal(inflation: float = GAUSSIAN_INFLATION):
             w = np.asarray(w, float) / np.sum(w)
             mean = w @ x
             cov = np.atleast_2d(np.cov(x.T, aweights=w, ddof=0)) * inflation
-            self.normal = stats.multivariate_normal(mean=mean, cov=cov, allow_singular=True)
+            # a floor on each latent's variance (the prior's is 1): a direction the population has
+            # collapsed onto (repeated particles) keeps a density off it, never a zero to divide by
+            cov = cov + PROPOSAL_VARIANCE_FLOOR * np.eye(cov.shape[0])
+            self.normal = stats.multivariate_normal(mean=mean, cov=cov)
 
         def rvs_single(self):
             return Parameter(dict(zip(self.X.columns, np.atleast_1d(self.normal.rvs()))))
