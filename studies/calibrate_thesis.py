@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from fogwind.tension.calibration import (
-    MIN_DRAWS, Settings, calibrate, cluster, parameter_free, predictive, prior_draws, reject,
+    MIN_DRAWS, Settings, calibrate, cluster, from_history, parameter_free, predictive, prior_draws, reject,
 )
 from fogwind.tension.calibration_targets import ANALOG_GAIN_KEY, commissioned_gain, distance_for, thesis_targets
 from fogwind.tension.predictive import LOCO_PREFIX, MAIN, PredictiveDraws, predictive_path, provenance_json, write_predictive
@@ -91,8 +91,15 @@ def run(args: argparse.Namespace) -> dict:
     loco = [] if args.no_loco else [c for c in live if c in (args.loco or live)]
     calibrations: dict[str, dict[str, np.ndarray]] = {}
     with cluster(settings) as client:
-        main = calibrate(priors, targets, distance_for(targets, exclude=frozenset(free)), fit, settings, client=client,
-                         label=MAIN, draws=max(args.draws, args.population), progress=_say)
+        main_distance = distance_for(targets, exclude=frozenset(free))
+        if args.from_history:
+            main = from_history(Path(args.from_history), priors, main_distance, fit, label=MAIN,
+                                draws=max(args.draws, args.population), seed=args.seed)
+            _say(f"main: from {args.from_history}: {len(main.generations)} generations, final epsilon "
+                 f"{main.generations[-1]['epsilon']:.3g}, ESS {main.generations[-1]['ess']:.0f}")
+        else:
+            main = calibrate(priors, targets, main_distance, fit, settings, client=client, label=MAIN,
+                             draws=max(args.draws, args.population), progress=_say)
         # the analog potentiometer is commissioned per draw by the thesis's rule (never fitted)
         calibrations[MAIN] = predictive(main.posterior, every, targets, client=client, analog_gain="tune",
                                         progress=_predict_progress(MAIN))
@@ -163,6 +170,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--loco-keep", type=int, default=40, help="draws each leave-one-out calibration accepts")
     ap.add_argument("--loco", nargs="*", metavar="CONDITION", help="leave out only these conditions (default all)")
     ap.add_argument("--no-loco", action="store_true", help="skip the leave-one-condition-out calibrations")
+    ap.add_argument("--from-history", metavar="DB", help="take the main calibration from a pyabc history (its last "
+                    "complete generation) instead of running it; predictive and leave-one-out run as usual")
     ap.add_argument("--max-minutes", type=float, help="stop the main calibration's generations before this wall time")
     ap.add_argument("--workers", type=int, default=2, help="local dask workers (0: in this process)")
     ap.add_argument("--scheduler", help="an existing dask scheduler, tcp://HOST:PORT (--workers unused)")

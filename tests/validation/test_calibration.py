@@ -16,7 +16,7 @@ import pytest
 
 from fogwind.errors import InputError
 from fogwind.tension.calibration import (
-    ParameterSpace, Settings, calibrate, cluster, parameter_free, predictive, prior_draws, reject,
+    ParameterSpace, Settings, calibrate, cluster, from_history, parameter_free, predictive, prior_draws, reject,
 )
 from fogwind.tension.calibration_targets import (
     Conclusion, Distance, distance_for, simulate_conditions, thesis_targets,
@@ -62,13 +62,17 @@ def test_a_reduced_calibration_on_dask_recovers_known_parameters():
         assert lo <= f.thesis <= hi, (f.id, lo, f.thesis, hi)
 
 
-def test_a_target_the_model_cannot_reach_is_not_reproduced():
+def test_a_target_the_model_cannot_reach_is_not_reproduced(tmp_path):
     """Friction is off in the constant-speed case: no friction value moves its 0.09 g; asked
     for 0.5 g the calibration cannot get there, and the judge says so."""
     priors = {"plant.coulomb_friction_N": PRIORS["plant.coulomb_friction_N"]}
     targets, dist = _problem({"chapter4.constant": 0.5}, ("chapter4.constant",))
-    settings = Settings(population=12, generations=2, workers=0, seed=2)
+    settings = Settings(population=12, generations=2, workers=0, seed=2, history_dir=tmp_path)
     run = calibrate(priors, targets, dist, ["constant"], settings, draws=12)
+    # the history pyabc kept gives the same posterior back (a run stopped by hand keeps its work)
+    again = from_history(tmp_path / "abc_main.db", priors, dist, ["constant"], draws=12, seed=2)
+    np.testing.assert_allclose(again.posterior.draws, run.posterior.draws, rtol=1e-12)
+    assert [g["epsilon"] for g in again.generations] == pytest.approx([g["epsilon"] for g in run.generations])
     stats = predictive(run.posterior, ["constant"], targets)
     row = figure_row(dist.figures[0], stats)
     assert not row["reproduced"]

@@ -370,6 +370,46 @@ def calibrate(priors: dict[str, Prior], targets: TargetSet, distance: Distance, 
                           [f.id for f in distance.figures])
 
 
+def from_history(db: Path, priors: dict[str, Prior], distance: Distance, conditions: list[str], *,
+                 label: str = "main", draws: int = MIN_DRAWS, seed: int = 1) -> CalibrationRun:
+    """The calibration a pyabc history holds (its last complete generation), resampled as
+    :func:`calibrate` does: a run stopped by hand, or one whose generations outran their
+    budget, keeps what it had found. ``priors``, ``distance`` and ``conditions`` must be the
+    run's own (the history stores latents ``p0, p1, ...`` in the priors' order)."""
+    import pyabc
+
+    path = Path(db)
+    if not path.is_file():
+        raise InputError(f"--from-history {path}: no such file")
+    space = ParameterSpace(priors)
+    history = pyabc.History(f"sqlite:///{path}")
+    pops = history.get_all_populations()
+    gens = []
+    for _, row in pops[pops["t"] >= 0].iterrows():
+        _, w = history.get_distribution(t=int(row["t"]))
+        w = np.asarray(w, float) / np.sum(w)
+        gens.append({"t": int(row["t"]), "epsilon": float(row["epsilon"]), "accepted": int(row["particles"]),
+                     "simulations": int(row["samples"]), "acceptance": float(row["particles"] / row["samples"]),
+                     "ess": float(1.0 / np.sum(w ** 2)), "wall_s": float(row["wall_time"])})
+    if not gens:
+        raise InputError(f"--from-history {path}: the history holds no complete generation")
+    df, w = history.get_distribution()
+    if sorted(df.columns) != sorted(space.names):
+        raise InputError(f"--from-history {path}: its parameters ({len(df.columns)}) are not the model's priors "
+                         f"({len(space.names)})")
+    rows = _resample(df, w, draws, seed)
+    values = np.array([[space.values(r)[k] for k in space.keys] for _, r in rows.iterrows()], float)
+    wall = float(sum(g["wall_s"] for g in gens))
+    provenance = {"calibration": f"ABC-SMC (pyabc {pyabc.__version__}), {label}, from its history {path.name}",
+                  "conditions": ", ".join(conditions), "figures": ", ".join(f.id for f in distance.figures),
+                  "orderings": ", ".join(c.id for c in distance.conclusions),
+                  "population": str(gens[-1]["accepted"]), "generations": str(len(gens)),
+                  "final_epsilon": f"{gens[-1]['epsilon']:.4g}", "final_ess": f"{gens[-1]['ess']:.0f}",
+                  "simulations": str(sum(g["simulations"] for g in gens)), "wall_s": f"{wall:.0f}"}
+    return CalibrationRun(label, Posterior(space.keys, values, provenance), gens, wall, list(conditions),
+                          [f.id for f in distance.figures])
+
+
 def _draw_stats(job: tuple) -> dict[str, float]:
     values, names, targets, i, salt, analog_gain = job
     return simulate_conditions(values, names, targets, seed_offset=run_seed({**values, f"draw {salt}": float(i)}),
