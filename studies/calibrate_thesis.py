@@ -78,6 +78,7 @@ def run(args: argparse.Namespace) -> dict:
     every = targets.condition_names()
     settings = Settings(population=args.population, generations=args.generations, workers=args.workers,
                         scheduler=args.scheduler, seed=args.seed, history_dir=out / "history",
+                        min_acceptance=args.min_acceptance,
                         max_wall_s=None if args.max_minutes is None else 60.0 * args.max_minutes)
     load0 = os.getloadavg()
     t0 = time.perf_counter()
@@ -172,6 +173,8 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-loco", action="store_true", help="skip the leave-one-condition-out calibrations")
     ap.add_argument("--from-history", metavar="DB", help="take the main calibration from a pyabc history (its last "
                     "complete generation) instead of running it; predictive and leave-one-out run as usual")
+    ap.add_argument("--min-acceptance", type=float, default=0.05,
+                    help="stop when a generation accepts fewer than this share (it simulates at most population / this)")
     ap.add_argument("--max-minutes", type=float, help="stop the main calibration's generations before this wall time")
     ap.add_argument("--workers", type=int, default=2, help="local dask workers (0: in this process)")
     ap.add_argument("--scheduler", help="an existing dask scheduler, tcp://HOST:PORT (--workers unused)")

@@ -50,6 +50,9 @@ def test_a_reduced_calibration_on_dask_recovers_known_parameters():
         run = calibrate(PRIORS, targets, dist, CHEAP, settings, client=client, draws=40)
         stats = predictive(run.posterior, CHEAP, targets, client=client)
     assert len(run.generations) == 2 and run.generations[1]["epsilon"] < run.generations[0]["epsilon"]
+    # every dask task proposes its own particles (a proposal whose generator travelled pickled to
+    # the tasks gave each the same draw: a posterior of a few repeated points)
+    assert len(np.unique(run.posterior.draws, axis=0)) >= 15
     iv = run.posterior.interval(0.9)
     for key, true in TRUTH.items():
         lo, hi = iv[key]

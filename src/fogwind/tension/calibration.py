@@ -185,7 +185,10 @@ def gaussian_proposal(inflation: float = GAUSSIAN_INFLATION):
             self.normal = stats.multivariate_normal(mean=mean, cov=cov)
 
         def rvs_single(self):
-            return Parameter(dict(zip(self.X.columns, np.atleast_1d(self.normal.rvs()))))
+            # numpy's global generator, as pyabc's own transitions: the frozen distribution's own
+            # generator travels pickled to every dask task and would give each task the same draw
+            x = np.random.multivariate_normal(self.normal.mean, self.normal.cov)
+            return Parameter(dict(zip(self.X.columns, np.atleast_1d(x))))
 
         def pdf(self, x):
             if hasattr(x, "keys") and not hasattr(x, "columns"):

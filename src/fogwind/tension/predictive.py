@@ -237,15 +237,32 @@ def parameter_rows(model: str | Path = "thesis", main: dict[str, np.ndarray] | N
     return rows
 
 
+def coil_rows(targets: TargetSet, stats: dict[str, np.ndarray]) -> list[dict[str, Any]]:
+    """Per condition with a coil-side measure: what the load cell reads beside what the coil
+    receives (raw and 50 ms averaged std [g]), as posterior-predictive (median, 5 %, 95 %)."""
+    rows = []
+    for c in targets.conditions:
+        if "coil" not in c.measures:
+            continue
+        row: dict[str, Any] = {"condition": c.name, "role": c.role}
+        for m in ("raw", "avg", "coil", "coil_avg"):
+            lo, med, hi = _quantiles(stats[f"{c.name}.{m}"])
+            row[m] = [_num(med), _num(lo), _num(hi)]
+        rows.append(row)
+    return rows
+
+
 @dataclass
 class ValidationResult:
-    """The validation table: parameters, consumed targets, predictions and their counts."""
+    """The validation table: parameters, consumed targets, predictions and their counts
+    (``coil``: the load cell beside the coil, :func:`coil_rows`; not in the JSON)."""
 
     parameters: list[dict[str, Any]]
     targets: list[dict[str, Any]]
     predictions: list[dict[str, Any]]
     provenance: dict[str, str]
     report: Path | None = None
+    coil: list[dict[str, Any]] = field(default_factory=list)
 
     @property
     def counts(self) -> dict[str, int]:
@@ -304,7 +321,7 @@ def validation(model: str | Path = "thesis") -> ValidationResult:
         raise InputError(f"{path}: parameter_free: not a JSON list") from None
     return ValidationResult(parameter_rows(model, main), target_rows(targets, main, free),
                             main_predictions(targets, main) + loco_predictions(targets, draws.calibrations),
-                            draws.provenance)
+                            draws.provenance, coil=coil_rows(targets, main))
 
 
 def reproduce_validation(out: Path) -> ValidationResult:
@@ -315,7 +332,8 @@ def reproduce_validation(out: Path) -> ValidationResult:
     result = validation()
     out = ensure_dir(out)
     result.report = out / "validation.json"
-    write_text(result.report, to_json_text({**result.to_json(), "provenance": result.provenance}) + "\n")
+    write_text(result.report, to_json_text({**result.to_json(), "provenance": result.provenance,
+                                            "coil": result.coil}) + "\n")
     return result
 
 
