@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> dict:
     every = targets.condition_names()
     settings = Settings(population=args.population, generations=args.generations, workers=args.workers,
                         scheduler=args.scheduler, seed=args.seed, history_dir=out / "history",
-                        min_acceptance=args.min_acceptance,
+                        min_acceptance=args.min_acceptance, proposal=args.proposal,
                         max_wall_s=None if args.max_minutes is None else 60.0 * args.max_minutes)
     load0 = os.getloadavg()
     t0 = time.perf_counter()
@@ -137,7 +137,8 @@ def run(args: argparse.Namespace) -> dict:
     posterior.provenance.update({"date": record["date"], "fogwind": FOGWIND_VERSION, "command": record["command"],
                                  "draws": str(len(posterior))})
     write_posterior(out / "posterior.csv", posterior)
-    prov = {"calibration": f"ABC-SMC (pyabc), population {args.population}, {len(main.generations)} generations, "
+    prov = {"calibration": f"ABC-SMC (pyabc), {args.proposal} proposal, population {args.population}, "
+                           f"{len(main.generations)} generations, "
                            f"final epsilon {main.generations[-1]['epsilon']:.3g}",
             "leave_one_out": record["loco"]["method"],
             "parameter_free": provenance_json(free),
@@ -173,6 +174,9 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--no-loco", action="store_true", help="skip the leave-one-condition-out calibrations")
     ap.add_argument("--from-history", metavar="DB", help="take the main calibration from a pyabc history (its last "
                     "complete generation) instead of running it; predictive and leave-one-out run as usual")
+    ap.add_argument("--proposal", choices=("prior", "gaussian"), default="prior",
+                    help="prior: every generation from the prior (equal weights; the thesis's 20 parameters); "
+                         "gaussian: one Gaussian fitted to the last generation (importance weights)")
     ap.add_argument("--min-acceptance", type=float, default=0.05,
                     help="stop when a generation accepts fewer than this share (it simulates at most population / this)")
     ap.add_argument("--max-minutes", type=float, help="stop the main calibration's generations before this wall time")

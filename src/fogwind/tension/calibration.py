@@ -69,6 +69,9 @@ class Settings:
         the last generation's, grown by its share of the acceptance drop); None: no limit.
     history_dir : Path or None
         Folder of pyabc's SQLite history (None: a temporary folder, removed after).
+    proposal : str
+        ``gaussian`` (:func:`gaussian_proposal`, importance-weighted) or ``prior``
+        (:func:`prior_proposal`: sequential rejection, equal weights).
     """
 
     population: int = 300
@@ -80,6 +83,7 @@ class Settings:
     seed: int = 1
     max_wall_s: float | None = None
     history_dir: Path | None = None
+    proposal: str = "gaussian"
 
     def check(self) -> None:
         """One InputError naming the option when a setting is impossible."""
@@ -89,6 +93,8 @@ class Settings:
             raise InputError(f"--generations {self.generations}: needs at least 1")
         if self.workers < 0:
             raise InputError(f"--workers {self.workers}: must be 0 (in this process) or more")
+        if self.proposal not in ("prior", "gaussian"):
+            raise InputError(f"--proposal {self.proposal}: choose prior or gaussian")
 
 
 class ParameterSpace:
@@ -196,6 +202,38 @@ def gaussian_proposal(inflation: float = GAUSSIAN_INFLATION):
             return np.atleast_1d(self.normal.pdf(x[self.X.columns].to_numpy()))
 
     return GaussianProposal()
+
+
+def prior_proposal():
+    """pyabc's proposal drawing every generation from the prior itself (the latents' N(0, I)):
+    each generation is ABC rejection at its epsilon, the weights stay equal (prior over
+    proposal is 1) and the last population is the rejection posterior at the last epsilon.
+    On many parameters an importance-weighted proposal (a kernel mixture, or one Gaussian)
+    left one particle with all of the weight as the population concentrated (ESS 1 of 100
+    on the thesis's 20 parameters); this one cannot."""
+    from pyabc import Parameter
+    from pyabc.transition import Transition
+
+    class PriorProposal(Transition):
+        """Independent draws from the N(0, I) latent prior (see :func:`prior_proposal`)."""
+
+        def fit(self, X, w) -> None:
+            self.dim = X.shape[1]
+
+        def rvs_single(self):
+            return Parameter(dict(zip(self.X.columns, np.random.standard_normal(len(self.X.columns)))))
+
+        def pdf(self, x):
+            from scipy import stats
+
+            if hasattr(x, "keys") and not hasattr(x, "columns"):
+                return float(np.prod(stats.norm.pdf([x[k] for k in self.X.columns])))
+            return np.prod(stats.norm.pdf(x[self.X.columns].to_numpy()), axis=1)
+
+    return PriorProposal()
+
+
+PROPOSALS = {"prior": prior_proposal, "gaussian": gaussian_proposal}
 
 
 @dataclass
@@ -315,7 +353,7 @@ def calibrate(priors: dict[str, Prior], targets: TargetSet, distance: Distance, 
     np.random.seed(settings.seed)
     abc = pyabc.ABCSMC(ConditionsModel(space, conditions, targets), space.pyabc_prior(), distance,
                        population_size=settings.population, sampler=_sampler(client, settings),
-                       transitions=gaussian_proposal())
+                       transitions=PROPOSALS[settings.proposal]())
     tmp = tempfile.TemporaryDirectory(prefix="fogwind-abc-") if settings.history_dir is None else nullcontext(None)
     with tmp as tmpdir:
         folder = Path(tmpdir) if tmpdir is not None else Path(settings.history_dir)
@@ -362,7 +400,7 @@ def calibrate(priors: dict[str, Prior], targets: TargetSet, distance: Distance, 
     n = max(1, draws if draws is not None else settings.population)
     rows = _resample(df, w, n, settings.seed)
     values = np.array([[space.values(r)[k] for k in space.keys] for _, r in rows.iterrows()], float)
-    provenance = {"calibration": f"ABC-SMC (pyabc {pyabc.__version__}), {label}",
+    provenance = {"calibration": f"ABC-SMC (pyabc {pyabc.__version__}), {label}, {settings.proposal} proposal",
                   "conditions": ", ".join(conditions),
                   "figures": ", ".join(f.id for f in distance.figures),
                   "orderings": ", ".join(c.id for c in distance.conclusions),
