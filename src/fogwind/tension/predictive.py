@@ -106,6 +106,11 @@ def _quantiles(x: np.ndarray) -> tuple[float, float, float]:
     return float(lo), float(med), float(hi)
 
 
+def _sig(v: float) -> float:
+    """``v`` to 6 significant digits (parameters span 1e-6 to 1e4 in their units)."""
+    return float(f"{v:.6g}")
+
+
 def _num(v: float) -> float | None:
     return None if not math.isfinite(v) else round(v, 5)
 
@@ -220,8 +225,8 @@ def parameter_rows(model: str | Path = "thesis", main: dict[str, np.ndarray] | N
     for key, p in priors.items():
         if key not in med:
             raise InputError(f"model {model}: [priors] {key} is not in the shipped posterior (re-run the calibration)")
-        rows.append({"name": key, "source": p.source, "prior": p.describe(), "median": round(med[key], 6),
-                     "interval_90": [round(iv[key][0], 6), round(iv[key][1], 6)]})
+        rows.append({"name": key, "source": p.source, "prior": p.describe(), "median": _sig(med[key]),
+                     "interval_90": [_sig(iv[key][0]), _sig(iv[key][1])]})
     for f in thesis_targets().figures:
         if f.solved_by is not None:
             v = model_value(f.solved_by, model)
@@ -230,10 +235,11 @@ def parameter_rows(model: str | Path = "thesis", main: dict[str, np.ndarray] | N
     gains = None if main is None else main.get("commissioning.analog_gain")
     if gains is not None and np.isfinite(gains).any():
         lo, med, hi = np.quantile(gains[np.isfinite(gains)], [0.05, 0.5, 0.95])
-        rows.append({"name": ANALOG_GAIN_KEY, "prior": None, "median": round(float(med), 4),
-                     "interval_90": [round(float(lo), 4), round(float(hi), 4)],
+        rows.append({"name": ANALOG_GAIN_KEY,
                      "source": "commissioned per posterior draw by the thesis's rule (4.3.3: the potentiometer set "
-                               f"for the least tension transients, on {ANALOG_TUNING_CONDITION}); fitted to nothing"})
+                               f"for the least tension transients, on {ANALOG_TUNING_CONDITION}); fitted to nothing",
+                     "prior": None, "median": round(float(med), 4),
+                     "interval_90": [round(float(lo), 4), round(float(hi), 4)]})
     return rows
 
 
