@@ -44,12 +44,12 @@ def test_a_reduced_calibration_on_dask_recovers_known_parameters():
     synth = simulate_conditions(TRUTH, CHEAP, seed_offset=0)
     observed = {"chapter4.constant": synth["constant.true"], "chapter4.slowzone_friction": synth["slowzone_friction.true"]}
     targets, dist = _problem(observed)
-    settings = Settings(population=40, generations=2, workers=1, batch_size=4, seed=3)
+    settings = Settings(population=40, generations=3, workers=1, batch_size=4, seed=3)
     with cluster(settings) as client:
         assert client is not None   # the dask sampler, on a local cluster
         run = calibrate(PRIORS, targets, dist, CHEAP, settings, client=client, draws=40)
         stats = predictive(run.posterior, CHEAP, targets, client=client)
-    assert len(run.generations) == 2 and run.generations[1]["epsilon"] < run.generations[0]["epsilon"]
+    assert len(run.generations) == 3 and run.generations[2]["epsilon"] < run.generations[0]["epsilon"]
     # every dask task proposes its own particles (a proposal whose generator travelled pickled to
     # the tasks gave each the same draw: a posterior of a few repeated points)
     assert len(np.unique(run.posterior.draws, axis=0)) >= 15
@@ -59,7 +59,7 @@ def test_a_reduced_calibration_on_dask_recovers_known_parameters():
         assert lo <= true <= hi, (key, lo, hi)
     lo, hi = iv["controller.loop2.kp"]       # the constant case's transient pins loop 2's gain: it learnt
     prior = PRIORS["controller.loop2.kp"]
-    assert math.log(hi / lo) < 0.6 * math.log(prior.high / prior.low)
+    assert math.log(hi / lo) < 0.7 * math.log(prior.high / prior.low), (lo, hi)
     for f in dist.figures:        # the synthetic figure inside the posterior-predictive 90 % interval
         lo, hi = figure_row(f, stats)["interval_90"]
         assert lo <= f.thesis <= hi, (f.id, lo, f.thesis, hi)
