@@ -16,7 +16,8 @@ A page marks its sessions and files in plain markdown:
   file ``NAME`` as the sessions above wrote it (lines in order, ``...`` for any lines).
 
 Exit 1 with a diff of every mismatch, 0 when the page prints what it shows. ``--show``
-prints what each command actually printed (to update a page by hand). The test suite runs
+prints what each command actually printed (to update a page by hand); ``--write`` puts it in
+the page in place of each mismatching output (review the diff: the prose may need it too). The test suite runs
 this on the README and the getting-started guide (``tests/test_guide_sessions.py``), and each guide's own tests on its page.
 """
 
@@ -119,9 +120,22 @@ def _environment() -> dict[str, str]:
     return env
 
 
-def run_page(page: Path, show: bool = False) -> list[str]:
-    """Run ``page``'s steps in a scratch folder; the mismatches as printable diffs."""
+def _as_shown(actual: list[str], scratch: Path) -> list[str]:
+    """Printed lines as a page shows them: a line naming the scratch folder, another temporary
+    path or this checkout ends in ``...`` before it, so the page holds on any machine."""
+    out = []
+    for line in actual:
+        cut = min((i for i in (line.find(str(scratch)), line.find("/tmp/"), line.find(str(ROOT))) if i >= 0),
+                  default=-1)
+        out.append(line if cut < 0 else line[:cut] + "...")
+    return out
+
+
+def run_page(page: Path, show: bool = False, write: bool = False) -> list[str]:
+    """Run ``page``'s steps in a scratch folder; the mismatches as printable diffs. ``write``:
+    replace each mismatching command's shown output in the page by what it printed."""
     problems: list[str] = []
+    replacements: list[tuple[list[str], list[str]]] = []
     rel = page.relative_to(ROOT) if page.is_relative_to(ROOT) else page
     with tempfile.TemporaryDirectory(prefix="guide-") as tmp:
         cwd, env, last_code = Path(tmp), _environment(), 0
@@ -147,6 +161,12 @@ def run_page(page: Path, show: bool = False) -> list[str]:
                     if not matches(expected, actual):
                         diff = "\n".join(difflib.unified_diff(expected, actual, "page", "printed", lineterm=""))
                         problems.append(f"{where}: `{command}` prints otherwise than the page shows:\n{diff}")
+                        replacements.append(([f"$ {command}", *expected], [f"$ {command}", *_as_shown(actual, cwd)]))
+    if write and replacements:
+        text = page.read_text(encoding="utf-8")
+        for old, new in replacements:
+            text = text.replace("\n".join(old) + "\n", "\n".join(new) + "\n", 1)
+        page.write_text(text, encoding="utf-8")
     return problems
 
 
@@ -154,8 +174,10 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("pages", nargs="*", type=Path, default=PAGES)
     ap.add_argument("--show", action="store_true", help="print what every command printed")
+    ap.add_argument("--write", action="store_true", help="replace each mismatching output in the page by what "
+                    "the command printed (temporary paths shown as ...); review the diff before committing")
     args = ap.parse_args()
-    problems = [p for page in args.pages for p in run_page(page.resolve(), args.show)]
+    problems = [p for page in args.pages for p in run_page(page.resolve(), args.show, args.write)]
     for p in problems:
         print(p, file=sys.stderr)
     return 1 if problems else 0
