@@ -69,15 +69,15 @@ def test_step_approach_lands_anywhere_in_the_band(params):
     tension depends on the step, so the fitted line cannot be inverted to +-0.4 g."""
     rep = calibrate_ride(params, "A", seed=0, with_residuals=False, approach="step")
     assert rep.approach == "step"
-    assert rep.accuracy_g > 2 * THESIS_ACCURACY_G
+    assert rep.accuracy_g > THESIS_ACCURACY_G
     assert rep.accuracy_g <= friction_g() / 2 + 0.5     # but bounded by the band (+ cogging)
 
 
-@pytest.mark.parametrize("from_g", [0.5, 1.0])
-def test_approach_shorter_than_the_band_misses(params, from_g):
-    """From well under the band width (the model's friction, 2.5 g) above, the dancer need
+@pytest.mark.parametrize("fraction", [0.2, 0.4])
+def test_approach_shorter_than_the_band_misses(params, fraction):
+    """From well under the band width (the model's breakaway friction) above, the dancer need
     not break away."""
-    assert from_g < friction_g()
+    from_g = fraction * friction_g()
     rep = calibrate_ride(with_ride_calibration(params, approach_from_g=from_g), "A", seed=0, with_residuals=False)
     assert rep.accuracy_g > THESIS_ACCURACY_G
 

@@ -77,9 +77,6 @@ def short_winds():
     return {name: _run(text, name) for name in ("fogwind_learning", "fogwind_ff")}
 
 
-@pytest.mark.xfail(strict=True, reason="issue 20: the learning set's gain and lead were tuned on the painted model's "
-                   "near-unstable loops; on the commissioned loops it does not converge: to be retuned with the "
-                   "controller comparison over the posterior")
 def test_the_once_per_rev_error_falls_over_the_first_turns_of_each_layer(short_winds):
     """Turn 1 (the first whole one) of each layer carries the slow zone's once-per-rev error
     (about 0.1 g); with learning it is down to under 60 % of that by turns 3-5 and under

@@ -156,7 +156,11 @@ def test_ride_calibration_on_the_twin_feeds_ride_active(ready, params, do_swap, 
 
 def test_uncalibrated_ride_active_carries_the_friction_offset(ready, params, park):
     """Without a calibration the nominal command leaves the dancer's friction offset
-    (about +F_c / 2 = 1.75 g on the kernel) in the held tension."""
+    (about +F_c / 2 on the kernel: 0.82 g with the calibrated 0.0161 N) in the held tension."""
+    from fogwind import units
+    from fogwind.tension.unit_model import load_unit_model
+
     park(ready, "A", 1)
     assert ready.units["A"].ride_fit is None
-    assert ready.status()["units"]["A"]["tension_g"] - params.tension.ride_tension_g > 1.0
+    half_band_g = units.n_to_gf(load_unit_model().plant.coulomb_friction_N) / 2
+    assert ready.status()["units"]["A"]["tension_g"] - params.tension.ride_tension_g > 0.75 * half_band_g

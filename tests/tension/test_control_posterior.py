@@ -112,17 +112,17 @@ def test_draws_in_a_process_pool_are_the_draws_in_process():
 
 def test_the_uncertainty_table_is_drawn_and_reaches_the_machine_not_the_design():
     table = model_uncertainty("thesis")
-    assert "disturbances.load_cell.freq_59_hz" in table and all(p.source for p in table.values())
+    assert "disturbances.shaft_mode.freq_hz" in table and all(p.source for p in table.values())
     draws = model_machine_draws("thesis", 40, 3)
-    assert draws.source == "nominal" and len(draws) == 40
-    freq = draws.draws.draws[:, draws.draws.keys.index("disturbances.load_cell.freq_59_hz")]
+    assert draws.source == "posterior" and len(draws) == 40   # the shipped thesis_posterior.csv
+    freq = draws.draws.draws[:, draws.draws.keys.index("disturbances.shaft_mode.freq_hz")]
     assert 56.62 <= freq.min() and freq.max() <= 62.62 and freq.std() > 1.0
     assert np.array_equal(model_machine_draws("thesis", 40, 3).draws.draws, draws.draws.draws)   # seeded
     sets = controllers_of("thesis")
     case = Case("constant_speed", sets["fogwind_ff"], controller_scenario("constant_speed", sets["fogwind_ff"]))
     values = draws.draw(0)
     design, machine = draw_scenarios(case, values)
-    assert machine.disturbances.load_cell.freq_59_hz == values["disturbances.load_cell.freq_59_hz"] != 59.62
+    assert machine.disturbances.shaft_mode.freq_hz == values["disturbances.shaft_mode.freq_hz"] != 59.62
     assert machine.plant.coulomb_friction_N == values["plant.coulomb_friction_N"]
     # the controller is designed for the nominal model; the machine tells it only the coil's radius
     assert design.plant.coulomb_friction_N == case.scenario.plant.coulomb_friction_N
@@ -159,8 +159,8 @@ def test_without_a_posterior_the_priors_are_sampled_and_labelled_prior_predictiv
     model = _model_copy(tmp_path, '[priors."plant.k1"]\ndist = "uniform"\nlow = 8.0\nhigh = 16.0\nunit = "N/m"\n'
                                   'source = "assumed"\n')
     m = model_machine_draws(model, 12, 2)
-    assert m.source == "prior predictive" and m.calibrated_keys() == ["plant.k1"]
-    k1 = m.draws.draws[:, 0]
+    assert m.source == "prior predictive" and "plant.k1" in m.calibrated_keys()   # with the model's own priors
+    k1 = m.draws.draws[:, m.draws.keys.index("plant.k1")]
     assert 8.0 <= k1.min() and k1.max() <= 16.0
 
 

@@ -48,7 +48,9 @@ def test_the_shaft_line_reaches_the_coil_and_a_controller_changes_it():
     at 60 Hz moves the dancer, and with it segment 2 and the guide wheel (same noise seed)."""
     from fogwind.tension.simulate import load_scenario, run_scenario
 
-    base = load_scenario("pid_constant")
+    from tests.tension.commissioned import COMMISSIONED
+
+    base = load_scenario("pid_constant").with_values(COMMISSIONED)   # the values this was designed at
     pid = run_scenario(base, seed_offset=5)
     hot = run_scenario(base.with_values(FOGWIND_GAINS | {"controller.loop2.notch_hz": 59.62}), seed_offset=5)
     for res in (pid, hot):

@@ -46,9 +46,12 @@ def test_the_shaft_line_is_in_the_coil_side_tension_and_goes_with_the_mode():
 
 
 def test_the_reading_is_the_solved_target_and_the_coil_receives_more():
-    """The mode's excitation is solved so the reading's raw std is the thesis's 1.53 g (Fig.
-    4.19, consumed); the coil-side raw std is what the model predicts from it."""
-    m = run_scenario(load_scenario("pid_constant")).metrics
+    """At the commissioned values the mode's excitation was solved so the reading's raw std is
+    the thesis's 1.53 g (Fig. 4.19, consumed); the coil-side raw std is what the model predicts
+    from it. (The calibration now samples the excitation: tests/tension/commissioned.py.)"""
+    from tests.tension.commissioned import COMMISSIONED
+
+    m = run_scenario(load_scenario("pid_constant").with_values(COMMISSIONED)).metrics
     assert m["std_measured_g"] == pytest.approx(1.53, rel=0.03)
     assert m["std_coil_g"] > m["std_measured_g"]
     assert m["mean_coil_g"] == pytest.approx(6.0, abs=0.2)
